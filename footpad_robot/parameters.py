@@ -1,0 +1,117 @@
+"""Declaring a node's parameters: descriptors in code, default values in the node's file in config/.
+
+Each node lists ParameterSpec entries (type, description, constraints). The values come from
+config/<node>.yaml, the same ROS parameter file users pass with `--ros-args --params-file`, so that file is
+the one place where defaults live. A spec without a value in that file, or a value in the file that no spec
+declares, is an error at start-up (and in the tests), so the two cannot drift apart.
+"""
+from dataclasses import dataclass
+from typing import Any, Iterable, Optional, Sequence
+
+import yaml
+from rcl_interfaces.msg import FloatingPointRange, IntegerRange, ParameterDescriptor
+from rclpy.parameter import Parameter
+
+from footpad_robot.paths import config_path
+
+_TYPES = {
+    'bool': Parameter.Type.BOOL,
+    'int': Parameter.Type.INTEGER,
+    'double': Parameter.Type.DOUBLE,
+    'string': Parameter.Type.STRING,
+    'string[]': Parameter.Type.STRING_ARRAY,
+    'double[]': Parameter.Type.DOUBLE_ARRAY,
+    'int[]': Parameter.Type.INTEGER_ARRAY,
+}
+
+
+@dataclass(frozen=True)
+class ParameterSpec:
+    name: str
+    type: str  # a key of _TYPES
+    description: str
+    read_only: bool = False
+    range: Optional[Sequence[float]] = None  # (low, high), inclusive, for int and double
+    choices: Optional[Sequence[str]] = None  # allowed values of a string parameter
+
+    def descriptor(self) -> ParameterDescriptor:
+        text = self.description
+        if self.choices:
+            text += f" (one of: {', '.join(self.choices)})"
+        descriptor = ParameterDescriptor(
+            name=self.name, type=_TYPES[self.type].value, description=text, read_only=self.read_only)
+        if self.range is not None and self.type == 'double':
+            descriptor.floating_point_range = [
+                FloatingPointRange(from_value=float(self.range[0]), to_value=float(self.range[1]))]
+        if self.range is not None and self.type == 'int':
+            descriptor.integer_range = [IntegerRange(from_value=int(self.range[0]), to_value=int(self.range[1]))]
+        return descriptor
+
+    def check(self, value: Any) -> Optional[str]:
+        """Why value is refused for this parameter, or None. (ROS checks types and ranges; this adds choices.)"""
+        if self.choices and value not in self.choices:
+            return f'{self.name}={value!r} refused: must be one of {", ".join(self.choices)}'
+        return None
+
+
+def node_defaults(node_name: str, path=None) -> dict:
+    """The ros__parameters of node_name in its parameter file (config/<node_name>.yaml by default)."""
+    path = path or config_path(node_name + '.yaml')
+    with open(path) as handle:
+        document = yaml.safe_load(handle) or {}
+    for key, section in document.items():
+        # Keys are node names, possibly with a namespace pattern in front: sim_node, /**/sim_node.
+        if key.rsplit('/', 1)[-1] == node_name:
+            return dict((section or {}).get('ros__parameters', {}))
+    raise KeyError(f'{path} has no section for node {node_name!r}')
+
+
+def declare_parameters(node, specs: Iterable[ParameterSpec], defaults_node: Optional[str] = None) -> dict:
+    """Declare specs on node with defaults from its config file; return {name: value} as ROS resolved it.
+
+    Values given on the command line or in a --params-file override the defaults, as usual in ROS. A value
+    that fails a spec's own check (choices) raises ValueError with the reason, so the node refuses to start.
+    """
+    specs = list(specs)
+    defaults = node_defaults(defaults_node or node.get_name())
+    names = {spec.name for spec in specs}
+    undeclared = sorted(set(defaults) - names)
+    if undeclared:
+        raise ValueError(f'config/{defaults_node or node.get_name()}.yaml names undeclared parameters: {undeclared}')
+    values = {}
+    for spec in specs:
+        if spec.name not in defaults:
+            raise ValueError(f'config/{defaults_node or node.get_name()}.yaml has no default for {spec.name!r}')
+        default = defaults[spec.name]
+        if default == [] or default is None:
+            # An empty list carries no type; declare by type so the parameter still has the right one.
+            parameter = node.declare_parameter(spec.name, _TYPES[spec.type], spec.descriptor())
+            value = parameter.value if parameter.value is not None else []
+        else:
+            if spec.type == 'double' and isinstance(default, int) and not isinstance(default, bool):
+                default = float(default)
+            if spec.type == 'double[]':
+                default = [float(v) for v in default]
+            value = node.declare_parameter(spec.name, default, spec.descriptor()).value
+        problem = spec.check(value)
+        if problem:
+            raise ValueError(problem)
+        values[spec.name] = value
+    return values
+
+
+def refuse_unless_valid(specs: Iterable[ParameterSpec]):
+    """An on-set-parameters callback applying the specs' own checks; ROS applies types, ranges, read-only."""
+    from rcl_interfaces.msg import SetParametersResult
+
+    by_name = {spec.name: spec for spec in specs}
+
+    def callback(parameters):
+        for parameter in parameters:
+            spec = by_name.get(parameter.name)
+            problem = spec.check(parameter.value) if spec else None
+            if problem:
+                return SetParametersResult(successful=False, reason=problem)
+        return SetParametersResult(successful=True)
+
+    return callback

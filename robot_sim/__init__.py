@@ -1,0 +1,1 @@
+"""Simulation of the footpad robot: the dynamics of the paper's Section 6, gait measurement, the gas plume world."""

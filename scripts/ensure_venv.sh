@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Makes .venv in the checkout hold everything footpad_robot needs, installing only what is missing or changed:
+# the pinned wheels of requirements.txt, the msg_defs interfaces (built with CMake against those wheels) and
+# the package itself (non-editable, so its data files reach the ament index). Each step records a hash of
+# its inputs in .venv/.footpad_stamps, so a second run with nothing changed takes about a second.
+set -euo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+venv="$root/.venv"
+stamps="$venv/.footpad_stamps"
+
+find_python() {
+    # The ROS 2 Jazzy wheels on PyPI are built for CPython 3.11.
+    local candidate
+    for candidate in "${PYTHON:-}" python3.11 python3; do
+        [[ -n $candidate ]] && command -v "$candidate" >/dev/null 2>&1 || continue
+        if "$candidate" -c 'import sys; sys.exit(sys.version_info[:2] != (3, 11))' 2>/dev/null; then
+            echo "$candidate"; return 0
+        fi
+    done
+    echo "ensure_venv: need Python 3.11 (the ROS 2 Jazzy wheels are cp311); set PYTHON=/path/to/python3.11" >&2
+    return 1
+}
+
+inputs_hash() {
+    (cd "$root" && find "$@" -type f ! -path '*/__pycache__/*' ! -path '*/build/*' ! -name '*.pyc' -print0 \
+        | sort -z | xargs -0 sha1sum) | sha1sum | cut -d' ' -f1
+}
+
+step() {  # step NAME HASH COMMAND...: run COMMAND unless NAME last ran with the same HASH
+    local name=$1 hash=$2; shift 2
+    if [[ -f "$stamps/$name" && "$(cat "$stamps/$name")" == "$hash" ]]; then
+        return 0
+    fi
+    echo "ensure_venv: installing $name ..." >&2
+    local started=$SECONDS
+    "$@"
+    echo "$hash" > "$stamps/$name"
+    echo "ensure_venv: $name done in $((SECONDS - started)) s" >&2
+}
+
+if [[ ! -x "$venv/bin/python" ]]; then
+    python=$(find_python)
+    echo "ensure_venv: creating $venv with $python" >&2
+    "$python" -m venv "$venv"
+fi
+mkdir -p "$stamps"
+pip=("$venv/bin/python" -m pip --disable-pip-version-check -q)
+cd "$root"
+step requirements "$(inputs_hash requirements.txt)" "${pip[@]}" install -r requirements.txt
+step msg_defs "$(inputs_hash msg_defs)" \
+    "${pip[@]}" install --no-build-isolation --no-deps --force-reinstall ./msg_defs
+step footpad_robot "$(inputs_hash setup.py setup.cfg package.xml resource footpad_robot robot_sim robot_control \
+    robot_driver config scripts)" \
+    "${pip[@]}" install --no-build-isolation --no-deps --force-reinstall .
