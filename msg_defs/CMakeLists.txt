@@ -21,6 +21,8 @@ find_package(std_msgs REQUIRED)
 rosidl_generate_interfaces(${PROJECT_NAME}
   "msg/DriveCommand.msg"
   "msg/GasReading.msg"
+  "msg/AdcSample.msg"
+  "msg/FollowProgress.msg"
   DEPENDENCIES std_msgs
 )
 
