@@ -1,0 +1,49 @@
+"""Robot and substrate presets: plain YAML dicts in config/robots and config/substrates, by name or path."""
+import dataclasses
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+from footpad_robot.paths import resolve_config_file
+from robot_sim.dynamics import RobotParams, SubstrateParams, params_row
+
+
+def _load(cls, name_or_path, folder):
+    path = resolve_config_file(str(name_or_path), folder)
+    with open(path) as stream:
+        values = yaml.safe_load(stream) or {}
+    fields = {field.name for field in dataclasses.fields(cls)}
+    unknown = sorted(set(values) - fields)
+    missing = sorted(fields - set(values))
+    if unknown or missing:
+        raise ValueError(f'{path}: unknown keys {unknown}, missing keys {missing}')
+    return cls(**{key: float(value) for key, value in values.items()})
+
+
+def load_robot(name_or_path) -> RobotParams:
+    """A robot preset: 'tethered', 'untethered', or a path to a YAML file with RobotParams' fields."""
+    if isinstance(name_or_path, RobotParams):
+        return name_or_path
+    return _load(RobotParams, name_or_path, 'robots')
+
+
+def load_substrate(name_or_path) -> SubstrateParams:
+    """A substrate preset: 'paper', 'polymer', 'metal', or a path to a YAML file with SubstrateParams' fields."""
+    if isinstance(name_or_path, SubstrateParams):
+        return name_or_path
+    return _load(SubstrateParams, name_or_path, 'substrates')
+
+
+def load_params_row(robot, substrate) -> np.ndarray:
+    """The integrator's parameter vector for a robot preset on a substrate preset (names, paths or objects)."""
+    return params_row(load_robot(robot), load_substrate(substrate))
+
+
+def write_robot(robot: RobotParams, path, header: str = '') -> Path:
+    """Write a robot preset file (e.g. a fitted one) that load_robot reads back."""
+    path = Path(path)
+    lines = [f'# {line}' for line in header.splitlines()]
+    lines += [f'{field.name}: {getattr(robot, field.name)!r}' for field in dataclasses.fields(RobotParams)]
+    path.write_text('\n'.join(lines) + '\n')
+    return path
