@@ -153,7 +153,7 @@ def rest_state(params: np.ndarray, x=0.0, y=0.0, yaw=0.0) -> np.ndarray:
     return state
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, fastmath=True)
 def _drive(phase, square):
     s = math.sin(phase)
     if square > 0.5:
@@ -165,19 +165,22 @@ def _drive(phase, square):
     return s
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, fastmath=True)
 def _friction_coefficient(normal, vx, vy, p):
     """c with f = -c v for Eq. 22: N (mu_d + (mu_s - mu_d) exp(-(|v|/v_s)^p)) tanh(k_t |v|) / |v|."""
     if normal <= 0.0:
         return 0.0
     slip = math.sqrt(vx * vx + vy * vy)
-    mu = p[P_MU_DYNAMIC] + (p[P_MU_STATIC] - p[P_MU_DYNAMIC]) * math.exp(-(slip / p[P_STRIBECK_V]) ** p[P_STRIBECK_EXP])
+    ratio = slip / p[P_STRIBECK_V]
+    # The common exponent 2 without a pow call: this runs four times a step.
+    stribeck = ratio * ratio if p[P_STRIBECK_EXP] == 2.0 else ratio ** p[P_STRIBECK_EXP]
+    mu = p[P_MU_DYNAMIC] + (p[P_MU_STATIC] - p[P_MU_DYNAMIC]) * math.exp(-stribeck)
     if slip < SLIP_EPSILON:
         return normal * mu * p[P_KT]
     return normal * mu * math.tanh(p[P_KT] * slip) / slip
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, fastmath=True)
 def _advance_robot(s, contact, phase, cmd, p, dt, n_steps, sample_steps, samples):
     """Advance one robot by n_steps of dt; write the mean (x, y, yaw) of each window of sample_steps."""
     mass, inertia, kb, db, pe = p[P_MASS], p[P_INERTIA], p[P_KB], p[P_DB], p[P_PE]
@@ -188,6 +191,7 @@ def _advance_robot(s, contact, phase, cmd, p, dt, n_steps, sample_steps, samples
     bias = cmd[CMD_BIAS] if enabled else 0.0
     phase_step = 2.0 * math.pi * cmd[CMD_FREQ] * dt if enabled else 0.0
     relax = math.exp(-dt * kb / db)
+    cos_beta, sin_beta = math.cos(p[P_BETA]), math.sin(p[P_BETA])
     x, y, yaw, z = s[STATE_X], s[STATE_Y], s[STATE_YAW], s[STATE_Z]
     vx, vy, wz, vz, arch = s[STATE_VX], s[STATE_VY], s[STATE_YAW_RATE], s[STATE_VZ], s[STATE_ARCH]
     on_ground = contact[0] > 0
@@ -220,7 +224,8 @@ def _advance_robot(s, contact, phase, cmd, p, dt, n_steps, sample_steps, samples
             # back and the rear legs forward).
             front_slide = -(h / span) * (1.0 + leg / h) * vz
             rear_slide = (h / span) * vz
-            front_x = p[P_CTF] * math.sin(math.acos(h / arch_l) - p[P_BETA]) + p[P_BODY_SHIFT_X]
+            # Eqs. 11, 13: c_tf sin(arccos(h/Arc_l) - beta), expanded (sin(arccos(q)) = span/Arc_l).
+            front_x = p[P_CTF] * (span * cos_beta - h * sin_beta) / arch_l + p[P_BODY_SHIFT_X]
             rear_x = -front_x - p[P_REAR_OFFSET] + 2.0 * p[P_BODY_SHIFT_X]
             c, sn = math.cos(yaw), math.sin(yaw)
             # Implicit planar update: (M/dt + sum c_i J_i^T J_i) v' = M v/dt - sum c_i J_i^T v_def_i.
@@ -297,7 +302,7 @@ def _advance_robot(s, contact, phase, cmd, p, dt, n_steps, sample_steps, samples
     phase[0] = ph
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, fastmath=True)
 def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps, samples):
     for r in range(state.shape[0]):
         _advance_robot(state[r], contact[r:r + 1], phase[r:r + 1], commands[r], params[r], dt, n_steps,

@@ -40,10 +40,11 @@ def load_params_row(robot, substrate) -> np.ndarray:
     return params_row(load_robot(robot), load_substrate(substrate))
 
 
-def write_robot(robot: RobotParams, path, header: str = '') -> Path:
-    """Write a robot preset file (e.g. a fitted one) that load_robot reads back."""
+def write_preset(preset, path, header: str = '') -> Path:
+    """Write a RobotParams or SubstrateParams as a preset file (e.g. a fitted one) that the loaders read back."""
     path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
     lines = [f'# {line}' for line in header.splitlines()]
-    lines += [f'{field.name}: {getattr(robot, field.name)!r}' for field in dataclasses.fields(RobotParams)]
+    lines += [f'{field.name}: {getattr(preset, field.name)!r}' for field in dataclasses.fields(preset)]
     path.write_text('\n'.join(lines) + '\n')
     return path

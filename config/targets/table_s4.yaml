@@ -1,0 +1,27 @@
+# Measured gaits to fit the model to: Table S4 of the paper (tethered robot, 500 Vpp square wave, each substrate
+# at the bias of best relative centripetal acceleration). Read by `fit_model --targets <this file>`.
+# A lab fits its own robot by writing its own measurements in this form.
+drive:
+  vpp: 500.0
+  freq_hz: 160.0        # inside the 143-190 Hz resonance band of samples #1-#4 (Table S2)
+  waveform: square      # the experiments used square waves (Section 6)
+# Biases searched for the best relative centripetal acceleration (left turns; the model is mirror-symmetric).
+bias_grid_v: [-25.0, -50.0, -75.0, -100.0, -150.0, -200.0, -250.0]   # Figs. S5-S7 span -250..250 V
+best_bias_interior: true   # Fig. S10F/S11: a_r peaks at a moderate bias, not at the largest one
+seconds: 1.5            # simulated per point; the first quarter is discarded as transient
+substrates:             # preset name (config/substrates) -> measured speed during the turn and turning radius
+  paper: {speed_mm_s: 139.0, turn_radius_mm: 28.0}
+  polymer: {speed_mm_s: 109.0, turn_radius_mm: 21.0}
+  metal: {speed_mm_s: 108.0, turn_radius_mm: 14.0}
+# Robot preset fields to fit, with bounds. Other fields keep the --robot preset's values.
+parameters:
+  actuator_coefficient_n_per_v: [-4.0e-4, -2.0e-5]
+  damping_ratio: [0.05, 0.6]
+  pad_dielectric_thickness_m: [5.0e-6, 40.0e-6]
+  arch_rest_height_m: [0.002, 0.009]
+# Substrate preset fields to fit (Fig. S2B's friction coefficients are only plotted). The text says polymer has
+# the largest coefficient, hence its bounds above the others. dynamic_friction keeps each preset's ratio.
+substrate_parameters:
+  paper: {static_friction: [0.15, 0.5]}
+  polymer: {static_friction: [0.5, 0.9]}
+  metal: {static_friction: [0.15, 0.5]}
