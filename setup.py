@@ -22,6 +22,7 @@ EXECUTABLES = {
     'gas_survey': 'robot_control.gas_survey',
     'board_emulator': 'robot_driver.board_emulator',
     'scpi_emulator': 'robot_driver.scpi_emulator',
+    'recorder': 'footpad_robot.recorder',
 }
 
 LAUNCHER = '''#!/bin/sh

@@ -47,7 +47,6 @@ class NodeProcess:
             env={**os.environ, **(env or {})}, start_new_session=True)
 
     def output(self) -> str:
-        self._log.flush()
         return self.log_path.read_text(errors='replace')
 
     def wait_for_output(self, pattern, timeout=20.0) -> re.Match:

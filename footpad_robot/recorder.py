@@ -1,0 +1,98 @@
+"""recorder: writes every topic of the graph (or a chosen few) to a ROS 2 MCAP file that Foxglove opens.
+
+rosbag2 is not on PyPI, so this node does the part of `ros2 bag record -s mcap` that the demo needs: it
+looks for new topics every `scan_period`, subscribes to each with raw=True (the CDR bytes, no decoding), and
+writes them with the ros2msg schema of their type (footpad_robot.msg_definitions).
+"""
+import importlib
+import sys
+import time
+from pathlib import Path
+
+from mcap.writer import CompressionType, Writer
+from rclpy.node import Node
+from rclpy.qos import QoSProfile, ReliabilityPolicy
+
+from footpad_robot.msg_definitions import schema_text
+from footpad_robot.node_runner import run_node
+from footpad_robot.parameters import ParameterSpec, declare_parameters
+
+PARAMETERS = [
+    ParameterSpec('output', 'string', 'MCAP file to write (its folder is created)', read_only=True),
+    ParameterSpec('topics', 'string[]', 'topics to record; empty: every topic', read_only=True),
+    ParameterSpec('scan_period', 'double', 'how often to look for new topics [s]', read_only=True,
+                  range=(0.05, 10.0)),
+]
+
+
+def message_class(type_name: str):
+    package, interface, name = type_name.split('/')
+    return getattr(importlib.import_module(f'{package}.{interface}'), name)
+
+
+class Recorder(Node):
+    def __init__(self):
+        super().__init__('recorder')
+        self.parameters = declare_parameters(self, PARAMETERS)
+        path = Path(self.parameters['output']).expanduser()
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self._file = open(path, 'wb')
+        self._writer = Writer(self._file, compression=CompressionType.ZSTD)
+        self._writer.start(profile='ros2', library='footpad_robot recorder')
+        self._schemas = {}
+        self._channels = {}
+        self._recorded_topics = []
+        self.message_count = 0
+        self._wanted = {self.resolve_topic_name(t) for t in self.parameters['topics']}
+        self.create_timer(self.parameters['scan_period'], self._subscribe_to_new_topics)
+        self._subscribe_to_new_topics()
+        self.get_logger().info(f'recorder started: writing {path}')
+
+    def _subscribe_to_new_topics(self):
+        for topic, types in self.get_topic_names_and_types():
+            if topic in self._channels or (self._wanted and topic not in self._wanted) or len(types) != 1:
+                continue
+            type_name = types[0]
+            try:
+                msg_class = message_class(type_name)
+                schema = schema_text(type_name)
+            except (ImportError, AttributeError, OSError, LookupError, ValueError) as error:
+                self.get_logger().warning(f'not recording {topic} ({type_name}): {error}', once=True)
+                self._channels[topic] = None
+                continue
+            if type_name not in self._schemas:
+                self._schemas[type_name] = self._writer.register_schema(
+                    name=type_name, encoding='ros2msg', data=schema.encode())
+            channel = self._writer.register_channel(
+                topic=topic, message_encoding='cdr', schema_id=self._schemas[type_name])
+            self._channels[topic] = channel
+            self._recorded_topics.append(self.create_subscription(
+                msg_class, topic, self._writer_for(channel), self._qos_for(topic), raw=True))
+            self.get_logger().info(f'recording {topic} ({type_name})')
+
+    def _qos_for(self, topic):
+        """Reliable when every publisher is: a reliable subscriber would not match best-effort publishers."""
+        publishers = self.get_publishers_info_by_topic(topic)
+        reliable = publishers and all(p.qos_profile.reliability == ReliabilityPolicy.RELIABLE for p in publishers)
+        return QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE if reliable else
+                          ReliabilityPolicy.BEST_EFFORT)
+
+    def _writer_for(self, channel):
+        def write(data: bytes):
+            now = time.time_ns()
+            self._writer.add_message(channel_id=channel, log_time=now, data=data, publish_time=now)
+            self.message_count += 1
+        return write
+
+    def on_shutdown(self):
+        self._writer.finish()
+        self._file.close()
+        self.get_logger().info(f'recorder wrote {self.message_count} messages on {len(self._recorded_topics)} topics')
+
+
+def main(args=None) -> int:
+    return run_node(Recorder, args)
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,118 @@
+# Sourced by the launch-free scripts: start nodes in the background, each with its own log, and stop them all
+# cleanly, drivers first so high voltage goes off before anything else stops.
+#
+#   stack_init LOG_DIR            once, before anything else
+#   stack_start NAME COMMAND...   start one process, logged to LOG_DIR/NAME.log
+#   stack_wait                    until Ctrl-C, SIGTERM or the death of any process started; then stop them
+#   stack_stop                    stop everything started (also what the traps and stack_wait call)
+# The script's exit code is 0 if everything stopped cleanly when asked, non-zero if a process failed.
+
+# Each job in its own process group: a Ctrl-C at the terminal reaches only the script, which then stops the
+# nodes in order instead of all of them at once.
+set -m
+
+stack_init() {
+    STACK_LOG_DIR=$1
+    mkdir -p "$STACK_LOG_DIR"
+    STACK_NAMES=()
+    STACK_PIDS=()
+    STACK_FAILED=0
+    STACK_STOPPING=0
+    trap 'stack_signal INT' INT
+    trap 'stack_signal TERM' TERM
+    trap 'stack_stop' EXIT
+}
+
+stack_log() { echo "[$(date +%H:%M:%S)] $*" >&2; }
+
+stack_start() {
+    local name=$1; shift
+    "$@" > "$STACK_LOG_DIR/$name.log" 2>&1 &
+    STACK_NAMES+=("$name")
+    STACK_PIDS+=($!)
+    stack_log "started $name (pid $!, log $STACK_LOG_DIR/$name.log)"
+}
+
+stack_signal() {
+    stack_log "received SIG$1: stopping"
+    STACK_STOPPING=1
+}
+
+# stack_stop_one INDEX: SIGINT, then SIGTERM after 5 s, then SIGKILL after 3 s more; record a failure.
+stack_stop_one() {
+    local index=$1 pid=${STACK_PIDS[$1]} name=${STACK_NAMES[$1]} waited=0 code
+    if kill -0 "$pid" 2>/dev/null; then
+        kill -INT "$pid" 2>/dev/null
+        while kill -0 "$pid" 2>/dev/null && (( waited < 50 )); do sleep 0.1; waited=$((waited + 1)); done
+        if kill -0 "$pid" 2>/dev/null; then
+            stack_log "$name did not stop on SIGINT within 5 s: SIGTERM"
+            kill -TERM "$pid" 2>/dev/null; sleep 3
+            kill -0 "$pid" 2>/dev/null && { stack_log "$name: SIGKILL"; kill -KILL "$pid" 2>/dev/null; }
+        fi
+    fi
+    wait "$pid" 2>/dev/null
+    code=$?
+    # 127: already reaped by stack_wait, whose own check recorded its status.
+    if (( code != 0 && code != 127 )); then
+        stack_log "$name exited with $code (log: $STACK_LOG_DIR/$name.log)"
+        STACK_FAILED=1
+    fi
+    STACK_PIDS[$index]=0
+}
+
+stack_stop() {
+    trap - EXIT
+    local index
+    for index in "${!STACK_NAMES[@]}"; do
+        [[ ${STACK_NAMES[$index]} == *driver* && ${STACK_PIDS[$index]} != 0 ]] && stack_stop_one "$index"
+    done
+    for (( index=${#STACK_NAMES[@]} - 1; index >= 0; index-- )); do
+        [[ ${STACK_PIDS[$index]} != 0 ]] && stack_stop_one "$index"
+    done
+    return 0
+}
+
+# stack_alive: every process started is still running; otherwise name the dead and record the failure.
+stack_alive() {
+    local index code
+    for index in "${!STACK_NAMES[@]}"; do
+        [[ ${STACK_PIDS[$index]} == 0 ]] && continue
+        if ! kill -0 "${STACK_PIDS[$index]}" 2>/dev/null; then
+            wait "${STACK_PIDS[$index]}"; code=$?
+            stack_log "${STACK_NAMES[$index]} died (exit $code); stopping the rest. Its log: $STACK_LOG_DIR/${STACK_NAMES[$index]}.log"
+            tail -n 5 "$STACK_LOG_DIR/${STACK_NAMES[$index]}.log" >&2
+            STACK_PIDS[$index]=0
+            STACK_FAILED=1
+            return 1
+        fi
+    done
+    return 0
+}
+
+stack_wait() {
+    while (( STACK_STOPPING == 0 )) && stack_alive; do
+        sleep 0.2
+    done
+    stack_stop
+    return "$STACK_FAILED"
+}
+
+# stack_wait_for NAME: like stack_wait, but a clean exit (0) of process NAME ends the wait as a success —
+# for a finite job (a survey, a path) run beside the nodes. Returns its exit code, or 1 if anything failed.
+stack_wait_for() {
+    local target=$1 index code=1
+    for index in "${!STACK_NAMES[@]}"; do [[ ${STACK_NAMES[$index]} == "$target" ]] && break; done
+    while (( STACK_STOPPING == 0 )); do
+        if ! kill -0 "${STACK_PIDS[$index]}" 2>/dev/null; then
+            wait "${STACK_PIDS[$index]}"; code=$?
+            STACK_PIDS[$index]=0
+            (( code == 0 )) || { stack_log "$target failed (exit $code)"; STACK_FAILED=1; }
+            break
+        fi
+        stack_alive || break
+        sleep 0.2
+    done
+    (( STACK_STOPPING == 1 )) && STACK_FAILED=1
+    stack_stop
+    return "$STACK_FAILED"
+}

@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# Start the simulated robot stack without a launch system: sim_node, driver_node (mode sim), controller_node,
+# gas_sensor_node, and path_follower with --path. Ctrl-C, SIGTERM or the death of any node stops every node,
+# drivers first. With --robots N, one sim_node simulates robot1..robotN and each robot gets its own driver,
+# controller and gas sensor under its namespace.
+set -uo pipefail
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+
+usage() {
+    cat <<USAGE
+usage: scripts/run_sim.sh [--robots N] [--substrate paper|polymer|metal] [--params FILE] [--path FILE]
+                          [--logs DIR]
+  --robots N      simulate N robots in one sim_node, namespaces robot1..robotN (default: 1, no namespace)
+  --substrate S   substrate preset for the simulator and the controller's calibration (default: paper)
+  --params FILE   an extra ROS parameter file passed to every node (after the defaults, so it wins)
+  --path FILE     also start path_follower on this path file (config/paths/*.yaml or a path)
+  --logs DIR      where each node's log goes (default: a new folder under /tmp)
+DDS stays on this machine unless FOOTPAD_DDS=network is set (see README, "DDS").
+USAGE
+}
+
+robots=1 substrate=paper params="" path="" logs=""
+while (( $# )); do
+    case $1 in
+        --robots) robots=$2; shift 2 ;;
+        --substrate) substrate=$2; shift 2 ;;
+        --params) params=$2; shift 2 ;;
+        --path) path=$2; shift 2 ;;
+        --logs) logs=$2; shift 2 ;;
+        -h|--help) usage; exit 0 ;;
+        *) echo "run_sim.sh: unknown argument $1" >&2; usage >&2; exit 2 ;;
+    esac
+done
+[[ $robots =~ ^[1-9][0-9]*$ ]] || { echo "run_sim.sh: --robots needs a positive whole number, got '$robots'" >&2; exit 2; }
+[[ -z $params || -f $params ]] || { echo "run_sim.sh: no parameter file $params" >&2; exit 2; }
+
+"$root/scripts/ensure_venv.sh" || exit 1
+source "$root/scripts/ros_env.sh"
+source "$root/scripts/lib/stack.sh"
+stack_init "${logs:-$(mktemp -d /tmp/footpad_sim.XXXXXX)}"
+
+ros_args() {  # ros_args NODE [NAMESPACE] -> the --ros-args of one node
+    local node=$1 namespace=${2:-}
+    printf '%s\n' --ros-args --params-file "$root/config/$node.yaml"
+    [[ -n $params ]] && printf '%s\n' --params-file "$params"
+    [[ -n $namespace ]] && printf '%s\n' -r "__ns:=/$namespace"
+    return 0
+}
+
+namespaces=()
+if (( robots > 1 )); then
+    for (( k = 1; k <= robots; k++ )); do namespaces+=("robot$k"); done
+fi
+robot_list=$(IFS=,; echo "${namespaces[*]:-}")
+
+mapfile -t args < <(ros_args sim_node)
+stack_start sim_node sim_node "${args[@]}" -p "substrate:=$substrate" ${robot_list:+-p "robots:=[$robot_list]"}
+for namespace in "${namespaces[@]:-}"; do
+    prefix=${namespace:+$namespace.}
+    mapfile -t args < <(ros_args driver_node "$namespace")
+    stack_start "${prefix}driver_node" driver_node "${args[@]}" -p mode:=sim
+    mapfile -t args < <(ros_args controller_node "$namespace")
+    stack_start "${prefix}controller_node" controller_node "${args[@]}" -p "substrate:=$substrate"
+    mapfile -t args < <(ros_args gas_sensor_node "$namespace")
+    stack_start "${prefix}gas_sensor_node" gas_sensor_node "${args[@]}" -p mode:=sim
+    if [[ -n $path ]]; then
+        mapfile -t args < <(ros_args path_follower "$namespace")
+        stack_start "${prefix}path_follower" path_follower "${args[@]}" -p "path_file:=$path"
+    fi
+done
+
+ns_example=${namespaces[0]:+/${namespaces[0]}}
+cat >&2 <<HOWTO
+
+The simulated robot is running (logs in $STACK_LOG_DIR). Drive it with
+    source scripts/ros_env.sh && teleop_key --ros-args -r __ns:=${ns_example:-/}
+or follow a path:
+    source scripts/ros_env.sh && path_follower --ros-args ${ns_example:+-r __ns:=$ns_example }-p path_file:=figure8
+Ctrl-C stops every node, the driver first.
+HOWTO
+stack_wait
