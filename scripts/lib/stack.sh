@@ -56,6 +56,8 @@ stack_stop_one() {
     if (( code != 0 && code != 127 )); then
         stack_log "$name exited with $code (log: $STACK_LOG_DIR/$name.log)"
         STACK_FAILED=1
+    else
+        stack_log "stopped $name"
     fi
     STACK_PIDS[$index]=0
 }

@@ -1,0 +1,111 @@
+"""The launch-free scripts: every node they start is stopped, drivers first, on Ctrl-C and when one node dies."""
+import os
+import re
+import signal
+import subprocess
+import time
+from pathlib import Path
+
+import pytest
+
+from conftest import REPO
+
+SIM_NODES = ['sim_node', 'driver_node', 'controller_node', 'gas_sensor_node']
+
+
+def children_of(pid):
+    """The processes pid started, but for the script's own `sleep` between checks."""
+    children = []
+    for entry in Path('/proc').iterdir():
+        if entry.name.isdigit():
+            try:
+                parent = int((entry / 'stat').read_text().rsplit(')', 1)[1].split()[1])
+                program = (entry / 'cmdline').read_bytes().split(b'\0')[0]
+            except OSError:
+                continue
+            if parent == pid and b'sleep' not in program:
+                children.append(int(entry.name))
+    return children
+
+
+def alive(pid):
+    try:
+        state = Path(f'/proc/{pid}/stat').read_text().rsplit(')', 1)[1].split()[0]
+    except OSError:
+        return False
+    return state != 'Z'
+
+
+def start_stack(tmp_path, *args):
+    logs = tmp_path / 'logs'
+    stderr = open(tmp_path / 'script.err', 'w')
+    script = subprocess.Popen([str(REPO / 'scripts' / 'run_sim.sh'), '--logs', str(logs), *args],
+                              stdout=subprocess.DEVNULL, stderr=stderr, start_new_session=True)
+    return script, logs
+
+
+def wait_until_started(script, logs, names, timeout=60.0):
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        if all((logs / f'{name}.log').is_file() and 'started' in (logs / f'{name}.log').read_text(errors='replace')
+               for name in names):
+            return children_of(script.pid)
+        assert script.poll() is None, f'run_sim.sh exited early with {script.returncode}'
+        time.sleep(0.2)
+    raise AssertionError(f'not all of {names} started: ' + ', '.join(sorted(p.name for p in logs.glob('*.log'))))
+
+
+def stop_order(tmp_path):
+    return re.findall(r'stopped (\S+)', (tmp_path / 'script.err').read_text())
+
+
+@pytest.fixture
+def cleanup():
+    scripts = []
+    yield scripts.append
+    for script in scripts:
+        if script.poll() is None:
+            os.killpg(script.pid, signal.SIGKILL)
+            script.wait()
+
+
+def test_ctrl_c_stops_every_node_driver_first_and_exits_0(tmp_path, cleanup):
+    script, logs = start_stack(tmp_path)
+    cleanup(script)
+    nodes = wait_until_started(script, logs, SIM_NODES)
+    assert len(nodes) == len(SIM_NODES)
+    os.kill(script.pid, signal.SIGINT)
+    assert script.wait(timeout=30) == 0, (tmp_path / 'script.err').read_text()
+    assert not [pid for pid in nodes if alive(pid)]
+    order = stop_order(tmp_path)
+    assert order[0] == 'driver_node' and sorted(order) == sorted(SIM_NODES), order
+
+
+def test_death_of_one_node_stops_the_others_and_fails(tmp_path, cleanup):
+    script, logs = start_stack(tmp_path)
+    cleanup(script)
+    nodes = wait_until_started(script, logs, SIM_NODES)
+    sim = next(pid for pid in nodes if 'sim_node' in Path(f'/proc/{pid}/cmdline').read_text())
+    os.kill(sim, signal.SIGKILL)
+    assert script.wait(timeout=30) != 0
+    assert not [pid for pid in nodes if alive(pid)]
+    assert 'sim_node died' in (tmp_path / 'script.err').read_text()
+    assert stop_order(tmp_path)[0] == 'driver_node'
+
+
+def test_fleet_starts_one_simulator_and_a_driver_controller_per_robot(tmp_path, cleanup):
+    script, logs = start_stack(tmp_path, '--robots', '3')
+    cleanup(script)
+    names = ['sim_node'] + [f'robot{k}.{node}' for k in (1, 2, 3) for node in SIM_NODES[1:]]
+    nodes = wait_until_started(script, logs, names)
+    assert len(nodes) == len(names)
+    os.kill(script.pid, signal.SIGTERM)
+    assert script.wait(timeout=40) == 0, (tmp_path / 'script.err').read_text()
+    assert not [pid for pid in nodes if alive(pid)]
+    assert stop_order(tmp_path)[:3] == ['robot1.driver_node', 'robot2.driver_node', 'robot3.driver_node']
+
+
+def test_run_real_refuses_to_start_without_a_port():
+    result = subprocess.run([str(REPO / 'scripts' / 'run_real.sh'), '--device', 'board'], capture_output=True,
+                            text=True, timeout=30)
+    assert result.returncode == 2 and '--port is required' in result.stderr
