@@ -41,6 +41,10 @@ STATE_SIZE = 9
 CMD_VPP, CMD_FREQ, CMD_BIAS, CMD_SQUARE, CMD_ENABLE = range(5)
 COMMAND_SIZE = 5
 
+# The commands the model is meant for, inclusive: the paper drives 0-500 Vpp and biases up to +-250 V at
+# 100-450 Hz; the limits leave headroom and keep >= 100 steps per drive period at the default 1e-5 s step.
+COMMAND_RANGE = {'vpp': (0.0, 800.0), 'freq_hz': (0.0, 1000.0), 'bias_v': (-400.0, 400.0)}
+
 # Parameter columns (all SI).
 (P_MASS, P_INERTIA, P_KB, P_DB, P_PE, P_ARCH_REST, P_ARCH_HALF_LENGTH, P_LEG_HEIGHT, P_CTF, P_BETA,
  P_REAR_OFFSET, P_PAD_LATERAL, P_REAR_LATERAL, P_ADHESION, P_MU_STATIC, P_MU_DYNAMIC, P_STRIBECK_V,
@@ -90,6 +94,7 @@ class SubstrateParams:
     stribeck_velocity_m_s: float  # v_s
     stribeck_exponent: float     # p
     friction_slope_s_per_m: float  # k_t
+    adhesion_factor: float       # electroadhesion relative to the ideal parallel plate of Eqs. 16-20
 
 
 def params_row(robot: RobotParams, substrate: SubstrateParams) -> np.ndarray:
@@ -114,7 +119,7 @@ def params_row(robot: RobotParams, substrate: SubstrateParams) -> np.ndarray:
     rear_offset = robot.rear_forward_m - robot.pad_forward_m  # Eq. 12: r_21 = -r_11 - r_rear
     pad_area = math.pi * robot.pad_radius_m ** 2
     adhesion = (0.5 * pad_area * VACUUM_PERMITTIVITY * robot.pad_relative_permittivity
-                / robot.pad_dielectric_thickness_m ** 2)
+                / robot.pad_dielectric_thickness_m ** 2) * substrate.adhesion_factor
     row = np.zeros(PARAM_SIZE)
     row[P_MASS] = mass
     row[P_INERTIA] = inertia

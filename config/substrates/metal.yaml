@@ -4,3 +4,4 @@ dynamic_friction: 0.36          # unknown: 0.8 x static, a common ratio for poly
 stribeck_velocity_m_s: 0.005    # unknown: as paper
 stribeck_exponent: 2.0          # unknown: as paper
 friction_slope_s_per_m: 1.0e4   # k_t: as paper
+adhesion_factor: 1.0            # a conducting ground; starts at the ideal parallel plate (scaled by the fit)

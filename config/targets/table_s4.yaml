@@ -17,11 +17,11 @@ substrates:             # preset name (config/substrates) -> measured speed duri
 parameters:
   actuator_coefficient_n_per_v: [-4.0e-4, -2.0e-5]
   damping_ratio: [0.05, 0.6]
-  pad_dielectric_thickness_m: [5.0e-6, 40.0e-6]
   arch_rest_height_m: [0.002, 0.009]
-# Substrate preset fields to fit (Fig. S2B's friction coefficients are only plotted). The text says polymer has
-# the largest coefficient, hence its bounds above the others. dynamic_friction keeps each preset's ratio.
+# Substrate preset fields to fit. Fig. S2B's friction coefficients are only plotted, and it measures friction
+# against bias per substrate, so electroadhesion differs by ground (the metal one conducts). The text says polymer
+# has the largest coefficient, hence its bounds above the others. dynamic_friction keeps each preset's ratio.
 substrate_parameters:
-  paper: {static_friction: [0.15, 0.5]}
-  polymer: {static_friction: [0.5, 0.9]}
-  metal: {static_friction: [0.15, 0.5]}
+  paper: {static_friction: [0.15, 0.5], adhesion_factor: [0.2, 4.0]}
+  polymer: {static_friction: [0.5, 0.9], adhesion_factor: [0.2, 4.0]}
+  metal: {static_friction: [0.15, 0.5], adhesion_factor: [0.2, 4.0]}
