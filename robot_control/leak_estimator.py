@@ -1,0 +1,104 @@
+"""From survey readings to a leak position (no ROS).
+
+1. `settled_reading`: what a spot's concentration is, from the readings of one dwell. The sensor is a
+   first-order lag (T90 < 10 s), so a short dwell still shows the approach from the previous spot; fitting
+   y(t) = c + (y0 - c) exp(-(t - t0) / tau) with the sensor's tau gives the settled value c it is heading for.
+2. `estimate_leak`: fits the steady plume of robot_sim.plume (one source, unknown position and emission) to
+   the settled readings of all spots, in log concentration, the flow, walls and floor being the known
+   surroundings (the fan and the pipe). Readings at the sensor's floor (clean air, below the concentration
+   law's range) are censored: the model only has to stay at or below it there. A coarse search over the
+   area seeds a least-squares refinement, so the fit does not depend on a starting guess.
+"""
+import math
+from dataclasses import dataclass
+from typing import Optional, Sequence, Tuple
+
+import numpy as np
+from scipy.optimize import least_squares
+
+from robot_sim.plume import PlumeWorld
+
+LN10 = math.log(10.0)
+COARSE_STEPS = 41  # per axis of the search area
+REFINED_SEEDS = 3
+
+
+@dataclass(frozen=True)
+class SettledReading:
+    settled_ppm: float  # where the first-order response is heading (NaN without two usable readings)
+    mean_ppm: float     # plain mean of the dwell's readings
+    count: int
+
+
+def settled_reading(times_s: Sequence[float], values_ppm: Sequence[float], t90_s: float) -> SettledReading:
+    times, values = np.asarray(times_s, float), np.asarray(values_ppm, float)
+    keep = np.isfinite(times) & np.isfinite(values)
+    times, values = times[keep], values[keep]
+    if len(values) == 0:
+        return SettledReading(math.nan, math.nan, 0)
+    mean = float(values.mean())
+    if len(values) < 2 or t90_s <= 0 or np.ptp(times) <= 0:
+        return SettledReading(mean, mean, len(values))
+    decay = np.exp(-(times - times[0]) * LN10 / t90_s)
+    # y = c (1 - decay) + y0 decay: linear in (c, y0).
+    (settled, _), *_ = np.linalg.lstsq(np.column_stack([1.0 - decay, decay]), values, rcond=None)
+    return SettledReading(float(settled), mean, len(values))
+
+
+@dataclass(frozen=True)
+class LeakEstimate:
+    position_m: Tuple[float, float]
+    emission_m3_per_s: float
+    residual_rms: float  # of log10 concentration
+    spots_used: int
+
+
+def estimate_leak(spots_xy, readings_ppm, surroundings: PlumeWorld, source_height_m: float,
+                  sensor_height_m: float, floor_ppm: float,
+                  area: Optional[Tuple[Tuple[float, float], Tuple[float, float]]] = None,
+                  margin_m: float = 0.05) -> LeakEstimate:
+    """Fit one steady source to readings at spots; area ((xmin, xmax), (ymin, ymax)) bounds the search,
+    by default the spots' bounding box grown by margin_m."""
+    spots = np.asarray(spots_xy, float).reshape(-1, 2)
+    readings = np.asarray(readings_ppm, float)
+    usable = np.isfinite(readings) & np.all(np.isfinite(spots), axis=1)
+    spots, readings = spots[usable], readings[usable]
+    if len(readings) < 3:
+        raise ValueError(f'need at least 3 spots with a reading to place a leak, have {len(readings)}')
+    if area is None:
+        low, high = spots.min(axis=0) - margin_m, spots.max(axis=0) + margin_m
+        area = ((low[0], high[0]), (low[1], high[1]))
+    (xmin, xmax), (ymin, ymax) = area
+    floor = max(floor_ppm, 1e-12)
+    observed = np.log10(np.maximum(readings, floor))
+    at_floor = readings <= floor
+
+    def unit_log_ppm(sx, sy):
+        """log10 of each spot's concentration for a unit emission at (sx, sy); sources broadcast over rows."""
+        sx, sy = np.asarray(sx, float)[..., None], np.asarray(sy, float)[..., None]
+        unit = surroundings.source_ppm((sx, sy, source_height_m), 1.0, spots[:, 0], spots[:, 1], sensor_height_m)
+        return np.log10(np.maximum(unit, 1e-300))
+
+    def residuals(log_unit, log_emission):
+        # The sensor cannot read below its floor, so neither can the model; at a censored spot (observed at
+        # the floor) only a prediction above the floor is an error.
+        return np.maximum(log_unit + log_emission[..., None], math.log10(floor)) - observed
+
+    # Coarse search: for each candidate position the best emission is the mean log offset of the spots above
+    # the floor (exact in log space when none is censored).
+    gx, gy = np.meshgrid(np.linspace(xmin, xmax, COARSE_STEPS), np.linspace(ymin, ymax, COARSE_STEPS))
+    gx, gy = gx.ravel(), gy.ravel()
+    log_unit = unit_log_ppm(gx, gy)
+    weights = (~at_floor).astype(float) if (~at_floor).any() else np.ones_like(observed)
+    log_emission = ((observed - log_unit) * weights).sum(axis=1) / weights.sum()
+    cost = (residuals(log_unit, log_emission) ** 2).sum(axis=1)
+    best = None
+    for index in np.argsort(cost)[:REFINED_SEEDS]:
+        start = np.array([gx[index], gy[index], log_emission[index]])
+        fit = least_squares(lambda p: residuals(unit_log_ppm(p[:1], p[1:2])[0], p[2]), start,
+                            bounds=([xmin, ymin, -np.inf], [xmax, ymax, np.inf]), x_scale=[0.01, 0.01, 1.0])
+        if best is None or fit.cost < best.cost:
+            best = fit
+    x, y, log_emission_best = best.x
+    rms = math.sqrt(2 * best.cost / len(readings))
+    return LeakEstimate((float(x), float(y)), float(10 ** log_emission_best), rms, int(len(readings)))
