@@ -9,7 +9,7 @@ grid (all in one integrator call per generation); the bias with the best relativ
 squared log ratios (model/measured) of speed and radius, plus one unit per turn in the wrong direction or none
 at all, plus INTERIOR_BEST_COST when `best_bias_interior` is set and the best bias is the grid's largest |bias|
 (the paper's a_r peaks at a moderate bias). The search is scipy's differential evolution: bounded by the
-targets file, seeded, deterministic. The targets file names the robot fields to fit (`parameters`) and,
+targets file, seeded, deterministic, started from the given presets. The targets file names the robot fields to fit (`parameters`) and,
 optionally, substrate fields per substrate (`substrate_parameters`; fitting static_friction alone keeps the
 preset's dynamic/static ratio). It writes <output-dir>/robots/<robot>_fitted.yaml and, for fitted substrates,
 <output-dir>/substrates/<name>_fitted.yaml (default output-dir: the config folder), and prints the residuals
@@ -62,6 +62,12 @@ class Objective:
         self.bounds = [tuple(float(b) for b in pair) for pair in bounds]
         self.biases = np.asarray(targets['bias_grid_v'], dtype=float)
         self.seconds = float(targets.get('seconds', 1.5))
+
+    def start(self):
+        """The starting presets' values, clipped into the bounds: the population's first member."""
+        values = [getattr(self.robot if owner == 'robot' else self.substrates[owner], field)
+                  for owner, field in self.names]
+        return np.clip(values, [b[0] for b in self.bounds], [b[1] for b in self.bounds])
 
     def presets_for(self, values):
         """(RobotParams, {substrate name: SubstrateParams}) with the candidate values put in."""
@@ -137,7 +143,8 @@ def fit(robot, targets, seed=1, popsize=8, maxiter=20):
     """Returns (fitted RobotParams, {substrate: SubstrateParams}, residual report, cost, {name: value})."""
     objective = Objective(robot, targets)
     result = differential_evolution(objective, objective.bounds, seed=seed, popsize=popsize, maxiter=maxiter,
-                                    vectorized=True, updating='deferred', polish=False, tol=0.0)
+                                    vectorized=True, updating='deferred', polish=False, tol=0.0,
+                                    x0=objective.start())
     fitted_robot, fitted_substrates = objective.presets_for(result.x)
     report = objective.residuals(objective.simulate([result.x])[0])
     values = {f'{owner}.{field}': float(v) for (owner, field), v in zip(objective.names, result.x)}

@@ -6,7 +6,9 @@ The gait at 350-500 Vpp hops and can be chaotic, so every metric is taken from t
 * speed: the mean CG velocity expressed in the body frame (so hop-to-hop jitter averages out and a steady
   circle gives its tangential speed), in mm/s and BL/s;
 * yaw rate: least-squares slope of the cycle-averaged yaw;
-* turning radius: least-squares circle fit of the cycle-averaged path (null when the path is straight);
+* turning radius: least-squares circle fits of the cycle-averaged path over windows of one revolution (half
+  overlapping), their median (null when the path is straight): a chaotic gait's circle drifts, and one fit
+  over several drifting revolutions would see a spiral, not a circle;
 * direction: 'stuck' below STUCK_SPEED_BL_S, 'straight' when the path bends less than one radian over
   STRAIGHT_RADIUS_BL body lengths, else 'ccw' (yaw increasing, a left turn) or 'cw';
 * rel_centripetal_bl_s2 = V^2 / (R BL), 0 when straight.
@@ -112,7 +114,11 @@ def gait_metrics(path: np.ndarray, period: float, body_length: float) -> dict:
     if abs(yaw_rate) < speed / (STRAIGHT_RADIUS_BL * body_length):
         result['direction'] = 'straight'
         return result
-    _, radius, rms = fit_circle(path[:, :2])
+    revolution = max(int(round(2.0 * math.pi / abs(yaw_rate) / period)), 8)
+    starts = range(0, max(len(path) - revolution, 0) + 1, max(revolution // 2, 1))
+    fits = [fit_circle(path[start:start + revolution, :2]) for start in starts]
+    radius = float(np.median([f[1] for f in fits]))
+    rms = float(np.median([f[2] for f in fits]))
     result['direction'] = 'ccw' if yaw_rate > 0 else 'cw'
     if radius > STRAIGHT_RADIUS_BL * body_length:
         result['direction'] = 'straight'

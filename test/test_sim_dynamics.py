@@ -29,7 +29,7 @@ def test_robot_stops_after_disable_and_then_stays():
     f.set_commands(500.0, 160.0, 0.0)
     f.advance(30000)
     f.set_commands(500.0, 160.0, 0.0, enable=False)
-    f.advance(50000)
+    f.advance(300000)  # the 500 Vpp gait hops high (docs/model.md): give the last flight time to land
     settled = f.poses()
     f.advance(50000)
     assert np.abs(f.poses() - settled).max() < 1e-6

@@ -6,9 +6,9 @@ mass_kg: 65.0e-6                # Table S2 samples #1-#4 weigh 60-70 mg
 payload_mass_kg: 0.0
 payload_offset_m: 0.0
 resonance_hz: 160.0             # Table S2: 143-190 Hz; kb = m (2 pi f)^2 = 65.7 N/m (docs/model.md: not 1.4 N/m)
-damping_ratio: 0.2              # unknown: a resonance sharp enough to drive at, broad enough that 143-190 Hz samples all walk at 160 Hz
-actuator_coefficient_n_per_v: -1.5e-4  # unknown pe: 250 V gives 0.6 mm static arch change, ~1.4 mm at resonance (Fig. S1F: 15.9 1/m); negative so bias<0 turns left
-arch_rest_height_m: 0.004       # unknown Arc_h0: a low arch over the 15 mm half length, as in Fig. S8 side views
+damping_ratio: 0.1787  # fitted to Table S4 (fit_model, docs/model.md)
+actuator_coefficient_n_per_v: -3.559e-4  # fitted to Table S4 (fit_model, docs/model.md); negative so bias<0 turns left
+arch_rest_height_m: 0.008272  # fitted to Table S4 (fit_model, docs/model.md); unknown Arc_h0, below the 15 mm half length
 arch_half_length_m: 0.015       # Arc_l = half of the 30 mm body length (symbol list)
 leg_height_m: 0.002             # unknown Leg_z: short folded PI legs
 pad_forward_m: 0.00966          # Table S2 structure parameter y = 9.66 mm, read as the pad's distance ahead of the CG
@@ -16,5 +16,5 @@ pad_lateral_m: 0.004            # Table S2 structure parameter x = 4 mm, read as
 rear_forward_m: 0.013           # unknown: rear legs near the tail of the 30 mm body, 13 mm behind the CG
 rear_lateral_m: 0.0075          # unknown: "outside points of the rear leg" at the body's 15 mm width
 pad_radius_m: 0.0016            # unknown: Fig. S12 simulates 0.8-4.8 mm; 1.6 mm is its best-agility middle
-pad_dielectric_thickness_m: 25.0e-6  # unknown d: a 25 um insulating film over the pad electrode, the film stock used throughout
+pad_dielectric_thickness_m: 30.13e-6  # fitted to Table S4 in an earlier fit round; unknown d, a thin insulating film over the pad electrode
 pad_relative_permittivity: 3.4  # polyimide (the pads are PI film, Section 2)

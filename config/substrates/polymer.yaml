@@ -1,6 +1,6 @@
 # Frosted PVC (Section 2): the roughest ground (Ra 94.90 um) with the largest friction coefficient. Eq. 22.
-static_friction: 0.60           # unknown number (Fig. S2B is a plot): the largest of the three, as the text says
-dynamic_friction: 0.48          # unknown: 0.8 x static, a common ratio for polymer films
+static_friction: 0.5445  # fitted to Table S4 (fit_model, docs/model.md); Fig. S2B is only a plot
+dynamic_friction: 0.4356  # 0.8 x static, a common ratio for polymer films (kept by the fit)
 stribeck_velocity_m_s: 0.005    # unknown: as paper
 stribeck_exponent: 2.0          # unknown: as paper
 friction_slope_s_per_m: 1.0e4   # k_t: as paper

@@ -1,0 +1,133 @@
+"""robot_sim.gait: metrics on synthetic paths of known radius, the gait and fit_model commands, and trend checks
+of the model at a few points (short runs)."""
+import csv
+import io
+import json
+import math
+
+import numpy as np
+import pytest
+import yaml
+
+from robot_sim import fit_model, gait_cli
+from robot_sim.gait import GAIT_KEYS, cycle_means, fit_circle, gait_metrics, measure_gait, measure_grid
+from robot_sim.presets import load_robot, load_substrate
+
+BL = 0.03
+
+
+def circle_path(radius, speed, seconds=2.0, period=1 / 160, ccw=True):
+    t = np.arange(0.0, seconds, period)
+    rate = speed / radius * (1 if ccw else -1)
+    yaw = rate * t
+    x = radius * np.sin(yaw) * (1 if ccw else -1)
+    y = radius * (1 - np.cos(yaw)) * (1 if ccw else -1)
+    return np.column_stack([x, y, yaw]), period
+
+
+def test_fit_circle_recovers_a_noisy_arc():
+    rng = np.random.default_rng(3)
+    angle = np.linspace(0.2, 2.0, 200)
+    points = np.column_stack([0.01 + 0.028 * np.cos(angle), -0.02 + 0.028 * np.sin(angle)])
+    centre, radius, rms = fit_circle(points + rng.normal(0, 1e-4, points.shape))
+    assert radius == pytest.approx(0.028, rel=0.01)
+    assert centre == pytest.approx([0.01, -0.02], abs=5e-4)
+    assert rms == pytest.approx(1e-4, rel=0.3)
+
+
+@pytest.mark.parametrize('ccw', [True, False])
+def test_metrics_of_a_circle(ccw):
+    path, period = circle_path(0.028, 0.139, ccw=ccw)
+    g = gait_metrics(path, period, BL)
+    assert g['direction'] == ('ccw' if ccw else 'cw')
+    assert g['speed_mm_s'] == pytest.approx(139.0, rel=1e-3)
+    assert g['speed_bl_s'] == pytest.approx(139.0 / 30.0, rel=1e-3)
+    assert g['turn_radius_mm'] == pytest.approx(28.0, rel=1e-3)
+    assert g['yaw_rate_deg_s'] == pytest.approx(math.degrees(0.139 / 0.028) * (1 if ccw else -1), rel=1e-3)
+    assert g['rel_centripetal_bl_s2'] == pytest.approx(0.139 ** 2 / 0.028 / BL, rel=2e-3)  # Table S4: 23
+
+
+def test_metrics_of_straight_and_stuck_paths():
+    t = np.arange(0.0, 1.0, 1 / 160)
+    straight = np.column_stack([0.1 * t, np.zeros_like(t), np.zeros_like(t)])
+    g = gait_metrics(straight, 1 / 160, BL)
+    assert g['direction'] == 'straight' and g['turn_radius_mm'] is None and g['rel_centripetal_bl_s2'] == 0.0
+    assert g['speed_mm_s'] == pytest.approx(100.0)
+    still = np.zeros((100, 3))
+    assert gait_metrics(still, 1 / 160, BL)['direction'] == 'stuck'
+
+
+def test_cycle_means_remove_the_drive_ripple():
+    sample_period, freq = 1e-4, 160.0
+    t = (np.arange(20000) + 0.5) * sample_period
+    signal = 0.05 * t + 1e-3 * np.sin(2 * np.pi * freq * t)
+    means = cycle_means(np.column_stack([signal, signal, signal]), sample_period, freq)
+    centres = (np.arange(len(means)) + 0.5) / freq
+    assert np.abs(means[:, 0] - 0.05 * centres).max() < 2e-6
+
+
+def test_gait_command_prints_one_json_object(capsys):
+    assert gait_cli.main(['--vpp', '500', '--freq', '160', '--bias', '-150', '--substrate', 'paper',
+                          '--seconds', '0.4']) == 0
+    result = json.loads(capsys.readouterr().out)
+    assert set(GAIT_KEYS) <= set(result)
+    assert result['direction'] == 'ccw' and result['yaw_rate_deg_s'] > 0 and result['turn_radius_mm'] > 0
+
+
+def test_gait_grid_prints_csv_rows(capsys):
+    assert gait_cli.main(['--grid', '--vpp', '350,500', '--bias=-100:100:100', '--substrate', 'paper,metal',
+                          '--seconds', '0.2', '--waveform', 'sine']) == 0
+    rows = list(csv.DictReader(io.StringIO(capsys.readouterr().out)))
+    assert len(rows) == 2 * 2 * 3
+    assert {r['direction'] for r in rows if float(r['bias_v']) == 0.0} <= {'straight', 'stuck'}
+
+
+def test_gait_command_refuses_bad_input(capsys):
+    assert gait_cli.main(['--robot', 'no_such_robot', '--seconds', '0.2']) == 2
+    with pytest.raises(SystemExit):
+        gait_cli.main(['--vpp', '200,300'])
+
+
+def test_trends_at_a_few_points():
+    """Straight at bias 0, left for negative bias, right for positive; faster with more Vpp; the yaw rate grows
+    with |bias|."""
+    points = [(500, 0), (500, -150), (500, 150), (200, 0), (500, -50), (500, -250)]
+    gaits = measure_grid('tethered', 'paper', [p[0] for p in points], 160.0, [p[1] for p in points],
+                         seconds=1.0)
+    by = dict(zip(points, gaits))
+    assert by[(500, 0)]['direction'] == 'straight'
+    assert by[(500, -150)]['direction'] == 'ccw' and by[(500, -150)]['yaw_rate_deg_s'] > 0
+    assert by[(500, 150)]['direction'] == 'cw' and by[(500, 150)]['yaw_rate_deg_s'] < 0
+    assert by[(500, 0)]['speed_mm_s'] > by[(200, 0)]['speed_mm_s']
+    assert by[(500, -250)]['yaw_rate_deg_s'] > by[(500, -50)]['yaw_rate_deg_s'] > 0
+
+
+@pytest.mark.xfail(reason='not reached yet: with the current presets the 500 Vpp speed on paper does not fall '
+                          'with |bias| (2 s runs: 85 mm/s at -50 V, 77 mm/s at -250 V, 123 mm/s at -100 V); '
+                          'see docs/model.md "Open problems"', strict=False)
+def test_speed_falls_with_bias_at_500_vpp():
+    gaits = measure_grid('tethered', 'paper', 500, 160.0, [-50.0, -250.0], seconds=1.0)
+    assert gaits[0]['speed_mm_s'] > gaits[1]['speed_mm_s']
+
+
+def test_measure_gait_matches_measure_grid():
+    one = measure_gait('tethered', 'metal', 500, 160, -100, seconds=0.3)
+    grid = measure_grid(['tethered'], ['metal'], [500], [160], [-100], seconds=0.3)[0]
+    assert one == grid
+
+
+def test_fit_model_writes_presets_that_load(tmp_path):
+    targets = {'drive': {'vpp': 500.0, 'freq_hz': 160.0, 'waveform': 'square'}, 'bias_grid_v': [-100.0, -200.0],
+               'seconds': 0.3, 'substrates': {'paper': {'speed_mm_s': 139.0, 'turn_radius_mm': 28.0}},
+               'parameters': {'damping_ratio': [0.1, 0.3]},
+               'substrate_parameters': {'paper': {'static_friction': [0.2, 0.4]}}}
+    path = tmp_path / 'targets.yaml'
+    path.write_text(yaml.safe_dump(targets))
+    assert fit_model.main(['--targets', str(path), '--robot', 'tethered', '--output-dir', str(tmp_path),
+                           '--popsize', '2', '--maxiter', '1']) == 0
+    robot = load_robot(str(tmp_path / 'robots' / 'tethered_fitted.yaml'))
+    substrate = load_substrate(str(tmp_path / 'substrates' / 'paper_fitted.yaml'))
+    assert 0.1 <= robot.damping_ratio <= 0.3 and 0.2 <= substrate.static_friction <= 0.4
+    base = load_substrate('paper')
+    assert substrate.dynamic_friction / substrate.static_friction == pytest.approx(
+        base.dynamic_friction / base.static_friction)
