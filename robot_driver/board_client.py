@@ -1,0 +1,129 @@
+"""The host side of the board protocol over pyserial: handshake, requests with acks, timeouts and retries.
+
+Every request is answered by a frame carrying its seq; a request unanswered within reply_timeout_s is sent
+again (same content, new seq) up to `retries` times, then the board counts as lost (DeviceError). apply()
+is called every heartbeat period: it sends SET_DRIVE when the drive changed and HEARTBEAT otherwise, so the
+board hears from the host at that period and turns its HV off by itself when the host goes quiet.
+"""
+import time
+from typing import Optional, Type
+
+import serial
+
+from robot_driver import board_protocol as bp
+from robot_driver.devices import DeviceError, DeviceInfo, DeviceRefused, SerialDevice
+from robot_driver.safety_gate import Drive, GateLimits
+
+READ_SLICE_S = 0.005  # longest single blocking read while waiting for a reply
+
+
+class BoardClient(SerialDevice):
+    def __init__(self, port: str, reply_timeout_s=0.1, retries=3, adc_rate_hz=10, status_period_s=0.5):
+        super().__init__(port)
+        self.reply_timeout_s = reply_timeout_s
+        self.retries = retries
+        self.adc_rate_hz = adc_rate_hz
+        self.status_period_s = status_period_s
+        self.decoder = bp.FrameDecoder()
+        self.retries_used = 0
+        self._seq = 0
+        self._hello: Optional[bp.HelloReply] = None
+        self._sent: Optional[bp.SetDrive] = None
+        self._next_status = 0.0
+        self._last_sample_seq: Optional[int] = None
+        self.samples_lost = 0
+
+    def connect(self) -> DeviceInfo:
+        self._open(baudrate=115200, timeout=READ_SLICE_S, write_timeout=self.reply_timeout_s)
+        hello = self._request(bp.Hello(), bp.HelloReply)
+        if isinstance(hello, bp.Ack):
+            raise DeviceError(f'board refused HELLO: {bp.RESULT_NAMES.get(hello.result, hello.result)}')
+        if hello.protocol_version != bp.PROTOCOL_VERSION:
+            raise DeviceError(f'board speaks protocol {hello.protocol_version}, host {bp.PROTOCOL_VERSION}')
+        self._hello = hello
+        self._sent = None
+        self._last_sample_seq = None
+        self._check(self._request(bp.SetDrive(), bp.Ack), 'SET_DRIVE off')
+        self._check(self._request(bp.SetAdcStream(self.adc_rate_hz), bp.Ack), 'SET_ADC_STREAM')
+        firmware = f'{hello.firmware_major}.{hello.firmware_minor}.{hello.firmware_patch}'
+        return DeviceInfo(
+            description=f'board {hello.board_id} firmware {firmware} protocol {hello.protocol_version}',
+            limits=GateLimits(max_vpp=hello.max_vpp, max_abs_bias_v=2.0 * hello.max_pad_v,
+                              min_frequency_hz=hello.min_frequency_hz, max_frequency_hz=hello.max_frequency_hz),
+            details={'board_id': hello.board_id, 'firmware': firmware,
+                     'heartbeat_timeout_ms': str(hello.heartbeat_timeout_ms)})
+
+    def apply(self, drive: Drive) -> None:
+        wanted = self._set_drive(drive)
+        if wanted != self._sent:
+            self._sent = None  # unknown until acknowledged
+            self._check(self._request(wanted, bp.Ack), 'SET_DRIVE')
+            self._sent = wanted
+        else:
+            self._check(self._request(bp.Heartbeat(), bp.Ack), 'HEARTBEAT')
+        if time.monotonic() >= self._next_status:
+            self._next_status = time.monotonic() + self.status_period_s
+            self._take_status(self._request(bp.GetStatus(), bp.Status))
+
+    @staticmethod
+    def _set_drive(drive: Drive) -> bp.SetDrive:
+        if not drive.enable:
+            return bp.SetDrive()
+        left, right = bp.pad_voltages(drive.bias_v)
+        return bp.SetDrive(ac_amplitude_vpp=drive.ac_amplitude_vpp, frequency_hz=drive.frequency_hz,
+                           left_pad_v=left, right_pad_v=right, waveform=bp.WAVEFORM_CODES[drive.waveform],
+                           enable=1)
+
+    @staticmethod
+    def _check(ack: bp.Ack, what: str) -> None:
+        if ack.result != bp.RESULT_OK:
+            raise DeviceRefused(f'board refused {what}: {bp.RESULT_NAMES.get(ack.result, ack.result)}')
+
+    def _take_status(self, status: bp.Message) -> None:
+        if not isinstance(status, bp.Status):
+            return
+        self._readings.battery_v = status.battery_v
+        self._readings.status = {
+            'battery_v': f'{status.battery_v:.3f}', 'hv_rail_v': f'{status.hv_rail_v:.1f}',
+            'faults': bp.fault_text(status.faults), 'uptime_s': f'{status.uptime_ms / 1000.0:.1f}',
+            'board_enable': str(bool(status.enable))}
+        if status.faults & ~bp.FAULT_REFUSED:
+            self._readings.warnings.append('board faults: ' + bp.fault_text(status.faults))
+
+    def _request(self, message: bp.Message, reply_type: Type[bp.Message]):
+        if self._serial is None:
+            raise DeviceError('not connected')
+        name = type(message).__name__
+        for attempt in range(1 + self.retries):
+            self._seq = (self._seq + 1) & 0xFF
+            try:
+                self._serial.write(bp.encode(message, self._seq))
+                reply = self._wait_reply(self._seq, reply_type)
+            except (serial.SerialException, OSError) as error:
+                raise DeviceError(f'{self.port}: {error}') from error
+            if reply is not None:
+                return reply
+            if attempt < self.retries:
+                self.retries_used += 1
+        raise DeviceError(f'{self.port}: no answer to {name} after {1 + self.retries} tries '
+                          f'of {self.reply_timeout_s * 1000:.0f} ms')
+
+    def _wait_reply(self, seq: int, reply_type):
+        deadline = time.monotonic() + self.reply_timeout_s
+        while time.monotonic() < deadline:
+            data = self._serial.read(max(1, self._serial.in_waiting))
+            for frame in self.decoder.feed(data):
+                if isinstance(frame.message, bp.AdcSample):
+                    self._take_sample(frame)
+                elif frame.seq == seq and isinstance(frame.message, (reply_type, bp.Ack)):
+                    return frame.message  # an Ack in place of the reply type is a refusal: _check sees it
+        return None
+
+    def _take_sample(self, frame: bp.Frame) -> None:
+        if self._last_sample_seq is not None:
+            self.samples_lost += (frame.seq - self._last_sample_seq - 1) & 0xFF
+        self._last_sample_seq = frame.seq
+        sample = frame.message
+        full_scale = (1 << self._hello.adc_bits) - 1 if self._hello else 4095
+        reference = self._hello.adc_reference_v if self._hello else 3.3
+        self._readings.adc.append((sample.channel, sample.raw, sample.raw * reference / full_scale))

@@ -1,0 +1,126 @@
+"""Keeping one device connected from a thread of its own, so a slow or dead device never blocks ROS.
+
+The thread connects (retrying with exponential backoff), applies the latest target every heartbeat period or
+as soon as a new one is set, collects readings, and reports what happened as events. A target is tagged with
+the link's epoch: the epoch changes on every (re)connect and every refusal, and a target tagged with an old
+epoch is never applied (the device gets OFF instead). So after a reconnect nothing is applied until the node
+has seen the new epoch and set a target for it, which it does only after it forced its gate off.
+"""
+import queue
+import threading
+from dataclasses import dataclass
+from typing import Any
+
+from robot_driver.devices import Device, DeviceError, DeviceRefused
+from robot_driver.safety_gate import OFF, Drive
+
+
+@dataclass
+class LinkEvent:
+    kind: str    # 'connected' (data: DeviceInfo), 'lost', 'connect_failed', 'refused' (data: text), 'readings'
+    epoch: int
+    data: Any
+
+
+class DeviceLink:
+    def __init__(self, device: Device, heartbeat_period_s: float, backoff_initial_s: float, backoff_max_s: float):
+        self.device = device
+        self.heartbeat_period_s = heartbeat_period_s
+        self.backoff_initial_s = backoff_initial_s
+        self.backoff_max_s = backoff_max_s
+        self.events: 'queue.Queue[LinkEvent]' = queue.Queue()
+        self.connected = False
+        self.applied: Drive = OFF  # what the device acknowledged last
+        self.connects = 0
+        self._epoch = 0
+        self._target = (OFF, -1)
+        self._lock = threading.Lock()
+        self._wake = threading.Event()
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._run, name='device_link', daemon=True)
+
+    def start(self) -> None:
+        self._thread.start()
+
+    def set_target(self, drive: Drive, epoch: int) -> None:
+        with self._lock:
+            self._target = (drive, epoch)
+        self._wake.set()
+
+    def stop(self, timeout_s: float = 2.0) -> None:
+        """Stop the thread; it switches the device off and closes it on its way out."""
+        self._stop.set()
+        self._wake.set()
+        self._thread.join(timeout_s)
+
+    def _run(self) -> None:
+        backoff = self.backoff_initial_s
+        try:
+            while not self._stop.is_set():
+                if not self.connected:
+                    if self._connect():
+                        backoff = self.backoff_initial_s
+                    else:
+                        self._stop.wait(backoff)
+                        backoff = min(2.0 * backoff, self.backoff_max_s)
+                    continue
+                self._apply_target()
+                self._wake.wait(self.heartbeat_period_s)
+                self._wake.clear()
+        finally:
+            self._switch_off_and_close()
+
+    def _connect(self) -> bool:
+        try:
+            info = self.device.connect()
+        except Exception as error:  # DeviceError, or any failure of a half-open device: retry later
+            self.device.close()
+            self._report('connect_failed', str(error))
+            return False
+        with self._lock:
+            self._epoch += 1
+        self.applied = OFF
+        self.connected = True
+        self.connects += 1
+        self._report('connected', info)
+        return True
+
+    def _apply_target(self) -> None:
+        with self._lock:
+            drive, epoch = self._target
+            current = self._epoch
+        if epoch != current:
+            drive = OFF
+        try:
+            self.device.apply(drive)
+            self.applied = drive
+        except DeviceRefused as error:
+            self.applied = OFF
+            with self._lock:
+                self._epoch += 1
+            self._report('refused', str(error))
+        except Exception as error:  # DeviceError, or anything unexpected: the device state is unknown
+            self.applied = OFF
+            self.connected = False
+            detail = str(error) if isinstance(error, DeviceError) else f'{type(error).__name__}: {error}'
+            self.device.close()
+            self._report('lost', detail)
+            return
+        readings = self.device.poll()
+        if readings.adc or readings.status or readings.warnings:
+            self._report('readings', readings)
+
+    def _switch_off_and_close(self) -> None:
+        if self.connected:
+            try:
+                self.device.off()
+            except Exception:  # the device is gone: nothing left to switch off through it
+                pass
+        self.applied = OFF
+        self.connected = False
+        self.device.close()
+
+    def _report(self, kind: str, data) -> None:
+        with self._lock:
+            epoch = self._epoch
+        self.events.put(LinkEvent(kind, epoch, data))

@@ -1,0 +1,101 @@
+"""What driver_node needs of a high-voltage device, whichever it is: connect, apply a drive, off, close.
+
+Backends: robot_driver.board_client.BoardClient (the untethered board, serial protocol) and
+robot_driver.scpi_client.GeneratorClient (waveform generator + HV amplifier, SCPI). Both talk through a
+pyserial URL, so /dev/ttyUSB0, socket://127.0.0.1:5025 and loop:// all work. In sim mode there is no
+device: the gate's output is published as it is.
+"""
+from dataclasses import dataclass, field
+from typing import Dict, List, Optional
+
+import serial
+
+from robot_driver.safety_gate import Drive, GateLimits
+
+
+class DeviceError(Exception):
+    """The device is gone or not answering: close it and reconnect."""
+
+
+class DeviceRefused(Exception):
+    """The device answered but refused what it was asked; it is still connected, its output is off."""
+
+
+@dataclass
+class DeviceInfo:
+    """Who answered on connect, and the limits it enforces itself (None where it has no such limit)."""
+    description: str
+    limits: Optional[GateLimits] = None
+    details: Dict[str, str] = field(default_factory=dict)
+
+
+@dataclass
+class DeviceReadings:
+    """What a device reported since the last poll."""
+    adc: List = field(default_factory=list)      # (channel, raw, voltage_v) tuples
+    battery_v: Optional[float] = None
+    status: Dict[str, str] = field(default_factory=dict)
+    warnings: List[str] = field(default_factory=list)
+
+
+class Device:
+    """The interface; every method may raise DeviceError, apply may raise DeviceRefused."""
+
+    def connect(self) -> DeviceInfo:
+        raise NotImplementedError
+
+    def apply(self, drive: Drive) -> None:
+        """Put drive on the output (drive.enable False: output off). Called every heartbeat period."""
+        raise NotImplementedError
+
+    def poll(self) -> DeviceReadings:
+        raise NotImplementedError
+
+    def off(self) -> None:
+        self.apply(Drive())
+
+    def close(self) -> None:
+        raise NotImplementedError
+
+
+class SerialDevice(Device):
+    """A device on a pyserial URL: opening it, handing out readings, closing it."""
+
+    def __init__(self, port: str):
+        self.port = port
+        self._serial: Optional[serial.SerialBase] = None
+        self._readings = DeviceReadings()
+
+    def _open(self, **settings) -> None:
+        self.close()
+        try:
+            self._serial = serial.serial_for_url(self.port, **settings)
+            self._serial.reset_input_buffer()
+        except (serial.SerialException, OSError, ValueError) as error:
+            self._serial = None
+            raise DeviceError(f'cannot open {self.port}: {error}') from error
+
+    def poll(self) -> DeviceReadings:
+        readings, self._readings = self._readings, DeviceReadings()
+        return readings
+
+    def close(self) -> None:
+        if self._serial is not None:
+            try:
+                self._serial.close()
+            except (serial.SerialException, OSError):
+                pass
+        self._serial = None
+
+
+def open_device(kind: str, port: str, settings: dict) -> Device:
+    """The backend for device kind 'board' or 'generator' on pyserial URL port (not connected yet)."""
+    if kind == 'board':
+        from robot_driver.board_client import BoardClient
+        return BoardClient(port, reply_timeout_s=settings['device_timeout'], retries=settings['device_retries'],
+                           adc_rate_hz=settings['adc_rate'], status_period_s=settings['status_period'])
+    if kind == 'generator':
+        from robot_driver.scpi_client import GeneratorClient
+        return GeneratorClient(port, amplifier_gain=settings['amplifier_gain'],
+                               reply_timeout_s=settings['device_timeout'])
+    raise ValueError(f'unknown device {kind!r} (board or generator)')
