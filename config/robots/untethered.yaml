@@ -7,8 +7,7 @@ payload_mass_kg: 1.66e-3        # battery, photoresistors and circuit (Table S3 
 payload_offset_m: 0.006         # "mounted 6 mm from the center of the robot and close to the head" (Fig. S15B)
 resonance_hz: 400.0             # Fig. S15B: 380-420 Hz for payloads 0-2.5 g, so kb scales with the carried mass
 damping_ratio: 0.2              # unknown: as the tethered robot (same body laminate)
-actuator_coefficient_n_per_v: -1.5e-4  # unknown pe: scaled like kb would overstate it; kept at the tethered value times 1, then the
-                                # heavier robot moves less, as Fig. S15B shows (3.4 BL/s empty, 1.2 BL/s loaded)
+actuator_coefficient_n_per_v: -1.5e-4  # unknown pe: the tethered robot's pre-fit value (same PVDF laminate); not fitted
 arch_rest_height_m: 0.004       # unknown: as the tethered robot
 arch_half_length_m: 0.012       # half of the 24 mm body length
 leg_height_m: 0.002             # unknown: as the tethered robot
