@@ -4,13 +4,15 @@ Pure logic, no ROS: driver_node feeds it every drive_command (`command()`) and s
 period (`step()`); what `step()` returns is the only drive that may reach a device or the simulator.
 
 Policy (docs/board_protocol.md repeats it for users):
-- enable=false is always accepted, whatever the other fields hold, and turns the output off at once.
+- Only `step()` changes the output, so every change is one the device sees, and slew limits hold between
+  the outputs it is given. Whatever turns the output off does so at the next step, within one period.
+- enable=false is always accepted, whatever the other fields hold, and turns the output off.
 - Refused (output off, counted): NaN or inf in any field, a negative amplitude, a frequency <= 0, an unknown
   waveform. A command that makes no sense says the sender is broken, so nothing of it is applied.
 - Clamped (applied at the limit, counted): amplitude above max_vpp, |bias| above max_abs_bias_v, frequency
   outside [min_frequency_hz, max_frequency_hz]. The sender asked for too much of a sensible thing.
-- Slew: while enabled, amplitude and bias move towards their targets at no more than their slew rates;
-  switching on starts from 0 V. Switching off is never slowed down: off is the safe state.
+- Slew: while enabled, amplitude and bias move from the last output towards their targets at no more than
+  their slew rates; switching on starts from 0 V. Switching off is never slowed down: off is the safe state.
 - Watchdog: no accepted command for longer than command_timeout turns the output off; the first step after
   the timeout has passed does it, so the output is off within command_timeout + one control period.
 - `require_fresh_command()` (device lost or back) forgets the current command: the output stays off until a
@@ -90,7 +92,7 @@ class SafetyGate:
         return self._output
 
     def command(self, drive: Drive, now: float) -> bool:
-        """Take one received command at time now [s]; False when it was refused (the output then goes off)."""
+        """Take one received command at time now [s]; False when it was refused (output off at the next step)."""
         self.counters['commands'] += 1
         if not drive.enable:
             self._accept(OFF, now)
@@ -100,7 +102,6 @@ class SafetyGate:
             self.counters['refused'] += 1
             self.last_problem = 'refused: ' + problem
             self._target = None
-            self._output = OFF
             return False
         self._accept(self._clamped(drive), now)
         return True
@@ -128,11 +129,10 @@ class SafetyGate:
         return self._output
 
     def require_fresh_command(self, reason: str) -> None:
-        """Forget the current command and go off: only a command received after this call re-enables."""
+        """Forget the current command (off at the next step): only a command received after this call re-enables."""
         self.counters['forced_off'] += 1
         self.last_problem = 'off until a fresh command: ' + reason
         self._target = None
-        self._output = OFF
 
     def tighten(self, limits: GateLimits) -> None:
         """Adopt limits no looser than the present ones (a device reported stricter limits of its own)."""
@@ -144,8 +144,6 @@ class SafetyGate:
     def _accept(self, drive: Drive, now: float) -> None:
         self._target = drive
         self._target_time = now
-        if not drive.enable:
-            self._output = OFF
 
     def _refusal(self, drive: Drive) -> str:
         numbers = {'ac_amplitude_vpp': drive.ac_amplitude_vpp, 'frequency_hz': drive.frequency_hz,
