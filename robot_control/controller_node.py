@@ -1,22 +1,198 @@
-"""controller_node: maps cmd_vel to drive_command through the turning-radius lookup (minimal for now)."""
+"""controller_node: cmd_vel in, drive_command out, through the turning-radius lookup (robot_control.lookup).
+
+Subscribes `cmd_vel` (geometry_msgs/Twist, or TwistStamped with stamped:=true) and publishes `drive_command`
+(msg_defs/DriveCommand) at `rate`. While the last cmd_vel is younger than `cmd_timeout` the command is the
+lookup's drive for it; after that, and before any cmd_vel, it is enable=false, so a sender that dies stops the
+robot. NaN or inf in a cmd_vel is refused and treated as stop. Saturations and impossible requests (backward,
+turning on the spot) go to a throttled warning and to `diagnostics`.
+
+The calibration table is config/calibration/<robot>_<substrate>_<frequency>.yaml unless `calibration_file`
+names one; changing any of those parameters loads the table again (a table that does not load is refused
+with the reason, and the old one stays). Without a usable table at start the node runs, reports an error and
+keeps the robot stopped.
+"""
+import math
+import re
 import sys
 
+from geometry_msgs.msg import Twist, TwistStamped
+from rclpy.clock import Clock, ClockType
 from rclpy.node import Node
+from rcl_interfaces.msg import SetParametersResult
 
+from footpad_robot.diagnostics import ERROR, OK, WARN, DiagnosticsPublisher
 from footpad_robot.node_runner import run_node
 from footpad_robot.parameters import ParameterSpec, declare_parameters
+from footpad_robot.paths import config_path
+from msg_defs.msg import DriveCommand
+from robot_control.calibration_table import TableError, load_table
+from robot_control.lookup import lookup_from_table, stop
 
 PARAMETERS = [
-    ParameterSpec('rate', 'double', 'drive_command publish rate while cmd_vel is fresh [Hz]', range=(1.0, 1000.0)),
+    ParameterSpec('rate', 'double', 'drive_command publish rate [Hz]', range=(1.0, 1000.0)),
     ParameterSpec('cmd_timeout', 'double', 'cmd_vel age after which the robot is stopped [s]', range=(0.01, 10.0)),
+    ParameterSpec('stamped', 'bool', 'cmd_vel is geometry_msgs/TwistStamped instead of Twist', read_only=True),
+    ParameterSpec('robot', 'string', 'robot preset the calibration table is for'),
+    ParameterSpec('substrate', 'string', 'substrate the calibration table is for'),
+    ParameterSpec('frequency', 'double', 'drive frequency the calibration table is for [Hz]', range=(1.0, 1000.0)),
+    ParameterSpec('calibration_file', 'string',
+                  "calibration table file; '' = config/calibration/<robot>_<substrate>_<frequency>.yaml"),
 ]
+CALIBRATION_PARAMETERS = ('robot', 'substrate', 'frequency', 'calibration_file')
+WARN_THROTTLE_S = 2.0
+DIAGNOSTICS_PERIOD_S = 1.0
+NOTE_SHOWN_S = 2.0  # diagnostics stay at WARN this long after a saturated or refused command
+
+
+def calibration_path(values: dict):
+    """The table file the parameters name."""
+    if values['calibration_file']:
+        return config_path(values['calibration_file'])
+    return config_path('calibration', f"{values['robot']}_{values['substrate']}_{values['frequency']:g}.yaml")
 
 
 class ControllerNode(Node):
     def __init__(self):
         super().__init__('controller_node')
         self.parameters = declare_parameters(self, PARAMETERS)
-        self.get_logger().info(f'controller_node started with {self.parameters}')
+        self.steady = Clock(clock_type=ClockType.STEADY_TIME)
+        self.diagnostics = DiagnosticsPublisher(self)
+        self.table = self.lookup = None
+        self.table_path, self.table_problem = calibration_path(self.parameters), None
+        try:
+            self._use_table(self.table_path, *self._load(self.table_path))
+        except (TableError, ValueError) as error:
+            self.table_problem = str(error)
+            self.get_logger().error(f'no calibration, the robot stays stopped: {error}')
+        self._pending_table = None
+        self.add_on_set_parameters_callback(self._check_parameters)
+        self.add_post_set_parameters_callback(self._apply_parameters)
+
+        self.drive = stop()
+        self.last_cmd_time = None
+        self.timed_out = True
+        self.last_notes, self.last_note_time = (), None
+        self.warned_at = {}  # kind of note (its text without numbers) -> when it was last logged
+        self.counts = {'cmd_vel': 0, 'saturated': 0, 'refused': 0}
+        self.publisher = self.create_publisher(DriveCommand, 'drive_command', 10)
+        if self.parameters['stamped']:
+            self.create_subscription(TwistStamped, 'cmd_vel', lambda msg: self._on_twist(msg.twist), 10)
+        else:
+            self.create_subscription(Twist, 'cmd_vel', self._on_twist, 10)
+        self.timer = self.create_timer(1.0 / self.parameters['rate'], self._publish_drive)
+        self.create_timer(DIAGNOSTICS_PERIOD_S, self._publish_diagnostics)
+        self.get_logger().info(f'controller_node started: {self._envelope_text()}')
+
+    # calibration
+
+    @staticmethod
+    def _load(path):
+        table = load_table(path)
+        return table, lookup_from_table(table)
+
+    def _use_table(self, path, table, lookup):
+        self.table_path, self.table, self.lookup, self.table_problem = path, table, lookup, None
+
+    def _envelope_text(self) -> str:
+        if self.lookup is None:
+            return f'NO CALIBRATION ({self.table_problem})'
+        return (f'{self.table_path.name}: {self.table.robot} on {self.table.substrate} at {self.table.frequency_hz:g} Hz, '
+                f'minimum radius left {self.lookup.min_radius_left_m * 1e3:.1f} mm / right '
+                f'{self.lookup.min_radius_right_m * 1e3:.1f} mm, top speed {self.lookup.max_speed_m_s * 1e3:.1f} mm/s')
+
+    def _check_parameters(self, parameters) -> SetParametersResult:
+        changed = {p.name: p.value for p in parameters}
+        self._pending_table = None
+        if not set(changed) & set(CALIBRATION_PARAMETERS):
+            return SetParametersResult(successful=True)
+        path = calibration_path({**self.parameters, **changed})
+        try:
+            self._pending_table = (path, *self._load(path))
+        except (TableError, ValueError) as error:
+            return SetParametersResult(successful=False, reason=f'calibration not changed: {error}')
+        return SetParametersResult(successful=True)
+
+    def _apply_parameters(self, parameters):
+        self.parameters.update({p.name: p.value for p in parameters})
+        if self._pending_table is not None:
+            self._use_table(*self._pending_table)
+            self._pending_table = None
+            self.drive = stop()  # the next cmd_vel is mapped with the new table
+            self.get_logger().info(f'calibration loaded: {self._envelope_text()}')
+        if any(p.name == 'rate' for p in parameters):
+            self.timer.cancel()
+            self.destroy_timer(self.timer)
+            self.timer = self.create_timer(1.0 / self.parameters['rate'], self._publish_drive)
+
+    # commands
+
+    def _on_twist(self, twist):
+        self.counts['cmd_vel'] += 1
+        self.last_cmd_time = self.steady.now()
+        unsupported = {'linear.y': twist.linear.y, 'linear.z': twist.linear.z,
+                       'angular.x': twist.angular.x, 'angular.y': twist.angular.y}
+        if self.lookup is None:
+            self.drive = stop(f'no calibration ({self.table_problem}): stopped')
+        else:
+            self.drive = self.lookup.command(twist.linear.x, twist.angular.z, unsupported)
+        if self.drive.notes:
+            refused = not all(math.isfinite(v) for v in (twist.linear.x, twist.angular.z, *unsupported.values()))
+            self.counts['refused' if refused else 'saturated'] += 1
+            self.last_notes, self.last_note_time = self.drive.notes, self.last_cmd_time
+            self._warn_throttled('cmd_vel: ' + '; '.join(self.drive.notes))
+        if self.timed_out:
+            self.timed_out = False
+            self.get_logger().info('cmd_vel received: driving')
+
+    def _warn_throttled(self, text):
+        """Warn at most every WARN_THROTTLE_S per kind of problem, so one kind cannot hide another."""
+        kind = re.sub(r'[-+]?[0-9][0-9.e+-]*|nan|inf', '#', text)
+        now = self.steady.now()
+        last = self.warned_at.get(kind)
+        if last is None or (now - last).nanoseconds * 1e-9 >= WARN_THROTTLE_S:
+            self.warned_at[kind] = now
+            self.get_logger().warning(text)
+
+    def _publish_drive(self):
+        fresh = (self.last_cmd_time is not None and
+                 (self.steady.now() - self.last_cmd_time).nanoseconds * 1e-9 <= self.parameters['cmd_timeout'])
+        if not fresh and not self.timed_out:
+            self.timed_out = True
+            self.drive = stop()
+            self.get_logger().info(f'no cmd_vel for {self.parameters["cmd_timeout"]} s: stopped (enable=false)')
+        command = DriveCommand(
+            ac_amplitude_vpp=self.drive.vpp if fresh else 0.0, bias_v=self.drive.bias_v if fresh else 0.0,
+            frequency_hz=self.table.frequency_hz if self.table else self.parameters['frequency'],
+            waveform=self.table.waveform if self.table else DriveCommand.WAVEFORM_SQUARE,
+            enable=bool(fresh and self.drive.enable))
+        command.header.stamp = self.get_clock().now().to_msg()
+        command.header.frame_id = 'base_link'
+        self.publisher.publish(command)
+
+    def _publish_diagnostics(self):
+        now = self.steady.now()
+        recent = self.last_note_time is not None and (now - self.last_note_time).nanoseconds * 1e-9 < NOTE_SHOWN_S
+        if self.lookup is None:
+            level, message = ERROR, f'no calibration: robot stopped ({self.table_problem})'
+        elif recent:
+            level, message = WARN, '; '.join(self.last_notes)
+        elif self.timed_out:
+            level, message = OK, 'idle: no fresh cmd_vel, robot stopped'
+        else:
+            level, message = OK, 'driving'
+        values = {'calibration_file': self.table_path, 'envelope': self._envelope_text(),
+                  'drive_vpp': f'{self.drive.vpp:.1f}', 'drive_bias_v': f'{self.drive.bias_v:.1f}',
+                  'enable': self.drive.enable and not self.timed_out,
+                  'predicted_speed_m_s': f'{self.drive.speed_m_s:.4f}',
+                  'predicted_yaw_rate_rad_s': f'{self.drive.yaw_rate_rad_s:.3f}',
+                  **{f'{name}_count': count for name, count in self.counts.items()},
+                  'last_note': '; '.join(self.last_notes)}
+        self.diagnostics.publish(level, message, values)
+
+    def on_shutdown(self):
+        """Last words: high voltage off."""
+        self.drive, self.last_cmd_time = stop(), None
+        self._publish_drive()
 
 
 def main(args=None) -> int:
