@@ -1,0 +1,165 @@
+"""The untethered board: its firmware logic, and the host client over real pyserial against board_emulator."""
+import time
+
+import pytest
+
+from driver_support import emulators  # noqa: F401  (fixture)
+from robot_driver import board_protocol as bp
+from robot_driver.board_client import BoardClient
+from robot_driver.board_firmware import HV_HOLD_BATTERY_V, Battery, BoardFirmware, FirmwareLimits
+from robot_driver.devices import DeviceError, DeviceRefused
+from robot_driver.safety_gate import Drive
+
+DRIVE = Drive(480.0, 410.0, -60.0, 'square', True)
+
+
+def frame(message, seq=1):
+    return bp.Frame(seq, message)
+
+
+def reply(firmware, message, now, seq=1):
+    return bp.FrameDecoder().feed(firmware.handle(frame(message, seq), now))[0].message
+
+
+def greeted_firmware(**kwargs):
+    firmware = BoardFirmware(**kwargs)
+    assert isinstance(reply(firmware, bp.Hello(), 0.0), bp.HelloReply)
+    return firmware
+
+
+def test_battery_drives_about_19_minutes_then_hv_collapses():
+    """Fig. S16B: 40 mAh at ~397 mW holds ~500 V for about 19 min; below 3.3 V the output drops fast."""
+    firmware = greeted_firmware(limits=FirmwareLimits(heartbeat_timeout_s=10.0))
+    reply(firmware, bp.SetDrive(500.0, 410.0, 0.0, 0.0, 0, 1), 0.0)
+    now, collapse = 0.0, None
+    while now < 30 * 60:
+        now += 1.0
+        firmware.handle(frame(bp.Heartbeat()), now)
+        firmware.tick(now)
+        if collapse is None and firmware.hv_rail_v < 0.9 * 500.0:
+            collapse = now
+    status = reply(firmware, bp.GetStatus(), now)
+    assert 18 * 60 <= collapse <= 20 * 60, collapse / 60
+    assert status.faults & bp.FAULT_BATTERY_LOW and status.battery_v < HV_HOLD_BATTERY_V
+    assert status.hv_rail_v < 50.0
+
+
+def test_battery_time_scale_drains_faster():
+    battery = Battery(40.0, time_scale=60.0)
+    for _ in range(1900):  # 19 s at 60x: 19 min
+        battery.draw(0.397, 0.01)
+    assert battery.voltage == pytest.approx(HV_HOLD_BATTERY_V, abs=0.05)
+
+
+def test_firmware_turns_hv_off_when_the_host_goes_quiet():
+    firmware = greeted_firmware()
+    assert reply(firmware, bp.SetDrive(400.0, 410.0, 10.0, -10.0, 0, 1), 0.0).result == bp.RESULT_OK
+    firmware.tick(0.4)
+    assert firmware.hv_rail_v == 400.0
+    firmware.tick(0.6)  # heartbeat timeout 0.5 s
+    status = reply(firmware, bp.GetStatus(), 0.61)
+    assert status.enable == 0 and status.faults & bp.FAULT_HOST_TIMEOUT and firmware.hv_rail_v == 0.0
+
+
+@pytest.mark.parametrize('message, result', [
+    (bp.SetDrive(501.0, 410.0, 0.0, 0.0, 0, 1), bp.RESULT_OUT_OF_RANGE),
+    (bp.SetDrive(400.0, 50.0, 0.0, 0.0, 0, 1), bp.RESULT_OUT_OF_RANGE),
+    (bp.SetDrive(400.0, 410.0, 200.0, 0.0, 0, 1), bp.RESULT_OUT_OF_RANGE),
+    (bp.SetDrive(float('nan'), 410.0, 0.0, 0.0, 0, 1), bp.RESULT_OUT_OF_RANGE),
+    (bp.SetDrive(400.0, 410.0, 0.0, 0.0, 1, 1), bp.RESULT_UNSUPPORTED),
+])
+def test_firmware_enforces_its_own_limits(message, result):
+    firmware = greeted_firmware()
+    reply(firmware, bp.SetDrive(300.0, 410.0, 0.0, 0.0, 0, 1), 0.0)
+    assert reply(firmware, message, 0.1).result == result
+    assert firmware.hv_rail_v == 0.0 and firmware.faults & bp.FAULT_REFUSED
+
+
+def test_firmware_wants_a_handshake_first():
+    firmware = BoardFirmware()
+    assert reply(firmware, bp.SetDrive(300.0, 410.0, 0.0, 0.0, 0, 1), 0.0).result == bp.RESULT_NOT_READY
+    assert reply(firmware, bp.Hello(protocol_version=9), 0.0).result == bp.RESULT_BAD_VERSION
+
+
+def drive_for(client, seconds, drive=DRIVE):
+    deadline = time.monotonic() + seconds
+    while time.monotonic() < deadline:
+        client.apply(drive)
+        time.sleep(0.02)
+
+
+@pytest.mark.parametrize('transport', ['pty', 'tcp'])
+def test_client_handshake_drive_status_and_adc_stream(emulators, transport):
+    emulator = emulators('board_emulator', '--adc-voltage', '1.65', *(['--tcp', '0'] if transport == 'tcp' else []))
+    client = BoardClient(emulator.url, reply_timeout_s=0.1, retries=2, adc_rate_hz=50, status_period_s=0.1)
+    info = client.connect()
+    assert 'FP-EMU-0001' in info.description and info.limits.max_vpp == 500.0
+    assert info.limits.max_abs_bias_v == 250.0  # two pads of 125 V each
+    drive_for(client, 0.5)
+    readings = client.poll()
+    assert readings.status['hv_rail_v'] == '480.0' and readings.status['board_enable'] == 'True'
+    assert 3.3 < readings.battery_v <= 4.2
+    assert len(readings.adc) >= 15 and all(channel == 0 for channel, _, _ in readings.adc)
+    assert readings.adc[-1][2] == pytest.approx(1.65, abs=0.002)
+    with pytest.raises(DeviceRefused, match='unsupported'):
+        client.apply(Drive(480.0, 410.0, 0.0, 'sine', True))  # the board makes square waves only
+    client.off()
+    client.close()
+
+
+def test_client_retries_through_garbage_and_dropped_bytes(emulators):
+    emulator = emulators('board_emulator', '--tcp', '0', '--garbage', '0.1', '--drop-bytes', '0.002', '--seed', '3')
+    client = BoardClient(emulator.url, reply_timeout_s=0.05, retries=5, adc_rate_hz=0, status_period_s=0.1)
+    client.connect()
+    drive_for(client, 1.0, Drive(300.0, 410.0, 0.0, 'square', True))
+    assert client.retries_used > 0 and client.decoder.bad_frames > 0
+    client.close()
+
+
+def test_stalled_board_counts_as_lost_then_answers_again(emulators):
+    emulator = emulators('board_emulator', '--stall-after', '0.8', '--stall-for', '0.8')
+    client = BoardClient(emulator.url, reply_timeout_s=0.05, retries=2, adc_rate_hz=0)
+    client.connect()
+    with pytest.raises(DeviceError, match='no answer'):
+        drive_for(client, 2.0)
+    time.sleep(0.6)
+    client.connect()
+    drive_for(client, 0.2)
+    client.close()
+
+
+def test_disconnect_switch_and_reconnect_through_the_link_path(emulators, tmp_path):
+    link = tmp_path / 'board'
+    emulator = emulators('board_emulator', '--link', link, '--disconnect-after', '0.5', '--disconnect-for', '0.5')
+    assert str(link.resolve()) == emulator.url
+    client = BoardClient(str(link), reply_timeout_s=0.05, retries=1, adc_rate_hz=0)
+    client.connect()
+    with pytest.raises(DeviceError):
+        drive_for(client, 2.0)
+    deadline = time.monotonic() + 3.0
+    while True:
+        try:
+            client.connect()
+            break
+        except DeviceError:
+            assert time.monotonic() < deadline, 'the board did not come back'
+            time.sleep(0.1)
+    drive_for(client, 0.2)
+    client.close()
+
+
+def test_battery_collapse_seen_by_the_host(emulators):
+    emulator = emulators('board_emulator', '--time-scale', '600', '--tcp', '0')  # 19 min in ~1.9 s
+    client = BoardClient(emulator.url, adc_rate_hz=0, status_period_s=0.1)
+    client.connect()
+    warnings, rails = [], []
+    deadline = time.monotonic() + 4.0
+    while time.monotonic() < deadline and not any('battery low' in w for w in warnings):
+        client.apply(Drive(500.0, 410.0, 0.0, 'square', True))
+        readings = client.poll()
+        warnings += readings.warnings
+        rails += [float(readings.status['hv_rail_v'])] if readings.status else []
+        time.sleep(0.02)
+    assert any('battery low' in w for w in warnings), warnings
+    assert max(rails) == 500.0
+    client.close()
