@@ -58,8 +58,6 @@ class SensorConfig:
     adc_full_scale_v: float
     rail_margin_v: float
     t90_s: float
-    warmup_s: float
-    calibration_s: float
     sim: SimulatedSensorSpec
     sources: Dict[str, str] = field(default_factory=dict)
 
@@ -86,8 +84,7 @@ def load_sensor_config(path) -> SensorConfig:
     return SensorConfig(
         gases=gases, supply_v=float(doc['supply_v']), load_resistor_ohm=float(doc['load_resistor_ohm']),
         adc_bits=int(doc['adc_bits']), adc_full_scale_v=float(doc['adc_full_scale_v']),
-        rail_margin_v=float(doc['rail_margin_v']), t90_s=float(doc['t90_s']), warmup_s=float(doc['warmup_s']),
-        calibration_s=float(doc['calibration_s']),
+        rail_margin_v=float(doc['rail_margin_v']), t90_s=float(doc['t90_s']),
         sim=SimulatedSensorSpec(float(sim['r0_ohm']), float(sim['voltage_noise_v']), float(sim['warmup_rs_factor'])),
         sources=dict(doc.get('coefficient_source', {})))
 
@@ -119,16 +116,17 @@ def first_order_gain(dt, t90_s):
 class SimulatedSensor:
     """A MiCS-5524 on a divider and an ADC: concentration in, ADC voltage out, one sample per call."""
 
-    def __init__(self, config: SensorConfig, gas: str, seed: Optional[int] = None):
+    def __init__(self, config: SensorConfig, gas: str, warmup_s: float, seed: Optional[int] = None):
         self.config = config
         self.law = config.law(gas)
+        self.warmup_s = warmup_s
         self.rng = np.random.default_rng(seed)
         self.seen_ppm = 0.0  # the concentration the sensing layer has responded to so far
         self.powered_s = 0.0
 
     def clean_air_rs(self) -> float:
         """R0, except while the heater warms up: a cold sensor starts off at warmup_rs_factor * R0."""
-        spec, warmup = self.config.sim, self.config.warmup_s
+        spec, warmup = self.config.sim, self.warmup_s
         if warmup <= 0 or self.powered_s >= warmup:
             return spec.r0_ohm
         remaining = 1.0 - self.powered_s / warmup
@@ -162,13 +160,13 @@ class Readout:
     calibration) or from the mean Rs over calibration_s of samples taken after warm-up, in clean air.
     """
 
-    def __init__(self, config: SensorConfig, gas: str, r0_ohm: Optional[float] = None,
-                 warmup_s: Optional[float] = None, calibration_s: Optional[float] = None):
+    def __init__(self, config: SensorConfig, gas: str, warmup_s: float, calibration_s: float,
+                 r0_ohm: Optional[float] = None):
         self.config = config
         self.gas = gas
         self.law = config.law(gas)
-        self.warmup_s = config.warmup_s if warmup_s is None else warmup_s
-        self.calibration_s = config.calibration_s if calibration_s is None else calibration_s
+        self.warmup_s = warmup_s
+        self.calibration_s = calibration_s
         self.r0_ohm = r0_ohm if r0_ohm else None
         self._calibration_start = None if self.r0_ohm else -math.inf  # -inf: start with the first warm sample
         self._calibration_rs = []

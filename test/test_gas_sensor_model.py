@@ -17,9 +17,9 @@ def config():
     return load_sensor_config(CONFIG_PATH)
 
 
-def quiet(config, **changes):
-    """The config with the simulated sensor's noise off (and other changes)."""
-    return dataclasses.replace(config, sim=dataclasses.replace(config.sim, voltage_noise_v=0.0), **changes)
+def quiet(config):
+    """The config with the simulated sensor's noise off."""
+    return dataclasses.replace(config, sim=dataclasses.replace(config.sim, voltage_noise_v=0.0))
 
 
 def test_status_values_match_the_message_constants():
@@ -77,9 +77,9 @@ def test_adc_quantizes_to_half_an_lsb_and_clips_to_its_range():
 
 
 def test_step_response_reaches_90_percent_at_t90(config):
-    config = quiet(config, warmup_s=0.0)
-    sensor = SimulatedSensor(config, 'ethanol', seed=0)
-    readout = Readout(config, 'ethanol', r0_ohm=config.sim.r0_ohm)
+    config = quiet(config)
+    sensor = SimulatedSensor(config, 'ethanol', warmup_s=0.0, seed=0)
+    readout = Readout(config, 'ethanol', warmup_s=0.0, calibration_s=1.0, r0_ohm=config.sim.r0_ohm)
     dt, step_ppm = 0.01, 200.0
     times, ppm = [], []
     for i in range(1, int(3 * config.t90_s / dt)):
@@ -94,9 +94,9 @@ def test_step_response_reaches_90_percent_at_t90(config):
 
 
 def test_readings_before_warm_up_are_flagged_and_carry_no_concentration(config):
-    config = quiet(config, warmup_s=5.0, calibration_s=1.0)
-    sensor = SimulatedSensor(config, 'ethanol', seed=0)
-    readout = Readout(config, 'ethanol', r0_ohm=config.sim.r0_ohm)
+    config = quiet(config)
+    sensor = SimulatedSensor(config, 'ethanol', warmup_s=5.0, seed=0)
+    readout = Readout(config, 'ethanol', warmup_s=5.0, calibration_s=1.0, r0_ohm=config.sim.r0_ohm)
     early = [readout.process(i * 0.1, sensor.sample(0.1, 0.0)) for i in range(1, 49)]
     assert all(r.status == Status.WARMING_UP and not r.warmed_up and math.isnan(r.concentration_ppm) for r in early)
     # The cold sensor reads far from R0 (that is why warm-up readings do not count).
@@ -106,9 +106,8 @@ def test_readings_before_warm_up_are_flagged_and_carry_no_concentration(config):
 
 
 def test_r0_is_calibrated_from_clean_air_after_warm_up(config):
-    config = dataclasses.replace(config, warmup_s=2.0, calibration_s=3.0)
-    sensor = SimulatedSensor(config, 'ethanol', seed=1)
-    readout = Readout(config, 'ethanol')  # no R0 yet
+    sensor = SimulatedSensor(config, 'ethanol', warmup_s=2.0, seed=1)
+    readout = Readout(config, 'ethanol', warmup_s=2.0, calibration_s=3.0)  # no R0 yet
     statuses = []
     for i in range(1, 61):  # 6 s at 10 Hz in clean air
         statuses.append(readout.process(i * 0.1, sensor.sample(0.1, 0.0)).status)
@@ -122,12 +121,12 @@ def test_r0_is_calibrated_from_clean_air_after_warm_up(config):
 
 @pytest.mark.parametrize('voltage', [0.0, 0.01, 4.99, 5.0, 6.0])
 def test_voltages_at_the_rails_are_sensor_faults(config, voltage):
-    reading = Readout(config, 'ethanol', r0_ohm=4e5, warmup_s=0.0).process(10.0, voltage)
+    reading = Readout(config, 'ethanol', warmup_s=0.0, calibration_s=1.0, r0_ohm=4e5).process(10.0, voltage)
     assert reading.status == Status.SENSOR_FAULT and math.isnan(reading.concentration_ppm)
     assert 'rail' in reading.detail
 
 
 @pytest.mark.parametrize('voltage', [math.nan, math.inf])
 def test_non_numbers_are_bad_input(config, voltage):
-    reading = Readout(config, 'ethanol', r0_ohm=4e5, warmup_s=0.0).process(10.0, voltage)
+    reading = Readout(config, 'ethanol', warmup_s=0.0, calibration_s=1.0, r0_ohm=4e5).process(10.0, voltage)
     assert reading.status == Status.BAD_INPUT and math.isnan(reading.concentration_ppm)

@@ -49,9 +49,8 @@ adc_full_scale_v: 5.0            # ADC input range 0..full scale
 rail_margin_v: 0.05              # Vout this close to 0 V or Vcc: sensor open or shorted (Rs > 5.5 MOhm or < 0.6 kOhm)
 
 # Dynamics (the simulated sensor; the real one has them anyway).
-t90_s: 8.0                       # 10-90 % response time; the paper's sensor: T90 < 10 s (Section 7)
-warmup_s: 180.0                  # heater warm-up before readings count (DFRobot and Seeed examples wait 3 min)
-calibration_s: 10.0              # clean-air averaging time for R0 after warm-up
+t90_s: 8.0                       # response time to 90 %; the paper's sensor: T90 < 10 s (Section 7)
+# Heater warm-up and R0 calibration times are the operator's choice: gas_sensor_node parameters.
 
 # The simulated sensor only.
 sim:
