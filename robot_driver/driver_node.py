@@ -63,7 +63,6 @@ PARAMETERS = [
 
 BATTERY_DESIGN_CAPACITY_AH = 0.040  # the untethered board's Li-po (Section 8)
 LOG_THROTTLE_S = 1.0
-LEVEL_NAMES = {DiagnosticStatus.OK: 'OK', DiagnosticStatus.WARN: 'WARN', DiagnosticStatus.ERROR: 'ERROR'}
 
 
 class DriverNode(Node):

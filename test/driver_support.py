@@ -30,7 +30,8 @@ class Emulator:
         return code
 
     def log_text(self):
-        self.log.flush()
+        if not self.log.closed:
+            self.log.flush()
         with open(self.log.name, errors='replace') as handle:
             return handle.read()
 
