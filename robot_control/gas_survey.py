@@ -1,21 +1,236 @@
-"""gas_survey: visits the survey spots, dwells, and estimates the leak position (minimal for now)."""
-import sys
+"""gas_survey: the leak survey of Fig. S14 — visit the spots, dwell, read, estimate the leak, report.
 
+For each spot of the route file (config/routes/<route>.yaml, default the 3 x 3 grid) it publishes a straight
+nav_msgs/Path from where the robot is to the spot on `path`, waits for path_follower's `follow_progress` to
+say done, then dwells `dwell_s` collecting `gas` readings with status OK. A spot's value is the settled
+reading (robot_control.leak_estimator.settled_reading: the first-order sensor's destination, so a short dwell
+still counts); the leak position comes from fitting the plume model of the route's world (flow, walls: the
+known surroundings) to all spots. It writes spots.csv, map.png and summary.json into output_dir, logs the
+summary and prints it as one JSON line, then exits (exit_when_done) so a script can wait for it.
+"""
+import json
+import math
+import sys
+import time
+from pathlib import Path as FilePath
+
+import numpy as np
+import rclpy
+import yaml
+from geometry_msgs.msg import PoseStamped
+from msg_defs.msg import FollowProgress, GasReading
+from nav_msgs.msg import Odometry, Path
 from rclpy.node import Node
 
 from footpad_robot.node_runner import run_node
-from footpad_robot.parameters import ParameterSpec, declare_parameters
+from footpad_robot.parameters import ParameterSpec, declare_parameters, refuse_unless_valid
+from footpad_robot.paths import resolve_config_file
+from robot_control.gas_survey_report import SpotResult, summary, write_all
+from robot_control.leak_estimator import estimate_leak, settled_reading
+from robot_driver.gas_sensor_model import load_sensor_config
+from robot_sim.plume import world_from_dict
+
+TICK_S = 0.1
+TRACE_EVERY_S = 0.2   # odom samples kept for the map
+LOG_THROTTLE_S = 10.0
+STALE_DONE_S = 0.5    # a done this soon after a new path may still be about the previous one
 
 PARAMETERS = [
-    ParameterSpec('dwell_s', 'double', 'time spent at each spot [s]', range=(0.0, 3600.0)),
+    ParameterSpec('route', 'string', 'spots to visit: config/routes/<name>.yaml or a path', read_only=True),
+    ParameterSpec('dwell_s', 'double', 'time spent at each spot [s]', read_only=True, range=(0.0, 3600.0)),
+    ParameterSpec('leg_timeout_s', 'double', 'a spot not reached in this time is skipped [s]', read_only=True, range=(1.0, 3600.0)),
+    ParameterSpec('waypoint_spacing_m', 'double', 'spacing of the poses on each leg path [m]', read_only=True, range=(0.001, 0.1)),
+    ParameterSpec('sensor_config', 'string', 'sensor file for T90 and the law floor: config/gas/<name>.yaml', read_only=True),
+    ParameterSpec('source_height_m', 'double', 'height the estimate assumes for the leak (the pipe axis) [m]', read_only=True, range=(0.0, 1.0)),
+    ParameterSpec('sensor_height_m', 'double', 'height of the sensor above the floor [m]', read_only=True, range=(0.0, 0.1)),
+    ParameterSpec('output_dir', 'string', 'folder for spots.csv, map.png, summary.json', read_only=True),
+    ParameterSpec('exit_when_done', 'bool', 'end the process after the report', read_only=True),
 ]
 
 
 class GasSurvey(Node):
     def __init__(self):
         super().__init__('gas_survey')
-        self.parameters = declare_parameters(self, PARAMETERS)
-        self.get_logger().info(f'gas_survey started with {self.parameters}')
+        self.p = declare_parameters(self, PARAMETERS)
+        self.add_on_set_parameters_callback(refuse_unless_valid(PARAMETERS))
+        route_path = resolve_config_file(self.p['route'], 'routes')
+        self.route = yaml.safe_load(route_path.read_text())
+        self.spots_xy = np.asarray(self.route['spots'], float).reshape(-1, 2)
+        self.frame_id = self.route.get('frame_id', 'odom')
+        world_doc = yaml.safe_load(resolve_config_file(self.route['world'], 'worlds').read_text())
+        self.world_doc = world_doc
+        self.world = world_from_dict(world_doc)
+        self.sensor = load_sensor_config(resolve_config_file(self.p['sensor_config'], 'gas'))
+
+        self.path_pub = self.create_publisher(Path, 'path', 1)
+        self.create_subscription(Odometry, 'odom', self.on_odom, 10)
+        self.create_subscription(GasReading, 'gas', self.on_gas, 50)
+        self.create_subscription(FollowProgress, 'follow_progress', self.on_progress, 10)
+        self.pose = None
+        self.trace, self.trace_time = [], 0.0
+        self.gas_ok = False
+        self.gas_name = ''
+        self.progress = None
+        self.dwell_readings = []  # (t, ppm) of the current dwell
+        self.dwell_poses = []
+        self.results = []
+        self.state, self.state_since = 'waiting', time.monotonic()
+        self.leg_published = 0.0
+        self.seen_active = False
+        self.started = None
+        self.create_timer(TICK_S, self.on_tick)
+        self.get_logger().info(
+            f'gas_survey started: {len(self.spots_xy)} spots from {route_path.name}, dwell {self.p["dwell_s"]:g} s, '
+            f'world {self.route["world"]}; waiting for odom, OK gas readings and a path follower')
+
+    # --- inputs --------------------------------------------------------------------------------------------
+    def on_odom(self, msg):
+        position = msg.pose.pose.position
+        if not (math.isfinite(position.x) and math.isfinite(position.y)):
+            return
+        self.pose = (position.x, position.y)
+        now = time.monotonic()
+        if self.started is not None and now - self.trace_time >= TRACE_EVERY_S:
+            self.trace.append(self.pose)
+            self.trace_time = now
+        if self.state == 'dwelling':
+            self.dwell_poses.append(self.pose)
+
+    def on_gas(self, msg):
+        self.gas_name = msg.gas
+        ok = msg.status == GasReading.STATUS_OK and math.isfinite(msg.concentration_ppm)
+        self.gas_ok = self.gas_ok or ok
+        if ok and self.state == 'dwelling':
+            stamp = msg.header.stamp.sec + msg.header.stamp.nanosec * 1e-9
+            self.dwell_readings.append((stamp, msg.concentration_ppm))
+
+    def on_progress(self, msg):
+        self.progress = (time.monotonic(), msg)
+        if self.state == 'moving' and msg.active and not msg.done:
+            self.seen_active = True
+
+    # --- the survey ----------------------------------------------------------------------------------------
+    def enter(self, state):
+        self.state, self.state_since = state, time.monotonic()
+
+    def on_tick(self):
+        now = time.monotonic()
+        if self.state == 'waiting':
+            missing = [name for name, ready in (('odom', self.pose is not None), ('OK gas readings', self.gas_ok),
+                                                ('a path follower on path', self.path_pub.get_subscription_count() > 0))
+                       if not ready]
+            if missing:
+                self.get_logger().info(f'waiting for {", ".join(missing)}', throttle_duration_sec=LOG_THROTTLE_S)
+                return
+            self.started = now
+            self.trace.append(self.pose)
+            self.go_to_next_spot()
+        elif self.state == 'moving':
+            if self.leg_done(now):
+                self.dwell_readings, self.dwell_poses = [], []
+                self.enter('dwelling')
+            elif now - self.state_since > self.p['leg_timeout_s']:
+                self.get_logger().warn(f'spot {len(self.results) + 1} not reached in {self.p["leg_timeout_s"]:g} s: skipped')
+                self.record_spot(reached=False)
+                self.go_to_next_spot()
+        elif self.state == 'dwelling' and now - self.state_since >= self.p['dwell_s']:
+            self.record_spot(reached=True)
+            self.go_to_next_spot()
+
+    def leg_done(self, now) -> bool:
+        if self.progress is None:
+            return False
+        received, msg = self.progress
+        if not msg.done or received < self.leg_published:
+            return False
+        # A done right after the new path may still describe the previous one, unless the robot was seen
+        # following this one, or the spot is where the robot already is.
+        return self.seen_active or received - self.leg_published > STALE_DONE_S
+
+    def go_to_next_spot(self):
+        index = len(self.results)
+        if index == len(self.spots_xy):
+            self.finish()
+            return
+        target = self.spots_xy[index]
+        start = np.asarray(self.pose, float)
+        length = float(np.hypot(*(target - start)))
+        steps = max(1, int(math.ceil(length / self.p['waypoint_spacing_m'])))
+        yaw = math.atan2(target[1] - start[1], target[0] - start[0])
+        path = Path(header=self.make_header())
+        for fraction in np.linspace(0.0, 1.0, steps + 1):
+            pose = PoseStamped()
+            pose.header = path.header
+            pose.pose.position.x, pose.pose.position.y = (start + fraction * (target - start)).tolist()
+            pose.pose.orientation.z, pose.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
+            path.poses.append(pose)
+        self.seen_active = False
+        self.leg_published = time.monotonic()
+        self.path_pub.publish(path)
+        self.enter('moving')
+        self.get_logger().info(f'spot {index + 1}/{len(self.spots_xy)}: going to ({target[0]:.3f}, {target[1]:.3f}) m, '
+                               f'{length:.3f} m away')
+
+    def record_spot(self, reached: bool):
+        index = len(self.results)
+        target = self.spots_xy[index]
+        if reached and self.dwell_readings:
+            times, values = zip(*self.dwell_readings)
+            settled = settled_reading(times, values, self.sensor.t90_s)
+        else:
+            settled = settled_reading([], [], self.sensor.t90_s)
+        where = np.mean(self.dwell_poses, axis=0) if reached and self.dwell_poses else (math.nan, math.nan)
+        result = SpotResult(index, float(target[0]), float(target[1]), float(where[0]), float(where[1]),
+                            settled.settled_ppm, settled.mean_ppm, settled.count, reached and settled.count > 0)
+        self.results.append(result)
+        if result.reached:
+            self.get_logger().info(
+                f'spot {index + 1}: at ({result.reached_x_m:.3f}, {result.reached_y_m:.3f}) m, settled '
+                f'{result.settled_ppm:.1f} ppm (mean {result.mean_ppm:.1f}, {result.readings} readings)')
+
+    def finish(self):
+        self.enter('done')
+        usable = [s for s in self.results if s.reached and math.isfinite(s.settled_ppm)]
+        floor = float(self.sensor.law(self.gas_name).a) if self.gas_name in self.sensor.gases else 0.0
+        estimate, fitted = None, None
+        try:
+            estimate = estimate_leak([(s.reached_x_m, s.reached_y_m) for s in usable], [s.settled_ppm for s in usable],
+                                     self.world, self.p['source_height_m'], self.p['sensor_height_m'], floor)
+            position = (*estimate.position_m, self.p['source_height_m'])
+            fitted = lambda x, y: self.world.source_ppm(position, estimate.emission_m3_per_s, x, y, self.p['sensor_height_m'])
+        except ValueError as error:
+            self.get_logger().error(f'no leak estimate: {error}')
+        true_xy = self.true_source_xy(estimate)
+        output_dir = FilePath(self.p['output_dir']).expanduser().resolve()
+        result = summary(estimate, self.results, true_xy, float(self.route.get('spacing_m', math.nan)),
+                         time.monotonic() - self.started, output_dir)
+        write_all(output_dir, self.results, self.trace, estimate, fitted, true_xy, self.world_doc.get('pipe'),
+                  self.gas_name, result)
+        line = json.dumps(result)
+        self.get_logger().info(f'survey done: {line}')
+        print(line, flush=True)
+        if self.p['exit_when_done']:
+            rclpy.try_shutdown()
+
+    def true_source_xy(self, estimate):
+        """The world's source nearest the estimate (the world file knows it in simulation)."""
+        if not self.world.sources:
+            return None
+        candidates = [s.position_m[:2] for s in self.world.sources]
+        if estimate is None:
+            return candidates[0]
+        return min(candidates, key=lambda xy: math.hypot(xy[0] - estimate.position_m[0], xy[1] - estimate.position_m[1]))
+
+    def on_shutdown(self):
+        if self.state in ('moving', 'dwelling') and rclpy.ok():
+            self.path_pub.publish(Path(header=self.make_header()))  # an empty path: stop following
+            self.get_logger().info('survey interrupted: sent an empty path to stop the follower')
+
+    def make_header(self):
+        header = Path().header
+        header.frame_id = self.frame_id
+        header.stamp = self.get_clock().now().to_msg()
+        return header
 
 
 def main(args=None) -> int:

@@ -1,0 +1,117 @@
+"""What a gas survey leaves behind: a CSV of the spots, a PNG map and a JSON summary (no ROS).
+
+The map shows the readings at the spots (colour, log scale), the path the robot took, the fitted plume's
+contours, the leak estimate and, when the world file knows it, the true source and the pipe.
+"""
+import csv
+import json
+import math
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import List, Optional, Sequence
+
+import numpy as np
+
+CSV_NAME = 'spots.csv'
+PNG_NAME = 'map.png'
+SUMMARY_NAME = 'summary.json'
+
+
+@dataclass
+class SpotResult:
+    index: int
+    target_x_m: float
+    target_y_m: float
+    reached_x_m: float  # mean odom position while dwelling (NaN if the spot was not reached)
+    reached_y_m: float
+    settled_ppm: float
+    mean_ppm: float
+    readings: int
+    reached: bool
+
+
+def write_csv(path: Path, spots: Sequence[SpotResult]):
+    with open(path, 'w', newline='') as handle:
+        writer = csv.DictWriter(handle, fieldnames=list(asdict(spots[0]).keys()))
+        writer.writeheader()
+        for spot in spots:
+            writer.writerow({k: (f'{v:.6g}' if isinstance(v, float) else v) for k, v in asdict(spot).items()})
+
+
+def summary(estimate, spots: Sequence[SpotResult], true_source_xy: Optional[Sequence[float]], spacing_m: float,
+            duration_s: float, output_dir: Path) -> dict:
+    result = {
+        'leak_estimate_m': [round(v, 4) for v in estimate.position_m] if estimate else None,
+        'true_source_m': [round(float(v), 4) for v in true_source_xy] if true_source_xy is not None else None,
+        'error_m': None,
+        'spots': sum(1 for s in spots if s.reached and math.isfinite(s.settled_ppm)),
+        'spots_planned': len(spots),
+        'grid_spacing_m': spacing_m,
+        'emission_estimate_m3_per_s': float(f'{estimate.emission_m3_per_s:.3g}') if estimate else None,
+        'fit_rms_log10': round(estimate.residual_rms, 4) if estimate else None,
+        'duration_s': round(duration_s, 1),
+        'csv': str(output_dir / CSV_NAME),
+        'png': str(output_dir / PNG_NAME),
+    }
+    if estimate and true_source_xy is not None:
+        error = math.hypot(estimate.position_m[0] - true_source_xy[0], estimate.position_m[1] - true_source_xy[1])
+        result['error_m'] = round(error, 4)
+        result['within_half_spacing'] = error <= spacing_m / 2
+    return result
+
+
+def write_map(path: Path, spots: Sequence[SpotResult], trace_xy: np.ndarray, estimate, fitted_ppm=None,
+              true_source_xy=None, pipe: Optional[dict] = None, gas: str = ''):
+    """fitted_ppm(x, y) -> concentration of the fitted plume (arrays), for contours; optional."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    from matplotlib.colors import LogNorm
+
+    figure, axes = plt.subplots(figsize=(7, 6), dpi=110)
+    reached = [s for s in spots if s.reached and math.isfinite(s.settled_ppm)]
+    points = np.array([[s.target_x_m, s.target_y_m] for s in spots])
+    xs = list(points[:, 0]) + ([estimate.position_m[0]] if estimate else []) + ([true_source_xy[0]] if true_source_xy is not None else [])
+    ys = list(points[:, 1]) + ([estimate.position_m[1]] if estimate else []) + ([true_source_xy[1]] if true_source_xy is not None else [])
+    pad = 0.03
+    xlim, ylim = (min(xs) - pad, max(xs) + pad), (min(ys) - pad, max(ys) + pad)
+    positive = [s.settled_ppm for s in reached if s.settled_ppm > 0]
+    norm = LogNorm(vmin=min(positive), vmax=max(positive)) if len(positive) >= 2 and min(positive) < max(positive) else None
+    if fitted_ppm is not None and norm is not None:
+        gx, gy = np.meshgrid(np.linspace(*xlim, 120), np.linspace(*ylim, 120))
+        field = np.clip(fitted_ppm(gx, gy), norm.vmin / 10, None)
+        axes.contour(gx, gy, field, levels=np.geomspace(norm.vmin, norm.vmax, 7), norm=norm, cmap='viridis',
+                     linewidths=0.8, alpha=0.7)
+    if pipe:
+        (x0, y0), (x1, y1), radius = pipe['axis_start_m'], pipe['axis_end_m'], pipe['radius_m']
+        axes.fill_between([x0, x1], [y0 - radius] * 2, [y0 + radius] * 2, color='0.85', label='pipe')
+    if len(trace_xy):
+        axes.plot(trace_xy[:, 0], trace_xy[:, 1], '-', color='0.4', linewidth=1, label='robot path (odom)')
+    axes.plot(points[:, 0], points[:, 1], '+', color='0.6', markersize=8)
+    if reached:
+        scatter = axes.scatter([s.reached_x_m for s in reached], [s.reached_y_m for s in reached],
+                               c=[s.settled_ppm for s in reached], cmap='viridis', norm=norm, s=160, edgecolors='k',
+                               zorder=3)
+        figure.colorbar(scatter, ax=axes, label=f'settled reading [ppm {gas}]')
+        for s in reached:
+            axes.annotate(f'{s.index + 1}: {s.settled_ppm:.0f}', (s.reached_x_m, s.reached_y_m),
+                          textcoords='offset points', xytext=(8, 8), fontsize=8)
+    if estimate:
+        axes.plot(*estimate.position_m, 'rx', markersize=12, markeredgewidth=3, label='leak estimate', zorder=4)
+    if true_source_xy is not None:
+        axes.plot(*true_source_xy, '*', color='orange', markeredgecolor='k', markersize=16, label='true source', zorder=4)
+    axes.set(xlim=xlim, ylim=ylim, xlabel='x [m] (odom)', ylabel='y [m] (odom)', aspect='equal',
+             title='Gas survey (Fig. S14): readings, path and leak estimate')
+    axes.legend(loc='best', fontsize=8, framealpha=0.8)
+    figure.tight_layout()
+    figure.savefig(path)
+    plt.close(figure)
+
+
+def write_all(output_dir: Path, spots: List[SpotResult], trace_xy, estimate, fitted_ppm, true_source_xy, pipe,
+              gas, result: dict):
+    output_dir.mkdir(parents=True, exist_ok=True)
+    write_csv(output_dir / CSV_NAME, spots)
+    write_map(output_dir / PNG_NAME, spots, np.asarray(trace_xy, float).reshape(-1, 2), estimate, fitted_ppm,
+              true_source_xy, pipe, gas)
+    (output_dir / SUMMARY_NAME).write_text(json.dumps(result, indent=2) + '\n')

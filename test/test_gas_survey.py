@@ -1,0 +1,56 @@
+"""gas_survey end to end against the real gas_sensor_node (sim mode), with the test standing in for the
+robot: it publishes odom at each path's end and follow_progress as path_follower would."""
+import csv
+import json
+
+import numpy as np
+
+from conftest import REPO
+
+
+def test_survey_visits_every_spot_estimates_the_leak_and_reports(start_node, ros_node, tmp_path):
+    from msg_defs.msg import FollowProgress
+    from nav_msgs.msg import Odometry, Path
+
+    out = tmp_path / 'survey'
+    gas = start_node('gas_sensor_node', '--ros-args', '-p', 'warmup_s:=0.5', '-p', 'calibration_s:=0.5', '-p', 'seed:=3')
+    survey = start_node('gas_survey', '--ros-args', '-p', 'dwell_s:=2.0', '-p', f'output_dir:={out}')
+    survey.wait_for_output('started')
+
+    odom_pub = ros_node.create_publisher(Odometry, 'odom', 10)
+    progress_pub = ros_node.create_publisher(FollowProgress, 'follow_progress', 10)
+    robot = {'xy': (0.0, 0.0), 'done': True}
+    paths = []
+
+    def on_path(msg):
+        paths.append(msg)
+        if msg.poses:
+            end = msg.poses[-1].pose.position
+            robot['xy'] = (end.x, end.y)  # the stand-in robot arrives at once
+            progress_pub.publish(FollowProgress(active=True, done=False, fraction_complete=0.0))
+            robot['done'] = True
+
+    def tick():
+        odom = Odometry()
+        odom.header.frame_id, odom.child_frame_id = 'odom', 'base_link'
+        odom.pose.pose.position.x, odom.pose.pose.position.y = robot['xy']
+        odom_pub.publish(odom)
+        progress_pub.publish(FollowProgress(active=False, done=robot['done'], fraction_complete=1.0))
+
+    ros_node.create_subscription(Path, 'path', on_path, 10)
+    ros_node.create_timer(0.05, tick)
+    assert ros_node.spin_until(lambda: survey.process.poll() is not None, timeout=90), survey.output()
+    assert survey.process.returncode == 0, survey.output()
+
+    assert len([p for p in paths if p.poses]) == 9
+    assert all(p.header.frame_id == 'odom' for p in paths)
+    summary = json.loads((out / 'summary.json').read_text())
+    assert json.loads(survey.output().strip().splitlines()[-1].split('survey done: ')[-1]) == summary
+    assert summary['spots'] == 9 and summary['true_source_m'] == [0.085, -0.036]
+    assert summary['error_m'] < summary['grid_spacing_m'] / 2, summary
+    rows = list(csv.DictReader(open(out / 'spots.csv')))
+    route = np.array(__import__('yaml').safe_load((REPO / 'config/routes/gas_leak_grid.yaml').read_text())['spots'])
+    np.testing.assert_allclose([[float(r['reached_x_m']), float(r['reached_y_m'])] for r in rows], route, atol=1e-9)
+    assert all(float(r['settled_ppm']) > 0 and r['reached'] == 'True' for r in rows)
+    assert (out / 'map.png').stat().st_size > 10_000
+    assert gas.stop() == 0
