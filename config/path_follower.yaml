@@ -1,5 +1,9 @@
 # path_follower parameters (ROS format; pass with --ros-args --params-file).
 /**/path_follower:
   ros__parameters:
-    lookahead: 0.015         # pure-pursuit lookahead [m]
+    lookahead: 0.02          # pure-pursuit lookahead [m] (docs/calibration.md: measured best for the square)
     speed: 0.06              # cruise speed [m/s]
+    goal_tolerance: 0.005    # done this close to the end of the path [m]
+    rate: 20.0               # cmd_vel and follow_progress rate [Hz]
+    odom_timeout: 0.5        # odom older than this: robot stopped [s]
+    path_file: ''            # config/paths/<name> or a file; '' = wait for a nav_msgs/Path on `path`

@@ -1,0 +1,88 @@
+"""path_follower over real DDS, with the robot stood in for by an ideal forward-only unicycle in the test.
+
+The unicycle integrates the follower's cmd_vel and publishes odom, so what is tested is the node: path file
+and Path topic input, progress and done, the final stop. The closed loop through the real controller, driver
+and sim is test_control_closed_loop.py.
+"""
+import math
+import time
+
+from geometry_msgs.msg import PoseStamped, Twist
+from nav_msgs.msg import Odometry
+from nav_msgs.msg import Path as PathMsg
+
+from msg_defs.msg import FollowProgress
+
+
+class Unicycle:
+    def __init__(self, ros_node, x=0.0, y=0.0, yaw=0.0):
+        self.x, self.y, self.yaw = x, y, yaw
+        self.command = Twist()
+        self.commands = []
+        self.progress = []
+        self.odom = ros_node.create_publisher(Odometry, 'odom', 10)
+        ros_node.create_subscription(Twist, 'cmd_vel', self._on_cmd, 10)
+        ros_node.create_subscription(FollowProgress, 'follow_progress', self.progress.append, 10)
+        self.ros_node = ros_node
+
+    def _on_cmd(self, message):
+        self.command = message
+        self.commands.append(message)
+
+    def run(self, seconds, until=None, dt=0.02):
+        end = time.monotonic() + seconds
+        while time.monotonic() < end and not (until and until()):
+            v, omega = max(self.command.linear.x, 0.0), self.command.angular.z
+            self.x += v * math.cos(self.yaw) * dt
+            self.y += v * math.sin(self.yaw) * dt
+            self.yaw += omega * dt
+            message = Odometry()
+            message.header.frame_id, message.child_frame_id = 'odom', 'base_link'
+            message.pose.pose.position.x, message.pose.pose.position.y = self.x, self.y
+            message.pose.pose.orientation.z, message.pose.pose.orientation.w = math.sin(self.yaw / 2), math.cos(self.yaw / 2)
+            self.odom.publish(message)
+            self.ros_node.spin_for(dt)
+
+
+def test_follows_a_path_file_reports_progress_and_stops_at_the_end(start_node, ros_node):
+    node = start_node('path_follower', '--ros-args', '-p', 'path_file:=left_turn_90', '-p', 'speed:=0.1')
+    node.wait_for_output('started', timeout=30)
+    robot = Unicycle(ros_node, x=1.0, y=-0.5, yaw=math.pi / 2)  # the path is placed at the robot's pose
+    robot.run(10.0, until=lambda: any(p.done for p in robot.progress))
+    node.wait_for_output(r'done: left_turn_90 .* cross-track RMS', timeout=5)
+    assert any(p.active and 0.2 < p.fraction_complete < 0.8 for p in robot.progress)
+    done = next(p for p in robot.progress if p.done)
+    assert done.fraction_complete > 0.95 and not done.active
+    # 75 mm ahead (+y here), then 75 mm to the robot's left (-x here).
+    assert math.hypot(robot.x - 0.925, robot.y - (-0.425)) < 0.012
+    robot.run(0.3)
+    last = robot.commands[-1]
+    assert last.linear.x == 0.0 and last.angular.z == 0.0, 'stopped at the end'
+
+
+def test_a_new_path_topic_message_replaces_the_current_path(start_node, ros_node):
+    node = start_node('path_follower', '--ros-args', '-p', 'speed:=0.1')
+    node.wait_for_output('started', timeout=30)
+    robot = Unicycle(ros_node)
+    paths = ros_node.create_publisher(PathMsg, 'path', 10)
+    assert ros_node.spin_until(lambda: paths.get_subscription_count() > 0, timeout=20)
+
+    def path_to(*points):
+        message = PathMsg()
+        message.header.frame_id = 'odom'
+        for x, y in points:
+            pose = PoseStamped()
+            pose.pose.position.x, pose.pose.position.y = x, y
+            message.poses.append(pose)
+        return message
+
+    robot.run(0.3)  # the follower sees odom before the path
+    paths.publish(path_to((0, 0), (0.3, 0)))
+    robot.run(1.0)
+    assert robot.progress[-1].active and 0.0 < robot.progress[-1].fraction_complete < 0.5
+    x0 = robot.x
+    paths.publish(path_to((x0, robot.y), (x0 + 0.05, 0.0), (x0 + 0.05, 0.05)))
+    robot.run(8.0, until=lambda: robot.progress and robot.progress[-1].done)
+    assert robot.progress[-1].done
+    assert math.hypot(robot.x - (x0 + 0.05), robot.y - 0.05) < 0.012, 'went to the new path end'
+    assert node.output().count('following Path topic') == 2
