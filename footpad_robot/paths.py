@@ -18,8 +18,8 @@ def share_dir() -> Path:
         return SOURCE_ROOT
     try:
         share = Path(get_package_share_directory(PACKAGE))
-    except (PackageNotFoundError, KeyError, ValueError, LookupError):
-        # KeyError/ValueError/LookupError: AMENT_PREFIX_PATH unset or empty.
+    except (PackageNotFoundError, OSError, KeyError, ValueError, LookupError):
+        # OSError (and, in other versions, KeyError/ValueError/LookupError): AMENT_PREFIX_PATH unset or empty.
         return SOURCE_ROOT
     return share if (share / 'config').is_dir() else SOURCE_ROOT
 
