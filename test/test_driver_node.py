@@ -23,15 +23,17 @@ class Controller:
     def __init__(self, ros_node):
         from diagnostic_msgs.msg import DiagnosticArray
         from msg_defs.msg import AdcSample, DriveCommand
+        from sensor_msgs.msg import BatteryState
 
         self.ros_node = ros_node
         self.command = None
         self.last_sent = None
-        self.actuation, self.diagnostics, self.adc = [], [], []
+        self.actuation, self.diagnostics, self.adc, self.battery = [], [], [], []
         self.publisher = ros_node.create_publisher(DriveCommand, 'drive_command', 10)
         ros_node.create_subscription(DriveCommand, 'actuation', lambda m: self.actuation.append((time.monotonic(), m)), 50)
         ros_node.create_subscription(DiagnosticArray, 'diagnostics', lambda m: self.diagnostics.append(m), 50)
         ros_node.create_subscription(AdcSample, 'adc', lambda m: self.adc.append(m), 50)
+        ros_node.create_subscription(BatteryState, 'battery', lambda m: self.battery.append(m), 10)
         ros_node.create_timer(0.05, self._publish)
         assert ros_node.spin_until(lambda: self.publisher.get_subscription_count() > 0 and self.actuation, 20.0), \
             'driver_node never showed up on drive_command / actuation'
@@ -118,6 +120,8 @@ def test_board_killed_mid_run_node_survives_reconnects_stays_off(start_node, ros
     controller.spin_until(lambda: controller.reached(400.0, -50.0), 5.0, 'board drives')
     controller.spin_until(lambda: controller.adc, 3.0, 'adc samples')
     assert controller.adc[-1].voltage_v == pytest.approx(1.2, abs=0.002) and controller.adc[-1].channel == 0
+    controller.spin_until(lambda: controller.battery, 3.0, 'battery state')
+    assert 3.3 < controller.battery[-1].voltage <= 4.2
 
     board.kill()
     controller.spin_until(lambda: not controller.enabled(), 3.0, 'output off after the board vanished')
