@@ -17,12 +17,14 @@ EXECUTABLES = {
     'path_follower': 'robot_control.path_follower',
     'teleop_key': 'robot_control.teleop_key',
     'calibrate': 'robot_control.calibrate',
+    'follow_path': 'robot_control.follow_path',
     'driver_node': 'robot_driver.driver_node',
     'gas_sensor_node': 'robot_driver.gas_sensor_node',
     'gas_survey': 'robot_control.gas_survey',
     'board_emulator': 'robot_driver.board_emulator',
     'scpi_emulator': 'robot_driver.scpi_emulator',
     'recorder': 'footpad_robot.recorder',
+    'run_report': 'footpad_robot.run_report',
 }
 
 LAUNCHER = '''#!/bin/sh

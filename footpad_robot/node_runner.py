@@ -27,8 +27,9 @@ def run_node(node_factory, args=None) -> int:
         node = node_factory()
         executor = SingleThreadedExecutor()
         executor.add_node(node)
-        while not stop.is_set() and rclpy.ok():
+        while not stop.is_set() and rclpy.ok() and getattr(node, 'finished_exit_code', None) is None:
             executor.spin_once(timeout_sec=SPIN_PERIOD_S)
+        exit_code = getattr(node, 'finished_exit_code', None) or 0
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except Exception as error:  # the node failed: report, then still go to the safe state below

@@ -1,14 +1,84 @@
 #!/usr/bin/env bash
-# The main job (for now): start the simulated robot's nodes for a few seconds and stop them cleanly.
-set -euo pipefail
+# The main job: the simulated robot, headless, no hardware. Starts the sim stack with a recorder, drives the
+# figure-8 of two 50 mm circles with the path follower, runs the gas-leak survey of Fig. S14 with a short
+# dwell, stops everything (driver first), then writes the plots and prints the summary. Everything lands in
+# one folder: demo.mcap (every topic; Foxglove opens it), path.png, drive.png, gas_map.png, spots.csv,
+# summary.json and the nodes' logs.
+set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-"$root/scripts/ensure_venv.sh"
-source "$root/scripts/ros_env.sh"
-pids=()
-for node in sim_node driver_node controller_node gas_sensor_node; do
-    "$node" --ros-args --params-file "$root/config/$node.yaml" &
-    pids+=($!)
+
+usage() {
+    cat <<USAGE
+usage: scripts/demo.sh [--out DIR] [--dwell SECONDS] [--substrate paper|polymer|metal]
+  --out DIR       output folder (default: out/demo in the checkout)
+  --dwell S       survey dwell at each of the 9 spots [s] (default: 5; the paper used 60)
+  --substrate S   substrate preset (default: paper)
+USAGE
+}
+out="$root/out/demo" dwell=5 substrate=paper
+while (( $# )); do
+    case $1 in
+        --out) out=$2; shift 2 ;;
+        --dwell) dwell=$2; shift 2 ;;
+        --substrate) substrate=$2; shift 2 ;;
+        -h|--help) usage; exit 0 ;;
+        *) echo "demo.sh: unknown argument $1" >&2; usage >&2; exit 2 ;;
+    esac
 done
-sleep "${DEMO_SECONDS:-5}"
-kill -INT "${pids[@]}"
-wait "${pids[@]}"
+
+"$root/scripts/ensure_venv.sh" || exit 1
+source "$root/scripts/ros_env.sh"
+source "$root/scripts/lib/stack.sh"
+rm -rf "$out" && mkdir -p "$out"
+out=$(cd "$out" && pwd)
+stack_init "$out/logs"
+started=$SECONDS
+
+params() { printf '%s\n' --ros-args --params-file "$root/config/$1.yaml"; }
+mapfile -t args < <(params recorder)
+stack_start recorder recorder "${args[@]}" -p "output:=$out/demo.mcap"
+mapfile -t args < <(params sim_node)
+stack_start sim_node sim_node "${args[@]}" -p "substrate:=$substrate"
+mapfile -t args < <(params driver_node)
+stack_start driver_node driver_node "${args[@]}" -p mode:=sim
+mapfile -t args < <(params controller_node)
+stack_start controller_node controller_node "${args[@]}" -p "substrate:=$substrate"
+mapfile -t args < <(params gas_sensor_node)
+stack_start gas_sensor_node gas_sensor_node "${args[@]}" -p mode:=sim
+mapfile -t args < <(params path_follower)
+stack_start path_follower path_follower "${args[@]}"
+
+stack_log "1/3 following the figure-8 (two 50 mm circles)"
+stack_start figure8 follow_path figure8_50mm --timeout 90
+stack_wait_for figure8 || { stack_log "the figure-8 did not complete: see $out/logs"; exit 1; }
+
+stack_log "2/3 gas survey: 9 spots, ${dwell} s each"
+mapfile -t args < <(params gas_survey)
+stack_start gas_survey gas_survey "${args[@]}" -p "dwell_s:=$dwell" -p "output_dir:=$out"
+stack_wait_for gas_survey || { stack_log "the survey did not complete: see $out/logs"; exit 1; }
+
+stack_log "3/3 stopping the stack and writing the report"
+stack_stop
+(( STACK_FAILED == 0 )) || { stack_log "a node failed while stopping: see $out/logs"; exit 1; }
+[[ -f $out/map.png ]] && mv "$out/map.png" "$out/gas_map.png"
+run_report "$out/demo.mcap" --out "$out" > "$out/logs/run_report.json" || exit 1
+python - "$out" "$((SECONDS - started))" <<'PY'
+import json, sys
+from pathlib import Path
+out, seconds = Path(sys.argv[1]), int(sys.argv[2])
+run = json.loads((out / 'run_summary.json').read_text())
+survey = json.loads((out / 'summary.json').read_text()) if (out / 'summary.json').is_file() else {}
+figure8 = run['paths'][0] if run['paths'] else {}
+summary = {
+    'distance_m': run['distance_m'],
+    'mean_speed_m_s': run['mean_speed_m_s'],
+    'figure8_rms_cross_track_m': figure8.get('rms_cross_track_m'),
+    'leak_estimate_m': survey.get('leak_estimate_m'),
+    'true_source_m': survey.get('true_source_m'),
+    'leak_error_m': survey.get('error_m'),
+    'wall_time_s': seconds,
+    'output': str(out),
+}
+(out / 'demo_summary.json').write_text(json.dumps(summary, indent=2) + '\n')
+print(json.dumps(summary))
+PY

@@ -99,8 +99,9 @@ stack_wait() {
     return "$STACK_FAILED"
 }
 
-# stack_wait_for NAME: like stack_wait, but a clean exit (0) of process NAME ends the wait as a success —
-# for a finite job (a survey, a path) run beside the nodes. Returns its exit code, or 1 if anything failed.
+# stack_wait_for NAME: until process NAME exits, while watching the others as stack_wait does — for a finite
+# job (a survey, a path) run beside the nodes. Returns 0 if NAME exited 0 and nothing else failed; the rest
+# keeps running (stack_stop, or the EXIT trap, stops it).
 stack_wait_for() {
     local target=$1 index code=1
     for index in "${!STACK_NAMES[@]}"; do [[ ${STACK_NAMES[$index]} == "$target" ]] && break; done
@@ -115,6 +116,5 @@ stack_wait_for() {
         sleep 0.2
     done
     (( STACK_STOPPING == 1 )) && STACK_FAILED=1
-    stack_stop
     return "$STACK_FAILED"
 }
