@@ -17,6 +17,7 @@ import sys
 
 from geometry_msgs.msg import Twist, TwistStamped
 from rclpy.clock import Clock, ClockType
+from rclpy.duration import Duration
 from rclpy.node import Node
 from rcl_interfaces.msg import SetParametersResult
 
@@ -41,6 +42,7 @@ PARAMETERS = [
 CALIBRATION_PARAMETERS = ('robot', 'substrate', 'frequency', 'calibration_file')
 WARN_THROTTLE_S = 2.0
 DIAGNOSTICS_PERIOD_S = 1.0
+LAST_WORDS_WAIT_S = 0.5  # at exit, how long to wait for subscribers to acknowledge enable=false
 NOTE_SHOWN_S = 2.0  # diagnostics stay at WARN this long after a saturated or refused command
 
 
@@ -193,6 +195,7 @@ class ControllerNode(Node):
         """Last words: high voltage off."""
         self.drive, self.last_cmd_time = stop(), None
         self._publish_drive()
+        self.publisher.wait_for_all_acked(Duration(seconds=LAST_WORDS_WAIT_S))
 
 
 def main(args=None) -> int:

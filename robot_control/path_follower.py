@@ -16,6 +16,7 @@ from nav_msgs.msg import Odometry
 from nav_msgs.msg import Path as PathMsg
 from rcl_interfaces.msg import SetParametersResult
 from rclpy.clock import Clock, ClockType
+from rclpy.duration import Duration
 from rclpy.node import Node
 
 from footpad_robot.diagnostics import ERROR, OK, WARN, DiagnosticsPublisher
@@ -36,6 +37,7 @@ PARAMETERS = [
                   'for a nav_msgs/Path on `path`'),
 ]
 PURSUIT_PARAMETERS = ('lookahead', 'speed', 'goal_tolerance')
+LAST_WORDS_WAIT_S = 0.5  # at exit, how long to wait for subscribers to acknowledge the zero command
 
 
 class PathFollower(Node):
@@ -206,6 +208,7 @@ class PathFollower(Node):
         """Last words: a zero cmd_vel, so the robot stops now rather than at the controller's timeout."""
         if self.pursuit is not None and not self.pursuit.done:
             self.cmd_publisher.publish(Twist())
+            self.cmd_publisher.wait_for_all_acked(Duration(seconds=LAST_WORDS_WAIT_S))
 
 
 def main(args=None) -> int:

@@ -17,6 +17,7 @@ import tty
 
 from geometry_msgs.msg import Twist, TwistStamped
 from rclpy.clock import Clock, ClockType
+from rclpy.duration import Duration
 from rclpy.node import Node
 
 from footpad_robot.diagnostics import ERROR, OK, DiagnosticsPublisher
@@ -34,6 +35,7 @@ PARAMETERS = [
 ]
 KEY_POLL_S = 0.02
 CTRL_C, CTRL_D = '\x03', '\x04'
+LAST_WORDS_WAIT_S = 0.5  # at exit, how long to wait for subscribers to acknowledge the zero command
 
 
 class TeleopKey(Node):
@@ -118,6 +120,7 @@ class TeleopKey(Node):
         """Zero command out, terminal back as it was."""
         self.stop_reading.set()
         self._publish(0.0, 0.0)
+        self.publisher.wait_for_all_acked(Duration(seconds=LAST_WORDS_WAIT_S))
         if self.saved_terminal is not None:
             termios.tcsetattr(sys.stdin.fileno(), termios.TCSADRAIN, self.saved_terminal)
 

@@ -99,8 +99,8 @@ def test_keys_drive_cmd_vel_and_exit_publishes_zero_and_restores_the_terminal(te
                                timeout=5)
     term.process.send_signal(signal.SIGINT)
     assert term.process.wait(timeout=5) == 0
-    ros_node.spin_for(0.3)
-    assert (received[-1].linear.x, received[-1].angular.z) == (0.0, 0.0), 'zero command on exit'
+    assert ros_node.spin_until(lambda: (received[-1].linear.x, received[-1].angular.z) == (0.0, 0.0), timeout=3), \
+        'zero command on exit'
     settings = termios.tcgetattr(term.slave)
     assert settings[3] & termios.ICANON and settings[3] & termios.ECHO, 'terminal restored'
     if before is not None:
