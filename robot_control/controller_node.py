@@ -78,7 +78,8 @@ class ControllerNode(Node):
         self.counts = {'cmd_vel': 0, 'saturated': 0, 'refused': 0}
         self.publisher = self.create_publisher(DriveCommand, 'drive_command', 10)
         if self.parameters['stamped']:
-            self.create_subscription(TwistStamped, 'cmd_vel', lambda msg: self._on_twist(msg.twist), 10)
+            self.create_subscription(TwistStamped, 'cmd_vel',
+                                     lambda msg: self._on_twist(msg.twist, msg.header.stamp), 10)
         else:
             self.create_subscription(Twist, 'cmd_vel', self._on_twist, 10)
         self.timer = self.create_timer(1.0 / self.parameters['rate'], self._publish_drive)
@@ -128,7 +129,8 @@ class ControllerNode(Node):
 
     # commands
 
-    def _on_twist(self, twist):
+    def _on_twist(self, twist, stamp=None):
+        """Map one cmd_vel and publish the result at once (the timer repeats it while it is fresh)."""
         self.counts['cmd_vel'] += 1
         self.last_cmd_time = self.steady.now()
         unsupported = {'linear.y': twist.linear.y, 'linear.z': twist.linear.z,
@@ -145,6 +147,7 @@ class ControllerNode(Node):
         if self.timed_out:
             self.timed_out = False
             self.get_logger().info('cmd_vel received: driving')
+        self._publish_drive(stamp)
 
     def _warn_throttled(self, text):
         """Warn at most every WARN_THROTTLE_S per kind of problem, so one kind cannot hide another."""
@@ -155,7 +158,8 @@ class ControllerNode(Node):
             self.warned_at[kind] = now
             self.get_logger().warning(text)
 
-    def _publish_drive(self):
+    def _publish_drive(self, stamp=None):
+        """Publish the current drive; stamp: that of the TwistStamped it answers, else now."""
         fresh = (self.last_cmd_time is not None and
                  (self.steady.now() - self.last_cmd_time).nanoseconds * 1e-9 <= self.parameters['cmd_timeout'])
         if not fresh and not self.timed_out:
@@ -167,7 +171,7 @@ class ControllerNode(Node):
             frequency_hz=self.table.frequency_hz if self.table else self.parameters['frequency'],
             waveform=self.table.waveform if self.table else DriveCommand.WAVEFORM_SQUARE,
             enable=bool(fresh and self.drive.enable))
-        command.header.stamp = self.get_clock().now().to_msg()
+        command.header.stamp = stamp if stamp is not None else self.get_clock().now().to_msg()
         command.header.frame_id = 'base_link'
         self.publisher.publish(command)
 
