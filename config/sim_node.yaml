@@ -4,3 +4,10 @@
     robot: tethered          # config/robots/<name>.yaml or a path
     substrate: paper         # config/substrates/<name>.yaml or a path
     publish_rate: 100.0      # odom rate [Hz]
+    real_time_factor: 1.0    # simulated s per wall s; not 1: /clock is published for use_sim_time nodes
+    robots: []               # namespaces, e.g. [robot1, robot2, robot3]: <ns>/actuation in, <ns>/odom out; []: one robot, own topics
+    initial_x: 0.0           # [m] in odom, of the first robot
+    initial_y: 0.0           # [m]
+    initial_yaw: 0.0         # [rad], counterclockwise
+    fleet_spacing: 0.05      # robot k starts at initial_y + k * fleet_spacing [m] (the robot is 15 mm wide)
+    actuation_timeout: 0.5   # actuation older than this (on the sim and the wall clock): the robot rests [s]

@@ -12,17 +12,19 @@ STALE = DiagnosticStatus.STALE
 
 
 class DiagnosticsPublisher:
-    """Publishes one DiagnosticStatus per call for its node."""
+    """Publishes one DiagnosticStatus per call for its node (or, with topic and name, for one part of it, such
+    as one robot of a simulated fleet on `<ns>/diagnostics`)."""
 
-    def __init__(self, node, hardware_id: str = ''):
+    def __init__(self, node, hardware_id: str = '', topic: str = 'diagnostics', name: str = ''):
         self._node = node
         self._hardware_id = hardware_id
-        self._publisher = node.create_publisher(DiagnosticArray, 'diagnostics', 10)
+        self._name = name
+        self._publisher = node.create_publisher(DiagnosticArray, topic, 10)
 
     def publish(self, level, message: str, values=None) -> DiagnosticArray:
         """Publish level (OK/WARN/ERROR/STALE), message and values ({key: anything str() can show})."""
         status = DiagnosticStatus(
-            level=level, name=self._node.get_fully_qualified_name(), message=message,
+            level=level, name=self._name or self._node.get_fully_qualified_name(), message=message,
             hardware_id=self._hardware_id,
             values=[KeyValue(key=str(key), value=str(value)) for key, value in (values or {}).items()])
         array = DiagnosticArray(status=[status])

@@ -1,0 +1,318 @@
+"""sim_node: the pure real-time fleet (robot_sim.realtime) with plain pytest, then the node over real DDS.
+
+The node tests start the installed sim_node, publish `actuation` from an rclpy node in this process and read
+`odom`, `diagnostics`, `/clock` and the `reset` services, as the driver and the controller would.
+"""
+import math
+import time
+
+import numpy as np
+import pytest
+
+from robot_sim.dynamics import COMMAND_RANGE
+from robot_sim.gait import DEFAULT_DT
+from robot_sim.presets import load_params_row
+from robot_sim.realtime import MAX_TICK_WALL_S, RealTimeFleet, command_problem, fleet_poses
+
+WALK = dict(vpp=500.0, freq_hz=160.0, bias_v=0.0, waveform='square', enable=True)
+# With the drive switched off mid-hop the robot lands and bounces to rest: within 1.5 s after any walk in our
+# measurements with the tethered preset (it hops high, see docs/model.md), so rest is checked after that.
+SETTLE_S = 1.6
+SETTLED_TICK = 170  # 10 ms ticks: 1.4 s after the command went stale at 0.3 s
+MESSAGE_FIELDS = {'vpp': 'ac_amplitude_vpp', 'freq_hz': 'frequency_hz', 'bias_v': 'bias_v', 'waveform': 'waveform'}
+
+
+# --- robot_sim.realtime, no ROS ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize('field, value, reason', [
+    ('vpp', math.nan, 'not a finite number'), ('freq_hz', math.inf, 'not a finite number'),
+    ('bias_v', -math.inf, 'not a finite number'), ('vpp', -1.0, 'outside the model range'),
+    ('freq_hz', -160.0, 'outside the model range'), ('vpp', COMMAND_RANGE['vpp'][1] + 1, 'outside the model range'),
+    ('bias_v', COMMAND_RANGE['bias_v'][0] - 1, 'outside the model range'),
+    ('freq_hz', COMMAND_RANGE['freq_hz'][1] + 1, 'outside the model range'),
+    ('waveform', 'triangle', 'not one of square, sine'), ('waveform', '', 'not one of square, sine'),
+])
+def test_command_problem_names_the_bad_field(field, value, reason):
+    problem = command_problem(**{**WALK, field: value})
+    assert problem is not None and reason in problem and MESSAGE_FIELDS[field] in problem
+
+
+def test_command_problem_accepts_the_model_range_and_off():
+    assert command_problem(**WALK) is None
+    assert command_problem(0.0, 0.0, 0.0, 'square', False) is None  # the driver's OFF
+    low = {key: bounds[0] for key, bounds in COMMAND_RANGE.items()}
+    high = {key: bounds[1] for key, bounds in COMMAND_RANGE.items()}
+    for corner in (low, high):
+        assert command_problem(corner['vpp'], corner['freq_hz'], corner['bias_v'], 'sine', True) is None
+
+
+def test_fleet_poses_are_spaced_along_y():
+    np.testing.assert_allclose(fleet_poses(3, 0.1, -0.05, 0.5, 0.05),
+                               [[0.1, -0.05, 0.5], [0.1, 0.0, 0.5], [0.1, 0.05, 0.5]])
+
+
+def _fleet(count=1, poses=None, timeout=0.5, factor=1.0):
+    row = load_params_row('tethered', 'paper')
+    poses = fleet_poses(count, 0.0, 0.0, 0.0, 0.05) if poses is None else poses
+    return RealTimeFleet([row] * count, poses, DEFAULT_DT, timeout, factor)
+
+
+def test_pacing_follows_the_wall_clock_and_skips_what_it_cannot_catch_up():
+    sim = _fleet(factor=2.0)
+    assert sim.advance(0.01).steps == round(0.02 / DEFAULT_DT)
+    tick = sim.advance(0.01)  # no wall time passed: nothing to do, nothing new
+    assert tick.steps == 0
+    tick = sim.advance(5.0)  # a stall: one tick catches up at most MAX_TICK_WALL_S
+    assert tick.steps == round(MAX_TICK_WALL_S * 2.0 / DEFAULT_DT)
+    assert sim.skipped_steps > 0
+    assert sim.advance(5.01).steps == round(0.02 / DEFAULT_DT)  # then on pace again
+
+
+def test_resting_robots_do_not_drift():
+    sim = _fleet(count=2, poses=[[0.01, 0.02, 0.3], [0.0, 0.05, 0.0]])
+    sim.command(1, 0.0, 160.0, 0.0, 'square', False, wall_time=0.0)  # enable=false; robot 0 never commanded
+    for k in range(1, 51):
+        tick = sim.advance(0.01 * k)
+    np.testing.assert_allclose(tick.poses, [[0.01, 0.02, 0.3], [0.0, 0.05, 0.0]], atol=1e-9)
+    np.testing.assert_allclose(tick.twists, 0.0, atol=1e-7)
+    assert not tick.driving.any()
+
+
+def test_walking_twist_is_in_the_body_frame_and_stale_commands_rest():
+    sim = _fleet(poses=[[0.0, 0.0, math.pi / 2]], timeout=0.3)  # facing +y
+    sim.command(0, **WALK, wall_time=0.0)
+    for k in range(1, 31):
+        tick = sim.advance(0.01 * k)
+    assert tick.driving.all()
+    assert tick.poses[0, 1] > 0.005 and abs(tick.poses[0, 0]) < 0.3 * tick.poses[0, 1]
+    assert tick.twists[0, 0] > 0.01  # forward in base_link although the robot moves along odom's y
+    for k in range(31, 201):  # no command since t=0: stale after 0.3 s; the robot lands, settles and stays
+        tick = sim.advance(0.01 * k)
+        if k == SETTLED_TICK:
+            settled = tick.poses.copy()
+    assert not tick.driving.any()
+    np.testing.assert_allclose(tick.poses, settled, atol=1e-6)
+
+
+def test_a_refused_command_keeps_the_last_good_one():
+    sim = _fleet()
+    assert sim.command(0, **{**WALK, 'bias_v': -150.0}, wall_time=0.0) is None
+    before = sim.good_commands.copy()
+    assert 'bias_v' in sim.command(0, **{**WALK, 'bias_v': math.nan}, wall_time=0.01)
+    assert 'ac_amplitude_vpp' in sim.command(0, **{**WALK, 'vpp': -5.0}, wall_time=0.02)
+    np.testing.assert_array_equal(sim.good_commands, before)
+    assert sim.command_age(0.3)[0] == pytest.approx(0.0)  # simulated time has not moved: the smaller age
+
+
+def test_reset_puts_robots_back_and_keeps_the_others():
+    sim = _fleet(count=2)
+    sim.command(0, **WALK, wall_time=0.0)
+    sim.command(1, **WALK, wall_time=0.0)
+    for k in range(1, 21):
+        sim.advance(0.01 * k)
+    moved = sim.fleet.poses()
+    sim.reset([0])
+    poses = sim.fleet.poses()
+    np.testing.assert_allclose(poses[0], [0.0, 0.0, 0.0])
+    np.testing.assert_array_equal(poses[1], moved[1])
+
+
+# --- the node over real DDS -------------------------------------------------------------------------------
+
+def _yaw(message):
+    q = message.pose.pose.orientation
+    return 2.0 * math.atan2(q.z, q.w)
+
+
+class Robot:
+    """One simulated robot seen from outside: actuation published at the driver's 50 Hz, odom recorded."""
+
+    def __init__(self, ros_node, namespace=''):
+        from msg_defs.msg import DriveCommand
+        from nav_msgs.msg import Odometry
+
+        prefix = f'{namespace}/' if namespace else ''
+        self.node = ros_node
+        self.odom = []
+        self.command = None  # None: publish nothing
+        self.publisher = ros_node.create_publisher(DriveCommand, prefix + 'actuation', 10)
+        ros_node.create_subscription(Odometry, prefix + 'odom', self.odom.append, 50)
+        ros_node.create_timer(0.02, self._publish)
+        self._message_type = DriveCommand
+
+    def _publish(self):
+        if self.command is not None:
+            self.send(**self.command)
+
+    def send(self, vpp=500.0, freq_hz=160.0, bias_v=0.0, waveform='square', enable=True):
+        self.publisher.publish(self._message_type(ac_amplitude_vpp=vpp, frequency_hz=freq_hz, bias_v=bias_v,
+                                                  waveform=waveform, enable=enable))
+
+    def connected(self):
+        return self.publisher.get_subscription_count() > 0 and bool(self.odom)
+
+    def pose(self):
+        message = self.odom[-1]
+        return message.pose.pose.position.x, message.pose.pose.position.y, _yaw(message)
+
+    def drive_for(self, seconds, **command):
+        self.command = {**WALK, **command}
+        self.node.spin_for(seconds)
+
+
+def _start(start_node, *parameters):
+    args = ['--ros-args'] + [item for parameter in parameters for item in ('-p', parameter)]
+    node = start_node('sim_node', *args)
+    node.wait_for_output(r'sim_node started', timeout=30)
+    return node
+
+
+def _wait_connected(ros_node, *robots):
+    assert ros_node.spin_until(lambda: all(robot.connected() for robot in robots), timeout=15), 'no discovery'
+
+
+def _call(ros_node, name):
+    from std_srvs.srv import Trigger
+
+    client = ros_node.create_client(Trigger, name)
+    assert ros_node.spin_until(client.service_is_ready, timeout=10), f'no service {name}'
+    future = client.call_async(Trigger.Request())
+    assert ros_node.spin_until(future.done, timeout=5)
+    return future.result()
+
+
+def test_odom_walks_forward_and_turns_the_right_way(start_node, ros_node):
+    sim = _start(start_node)
+    robot = Robot(ros_node)
+    _wait_connected(ros_node, robot)
+    assert ros_node.count_publishers('/clock') == 0  # real_time_factor 1: no /clock
+    ros_node.spin_for(0.3)  # no actuation: at rest at the origin
+    message = robot.odom[-1]
+    assert (message.header.frame_id, message.child_frame_id) == ('odom', 'base_link')
+    assert min(message.pose.covariance[i * 7] for i in range(6)) > 0
+    assert min(message.twist.covariance[i * 7] for i in range(6)) > 0
+    assert max(abs(value) for value in robot.pose()) < 1e-9
+
+    robot.drive_for(1.0, bias_v=0.0)
+    x, y, yaw = robot.pose()
+    assert x > 0.02 and abs(y) < 0.2 * x and abs(yaw) < 0.2, robot.pose()
+    assert np.mean([m.twist.twist.linear.x for m in robot.odom[-20:]]) > 0.01
+
+    turns = {}
+    for bias in (-150.0, 150.0):
+        robot.command = None
+        assert _call(ros_node, 'reset').success
+        count = len(robot.odom)
+        robot.drive_for(1.0, bias_v=bias)
+        yaws = np.unwrap([_yaw(m) for m in robot.odom[count:]])
+        turns[bias] = (yaws[-1] - yaws[0], np.mean([m.twist.twist.angular.z for m in robot.odom[-20:]]))
+    assert turns[-150.0][0] > 0.3 and turns[-150.0][1] > 0, turns  # negative bias: counterclockwise
+    assert turns[150.0][0] < -0.3 and turns[150.0][1] < 0, turns
+    assert sim.stop() == 0
+
+
+def test_rests_without_drift_when_disabled_or_stale(start_node, ros_node):
+    _start(start_node, 'actuation_timeout:=0.3')
+    robot = Robot(ros_node)
+    _wait_connected(ros_node, robot)
+    robot.drive_for(0.3)
+    robot.drive_for(SETTLE_S, enable=False)
+    still = robot.pose()
+    robot.drive_for(0.5, enable=False)
+    assert still[0] > 0.005
+    np.testing.assert_allclose(robot.pose(), still, atol=1e-6)
+
+    robot.drive_for(0.3)
+    assert robot.pose()[0] > still[0] + 0.005
+    robot.command = None  # the driver went silent: stale after 0.3 s
+    ros_node.spin_for(0.3 + SETTLE_S)
+    still = robot.pose()
+    ros_node.spin_for(0.5)
+    np.testing.assert_allclose(robot.pose(), still, atol=1e-6)
+
+
+def test_bad_actuation_is_refused_and_the_last_good_command_stays(start_node, ros_node):
+    from diagnostic_msgs.msg import DiagnosticArray, DiagnosticStatus
+
+    sim = _start(start_node, 'actuation_timeout:=3.0')
+    robot = Robot(ros_node)
+    statuses = []
+    ros_node.create_subscription(DiagnosticArray, 'diagnostics', lambda m: statuses.extend(m.status), 20)
+    _wait_connected(ros_node, robot)
+    robot.drive_for(0.5, bias_v=-150.0)
+    robot.command = None  # only bad commands from now on; a good one taken by mistake would show in odom
+    yaw_before = robot.pose()[2]
+    bad = [dict(vpp=math.nan), dict(freq_hz=math.inf), dict(bias_v=-math.inf), dict(vpp=-10.0),
+           dict(freq_hz=-160.0), dict(vpp=900.0), dict(bias_v=500.0), dict(waveform='triangle')]
+    for _ in range(5):  # 1 s of garbage at 40 messages a second
+        for fields in bad:
+            robot.send(**{**WALK, 'bias_v': 150.0, **fields})
+            ros_node.spin_for(0.025)
+    # Still turning counterclockwise with the last good command (bias -150 V), not stopped, not clockwise.
+    assert robot.pose()[2] > yaw_before + 0.3, (yaw_before, robot.pose())
+
+    def refused_all():
+        return [s for s in statuses if s.level == DiagnosticStatus.ERROR and 'refused' in s.message
+                and {kv.key: kv.value for kv in s.values}.get('refused_count') == str(5 * len(bad))]
+    assert ros_node.spin_until(refused_all, timeout=3), [(s.level, s.message) for s in statuses]
+    values = {kv.key: kv.value for kv in refused_all()[-1].values}
+    assert (values['vpp'], values['bias_v'], values['enable']) == ('500', '-150', 'True')
+    output = sim.output()
+    assert 'actuation refused' in output and 'not a finite number' in output
+    assert output.count('actuation refused') <= 3  # throttled: about one line a second
+    assert all(math.isfinite(value) for m in robot.odom for value in
+               (m.pose.pose.position.x, m.pose.pose.position.y, m.twist.twist.linear.x))
+
+
+def test_reset_service_returns_to_the_initial_pose(start_node, ros_node):
+    initial = (0.1, -0.05, 0.5)
+    _start(start_node, 'initial_x:=0.1', 'initial_y:=-0.05', 'initial_yaw:=0.5')
+    robot = Robot(ros_node)
+    _wait_connected(ros_node, robot)
+    np.testing.assert_allclose(robot.pose(), initial, atol=1e-9)
+    robot.drive_for(0.5)
+    x, y, _ = robot.pose()
+    assert math.hypot(x - initial[0], y - initial[1]) > 0.01
+    assert (y - initial[1]) > 0  # facing 0.5 rad left of x: walking forward gains y
+    robot.drive_for(0.1, enable=False)
+    response = _call(ros_node, 'reset')
+    assert response.success and 'x=0.1000' in response.message
+    count = len(robot.odom)
+    ros_node.spin_until(lambda: len(robot.odom) > count + 3, timeout=2)
+    np.testing.assert_allclose(robot.pose(), initial, atol=1e-9)
+
+
+def test_fleet_of_three_each_robot_answers_only_its_own_actuation(start_node, ros_node):
+    _start(start_node, 'robots:=[robot1,robot2,robot3]')
+    robots = [Robot(ros_node, f'robot{k}') for k in (1, 2, 3)]
+    _wait_connected(ros_node, *robots)
+    robots[1].drive_for(0.8)
+    x, y, _ = robots[1].pose()
+    assert x > 0.01 and abs(y - 0.05) < 0.5 * x, robots[1].pose()
+    np.testing.assert_allclose(robots[0].pose(), (0.0, 0.0, 0.0), atol=1e-9)
+    np.testing.assert_allclose(robots[2].pose(), (0.0, 0.1, 0.0), atol=1e-9)
+
+    robots[0].drive_for(0.3)  # robot2 still walks, robot1 now too; then robot1 off and reset alone
+    robots[0].command = dict(WALK, enable=False)
+    assert _call(ros_node, 'robot1/reset').success
+    count = len(robots[0].odom)
+    x2 = robots[1].pose()[0]
+    ros_node.spin_until(lambda: len(robots[0].odom) > count + 20, timeout=2)
+    np.testing.assert_allclose(robots[0].pose(), (0.0, 0.0, 0.0), atol=1e-9)
+    assert robots[1].pose()[0] > x2 > 0.02  # robot2 not reset, still walking
+
+
+def test_real_time_factor_publishes_clock(start_node, ros_node):
+    from rosgraph_msgs.msg import Clock
+
+    _start(start_node, 'real_time_factor:=2.0')
+    robot = Robot(ros_node)
+    clocks = []
+    ros_node.create_subscription(Clock, '/clock', lambda m: clocks.append((time.monotonic(), m.clock)), 50)
+    _wait_connected(ros_node, robot)
+    assert ros_node.spin_until(lambda: len(clocks) > 5, timeout=5)
+    ros_node.spin_for(1.0)
+    (wall0, clock0), (wall1, clock1) = clocks[5], clocks[-1]
+    simulated = (clock1.sec - clock0.sec) + 1e-9 * (clock1.nanosec - clock0.nanosec)
+    assert simulated / (wall1 - wall0) == pytest.approx(2.0, rel=0.15)
+    assert robot.odom[-1].header.stamp in [c for _, c in clocks]
