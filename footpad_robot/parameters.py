@@ -78,6 +78,7 @@ def declare_parameters(node, specs: Iterable[ParameterSpec], defaults_node: Opti
     undeclared = sorted(set(defaults) - names)
     if undeclared:
         raise ValueError(f'config/{defaults_node or node.get_name()}.yaml names undeclared parameters: {undeclared}')
+    _widen_integer_overrides(node, specs)
     values = {}
     for spec in specs:
         if spec.name not in defaults:
@@ -98,6 +99,19 @@ def declare_parameters(node, specs: Iterable[ParameterSpec], defaults_node: Opti
             raise ValueError(problem)
         values[spec.name] = value
     return values
+
+
+def _widen_integer_overrides(node, specs):
+    """Let `-p dwell_s:=5` set a double parameter: ROS types that value INTEGER and would refuse it."""
+    overrides = node._parameter_overrides  # rclpy keeps --ros-args/--params-file values here until declared
+    for spec in specs:
+        override = overrides.get(spec.name)
+        if override is None:
+            continue
+        if spec.type == 'double' and override.type_ == Parameter.Type.INTEGER:
+            overrides[spec.name] = Parameter(spec.name, Parameter.Type.DOUBLE, float(override.value))
+        elif spec.type == 'double[]' and override.type_ == Parameter.Type.INTEGER_ARRAY:
+            overrides[spec.name] = Parameter(spec.name, Parameter.Type.DOUBLE_ARRAY, [float(v) for v in override.value])
 
 
 def refuse_unless_valid(specs: Iterable[ParameterSpec]):

@@ -85,3 +85,9 @@ def test_node_starts_with_its_parameter_file_and_exits_0_on_signal(start_node, n
     exit_code = node.stop(sig, timeout=5.0)
     assert exit_code == 0, node.output()
     assert time.monotonic() - sent < 5.0
+
+
+def test_a_whole_number_given_for_a_double_parameter_is_taken(start_node):
+    node = start_node('gas_survey', '--ros-args', '-p', 'dwell_s:=5', '-p', 'exit_when_done:=false')
+    node.wait_for_output(r'started', timeout=30.0)
+    assert node.stop() == 0, node.output()
