@@ -157,7 +157,9 @@ class GasSurvey(Node):
         length = float(np.hypot(*(target - start)))
         steps = max(1, int(math.ceil(length / self.p['waypoint_spacing_m'])))
         yaw = math.atan2(target[1] - start[1], target[0] - start[0])
-        path = Path(header=self.make_header())
+        path = Path()
+        path.header.frame_id = self.frame_id
+        path.header.stamp = self.get_clock().now().to_msg()
         for fraction in np.linspace(0.0, 1.0, steps + 1):
             pose = PoseStamped()
             pose.header = path.header
@@ -221,16 +223,6 @@ class GasSurvey(Node):
             return candidates[0]
         return min(candidates, key=lambda xy: math.hypot(xy[0] - estimate.position_m[0], xy[1] - estimate.position_m[1]))
 
-    def on_shutdown(self):
-        if self.state in ('moving', 'dwelling') and rclpy.ok():
-            self.path_pub.publish(Path(header=self.make_header()))  # an empty path: stop following
-            self.get_logger().info('survey interrupted: sent an empty path to stop the follower')
-
-    def make_header(self):
-        header = Path().header
-        header.frame_id = self.frame_id
-        header.stamp = self.get_clock().now().to_msg()
-        return header
 
 
 def main(args=None) -> int:

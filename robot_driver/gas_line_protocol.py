@@ -2,7 +2,7 @@
 
 One sample per line (docs/gas_sensor.md):
 
-    $MICS,<seq>,<millivolts>*<checksum>\\r\\n      e.g.  $MICS,42,1234.5*5B
+    $MICS,<seq>,<millivolts>*<checksum>\\r\\n      e.g.  $MICS,42,1234.5*0D
 
 seq counts 0..65535 and wraps (a jump means lines were lost); millivolts is the divider output Vout as a
 decimal number; checksum is two hex digits, the XOR of every byte between '$' and '*' (as in NMEA 0183).

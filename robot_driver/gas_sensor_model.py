@@ -185,9 +185,10 @@ class Readout:
         warm = powered_s >= self.warmup_s
         if not math.isfinite(voltage_v):
             return Reading(voltage_v, math.nan, math.nan, warm, Status.BAD_INPUT, 'voltage is not a number')
-        if voltage_v <= cfg.rail_margin_v or voltage_v >= cfg.supply_v - cfg.rail_margin_v:
+        top = min(cfg.supply_v, cfg.adc_full_scale_v)  # the supply, or where the ADC saturates below it
+        if voltage_v <= cfg.rail_margin_v or voltage_v >= top - cfg.rail_margin_v:
             return Reading(voltage_v, math.nan, math.nan, warm, Status.SENSOR_FAULT,
-                           f'{voltage_v:.3f} V is at a rail (0 or {cfg.supply_v:g} V): sensor open or shorted')
+                           f'{voltage_v:.3f} V is at a rail (0 or {top:g} V): sensor open or shorted, or ADC saturated')
         rs = float(rs_from_vout(voltage_v, cfg.supply_v, cfg.load_resistor_ohm))
         rs_r0 = rs / self.r0_ohm if self.r0_ohm else math.nan
         if not warm:

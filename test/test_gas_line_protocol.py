@@ -5,6 +5,10 @@ from robot_driver.gas_line_protocol import (
     LineError, LineFramer, Sample, SequenceTracker, checksum, format_line, parse_line)
 
 
+def test_the_documented_example_line_parses():
+    assert parse_line(b'$MICS,42,1234.5*0D\r') == Sample(42, 1.2345)
+
+
 def test_a_formatted_line_parses_back():
     line = format_line(42, 1.2345)
     assert line.endswith(b'\r\n')
