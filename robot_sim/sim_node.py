@@ -21,7 +21,9 @@ dynamics.COMMAND_RANGE, unknown waveform) is logged (at most once a second per r
 diagnostics; the last good command stays, and ages.
 
 Time: stamps and /clock are the wall time at start plus the simulated time, so at real_time_factor 1 they
-agree with other nodes' clocks. The node paces itself on the steady clock, whatever use_sim_time says.
+agree with other nodes' clocks; they advance in whole publish periods, so consecutive odom stamps differ by
+exactly 1 / publish_rate (times real_time_factor). The node paces itself on the steady clock, whatever
+use_sim_time says.
 """
 import math
 import re
@@ -131,7 +133,8 @@ class SimNode(Node):
         self.origin_ns = self.get_clock().now().nanoseconds
         self.start_wall = time.monotonic()
         self.wall_at_diagnostics, self.sim_at_diagnostics, self.skipped_at_diagnostics = 0.0, 0.0, 0
-        self.create_timer(1.0 / p['publish_rate'], self._tick, clock=steady)
+        self.period = 1.0 / p['publish_rate']
+        self.create_timer(self.period, self._tick, clock=steady)
         self.create_timer(DIAGNOSTICS_PERIOD_S, self._publish_all_diagnostics, clock=steady)
         robots = ', '.join(ns or '(own topics)' for ns in self.namespaces)
         self.get_logger().info(
@@ -185,7 +188,9 @@ class SimNode(Node):
         return Time(sec=nanoseconds // 1_000_000_000, nanosec=nanoseconds % 1_000_000_000)
 
     def _tick(self):
-        tick = self.sim.advance(self._wall())
+        # Simulated time moves in whole publish periods, to the tick this callback was scheduled for: stamps sit
+        # on an exact grid whatever the callback's own lateness, and a late tick still catches up.
+        tick = self.sim.advance(round(self._wall() / self.period) * self.period)
         if tick.steps == 0:
             return
         self.last_tick = tick
