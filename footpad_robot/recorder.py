@@ -11,7 +11,7 @@ from pathlib import Path
 
 from mcap.writer import CompressionType, Writer
 from rclpy.node import Node
-from rclpy.qos import QoSProfile, ReliabilityPolicy
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from footpad_robot.msg_definitions import schema_text
 from footpad_robot.node_runner import run_node
@@ -71,11 +71,17 @@ class Recorder(Node):
             self.get_logger().info(f'recording {topic} ({type_name})')
 
     def _qos_for(self, topic):
-        """Reliable when every publisher is: a reliable subscriber would not match best-effort publishers."""
+        """The strictest QoS every publisher offers: reliable and latched only where all publishers are.
+
+        A reliable subscriber matches no best-effort publisher, a transient-local one no volatile publisher;
+        where all publishers are transient-local, the recorder also gets what was latched before it came.
+        """
         publishers = self.get_publishers_info_by_topic(topic)
         reliable = publishers and all(p.qos_profile.reliability == ReliabilityPolicy.RELIABLE for p in publishers)
-        return QoSProfile(depth=100, reliability=ReliabilityPolicy.RELIABLE if reliable else
-                          ReliabilityPolicy.BEST_EFFORT)
+        latched = publishers and all(p.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for p in publishers)
+        return QoSProfile(depth=100,
+                          reliability=ReliabilityPolicy.RELIABLE if reliable else ReliabilityPolicy.BEST_EFFORT,
+                          durability=DurabilityPolicy.TRANSIENT_LOCAL if latched else DurabilityPolicy.VOLATILE)
 
     def _writer_for(self, channel):
         def write(data: bytes):

@@ -39,13 +39,17 @@ def path_segments(run):
     """One entry per path sent: its reference points and the times it was active, with cross-track errors."""
     segments = []
     progress = run['follow_progress']
-    sends = run['path']
-    for k, (sent, message) in enumerate(sends):
+    sends = []
+    for sent, message in run['path']:  # a client may send the same path again until it is taken up
+        points = np.array([[p.pose.position.x, p.pose.position.y] for p in message.poses])
+        if not sends or sends[-1][1].shape != points.shape or not np.allclose(sends[-1][1], points):
+            sends.append((sent, points))
+    for k, (sent, reference) in enumerate(sends):
         until = sends[k + 1][0] if k + 1 < len(sends) else math.inf
         errors = [m.cross_track_error_m for t, m in progress if sent <= t < until and m.active]
         done = [t for t, m in progress if sent <= t < until and m.done]
         segments.append({
-            'reference': np.array([[p.pose.position.x, p.pose.position.y] for p in message.poses]),
+            'reference': reference,
             'sent': sent,
             'done': done[0] if done else None,
             'rms_cross_track_m': float(np.sqrt(np.mean(np.square(errors)))) if errors else None,

@@ -17,6 +17,7 @@ import numpy as np
 from nav_msgs.msg import Odometry
 from nav_msgs.msg import Path
 from rclpy.node import Node
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 from rclpy.utilities import remove_ros_args
 
 from footpad_robot.node_runner import run_node
@@ -32,7 +33,9 @@ class FollowPath(Node):
         super().__init__('follow_path')
         self.spec = spec
         self.timeout_s = timeout_s
-        self.path_publisher = self.create_publisher(Path, 'path', 1)
+        # Latched, so a recorder that subscribes late still records the reference.
+        latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
+        self.path_publisher = self.create_publisher(Path, 'path', latched)
         self.create_subscription(Odometry, 'odom', self._on_odom, 10)
         self.create_subscription(FollowProgress, 'follow_progress', self._on_progress, 10)
         self.reference = None
