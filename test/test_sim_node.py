@@ -293,7 +293,7 @@ def test_fleet_of_three_each_robot_answers_only_its_own_actuation(start_node, ro
     np.testing.assert_allclose(robots[2].pose(), (0.0, 0.1, 0.0), atol=1e-9)
 
     robots[0].drive_for(0.3)  # robot2 still walks, robot1 now too; then robot1 off and reset alone
-    robots[0].command = dict(WALK, enable=False)
+    robots[0].drive_for(0.1, enable=False)
     assert _call(ros_node, 'robot1/reset').success
     count = len(robots[0].odom)
     x2 = robots[1].pose()[0]
@@ -315,4 +315,6 @@ def test_real_time_factor_publishes_clock(start_node, ros_node):
     (wall0, clock0), (wall1, clock1) = clocks[5], clocks[-1]
     simulated = (clock1.sec - clock0.sec) + 1e-9 * (clock1.nanosec - clock0.nanosec)
     assert simulated / (wall1 - wall0) == pytest.approx(2.0, rel=0.15)
-    assert robot.odom[-1].header.stamp in [c for _, c in clocks]
+    published = {(c.sec, c.nanosec) for _, c in clocks}
+    stamp = robot.odom[len(robot.odom) // 2].header.stamp  # odom is stamped with the simulated clock
+    assert (stamp.sec, stamp.nanosec) in published
