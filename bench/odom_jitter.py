@@ -56,6 +56,8 @@ def main():
     arrival_intervals = np.diff(arrivals) * 1e3
     stamp_intervals = np.diff(stamps) * 1e3
     rate = (len(arrivals) - 1) / (arrivals[-1] - arrivals[0])
+    # The machine's load during the run: jitter on a shared 2-core machine depends on it more than on the node.
+    print(f'load_average_1min={os.getloadavg()[0]:.2f} cores={os.cpu_count()}')
     print(f'messages={len(arrivals)} mean_interval_ms={arrival_intervals.mean():.3f} '
           f'p99_interval_ms={np.percentile(arrival_intervals, 99):.3f} max_interval_ms={arrival_intervals.max():.3f}')
     print(f'odom_rate_hz={rate:.2f} jitter_ms={arrival_intervals.std():.3f} '

@@ -202,7 +202,8 @@ class SimNode(Node):
             message.header.stamp = stamp
             position, orientation = message.pose.pose.position, message.pose.pose.orientation
             position.x, position.y = x, y
-            orientation.z, orientation.w = math.sin(0.5 * yaw), math.cos(0.5 * yaw)
+            half_yaw = 0.5 * math.remainder(yaw, math.tau)  # the integrator's yaw is unwrapped; w >= 0
+            orientation.z, orientation.w = math.sin(half_yaw), math.cos(half_yaw)
             linear, angular = message.twist.twist.linear, message.twist.twist.angular
             linear.x, linear.y, angular.z = (float(value) for value in tick.twists[robot])
             publisher.publish(message)

@@ -155,6 +155,11 @@ class Robot:
         message = self.odom[-1]
         return message.pose.pose.position.x, message.pose.pose.position.y, _yaw(message)
 
+    def turned_since(self, index):
+        """Yaw change [rad] from odom message index to the latest, unwrapped."""
+        yaws = np.unwrap([_yaw(message) for message in self.odom[index:]])
+        return yaws[-1] - yaws[0]
+
     def drive_for(self, seconds, **command):
         self.command = {**WALK, **command}
         self.node.spin_for(seconds)
@@ -204,8 +209,7 @@ def test_odom_walks_forward_and_turns_the_right_way(start_node, ros_node):
         assert _call(ros_node, 'reset').success
         count = len(robot.odom)
         robot.drive_for(1.0, bias_v=bias)
-        yaws = np.unwrap([_yaw(m) for m in robot.odom[count:]])
-        turns[bias] = (yaws[-1] - yaws[0], np.mean([m.twist.twist.angular.z for m in robot.odom[-20:]]))
+        turns[bias] = (robot.turned_since(count), np.mean([m.twist.twist.angular.z for m in robot.odom[-20:]]))
     assert turns[-150.0][0] > 0.3 and turns[-150.0][1] > 0, turns  # negative bias: counterclockwise
     assert turns[150.0][0] < -0.3 and turns[150.0][1] < 0, turns
     assert sim.stop() == 0
@@ -241,7 +245,7 @@ def test_bad_actuation_is_refused_and_the_last_good_command_stays(start_node, ro
     _wait_connected(ros_node, robot)
     robot.drive_for(0.5, bias_v=-150.0)
     robot.command = None  # only bad commands from now on; a good one taken by mistake would show in odom
-    yaw_before = robot.pose()[2]
+    start = len(robot.odom) - 1
     bad = [dict(vpp=math.nan), dict(freq_hz=math.inf), dict(bias_v=-math.inf), dict(vpp=-10.0),
            dict(freq_hz=-160.0), dict(vpp=900.0), dict(bias_v=500.0), dict(waveform='triangle')]
     for _ in range(5):  # 1 s of garbage at 40 messages a second
@@ -249,7 +253,7 @@ def test_bad_actuation_is_refused_and_the_last_good_command_stays(start_node, ro
             robot.send(**{**WALK, 'bias_v': 150.0, **fields})
             ros_node.spin_for(0.025)
     # Still turning counterclockwise with the last good command (bias -150 V), not stopped, not clockwise.
-    assert robot.pose()[2] > yaw_before + 0.3, (yaw_before, robot.pose())
+    assert robot.turned_since(start) > 0.3, robot.turned_since(start)
 
     def refused_all():
         return [s for s in statuses if s.level == DiagnosticStatus.ERROR and 'refused' in s.message
@@ -300,6 +304,12 @@ def test_fleet_of_three_each_robot_answers_only_its_own_actuation(start_node, ro
     ros_node.spin_until(lambda: len(robots[0].odom) > count + 20, timeout=2)
     np.testing.assert_allclose(robots[0].pose(), (0.0, 0.0, 0.0), atol=1e-9)
     assert robots[1].pose()[0] > x2 > 0.02  # robot2 not reset, still walking
+    robots[1].drive_for(0.1, enable=False)
+    assert _call(ros_node, 'reset').success  # the node's own reset: every robot
+    count = len(robots[1].odom)
+    ros_node.spin_until(lambda: len(robots[1].odom) > count + 3, timeout=2)
+    for robot, initial in zip(robots, fleet_poses(3, 0.0, 0.0, 0.0, 0.05)):
+        np.testing.assert_allclose(robot.pose(), initial, atol=1e-9)
 
 
 def test_real_time_factor_publishes_clock(start_node, ros_node):
