@@ -15,10 +15,11 @@ from robot_sim.presets import load_params_row
 from robot_sim.realtime import MAX_TICK_WALL_S, RealTimeFleet, command_problem, fleet_poses
 
 WALK = dict(vpp=500.0, freq_hz=160.0, bias_v=0.0, waveform='square', enable=True)
-# With the drive switched off mid-hop the robot lands and bounces to rest: within 1.5 s after any walk in our
-# measurements with the tethered preset (it hops high, see docs/model.md), so rest is checked after that.
-SETTLE_S = 1.6
-SETTLED_TICK = 170  # 10 ms ticks: 1.4 s after the command went stale at 0.3 s
+# With the drive switched off mid-hop the robot lands and bounces to rest (0.8-1.5 s after a walk with the
+# tethered preset of today, which hops high: docs/model.md). "Rests without drift" is checked as: it comes to
+# rest within SETTLE_TIMEOUT_S, and then does not move by more than STILL_M.
+SETTLE_TIMEOUT_S = 5.0
+STILL_M = 1e-6
 MESSAGE_FIELDS = {'vpp': 'ac_amplitude_vpp', 'freq_hz': 'frequency_hz', 'bias_v': 'bias_v', 'waveform': 'waveform'}
 
 
@@ -86,12 +87,18 @@ def test_walking_twist_is_in_the_body_frame_and_stale_commands_rest():
     assert tick.driving.all()
     assert tick.poses[0, 1] > 0.005 and abs(tick.poses[0, 0]) < 0.3 * tick.poses[0, 1]
     assert tick.twists[0, 0] > 0.01  # forward in base_link although the robot moves along odom's y
-    for k in range(31, 201):  # no command since t=0: stale after 0.3 s; the robot lands, settles and stays
+    history = []
+    for k in range(31, 31 + round(SETTLE_TIMEOUT_S / 0.01)):  # no command since t=0: stale after 0.3 s
         tick = sim.advance(0.01 * k)
-        if k == SETTLED_TICK:
-            settled = tick.poses.copy()
-    assert not tick.driving.any()
-    np.testing.assert_allclose(tick.poses, settled, atol=1e-6)
+        assert not tick.driving.any()
+        history.append(tick.poses[0].copy())
+        if len(history) > 30 and np.ptp(history[-30:], axis=0).max() < STILL_M:
+            break
+    else:
+        pytest.fail(f'still moving {SETTLE_TIMEOUT_S} s after the command went stale')
+    for k in range(k + 1, k + 51):  # and then it stays
+        tick = sim.advance(0.01 * k)
+    np.testing.assert_allclose(tick.poses[0], history[-1], atol=STILL_M)
 
 
 def test_a_refused_command_keeps_the_last_good_one():
@@ -165,6 +172,15 @@ class Robot:
         self.node.spin_for(seconds)
 
 
+def _settle(ros_node, robot):
+    """Spin until robot's odom has not moved by STILL_M for 0.3 s; return that pose."""
+    def still():
+        poses = [(m.pose.pose.position.x, m.pose.pose.position.y, _yaw(m)) for m in robot.odom[-30:]]
+        return len(poses) == 30 and np.ptp(poses, axis=0).max() < STILL_M
+    assert ros_node.spin_until(still, timeout=SETTLE_TIMEOUT_S), f'not at rest: {robot.pose()}'
+    return robot.pose()
+
+
 def _start(start_node, *parameters):
     args = ['--ros-args'] + [item for parameter in parameters for item in ('-p', parameter)]
     node = start_node('sim_node', *args)
@@ -220,19 +236,19 @@ def test_rests_without_drift_when_disabled_or_stale(start_node, ros_node):
     robot = Robot(ros_node)
     _wait_connected(ros_node, robot)
     robot.drive_for(0.3)
-    robot.drive_for(SETTLE_S, enable=False)
-    still = robot.pose()
+    robot.command = dict(WALK, enable=False)
+    still = _settle(ros_node, robot)
     robot.drive_for(0.5, enable=False)
     assert still[0] > 0.005
-    np.testing.assert_allclose(robot.pose(), still, atol=1e-6)
+    np.testing.assert_allclose(robot.pose(), still, atol=STILL_M)
 
     robot.drive_for(0.3)
     assert robot.pose()[0] > still[0] + 0.005
     robot.command = None  # the driver went silent: stale after 0.3 s
-    ros_node.spin_for(0.3 + SETTLE_S)
-    still = robot.pose()
+    ros_node.spin_for(0.3)
+    still = _settle(ros_node, robot)
     ros_node.spin_for(0.5)
-    np.testing.assert_allclose(robot.pose(), still, atol=1e-6)
+    np.testing.assert_allclose(robot.pose(), still, atol=STILL_M)
 
 
 def test_bad_actuation_is_refused_and_the_last_good_command_stays(start_node, ros_node):
