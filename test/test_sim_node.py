@@ -301,6 +301,27 @@ def test_reset_service_returns_to_the_initial_pose(start_node, ros_node):
     ros_node.spin_until(lambda: len(robot.odom) > count + 3, timeout=2)
     np.testing.assert_allclose(robot.pose(), initial, atol=1e-9)
 
+    # A new initial pose is taken at the next reset; the structural parameters are read-only.
+    from rclpy.parameter import Parameter
+    from rclpy.parameter_client import AsyncParameterClient
+
+    parameters = AsyncParameterClient(ros_node, 'sim_node')
+    assert ros_node.spin_until(parameters.services_are_ready, timeout=10)
+    future = parameters.set_parameters([Parameter('initial_x', value=-0.2), Parameter('robots', value=['a', 'b'])])
+    assert ros_node.spin_until(future.done, timeout=5)
+    assert [result.successful for result in future.result().results] == [True, False]
+    np.testing.assert_allclose(robot.pose(), initial, atol=1e-9)
+    assert 'x=-0.2000' in _call(ros_node, 'reset').message
+    count = len(robot.odom)
+    ros_node.spin_until(lambda: len(robot.odom) > count + 3, timeout=2)
+    np.testing.assert_allclose(robot.pose(), (-0.2, initial[1], initial[2]), atol=1e-9)
+
+
+def test_invalid_robot_namespaces_refuse_to_start(start_node):
+    node = start_node('sim_node', '--ros-args', '-p', 'robots:=[robot1,robot1]')
+    assert node.process.wait(timeout=30) != 0
+    assert 'namespaces must be distinct' in node.output()
+
 
 def test_fleet_of_three_each_robot_answers_only_its_own_actuation(start_node, ros_node):
     _start(start_node, 'robots:=[robot1,robot2,robot3]')
