@@ -55,6 +55,9 @@ PARAM_SIZE = 20
 # flat or a folded body, and a bound keeps sqrt(Arc_l^2 - h^2) away from 0 whatever the command.
 ARCH_MIN_FRACTION = 0.05
 ARCH_MAX_FRACTION = 0.95
+# Columns of Fleet.extremes: the highest foot clearance above the ground in flight (the hop height) and the
+# lowest and highest arch height, since the last reset_extremes. The fit bounds the hop with them.
+EXTREME_CLEARANCE, EXTREME_ARCH_MIN, EXTREME_ARCH_MAX = range(3)
 # Below this slip speed [m/s] tanh(k_t s)/s is replaced by its limit k_t (0/0 otherwise).
 SLIP_EPSILON = 1e-12
 
@@ -186,8 +189,9 @@ def _friction_coefficient(normal, vx, vy, p):
 
 
 @numba.njit(cache=True, fastmath=True)
-def _advance_robot(s, contact, phase, cmd, p, dt, n_steps, sample_steps, samples):
-    """Advance one robot by n_steps of dt; write the mean (x, y, yaw) of each window of sample_steps."""
+def _advance_robot(s, contact, phase, cmd, p, dt, n_steps, sample_steps, samples, extremes):
+    """Advance one robot by n_steps of dt; write the mean (x, y, yaw) of each window of sample_steps; raise
+    extremes (EXTREME_*) to the highest foot clearance and the widest arch range reached."""
     mass, inertia, kb, db, pe = p[P_MASS], p[P_INERTIA], p[P_KB], p[P_DB], p[P_PE]
     h0, arch_l, leg = p[P_ARCH_REST], p[P_ARCH_HALF_LENGTH], p[P_LEG_HEIGHT]
     arch_lo, arch_hi = ARCH_MIN_FRACTION * arch_l, ARCH_MAX_FRACTION * arch_l
@@ -201,6 +205,8 @@ def _advance_robot(s, contact, phase, cmd, p, dt, n_steps, sample_steps, samples
     vx, vy, wz, vz, arch = s[STATE_VX], s[STATE_VY], s[STATE_YAW_RATE], s[STATE_VZ], s[STATE_ARCH]
     on_ground = contact[0] > 0
     ph = phase[0]
+    clearance_max = extremes[EXTREME_CLEARANCE]
+    arch_min, arch_max = extremes[EXTREME_ARCH_MIN], extremes[EXTREME_ARCH_MAX]
     sum_x = sum_y = sum_yaw = 0.0
     sample = 0
     f_s = adhesion_left = adhesion_right = 0.0
@@ -286,6 +292,10 @@ def _advance_robot(s, contact, phase, cmd, p, dt, n_steps, sample_steps, samples
             if z - leg - arch <= 0.0:
                 on_ground = True
                 z = leg + arch
+        if not on_ground:
+            clearance_max = max(clearance_max, z - leg - arch)
+        arch_min = min(arch_min, arch)
+        arch_max = max(arch_max, arch)
         x += dt * vx
         y += dt * vy
         yaw += dt * wz
@@ -305,18 +315,20 @@ def _advance_robot(s, contact, phase, cmd, p, dt, n_steps, sample_steps, samples
     s[STATE_VX], s[STATE_VY], s[STATE_YAW_RATE], s[STATE_VZ], s[STATE_ARCH] = vx, vy, wz, vz, arch
     contact[0] = 1 if on_ground else 0
     phase[0] = ph
+    extremes[EXTREME_CLEARANCE] = clearance_max
+    extremes[EXTREME_ARCH_MIN], extremes[EXTREME_ARCH_MAX] = arch_min, arch_max
 
 
 @numba.njit(cache=True, fastmath=True)
-def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps, samples):
+def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps, samples, extremes):
     for r in range(state.shape[0]):
         _advance_robot(state[r], contact[r:r + 1], phase[r:r + 1], commands[r], params[r], dt, n_steps,
-                       sample_steps, samples[r])
+                       sample_steps, samples[r], extremes[r])
 
 
 class Fleet:
     """N robots integrated together. Arrays are public for speed; shapes: state (N, STATE_SIZE), contact (N,),
-    phase (N,), commands (N, COMMAND_SIZE), params (N, PARAM_SIZE).
+    phase (N,), commands (N, COMMAND_SIZE), params (N, PARAM_SIZE), extremes (N, 3) (columns EXTREME_*).
 
     The integrator is fixed-step (default 1e-5 s, the converged step at 160 Hz; see docs/model.md).
     """
@@ -341,10 +353,20 @@ class Fleet:
             self.state = self.initial_state.copy()
             self.contact = np.ones(self.size, dtype=np.int64)
             self.phase = np.zeros(self.size)
+            self.extremes = np.zeros((self.size, 3))
+            self.reset_extremes()
             return
         self.state[robots] = self.initial_state[robots]
         self.contact[robots] = 1
         self.phase[robots] = 0.0
+        self.reset_extremes(robots)
+
+    def reset_extremes(self, robots=None) -> None:
+        """Start tracking the hop height and arch range (extremes, columns EXTREME_*) afresh."""
+        rows = slice(None) if robots is None else robots
+        self.extremes[rows, EXTREME_CLEARANCE] = 0.0
+        self.extremes[rows, EXTREME_ARCH_MIN] = self.state[rows, STATE_ARCH]
+        self.extremes[rows, EXTREME_ARCH_MAX] = self.state[rows, STATE_ARCH]
 
     def set_commands(self, vpp, freq, bias, square=True, enable=True, robots=None) -> None:
         """Set the drive of robots (indices, default all); scalars broadcast."""
@@ -365,7 +387,7 @@ class Fleet:
             n_samples = n_steps // sample_steps
         samples = np.zeros((self.size, n_samples, 3))
         _advance(self.state, self.contact, self.phase, self.commands, self.params, self.dt, n_steps,
-                 int(sample_steps), samples)
+                 int(sample_steps), samples, self.extremes)
         return samples
 
     def poses(self) -> np.ndarray:

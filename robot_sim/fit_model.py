@@ -16,10 +16,12 @@ preset's dynamic/static ratio). It writes <output-dir>/robots/<robot>_fitted.yam
 as JSON.
 """
 import argparse
+import contextlib
 import dataclasses
 import json
 import math
 import sys
+from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -33,6 +35,25 @@ from robot_sim.presets import load_robot, load_substrate, write_preset
 
 WRONG_TURN_COST = 1.0  # a point that does not turn the way its bias asks counts like a factor-e miss
 INTERIOR_BEST_COST = 0.5  # best a_r at the grid's edge: the peak is not where the paper has it
+LIMIT_COST = 10.0  # per squared log ratio over a vertical-motion limit: exceeding a limit by 37 % costs 1
+TREND_COST = 4.0   # per summed squared log ratio of growth against a trend: 28 % growth in one step costs 0.25
+
+
+def _wanted_direction(bias):
+    return 'ccw' if bias < 0 else 'cw' if bias > 0 else 'straight'
+
+
+def _measure(run):
+    return measure_params(*run)
+
+
+def _rises(values) -> float:
+    """Sum of squared log ratios of the steps where values grow (0 for a non-increasing sequence)."""
+    total = 0.0
+    for before, after in zip(values, values[1:]):
+        if after > before:  # before is then finite; a step to inf (e.g. a turn going straight) counts 1
+            total += math.log(after / before) ** 2 if math.isfinite(after) else 1.0
+    return total
 
 
 def load_targets(path) -> dict:
@@ -47,9 +68,10 @@ def load_targets(path) -> dict:
 class Objective:
     """Vectorized cost of candidate parameter sets against a targets dict."""
 
-    def __init__(self, robot, targets):
+    def __init__(self, robot, targets, executor=None, jobs=1):
         self.robot = robot
         self.targets = targets
+        self.executor, self.jobs = executor, jobs
         self.substrates = {name: load_substrate(name) for name in targets['substrates']}
         # Fitted values: ('robot', field) or (substrate name, field), in the order of x.
         self.names = [('robot', field) for field in targets['parameters']]
@@ -92,8 +114,14 @@ class Objective:
                 for bias in self.biases:
                     rows.append(params_row(robot, substrate))
                     biases.append(bias)
-        gaits = measure_params(np.array(rows), self.robot.body_length_m, drive['vpp'], drive['freq_hz'],
-                               biases, drive.get('waveform', 'square') == 'square', self.seconds)
+        square = drive.get('waveform', 'square') == 'square'
+        chunks = [(np.array(rows[i::self.jobs]), biases[i::self.jobs]) for i in range(self.jobs)]
+        runs = [(chunk, self.robot.body_length_m, drive['vpp'], drive['freq_hz'], chunk_biases, square,
+                 self.seconds) for chunk, chunk_biases in chunks if len(chunk)]
+        mapper = self.executor.map if self.executor else map
+        # Rows are dealt round-robin to the jobs (neighbouring rows cost alike), then put back in order.
+        chunk_gaits = list(mapper(_measure, runs))
+        gaits = [chunk_gaits[i % len(runs)][i // len(runs)] for i in range(len(rows))]
         per_candidate = len(self.substrates) * len(self.biases)
         results = []
         for c in range(len(candidates)):
@@ -103,13 +131,24 @@ class Objective:
         return results
 
     def residuals(self, by_substrate) -> dict:
-        """Per substrate: the best-a_r gait and log ratios of speed and radius, and the wrong-turn count."""
+        """Per substrate: the best-a_r gait and log ratios of speed and radius, the wrong-turn count, the
+        highest hop and widest arch stroke over the bias grid, and the trend violations (log ratios by which
+        speed or radius grows from one |bias| of the grid to the next larger one)."""
         report = {}
+        trends = self.targets.get('trends') or {}
         for name, gaits in by_substrate.items():
-            wanted = [('ccw' if g['bias_v'] < 0 else 'cw') for g in gaits]
-            right = [g for g, w in zip(gaits, wanted) if g['direction'] == w]
+            wanted = [_wanted_direction(g['bias_v']) for g in gaits]
+            right = [g for g, w in zip(gaits, wanted) if g['direction'] == w and w != 'straight']
             measured = self.targets['substrates'][name]
-            entry = {'wrong_turns': len(gaits) - len(right), 'best_at_edge': False}
+            entry = {'wrong_turns': sum(g['direction'] != w for g, w in zip(gaits, wanted)), 'best_at_edge': False,
+                     'hop_height_mm': max(g['hop_height_mm'] for g in gaits),
+                     'arch_stroke_mm': max(g['arch_stroke_mm'] for g in gaits),
+                     'speed_rises': 0.0, 'radius_rises': 0.0}
+            by_magnitude = sorted(gaits, key=lambda g: abs(g['bias_v']))
+            if trends.get('speed_falls_with_bias'):
+                entry['speed_rises'] = _rises([g['speed_mm_s'] for g in by_magnitude])
+            if trends.get('radius_falls_with_bias'):
+                entry['radius_rises'] = _rises([g['turn_radius_mm'] or math.inf for g in by_magnitude])
             if right:
                 best = max(right, key=lambda g: g['rel_centripetal_bl_s2'])
                 entry.update(bias_v=best['bias_v'], speed_mm_s=best['speed_mm_s'],
@@ -122,6 +161,7 @@ class Objective:
         return report
 
     def cost_of(self, report) -> float:
+        limits = self.targets.get('limits') or {}
         cost = 0.0
         for entry in report.values():
             cost += WRONG_TURN_COST * entry['wrong_turns']
@@ -131,6 +171,10 @@ class Objective:
                 cost += math.log1p(entry['speed_error']) ** 2 + math.log1p(entry['radius_error']) ** 2
             else:
                 cost += 2 * WRONG_TURN_COST * len(self.biases)
+            for key in ('hop_height_mm', 'arch_stroke_mm'):
+                if key in limits and entry[key] > limits[key]:
+                    cost += LIMIT_COST * math.log(entry[key] / limits[key]) ** 2
+            cost += TREND_COST * (entry['speed_rises'] + entry['radius_rises'])
         return cost
 
     def __call__(self, x):
@@ -139,14 +183,22 @@ class Objective:
         return np.array([self.cost_of(self.residuals(r)) for r in self.simulate(candidates)])
 
 
-def fit(robot, targets, seed=1, popsize=8, maxiter=20):
-    """Returns (fitted RobotParams, {substrate: SubstrateParams}, residual report, cost, {name: value})."""
-    objective = Objective(robot, targets)
-    result = differential_evolution(objective, objective.bounds, seed=seed, popsize=popsize, maxiter=maxiter,
-                                    vectorized=True, updating='deferred', polish=False, tol=0.0,
-                                    x0=objective.start())
+def fit(robot, targets, seed=1, popsize=8, maxiter=20, jobs=1):
+    """Returns (fitted RobotParams, {substrate: SubstrateParams}, residual report, cost, {name: value}).
+
+    jobs > 1 splits each generation's simulations over that many processes (the result does not change).
+    """
+    def progress(intermediate_result):  # scipy passes an OptimizeResult to a callback of this parameter name
+        print(f'fit_model: generation cost {intermediate_result.fun:.4f} at '
+              f'{np.array2string(intermediate_result.x, precision=4)}', file=sys.stderr, flush=True)
+
+    with ProcessPoolExecutor(jobs) if jobs > 1 else contextlib.nullcontext() as executor:
+        objective = Objective(robot, targets, executor, jobs)
+        result = differential_evolution(objective, objective.bounds, seed=seed, popsize=popsize, maxiter=maxiter,
+                                        vectorized=True, updating='deferred', polish=False, tol=0.0,
+                                        x0=objective.start(), callback=progress)
+        report = objective.residuals(objective.simulate([result.x])[0])
     fitted_robot, fitted_substrates = objective.presets_for(result.x)
-    report = objective.residuals(objective.simulate([result.x])[0])
     values = {f'{owner}.{field}': float(v) for (owner, field), v in zip(objective.names, result.x)}
     return fitted_robot, fitted_substrates, report, objective.cost_of(report), values
 
@@ -159,6 +211,7 @@ def main(argv=None) -> int:
     parser.add_argument('--seed', type=int, default=1)
     parser.add_argument('--popsize', type=int, default=8, help='differential evolution population multiplier')
     parser.add_argument('--maxiter', type=int, default=20, help='differential evolution generations')
+    parser.add_argument('--jobs', type=int, default=1, help='processes that share the simulations')
     args = parser.parse_args(argv)
     try:
         targets = load_targets(args.targets)
@@ -167,7 +220,7 @@ def main(argv=None) -> int:
         print(f'fit_model: {error}', file=sys.stderr)
         return 2
     robot_preset, substrate_presets, report, cost, values = fit(robot, targets, args.seed, args.popsize,
-                                                               args.maxiter)
+                                                               args.maxiter, args.jobs)
     output_dir = Path(args.output_dir) if args.output_dir else config_path()
     header = (f'Fitted by fit_model to {args.targets} (seed {args.seed}, popsize {args.popsize}, maxiter '
               f'{args.maxiter}); cost {cost:.4f}. Fitted: {", ".join(values)}.\n'

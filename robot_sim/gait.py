@@ -11,7 +11,9 @@ The gait at 350-500 Vpp hops and can be chaotic, so every metric is taken from t
   over several drifting revolutions would see a spiral, not a circle;
 * direction: 'stuck' below STUCK_SPEED_BL_S, 'straight' when the path bends less than one radian over
   STRAIGHT_RADIUS_BL body lengths, else 'ccw' (yaw increasing, a left turn) or 'cw';
-* rel_centripetal_bl_s2 = V^2 / (R BL), 0 when straight.
+* rel_centripetal_bl_s2 = V^2 / (R BL), 0 when straight;
+* hop_height_mm: the highest foot clearance above the ground after the transient, arch_stroke_mm: the range
+  of the arch height after the transient (the vertical motion the fit bounds, docs/model.md).
 
 Python API (the calibration tool's entry points; both run all points in one integrator call):
 
@@ -31,7 +33,7 @@ import math
 
 import numpy as np
 
-from robot_sim.dynamics import Fleet, params_row
+from robot_sim.dynamics import EXTREME_ARCH_MAX, EXTREME_ARCH_MIN, EXTREME_CLEARANCE, Fleet, params_row
 from robot_sim.presets import load_robot, load_substrate
 
 DEFAULT_DT = 1e-5            # the converged step at 160 Hz (docs/model.md)
@@ -41,7 +43,7 @@ STRAIGHT_RADIUS_BL = 100.0   # a path whose radius exceeds this many body length
 WAVEFORMS = ('square', 'sine')
 GAIT_KEYS = ('vpp', 'freq_hz', 'bias_v', 'waveform', 'speed_mm_s', 'speed_bl_s', 'turn_radius_mm',
              'yaw_rate_deg_s', 'direction', 'rel_centripetal_bl_s2', 'circle_fit_rms_mm', 'seconds',
-             'transient_s')
+             'transient_s', 'hop_height_mm', 'arch_stroke_mm')
 
 
 def fit_circle(points: np.ndarray):
@@ -159,6 +161,7 @@ def measure_params(params: np.ndarray, body_length, vpp, freq, bias, square, sec
     if measured_steps < 2 * sample_steps:
         raise ValueError('seconds must exceed transient_s by at least two sample periods')
     fleet.advance(transient_steps)
+    fleet.reset_extremes()
     samples = fleet.advance(measured_steps, sample_steps)
     results = []
     for r in range(n):
@@ -168,7 +171,10 @@ def measure_params(params: np.ndarray, body_length, vpp, freq, bias, square, sec
         metrics = gait_metrics(path, 1.0 / freq[r], body_length[r])
         metrics.update(vpp=float(vpp[r]), freq_hz=float(freq[r]), bias_v=float(bias[r]),
                        waveform='square' if square[r] else 'sine', seconds=float(seconds),
-                       transient_s=float(transient_s))
+                       transient_s=float(transient_s),
+                       hop_height_mm=float(fleet.extremes[r, EXTREME_CLEARANCE]) * 1e3,
+                       arch_stroke_mm=float(fleet.extremes[r, EXTREME_ARCH_MAX]
+                                            - fleet.extremes[r, EXTREME_ARCH_MIN]) * 1e3)
         results.append({key: metrics[key] for key in GAIT_KEYS})
     return results
 

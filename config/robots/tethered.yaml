@@ -6,15 +6,15 @@ mass_kg: 65.0e-6                # Table S2 samples #1-#4 weigh 60-70 mg
 payload_mass_kg: 0.0
 payload_offset_m: 0.0
 resonance_hz: 160.0             # Table S2: 143-190 Hz; kb = m (2 pi f)^2 = 65.7 N/m (docs/model.md: not 1.4 N/m)
-damping_ratio: 0.1787  # fitted to Table S4 (fit_model, docs/model.md)
-actuator_coefficient_n_per_v: -3.559e-4  # fitted to Table S4 (fit_model, docs/model.md); negative so bias<0 turns left
-arch_rest_height_m: 0.008272  # fitted to Table S4 (fit_model, docs/model.md); unknown Arc_h0, below the 15 mm half length
+damping_ratio: 0.1437  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown zeta of the laminate
+actuator_coefficient_n_per_v: -2.174e-5  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); negative so bias<0 turns left; 5.4 mN at 250 V, an arch stroke of 0.7 mm at resonance (Fig. S1F: <= ~2 mm)
+arch_rest_height_m: 0.01029  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown Arc_h0, the arched body below its 15 mm half length
 arch_half_length_m: 0.015       # Arc_l = half of the 30 mm body length (symbol list)
-leg_height_m: 0.002             # unknown Leg_z: short folded PI legs
+leg_height_m: 0.003347  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown Leg_z: folded PI legs of a few mm
 pad_forward_m: 0.00966          # Table S2 structure parameter y = 9.66 mm, read as the pad's distance ahead of the CG
 pad_lateral_m: 0.004            # Table S2 structure parameter x = 4 mm, read as each pad's offset from the centre line
 rear_forward_m: 0.013           # unknown: rear legs near the tail of the 30 mm body, 13 mm behind the CG
 rear_lateral_m: 0.0075          # unknown: "outside points of the rear leg" at the body's 15 mm width
 pad_radius_m: 0.0016            # unknown: Fig. S12 simulates 0.8-4.8 mm; 1.6 mm is its best-agility middle
-pad_dielectric_thickness_m: 30.13e-6  # fitted to Table S4 in an earlier fit round; unknown d, a thin insulating film over the pad electrode
+pad_dielectric_thickness_m: 25.0e-6  # unknown d: the common 25 um PI film over the pad electrode; the adhesion factor per substrate (fitted) scales A eps_r / d^2
 pad_relative_permittivity: 3.4  # polyimide (the pads are PI film, Section 2)
