@@ -29,6 +29,7 @@ import math
 import re
 import sys
 import time
+from dataclasses import dataclass
 
 from builtin_interfaces.msg import Time
 from nav_msgs.msg import Odometry
@@ -41,6 +42,7 @@ from footpad_robot.diagnostics import ERROR, OK, WARN, DiagnosticsPublisher
 from footpad_robot.node_runner import run_node
 from footpad_robot.parameters import ParameterSpec, declare_parameters
 from msg_defs.msg import DriveCommand
+from robot_sim.dynamics import CMD_BIAS, CMD_ENABLE, CMD_FREQ, CMD_SQUARE, CMD_VPP
 from robot_sim.gait import DEFAULT_DT
 from robot_sim.presets import load_params_row
 from robot_sim.realtime import RealTimeFleet, fleet_poses
@@ -56,7 +58,7 @@ PARAMETERS = [
     ParameterSpec('initial_x', 'double', 'initial x of the (first) robot in odom [m]', range=(-100.0, 100.0)),
     ParameterSpec('initial_y', 'double', 'initial y of the (first) robot in odom [m]', range=(-100.0, 100.0)),
     ParameterSpec('initial_yaw', 'double', 'initial yaw of the robots, counterclockwise [rad]',
-                  range=(-3.141592653589793, 3.141592653589793)),
+                  range=(-math.pi, math.pi)),
     ParameterSpec('fleet_spacing', 'double', 'robot k starts at initial_y + k * fleet_spacing [m]',
                   range=(0.0, 10.0)),
     ParameterSpec('actuation_timeout', 'double', 'actuation older than this: the robot rests [s]',
@@ -96,38 +98,61 @@ def _diagonal(variances):
     return matrix
 
 
+def _odom_template() -> Odometry:
+    message = Odometry()
+    message.header.frame_id = 'odom'
+    message.child_frame_id = 'base_link'
+    message.pose.covariance = _diagonal(POSE_VARIANCES)
+    message.twist.covariance = _diagonal(TWIST_VARIANCES)
+    return message
+
+
+@dataclass
+class RobotTopics:
+    """One simulated robot's topics and what the node reports about it."""
+    namespace: str
+    odom_publisher: object
+    diagnostics: DiagnosticsPublisher
+    odom: Odometry
+    refusals: int = 0            # refused actuation messages
+    last_refusal: str = ''
+    refused_at: float = -math.inf   # wall time since start of the last refusal [s]
+    reported_at: float = -math.inf  # of the last error line
+    reported_refusals: int = 0      # refusals counted in error lines so far
+    resets_after_divergence: int = 0
+
+    @property
+    def label(self) -> str:
+        return self.namespace or 'robot'
+
+
 class SimNode(Node):
     def __init__(self):
         super().__init__('sim_node')
         self.parameters = p = declare_parameters(self, PARAMETERS)
-        self.namespaces = robot_namespaces(p['robots'])
+        namespaces = robot_namespaces(p['robots'])
         row = load_params_row(p['robot'], p['substrate'])
-        self.sim = RealTimeFleet([row] * len(self.namespaces), self._initial_poses(), DEFAULT_DT,
+        self.sim = RealTimeFleet([row] * len(namespaces), self._initial_poses(len(namespaces)), DEFAULT_DT,
                                  p['actuation_timeout'], p['real_time_factor'])
         self.sim.warm_up()
         self.add_post_set_parameters_callback(self._apply_parameters)
 
-        self.refusals = [0] * len(self.namespaces)          # refused actuation messages per robot
-        self.last_refusal = [''] * len(self.namespaces)
-        self.refused_at = [-1e9] * len(self.namespaces)    # wall time since start of the last refusal
-        self.reported_at = [-1e9] * len(self.namespaces)   # of the last error line
-        self.reported_count = [0] * len(self.namespaces)
-        self.diverged = [0] * len(self.namespaces)
-        self.last_tick = None
-        self.odom_messages, self.odom_publishers, self.diagnostics = [], [], []
-        for index, namespace in enumerate(self.namespaces):
+        self.robots = []
+        for index, namespace in enumerate(namespaces):
             self.create_subscription(DriveCommand, _topic(namespace, 'actuation'),
                                      lambda message, robot=index: self._on_actuation(robot, message), 10)
-            self.odom_publishers.append(self.create_publisher(Odometry, _topic(namespace, 'odom'), 10))
-            self.odom_messages.append(self._odom_template())
-            name = f'{self.get_fully_qualified_name()}{"/" + namespace.strip("/") if namespace else ""}'
-            self.diagnostics.append(DiagnosticsPublisher(self, 'simulator', _topic(namespace, 'diagnostics'), name))
+            status_name = self.get_fully_qualified_name() + ('/' + namespace.strip('/') if namespace else '')
+            self.robots.append(RobotTopics(
+                namespace, self.create_publisher(Odometry, _topic(namespace, 'odom'), 10),
+                DiagnosticsPublisher(self, 'simulator', _topic(namespace, 'diagnostics'), status_name),
+                _odom_template()))
             if namespace:
                 self.create_service(Trigger, _topic(namespace, 'reset'),
                                     lambda request, response, robot=index: self._on_reset(response, [robot]))
         self.create_service(Trigger, 'reset', lambda request, response: self._on_reset(response, None))
         self.clock_publisher = (self.create_publisher(ClockMessage, '/clock', 10)
                                 if p['real_time_factor'] != 1.0 else None)
+        self.last_tick = None
 
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.origin_ns = self.get_clock().now().nanoseconds
@@ -136,52 +161,43 @@ class SimNode(Node):
         self.period = 1.0 / p['publish_rate']
         self.create_timer(self.period, self._tick, clock=steady)
         self.create_timer(DIAGNOSTICS_PERIOD_S, self._publish_all_diagnostics, clock=steady)
-        robots = ', '.join(ns or '(own topics)' for ns in self.namespaces)
+        listed = ', '.join(namespace or '(own topics)' for namespace in namespaces)
         self.get_logger().info(
-            f"sim_node started: {len(self.namespaces)} robot(s) [{robots}], {p['robot']} on {p['substrate']}, "
+            f"sim_node started: {len(namespaces)} robot(s) [{listed}], {p['robot']} on {p['substrate']}, "
             f"dt {DEFAULT_DT:g} s, odom at {p['publish_rate']:g} Hz, real_time_factor {p['real_time_factor']:g}")
 
-    def _initial_poses(self):
+    def _initial_poses(self, count):
         p = self.parameters
-        return fleet_poses(len(self.namespaces), p['initial_x'], p['initial_y'], p['initial_yaw'], p['fleet_spacing'])
+        return fleet_poses(count, p['initial_x'], p['initial_y'], p['initial_yaw'], p['fleet_spacing'])
 
     def _apply_parameters(self, parameters):
         self.parameters.update({parameter.name: parameter.value for parameter in parameters})
         self.sim.actuation_timeout = self.parameters['actuation_timeout']
         if any(parameter.name in INITIAL_POSE_PARAMETERS for parameter in parameters):
-            self.sim.set_initial_poses(self._initial_poses())
+            self.sim.set_initial_poses(self._initial_poses(self.sim.size))
 
     def _wall(self) -> float:
         return time.monotonic() - self.start_wall
 
     # actuation in
 
-    def _on_actuation(self, robot: int, message: DriveCommand):
+    def _on_actuation(self, index: int, message: DriveCommand):
         wall = self._wall()
-        problem = self.sim.command(robot, message.ac_amplitude_vpp, message.frequency_hz, message.bias_v,
+        problem = self.sim.command(index, message.ac_amplitude_vpp, message.frequency_hz, message.bias_v,
                                    message.waveform, message.enable, wall)
         if problem is None:
             return
-        self.refusals[robot] += 1
-        self.last_refusal[robot] = problem
-        self.refused_at[robot] = wall
-        if wall - self.reported_at[robot] >= ERROR_THROTTLE_S:
-            count = self.refusals[robot] - self.reported_count[robot]
-            self.reported_at[robot], self.reported_count[robot] = wall, self.refusals[robot]
-            where = f'{self.namespaces[robot]}/' if self.namespaces[robot] else ''
-            self.get_logger().error(f'{where}actuation refused ({count} since the last report), the last good '
-                                    f'command stays: {problem}')
-            self._publish_diagnostics(robot)
+        robot = self.robots[index]
+        robot.refusals += 1
+        robot.last_refusal, robot.refused_at = problem, wall
+        if wall - robot.reported_at >= ERROR_THROTTLE_S:
+            count = robot.refusals - robot.reported_refusals
+            robot.reported_at, robot.reported_refusals = wall, robot.refusals
+            self.get_logger().error(f'{robot.label}: actuation refused ({count} since the last report), the last '
+                                    f'good command stays: {problem}')
+            self._publish_diagnostics(index)
 
     # odom out
-
-    def _odom_template(self) -> Odometry:
-        message = Odometry()
-        message.header.frame_id = 'odom'
-        message.child_frame_id = 'base_link'
-        message.pose.covariance = _diagonal(POSE_VARIANCES)
-        message.twist.covariance = _diagonal(TWIST_VARIANCES)
-        return message
 
     def _stamp(self, sim_time: float) -> Time:
         nanoseconds = self.origin_ns + round(sim_time * 1e9)
@@ -197,73 +213,71 @@ class SimNode(Node):
         stamp = self._stamp(tick.sim_time)
         if self.clock_publisher is not None:
             self.clock_publisher.publish(ClockMessage(clock=stamp))
-        for robot, (message, publisher) in enumerate(zip(self.odom_messages, self.odom_publishers)):
-            x, y, yaw = (float(value) for value in tick.poses[robot])
+        for robot, (x, y, yaw), twist in zip(self.robots, tick.poses.tolist(), tick.twists.tolist()):
+            message = robot.odom
             message.header.stamp = stamp
-            position, orientation = message.pose.pose.position, message.pose.pose.orientation
-            position.x, position.y = x, y
+            message.pose.pose.position.x, message.pose.pose.position.y = x, y
             half_yaw = 0.5 * math.remainder(yaw, math.tau)  # the integrator's yaw is unwrapped; w >= 0
-            orientation.z, orientation.w = math.sin(half_yaw), math.cos(half_yaw)
-            linear, angular = message.twist.twist.linear, message.twist.twist.angular
-            linear.x, linear.y, angular.z = (float(value) for value in tick.twists[robot])
-            publisher.publish(message)
-        for robot in tick.diverged.nonzero()[0]:
-            self.diverged[robot] += 1
-            self.get_logger().error(f'robot {self.namespaces[robot] or 0}: non-finite state, reset to its initial '
-                                    'pose (a model fault: please report the command that caused it)')
+            message.pose.pose.orientation.z, message.pose.pose.orientation.w = math.sin(half_yaw), math.cos(half_yaw)
+            message.twist.twist.linear.x, message.twist.twist.linear.y, message.twist.twist.angular.z = twist
+            robot.odom_publisher.publish(message)
+        for index in tick.diverged.nonzero()[0]:
+            robot = self.robots[index]
+            robot.resets_after_divergence += 1
+            self.get_logger().error(f'{robot.label}: non-finite state, reset to its initial pose (a model fault: '
+                                    'please report the command that caused it)')
 
     # reset
 
-    def _on_reset(self, response, robots):
-        self.sim.reset(robots)
-        indices = range(len(self.namespaces)) if robots is None else robots
+    def _on_reset(self, response, indices):
+        self.sim.reset(indices)
         poses = self.sim.fleet.initial_state
         response.success = True
         response.message = 'reset: ' + '; '.join(
-            f'{self.namespaces[i] or "robot"} at x={poses[i, 0]:.4f} m, y={poses[i, 1]:.4f} m, '
-            f'yaw={poses[i, 2]:.4f} rad' for i in indices)
+            f'{self.robots[i].label} at x={poses[i, 0]:.4f} m, y={poses[i, 1]:.4f} m, yaw={poses[i, 2]:.4f} rad'
+            for i in (range(self.sim.size) if indices is None else indices))
         self.get_logger().info(response.message)
         return response
 
     # diagnostics
 
     def _publish_all_diagnostics(self):
-        for robot in range(len(self.namespaces)):
-            self._publish_diagnostics(robot)
+        for index in range(self.sim.size):
+            self._publish_diagnostics(index)
         self.wall_at_diagnostics, self.sim_at_diagnostics = self._wall(), self.sim.sim_time
         self.skipped_at_diagnostics = self.sim.skipped_steps
 
-    def _publish_diagnostics(self, robot: int):
-        wall = self._wall()
-        command = self.sim.good_commands[robot]
-        age = float(self.sim.command_age(wall)[robot])
-        driving = self.last_tick is not None and bool(self.last_tick.driving[robot])
-        if wall - self.refused_at[robot] < REFUSAL_SHOWN_S:
-            level, message = ERROR, f'actuation refused, the last good command stays: {self.last_refusal[robot]}'
+    def _publish_diagnostics(self, index: int):
+        robot, wall = self.robots[index], self._wall()
+        command = self.sim.good_commands[index]
+        age = float(self.sim.command_age(wall)[index])
+        driving = self.last_tick is not None and bool(self.last_tick.driving[index])
+        if wall - robot.refused_at < REFUSAL_SHOWN_S:
+            level, message = ERROR, f'actuation refused, the last good command stays: {robot.last_refusal}'
         elif self.sim.skipped_steps > self.skipped_at_diagnostics:
             level, message = WARN, (f'behind real time: {self.sim.skipped_steps * self.sim.dt:.3f} s of simulated '
                                     'time skipped so far (machine too slow for this real_time_factor)')
-        elif self.diverged[robot]:
-            level, message = WARN, f'non-finite state reset {self.diverged[robot]} time(s)'
+        elif robot.resets_after_divergence:
+            level, message = WARN, f'non-finite state: reset {robot.resets_after_divergence} time(s)'
         elif driving:
             level, message = OK, 'driving'
         elif math.isinf(age):
             level, message = OK, 'resting: no actuation yet'
-        elif command[4] < 0.5:
+        elif command[CMD_ENABLE] < 0.5:
             level, message = OK, 'resting: enable=false'
         else:
             level, message = OK, f'resting: actuation stale ({age:.2f} s old)'
         span = wall - self.wall_at_diagnostics
         measured_factor = (self.sim.sim_time - self.sim_at_diagnostics) / span if span > 0 else 0.0
-        pose = self.last_tick.poses[robot] if self.last_tick is not None else self.sim.fleet.initial_state[robot, :3]
-        values = {'vpp': f'{command[0]:g}', 'frequency_hz': f'{command[1]:g}', 'bias_v': f'{command[2]:g}',
-                  'waveform': 'square' if command[3] > 0.5 else 'sine', 'enable': bool(command[4] > 0.5),
-                  'driving': driving, 'actuation_age_s': f'{age:.3f}', 'refused_count': self.refusals[robot],
-                  'last_refusal': self.last_refusal[robot], 'x_m': f'{pose[0]:.5f}', 'y_m': f'{pose[1]:.5f}',
-                  'yaw_rad': f'{pose[2]:.4f}', 'sim_time_s': f'{self.sim.sim_time:.3f}',
+        pose = self.last_tick.poses[index] if self.last_tick is not None else self.sim.fleet.initial_state[index, :3]
+        values = {'vpp': f'{command[CMD_VPP]:g}', 'frequency_hz': f'{command[CMD_FREQ]:g}',
+                  'bias_v': f'{command[CMD_BIAS]:g}', 'waveform': 'square' if command[CMD_SQUARE] > 0.5 else 'sine',
+                  'enable': bool(command[CMD_ENABLE] > 0.5), 'driving': driving, 'actuation_age_s': f'{age:.3f}',
+                  'refused_count': robot.refusals, 'last_refusal': robot.last_refusal, 'x_m': f'{pose[0]:.5f}',
+                  'y_m': f'{pose[1]:.5f}', 'yaw_rad': f'{pose[2]:.4f}', 'sim_time_s': f'{self.sim.sim_time:.3f}',
                   'real_time_factor_measured': f'{measured_factor:.3f}',
                   'skipped_s': f'{self.sim.skipped_steps * self.sim.dt:.3f}'}
-        self.diagnostics[robot].publish(level, message, values)
+        robot.diagnostics.publish(level, message, values)
 
 
 def main(args=None) -> int:
