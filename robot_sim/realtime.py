@@ -7,12 +7,14 @@
   last good command is stale: older than `actuation_timeout` on both the simulated and the wall clock. Both,
   so that neither a fast simulation (real_time_factor 10, a driver publishing every 20 ms of wall time) nor a
   slow one (a driver following /clock) takes a live driver for a dead one.
-* Pacing: `advance(wall_elapsed)` integrates the fixed steps that bring simulated time to real_time_factor x
-  the wall time since the start. A tick never integrates more than MAX_TICK_WALL_S of wall time's worth: when
-  the machine cannot keep up, simulated time slips (counted in `skipped_steps`) instead of piling up work.
-* Output per tick: each robot's pose averaged over the tick's steps (the robot vibrates at the drive frequency,
-  some 0.1 mm; a camera or a controller wants the walk, not the buzz) and the twist in the body frame from
-  the change between two consecutive window means. The window mean lags the tick's end by half a tick.
+* Pacing: time is cut in publish periods. `advance(wall_elapsed)` integrates, with fixed steps, every period
+  whose scheduled end (k * period of wall time) has come, each to simulated time k * period *
+  real_time_factor: one Tick per period, so a late caller still gets every sample, on an exact time grid.
+  One call never catches up more than MAX_TICK_WALL_S: when the machine cannot keep up, simulated time slips
+  by whole periods (counted in `periods_skipped`) instead of piling up work.
+* Output per period: each robot's pose averaged over the period's steps (the robot vibrates at the drive
+  frequency; a camera or a controller wants the walk, not the buzz) and the twist in the body frame from the
+  change between two consecutive period means. The mean lags the period's end by half a period.
 * The integrator should never produce a non-finite state; if it ever did, that robot goes back to its
   initial pose at rest and `advance` reports it, so NaN never reaches a topic.
 
@@ -20,7 +22,7 @@ Fleet layout: robot k (0-based) starts at (x, y + k * spacing, yaw) (`fleet_pose
 """
 import math
 from dataclasses import dataclass
-from typing import Optional
+from typing import List, Optional
 
 import numpy as np
 
@@ -28,7 +30,7 @@ from robot_sim.dynamics import (CMD_ENABLE, COMMAND_RANGE, COMMAND_SIZE, STATE_X
                                 rest_state)
 
 WAVEFORMS = ('square', 'sine')
-MAX_TICK_WALL_S = 0.1  # the most wall time one tick catches up; more lag than that is dropped
+MAX_TICK_WALL_S = 0.1  # the most wall time one advance catches up; more lag than that is dropped
 
 
 def command_problem(vpp, freq_hz, bias_v, waveform, enable) -> Optional[str]:
@@ -71,13 +73,15 @@ class Tick:
 
 
 class RealTimeFleet:
-    """N robots on one integrator, paced by the wall time the caller passes in (seconds since start)."""
+    """N robots on one integrator, advanced in publish periods, paced by the wall time the caller passes in
+    (seconds since start)."""
 
-    def __init__(self, params_rows: np.ndarray, initial_poses: np.ndarray, dt: float,
+    def __init__(self, params_rows: np.ndarray, initial_poses: np.ndarray, dt: float, period: float,
                  actuation_timeout: float, real_time_factor: float = 1.0):
         params_rows = np.atleast_2d(params_rows)
         self.fleet = Fleet(params_rows, dt=dt, initial_state=self._rest(params_rows, initial_poses))
         self.dt = dt
+        self.period = float(period)  # wall seconds per publish period
         self.real_time_factor = float(real_time_factor)
         self.actuation_timeout = float(actuation_timeout)
         n = self.size
@@ -85,7 +89,8 @@ class RealTimeFleet:
         self.command_sim_time = np.full(n, -math.inf)      # when it arrived, simulated [s]
         self.command_wall_time = np.full(n, -math.inf)     # and wall [s]
         self.steps_done = 0
-        self.skipped_steps = 0
+        self.periods_done = 0
+        self.periods_skipped = 0
         self._reset_windows()
 
     @staticmethod
@@ -100,6 +105,11 @@ class RealTimeFleet:
     @property
     def sim_time(self) -> float:
         return self.steps_done * self.dt
+
+    @property
+    def skipped_sim_time(self) -> float:
+        """Simulated time [s] given up so far because the caller fell behind by more than MAX_TICK_WALL_S."""
+        return self.periods_skipped * self.period * self.real_time_factor
 
     def warm_up(self) -> None:
         """Load (or compile) the integrator now, on a throwaway copy, so the first real tick is not late."""
@@ -138,24 +148,30 @@ class RealTimeFleet:
         """(N,) age of each robot's last good command [s]: the smaller of its simulated and wall ages."""
         return np.minimum(self.sim_time - self.command_sim_time, wall_time - self.command_wall_time)
 
-    def advance(self, wall_elapsed: float) -> Tick:
-        """Integrate up to real_time_factor * wall_elapsed of simulated time (at most MAX_TICK_WALL_S worth)."""
-        # The steps whose end the wall clock has passed; the tiny slack keeps 0.02 / 1e-5 from flooring to 1999.
-        target = math.floor(wall_elapsed * self.real_time_factor / self.dt + 1e-6) - self.skipped_steps
-        most = max(1, int(MAX_TICK_WALL_S * self.real_time_factor / self.dt))
-        steps = target - self.steps_done
-        if steps > most:
-            self.skipped_steps += steps - most
-            steps = most
+    def advance(self, wall_elapsed: float) -> List[Tick]:
+        """Integrate the publish periods whose scheduled end the wall clock has reached: one Tick each, so every
+        period gets its sample even when the caller was late. At most MAX_TICK_WALL_S of periods per call; the
+        rest is skipped (simulated time slips by whole periods). A call slightly early or late (less than half
+        a period) still counts as its period's."""
+        due = round(wall_elapsed / self.period) - self.periods_done - self.periods_skipped
+        most = max(1, round(MAX_TICK_WALL_S / self.period))
+        if due > most:
+            self.periods_skipped += due - most
+            due = most
+        return [self._advance_period(wall_elapsed) for _ in range(max(due, 0))]
+
+    def _advance_period(self, wall_elapsed: float) -> Tick:
+        # Period k ends at simulated time k * period * real_time_factor, on the step grid: the step count per
+        # period varies by one where period / dt is not whole, so simulated time never drifts from the wall.
+        end_step = math.floor((self.periods_done + 1) * self.period * self.real_time_factor / self.dt + 1e-6)
+        steps = end_step - self.steps_done
         driving = (self.good_commands[:, CMD_ENABLE] > 0.5) & (self.command_age(wall_elapsed)
                                                                 <= self.actuation_timeout)
-        if steps <= 0:
-            return Tick(self._last_mean.copy(), self._last_twist.copy(), 0, self.sim_time, driving,
-                        np.zeros(self.size, dtype=bool))
         self.fleet.commands[:] = self.good_commands
         self.fleet.commands[~driving, CMD_ENABLE] = 0.0
         means = self.fleet.advance(steps, sample_steps=steps)[:, 0, :]
         self.steps_done += steps
+        self.periods_done += 1
         diverged = ~(np.isfinite(self.fleet.state).all(axis=1) & np.isfinite(means).all(axis=1))
         half_window = 0.5 * steps * self.dt
         delta = means - self._last_mean

@@ -4,7 +4,7 @@ Topics (relative, so a namespace per robot gives a fleet):
 * subscribes `actuation` (msg_defs/DriveCommand, what the driver applies);
 * publishes `odom` (nav_msgs/Odometry, frame_id odom, child_frame_id base_link, twist in base_link) at
   `publish_rate`: the pose (x, y, yaw of the CG; z, roll, pitch 0) and twist averaged over each publish period,
-  see robot_sim.realtime;
+  one message per period (a late timer callback publishes the periods it missed), see robot_sim.realtime;
 * publishes `diagnostics` once a second and at once when actuation is refused;
 * `/clock` (rosgraph_msgs/Clock) each tick when real_time_factor is not 1, so use_sim_time nodes follow;
 * service `reset` (std_srvs/Trigger): every robot back to its initial pose, at rest.
@@ -22,7 +22,7 @@ diagnostics; the last good command stays, and ages.
 
 Time: stamps and /clock are the wall time at start plus the simulated time, so at real_time_factor 1 they
 agree with other nodes' clocks; they advance in whole publish periods, so consecutive odom stamps differ by
-exactly 1 / publish_rate (times real_time_factor). The node paces itself on the steady clock, whatever
+exactly real_time_factor / publish_rate (to the nanosecond rounding). The node paces itself on the steady clock, whatever
 use_sim_time says.
 """
 import math
@@ -133,7 +133,7 @@ class SimNode(Node):
         namespaces = robot_namespaces(p['robots'])
         row = load_params_row(p['robot'], p['substrate'])
         self.sim = RealTimeFleet([row] * len(namespaces), self._initial_poses(len(namespaces)), DEFAULT_DT,
-                                 p['actuation_timeout'], p['real_time_factor'])
+                                 1.0 / p['publish_rate'], p['actuation_timeout'], p['real_time_factor'])
         self.sim.warm_up()
         self.add_post_set_parameters_callback(self._apply_parameters)
 
@@ -157,9 +157,8 @@ class SimNode(Node):
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.origin_ns = self.get_clock().now().nanoseconds
         self.start_wall = time.monotonic()
-        self.wall_at_diagnostics, self.sim_at_diagnostics, self.skipped_at_diagnostics = 0.0, 0.0, 0
-        self.period = 1.0 / p['publish_rate']
-        self.create_timer(self.period, self._tick, clock=steady)
+        self.wall_at_diagnostics, self.sim_at_diagnostics, self.skipped_at_diagnostics = 0.0, 0.0, 0.0
+        self.create_timer(1.0 / p['publish_rate'], self._tick, clock=steady)
         self.create_timer(DIAGNOSTICS_PERIOD_S, self._publish_all_diagnostics, clock=steady)
         listed = ', '.join(namespace or '(own topics)' for namespace in namespaces)
         self.get_logger().info(
@@ -204,11 +203,12 @@ class SimNode(Node):
         return Time(sec=nanoseconds // 1_000_000_000, nanosec=nanoseconds % 1_000_000_000)
 
     def _tick(self):
-        # Simulated time moves in whole publish periods, to the tick this callback was scheduled for: stamps sit
-        # on an exact grid whatever the callback's own lateness, and a late tick still catches up.
-        tick = self.sim.advance(round(self._wall() / self.period) * self.period)
-        if tick.steps == 0:
-            return
+        # Every publish period gets its message, on an exact stamp grid: a late callback publishes the periods
+        # it missed (robot_sim.realtime).
+        for tick in self.sim.advance(self._wall()):
+            self._publish_tick(tick)
+
+    def _publish_tick(self, tick):
         self.last_tick = tick
         stamp = self._stamp(tick.sim_time)
         if self.clock_publisher is not None:
@@ -245,7 +245,7 @@ class SimNode(Node):
         for index in range(self.sim.size):
             self._publish_diagnostics(index)
         self.wall_at_diagnostics, self.sim_at_diagnostics = self._wall(), self.sim.sim_time
-        self.skipped_at_diagnostics = self.sim.skipped_steps
+        self.skipped_at_diagnostics = self.sim.skipped_sim_time
 
     def _publish_diagnostics(self, index: int):
         robot, wall = self.robots[index], self._wall()
@@ -254,9 +254,9 @@ class SimNode(Node):
         driving = self.last_tick is not None and bool(self.last_tick.driving[index])
         if wall - robot.refused_at < REFUSAL_SHOWN_S:
             level, message = ERROR, f'actuation refused, the last good command stays: {robot.last_refusal}'
-        elif self.sim.skipped_steps > self.skipped_at_diagnostics:
-            level, message = WARN, (f'behind real time: {self.sim.skipped_steps * self.sim.dt:.3f} s of simulated '
-                                    'time skipped so far (machine too slow for this real_time_factor)')
+        elif self.sim.skipped_sim_time > self.skipped_at_diagnostics:
+            level, message = WARN, (f'behind real time: {self.sim.skipped_sim_time:.3f} s of simulated time '
+                                    'skipped so far (machine too slow for this real_time_factor)')
         elif robot.resets_after_divergence:
             level, message = WARN, f'non-finite state: reset {robot.resets_after_divergence} time(s)'
         elif driving:
@@ -276,7 +276,7 @@ class SimNode(Node):
                   'refused_count': robot.refusals, 'last_refusal': robot.last_refusal, 'x_m': f'{pose[0]:.5f}',
                   'y_m': f'{pose[1]:.5f}', 'yaw_rad': f'{pose[2]:.4f}', 'sim_time_s': f'{self.sim.sim_time:.3f}',
                   'real_time_factor_measured': f'{measured_factor:.3f}',
-                  'skipped_s': f'{self.sim.skipped_steps * self.sim.dt:.3f}'}
+                  'skipped_s': f'{self.sim.skipped_sim_time:.3f}'}
         robot.diagnostics.publish(level, message, values)
 
 

@@ -52,28 +52,43 @@ def test_fleet_poses_are_spaced_along_y():
                                [[0.1, -0.05, 0.5], [0.1, 0.0, 0.5], [0.1, 0.05, 0.5]])
 
 
-def _fleet(count=1, poses=None, timeout=0.5, factor=1.0):
+def _fleet(count=1, poses=None, timeout=0.5, factor=1.0, period=0.01):
     row = load_params_row('tethered', 'paper')
     poses = fleet_poses(count, 0.0, 0.0, 0.0, 0.05) if poses is None else poses
-    return RealTimeFleet([row] * count, poses, DEFAULT_DT, timeout, factor)
+    return RealTimeFleet([row] * count, poses, DEFAULT_DT, period, timeout, factor)
 
 
-def test_pacing_follows_the_wall_clock_and_skips_what_it_cannot_catch_up():
-    sim = _fleet(factor=2.0)
-    assert sim.advance(0.01).steps == round(0.02 / DEFAULT_DT)
-    tick = sim.advance(0.01)  # no wall time passed: nothing to do, nothing new
-    assert tick.steps == 0
-    tick = sim.advance(5.0)  # a stall: one tick catches up at most MAX_TICK_WALL_S
-    assert tick.steps == round(MAX_TICK_WALL_S * 2.0 / DEFAULT_DT)
-    assert sim.skipped_steps > 0
-    assert sim.advance(5.01).steps == round(0.02 / DEFAULT_DT)  # then on pace again
+def _run(sim, start_tick, end_tick):
+    """Advance sim through 10 ms periods start_tick..end_tick (inclusive) on time; the last Tick."""
+    for k in range(start_tick, end_tick + 1):
+        (tick,) = sim.advance(0.01 * k)
+    return tick
+
+
+def test_pacing_gives_one_tick_per_period_and_skips_what_it_cannot_catch_up():
+    sim = _fleet(factor=2.0, period=0.01)
+    (tick,) = sim.advance(0.0101)  # a little late: still period 1
+    assert tick.steps == round(0.02 / DEFAULT_DT) and tick.sim_time == pytest.approx(0.02)
+    assert sim.advance(0.0149) == []  # early for period 2
+    ticks = sim.advance(0.0398)  # late: periods 2, 3 and 4 at once, each its own sample
+    assert [t.sim_time for t in ticks] == pytest.approx([0.04, 0.06, 0.08])
+    ticks = sim.advance(5.04)  # a stall: one call catches up at most MAX_TICK_WALL_S
+    assert len(ticks) == round(MAX_TICK_WALL_S / 0.01)
+    assert sim.skipped_sim_time == pytest.approx(2.0 * (5.04 - 0.04 - MAX_TICK_WALL_S))
+    assert len(sim.advance(5.05)) == 1  # then on pace again
+
+
+def test_periods_that_are_not_whole_steps_do_not_drift():
+    sim = _fleet(period=1 / 30)  # 3333.3 steps
+    steps = [tick.steps for k in range(1, 301) for tick in sim.advance(k / 30)]
+    assert len(steps) == 300 and set(steps) == {3333, 3334}
+    assert sim.sim_time == pytest.approx(10.0, abs=DEFAULT_DT)
 
 
 def test_resting_robots_do_not_drift():
     sim = _fleet(count=2, poses=[[0.01, 0.02, 0.3], [0.0, 0.05, 0.0]])
     sim.command(1, 0.0, 160.0, 0.0, 'square', False, wall_time=0.0)  # enable=false; robot 0 never commanded
-    for k in range(1, 51):
-        tick = sim.advance(0.01 * k)
+    tick = _run(sim, 1, 50)
     np.testing.assert_allclose(tick.poses, [[0.01, 0.02, 0.3], [0.0, 0.05, 0.0]], atol=1e-9)
     np.testing.assert_allclose(tick.twists, 0.0, atol=1e-7)
     assert not tick.driving.any()
@@ -82,22 +97,20 @@ def test_resting_robots_do_not_drift():
 def test_walking_twist_is_in_the_body_frame_and_stale_commands_rest():
     sim = _fleet(poses=[[0.0, 0.0, math.pi / 2]], timeout=0.3)  # facing +y
     sim.command(0, **WALK, wall_time=0.0)
-    for k in range(1, 31):
-        tick = sim.advance(0.01 * k)
+    tick = _run(sim, 1, 30)
     assert tick.driving.all()
     assert tick.poses[0, 1] > 0.005 and abs(tick.poses[0, 0]) < 0.3 * tick.poses[0, 1]
     assert tick.twists[0, 0] > 0.01  # forward in base_link although the robot moves along odom's y
     history = []
     for k in range(31, 31 + round(SETTLE_TIMEOUT_S / 0.01)):  # no command since t=0: stale after 0.3 s
-        tick = sim.advance(0.01 * k)
+        tick = _run(sim, k, k)
         assert not tick.driving.any()
         history.append(tick.poses[0].copy())
         if len(history) > 30 and np.ptp(history[-30:], axis=0).max() < STILL_M:
             break
     else:
         pytest.fail(f'still moving {SETTLE_TIMEOUT_S} s after the command went stale')
-    for k in range(k + 1, k + 51):  # and then it stays
-        tick = sim.advance(0.01 * k)
+    tick = _run(sim, k + 1, k + 50)  # and then it stays
     np.testing.assert_allclose(tick.poses[0], history[-1], atol=STILL_M)
 
 
@@ -115,8 +128,7 @@ def test_reset_puts_robots_back_and_keeps_the_others():
     sim = _fleet(count=2)
     sim.command(0, **WALK, wall_time=0.0)
     sim.command(1, **WALK, wall_time=0.0)
-    for k in range(1, 21):
-        sim.advance(0.01 * k)
+    _run(sim, 1, 20)
     moved = sim.fleet.poses()
     sim.reset([0])
     poses = sim.fleet.poses()
