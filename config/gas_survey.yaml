@@ -3,7 +3,7 @@
   ros__parameters:
     route: gas_leak_grid     # config/routes/<name>.yaml: the 3 x 3 grid of Fig. S14 (it names its world)
     dwell_s: 60.0            # time at each spot [s], as in the paper
-    leg_timeout_s: 60.0      # a spot not reached in this time is skipped [s]
+    leg_timeout_s: 20.0      # a spot not reached in this time is skipped [s] (a 0.15 m leg takes ~3 s)
     waypoint_spacing_m: 0.005  # poses along each straight leg [m]
     sensor_config: mics5524  # config/gas/<name>.yaml: T90 (settling) and the law's floor (censoring)
     source_height_m: 0.024   # the leak is assumed on the pipe axis, one radius above the table [m]

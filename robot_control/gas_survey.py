@@ -34,6 +34,9 @@ TICK_S = 0.1
 TRACE_EVERY_S = 0.2   # odom samples kept for the map
 LOG_THROTTLE_S = 10.0
 STALE_DONE_S = 0.5    # a done this soon after a new path may still be about the previous one
+STILL_M = 0.001       # the robot has stopped when it moves less than this ...
+STILL_S = 0.3         # ... over this long
+STOP_TIMEOUT_S = 3.0  # dwell anyway if it has not stopped by then
 
 PARAMETERS = [
     ParameterSpec('route', 'string', 'spots to visit: config/routes/<name>.yaml or a path', read_only=True),
@@ -73,6 +76,8 @@ class GasSurvey(Node):
         self.progress = None
         self.dwell_readings = []  # (t, ppm) of the current dwell
         self.dwell_poses = []
+        self.recent_poses = []  # (t, x, y) while waiting for the robot to stop
+        self.leg_start = 0.0
         self.results = []
         self.state, self.state_since = 'waiting', time.monotonic()
         self.leg_published = 0.0
@@ -95,6 +100,8 @@ class GasSurvey(Node):
             self.trace_time = now
         if self.state == 'dwelling':
             self.dwell_poses.append(self.pose)
+        elif self.state == 'stopping':
+            self.recent_poses.append((now, *self.pose))
 
     def on_gas(self, msg):
         self.gas_name = msg.gas
@@ -125,14 +132,18 @@ class GasSurvey(Node):
             self.started = now
             self.trace.append(self.pose)
             self.go_to_next_spot()
-        elif self.state == 'moving':
-            if self.leg_done(now):
-                self.dwell_readings, self.dwell_poses = [], []
-                self.enter('dwelling')
-            elif now - self.state_since > self.p['leg_timeout_s']:
-                self.get_logger().warn(f'spot {len(self.results) + 1} not reached in {self.p["leg_timeout_s"]:g} s: skipped')
-                self.record_spot(reached=False)
-                self.go_to_next_spot()
+        elif now - self.leg_start > self.p['leg_timeout_s'] and self.state in ('moving', 'stopping'):
+            self.get_logger().warn(f'spot {len(self.results) + 1} not reached in {self.p["leg_timeout_s"]:g} s: skipped')
+            self.record_spot(reached=False)
+            self.go_to_next_spot()
+        elif self.state == 'moving' and self.leg_done(now):
+            self.recent_poses = []
+            self.enter('stopping')
+        elif self.state == 'stopping' and (self.robot_still(now) or now - self.state_since > STOP_TIMEOUT_S):
+            # Readings count from when the robot stands still, wherever that is: the fit uses the position
+            # reached, so a robot that stopped short of or past the spot still gives a good reading.
+            self.dwell_readings, self.dwell_poses = [], []
+            self.enter('dwelling')
         elif self.state == 'dwelling' and now - self.state_since >= self.p['dwell_s']:
             self.record_spot(reached=True)
             self.go_to_next_spot()
@@ -147,14 +158,28 @@ class GasSurvey(Node):
         # following this one, or the spot is where the robot already is.
         return self.seen_active or received - self.leg_published > STALE_DONE_S
 
+    def robot_still(self, now) -> bool:
+        window = [(x, y) for t, x, y in self.recent_poses if now - t <= STILL_S]
+        if not self.recent_poses or now - self.recent_poses[0][0] < STILL_S or len(window) < 2:
+            return False
+        return float(np.ptp(np.asarray(window), axis=0).max()) < STILL_M
+
     def go_to_next_spot(self):
         index = len(self.results)
         if index == len(self.spots_xy):
             self.finish()
             return
-        target = self.spots_xy[index]
+        self.leg_start = time.monotonic()
+        self.send_leg(self.spots_xy[index])
+
+    def send_leg(self, target):
+        """A straight path from the robot to target; the robot follows it with pure pursuit."""
         start = np.asarray(self.pose, float)
         length = float(np.hypot(*(target - start)))
+        if length < self.p['waypoint_spacing_m']:  # already there (a path needs two distinct points)
+            self.recent_poses = []
+            self.enter('stopping')
+            return
         steps = max(1, int(math.ceil(length / self.p['waypoint_spacing_m'])))
         yaw = math.atan2(target[1] - start[1], target[0] - start[0])
         path = Path()
@@ -170,8 +195,8 @@ class GasSurvey(Node):
         self.leg_published = time.monotonic()
         self.path_pub.publish(path)
         self.enter('moving')
-        self.get_logger().info(f'spot {index + 1}/{len(self.spots_xy)}: going to ({target[0]:.3f}, {target[1]:.3f}) m, '
-                               f'{length:.3f} m away')
+        self.get_logger().info(f'spot {len(self.results) + 1}/{len(self.spots_xy)}: going to ({target[0]:.3f}, '
+                               f'{target[1]:.3f}) m, {length:.3f} m away')
 
     def record_spot(self, reached: bool):
         index = len(self.results)

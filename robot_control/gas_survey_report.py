@@ -71,10 +71,13 @@ def write_map(path: Path, spots: Sequence[SpotResult], trace_xy: np.ndarray, est
     figure, axes = plt.subplots(figsize=(7, 6), dpi=110)
     reached = [s for s in spots if s.reached and math.isfinite(s.settled_ppm)]
     points = np.array([[s.target_x_m, s.target_y_m] for s in spots])
-    xs = list(points[:, 0]) + ([estimate.position_m[0]] if estimate else []) + ([true_source_xy[0]] if true_source_xy is not None else [])
-    ys = list(points[:, 1]) + ([estimate.position_m[1]] if estimate else []) + ([true_source_xy[1]] if true_source_xy is not None else [])
-    pad = 0.03
-    xlim, ylim = (min(xs) - pad, max(xs) + pad), (min(ys) - pad, max(ys) + pad)
+    shown = [points, np.array([[s.reached_x_m, s.reached_y_m] for s in reached]).reshape(-1, 2), trace_xy]
+    shown += [np.array([estimate.position_m])] if estimate else []
+    shown += [np.array([true_source_xy[:2]])] if true_source_xy is not None else []
+    shown = np.vstack(shown)
+    pad = 0.02
+    xlim = (shown[:, 0].min() - pad, shown[:, 0].max() + pad)
+    ylim = (shown[:, 1].min() - pad, shown[:, 1].max() + pad)
     positive = [s.settled_ppm for s in reached if s.settled_ppm > 0]
     norm = LogNorm(vmin=min(positive), vmax=max(positive)) if len(positive) >= 2 and min(positive) < max(positive) else None
     if fitted_ppm is not None and norm is not None:
@@ -92,7 +95,7 @@ def write_map(path: Path, spots: Sequence[SpotResult], trace_xy: np.ndarray, est
         scatter = axes.scatter([s.reached_x_m for s in reached], [s.reached_y_m for s in reached],
                                c=[s.settled_ppm for s in reached], cmap='viridis', norm=norm, s=160, edgecolors='k',
                                zorder=3)
-        figure.colorbar(scatter, ax=axes, label=f'settled reading [ppm {gas}]')
+        figure.colorbar(scatter, ax=axes, shrink=0.8, label=f'settled reading [ppm {gas}]')
         for s in reached:
             axes.annotate(f'{s.index + 1}: {s.settled_ppm:.0f}', (s.reached_x_m, s.reached_y_m),
                           textcoords='offset points', xytext=(8, 8), fontsize=8)

@@ -65,4 +65,8 @@ if (( status != 0 )) || [[ ! -f $out/summary.json ]]; then
     stack_log "the survey did not finish (see $STACK_LOG_DIR/gas_survey.log)"
     exit 1
 fi
-python -c 'import json, sys; print(json.dumps(json.load(open(sys.argv[1]))))' "$out/summary.json"
+# The summary is the last line either way; without a leak estimate the run failed.
+python -c 'import json, sys
+summary = json.load(open(sys.argv[1]))
+print(json.dumps(summary))
+sys.exit(0 if summary["leak_estimate_m"] else 1)' "$out/summary.json"
