@@ -15,9 +15,9 @@ from robot_sim.presets import load_params_row
 from robot_sim.realtime import MAX_TICK_WALL_S, RealTimeFleet, command_problem, fleet_poses
 
 WALK = dict(vpp=500.0, freq_hz=160.0, bias_v=0.0, waveform='square', enable=True)
-# With the drive switched off mid-hop the robot lands and bounces to rest (0.8-1.5 s after a walk with the
-# tethered preset of today, which hops high: docs/model.md). "Rests without drift" is checked as: it comes to
-# rest within SETTLE_TIMEOUT_S, and then does not move by more than STILL_M.
+# With the drive switched off mid-hop the robot lands and settles: 0.1-0.15 s with the hop-bounded tethered
+# preset, 0.8-1.5 s with an earlier one that hopped centimetres high. So "rests without drift" is checked
+# as: it comes to rest within SETTLE_TIMEOUT_S, and then does not move by more than STILL_M.
 SETTLE_TIMEOUT_S = 5.0
 STILL_M = 1e-6
 MESSAGE_FIELDS = {'vpp': 'ac_amplitude_vpp', 'freq_hz': 'frequency_hz', 'bias_v': 'bias_v', 'waveform': 'waveform'}
@@ -238,6 +238,8 @@ def test_odom_walks_forward_and_turns_the_right_way(start_node, ros_node):
         count = len(robot.odom)
         robot.drive_for(1.0, bias_v=bias)
         turns[bias] = (robot.turned_since(count), np.mean([m.twist.twist.angular.z for m in robot.odom[-20:]]))
+        assert math.dist(robot.pose()[:2], (0.0, 0.0)) > 0.02  # walks forward while turning, not on the spot
+        assert np.mean([m.twist.twist.linear.x for m in robot.odom[-20:]]) > 0.01
     assert turns[-150.0][0] > 0.3 and turns[-150.0][1] > 0, turns  # negative bias: counterclockwise
     assert turns[150.0][0] < -0.3 and turns[150.0][1] < 0, turns
     assert sim.stop() == 0
