@@ -6,6 +6,7 @@
     leg_timeout_s: 20.0      # a spot not reached in this time is skipped [s] (a 0.15 m leg takes ~3 s)
     waypoint_spacing_m: 0.005  # poses along each straight leg [m]
     sensor_config: mics5524  # config/gas/<name>.yaml: T90 (settling) and the law's floor (censoring)
+    fit_diffusivity: true    # the eddy diffusivity is the least known number of the world: fit it (else the world's)
     source_height_m: 0.024   # the leak is assumed on the pipe axis, one radius above the table [m]
     sensor_height_m: 0.003   # as gas_sensor_node's [m]
     output_dir: gas_survey   # spots.csv, map.png, summary.json (relative: to the working directory)

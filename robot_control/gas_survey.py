@@ -8,6 +8,7 @@ still counts); the leak position comes from fitting the plume model of the route
 known surroundings) to all spots. It writes spots.csv, map.png and summary.json into output_dir, logs the
 summary and prints it as one JSON line, then exits (exit_when_done) so a script can wait for it.
 """
+import dataclasses
 import json
 import math
 import sys
@@ -44,6 +45,7 @@ PARAMETERS = [
     ParameterSpec('leg_timeout_s', 'double', 'a spot not reached in this time is skipped [s]', read_only=True, range=(1.0, 3600.0)),
     ParameterSpec('waypoint_spacing_m', 'double', 'spacing of the poses on each leg path [m]', read_only=True, range=(0.001, 0.1)),
     ParameterSpec('sensor_config', 'string', 'sensor file for T90 and the law floor: config/gas/<name>.yaml', read_only=True),
+    ParameterSpec('fit_diffusivity', 'bool', "fit the plume's turbulent diffusivity too (else the world's)", read_only=True),
     ParameterSpec('source_height_m', 'double', 'height the estimate assumes for the leak (the pipe axis) [m]', read_only=True, range=(0.0, 1.0)),
     ParameterSpec('sensor_height_m', 'double', 'height of the sensor above the floor [m]', read_only=True, range=(0.0, 0.1)),
     ParameterSpec('output_dir', 'string', 'folder for spots.csv, map.png, summary.json', read_only=True),
@@ -222,9 +224,12 @@ class GasSurvey(Node):
         estimate, fitted = None, None
         try:
             estimate = estimate_leak([(s.reached_x_m, s.reached_y_m) for s in usable], [s.settled_ppm for s in usable],
-                                     self.world, self.p['source_height_m'], self.p['sensor_height_m'], floor)
+                                     self.world, self.p['source_height_m'], self.p['sensor_height_m'], floor,
+                                     self.p['fit_diffusivity'])
             position = (*estimate.position_m, self.p['source_height_m'])
-            fitted = lambda x, y: self.world.source_ppm(position, estimate.emission_m3_per_s, x, y, self.p['sensor_height_m'])
+            world = dataclasses.replace(self.world, flow=dataclasses.replace(
+                self.world.flow, diffusivity_m2_per_s=estimate.diffusivity_m2_per_s))
+            fitted = lambda x, y: world.source_ppm(position, estimate.emission_m3_per_s, x, y, self.p['sensor_height_m'])
         except ValueError as error:
             self.get_logger().error(f'no leak estimate: {error}')
         true_xy = self.true_source_xy(estimate)

@@ -48,6 +48,7 @@ def summary(estimate, spots: Sequence[SpotResult], true_source_xy: Optional[Sequ
         'spots_planned': len(spots),
         'grid_spacing_m': spacing_m,
         'emission_estimate_m3_per_s': float(f'{estimate.emission_m3_per_s:.3g}') if estimate else None,
+        'diffusivity_m2_per_s': float(f'{estimate.diffusivity_m2_per_s:.3g}') if estimate else None,
         'fit_rms_log10': round(estimate.residual_rms, 4) if estimate else None,
         'duration_s': round(duration_s, 1),
         'csv': str(output_dir / CSV_NAME),

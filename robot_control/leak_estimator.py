@@ -9,6 +9,7 @@
    law's range) are censored: the model only has to stay at or below it there. A coarse search over the
    area seeds a least-squares refinement, so the fit does not depend on a starting guess.
 """
+import dataclasses
 import math
 from dataclasses import dataclass
 from typing import Optional, Sequence, Tuple
@@ -21,6 +22,8 @@ from robot_sim.plume import PlumeWorld
 LN10 = math.log(10.0)
 COARSE_STEPS = 41  # per axis of the search area
 REFINED_SEEDS = 3
+COARSE_DIFFUSIVITIES = 9  # values tried in the coarse search when the diffusivity is fitted
+DIFFUSIVITY_RANGE = 1.0   # fitted diffusivity within this many decades of the surroundings' value
 
 
 @dataclass(frozen=True)
@@ -49,22 +52,25 @@ def settled_reading(times_s: Sequence[float], values_ppm: Sequence[float], t90_s
 class LeakEstimate:
     position_m: Tuple[float, float]
     emission_m3_per_s: float
+    diffusivity_m2_per_s: float  # the surroundings' value, or the fitted one with fit_diffusivity
     residual_rms: float  # of log10 concentration
     spots_used: int
 
 
 def estimate_leak(spots_xy, readings_ppm, surroundings: PlumeWorld, source_height_m: float,
-                  sensor_height_m: float, floor_ppm: float,
+                  sensor_height_m: float, floor_ppm: float, fit_diffusivity: bool = False,
                   area: Optional[Tuple[Tuple[float, float], Tuple[float, float]]] = None,
                   margin_m: float = 0.05) -> LeakEstimate:
     """Fit one steady source to readings at spots; area ((xmin, xmax), (ymin, ymax)) bounds the search,
-    by default the spots' bounding box grown by margin_m."""
+    by default the spots' bounding box grown by margin_m. With fit_diffusivity the turbulent diffusivity,
+    the least known number of the surroundings, is fitted too (within DIFFUSIVITY_RANGE of the given one)."""
     spots = np.asarray(spots_xy, float).reshape(-1, 2)
     readings = np.asarray(readings_ppm, float)
     usable = np.isfinite(readings) & np.all(np.isfinite(spots), axis=1)
     spots, readings = spots[usable], readings[usable]
-    if len(readings) < 3:
-        raise ValueError(f'need at least 3 spots with a reading to place a leak, have {len(readings)}')
+    needed = 4 if fit_diffusivity else 3
+    if len(readings) < needed:
+        raise ValueError(f'need at least {needed} spots with a reading to place a leak, have {len(readings)}')
     if area is None:
         low, high = spots.min(axis=0) - margin_m, spots.max(axis=0) + margin_m
         area = ((low[0], high[0]), (low[1], high[1]))
@@ -72,33 +78,44 @@ def estimate_leak(spots_xy, readings_ppm, surroundings: PlumeWorld, source_heigh
     floor = max(floor_ppm, 1e-12)
     observed = np.log10(np.maximum(readings, floor))
     at_floor = readings <= floor
+    log_d0 = math.log10(surroundings.flow.diffusivity_m2_per_s)
 
-    def unit_log_ppm(sx, sy):
+    def unit_log_ppm(sx, sy, log_d=log_d0):
         """log10 of each spot's concentration for a unit emission at (sx, sy); sources broadcast over rows."""
+        world = dataclasses.replace(surroundings, flow=dataclasses.replace(surroundings.flow, diffusivity_m2_per_s=10 ** log_d))
         sx, sy = np.asarray(sx, float)[..., None], np.asarray(sy, float)[..., None]
-        unit = surroundings.source_ppm((sx, sy, source_height_m), 1.0, spots[:, 0], spots[:, 1], sensor_height_m)
+        unit = world.source_ppm((sx, sy, source_height_m), 1.0, spots[:, 0], spots[:, 1], sensor_height_m)
         return np.log10(np.maximum(unit, 1e-300))
 
     def residuals(log_unit, log_emission):
         # The sensor cannot read below its floor, so neither can the model; at a censored spot (observed at
         # the floor) only a prediction above the floor is an error.
-        return np.maximum(log_unit + log_emission[..., None], math.log10(floor)) - observed
+        return np.maximum(log_unit + np.asarray(log_emission)[..., None], math.log10(floor)) - observed
 
-    # Coarse search: for each candidate position the best emission is the mean log offset of the spots above
-    # the floor (exact in log space when none is censored).
+    # Coarse search: for each candidate (position, diffusivity) the best emission is the mean log offset of
+    # the spots above the floor (exact in log space when none is censored).
     gx, gy = np.meshgrid(np.linspace(xmin, xmax, COARSE_STEPS), np.linspace(ymin, ymax, COARSE_STEPS))
     gx, gy = gx.ravel(), gy.ravel()
-    log_unit = unit_log_ppm(gx, gy)
+    log_ds = log_d0 + np.linspace(-1, 1, COARSE_DIFFUSIVITIES) * DIFFUSIVITY_RANGE if fit_diffusivity else [log_d0]
     weights = (~at_floor).astype(float) if (~at_floor).any() else np.ones_like(observed)
-    log_emission = ((observed - log_unit) * weights).sum(axis=1) / weights.sum()
-    cost = (residuals(log_unit, log_emission) ** 2).sum(axis=1)
+    candidates = []
+    for log_d in log_ds:
+        log_unit = unit_log_ppm(gx, gy, log_d)
+        log_emission = ((observed - log_unit) * weights).sum(axis=1) / weights.sum()
+        cost = (residuals(log_unit, log_emission) ** 2).sum(axis=1)
+        candidates += [(cost[i], gx[i], gy[i], log_emission[i], log_d) for i in np.argsort(cost)[:REFINED_SEEDS]]
     best = None
-    for index in np.argsort(cost)[:REFINED_SEEDS]:
-        start = np.array([gx[index], gy[index], log_emission[index]])
-        fit = least_squares(lambda p: residuals(unit_log_ppm(p[:1], p[1:2])[0], p[2]), start,
-                            bounds=([xmin, ymin, -np.inf], [xmax, ymax, np.inf]), x_scale=[0.01, 0.01, 1.0])
+    for _, x0, y0, log_q0, log_d in sorted(candidates)[:REFINED_SEEDS]:
+        if fit_diffusivity:
+            fit = least_squares(lambda p: residuals(unit_log_ppm(p[:1], p[1:2], p[3])[0], p[2]), [x0, y0, log_q0, log_d],
+                                bounds=([xmin, ymin, -np.inf, log_d0 - DIFFUSIVITY_RANGE],
+                                        [xmax, ymax, np.inf, log_d0 + DIFFUSIVITY_RANGE]), x_scale=[0.01, 0.01, 1.0, 0.3])
+        else:
+            fit = least_squares(lambda p: residuals(unit_log_ppm(p[:1], p[1:2])[0], p[2]), [x0, y0, log_q0],
+                                bounds=([xmin, ymin, -np.inf], [xmax, ymax, np.inf]), x_scale=[0.01, 0.01, 1.0])
         if best is None or fit.cost < best.cost:
             best = fit
-    x, y, log_emission_best = best.x
+    x, y, log_emission_best = best.x[:3]
+    diffusivity = 10 ** (best.x[3] if fit_diffusivity else log_d0)
     rms = math.sqrt(2 * best.cost / len(readings))
-    return LeakEstimate((float(x), float(y)), float(10 ** log_emission_best), rms, int(len(readings)))
+    return LeakEstimate((float(x), float(y)), float(10 ** log_emission_best), float(diffusivity), rms, int(len(readings)))

@@ -40,6 +40,21 @@ def test_readings_with_5_percent_noise_land_within_half_the_grid_spacing(seed):
     assert np.hypot(*(np.array(result.position_m) - TRUE_XY)) < ROUTE['spacing_m'] / 2
 
 
+@pytest.mark.parametrize('speed_factor,diffusivity_factor', [(0.5, 1.0), (1.5, 1.0), (1.0, 0.3), (1.0, 3.0)])
+def test_fitting_the_diffusivity_absorbs_a_misjudged_fan_or_diffusivity(speed_factor, diffusivity_factor):
+    flow = WORLD.flow
+    believed = dataclasses.replace(WORLD, flow=dataclasses.replace(
+        flow, velocity_m_per_s=tuple(v * speed_factor for v in flow.velocity_m_per_s),
+        diffusivity_m2_per_s=flow.diffusivity_m2_per_s * diffusivity_factor))
+    values = readings(noise=0.05, seed=1)
+    fixed = estimate_leak(SPOTS, values, believed, SOURCE_Z, SENSOR_Z, FLOOR)
+    fitted = estimate_leak(SPOTS, values, believed, SOURCE_Z, SENSOR_Z, FLOOR, fit_diffusivity=True)
+    error = lambda result: np.hypot(*(np.array(result.position_m) - TRUE_XY))
+    assert error(fitted) < ROUTE['spacing_m'] / 4 < error(fixed)
+    # Only the ratio of speed to diffusivity shapes the plume, so that is what the fit recovers.
+    assert fitted.diffusivity_m2_per_s / speed_factor == pytest.approx(flow.diffusivity_m2_per_s, rel=0.2)
+
+
 def test_spots_at_the_sensor_floor_are_censored_not_fitted_as_readings():
     weak = dataclasses.replace(WORLD, sources=(dataclasses.replace(WORLD.sources[0], emission_m3_per_s=1.2e-9),))
     values = readings(weak)
