@@ -14,7 +14,7 @@ def test_survey_visits_every_spot_estimates_the_leak_and_reports(start_node, ros
 
     out = tmp_path / 'survey'
     gas = start_node('gas_sensor_node', '--ros-args', '-p', 'warmup_s:=0.5', '-p', 'calibration_s:=0.5', '-p', 'seed:=3')
-    survey = start_node('gas_survey', '--ros-args', '-p', 'dwell_s:=2.0', '-p', f'output_dir:={out}')
+    survey = start_node('gas_survey', '--ros-args', '-p', 'dwell_s:=1.0', '-p', f'output_dir:={out}')
     survey.wait_for_output('started')
 
     odom_pub = ros_node.create_publisher(Odometry, 'odom', 10)
