@@ -76,7 +76,6 @@ class GasSensorNode(Node):
         self.hardware = 'sim'
 
         self.gas_pub = self.create_publisher(GasReading, 'gas', 10)
-        self.diagnostics = None
         self.create_service(Trigger, 'calibrate', self.on_calibrate)
         if p['mode'] == 'sim':
             self.setup_sim()
