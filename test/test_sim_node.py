@@ -8,6 +8,8 @@ import time
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from robot_sim.dynamics import COMMAND_RANGE
 from robot_sim.gait import DEFAULT_DT
@@ -122,6 +124,30 @@ def test_a_refused_command_keeps_the_last_good_one():
     assert 'ac_amplitude_vpp' in sim.command(0, **{**WALK, 'vpp': -5.0}, wall_time=0.02)
     np.testing.assert_array_equal(sim.good_commands, before)
     assert sim.command_age(0.3)[0] == pytest.approx(0.0)  # simulated time has not moved: the smaller age
+
+
+_ANY_NUMBER = st.one_of(st.floats(allow_nan=True, allow_infinity=True, width=64),
+                        st.floats(-1000.0, 1000.0))
+_COMMAND = st.tuples(st.floats(0.0, 500.0) | _ANY_NUMBER, st.floats(100.0, 450.0) | _ANY_NUMBER,
+                     st.floats(-250.0, 250.0) | _ANY_NUMBER, st.sampled_from(['square', 'sine', 'saw', '']),
+                     st.booleans(), st.integers(1, 5))
+
+
+@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(_COMMAND, min_size=1, max_size=15))
+def test_any_actuation_sequence_keeps_odom_finite_and_bounded(sequence):
+    """In-range, out-of-range and garbage commands mixed, each held 1-5 periods: the output stays finite and
+    the robot stays within what its top speed allows."""
+    sim = _fleet()
+    period = 0
+    for vpp, freq, bias, waveform, enable, hold in sequence:
+        sim.command(0, vpp, freq, bias, waveform, enable, wall_time=0.01 * period)
+        for _ in range(hold):
+            period += 1
+            (tick,) = sim.advance(0.01 * period)
+            assert np.isfinite(tick.poses).all() and np.isfinite(tick.twists).all()
+            assert not tick.diverged.any()
+    assert np.hypot(*sim.fleet.poses()[0, :2]) < 1.0 * sim.sim_time + 1e-3  # slower than 1 m/s
 
 
 def test_reset_puts_robots_back_and_keeps_the_others():
