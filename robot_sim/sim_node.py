@@ -31,6 +31,8 @@ import sys
 import time
 from dataclasses import dataclass
 
+import numpy as np
+
 from builtin_interfaces.msg import Time
 from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
@@ -153,6 +155,7 @@ class SimNode(Node):
         self.clock_publisher = (self.create_publisher(ClockMessage, '/clock', 10)
                                 if p['real_time_factor'] != 1.0 else None)
         self.last_tick = None
+        self.driving = np.zeros(len(namespaces), dtype=bool)
 
         steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.origin_ns = self.get_clock().now().nanoseconds
@@ -209,6 +212,9 @@ class SimNode(Node):
             self._publish_tick(tick)
 
     def _publish_tick(self, tick):
+        for index in np.flatnonzero(tick.driving != self.driving):
+            self.get_logger().info(f'{self.robots[index].label}: {self._state_text(index, tick.driving[index])}')
+        self.driving = tick.driving
         self.last_tick = tick
         stamp = self._stamp(tick.sim_time)
         if self.clock_publisher is not None:
@@ -241,6 +247,18 @@ class SimNode(Node):
 
     # diagnostics
 
+    def _state_text(self, index: int, driving: bool) -> str:
+        command = self.sim.good_commands[index]
+        if driving:
+            return (f'driving: {command[CMD_VPP]:g} Vpp {"square" if command[CMD_SQUARE] > 0.5 else "sine"} at '
+                    f'{command[CMD_FREQ]:g} Hz, bias {command[CMD_BIAS]:g} V')
+        age = float(self.sim.command_age(self._wall())[index])
+        if math.isinf(age):
+            return 'resting: no actuation yet'
+        if command[CMD_ENABLE] < 0.5:
+            return 'resting: enable=false'
+        return f'resting: actuation stale ({age:.2f} s old, timeout {self.sim.actuation_timeout:g} s)'
+
     def _publish_all_diagnostics(self):
         for index in range(self.sim.size):
             self._publish_diagnostics(index)
@@ -251,7 +269,7 @@ class SimNode(Node):
         robot, wall = self.robots[index], self._wall()
         command = self.sim.good_commands[index]
         age = float(self.sim.command_age(wall)[index])
-        driving = self.last_tick is not None and bool(self.last_tick.driving[index])
+        driving = bool(self.driving[index])
         if wall - robot.refused_at < REFUSAL_SHOWN_S:
             level, message = ERROR, f'actuation refused, the last good command stays: {robot.last_refusal}'
         elif self.sim.skipped_sim_time > self.skipped_at_diagnostics:
@@ -259,14 +277,8 @@ class SimNode(Node):
                                     'skipped so far (machine too slow for this real_time_factor)')
         elif robot.resets_after_divergence:
             level, message = WARN, f'non-finite state: reset {robot.resets_after_divergence} time(s)'
-        elif driving:
-            level, message = OK, 'driving'
-        elif math.isinf(age):
-            level, message = OK, 'resting: no actuation yet'
-        elif command[CMD_ENABLE] < 0.5:
-            level, message = OK, 'resting: enable=false'
         else:
-            level, message = OK, f'resting: actuation stale ({age:.2f} s old)'
+            level, message = OK, self._state_text(index, driving)
         span = wall - self.wall_at_diagnostics
         measured_factor = (self.sim.sim_time - self.sim_at_diagnostics) / span if span > 0 else 0.0
         pose = self.last_tick.poses[index] if self.last_tick is not None else self.sim.fleet.initial_state[index, :3]
