@@ -87,6 +87,12 @@ def test_periods_that_are_not_whole_steps_do_not_drift():
     assert sim.sim_time == pytest.approx(10.0, abs=DEFAULT_DT)
 
 
+def test_a_period_shorter_than_a_step_is_refused():
+    with pytest.raises(ValueError, match='shorter than one integration step'):
+        _fleet(period=1e-4, factor=0.01)
+    assert len(_fleet(period=1e-3, factor=0.01).advance(0.5)) > 0  # the parameter ranges' extreme: 1 step
+
+
 def test_resting_robots_do_not_drift():
     sim = _fleet(count=2, poses=[[0.01, 0.02, 0.3], [0.0, 0.05, 0.0]])
     sim.command(1, 0.0, 160.0, 0.0, 'square', False, wall_time=0.0)  # enable=false; robot 0 never commanded
