@@ -3,7 +3,7 @@
   ros__parameters:
     robot: tethered          # config/robots/<name>.yaml or a path
     substrate: paper         # config/substrates/<name>.yaml or a path
-    publish_rate: 100.0      # odom rate [Hz]
+    publish_rate: 100.0      # odom messages per wall-clock second [Hz]
     real_time_factor: 1.0    # simulated s per wall s; not 1: /clock is published for use_sim_time nodes
     robots: []               # namespaces, e.g. [robot1, robot2, robot3]: <ns>/actuation in, <ns>/odom out; []: one robot, own topics
     initial_x: 0.0           # [m] in odom, of the first robot

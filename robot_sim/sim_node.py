@@ -52,7 +52,8 @@ from robot_sim.realtime import RealTimeFleet, fleet_poses
 PARAMETERS = [
     ParameterSpec('robot', 'string', 'robot preset name (config/robots) or path to a preset file', read_only=True),
     ParameterSpec('substrate', 'string', 'substrate preset name (config/substrates) or path', read_only=True),
-    ParameterSpec('publish_rate', 'double', 'odom publish rate [Hz]', read_only=True, range=(1.0, 1000.0)),
+    ParameterSpec('publish_rate', 'double', 'odom messages per wall-clock second [Hz] (per simulated second: '
+                  'publish_rate / real_time_factor)', read_only=True, range=(1.0, 1000.0)),
     ParameterSpec('real_time_factor', 'double', 'simulated seconds per wall second; not 1: /clock is published',
                   read_only=True, range=(0.01, 100.0)),
     ParameterSpec('robots', 'string[]', 'robot namespaces, one integrator for all; empty: one robot on this '
