@@ -3,6 +3,7 @@
   ros__parameters:
     lookahead: 0.02          # pure-pursuit lookahead [m] (docs/calibration.md: measured best for the square)
     speed: 0.06              # cruise speed [m/s]
+    corner_radius: 0.04      # corners steered on arcs of this radius [m] (docs/calibration.md "Closed loop")
     goal_tolerance: 0.005    # done this close to the end of the path [m]
     rate: 20.0               # cmd_vel and follow_progress rate [Hz]
     odom_timeout: 0.5        # odom older than this: robot stopped [s]

@@ -6,6 +6,12 @@ lookup's drive for it; after that, and before any cmd_vel, it is enable=false, s
 robot. NaN or inf in a cmd_vel is refused and treated as stop. Saturations and impossible requests (backward,
 turning on the spot) go to a throttled warning and to `diagnostics`.
 
+With `feedback` (default on) the loop is closed on `odom` (robot_control.feedback): the measured speed and
+yaw rate, low-pass filtered, correct the curvature (and, with a speed gain, the speed) the lookup is asked
+for, by integral action kept inside the feasibility envelope; the drive is recomputed at `rate`. NaN odom is
+ignored; without odom, or with odom older than `feedback_odom_timeout`, the drive is the open-loop lookup's
+(a warning says so). Saturation reports are about the request as sent.
+
 The calibration table is config/calibration/<robot>_<substrate>_<frequency>.yaml unless `calibration_file`
 names one; changing any of those parameters loads the table again (a table that does not load is refused
 with the reason, and the old one stays). Without a usable table at start the node runs, reports an error and
@@ -16,6 +22,7 @@ import re
 import sys
 
 from geometry_msgs.msg import Twist, TwistStamped
+from nav_msgs.msg import Odometry
 from rclpy.clock import Clock, ClockType
 from rclpy.duration import Duration
 from rclpy.node import Node
@@ -27,7 +34,8 @@ from footpad_robot.parameters import ParameterSpec, declare_parameters
 from footpad_robot.paths import config_path
 from msg_defs.msg import DriveCommand
 from robot_control.calibration_table import TableError, load_table
-from robot_control.lookup import lookup_from_table, stop
+from robot_control.feedback import FeedbackGains, TwistFeedback
+from robot_control.lookup import Drive, lookup_from_table, stop
 
 PARAMETERS = [
     ParameterSpec('rate', 'double', 'drive_command publish rate [Hz]', range=(1.0, 1000.0)),
@@ -38,7 +46,21 @@ PARAMETERS = [
     ParameterSpec('frequency', 'double', 'drive frequency the calibration table is for [Hz]', range=(1.0, 1000.0)),
     ParameterSpec('calibration_file', 'string',
                   "calibration table file; '' = config/calibration/<robot>_<substrate>_<frequency>.yaml"),
+    ParameterSpec('feedback', 'bool', 'close the loop on odom (measured speed and yaw rate); false: open-loop lookup'),
+    ParameterSpec('feedback_filter_time', 'double', 'low-pass time constant of the measured twist [s]',
+                  range=(0.01, 5.0)),
+    ParameterSpec('feedback_curvature_gain', 'double', 'integral gain on the curvature error [1/s]',
+                  range=(0.0, 50.0)),
+    ParameterSpec('feedback_speed_gain', 'double', 'integral gain on the speed error [1/s]', range=(0.0, 50.0)),
+    ParameterSpec('feedback_odom_timeout', 'double', 'odom older than this: open loop [s]', range=(0.01, 5.0)),
+    ParameterSpec('feedback_settle', 'double', 'after the drive starts, integrate only after this long [s]',
+                  range=(0.0, 10.0)),
+    ParameterSpec('feedback_min_speed_fraction', 'double',
+                  'integrate only while the measured speed exceeds this fraction of the request', range=(0.0, 1.0)),
 ]
+FEEDBACK_PARAMETERS = {'feedback_filter_time': 'filter_time_s', 'feedback_curvature_gain': 'curvature_gain',
+                       'feedback_speed_gain': 'speed_gain', 'feedback_odom_timeout': 'odom_timeout_s',
+                       'feedback_settle': 'settle_s', 'feedback_min_speed_fraction': 'min_speed_fraction'}
 CALIBRATION_PARAMETERS = ('robot', 'substrate', 'frequency', 'calibration_file')
 WARN_THROTTLE_S = 2.0
 DIAGNOSTICS_PERIOD_S = 1.0
@@ -70,6 +92,9 @@ class ControllerNode(Node):
         self.add_on_set_parameters_callback(self._check_parameters)
         self.add_post_set_parameters_callback(self._apply_parameters)
 
+        self.feedback = TwistFeedback(self._gains())
+        self.feedback_state = 'open loop'  # what the last drive used: 'open loop', 'closed loop', 'no odom'
+        self.request = None  # (linear.x, angular.z, unsupported) of the last cmd_vel
         self.drive = stop()
         self.last_cmd_time = None
         self.timed_out = True
@@ -82,9 +107,13 @@ class ControllerNode(Node):
                                      lambda msg: self._on_twist(msg.twist, msg.header.stamp), 10)
         else:
             self.create_subscription(Twist, 'cmd_vel', self._on_twist, 10)
+        self.create_subscription(Odometry, 'odom', self._on_odom, 10)
         self.timer = self.create_timer(1.0 / self.parameters['rate'], self._publish_drive)
         self.create_timer(DIAGNOSTICS_PERIOD_S, self._publish_diagnostics)
         self.get_logger().info(f'controller_node started: {self._envelope_text()}')
+
+    def _gains(self) -> FeedbackGains:
+        return FeedbackGains(**{field: self.parameters[name] for name, field in FEEDBACK_PARAMETERS.items()})
 
     # calibration
 
@@ -122,12 +151,46 @@ class ControllerNode(Node):
             self._pending_table = None
             self.drive = stop()  # the next cmd_vel is mapped with the new table
             self.get_logger().info(f'calibration loaded: {self._envelope_text()}')
+        if any(p.name in FEEDBACK_PARAMETERS for p in parameters):
+            self.feedback.gains = self._gains()
         if any(p.name == 'rate' for p in parameters):
             self.timer.cancel()
             self.destroy_timer(self.timer)
             self.timer = self.create_timer(1.0 / self.parameters['rate'], self._publish_drive)
 
     # commands
+
+    def _now_s(self) -> float:
+        return self.steady.now().nanoseconds * 1e-9
+
+    def _on_odom(self, message: Odometry):
+        twist = message.twist.twist
+        if not self.feedback.on_odom(self._now_s(), twist.linear.x, twist.linear.y, twist.angular.z):
+            self._warn_throttled(f'odom with non-finite twist ({twist.linear.x}, {twist.linear.y}, '
+                                 f'{twist.angular.z}) ignored')
+
+    def _drive_for_request(self) -> Drive:
+        """The lookup's drive for the last cmd_vel; with feedback, for the demand the feedback corrected."""
+        linear_x, angular_z, unsupported = self.request
+        requested = self.lookup.command(linear_x, angular_z, unsupported)
+        if not requested.enable or not self.parameters['feedback']:
+            self.feedback.stop()
+            self.feedback_state = 'open loop'
+            return requested
+        correction = self.feedback.correct(self._now_s(), linear_x, requested.curvature_1_m, self.lookup)
+        state = 'closed loop' if correction.active else 'no odom'
+        if state != self.feedback_state and 'no odom' in (state, self.feedback_state):
+            if correction.active:
+                self.get_logger().info('odom fresh: feedback on')
+            else:
+                self.get_logger().warning(f'no odom for {self.parameters["feedback_odom_timeout"]} s: '
+                                          'feedback off, open-loop lookup')
+        self.feedback_state = state
+        if not correction.active:
+            return requested
+        corrected = self.lookup.solve(correction.speed_m_s, correction.curvature_1_m)
+        return Drive(corrected.enable, corrected.vpp, corrected.bias_v, corrected.speed_m_s,
+                     corrected.yaw_rate_rad_s, requested.notes)
 
     def _on_twist(self, twist, stamp=None):
         """Map one cmd_vel and publish the result at once (the timer repeats it while it is fresh)."""
@@ -136,9 +199,10 @@ class ControllerNode(Node):
         unsupported = {'linear.y': twist.linear.y, 'linear.z': twist.linear.z,
                        'angular.x': twist.angular.x, 'angular.y': twist.angular.y}
         if self.lookup is None:
-            self.drive = stop(f'no calibration ({self.table_problem}): stopped')
+            self.request, self.drive = None, stop(f'no calibration ({self.table_problem}): stopped')
         else:
-            self.drive = self.lookup.command(twist.linear.x, twist.angular.z, unsupported)
+            self.request = (twist.linear.x, twist.angular.z, unsupported)
+            self.drive = self._drive_for_request()
         if self.drive.notes:
             refused = not all(math.isfinite(v) for v in (twist.linear.x, twist.angular.z, *unsupported.values()))
             self.counts['refused' if refused else 'saturated'] += 1
@@ -164,8 +228,12 @@ class ControllerNode(Node):
                  (self.steady.now() - self.last_cmd_time).nanoseconds * 1e-9 <= self.parameters['cmd_timeout'])
         if not fresh and not self.timed_out:
             self.timed_out = True
-            self.drive = stop()
+            self.request, self.drive = None, stop()
+            self.feedback.stop()
             self.get_logger().info(f'no cmd_vel for {self.parameters["cmd_timeout"]} s: stopped (enable=false)')
+        elif fresh and stamp is None and self.request is not None and self.lookup is not None \
+                and self.parameters['feedback']:
+            self.drive = self._drive_for_request()  # the timer's tick: the feedback corrects again
         command = DriveCommand(
             ac_amplitude_vpp=self.drive.vpp if fresh else 0.0, bias_v=self.drive.bias_v if fresh else 0.0,
             frequency_hz=self.table.frequency_hz if self.table else self.parameters['frequency'],
@@ -191,6 +259,11 @@ class ControllerNode(Node):
                   'enable': self.drive.enable and not self.timed_out,
                   'predicted_speed_m_s': f'{self.drive.speed_m_s:.4f}',
                   'predicted_yaw_rate_rad_s': f'{self.drive.yaw_rate_rad_s:.3f}',
+                  'feedback': self.feedback_state if self.parameters['feedback'] else 'off',
+                  'measured_speed_m_s': f'{self.feedback.speed:.4f}',
+                  'measured_yaw_rate_rad_s': f'{self.feedback.yaw_rate:.3f}',
+                  'curvature_correction_1_m': f'{self.feedback.curvature_correction:.2f}',
+                  'speed_correction_m_s': f'{self.feedback.speed_correction:.4f}',
                   **{f'{name}_count': count for name, count in self.counts.items()},
                   'last_note': '; '.join(self.last_notes)}
         self.diagnostics.publish(level, message, values)

@@ -1,5 +1,8 @@
 """path_follower: follows a path on `odom` by publishing `cmd_vel` (pure pursuit, robot_control.pursuit).
 
+Corners (the square's) are steered on arcs of `corner_radius`, which a robot that cannot turn on the spot can
+drive; the cross-track error is still measured against the path as given.
+
 The path comes from `path_file` (config/paths/<name>.yaml or a file path; loaded at the first odom, and again
 whenever the parameter is set) or from a nav_msgs/Path on `path`; a new path replaces the current one at once.
 `follow_progress` (msg_defs/FollowProgress) reports the progress at `rate`: the fraction done, the signed
@@ -29,6 +32,8 @@ from robot_control.pursuit import Path, PurePursuit
 PARAMETERS = [
     ParameterSpec('lookahead', 'double', 'pure-pursuit lookahead distance [m]', range=(0.001, 1.0)),
     ParameterSpec('speed', 'double', 'cruise speed along the path [m/s]', range=(0.001, 0.5)),
+    ParameterSpec('corner_radius', 'double', 'corners are steered on arcs of this radius; 0 = sharp (takes '
+                  'effect with the next path) [m]', range=(0.0, 1.0)),
     ParameterSpec('goal_tolerance', 'double', 'the path is done this close to its end (arc length) [m]',
                   range=(0.0001, 0.5)),
     ParameterSpec('rate', 'double', 'cmd_vel and follow_progress rate [Hz]', range=(1.0, 200.0)),
@@ -129,7 +134,7 @@ class PathFollower(Node):
             self._report_problem(f'{name} refused: {error}')
             return
         self.pursuit = PurePursuit(path, self.parameters['lookahead'], self.parameters['speed'],
-                                   self.parameters['goal_tolerance'])
+                                   self.parameters['goal_tolerance'], self.parameters['corner_radius'])
         self.path_name, self.problem = name, None
         self.cross_track_squares, self.max_cross_track, self.started_at = [], 0.0, self.steady.now()
         self.last_step = None
