@@ -61,10 +61,16 @@ def stop_order(tmp_path):
 
 @pytest.fixture
 def cleanup():
+    """Whatever a failed test leaves: the script and its nodes (each node runs in a process group of its own)."""
     scripts = []
     yield scripts.append
     for script in scripts:
         if script.poll() is None:
+            for pid in children_of(script.pid):
+                try:
+                    os.killpg(pid, signal.SIGKILL)
+                except OSError:
+                    pass
             os.killpg(script.pid, signal.SIGKILL)
             script.wait()
 
