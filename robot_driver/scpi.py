@@ -66,8 +66,13 @@ def off_commands() -> List[str]:
     return [f':OUTP{AC_CHANNEL} OFF', f':OUTP{BIAS_CHANNEL} OFF']
 
 
+def on_commands() -> List[str]:
+    return [f':OUTP{AC_CHANNEL} ON', f':OUTP{BIAS_CHANNEL} ON']
+
+
 def drive_commands(drive: Drive, amplifier_gain: float) -> List[str]:
-    """The commands that put drive on the outputs; ValueError for what the generator cannot make."""
+    """The commands that put drive on the outputs, the settings before on_commands(); ValueError for what the
+    generator cannot make."""
     if not drive.enable:
         return off_commands()
     ac_vpp = drive.ac_amplitude_vpp / amplifier_gain
@@ -81,8 +86,7 @@ def drive_commands(drive: Drive, amplifier_gain: float) -> List[str]:
     return [
         f':SOUR{AC_CHANNEL}:APPL:{FUNCTIONS[drive.waveform]} {drive.frequency_hz:.9g},{ac_vpp:.9g},0,0',
         f':SOUR{BIAS_CHANNEL}:APPL:DC DEF,DEF,{bias:.9g}',
-        f':OUTP{AC_CHANNEL} ON',
-        f':OUTP{BIAS_CHANNEL} ON',
+        *on_commands(),
     ]
 
 

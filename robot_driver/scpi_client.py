@@ -1,7 +1,8 @@
 """The waveform generator over SCPI through pyserial (socket://HOST:5025 for a LAN instrument, or a serial port).
 
 On connect: *IDN? must name a known model, then outputs off and into high impedance. apply() sends only what
-changed, then reads the error queue (:SYST:ERR?) every time: that query is also the liveness check, since a
+changed (an output is switched on only after the error queue said its new setting took), then reads the error
+queue (:SYST:ERR?) every time: that query is also the liveness check, since a
 generator has no heartbeat of its own. An error in the queue means a setting may not have taken: outputs go
 off and the errors are reported (DeviceRefused).
 """
@@ -50,11 +51,19 @@ class GeneratorClient(SerialDevice):
         changed = [command for command in commands if command not in self._sent]
         if changed:
             self._sent = []  # unknown until the error queue says the commands took
+        switching_on = [command for command in changed if command in scpi.on_commands()]
+        settings = [command for command in changed if command not in switching_on]
+        if switching_on and settings:
+            # The instrument executes each line on its own: an :OUTP ON after a refused :APPL would switch on
+            # whatever the channel held before. So the settings must have taken before an output goes on.
+            self._raise_on_errors(settings)
+            changed = switching_on
         self._raise_on_errors(changed)
         self._sent = commands
 
     def _switch_off(self) -> None:
-        self._send(scpi.off_commands())
+        # *OPC? answers once the lines before it have run: when this returns, the outputs are off.
+        self._query('*OPC?', scpi.off_commands())
         self._sent = scpi.off_commands()
 
     def _raise_on_errors(self, commands_before: List[str]) -> None:

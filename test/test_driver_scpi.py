@@ -8,7 +8,7 @@ from robot_driver import scpi
 from robot_driver.devices import DeviceError, DeviceRefused
 from robot_driver.safety_gate import Drive
 from robot_driver.scpi_client import GeneratorClient
-from robot_driver.scpi_emulator import ERROR_QUEUE_SIZE, Instrument
+from robot_driver.scpi_emulator import ERROR_QUEUE_SIZE, Instrument, serve
 
 
 def test_identity_parsing_and_model_allow_list():
@@ -112,3 +112,49 @@ def test_killed_generator_is_a_device_error(emulators):
             client.apply(Drive(400.0, 410.0, 0.0, 'square', True))
     with pytest.raises(DeviceError, match='cannot open'):
         client.connect()
+
+
+class OutputWatchingInstrument(Instrument):
+    """The emulated instrument, noting what each channel makes whenever its output is switched on."""
+
+    def __init__(self):
+        super().__init__()
+        self.switched_on = []
+
+    def _execute(self, header, argument):
+        was_on = {number: channel.output for number, channel in self.channels.items()}
+        reply = super()._execute(header, argument)
+        for number, channel in self.channels.items():
+            if channel.output and not was_on[number]:
+                swing = 0.0 if channel.function == 'DC' else channel.amplitude_vpp  # DC ignores the amplitude
+                self.switched_on.append((number, channel.function, swing, channel.offset_v))
+        return reply
+
+
+@pytest.fixture
+def watched_instrument():
+    """An OutputWatchingInstrument served on a loopback port in this process: (instrument, url)."""
+    import threading
+
+    instrument = OutputWatchingInstrument()
+    server = serve(instrument, 0)
+    thread = threading.Thread(target=server.serve_forever, kwargs={'poll_interval': 0.05}, daemon=True)
+    thread.start()
+    yield instrument, f'socket://127.0.0.1:{server.server_address[1]}'
+    server.shutdown()
+    server.server_close()
+
+
+def test_an_output_goes_on_only_with_a_setting_the_generator_took(watched_instrument):
+    """A refused :APPL must not leave the output switched on with whatever setting the channel held before
+    (after *RST: a 5 Vpp, 1 kHz sine, which is 500 Vpp through a gain of 100)."""
+    instrument, url = watched_instrument
+    client = GeneratorClient(url, amplifier_gain=100.0)
+    client.connect()
+    query(url, ':OUTP1:IMP 50')  # someone at the front panel: 50 ohm halves the range
+    with pytest.raises(DeviceRefused, match='-222'):
+        client.apply(Drive(1900.0, 410.0, 0.0, 'square', True))  # 19 Vpp: fine into high-Z, not into 50 ohm
+    assert instrument.switched_on == []
+    client.apply(Drive(400.0, 410.0, 50.0, 'square', True))
+    assert sorted(instrument.switched_on) == [(1, 'SQU', 4.0, 0.0), (2, 'DC', 0.0, 0.5)]
+    client.close()
