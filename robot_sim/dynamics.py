@@ -163,14 +163,13 @@ def rest_state(params: np.ndarray, x=0.0, y=0.0, yaw=0.0) -> np.ndarray:
 
 @numba.njit(cache=True, fastmath=True)
 def _drive(phase, square):
-    s = math.sin(phase)
+    """The unit drive signal at a phase in [0, 2 pi]: sin, or its sign (read off the phase: no sin call)."""
     if square > 0.5:
-        if s > 0.0:
-            return 1.0
-        if s < 0.0:
-            return -1.0
-        return 0.0
-    return s
+        if phase == 0.0:
+            return 0.0
+        # sin(math.pi) is +1.2e-16 in double precision, so the positive half ends at pi inclusive.
+        return 1.0 if phase <= math.pi else -1.0
+    return math.sin(phase)
 
 
 @numba.njit(cache=True, fastmath=True)
@@ -182,10 +181,17 @@ def _friction_coefficient(normal, vx, vy, p):
     ratio = slip / p[P_STRIBECK_V]
     # The common exponent 2 without a pow call: this runs four times a step.
     stribeck = ratio * ratio if p[P_STRIBECK_EXP] == 2.0 else ratio ** p[P_STRIBECK_EXP]
-    mu = p[P_MU_DYNAMIC] + (p[P_MU_STATIC] - p[P_MU_DYNAMIC]) * math.exp(-stribeck)
+    # exp and tanh only where they differ from their limits in double precision (exp(-40) < 1e-17, and
+    # tanh(x) rounds to 1 for x > 19): a sliding foot, the common case, then costs no transcendental call.
+    mu = p[P_MU_DYNAMIC]
+    if stribeck < 40.0:
+        mu += (p[P_MU_STATIC] - p[P_MU_DYNAMIC]) * math.exp(-stribeck)
     if slip < SLIP_EPSILON:
         return normal * mu * p[P_KT]
-    return normal * mu * math.tanh(p[P_KT] * slip) / slip
+    regularized = p[P_KT] * slip
+    if regularized > 20.0:
+        return normal * mu / slip
+    return normal * mu * math.tanh(regularized) / slip
 
 
 @numba.njit(cache=True, fastmath=True)
@@ -205,6 +211,7 @@ def _advance_robot(s, contact, phase, cmd, p, dt, n_steps, sample_steps, samples
     vx, vy, wz, vz, arch = s[STATE_VX], s[STATE_VY], s[STATE_YAW_RATE], s[STATE_VZ], s[STATE_ARCH]
     on_ground = contact[0] > 0
     ph = phase[0]
+    c, sn = math.cos(yaw), math.sin(yaw)
     clearance_max = extremes[EXTREME_CLEARANCE]
     arch_min, arch_max = extremes[EXTREME_ARCH_MIN], extremes[EXTREME_ARCH_MAX]
     sum_x = sum_y = sum_yaw = 0.0
@@ -238,7 +245,6 @@ def _advance_robot(s, contact, phase, cmd, p, dt, n_steps, sample_steps, samples
             # Eqs. 11, 13: c_tf sin(arccos(h/Arc_l) - beta), expanded (sin(arccos(q)) = span/Arc_l).
             front_x = p[P_CTF] * (span * cos_beta - h * sin_beta) / arch_l + p[P_BODY_SHIFT_X]
             rear_x = -front_x - p[P_REAR_OFFSET] + 2.0 * p[P_BODY_SHIFT_X]
-            c, sn = math.cos(yaw), math.sin(yaw)
             # Implicit planar update: (M/dt + sum c_i J_i^T J_i) v' = M v/dt - sum c_i J_i^T v_def_i.
             a00 = a11 = mass / dt
             a22 = inertia / dt
@@ -299,6 +305,13 @@ def _advance_robot(s, contact, phase, cmd, p, dt, n_steps, sample_steps, samples
         x += dt * vx
         y += dt * vy
         yaw += dt * wz
+        # Turn (cos yaw, sin yaw) by this step's angle instead of calling cos and sin: the series is exact to
+        # ~turn^4/24 (< 1e-17 at gait yaw rates) and the first-order renormalization keeps the length at 1.
+        turn = dt * wz
+        cos_turn, sin_turn = 1.0 - 0.5 * turn * turn, turn * (1.0 - turn * turn / 6.0)
+        c, sn = c * cos_turn - sn * sin_turn, sn * cos_turn + c * sin_turn
+        norm = 0.5 * (3.0 - (c * c + sn * sn))
+        c, sn = c * norm, sn * norm
         ph += phase_step
         if ph > 2.0 * math.pi:
             ph -= 2.0 * math.pi

@@ -1,19 +1,26 @@
 """fit_model: fit a robot preset's unknown parameters to measured speeds and turning radii.
 
     fit_model --targets config/targets/table_s4.yaml --robot tethered [--output-dir DIR] [--seed 1]
-              [--popsize 8] [--maxiter 20]
+              [--popsize 8] [--maxiter 20] [--jobs 1]
 
 For each candidate parameter set, every substrate of the targets file is simulated at every bias of its bias
-grid (all in one integrator call per generation); the bias with the best relative centripetal acceleration
-(Eq. 25) is the one compared with the measured speed and turning radius, as in Table S4. The cost is the sum of
-squared log ratios (model/measured) of speed and radius, plus one unit per turn in the wrong direction or none
-at all, plus INTERIOR_BEST_COST when `best_bias_interior` is set and the best bias is the grid's largest |bias|
-(the paper's a_r peaks at a moderate bias). The search is scipy's differential evolution: bounded by the
-targets file, seeded, deterministic, started from the given presets. The targets file names the robot fields to fit (`parameters`) and,
-optionally, substrate fields per substrate (`substrate_parameters`; fitting static_friction alone keeps the
-preset's dynamic/static ratio). It writes <output-dir>/robots/<robot>_fitted.yaml and, for fitted substrates,
-<output-dir>/substrates/<name>_fitted.yaml (default output-dir: the config folder), and prints the residuals
-as JSON.
+grid (all in one integrator call per generation, or split over --jobs processes); the bias with the best
+relative centripetal acceleration (Eq. 25) is the one compared with the measured speed and turning radius, as in
+Table S4. The cost is the sum of squared log ratios (model/measured) of speed and radius, plus
+* one unit per point that does not go the way its bias asks (left for bias < 0, straight at 0, right for > 0);
+* INTERIOR_BEST_COST when `best_bias_interior` is set and the best bias is the grid's largest |bias| (the
+  paper's a_r peaks at a moderate bias);
+* LIMIT_COST times the squared log ratio by which the highest hop or the widest arch stroke over the grid
+  exceeds the targets' `limits` (hop_height_mm, arch_stroke_mm; docs/model.md "Vertical motion");
+* TREND_COST times the squared log ratios of the steps, from one |bias| of the grid to the next larger, where
+  the speed or the radius grows although the targets' `trends` (speed_falls_with_bias,
+  radius_falls_with_bias) say it falls.
+The search is scipy's differential evolution: bounded by the targets file, seeded, deterministic, started from
+the given presets (the population's first member), progress on stderr. The targets file names the robot
+fields to fit (`parameters`) and, optionally, substrate fields per substrate (`substrate_parameters`; fitting
+static_friction alone keeps the preset's dynamic/static ratio). It writes <output-dir>/robots/<robot>_fitted.yaml
+and, for fitted substrates, <output-dir>/substrates/<name>_fitted.yaml (default output-dir: the config folder),
+and prints the residuals as JSON.
 """
 import argparse
 import contextlib

@@ -1,11 +1,12 @@
 """robot_sim.dynamics: rest without drift, forward motion with both waveforms, mirror symmetry of the bias,
-and a property test: random in-range command sequences keep every pose finite and bounded."""
+the hop and arch-stroke tracking, and a property test: random in-range command sequences keep every pose finite
+and bounded."""
 import numpy as np
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from robot_sim.dynamics import (COMMAND_RANGE, STATE_VX, STATE_X, STATE_Y, STATE_YAW, STATE_Z, Fleet,
-                                rest_state)
+from robot_sim.dynamics import (COMMAND_RANGE, EXTREME_ARCH_MIN, EXTREME_CLEARANCE, STATE_ARCH, STATE_VX, STATE_X,
+                                STATE_Y, STATE_YAW, STATE_Z, Fleet, rest_state)
 from robot_sim.presets import load_params_row
 
 DT = 1e-5
@@ -29,7 +30,7 @@ def test_robot_stops_after_disable_and_then_stays():
     f.set_commands(500.0, 160.0, 0.0)
     f.advance(30000)
     f.set_commands(500.0, 160.0, 0.0, enable=False)
-    f.advance(300000)  # the 500 Vpp gait hops high (docs/model.md): give the last flight time to land
+    f.advance(50000)  # 0.5 s: the damped body settles (zeta ~ 0.1 at 160 Hz decays within ~50 ms)
     settled = f.poses()
     f.advance(50000)
     assert np.abs(f.poses() - settled).max() < 1e-6
@@ -53,6 +54,21 @@ def test_bias_sign_mirrors_the_motion():
     assert np.isclose(left[STATE_X], right[STATE_X], rtol=1e-9, atol=1e-12)
     assert np.isclose(left[STATE_Y], -right[STATE_Y], rtol=1e-9, atol=1e-12)
     assert np.isclose(left[STATE_YAW], -right[STATE_YAW], rtol=1e-9, atol=1e-12)
+
+
+def test_extremes_track_the_hop_and_the_arch_stroke():
+    f = fleet(2)
+    f.set_commands(500.0, 160.0, 0.0, enable=[True, False])
+    f.advance(30000)
+    f.reset_extremes()
+    f.advance(20000)
+    clearance, arch_min, arch_max = f.extremes.T
+    assert arch_max[0] - arch_min[0] > 1e-4           # the driven body swings its arch (0.1 mm at least)
+    assert arch_max[1] - arch_min[1] < 1e-9 and clearance[1] == 0.0  # the resting one neither swings nor hops
+    assert (clearance >= 0.0).all()
+    f.reset()
+    assert np.array_equal(f.extremes[:, EXTREME_ARCH_MIN], f.state[:, STATE_ARCH])
+    assert (f.extremes[:, EXTREME_CLEARANCE] == 0).all()
 
 
 def test_reset_puts_robots_back():

@@ -102,12 +102,58 @@ def test_trends_at_a_few_points():
     assert by[(500, -250)]['yaw_rate_deg_s'] > by[(500, -50)]['yaw_rate_deg_s'] > 0
 
 
-@pytest.mark.xfail(reason='not reached yet: with the current presets the 500 Vpp speed on paper does not fall '
-                          'with |bias| (2 s runs: 85 mm/s at -50 V, 77 mm/s at -250 V, 123 mm/s at -100 V); '
-                          'see docs/model.md "Open problems"', strict=False)
-def test_speed_falls_with_bias_at_500_vpp():
-    gaits = measure_grid('tethered', 'paper', 500, 160.0, [-50.0, -250.0], seconds=1.0)
-    assert gaits[0]['speed_mm_s'] > gaits[1]['speed_mm_s']
+TABLE_S4 = {'paper': (139.0, 28.0), 'polymer': (109.0, 21.0), 'metal': (108.0, 14.0)}
+TABLE_S4_BIASES = [-25.0, -50.0, -75.0, -100.0, -150.0, -200.0, -250.0]
+
+
+@pytest.fixture(scope='module')
+def table_s4_grid():
+    """500 Vpp, 160 Hz square over the fit's bias grid on the three substrates, 2 s runs (as `gait` measures)."""
+    substrates = [name for name in TABLE_S4 for _ in TABLE_S4_BIASES]
+    gaits = measure_grid('tethered', substrates, 500.0, 160.0, TABLE_S4_BIASES * len(TABLE_S4), seconds=2.0)
+    return {name: gaits[i * len(TABLE_S4_BIASES):(i + 1) * len(TABLE_S4_BIASES)] for i, name in enumerate(TABLE_S4)}
+
+
+@pytest.mark.parametrize('substrate', [
+    'paper', 'metal',
+    pytest.param('polymer', marks=pytest.mark.xfail(
+        strict=True, reason='not reached: polymer radius 28.7 mm against 21 mm (+37 %) at the best bias -100 V; '
+                            'docs/model.md "Open problems"'))])
+def test_table_s4_speed_and_radius_within_30_percent_at_the_best_bias(table_s4_grid, substrate):
+    best = max(table_s4_grid[substrate], key=lambda g: g['rel_centripetal_bl_s2'])
+    speed, radius = TABLE_S4[substrate]
+    assert best['direction'] == 'ccw'
+    assert best['speed_mm_s'] == pytest.approx(speed, rel=0.3)
+    assert best['turn_radius_mm'] == pytest.approx(radius, rel=0.3)
+
+
+@pytest.mark.parametrize('substrate', list(TABLE_S4))
+def test_vertical_motion_stays_within_the_fit_limits(table_s4_grid, substrate):
+    """The fit's bounds (config/targets/table_s4.yaml): feet rise <= 0.5 mm, arch swings <= 2 mm (Fig. S1F)."""
+    assert max(g['hop_height_mm'] for g in table_s4_grid[substrate]) <= 0.5
+    assert max(g['arch_stroke_mm'] for g in table_s4_grid[substrate]) <= 2.0
+
+
+@pytest.mark.parametrize('substrate', list(TABLE_S4))
+def test_radius_shrinks_and_speed_falls_as_bias_grows_at_500_vpp(table_s4_grid, substrate):
+    gaits = table_s4_grid[substrate]
+    radii = [g['turn_radius_mm'] for g in gaits]
+    speeds = [g['speed_mm_s'] for g in gaits]
+    assert all(later < earlier for earlier, later in zip(radii, radii[1:])), radii
+    assert speeds[-1] < speeds[0], speeds
+
+
+@pytest.mark.parametrize('substrate', list(TABLE_S4))
+def test_centripetal_acceleration_peaks_at_a_moderate_bias(table_s4_grid, substrate):
+    rates = [g['rel_centripetal_bl_s2'] for g in table_s4_grid[substrate]]
+    assert 0 < rates.index(max(rates)) < len(rates) - 1, rates
+
+
+def test_gait_is_periodic_not_chaotic():
+    """Bounded hops give a steady gait: a 2 s and a 4 s run measure the same speed and radius (within 3 %)."""
+    short, long = (measure_gait('tethered', 'metal', 500, 160, -150, seconds=s) for s in (2.0, 4.0))
+    assert long['speed_mm_s'] == pytest.approx(short['speed_mm_s'], rel=0.03)
+    assert long['turn_radius_mm'] == pytest.approx(short['turn_radius_mm'], rel=0.03)
 
 
 def test_measure_gait_matches_measure_grid():
@@ -131,3 +177,18 @@ def test_fit_model_writes_presets_that_load(tmp_path):
     base = load_substrate('paper')
     assert substrate.dynamic_friction / substrate.static_friction == pytest.approx(
         base.dynamic_friction / base.static_friction)
+
+
+def test_fit_cost_penalises_hops_and_trend_violations():
+    assert fit_model._rises([3.0, 2.0, 1.0]) == 0.0
+    assert fit_model._rises([1.0, math.e, 2.0]) == pytest.approx(1.0)
+    assert fit_model._rises([math.inf, 50.0, math.inf]) == 1.0  # a turn that goes straight again
+    targets = {'drive': {'vpp': 500.0, 'freq_hz': 160.0}, 'bias_grid_v': [0.0, -100.0],
+               'substrates': {'paper': {'speed_mm_s': 139.0, 'turn_radius_mm': 28.0}},
+               'parameters': {'damping_ratio': [0.1, 0.3]}, 'limits': {'hop_height_mm': 0.5}}
+    objective = fit_model.Objective(load_robot('tethered'), targets)
+    entry = {'wrong_turns': 0, 'best_at_edge': False, 'speed_error': 0.0, 'radius_error': 0.0,
+             'hop_height_mm': 0.5, 'arch_stroke_mm': 5.0, 'speed_rises': 0.0, 'radius_rises': 0.0}
+    assert objective.cost_of({'paper': entry}) == 0.0  # at the hop limit; no stroke limit given
+    higher = dict(entry, hop_height_mm=0.5 * math.e, speed_rises=0.25)
+    assert objective.cost_of({'paper': higher}) == pytest.approx(fit_model.LIMIT_COST + fit_model.TREND_COST * 0.25)

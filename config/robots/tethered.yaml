@@ -6,11 +6,11 @@ mass_kg: 65.0e-6                # Table S2 samples #1-#4 weigh 60-70 mg
 payload_mass_kg: 0.0
 payload_offset_m: 0.0
 resonance_hz: 160.0             # Table S2: 143-190 Hz; kb = m (2 pi f)^2 = 65.7 N/m (docs/model.md: not 1.4 N/m)
-damping_ratio: 0.1437  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown zeta of the laminate
-actuator_coefficient_n_per_v: -2.174e-5  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); negative so bias<0 turns left; 5.4 mN at 250 V, an arch stroke of 0.7 mm at resonance (Fig. S1F: <= ~2 mm)
-arch_rest_height_m: 0.01029  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown Arc_h0, the arched body below its 15 mm half length
+damping_ratio: 0.07887861  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown zeta of the laminate, a lightly damped polymer body
+actuator_coefficient_n_per_v: -1.4413048e-5  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); negative so bias<0 turns left; 3.6 mN at 250 V swings the arch 0.9 mm at resonance (Fig. S1F: <= ~2 mm)
+arch_rest_height_m: 0.008479877  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown Arc_h0, the arched body below its 15 mm half length
 arch_half_length_m: 0.015       # Arc_l = half of the 30 mm body length (symbol list)
-leg_height_m: 0.003347  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown Leg_z: folded PI legs of a few mm
+leg_height_m: 0.003941831  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown Leg_z: folded PI legs of a few mm
 pad_forward_m: 0.00966          # Table S2 structure parameter y = 9.66 mm, read as the pad's distance ahead of the CG
 pad_lateral_m: 0.004            # Table S2 structure parameter x = 4 mm, read as each pad's offset from the centre line
 rear_forward_m: 0.013           # unknown: rear legs near the tail of the 30 mm body, 13 mm behind the CG
