@@ -11,7 +11,7 @@ from typing import Optional, Type
 import serial
 
 from robot_driver import board_protocol as bp
-from robot_driver.devices import DeviceError, DeviceInfo, DeviceRefused, SerialDevice
+from robot_driver.devices import DeviceError, DeviceInfo, DeviceRefused, SerialDevice, WaveformUnsupported
 from robot_driver.safety_gate import Drive, GateLimits
 
 READ_SLICE_S = 0.005  # longest single blocking read while waiting for a reply
@@ -32,9 +32,11 @@ class BoardClient(SerialDevice):
         self._next_status = 0.0
         self._last_sample_seq: Optional[int] = None
         self.samples_lost = 0
+        self._bad_frames_reported = 0
 
     def connect(self) -> DeviceInfo:
         self._open(baudrate=115200, timeout=READ_SLICE_S, write_timeout=self.reply_timeout_s)
+        self.decoder.restart()
         hello = self._request(bp.Hello(), bp.HelloReply)
         if isinstance(hello, bp.Ack):
             raise DeviceError(f'board refused HELLO: {bp.RESULT_NAMES.get(hello.result, hello.result)}')
@@ -57,7 +59,11 @@ class BoardClient(SerialDevice):
         wanted = self._set_drive(drive)
         if wanted != self._sent:
             self._sent = None  # unknown until acknowledged
-            self._check(self._request(wanted, bp.Ack), 'SET_DRIVE')
+            ack = self._request(wanted, bp.Ack)
+            if ack.result == bp.RESULT_UNSUPPORTED and wanted.enable:
+                raise WaveformUnsupported(drive.waveform, f'board refused SET_DRIVE: it cannot make a '
+                                          f'{drive.waveform} wave')
+            self._check(ack, 'SET_DRIVE')
             self._sent = wanted
         else:
             self._check(self._request(bp.Heartbeat(), bp.Ack), 'HEARTBEAT')
@@ -86,9 +92,16 @@ class BoardClient(SerialDevice):
         self._readings.status = {
             'battery_v': f'{status.battery_v:.3f}', 'hv_rail_v': f'{status.hv_rail_v:.1f}',
             'faults': bp.fault_text(status.faults), 'uptime_s': f'{status.uptime_ms / 1000.0:.1f}',
-            'board_enable': str(bool(status.enable))}
+            'board_enable': str(bool(status.enable)),
+            'bad_frames': ', '.join(f'{reason} {count}' for reason, count in sorted(self.decoder.errors.items()))
+                          or 'none',
+            'retries': str(self.retries_used), 'adc_samples_lost': str(self.samples_lost)}
         if status.faults & ~bp.FAULT_REFUSED:
             self._readings.warnings.append('board faults: ' + bp.fault_text(status.faults))
+        if self.decoder.bad_frames > self._bad_frames_reported:
+            self._bad_frames_reported = self.decoder.bad_frames
+            self._readings.warnings.append('garbage on the serial line: bad frames from the board dropped '
+                                           '(counts: bad_frames in diagnostics)')
 
     def _request(self, message: bp.Message, reply_type: Type[bp.Message]):
         if self._serial is None:

@@ -182,6 +182,11 @@ class FrameDecoder:
         self.errors = Counter()
         self.frames = 0
 
+    def restart(self) -> None:
+        """A new connection: what is pending from the old one is not the start of its first frame."""
+        self._pending.clear()
+        self._overflowing = False
+
     @property
     def bad_frames(self) -> int:
         return sum(self.errors.values())

@@ -17,7 +17,8 @@ from robot_driver.safety_gate import OFF, Drive
 
 @dataclass
 class LinkEvent:
-    kind: str    # 'connected' (data: DeviceInfo), 'lost', 'connect_failed', 'refused' (data: text), 'readings'
+    kind: str    # 'connected' (data: DeviceInfo), 'lost', 'connect_failed' (data: text), 'refused' (data: the
+    #              DeviceRefused), 'readings' (data: DeviceReadings)
     epoch: int
     data: Any
 
@@ -98,7 +99,7 @@ class DeviceLink:
             self.applied = OFF
             with self._lock:
                 self._epoch += 1
-            self._report('refused', str(error))
+            self._report('refused', error)
         except Exception as error:  # DeviceError, or anything unexpected: the device state is unknown
             self.applied = OFF
             self.connected = False

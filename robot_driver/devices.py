@@ -21,6 +21,14 @@ class DeviceRefused(Exception):
     """The device answered but refused what it was asked; it is still connected, its output is off."""
 
 
+class WaveformUnsupported(DeviceRefused):
+    """The device cannot make this waveform at all: asking again is pointless."""
+
+    def __init__(self, waveform: str, text: str):
+        super().__init__(text)
+        self.waveform = waveform
+
+
 @dataclass
 class DeviceInfo:
     """Who answered on connect, and the limits it enforces itself (None where it has no such limit)."""

@@ -17,7 +17,8 @@ from sensor_msgs.msg import BatteryState
 from footpad_robot.node_runner import run_node
 from footpad_robot.parameters import ParameterSpec, declare_parameters, refuse_unless_valid
 from robot_driver.device_link import DeviceLink
-from robot_driver.devices import open_device
+from robot_driver.devices import WaveformUnsupported, open_device
+from robot_driver.report_throttle import ReportThrottle
 from robot_driver.safety_gate import OFF, Drive, GateLimits, SafetyGate
 
 PARAMETERS = [
@@ -62,7 +63,8 @@ PARAMETERS = [
 ]
 
 BATTERY_DESIGN_CAPACITY_AH = 0.040  # the untethered board's Li-po (Section 8)
-LOG_THROTTLE_S = 1.0
+REPORT_MIN_INTERVAL_S = 1.0  # a problem of one kind but a new text is logged at most this often
+REPORT_REPEAT_S = 10.0  # the same problem, still going on, is logged again after this
 
 
 class DriverNode(Node):
@@ -82,6 +84,7 @@ class DriverNode(Node):
         self.device_state = (DiagnosticStatus.OK, 'sim mode: no device, actuation goes to the simulator')
         self.device_values = {}
         self.refusals_reported = 0
+        self.reports = ReportThrottle(REPORT_MIN_INTERVAL_S, REPORT_REPEAT_S)
         if p['mode'] == 'real':
             self.adc_pub = self.create_publisher(AdcSample, 'adc', 50)
             self.battery_pub = self.create_publisher(BatteryState, 'battery', 10)
@@ -98,14 +101,15 @@ class DriverNode(Node):
         drive = Drive(ac_amplitude_vpp=message.ac_amplitude_vpp, frequency_hz=message.frequency_hz,
                       bias_v=message.bias_v, waveform=message.waveform, enable=message.enable)
         clamped_before = self.gate.counters['clamped']
-        if not self.gate.command(drive, time.monotonic()):
-            self.get_logger().warning(f'drive_command {self.gate.last_problem}; output off',
-                                      throttle_duration_sec=LOG_THROTTLE_S)
-            if self.gate.counters['refused'] > self.refusals_reported:
+        now = time.monotonic()
+        if not self.gate.command(drive, now):
+            if self.reports.should_report('refused', self.gate.last_problem, now):
+                self.get_logger().warning(f'drive_command {self.gate.last_problem}; output off (repeats of this '
+                                          f'are counted in diagnostics, logged every {REPORT_REPEAT_S:.0f} s)')
                 self.publish_diagnostics()  # a refusal is news at once, not at the next period
-        elif self.gate.counters['clamped'] > clamped_before:
-            self.get_logger().warning(f'drive_command {self.gate.last_problem} to the limits',
-                                      throttle_duration_sec=LOG_THROTTLE_S)
+        elif (self.gate.counters['clamped'] > clamped_before
+              and self.reports.should_report('clamped', self.gate.last_problem, now)):
+            self.get_logger().warning(f'drive_command {self.gate.last_problem} to the limits')
 
     def on_control_period(self) -> None:
         if self.link is not None:
@@ -125,6 +129,8 @@ class DriverNode(Node):
             if event.kind == 'readings':
                 self.take_readings(event.data)
                 continue
+            self.epoch = event.epoch
+            news = True  # a change of connection is always reported; a repeated refusal or failure only now and then
             if event.kind == 'connected':
                 self.gate.require_fresh_command('device connected')
                 self.gate.tighten(event.data.limits)
@@ -134,16 +140,23 @@ class DriverNode(Node):
                          f'limits now {self.gate.limits}')
             elif event.kind == 'refused':
                 self.gate.require_fresh_command('device refused')
+                then = 'output off until a fresh drive_command'
+                if isinstance(event.data, WaveformUnsupported):
+                    self.gate.forbid_waveform(event.data.waveform)
+                    then = f'output off; {event.data.waveform} commands are refused from now on'
                 self.device_state = (DiagnosticStatus.WARN, f'refused: {event.data}')
-                log.warning(f'device {event.data}; output off until a fresh drive_command',
-                            throttle_duration_sec=LOG_THROTTLE_S)
+                news = self.reports.should_report('device refused', str(event.data), time.monotonic())
+                if news:
+                    log.warning(f'device {event.data}; {then}')
             else:  # lost, connect_failed
                 self.gate.require_fresh_command('device lost')
                 self.device_state = (DiagnosticStatus.ERROR, f'{event.kind.replace("_", " ")}: {event.data}')
-                log.error(f'device {self.device_state[1]}; output off, retrying',
-                          throttle_duration_sec=LOG_THROTTLE_S)
-            self.epoch = event.epoch
-            self.publish_diagnostics()
+                news = event.kind == 'lost' or self.reports.should_report(event.kind, str(event.data),
+                                                                          time.monotonic())
+                if news:
+                    log.error(f'device {self.device_state[1]}; output off, retrying')
+            if news:
+                self.publish_diagnostics()
 
     def take_readings(self, readings) -> None:
         stamp = self.get_clock().now().to_msg()
@@ -161,7 +174,8 @@ class DriverNode(Node):
             self.battery_pub.publish(battery)
         self.device_values.update(readings.status)
         for warning in readings.warnings:
-            self.get_logger().warning(warning, throttle_duration_sec=LOG_THROTTLE_S)
+            if self.reports.should_report(warning, warning, time.monotonic()):
+                self.get_logger().warning(warning)
 
     def publish_actuation(self, drive: Drive) -> None:
         message = DriveCommand(ac_amplitude_vpp=float(drive.ac_amplitude_vpp), frequency_hz=float(drive.frequency_hz),

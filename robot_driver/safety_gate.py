@@ -17,6 +17,8 @@ Policy (docs/board_protocol.md repeats it for users):
   the timeout has passed does it, so the output is off within command_timeout + one control period.
 - `require_fresh_command()` (device lost or back) forgets the current command: the output stays off until a
   command arrives after that call.
+- `forbid_waveform()` (the device said it cannot make one): from then on commands with that waveform are
+  refused here, so they never reach the device again.
 """
 import math
 from collections import Counter
@@ -86,6 +88,7 @@ class SafetyGate:
         self._target_time = -math.inf
         self._output = OFF
         self._last_step: Optional[float] = None
+        self.waveforms = WAVEFORMS  # the ones the device makes
 
     @property
     def output(self) -> Drive:
@@ -141,6 +144,12 @@ class SafetyGate:
         if self._target is not None:
             self._target = self._clamped(self._target)
 
+    def forbid_waveform(self, waveform: str) -> None:
+        """Refuse commands with this waveform from now on (the device cannot make it)."""
+        self.waveforms = tuple(known for known in self.waveforms if known != waveform)
+        if self._target is not None and self._target.waveform == waveform:
+            self._target = None
+
     def _accept(self, drive: Drive, now: float) -> None:
         self._target = drive
         self._target_time = now
@@ -157,6 +166,8 @@ class SafetyGate:
             return f'frequency_hz={drive.frequency_hz} is not positive'
         if drive.waveform not in WAVEFORMS:
             return f'waveform={drive.waveform!r} is not one of {", ".join(WAVEFORMS)}'
+        if drive.waveform not in self.waveforms:
+            return f'waveform={drive.waveform!r}: the device makes {" and ".join(self.waveforms) or "none"} only'
         return ''
 
     def _clamped(self, drive: Drive) -> Drive:

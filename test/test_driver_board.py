@@ -7,7 +7,7 @@ from driver_support import emulators  # noqa: F401  (fixture)
 from robot_driver import board_protocol as bp
 from robot_driver.board_client import BoardClient
 from robot_driver.board_firmware import HV_HOLD_BATTERY_V, Battery, BoardFirmware, FirmwareLimits
-from robot_driver.devices import DeviceError, DeviceRefused
+from robot_driver.devices import DeviceError, WaveformUnsupported
 from robot_driver.safety_gate import Drive
 
 DRIVE = Drive(480.0, 410.0, -60.0, 'square', True)
@@ -101,7 +101,7 @@ def test_client_handshake_drive_status_and_adc_stream(emulators, transport):
     assert 3.3 < readings.battery_v <= 4.2
     assert len(readings.adc) >= 15 and all(channel == 0 for channel, _, _ in readings.adc)
     assert readings.adc[-1][2] == pytest.approx(1.65, abs=0.002)
-    with pytest.raises(DeviceRefused, match='unsupported'):
+    with pytest.raises(WaveformUnsupported, match='cannot make a sine'):
         client.apply(Drive(480.0, 410.0, 0.0, 'sine', True))  # the board makes square waves only
     client.off()
     client.close()

@@ -156,3 +156,14 @@ def test_unusable_limits_refused():
         except ValueError:
             continue
         raise AssertionError(f'{bad} accepted')
+
+
+def test_forbidden_waveform_is_refused_and_switches_off():
+    gate = SafetyGate(LIMITS)
+    gate.command(Drive(400.0, 410.0, 0.0, 'sine', True), 0.0)
+    assert gate.step(0.02).enable
+    gate.forbid_waveform('sine')
+    assert gate.step(0.04) == OFF
+    assert not gate.command(Drive(400.0, 410.0, 0.0, 'sine', True), 0.05)
+    assert 'makes square only' in gate.last_problem and gate.step(0.06) == OFF
+    assert gate.command(Drive(400.0, 410.0, 0.0, 'square', True), 0.07) and gate.step(0.08).enable

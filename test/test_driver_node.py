@@ -180,3 +180,33 @@ def test_generator_killed_mid_run_node_survives_reconnects_stays_off(start_node,
     assert scpi_query(port, ':OUTP1?') == 'ON'
     assert node.stop(signal.SIGINT) == 0
     assert scpi_query(port, ':OUTP1?') == 'OFF' and scpi_query(port, ':OUTP2?') == 'OFF'
+
+
+def test_board_sine_refused_once_no_diagnostics_storm_noisy_line_reported(start_node, ros_node, emulators):
+    """The board makes square waves only: a controller asking for a sine at 20 Hz gets the output kept off and
+    one clear report, not a refusal and a diagnostic per command. Garbage on the line shows in diagnostics."""
+    board = emulators('board_emulator', '--garbage', '0.05', '--seed', '7')
+    node = start_node('driver_node', '--ros-args', '-p', 'mode:=real', '-p', 'device:=board',
+                      '-p', f'port:={board.url}')
+    node.wait_for_output('connected: board FP-EMU-0001')
+    controller = Controller(ros_node)
+    controller.command = controller.drive(waveform='sine')
+    controller.ros_node.spin_for(0.3)  # the first sine goes to the board, which refuses it
+    diagnostics_before = len(controller.diagnostics)
+    controller.ros_node.spin_for(3.0)  # 60 more sine commands
+    assert not any(m.enable for _, m in controller.actuation)
+    published = len(controller.diagnostics) - diagnostics_before
+    assert published <= 4, f'{published} diagnostics in 3 s of refused commands (period 1 s)'
+    gate = next(s for s in controller.diagnostics[-1].status if s.name == 'driver_node: safety gate')
+    assert gate.message == "refused: waveform='sine': the device makes square only"
+    values = {v.key: v.value for v in gate.values}
+    assert int(values['refused']) >= 50
+    output = node.output()
+    assert output.count('cannot make a sine wave') == 1 and output.count('the device makes square only') == 1
+
+    controller.command = controller.drive()
+    controller.spin_until(lambda: controller.reached(400.0, -50.0), 5.0, 'a square wave drives')
+    controller.spin_until(lambda: (controller.device_value('bad_frames') or 'none') != 'none', 5.0,
+                          'bad frames in diagnostics')
+    node.wait_for_output('garbage on the serial line', 3.0)
+    assert node.stop(signal.SIGINT) == 0
