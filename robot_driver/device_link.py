@@ -5,8 +5,13 @@ as soon as a new one is set, collects readings, and reports what happened as eve
 the link's epoch: the epoch changes on every (re)connect and every refusal, and a target tagged with an old
 epoch is never applied (the device gets OFF instead). So after a reconnect nothing is applied until the node
 has seen the new epoch and set a target for it, which it does only after it forced its gate off.
+A target also carries its expiry (the gate's watchdog deadline): from then on the device gets OFF until a
+newer target comes. The thread keeps the board's heartbeat going by itself, so without the expiry a node
+that stopped stepping (a callback stuck) would keep the last drive on forever.
 """
+import math
 import queue
+import time
 import threading
 from dataclasses import dataclass
 from typing import Any
@@ -34,7 +39,7 @@ class DeviceLink:
         self.applied: Drive = OFF  # what the device acknowledged last
         self.connects = 0
         self._epoch = 0
-        self._target = (OFF, -1)
+        self._target = (OFF, -1, -math.inf)  # drive, epoch, expiry [time.monotonic() s]
         self._lock = threading.Lock()
         self._wake = threading.Event()
         self._stop = threading.Event()
@@ -43,9 +48,10 @@ class DeviceLink:
     def start(self) -> None:
         self._thread.start()
 
-    def set_target(self, drive: Drive, epoch: int) -> None:
+    def set_target(self, drive: Drive, epoch: int, expires_at: float = math.inf) -> None:
+        """Apply drive (if epoch is still the link's) until expires_at [time.monotonic() s], then OFF."""
         with self._lock:
-            self._target = (drive, epoch)
+            self._target = (drive, epoch, expires_at)
         self._wake.set()
 
     def stop(self, timeout_s: float = 2.0) -> None:
@@ -65,9 +71,9 @@ class DeviceLink:
                         self._stop.wait(backoff)
                         backoff = min(2.0 * backoff, self.backoff_max_s)
                     continue
-                self._apply_target()
-                self._wake.wait(self.heartbeat_period_s)
-                self._wake.clear()
+                self._wake.clear()  # before reading the target: a target set while applying wakes the next wait
+                expires_at = self._apply_target()
+                self._wake.wait(min(self.heartbeat_period_s, max(0.0, expires_at - time.monotonic())))
         finally:
             self._switch_off_and_close()
 
@@ -86,12 +92,13 @@ class DeviceLink:
         self._report('connected', info)
         return True
 
-    def _apply_target(self) -> None:
+    def _apply_target(self) -> float:
+        """Apply the target (OFF if it is stale or expired); return when the applied drive expires."""
         with self._lock:
-            drive, epoch = self._target
+            drive, epoch, expires_at = self._target
             current = self._epoch
-        if epoch != current:
-            drive = OFF
+        if epoch != current or time.monotonic() >= expires_at:
+            drive, expires_at = OFF, math.inf
         try:
             self.device.apply(drive)
             self.applied = drive
@@ -106,10 +113,11 @@ class DeviceLink:
             detail = str(error) if isinstance(error, DeviceError) else f'{type(error).__name__}: {error}'
             self.device.close()
             self._report('lost', detail)
-            return
+            return math.inf
         readings = self.device.poll()
         if readings.adc or readings.status or readings.warnings:
             self._report('readings', readings)
+        return expires_at if drive.enable else math.inf
 
     def _switch_off_and_close(self) -> None:
         if self.connected:

@@ -118,7 +118,7 @@ class DriverNode(Node):
         if self.link is None:
             applied = output
         else:
-            self.link.set_target(output, self.epoch)
+            self.link.set_target(output, self.epoch, self.gate.output_expiry)
             applied = self.link.applied if self.link.connected else OFF
         self.publish_actuation(applied)
 

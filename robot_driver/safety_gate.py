@@ -94,6 +94,12 @@ class SafetyGate:
     def output(self) -> Drive:
         return self._output
 
+    @property
+    def output_expiry(self) -> float:
+        """The time [s] from which the present output must no longer be applied: the watchdog's deadline.
+        Whoever applies the output holds it too, so the output goes off even if the steps stop coming."""
+        return self._target_time + self.limits.command_timeout_s if self._output.enable else -math.inf
+
     def command(self, drive: Drive, now: float) -> bool:
         """Take one received command at time now [s]; False when it was refused (output off at the next step)."""
         self.counters['commands'] += 1

@@ -7,6 +7,7 @@ from driver_support import emulators  # noqa: F401  (fixture)
 from robot_driver import board_protocol as bp
 from robot_driver.board_client import BoardClient
 from robot_driver.board_firmware import HV_HOLD_BATTERY_V, Battery, BoardFirmware, FirmwareLimits
+from robot_driver.device_link import DeviceLink
 from robot_driver.devices import DeviceError, WaveformUnsupported
 from robot_driver.safety_gate import Drive
 
@@ -163,3 +164,27 @@ def test_battery_collapse_seen_by_the_host(emulators):
     assert any('battery low' in w for w in warnings), warnings
     assert max(rails) == 500.0
     client.close()
+
+
+def test_link_switches_off_at_the_target_expiry_even_if_nobody_steps(emulators, tmp_path):
+    """The link thread heartbeats the board by itself; a node that stopped stepping must not keep HV on."""
+    emulator = emulators('board_emulator', '--tcp', '0')
+    link = DeviceLink(BoardClient(emulator.url, adc_rate_hz=0), heartbeat_period_s=0.1, backoff_initial_s=0.1,
+                      backoff_max_s=0.1)
+    link.start()
+    event = link.events.get(timeout=3.0)
+    assert event.kind == 'connected'
+    started = time.monotonic()
+    link.set_target(DRIVE, event.epoch, expires_at=started + 0.3)  # and never again, as a stuck node would
+    while not link.applied.enable:
+        assert time.monotonic() - started < 1.0, 'the drive never went on'
+        time.sleep(0.005)
+    while link.applied.enable:
+        assert time.monotonic() - started < 1.0, 'the drive outlived its expiry by far'
+        time.sleep(0.005)
+    off_after = time.monotonic() - started
+    link.stop()
+    emulator.stop()
+    print(f'\nlink expiry 300 ms: drive off after {1000 * off_after:.0f} ms')
+    assert off_after >= 0.3
+    assert 'HV off: faults none' in emulator.log_text()  # switched off by the host, not by the board's timeout

@@ -95,6 +95,7 @@ def test_watchdog_cuts_within_timeout_plus_one_period(start, timeout, period):
     gate.command(Drive(300.0, 200.0, 0.0, 'square', True), start)
     step = start
     while gate.step(step).enable or step == start:
+        assert gate.output_expiry == start + timeout or not gate.output.enable
         step += period
         assert step - start <= timeout + period + 1e-9
     assert step - start > timeout - 1e-9  # and not much before the timeout
