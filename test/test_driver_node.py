@@ -210,3 +210,60 @@ def test_board_sine_refused_once_no_diagnostics_storm_noisy_line_reported(start_
                           'bad frames in diagnostics')
     node.wait_for_output('garbage on the serial line', 3.0)
     assert node.stop(signal.SIGINT) == 0
+
+
+FAILING_DRIVER = '''
+import sys
+from footpad_robot.node_runner import run_node
+from robot_driver.driver_node import DriverNode
+
+
+class FailingDriverNode(DriverNode):
+    """driver_node with one fault injected: its control-period callback raises once the device drives."""
+
+    def publish_actuation(self, drive):
+        if drive.enable:
+            raise RuntimeError('injected fault: a callback failed with the output on')
+        super().publish_actuation(drive)
+
+
+sys.exit(run_node(FailingDriverNode, sys.argv))
+'''
+
+
+@pytest.mark.parametrize('device', ['board', 'generator'])
+def test_exception_in_a_callback_ends_with_the_device_off(ros_node, emulators, tmp_path, device):
+    """No outside input makes driver_node raise, so the fault is injected by a subclass; what is tested is the
+    real path: run_node catches it, on_shutdown switches the device off, the process exits 1. The fault fires
+    only once the device acknowledged an enabled drive, so the output was on."""
+    import subprocess
+    import sys
+
+    if device == 'board':
+        emulator = emulators('board_emulator', '--tcp', '0')
+    else:
+        emulator = emulators('scpi_emulator', '--port', '0')
+    script = tmp_path / 'failing_driver.py'
+    script.write_text(FAILING_DRIVER)
+    log_path = tmp_path / 'failing_driver.log'
+    with open(log_path, 'wb') as log:
+        process = subprocess.Popen([sys.executable, str(script), '--ros-args', '-r', '__node:=driver_node',
+                                    '-p', 'mode:=real', '-p', f'device:={device}', '-p', f'port:={emulator.url}'],
+                                   stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
+    try:
+        controller = Controller(ros_node)
+        controller.command = controller.drive(vpp=300.0, frequency=160.0 if device == 'generator' else 410.0)
+        assert ros_node.spin_until(lambda: process.poll() is not None, 10.0), 'the injected fault never fired'
+    finally:
+        if process.poll() is None:
+            process.kill()
+            process.wait()
+    output = log_path.read_text(errors='replace')
+    assert process.returncode == 1 and 'injected fault' in output and 'stopped: output off' in output, output
+    if device == 'board':
+        emulator.stop()
+        hv = [line for line in emulator.log_text().splitlines() if 'HV o' in line]
+        assert 'HV on' in hv[0] and 'HV off: faults none' in hv[-1]  # off by the host, not by the board's timeout
+    else:
+        port = int(emulator.url.rsplit(':', 1)[1])
+        assert scpi_query(port, ':OUTP1?') == 'OFF' and scpi_query(port, ':OUTP2?') == 'OFF'
