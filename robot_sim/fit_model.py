@@ -16,7 +16,9 @@ Table S4. The cost is the sum of squared log ratios (model/measured) of speed an
   the speed or the radius grows although the targets' `trends` (speed_falls_with_bias,
   radius_falls_with_bias) say it falls.
 The search is scipy's differential evolution: bounded by the targets file, seeded, deterministic, started from
-the given presets (the population's first member), progress on stderr. The targets file names the robot
+the given presets (the population's first member), progress on stderr; a joint search over all fields, then,
+since a ground's own fields change only that ground's gaits, one search per ground over its fields alone
+(robot held, started from the joint result). The targets file names the robot
 fields to fit (`parameters`) and, optionally, substrate fields per substrate (`substrate_parameters`; fitting
 static_friction alone keeps the preset's dynamic/static ratio). It writes <output-dir>/robots/<robot>_fitted.yaml
 and, for fitted substrates, <output-dir>/substrates/<name>_fitted.yaml (default output-dir: the config folder),
@@ -75,11 +77,13 @@ def load_targets(path) -> dict:
 class Objective:
     """Vectorized cost of candidate parameter sets against a targets dict."""
 
-    def __init__(self, robot, targets, executor=None, jobs=1):
+    def __init__(self, robot, targets, executor=None, jobs=1, substrates=None):
+        """substrates: {name: SubstrateParams} to start from (default: the presets of the targets' names)."""
         self.robot = robot
         self.targets = targets
         self.executor, self.jobs = executor, jobs
-        self.substrates = {name: load_substrate(name) for name in targets['substrates']}
+        self.substrates = {name: (substrates or {}).get(name) or load_substrate(name)
+                           for name in targets['substrates']}
         # Fitted values: ('robot', field) or (substrate name, field), in the order of x.
         self.names = [('robot', field) for field in targets['parameters']]
         bounds = [targets['parameters'][field] for field in targets['parameters']]
@@ -199,15 +203,29 @@ def fit(robot, targets, seed=1, popsize=8, maxiter=20, jobs=1):
         print(f'fit_model: generation cost {intermediate_result.fun:.4f} at '
               f'{np.array2string(intermediate_result.x, precision=4)}', file=sys.stderr, flush=True)
 
+    def search(objective):
+        return differential_evolution(objective, objective.bounds, seed=seed, popsize=popsize, maxiter=maxiter,
+                                      vectorized=True, updating='deferred', polish=False, tol=0.0,
+                                      x0=objective.start(), callback=progress).x
+
     with ProcessPoolExecutor(jobs) if jobs > 1 else contextlib.nullcontext() as executor:
-        objective = Objective(robot, targets, executor, jobs)
-        result = differential_evolution(objective, objective.bounds, seed=seed, popsize=popsize, maxiter=maxiter,
-                                        vectorized=True, updating='deferred', polish=False, tol=0.0,
-                                        x0=objective.start(), callback=progress)
-        report = objective.residuals(objective.simulate([result.x])[0])
-    fitted_robot, fitted_substrates = objective.presets_for(result.x)
-    values = {f'{owner}.{field}': float(v) for (owner, field), v in zip(objective.names, result.x)}
-    return fitted_robot, fitted_substrates, report, objective.cost_of(report), values
+        joint = Objective(robot, targets, executor, jobs)
+        fitted_robot, fitted_substrates = joint.presets_for(search(joint))
+        # A ground's own fields change only that ground's gaits: refine each ground's fields alone, the robot
+        # held at the joint result. Each small search starts from the joint values, so it can only improve.
+        for name, fields in (targets.get('substrate_parameters') or {}).items():
+            print(f'fit_model: refining {name} alone', file=sys.stderr, flush=True)
+            alone = Objective(fitted_robot, dict(targets, substrates={name: targets['substrates'][name]},
+                                                 parameters={}, substrate_parameters={name: fields}),
+                              executor, jobs, {name: fitted_substrates[name]})
+            fitted_substrates[name] = alone.presets_for(search(alone))[1][name]
+        final = Objective(fitted_robot, dict(targets, parameters={}, substrate_parameters={}), executor, jobs,
+                          fitted_substrates)
+        report = final.residuals(final.simulate([[]])[0])
+    values = {f'{owner}.{field}': float(getattr(fitted_robot if owner == 'robot' else fitted_substrates[owner],
+                                                field))
+              for owner, field in joint.names}
+    return fitted_robot, fitted_substrates, report, final.cost_of(report), values
 
 
 def main(argv=None) -> int:

@@ -114,11 +114,7 @@ def table_s4_grid():
     return {name: gaits[i * len(TABLE_S4_BIASES):(i + 1) * len(TABLE_S4_BIASES)] for i, name in enumerate(TABLE_S4)}
 
 
-@pytest.mark.parametrize('substrate', [
-    'paper', 'metal',
-    pytest.param('polymer', marks=pytest.mark.xfail(
-        strict=True, reason='not reached: polymer radius 28.7 mm against 21 mm (+37 %) at the best bias -100 V; '
-                            'docs/model.md "Open problems"'))])
+@pytest.mark.parametrize('substrate', list(TABLE_S4))
 def test_table_s4_speed_and_radius_within_30_percent_at_the_best_bias(table_s4_grid, substrate):
     best = max(table_s4_grid[substrate], key=lambda g: g['rel_centripetal_bl_s2'])
     speed, radius = TABLE_S4[substrate]
