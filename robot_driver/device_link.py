@@ -80,6 +80,9 @@ class DeviceLink:
     def _connect(self) -> bool:
         try:
             info = self.device.connect()
+            problems = info.limits.problems() if info.limits else []
+            if problems:  # the gate tightens to these: NaN or nonsense there must not reach it
+                raise DeviceError(f'{info.description} states unusable limits: {"; ".join(problems)}')
         except Exception as error:  # DeviceError, or any failure of a half-open device: retry later
             self.device.close()
             self._report('connect_failed', str(error))

@@ -188,3 +188,13 @@ def test_link_switches_off_at_the_target_expiry_even_if_nobody_steps(emulators, 
     print(f'\nlink expiry 300 ms: drive off after {1000 * off_after:.0f} ms')
     assert off_after >= 0.3
     assert 'HV off: faults none' in emulator.log_text()  # switched off by the host, not by the board's timeout
+
+
+def test_a_board_stating_nonsense_limits_is_not_used(emulators):
+    emulator = emulators('board_emulator', '--tcp', '0', '--max-vpp', 'nan')
+    link = DeviceLink(BoardClient(emulator.url, adc_rate_hz=0), 0.1, 0.1, 0.1)
+    link.start()
+    event = link.events.get(timeout=3.0)
+    link.stop()
+    assert event.kind == 'connect_failed' and 'unusable limits: max_vpp=nan' in event.data, event
+    assert not link.connected
