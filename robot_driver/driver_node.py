@@ -59,7 +59,8 @@ PARAMETERS = [
                   read_only=True, range=(0, 1000)),
     ParameterSpec('status_period', 'double', 'board: battery and fault status read every [s]', read_only=True,
                   range=(0.05, 60.0)),
-    ParameterSpec('diagnostics_period', 'double', 'diagnostics published every [s]', range=(0.1, 60.0)),
+    ParameterSpec('diagnostics_period', 'double', 'diagnostics published every [s]', read_only=True,
+                  range=(0.1, 60.0)),
 ]
 
 BATTERY_DESIGN_CAPACITY_AH = 0.040  # the untethered board's Li-po (Section 8)
