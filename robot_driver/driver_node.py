@@ -76,7 +76,8 @@ class DriverNode(Node):
         self.gate = SafetyGate(GateLimits(
             max_vpp=p['max_vpp'], max_abs_bias_v=p['max_abs_bias_v'], min_frequency_hz=p['min_frequency_hz'],
             max_frequency_hz=p['max_frequency_hz'], amplitude_slew_vpp_per_s=p['amplitude_slew_vpp_per_s'],
-            bias_slew_v_per_s=p['bias_slew_v_per_s'], command_timeout_s=p['command_timeout']))
+            bias_slew_v_per_s=p['bias_slew_v_per_s'], command_timeout_s=p['command_timeout'],
+            control_period_s=1.0 / p['control_rate']))
         self.actuation_pub = self.create_publisher(DriveCommand, 'actuation', 10)
         self.diagnostics_pub = self.create_publisher(DiagnosticArray, 'diagnostics', 10)
         self.create_subscription(DriveCommand, 'drive_command', self.on_drive_command, 10)

@@ -13,6 +13,8 @@ Policy (docs/board_protocol.md repeats it for users):
   outside [min_frequency_hz, max_frequency_hz]. The sender asked for too much of a sensible thing.
 - Slew: while enabled, amplitude and bias move from the last output towards their targets at no more than
   their slew rates; switching on starts from 0 V. Switching off is never slowed down: off is the safe state.
+  One step moves at most one control period's worth: a step that comes late (a busy machine) ramps slower
+  instead of jumping by the whole time it was late.
 - Watchdog: no accepted command for longer than command_timeout turns the output off; the first step after
   the timeout has passed does it, so the output is off within command_timeout + one control period.
 - `require_fresh_command()` (device lost or back) forgets the current command: the output stays off until a
@@ -50,6 +52,7 @@ class GateLimits:
     amplitude_slew_vpp_per_s: float = 2500.0
     bias_slew_v_per_s: float = 2500.0
     command_timeout_s: float = 0.5
+    control_period_s: float = 0.02  # the nominal time between two steps
 
     def problems(self):
         """Why these limits cannot be used (empty when they can)."""
@@ -117,7 +120,7 @@ class SafetyGate:
 
     def step(self, now: float) -> Drive:
         """Advance to time now [s] and return the drive to apply until the next step."""
-        dt = 0.0 if self._last_step is None else max(0.0, now - self._last_step)
+        dt = 0.0 if self._last_step is None else min(max(0.0, now - self._last_step), self.limits.control_period_s)
         self._last_step = now
         target = self._target
         if target is not None and target.enable and now - self._target_time > self.limits.command_timeout_s:

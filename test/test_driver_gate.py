@@ -8,7 +8,8 @@ from hypothesis import strategies as st
 from robot_driver.safety_gate import OFF, WAVEFORMS, Drive, GateLimits, SafetyGate
 
 LIMITS = GateLimits(max_vpp=500.0, max_abs_bias_v=250.0, min_frequency_hz=100.0, max_frequency_hz=450.0,
-                    amplitude_slew_vpp_per_s=2500.0, bias_slew_v_per_s=2500.0, command_timeout_s=0.5)
+                    amplitude_slew_vpp_per_s=2500.0, bias_slew_v_per_s=2500.0, command_timeout_s=0.5,
+                    control_period_s=0.02)
 PERIOD = 0.02
 NASTY = [math.nan, math.inf, -math.inf, 1e308, -1e308, 0.0, -0.0, 500.0, 500.0001, 250.0, -250.0, 1e-300, -1.0]
 numbers = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.sampled_from(NASTY),
@@ -54,7 +55,7 @@ def assert_slew_limited(trace, limits=LIMITS):
     previous_time, previous = None, OFF
     for time, drive, _ in trace:
         if drive.enable and previous_time is not None:
-            dt = time - previous_time
+            dt = min(time - previous_time, limits.control_period_s)  # a late step ramps no further than one period
             before = previous if previous.enable else OFF  # switching on starts from 0 V
             assert abs(drive.ac_amplitude_vpp - before.ac_amplitude_vpp) <= limits.amplitude_slew_vpp_per_s * dt + 1e-9
             assert abs(drive.bias_v - before.bias_v) <= limits.bias_slew_v_per_s * dt + 1e-9
