@@ -11,8 +11,8 @@
     # closed loop on odom (robot_control/feedback.py, docs/calibration.md "Closed loop")
     feedback: true                     # false: the open-loop lookup only
     feedback_filter_time: 0.2          # low-pass time constant of the measured speed and yaw rate [s] (32 drive periods)
-    feedback_curvature_gain: 2.0       # integral gain on the curvature error [1/s]
-    feedback_speed_gain: 0.0           # integral gain on the speed error [1/s] (0: speed open loop; measured no gain)
+    feedback_curvature_gain: 0.5       # integral gain on the curvature error [1/s] (2.0: same radii, figure-8 worse)
+    feedback_speed_gain: 1.0           # integral gain on the speed error [1/s] (0: speed open loop)
     feedback_odom_timeout: 0.3         # odom older than this: open loop [s]
     feedback_settle: 0.3               # integrate only this long after the drive starts [s]
     feedback_min_speed_fraction: 0.3   # ... and while faster than this fraction of the request

@@ -5,14 +5,15 @@ import numpy as np
 import pytest
 
 from robot_control.path_files import load_path_file, place
-from robot_control.pursuit import Path, PurePursuit
+from robot_control.pursuit import Path, PurePursuit, round_corners
 
 SHIPPED = ['straight', 'right_turn_90', 'left_turn_90', 'square_150mm', 'figure8_50mm']
 
 
-def unicycle_run(path, lookahead=0.02, speed=0.06, min_radius=0.0228, dt=0.005, pose=(0.0, 0.0, 0.0)):
+def unicycle_run(path, lookahead=0.02, speed=0.06, min_radius=0.0228, dt=0.005, pose=(0.0, 0.0, 0.0),
+                 corner_radius=0.0):
     """Follow path with a robot that turns no tighter than min_radius; return (cross-track samples, pursuit)."""
-    pursuit = PurePursuit(path, lookahead, speed, 0.005)
+    pursuit = PurePursuit(path, lookahead, speed, 0.005, corner_radius)
     x, y, yaw = pose
     errors = []
     for _ in range(20000):
@@ -90,3 +91,32 @@ def test_bad_path_file_names_the_file(tmp_path):
     bad.write_text('frame: start\nwaypoints: [[0, 0]]\n')
     with pytest.raises(ValueError, match='bad.yaml'):
         load_path_file(str(bad))
+
+
+def test_corners_are_rounded_to_tangent_arcs_and_sampled_curves_are_kept():
+    square = load_path_file('square_150mm').waypoints
+    rounded = round_corners(square, 0.04)
+    # Each of the three interior corners became an arc of 40 mm tangent to both legs: the first one's centre
+    # is at (110, 40) mm, every arc point 40 mm from it, from (110, 0) to (150, 40).
+    first = rounded[(rounded[:, 0] >= 0.11 - 1e-9) & (rounded[:, 1] <= 0.04 + 1e-9)]
+    assert np.allclose(np.hypot(first[:, 0] - 0.11, first[:, 1] - 0.04), 0.04)
+    assert np.allclose(first[0], [0.11, 0.0]) and np.allclose(first[-1], [0.15, 0.04])
+    assert np.allclose(rounded[0], square[0]) and np.allclose(rounded[-1], square[-1])
+    figure8 = load_path_file('figure8_50mm').waypoints  # 5 degrees per waypoint: a curve, not corners
+    assert np.array_equal(round_corners(figure8, 0.04), Path(figure8).points)
+    # Legs too short for the radius: the largest arc whose tangent points stay on the legs' halves.
+    short = round_corners([(0, 0), (0.01, 0), (0.01, 0.01)], 0.04)
+    assert np.allclose(short[1], [0.005, 0.0]) and np.allclose(short[-2], [0.01, 0.005])
+
+
+def test_rounded_corners_steer_but_the_cross_track_is_against_the_path_as_given():
+    path = Path(load_path_file('square_150mm').waypoints)
+    pursuit = PurePursuit(path, 0.02, 0.06, 0.005, corner_radius_m=0.04)
+    assert pursuit.path is path and pursuit.steering_path.length < path.length
+    # A robot exactly on the rounded path is off the square by up to 40 mm * (1 - 1/sqrt 2) mid-corner, inside.
+    on_rounded = [pursuit.step(x, y, 0.0).cross_track_m for x, y in pursuit.steering_path.points[:-1]]
+    assert max(on_rounded) == pytest.approx(0.04 * (1 - 1 / math.sqrt(2)), rel=0.01) and min(on_rounded) > -1e-9
+    sharp, _ = unicycle_run(path, min_radius=0.03)
+    rounded, done = unicycle_run(path, min_radius=0.03, corner_radius=0.04)
+    assert done.done
+    assert math.sqrt(np.mean(rounded ** 2)) < 0.7 * math.sqrt(np.mean(sharp ** 2))
