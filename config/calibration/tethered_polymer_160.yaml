@@ -13,368 +13,368 @@ provenance:
   seconds_per_point: 6.0
   transient_s: 1.5
   jobs: 2
-  run_time_s: 5.2
+  run_time_s: 8.8
 points:
-- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.117304, curvature_1_m: 3.16745, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -225.0, speed_m_s: 0.148773, curvature_1_m: 8.81185, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.117011, curvature_1_m: 11.5788, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -175.0, speed_m_s: 0.0963647, curvature_1_m: 12.7368, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0697524, curvature_1_m: 14.5356, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -125.0, speed_m_s: 0.0542351, curvature_1_m: 15.5788, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0369634, curvature_1_m: 18.4787, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -75.0, speed_m_s: 0.024951, curvature_1_m: 18.9174, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.0140929, curvature_1_m: 22.6077, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -25.0, speed_m_s: 0.00927064, curvature_1_m: 18.4844, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.00810159, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 100.0, bias_v: 25.0, speed_m_s: 0.00927064, curvature_1_m: -18.4844, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.0140929, curvature_1_m: -22.6077, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 75.0, speed_m_s: 0.024951, curvature_1_m: -18.9174, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0369634, curvature_1_m: -18.4787, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 125.0, speed_m_s: 0.0542351, curvature_1_m: -15.5788, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0697524, curvature_1_m: -14.5356, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 175.0, speed_m_s: 0.0963647, curvature_1_m: -12.7368, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.117011, curvature_1_m: -11.5788, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 225.0, speed_m_s: 0.148773, curvature_1_m: -8.81185, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.117304, curvature_1_m: -3.16745, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.169474, curvature_1_m: 9.53945, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -225.0, speed_m_s: 0.156052, curvature_1_m: 11.5709, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.118284, curvature_1_m: 14.725, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -175.0, speed_m_s: 0.102242, curvature_1_m: 15.8432, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0747359, curvature_1_m: 17.1057, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -125.0, speed_m_s: 0.0544614, curvature_1_m: 20.3601, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0389207, curvature_1_m: 22.5002, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -75.0, speed_m_s: 0.0288056, curvature_1_m: 22.3948, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.0186732, curvature_1_m: 22.8424, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -25.0, speed_m_s: 0.0137281, curvature_1_m: 14.434, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.0105366, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 125.0, bias_v: 25.0, speed_m_s: 0.0137281, curvature_1_m: -14.434, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.0186732, curvature_1_m: -22.8424, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 75.0, speed_m_s: 0.0288056, curvature_1_m: -22.3948, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0389207, curvature_1_m: -22.5002, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 125.0, speed_m_s: 0.0544614, curvature_1_m: -20.3601, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0747359, curvature_1_m: -17.1057, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 175.0, speed_m_s: 0.102242, curvature_1_m: -15.8432, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.118284, curvature_1_m: -14.725, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 225.0, speed_m_s: 0.156052, curvature_1_m: -11.5709, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.169474, curvature_1_m: -9.53945, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.192829, curvature_1_m: 12.2754, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -225.0, speed_m_s: 0.164809, curvature_1_m: 14.6628, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.134356, curvature_1_m: 14.8844, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -175.0, speed_m_s: 0.100571, curvature_1_m: 17.301, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0804551, curvature_1_m: 20.3324, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -125.0, speed_m_s: 0.0617687, curvature_1_m: 20.7194, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0439261, curvature_1_m: 23.2321, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -75.0, speed_m_s: 0.0323276, curvature_1_m: 21.2966, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0238511, curvature_1_m: 21.5635, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -25.0, speed_m_s: 0.0181662, curvature_1_m: 13.8595, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.0176916, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 150.0, bias_v: 25.0, speed_m_s: 0.0181662, curvature_1_m: -13.8595, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0238511, curvature_1_m: -21.5635, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 75.0, speed_m_s: 0.0323276, curvature_1_m: -21.2966, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0439261, curvature_1_m: -23.2321, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 125.0, speed_m_s: 0.0617687, curvature_1_m: -20.7194, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0804551, curvature_1_m: -20.3324, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 175.0, speed_m_s: 0.100571, curvature_1_m: -17.301, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.134356, curvature_1_m: -14.8844, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 225.0, speed_m_s: 0.164809, curvature_1_m: -14.6628, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.192829, curvature_1_m: -12.2754, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.181579, curvature_1_m: 12.8533, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -225.0, speed_m_s: 0.15984, curvature_1_m: 17.0113, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.132805, curvature_1_m: 18.2984, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -175.0, speed_m_s: 0.107905, curvature_1_m: 19.6799, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0859548, curvature_1_m: 20.6279, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -125.0, speed_m_s: 0.068598, curvature_1_m: 20.0307, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0533745, curvature_1_m: 19.6899, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -75.0, speed_m_s: 0.037592, curvature_1_m: 22.1327, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0325249, curvature_1_m: 17.745, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -25.0, speed_m_s: 0.0262901, curvature_1_m: 9.97465, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0236739, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 175.0, bias_v: 25.0, speed_m_s: 0.0262901, curvature_1_m: -9.97465, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0325249, curvature_1_m: -17.745, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 75.0, speed_m_s: 0.037592, curvature_1_m: -22.1327, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0533745, curvature_1_m: -19.6899, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 125.0, speed_m_s: 0.068598, curvature_1_m: -20.0307, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0859548, curvature_1_m: -20.6279, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 175.0, speed_m_s: 0.107905, curvature_1_m: -19.6799, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.132805, curvature_1_m: -18.2984, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 225.0, speed_m_s: 0.15984, curvature_1_m: -17.0113, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.181579, curvature_1_m: -12.8533, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.187653, curvature_1_m: 14.8523, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -225.0, speed_m_s: 0.172234, curvature_1_m: 19.1902, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.140689, curvature_1_m: 20.6507, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -175.0, speed_m_s: 0.110052, curvature_1_m: 22.8488, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0928638, curvature_1_m: 22.7356, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -125.0, speed_m_s: 0.074577, curvature_1_m: 21.8221, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0561109, curvature_1_m: 23.9114, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -75.0, speed_m_s: 0.0494633, curvature_1_m: 18.8802, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0356557, curvature_1_m: 16.9123, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -25.0, speed_m_s: 0.0309296, curvature_1_m: 10.1628, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0282503, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 200.0, bias_v: 25.0, speed_m_s: 0.0309296, curvature_1_m: -10.1628, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0356557, curvature_1_m: -16.9123, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 75.0, speed_m_s: 0.0494633, curvature_1_m: -18.8802, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0561109, curvature_1_m: -23.9114, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 125.0, speed_m_s: 0.074577, curvature_1_m: -21.8221, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0928638, curvature_1_m: -22.7356, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 175.0, speed_m_s: 0.110052, curvature_1_m: -22.8488, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.140689, curvature_1_m: -20.6507, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 225.0, speed_m_s: 0.172234, curvature_1_m: -19.1902, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.187653, curvature_1_m: -14.8523, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.185632, curvature_1_m: 22.8393, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -225.0, speed_m_s: 0.138958, curvature_1_m: 21.5525, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.14129, curvature_1_m: 22.0272, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -175.0, speed_m_s: 0.1025, curvature_1_m: 23.4775, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0968113, curvature_1_m: 23.7292, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -125.0, speed_m_s: 0.0729093, curvature_1_m: 26.9303, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0647872, curvature_1_m: 23.482, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -75.0, speed_m_s: 0.0548174, curvature_1_m: 19.7981, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0427554, curvature_1_m: 17.9399, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -25.0, speed_m_s: 0.040576, curvature_1_m: 9.40307, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0370413, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 225.0, bias_v: 25.0, speed_m_s: 0.040576, curvature_1_m: -9.40307, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0427554, curvature_1_m: -17.9399, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 75.0, speed_m_s: 0.0548174, curvature_1_m: -19.7981, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0647872, curvature_1_m: -23.482, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 125.0, speed_m_s: 0.0729093, curvature_1_m: -26.9303, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0968113, curvature_1_m: -23.7292, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 175.0, speed_m_s: 0.1025, curvature_1_m: -23.4775, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.14129, curvature_1_m: -22.0272, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 225.0, speed_m_s: 0.138958, curvature_1_m: -21.5525, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.185632, curvature_1_m: -22.8393, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.188889, curvature_1_m: 22.3463, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -225.0, speed_m_s: 0.16073, curvature_1_m: 24.6579, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.150173, curvature_1_m: 22.0865, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -175.0, speed_m_s: 0.125824, curvature_1_m: 21.942, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0985086, curvature_1_m: 25.2851, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -125.0, speed_m_s: 0.0909008, curvature_1_m: 24.033, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0686087, curvature_1_m: 23.5964, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -75.0, speed_m_s: 0.0623033, curvature_1_m: 16.6913, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0534234, curvature_1_m: 14.8046, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -25.0, speed_m_s: 0.0461658, curvature_1_m: 9.12316, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.046548, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 250.0, bias_v: 25.0, speed_m_s: 0.0461658, curvature_1_m: -9.12316, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0534234, curvature_1_m: -14.8046, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 75.0, speed_m_s: 0.0623033, curvature_1_m: -16.6913, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0686087, curvature_1_m: -23.5964, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 125.0, speed_m_s: 0.0909008, curvature_1_m: -24.033, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0985086, curvature_1_m: -25.2851, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 175.0, speed_m_s: 0.125824, curvature_1_m: -21.942, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.150173, curvature_1_m: -22.0865, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 225.0, speed_m_s: 0.16073, curvature_1_m: -24.6579, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.188889, curvature_1_m: -22.3463, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.183007, curvature_1_m: 21.343, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -225.0, speed_m_s: 0.139599, curvature_1_m: 24.9327, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.151231, curvature_1_m: 25.4251, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -175.0, speed_m_s: 0.116259, curvature_1_m: 28.3486, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0996582, curvature_1_m: 27.5281, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -125.0, speed_m_s: 0.0992227, curvature_1_m: 23.2965, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0764538, curvature_1_m: 24.5309, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -75.0, speed_m_s: 0.0669902, curvature_1_m: 22.1808, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.05853, curvature_1_m: 16.264, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -25.0, speed_m_s: 0.0592892, curvature_1_m: 7.39846, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0555992, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 275.0, bias_v: 25.0, speed_m_s: 0.0592892, curvature_1_m: -7.39846, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.05853, curvature_1_m: -16.264, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 75.0, speed_m_s: 0.0669902, curvature_1_m: -22.1808, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0764538, curvature_1_m: -24.5309, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 125.0, speed_m_s: 0.0992227, curvature_1_m: -23.2965, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0996582, curvature_1_m: -27.5281, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 175.0, speed_m_s: 0.116259, curvature_1_m: -28.3486, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.151231, curvature_1_m: -25.4251, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 225.0, speed_m_s: 0.139599, curvature_1_m: -24.9327, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.183007, curvature_1_m: -21.343, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.186898, curvature_1_m: 22.2519, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -225.0, speed_m_s: 0.143939, curvature_1_m: 27.7911, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.132505, curvature_1_m: 27.6953, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -175.0, speed_m_s: 0.12904, curvature_1_m: 28.0498, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.115806, curvature_1_m: 24.0317, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -125.0, speed_m_s: 0.103983, curvature_1_m: 26.1649, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0894154, curvature_1_m: 22.2217, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -75.0, speed_m_s: 0.0819484, curvature_1_m: 17.9894, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0693702, curvature_1_m: 14.3587, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -25.0, speed_m_s: 0.072374, curvature_1_m: 6.14076, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0629325, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 300.0, bias_v: 25.0, speed_m_s: 0.072374, curvature_1_m: -6.14076, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0693702, curvature_1_m: -14.3587, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 75.0, speed_m_s: 0.0819484, curvature_1_m: -17.9894, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0894154, curvature_1_m: -22.2217, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 125.0, speed_m_s: 0.103983, curvature_1_m: -26.1649, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.115806, curvature_1_m: -24.0317, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 175.0, speed_m_s: 0.12904, curvature_1_m: -28.0498, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.132505, curvature_1_m: -27.6953, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 225.0, speed_m_s: 0.143939, curvature_1_m: -27.7911, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.186898, curvature_1_m: -22.2519, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.173739, curvature_1_m: 30.3154, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -225.0, speed_m_s: 0.170801, curvature_1_m: 23.5852, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.138634, curvature_1_m: 25.2689, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -175.0, speed_m_s: 0.144239, curvature_1_m: 27.1332, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.116171, curvature_1_m: 29.4311, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -125.0, speed_m_s: 0.11113, curvature_1_m: 22.6101, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0891515, curvature_1_m: 25.4652, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -75.0, speed_m_s: 0.0695347, curvature_1_m: 22.1186, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.080732, curvature_1_m: 13.3867, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -25.0, speed_m_s: 0.0824719, curvature_1_m: 6.15861, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0745826, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 325.0, bias_v: 25.0, speed_m_s: 0.0824719, curvature_1_m: -6.15861, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.080732, curvature_1_m: -13.3867, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 75.0, speed_m_s: 0.0695347, curvature_1_m: -22.1186, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0891515, curvature_1_m: -25.4652, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 125.0, speed_m_s: 0.11113, curvature_1_m: -22.6101, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.116171, curvature_1_m: -29.4311, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 175.0, speed_m_s: 0.144239, curvature_1_m: -27.1332, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.138634, curvature_1_m: -25.2689, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 225.0, speed_m_s: 0.170801, curvature_1_m: -23.5852, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.173739, curvature_1_m: -30.3154, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.142919, curvature_1_m: 17.5756, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -225.0, speed_m_s: 0.149154, curvature_1_m: 32.6619, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.14553, curvature_1_m: 25.7783, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -175.0, speed_m_s: 0.130233, curvature_1_m: 27.4121, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.127018, curvature_1_m: 26.9291, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -125.0, speed_m_s: 0.114837, curvature_1_m: 24.8705, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.102627, curvature_1_m: 23.2911, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -75.0, speed_m_s: 0.0870497, curvature_1_m: 19.1682, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.10157, curvature_1_m: 10.2748, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -25.0, speed_m_s: 0.0847776, curvature_1_m: 6.39161, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.0864807, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 350.0, bias_v: 25.0, speed_m_s: 0.0847776, curvature_1_m: -6.39161, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.10157, curvature_1_m: -10.2748, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 75.0, speed_m_s: 0.0870497, curvature_1_m: -19.1682, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.102627, curvature_1_m: -23.2911, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 125.0, speed_m_s: 0.114837, curvature_1_m: -24.8705, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.127018, curvature_1_m: -26.9291, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 175.0, speed_m_s: 0.130233, curvature_1_m: -27.4121, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.14553, curvature_1_m: -25.7783, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 225.0, speed_m_s: 0.149154, curvature_1_m: -32.6619, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.142919, curvature_1_m: -17.5756, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.183147, curvature_1_m: 25.8631, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -225.0, speed_m_s: 0.166924, curvature_1_m: 9.47454, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.138105, curvature_1_m: 21.7099, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -175.0, speed_m_s: 0.131237, curvature_1_m: 33.9953, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.107146, curvature_1_m: 29.5592, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -125.0, speed_m_s: 0.122548, curvature_1_m: 21.8049, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0984681, curvature_1_m: 21.6892, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -75.0, speed_m_s: 0.104022, curvature_1_m: 17.863, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.107565, curvature_1_m: 12.071, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -25.0, speed_m_s: 0.106788, curvature_1_m: 6.18174, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.0964504, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 375.0, bias_v: 25.0, speed_m_s: 0.106788, curvature_1_m: -6.18174, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.107565, curvature_1_m: -12.071, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 75.0, speed_m_s: 0.104022, curvature_1_m: -17.863, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0984681, curvature_1_m: -21.6892, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 125.0, speed_m_s: 0.122548, curvature_1_m: -21.8049, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.107146, curvature_1_m: -29.5592, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 175.0, speed_m_s: 0.131237, curvature_1_m: -33.9953, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.138105, curvature_1_m: -21.7099, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 225.0, speed_m_s: 0.166924, curvature_1_m: -9.47454, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.183147, curvature_1_m: -25.8631, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.109724, curvature_1_m: 13.0624, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -225.0, speed_m_s: 0.146313, curvature_1_m: 7.52675, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.16458, curvature_1_m: 28.7093, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -175.0, speed_m_s: 0.127302, curvature_1_m: 8.31954, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.121803, curvature_1_m: 34.5472, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -125.0, speed_m_s: 0.131008, curvature_1_m: 22.5919, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.117557, curvature_1_m: 22.6949, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -75.0, speed_m_s: 0.101463, curvature_1_m: 23.3114, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.104618, curvature_1_m: 12.588, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -25.0, speed_m_s: 0.114488, curvature_1_m: 6.81116, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.110203, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 400.0, bias_v: 25.0, speed_m_s: 0.114488, curvature_1_m: -6.81116, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.104618, curvature_1_m: -12.588, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 75.0, speed_m_s: 0.101463, curvature_1_m: -23.3114, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.117557, curvature_1_m: -22.6949, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 125.0, speed_m_s: 0.131008, curvature_1_m: -22.5919, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.121803, curvature_1_m: -34.5472, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 175.0, speed_m_s: 0.127302, curvature_1_m: -8.31954, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.16458, curvature_1_m: -28.7093, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 225.0, speed_m_s: 0.146313, curvature_1_m: -7.52675, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.109724, curvature_1_m: -13.0624, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.17885, curvature_1_m: 21.0218, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -225.0, speed_m_s: 0.117042, curvature_1_m: 16.1322, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.131376, curvature_1_m: 28.7583, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -175.0, speed_m_s: 0.146517, curvature_1_m: 11.3872, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.114743, curvature_1_m: 11.0587, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -125.0, speed_m_s: 0.131458, curvature_1_m: 24.5173, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.131908, curvature_1_m: 16.4789, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -75.0, speed_m_s: 0.13108, curvature_1_m: 17.2687, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.127477, curvature_1_m: 12.0841, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -25.0, speed_m_s: 0.127888, curvature_1_m: 6.09513, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.121065, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 425.0, bias_v: 25.0, speed_m_s: 0.127888, curvature_1_m: -6.09513, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.127477, curvature_1_m: -12.0841, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 75.0, speed_m_s: 0.13108, curvature_1_m: -17.2687, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.131908, curvature_1_m: -16.4789, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 125.0, speed_m_s: 0.131458, curvature_1_m: -24.5173, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.114743, curvature_1_m: -11.0587, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 175.0, speed_m_s: 0.146517, curvature_1_m: -11.3872, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.131376, curvature_1_m: -28.7583, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 225.0, speed_m_s: 0.117042, curvature_1_m: -16.1322, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.17885, curvature_1_m: -21.0218, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0809037, curvature_1_m: 7.88638, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -225.0, speed_m_s: 0.151399, curvature_1_m: 28.2286, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.12522, curvature_1_m: 19.1698, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -175.0, speed_m_s: 0.138738, curvature_1_m: 21.8091, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.128585, curvature_1_m: 23.3248, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -125.0, speed_m_s: 0.144509, curvature_1_m: 25.366, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.126544, curvature_1_m: 23.9744, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -75.0, speed_m_s: 0.141987, curvature_1_m: 17.4269, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.143112, curvature_1_m: 11.0757, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -25.0, speed_m_s: 0.141172, curvature_1_m: 4.9213, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.136572, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 450.0, bias_v: 25.0, speed_m_s: 0.141172, curvature_1_m: -4.9213, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.143112, curvature_1_m: -11.0757, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 75.0, speed_m_s: 0.141987, curvature_1_m: -17.4269, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.126544, curvature_1_m: -23.9744, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 125.0, speed_m_s: 0.144509, curvature_1_m: -25.366, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.128585, curvature_1_m: -23.3248, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 175.0, speed_m_s: 0.138738, curvature_1_m: -21.8091, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.12522, curvature_1_m: -19.1698, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 225.0, speed_m_s: 0.151399, curvature_1_m: -28.2286, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0809037, curvature_1_m: -7.88638, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0905617, curvature_1_m: 15.654, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -225.0, speed_m_s: 0.141316, curvature_1_m: 14.2487, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.108927, curvature_1_m: 8.8669, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -175.0, speed_m_s: 0.109505, curvature_1_m: 11.7715, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.126471, curvature_1_m: 17.6454, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -125.0, speed_m_s: 0.125464, curvature_1_m: 24.8995, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.129852, curvature_1_m: 21.8962, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -75.0, speed_m_s: 0.160283, curvature_1_m: 14.373, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.142193, curvature_1_m: 10.3528, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -25.0, speed_m_s: 0.156406, curvature_1_m: 5.14793, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.156889, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 475.0, bias_v: 25.0, speed_m_s: 0.156406, curvature_1_m: -5.14793, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.142193, curvature_1_m: -10.3528, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 75.0, speed_m_s: 0.160283, curvature_1_m: -14.373, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.129852, curvature_1_m: -21.8962, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 125.0, speed_m_s: 0.125464, curvature_1_m: -24.8995, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.126471, curvature_1_m: -17.6454, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 175.0, speed_m_s: 0.109505, curvature_1_m: -11.7715, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.108927, curvature_1_m: -8.8669, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 225.0, speed_m_s: 0.141316, curvature_1_m: -14.2487, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0905617, curvature_1_m: -15.654, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.079038, curvature_1_m: 3.63512, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -225.0, speed_m_s: 0.0884131, curvature_1_m: 5.65698, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.113153, curvature_1_m: 16.0528, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -175.0, speed_m_s: 0.102353, curvature_1_m: 12.2556, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.144054, curvature_1_m: 18.9914, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -125.0, speed_m_s: 0.130994, curvature_1_m: 6.95522, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.184987, curvature_1_m: 16.1159, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -75.0, speed_m_s: 0.162939, curvature_1_m: 15.4734, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.134535, curvature_1_m: 12.1013, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -25.0, speed_m_s: 0.164626, curvature_1_m: 5.59009, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.163594, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 500.0, bias_v: 25.0, speed_m_s: 0.164626, curvature_1_m: -5.59009, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.134535, curvature_1_m: -12.1013, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 75.0, speed_m_s: 0.162939, curvature_1_m: -15.4734, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.184987, curvature_1_m: -16.1159, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 125.0, speed_m_s: 0.130994, curvature_1_m: -6.95522, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.144054, curvature_1_m: -18.9914, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 175.0, speed_m_s: 0.102353, curvature_1_m: -12.2556, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.113153, curvature_1_m: -16.0528, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 225.0, speed_m_s: 0.0884131, curvature_1_m: -5.65698, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.079038, curvature_1_m: -3.63512, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.000197736, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -225.0, speed_m_s: 0.000300009, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.00133317, curvature_1_m: -11.06, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: -175.0, speed_m_s: 0.00541347, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0135375, curvature_1_m: 14.9378, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -125.0, speed_m_s: 0.021682, curvature_1_m: 31.3264, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0145329, curvature_1_m: 26.9083, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -75.0, speed_m_s: 0.0104102, curvature_1_m: 29.9982, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.00885758, curvature_1_m: 29.8256, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -25.0, speed_m_s: 0.0100667, curvature_1_m: 8.81075, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.00946618, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 100.0, bias_v: 25.0, speed_m_s: 0.0100667, curvature_1_m: -8.81075, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.00885758, curvature_1_m: -29.8256, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 75.0, speed_m_s: 0.0104102, curvature_1_m: -29.9982, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0145329, curvature_1_m: -26.9083, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 125.0, speed_m_s: 0.021682, curvature_1_m: -31.3264, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0135375, curvature_1_m: -14.9378, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 175.0, speed_m_s: 0.00541347, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.00133317, curvature_1_m: 11.06, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: 225.0, speed_m_s: 0.000300009, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.000197736, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.000469818, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 125.0, bias_v: -225.0, speed_m_s: 0.00164108, curvature_1_m: -11.8971, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00560038, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 125.0, bias_v: -175.0, speed_m_s: 0.0132152, curvature_1_m: 17.0566, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0213863, curvature_1_m: 35.959, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -125.0, speed_m_s: 0.0300648, curvature_1_m: 39.2473, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0163998, curvature_1_m: 27.7327, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -75.0, speed_m_s: 0.012702, curvature_1_m: 28.7771, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.013251, curvature_1_m: 16.1235, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -25.0, speed_m_s: 0.0242672, curvature_1_m: 16.344, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.0205014, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 125.0, bias_v: 25.0, speed_m_s: 0.0242672, curvature_1_m: -16.344, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.013251, curvature_1_m: -16.1235, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 75.0, speed_m_s: 0.012702, curvature_1_m: -28.7771, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0163998, curvature_1_m: -27.7327, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 125.0, speed_m_s: 0.0300648, curvature_1_m: -39.2473, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0213863, curvature_1_m: -35.959, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 175.0, speed_m_s: 0.0132152, curvature_1_m: -17.0566, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00560038, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 125.0, bias_v: 225.0, speed_m_s: 0.00164108, curvature_1_m: 11.8971, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.000469818, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00170345, curvature_1_m: -11.2686, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: -225.0, speed_m_s: 0.00516061, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.011915, curvature_1_m: 18.3929, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -175.0, speed_m_s: 0.0198705, curvature_1_m: 40.0501, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0290244, curvature_1_m: 44.4027, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -125.0, speed_m_s: 0.0252092, curvature_1_m: 32.9905, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0164452, curvature_1_m: 26.3456, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -75.0, speed_m_s: 0.0207084, curvature_1_m: 19.6523, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0220905, curvature_1_m: 5.40498, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -25.0, speed_m_s: 0.0333069, curvature_1_m: 11.6377, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.0289613, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 150.0, bias_v: 25.0, speed_m_s: 0.0333069, curvature_1_m: -11.6377, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0220905, curvature_1_m: -5.40498, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 75.0, speed_m_s: 0.0207084, curvature_1_m: -19.6523, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0164452, curvature_1_m: -26.3456, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 125.0, speed_m_s: 0.0252092, curvature_1_m: -32.9905, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0290244, curvature_1_m: -44.4027, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 175.0, speed_m_s: 0.0198705, curvature_1_m: -40.0501, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.011915, curvature_1_m: -18.3929, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 225.0, speed_m_s: 0.00516061, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00170345, curvature_1_m: 11.2686, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00444557, curvature_1_m: -1.13063, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: -225.0, speed_m_s: 0.0101206, curvature_1_m: 18.9465, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0174855, curvature_1_m: 44.2217, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -175.0, speed_m_s: 0.0266004, curvature_1_m: 50.1813, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0362795, curvature_1_m: 48.903, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -125.0, speed_m_s: 0.0239717, curvature_1_m: 29.3422, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0199068, curvature_1_m: 26.268, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -75.0, speed_m_s: 0.0247159, curvature_1_m: 22.6601, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0267948, curvature_1_m: 11.9801, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -25.0, speed_m_s: 0.026209, curvature_1_m: 5.44973, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.037559, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 175.0, bias_v: 25.0, speed_m_s: 0.026209, curvature_1_m: -5.44973, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0267948, curvature_1_m: -11.9801, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 75.0, speed_m_s: 0.0247159, curvature_1_m: -22.6601, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0199068, curvature_1_m: -26.268, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 125.0, speed_m_s: 0.0239717, curvature_1_m: -29.3422, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0362795, curvature_1_m: -48.903, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 175.0, speed_m_s: 0.0266004, curvature_1_m: -50.1813, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0174855, curvature_1_m: -44.2217, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 225.0, speed_m_s: 0.0101206, curvature_1_m: -18.9465, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00444557, curvature_1_m: 1.13063, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.00821254, curvature_1_m: 18.7678, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -225.0, speed_m_s: 0.0146812, curvature_1_m: 48.5547, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0234401, curvature_1_m: 56.5693, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -175.0, speed_m_s: 0.0332093, curvature_1_m: 54.9433, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.043384, curvature_1_m: 51.2527, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -125.0, speed_m_s: 0.0297166, curvature_1_m: 29.7292, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0235694, curvature_1_m: 25.4627, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -75.0, speed_m_s: 0.031102, curvature_1_m: 23.7168, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0304866, curvature_1_m: 11.9795, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -25.0, speed_m_s: 0.0325878, curvature_1_m: 4.41358, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.029832, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 200.0, bias_v: 25.0, speed_m_s: 0.0325878, curvature_1_m: -4.41358, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0304866, curvature_1_m: -11.9795, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 75.0, speed_m_s: 0.031102, curvature_1_m: -23.7168, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0235694, curvature_1_m: -25.4627, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 125.0, speed_m_s: 0.0297166, curvature_1_m: -29.7292, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.043384, curvature_1_m: -51.2527, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 175.0, speed_m_s: 0.0332093, curvature_1_m: -54.9433, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0234401, curvature_1_m: -56.5693, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 225.0, speed_m_s: 0.0146812, curvature_1_m: -48.5547, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.00821254, curvature_1_m: -18.7678, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.011843, curvature_1_m: 52.677, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -225.0, speed_m_s: 0.0199892, curvature_1_m: 63.5766, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0293378, curvature_1_m: 62.4458, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -175.0, speed_m_s: 0.0395327, curvature_1_m: 57.7804, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0503008, curvature_1_m: 52.4996, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -125.0, speed_m_s: 0.02909, curvature_1_m: 26.78, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0273589, curvature_1_m: 23.5262, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -75.0, speed_m_s: 0.0344987, curvature_1_m: 22.5133, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0341148, curvature_1_m: 10.9018, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -25.0, speed_m_s: 0.0382831, curvature_1_m: 1.99311, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0410706, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 225.0, bias_v: 25.0, speed_m_s: 0.0382831, curvature_1_m: -1.99311, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0341148, curvature_1_m: -10.9018, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 75.0, speed_m_s: 0.0344987, curvature_1_m: -22.5133, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0273589, curvature_1_m: -23.5262, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 125.0, speed_m_s: 0.02909, curvature_1_m: -26.78, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0503008, curvature_1_m: -52.4996, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 175.0, speed_m_s: 0.0395327, curvature_1_m: -57.7804, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0293378, curvature_1_m: -62.4458, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 225.0, speed_m_s: 0.0199892, curvature_1_m: -63.5766, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.011843, curvature_1_m: -52.677, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0166214, curvature_1_m: 71.429, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -225.0, speed_m_s: 0.0253925, curvature_1_m: 70.3699, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.035139, curvature_1_m: 65.2849, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -175.0, speed_m_s: 0.0456677, curvature_1_m: 59.4209, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0570087, curvature_1_m: 53.1276, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -125.0, speed_m_s: 0.0345394, curvature_1_m: 26.522, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0313594, curvature_1_m: 21.4549, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -75.0, speed_m_s: 0.0329287, curvature_1_m: 17.261, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.052602, curvature_1_m: 13.3291, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -25.0, speed_m_s: 0.0563523, curvature_1_m: 6.65303, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0450019, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 250.0, bias_v: 25.0, speed_m_s: 0.0563523, curvature_1_m: -6.65303, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.052602, curvature_1_m: -13.3291, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 75.0, speed_m_s: 0.0329287, curvature_1_m: -17.261, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0313594, curvature_1_m: -21.4549, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 125.0, speed_m_s: 0.0345394, curvature_1_m: -26.522, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0570087, curvature_1_m: -53.1276, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 175.0, speed_m_s: 0.0456677, curvature_1_m: -59.4209, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.035139, curvature_1_m: -65.2849, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 225.0, speed_m_s: 0.0253925, curvature_1_m: -70.3699, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0166214, curvature_1_m: -71.429, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0216504, curvature_1_m: 78.8862, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -225.0, speed_m_s: 0.0306245, curvature_1_m: 74.0091, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0406675, curvature_1_m: 67.0909, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -175.0, speed_m_s: 0.0516173, curvature_1_m: 60.3404, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0635236, curvature_1_m: 53.3633, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -125.0, speed_m_s: 0.0406076, curvature_1_m: 26.4424, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0357449, curvature_1_m: 19.8337, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -75.0, speed_m_s: 0.032627, curvature_1_m: 12.4707, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0399028, curvature_1_m: 7.69197, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -25.0, speed_m_s: 0.0599319, curvature_1_m: 4.21766, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0612933, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 275.0, bias_v: 25.0, speed_m_s: 0.0599319, curvature_1_m: -4.21766, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0399028, curvature_1_m: -7.69197, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 75.0, speed_m_s: 0.032627, curvature_1_m: -12.4707, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0357449, curvature_1_m: -19.8337, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 125.0, speed_m_s: 0.0406076, curvature_1_m: -26.4424, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0635236, curvature_1_m: -53.3633, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 175.0, speed_m_s: 0.0516173, curvature_1_m: -60.3404, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0406675, curvature_1_m: -67.0909, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 225.0, speed_m_s: 0.0306245, curvature_1_m: -74.0091, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0216504, curvature_1_m: -78.8862, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0265855, curvature_1_m: 82.5414, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -225.0, speed_m_s: 0.035698, curvature_1_m: 75.8516, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0459979, curvature_1_m: 68.1447, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -175.0, speed_m_s: 0.0573861, curvature_1_m: 60.7874, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0638134, curvature_1_m: 47.7206, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -125.0, speed_m_s: 0.059154, curvature_1_m: 31.9819, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0404223, curvature_1_m: 18.2171, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -75.0, speed_m_s: 0.0380175, curvature_1_m: 10.178, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0466576, curvature_1_m: 5.77999, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -25.0, speed_m_s: 0.0531053, curvature_1_m: 2.233, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0596335, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 300.0, bias_v: 25.0, speed_m_s: 0.0531053, curvature_1_m: -2.233, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0466576, curvature_1_m: -5.77999, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 75.0, speed_m_s: 0.0380175, curvature_1_m: -10.178, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0404223, curvature_1_m: -18.2171, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 125.0, speed_m_s: 0.059154, curvature_1_m: -31.9819, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0638134, curvature_1_m: -47.7206, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 175.0, speed_m_s: 0.0573861, curvature_1_m: -60.7874, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0459979, curvature_1_m: -68.1447, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 225.0, speed_m_s: 0.035698, curvature_1_m: -75.8516, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0265855, curvature_1_m: -82.5414, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0313196, curvature_1_m: 84.562, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -225.0, speed_m_s: 0.0405831, curvature_1_m: 76.8404, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0511394, curvature_1_m: 68.7153, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -175.0, speed_m_s: 0.0629738, curvature_1_m: 60.9065, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0692975, curvature_1_m: 47.486, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -125.0, speed_m_s: 0.0636016, curvature_1_m: 32.3757, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0635625, curvature_1_m: 24.6407, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -75.0, speed_m_s: 0.0658252, curvature_1_m: 16.9079, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0518241, curvature_1_m: 3.32999, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -25.0, speed_m_s: 0.0593826, curvature_1_m: 0.8806, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0612896, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 325.0, bias_v: 25.0, speed_m_s: 0.0593826, curvature_1_m: -0.8806, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0518241, curvature_1_m: -3.32999, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 75.0, speed_m_s: 0.0658252, curvature_1_m: -16.9079, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0635625, curvature_1_m: -24.6407, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 125.0, speed_m_s: 0.0636016, curvature_1_m: -32.3757, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0692975, curvature_1_m: -47.486, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 175.0, speed_m_s: 0.0629738, curvature_1_m: -60.9065, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0511394, curvature_1_m: -68.7153, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 225.0, speed_m_s: 0.0405831, curvature_1_m: -76.8404, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0313196, curvature_1_m: -84.562, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0358322, curvature_1_m: 85.7404, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -225.0, speed_m_s: 0.0452488, curvature_1_m: 77.4358, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0560936, curvature_1_m: 68.9527, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -175.0, speed_m_s: 0.068379, curvature_1_m: 60.7845, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0820445, curvature_1_m: 52.6702, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -125.0, speed_m_s: 0.0689175, curvature_1_m: 32.3083, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0705199, curvature_1_m: 24.4501, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -75.0, speed_m_s: 0.061911, curvature_1_m: 11.8365, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0569085, curvature_1_m: 1.81835, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -25.0, speed_m_s: 0.0645304, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.0658364, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 350.0, bias_v: 25.0, speed_m_s: 0.0645304, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0569085, curvature_1_m: -1.81835, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 75.0, speed_m_s: 0.061911, curvature_1_m: -11.8365, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0705199, curvature_1_m: -24.4501, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 125.0, speed_m_s: 0.0689175, curvature_1_m: -32.3083, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0820445, curvature_1_m: -52.6702, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 175.0, speed_m_s: 0.068379, curvature_1_m: -60.7845, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0560936, curvature_1_m: -68.9527, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 225.0, speed_m_s: 0.0452488, curvature_1_m: -77.4358, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0358322, curvature_1_m: -85.7404, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0401472, curvature_1_m: 86.3326, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -225.0, speed_m_s: 0.0497165, curvature_1_m: 77.7255, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0608641, curvature_1_m: 68.9454, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -175.0, speed_m_s: 0.0735992, curvature_1_m: 60.477, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0878736, curvature_1_m: 52.1271, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -125.0, speed_m_s: 0.0701197, curvature_1_m: 30.7217, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0719206, curvature_1_m: 22.0609, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -75.0, speed_m_s: 0.0756562, curvature_1_m: 14.0247, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0779412, curvature_1_m: 5.56495, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -25.0, speed_m_s: 0.0656122, curvature_1_m: -1.19204, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.0664419, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 375.0, bias_v: 25.0, speed_m_s: 0.0656122, curvature_1_m: 1.19204, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0779412, curvature_1_m: -5.56495, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 75.0, speed_m_s: 0.0756562, curvature_1_m: -14.0247, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0719206, curvature_1_m: -22.0609, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 125.0, speed_m_s: 0.0701197, curvature_1_m: -30.7217, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0878736, curvature_1_m: -52.1271, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 175.0, speed_m_s: 0.0735992, curvature_1_m: -60.477, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0608641, curvature_1_m: -68.9454, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 225.0, speed_m_s: 0.0497165, curvature_1_m: -77.7255, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0401472, curvature_1_m: -86.3326, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0442802, curvature_1_m: 86.5404, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -225.0, speed_m_s: 0.0539964, curvature_1_m: 77.7854, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0654525, curvature_1_m: 68.7505, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -175.0, speed_m_s: 0.0786335, curvature_1_m: 60.0189, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0935133, curvature_1_m: 51.4682, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -125.0, speed_m_s: 0.0784135, curvature_1_m: 31.2955, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0784441, curvature_1_m: 21.5357, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -75.0, speed_m_s: 0.0848629, curvature_1_m: 13.9725, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.0886581, curvature_1_m: 5.97217, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -25.0, speed_m_s: 0.0855725, curvature_1_m: 0.630495, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.0860164, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 400.0, bias_v: 25.0, speed_m_s: 0.0855725, curvature_1_m: -0.630495, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.0886581, curvature_1_m: -5.97217, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 75.0, speed_m_s: 0.0848629, curvature_1_m: -13.9725, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0784441, curvature_1_m: -21.5357, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 125.0, speed_m_s: 0.0784135, curvature_1_m: -31.2955, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0935133, curvature_1_m: -51.4682, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 175.0, speed_m_s: 0.0786335, curvature_1_m: -60.0189, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0654525, curvature_1_m: -68.7505, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 225.0, speed_m_s: 0.0539964, curvature_1_m: -77.7854, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0442802, curvature_1_m: -86.5404, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0482154, curvature_1_m: 86.5783, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -225.0, speed_m_s: 0.0580922, curvature_1_m: 77.6706, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0698593, curvature_1_m: 68.4051, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -175.0, speed_m_s: 0.0834821, curvature_1_m: 59.4336, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0989492, curvature_1_m: 50.7066, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -125.0, speed_m_s: 0.0854528, curvature_1_m: 31.2611, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.0858548, curvature_1_m: 20.7552, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -75.0, speed_m_s: 0.0868831, curvature_1_m: 11.0438, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.098555, curvature_1_m: 6.17129, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -25.0, speed_m_s: 0.098286, curvature_1_m: 1.08566, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.0993095, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 425.0, bias_v: 25.0, speed_m_s: 0.098286, curvature_1_m: -1.08566, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.098555, curvature_1_m: -6.17129, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 75.0, speed_m_s: 0.0868831, curvature_1_m: -11.0438, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.0858548, curvature_1_m: -20.7552, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 125.0, speed_m_s: 0.0854528, curvature_1_m: -31.2611, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0989492, curvature_1_m: -50.7066, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 175.0, speed_m_s: 0.0834821, curvature_1_m: -59.4336, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0698593, curvature_1_m: -68.4051, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 225.0, speed_m_s: 0.0580922, curvature_1_m: -77.6706, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0482154, curvature_1_m: -86.5783, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0519583, curvature_1_m: 86.4904, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -225.0, speed_m_s: 0.0620057, curvature_1_m: 77.4182, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0740841, curvature_1_m: 67.9353, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -175.0, speed_m_s: 0.0881441, curvature_1_m: 58.7378, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.104175, curvature_1_m: 49.8506, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -125.0, speed_m_s: 0.0922955, curvature_1_m: 30.7395, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.0960177, curvature_1_m: 20.8162, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -75.0, speed_m_s: 0.101304, curvature_1_m: 12.3981, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.101662, curvature_1_m: 4.01471, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -25.0, speed_m_s: 0.108736, curvature_1_m: 1.30597, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.109688, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 450.0, bias_v: 25.0, speed_m_s: 0.108736, curvature_1_m: -1.30597, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.101662, curvature_1_m: -4.01471, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 75.0, speed_m_s: 0.101304, curvature_1_m: -12.3981, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.0960177, curvature_1_m: -20.8162, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 125.0, speed_m_s: 0.0922955, curvature_1_m: -30.7395, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.104175, curvature_1_m: -49.8506, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 175.0, speed_m_s: 0.0881441, curvature_1_m: -58.7378, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0740841, curvature_1_m: -67.9353, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 225.0, speed_m_s: 0.0620057, curvature_1_m: -77.4182, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0519583, curvature_1_m: -86.4904, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0555135, curvature_1_m: 86.2984, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -225.0, speed_m_s: 0.065737, curvature_1_m: 77.0524, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0781255, curvature_1_m: 67.3582, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -175.0, speed_m_s: 0.0926186, curvature_1_m: 57.9429, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.109195, curvature_1_m: 48.902, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -125.0, speed_m_s: 0.107168, curvature_1_m: 32.9701, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.0998142, curvature_1_m: 18.2778, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -75.0, speed_m_s: 0.104976, curvature_1_m: 9.97474, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.117795, curvature_1_m: 5.39507, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -25.0, speed_m_s: 0.109732, curvature_1_m: 0.365823, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.110486, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 475.0, bias_v: 25.0, speed_m_s: 0.109732, curvature_1_m: -0.365823, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.117795, curvature_1_m: -5.39507, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 75.0, speed_m_s: 0.104976, curvature_1_m: -9.97474, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.0998142, curvature_1_m: -18.2778, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 125.0, speed_m_s: 0.107168, curvature_1_m: -32.9701, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.109195, curvature_1_m: -48.902, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 175.0, speed_m_s: 0.0926186, curvature_1_m: -57.9429, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0781255, curvature_1_m: -67.3582, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 225.0, speed_m_s: 0.065737, curvature_1_m: -77.0524, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0555135, curvature_1_m: -86.2984, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0588835, curvature_1_m: 86.0189, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -225.0, speed_m_s: 0.0692854, curvature_1_m: 76.5897, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0819812, curvature_1_m: 66.6866, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -175.0, speed_m_s: 0.0969037, curvature_1_m: 57.0581, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.114014, curvature_1_m: 47.8638, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -125.0, speed_m_s: 0.133035, curvature_1_m: 38.7489, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.109675, curvature_1_m: 18.0075, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -75.0, speed_m_s: 0.118452, curvature_1_m: 10.4395, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.121667, curvature_1_m: 3.64512, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -25.0, speed_m_s: 0.129063, curvature_1_m: 1.22436, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.129999, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 500.0, bias_v: 25.0, speed_m_s: 0.129063, curvature_1_m: -1.22436, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.121667, curvature_1_m: -3.64512, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 75.0, speed_m_s: 0.118452, curvature_1_m: -10.4395, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.109675, curvature_1_m: -18.0075, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 125.0, speed_m_s: 0.133035, curvature_1_m: -38.7489, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.114014, curvature_1_m: -47.8638, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 175.0, speed_m_s: 0.0969037, curvature_1_m: -57.0581, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0819812, curvature_1_m: -66.6866, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 225.0, speed_m_s: 0.0692854, curvature_1_m: -76.5897, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0588835, curvature_1_m: -86.0189, direction: cw, source: sim}
 fit:
   method: robust P-spline (robot_control/lookup_fit.py); curvature non-increasing in bias
-  rms_residual: {curvature_1_m: 4.80065, speed_m_s: 0.011016}
+  rms_residual: {curvature_1_m: 10.2181, speed_m_s: 0.00615796}
   curvature_1_m:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 233.33333333333334, 366.6666666666667, 500.0, 500.0, 500.0, 500.0]
     vpp_degree: 3
@@ -382,18 +382,18 @@ fit:
       107.14285714285717, 178.57142857142856, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [13.856992603772603, 13.856992603772603, 13.856992603772603, 13.856992603772603, 12.04295355362256, -12.042953553623484,
-      -13.856992603773355, -13.856992603773355, -13.856992603773355, -13.856992603773355]
-    - [19.25316689986629, 19.25316689986629, 19.25316689986629, 19.25316689986629, 13.958487206379273, -13.95848720637923,
-      -19.25316689986626, -19.25316689986626, -19.25316689986626, -19.25316689986626]
-    - [25.15097242586538, 25.15097242586538, 25.15097242586538, 25.15097242586538, 13.84637581869163, -13.84637581869136,
-      -25.150972425865188, -25.150972425865188, -25.150972425865188, -25.150972425865188]
-    - [26.6143852053813, 26.6143852053813, 26.6143852053813, 26.6143852053813, 11.629897798783848, -11.629897798784022, -26.614385205381502,
-      -26.614385205381502, -26.614385205381502, -26.614385205381502]
-    - [21.464103868269262, 21.464103868269262, 21.464103868269262, 21.464103868269262, 9.666044307825503, -9.666044307825734,
-      -21.46410386826947, -21.46410386826947, -21.46410386826947, -21.46410386826947]
-    - [13.949857403753649, 13.949857403753649, 13.949857403753649, 13.949857403753649, 8.43982050085938, -8.439820500858925,
-      -13.949857403753015, -13.949857403753015, -13.949857403753015, -13.949857403753015]
+    - [21.334727370688896, 21.334727370688896, 21.334727370688896, 21.334727370688896, 13.891583795349511, -13.891583795350751,
+      -21.334727370690068, -21.334727370690068, -21.334727370690068, -21.334727370690068]
+    - [43.049191525786, 43.049191525786, 43.049191525786, 31.206546461410674, 11.22363782680254, -11.22363782680112, -31.206546461408802,
+      -43.049191525789496, -43.049191525789496, -43.049191525789496]
+    - [70.75832908465638, 70.75832908465638, 60.79357495879582, 27.595074548297404, 4.595646275951225, -4.5956462759522765,
+      -27.59507454829709, -60.79357495879423, -70.75832908465665, -70.75832908465665]
+    - [88.9674193825204, 82.82580650752894, 63.71688669924302, 22.687686381403708, -6.394884621840902e-13, -6.394884621840902e-13,
+      -22.68768638140199, -63.71688669924099, -82.82580650753013, -88.96741938252148]
+    - [89.58999187877582, 80.48078153101274, 59.88520206071502, 22.606052839448374, 0.7418848858626035, -0.7418848858646356,
+      -22.60605283944654, -59.88520206071584, -80.48078153101113, -89.589991878775]
+    - [86.76651484862798, 77.03932347897995, 57.462341743320096, 23.490589058570208, 1.626948587423847, -1.6269485874259217,
+      -23.49058905856984, -57.46234174331819, -77.03932347897972, -86.76651484862751]
   speed_m_s:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 233.33333333333334, 366.6666666666667, 500.0, 500.0, 500.0, 500.0]
     vpp_degree: 3
@@ -401,71 +401,71 @@ fit:
       107.14285714285717, 178.57142857142856, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [0.1702317092959203, 0.14365282972160662, 0.0924270229269043, 0.03684441370253708, 0.00493693617781471, 0.004936936177815515,
-      0.036844413702537784, 0.09242702292689821, 0.14365282972159707, 0.1702317092959169]
-    - [0.1906170607875243, 0.15712195577458318, 0.10282655451121553, 0.04459220627022892, 0.011728492244713565, 0.011728492244713187,
-      0.04459220627022911, 0.10282655451121545, 0.15712195577458346, 0.19061706078752444]
-    - [0.19221609925951963, 0.16220763004525446, 0.11930117668520693, 0.06906285623557039, 0.03871269224248454, 0.038712692242483776,
-      0.06906285623557042, 0.11930117668520751, 0.1622076300452535, 0.19221609925951988]
-    - [0.16822244157856225, 0.15498284881227864, 0.1340798580308481, 0.10672125116122322, 0.09073803536843554, 0.0907380353684358,
-      0.10672125116122338, 0.13407985803084702, 0.1549828488122738, 0.16822244157855853]
-    - [0.12298944118973917, 0.1307288245308737, 0.1322265136368983, 0.1348818430121407, 0.14017410964115418, 0.14017410964115393,
-      0.134881843012141, 0.13222651363689825, 0.13072882453087115, 0.12298944118973548]
-    - [0.07382449110524057, 0.0957383170385236, 0.11929728986458407, 0.1490018532336987, 0.16879769754216994, 0.16879769754216986,
-      0.1490018532336985, 0.1192972898645838, 0.09573831703852323, 0.07382449110524063]
+    - [-0.0035189486561372552, -0.002234125904563542, 0.008506933656666174, 0.014115215257629876, 0.011285274357241193, 0.011285274357241137,
+      0.014115215257629654, 0.00850693365666608, -0.002234125904563551, -0.0035189486561370276]
+    - [-0.0006203130943347943, 0.007969760477953045, 0.020929917384146596, 0.019764204147238017, 0.022833653744857643, 0.022833653744857452,
+      0.01976420414723777, 0.020929917384146332, 0.007969760477953145, -0.0006203130943346416]
+    - [0.014019131521122538, 0.027492215549804064, 0.04408805057297145, 0.03660925160394771, 0.03729383566076308, 0.03729383566076252,
+      0.03660925160394761, 0.04408805057297118, 0.027492215549804126, 0.014019131521122889]
+    - [0.03617777099656949, 0.051245464892257515, 0.072629299797501, 0.07015623610858399, 0.06744195215344458, 0.06744195215344428,
+      0.0701562361085839, 0.07262929979750078, 0.05124546489225758, 0.036177770996569776]
+    - [0.05114212721241738, 0.06661727033429873, 0.09013637337711783, 0.09926665787247557, 0.10445460026017934, 0.10445460026017896,
+      0.0992666578724752, 0.09013637337711791, 0.06661727033429878, 0.05114212721241734]
+    - [0.05776968370516543, 0.07392239192267115, 0.10056721982373315, 0.11852461024482111, 0.12768914980298224, 0.12768914980298154,
+      0.11852461024482029, 0.10056721982373315, 0.07392239192267147, 0.05776968370516535]
   residuals:
-    curvature_1_m: [-10.69, -5.045, -2.278, -1.12, 0.698, 1.849, 5.027, 6.265, 12.1, 12.32, 4.567e-13, -12.32, -12.1, -6.265,
-      -5.027, -1.849, -0.698, 1.12, 2.278, 5.045, 10.69, -7.103, -5.071, -1.917, -0.799, 0.5031, 3.979, 6.685, 7.865, 11.07,
-      7.64, 2.3e-13, -7.64, -11.07, -7.865, -6.685, -3.979, -0.5031, 0.799, 1.917, 5.071, 7.103, -6.684, -4.297, -4.075, -1.658,
-      1.432, 2.147, 5.496, 5.293, 8.843, 6.621, 7.706e-14, -6.621, -8.843, -5.293, -5.496, -2.147, -1.432, 1.658, 4.075, 4.297,
-      6.684, -8.003, -3.845, -2.558, -1.177, -0.1523, -0.3223, 0.4232, 5.005, 4.354, 2.448, -1.51e-14, -2.448, -4.354, -5.005,
-      -0.4232, 0.3223, 0.1523, 1.177, 2.558, 3.845, 8.003, -7.53, -3.192, -1.731, 0.4671, 0.4462, 0.04971, 3.453, 0.9243,
-      3.077, 2.473, -5.81e-14, -2.473, -3.077, -0.9243, -3.453, -0.04971, -0.4462, -0.4671, 1.731, 3.192, 7.53, -0.7442, -2.031,
-      -1.556, -0.1058, 0.2524, 4.051, 2.118, 1.256, 3.839, 1.645, -7.129e-14, -1.645, -3.839, -1.256, -2.118, -4.051, -0.2524,
-      0.1058, 1.556, 2.031, 0.7442, -2.16, 0.1513, -2.42, -2.564, 0.8977, 0.3116, 1.566, -2.245, 0.5698, 1.364, -6.509e-14,
-      -1.364, -0.5698, 2.245, -1.566, -0.3116, -0.8977, 2.564, 2.42, -0.1513, 2.16, -3.819, -0.229, 0.2635, 3.187, 2.496,
-      -1.013, 2.057, 3.022, 2.007, -0.3083, -4.557e-14, 0.3083, -2.007, -3.022, -2.057, 1.013, -2.496, -3.187, -0.2635, 0.229,
-      3.819, -3.286, 2.254, 2.158, 2.513, -1.369, 1.532, -0.4657, -1.216, 0.1911, -1.463, -1.979e-14, 1.463, -0.1911, 1.216,
-      0.4657, -1.532, 1.369, -2.513, -2.158, -2.254, 3.286, 4.694, -2.037, -0.353, 1.512, 3.952, -2.073, 2.802, 3.044, -0.5826,
-      -1.293, 9.43e-15, 1.293, 0.5826, -3.044, -2.802, 2.073, -3.952, -1.512, 0.353, 2.037, -4.694, -7.827, 7.259, 0.3752,
-      2.009, 1.671, 0.4221, 0.8973, 0.4048, -3.388, -0.8606, 3.898e-14, 0.8606, 3.388, -0.4048, -0.8973, -0.4221, -1.671,
-      -2.009, -0.3752, -7.259, 7.827, 0.9946, -15.39, -3.159, 9.127, 4.835, -2.113, -0.1824, -0.4059, -1.179, -0.8269, 6.428e-14,
-      0.8269, 1.179, 0.4059, 0.1824, 2.113, -4.835, -9.127, 3.159, 15.39, -0.9946, -10.9, -16.43, 4.75, -15.64, 10.73, -0.4453,
-      1.643, 5.75, -0.1271, 0.09517, 7.816e-14, -0.09517, 0.1271, -5.75, -1.643, 0.4453, -10.73, 15.64, -4.75, 16.43, 10.9,
-      -1.527, -6.416, 6.21, -11.16, -11.36, 2.83, -3.355, 0.699, 0.06397, -0.2644, 6.865e-14, 0.2644, -0.06397, -0.699, 3.355,
-      -2.83, 11.36, 11.16, -6.21, 6.416, 1.527, -12.61, 7.729, -1.33, 1.31, 2.94, 5.624, 5.863, 2.207, -0.04821, -1.002, 2.237e-14,
-      1.002, 0.04821, -2.207, -5.863, -5.624, -2.94, -1.31, 1.33, -7.729, 12.61, -2.024, -3.429, -8.811, -5.907, 0.05867,
-      7.824, 6.119, 0.937, 0.3671, -0.2445, -7.336e-14, 0.2445, -0.3671, -0.937, -6.119, -7.824, -0.05867, 5.907, 8.811, 3.429,
-      2.024, -10.31, -8.293, 2.103, -1.694, 5.1, -6.607, 3.388, 4.328, 3.537, 0.8395, -2.318e-13, -0.8395, -3.537, -4.328,
-      -3.388, 6.607, -5.1, 1.694, -2.103, 8.293, 10.31]
-    speed_m_s: [-0.05293, 0.005984, 0.0002916, 0.003679, -0.001459, 0.001775, 0.0004279, 0.001324, 2.01e-05, 0.00105, 0.001835,
-      0.00105, 2.01e-05, 0.001324, 0.0004279, 0.001775, -0.001459, 0.003679, 0.0002916, 0.005984, -0.05293, -0.01026, 0.006088,
-      -0.004542, 0.003906, -0.001794, -0.003045, -0.00245, 0.0004949, 1.66e-05, 0.0009802, -0.0002381, 0.0009802, 1.66e-05,
-      0.0004949, -0.00245, -0.003045, -0.001794, 0.003906, -0.004542, 0.006088, -0.01026, 0.007126, 0.009829, 0.006634, -0.002883,
-      -0.001394, -0.001199, -0.003007, -0.001616, -0.0004847, -0.0002871, 0.001203, -0.0002871, -0.0004847, -0.001616, -0.003007,
-      -0.001199, -0.001394, -0.002883, 0.006634, 0.009829, 0.007126, -0.007164, 0.001643, 0.001217, -0.0001867, -0.00117,
-      -0.0001373, 0.0003038, -0.00276, 0.001598, 0.00114, 0.0004534, 0.00114, 0.001598, -0.00276, 0.0003038, -0.0001373, -0.00117,
-      -0.0001867, 0.001217, 0.001643, -0.007164, -0.001802, 0.01226, 0.006085, -0.002247, 0.0005504, -0.000121, -0.003522,
-      0.002101, -0.00259, -0.001721, -0.002531, -0.001721, -0.00259, 0.002101, -0.003522, -0.000121, 0.0005504, -0.002247,
-      0.006085, 0.01226, -0.001802, -0.002805, -0.02171, 0.00434, -0.01363, -0.0005577, -0.007836, -0.001679, 1.832e-05, -0.003354,
-      -0.0001925, -0.001943, -0.0001925, -0.003354, 1.832e-05, -0.001679, -0.007836, -0.0005577, -0.01363, 0.00434, -0.02171,
-      -0.002805, 0.002633, 0.0001161, 0.01138, 0.006204, -0.00374, 0.004128, -0.00482, -0.0001969, -0.0009225, -0.003163,
-      -0.001105, -0.003163, -0.0009225, -0.0001969, -0.00482, 0.004128, -0.00374, 0.006204, 0.01138, 0.0001161, 0.002633,
-      -5.868e-05, -0.02029, 0.01107, -0.00651, -0.007265, 0.006482, -0.004025, -0.003436, -0.004391, 0.0009873, -0.001159,
-      0.0009873, -0.004391, -0.003436, -0.004025, 0.006482, -0.007265, -0.00651, 0.01107, -0.02029, -5.868e-05, 0.008142,
-      -0.01447, -0.008486, 0.003509, 0.004434, 0.005332, 0.001775, 0.003329, -0.00252, 0.004623, -0.003435, 0.004623, -0.00252,
-      0.003329, 0.001775, 0.005332, 0.004434, 0.003509, -0.008486, -0.01447, 0.008142, 0.000528, 0.01472, -0.002567, 0.01638,
-      0.0005976, 0.006621, -0.005786, -0.01759, -0.0005788, 0.004731, -0.001966, 0.004731, -0.0005788, -0.01759, -0.005786,
-      0.006621, 0.0005976, 0.01638, -0.002567, 0.01472, 0.000528, -0.0234, -0.003644, 0.004801, 0.0005233, 0.007511, 0.004522,
-      0.0002307, -0.00893, 0.01033, -0.00356, -0.0008877, -0.00356, 0.01033, -0.00893, 0.0002307, 0.004522, 0.007511, 0.0005233,
-      0.004801, -0.003644, -0.0234, 0.02519, 0.01845, -0.001395, 0.0002044, -0.01601, 0.006473, -0.01157, -0.001209, 0.005836,
-      0.007184, -0.002445, 0.007184, 0.005836, -0.001209, -0.01157, 0.006473, -0.01601, 0.0002044, -0.001395, 0.01845, 0.02519,
-      -0.03804, 0.003506, 0.02731, -0.00436, -0.004603, 0.009269, -0.000307, -0.01344, -0.008201, 0.002903, -0.0009705, 0.002903,
-      -0.008201, -0.01344, -0.000307, 0.009269, -0.004603, -0.00436, 0.02731, 0.003506, -0.03804, 0.04384, -0.0181, -0.002169,
-      0.01528, -0.0143, 0.004275, 0.006099, 0.006117, 0.002971, 0.003603, -0.003148, 0.003603, 0.002971, 0.006117, 0.006099,
-      0.004275, -0.0143, 0.01528, -0.002169, -0.0181, 0.04384, -0.03805, 0.02658, -0.002571, 0.009336, -0.002237, 0.01224,
-      -0.007272, 0.006583, 0.006322, 0.00346, -0.001449, 0.00346, 0.006322, 0.006583, -0.007272, 0.01224, -0.002237, 0.009336,
-      -0.002571, 0.02658, -0.03805, -0.008245, 0.03015, -0.01056, -0.01627, -0.00504, -0.01141, -0.01197, 0.01408, -0.007475,
-      0.004537, 0.004283, 0.004537, -0.007475, 0.01408, -0.01197, -0.01141, -0.00504, -0.01627, -0.01056, 0.03015, -0.008245,
-      0.005214, -0.005091, 0.005053, -0.01762, 0.01318, -0.00987, 0.03521, 0.005605, -0.0286, -0.002134, -0.004379, -0.002134,
-      -0.0286, 0.005605, 0.03521, -0.00987, 0.01318, -0.01762, 0.005053, -0.005091, 0.005214]
+    curvature_1_m: [null, null, -32.39, -21.33, -6.318, 10.51, 7.226, 12.53, 16.19, 1.157, 6.167e-13, -1.157, -16.19, -12.53,
+      -7.226, -10.51, 6.318, 21.33, 32.39, null, null, null, -44.52, -32.13, -14.04, 6.595, 12.38, 4.177, 9.436, 2.081, 8.858,
+      5.539e-14, -8.858, -2.081, -9.436, -4.177, -12.38, -6.595, 14.04, 32.13, 44.52, null, -53.93, -42.26, -22.63, 1.298,
+      9.071, 2.047, 0.5333, -0.444, -8.436, 4.552, -1.847e-13, -4.552, 8.436, 0.444, -0.5333, -2.047, -9.071, -1.298, 22.63,
+      42.26, 53.93, -52.35, -31.46, -4.021, 5.567, 9.36, -4.107, -0.5469, 2.652, -1.216, -1.074, -1.906e-13, 1.074, 1.216,
+      -2.652, 0.5469, 4.107, -9.36, -5.567, 4.021, 31.46, 52.35, -39.83, -8.673, 2.546, 5.934, 8.872, -5.052, -1.462, 4.367,
+      -0.2929, -1.457, -5.242e-14, 1.457, 0.2929, -4.367, 1.462, 5.052, -8.872, -5.934, -2.546, 8.673, 39.83, -12.27, 0.6846,
+      3.843, 5.518, 8.272, -8.558, -2.979, 4.119, -0.333, -3.206, 1.432e-13, 3.206, 0.333, -4.119, 2.979, 8.558, -8.272, -5.518,
+      -3.843, -0.6846, 12.27, 1.008, 2.813, 3.073, 4.739, 7.677, -8.981, -4.445, -0.1412, 3.088, 2.077, 3.122e-13, -2.077,
+      -3.088, 0.1412, 4.445, 8.981, -7.677, -4.739, -3.073, -2.813, -1.008, 3.79, 2.676, 2.095, 3.897, 7.126, -9.015, -5.432,
+      -4.018, -1.667, 0.187, 4.295e-13, -0.187, 1.667, 4.018, 5.432, 9.015, -7.126, -3.897, -2.095, -2.676, -3.79, 3.525,
+      1.553, 1.102, 3.155, 1.063, -3.27, -6.418, -5.494, -2.819, -1.335, 5.101e-13, 1.335, 2.819, 5.494, 6.418, 3.27, -1.063,
+      -3.155, -1.102, -1.553, -3.525, 2.339, 0.3088, 0.2703, 2.574, 0.7072, -2.56, 0.6007, 1.937, -4.64, -2.311, 5.679e-13,
+      2.311, 4.64, -1.937, -0.6007, 2.56, -0.7072, -2.574, -0.2703, -0.3088, -2.339, 0.9855, -0.6748, -0.3383, 2.158, 6.0,
+      -2.248, 0.9393, -2.567, -5.664, -2.905, 6.174e-13, 2.905, 5.664, 2.567, -0.9393, 2.248, -6.0, -2.158, 0.3383, 0.6748,
+      -0.9855, -0.3201, -1.387, -0.725, 1.878, 5.727, -3.443, -1.018, 0.03626, -1.58, -3.904, 6.733e-13, 3.904, 1.58, -0.03626,
+      1.018, 3.443, -5.727, -1.878, 0.725, 1.387, 0.3201, -1.397, -1.806, -0.897, 1.707, 5.451, -2.499, -1.228, 0.2376, -0.9886,
+      -1.983, 7.416e-13, 1.983, 0.9886, -0.2376, 1.228, 2.499, -5.451, -1.707, 0.897, 1.806, 1.397, -2.023, -1.889, -0.8426,
+      1.641, 5.158, -2.2, -1.818, -2.596, -0.7512, -1.517, 8.15e-13, 1.517, 0.7512, 2.596, 1.818, 2.2, -5.158, -1.641, 0.8426,
+      1.889, 2.023, -2.143, -1.608, -0.5576, 1.669, 4.837, -2.44, -1.693, -1.302, -3.007, -1.367, 8.857e-13, 1.367, 3.007,
+      1.302, 1.693, 2.44, -4.837, -1.669, 0.5576, 1.608, 2.143, -1.727, -0.9511, -0.04709, 1.779, 4.466, 0.007948, -4.298,
+      -3.937, -1.857, -2.453, 9.454e-13, 2.453, 1.857, 3.937, 4.298, -0.007948, -4.466, -1.779, 0.04709, 0.9511, 1.727, -0.7476,
+      0.08957, 0.6796, 1.952, 4.027, 5.926, -4.771, -3.831, -3.959, -1.809, 9.862e-13, 1.809, 3.959, 3.831, 4.771, -5.926,
+      -4.027, -1.952, -0.6796, -0.08957, 0.7476]
+    speed_m_s: [0.003717, 0.001219, -0.00185, -0.001873, 0.003255, 0.00959, 0.001725, -0.002241, -0.003224, -0.00151, -0.001937,
+      -0.00151, -0.003224, -0.002241, 0.001725, 0.00959, 0.003255, -0.001873, -0.00185, 0.001219, 0.003717, 0.001921, -0.002294,
+      -0.003556, -4.707e-05, 0.005706, 0.01324, -0.0008654, -0.004716, -0.00417, 0.006882, 0.003129, 0.006882, -0.00417, -0.004716,
+      -0.0008654, 0.01324, 0.005706, -4.707e-05, -0.003556, -0.002294, 0.001921, 0.0003277, -0.003749, -0.003131, 0.0006641,
+      0.007835, 0.003435, -0.005452, -0.001424, -0.0003296, 0.01067, 0.006253, 0.01067, -0.0003296, -0.001424, -0.005452,
+      0.003435, 0.007835, 0.0006641, -0.003131, -0.003749, 0.0003277, -0.0003426, -0.003825, -0.003347, 0.001501, 0.009498,
+      -0.00295, -0.00681, -0.002157, -0.0004305, -0.001314, 0.009935, -0.001314, -0.0004305, -0.002157, -0.00681, -0.00295,
+      0.009498, 0.001501, -0.003347, -0.003825, -0.0003426, -0.0003999, -0.004301, -0.003055, 0.002287, 0.01095, -0.002529,
+      -0.008167, -0.0006127, -0.001497, 0.0003417, -0.002505, 0.0003417, -0.001497, -0.0006127, -0.008167, -0.002529, 0.01095,
+      0.002287, -0.003055, -0.004301, -0.0003999, -0.0008322, -0.003971, -0.002677, 0.002876, 0.01218, -0.008636, -0.00961,
+      -0.002235, -0.002726, 0.00128, 0.004011, 0.00128, -0.002726, -0.002235, -0.00961, -0.008636, 0.01218, 0.002876, -0.002677,
+      -0.003971, -0.0008322, -0.0001899, -0.00343, -0.002232, 0.003383, 0.01319, -0.008807, -0.01107, -0.009078, 0.01066,
+      0.01437, 0.002999, 0.01437, 0.01066, -0.009078, -0.01107, -0.008807, 0.01319, 0.003383, -0.002232, -0.00343, -0.0001899,
+      0.0006944, -0.002937, -0.001909, 0.003803, 0.014, -0.008504, -0.0124, -0.01497, -0.007489, 0.0126, 0.01398, 0.0126,
+      -0.007489, -0.01497, -0.0124, -0.008504, 0.014, 0.003803, -0.001909, -0.002937, 0.0006944, 0.001477, -0.002501, -0.001657,
+      0.004116, 0.00854, 0.004108, -0.01373, -0.01555, -0.006618, -3.875e-05, 0.006532, -3.875e-05, -0.006618, -0.01555, -0.01373,
+      0.004108, 0.00854, 0.004116, -0.001657, -0.002501, 0.001477, 0.00205, -0.002173, -0.001497, 0.004297, 0.008221, 0.002428,
+      0.003082, 0.005853, -0.007852, -0.00014, 0.001818, -0.00014, -0.007852, 0.005853, 0.003082, 0.002428, 0.008221, 0.004297,
+      -0.001497, -0.002173, 0.00205, 0.002392, -0.002007, -0.001453, 0.004321, 0.01509, 0.001401, 0.003347, -0.004961, -0.009769,
+      -0.002039, -0.000697, -0.002039, -0.009769, -0.004961, 0.003347, 0.001401, 0.01509, 0.004321, -0.001453, -0.002007,
+      0.002392, 0.002527, -0.002004, -0.001549, 0.00416, 0.01493, -0.00398, -0.002344, 0.001333, 0.003579, -0.008773, -0.00795,
+      -0.008773, 0.003579, 0.001333, -0.002344, -0.00398, 0.01493, 0.00416, -0.001549, -0.002004, 0.002527, 0.002484, -0.002167,
+      -0.001814, 0.003772, 0.01444, -0.002562, -0.003366, 0.002471, 0.005858, 0.002529, 0.002892, 0.002529, 0.005858, 0.002471,
+      -0.003366, -0.002562, 0.01444, 0.003772, -0.001814, -0.002167, 0.002484, 0.00228, -0.002488, -0.002282, 0.00309, 0.01351,
+      -0.002786, -0.004047, -0.004264, 0.006514, 0.005707, 0.006551, 0.005707, 0.006514, -0.004264, -0.004047, -0.002786,
+      0.01351, 0.00309, -0.002282, -0.002488, 0.00228, 0.001958, -0.002965, -0.002988, 0.002045, 0.01205, -0.003696, -0.002612,
+      0.0006404, -0.0004709, 0.005715, 0.00637, 0.005715, -0.0004709, 0.0006404, -0.002612, -0.003696, 0.01205, 0.002045,
+      -0.002988, -0.002965, 0.001958, 0.001556, -0.003592, -0.003969, 0.0005666, 0.009954, 0.002836, -0.008275, -0.006036,
+      0.004671, -0.004668, -0.00434, -0.004668, 0.004671, -0.006036, -0.008275, 0.002836, 0.009954, 0.0005666, -0.003969,
+      -0.003592, 0.001556, 0.001114, -0.004369, -0.005261, -0.001416, 0.00715, 0.01968, -0.008697, -0.003814, -0.003396, 0.002317,
+      0.002691, 0.002317, -0.003396, -0.003814, -0.008697, 0.01968, 0.00715, -0.001416, -0.005261, -0.004369, 0.001114]
