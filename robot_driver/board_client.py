@@ -43,9 +43,8 @@ class BoardClient(SerialDevice):
         if hello.protocol_version != bp.PROTOCOL_VERSION:
             raise DeviceError(f'board speaks protocol {hello.protocol_version}, host {bp.PROTOCOL_VERSION}')
         self._hello = hello
-        self._sent = None
         self._last_sample_seq = None
-        self._check(self._request(bp.SetDrive(), bp.Ack), 'SET_DRIVE off')
+        self.off()
         self._check(self._request(bp.SetAdcStream(self.adc_rate_hz), bp.Ack), 'SET_ADC_STREAM')
         firmware = f'{hello.firmware_major}.{hello.firmware_minor}.{hello.firmware_patch}'
         return DeviceInfo(
@@ -70,6 +69,12 @@ class BoardClient(SerialDevice):
         if time.monotonic() >= self._next_status:
             self._next_status = time.monotonic() + self.status_period_s
             self._take_status(self._request(bp.GetStatus(), bp.Status))
+
+    def off(self) -> None:
+        """HV off, sent whatever the last known state (the board may have been reset meanwhile)."""
+        self._sent = None
+        self._check(self._request(bp.SetDrive(), bp.Ack), 'SET_DRIVE off')
+        self._sent = bp.SetDrive()
 
     @staticmethod
     def _set_drive(drive: Drive) -> bp.SetDrive:

@@ -61,6 +61,10 @@ class GeneratorClient(SerialDevice):
         self._raise_on_errors(changed)
         self._sent = commands
 
+    def off(self) -> None:
+        """Both outputs off, sent whatever the last known state (someone may have pressed the front panel)."""
+        self._switch_off()
+
     def _switch_off(self) -> None:
         # *OPC? answers once the lines before it have run: when this returns, the outputs are off.
         self._query('*OPC?', scpi.off_commands())

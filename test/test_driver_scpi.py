@@ -79,6 +79,9 @@ def test_client_drives_the_emulated_generator(emulators):
     assert query(emulator.url, ':OUTP1?') == 'ON' and query(emulator.url, ':OUTP2?') == 'ON'
     client.off()
     assert query(emulator.url, ':OUTP1?') == 'OFF' and query(emulator.url, ':OUTP2?') == 'OFF'
+    query(emulator.url, ':OUTP1 ON')  # the front panel, behind the client's back
+    client.off()
+    assert query(emulator.url, ':OUTP1?') == 'OFF'
     client.close()
 
 
