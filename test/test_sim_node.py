@@ -270,7 +270,10 @@ def test_odom_walks_forward_and_turns_the_right_way(start_node, ros_node):
         count = len(robot.odom)
         robot.drive_for(1.0, bias_v=bias)
         turns[bias] = (robot.turned_since(count), np.mean([m.twist.twist.angular.z for m in robot.odom[-20:]]))
-        assert math.dist(robot.pose()[:2], (0.0, 0.0)) > 0.02  # walks forward while turning, not on the spot
+        # Walks forward while turning, not on the spot: at -150 V on paper it circles with R ~ 18 mm, so
+        # the path walked counts, not the distance from the start.
+        track = np.array([[m.pose.pose.position.x, m.pose.pose.position.y] for m in robot.odom[count:]])
+        assert np.sum(np.hypot(*np.diff(track, axis=0).T)) > 0.02
         assert np.mean([m.twist.twist.linear.x for m in robot.odom[-20:]]) > 0.01
     assert turns[-150.0][0] > 0.3 and turns[-150.0][1] > 0, turns  # negative bias: counterclockwise
     assert turns[150.0][0] < -0.3 and turns[150.0][1] < 0, turns
