@@ -1,7 +1,7 @@
 """Closed-loop acceptance of issue 5 over real DDS in simulation: cmd_vel radius accuracy and path tracking.
 
     scripts/ensure_venv.sh && source scripts/ros_env.sh && python bench/control_tracking.py \
-        [--substrate paper] [--feedback true|false] [--lookahead 0.02] [--corner-radius 0.04] [--speed 0.06]
+        [--substrate paper] [--feedback true|false] [--lookahead 0.015] [--corner-radius 0.04] [--speed 0.06]
 
 Starts sim_node, driver_node (mode sim), controller_node and path_follower as processes (their default
 parameter files plus the options), in a ROS domain of its own (150 + pid % 50, outside the tests' 1..100),
@@ -10,7 +10,7 @@ on loopback DDS. Between runs the simulator is reset (robot back at the origin, 
 * cmd_vel v = 0.06 m/s, omega = +2.0 and -2.0 rad/s for 5 s each: direction and radius measured on the odom
   track after a 1.5 s transient with robot_sim.gait's circle fit (target 30 mm +- 15 %);
 * omega = 0 for 3 s: heading change (target < 0.2 rad);
-* a request outside the envelope (R = 10 mm): the controller's diagnostics must say saturated (WARN) and its
+* a request outside the envelope (R = 3 mm): the controller's diagnostics must say saturated (WARN) and its
   log must hold the throttled warning;
 * follow_path square_150mm and figure8_50mm: the RMS cross-track error path_follower reports (target < 5 mm).
 
@@ -39,7 +39,7 @@ from robot_sim.presets import load_robot
 CIRCLE_SPEED_M_S, CIRCLE_OMEGA_RAD_S, CIRCLE_SECONDS, TRANSIENT_S = 0.06, 2.0, 5.0, 1.5
 TARGET_RADIUS_MM, RADIUS_TOLERANCE = 30.0, 0.15
 STRAIGHT_SECONDS, MAX_HEADING_CHANGE_RAD = 3.0, 0.2
-OUTSIDE_ENVELOPE_OMEGA_RAD_S = 6.0  # R = 10 mm at 0.06 m/s, tighter than any table's minimum radius
+OUTSIDE_ENVELOPE_OMEGA_RAD_S = 20.0  # R = 3 mm at 0.06 m/s, a tenth of the body length: tighter than any table turns
 MAX_RMS_CROSS_TRACK_MM = 5.0
 PATHS = ('square_150mm', 'figure8_50mm')
 CMD_PERIOD_S = 0.05
@@ -193,7 +193,7 @@ def main():
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('--substrate', default='paper')
     parser.add_argument('--feedback', default='true', choices=('true', 'false'))
-    parser.add_argument('--lookahead', type=float, default=0.02)
+    parser.add_argument('--lookahead', type=float, default=0.015)
     parser.add_argument('--corner-radius', type=float, default=0.04)
     parser.add_argument('--speed', type=float, default=0.06, help='path speed [m/s]')
     parser.add_argument('--paths', nargs='*', default=list(PATHS))

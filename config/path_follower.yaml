@@ -1,7 +1,7 @@
 # path_follower parameters (ROS format; pass with --ros-args --params-file).
 /**/path_follower:
   ros__parameters:
-    lookahead: 0.02          # pure-pursuit lookahead [m] (docs/calibration.md: measured best for the square)
+    lookahead: 0.015         # pure-pursuit lookahead [m] (docs/calibration.md "Closed loop": measured best of 12..20 mm)
     speed: 0.06              # cruise speed [m/s]
     corner_radius: 0.04      # corners steered on arcs of this radius [m] (docs/calibration.md "Closed loop")
     goal_tolerance: 0.005    # done this close to the end of the path [m]
