@@ -41,7 +41,7 @@ class Recorder(Node):
         self._writer.start(profile='ros2', library='footpad_robot recorder')
         self._schemas = {}
         self._channels = {}
-        self._recorded_topics = []
+        self._recorded = {}  # topic -> (subscription, its QoS, message class)
         self.message_count = 0
         self._wanted = {self.resolve_topic_name(t) for t in self.parameters['topics']}
         self.create_timer(self.parameters['scan_period'], self._subscribe_to_new_topics)
@@ -50,6 +50,9 @@ class Recorder(Node):
 
     def _subscribe_to_new_topics(self):
         for topic, types in self.get_topic_names_and_types():
+            if topic in self._recorded:
+                self._relax_if_needed(topic)
+                continue
             if topic in self._channels or (self._wanted and topic not in self._wanted) or len(types) != 1:
                 continue
             type_name = types[0]
@@ -66,9 +69,28 @@ class Recorder(Node):
             channel = self._writer.register_channel(
                 topic=topic, message_encoding='cdr', schema_id=self._schemas[type_name])
             self._channels[topic] = channel
-            self._recorded_topics.append(self.create_subscription(
-                msg_class, topic, self._writer_for(channel), self._qos_for(topic), raw=True))
+            self._subscribe(topic, msg_class, self._qos_for(topic))
             self.get_logger().info(f'recording {topic} ({type_name})')
+
+    def _subscribe(self, topic, msg_class, qos):
+        subscription = self.create_subscription(
+            msg_class, topic, self._writer_for(self._channels[topic]), qos, raw=True)
+        self._recorded[topic] = (subscription, qos, msg_class)
+
+    def _relax_if_needed(self, topic):
+        """A publisher that came later may offer less than the subscription asks (a volatile one beside a
+        latched one): subscribe again with what every publisher offers, or its messages would be lost."""
+        subscription, qos, msg_class = self._recorded[topic]
+        offered = self._qos_for(topic)
+        if (qos.reliability, qos.durability) == (offered.reliability, offered.durability):
+            return
+        stricter = (qos.reliability == ReliabilityPolicy.RELIABLE and offered.reliability != qos.reliability) or \
+            (qos.durability == DurabilityPolicy.TRANSIENT_LOCAL and offered.durability != qos.durability)
+        if stricter and self.get_publishers_info_by_topic(topic):
+            self.destroy_subscription(subscription)
+            self._subscribe(topic, msg_class, offered)
+            self.get_logger().info(f'{topic}: a publisher offers less, subscribed again as '
+                                   f'{offered.reliability.name.lower()}, {offered.durability.name.lower()}')
 
     def _qos_for(self, topic):
         """The strictest QoS every publisher offers: reliable and latched only where all publishers are.
@@ -93,7 +115,7 @@ class Recorder(Node):
     def on_shutdown(self):
         self._writer.finish()
         self._file.close()
-        self.get_logger().info(f'recorder wrote {self.message_count} messages on {len(self._recorded_topics)} topics')
+        self.get_logger().info(f'recorder wrote {self.message_count} messages on {len(self._recorded)} topics')
 
 
 def main(args=None) -> int:

@@ -46,3 +46,28 @@ def test_recorder_writes_an_mcap_that_reads_back(start_node, ros_node, tmp_path)
     assert len(by_topic['/odom']) == 20 and len(by_topic['/drive_command']) == 20
     assert by_topic['/odom'][-1].pose.pose.position.x == 0.019
     assert by_topic['/drive_command'][0].ac_amplitude_vpp == 400.0
+
+
+def test_a_volatile_publisher_after_a_latched_one_is_recorded_too(start_node, ros_node, tmp_path):
+    from nav_msgs.msg import Path
+    from rclpy.qos import DurabilityPolicy, QoSProfile
+
+    output = tmp_path / 'paths.mcap'
+    recorder = start_node('recorder', '--ros-args', '-p', f'output:={output}', '-p', 'topics:=[path]',
+                          '-p', 'scan_period:=0.1')
+    recorder.wait_for_output('started')
+    latched = ros_node.create_publisher(Path, 'path', QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL))
+    first = Path()
+    first.header.frame_id = 'latched'
+    latched.publish(first)  # before the recorder subscribes: it gets it from the latch
+    recorder.wait_for_output('recording /path')
+    volatile = ros_node.create_publisher(Path, 'path', 10)
+    recorder.wait_for_output('subscribed again')
+    assert ros_node.spin_until(lambda: volatile.get_subscription_count() > 0, 10.0)
+    second = Path()
+    second.header.frame_id = 'volatile'
+    volatile.publish(second)
+    ros_node.spin_for(0.5)
+    assert recorder.stop() == 0, recorder.output()
+    frames = [record.ros_msg.header.frame_id for record in read_ros2_messages(str(output))]
+    assert 'latched' in frames and 'volatile' in frames, frames
