@@ -1,4 +1,5 @@
 """The launch-free scripts: every node they start is stopped, drivers first, on Ctrl-C and when one node dies."""
+import math
 import os
 import re
 import signal
@@ -99,12 +100,30 @@ def test_death_of_one_node_stops_the_others_and_fails(tmp_path, cleanup):
     assert stop_order(tmp_path)[0] == 'driver_node'
 
 
-def test_fleet_starts_one_simulator_and_a_driver_controller_per_robot(tmp_path, cleanup):
+def test_fleet_robots_answer_only_their_own_cmd_vel_and_stop_driver_first(tmp_path, cleanup, ros_node):
+    from geometry_msgs.msg import Twist
+    from nav_msgs.msg import Odometry
+
     script, logs = start_stack(tmp_path, '--robots', '3')
     cleanup(script)
     names = ['sim_node'] + [f'robot{k}.{node}' for k in (1, 2, 3) for node in SIM_NODES[1:]]
     nodes = wait_until_started(script, logs, names)
     assert len(nodes) == len(names)
+
+    poses = {}
+    for k in (1, 2, 3):
+        ros_node.create_subscription(Odometry, f'/robot{k}/odom', lambda m, k=k: poses.__setitem__(
+            k, (m.pose.pose.position.x, m.pose.pose.position.y)), 10)
+    cmd_vel = ros_node.create_publisher(Twist, '/robot2/cmd_vel', 10)
+    assert ros_node.spin_until(lambda: len(poses) == 3 and cmd_vel.get_subscription_count() > 0, 30.0)
+    start = dict(poses)
+    command = Twist()
+    command.linear.x = 0.05
+    for _ in range(40):  # 2 s at 20 Hz
+        cmd_vel.publish(command)
+        ros_node.spin_for(0.05)
+    moved = {k: math.dist(poses[k], start[k]) for k in poses}
+    assert moved[2] > 0.03 and moved[1] < 1e-4 and moved[3] < 1e-4, moved
     os.kill(script.pid, signal.SIGTERM)
     assert script.wait(timeout=40) == 0, (tmp_path / 'script.err').read_text()
     assert not [pid for pid in nodes if alive(pid)]
