@@ -25,6 +25,7 @@ Commands per robot (rows of `commands`, columns CMD_*): Vpp [V], frequency [Hz],
 sine (0), enable (1/0).
 """
 import math
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numba
@@ -172,171 +173,305 @@ def _drive(phase, square):
     return math.sin(phase)
 
 
-@numba.njit(cache=True, fastmath=True)
-def _friction_coefficient(normal, vx, vy, p):
-    """c with f = -c v for Eq. 22: N (mu_d + (mu_s - mu_d) exp(-(|v|/v_s)^p)) tanh(k_t |v|) / |v|."""
+# exp on the robot axis without a libm call, so the loop over robots compiles to SIMD: ln 2 split in a part with
+# zero low bits (k * LN2_HI is exact) and the rest (Cody-Waite), a Taylor polynomial on |y| <= ln2/2, and 2^-k.
+_LN2_HI = 6.93147180369123816490e-01
+_LN2_LO = 1.90821492927058770002e-10
+# Arguments are clamped to this (exp(-40) < 1e-17, below a rounding of every sum it enters).
+_EXP_ARGUMENT_MAX = 40.0
+# Taylor coefficients 1/k! of e^y - 1 for k = 1..13: |y| <= ln2/2 leaves a remainder below 1e-17 relative.
+_TAYLOR = tuple(1.0 / math.factorial(k) for k in range(1, 14))
+
+
+# A bound that no state reaches (fastmath assumes no infinities, so not inf).
+_HUGE = 1e300
+
+
+@numba.njit(cache=True, fastmath=True, inline='always')
+def _larger(a, b):
+    """max(a, b) as one select (the builtin's generic lowering branches, which stops vectorization)."""
+    return a if a > b else b
+
+
+@numba.njit(cache=True, fastmath=True, inline='always')
+def _smaller(a, b):
+    """min(a, b) as one select."""
+    return a if a < b else b
+
+
+@numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
+def _expm1_neg(t):
+    """exp(-t) - 1 for 0 <= t <= _EXP_ARGUMENT_MAX, accurate to a few ulp also near t = 0 (no cancellation)."""
+    k = np.floor(t * (1.0 / math.log(2.0)) + 0.5)
+    y = -((t - k * _LN2_HI) - k * _LN2_LO)
+    # Estrin's scheme (pairs, then powers of y^2): a short dependency chain, unlike Horner's 13 steps.
+    y2 = y * y
+    y4 = y2 * y2
+    y8 = y4 * y4
+    c = _TAYLOR
+    low = (c[0] + y * c[1]) + y2 * (c[2] + y * c[3]) + y4 * ((c[4] + y * c[5]) + y2 * (c[6] + y * c[7]))
+    high = (c[8] + y * c[9]) + y2 * (c[10] + y * c[11]) + y4 * c[12]
+    q = y * (low + y8 * high)
+    # 2^-k, 0 <= k <= 58, from the bits of k in floating point (exact: powers of two), without an integer
+    # conversion or a table lookup (which would stop vectorization).
+    scale = 1.0
+    for bit in (32.0, 16.0, 8.0, 4.0, 2.0, 1.0):
+        has_bit = k >= bit
+        scale *= 2.0 ** -bit if has_bit else 1.0
+        k -= bit if has_bit else 0.0
+    return scale * q + (scale - 1.0)
+
+
+@numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
+def _friction_coefficient(normal, vx, vy, friction):
+    """c with f = -c v for Eq. 22: N (mu_d + (mu_s - mu_d) exp(-(|v|/v_s)^2)) tanh(k_t |v|) / |v|, with the
+    limit k_t of tanh(k_t s)/s at s = 0 (normal >= 0); friction = (mu_s, mu_d, v_s, p, k_t), p = 2 (the
+    caller checks). Branch-free, so it vectorizes over robots."""
+    mu_static, mu_dynamic, stribeck_v, _, kt = friction
+    slip = math.sqrt(vx * vx + vy * vy)
+    ratio = slip / stribeck_v
+    mu = mu_dynamic + (mu_static - mu_dynamic) * (1.0 + _expm1_neg(_smaller(ratio * ratio, _EXP_ARGUMENT_MAX)))
+    # tanh(x) = -expm1(-2x) / (2 + expm1(-2x)), x >= 0; tanh(k_t eps)/eps equals k_t in double precision.
+    slip = _larger(slip, SLIP_EPSILON)
+    e = _expm1_neg(_smaller(2.0 * kt * slip, _EXP_ARGUMENT_MAX))
+    return normal * mu * -e / ((2.0 + e) * slip)
+
+
+@numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
+def _friction_coefficient_scalar(normal, vx, vy, friction):
+    """_friction_coefficient for a robot outside a full SIMD block: the same law, with branches that skip exp
+    and tanh where they equal their limits, which is faster for a robot computed alone."""
+    mu_static, mu_dynamic, stribeck_v, exponent, kt = friction
     if normal <= 0.0:
         return 0.0
     slip = math.sqrt(vx * vx + vy * vy)
-    ratio = slip / p[P_STRIBECK_V]
+    ratio = slip / stribeck_v
     # The common exponent 2 without a pow call: this runs four times a step.
-    stribeck = ratio * ratio if p[P_STRIBECK_EXP] == 2.0 else ratio ** p[P_STRIBECK_EXP]
+    stribeck = ratio * ratio if exponent == 2.0 else ratio ** exponent
     # exp and tanh only where they differ from their limits in double precision (exp(-40) < 1e-17, and
     # tanh(x) rounds to 1 for x > 19): a sliding foot, the common case, then costs no transcendental call.
-    mu = p[P_MU_DYNAMIC]
+    mu = mu_dynamic
     if stribeck < 40.0:
-        mu += (p[P_MU_STATIC] - p[P_MU_DYNAMIC]) * math.exp(-stribeck)
+        mu += (mu_static - mu_dynamic) * math.exp(-stribeck)
     if slip < SLIP_EPSILON:
-        return normal * mu * p[P_KT]
-    regularized = p[P_KT] * slip
+        return normal * mu * kt
+    regularized = kt * slip
     if regularized > 20.0:
         return normal * mu / slip
     return normal * mu * math.tanh(regularized) / slip
 
 
-@numba.njit(cache=True, fastmath=True)
-def _advance_robot(s, contact, phase, cmd, p, dt, n_steps, sample_steps, samples, extremes):
-    """Advance one robot by n_steps of dt; write the mean (x, y, yaw) of each window of sample_steps; raise
-    extremes (EXTREME_*) to the highest foot clearance and the widest arch range reached."""
-    mass, inertia, kb, db, pe = p[P_MASS], p[P_INERTIA], p[P_KB], p[P_DB], p[P_PE]
-    h0, arch_l, leg = p[P_ARCH_REST], p[P_ARCH_HALF_LENGTH], p[P_LEG_HEIGHT]
+@numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
+def _add_point(system, bx, by, normal, slide, motion, friction, friction_coefficient):
+    """Add one contact point's friction to the implicit planar system (a00, a02, a12, a22, b0, b1, b2): point
+    at (bx, by) in the body frame, its normal force, its deformation velocity along the body."""
+    a00, a02, a12, a22, b0, b1, b2 = system
+    c, sn, vx, vy, wz = motion
+    rx, ry = c * bx - sn * by, sn * bx + c * by
+    dvx, dvy = c * slide, sn * slide
+    # Point velocity: v_cg + omega x r + deformation velocity.
+    pvx, pvy = vx - wz * ry + dvx, vy + wz * rx + dvy
+    ci = friction_coefficient(normal, pvx, pvy, friction)
+    return (a00 + ci, a02 - ci * ry, a12 + ci * rx, a22 + ci * (rx * rx + ry * ry), b0 - ci * dvx, b1 - ci * dvy,
+            b2 - ci * (-ry * dvx + rx * dvy))
+
+
+# Rows of the work array of _advance (robots along columns): the state rows STATE_*, then these.
+(_W_GROUND, _W_COS_YAW, _W_SIN_YAW, _W_PHASE, _W_SUM_X, _W_SUM_Y, _W_SUM_YAW, _W_CLEARANCE, _W_ARCH_MIN,
+ _W_ARCH_MAX, _W_VOLTAGE) = range(STATE_SIZE, STATE_SIZE + 11)
+_WORK_SIZE = STATE_SIZE + 11
+# Rows of the constants array of _advance: the parameter rows P_*, then these.
+_K_HALF_VPP, _K_BIAS, _K_PHASE_STEP, _K_SQUARE, _K_RELAX, _K_COS_BETA, _K_SIN_BETA = range(
+    PARAM_SIZE, PARAM_SIZE + 7)
+_CONSTANTS_SIZE = PARAM_SIZE + 7
+# Robots per SIMD block: 8 doubles fill an AVX-512 register (two AVX2 ones).
+_LANES = 8
+
+
+@numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
+def _step_robot(w, k, block, lane, dt, friction_coefficient):
+    """One step of the robot in lane `lane` of block `block` of the work rows w and constant rows k. Both the
+    contact and the aerial update are computed and one is selected, with no branch, so the loop over robots
+    compiles to SIMD. friction_coefficient is _friction_coefficient (SIMD) or _friction_coefficient_scalar."""
+    mass, inertia = k[block, P_MASS, lane], k[block, P_INERTIA, lane]
+    kb, db = k[block, P_KB, lane], k[block, P_DB, lane]
+    h0, arch_l, leg = k[block, P_ARCH_REST, lane], k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
     arch_lo, arch_hi = ARCH_MIN_FRACTION * arch_l, ARCH_MAX_FRACTION * arch_l
-    enabled = cmd[CMD_ENABLE] > 0.5
-    half_vpp = 0.5 * cmd[CMD_VPP] if enabled else 0.0
-    bias = cmd[CMD_BIAS] if enabled else 0.0
-    phase_step = 2.0 * math.pi * cmd[CMD_FREQ] * dt if enabled else 0.0
-    relax = math.exp(-dt * kb / db)
-    cos_beta, sin_beta = math.cos(p[P_BETA]), math.sin(p[P_BETA])
-    x, y, yaw, z = s[STATE_X], s[STATE_Y], s[STATE_YAW], s[STATE_Z]
-    vx, vy, wz, vz, arch = s[STATE_VX], s[STATE_VY], s[STATE_YAW_RATE], s[STATE_VZ], s[STATE_ARCH]
-    on_ground = contact[0] > 0
-    ph = phase[0]
-    c, sn = math.cos(yaw), math.sin(yaw)
-    clearance_max = extremes[EXTREME_CLEARANCE]
-    arch_min, arch_max = extremes[EXTREME_ARCH_MIN], extremes[EXTREME_ARCH_MAX]
-    sum_x = sum_y = sum_yaw = 0.0
-    sample = 0
-    f_s = adhesion_left = adhesion_right = 0.0
-    # Body-frame lateral offsets of the points 1 (left pad), 4 (right pad), 2 (left rear), 3 (right rear).
-    lateral = (p[P_PAD_LATERAL], -p[P_PAD_LATERAL], p[P_REAR_LATERAL], -p[P_REAR_LATERAL])
-    for step in range(n_steps):
-        voltage = half_vpp * _drive(ph, cmd[CMD_SQUARE])
-        f_act = pe * voltage
-        if on_ground:
-            arch = z - leg
-            f_s = kb * (h0 - arch) - f_act - db * vz
-            adhesion_left = p[P_ADHESION] * (voltage + bias) ** 2
-            adhesion_right = p[P_ADHESION] * (voltage - bias) ** 2
-            if f_s + adhesion_left + adhesion_right < 0.0:
-                on_ground = False
-        if on_ground:
-            if f_s >= 0.0:
-                front_share, rear_normal = 0.25 * f_s, 0.25 * f_s
-            else:
-                front_share, rear_normal = 0.5 * f_s, 0.0
-            normals = (max(front_share + adhesion_left, 0.0), max(front_share + adhesion_right, 0.0),
-                       rear_normal, rear_normal)
-            h = min(max(arch, arch_lo), arch_hi)
-            span = math.sqrt(arch_l * arch_l - h * h)
-            # Eqs. 9-10: foot velocities along the body from the arch's rise (contraction moves the front pads
-            # back and the rear legs forward).
-            front_slide = -(h / span) * (1.0 + leg / h) * vz
-            rear_slide = (h / span) * vz
-            # Eqs. 11, 13: c_tf sin(arccos(h/Arc_l) - beta), expanded (sin(arccos(q)) = span/Arc_l).
-            front_x = p[P_CTF] * (span * cos_beta - h * sin_beta) / arch_l + p[P_BODY_SHIFT_X]
-            rear_x = -front_x - p[P_REAR_OFFSET] + 2.0 * p[P_BODY_SHIFT_X]
-            # Implicit planar update: (M/dt + sum c_i J_i^T J_i) v' = M v/dt - sum c_i J_i^T v_def_i.
-            a00 = a11 = mass / dt
-            a22 = inertia / dt
-            a01 = a02 = a12 = 0.0
-            b0, b1, b2 = a00 * vx, a11 * vy, a22 * wz
-            for i in range(4):
-                bx = front_x if i < 2 else rear_x
-                by = lateral[i]
-                slide = front_slide if i < 2 else rear_slide
-                rx, ry = c * bx - sn * by, sn * bx + c * by
-                dvx, dvy = c * slide, sn * slide
-                # Point velocity: v_cg + omega x r + deformation velocity.
-                pvx, pvy = vx - wz * ry + dvx, vy + wz * rx + dvy
-                ci = _friction_coefficient(normals[i], pvx, pvy, p)
-                a00 += ci
-                a11 += ci
-                a02 -= ci * ry
-                a12 += ci * rx
-                a22 += ci * (rx * rx + ry * ry)
-                b0 -= ci * dvx
-                b1 -= ci * dvy
-                b2 -= ci * (-ry * dvx + rx * dvy)
-            # Solve the symmetric 3x3 system by cofactors.
-            c00 = a11 * a22 - a12 * a12
-            c01 = a02 * a12 - a01 * a22
-            c02 = a01 * a12 - a02 * a11
-            det = a00 * c00 + a01 * c01 + a02 * c02
-            c11 = a00 * a22 - a02 * a02
-            c12 = a01 * a02 - a00 * a12
-            c22 = a00 * a11 - a01 * a01
-            vx = (c00 * b0 + c01 * b1 + c02 * b2) / det
-            vy = (c01 * b0 + c11 * b1 + c12 * b2) / det
-            wz = (c02 * b0 + c12 * b1 + c22 * b2) / det
-            vz += dt * (f_s / mass - GRAVITY)
-            z += dt * vz
-            arch = z - leg
-            if arch < arch_lo:  # the body cannot fold flat through the ground: it stops at the bound
-                arch = arch_lo
-                z = leg + arch
-                vz = max(vz, 0.0)
-            elif arch > arch_hi:
-                arch = arch_hi
-                z = leg + arch
-                vz = min(vz, 0.0)
+    z, vx, vy = w[block, STATE_Z, lane], w[block, STATE_VX, lane], w[block, STATE_VY, lane]
+    wz, vz = w[block, STATE_YAW_RATE, lane], w[block, STATE_VZ, lane]
+    c, sn = w[block, _W_COS_YAW, lane], w[block, _W_SIN_YAW, lane]
+    voltage = w[block, _W_VOLTAGE, lane]
+    f_act = k[block, P_PE, lane] * voltage
+    # Contact: the feet stand, h = z - leg; the robot leaves the ground when the pads' total normal force < 0.
+    arch = z - leg
+    f_s = kb * (h0 - arch) - f_act - db * vz
+    # Squares multiplied out: numba's ** is a loop, which stops vectorization.
+    left, right = voltage + k[block, _K_BIAS, lane], voltage - k[block, _K_BIAS, lane]
+    adhesion_left = k[block, P_ADHESION, lane] * (left * left)
+    adhesion_right = k[block, P_ADHESION, lane] * (right * right)
+    # & and | rather than and/or: no short-circuit branch, so the loop stays branch-free.
+    ground = (w[block, _W_GROUND, lane] > 0.5) & (f_s + adhesion_left + adhesion_right >= 0.0)
+    front_share = 0.25 * f_s if f_s >= 0.0 else 0.5 * f_s
+    rear_normal = _larger(0.25 * f_s, 0.0)
+    h = _smaller(_larger(arch, arch_lo), arch_hi)
+    span = math.sqrt(arch_l * arch_l - h * h)
+    # Eqs. 9-10: foot velocities along the body from the arch's rise (contraction moves the front pads back and
+    # the rear legs forward).
+    front_slide = -(h / span) * (1.0 + leg / h) * vz
+    rear_slide = (h / span) * vz
+    # Eqs. 11, 13: c_tf sin(arccos(h/Arc_l) - beta), expanded (sin(arccos(q)) = span/Arc_l).
+    front_x = (k[block, P_CTF, lane] * (span * k[block, _K_COS_BETA, lane] - h * k[block, _K_SIN_BETA, lane]) / arch_l
+               + k[block, P_BODY_SHIFT_X, lane])
+    rear_x = -front_x - k[block, P_REAR_OFFSET, lane] + 2.0 * k[block, P_BODY_SHIFT_X, lane]
+    # Implicit planar update: (M/dt + sum c_i J_i^T J_i) v' = M v/dt - sum c_i J_i^T v_def_i, summed over the
+    # points 1 (left pad), 4 (right pad), 2 (left rear), 3 (right rear), written out (no loop: the robot loop
+    # must be the innermost one to vectorize).
+    friction = (k[block, P_MU_STATIC, lane], k[block, P_MU_DYNAMIC, lane], k[block, P_STRIBECK_V, lane],
+                k[block, P_STRIBECK_EXP, lane], k[block, P_KT, lane])
+    pad_lateral, rear_lateral = k[block, P_PAD_LATERAL, lane], k[block, P_REAR_LATERAL, lane]
+    motion = (c, sn, vx, vy, wz)
+    a00 = mass / dt
+    a22 = inertia / dt
+    system = (a00, 0.0, 0.0, a22, a00 * vx, a00 * vy, a22 * wz)
+    system = _add_point(system, front_x, pad_lateral, _larger(front_share + adhesion_left, 0.0), front_slide, motion,
+                        friction, friction_coefficient)
+    system = _add_point(system, front_x, -pad_lateral, _larger(front_share + adhesion_right, 0.0), front_slide,
+                        motion, friction, friction_coefficient)
+    system = _add_point(system, rear_x, rear_lateral, rear_normal, rear_slide, motion, friction, friction_coefficient)
+    system = _add_point(system, rear_x, -rear_lateral, rear_normal, rear_slide, motion, friction, friction_coefficient)
+    a00, a02, a12, a22, b0, b1, b2 = system
+    # a11 = a00 (both get every c_i) and a01 = 0 (no point couples x and y).
+    a11, a01 = a00, 0.0
+    # Solve the symmetric 3x3 system by cofactors.
+    c00 = a11 * a22 - a12 * a12
+    c01 = a02 * a12 - a01 * a22
+    c02 = a01 * a12 - a02 * a11
+    det = a00 * c00 + a01 * c01 + a02 * c02
+    c11 = a00 * a22 - a02 * a02
+    c12 = a01 * a02 - a00 * a12
+    c22 = a00 * a11 - a01 * a01
+    contact_vz = vz + dt * (f_s / mass - GRAVITY)
+    contact_z = z + dt * contact_vz
+    contact_arch = contact_z - leg
+    # The body cannot fold flat through the ground (or over-extend): it stops at the bound.
+    folded, stretched = contact_arch < arch_lo, contact_arch > arch_hi
+    contact_arch = _smaller(_larger(contact_arch, arch_lo), arch_hi)
+    contact_z = leg + contact_arch if folded | stretched else contact_z
+    contact_vz = _smaller(_larger(contact_vz, 0.0 if folded else -_HUGE), 0.0 if stretched else _HUGE)
+    # Aerial: free fall; the massless feet relax the arch towards h0 - f_act/kb exactly over the step.
+    aerial_vz = vz - dt * GRAVITY
+    aerial_z = z + dt * aerial_vz
+    rest = h0 - f_act / kb
+    relaxed = rest + (w[block, STATE_ARCH, lane] - rest) * k[block, _K_RELAX, lane]
+    aerial_arch = _smaller(_larger(relaxed, arch_lo), arch_hi)
+    lands = aerial_z - leg - aerial_arch <= 0.0
+    aerial_z = leg + aerial_arch if lands else aerial_z
+    # Solved unconditionally: a division left inside a branch keeps the branch.
+    contact_vx = (c00 * b0 + c01 * b1 + c02 * b2) / det
+    contact_vy = (c01 * b0 + c11 * b1 + c12 * b2) / det
+    contact_wz = (c02 * b0 + c12 * b1 + c22 * b2) / det
+    vx = contact_vx if ground else vx
+    vy = contact_vy if ground else vy
+    wz = contact_wz if ground else wz
+    vz = contact_vz if ground else aerial_vz
+    z = contact_z if ground else aerial_z
+    arch = contact_arch if ground else aerial_arch
+    airborne = not (ground | lands)
+    # Every row is read above and written once below, unconditionally (a conditional store would branch).
+    w[block, _W_CLEARANCE, lane] = _larger(w[block, _W_CLEARANCE, lane], z - leg - arch if airborne else -_HUGE)
+    w[block, _W_GROUND, lane] = 0.0 if airborne else 1.0
+    w[block, _W_ARCH_MIN, lane] = _smaller(w[block, _W_ARCH_MIN, lane], arch)
+    w[block, _W_ARCH_MAX, lane] = _larger(w[block, _W_ARCH_MAX, lane], arch)
+    x = w[block, STATE_X, lane] + dt * vx
+    y = w[block, STATE_Y, lane] + dt * vy
+    yaw = w[block, STATE_YAW, lane] + dt * wz
+    w[block, STATE_X, lane], w[block, STATE_Y, lane], w[block, STATE_YAW, lane] = x, y, yaw
+    w[block, STATE_Z, lane], w[block, STATE_VX, lane], w[block, STATE_VY, lane] = z, vx, vy
+    w[block, STATE_YAW_RATE, lane], w[block, STATE_VZ, lane], w[block, STATE_ARCH, lane] = wz, vz, arch
+    # Turn (cos yaw, sin yaw) by this step's angle instead of calling cos and sin: the series is exact to
+    # ~turn^4/24 (< 1e-17 at gait yaw rates) and the first-order renormalization keeps the length at 1.
+    turn = dt * wz
+    cos_turn, sin_turn = 1.0 - 0.5 * turn * turn, turn * (1.0 - turn * turn / 6.0)
+    c, sn = c * cos_turn - sn * sin_turn, sn * cos_turn + c * sin_turn
+    norm = 0.5 * (3.0 - (c * c + sn * sn))
+    w[block, _W_COS_YAW, lane], w[block, _W_SIN_YAW, lane] = c * norm, sn * norm
+    w[block, _W_SUM_X, lane] += x
+    w[block, _W_SUM_Y, lane] += y
+    w[block, _W_SUM_YAW, lane] += yaw
+
+
+@numba.njit(cache=True, fastmath=True, error_model='numpy', nogil=True)
+def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps, samples, extremes, lanes):
+    """Advance every robot by n_steps of dt; write the mean (x, y, yaw) of each window of sample_steps; raise
+    extremes (EXTREME_*) to the highest foot clearance and the widest arch range reached.
+
+    One robot's contact step is a chain of dependent square roots and divisions; the robots are independent,
+    so they run side by side in SIMD lanes: blocks of _LANES robots, rows (work w, constants k) of _LANES
+    values each, so that the compiler sees rows a constant stride apart and vectorizes the loop over lanes.
+    Lanes past the last robot repeat it and are never written back."""
+    n = state.shape[0]
+    blocks = (n + _LANES - 1) // _LANES
+    k = np.empty((blocks, _CONSTANTS_SIZE, _LANES))
+    w = np.zeros((blocks, _WORK_SIZE, _LANES))
+    for index in range(blocks * _LANES):
+        block, lane, r = index // _LANES, index % _LANES, min(index, n - 1)
+        p, cmd = params[r], commands[r]
+        k[block, :PARAM_SIZE, lane] = p
+        if cmd[CMD_ENABLE] > 0.5:
+            k[block, _K_HALF_VPP, lane] = 0.5 * cmd[CMD_VPP]
+            k[block, _K_BIAS, lane] = cmd[CMD_BIAS]
+            k[block, _K_PHASE_STEP, lane] = 2.0 * math.pi * cmd[CMD_FREQ] * dt
         else:
-            vz -= dt * GRAVITY
-            z += dt * vz
-            rest = h0 - f_act / kb
-            arch = rest + (arch - rest) * relax
-            arch = min(max(arch, arch_lo), arch_hi)
-            if z - leg - arch <= 0.0:
-                on_ground = True
-                z = leg + arch
-        if not on_ground:
-            clearance_max = max(clearance_max, z - leg - arch)
-        arch_min = min(arch_min, arch)
-        arch_max = max(arch_max, arch)
-        x += dt * vx
-        y += dt * vy
-        yaw += dt * wz
-        # Turn (cos yaw, sin yaw) by this step's angle instead of calling cos and sin: the series is exact to
-        # ~turn^4/24 (< 1e-17 at gait yaw rates) and the first-order renormalization keeps the length at 1.
-        turn = dt * wz
-        cos_turn, sin_turn = 1.0 - 0.5 * turn * turn, turn * (1.0 - turn * turn / 6.0)
-        c, sn = c * cos_turn - sn * sin_turn, sn * cos_turn + c * sin_turn
-        norm = 0.5 * (3.0 - (c * c + sn * sn))
-        c, sn = c * norm, sn * norm
-        ph += phase_step
-        if ph > 2.0 * math.pi:
-            ph -= 2.0 * math.pi
-        sum_x += x
-        sum_y += y
-        sum_yaw += yaw
-        if (step + 1) % sample_steps == 0 and sample < samples.shape[0]:
-            samples[sample, 0] = sum_x / sample_steps
-            samples[sample, 1] = sum_y / sample_steps
-            samples[sample, 2] = sum_yaw / sample_steps
-            sum_x = sum_y = sum_yaw = 0.0
-            sample += 1
-    s[STATE_X], s[STATE_Y], s[STATE_YAW], s[STATE_Z] = x, y, yaw, z
-    s[STATE_VX], s[STATE_VY], s[STATE_YAW_RATE], s[STATE_VZ], s[STATE_ARCH] = vx, vy, wz, vz, arch
-    contact[0] = 1 if on_ground else 0
-    phase[0] = ph
-    extremes[EXTREME_CLEARANCE] = clearance_max
-    extremes[EXTREME_ARCH_MIN], extremes[EXTREME_ARCH_MAX] = arch_min, arch_max
-
-
-@numba.njit(cache=True, fastmath=True)
-def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps, samples, extremes):
-    for r in range(state.shape[0]):
-        _advance_robot(state[r], contact[r:r + 1], phase[r:r + 1], commands[r], params[r], dt, n_steps,
-                       sample_steps, samples[r], extremes[r])
+            k[block, _K_HALF_VPP, lane] = k[block, _K_BIAS, lane] = k[block, _K_PHASE_STEP, lane] = 0.0
+        k[block, _K_SQUARE, lane] = cmd[CMD_SQUARE]
+        k[block, _K_RELAX, lane] = math.exp(-dt * p[P_KB] / p[P_DB])
+        k[block, _K_COS_BETA, lane], k[block, _K_SIN_BETA, lane] = math.cos(p[P_BETA]), math.sin(p[P_BETA])
+        w[block, :STATE_SIZE, lane] = state[r]
+        w[block, _W_GROUND, lane] = 1.0 if contact[r] > 0 else 0.0
+        w[block, _W_COS_YAW, lane] = math.cos(state[r, STATE_YAW])
+        w[block, _W_SIN_YAW, lane] = math.sin(state[r, STATE_YAW])
+        w[block, _W_PHASE, lane] = phase[r]
+        w[block, _W_CLEARANCE, lane] = extremes[r, EXTREME_CLEARANCE]
+        w[block, _W_ARCH_MIN, lane] = extremes[r, EXTREME_ARCH_MIN]
+        w[block, _W_ARCH_MAX, lane] = extremes[r, EXTREME_ARCH_MAX]
+    # Blocks are independent: each runs its whole time loop (its rows stay in L1).
+    for block in range(blocks):
+        block_lanes = min(_LANES, n - block * _LANES)
+        # The vectorized friction law has the Gaussian Stribeck exponent 2 of every preset built in.
+        vectorized = block_lanes == _LANES
+        for lane in range(_LANES):
+            vectorized = vectorized and k[block, P_STRIBECK_EXP, lane] == 2.0
+        sample = 0
+        for step in range(n_steps):
+            # The drive (a sin call for sine robots) stays out of the vectorized loop.
+            for lane in range(_LANES):
+                w[block, _W_VOLTAGE, lane] = k[block, _K_HALF_VPP, lane] * _drive(w[block, _W_PHASE, lane],
+                                                                                  k[block, _K_SQUARE, lane])
+                next_phase = w[block, _W_PHASE, lane] + k[block, _K_PHASE_STEP, lane]
+                w[block, _W_PHASE, lane] = next_phase - 2.0 * math.pi if next_phase > 2.0 * math.pi else next_phase
+            if vectorized:
+                for lane in range(lanes):
+                    _step_robot(w, k, block, lane, dt, _friction_coefficient)
+            else:
+                for lane in range(block_lanes):
+                    _step_robot(w, k, block, lane, dt, _friction_coefficient_scalar)
+            if (step + 1) % sample_steps == 0 and sample < samples.shape[1]:
+                for lane in range(min(_LANES, n - block * _LANES)):
+                    r = block * _LANES + lane
+                    samples[r, sample, 0] = w[block, _W_SUM_X, lane] / sample_steps
+                    samples[r, sample, 1] = w[block, _W_SUM_Y, lane] / sample_steps
+                    samples[r, sample, 2] = w[block, _W_SUM_YAW, lane] / sample_steps
+                for lane in range(_LANES):
+                    w[block, _W_SUM_X, lane] = w[block, _W_SUM_Y, lane] = w[block, _W_SUM_YAW, lane] = 0.0
+                sample += 1
+    for r in range(n):
+        block, lane = r // _LANES, r % _LANES
+        state[r] = w[block, :STATE_SIZE, lane]
+        contact[r] = 1 if w[block, _W_GROUND, lane] > 0.5 else 0
+        phase[r] = w[block, _W_PHASE, lane]
+        extremes[r, EXTREME_CLEARANCE] = w[block, _W_CLEARANCE, lane]
+        extremes[r, EXTREME_ARCH_MIN] = w[block, _W_ARCH_MIN, lane]
+        extremes[r, EXTREME_ARCH_MAX] = w[block, _W_ARCH_MAX, lane]
 
 
 class Fleet:
@@ -346,9 +481,13 @@ class Fleet:
     The integrator is fixed-step (default 1e-5 s, the converged step at 160 Hz; see docs/model.md).
     """
 
-    def __init__(self, params: np.ndarray, dt: float = 1e-5, initial_state: np.ndarray = None):
+    def __init__(self, params: np.ndarray, dt: float = 1e-5, initial_state: np.ndarray = None, threads: int = 1):
+        """threads > 1 splits the robots into that many groups of whole SIMD blocks, integrated at once on
+        threads (the compiled integrator releases the GIL)."""
         self.params = np.ascontiguousarray(np.atleast_2d(params), dtype=np.float64)
         self.dt = float(dt)
+        self.threads = max(1, int(threads))
+        self._pool = ThreadPoolExecutor(self.threads) if self.threads > 1 else None
         n = self.params.shape[0]
         self.initial_state = (rest_state(self.params) if initial_state is None
                               else np.array(initial_state, dtype=np.float64).reshape(n, STATE_SIZE))
@@ -399,8 +538,19 @@ class Fleet:
         else:
             n_samples = n_steps // sample_steps
         samples = np.zeros((self.size, n_samples, 3))
-        _advance(self.state, self.contact, self.phase, self.commands, self.params, self.dt, n_steps,
-                 int(sample_steps), samples, self.extremes)
+
+        def advance_rows(rows):
+            _advance(self.state[rows], self.contact[rows], self.phase[rows], self.commands[rows],
+                     self.params[rows], self.dt, n_steps, int(sample_steps), samples[rows], self.extremes[rows],
+                     _LANES)
+
+        blocks = -(-self.size // _LANES)
+        groups = min(self.threads, blocks)
+        if groups == 1:
+            advance_rows(slice(None))
+        else:
+            edges = [round(i * blocks / groups) * _LANES for i in range(groups)] + [self.size]
+            list(self._pool.map(advance_rows, [slice(a, b) for a, b in zip(edges[:-1], edges[1:])]))
         return samples
 
     def poses(self) -> np.ndarray:
