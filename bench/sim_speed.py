@@ -5,8 +5,8 @@
 Runs the compiled integrator (robot_sim.dynamics, numba) and, in the same run, a straightforward numpy
 implementation of the same step (vectorized over robots, one Python-level iteration per time step, written
 below from the same equations), checks that both give the same trajectory, and prints the real-time factors
-and the speed-up. One core: numba runs single-threaded. The last line is `real_time_factor=<x>` for one
-robot.
+and the speed-up. One robot runs on one core; 100 robots are timed on one thread and on two (Fleet(threads=2):
+two groups of SIMD blocks on two cores). The last line is `real_time_factor=<x>` for one robot.
 """
 import argparse
 import math
@@ -103,15 +103,15 @@ def numpy_advance(state, contact, phase, commands, params, dt, n_steps):
     return np.stack([x, y, yaw, z, vx, vy, wz, vz, arch], axis=1)
 
 
-def fleet(n):
+def fleet(n, threads=1):
     rows = np.array([load_params_row('tethered', 'paper')] * n)
-    f = d.Fleet(rows, dt=DEFAULT_DT)
+    f = d.Fleet(rows, dt=DEFAULT_DT, threads=threads)
     f.set_commands(500.0, 160.0, np.linspace(-150.0, 150.0, n) if n > 1 else -150.0, square=True)
     return f
 
 
-def time_compiled(n, seconds):
-    f = fleet(n)
+def time_compiled(n, seconds, threads=1):
+    f = fleet(n, threads)
     f.advance(10)  # compile (or load the cache) outside the timing
     f.reset()
     start = time.perf_counter()
@@ -130,7 +130,14 @@ def main(argv=None) -> int:
     print(f'compiled, 1 robot:    {one_wall:.3f} s wall -> {one_rtf:.1f}x real time')
     hundred_wall, _ = time_compiled(100, seconds)
     print(f'compiled, 100 robots: {hundred_wall:.3f} s wall -> {seconds / hundred_wall:.1f}x real time '
-          f'(all 100 robots)')
+          f'(all 100 robots, 1 thread)')
+    two_wall, two = time_compiled(100, seconds, threads=2)
+    print(f'compiled, 100 robots: {two_wall:.3f} s wall -> {seconds / two_wall:.1f}x real time '
+          f'(all 100 robots, 2 threads)')
+    one_thread = fleet(100)
+    one_thread.advance(int(round(seconds / DEFAULT_DT)))
+    print(f'2 threads vs 1: pose mismatch after {seconds} s: '
+          f'{np.abs(two.state[:, :3] - one_thread.state[:, :3]).max():.1e} m')
     # The numpy implementation is slow: time it over a shorter stretch and scale.
     numpy_seconds = min(seconds, 0.05)
     steps = int(round(numpy_seconds / DEFAULT_DT))
