@@ -11,3 +11,4 @@
     initial_yaw: 0.0         # [rad], counterclockwise
     fleet_spacing: 0.05      # robot k starts at initial_y + k * fleet_spacing [m] (the robot is 15 mm wide)
     actuation_timeout: 0.5   # actuation older than this (on the sim and the wall clock): the robot rests [s]
+    threads: 1               # integrator threads; 2 for a fleet of dozens of robots on 2 cores

@@ -77,12 +77,12 @@ class RealTimeFleet:
     (seconds since start)."""
 
     def __init__(self, params_rows: np.ndarray, initial_poses: np.ndarray, dt: float, period: float,
-                 actuation_timeout: float, real_time_factor: float = 1.0):
+                 actuation_timeout: float, real_time_factor: float = 1.0, threads: int = 1):
         if period * real_time_factor < dt * (1 - 1e-9):
             raise ValueError(f'a publish period of {period:g} s at real_time_factor {real_time_factor:g} is shorter '
                              f'than one integration step ({dt:g} s)')
         params_rows = np.atleast_2d(params_rows)
-        self.fleet = Fleet(params_rows, dt=dt, initial_state=self._rest(params_rows, initial_poses))
+        self.fleet = Fleet(params_rows, dt=dt, initial_state=self._rest(params_rows, initial_poses), threads=threads)
         self.dt = dt
         self.period = float(period)  # wall seconds per publish period
         self.real_time_factor = float(real_time_factor)

@@ -66,6 +66,8 @@ PARAMETERS = [
                   range=(0.0, 10.0)),
     ParameterSpec('actuation_timeout', 'double', 'actuation older than this: the robot rests [s]',
                   range=(0.01, 10.0)),
+    ParameterSpec('threads', 'int', 'integrator threads for a large fleet (groups of 8 robots each; bench/sim_speed.py: '
+                  '100 robots 3.2x real time on 1, 5.3x on 2)', read_only=True, range=(1, 64)),
 ]
 INITIAL_POSE_PARAMETERS = ('initial_x', 'initial_y', 'initial_yaw', 'fleet_spacing')
 NAMESPACE = re.compile(r'^/?[A-Za-z][A-Za-z0-9_]*(/[A-Za-z][A-Za-z0-9_]*)*$')
@@ -136,7 +138,8 @@ class SimNode(Node):
         namespaces = robot_namespaces(p['robots'])
         row = load_params_row(p['robot'], p['substrate'])
         self.sim = RealTimeFleet([row] * len(namespaces), self._initial_poses(len(namespaces)), DEFAULT_DT,
-                                 1.0 / p['publish_rate'], p['actuation_timeout'], p['real_time_factor'])
+                                 1.0 / p['publish_rate'], p['actuation_timeout'], p['real_time_factor'],
+                                 p['threads'])
         self.sim.warm_up()
         self.add_post_set_parameters_callback(self._apply_parameters)
 
