@@ -145,5 +145,8 @@ class PurePursuit:
         dx, dy = target[0] - x, target[1] - y
         distance = math.hypot(dx, dy)
         alpha = math.atan2(dy, dx) - yaw
-        curvature = 2.0 * math.sin(alpha) / distance if distance > 1e-9 else 0.0
+        # A target behind the robot (|alpha| > 90 degrees) asks for the tightest turn towards it: the plain law's
+        # sin(alpha) falls back to 0 at 180 degrees and would drive the robot straight away from the path.
+        sine = math.sin(alpha) if math.cos(alpha) >= 0 else math.copysign(1.0, math.sin(alpha))
+        curvature = 2.0 * sine / distance if distance > 1e-9 else 0.0
         return PursuitStep(self.speed, self.speed * curvature, self.progress, cross_track, remaining, False)

@@ -120,3 +120,21 @@ def test_rounded_corners_steer_but_the_cross_track_is_against_the_path_as_given(
     rounded, done = unicycle_run(path, min_radius=0.03, corner_radius=0.04)
     assert done.done
     assert math.sqrt(np.mean(rounded ** 2)) < 0.7 * math.sqrt(np.mean(sharp ** 2))
+
+
+def test_a_path_behind_the_robot_is_reached_by_turning_round_not_by_driving_away():
+    """A short leg to a point just behind the robot (the survey's case): the robot turns round towards it."""
+    pursuit = PurePursuit(Path([[-0.005, 0.0], [-0.017, 0.0]]), lookahead_m=0.015, speed_m_s=0.06,
+                          goal_tolerance_m=0.005)
+    x = y = yaw = 0.0
+    farthest = 0.0
+    min_radius, dt = 0.010, 0.01  # a forward-only robot that cannot turn tighter than 10 mm
+    for _ in range(1000):
+        step = pursuit.step(x, y, yaw)
+        if step.done:
+            break
+        omega = max(-step.linear_m_s / min_radius, min(step.linear_m_s / min_radius, step.angular_rad_s))
+        x, y = x + step.linear_m_s * math.cos(yaw) * dt, y + step.linear_m_s * math.sin(yaw) * dt
+        yaw += omega * dt
+        farthest = max(farthest, math.hypot(x, y))
+    assert pursuit.done and farthest < 0.05, (pursuit.done, farthest)
