@@ -18,7 +18,6 @@ from pathlib import Path as FilePath
 import numpy as np
 import rclpy
 import yaml
-from geometry_msgs.msg import PoseStamped
 from msg_defs.msg import FollowProgress, GasReading
 from nav_msgs.msg import Odometry, Path
 from rclpy.node import Node
@@ -28,6 +27,7 @@ from footpad_robot.parameters import ParameterSpec, declare_parameters, refuse_u
 from footpad_robot.paths import resolve_config_file
 from robot_control.gas_survey_report import SpotResult, summary, write_all
 from robot_control.leak_estimator import estimate_leak, settled_reading
+from robot_control.path_msgs import path_message
 from robot_driver.gas_sensor_model import load_sensor_config
 from robot_sim.plume import world_from_dict
 
@@ -183,16 +183,8 @@ class GasSurvey(Node):
             self.enter('stopping')
             return
         steps = max(1, int(math.ceil(length / self.p['waypoint_spacing_m'])))
-        yaw = math.atan2(target[1] - start[1], target[0] - start[0])
-        path = Path()
-        path.header.frame_id = self.frame_id
-        path.header.stamp = self.get_clock().now().to_msg()
-        for fraction in np.linspace(0.0, 1.0, steps + 1):
-            pose = PoseStamped()
-            pose.header = path.header
-            pose.pose.position.x, pose.pose.position.y = (start + fraction * (target - start)).tolist()
-            pose.pose.orientation.z, pose.pose.orientation.w = math.sin(yaw / 2), math.cos(yaw / 2)
-            path.poses.append(pose)
+        leg = start + np.linspace(0.0, 1.0, steps + 1)[:, None] * (target - start)
+        path = path_message(leg, self.get_clock().now().to_msg(), self.frame_id)
         self.seen_active = False
         self.leg_published = time.monotonic()
         self.path_pub.publish(path)

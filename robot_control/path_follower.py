@@ -115,6 +115,12 @@ class PathFollower(Node):
             self._start(waypoints, spec.name)
 
     def _on_path(self, message: PathMsg):
+        if not message.poses:  # the ROS convention: an empty path cancels the current one
+            if self.pursuit is not None and not self.pursuit.done:
+                self.get_logger().info(f'empty Path: {self.path_name} cancelled, robot stopped')
+            self.pursuit = None
+            self.cmd_publisher.publish(Twist())
+            return
         frame = message.header.frame_id or 'odom'
         waypoints = np.array([[p.pose.position.x, p.pose.position.y] for p in message.poses], dtype=float)
         if frame not in ('odom', 'base_link'):

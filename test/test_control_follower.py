@@ -7,11 +7,12 @@ and sim is test_control_closed_loop.py.
 import math
 import time
 
-from geometry_msgs.msg import PoseStamped, Twist
+from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from nav_msgs.msg import Path as PathMsg
 
 from msg_defs.msg import FollowProgress
+from robot_control.path_msgs import path_message
 
 
 class Unicycle:
@@ -68,13 +69,7 @@ def test_a_new_path_topic_message_replaces_the_current_path(start_node, ros_node
     assert ros_node.spin_until(lambda: paths.get_subscription_count() > 0, timeout=20)
 
     def path_to(*points):
-        message = PathMsg()
-        message.header.frame_id = 'odom'
-        for x, y in points:
-            pose = PoseStamped()
-            pose.pose.position.x, pose.pose.position.y = x, y
-            message.poses.append(pose)
-        return message
+        return path_message(points, ros_node.get_clock().now().to_msg())
 
     robot.run(0.3)  # the follower sees odom before the path
     paths.publish(path_to((0, 0), (0.3, 0)))
@@ -86,3 +81,22 @@ def test_a_new_path_topic_message_replaces_the_current_path(start_node, ros_node
     assert robot.progress[-1].done
     assert math.hypot(robot.x - (x0 + 0.05), robot.y - 0.05) < 0.012, 'went to the new path end'
     assert node.output().count('following Path topic') == 2
+
+
+def test_an_empty_path_cancels_the_current_one_and_stops_the_robot(start_node, ros_node):
+    node = start_node('path_follower', '--ros-args', '-p', 'speed:=0.1')
+    node.wait_for_output('started', timeout=30)
+    robot = Unicycle(ros_node)
+    paths = ros_node.create_publisher(PathMsg, 'path', 10)
+    assert ros_node.spin_until(lambda: paths.get_subscription_count() > 0, timeout=20)
+    robot.run(0.3)
+    paths.publish(path_message([(0.0, 0.0), (0.3, 0.0)], ros_node.get_clock().now().to_msg()))
+    robot.run(1.0)
+    assert robot.command.linear.x > 0
+    paths.publish(PathMsg())
+    robot.run(0.5)
+    node.wait_for_output('empty Path: .* cancelled, robot stopped', timeout=5)
+    x = robot.x
+    robot.run(0.5)
+    assert robot.command.linear.x == 0.0 and robot.x == x
+    assert not robot.progress[-1].active and not robot.progress[-1].done
