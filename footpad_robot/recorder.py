@@ -69,7 +69,7 @@ class Recorder(Node):
             channel = self._writer.register_channel(
                 topic=topic, message_encoding='cdr', schema_id=self._schemas[type_name])
             self._channels[topic] = channel
-            self._subscribe(topic, msg_class, self._qos_for(topic))
+            self._subscribe(topic, msg_class, self._qos_offered_by(self.get_publishers_info_by_topic(topic)))
             self.get_logger().info(f'recording {topic} ({type_name})')
 
     def _subscribe(self, topic, msg_class, qos):
@@ -80,25 +80,26 @@ class Recorder(Node):
     def _relax_if_needed(self, topic):
         """A publisher that came later may offer less than the subscription asks (a volatile one beside a
         latched one): subscribe again with what every publisher offers, or its messages would be lost."""
+        publishers = self.get_publishers_info_by_topic(topic)
+        if not publishers:
+            return  # nobody to match now: keep the subscription as it is
         subscription, qos, msg_class = self._recorded[topic]
-        offered = self._qos_for(topic)
-        if (qos.reliability, qos.durability) == (offered.reliability, offered.durability):
-            return
-        stricter = (qos.reliability == ReliabilityPolicy.RELIABLE and offered.reliability != qos.reliability) or \
-            (qos.durability == DurabilityPolicy.TRANSIENT_LOCAL and offered.durability != qos.durability)
-        if stricter and self.get_publishers_info_by_topic(topic):
+        offered = self._qos_offered_by(publishers)
+        asks_more = ((qos.reliability == ReliabilityPolicy.RELIABLE and offered.reliability != qos.reliability) or
+                     (qos.durability == DurabilityPolicy.TRANSIENT_LOCAL and offered.durability != qos.durability))
+        if asks_more:
             self.destroy_subscription(subscription)
             self._subscribe(topic, msg_class, offered)
             self.get_logger().info(f'{topic}: a publisher offers less, subscribed again as '
                                    f'{offered.reliability.name.lower()}, {offered.durability.name.lower()}')
 
-    def _qos_for(self, topic):
+    @staticmethod
+    def _qos_offered_by(publishers):
         """The strictest QoS every publisher offers: reliable and latched only where all publishers are.
 
         A reliable subscriber matches no best-effort publisher, a transient-local one no volatile publisher;
         where all publishers are transient-local, the recorder also gets what was latched before it came.
         """
-        publishers = self.get_publishers_info_by_topic(topic)
         reliable = publishers and all(p.qos_profile.reliability == ReliabilityPolicy.RELIABLE for p in publishers)
         latched = publishers and all(p.qos_profile.durability == DurabilityPolicy.TRANSIENT_LOCAL for p in publishers)
         return QoSProfile(depth=100,
