@@ -35,6 +35,14 @@ def read_run(mcap_path, namespace=''):
     return run
 
 
+def odom_track(run):
+    """The recorded odom as arrays: times [s], positions (N, 2) [m], forward speeds [m/s]."""
+    t = np.array([t for t, _ in run['odom']])
+    xy = np.array([[m.pose.pose.position.x, m.pose.pose.position.y] for _, m in run['odom']])
+    speed = np.array([m.twist.twist.linear.x for _, m in run['odom']])
+    return t, xy, speed
+
+
 def path_segments(run):
     """One entry per path sent: its reference points and the times it was active, with cross-track errors."""
     segments = []
@@ -57,9 +65,8 @@ def path_segments(run):
     return segments
 
 
-def summarize(run, segments):
-    t = np.array([t for t, _ in run['odom']])
-    xy = np.array([[m.pose.pose.position.x, m.pose.pose.position.y] for _, m in run['odom']])
+def summarize(run, track, segments):
+    t, xy, _ = track
     distance = float(np.sum(np.hypot(*np.diff(xy, axis=0).T))) if len(xy) > 1 else 0.0
     on = [(t_a, m.enable and m.ac_amplitude_vpp > 0) for t_a, m in run['actuation']]
     on_time = sum(t_b - t_a for (t_a, e), (t_b, _) in zip(on, on[1:]) if e)
@@ -74,8 +81,8 @@ def summarize(run, segments):
     }
 
 
-def plot_path(run, segments, out):
-    xy = np.array([[m.pose.pose.position.x, m.pose.pose.position.y] for _, m in run['odom']]) * 1e3
+def plot_path(track, segments, out):
+    xy = track[1] * 1e3
     figure, axes = plt.subplots(figsize=(7, 7))
     for k, segment in enumerate(segments):
         reference = segment['reference'] * 1e3
@@ -96,10 +103,9 @@ def plot_path(run, segments, out):
     plt.close(figure)
 
 
-def plot_drive(run, out):
-    t0 = run['odom'][0][0]
-    t = np.array([t for t, _ in run['odom']]) - t0
-    speed = np.array([m.twist.twist.linear.x for _, m in run['odom']]) * 1e3
+def plot_drive(run, track, out):
+    t0 = track[0][0]
+    t, speed = track[0] - t0, track[2] * 1e3
     figure, (top, bottom) = plt.subplots(2, 1, figsize=(9, 6), sharex=True)
     top.plot(t, speed, lw=0.8, color='tab:blue')
     top.set_ylabel('speed [mm/s]')
@@ -132,10 +138,11 @@ def main(argv=None) -> int:
         print(f'run_report: {error}', file=sys.stderr)
         return 2
     options.out.mkdir(parents=True, exist_ok=True)
+    track = odom_track(run)
     segments = path_segments(run)
-    summary = summarize(run, segments)
-    plot_path(run, segments, options.out / 'path.png')
-    plot_drive(run, options.out / 'drive.png')
+    summary = summarize(run, track, segments)
+    plot_path(track, segments, options.out / 'path.png')
+    plot_drive(run, track, options.out / 'drive.png')
     (options.out / 'run_summary.json').write_text(json.dumps(summary, indent=2) + '\n')
     print(json.dumps(summary))
     return 0
