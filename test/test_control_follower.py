@@ -7,6 +7,8 @@ and sim is test_control_closed_loop.py.
 import math
 import time
 
+import pytest
+
 from geometry_msgs.msg import Twist
 from nav_msgs.msg import Odometry
 from nav_msgs.msg import Path as PathMsg
@@ -61,7 +63,10 @@ def test_follows_a_path_file_reports_progress_and_stops_at_the_end(start_node, r
     assert last.linear.x == 0.0 and last.angular.z == 0.0, 'stopped at the end'
 
 
-def test_a_new_path_topic_message_replaces_the_current_path(start_node, ros_node):
+@pytest.fixture
+def follower_on_path_topic(start_node, ros_node):
+    """path_follower without a path file, the unicycle, and a publisher of paths it listens to:
+    (node, robot, path_to(*points) that sends a Path in odom)."""
     node = start_node('path_follower', '--ros-args', '-p', 'speed:=0.1')
     node.wait_for_output('started', timeout=30)
     robot = Unicycle(ros_node)
@@ -69,31 +74,32 @@ def test_a_new_path_topic_message_replaces_the_current_path(start_node, ros_node
     assert ros_node.spin_until(lambda: paths.get_subscription_count() > 0, timeout=20)
 
     def path_to(*points):
-        return path_message(points, ros_node.get_clock().now().to_msg())
+        message = path_message(points, ros_node.get_clock().now().to_msg()) if points else PathMsg()
+        paths.publish(message)
 
     robot.run(0.3)  # the follower sees odom before the path
-    paths.publish(path_to((0, 0), (0.3, 0)))
+    return node, robot, path_to
+
+
+def test_a_new_path_topic_message_replaces_the_current_path(follower_on_path_topic):
+    node, robot, path_to = follower_on_path_topic
+    path_to((0, 0), (0.3, 0))
     robot.run(1.0)
     assert robot.progress[-1].active and 0.0 < robot.progress[-1].fraction_complete < 0.5
     x0 = robot.x
-    paths.publish(path_to((x0, robot.y), (x0 + 0.05, 0.0), (x0 + 0.05, 0.05)))
+    path_to((x0, robot.y), (x0 + 0.05, 0.0), (x0 + 0.05, 0.05))
     robot.run(8.0, until=lambda: robot.progress and robot.progress[-1].done)
     assert robot.progress[-1].done
     assert math.hypot(robot.x - (x0 + 0.05), robot.y - 0.05) < 0.012, 'went to the new path end'
     assert node.output().count('following Path topic') == 2
 
 
-def test_an_empty_path_cancels_the_current_one_and_stops_the_robot(start_node, ros_node):
-    node = start_node('path_follower', '--ros-args', '-p', 'speed:=0.1')
-    node.wait_for_output('started', timeout=30)
-    robot = Unicycle(ros_node)
-    paths = ros_node.create_publisher(PathMsg, 'path', 10)
-    assert ros_node.spin_until(lambda: paths.get_subscription_count() > 0, timeout=20)
-    robot.run(0.3)
-    paths.publish(path_message([(0.0, 0.0), (0.3, 0.0)], ros_node.get_clock().now().to_msg()))
+def test_an_empty_path_cancels_the_current_one_and_stops_the_robot(follower_on_path_topic):
+    node, robot, path_to = follower_on_path_topic
+    path_to((0.0, 0.0), (0.3, 0.0))
     robot.run(1.0)
     assert robot.command.linear.x > 0
-    paths.publish(PathMsg())
+    path_to()  # an empty Path
     robot.run(0.5)
     node.wait_for_output('empty Path: .* cancelled, robot stopped', timeout=5)
     x = robot.x
