@@ -2,7 +2,9 @@
 
 An MCAP file that Foxglove (or mcap_ros2's reader) can decode carries, per message type, the type's .msg
 text followed by the text of every type it uses, each after a separator line and `MSG: pkg/Type`. The .msg
-files are installed under <prefix>/share/<pkg>/msg/, found through the ament index.
+files are installed under <prefix>/share/<pkg>/msg/, found through the ament index. An action's topics carry
+messages rosidl generates from <prefix>/share/<pkg>/action/<Name>.action: its feedback topic
+`<Name>_FeedbackMessage` (the goal's id and the .action file's feedback section), whose text is built here.
 """
 import re
 from functools import lru_cache
@@ -13,6 +15,7 @@ PRIMITIVES = {
     'int64', 'uint64', 'string', 'wstring',
 }
 SEPARATOR = '=' * 80
+ACTION_SECTIONS = ('Goal', 'Result', 'Feedback')  # the parts of a .action file, in order, between `---` lines
 
 
 def _package_share(package: str) -> Path:
@@ -23,9 +26,25 @@ def _package_share(package: str) -> Path:
 
 @lru_cache(maxsize=None)
 def message_text(type_name: str) -> str:
-    """The .msg text of 'pkg/msg/Type' (or 'pkg/Type')."""
-    package, _, name = _split(type_name)
+    """The .msg text of 'pkg/msg/Type' (or 'pkg/Type'), or of a message generated from an action
+    ('pkg/action/Name_Feedback', 'pkg/action/Name_FeedbackMessage', ...)."""
+    package, kind, name = _split(type_name)
+    if kind == 'action':
+        return _action_message_text(package, name)
     return (_package_share(package) / 'msg' / f'{name}.msg').read_text()
+
+
+def _action_message_text(package: str, name: str) -> str:
+    action, _, part = name.rpartition('_')
+    if part == 'FeedbackMessage':  # what the action's feedback topic carries (rosidl's action wrapper)
+        return f'unique_identifier_msgs/UUID goal_id\n{package}/action/{action}_Feedback feedback\n'
+    if not action or part not in ACTION_SECTIONS:
+        raise ValueError(f'{package}/action/{name}: no message of this name is generated from an action')
+    path = _package_share(package) / 'action' / f'{action}.action'
+    sections = re.split(r'^---[ \t]*$', path.read_text(), flags=re.MULTILINE)
+    if len(sections) != len(ACTION_SECTIONS):
+        raise ValueError(f'{path}: {len(sections)} sections where an action has {len(ACTION_SECTIONS)}')
+    return sections[ACTION_SECTIONS.index(part)].strip('\n') + '\n'
 
 
 def _split(type_name: str):

@@ -28,6 +28,29 @@ def test_field_types_skip_primitives_constants_arrays_and_bounds():
     assert field_types(text, 'std_msgs') == ['std_msgs/Header', 'geometry_msgs/Point']
 
 
+def test_an_actions_feedback_topic_has_a_schema_that_decodes_it():
+    """The feedback topic (/follow_path/_action/feedback) carries FollowPath_FeedbackMessage, a type rosidl
+    generates from the .action file: its schema is built from that file, and rosbags decodes with it."""
+    from msg_defs.action import FollowPath
+    from rclpy.serialization import serialize_message
+
+    type_name = 'msg_defs/action/FollowPath_FeedbackMessage'
+    schema = schema_text(type_name)
+    assert schema.startswith('unique_identifier_msgs/UUID goal_id\nmsg_defs/action/FollowPath_Feedback feedback\n')
+    assert 'MSG: msg_defs/action/FollowPath_Feedback\n' in schema and 'MSG: unique_identifier_msgs/UUID\n' in schema
+    message = FollowPath.Impl.FeedbackMessage()
+    message.goal_id.uuid = list(range(16))
+    message.feedback.fraction_complete, message.feedback.distance_remaining_m = 0.25, 0.15
+    typestore = get_typestore(Stores.ROS2_JAZZY)
+    typestore.register(get_types_from_msg(schema, type_name))
+    decoded = typestore.deserialize_cdr(serialize_message(message), type_name)
+    assert list(decoded.goal_id.uuid) == list(range(16))
+    assert (decoded.feedback.fraction_complete, decoded.feedback.distance_remaining_m) == (0.25, 0.15)
+    assert 'float64 rms_cross_track_error_m' in schema_text('msg_defs/action/FollowPath_Result')
+    with pytest.raises(ValueError):
+        schema_text('msg_defs/action/FollowPath_Response')
+
+
 def read_bag(folder):
     """{topic: [decoded message]} and {topic: connection} of a bag, read with rosbags; every type's definition
     comes from the bag itself (the project's own msg_defs types too)."""
@@ -131,6 +154,9 @@ def test_recorder_writes_a_bag_that_rosbags_reads_back(start_node, ros_node, tmp
 
     messages, connections = read_bag(output)
     assert len(messages['/odom']) == 20 and len(messages['/drive_command']) == 20
+    metadata = yaml.safe_load((output / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
+    assert {t['topic_metadata']['name']: t['message_count'] for t in metadata['topics_with_message_count']} == \
+        {'/odom': 20, '/drive_command': 20} and metadata['message_count'] == 40  # as many as published and read
     assert [m.pose.pose.position.x for m in messages['/odom']] == [0.001 * k for k in range(20)]
     assert messages['/drive_command'][0].ac_amplitude_vpp == 400.0
     assert messages['/drive_command'][0].waveform == 'square'
