@@ -12,8 +12,9 @@ follower's cross-track error) and markers (gas_survey's spots and leak estimate)
   says the spot it went to) and the leak estimate with its spread;
 - DIR/drive.png: the gait-averaged forward speed and yaw rate beside the commanded ones, then the AC amplitude
   [Vpp] and the footpad bias [V], each on its own axis, the legs shaded in their colours;
-- DIR/run_summary.json (also printed): distance driven, mean speed while the drive was on, and per leg its
-  duration and tracking RMS (from follow_progress while that path was active).
+- DIR/run_summary.json (also printed): distance driven, mean speed while the drive was on, and per leg the
+  survey spot it went to (or null), its duration and tracking RMS (from follow_progress while that path was
+  active).
 
 Lengths are in metres and times in seconds everywhere (plots and files alike), as on the topics.
 
@@ -45,6 +46,7 @@ SPOT_MATCH_M = 0.01  # a leg whose reference ends this close to a spot went to t
 MARKER_SPHERE, MARKER_ADD = 2, 0  # visualization_msgs/Marker's constants (the decoded messages carry none)
 GAIT_WINDOW_S = 0.1  # about this long, in whole drive cycles: 16 cycles at 160 Hz
 IDLE_COLOUR = '0.6'
+LEG_LABEL_AT = 0.4  # a leg's name stands this far along its reference (not at its end, where a spot may be)
 
 
 def read_run(recording, namespace=''):
@@ -180,7 +182,8 @@ def leg_colours(count):
     return [palette(k % palette.N) for k in range(count)]
 
 
-def summarize(run, track, segments):
+def summarize(run, track, segments, to_spot):
+    """The run's numbers; to_spot: the survey spot each leg went to (leg_spots), numbered as the survey does."""
     t, xy = track['t'], track['xy']
     distance = float(np.sum(np.hypot(*np.diff(xy, axis=0).T))) if len(xy) > 1 else 0.0
     on = [(t_a, m.enable and m.ac_amplitude_vpp > 0) for t_a, m in run['actuation']]
@@ -190,24 +193,35 @@ def summarize(run, track, segments):
         'distance_m': round(distance, 4),
         'drive_on_s': round(on_time, 2),
         'mean_speed_m_s': round(distance / on_time, 4) if on_time > 0 else None,
-        'paths': [{'leg': k + 1, 'points': len(s['reference']), 'completed': s['done'] is not None,
+        'paths': [{'leg': k + 1, 'spot': to_spot[k], 'points': len(s['reference']), 'completed': s['done'] is not None,
                    'duration_s': round(s['done'] - s['sent'], 2) if s['done'] else None,
                    'rms_cross_track_m': round(s['rms_cross_track_m'], 5) if s['rms_cross_track_m'] else None}
                   for k, s in enumerate(segments)],
     }
 
 
-def plot_path(track, segments, out, survey=({}, None)):
+def along(reference, fraction):
+    """The point of a polyline at this fraction of its length."""
+    steps = np.hypot(*np.diff(reference, axis=0).T)
+    if not len(steps) or steps.sum() == 0:
+        return reference[0]
+    distance = np.concatenate([[0.0], np.cumsum(steps)])
+    target = fraction * distance[-1]
+    return np.array([np.interp(target, distance, reference[:, 0]), np.interp(target, distance, reference[:, 1])])
+
+
+def plot_path(track, segments, out, survey, to_spot):
+    """survey: survey_markers(run); to_spot: leg_spots(segments, spots)."""
     t, xy = track['t'], track['xy']
     spots, leak = survey
-    to_spot = leg_spots(segments, spots)
     colours = leg_colours(len(segments))
     figure, axes = plt.subplots(figsize=(7.5, 7))
     axes.plot(xy[:, 0], xy[:, 1], color=IDLE_COLOUR, lw=0.8, label='driven between legs')
     for number, (x, y) in sorted(spots.items()):
         axes.plot(x, y, 'o', markersize=11, markerfacecolor='none', markeredgecolor='0.35', zorder=3,
                   label='gas survey spots (numbered as in gas_map.png)' if number == min(spots) else None)
-        axes.annotate(str(number), (x, y), ha='center', va='center', fontsize=6, color='0.25', zorder=3)
+        axes.annotate(str(number), (x, y), ha='center', va='center', fontsize=7, fontweight='bold', color='0.15',
+                      zorder=3)
     if leak:
         (x, y), spread = leak
         axes.plot(x, y, 'rx', markersize=10, markeredgewidth=2.5, zorder=4,
@@ -223,11 +237,11 @@ def plot_path(track, segments, out, survey=({}, None)):
         axes.plot(xy[on_leg, 0], xy[on_leg, 1], color=colour, lw=1.6,
                   label=f'leg {k + 1}' + (f' -> spot {to_spot[k]}' if to_spot[k] else '')
                   + (f' (RMS {rms:.4f} m)' if rms is not None else ''))
-        if len(reference):
-            axes.annotate(str(k + 1), reference[-1], textcoords='offset points', xytext=(4, 4), fontsize=8,
-                          color=colour, fontweight='bold')
+        if len(reference):  # named along the leg, so that only spot numbers stand at the spots
+            axes.annotate(f'leg {k + 1}', along(reference, LEG_LABEL_AT), textcoords='offset points', xytext=(3, 3),
+                          fontsize=7, color=colour, fontweight='bold')
     axes.plot(*xy[0], 'o', color='k', label='start')
-    axes.plot(*xy[-1], 's', color='k', label='end')
+    axes.plot(*xy[-1], 's', color='k', markerfacecolor='none', markersize=9, label='end')  # hollow: a spot may be under it
     axes.plot([], [], '--', color='0.3', lw=1.0, label='reference (dashed, leg colour)')
     axes.set_xlabel('x [m] (odom)')
     axes.set_ylabel('y [m] (odom)')
@@ -312,8 +326,10 @@ def main(argv=None) -> int:
     options.out.mkdir(parents=True, exist_ok=True)
     track = odom_track(run)
     segments = path_segments(run)
-    summary = summarize(run, track, segments)
-    plot_path(track, segments, options.out / 'path.png', survey_markers(run))
+    survey = survey_markers(run)
+    to_spot = leg_spots(segments, survey[0])
+    summary = summarize(run, track, segments, to_spot)
+    plot_path(track, segments, options.out / 'path.png', survey, to_spot)
     plot_drive(run, track, segments, options.out / 'drive.png')
     (options.out / 'run_summary.json').write_text(json.dumps(summary, indent=2) + '\n')
     print(json.dumps(summary))

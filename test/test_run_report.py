@@ -127,8 +127,8 @@ def test_the_report_of_a_recorded_bag(tmp_path, capsys):
     summary = json.loads(capsys.readouterr().out)
     assert summary == json.loads((tmp_path / 'report' / 'run_summary.json').read_text())
     assert math.isclose(summary['distance_m'], 0.1197, abs_tol=1e-4)
-    assert summary['paths'] == [{'leg': 1, 'points': 3, 'completed': True, 'duration_s': 3.5,
-                                 'rms_cross_track_m': 0.001}]
+    assert summary['paths'] == [{'leg': 1, 'spot': 1, 'points': 3, 'completed': True, 'duration_s': 3.5,
+                                 'rms_cross_track_m': 0.001}]  # the leg ends at the survey's spot 1 (x = 0.08 m)
     for name in ('path.png', 'drive.png'):
         with Image.open(tmp_path / 'report' / name) as image:
             assert image.width > 600 and image.height > 600
