@@ -22,7 +22,7 @@ usage: scripts/run_real.sh --device board|generator --port URL [--substrate S] [
   --path FILE     also start path_follower on this path file
   --gas-port URL  read the gas sensor from its own serial line (default with --device board: the board's ADC)
   --namespace NS  run the robot's nodes under this namespace (one per robot in a fleet)
-  --viz           also start foxglove_bridge: the live view in Foxglove (ws://127.0.0.1:8765, see README)
+  --viz           also start foxglove_bridge and robot_markers: the live view in Foxglove (ws://127.0.0.1:8765, see README)
   --logs DIR      where each node's log goes (default: a new folder under /tmp)
   --pose camera   odom from an overhead camera (pose_tracker): --camera is a /dev/videoN, its index, an
                   http(s):// MJPEG or rtsp:// URL or a video file; --camera-config the calibration that
@@ -111,6 +111,8 @@ fi
 if (( viz )); then
     mapfile -t args < <(ros_args foxglove_bridge)
     stack_start foxglove_bridge foxglove_bridge "${args[@]}"
+    mapfile -t args < <(ros_args robot_markers)  # the live view's robot: body and pads coloured by bias
+    stack_start robot_markers robot_markers "${args[@]}"
 fi
 
 cat >&2 <<HOWTO

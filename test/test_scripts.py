@@ -191,19 +191,28 @@ def test_run_real_refuses_an_incomplete_pose_source(args, problem):
 
 
 def test_run_real_without_a_pose_source_starts_and_says_what_needs_one(tmp_path, cleanup):
+    """Also with --viz: the live view (foxglove_bridge and robot_markers) on the real stack."""
     from driver_support import Emulator
+    from foxglove_client import foxglove_client
 
+    params = tmp_path / 'any_port.yaml'  # port 0: no clash with another run on this machine
+    params.write_text('/**/foxglove_bridge:\n  ros__parameters:\n    port: 0\n')
     board = Emulator('board_emulator', '--tcp', '0')
     try:
         stderr = open(tmp_path / 'script.err', 'w')
         script = subprocess.Popen([str(REPO / 'scripts' / 'run_real.sh'), '--device', 'board', '--port', board.url,
-                                   '--logs', str(tmp_path / 'logs')], stdout=subprocess.DEVNULL, stderr=stderr,
-                                  start_new_session=True)
+                                   '--viz', '--params', str(params), '--logs', str(tmp_path / 'logs')],
+                                  stdout=subprocess.DEVNULL, stderr=stderr, start_new_session=True)
         cleanup(script)
-        wait_until_started(script, tmp_path / 'logs', ['driver_node', 'controller_node'])
+        logs = tmp_path / 'logs'
+        wait_until_started(script, logs, ['driver_node', 'controller_node', 'foxglove_bridge', 'robot_markers'])
         said = (tmp_path / 'script.err').read_text()
         assert 'no pose source' in said and 'path following' in said and 'gas survey' in said
+        port = int(re.search(r'serving ws://127\.0\.0\.1:(\d+)', (logs / 'foxglove_bridge.log').read_text()).group(1))
+        with foxglove_client(port) as client:  # the robot, drawn from the driver's actuation
+            assert client.wait_for_channel('/markers')['schemaName'] == 'visualization_msgs/msg/MarkerArray'
         os.kill(script.pid, signal.SIGTERM)
         assert script.wait(timeout=30) == 0, (tmp_path / 'script.err').read_text()
+        assert {'driver_node', 'foxglove_bridge', 'robot_markers'} <= set(stop_order(tmp_path))
     finally:
         board.stop()
