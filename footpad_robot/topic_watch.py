@@ -26,7 +26,12 @@ class TopicInfo:
 
 def message_class(type_name: str):
     package, interface, name = type_name.split('/')
-    return getattr(importlib.import_module(f'{package}.{interface}'), name)
+    module = importlib.import_module(f'{package}.{interface}')
+    if interface == 'action' and '_' in name:  # generated from an action: pkg/action/FollowPath_FeedbackMessage
+        action, part = name.rsplit('_', 1)
+        holder = getattr(module, action)
+        return getattr(holder, part) if part in ('Goal', 'Result', 'Feedback') else getattr(holder.Impl, part)
+    return getattr(module, name)
 
 
 def qos_offered_by(publishers, depth: int) -> QoSProfile:

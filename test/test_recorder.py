@@ -13,6 +13,7 @@ from rosbags.typesys import Stores, get_types_from_msg, get_typestore
 
 from footpad_robot.msg_definitions import field_types, schema_text
 from footpad_robot.rosbag2_bag import BagWriter, qos_dict, storage_files
+from footpad_robot.topic_watch import message_class
 
 
 def test_schema_lists_each_dependency_once_after_the_top_level_text():
@@ -47,6 +48,8 @@ def test_an_actions_feedback_topic_has_a_schema_that_decodes_it():
     assert list(decoded.goal_id.uuid) == list(range(16))
     assert (decoded.feedback.fraction_complete, decoded.feedback.distance_remaining_m) == (0.25, 0.15)
     assert 'float64 rms_cross_track_error_m' in schema_text('msg_defs/action/FollowPath_Result')
+    assert message_class(type_name) is FollowPath.Impl.FeedbackMessage
+    assert message_class('msg_defs/action/FollowPath_Goal') is FollowPath.Goal
     with pytest.raises(ValueError):
         schema_text('msg_defs/action/FollowPath_Response')
 
@@ -128,21 +131,28 @@ def test_a_bag_is_never_written_over(tmp_path):
 
 
 def test_recorder_writes_a_bag_that_rosbags_reads_back(start_node, ros_node, tmp_path):
+    from msg_defs.action import FollowPath
     from msg_defs.msg import DriveCommand
     from nav_msgs.msg import Odometry
     from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
     output = tmp_path / 'run'
-    recorder = start_node('recorder', '--ros-args', '-p', f'output:={output}', '-p', 'topics:=[odom, drive_command]',
-                          '-p', 'scan_period:=0.1')
+    feedback_topic = '/follow_path/_action/feedback'  # an action's feedback, as path_follower's action server sends it
+    recorder = start_node('recorder', '--ros-args', '-p', f'output:={output}', '-p', 'scan_period:=0.1',
+                          '-p', f'topics:=[odom, drive_command, {feedback_topic}]')
     recorder.wait_for_output('started')
     ros_node.create_subscription(DriveCommand, 'drive_command', lambda _: None, 10)
     ros_node.spin_for(0.5)  # a topic with a subscriber only: offers nothing yet, so it waits for its publisher
     odom = ros_node.create_publisher(Odometry, 'odom', QoSProfile(depth=10, reliability=ReliabilityPolicy.BEST_EFFORT))
     drive = ros_node.create_publisher(DriveCommand, 'drive_command',
                                       QoSProfile(depth=5, durability=DurabilityPolicy.TRANSIENT_LOCAL))
-    assert ros_node.spin_until(lambda: odom.get_subscription_count() and drive.get_subscription_count(), 20.0)
+    feedback = ros_node.create_publisher(FollowPath.Impl.FeedbackMessage, feedback_topic, 10)
+    assert ros_node.spin_until(lambda: odom.get_subscription_count() and drive.get_subscription_count()
+                               and feedback.get_subscription_count(), 20.0)
     for k in range(20):
+        progress = FollowPath.Impl.FeedbackMessage()
+        progress.feedback.fraction_complete = k / 20
+        feedback.publish(progress)
         message = Odometry()
         message.header.frame_id = 'odom'
         message.pose.pose.position.x = 0.001 * k
@@ -153,10 +163,12 @@ def test_recorder_writes_a_bag_that_rosbags_reads_back(start_node, ros_node, tmp
     assert recorder.stop() == 0, recorder.output()
 
     messages, connections = read_bag(output)
-    assert len(messages['/odom']) == 20 and len(messages['/drive_command']) == 20
+    assert {topic: len(decoded) for topic, decoded in messages.items()} == \
+        {'/odom': 20, '/drive_command': 20, feedback_topic: 20}  # every message published
     metadata = yaml.safe_load((output / 'metadata.yaml').read_text())['rosbag2_bagfile_information']
     assert {t['topic_metadata']['name']: t['message_count'] for t in metadata['topics_with_message_count']} == \
-        {'/odom': 20, '/drive_command': 20} and metadata['message_count'] == 40  # as many as published and read
+        {'/odom': 20, '/drive_command': 20, feedback_topic: 20} and metadata['message_count'] == 60
+    assert [m.feedback.fraction_complete for m in messages[feedback_topic]] == [k / 20 for k in range(20)]
     assert [m.pose.pose.position.x for m in messages['/odom']] == [0.001 * k for k in range(20)]
     assert messages['/drive_command'][0].ac_amplitude_vpp == 400.0
     assert messages['/drive_command'][0].waveform == 'square'
