@@ -97,11 +97,12 @@ stack_stop() {
     return 0
 }
 
-# stack_alive: every process started is still running; otherwise name the dead and record the failure.
+# stack_alive [EXCEPT]: every process started (but EXCEPT, a finite job stack_wait_for watches itself) is still
+# running; otherwise name the dead and record the failure.
 stack_alive() {
-    local index code
+    local index code except=${1:-}
     for index in "${!STACK_NAMES[@]}"; do
-        [[ ${STACK_PIDS[$index]} == 0 ]] && continue
+        [[ ${STACK_PIDS[$index]} == 0 || ${STACK_NAMES[$index]} == "$except" ]] && continue
         if ! kill -0 "${STACK_PIDS[$index]}" 2>/dev/null; then
             wait "${STACK_PIDS[$index]}"; code=$?
             stack_log "${STACK_NAMES[$index]} died (exit $code); stopping the rest. Its log: $STACK_LOG_DIR/${STACK_NAMES[$index]}.log"
@@ -135,7 +136,8 @@ stack_wait_for() {
             (( code == 0 )) || { stack_log "$target failed (exit $code)"; STACK_FAILED=1; }
             break
         fi
-        stack_alive || break
+        # not the target here: had it ended since the check above, it would count as a node that died
+        stack_alive "$target" || break
         sleep 0.2
     done
     (( STACK_STOPPING == 1 )) && STACK_FAILED=1
