@@ -165,12 +165,27 @@ def survey_markers(run):
     return spots, leak
 
 
-def leg_spots(segments, spots):
-    """The spot each leg went to (its reference ends within SPOT_MATCH_M of it), or None."""
+def spot_positions(run):
+    """Every place each survey spot's marker stood: {spot number: [(x, y), ...]}. A planned spot of the grid
+    stands at its target, a visited one where its reading was taken, which may be centimetres off."""
+    places = {}
+    for _, array in run['markers']:
+        for marker in array.markers:
+            if marker.ns == SPOT_NAMESPACE and marker.type == MARKER_SPHERE:
+                where = (marker.pose.position.x, marker.pose.position.y)
+                if where not in places.setdefault(marker.id + 1, []):
+                    places[marker.id + 1].append(where)
+    return places
+
+
+def leg_spots(segments, places):
+    """The spot each leg went to (its reference ends within SPOT_MATCH_M of a place of it: spot_positions),
+    or None."""
     found = []
     for segment in segments:
         reference = segment['reference']
-        distances = {n: math.dist(reference[-1], xy) for n, xy in spots.items()} if len(reference) else {}
+        distances = ({n: min(math.dist(reference[-1], xy) for xy in where) for n, where in places.items() if where}
+                     if len(reference) else {})
         nearest = min(distances, key=distances.get) if distances else None
         found.append(nearest if nearest is not None and distances[nearest] <= SPOT_MATCH_M else None)
     return found
@@ -211,7 +226,7 @@ def along(reference, fraction):
 
 
 def plot_path(track, segments, out, survey, to_spot):
-    """survey: survey_markers(run); to_spot: leg_spots(segments, spots)."""
+    """survey: survey_markers(run); to_spot: leg_spots(segments, spot_positions(run))."""
     t, xy = track['t'], track['xy']
     spots, leak = survey
     colours = leg_colours(len(segments))
@@ -327,7 +342,7 @@ def main(argv=None) -> int:
     track = odom_track(run)
     segments = path_segments(run)
     survey = survey_markers(run)
-    to_spot = leg_spots(segments, survey[0])
+    to_spot = leg_spots(segments, spot_positions(run))
     summary = summarize(run, track, segments, to_spot)
     plot_path(track, segments, options.out / 'path.png', survey, to_spot)
     plot_drive(run, track, segments, options.out / 'drive.png')

@@ -8,7 +8,8 @@ from PIL import Image
 
 from footpad_robot.msg_definitions import schema_text
 from footpad_robot.rosbag2_bag import BagWriter
-from footpad_robot.run_report import gait_window, leg_spots, main, path_segments, survey_markers, window_average
+from footpad_robot.run_report import (gait_window, leg_spots, main, path_segments, spot_positions, survey_markers,
+                                      window_average)
 
 
 def test_whole_drive_cycles_cancel_the_gaits_ripple():
@@ -71,11 +72,15 @@ def test_legs_are_named_after_the_spot_they_went_to():
     from rclpy.serialization import deserialize_message, serialize_message
     from visualization_msgs.msg import MarkerArray
 
-    array = deserialize_message(serialize_message(survey_marker_array()), MarkerArray)
-    spots, leak = survey_markers({'markers': [(1.0, array)]})
-    assert spots == {1: (0.08, 0.0), 2: (0.12, 0.0)} and leak == ((0.1, -0.03), 0.01)
-    legs = [{'reference': np.array([[0.0, 0.0], [0.119, 0.004]])}, {'reference': np.array([[0.0, 0.0], [0.1, 0.0]])}]
-    assert leg_spots(legs, spots) == [2, None]
+    planned = deserialize_message(serialize_message(survey_marker_array()), MarkerArray)
+    visited = deserialize_message(serialize_message(survey_marker_array()), MarkerArray)
+    visited.markers[1].pose.position.x, visited.markers[1].pose.position.y = 0.14, 0.025  # reached 3 cm off
+    run = {'markers': [(1.0, planned), (2.0, visited)]}
+    spots, leak = survey_markers(run)
+    assert spots == {1: (0.08, 0.0), 2: (0.14, 0.025)} and leak == ((0.1, -0.03), 0.01)
+    legs = [{'reference': np.array([[0.0, 0.0], [0.119, 0.004]])}, {'reference': np.array([[0.0, 0.0], [0.1, 0.0]])},
+            {'reference': np.array([[0.1, 0.0], [0.141, 0.024]])}]
+    assert leg_spots(legs, spot_positions(run)) == [2, None, 2]  # its target, or where it was reached
 
 
 def write_run(folder):
