@@ -78,32 +78,47 @@ def cleanup():
 
 def test_ctrl_c_stops_every_node_driver_first_and_exits_0(tmp_path, cleanup, ros_node):
     # Run --stamped, and drive it with the path_follower command the script prints (issue 14: that hint named
-    # a path that does not exist, and stamped twists were the controller's alone).
+    # a path that does not exist, and stamped twists were the controller's alone). With --viz, on the same
+    # stack: the live view serves the robot's pose over WebSocket while it drives, and the plume.
+    from foxglove_client import foxglove_client
     from nav_msgs.msg import Odometry
 
-    script, logs = start_stack(tmp_path, '--stamped')
+    params = tmp_path / 'any_port.yaml'  # port 0: no clash with another run on this machine
+    params.write_text('/**/foxglove_bridge:\n  ros__parameters:\n    port: 0\n')
+    script, logs = start_stack(tmp_path, '--stamped', '--viz', '--params', str(params))
     cleanup(script)
-    nodes = wait_until_started(script, logs, SIM_NODES)
-    assert len(nodes) == len(SIM_NODES)
+    names = SIM_NODES + ['robot_markers', 'foxglove_bridge']  # --viz: the live view's nodes
+    nodes = wait_until_started(script, logs, names)
+    assert len(nodes) == len(names)
     hint = next(line.strip() for line in (tmp_path / 'script.err').read_text().splitlines() if 'path_follower' in line)
     assert '-p stamped:=true' in hint, hint
     poses = []
     ros_node.create_subscription(Odometry, 'odom', lambda m: poses.append(m.pose.pose.position.x), 10)
-    with open(tmp_path / 'hint.log', 'wb') as log:
+    port = int(re.search(r'serving ws://127\.0\.0\.1:(\d+)', (logs / 'foxglove_bridge.log').read_text()).group(1))
+    with open(tmp_path / 'hint.log', 'wb') as log, foxglove_client(port) as client:
+        client.subscribe('/odom', 1)
+        topic, odom = client.next_message(timeout=20.0)
+        assert topic == '/odom' and odom.child_frame_id.endswith('base_link')
+        assert abs(odom.pose.pose.position.x) < 1e-3 and abs(odom.pose.pose.orientation.w) > 0.99  # at rest, facing +x
         follower = subprocess.Popen(['bash', '-c', hint], cwd=REPO, stdout=log, stderr=subprocess.STDOUT,
                                     start_new_session=True)
-    try:
-        assert ros_node.spin_until(lambda: 'following figure8_50mm' in (tmp_path / 'hint.log').read_text(), 30), \
-            (tmp_path / 'hint.log').read_text()
-        assert ros_node.spin_until(lambda: poses and max(poses) > 0.01, 15), 'the stamped stack drives the robot'
-    finally:
-        os.killpg(follower.pid, signal.SIGINT)
-        follower.wait(timeout=10)
+        try:
+            assert ros_node.spin_until(lambda: 'following figure8_50mm' in (tmp_path / 'hint.log').read_text(), 30), \
+                (tmp_path / 'hint.log').read_text()
+            assert ros_node.spin_until(lambda: poses and max(poses) > 0.01, 15), 'the stamped stack drives the robot'
+            deadline = time.monotonic() + 10.0
+            while odom.pose.pose.position.x <= 0.01 and time.monotonic() < deadline:
+                odom = client.next_message()[1]
+            assert odom.pose.pose.position.x > 0.01, 'the live view shows the robot driving'
+            assert client.wait_for_channel('/plume')['schemaName'] == 'visualization_msgs/msg/MarkerArray'
+        finally:
+            os.killpg(follower.pid, signal.SIGINT)
+            follower.wait(timeout=10)
     os.kill(script.pid, signal.SIGINT)
     assert script.wait(timeout=30) == 0, (tmp_path / 'script.err').read_text()
     assert not [pid for pid in nodes if alive(pid)]
     order = stop_order(tmp_path)
-    assert order[0] == 'driver_node' and sorted(order) == sorted(SIM_NODES), order
+    assert order[0] == 'driver_node' and sorted(order) == sorted(names), order
 
 
 def test_death_of_one_node_stops_the_others_and_fails(tmp_path, cleanup):
@@ -150,27 +165,6 @@ def test_fleet_robots_answer_only_their_own_cmd_vel_and_stop_driver_first(tmp_pa
     assert script.wait(timeout=40) == 0, (tmp_path / 'script.err').read_text()
     assert not [pid for pid in nodes if alive(pid)]
     assert stop_order(tmp_path)[:3] == ['robot1.driver_node', 'robot2.driver_node', 'robot3.driver_node']
-
-
-def test_run_sim_viz_serves_the_simulated_robots_pose_live(tmp_path, cleanup):
-    from foxglove_client import foxglove_client
-
-    params = tmp_path / 'any_port.yaml'  # port 0: no clash with another run on this machine
-    params.write_text('/**/foxglove_bridge:\n  ros__parameters:\n    port: 0\n')
-    script, logs = start_stack(tmp_path, '--viz', '--params', str(params))
-    cleanup(script)
-    wait_until_started(script, logs, SIM_NODES + ['foxglove_bridge'])
-    port = int(re.search(r'serving ws://127\.0\.0\.1:(\d+)', (logs / 'foxglove_bridge.log').read_text()).group(1))
-    with foxglove_client(port) as client:
-        client.subscribe('/odom', 1)
-        topic, odom = client.next_message(timeout=20.0)
-        assert client.wait_for_channel('/plume')['schemaName'] == 'visualization_msgs/msg/MarkerArray'
-    assert topic == '/odom' and odom.child_frame_id.endswith('base_link')
-    assert math.isfinite(odom.pose.pose.position.x) and abs(odom.pose.pose.orientation.w) > 0.99  # at rest, facing +x
-    os.kill(script.pid, signal.SIGINT)
-    assert script.wait(timeout=30) == 0, (tmp_path / 'script.err').read_text()
-    order = stop_order(tmp_path)
-    assert order[0] == 'driver_node' and 'foxglove_bridge' in order, order
 
 
 def test_run_real_refuses_to_start_without_a_port():
