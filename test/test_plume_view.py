@@ -41,14 +41,5 @@ def test_an_empty_area_is_refused():
         plume_grid((0.1, 0.0, 0.0, 0.1), 0.01)
 
 
-def test_gas_sensor_node_publishes_the_world_it_samples(start_node, ros_node):
-    from visualization_msgs.msg import MarkerArray
-
-    views = []
-    ros_node.create_subscription(MarkerArray, 'plume', views.append, 10)
-    node = start_node('gas_sensor_node', '--ros-args', '-p', 'plume_view_rate:=5.0', '-p', 'world:=gas_leak')
-    node.wait_for_output('started')
-    assert ros_node.spin_until(lambda: views, 20.0), node.output()
-    marker, = views[0].markers
-    assert marker.type == marker.CUBE_LIST and marker.header.frame_id == 'odom' and len(marker.points) > 10
-    assert node.stop() == 0, node.output()
+# gas_sensor_node publishing the view on `plume`: test_scripts.py, the Ctrl-C test's run_sim.sh --viz stack (decoded
+# from the live view).

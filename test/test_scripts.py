@@ -79,7 +79,8 @@ def cleanup():
 def test_ctrl_c_stops_every_node_driver_first_and_exits_0(tmp_path, cleanup, ros_node):
     # Run --stamped, and drive it with the path_follower command the script prints (issue 14: that hint named
     # a path that does not exist, and stamped twists were the controller's alone). With --viz, on the same
-    # stack: the live view serves the robot's pose over WebSocket while it drives, and the plume.
+    # stack: the live view serves the robot's pose over WebSocket while it drives, and the plume
+    # (gas_sensor_node's plume_view_rate, which --viz sets).
     from foxglove_client import foxglove_client
     from nav_msgs.msg import Odometry
 
@@ -110,7 +111,13 @@ def test_ctrl_c_stops_every_node_driver_first_and_exits_0(tmp_path, cleanup, ros
             while odom.pose.pose.position.x <= 0.01 and time.monotonic() < deadline:
                 odom = client.next_message()[1]
             assert odom.pose.pose.position.x > 0.01, 'the live view shows the robot driving'
-            assert client.wait_for_channel('/plume')['schemaName'] == 'visualization_msgs/msg/MarkerArray'
+            client.subscribe('/plume', 2)  # gas_sensor_node's view of the world it samples (--viz: 1 Hz)
+            deadline = time.monotonic() + 10.0
+            while topic != '/plume' and time.monotonic() < deadline:
+                topic, plume = client.next_message()
+            assert topic == '/plume', 'the live view shows the plume'
+            marker, = plume.markers
+            assert marker.type == 6 and marker.header.frame_id == 'odom' and len(marker.points) > 10  # 6: CUBE_LIST
         finally:
             os.killpg(follower.pid, signal.SIGINT)
             follower.wait(timeout=10)
