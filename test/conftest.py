@@ -127,3 +127,24 @@ def ros_node():
     executor.shutdown()
     node.destroy_node()
     context.try_shutdown()
+
+
+def _is_colcon_test(item):
+    return Path(str(item.fspath)).name == 'test_foundation_colcon.py'
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """The colcon build's check runs last, so its build (started below) overlaps every other test."""
+    items.sort(key=_is_colcon_test)
+
+
+def pytest_collection_finish(session):
+    """Start the colcon build when its test is selected (see colcon_build.py)."""
+    if not session.config.option.collectonly and any(_is_colcon_test(item) for item in session.items):
+        import colcon_build
+        colcon_build.start()
+
+
+def pytest_sessionfinish(session, exitstatus):
+    import colcon_build
+    colcon_build.discard()
