@@ -177,8 +177,12 @@ def load_camera(name_or_path) -> CameraModel:
                                 '--floor to measure where the floor is')
     rotation = _numbers(floor, 'rotation_rodrigues', 3, path)
     translation = _numbers(floor, 'translation_m', 3, path)
+    provenance = document.get('provenance') or {}
+    if not isinstance(provenance, dict):
+        raise CameraConfigError(f'{path}: provenance must be a mapping (how the calibration was made), '
+                                f'got {provenance!r}')
     model = CameraModel(width, height, matrix, distortion, rotation, translation,
-                        str(document.get('camera_name', path.stem)), dict(document.get('provenance') or {}))
+                        str(document.get('camera_name', path.stem)), provenance)
     # The floor must be in front of the camera, or every pose would come out mirrored.
     centre = model.plane_homography() @ np.array([0.0, 0.0, 1.0])
     depth = (model.rotation_matrix @ np.zeros(3) + translation)[2]
