@@ -359,9 +359,14 @@ def test_reset_service_returns_to_the_initial_pose(start_node, ros_node):
     robot.drive_for(0.1, enable=False)
     response = _call(ros_node, 'reset')
     assert response.success and 'x=0.1000' in response.message
-    count = len(robot.odom)
-    ros_node.spin_until(lambda: len(robot.odom) > count + 3, timeout=2)
-    np.testing.assert_allclose(robot.pose(), initial, atol=1e-9)
+    # Odom published before the reset may still be on its way (under load, several samples): judge the pose
+    # by the first odom stamped after the reset's answer.
+    answered = ros_node.get_clock().now().nanoseconds * 1e-9
+    after_reset = lambda: [m for m in robot.odom if m.header.stamp.sec + m.header.stamp.nanosec * 1e-9 > answered]
+    assert ros_node.spin_until(lambda: after_reset(), timeout=5), 'no odom after the reset'
+    first = after_reset()[0]
+    np.testing.assert_allclose((first.pose.pose.position.x, first.pose.pose.position.y, _yaw(first)), initial,
+                               atol=1e-9)
 
     # A new initial pose is taken at the next reset; the structural parameters are read-only.
     from rclpy.parameter import Parameter
