@@ -45,12 +45,22 @@ def start_stack(tmp_path, *args):
     return script, logs
 
 
+def is_node(pid):
+    """A node the script started (every one gets --ros-args), not one of the script's passing helpers: the
+    subshell and `date` of a log line, the `cat` of its hints (counted under load: 5 processes for 4 nodes)."""
+    try:
+        return b'--ros-args' in Path(f'/proc/{pid}/cmdline').read_bytes().split(b'\0')
+    except OSError:
+        return False
+
+
 def wait_until_started(script, logs, names, timeout=60.0):
+    """The nodes' pids, once each of names has logged that it started."""
     deadline = time.monotonic() + timeout
     while time.monotonic() < deadline:
         if all((logs / f'{name}.log').is_file() and 'started' in (logs / f'{name}.log').read_text(errors='replace')
                for name in names):
-            return children_of(script.pid)
+            return [pid for pid in children_of(script.pid) if is_node(pid)]
         assert script.poll() is None, f'run_sim.sh exited early with {script.returncode}'
         time.sleep(0.2)
     raise AssertionError(f'not all of {names} started: ' + ', '.join(sorted(p.name for p in logs.glob('*.log'))))
