@@ -105,5 +105,6 @@ def leak_marker(frame_id: str, position_m, uncertainty_m: Optional[float] = None
     label.pose.position.z = LEAK_DIAMETER_M
     label.scale.z = TEXT_HEIGHT_M
     label.color = ColorRGBA(r=1.0, g=1.0, b=1.0, a=1.0)
-    label.text = 'leak estimate'
+    known = uncertainty_m and math.isfinite(uncertainty_m)
+    label.text = f'leak estimate +-{uncertainty_m:.3f} m' if known else 'leak estimate'
     return [sphere, label]

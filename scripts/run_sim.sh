@@ -10,7 +10,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 usage() {
     cat <<USAGE
 usage: scripts/run_sim.sh [--robots N] [--substrate paper|polymer|metal] [--params FILE] [--path FILE]
-                          [--sim-time] [--markers] [--logs DIR] [--camera [--camera-config NAME]] [--stamped]
+                          [--sim-time] [--markers] [--viz] [--logs DIR] [--camera [--camera-config NAME]] [--stamped]
   --robots N      simulate N robots in one sim_node, namespaces robot1..robotN (default: 1, no namespace)
   --substrate S   substrate preset for the simulator and the controller's calibration (default: paper)
   --params FILE   an extra ROS parameter file passed to every node (after the defaults, so it wins)
@@ -18,6 +18,7 @@ usage: scripts/run_sim.sh [--robots N] [--substrate paper|polymer|metal] [--para
   --sim-time      sim_node publishes /clock and every node runs with use_sim_time:=true (the simulator's time;
                   its real_time_factor in a --params file then speeds up or slows down the whole stack)
   --markers       also start robot_markers per robot: the body and pads coloured by bias, and the path, for RViz
+  --viz           also start foxglove_bridge: the live view in Foxglove (ws://127.0.0.1:8765, see README; implies --markers)
   --logs DIR      where each node's log goes (default: a new folder under /tmp)
   --camera        camera in the loop: camera_emulator renders sim_node's pose (ground_truth/odom) as an HTTP
                   MJPEG stream on 127.0.0.1, pose_tracker tracks it and publishes odom (one robot)
@@ -28,7 +29,7 @@ DDS stays on this machine unless FOOTPAD_DDS=lab or network is set (see README, 
 USAGE
 }
 
-robots=1 substrate=paper params="" path="" logs="" sim_time=0 markers=0 camera=0 camera_config=emulated_overhead stamped=""
+robots=1 substrate=paper params="" path="" logs="" sim_time=0 markers=0 viz=0 camera=0 camera_config=emulated_overhead stamped=""
 while (( $# )); do
     case $1 in
         --robots) robots=$2; shift 2 ;;
@@ -38,6 +39,7 @@ while (( $# )); do
         --sim-time) sim_time=1; shift ;;
         --markers) markers=1; shift ;;
         --logs) logs=$2; shift 2 ;;
+        --viz) viz=1; shift ;;
         --camera) camera=1; shift ;;
         --camera-config) camera_config=$2; shift 2 ;;
         --stamped) stamped=1; shift ;;
@@ -47,6 +49,7 @@ while (( $# )); do
 done
 [[ $robots =~ ^[1-9][0-9]*$ ]] || { echo "run_sim.sh: --robots needs a positive whole number, got '$robots'" >&2; exit 2; }
 [[ -z $params || -f $params ]] || { echo "run_sim.sh: no parameter file $params" >&2; exit 2; }
+(( viz )) && markers=1  # the live view's 3D scene draws the robot from robot_markers
 (( camera == 0 || robots == 1 )) || { echo "run_sim.sh: --camera runs one robot (pose_tracker tracks fleets, but this script does not set one up)" >&2; exit 2; }
 
 "$root/scripts/ensure_venv.sh" || exit 1
@@ -88,6 +91,7 @@ for namespace in "${namespaces[@]:-}"; do
     mapfile -t args < <(ros_args controller_node "$namespace")
     stack_start "${prefix}controller_node" controller_node "${args[@]}" -p "substrate:=$substrate"
     mapfile -t args < <(ros_args gas_sensor_node "$namespace")
+    (( viz )) && args+=(-p plume_view_rate:=1.0)  # the live view's plume
     stack_start "${prefix}gas_sensor_node" gas_sensor_node "${args[@]}" -p mode:=sim
     if (( markers )); then
         mapfile -t args < <(ros_args robot_markers "$namespace")
@@ -99,6 +103,10 @@ for namespace in "${namespaces[@]:-}"; do
             -p "latency_compensation:=$( (( camera )) && echo true || echo false)"
     fi
 done
+if (( viz )); then
+    mapfile -t args < <(ros_args foxglove_bridge)
+    stack_start foxglove_bridge foxglove_bridge "${args[@]}"
+fi
 
 ns_example=${namespaces[0]:+/${namespaces[0]}}
 stamped_example=${stamped:+-p stamped:=true }
@@ -110,5 +118,6 @@ or follow a path (config/paths/):
     source scripts/ros_env.sh && path_follower --ros-args ${stamped_example}${ns_example:+-r __ns:=$ns_example }-p path_file:=figure8_50mm
 Ctrl-C stops every node, the driver first.
 HOWTO
+(( viz )) && stack_live_view_hint "$root"
 (( sim_time )) && echo "Simulated time (--sim-time): give the nodes you start -p use_sim_time:=true too." >&2
 stack_wait

@@ -12,7 +12,7 @@ from conftest import REPO, executable_path
 
 # DESIGN.md, "Executables".
 NODES = ['sim_node', 'controller_node', 'driver_node', 'gas_sensor_node', 'path_follower', 'gas_survey', 'teleop_key',
-         'recorder',  # recorder: the MCAP recorder of the demo (not in DESIGN.md, which predates it)
+         'recorder', 'foxglove_bridge',  # the demo's recorder and the live view (not in DESIGN.md, which predates them)
          'robot_markers',  # robot_markers: the robot for RViz (issue 14)
          'pose_tracker', 'camera_emulator', 'mocap_tracker', 'mocap_emulator']
 TOOLS = ['gait', 'fit_model', 'calibrate', 'board_emulator', 'scpi_emulator', 'follow_path', 'run_report',
@@ -136,8 +136,8 @@ ROSDEP_KEYS = {'numpy': 'python3-numpy', 'scipy': 'python3-scipy', 'numba': 'pyt
                'serial': 'python3-serial', 'yaml': 'python3-yaml', 'matplotlib': 'python3-matplotlib',
                'mcap': 'mcap-ros2-support', 'mcap_ros2': 'mcap-ros2-support', 'cobs': 'python-cobs-pip', 'crc': None,
                'pyvisa': 'python3-pyvisa', 'cv2': 'python3-opencv', 'filterpy': 'python3-filterpy-pip',
-               'motioncapture': None, 'cryptography': 'python3-cryptography'}
-PYPI_NAMES = {'crc': 'crc', 'motioncapture': 'motioncapture'}
+               'motioncapture': None, 'cryptography': 'python3-cryptography', 'foxglove': None}
+PYPI_NAMES = {'crc': 'crc', 'motioncapture': 'motioncapture', 'foxglove': 'foxglove-sdk'}
 
 
 def test_package_xml_lists_every_run_dependency_the_code_imports():
