@@ -129,6 +129,9 @@ class DriverNode(LifecycleNode):
         self.create_service(Trigger, 'estop', self.on_estop_service)
         self.create_service(Trigger, 'estop_reset', self.on_estop_reset_service)
         self.estop_engaged = False
+        # The source time [ns, system clock] of the newest e-stop news acted on: a latched publisher replays its
+        # last sample to every reader that discovers it, however old, so only newer news counts.
+        self.estop_news_ns = 0
         self.claim = OwnershipClaim(p['discovery_time'], time.monotonic())
         self.ownership = ''  # what the last look at the graph found, for diagnostics ('' : nothing to say)
         self.yielding = False
@@ -168,7 +171,7 @@ class DriverNode(LifecycleNode):
             self.battery_pub = self.create_publisher(BatteryState, 'battery', 10)
             self.device_state = (DiagnosticStatus.ERROR, f'connecting to {p["device"]} on {p["port"]}')
             self.link = DeviceLink(open_device(p['device'], p['port'], p), p['heartbeat_period'],
-                                   p['reconnect_backoff_initial'], p['reconnect_backoff_max'])
+                                   p['reconnect_backoff_initial'], p['reconnect_backoff_max'], slew=self.gate.limits)
             self.link.start()
         self.get_logger().info('configured: inactive, output off')
         return TransitionCallbackReturn.SUCCESS
@@ -298,13 +301,20 @@ class DriverNode(LifecycleNode):
 
     # e-stop
 
-    def on_estop_message(self, message: Bool) -> None:
+    def on_estop_message(self, message: Bool, info) -> None:
+        """Newest news wins: a `data: false` published before the e-stop this driver acted on (a latched
+        publisher's history, delivered when it is discovered late) must not reset it, nor make this driver
+        republish the reset to the fleet. (Across machines this trusts their clocks to agree.)"""
+        if info['source_timestamp'] <= self.estop_news_ns:
+            return  # older than what this driver acted on, or the same sample through its other reader
+        self.estop_news_ns = info['source_timestamp']
         if message.data:
             self.engage_estop(f'{self.parameters["estop_topic"]} (data: true)')
         else:
             self.reset_estop(f'{self.parameters["estop_topic"]} (data: false)')
 
     def on_estop_service(self, request, response):
+        self.estop_news_ns = max(self.estop_news_ns, time.time_ns())
         self.engage_estop(f'{self.get_fully_qualified_name()}/estop service')
         response.success = True
         response.message = (f'e-stop engaged: every driver on {self.parameters["estop_topic"]} is off until '
@@ -312,6 +322,7 @@ class DriverNode(LifecycleNode):
         return response
 
     def on_estop_reset_service(self, request, response):
+        self.estop_news_ns = max(self.estop_news_ns, time.time_ns())
         self.reset_estop(f'{self.get_fully_qualified_name()}/estop_reset service')
         response.success = True
         response.message = 'e-stop reset: output stays off until a fresh drive_command'
@@ -350,8 +361,11 @@ class DriverNode(LifecycleNode):
         return (self.actuation_pub is not None and not self.estop_engaged
                 and not self.claim.discovering(time.monotonic()))
 
-    def on_drive_command(self, message: DriveCommand) -> None:
+    def on_drive_command(self, message: DriveCommand, info) -> None:
         now = time.monotonic()
+        age = time.time() - info['source_timestamp'] * 1e-9
+        if age > 0.3:
+            self.get_logger().warning(f'DEBUG drive_command {age:.3f} s old (received {time.time() - info["received_timestamp"] * 1e-9:.3f} s ago) enable {message.enable}')
         if not self.accepting():
             if message.enable and self.actuation_pub is not None and not self.estop_engaged:
                 if self.reports.should_report('ignored', 'discovering', now):  # the normal start: no warning

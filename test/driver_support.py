@@ -76,6 +76,17 @@ class Watcher:
         self.session.write(command)
         self.session.query('*OPC?')
 
+    def readings(self):
+        """Both channels as the instrument reports them ({1: scpi.ChannelReading, 2: ...})."""
+        from robot_driver.generator import scpi
+
+        return scpi.parse_readback([self.session.query(query) for query in scpi.readback_queries()])
+
+    @property
+    def local_port(self):
+        """This client's TCP port: scpi_emulator's output log names the changes it makes by it."""
+        return self.session.visalib.sessions[self.session.session].interface.getsockname()[1]
+
     def close(self):
         self.session.close()
 

@@ -1,7 +1,11 @@
 """The host side of the board protocol over pyserial: handshake, requests with acks, timeouts and retries.
 
 Every request is answered by a frame carrying its seq; a request unanswered within reply_timeout_s is sent
-again (same content, new seq) up to `retries` times, then the board counts as lost (DeviceError). apply()
+again (same content, new seq), and after 1 + `retries` unanswered tries in a row the board counts as lost
+(DeviceError). A drive, heartbeat or status request that would keep the output on is given up, waiting or not,
+as soon as the link wants the output off (`off_wanted()`: Superseded, and the off goes out at once); closing the
+port sends an off first, unanswered (a board that hears but cannot be heard, a broken reply line, goes off at
+once instead of at its own heartbeat timeout). apply()
 is called every heartbeat period: it sends SET_DRIVE when the drive changed and HEARTBEAT otherwise, so the
 board hears from the host at that period and turns its HV off by itself when the host goes quiet. Both are
 answered by OUTPUT, what the board puts out now (its own ramp, the battery's sag): that is what apply() returns.
@@ -17,7 +21,8 @@ from typing import Optional, Type
 import serial
 
 from robot_driver.board import protocol as bp
-from robot_driver.hv.devices import DeviceError, DeviceInfo, DeviceRefused, SerialDevice, WaveformUnsupported
+from robot_driver.hv.devices import (DeviceError, DeviceInfo, DeviceRefused, SerialDevice, Superseded,
+                                     WaveformUnsupported)
 from robot_driver.hv.safety_gate import Drive, GateLimits
 
 READ_SLICE_S = 0.005  # longest single blocking read while waiting for a reply
@@ -39,6 +44,7 @@ class BoardClient(SerialDevice):
         self._last_sample_seq: Optional[int] = None
         self.samples_lost = 0
         self._bad_frames_reported = 0
+        self._unanswered = 0  # tries without an answer in a row
         self.session = secrets.randbits(32) or 1  # this host's session: the same across its reconnects
 
     def connect(self) -> DeviceInfo:
@@ -50,6 +56,7 @@ class BoardClient(SerialDevice):
                                   f'{error}') from error
             raise
         self.decoder.restart()
+        self._unanswered = 0
         hello = self._request(bp.Hello(session=self.session), bp.HelloReply)
         if isinstance(hello, bp.Ack) and hello.result == bp.RESULT_NOT_OWNER:
             raise DeviceError('board refused HELLO: another host session drives it (another driver_node?); it '
@@ -98,6 +105,24 @@ class BoardClient(SerialDevice):
         self._check(self._request(bp.SetDrive(session=self.session), bp.Output), 'SET_DRIVE off')
         self._sent = bp.SetDrive(session=self.session)
 
+    def close(self) -> None:
+        """Off (not waiting for the answer), then the port closed."""
+        if self._serial is not None:
+            self._seq = (self._seq + 1) & 0xFF
+            try:
+                self._serial.write(bp.encode(bp.SetDrive(session=self.session), self._seq))
+            except (serial.SerialException, OSError):
+                pass  # gone: nothing hears it
+        super().close()
+
+    def _keeps_on(self, message: bp.Message) -> bool:
+        """Resending this would keep (or put) the output on: an enabled SET_DRIVE, or the requests that follow
+        one (HEARTBEAT, GET_STATUS) while the board may be on."""
+        off = bp.SetDrive(session=self.session)
+        if isinstance(message, bp.SetDrive):
+            return message != off
+        return isinstance(message, (bp.Heartbeat, bp.GetStatus)) and self._sent != off
+
     def _set_drive(self, drive: Drive) -> bp.SetDrive:
         if not drive.enable:
             return bp.SetDrive(session=self.session)
@@ -145,23 +170,33 @@ class BoardClient(SerialDevice):
         if self._serial is None:
             raise DeviceError('not connected')
         name = type(message).__name__
-        for attempt in range(1 + self.retries):
+        keeps_on = self._keeps_on(message)
+        while True:
             self._seq = (self._seq + 1) & 0xFF
             try:
                 self._serial.write(bp.encode(message, self._seq))
-                reply = self._wait_reply(self._seq, reply_type)
+                reply = self._wait_reply(self._seq, reply_type, keeps_on)
             except (serial.SerialException, OSError) as error:
                 raise DeviceError(f'{self.port}: {error}') from error
             if reply is not None:
+                self._unanswered = 0
                 return reply
-            if attempt < self.retries:
-                self.retries_used += 1
-        raise DeviceError(f'{self.port}: no answer to {name} after {1 + self.retries} tries '
-                          f'of {self.reply_timeout_s * 1000:.0f} ms')
+            # counted across requests, so a superseded request and the off after it are lost no later
+            self._unanswered += 1
+            if self._unanswered > self.retries:
+                self._unanswered = 0
+                raise DeviceError(f'{self.port}: no answer to {1 + self.retries} tries in a row (the last '
+                                  f'{name}) of {self.reply_timeout_s * 1000:.0f} ms')
+            self.retries_used += 1
 
-    def _wait_reply(self, seq: int, reply_type):
+    def _wait_reply(self, seq: int, reply_type, keeps_on: bool):
+        """The reply to seq, or None after reply_timeout_s; Superseded as soon as the output must go off while
+        the request would keep it on (off is not kept waiting by a reply that may never come)."""
         deadline = time.monotonic() + self.reply_timeout_s
         while time.monotonic() < deadline:
+            if keeps_on and self.off_wanted():
+                self._sent = None  # the board may have taken the request or not
+                raise Superseded('the output must go off: not waiting for the answer')
             data = self._serial.read(max(1, self._serial.in_waiting))
             for frame in self.decoder.feed(data):
                 if isinstance(frame.message, bp.AdcSample):

@@ -3,7 +3,8 @@
 The first stdout line is the pyserial URL to open: the pty's device path (/dev/pts/N), or
 socket://127.0.0.1:PORT with --tcp PORT (0 picks a free port). --link PATH keeps a symlink to the current
 pty, so a host can reopen the same path after the emulator (or its --disconnect-after switch) made a new one.
-Fault switches mimic a bad cable or a hung board: --drop-bytes, --garbage, --stall-after, --disconnect-after.
+Fault switches mimic a bad cable or a hung board: --drop-bytes, --garbage, --stall-after, --disconnect-after,
+--mute-after (the board's transmit line broken: it hears and acts, nothing it sends arrives).
 On TCP several hosts may connect at once (each gets the answers to its own requests; the board's session rule
 decides who drives). --output-log PATH records every change of the output the board applies, with its
 time.monotonic() stamp, so a test can check the invariants at the electrodes (docs/board_protocol.md).
@@ -131,8 +132,11 @@ class FaultInjector:
         self.random = random.Random(args.seed)
         self.stall = _window(started, args.stall_after, args.stall_for)
         self.disconnect = _window(started, args.disconnect_after, args.disconnect_for)
+        self.mute = _window(started, args.mute_after, args.mute_for)
 
-    def damage(self, frame: bytes) -> bytes:
+    def damage(self, frame: bytes, now: float) -> bytes:
+        if self.active(self.mute, now):
+            return b''
         if self.garbage and self.random.random() < self.garbage:
             frame = self.random.randbytes(self.random.randint(1, 24)) + frame
         if self.drop_bytes:
@@ -169,6 +173,8 @@ def parse_args(argv):
     parser.add_argument('--stall-for', type=float, default=1.0)
     parser.add_argument('--disconnect-after', type=float, help='drop off the line after this many seconds')
     parser.add_argument('--disconnect-for', type=float, default=1.0)
+    parser.add_argument('--mute-after', type=float, help='after this many seconds, send nothing (still hear)')
+    parser.add_argument('--mute-for', type=float, default=1.0)
     parser.add_argument('--seed', type=int, default=0, help='random seed of the fault injection')
     parser.add_argument('--output-log', metavar='PATH', help='CSV of every change of the applied output')
     return parser.parse_args(argv)
@@ -215,17 +221,19 @@ def main(argv=None) -> int:
                     if stalled:
                         continue  # a hung board hears nothing
                     for frame in decoders.setdefault(peer, bp.FrameDecoder()).feed(data):
+                        if isinstance(frame.message, bp.SetDrive):
+                            log(f'DEBUG {now:.6f} peer {getattr(peer, "fileno", lambda: 0)()} seq {frame.seq} {frame.message}')
                         reply = firmware.handle(frame, now)
                         output_log.record(firmware, now)
                         if reply is not None:
-                            link.write(peer, faults.damage(reply))
+                            link.write(peer, faults.damage(reply, now))
                 for gone in set(decoders) - set(link.peers()):
                     del decoders[gone]
                 samples = firmware.tick(now)
                 if not stalled:
                     for peer in link.peers():
                         for sample in samples:
-                            link.write(peer, faults.damage(sample))
+                            link.write(peer, faults.damage(sample, now))
             else:
                 firmware.tick(now)
             output_log.record(firmware, now)

@@ -6,6 +6,8 @@ the electrodes what the firmware promises whatever the host sends (docs/board_pr
 - within limits: 0 <= amplitude <= max_vpp, |pad| <= max_pad_v, frequency inside the band while on;
 - slew: between two rows both on, amplitude and each pad change by no more than their slew rate times the
   time between the rows; switching on starts at 0 V; switching off may happen at once (off is the safe state).
+  Rows with the same stamp and the same on/off are one instant (the emulator handled a request and ramped in
+  one pass): the slew is checked from the output before that instant to the last row of it.
 Pure: no I/O beyond the file, no ROS.
 """
 import csv
@@ -69,16 +71,30 @@ def read_output_log(path) -> List[OutputRecord]:
     return records
 
 
+def instants(records: Iterable[OutputRecord]) -> List[OutputRecord]:
+    """The rows with rows of the same stamp and the same on/off merged into the last of them (what the electrodes
+    held from that instant on); a switch off and on again within one stamp stays three rows."""
+    last = []
+    for record in records:
+        if last and abs(record.time_s - last[-1].time_s) <= TIME_TOLERANCE and record.enable == last[-1].enable:
+            last[-1] = record
+        else:
+            last.append(record)
+    return last
+
+
 def violations(records: Iterable[OutputRecord], limits: FirmwareLimits = FirmwareLimits()) -> List[str]:
     """Every breach of the invariants above for a board with these limits, as text (empty: the record is clean)."""
+    records = list(records)
     found = []
-    previous = None
     for record in records:
         if record.enable and not (-TOLERANCE <= record.ac_amplitude_vpp <= limits.max_vpp + TOLERANCE
                                   and max(abs(record.left_pad_v), abs(record.right_pad_v)) <= limits.max_pad_v
                                   + TOLERANCE
                                   and limits.min_frequency_hz <= record.frequency_hz <= limits.max_frequency_hz):
             found.append(f'{record.time_s:.6f}: output beyond the limits: {record}')
+    previous = None
+    for record in instants(records):
         if previous is not None and record.enable:
             if not previous.enable:
                 if max(abs(record.ac_amplitude_vpp), abs(record.left_pad_v), abs(record.right_pad_v)) > TOLERANCE:
@@ -100,7 +116,7 @@ def largest_rates(records: Iterable[OutputRecord]):
     """(amplitude [Vpp/s], pad [V/s]): the fastest change seen between two rows both on, for reports."""
     amplitude = pad = 0.0
     previous = None
-    for record in records:
+    for record in instants(records):
         if previous is not None and previous.enable and record.enable and record.time_s > previous.time_s:
             dt = record.time_s - previous.time_s
             amplitude = max(amplitude, abs(record.ac_amplitude_vpp - previous.ac_amplitude_vpp) / dt)

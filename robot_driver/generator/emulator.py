@@ -5,7 +5,9 @@ needs to watch the outputs: :OUTPn?, :SOURn:APPL?, :OUTPn:IMP?), and fills its e
 the instrument does (docs/hardware.md lists the facts of the DG1000Z Programming Guide it follows). Every
 connection sees the same instrument, so a second client can watch (or change) what the driver does. The first
 stdout line is the pyserial URL socket://127.0.0.1:PORT, the second the VISA resource string
-TCPIP0::127.0.0.1::PORT::SOCKET; either works as driver_node's `port`.
+TCPIP0::127.0.0.1::PORT::SOCKET; either works as driver_node's `port`. --output-log PATH records every change of
+either channel with its time.monotonic() stamp and the client that made it (robot_driver.generator.output_log),
+so a test can check the invariants at the instrument.
 """
 import argparse
 import math
@@ -14,11 +16,13 @@ import socket
 import socketserver
 import sys
 import threading
+import time
 from collections import deque
 from dataclasses import dataclass
 from typing import Optional
 
 from robot_driver.generator import scpi
+from robot_driver.generator.output_log import OutputLogWriter
 
 ERROR_QUEUE_SIZE = 20
 UNDEFINED_HEADER = (-113, 'Undefined header')
@@ -61,17 +65,25 @@ class Instrument:
         self.errors = deque()
         self.clamp = clamp  # out-of-range settings clamped to the limit without an error, as seen on some firmware
         self.lock = threading.Lock()
+        self.output_log = OutputLogWriter(None)
 
-    def execute(self, line: str) -> Optional[str]:
+    def execute(self, line: str, client: int = 0) -> Optional[str]:
+        """The reply to one command line from client (its TCP port, for the output log)."""
         with self.lock:
-            header, _, argument = line.strip().partition(' ')
-            if not header:
-                return None
             try:
-                return self._execute(header.upper().lstrip(':'), argument.strip())
-            except (ValueError, IndexError):
-                self._error(ILLEGAL_PARAMETER)
-                return None
+                return self._execute_line(line)
+            finally:
+                self.output_log.record(self.channels, time.monotonic(), client)
+
+    def _execute_line(self, line: str) -> Optional[str]:
+        header, _, argument = line.strip().partition(' ')
+        if not header:
+            return None
+        try:
+            return self._execute(header.upper().lstrip(':'), argument.strip())
+        except (ValueError, IndexError):
+            self._error(ILLEGAL_PARAMETER)
+            return None
 
     def _execute(self, header: str, argument: str) -> Optional[str]:
         if header == '*IDN?':
@@ -191,7 +203,7 @@ def serve(instrument: Instrument, port: int) -> socketserver.ThreadingTCPServer:
 
         def handle(self):
             for raw in self.rfile:
-                reply = instrument.execute(raw.decode('ascii', 'replace'))
+                reply = instrument.execute(raw.decode('ascii', 'replace'), self.client_address[1])
                 if reply is not None:
                     self.wfile.write((reply + '\n').encode('ascii'))
 
@@ -211,9 +223,12 @@ def main(argv=None) -> int:
                         'emulators are two instruments and a restarted one is the same)')
     parser.add_argument('--clamp', action='store_true',
                         help='clamp out-of-range settings to the limit without an error (as some firmware does)')
+    parser.add_argument('--output-log', metavar='PATH', help='CSV of every change of the outputs, with the client')
     args = parser.parse_args(argv)
     signal.signal(signal.SIGTERM, lambda *_: sys.exit(0))
     instrument = Instrument(model=args.model, clamp=args.clamp)
+    instrument.output_log = OutputLogWriter(args.output_log)
+    instrument.output_log.record(instrument.channels, time.monotonic(), 0)
     server = serve(instrument, args.port)
     port = server.server_address[1]
     instrument.serial_number = args.serial or f'DG1ZA{port:09d}'
@@ -225,6 +240,7 @@ def main(argv=None) -> int:
         pass
     finally:
         server.server_close()
+        instrument.output_log.close()
     return 0
 
 

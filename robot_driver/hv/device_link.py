@@ -11,16 +11,21 @@ off, closed and reconnected like a lost one, so the output stays off until a fre
 A target also carries its expiry (the gate's watchdog deadline): from then on the device gets OFF until a
 newer target comes. The thread keeps the board's heartbeat going by itself, so without the expiry a node
 that stopped stepping (a callback stuck) would keep the last drive on forever.
+Off is never delayed by a request the device does not answer: the device asks `off_wanted()` before each
+resend and gives up on a drive that is no longer wanted (Superseded), and the link sends the off at once.
+With `slew` (the gate's limits), the link never hands the device a bigger change than the slew rates allow in
+the time since its previous apply was done (one control period at most): the gate's steps reach a device that
+was slow to answer (a busy instrument, a retried request) as a ramp, never bunched into one step.
 """
 import math
 import queue
 import time
 import threading
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Optional
 
-from robot_driver.hv.devices import Device, DeviceError, DeviceMismatch, DeviceRefused
-from robot_driver.hv.safety_gate import OFF, Drive
+from robot_driver.hv.devices import Device, DeviceError, DeviceMismatch, DeviceRefused, Superseded
+from robot_driver.hv.safety_gate import OFF, Drive, GateLimits, slewed
 
 
 @dataclass
@@ -32,8 +37,11 @@ class LinkEvent:
 
 
 class DeviceLink:
-    def __init__(self, device: Device, heartbeat_period_s: float, backoff_initial_s: float, backoff_max_s: float):
+    def __init__(self, device: Device, heartbeat_period_s: float, backoff_initial_s: float, backoff_max_s: float,
+                 slew: Optional[GateLimits] = None):
         self.device = device
+        self.slew = slew
+        device.off_wanted = self._off_wanted
         self.heartbeat_period_s = heartbeat_period_s
         self.backoff_initial_s = backoff_initial_s
         self.backoff_max_s = backoff_max_s
@@ -43,6 +51,8 @@ class DeviceLink:
         self.connects = 0
         self._epoch = 0
         self._target = (OFF, -1, -math.inf)  # drive, epoch, expiry [time.monotonic() s]
+        self._given = OFF  # what the device was last given (after the slew limit), and when that apply was done
+        self._given_at = -math.inf
         self._lock = threading.Lock()
         self._wake = threading.Event()
         self._stop = threading.Event()
@@ -105,8 +115,15 @@ class DeviceLink:
             current = self._epoch
         if epoch != current or time.monotonic() >= expires_at:
             drive, expires_at = OFF, math.inf
+        if drive.enable and self.slew is not None:
+            since = min(max(0.0, time.monotonic() - self._given_at), self.slew.control_period_s)
+            drive = slewed(self._given, drive, since, self.slew)
+        self._given = OFF  # unknown until the device took it
         try:
             self.applied = self.device.apply(drive)
+            self._given, self._given_at = drive, time.monotonic()
+        except Superseded:
+            return -math.inf  # the present target (an off) goes out at once
         except DeviceRefused as error:
             self.applied = OFF
             with self._lock:
@@ -120,13 +137,20 @@ class DeviceLink:
             self.applied = OFF
             self.connected = False
             detail = str(error) if isinstance(error, DeviceError) else f'{type(error).__name__}: {error}'
-            self.device.close()
+            self.device.close()  # a device that can still hear is told off as it is let go
             self._report('lost', detail)
             return math.inf
         readings = self.device.poll()
         if readings.adc or readings.status or readings.warnings:
             self._report('readings', readings)
         return expires_at if drive.enable else math.inf
+
+    def _off_wanted(self) -> bool:
+        """The output must go off now: the target is off, stale or expired (asked from inside device.apply)."""
+        with self._lock:
+            drive, epoch, expires_at = self._target
+            current = self._epoch
+        return not drive.enable or epoch != current or time.monotonic() >= expires_at
 
     def _switch_off_and_close(self) -> None:
         if self.connected:

@@ -22,6 +22,11 @@ class DeviceMismatch(DeviceError):
     another controller) or it was reset. Handled like a loss: output off, close, reconnect, fresh command."""
 
 
+class Superseded(Exception):
+    """The drive being applied is no longer wanted (its deadline passed, or off was asked): the device gave up
+    on the request it was resending, its state is unknown, and the link applies the present target at once."""
+
+
 class DeviceRefused(Exception):
     """The device answered but refused what it was asked; it is still connected, its output is off."""
 
@@ -53,7 +58,15 @@ class DeviceReadings:
 
 class Device:
     """The interface; every method may raise DeviceError (DeviceMismatch among them), apply may raise
-    DeviceRefused."""
+    DeviceRefused or Superseded.
+
+    `off_wanted()` (set by the device link) says whether the output must go off now; a device that resends a
+    request its device did not answer asks it before each resend and, when it says so, raises Superseded
+    instead of resending a drive that is no longer wanted (the link then sends the off at once)."""
+
+    @staticmethod
+    def off_wanted() -> bool:
+        return False
 
     def connect(self) -> DeviceInfo:
         raise NotImplementedError

@@ -130,14 +130,7 @@ class SafetyGate:
         if target is None or not target.enable:
             self._output = OFF
             return OFF
-        previous = self._output if self._output.enable else replace(OFF, frequency_hz=target.frequency_hz)
-        self._output = Drive(
-            ac_amplitude_vpp=_towards(previous.ac_amplitude_vpp, target.ac_amplitude_vpp,
-                                      self.limits.amplitude_slew_vpp_per_s * dt),
-            frequency_hz=target.frequency_hz,
-            bias_v=_towards(previous.bias_v, target.bias_v, self.limits.bias_slew_v_per_s * dt),
-            waveform=target.waveform,
-            enable=True)
+        self._output = slewed(self._output, target, dt, self.limits)
         return self._output
 
     def require_fresh_command(self, reason: str) -> None:
@@ -191,6 +184,17 @@ class SafetyGate:
             self.counters['clamped'] += 1
             self.last_problem = 'clamped: ' + ', '.join(clamped)
         return replace(drive, ac_amplitude_vpp=amplitude, bias_v=bias, frequency_hz=frequency)
+
+
+def slewed(previous: Drive, target: Drive, dt: float, limits: GateLimits) -> Drive:
+    """The enabled target as reached from previous in dt [s] at no more than the slew limits: amplitude and bias
+    move towards it by at most slew * dt; from off they start at 0 V; frequency and waveform change at once."""
+    start = previous if previous.enable else replace(OFF, frequency_hz=target.frequency_hz)
+    return Drive(ac_amplitude_vpp=_towards(start.ac_amplitude_vpp, target.ac_amplitude_vpp,
+                                           limits.amplitude_slew_vpp_per_s * dt),
+                 frequency_hz=target.frequency_hz,
+                 bias_v=_towards(start.bias_v, target.bias_v, limits.bias_slew_v_per_s * dt),
+                 waveform=target.waveform, enable=True)
 
 
 def _towards(value: float, target: float, max_step: float) -> float:

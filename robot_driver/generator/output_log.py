@@ -1,0 +1,207 @@
+"""The emulated generator's record of its outputs, what they put on the robot, and the invariants that record
+must satisfy.
+
+scpi_emulator --output-log PATH writes one CSV row per change of either channel (output on/off, function,
+frequency, amplitude, offset, load), stamped with time.monotonic() and the TCP port of the client whose command
+made the change, so a test or a chaos run can check at the instrument what driver_node promises
+(docs/hardware.md, "Invariants at the generator"). The robot gets the amplifier's gain times what the generator
+makes across the amplifier's high-impedance input: the displayed amplitude when the output is set to high
+impedance, (load + 50 ohm) / load times it when the instrument is told of a finite load (it then raises its
+source voltage to make the displayed value across that load).
+
+The driver's own changes (every row but those `outside(record)` says an outside client made) must keep, at the robot:
+- within limits: the AC amplitude at most max_vpp, |bias| at most max_abs_bias_v, the frequency in the band
+  while the AC output is on, no offset on the AC channel and no swing on the bias channel;
+- slew: each change of the amplitude or of the bias is at most its slew rate times the time since that quantity
+  last changed, and at most one control period's worth (the gate's steps; the device link limits what it sends
+  by the time since its previous change was done, so delays never bunch steps together); switching on starts
+  within one such step of 0 V; switching an output off may happen at once.
+Changes by an outside client (the front panel, another controller) cannot be prevented; `outside_reactions`
+gives how long the instrument stayed different from off after each one, for the caller to bound.
+Pure: no I/O beyond the file, no ROS.
+"""
+import csv
+import math
+from dataclasses import dataclass
+from typing import Iterable, Iterator, List, Optional, Tuple
+
+SOURCE_IMPEDANCE_OHM = 50.0
+CHANNEL_FIELDS = ('output', 'function', 'frequency_hz', 'amplitude_vpp', 'offset_v', 'load_ohm')
+HEADER = ('time_s', 'client', *(f'ch{number}_{name}' for number in (1, 2) for name in CHANNEL_FIELDS))
+TOLERANCE_V = 1e-3  # [V at the robot]: the rows carry 9 significant digits of generator volts
+
+
+@dataclass(frozen=True)
+class ChannelRecord:
+    output: bool
+    function: str
+    frequency_hz: float
+    amplitude_vpp: float
+    offset_v: float
+    load_ohm: float  # math.inf: high impedance
+
+    def gain_at_the_amplifier(self) -> float:
+        """The generator's voltage across the amplifier's high-impedance input, per displayed volt."""
+        return 1.0 if math.isinf(self.load_ohm) else (self.load_ohm + SOURCE_IMPEDANCE_OHM) / self.load_ohm
+
+
+@dataclass(frozen=True)
+class GeneratorRecord:
+    time_s: float
+    client: int  # the TCP port of the client whose command made this change (0: the instrument's own start)
+    ch1: ChannelRecord
+    ch2: ChannelRecord
+
+
+@dataclass(frozen=True)
+class AtTheRobot:
+    """What one record puts on the robot through an amplifier of the given gain [V]."""
+    ac_vpp: float          # body electrodes: CH1's swing (0 while CH1 is off)
+    ac_offset_v: float     # ... and its DC part
+    frequency_hz: float
+    bias_v: float          # footpads: CH2's DC level (0 while CH2 is off)
+    bias_swing_vpp: float  # ... and any swing on it
+    on: bool               # both outputs on: what the driver calls enable
+
+    @staticmethod
+    def of(record: GeneratorRecord, gain: float) -> 'AtTheRobot':
+        ac, bias = record.ch1, record.ch2
+        ac_scale = gain * ac.gain_at_the_amplifier() if ac.output else 0.0
+        bias_scale = gain * bias.gain_at_the_amplifier() if bias.output else 0.0
+        return AtTheRobot(ac_vpp=(ac.amplitude_vpp if ac.function != 'DC' else 0.0) * ac_scale,
+                          ac_offset_v=ac.offset_v * ac_scale, frequency_hz=ac.frequency_hz,
+                          bias_v=bias.offset_v * bias_scale,
+                          bias_swing_vpp=(bias.amplitude_vpp if bias.function != 'DC' else 0.0) * bias_scale,
+                          on=ac.output and bias.output)
+
+
+class OutputLogWriter:
+    """Appends a row whenever a command changed either channel (the emulator calls record after each)."""
+
+    def __init__(self, path):
+        self.file = open(path, 'w', buffering=1) if path else None
+        self.last = None
+        if self.file:
+            self.file.write(','.join(HEADER) + '\n')
+
+    def record(self, channels, now: float, client: int) -> None:
+        """channels: {1: emulator Channel, 2: Channel}."""
+        state = tuple(getattr(channels[number], name) for number in (1, 2) for name in CHANNEL_FIELDS)
+        if self.file is None or state == self.last:
+            return
+        self.last = state
+        values = [f'{now:.9f}', str(client)]
+        for index, value in enumerate(state):
+            name = CHANNEL_FIELDS[index % len(CHANNEL_FIELDS)]
+            values.append(str(int(value)) if name == 'output' else value if name == 'function' else f'{value:.9g}')
+        self.file.write(','.join(values) + '\n')
+
+    def close(self) -> None:
+        if self.file:
+            self.file.close()
+
+
+def read_output_log(path) -> List[GeneratorRecord]:
+    """The rows of a log written by OutputLogWriter (a row cut short by a killed emulator is skipped)."""
+    records = []
+    with open(path, newline='') as handle:
+        for row in csv.DictReader(handle):
+            try:
+                channels = [ChannelRecord(output=row[f'ch{n}_output'] == '1', function=row[f'ch{n}_function'],
+                                          **{name: float(row[f'ch{n}_{name}']) for name in CHANNEL_FIELDS[2:]})
+                            for n in (1, 2)]
+                records.append(GeneratorRecord(float(row['time_s']), int(row['client']), *channels))
+            except (TypeError, ValueError, KeyError):
+                continue
+    return records
+
+
+def violations(records: Iterable[GeneratorRecord], gain: float, limits, outside=lambda record: False) -> List[str]:
+    """Every breach of the invariants above by the driver's changes, as text (empty: the record is clean).
+    limits: the gate's (robot_driver.hv.safety_gate.GateLimits: limits, slew rates, control period). Each change
+    by the driver is compared with the driver's own last state: an outside change in between is not its step."""
+    records = [record for record in records if not outside(record)]
+    found = [f'{record.time_s:.6f}: {problem}' for record in records
+             for problem in _beyond_limits(AtTheRobot.of(record, gain), limits)]
+    for change in _changes(records, gain, limits):
+        since = change.since_s
+        step_limit = change.slew * (limits.control_period_s if since is None else min(since, limits.control_period_s))
+        if abs(change.after - change.before) > step_limit + TOLERANCE_V:
+            found.append(f'{change.time_s:.6f}: {change.name} stepped {change.before:.3f} -> {change.after:.3f} '
+                         + ('switching on' if since is None else f'{1000 * since:.3f} ms after its last change')
+                         + f' (at most {step_limit:.3f} at {change.slew:.0f}/s, one control period at most)')
+    return sorted(found)
+
+
+@dataclass(frozen=True)
+class Change:
+    time_s: float
+    name: str      # 'ac_vpp' or 'bias_v'
+    before: float  # [V at the robot]
+    after: float
+    since_s: Optional[float]  # since this quantity last changed; None: its channel just went on
+    slew: float    # its slew limit [V/s]
+
+
+def _changes(records, gain, limits) -> Iterator[Change]:
+    """Every change of the AC amplitude or the bias while its channel is on (switching on included), each
+    compared with the record before it."""
+    channels = {'ac_vpp': ('ch1', limits.amplitude_slew_vpp_per_s), 'bias_v': ('ch2', limits.bias_slew_v_per_s)}
+    previous = None
+    changed_at = {}  # quantity -> when it last changed while its channel was on
+    for record in records:
+        robot = AtTheRobot.of(record, gain)
+        for name, (channel, slew) in channels.items():
+            value = getattr(robot, name)
+            if not getattr(record, channel).output:
+                changed_at.pop(name, None)  # off: at once is allowed
+                continue
+            before = getattr(previous, name) if previous is not None else 0.0
+            if name not in changed_at:
+                yield Change(record.time_s, name, before, value, None, slew)
+                changed_at[name] = record.time_s
+            elif value != before:
+                yield Change(record.time_s, name, before, value, record.time_s - changed_at[name], slew)
+                changed_at[name] = record.time_s
+        previous = robot
+
+
+def _beyond_limits(robot: AtTheRobot, limits) -> List[str]:
+    problems = []
+    if robot.ac_vpp > limits.max_vpp + TOLERANCE_V:
+        problems.append(f'AC amplitude {robot.ac_vpp:.3f} Vpp above {limits.max_vpp:g}')
+    if abs(robot.bias_v) > limits.max_abs_bias_v + TOLERANCE_V:
+        problems.append(f'bias {robot.bias_v:.3f} V beyond +-{limits.max_abs_bias_v:g}')
+    if abs(robot.ac_offset_v) > TOLERANCE_V or robot.bias_swing_vpp > TOLERANCE_V:
+        problems.append(f'offset {robot.ac_offset_v:.3f} V on the AC channel or {robot.bias_swing_vpp:.3f} Vpp '
+                        'swing on the bias channel')
+    if robot.ac_vpp > 0.0 and not limits.min_frequency_hz <= robot.frequency_hz <= limits.max_frequency_hz:
+        problems.append(f'frequency {robot.frequency_hz:g} Hz outside {limits.min_frequency_hz:g}-'
+                        f'{limits.max_frequency_hz:g}')
+    return problems
+
+
+def outside_reactions(records: List[GeneratorRecord], outside) -> List[Tuple[float, float]]:
+    """(time of an outside change that left an output on, seconds until both outputs were off again; math.inf if
+    never in the record), one per such change."""
+    reactions = []
+    for index, record in enumerate(records):
+        if not outside(record) or not (record.ch1.output or record.ch2.output):
+            continue
+        off = next((later.time_s for later in records[index + 1:] if not (later.ch1.output or later.ch2.output)),
+                   math.inf)
+        reactions.append((record.time_s, off - record.time_s))
+    return reactions
+
+
+def largest_steps(records: Iterable[GeneratorRecord], gain: float, limits, outside=lambda record: False):
+    """(amplitude step [Vpp], bias step [V], fastest amplitude change [Vpp/s], fastest bias change [V/s]) at the
+    robot among the driver's changes (switching on counts as a step, not as a rate; switching off not at all)."""
+    steps = {'ac_vpp': 0.0, 'bias_v': 0.0}
+    rates = {'ac_vpp': 0.0, 'bias_v': 0.0}
+    for change in _changes([record for record in records if not outside(record)], gain, limits):
+        size = abs(change.after - change.before)
+        steps[change.name] = max(steps[change.name], size)
+        if change.since_s:
+            rates[change.name] = max(rates[change.name], size / change.since_s)
+    return steps['ac_vpp'], steps['bias_v'], rates['ac_vpp'], rates['bias_v']

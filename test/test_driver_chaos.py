@@ -1,0 +1,246 @@
+"""Issue 15's chaos test: a seeded, time-boxed attack on the real driver stack over DDS with the invariants
+checked at the devices (test/driver_chaos.py; bench/chaos.py runs the same code longer), and a focused test for
+each defect it found (each fails on the code before its fix):
+- the generator got the gate's ramp bunched into one step after the instrument was slow to answer (the link
+  sent only the latest target): the device link now limits each change by the time since the previous one;
+- the board kept high voltage on while its replies were lost: a heartbeat of a drive that had expired was
+  resent for 0.4 s, and a board given up as lost was not told off (it heard, and stayed on until its own
+  0.5 s watchdog): the client gives up on a request that would keep the output on once off is wanted, and
+  says off as it lets go;
+- a driver joining the fleet during an e-stop, discovering an operator's latched `data: false` of an earlier
+  reset after the e-stop, reset the e-stop of the whole fleet: e-stop news older than what a driver acted on is
+  ignored;
+- the board's output-log check saw a ramp step and a frequency change stamped alike as an infinitely fast step.
+"""
+import math
+import os
+import signal
+import subprocess
+import sys
+import threading
+import time
+
+import pytest
+
+from chaos_invariants import (OFF_COMMAND, ON, REFUSED, DeviceState, Timeline, off_due, on_while_due_off,
+                              report_lags, watchdog_offs)
+from driver_support import emulators  # noqa: F401  (fixture)
+from robot_driver.board.output_log import OutputRecord, violations as board_violations
+from robot_driver.generator import output_log as generator_log
+from robot_driver.hv.safety_gate import Drive, GateLimits
+
+CHAOS_SEED = int(os.environ.get('FOOTPAD_CHAOS_SEED', '15'))
+CHAOS_SECONDS = 18.0  # the suite's run: set-up, wind-down and checks add about 10 s on a quiet machine
+LIMITS = GateLimits()
+
+
+def test_chaos(tmp_path):
+    """The attacks of issue 15 and more, against two robots (board, generator) at once; every invariant must hold
+    at both devices. Prints what it ran and the largest steps it saw (also for the issue's note)."""
+    from driver_chaos import Chaos, summary
+
+    chaos = Chaos(CHAOS_SEED, CHAOS_SECONDS, tmp_path)
+    chaos.run()
+    print('\n' + summary(chaos))
+    assert not chaos.failures, '\n'.join(chaos.failures[:30])
+    episodes = {kind for kind in chaos.attacks if ': ' in kind and kind.split(': ')[0].startswith('chaos_')}
+    assert {'chaos_board: second driver', 'chaos_generator: second driver'} <= episodes, episodes
+    assert chaos.stats['attacks'] > 100
+
+
+# --- the checks themselves --------------------------------------------------------------------------------------
+
+def board_row(time_s, vpp, frequency=410.0, pad=0.0, enable=True):
+    return OutputRecord(time_s, enable, vpp, frequency, pad, -pad, vpp, 4.2)
+
+
+def test_board_log_rows_of_one_instant_are_one_change():
+    """board_emulator writes a row when a request changes the frequency and another when its ramp moves in the
+    same pass, both with the same stamp: one ramp step, not an infinitely fast one. A real jump stays a jump,
+    and switching off and on again within one stamp must still start from 0 V."""
+    ramp = [board_row(0.0, 0.0), board_row(0.002, 5.0), board_row(0.004, 5.0, frequency=160.0),
+            board_row(0.004, 10.0, frequency=160.0)]
+    assert board_violations(ramp) == []
+    assert board_violations(ramp + [board_row(0.006, 100.0, frequency=160.0)]) != []
+    restart = [board_row(0.0, 0.0), board_row(0.2, 500.0), board_row(0.2, 0.0, enable=False), board_row(0.2, 0.0),
+               board_row(0.202, 5.0)]
+    assert board_violations(restart) == []
+    assert board_violations(restart[:3] + [board_row(0.2, 50.0)]) != []
+
+
+def generator_row(time_s, vpp=0.0, bias=0.0, on=True, client=1, load=math.inf, function='SQU'):
+    ch1 = generator_log.ChannelRecord(on, function, 160.0, vpp / 100.0, 0.0, load)
+    ch2 = generator_log.ChannelRecord(on, 'DC', 1000.0, 5.0, bias / 100.0, math.inf)
+    return generator_log.GeneratorRecord(time_s, client, ch1, ch2)
+
+
+def test_generator_log_invariants_at_the_robot():
+    ramp = [generator_row(0.0, on=False), generator_row(0.01, 50.0, -50.0), generator_row(0.03, 100.0, -100.0),
+            generator_row(0.05, 150.0, -100.0), generator_row(0.06, 0.0, 0.0, on=False)]
+    assert generator_log.violations(ramp, 100.0, LIMITS) == []
+    assert generator_log.largest_steps(ramp, 100.0, LIMITS)[:2] == (50.0, 50.0)
+    bunched = ramp[:3] + [generator_row(0.04, 150.0, -100.0)]  # 50 V 10 ms after the last change: 5000 V/s
+    assert 'ac_vpp stepped 100.000 -> 150.000' in generator_log.violations(bunched, 100.0, LIMITS)[0]
+    assert generator_log.violations([generator_row(0.0, 60.0)], 100.0, LIMITS) != []  # on above one step
+    assert 'above 500' in ' '.join(generator_log.violations([generator_row(0.0, 300.0, load=50.0)], 100.0,
+                                                             GateLimits(amplitude_slew_vpp_per_s=1e6)))
+    outside = ramp[:2] + [generator_row(0.02, 1000.0, client=7), generator_row(0.03, 0.0, on=False)]
+    assert generator_log.violations(outside, 100.0, LIMITS, lambda record: record.client == 7) == []
+    assert generator_log.outside_reactions(outside, lambda record: record.client == 7) == [
+        (0.02, pytest.approx(0.01))]
+
+
+def test_off_due_blackouts_and_reports():
+    commands = [(0.0, ON), (0.1, ON), (1.0, OFF_COMMAND), (1.05, REFUSED), (2.0, ON)]
+    due = off_due(commands, command_timeout=0.5, period=0.02, allowance=0.05)
+    assert [(round(start, 3), round(end, 3)) for start, end, *_ in due] == [
+        (0.67, 1.95), (1.07, 1.95), (1.12, 1.95), (2.57, math.inf)]
+    timeline = Timeline()
+    for at, state in ((0.0, DeviceState(True, 100.0, 410.0)), (0.6, DeviceState(False)),
+                      (1.5, DeviceState(True, 50.0, 410.0)), (1.6, DeviceState(False))):
+        timeline.add(at, state)
+    assert watchdog_offs(timeline, due, 0.5) == [pytest.approx(0.5)]
+    assert len(on_while_due_off(timeline, due)) == 3
+    assert on_while_due_off(timeline, due, blackouts=[(1.4, 1.58)], allowance=0.05) == []
+    reports = [(0.3, DeviceState(True, 100.0, 410.0)), (0.59, DeviceState(False)), (1.2, DeviceState(True, 1.0))]
+    mismatches, lags = report_lags(timeline, reports, window=0.2, off_lead=0.02)
+    assert len(mismatches) == 1 and '1.200: actuation on 1.000 Vpp' in mismatches[0] and lags == [0.0, 0.0]
+
+
+# --- the defects the chaos found ------------------------------------------------------------------------------
+
+def gate_ramp(link, epoch, until, vpp=(0.0, 500.0), bias=(0.0, 250.0)):
+    """Feed the link a ramp as driver_node's gate makes it: one step every 20 ms, at the gate's slew rates."""
+    from robot_driver.hv.safety_gate import SafetyGate
+
+    gate = SafetyGate(LIMITS)
+    gate.command(Drive(vpp[1], 160.0, bias[1], 'square', True), time.monotonic())
+    while time.monotonic() < until:
+        now = time.monotonic()
+        gate.command(Drive(vpp[1], 160.0, bias[1], 'square', True), now)
+        link.set_target(gate.step(now), epoch, now + 0.5)
+        time.sleep(0.02)
+
+
+def test_a_slow_instrument_gets_the_ramp_as_a_ramp(emulators, tmp_path):
+    """Frozen for 60 ms mid-ramp (SIGSTOP: its read-back waits), the generator used to get the gate's next three
+    steps in one change, 150 V at once. The device link limits every change by the time since the previous one
+    was done: at the instrument no change is faster than the slew limits."""
+    from robot_driver.generator.client import GeneratorClient
+    from robot_driver.hv.device_link import DeviceLink
+
+    log = tmp_path / 'generator.csv'
+    emulator = emulators('scpi_emulator', '--port', '0', '--output-log', log)
+    link = DeviceLink(GeneratorClient(emulator.url, amplifier_gain=100.0), heartbeat_period_s=0.1,
+                      backoff_initial_s=0.1, backoff_max_s=0.2, slew=LIMITS)
+    link.start()
+    try:
+        event = link.events.get(timeout=10.0)
+        assert event.kind == 'connected', event
+        def freeze():
+            time.sleep(0.1)  # mid-ramp
+            emulator.process.send_signal(signal.SIGSTOP)
+            time.sleep(0.06)
+            emulator.process.send_signal(signal.SIGCONT)
+
+        freezer = threading.Thread(target=freeze)
+        freezer.start()
+        gate_ramp(link, event.epoch, time.monotonic() + 0.4, vpp=(0.0, 500.0), bias=(0.0, 200.0))
+        freezer.join()
+    finally:
+        link.stop()
+    records = generator_log.read_output_log(log)
+    steps = generator_log.largest_steps(records, 100.0, LIMITS)
+    print(f'\nfrozen 60 ms mid-ramp: largest change {steps[0]:.1f} Vpp / {steps[1]:.1f} V, fastest '
+          f'{steps[2]:.0f} Vpp/s / {steps[3]:.0f} V/s (limits 2500)')
+    assert max(generator_log.AtTheRobot.of(r, 100.0).ac_vpp for r in records) > 300.0  # it did ramp
+    assert generator_log.violations(records, 100.0, LIMITS) == []
+
+
+@pytest.mark.parametrize('expired', [True, False], ids=['commands stopped', 'still driving'])
+def test_a_board_whose_replies_are_lost_goes_off_when_due(emulators, tmp_path, expired):
+    """board_emulator --mute-after: the board still hears and acts, nothing it sends arrives. Commands stopped
+    (the target expires 0.15 s into the silence): the board used to get the expired drive's heartbeat resent for
+    0.4 s, be given up without an off and stay on until its own 0.5 s watchdog: 0.9 s late. Now it is off one
+    read slice after the expiry. Still driving: given up after 4 unanswered tries, it is told off as it is let go
+    (it used to stay on for its watchdog's 0.5 s more)."""
+    from robot_driver.board.client import BoardClient
+    from robot_driver.board.output_log import read_output_log
+    from robot_driver.hv.device_link import DeviceLink
+
+    log = tmp_path / 'board.csv'
+    emulator = emulators('board_emulator', '--tcp', '0', '--output-log', log, '--mute-after', '2.0',
+                         '--mute-for', '3.0')
+    started = read_output_log(log)[0].time_s
+    muted = started + 2.0
+    link = DeviceLink(BoardClient(emulator.url, reply_timeout_s=0.1, retries=3), heartbeat_period_s=0.1,
+                      backoff_initial_s=5.0, backoff_max_s=5.0, slew=LIMITS)
+    link.start()
+    try:
+        event = link.events.get(timeout=5.0)
+        assert event.kind == 'connected', event
+        expiry = muted + 0.15 if expired else math.inf
+        assert time.monotonic() < muted - 0.3, 'the emulator started too long ago'
+        link.set_target(Drive(400.0, 410.0, 0.0, 'square', True), event.epoch, expiry)
+        time.sleep(max(0.0, muted + 1.3 - time.monotonic()))
+    finally:
+        link.stop()
+    records = read_output_log(log)
+    assert any(r.enable and r.ac_amplitude_vpp == 400.0 and r.time_s < muted for r in records)  # it drove
+    off = next(r.time_s for r in records if r.time_s > muted and not r.enable)
+    # a read slice and the emulator's own loop after the expiry; or the next heartbeat and its 4 tries
+    due = (expiry if expired else muted + 0.1 + 4 * 0.1) + 0.05
+    print(f'\nreplies lost from {muted:.3f}: board off {1000 * (off - muted):.0f} ms later (due by '
+          f'{1000 * (due - muted):.0f} ms)')
+    assert off <= due
+
+
+OPERATOR = '''
+import time, rclpy
+from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+from std_msgs.msg import Bool
+rclpy.init()
+node = rclpy.create_node('operator')
+estop = node.create_publisher(Bool, '/estop', QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
+                                                         durability=DurabilityPolicy.TRANSIENT_LOCAL))
+while estop.get_subscription_count() < 2:  # the driver's two readers
+    rclpy.spin_once(node, timeout_sec=0.05)
+for data in (True, False):
+    estop.publish(Bool(data=data))
+    print(data, flush=True)
+    deadline = time.monotonic() + 0.5
+    while time.monotonic() < deadline:
+        rclpy.spin_once(node, timeout_sec=0.05)
+while True:
+    rclpy.spin_once(node, timeout_sec=0.05)
+'''
+
+
+def test_a_driver_joining_during_an_estop_does_not_reset_it(start_node, ros_node):
+    """An operator e-stopped and reset by the latched /estop topic; later robot1's estop service engages the
+    e-stop. A driver started meanwhile that discovers the operator's publisher only after the e-stop (here: the
+    operator's process frozen while it starts) gets the operator's last sample, the old `data: false`: it used to
+    reset the e-stop and tell the whole fleet. Only news newer than the e-stop counts."""
+    from std_srvs.srv import Trigger
+    from test_driver_node import AUTOSTART, call
+
+    first = start_node('driver_node', '--ros-args', '-r', '__ns:=/robot1', *AUTOSTART)
+    first.wait_for_output('active', 20.0)
+    operator = subprocess.Popen([sys.executable, '-c', OPERATOR], stdout=subprocess.PIPE, text=True,
+                                start_new_session=True)
+    try:
+        assert [operator.stdout.readline().strip() for _ in range(2)] == ['True', 'False']
+        first.wait_for_output('e-stop reset by /estop', 10.0)
+        operator.send_signal(signal.SIGSTOP)
+        joiner = start_node('driver_node', '--ros-args', '-r', '__ns:=/robot2', *AUTOSTART)
+        joiner.wait_for_output('active', 20.0)
+        assert call(ros_node, ros_node.create_client(Trigger, '/robot1/estop'), Trigger.Request()).success
+        joiner.wait_for_output('E-STOP engaged', 10.0)
+        operator.send_signal(signal.SIGCONT)  # now the joiner discovers it, and its history
+        ros_node.spin_for(2.5)
+    finally:
+        operator.kill()
+        operator.wait()
+        operator.stdout.close()
+    assert 'e-stop reset' not in first.output().split('E-STOP engaged by /robot1/driver_node/estop service')[1]
+    assert 'e-stop reset' not in joiner.output().split('E-STOP engaged')[1]
