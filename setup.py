@@ -25,10 +25,14 @@ EXECUTABLES = {
     'scpi_emulator': 'robot_driver.generator.emulator',
     'recorder': 'footpad_robot.recorder',
     'run_report': 'footpad_robot.run_report',
+    'robot_markers': 'footpad_robot.robot_markers',
     'pose_tracker': 'robot_driver.pose.tracker_node',
     'camera_emulator': 'robot_driver.pose.emulator_node',
     'mocap_tracker': 'robot_driver.pose.mocap_node',
     'mocap_emulator': 'robot_driver.pose.mocap_emulator_node',
+    'calibrate_camera': 'robot_driver.pose.calibrate_camera',
+    'lab_certs': 'footpad_robot.lab_certs',
+    'lab_discovery_server': 'footpad_robot.lab_discovery_server',
 }
 
 LAUNCHER = '''#!/bin/sh

@@ -34,6 +34,7 @@ from sensor_msgs.msg import BatteryState
 from std_msgs.msg import Bool
 from std_srvs.srv import Trigger
 
+from footpad_robot import diagnostics
 from footpad_robot.node_runner import run_node
 from footpad_robot.parameters import ParameterSpec, declare_parameters, refuse_unless_valid
 from robot_driver.hv.device_link import DeviceLink
@@ -118,7 +119,7 @@ class DriverNode(LifecycleNode):
             control_period_s=1.0 / p['control_rate']))
         self.actuation_topic = self.resolve_topic_name('actuation')
         self.actuation_pub = None  # exists only while active: the graph shows who drives this robot
-        self.diagnostics_pub = self.create_publisher(DiagnosticArray, 'diagnostics', 10)
+        self.diagnostics_pub = self.create_publisher(DiagnosticArray, diagnostics.TOPIC, diagnostics.QUEUE_DEPTH)
         self.create_subscription(DriveCommand, 'drive_command', self.on_drive_command, 10)
         self.estop_pub = self.create_publisher(Bool, p['estop_topic'], ESTOP_LATCHED)
         # A volatile publisher (any node's default QoS) cannot serve the latched reader; the live one hears it, so
@@ -482,7 +483,7 @@ class DriverNode(LifecycleNode):
         else:
             gate_level, message = DiagnosticStatus.OK, 'output on' if output.enable else 'output off'
         gate = DiagnosticStatus(
-            level=gate_level, name='driver_node: safety gate', hardware_id=self.parameters['mode'],
+            level=gate_level, name=diagnostics.status_name(self, 'safety gate'), hardware_id=self.parameters['mode'],
             message=message,
             values=[KeyValue(key=key, value=str(value)) for key, value in (
                 ('lifecycle', self.state), ('estop', self.estop_engaged),
@@ -492,7 +493,7 @@ class DriverNode(LifecycleNode):
                 ('output_vpp', f'{output.ac_amplitude_vpp:.1f}'), ('output_bias_v', f'{output.bias_v:.1f}'))])
         level, text = self.device_state
         device = DiagnosticStatus(
-            level=level, name='driver_node: device', message=text,
+            level=level, name=diagnostics.status_name(self, 'device'), message=text,
             hardware_id=self.parameters['port'] if self.link else 'sim',
             values=[KeyValue(key=key, value=value) for key, value in sorted(self.device_values.items())])
         if self.link is not None:

@@ -144,6 +144,7 @@ LOADERS = {
     'route file': ('robot_control.path_files', 'load_route', 'routes/gas_leak_grid.yaml'),
     'sensor file': ('robot_driver.gas.sensor_model', 'load_sensor_config', 'gas/mics5524.yaml'),
     'world file': ('robot_sim.plume', 'load_world', 'worlds/gas_leak.yaml'),
+    'gas world file': ('robot_sim.gas_world', 'load_world', 'worlds/gas_leak_filaments.yaml'),
     'robot preset': ('robot_sim.presets', 'load_robot', 'robots/tethered.yaml'),
     'substrate preset': ('robot_sim.presets', 'load_substrate', 'substrates/paper.yaml'),
     'targets file': ('robot_sim.fit_model', 'load_targets', 'targets/table_s4.yaml'),

@@ -21,10 +21,14 @@ from rclpy.node import Node
 
 from footpad_robot.diagnostics import ERROR, OK, WARN, DiagnosticsPublisher
 from footpad_robot.node_runner import run_node
+from footpad_robot.frames import RobotGeometry
+from footpad_robot.odom_tf import ROBOT_PARAMETER, TF_PARAMETERS, OdomTf
 from footpad_robot.odometry import odometry_message, planar_covariance_matrix, time_message
 from footpad_robot.parameters import ParameterSpec, declare_parameters
 from robot_driver.pose.mocap import SYSTEMS, UP_AXES, MocapClient, options, planar_pose
+from robot_driver.pose.pose_source_parameters import POSE_SOURCE_PARAMETERS
 from robot_driver.pose.track_filter import FilterSettings, PoseFilter
+from robot_sim.presets import load_robot
 
 PARAMETERS = [
     ParameterSpec('mocap_type', 'string', 'the motion-capture system (libmotioncapture)', read_only=True,
@@ -39,16 +43,8 @@ PARAMETERS = [
                   range=(1e-7, 0.1)),
     ParameterSpec('yaw_sigma_rad', 'double', "the system's heading noise [rad]", read_only=True, range=(1e-6, 1.0)),
     ParameterSpec('capture_latency_s', 'double', 'capture -> arrival of a frame [s]', read_only=True, range=(0.0, 1.0)),
-    ParameterSpec('lost_after_s', 'double', 'the body unseen for this long: lost, no odom [s]', read_only=True,
-                  range=(0.01, 10.0)),
-    ParameterSpec('acceleration_sigma', 'double', "velocity filter: the robot's white acceleration [m/s^2]",
-                  read_only=True, range=(0.001, 100.0)),
-    ParameterSpec('angular_acceleration_sigma', 'double', 'velocity filter: angular [rad/s^2]', read_only=True,
-                  range=(0.01, 10000.0)),
-    ParameterSpec('reconnect_s', 'double', 'wait between connection attempts [s]', read_only=True, range=(0.1, 60.0)),
-    ParameterSpec('warn_period_s', 'double', 'lost body or connection: a warning this often [s]', read_only=True,
-                  range=(0.1, 600.0)),
-]
+    ROBOT_PARAMETER,
+] + POSE_SOURCE_PARAMETERS + TF_PARAMETERS
 
 
 class MocapTracker(Node):
@@ -58,6 +54,8 @@ class MocapTracker(Node):
         self.config = options(p['mocap_host'], p['mocap_options'])
         self.filter = PoseFilter(FilterSettings(p['acceleration_sigma'], p['angular_acceleration_sigma']))
         self.publisher = self.create_publisher(Odometry, 'odom', 10)
+        self.tf = OdomTf(self, p)
+        (self.robot_frames,) = self.tf.add_robots([''], RobotGeometry.from_preset(load_robot(p['robot']), self.tf.gas_sensor_xyz))
         self.message = Odometry()
         self.diagnostics = DiagnosticsPublisher(self, f'mocap {p["mocap_type"]} {p["mocap_host"]}')
         self.lock = threading.Lock()
@@ -133,7 +131,8 @@ class MocapTracker(Node):
         self.publisher.publish(odometry_message(
             time_message(estimate.time_s), estimate.pose, estimate.twist,
             planar_covariance_matrix(estimate.pose_covariance), planar_covariance_matrix(estimate.twist_covariance),
-            message=self.message))
+            self.robot_frames.odom, self.robot_frames.base_link, message=self.message))
+        self.tf.publish([self.message])
         self.published += 1
 
     def _lost_reason(self):
