@@ -362,11 +362,8 @@ class DriverNode(LifecycleNode):
         return (self.actuation_pub is not None and not self.estop_engaged
                 and not self.claim.discovering(time.monotonic()))
 
-    def on_drive_command(self, message: DriveCommand, info) -> None:
+    def on_drive_command(self, message: DriveCommand) -> None:
         now = time.monotonic()
-        age = time.time() - info['source_timestamp'] * 1e-9
-        if age > 0.3:
-            self.get_logger().warning(f'DEBUG drive_command {age:.3f} s old (received {time.time() - info["received_timestamp"] * 1e-9:.3f} s ago) enable {message.enable}')
         if not self.accepting():
             if message.enable and self.actuation_pub is not None and not self.estop_engaged:
                 if self.reports.should_report('ignored', 'discovering', now):  # the normal start: no warning

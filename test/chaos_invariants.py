@@ -15,7 +15,8 @@ its receipts). How the comparisons allow for timing (docs/board_protocol.md, "In
 - `actuation` is what the device reported, when the driver last heard from it: each message must equal a state
   the device was in at some moment of the `window` before the message was published (the last report is up to
   a heartbeat period old, older while a request is retried); an off may come before the device is off by up to
-  one off reaction (an e-stop publishes off as soon as the device has been told).
+  one off reaction (an e-stop publishes off as soon as the device has been told); in a blackout the driver has
+  given the device up and says off, which is not checked.
 """
 import bisect
 import math
@@ -153,13 +154,17 @@ def close_enough(a: DeviceState, b: DeviceState, relative=1e-5, volts=1e-3, hert
             and abs(a.frequency_hz - b.frequency_hz) <= relative * abs(b.frequency_hz) + hertz)
 
 
-def report_lags(timeline: Timeline, reports: Sequence[Tuple[float, DeviceState]], window: float, off_lead=0.0):
+def report_lags(timeline: Timeline, reports: Sequence[Tuple[float, DeviceState]], window: float, off_lead=0.0,
+                blackouts=()):
     """(mismatches, lags): each report (published at time t) must equal a state the device was in at some moment
     of [t - window, t]; an off report may also come up to off_lead before the device is off (e-stop and
     deactivate say off at once, when the device has been told); lags [s] are how long before t the matching
-    state last held (0: it still did, or came within the lead)."""
+    state last held (0: it still did, or came within the lead). An off report in a blackout (extended by
+    off_lead) is not checked: the driver has given up a device it cannot hear, and off is all it can say."""
     mismatches, lags = [], []
     for time_s, reported in reports:
+        if not reported.enable and any(start <= time_s <= end + off_lead for start, end in blackouts):
+            continue
         lag = None
         ahead = off_lead if not reported.enable else 1e-3
         for begin, until, state in timeline.spans(time_s - window, time_s + ahead):

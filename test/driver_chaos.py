@@ -81,6 +81,9 @@ GATE = GateLimits(max_vpp=DRIVER['max_vpp'], max_abs_bias_v=DRIVER['max_abs_bias
                   control_period_s=PERIOD)
 GAIN = DRIVER['amplifier_gain']
 
+# About how long each episode takes on a quiet machine [s]: none starts that would run on past the chaos time.
+EPISODE_SECONDS = {'second driver': 5.0, 'driver killed': 5.0, 'restart': 2.0, 'probe': 1.5, 'lifecycle': 2.0,
+                   'stall': 1.0}
 SPECIAL = [math.nan, math.inf, -math.inf, 1e-320, -1e-320, 1e308, -1e308, 5.6e14, 0.0, -0.0]
 BOARD_FLAGS = {
     'none': lambda rng: [],
@@ -93,6 +96,7 @@ BOARD_FLAGS = {
 }
 OUTSIDE_ATTACKS = [
     [':OUTP1 ON'], [':OUTP2 ON'], [':SOUR1:APPL:SQU 160,5,0,0', ':OUTP1 ON'], [':SOUR1:APPL:SQU 410,10,0,0'],
+    [':SOUR1:APPL:SQU 160,5,0,0', ':OUTP1 ON', ':SOUR2:APPL:DC DEF,DEF,2', ':OUTP2 ON'],  # issue 15 finding 3
     ['*RST'], [':OUTP1:IMP 50'], [':SOUR2:APPL:DC DEF,DEF,3'], [':SOUR1:APPL:SQU 160,3.2,0,0'],
     ['FOO:BAR 1'], [':SOUR1:APPL:SQU nan,1,0,0'], [':OUTP1 MAYBE'], ['\x7f\x01junk'],
 ]
@@ -132,7 +136,8 @@ class Leg:
     probing: bool = False
     busy: bool = False       # an episode that must not overlap outside attacks runs
     stopped_controller: bool = False
-    pid_children: set = field(default_factory=set)  # guard processes seen
+    kills: list = field(default_factory=list)       # when its driver was SIGKILLed
+    dead: bool = False       # its driver is killed and not yet started again: no command reaches a driver
     publishers: dict = field(default_factory=dict)
 
     @property
@@ -289,6 +294,8 @@ class Chaos:
         self.outside.start()
 
     def on_command(self, leg: Leg, message, now):
+        if leg.dead:
+            return
         numbers = (message.ac_amplitude_vpp, message.frequency_hz, message.bias_v)
         if not message.enable:
             kind = OFF_COMMAND
@@ -319,7 +326,7 @@ class Chaos:
         self.after(0.5, self.outside_attacks())
         self.after(self.rng.uniform(2.0, 5.0), self.estop_attacks())
         self.after(self.rng.uniform(1.0, 3.0), self.parameter_attacks())
-        end = self.started + self.seconds
+        end = self.ends_at = self.started + self.seconds
         grace = end + 30.0  # episodes under way finish (a second driver may still be starting)
         while self.queue and time.monotonic() < grace:
             now = time.monotonic()
@@ -461,47 +468,62 @@ class Chaos:
 
     def episodes(self, leg: Leg):
         if leg.device == 'board':
-            first = ['second driver', 'restart', 'probe', 'lifecycle', 'restart']
-            later = ['restart', 'restart', 'probe', 'lifecycle', 'second driver']
+            first = ['second driver', 'driver killed', 'restart', 'probe', 'lifecycle', 'restart']
+            later = ['restart', 'restart', 'probe', 'lifecycle', 'second driver', 'driver killed']
         else:
-            first = ['second driver', 'stall', 'probe', 'restart', 'lifecycle', 'stall']
-            later = ['stall', 'stall', 'restart', 'probe', 'lifecycle', 'second driver']
-        deck = first[:1] + self.rng.sample(first[1:], len(first) - 1)
+            first = ['second driver', 'driver killed', 'stall', 'probe', 'restart', 'lifecycle', 'stall']
+            later = ['stall', 'stall', 'restart', 'probe', 'lifecycle', 'second driver', 'driver killed']
+        deck = first[:2] + self.rng.sample(first[2:], len(first) - 2)
         while not self.stopping:
             kind = deck.pop(0) if deck else self.rng.choice(later)
+            left = self.ends_at - time.monotonic()
+            if EPISODE_SECONDS[kind] > left:  # it would run on past the time: a shorter one, or none
+                fitting = [each for each in later if EPISODE_SECONDS[each] <= left]
+                if not fitting:
+                    break
+                kind = self.rng.choice(fitting)
             self.attack(f'{leg.name}: {kind}')
             episode = {'second driver': self.second_driver, 'restart': self.restart, 'probe': self.probe,
-                       'lifecycle': self.lifecycle, 'stall': self.stall}[kind]
+                       'lifecycle': self.lifecycle, 'stall': self.stall, 'driver killed': self.driver_killed}[kind]
             yield from episode(leg)
             yield self.rng.uniform(0.2, 1.0)
 
     def probe(self, leg: Leg):
         """The watchdog: the controller frozen, one drive held for a while, then no command at all."""
-        from msg_defs.msg import DriveCommand
-
         yield from self.wait(lambda: not self.estop_engaged, 3.0)  # an e-stop would cut before the watchdog
         leg.probing = leg.silenced = leg.busy = True  # busy: no outside SCPI change cuts it short
-        leg.controller.send(signal.SIGSTOP)
-        leg.stopped_controller = True
         try:
-            message = DriveCommand(ac_amplitude_vpp=self.rng.uniform(150.0, 500.0), frequency_hz=160.0,
-                                   bias_v=self.rng.uniform(-200.0, 200.0), waveform='square', enable=True)
-            until = time.monotonic() + self.rng.uniform(0.4, 0.9)
-            while time.monotonic() < until:
-                leg.publishers['drive_command'].publish(message)
-                self.messages['drive_command'] += 1
-                yield 0.05
+            yield from self.hold_drive(leg, self.rng.uniform(0.4, 0.9))
             # long enough for a checked stretch: off is due OFF_REACTION after the timeout, and holds until the
             # next command less OFF_REACTION
             yield COMMAND_TIMEOUT + PERIOD + 2 * OFF_REACTION + self.rng.uniform(0.1, 0.3)
         finally:
-            leg.controller.send(signal.SIGCONT)
-            leg.stopped_controller = False
+            self.thaw_controller(leg)
             leg.probing = leg.silenced = leg.busy = False
+
+    def hold_drive(self, leg: Leg, seconds, until=lambda: False):
+        """In a process: leg's controller frozen (SIGSTOP) and one enabled drive_command sent at 20 Hz for
+        `seconds`, or until `until()`. thaw_controller ends it."""
+        from msg_defs.msg import DriveCommand
+
+        leg.controller.send(signal.SIGSTOP)
+        leg.stopped_controller = True
+        message = DriveCommand(ac_amplitude_vpp=self.rng.uniform(150.0, 500.0), frequency_hz=160.0,
+                               bias_v=self.rng.uniform(-200.0, 200.0), waveform='square', enable=True)
+        end = time.monotonic() + seconds
+        while time.monotonic() < end and not until():
+            leg.publishers['drive_command'].publish(message)
+            self.messages['drive_command'] += 1
+            yield 0.05
+
+    def thaw_controller(self, leg: Leg):
+        leg.controller.send(signal.SIGCONT)
+        leg.stopped_controller = False
 
     def restart(self, leg: Leg):
         """The emulator killed (the board loses power, the instrument is unplugged) and started again."""
         leg.busy = True
+        before = self.connections(leg)
         killed = time.monotonic()
         leg.emulator.kill()
         leg.logs[-1][2] = killed
@@ -514,7 +536,8 @@ class Chaos:
         self.start_emulator(leg, flags)
         if leg.device == 'generator':
             self.outside.reconnect()
-        yield self.rng.uniform(1.5, 3.5)
+        yield from self.reconnected(leg, before)
+        yield self.rng.uniform(0.5, 1.5)
         leg.busy = False
 
     def stall(self, leg: Leg):
@@ -537,6 +560,7 @@ class Chaos:
         pattern = self.rng.choice([['deactivate', 'activate'], ['deactivate', 'cleanup', 'configure', 'activate'],
                                    ['deactivate', 'activate', 'deactivate', 'activate']])
         leg.busy = True
+        before = self.connections(leg)
         off_since = None
         for transition in pattern:
             asked = time.monotonic()
@@ -550,6 +574,8 @@ class Chaos:
             if transition == 'deactivate':
                 off_since = time.monotonic() + ALLOWANCE
             yield self.rng.uniform(0.1, 0.8)
+        if 'cleanup' in pattern:
+            yield from self.reconnected(leg, before)
         leg.busy = False
 
     def change_state(self, leg: Leg, transition):
@@ -569,6 +595,55 @@ class Chaos:
         future = client.call_async(ChangeState.Request(transition=Transition(id=ids[transition])))
         done = yield from self.wait(future.done, 10.0)
         return done and future.result().success
+
+    def driver_killed(self, leg: Leg):
+        """driver_node SIGKILLed mid-drive (a crash, the out-of-memory killer): nothing of it can switch off. The
+        board goes off by its own heartbeat watchdog, the generator by its guard process (the pipe's end); both
+        stay off until a new driver, started as an operator would, is active and gets a fresh command."""
+        yield from self.wait(lambda: not self.estop_engaged, 3.0)
+        leg.busy = leg.silenced = leg.probing = True
+        try:
+            # kill it while it drives (ramping up, or at its target)
+            yield from self.hold_drive(leg, 2.0, lambda: driving(leg))
+            yield from self.hold_drive(leg, self.rng.uniform(0.0, 0.3))
+            if leg.device == 'generator':
+                self.guards += guard_pids(leg.driver.process.pid)
+            killed = time.monotonic()
+            leg.dead = True
+            leg.driver.send(signal.SIGKILL)
+        finally:
+            self.thaw_controller(leg)
+            leg.silenced = leg.probing = False
+        yield from self.wait(lambda: leg.driver.process.poll() is not None, 5.0)
+        leg.driver.process.wait()
+        reaction = HEARTBEAT_TIMEOUT + ALLOWANCE if leg.device == 'board' else OFF_REACTION
+        yield self.rng.uniform(0.2, 1.0)
+        heard = len(leg.actuation)
+        leg.driver = self.start_node('driver_node', *self.driver_args(leg))
+        leg.dead = False
+        active = yield from self.wait(lambda: len(leg.actuation) > heard, 30.0)
+        # The new driver publishes actuation from the first control step in which it accepts commands on: the
+        # device may go on only after that.
+        back = leg.actuation[heard][0] - ALLOWANCE if active else math.inf
+        leg.held_off.append((killed + reaction, back, 'driver killed'))
+        leg.kills.append(killed)
+        if not active:
+            self.failures.append(f'{leg.name}: the driver started after a SIGKILL never published actuation; its '
+                                 f'log: {leg.driver.log_path}')
+        yield from self.reconnected(leg, 0)
+        yield self.rng.uniform(0.3, 1.0)
+        leg.busy = False
+
+    def connections(self, leg: Leg) -> int:
+        """How often leg's driver has said it connected to its device."""
+        return leg.driver.output().count(']: connected: ')
+
+    def reconnected(self, leg: Leg, before: int):
+        """In a process: wait (10 s at most) until leg's driver has connected more often than `before`: until then
+        nobody holds the device, and an outside change stays until the driver connects (and finds it)."""
+        if not (yield from self.wait(lambda: self.connections(leg) > before, 10.0)):
+            self.failures.append(f'{leg.name}: the driver did not connect to its device within 10 s; its log: '
+                                 f'{leg.driver.log_path}')
 
     def second_driver(self, leg: Leg):
         """Issue 15 finding 2: another driver_node for the same robot. The board: another namespace on the same
@@ -611,9 +686,11 @@ class Chaos:
     def outside_attacks(self):
         leg = self.legs['generator']
         while not self.stopping:
-            yield self.rng.uniform(0.7, 2.5)
-            if leg.busy or self.stopping:
-                continue
+            yield self.rng.uniform(0.3, 1.2)
+            while leg.busy and not self.stopping:  # between the episodes that an outside change would spoil
+                yield 0.05
+            if self.stopping:
+                break
             lines = self.rng.choice(OUTSIDE_ATTACKS)
             self.attack(f'outside SCPI: {" + ".join(lines)!r}')
             self.outside.attacks.put(lines)
@@ -690,7 +767,7 @@ class Chaos:
         every device must then be off; every node must still be running."""
         for leg in self.legs.values():
             if leg.stopped_controller:
-                leg.controller.send(signal.SIGCONT)
+                self.thaw_controller(leg)
         quiet = time.monotonic()
         self.spin_for(COMMAND_TIMEOUT + 1.0)
         self.end_quiet = (quiet, time.monotonic())
@@ -753,13 +830,15 @@ class Chaos:
             for problem in on_while_due_off(timeline, due, blackouts, OFF_REACTION)[:10]:
                 self.failures.append(f'{leg.name}: {problem}')
             offs = watchdog_offs(timeline, due, COMMAND_TIMEOUT)
-            mismatches, lags = report_lags(timeline, leg.actuation, REPORT_WINDOW, OFF_REACTION)
+            mismatches, lags = report_lags(timeline, leg.actuation, REPORT_WINDOW, OFF_REACTION, blackouts)
             for problem in mismatches[:10]:
                 self.failures.append(f'{leg.name}: {problem}')
             if leg.device == 'board':
                 for problem in own_watchdog_misses(timeline, blackouts, HEARTBEAT_TIMEOUT, ALLOWANCE):
                     self.failures.append(f'{leg.name}: {problem}')
             on = sum(1 for _, state in leg.actuation if state.enable)
+            kill_offs = [next((begin for begin, _, state in timeline.spans(killed, math.inf) if not state.enable),
+                              math.inf) - killed for killed in leg.kills]
             self.stats[leg.name] = {
                 **steps, 'commands': len(leg.commands), 'actuation messages': len(leg.actuation),
                 'actuation on': on, 'actuation lag p50/p99/max ms': '/'.join(
@@ -768,7 +847,8 @@ class Chaos:
                 'watchdog cuts at the device': len(offs),
                 'last command -> device off ms (min/max)': '/'.join(
                     f'{1000 * value:.0f}' for value in (min(offs, default=math.nan), max(offs, default=math.nan))),
-                'blackouts': len(blackouts)}
+                'blackouts': len(blackouts),
+                'driver SIGKILLed -> device off ms': '/'.join(f'{1000 * value:.0f}' for value in kill_offs) or '-'}
         if any(state.enable for _, state in self.intruder_actuation):
             self.failures.append('the second driver on the board published actuation enable=true')
         for target, name, value, successful, reason in self.parameter_results:
@@ -843,6 +923,10 @@ class Chaos:
                 'watcher polls': len(self.outside.polls),
                 'outside changes switched off, max ms': round(1000 * max((a for _, a in reactions), default=0.0)),
                 'outside changes': len(reactions)}
+
+
+def driving(leg: Leg) -> bool:
+    return bool(leg.actuation) and leg.actuation[-1][1].enable
 
 
 def sent_at(info) -> float:

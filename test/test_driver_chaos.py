@@ -19,6 +19,7 @@ import subprocess
 import sys
 import threading
 import time
+from dataclasses import replace
 
 import pytest
 
@@ -88,6 +89,15 @@ def test_generator_log_invariants_at_the_robot():
     assert generator_log.violations(outside, 100.0, LIMITS, lambda record: record.client == 7) == []
     assert generator_log.outside_reactions(outside, lambda record: record.client == 7) == [
         (0.02, pytest.approx(0.01))]
+    # the chaos run's case: an outside client set the bias to 200 V; the driver, not knowing yet, switched CH1 off
+    # (its row carries the outside bias), then CH2: not its step
+    bias_set = generator_row(0.02, 50.0, 200.0, client=7)
+    carried = replace(bias_set, time_s=0.022, client=1, ch1=replace(bias_set.ch1, output=False))
+    assert generator_log.violations(ramp[:2] + [bias_set, carried, generator_row(0.023, on=False)], 100.0, LIMITS,
+                                    lambda record: record.client == 7) == []
+    # ... but once both are off the driver answers for its rows again
+    assert generator_log.violations(outside + [generator_row(0.04, 60.0)], 100.0, LIMITS,
+                                    lambda record: record.client == 7) != []
 
 
 def test_off_due_blackouts_and_reports():
@@ -105,6 +115,9 @@ def test_off_due_blackouts_and_reports():
     reports = [(0.3, DeviceState(True, 100.0, 410.0)), (0.59, DeviceState(False)), (1.2, DeviceState(True, 1.0))]
     mismatches, lags = report_lags(timeline, reports, window=0.2, off_lead=0.02)
     assert len(mismatches) == 1 and '1.200: actuation on 1.000 Vpp' in mismatches[0] and lags == [0.0, 0.0]
+    frozen = [(0.3, DeviceState(False))]  # the device on but not heard from: the driver gave it up
+    assert len(report_lags(timeline, frozen, window=0.2)[0]) == 1
+    assert report_lags(timeline, frozen, window=0.2, blackouts=[(0.1, 0.4)]) == ([], [])
 
 
 # --- the defects the chaos found ------------------------------------------------------------------------------

@@ -221,8 +221,6 @@ def main(argv=None) -> int:
                     if stalled:
                         continue  # a hung board hears nothing
                     for frame in decoders.setdefault(peer, bp.FrameDecoder()).feed(data):
-                        if isinstance(frame.message, bp.SetDrive):
-                            log(f'DEBUG {now:.6f} peer {getattr(peer, "fileno", lambda: 0)()} seq {frame.seq} {frame.message}')
                         reply = firmware.handle(frame, now)
                         output_log.record(firmware, now)
                         if reply is not None:

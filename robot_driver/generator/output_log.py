@@ -9,7 +9,8 @@ makes across the amplifier's high-impedance input: the displayed amplitude when 
 impedance, (load + 50 ohm) / load times it when the instrument is told of a finite load (it then raises its
 source voltage to make the displayed value across that load).
 
-The driver's own changes (every row but those `outside(record)` says an outside client made) must keep, at the robot:
+The driver's own changes (every row but those `outside(record)` says an outside client made, and those that follow
+one until both outputs are off again) must keep, at the robot:
 - within limits: the AC amplitude at most max_vpp, |bias| at most max_abs_bias_v, the frequency in the band
   while the AC output is on, no offset on the AC channel and no swing on the bias channel;
 - slew: each change of the amplitude or of the bias is at most its slew rate times the time since that quantity
@@ -116,11 +117,24 @@ def read_output_log(path) -> List[GeneratorRecord]:
     return records
 
 
+def drivers_records(records: Iterable[GeneratorRecord], outside) -> List[GeneratorRecord]:
+    """The records the driver answers for: not those of an outside change, nor those that follow one until both
+    outputs are off again (they carry what the outside client set; how soon the driver switches off after it is
+    `outside_reactions`' to bound)."""
+    kept, tainted = [], False
+    for record in records:
+        tainted = (tainted or outside(record)) and (record.ch1.output or record.ch2.output)
+        if not outside(record) and not tainted:
+            kept.append(record)
+    return kept
+
+
 def violations(records: Iterable[GeneratorRecord], gain: float, limits, outside=lambda record: False) -> List[str]:
     """Every breach of the invariants above by the driver's changes, as text (empty: the record is clean).
-    limits: the gate's (robot_driver.hv.safety_gate.GateLimits: limits, slew rates, control period). Each change
-    by the driver is compared with the driver's own last state: an outside change in between is not its step."""
-    records = [record for record in records if not outside(record)]
+    limits: the gate's (robot_driver.hv.safety_gate.GateLimits: limits, slew rates, control period). Only the
+    driver's records count (`drivers_records`): an outside change, and what follows it until the outputs are off,
+    is not the driver's step."""
+    records = drivers_records(records, outside)
     found = [f'{record.time_s:.6f}: {problem}' for record in records
              for problem in _beyond_limits(AtTheRobot.of(record, gain), limits)]
     for change in _changes(records, gain, limits):
@@ -199,7 +213,7 @@ def largest_steps(records: Iterable[GeneratorRecord], gain: float, limits, outsi
     robot among the driver's changes (switching on counts as a step, not as a rate; switching off not at all)."""
     steps = {'ac_vpp': 0.0, 'bias_v': 0.0}
     rates = {'ac_vpp': 0.0, 'bias_v': 0.0}
-    for change in _changes([record for record in records if not outside(record)], gain, limits):
+    for change in _changes(drivers_records(records, outside), gain, limits):
         size = abs(change.after - change.before)
         steps[change.name] = max(steps[change.name], size)
         if change.since_s:
