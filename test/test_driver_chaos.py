@@ -5,8 +5,8 @@ each defect it found (each fails on the code before its fix):
   sent only the latest target): the device link now limits each change by the time since the previous one;
 - the board kept high voltage on while its replies were lost: a heartbeat of a drive that had expired was
   resent for 0.4 s, and a board given up as lost was not told off (it heard, and stayed on until its own
-  0.5 s watchdog): the client gives up on a request that would keep the output on once off is wanted, and
-  says off as it lets go;
+  0.5 s watchdog): the client gives up on a request that would keep the output on once off is wanted
+  (Superseded), and says off as it lets go;
 - a driver joining the fleet during an e-stop, discovering an operator's latched `data: false` of an earlier
   reset after the e-stop, reset the e-stop of the whole fleet: e-stop news older than what a driver acted on is
   ignored;
@@ -45,7 +45,8 @@ def test_chaos(tmp_path):
     print('\n' + summary(chaos))
     assert not chaos.failures, '\n'.join(chaos.failures[:30])
     episodes = {kind for kind in chaos.attacks if ': ' in kind and kind.split(': ')[0].startswith('chaos_')}
-    assert {'chaos_board: second driver', 'chaos_generator: second driver'} <= episodes, episodes
+    assert {f'{robot}: {episode}' for robot in ('chaos_board', 'chaos_generator')
+            for episode in ('second driver', 'driver killed')} <= episodes, episodes
     assert chaos.stats['attacks'] > 100
 
 
@@ -182,10 +183,10 @@ def test_a_board_whose_replies_are_lost_goes_off_when_due(emulators, tmp_path, e
     from robot_driver.hv.device_link import DeviceLink
 
     log = tmp_path / 'board.csv'
-    emulator = emulators('board_emulator', '--tcp', '0', '--output-log', log, '--mute-after', '2.0',
+    emulator = emulators('board_emulator', '--tcp', '0', '--output-log', log, '--mute-after', '1.2',
                          '--mute-for', '3.0')
     started = read_output_log(log)[0].time_s
-    muted = started + 2.0
+    muted = started + 1.2
     link = DeviceLink(BoardClient(emulator.url, reply_timeout_s=0.1, retries=3), heartbeat_period_s=0.1,
                       backoff_initial_s=5.0, backoff_max_s=5.0, slew=LIMITS)
     link.start()
@@ -195,7 +196,7 @@ def test_a_board_whose_replies_are_lost_goes_off_when_due(emulators, tmp_path, e
         expiry = muted + 0.15 if expired else math.inf
         assert time.monotonic() < muted - 0.3, 'the emulator started too long ago'
         link.set_target(Drive(400.0, 410.0, 0.0, 'square', True), event.epoch, expiry)
-        time.sleep(max(0.0, muted + 1.3 - time.monotonic()))
+        time.sleep(max(0.0, muted + 0.9 - time.monotonic()))
     finally:
         link.stop()
     records = read_output_log(log)
@@ -216,44 +217,41 @@ rclpy.init()
 node = rclpy.create_node('operator')
 estop = node.create_publisher(Bool, '/estop', QoSProfile(depth=1, reliability=ReliabilityPolicy.RELIABLE,
                                                          durability=DurabilityPolicy.TRANSIENT_LOCAL))
-while estop.get_subscription_count() < 2:  # the driver's two readers
+while estop.get_subscription_count() < 1:  # the test's reader
     rclpy.spin_once(node, timeout_sec=0.05)
 for data in (True, False):
     estop.publish(Bool(data=data))
-    print(data, flush=True)
-    deadline = time.monotonic() + 0.5
-    while time.monotonic() < deadline:
-        rclpy.spin_once(node, timeout_sec=0.05)
+    time.sleep(0.2)
 while True:
     rclpy.spin_once(node, timeout_sec=0.05)
 '''
 
 
 def test_a_driver_joining_during_an_estop_does_not_reset_it(start_node, ros_node):
-    """An operator e-stopped and reset by the latched /estop topic; later robot1's estop service engages the
-    e-stop. A driver started meanwhile that discovers the operator's publisher only after the e-stop (here: the
-    operator's process frozen while it starts) gets the operator's last sample, the old `data: false`: it used to
-    reset the e-stop and tell the whole fleet. Only news newer than the e-stop counts."""
+    """An operator e-stopped and reset by the latched /estop topic; later the e-stop is engaged again (here: the
+    new driver's estop service). A driver that discovers the operator's publisher only after that (here: the
+    operator's process frozen while the driver starts) gets the operator's last sample, the old `data: false`: it
+    used to reset the e-stop and publish the reset to the whole fleet. Only news newer than the e-stop counts."""
+    from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
+    from std_msgs.msg import Bool
     from std_srvs.srv import Trigger
     from test_driver_node import AUTOSTART, call
 
-    first = start_node('driver_node', '--ros-args', '-r', '__ns:=/robot1', *AUTOSTART)
-    first.wait_for_output('active', 20.0)
-    operator = subprocess.Popen([sys.executable, '-c', OPERATOR], stdout=subprocess.PIPE, text=True,
-                                start_new_session=True)
+    heard = []  # what the fleet hears on /estop
+    ros_node.create_subscription(Bool, '/estop', lambda message: heard.append(message.data), QoSProfile(
+        depth=10, reliability=ReliabilityPolicy.RELIABLE, durability=DurabilityPolicy.TRANSIENT_LOCAL))
+    operator = subprocess.Popen([sys.executable, '-c', OPERATOR], start_new_session=True)
     try:
-        assert [operator.stdout.readline().strip() for _ in range(2)] == ['True', 'False']
-        first.wait_for_output('e-stop reset by /estop', 10.0)
+        assert ros_node.spin_until(lambda: heard == [True, False], 20.0), heard
         operator.send_signal(signal.SIGSTOP)
         joiner = start_node('driver_node', '--ros-args', '-r', '__ns:=/robot2', *AUTOSTART)
         joiner.wait_for_output('active', 20.0)
-        assert call(ros_node, ros_node.create_client(Trigger, '/robot1/estop'), Trigger.Request()).success
-        joiner.wait_for_output('E-STOP engaged', 10.0)
+        assert call(ros_node, ros_node.create_client(Trigger, '/robot2/estop'), Trigger.Request()).success
+        assert ros_node.spin_until(lambda: heard[-1:] == [True], 5.0), 'the driver tells the fleet'
         operator.send_signal(signal.SIGCONT)  # now the joiner discovers it, and its history
         ros_node.spin_for(2.5)
     finally:
         operator.kill()
         operator.wait()
-        operator.stdout.close()
-    assert 'e-stop reset' not in first.output().split('E-STOP engaged by /robot1/driver_node/estop service')[1]
     assert 'e-stop reset' not in joiner.output().split('E-STOP engaged')[1]
+    assert heard[2:] == [True] * len(heard[2:]), heard

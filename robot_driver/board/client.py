@@ -1,11 +1,11 @@
 """The host side of the board protocol over pyserial: handshake, requests with acks, timeouts and retries.
 
 Every request is answered by a frame carrying its seq; a request unanswered within reply_timeout_s is sent
-again (same content, new seq), and after 1 + `retries` unanswered tries in a row the board counts as lost
-(DeviceError). A drive, heartbeat or status request that would keep the output on is given up, waiting or not,
-as soon as the link wants the output off (`off_wanted()`: Superseded, and the off goes out at once); closing the
-port sends an off first, unanswered (a board that hears but cannot be heard, a broken reply line, goes off at
-once instead of at its own heartbeat timeout). apply()
+again (same content, new seq) up to `retries` times, then the board counts as lost (DeviceError). A drive,
+heartbeat or status request that would keep the output on is given up, waiting or not, as soon as the link wants
+the output off (`off_wanted()`: Superseded, and the off goes out at once); closing the port sends an off first,
+unanswered (a board that hears but cannot be heard, a broken reply line, goes off at once instead of at its own
+heartbeat timeout; a board that does not take this host's session ignores it). apply()
 is called every heartbeat period: it sends SET_DRIVE when the drive changed and HEARTBEAT otherwise, so the
 board hears from the host at that period and turns its HV off by itself when the host goes quiet. Both are
 answered by OUTPUT, what the board puts out now (its own ramp, the battery's sag): that is what apply() returns.
@@ -44,7 +44,6 @@ class BoardClient(SerialDevice):
         self._last_sample_seq: Optional[int] = None
         self.samples_lost = 0
         self._bad_frames_reported = 0
-        self._unanswered = 0  # tries without an answer in a row
         self.session = secrets.randbits(32) or 1  # this host's session: the same across its reconnects
 
     def connect(self) -> DeviceInfo:
@@ -56,7 +55,6 @@ class BoardClient(SerialDevice):
                                   f'{error}') from error
             raise
         self.decoder.restart()
-        self._unanswered = 0
         hello = self._request(bp.Hello(session=self.session), bp.HelloReply)
         if isinstance(hello, bp.Ack) and hello.result == bp.RESULT_NOT_OWNER:
             raise DeviceError('board refused HELLO: another host session drives it (another driver_node?); it '
@@ -171,7 +169,7 @@ class BoardClient(SerialDevice):
             raise DeviceError('not connected')
         name = type(message).__name__
         keeps_on = self._keeps_on(message)
-        while True:
+        for attempt in range(1 + self.retries):
             self._seq = (self._seq + 1) & 0xFF
             try:
                 self._serial.write(bp.encode(message, self._seq))
@@ -179,15 +177,11 @@ class BoardClient(SerialDevice):
             except (serial.SerialException, OSError) as error:
                 raise DeviceError(f'{self.port}: {error}') from error
             if reply is not None:
-                self._unanswered = 0
                 return reply
-            # counted across requests, so a superseded request and the off after it are lost no later
-            self._unanswered += 1
-            if self._unanswered > self.retries:
-                self._unanswered = 0
-                raise DeviceError(f'{self.port}: no answer to {1 + self.retries} tries in a row (the last '
-                                  f'{name}) of {self.reply_timeout_s * 1000:.0f} ms')
-            self.retries_used += 1
+            if attempt < self.retries:
+                self.retries_used += 1
+        raise DeviceError(f'{self.port}: no answer to {name} after {1 + self.retries} tries '
+                          f'of {self.reply_timeout_s * 1000:.0f} ms')
 
     def _wait_reply(self, seq: int, reply_type, keeps_on: bool):
         """The reply to seq, or None after reply_timeout_s; Superseded as soon as the output must go off while
