@@ -13,20 +13,22 @@ Attacks, drawn from one seeded random generator (each scheduled process below ru
   1e-320, 1e308 and ordinary values, and the other Twist type on the same topic; odom streams with NaN, inf,
   1e308 twists (the controllers' feedback input);
 - episodes per robot, one at a time: a second driver for the robot (board: another namespace on the same board,
-  given commands of its own; generator: the same namespace, same instrument), the emulator killed and restarted
+  given commands of its own; generator: the same namespace, same instrument), the driver SIGKILLed while it
+  drives and started again (as an operator would), the emulator killed and restarted
   (the board with new fault flags: --garbage, --drop-bytes, --stall-after, --disconnect-after,
   --mute-after), the instrument
   frozen (SIGSTOP) for 20-80 ms or 150-400 ms, lifecycle transitions (deactivate/activate, cleanup/configure), and
   watchdog probes (the controller frozen by SIGSTOP, one last command, silence);
 - an outside SCPI client (test/driver_support.Watcher) changing the generator's outputs, settings, impedance,
-  resetting it and writing garbage, while it polls the outputs;
+  resetting it and writing garbage between the episodes, while it polls the outputs;
 - e-stops (the latched /estop topic or a driver's estop service) and resets at random moments;
 - parameter changes a careless user might try (calibration_file /dev/zero, NaN rates, hard limits).
 
 Checks (test/chaos_invariants.py says how timing is allowed for): at each device, never beyond the limits and
 never a step faster than the slew limits (the board: output_log.violations; the generator: its output log's
 violations, changes by the outside client excepted, which must be switched off within a read-back period plus
-a reconnect); off when due (watchdog, off and refused commands, e-stop, inactive lifecycle states), outside the
+a reconnect); off when due (watchdog, off and refused commands, e-stop, inactive lifecycle states, a killed
+driver: the board's own watchdog, the generator's guard, until a new driver is active), outside the
 blackouts in which the device cannot hear; `actuation` equal to a state the device was in shortly before; the
 board's own watchdog during its blackouts; the second drivers never drive; every careless parameter refused;
 no node crashed (all alive at the end, exit code 0 on SIGINT, no traceback) and nothing left running.
@@ -613,14 +615,15 @@ class Chaos:
             leg.driver.send(signal.SIGKILL)
         finally:
             self.thaw_controller(leg)
-            leg.silenced = leg.probing = False
+            leg.silenced = False
         yield from self.wait(lambda: leg.driver.process.poll() is not None, 5.0)
         leg.driver.process.wait()
-        reaction = HEARTBEAT_TIMEOUT + ALLOWANCE if leg.device == 'board' else OFF_REACTION
+        # The board's watchdog, or the guard's: the pipe's end at once, its own timeout at the latest
+        reaction = (HEARTBEAT_TIMEOUT if leg.device == 'board' else DRIVER['guard_timeout']) + ALLOWANCE
         yield self.rng.uniform(0.2, 1.0)
         heard = len(leg.actuation)
         leg.driver = self.start_node('driver_node', *self.driver_args(leg))
-        leg.dead = False
+        leg.dead = leg.probing = False  # no e-stop while no driver can hear it
         active = yield from self.wait(lambda: len(leg.actuation) > heard, 30.0)
         # The new driver publishes actuation from the first control step in which it accepts commands on: the
         # device may go on only after that.
