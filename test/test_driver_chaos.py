@@ -124,12 +124,13 @@ def test_off_due_blackouts_and_reports():
 # --- the defects the chaos found ------------------------------------------------------------------------------
 
 def gate_ramp(link, epoch, until, vpp=(0.0, 500.0), bias=(0.0, 250.0)):
-    """Feed the link a ramp as driver_node's gate makes it: one step every 20 ms, at the gate's slew rates."""
+    """Feed the link a ramp as driver_node's gate makes it, one step every 20 ms at the gate's slew rates, until
+    the device reports the target (or `until`)."""
     from robot_driver.hv.safety_gate import SafetyGate
 
     gate = SafetyGate(LIMITS)
     gate.command(Drive(vpp[1], 160.0, bias[1], 'square', True), time.monotonic())
-    while time.monotonic() < until:
+    while time.monotonic() < until and link.applied.ac_amplitude_vpp < vpp[1]:
         now = time.monotonic()
         gate.command(Drive(vpp[1], 160.0, bias[1], 'square', True), now)
         link.set_target(gate.step(now), epoch, now + 0.5)
@@ -139,7 +140,7 @@ def gate_ramp(link, epoch, until, vpp=(0.0, 500.0), bias=(0.0, 250.0)):
 def test_a_slow_instrument_gets_the_ramp_as_a_ramp(emulators, tmp_path):
     """Frozen for 60 ms mid-ramp (SIGSTOP: its read-back waits), the generator used to get the gate's next three
     steps in one change, 150 V at once. The device link limits every change by the time since the previous one
-    was done: at the instrument no change is faster than the slew limits."""
+    was done: at the instrument no change is faster than the slew limits, and the ramp still gets to the top."""
     from robot_driver.generator.client import GeneratorClient
     from robot_driver.hv.device_link import DeviceLink
 
@@ -159,7 +160,7 @@ def test_a_slow_instrument_gets_the_ramp_as_a_ramp(emulators, tmp_path):
 
         freezer = threading.Thread(target=freeze)
         freezer.start()
-        gate_ramp(link, event.epoch, time.monotonic() + 0.4, vpp=(0.0, 500.0), bias=(0.0, 200.0))
+        gate_ramp(link, event.epoch, time.monotonic() + 3.0, vpp=(0.0, 500.0), bias=(0.0, 200.0))
         freezer.join()
     finally:
         link.stop()
@@ -167,7 +168,7 @@ def test_a_slow_instrument_gets_the_ramp_as_a_ramp(emulators, tmp_path):
     steps = generator_log.largest_steps(records, 100.0, LIMITS)
     print(f'\nfrozen 60 ms mid-ramp: largest change {steps[0]:.1f} Vpp / {steps[1]:.1f} V, fastest '
           f'{steps[2]:.0f} Vpp/s / {steps[3]:.0f} V/s (limits 2500)')
-    assert max(generator_log.AtTheRobot.of(r, 100.0).ac_vpp for r in records) > 300.0  # it did ramp
+    assert max(generator_log.AtTheRobot.of(r, 100.0).ac_vpp for r in records) == pytest.approx(500.0)  # it ramped
     assert generator_log.violations(records, 100.0, LIMITS) == []
 
 

@@ -78,3 +78,48 @@ def test_applied_is_what_the_device_reports_and_an_outside_change_is_a_loss():
         assert calls[:4] == ['connect', 'off', 'close', 'connect'], calls
     finally:
         link.stop()
+
+
+class SlowDevice(ScriptedDevice):
+    """Takes `answer_s` to apply (a busy instrument) and puts out whatever it is given, with no ramp of its own;
+    records (start, end, drive) of every apply."""
+
+    def __init__(self, answer_s):
+        super().__init__()
+        self.answer_s = answer_s
+        self.applies = []
+
+    def apply(self, drive):
+        start = time.monotonic()
+        time.sleep(self.answer_s)
+        self.applies.append((start, time.monotonic(), drive))
+        return drive
+
+
+def test_a_slow_device_without_a_ramp_gets_a_ramp_that_never_stalls():
+    """A device slower to answer than a control period (30 ms against 20) gets the drive as a ramp: each change at
+    most the slew rates times the time since the previous apply was done, and a period's worth at most. It used
+    to get a step of almost nothing per apply (the next target had come while it answered: no time since), so
+    the ramp to 400 Vpp stalled (minutes); now it waits for a period and steps a period's worth."""
+    from robot_driver.hv.safety_gate import GateLimits
+
+    limits = GateLimits()
+    device = SlowDevice(answer_s=0.03)
+    link = DeviceLink(device, heartbeat_period_s=0.1, backoff_initial_s=0.05, backoff_max_s=0.05, slew=limits)
+    link.start()
+    try:
+        epoch = next_event(link, 'connected').epoch
+        deadline = time.monotonic() + 2.0
+        while link.applied.ac_amplitude_vpp < ASKED.ac_amplitude_vpp and time.monotonic() < deadline:
+            link.set_target(ASKED, epoch, time.monotonic() + 0.5)  # as driver_node does every control period
+            time.sleep(limits.control_period_s)
+    finally:
+        link.stop()
+    on = [(start, end, drive) for start, end, drive in device.applies if drive.enable]
+    assert on[-1][2].ac_amplitude_vpp == ASKED.ac_amplitude_vpp, 'the ramp stalled'
+    for (_, done, before), (start, _, after) in zip(on, on[1:]):
+        allowed = min(start - done, limits.control_period_s)
+        assert abs(after.ac_amplitude_vpp - before.ac_amplitude_vpp) <= limits.amplitude_slew_vpp_per_s * allowed
+        assert abs(after.bias_v - before.bias_v) <= limits.bias_slew_v_per_s * allowed
+    ramp_s = on[-1][0] - on[0][0]
+    print(f'\n0 -> 400 Vpp through a device answering in 30 ms: {1000 * ramp_s:.0f} ms (160 ms at the slew limit)')

@@ -29,6 +29,8 @@ READ_SLICE_S = 0.005  # longest single blocking read while waiting for a reply
 
 
 class BoardClient(SerialDevice):
+    ramps_by_itself = True  # the firmware slews every SET_DRIVE (docs/board_protocol.md)
+
     def __init__(self, port: str, reply_timeout_s=0.1, retries=3, adc_rate_hz=10, status_period_s=0.5):
         super().__init__(port)
         self.reply_timeout_s = reply_timeout_s

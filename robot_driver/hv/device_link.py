@@ -13,9 +13,12 @@ newer target comes. The thread keeps the board's heartbeat going by itself, so w
 that stopped stepping (a callback stuck) would keep the last drive on forever.
 Off is never delayed by a request the device does not answer: the device asks `off_wanted()` before each
 resend and gives up on a drive that is no longer wanted (Superseded), and the link sends the off at once.
-With `slew` (the gate's limits), the link never hands the device a bigger change than the slew rates allow in
-the time since its previous apply was done (one control period at most): the gate's steps reach a device that
-was slow to answer (a busy instrument, a retried request) as a ramp, never bunched into one step.
+With `slew` (the gate's limits: its slew rates and control period), a device that does not ramp by itself (the
+generator: whatever reaches it, it puts out at once) is never handed a bigger change than the slew rates allow
+in the time since its previous apply was done, one control period's worth at most; while ramping, an apply waits
+until a control period has passed since the previous one was done (an off does not wait). So the gate's steps
+reach a device that was slow to answer (a busy instrument, a frozen process) as a ramp, never bunched into one
+step, and a slow device ramps slower (by a period over a period plus its answer time), never stalls.
 """
 import math
 import queue
@@ -108,16 +111,31 @@ class DeviceLink:
         self._report('connected', info)
         return True
 
-    def _apply_target(self) -> float:
-        """Apply the target (OFF if it is stale or expired); return when the applied drive expires."""
+    def _present_target(self):
+        """(drive, expiry): the target, OFF if it is stale or expired."""
         with self._lock:
             drive, epoch, expires_at = self._target
             current = self._epoch
         if epoch != current or time.monotonic() >= expires_at:
-            drive, expires_at = OFF, math.inf
-        if drive.enable and self.slew is not None:
-            since = min(max(0.0, time.monotonic() - self._given_at), self.slew.control_period_s)
-            drive = slewed(self._given, drive, since, self.slew)
+            return OFF, math.inf
+        return drive, expires_at
+
+    def _apply_target(self) -> float:
+        """Apply the target (OFF if it is stale or expired); return when the applied drive expires."""
+        drive, expires_at = self._present_target()
+        if drive.enable and self.slew is not None and not self.device.ramps_by_itself:
+            period = self.slew.control_period_s
+            while True:  # a ramp step waits for a full period since the last was done; a new target (off) wakes it
+                since = max(0.0, time.monotonic() - self._given_at)
+                if since >= period or slewed(self._given, drive, since, self.slew) == drive:
+                    break
+                self._wake.clear()
+                self._wake.wait(period - since)
+                drive, expires_at = self._present_target()
+                if not drive.enable:
+                    break
+            if drive.enable:
+                drive = slewed(self._given, drive, min(since, period), self.slew)
         self._given = OFF  # unknown until the device took it
         try:
             self.applied = self.device.apply(drive)
@@ -147,10 +165,7 @@ class DeviceLink:
 
     def _off_wanted(self) -> bool:
         """The output must go off now: the target is off, stale or expired (asked from inside device.apply)."""
-        with self._lock:
-            drive, epoch, expires_at = self._target
-            current = self._epoch
-        return not drive.enable or epoch != current or time.monotonic() >= expires_at
+        return not self._present_target()[0].enable
 
     def _switch_off_and_close(self) -> None:
         if self.connected:

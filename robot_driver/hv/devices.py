@@ -62,7 +62,11 @@ class Device:
 
     `off_wanted()` (set by the device link) says whether the output must go off now; a device that resends a
     request its device did not answer asks it before each resend and, when it says so, raises Superseded
-    instead of resending a drive that is no longer wanted (the link then sends the off at once)."""
+    instead of resending a drive that is no longer wanted (the link then sends the off at once).
+    `ramps_by_itself`: the device limits its own slew whatever it is sent (the board's firmware); otherwise the
+    link hands it only changes the gate's slew limits allow in the time since its previous change."""
+
+    ramps_by_itself = False
 
     @staticmethod
     def off_wanted() -> bool:
