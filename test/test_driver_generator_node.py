@@ -5,11 +5,11 @@ import signal
 import time
 
 from driver_support import Watcher, emulators, free_tcp_port  # noqa: F401  (fixture)
-from test_driver_node import ERROR, Controller
+from test_driver_node import ALONE, ERROR, Controller
 
 
 def start_driver(start_node, port, *extra):
-    node = start_node('driver_node', '--ros-args', '-p', 'autostart:=true', '-p', 'mode:=real',
+    node = start_node('driver_node', '--ros-args', '-p', 'autostart:=true', *ALONE, '-p', 'mode:=real',
                       '-p', 'device:=generator', '-p', f'port:=TCPIP0::127.0.0.1::{port}::SOCKET',
                       '-p', 'reconnect_backoff_initial:=0.1', '-p', 'reconnect_backoff_max:=0.2', *extra)
     node.wait_for_output('connected: RIGOL TECHNOLOGIES DG1062Z', 20.0)

@@ -22,6 +22,9 @@ from robot_driver.board.output_log import largest_rates, read_output_log, violat
 ERROR = b'\x02'  # diagnostic_msgs/DiagnosticStatus.ERROR (a byte field)
 FAST_RECONNECT = ['-p', 'reconnect_backoff_initial:=0.1', '-p', 'reconnect_backoff_max:=0.2']
 AUTOSTART = ['-p', 'autostart:=true']  # configure and activate at start, as the scripts do
+# The only driver of its robot in the test: no DDS discovery time to wait out for another (the fleet and
+# ownership tests, and the chaos test, keep the default).
+ALONE = ['-p', 'discovery_time:=0.0']
 
 
 class Controller:
@@ -95,7 +98,7 @@ class Controller:
 def test_sim_mode_gate_watchdog_and_refusals(start_node, ros_node):
     from diagnostic_msgs.msg import DiagnosticStatus
 
-    node = start_node('driver_node', '--ros-args', *AUTOSTART)
+    node = start_node('driver_node', '--ros-args', *AUTOSTART, *ALONE)
     node.wait_for_output('started')
     controller = Controller(ros_node)
     controller.command = controller.drive(vpp=1e6, bias=-1e6)  # clamped to 500 Vpp, -250 V
@@ -124,7 +127,7 @@ def test_sim_mode_gate_watchdog_and_refusals(start_node, ros_node):
 def test_board_killed_mid_run_node_survives_reconnects_stays_off(start_node, ros_node, emulators, tmp_path):
     link = tmp_path / 'board'
     board = emulators('board_emulator', '--link', link, '--adc-voltage', '1.2')
-    node = start_node('driver_node', '--ros-args', *AUTOSTART, '-p', 'mode:=real', '-p', 'device:=board', '-p', f'port:={link}',
+    node = start_node('driver_node', '--ros-args', *AUTOSTART, *ALONE, '-p', 'mode:=real', '-p', 'device:=board', '-p', f'port:={link}',
                       '-p', 'command_timeout:=3.0', *FAST_RECONNECT)
     node.wait_for_output('connected: board FP-EMU-0001')
     controller = Controller(ros_node)
@@ -167,7 +170,7 @@ def scpi_query(port, command):
 def test_generator_killed_mid_run_node_survives_reconnects_stays_off(start_node, ros_node, emulators):
     port = free_tcp_port()
     generator = emulators('scpi_emulator', '--port', port)
-    node = start_node('driver_node', '--ros-args', *AUTOSTART, '-p', 'mode:=real', '-p', 'device:=generator',
+    node = start_node('driver_node', '--ros-args', *AUTOSTART, *ALONE, '-p', 'mode:=real', '-p', 'device:=generator',
                       '-p', f'port:=socket://127.0.0.1:{port}', *FAST_RECONNECT)
     node.wait_for_output('connected: RIGOL TECHNOLOGIES DG1062Z')
     controller = Controller(ros_node)
@@ -198,7 +201,7 @@ def test_board_sine_refused_once_no_diagnostics_storm_noisy_line_reported(start_
     """The board makes square waves only: a controller asking for a sine at 20 Hz gets the output kept off and
     one clear report, not a refusal and a diagnostic per command. Garbage on the line shows in diagnostics."""
     board = emulators('board_emulator', '--garbage', '0.05', '--seed', '7')
-    node = start_node('driver_node', '--ros-args', *AUTOSTART, '-p', 'mode:=real', '-p', 'device:=board',
+    node = start_node('driver_node', '--ros-args', *AUTOSTART, *ALONE, '-p', 'mode:=real', '-p', 'device:=board',
                       '-p', f'port:={board.url}')
     node.wait_for_output('connected: board FP-EMU-0001')
     controller = Controller(ros_node)
@@ -260,7 +263,7 @@ def test_exception_in_a_callback_ends_with_the_device_off(ros_node, emulators, t
     log_path = tmp_path / 'failing_driver.log'
     with open(log_path, 'wb') as log:
         process = subprocess.Popen([sys.executable, str(script), '--ros-args', '-r', '__node:=driver_node',
-                                    *AUTOSTART, '-p', 'mode:=real', '-p', f'device:={device}', '-p', f'port:={emulator.url}'],
+                                    *AUTOSTART, *ALONE, '-p', 'mode:=real', '-p', f'device:={device}', '-p', f'port:={emulator.url}'],
                                    stdout=log, stderr=subprocess.STDOUT, start_new_session=True)
     try:
         controller = Controller(ros_node)
@@ -424,7 +427,7 @@ def test_board_never_steps_under_reply_loss(start_node, ros_node, emulators, tmp
     applied outputs has no step faster than its slew limits."""
     log = tmp_path / 'output.csv'
     board = emulators('board_emulator', '--tcp', '0', '--garbage', '0.5', '--seed', '2', '--output-log', log)
-    node = board_driver(start_node, board)
+    node = board_driver(start_node, board, *ALONE)
     controller = Controller(ros_node)
     for _ in range(3):
         controller.command = controller.drive(vpp=400.0, bias=100.0)
@@ -445,7 +448,7 @@ def test_actuation_is_what_the_board_puts_out_as_its_battery_dies(start_node, ro
     """Issue 12: in real mode `actuation` is the board's report, so a simulator driven by it (hardware in the
     loop) sees the output sag and die with the battery. --time-scale 1000: the 19 minutes in about 1.2 s."""
     board = emulators('board_emulator', '--tcp', '0', '--time-scale', '1000')
-    node = board_driver(start_node, board, '-p', 'status_period:=0.1')
+    node = board_driver(start_node, board, '-p', 'status_period:=0.1', *ALONE)
     controller = Controller(ros_node)
     controller.command = controller.drive(vpp=500.0, bias=0.0)
     controller.spin_until(lambda: controller.reached(500.0, 0.0), 10.0, 'the board at 500 Vpp')
