@@ -76,6 +76,7 @@ REPORT_WINDOW = (DRIVER['heartbeat_period'] + (DRIVER['device_retries'] + 1) * D
 # finds the outputs off.
 OUTSIDE_REACTION = DRIVER['heartbeat_period'] + BACKOFF['reconnect_backoff_max'] + 4 * DRIVER['device_timeout']
 HEARTBEAT_TIMEOUT = 0.5  # board_emulator's default
+RECORDED = 2000  # queue depth of the run's recording subscriptions: 10 s of every command and report, unlost
 GATE = GateLimits(max_vpp=DRIVER['max_vpp'], max_abs_bias_v=DRIVER['max_abs_bias_v'],
                   min_frequency_hz=DRIVER['min_frequency_hz'], max_frequency_hz=DRIVER['max_frequency_hz'],
                   amplitude_slew_vpp_per_s=DRIVER['amplitude_slew_vpp_per_s'],
@@ -278,10 +279,10 @@ class Chaos:
             # Two arguments: rclpy passes the message info, whose source timestamp says when it was published,
             # however late this process gets to it.
             self.node.create_subscription(DriveCommand, f'{leg.namespace}/drive_command',
-                                          lambda m, info, leg=leg: self.on_command(leg, m, sent_at(info)), 100)
+                                          lambda m, info, leg=leg: self.on_command(leg, m, sent_at(info)), RECORDED)
             self.node.create_subscription(
                 DriveCommand, f'{leg.namespace}/actuation',
-                lambda m, info, leg=leg: leg.actuation.append((sent_at(info), state_of(m))), 100)
+                lambda m, info, leg=leg: leg.actuation.append((sent_at(info), state_of(m))), RECORDED)
         self.intruder_commands = self.node.create_publisher(DriveCommand, '/chaos_board_b/drive_command', 10)
         self.node.create_subscription(DriveCommand, '/chaos_board_b/actuation',
                                       lambda m, info: self.intruder_actuation.append((sent_at(info), state_of(m))), 10)
@@ -330,6 +331,7 @@ class Chaos:
         self.after(self.rng.uniform(1.0, 3.0), self.parameter_attacks())
         end = self.ends_at = self.started + self.seconds
         grace = end + 30.0  # episodes under way finish (a second driver may still be starting)
+        spun = time.monotonic()
         while self.queue and time.monotonic() < grace:
             now = time.monotonic()
             if now >= end and not self.stopping:
@@ -338,7 +340,12 @@ class Chaos:
             due, _, process = self.queue[0]
             if due > now:
                 self.executor.spin_once(timeout_sec=min(0.005, due - now))
+                spun = now
                 continue
+            if now - spun > 0.02:  # behind (a loaded machine): the recorders must not be starved all the same
+                for _ in range(20):
+                    self.executor.spin_once(timeout_sec=0.0)
+                spun = now
             heapq.heappop(self.queue)
             try:
                 delay = next(process)

@@ -99,6 +99,22 @@ def test_generator_log_invariants_at_the_robot():
     # ... but once both are off the driver answers for its rows again
     assert generator_log.violations(outside + [generator_row(0.04, 60.0)], 100.0, LIMITS,
                                     lambda record: record.client == 7) != []
+    # an outside client set 3.2 Vpp between the driver's read-back and its :OUTP ON (seen at load 40): the
+    # switch-on with it is the outside's, 5 ms with an output on
+    raced = [generator_row(0.0, on=False), generator_row(0.10, 50.0, -50.0, on=False),
+             generator_row(0.11, 320.0, -50.0, on=False, client=7), generator_row(0.12, 320.0, -50.0),
+             generator_row(0.125, 320.0, -50.0, on=False)]
+    assert generator_log.violations(raced, 100.0, LIMITS) != []
+    assert generator_log.violations(raced, 100.0, LIMITS, lambda record: record.client == 7) == []
+    assert generator_log.outside_reactions(raced, lambda record: record.client == 7) == [
+        (0.12, pytest.approx(0.005))]
+    # an outside change the driver's next ramp step wrote over: 15 ms, the driver answers for that step again
+    overwritten = ramp[:3] + [generator_row(0.035, 1000.0, -100.0, client=7), generator_row(0.05, 150.0, -100.0)]
+    assert generator_log.violations(overwritten, 100.0, LIMITS, lambda record: record.client == 7) == []
+    assert generator_log.outside_reactions(overwritten, lambda record: record.client == 7) == [
+        (0.035, pytest.approx(0.015))]
+    assert generator_log.violations(overwritten + [generator_row(0.06, 300.0, -100.0)], 100.0, LIMITS,
+                                    lambda record: record.client == 7) != []
 
 
 def test_off_due_blackouts_and_reports():

@@ -10,7 +10,7 @@ impedance, (load + 50 ohm) / load times it when the instrument is told of a fini
 source voltage to make the displayed value across that load).
 
 The driver's own changes (every row but those `outside(record)` says an outside client made, and those that follow
-one until both outputs are off again) must keep, at the robot:
+one while a setting it changed stands with its output on) must keep, at the robot:
 - within limits: the AC amplitude at most max_vpp, |bias| at most max_abs_bias_v, the frequency in the band
   while the AC output is on, no offset on the AC channel and no swing on the bias channel;
 - slew: each change of the amplitude or of the bias is at most its slew rate times the time since that quantity
@@ -18,7 +18,7 @@ one until both outputs are off again) must keep, at the robot:
   by the time since its previous change was done, so delays never bunch steps together); switching on starts
   within one such step of 0 V; switching an output off may happen at once.
 Changes by an outside client (the front panel, another controller) cannot be prevented; `outside_reactions`
-gives how long the instrument stayed different from off after each one, for the caller to bound.
+gives how long each stood with an output on (until switched off or written over), for the caller to bound.
 Pure: no I/O beyond the file, no ROS.
 """
 import csv
@@ -117,16 +117,42 @@ def read_output_log(path) -> List[GeneratorRecord]:
     return records
 
 
-def drivers_records(records: Iterable[GeneratorRecord], outside) -> List[GeneratorRecord]:
-    """The records the driver answers for: not those of an outside change, nor those that follow one until both
-    outputs are off again (they carry what the outside client set; how soon the driver switches off after it is
-    `outside_reactions`' to bound)."""
-    kept, tainted = [], False
+def _settings(record: GeneratorRecord) -> dict:
+    """What of each channel acts on the robot ((channel, field) -> value): a DC channel's frequency and
+    amplitude do not."""
+    found = {}
+    for number, channel in ((1, record.ch1), (2, record.ch2)):
+        for name in CHANNEL_FIELDS:
+            dc_only = channel.function == 'DC' and name in ('frequency_hz', 'amplitude_vpp')
+            found[number, name] = None if dc_only else getattr(channel, name)
+    return found
+
+
+def _attributed(records: Iterable[GeneratorRecord], outside) -> Iterator[Tuple[GeneratorRecord, bool]]:
+    """(record, the outside's?): an outside change's record is the outside's, and so is every record of the
+    driver after it while a setting it changed still stands (the driver has neither written it again nor held
+    that channel off since: the record carries what the outside client set). An output the driver switches on
+    with such a setting is the outside's doing too: it raced the driver between its read-back and its switch-on
+    (nothing over a raw socket can lock it out)."""
+    standing, before = set(), None
     for record in records:
-        tainted = (tainted or outside(record)) and (record.ch1.output or record.ch2.output)
-        if not outside(record) and not tainted:
-            kept.append(record)
-    return kept
+        settings = _settings(record)
+        changed = {key for key, value in settings.items() if before is None or before[key] != value}
+        if outside(record):
+            standing |= changed
+            yield record, True
+        else:
+            standing -= changed
+            # a channel the driver holds off puts nothing of it out; it writes its own settings before switching on
+            standing -= {(number, name) for number, name in standing if not settings[number, 'output']}
+            yield record, bool(standing)
+        before = settings
+
+
+def drivers_records(records: Iterable[GeneratorRecord], outside) -> List[GeneratorRecord]:
+    """The records the driver answers for (`_attributed`); how long the outside's stood with an output on is
+    `outside_reactions`' to bound."""
+    return [record for record, by_outside in _attributed(records, outside) if not by_outside]
 
 
 def violations(records: Iterable[GeneratorRecord], gain: float, limits, outside=lambda record: False) -> List[str]:
@@ -196,15 +222,19 @@ def _beyond_limits(robot: AtTheRobot, limits) -> List[str]:
 
 
 def outside_reactions(records: List[GeneratorRecord], outside) -> List[Tuple[float, float]]:
-    """(time of an outside change that left an output on, seconds until both outputs were off again; math.inf if
-    never in the record), one per such change."""
-    reactions = []
-    for index, record in enumerate(records):
-        if not outside(record) or not (record.ch1.output or record.ch2.output):
-            continue
-        off = next((later.time_s for later in records[index + 1:] if not (later.ch1.output or later.ch2.output)),
-                   math.inf)
-        reactions.append((record.time_s, off - record.time_s))
+    """(start, seconds): each stretch in which what an outside client set stood with an output on, until both
+    outputs were off or the driver had written over it (math.inf: not within the record). An outside change made
+    with the outputs off counts from when an output went on with it (the driver, not knowing yet)."""
+    reactions, since = [], None
+    for record, by_outside in _attributed(records, outside):
+        on = record.ch1.output or record.ch2.output
+        if since is None and by_outside and on:
+            since = record.time_s
+        elif since is not None and not (by_outside and on):
+            reactions.append((since, record.time_s - since))
+            since = None
+    if since is not None:
+        reactions.append((since, math.inf))
     return reactions
 
 
