@@ -483,10 +483,12 @@ class Chaos:
             first = ['second driver', 'driver killed', 'stall', 'probe', 'restart', 'lifecycle', 'stall']
             later = ['stall', 'stall', 'restart', 'probe', 'lifecycle', 'second driver', 'driver killed']
         deck = first[:2] + self.rng.sample(first[2:], len(first) - 2)
-        while not self.stopping:
+        required = set(first[:2])  # issue 15's: they run however late (a loaded machine starts nodes slowly)
+        while not self.stopping or required:
             kind = deck.pop(0) if deck else self.rng.choice(later)
-            left = self.ends_at - time.monotonic()
-            if EPISODE_SECONDS[kind] > left:  # it would run on past the time: a shorter one, or none
+            must, left = kind in required, self.ends_at - time.monotonic()
+            required.discard(kind)
+            if EPISODE_SECONDS[kind] > left and not must:  # it would run on past the time
                 fitting = [each for each in later if EPISODE_SECONDS[each] <= left]
                 if not fitting:
                     break
