@@ -92,24 +92,31 @@ def subtract(intervals: Iterable[Tuple[float, float]], holes: Sequence[Tuple[flo
     return [(start, end) for start, end in pieces if end > start]
 
 
-def off_due(commands: Sequence[Tuple[float, str]], command_timeout: float, period: float, allowance: float):
+def off_due(commands: Sequence[Tuple[float, str]], command_timeout: float, period: float, allowance: float,
+            reorder: float = 0.0):
     """(from, to, why, last command): the stretches in which the driver must hold its device off, given the
     commands it got ((time, ON | OFF_COMMAND | REFUSED), in order of arrival); `last command` is the time of the
-    enabled command the watchdog cuts (None for the other reasons)."""
+    enabled command the watchdog cuts (None for the other reasons). Commands of two publishers (the test and a
+    controller) sent less than `reorder` apart may reach the driver in either order: an off or refused command
+    that close after an enabled one requires nothing, and the enabled one's watchdog counts from the first
+    command surely after it."""
     due = []
     next_on = math.inf
     for index in range(len(commands) - 1, -1, -1):  # backwards: the next enabled command is known at each step
         time_s, kind = commands[index]
-        following = commands[index + 1][0] if index + 1 < len(commands) else math.inf
         until = next_on - allowance
         if kind == ON:
+            following = next((later for later, what in commands[index + 1:]
+                              if what == ON or later >= time_s + reorder), math.inf)
             deadline = time_s + command_timeout + period + allowance
             if following > deadline and until > deadline:
                 due.append((deadline, until, f'the watchdog: last enabled command at {time_s:.3f}', time_s))
             next_on = time_s
         else:
             start = time_s + period + allowance
-            if until > start:
+            racing = any(what == ON and time_s - reorder < earlier <= time_s  # arrival order, not quite sorted
+                         for earlier, what in commands[max(0, index - 100):index])
+            if until > start and not racing:
                 due.append((start, until, f'{kind} command at {time_s:.3f}', None))
     return sorted(due)
 

@@ -140,7 +140,7 @@ class Leg:
     busy: bool = False       # an episode that must not overlap outside attacks runs
     stopped_controller: bool = False
     kills: list = field(default_factory=list)       # when its driver was SIGKILLed
-    dead: bool = False       # its driver is killed and not yet started again: no command reaches a driver
+    dead: list = field(default_factory=list)        # [from, to]: its driver killed, the next not yet started
     publishers: dict = field(default_factory=dict)
 
     @property
@@ -297,8 +297,6 @@ class Chaos:
         self.outside.start()
 
     def on_command(self, leg: Leg, message, now):
-        if leg.dead:
-            return
         numbers = (message.ac_amplitude_vpp, message.frequency_hz, message.bias_v)
         if not message.enable:
             kind = OFF_COMMAND
@@ -620,7 +618,7 @@ class Chaos:
             if leg.device == 'generator':
                 self.guards += guard_pids(leg.driver.process.pid)
             killed = time.monotonic()
-            leg.dead = True
+            leg.dead.append([killed, math.inf])
             leg.driver.send(signal.SIGKILL)
         finally:
             self.thaw_controller(leg)
@@ -632,7 +630,8 @@ class Chaos:
         yield self.rng.uniform(0.2, 1.0)
         heard = len(leg.actuation)
         leg.driver = self.start_node('driver_node', *self.driver_args(leg))
-        leg.dead = leg.probing = False  # no e-stop while no driver can hear it
+        leg.dead[-1][1] = time.monotonic()
+        leg.probing = False  # no e-stop while no driver can hear it
         active = yield from self.wait(lambda: len(leg.actuation) > heard, 30.0)
         # The new driver publishes actuation from the first control step in which it accepts commands on: the
         # device may go on only after that.
@@ -835,7 +834,9 @@ class Chaos:
             steps = self.board_records(leg, timeline) if leg.device == 'board' else self.generator_records(leg,
                                                                                                            timeline)
             blackouts = [(b.start, b.end) for b in leg.blackouts]
-            due = off_due(leg.commands, COMMAND_TIMEOUT, PERIOD, OFF_REACTION)
+            commands = [(at, kind) for at, kind in leg.commands  # those sent while no driver was there reached none
+                        if not any(start <= at < end for start, end in leg.dead)]
+            due = off_due(commands, COMMAND_TIMEOUT, PERIOD, OFF_REACTION, reorder=ALLOWANCE)
             due += [(start, end, why, None) for start, end, why in leg.held_off if end > start]
             due.append((self.end_quiet[0] + COMMAND_TIMEOUT + PERIOD + OFF_REACTION, self.end_quiet[1], 'the end',
                         None))

@@ -122,6 +122,11 @@ def test_off_due_blackouts_and_reports():
     due = off_due(commands, command_timeout=0.5, period=0.02, allowance=0.05)
     assert [(round(start, 3), round(end, 3)) for start, end, *_ in due] == [
         (0.67, 1.95), (1.07, 1.95), (1.12, 1.95), (2.57, math.inf)]
+    # seen at load 30: an off 6 ms after an enabled command of the other publisher reached the driver first
+    raced = [(0.0, ON), (0.006, OFF_COMMAND), (0.3, OFF_COMMAND)]
+    assert [round(start, 3) for start, *_ in off_due(raced, 0.5, 0.02, 0.05)] == [0.076, 0.37]
+    assert [round(start, 3) for start, *_ in off_due(raced, 0.5, 0.02, 0.05, reorder=0.05)] == [0.37]
+    assert [round(start, 3) for start, *_ in off_due(raced[:2], 0.5, 0.02, 0.05, reorder=0.05)] == [0.57]
     timeline = Timeline()
     for at, state in ((0.0, DeviceState(True, 100.0, 410.0)), (0.6, DeviceState(False)),
                       (1.5, DeviceState(True, 50.0, 410.0)), (1.6, DeviceState(False))):
