@@ -3,9 +3,9 @@ have made of the commands it was sent, and what it published as `actuation`.
 
 Times are time.monotonic() seconds of this machine (the emulators stamp their output logs with it, the chaos run
 its receipts). How the comparisons allow for timing (docs/board_protocol.md, "Invariants"):
-- A command's time is when the chaos run's own subscriber on the driver's drive_command received it; the driver
-  receives it at about the same moment. `allowance` covers the difference, the driver's executor and one device
-  request (the device's answer to the off).
+- A command reaches the driver between when it was sent (its DDS source time) and when the chaos run's own
+  subscriber on the driver's drive_command got it: what it requires counts from the later, what it ends from the
+  earlier. `allowance` covers the driver's executor and one device request (the device's answer to the off).
 - Off is due `control period + allowance` after an enable=false or refused command, and `command_timeout +
   control period + allowance` after the last enabled command when no other follows (the watchdog); it must then
   hold until the next enabled command arrives (less the allowance: the driver may see it first).
@@ -92,33 +92,41 @@ def subtract(intervals: Iterable[Tuple[float, float]], holes: Sequence[Tuple[flo
     return [(start, end) for start, end in pieces if end > start]
 
 
-def off_due(commands: Sequence[Tuple[float, str]], command_timeout: float, period: float, allowance: float,
+def off_due(commands: Sequence[Tuple[float, float, str]], command_timeout: float, period: float, allowance: float,
             reorder: float = 0.0):
     """(from, to, why, last command): the stretches in which the driver must hold its device off, given the
-    commands it got ((time, ON | OFF_COMMAND | REFUSED), in order of arrival); `last command` is the time of the
-    enabled command the watchdog cuts (None for the other reasons). Commands of two publishers (the test and a
-    controller) sent less than `reorder` apart may reach the driver in either order: an off or refused command
-    that close after an enabled one requires nothing, and the enabled one's watchdog counts from the first
-    command surely after it."""
+    commands it got ((sent, received, ON | OFF_COMMAND | REFUSED), in order of arrival); `last command` is when
+    the enabled command the watchdog cuts was received (None for the other reasons). A command may reach the
+    driver as early as it was sent and as late as the run received it (a frozen publisher delivers late to all;
+    a busy run reads late): what it requires counts from the latest, what it ends from the earliest. Commands of
+    two publishers (the test and a controller) received less than `reorder` apart may reach the driver in either
+    order: an off or refused command that close after an enabled one requires nothing, and the enabled one's
+    watchdog counts from the first command surely after it."""
     due = []
     next_on = math.inf
     for index in range(len(commands) - 1, -1, -1):  # backwards: the next enabled command is known at each step
-        time_s, kind = commands[index]
+        sent, received, kind = commands[index]
         until = next_on - allowance
         if kind == ON:
-            following = next((later for later, what in commands[index + 1:]
-                              if what == ON or later >= time_s + reorder), math.inf)
-            deadline = time_s + command_timeout + period + allowance
+            following = next((later_sent for later_sent, later, what in commands[index + 1:]
+                              if what == ON or later >= received + reorder), math.inf)
+            deadline = received + command_timeout + period + allowance
             if following > deadline and until > deadline:
-                due.append((deadline, until, f'the watchdog: last enabled command at {time_s:.3f}', time_s))
-            next_on = time_s
+                due.append((deadline, until, f'the watchdog: last enabled command at {received:.3f}', received))
+            next_on = sent
         else:
-            start = time_s + period + allowance
-            racing = any(what == ON and time_s - reorder < earlier <= time_s  # arrival order, not quite sorted
-                         for earlier, what in commands[max(0, index - 100):index])
+            start = received + period + allowance
+            racing = any(what == ON and received - reorder < earlier <= received  # arrival order, not quite sorted
+                         for _, earlier, what in commands[max(0, index - 100):index])
             if until > start and not racing:
-                due.append((start, until, f'{kind} command at {time_s:.3f}', None))
+                due.append((start, until, f'{kind} command at {received:.3f}', None))
     return sorted(due)
+
+
+def cut(due, holes: Sequence[Tuple[float, float]]):
+    """The stretches of `due` ((from, to, why, ...)) with the holes taken out (a killed driver can no longer
+    switch off: what the dead cannot do is not due from it)."""
+    return [(start, end, *rest) for begin, until, *rest in due for start, end in subtract([(begin, until)], holes)]
 
 
 def on_while_due_off(timeline: Timeline, due, blackouts=(), allowance=0.0) -> List[str]:

@@ -49,7 +49,7 @@ from typing import Callable, List, Optional
 
 import yaml
 
-from chaos_invariants import (OFF_COMMAND, ON, REFUSED, DeviceState, Timeline, off_due, on_while_due_off,
+from chaos_invariants import (OFF_COMMAND, ON, REFUSED, DeviceState, Timeline, cut, off_due, on_while_due_off,
                               own_watchdog_misses, percentile, report_lags, watchdog_offs)
 from conftest import REPO, NodeProcess
 from driver_support import Emulator, Watcher, free_tcp_port
@@ -131,7 +131,7 @@ class Leg:
     emulator: Optional[Emulator] = None
     port: int = 0
     logs: list = field(default_factory=list)        # [(path, emulator flags, killed at or None)]
-    commands: list = field(default_factory=list)    # [(time, ON | OFF_COMMAND | REFUSED)] the driver was sent
+    commands: list = field(default_factory=list)    # [(sent, received, ON | OFF_COMMAND | REFUSED)] to the driver
     actuation: list = field(default_factory=list)   # [(time, DeviceState)]
     blackouts: list = field(default_factory=list)
     held_off: list = field(default_factory=list)    # [(from, to, why)]: inactive, e-stop
@@ -146,6 +146,12 @@ class Leg:
     @property
     def name(self):
         return self.namespace.strip('/')
+
+    def missed_by_the_dead(self, command) -> bool:
+        """The command may have reached no driver: sent while a killed driver had no successor, or, an off or a
+        refused one, received then (sent before the kill by a frozen controller, delivered after it)."""
+        sent, received, kind = command
+        return any(start <= sent < end or (kind != ON and start <= received < end) for start, end in self.dead)
 
 
 class Chaos:
@@ -296,7 +302,7 @@ class Chaos:
         self.outside = OutsideClient(self.legs['generator'].port)
         self.outside.start()
 
-    def on_command(self, leg: Leg, message, now):
+    def on_command(self, leg: Leg, message, sent):
         numbers = (message.ac_amplitude_vpp, message.frequency_hz, message.bias_v)
         if not message.enable:
             kind = OFF_COMMAND
@@ -306,7 +312,7 @@ class Chaos:
             kind = REFUSED
         else:
             kind = ON
-        leg.commands.append((now, kind))
+        leg.commands.append((sent, time.monotonic(), kind))
 
     def attack(self, what, detail=''):
         self.attacks[what] += 1
@@ -625,8 +631,7 @@ class Chaos:
             leg.silenced = False
         yield from self.wait(lambda: leg.driver.process.poll() is not None, 5.0)
         leg.driver.process.wait()
-        # The board's watchdog, or the guard's: the pipe's end at once, its own timeout at the latest
-        reaction = (HEARTBEAT_TIMEOUT if leg.device == 'board' else DRIVER['guard_timeout']) + ALLOWANCE
+        reaction = kill_reaction(leg)
         yield self.rng.uniform(0.2, 1.0)
         heard = len(leg.actuation)
         leg.driver = self.start_node('driver_node', *self.driver_args(leg))
@@ -834,9 +839,10 @@ class Chaos:
             steps = self.board_records(leg, timeline) if leg.device == 'board' else self.generator_records(leg,
                                                                                                            timeline)
             blackouts = [(b.start, b.end) for b in leg.blackouts]
-            commands = [(at, kind) for at, kind in leg.commands  # those sent while no driver was there reached none
-                        if not any(start <= at < end for start, end in leg.dead)]
-            due = off_due(commands, COMMAND_TIMEOUT, PERIOD, OFF_REACTION, reorder=ALLOWANCE)
+            commands = [command for command in leg.commands if not leg.missed_by_the_dead(command)]
+            # from a kill until the device's own reaction (held_off then) nothing of the dead driver is due
+            due = cut(off_due(commands, COMMAND_TIMEOUT, PERIOD, OFF_REACTION, reorder=ALLOWANCE),
+                      [(killed, killed + kill_reaction(leg)) for killed in leg.kills])
             due += [(start, end, why, None) for start, end, why in leg.held_off if end > start]
             due.append((self.end_quiet[0] + COMMAND_TIMEOUT + PERIOD + OFF_REACTION, self.end_quiet[1], 'the end',
                         None))
@@ -936,6 +942,12 @@ class Chaos:
                 'watcher polls': len(self.outside.polls),
                 'outside changes switched off, max ms': round(1000 * max((a for _, a in reactions), default=0.0)),
                 'outside changes': len(reactions)}
+
+
+def kill_reaction(leg: Leg) -> float:
+    """How soon a device is off after its driver was SIGKILLed: the board's watchdog, or the generator guard's (the
+    pipe's end at once, its own timeout at the latest)."""
+    return (HEARTBEAT_TIMEOUT if leg.device == 'board' else DRIVER['guard_timeout']) + ALLOWANCE
 
 
 def driving(leg: Leg) -> bool:

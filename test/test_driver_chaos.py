@@ -118,15 +118,19 @@ def test_generator_log_invariants_at_the_robot():
 
 
 def test_off_due_blackouts_and_reports():
-    commands = [(0.0, ON), (0.1, ON), (1.0, OFF_COMMAND), (1.05, REFUSED), (2.0, ON)]
+    commands = [(t, t, kind) for t, kind in ((0.0, ON), (0.1, ON), (1.0, OFF_COMMAND), (1.05, REFUSED), (2.0, ON))]
     due = off_due(commands, command_timeout=0.5, period=0.02, allowance=0.05)
     assert [(round(start, 3), round(end, 3)) for start, end, *_ in due] == [
         (0.67, 1.95), (1.07, 1.95), (1.12, 1.95), (2.57, math.inf)]
     # seen at load 30: an off 6 ms after an enabled command of the other publisher reached the driver first
-    raced = [(0.0, ON), (0.006, OFF_COMMAND), (0.3, OFF_COMMAND)]
+    raced = [(0.0, 0.0, ON), (0.006, 0.006, OFF_COMMAND), (0.3, 0.3, OFF_COMMAND)]
     assert [round(start, 3) for start, *_ in off_due(raced, 0.5, 0.02, 0.05)] == [0.076, 0.37]
     assert [round(start, 3) for start, *_ in off_due(raced, 0.5, 0.02, 0.05, reorder=0.05)] == [0.37]
     assert [round(start, 3) for start, *_ in off_due(raced[:2], 0.5, 0.02, 0.05, reorder=0.05)] == [0.57]
+    # seen at load 15: the controller frozen, its last enabled command (sent at 0.0) reached the driver (and the
+    # run) 0.3 s late: the watchdog counts from then
+    late = [(0.0, 0.3, ON), (2.0, 2.0, ON)]
+    assert [round(start, 3) for start, *_ in off_due(late, 0.5, 0.02, 0.05)] == [0.87, 2.57]
     timeline = Timeline()
     for at, state in ((0.0, DeviceState(True, 100.0, 410.0)), (0.6, DeviceState(False)),
                       (1.5, DeviceState(True, 50.0, 410.0)), (1.6, DeviceState(False))):
@@ -223,7 +227,7 @@ def test_a_board_whose_replies_are_lost_goes_off_when_due(emulators, tmp_path, e
         link.stop()
     records = read_output_log(log)
     assert any(r.enable and r.ac_amplitude_vpp == 400.0 and r.time_s < muted for r in records)  # it drove
-    off = next(r.time_s for r in records if r.time_s > muted and not r.enable)
+    off = next((r.time_s for r in records if r.time_s > muted and not r.enable), math.inf)
     # a read slice and the emulator's own loop after the expiry; or the next heartbeat and its 4 tries
     due = (expiry if expired else muted + 0.1 + 4 * 0.1) + 0.05
     print(f'\nreplies lost from {muted:.3f}: board off {1000 * (off - muted):.0f} ms later (due by '
