@@ -848,7 +848,11 @@ class Chaos:
                         None))
             for problem in on_while_due_off(timeline, due, blackouts, OFF_REACTION)[:10]:
                 self.failures.append(f'{leg.name}: {problem}')
-            offs = watchdog_offs(timeline, due, COMMAND_TIMEOUT)
+            # the watchdog's own cuts: not those a kill or a blackout came into
+            holes = blackouts + [(killed, killed + kill_reaction(leg)) for killed in leg.kills]
+            offs = watchdog_offs(timeline, [stretch for stretch in due if stretch[3] is not None and not any(
+                start < stretch[0] and stretch[3] < end for start, end in holes)
+                and abs(stretch[0] - (stretch[3] + COMMAND_TIMEOUT + PERIOD + OFF_REACTION)) < 1e-9], COMMAND_TIMEOUT)
             mismatches, lags = report_lags(timeline, leg.actuation, REPORT_WINDOW, OFF_REACTION, blackouts)
             for problem in mismatches[:10]:
                 self.failures.append(f'{leg.name}: {problem}')

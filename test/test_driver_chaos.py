@@ -115,6 +115,16 @@ def test_generator_log_invariants_at_the_robot():
         (0.035, pytest.approx(0.015))]
     assert generator_log.violations(overwritten + [generator_row(0.06, 300.0, -100.0)], 100.0, LIMITS,
                                     lambda record: record.client == 7) != []
+    # the outside switched CH1 on before the driver did (so the driver never wrote it): the driver's rows stay
+    # the outside's until it switches CH1 off, CH2 still on at its own 60 V: where it takes over, not a step
+    first_on = replace(generator_row(0.0, 500.0, on=False, client=7), ch1=replace(
+        generator_row(0.0, 500.0, client=7).ch1, output=True))
+    held = [generator_row(0.0, on=False), first_on, generator_row(0.01, 50.0, -50.0),
+            generator_row(0.03, 100.0, -60.0)]
+    held.append(replace(held[-1], time_s=0.04, ch1=replace(held[-1].ch1, output=False)))
+    assert generator_log.violations(held, 100.0, LIMITS, lambda record: record.client == 7) == []
+    assert generator_log.violations(held + [generator_row(0.05, 100.0, 100.0)], 100.0, LIMITS,
+                                    lambda record: record.client == 7) != []  # ... and answers from then on
 
 
 def test_off_due_blackouts_and_reports():

@@ -160,10 +160,10 @@ def violations(records: Iterable[GeneratorRecord], gain: float, limits, outside=
     limits: the gate's (robot_driver.hv.safety_gate.GateLimits: limits, slew rates, control period). Only the
     driver's records count (`drivers_records`): an outside change, and what follows it until the outputs are off,
     is not the driver's step."""
-    records = drivers_records(records, outside)
-    found = [f'{record.time_s:.6f}: {problem}' for record in records
+    records = list(records)
+    found = [f'{record.time_s:.6f}: {problem}' for record in drivers_records(records, outside)
              for problem in _beyond_limits(AtTheRobot.of(record, gain), limits)]
-    for change in _changes(records, gain, limits):
+    for change in _changes(records, gain, limits, outside):
         since = change.since_s
         step_limit = change.slew * (limits.control_period_s if since is None else min(since, limits.control_period_s))
         if abs(change.after - change.before) > step_limit + TOLERANCE_V:
@@ -183,13 +183,18 @@ class Change:
     slew: float    # its slew limit [V/s]
 
 
-def _changes(records, gain, limits) -> Iterator[Change]:
-    """Every change of the AC amplitude or the bias while its channel is on (switching on included), each
-    compared with the record before it."""
+def _changes(records, gain, limits, outside) -> Iterator[Change]:
+    """Every change of the AC amplitude or the bias by the driver while its channel is on (switching on
+    included), each compared with the driver's record before it. The first record of the driver's after the
+    outside's (`_attributed`) is where it takes over again: what it holds then is compared with nothing."""
     channels = {'ac_vpp': ('ch1', limits.amplitude_slew_vpp_per_s), 'bias_v': ('ch2', limits.bias_slew_v_per_s)}
     previous = None
     changed_at = {}  # quantity -> when it last changed while its channel was on
-    for record in records:
+    taking_over = False
+    for record, by_outside in _attributed(records, outside):
+        if by_outside:
+            taking_over = True
+            continue
         robot = AtTheRobot.of(record, gain)
         for name, (channel, slew) in channels.items():
             value = getattr(robot, name)
@@ -197,13 +202,15 @@ def _changes(records, gain, limits) -> Iterator[Change]:
                 changed_at.pop(name, None)  # off: at once is allowed
                 continue
             before = getattr(previous, name) if previous is not None else 0.0
-            if name not in changed_at:
+            if taking_over:
+                changed_at[name] = record.time_s
+            elif name not in changed_at:
                 yield Change(record.time_s, name, before, value, None, slew)
                 changed_at[name] = record.time_s
             elif value != before:
                 yield Change(record.time_s, name, before, value, record.time_s - changed_at[name], slew)
                 changed_at[name] = record.time_s
-        previous = robot
+        previous, taking_over = robot, False
 
 
 def _beyond_limits(robot: AtTheRobot, limits) -> List[str]:
@@ -243,7 +250,7 @@ def largest_steps(records: Iterable[GeneratorRecord], gain: float, limits, outsi
     robot among the driver's changes (switching on counts as a step, not as a rate; switching off not at all)."""
     steps = {'ac_vpp': 0.0, 'bias_v': 0.0}
     rates = {'ac_vpp': 0.0, 'bias_v': 0.0}
-    for change in _changes(drivers_records(records, outside), gain, limits):
+    for change in _changes(records, gain, limits, outside):
         size = abs(change.after - change.before)
         steps[change.name] = max(steps[change.name], size)
         if change.since_s:
