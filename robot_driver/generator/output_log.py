@@ -186,7 +186,8 @@ class Change:
 def _changes(records, gain, limits, outside) -> Iterator[Change]:
     """Every change of the AC amplitude or the bias by the driver while its channel is on (switching on
     included), each compared with the driver's record before it. The first record of the driver's after the
-    outside's (`_attributed`) is where it takes over again: what it holds then is compared with nothing."""
+    outside's (`_attributed`) is where it takes over again: what it holds then is compared with nothing, and its
+    next change may be one control period's worth."""
     channels = {'ac_vpp': ('ch1', limits.amplitude_slew_vpp_per_s), 'bias_v': ('ch2', limits.bias_slew_v_per_s)}
     previous = None
     changed_at = {}  # quantity -> when it last changed while its channel was on
@@ -203,7 +204,7 @@ def _changes(records, gain, limits, outside) -> Iterator[Change]:
                 continue
             before = getattr(previous, name) if previous is not None else 0.0
             if taking_over:
-                changed_at[name] = record.time_s
+                changed_at[name] = -math.inf  # when it last changed is the outside's story: one period's worth next
             elif name not in changed_at:
                 yield Change(record.time_s, name, before, value, None, slew)
                 changed_at[name] = record.time_s
