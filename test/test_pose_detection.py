@@ -1,6 +1,8 @@
 """robot_driver.pose, pure: the camera model, marker detection on rendered images (good and bad), the frame
-clock, the velocity filter and the lost-track logic. No ROS."""
+clock, the velocity filter and the lost-track logic, and an MJPEG stream read on loopback. No ROS."""
 import math
+import threading
+import time
 
 import cv2
 import numpy as np
@@ -8,7 +10,9 @@ import pytest
 
 from robot_driver.pose import frame_clock
 from robot_driver.pose.camera_model import CameraConfigError, CameraModel, load_camera
+from robot_driver.pose.frame_source import PACKET_FAILURES_TO_FALL_BACK, FrameSource, LatestFrame
 from robot_driver.pose.markers import load_marker_spec
+from robot_driver.pose.mjpeg_server import FrameHub, MjpegServer
 from robot_driver.pose.render import Renderer, RenderSettings, RobotLook
 from robot_driver.pose.track_filter import PoseFilter
 from robot_driver.pose.tracker import PoseTracker
@@ -143,3 +147,56 @@ def test_lost_track_then_recovery(camera, fiducial):
         events += [(k, event) for _, event, _ in result.events]
         assert (result.estimates[0] is not None) == (not 6 <= k < 20)
     assert events == [(0, 'found'), (12, 'lost'), (20, 'recovered')]
+
+
+def test_mjpeg_stream_gives_the_newest_grey_frame_and_falls_back_on_undecodable_packets():
+    """OpenCV (FFmpeg) reading robot_driver.pose.mjpeg_server's stream on loopback, as pose_tracker reads an IP
+    camera: JPEG packets decoded to grey on demand, the newest frame when the consumer was busy, and a stream
+    whose packets imdecode cannot read reopened with FFmpeg decoding (colour) instead of stalling."""
+    def jpeg(stamp):
+        image = np.full((96, 320), 120, np.uint8)
+        frame_clock.write(image, stamp)
+        return cv2.imencode('.jpg', image, [cv2.IMWRITE_JPEG_QUALITY, 90])[1].tobytes()
+
+    hub = FrameHub()
+    server = MjpegServer(hub).start()
+    sending = {'payload': None, 'stamp': 0}
+    stop = threading.Event()
+
+    def camera():  # 50 fps: the newest stamp, or garbage when told
+        while not stop.wait(0.02):
+            sending['stamp'] += 1
+            hub.publish(sending['payload'] or jpeg(sending['stamp']))
+
+    thread = threading.Thread(target=camera, daemon=True)
+    thread.start()
+    news = []
+    reader = LatestFrame(FrameSource(server.url, gray=True), 0.2, lambda problem, text: news.append(problem or text))
+    try:
+        reader.start()
+        frame = reader.get(timeout=10)
+        assert frame is not None and reader.source.packets, news
+        assert frame[0].ndim == 2 and frame_clock.read(frame[0])
+        time.sleep(0.3)  # busy for 15 frames: the next get is at once and the newest
+        started = time.monotonic()
+        image, _, arrival = reader.get(timeout=1)
+        assert time.monotonic() - started < 0.015 and frame_clock.read(image) >= sending['stamp'] - 2
+        assert reader.skipped >= 10
+        sending['payload'] = b'\xff\xd8 not a jpeg \xff\xd9'
+        for _ in range(5 * PACKET_FAILURES_TO_FALL_BACK):
+            if any('could not be decoded' in text for text in news):
+                break
+            assert reader.get(timeout=1) is None
+        sending['payload'] = None
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline:
+            frame = reader.get(timeout=1)
+            if frame is not None and frame[0].ndim == 3:
+                break
+        assert frame is not None and frame[0].ndim == 3 and frame_clock.read(frame[0]), news
+        assert not reader.source.packets and any('could not be decoded' in text for text in news), news
+    finally:
+        reader.stop()
+        stop.set()
+        thread.join()
+        server.stop()

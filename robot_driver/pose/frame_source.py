@@ -8,6 +8,12 @@
 
 read() returns (image, capture time [s, wall clock] or None for a live source, whose capture time the caller
 estimates from the arrival); it returns None for the image when the source has ended or failed.
+
+An MJPEG stream (what IP cameras and camera_emulator serve) is read as its JPEG packets (FFmpeg's raw mode,
+CAP_PROP_FORMAT -1) and a packet is decoded only when it is wanted, by cv2.imdecode, straight to grey when the
+markers need no colour: FFmpeg's own path decodes every frame as it comes off the wire, wanted or not, and
+converts it to BGR (measured at 1280x720: 4.3 ms from arrival to a grey image, against 2.3 ms;
+bench/pose_latency.py). A stream whose packets imdecode cannot read is reopened with FFmpeg decoding.
 """
 import os
 import re
@@ -26,7 +32,9 @@ STREAM_TIMEOUT_MS = 3000
 # frame or two, and the camera (or camera_emulator) skips frames instead. A user's own setting wins.
 STREAM_OPTIONS = 'recv_buffer_size;131072'
 FFMPEG_OPTIONS_VARIABLE = 'OPENCV_FFMPEG_CAPTURE_OPTIONS'
-
+MJPEG = int.from_bytes(b'MJPG', 'little')  # CAP_PROP_FOURCC of an MJPEG stream
+RAW_PACKETS = -1                            # CAP_PROP_FORMAT: the demuxer's packets, undecoded
+PACKET_FAILURES_TO_FALL_BACK = 10           # packets in a row that imdecode cannot read: let FFmpeg decode instead
 
 
 class FrameSourceError(ValueError):
@@ -44,10 +52,15 @@ def source_kind(spec: str) -> str:
 
 class FrameSource:
     def __init__(self, spec: str, width: int = 0, height: int = 0, fps: float = 0.0, exposure: float = 0.0,
-                 pace: bool = True):
+                 pace: bool = True, gray: bool = False, mjpeg_packets: bool = True):
+        """gray: the consumer needs no colour (a stream's packets are decoded to grey); mjpeg_packets: read an
+        MJPEG stream as its JPEG packets (False: FFmpeg decodes every frame, the path before packets)."""
         self.spec, self.kind = str(spec).strip(), source_kind(spec)
         self.requested = (width, height, fps, exposure)
         self.pace = pace
+        self.read_flag = cv2.IMREAD_GRAYSCALE if gray else cv2.IMREAD_COLOR
+        self.mjpeg_packets = mjpeg_packets
+        self.packets = False  # this opening gives JPEG packets (retrieve_packet, decode) rather than images
         self.capture = None
         self.started_wall = self.started_steady = None
         self.frame_rate = 0.0
@@ -80,6 +93,9 @@ class FrameSource:
                 if value:
                     capture.set(prop, value)
             capture.set(cv2.CAP_PROP_BUFFERSIZE, 1)  # the newest frame, not a queue of old ones
+        self.packets = (self.kind == 'stream' and self.mjpeg_packets
+                        and int(capture.get(cv2.CAP_PROP_FOURCC)) == MJPEG
+                        and capture.set(cv2.CAP_PROP_FORMAT, RAW_PACKETS))
         self.capture = capture
         self.frame_rate = float(capture.get(cv2.CAP_PROP_FPS) or 0.0)
         if self.kind == 'file' and not self.frame_rate > 0:
@@ -88,7 +104,8 @@ class FrameSource:
         self.started_wall, self.started_steady = time.time(), time.monotonic()
         self.frames = 0
         return (f'{self.kind} {self.spec}: {int(capture.get(cv2.CAP_PROP_FRAME_WIDTH))}x'
-                f'{int(capture.get(cv2.CAP_PROP_FRAME_HEIGHT))} at {self.frame_rate:g} fps')
+                f'{int(capture.get(cv2.CAP_PROP_FRAME_HEIGHT))} at {self.frame_rate:g} fps'
+                + (', MJPEG packets decoded on demand' if self.packets else ''))
 
     def read(self):
         """(image, capture time [s] or None); (None, None) at the end of a file or when the source failed."""
@@ -125,6 +142,18 @@ class FrameSource:
         ok, image = self.capture.retrieve()
         return image if ok else None
 
+    def retrieve_packet(self):
+        """With packets: the JPEG grab() took last (a copy: the next grab reuses FFmpeg's buffer); None if none."""
+        ok, packet = self.capture.retrieve()
+        return packet if ok and packet is not None and packet.size else None
+
+    def decode(self, packet):
+        """A JPEG packet -> image (grey when asked for); None when it is not a JPEG imdecode can read."""
+        try:
+            return cv2.imdecode(packet, self.read_flag)
+        except cv2.error:
+            return None
+
     def close(self):
         if self.capture is not None:
             self.capture.release()
@@ -133,21 +162,26 @@ class FrameSource:
 
 
 class LatestFrame:
-    """A thread that takes a source's frames off the wire as fast as they come and decodes only those wanted.
+    """A thread that takes a source's frames off the wire as fast as they come; the consumer gets the newest.
 
     A consumer slower than the camera then skips frames instead of falling behind: without this, frames queue
     in the stream's socket buffers and the pose is hundreds of milliseconds old by the time it is measured.
-    A live source's frames are grabbed without decoding (cheap), and the one after the consumer asked is
-    decoded; a file's frames are read (decoded) in turn, at the file's pace. The thread also (re)opens the
-    source, every reconnect_s while it fails. get() returns (image, capture time or None, arrival time [s]) or
-    None when nothing new came within the timeout.
+    An MJPEG stream's frames are kept as their JPEG packets (a copy of some 100 kB), the newest replacing one
+    not taken yet, and get() decodes the one it returns (in the consumer's thread: cv2 releases the GIL), so
+    a frame that came while the consumer was busy is taken at once instead of waiting a frame period for the
+    next. Another live source's frames are grabbed (FFmpeg or V4L2 decode there), and the one after the
+    consumer asked is retrieved; a file's frames are read (decoded) in turn, at the file's pace. The thread
+    also (re)opens the source, every reconnect_s while it fails. get() returns (image, capture time or None,
+    arrival time [s]) or None when nothing new came within the timeout.
     """
 
     def __init__(self, source: FrameSource, reconnect_s: float, on_status):
         self.source, self.reconnect_s, self.on_status = source, reconnect_s, on_status
         self.condition = threading.Condition()
         self.frame, self.number, self.taken = None, 0, 0
+        self.encoded = False  # self.frame holds a packet to decode
         self.skipped = 0
+        self.undecodable = 0  # packets in a row imdecode could not read
         self.wanted = threading.Event()
         self.stop_event = threading.Event()
         self.thread = threading.Thread(target=self._run, name='frame-reader', daemon=True)
@@ -158,6 +192,11 @@ class LatestFrame:
 
     def _run(self):
         while not self.stop_event.is_set():
+            if self.source.capture is not None and self.undecodable >= PACKET_FAILURES_TO_FALL_BACK:
+                self.source.close()
+                self.source.mjpeg_packets, self.undecodable = False, 0
+                self.on_status(f'{PACKET_FAILURES_TO_FALL_BACK} JPEG packets in a row could not be decoded: '
+                               'reopening with FFmpeg decoding', None)
             if self.source.capture is None:
                 try:
                     self.on_status(None, self.source.open())
@@ -165,15 +204,19 @@ class LatestFrame:
                     self.on_status(str(error), None)
                     self.stop_event.wait(self.reconnect_s)
                     continue
+            encoded = False
             if self.source.kind == 'file':
                 image, stamp = self.source.read()
                 arrival = time.time()
             elif self.source.grab():
                 arrival, stamp = time.time(), None  # off the wire: decoding is not part of the capture delay
-                if not self.wanted.is_set():
+                if self.source.packets:
+                    image, encoded = self.source.retrieve_packet(), True
+                elif not self.wanted.is_set():
                     self.skipped += 1
                     continue
-                image = self.source.retrieve()
+                else:
+                    image = self.source.retrieve()
             else:
                 image = stamp = arrival = None
             if image is None:
@@ -185,7 +228,7 @@ class LatestFrame:
             with self.condition:
                 if self.number > self.taken:
                     self.skipped += 1
-                self.frame, self.number = (image, stamp, arrival), self.number + 1
+                self.frame, self.encoded, self.number = (image, stamp, arrival), encoded, self.number + 1
                 self.wanted.clear()
                 self.condition.notify_all()
 
@@ -197,7 +240,15 @@ class LatestFrame:
             if self.stop_event.is_set():
                 return None
             self.taken = self.number
-            return self.frame
+            frame, encoded = self.frame, self.encoded
+        if not encoded:
+            return frame
+        image = self.source.decode(frame[0])
+        if image is None:
+            self.undecodable += 1
+            return None
+        self.undecodable = 0
+        return (image,) + frame[1:]
 
     def stop(self):
         self.stop_event.set()

@@ -18,7 +18,12 @@ from robot_driver.pose.markers import (
     MarkerSpec, Measurement, aruco_detector, detect_dots, detect_fiducials, measure, to_gray)
 from robot_driver.pose.track_filter import Estimate, FilterSettings, PoseFilter
 
-SEARCH_WINDOW_MARKERS = 3.0   # half-size of the search window, in marker sizes
+# Half-size of the search window, in marker sizes: the marker's half-diagonal is 0.71 of them, so 1.5 leaves
+# most of a marker size for the prediction's error (a fraction of a millimetre while tracking) and the quiet
+# zone. 3.0 took the robot's whole 30 mm body into a window round a 10 mm marker, whose outline and edges
+# cv2.aruco then examined as candidates: 11.5 ms against 1.7 ms per 1280x720 frame, the same accuracy
+# (bench/pose_latency.py).
+SEARCH_WINDOW_MARKERS = 1.5
 SEARCH_SPEED_M_S = 0.3        # plus the distance the robot can go at this speed since its last sighting
 
 
@@ -47,7 +52,7 @@ class FrameResult:
 
 class PoseTracker:
     def __init__(self, camera, spec: MarkerSpec, marker_ids, filter_settings: FilterSettings = FilterSettings(),
-                 lost_after_s: float = 0.2):
+                 lost_after_s: float = 0.2, window_markers: float = SEARCH_WINDOW_MARKERS):
         if not marker_ids:
             raise ValueError('at least one marker id (robot) to track')
         if spec.kind == 'dots' and len(marker_ids) != 1:
@@ -55,7 +60,7 @@ class PoseTracker:
         if len(set(marker_ids)) != len(marker_ids):
             raise ValueError(f'marker ids must be distinct, got {list(marker_ids)}')
         self.camera, self.spec = camera, spec
-        self.lost_after_s = lost_after_s
+        self.lost_after_s, self.window_markers = lost_after_s, window_markers
         self.detector = aruco_detector(spec) if spec.kind == 'aruco' else None
         self.robots = [RobotTrack(int(marker_id), PoseFilter(filter_settings)) for marker_id in marker_ids]
         self.metres_per_px = camera.metres_per_px()
@@ -76,7 +81,7 @@ class PoseTracker:
         centre = self.camera.project([predicted[:2]], self.spec.height_m)[0]
         if not np.all(np.isfinite(centre)):
             return None
-        reach_m = SEARCH_WINDOW_MARKERS * max(self.spec.size_m, self.spec.dot_spacing_m) + SEARCH_SPEED_M_S * max(
+        reach_m = self.window_markers * max(self.spec.size_m, self.spec.dot_spacing_m) + SEARCH_SPEED_M_S * max(
             0.0, time_s - robot.last_seen_s)
         half = reach_m / self.metres_per_px
         x0, y0 = int(max(centre[0] - half, 0)), int(max(centre[1] - half, 0))

@@ -93,7 +93,8 @@ class PoseTrackerNode(Node):
         self.tracker = PoseTracker(self.camera, self.spec, ids,
                                    FilterSettings(p['acceleration_sigma'], p['angular_acceleration_sigma']),
                                    p['lost_after_s'])
-        self.source = FrameSource(p['source'], p['width'], p['height'], p['fps'], p['exposure'])
+        self.source = FrameSource(p['source'], p['width'], p['height'], p['fps'], p['exposure'],
+                                  gray=self.spec.kind == 'aruco')
         self.reader = LatestFrame(self.source, p['reconnect_s'], self._on_source)
         self.tf = OdomTf(self, p)
         frames = self.tf.add_robots(namespaces, RobotGeometry.from_preset(load_robot(p['robot']), self.tf.gas_sensor_xyz))
@@ -108,6 +109,8 @@ class PoseTrackerNode(Node):
         self.source_problem = 'not opened yet'
         self.source_text = ''
         self.frames = self.frames_at_report = 0
+        self.rate = 0.0
+        self.status_lock = threading.Lock()
         self.latencies = []
         self.stop_event = threading.Event()
         self.thread = threading.Thread(target=self._run, name='frames', daemon=True)
@@ -177,6 +180,8 @@ class PoseTrackerNode(Node):
             else:
                 self.get_logger().info(f'{label}: found')
         self._warn_lost()
+        if any(event in ('lost', 'recovered') for _, event, _ in result.events):
+            self._publish_status()
         if image is not None:
             with self.lock:
                 self.frames += 1
@@ -195,34 +200,44 @@ class PoseTrackerNode(Node):
     # diagnostics
 
     def _publish_diagnostics(self):
+        """Every second (the timer): the frame rate over the second, then every robot's status."""
         now = time.monotonic()
         with self.lock:
-            problem, frames, latencies = self.source_problem, self.frames, np.array(self.latencies)
-        rate = (frames - self.frames_at_report) / max(now - self.report_at, 1e-6)
+            frames = self.frames
+        self.rate = (frames - self.frames_at_report) / max(now - self.report_at, 1e-6)
         self.frames_at_report, self.report_at = frames, now
-        if problem:
-            self._warn_source(problem)
-        for robot, output in zip(self.tracker.robots, self.outputs):
-            measurement = robot.last_measurement
-            values = {'source': self.parameters['source'], 'frame_rate_measured': f'{rate:.1f}',
-                      'state': robot.state, 'marker_id': robot.marker_id, 'frames': robot.frames,
-                      'detections': robot.detections, 'frames_skipped': self.reader.skipped, 'outliers': robot.outliers, 'odom_published': output.published,
-                      'latency_ms_median': f'{1e3 * np.median(latencies):.1f}' if latencies.size else '',
-                      'latency_ms_p99': f'{1e3 * np.percentile(latencies, 99):.1f}' if latencies.size else ''}
-            if measurement is not None:
-                values.update(quality=f'{measurement.quality:.3f}', residual_px=f'{measurement.residual_px:.3f}',
-                              position_sigma_m=f'{measurement.position_sigma_m:.2e}',
-                              yaw_sigma_rad=f'{measurement.yaw_sigma_rad:.2e}')
+        self._publish_status()
+
+    def _publish_status(self):
+        """Every robot's status; also at once when a track is lost or recovered (from the frame thread), so the
+        ERROR does not wait for the next second."""
+        with self.status_lock:
+            now, rate = time.monotonic(), self.rate
+            with self.lock:
+                problem, latencies = self.source_problem, np.array(self.latencies)
             if problem:
-                level, text = ERROR, f'camera source: {problem}'
-            elif robot.state == 'lost':
-                lost_for = now - output.lost_at if output.lost_at is not None else 0.0
-                level, text = ERROR, f'track lost: marker {robot.marker_id} not seen for {lost_for:.1f} s; no odom'
-            elif robot.state == 'searching':
-                level, text = WARN, f'searching: marker {robot.marker_id} not seen yet; no odom'
-            else:
-                level, text = OK, f'tracking at {rate:.1f} fps'
-            output.diagnostics.publish(level, text, values)
+                self._warn_source(problem)
+            for robot, output in zip(self.tracker.robots, self.outputs):
+                measurement = robot.last_measurement
+                values = {'source': self.parameters['source'], 'frame_rate_measured': f'{rate:.1f}',
+                          'state': robot.state, 'marker_id': robot.marker_id, 'frames': robot.frames,
+                          'detections': robot.detections, 'frames_skipped': self.reader.skipped, 'outliers': robot.outliers, 'odom_published': output.published,
+                          'latency_ms_median': f'{1e3 * np.median(latencies):.1f}' if latencies.size else '',
+                          'latency_ms_p99': f'{1e3 * np.percentile(latencies, 99):.1f}' if latencies.size else ''}
+                if measurement is not None:
+                    values.update(quality=f'{measurement.quality:.3f}', residual_px=f'{measurement.residual_px:.3f}',
+                                  position_sigma_m=f'{measurement.position_sigma_m:.2e}',
+                                  yaw_sigma_rad=f'{measurement.yaw_sigma_rad:.2e}')
+                if problem:
+                    level, text = ERROR, f'camera source: {problem}'
+                elif robot.state == 'lost':
+                    lost_for = now - output.lost_at if output.lost_at is not None else 0.0
+                    level, text = ERROR, f'track lost: marker {robot.marker_id} not seen for {lost_for:.1f} s; no odom'
+                elif robot.state == 'searching':
+                    level, text = WARN, f'searching: marker {robot.marker_id} not seen yet; no odom'
+                else:
+                    level, text = OK, f'tracking at {rate:.1f} fps'
+                output.diagnostics.publish(level, text, values)
 
     def _warn_source(self, problem):
         output = self.outputs[0]
