@@ -132,12 +132,18 @@ class Renderer:
         image = cv2.GaussianBlur(image, (0, 0), 1.0).reshape(pixels, pixels, channels)
         alpha = cv2.GaussianBlur(alpha, (0, 0), 1.0)
         texture = np.dstack([image * alpha[:, :, None], alpha]).astype(np.float32)
+        # reach: the farthest texel with any coverage, plus one. The drawing window per frame is a square of this
+        # half-size round each pose, so a tight reach is a small window: the texture square's corner (extent *
+        # sqrt 2, 24 mm for the 30 mm body against 17.6 mm) drew 1.9 times the pixels for the same image, to the
+        # bit (render median 23 -> 6.5 ms at 1280x720, load 13).
+        rows, columns = np.nonzero(alpha > 0)
+        reach = float(np.max(np.hypot((columns + 0.5) * texel - extent, extent - (rows + 0.5) * texel))) + texel
         # A transparent margin as wide as the texture's half: every sample of the drawing window falls inside it
         # (remap's border path is several times slower than sampling inside the image).
         margin = pixels // 2
         texture = cv2.copyMakeBorder(texture, margin, margin, margin, margin, cv2.BORDER_CONSTANT, value=0)
         return (texture.reshape(texture.shape[0], texture.shape[1], channels + 1), texel, extent + margin * texel,
-                extent * math.sqrt(2))
+                reach)
 
     def _noise_pair(self, rng):
         shape = self.background.shape
