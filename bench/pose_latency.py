@@ -136,7 +136,8 @@ def main():
     # One whole figure-8 (10.47 s), so the stream loops without a jump.
     jpegs = render_stream(camera, spec, int(round(2 * 2 * math.pi * 0.05 / 0.06 * FPS)))
     server = Server(jpegs)
-    results = {'load_average_start': os.getloadavg(), 'jpeg_kb_median': round(np.median([len(j) for j in jpegs]) / 1e3, 1)}
+    results = {'load_average_start': os.getloadavg(),
+               'jpeg_kb_median': round(float(np.median([len(j) for j in jpegs])) / 1e3, 1)}
     runs = {name: [] for name in options.configurations}
     try:
         for round_index in range(options.rounds):

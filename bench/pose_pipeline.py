@@ -5,11 +5,11 @@
 For each camera (emulated_overhead: 1280x720 at 0.2 mm/px; emulated_overhead_small: 640x360 at 0.4 mm/px) the
 robot drives the figure-8 of config/paths/figure8_50mm.yaml at 60 mm/s (an exact pose function: the two
 50 mm circles), rendered by robot_driver.pose.render at 60 fps (motion blur over 4 ms, noise, light), encoded
-to JPEG (quality 85), decoded and tracked (robot_driver.pose.tracker); then the same figure-8 written to a
-video file at 30 fps and tracked from the file (robot_driver.pose.video_track). Prints per stage the median
-and p99 time per frame [ms], the frame rate one core would sustain for render+encode (the emulator) and for
-decode+track (pose_tracker), the position and heading RMS of the filtered track against the truth, and, as a
-baseline measured in the same run, the time of a fixed numpy workload, with the load average.
+to JPEG (quality 85), decoded (to grey, as pose_tracker decodes a stream) and tracked (robot_driver.pose.tracker);
+then the same figure-8 written to a video file at 30 fps and tracked from the file (robot_driver.pose.video_track).
+Prints per stage the median and p99 time per frame [ms], the frame rate one core would sustain for render+encode
+(the emulator) and for decode+track (pose_tracker), the position and heading RMS of the filtered track against
+the truth, and, as a baseline measured in the same run, the time of a fixed numpy workload, with the load average.
 """
 import argparse
 import json
@@ -79,7 +79,7 @@ def run_camera(name, seconds, folder):
         rendered = time.perf_counter()
         jpeg = cv2.imencode('.jpg', image, [cv2.IMWRITE_JPEG_QUALITY, 85])[1]
         encoded = time.perf_counter()
-        frame = cv2.imdecode(jpeg, cv2.IMREAD_COLOR)
+        frame = cv2.imdecode(jpeg, cv2.IMREAD_GRAYSCALE)  # as pose_tracker decodes a stream's packets
         decoded = time.perf_counter()
         estimate = tracker.process(frame, t).estimates[0]
         tracked = time.perf_counter()
