@@ -17,8 +17,9 @@ turn and repeated --rounds times so that each sees the same load:
 
 Prints, per configuration: serve -> image (HTTP, read, decode) and image -> pose (tracker.process) and their
 sum serve -> pose, median and p99 [ms]; the frame rate tracked and the frames skipped; the position and heading
-RMS against the truth; then the ratios of each to old, with the load average at the start and the end. What
-the emulator adds before serving (delay_s, render, encode) and DDS after are in bench/pose_tracking.py.
+RMS against the truth; then the ratios of each to old; then the whole-frame search (acquiring or recovering a
+robot) at full resolution against coarse first; with the load average at the start and the end. What the
+emulator adds before serving (delay_s, render, encode) and DDS after are in bench/pose_tracking.py.
 """
 import argparse
 import json
@@ -123,6 +124,26 @@ def run(server, camera, spec, packets, window_markers, seconds):
     return figures
 
 
+def whole_frame_search(camera, spec, jpegs, rounds):
+    """The search that acquires a robot and recovers a lost one, on every 7th frame: at full resolution (as
+    before) and coarse first (PoseTracker._search_frame), alternated; medians [ms], the ratio, what each found."""
+    tracker = PoseTracker(camera, spec, [0])
+    frames = [cv2.imdecode(np.frombuffer(jpeg, np.uint8), cv2.IMREAD_GRAYSCALE) for jpeg in jpegs[::7]]
+    times = {'full_resolution': [], 'coarse_first': []}
+    found = dict.fromkeys(times, 0)
+    for _ in range(rounds):
+        for name, search in (('full_resolution', tracker._detect), ('coarse_first', tracker._search_frame)):
+            for image in frames:
+                started = time.perf_counter()
+                found[name] += bool(search(image))
+                times[name].append(time.perf_counter() - started)
+    figures = {f'{name}_ms_median': round(1e3 * float(np.median(values)), 2) for name, values in times.items()}
+    figures.update({f'{name}_found': f'{found[name]}/{rounds * len(frames)}' for name in times},
+                   coarse_scale=tracker.coarse,
+                   coarse_over_full=round(figures['coarse_first_ms_median'] / figures['full_resolution_ms_median'], 3))
+    return figures
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('--camera', default='emulated_overhead')
@@ -156,6 +177,8 @@ def main():
                 results[f'{name}_over_old'] = {key: round(results[name][key] / results['old'][key], 3)
                                                for key in results[name] if key.endswith(('_ms_median', '_ms_p99'))
                                                or key == 'rate_hz'}
+    results['whole_frame_search'] = whole_frame_search(camera, spec, jpegs, options.rounds)
+    print('whole-frame search: ' + json.dumps(results['whole_frame_search']), flush=True)
     results['load_average_end'] = os.getloadavg()
     print('summary ' + json.dumps(results), flush=True)
 

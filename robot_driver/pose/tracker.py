@@ -12,6 +12,7 @@ import math
 from dataclasses import dataclass, field
 from typing import List, Optional
 
+import cv2
 import numpy as np
 
 from robot_driver.pose.markers import (
@@ -25,6 +26,11 @@ from robot_driver.pose.track_filter import Estimate, FilterSettings, PoseFilter
 # (bench/pose_latency.py).
 SEARCH_WINDOW_MARKERS = 1.5
 SEARCH_SPEED_M_S = 0.3        # plus the distance the robot can go at this speed since its last sighting
+# A whole-frame search for fiducials runs on a copy reduced so that the marker keeps this many pixels a side
+# (cv2.aruco reads its 6 cells at 4 px each), then again at full resolution in a window round each marker found
+# there, for sub-pixel corners from the full image. At 1280x720 and 0.2 mm/px (50 px markers) that is half
+# size: a quarter of the pixels for the search that acquires a robot and recovers a lost one.
+COARSE_MARKER_PX = 24
 
 
 @dataclass
@@ -64,6 +70,8 @@ class PoseTracker:
         self.detector = aruco_detector(spec) if spec.kind == 'aruco' else None
         self.robots = [RobotTrack(int(marker_id), PoseFilter(filter_settings)) for marker_id in marker_ids]
         self.metres_per_px = camera.metres_per_px()
+        self.marker_px = spec.size_m / self.metres_per_px
+        self.coarse = int(self.marker_px // COARSE_MARKER_PX) if spec.kind == 'aruco' else 1
 
     def _detect(self, image, window=None):
         origin = (0, 0)
@@ -83,10 +91,31 @@ class PoseTracker:
             return None
         reach_m = self.window_markers * max(self.spec.size_m, self.spec.dot_spacing_m) + SEARCH_SPEED_M_S * max(
             0.0, time_s - robot.last_seen_s)
-        half = reach_m / self.metres_per_px
+        return self._clip(centre, reach_m / self.metres_per_px)
+
+    def _clip(self, centre, half):
+        """The window of half-size half [px] round centre, inside the image; None when too small to search."""
         x0, y0 = int(max(centre[0] - half, 0)), int(max(centre[1] - half, 0))
         x1, y1 = int(min(centre[0] + half, self.camera.width)), int(min(centre[1] + half, self.camera.height))
         return (x0, y0, x1, y1) if x1 - x0 > 8 and y1 - y0 > 8 else None
+
+    def _search_frame(self, image):
+        """Every marker in the whole frame: coarse first (COARSE_MARKER_PX), each of this tracker's markers found
+        there detected again at full resolution round where it was; the full-resolution search when the coarse
+        one finds none of them (a marker too blurred or too cut by the edge for the reduced copy)."""
+        if self.coarse > 1:
+            reduced = cv2.resize(to_gray(image), None, fx=1.0 / self.coarse, fy=1.0 / self.coarse,
+                                 interpolation=cv2.INTER_AREA)
+            wanted = {robot.marker_id for robot in self.robots}
+            detections = []
+            for hit in detect_fiducials(self.detector, reduced):
+                window = self._clip((hit.points_px.mean(axis=0) + 0.5) * self.coarse - 0.5,
+                                    self.window_markers * self.marker_px) if hit.marker_id in wanted else None
+                if window is not None:
+                    detections += [d for d in self._detect(image, window) if d.marker_id == hit.marker_id]
+            if detections:
+                return detections
+        return self._detect(image)
 
     def _pick(self, robot: RobotTrack, detections):
         """This robot's accepted measurement among detections (its id; for dots the pair nearest its prediction)."""
@@ -118,7 +147,7 @@ class PoseTracker:
             measurement = self._pick(robot, self._detect(image, window)) if window is not None else None
             if measurement is None:
                 if full_frame is None:
-                    full_frame = self._detect(image)
+                    full_frame = self._search_frame(image)
                     result.full_frame_search = True
                 measurement = self._pick(robot, full_frame)
             if measurement is None:
