@@ -106,7 +106,8 @@ class Probe:
         self.node.create_subscription(Odometry, 'ground_truth/odom', lambda m: self.truth.append(m), 200)
         self.node.create_subscription(Odometry, 'ground_truth/camera', lambda m: self.seen.append(m), 200)
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
-        self.node.create_subscription(PathMessage, 'path', self._on_path, latched)
+        # path_follower's latched plan: follow_path sends its path as a FollowPath goal, not on `path`.
+        self.node.create_subscription(PathMessage, 'plan', self._on_path, latched)
         self.node.create_subscription(DiagnosticArray, 'diagnostics', self._on_diagnostics, 50)
         self.reset_client = self.node.create_client(Trigger, 'reset')
 
