@@ -288,6 +288,8 @@ def main():
             results[key.strip('/')] = {k: v for k, v in probe.status.get(key, {}).items()
                                        if k in ('fps_measured', 'render_ms_median', 'encode_ms_median', 'late_frames',
                                                 'frame_rate_measured', 'latency_ms_median', 'latency_ms_p99',
+                                                'arrival_latency_ms_median', 'arrival_latency_ms_p99',
+                                                'processing_ms_median', 'processing_ms_p99',
                                                 'frames_skipped', 'outliers', 'detections', '_message')}
             print(f'{key}: ' + json.dumps(results[key.strip('/')]), flush=True)
         if options.survey:

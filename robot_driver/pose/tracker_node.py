@@ -80,6 +80,18 @@ class RobotOutput:
     lost_at: float = None  # steady time the robot was last seen before it was lost
 
 
+def latency_figures(latencies) -> dict:
+    """Median and p99 [ms] of the last frames' capture -> publish (latency_ms_*), and its two parts: capture ->
+    arrival here (the camera's exposure, readout and transfer: what capture_latency_s should be, when the stamps
+    come from the frame clock) and arrival -> publish (decode, search, filter, publish)."""
+    figures = {}
+    for column, name in enumerate(('latency', 'arrival_latency', 'processing')):
+        values = latencies[:, column] if len(latencies) else ()
+        figures[f'{name}_ms_median'] = f'{1e3 * np.median(values):.1f}' if len(values) else ''
+        figures[f'{name}_ms_p99'] = f'{1e3 * np.percentile(values, 99):.1f}' if len(values) else ''
+    return figures
+
+
 class PoseTrackerNode(Node):
     def __init__(self):
         super().__init__('pose_tracker')
@@ -139,7 +151,7 @@ class PoseTrackerNode(Node):
                 embedded = frame_clock.read(image) if p['capture_stamp'] == 'frame_clock' else None
                 stamp = embedded * 1e-9 if embedded else arrival - p['capture_latency_s']
             last = (stamp, arrival)
-            self._process(image, stamp)
+            self._process(image, stamp, arrival)
 
     def _on_source(self, problem, text):
         """The reader's news: problem (None when the source opened, with text saying what it gives)."""
@@ -151,7 +163,7 @@ class PoseTrackerNode(Node):
             self.get_logger().error(f'camera source: {problem}; no odom until it is back (trying again every '
                                     f'{self.parameters["reconnect_s"]:g} s)')
 
-    def _process(self, image, stamp):
+    def _process(self, image, stamp, arrival=None):
         result = self.tracker.process(image, stamp)
         published = []
         for index, estimate in enumerate(result.estimates):
@@ -185,7 +197,8 @@ class PoseTrackerNode(Node):
         if image is not None:
             with self.lock:
                 self.frames += 1
-                self.latencies.append(published - stamp)
+                # (capture -> publish, capture -> arrival, arrival -> publish): the camera's share and ours
+                self.latencies.append((published - stamp, arrival - stamp, published - arrival))
                 del self.latencies[:-LATENCY_WINDOW]
 
     def _warn_lost(self):
@@ -214,7 +227,7 @@ class PoseTrackerNode(Node):
         with self.status_lock:
             now, rate = time.monotonic(), self.rate
             with self.lock:
-                problem, latencies = self.source_problem, np.array(self.latencies)
+                problem, latencies = self.source_problem, np.array(self.latencies).reshape(-1, 3)
             if problem:
                 self._warn_source(problem)
             for robot, output in zip(self.tracker.robots, self.outputs):
@@ -222,8 +235,7 @@ class PoseTrackerNode(Node):
                 values = {'source': self.parameters['source'], 'frame_rate_measured': f'{rate:.1f}',
                           'state': robot.state, 'marker_id': robot.marker_id, 'frames': robot.frames,
                           'detections': robot.detections, 'frames_skipped': self.reader.skipped, 'outliers': robot.outliers, 'odom_published': output.published,
-                          'latency_ms_median': f'{1e3 * np.median(latencies):.1f}' if latencies.size else '',
-                          'latency_ms_p99': f'{1e3 * np.percentile(latencies, 99):.1f}' if latencies.size else ''}
+                          **latency_figures(latencies)}
                 if measurement is not None:
                     values.update(quality=f'{measurement.quality:.3f}', residual_px=f'{measurement.residual_px:.3f}',
                                   position_sigma_m=f'{measurement.position_sigma_m:.2e}',
