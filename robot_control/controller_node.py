@@ -83,8 +83,9 @@ def calibration_path(values: dict):
 
 
 class ControllerNode(Node):
-    def __init__(self):
-        super().__init__('controller_node')
+    def __init__(self, **node_options):
+        """node_options: rclpy Node keyword arguments (namespace, context, cli_args, ...), for a host process."""
+        super().__init__('controller_node', **node_options)
         self.parameters = declare_parameters(self, PARAMETERS)
         self.steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.diagnostics = DiagnosticsPublisher(self)
