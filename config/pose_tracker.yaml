@@ -17,3 +17,10 @@
     exposure: 0.0              # device: requested exposure in the driver's units (0: automatic)
     reconnect_s: 1.0           # wait between attempts to (re)open the source [s]
     warn_period_s: 2.0         # lost track or source: one warning this often [s]
+    robot: tethered            # config/robots/<name>.yaml: where the pads' frames sit on the robot
+    publish_tf: true           # odom -> base_link on /tf, footprint, pads and gas sensor on /tf_static
+    odom_frame_id: odom        # after frame_prefix: robot2/odom in a fleet
+    base_frame_id: base_link
+    frame_prefix: auto         # auto: the robot's namespace (robot2/ for /robot2, nothing outside one); '' bare frames
+    map_frame_id: map          # shared by all robots: map -> <prefix>odom is the identity (the tracking system's floor frame); '' none
+    gas_sensor_xyz: [0.0, 0.0, 0.003]  # the gas sensor in base_link [m]
