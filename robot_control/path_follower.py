@@ -83,8 +83,9 @@ class ActiveGoal:
 
 
 class PathFollower(Node):
-    def __init__(self):
-        super().__init__('path_follower')
+    def __init__(self, **node_options):
+        """node_options: rclpy Node keyword arguments (namespace, context, cli_args, ...), for a host process."""
+        super().__init__('path_follower', **node_options)
         self.parameters = declare_parameters(self, PARAMETERS)
         self.steady = Clock(clock_type=ClockType.STEADY_TIME)
         self.diagnostics = DiagnosticsPublisher(self)

@@ -108,8 +108,9 @@ ESTOP_LIVE = QoSProfile(depth=10, reliability=ReliabilityPolicy.RELIABLE, durabi
 
 
 class DriverNode(LifecycleNode):
-    def __init__(self):
-        super().__init__('driver_node')
+    def __init__(self, **node_options):
+        """node_options: rclpy Node keyword arguments (namespace, context, cli_args, ...), for a host process."""
+        super().__init__('driver_node', **node_options)
         p = self.parameters = declare_parameters(self, PARAMETERS)
         self.add_on_set_parameters_callback(refuse_unless_valid(PARAMETERS))
         self.gate = SafetyGate(GateLimits(

@@ -61,8 +61,9 @@ PARAMETERS = [
 
 
 class GasSensorNode(Node):
-    def __init__(self):
-        super().__init__('gas_sensor_node')
+    def __init__(self, **node_options):
+        """node_options: rclpy Node keyword arguments (namespace, context, cli_args, ...), for a host process."""
+        super().__init__('gas_sensor_node', **node_options)
         self.p = declare_parameters(self, PARAMETERS)
         self.add_on_set_parameters_callback(refuse_unless_valid(PARAMETERS))
         p = self.p
