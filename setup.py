@@ -25,6 +25,7 @@ EXECUTABLES = {
     'scpi_emulator': 'robot_driver.generator.emulator',
     'recorder': 'footpad_robot.recorder',
     'run_report': 'footpad_robot.run_report',
+    'fleet_host': 'footpad_robot.fleet_host',
     'robot_markers': 'footpad_robot.robot_markers',
     'pose_tracker': 'robot_driver.pose.tracker_node',
     'camera_emulator': 'robot_driver.pose.emulator_node',

@@ -2,6 +2,7 @@
 /**/controller_node:
   ros__parameters:
     rate: 50.0               # drive_command rate [Hz]
+    rest_rate: 1.0           # drive_command (enable=false) rate while stopped: no fresh cmd_vel [Hz]
     cmd_timeout: 0.5         # no cmd_vel for this long: enable=false [s]
     stamped: false           # cmd_vel is TwistStamped (read-only: set at start)
     stamp_tolerance: 0.1     # stamped: a stamp up to this far in the future is accepted (clock offsets) [s]; older than cmd_timeout: refused

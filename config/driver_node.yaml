@@ -7,6 +7,7 @@
     port: /dev/ttyUSB0             # pyserial URL: /dev/ttyUSB0, /dev/pts/N, socket://127.0.0.1:5025, loop://; generator: also a VISA resource string
     command_timeout: 0.5           # drive_command older than this: output off [s]
     control_rate: 50.0             # gate steps and actuation messages [Hz]
+    rest_rate: 1.0                 # ... while off with no command held and no device link (sim) [Hz]; a command is stepped at once
     # hard limits (read-only; larger requests are clamped to them)
     max_vpp: 500.0                 # AC amplitude [Vpp]
     max_abs_bias_v: 250.0          # |footpad bias| [V]

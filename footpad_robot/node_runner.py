@@ -1,8 +1,11 @@
-"""Running one node as a process: --help, clean exit 0 on SIGINT and SIGTERM, a safe-state hook before teardown.
+"""Running one node, or several (footpad_robot.fleet_host), as a process: --help, clean exit 0 on SIGINT and
+SIGTERM, a safe-state hook before teardown.
 
 rclpy's own signal handlers shut the context down at once, which leaves a node no chance to publish its
 last words (the driver must publish `enable=false` and switch its device off). So the runner takes SIGINT
 and SIGTERM itself, stops spinning, calls the node's on_shutdown() while ROS still works, then tears down.
+Several nodes in one process share one context (one DDS participant) and one executor; their on_shutdown()
+hooks run in the order the nodes were built.
 Every node it runs says when its use_sim_time clock waits for /clock (footpad_robot.clock_wait).
 
 `<node> --help` (before any --ros-args) prints what the node's module says about itself: the first paragraph
@@ -20,8 +23,9 @@ import traceback
 
 import rclpy
 from rclpy.exceptions import NameValidationException, ParameterException
-from rclpy.executors import ExternalShutdownException, SingleThreadedExecutor
+from rclpy.executors import Executor, ExternalShutdownException, SingleThreadedExecutor
 from rclpy.signals import SignalHandlerOptions
+from rclpy.task import Future
 
 from footpad_robot.clock_wait import watch_clock
 
@@ -82,22 +86,48 @@ def help_text(node_factory, argv) -> str:
     return '\n'.join(lines)
 
 
-def _refusal(name, error) -> str:
+def _refusal(name, error, node_label=None) -> str:
     text = ' '.join(str(error).split())
     # rclpy's ParameterException reads '<message>: <parameter name>'; its message may end 'Reason: <why>'.
     parameter = re.fullmatch(r'(.*): ([A-Za-z_][A-Za-z0-9_.]*)', text) if isinstance(error, ParameterException) else None
     if parameter:
         text = f'parameter {parameter.group(2)!r} refused: {parameter.group(1).split("Reason: ", 1)[-1]}'
-    return f'{name} cannot start: {text} (`{name} --help` lists its parameters, their ranges and defaults)'
+    where = f'{node_label}: ' if node_label not in (None, name) else ''  # which of a host's nodes
+    kind = (node_label or name).rsplit('/', 1)[-1]
+    return f'{name} cannot start: {where}{text} (`{kind} --help` lists its parameters, their ranges and defaults)'
 
 
 def run_node(node_factory, args=None) -> int:
     """Create the node with node_factory(), spin it until a signal, and return the process exit code."""
     argv = sys.argv if args is None else args
-    name = node_name_of(node_factory, argv)
     if wants_help(argv):
         print(help_text(node_factory, argv))
         return 0
+    name = node_name_of(node_factory, argv)
+    return run_nodes(name, [[(name, node_factory)]], argv)
+
+
+def logger(nodes, name):
+    """A lone node's own logger; a host's, named after the process, for what concerns all of its nodes."""
+    return nodes[0].get_logger() if len(nodes) == 1 else rclpy.logging.get_logger(name)
+
+
+def spin_a_while(executor, never_done) -> None:
+    """Run the callbacks that come due within SPIN_PERIOD_S: all of them on rclpy's EventsExecutor (which
+    spins until the future, never done here, or the timeout), the first one on a wait-set executor."""
+    if isinstance(executor, Executor):
+        executor.spin_once(timeout_sec=SPIN_PERIOD_S)  # its spin_until_future_complete adds a callback per call
+    else:
+        executor.spin_until_future_complete(never_done, timeout_sec=SPIN_PERIOD_S)
+
+
+def run_nodes(name, groups, argv, executor_factory=SingleThreadedExecutor) -> int:
+    """Build the nodes of groups (lists of (label, factory) pairs; label names the node in messages) in one
+    context, so one DDS participant, and spin them in one executor until a signal or until a node sets
+    finished_exit_code; then call on_shutdown of every node of the first group, all at once (each in a thread
+    of its own, so one node's wait for its last words to be acknowledged does not hold up the others), then
+    of the next group, and so on; tear down and return the process exit code. A node that cannot be built
+    stops the others the same way (exit 1)."""
     try:
         rclpy.init(args=argv, signal_handler_options=SignalHandlerOptions.NO)
     except Exception as error:  # rcl's parser of --ros-args: the message says what it could not read
@@ -105,44 +135,79 @@ def run_node(node_factory, args=None) -> int:
         return 2
     stop = threading.Event()
     previous = {sig: signal.signal(sig, lambda *_: stop.set()) for sig in (signal.SIGINT, signal.SIGTERM)}
-    node = None
+    built = [[] for _ in groups]
+    nodes = []
+    executor = None
+    label = name
     exit_code = 0
+
+    def finished():
+        return next((node.finished_exit_code for node in nodes
+                     if getattr(node, 'finished_exit_code', None) is not None), None)
+
     try:
-        node = node_factory()
-        watch_clock(node)
-        executor = SingleThreadedExecutor()
-        executor.add_node(node)
-        while not stop.is_set() and rclpy.ok() and getattr(node, 'finished_exit_code', None) is None:
-            executor.spin_once(timeout_sec=SPIN_PERIOD_S)
-        exit_code = getattr(node, 'finished_exit_code', None) or 0
+        for group, factories in zip(built, groups):
+            for label, factory in factories:
+                node = factory()
+                group.append(node)
+                nodes.append(node)
+                watch_clock(node)
+        executor = executor_factory()
+        for node in nodes:
+            executor.add_node(node)
+        never_done = Future()
+        while not stop.is_set() and rclpy.ok() and finished() is None:
+            spin_a_while(executor, never_done)
+        exit_code = finished() or 0
     except (KeyboardInterrupt, ExternalShutdownException):
         pass
     except CONFIGURATION_ERRORS as error:
         exit_code = 1
-        if node is None:  # refused while it was being built: the user's input, not a crash
-            rclpy.logging.get_logger(name).fatal(_refusal(name, error))
+        if len(nodes) < sum(map(len, groups)):  # refused while being built: the user's input, not a crash
+            rclpy.logging.get_logger(name).fatal(_refusal(name, error, label))
         else:
-            node.get_logger().fatal(f'{type(error).__name__}: {error}')
+            logger(nodes, name).fatal(f'{type(error).__name__}: {error}')
             traceback.print_exc()
-    except Exception as error:  # the node failed: report, then still go to the safe state below
+    except Exception as error:  # a node failed: report, then still go to the safe state below
         exit_code = 1
         message = f'{type(error).__name__}: {error}'
-        if node is not None:
-            node.get_logger().fatal(message)
+        if nodes:
+            logger(nodes, name).fatal(message)
         else:
             print(f'[FATAL] {name} could not start: {message}', file=sys.stderr)
         traceback.print_exc()
     finally:
-        if node is not None:
-            hook = getattr(node, 'on_shutdown', None)
-            if hook is not None:
-                try:
-                    hook()
-                except Exception:
-                    exit_code = 1
-                    traceback.print_exc()
+        if executor is not None:
+            executor.shutdown()
+        for group in built:
+            if not shut_down(group):
+                exit_code = 1
+        for node in nodes:
             node.destroy_node()
         rclpy.try_shutdown()
         for sig, handler in previous.items():
             signal.signal(sig, handler)
     return exit_code
+
+
+def shut_down(nodes) -> bool:
+    """Call every node's on_shutdown at once, one thread each (one alone in this thread); False if one failed."""
+    hooks = [hook for hook in (getattr(node, 'on_shutdown', None) for node in nodes) if hook is not None]
+    failed = []
+
+    def call(hook):
+        try:
+            hook()
+        except Exception:
+            failed.append(hook)
+            traceback.print_exc()
+
+    if len(hooks) == 1:
+        call(hooks[0])
+        return not failed
+    threads = [threading.Thread(target=call, args=(hook,), name='on_shutdown') for hook in hooks]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    return not failed

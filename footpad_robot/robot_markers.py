@@ -36,8 +36,9 @@ PLAN_QOS = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reli
 
 
 class RobotMarkers(Node):
-    def __init__(self):
-        super().__init__('robot_markers')
+    def __init__(self, **node_options):
+        """node_options: rclpy Node keyword arguments (namespace, context, cli_args, ...), for a host process."""
+        super().__init__('robot_markers', **node_options)
         self.p = p = declare_parameters(self, PARAMETERS)
         check_frame_id('base_frame_id', p['base_frame_id'])
         self.frames = RobotFrames.make(frame_prefix(p['frame_prefix'], robot_namespace(self.get_namespace())),

@@ -1,9 +1,9 @@
 """controller_node: cmd_vel in, drive_command out, through the turning-radius lookup (robot_control.lookup).
 
 Subscribes `cmd_vel` (geometry_msgs/Twist, or TwistStamped with stamped:=true) and publishes `drive_command`
-(msg_defs/DriveCommand) at `rate`. While the last cmd_vel is younger than `cmd_timeout` the command is the
-lookup's drive for it; after that, and before any cmd_vel, it is enable=false, so a sender that dies stops the
-robot. NaN or inf in a cmd_vel is refused and treated as stop; so is a TwistStamped whose stamp is older than
+(msg_defs/DriveCommand): each cmd_vel's drive at once, repeated at `rate` while the last cmd_vel is younger
+than `cmd_timeout`; after that, and before any cmd_vel, it is enable=false, so a sender that dies stops the
+robot, repeated at `rest_rate` (idle costs next to nothing; the next cmd_vel is answered at once). NaN or inf in a cmd_vel is refused and treated as stop; so is a TwistStamped whose stamp is older than
 `cmd_timeout` or further than `stamp_tolerance` in the future (robot_control.cmd_vel). Saturations and
 impossible requests (backward, turning on the spot, slower than the slowest gait) go to a throttled warning
 and to `diagnostics`, as does a publisher of the other Twist type on cmd_vel.
@@ -43,6 +43,8 @@ from robot_control.lookup import Drive, lookup_from_table, stop
 
 PARAMETERS = [
     ParameterSpec('rate', 'double', 'drive_command publish rate [Hz]', range=(1.0, 1000.0)),
+    ParameterSpec('rest_rate', 'double', 'drive_command rate while stopped (no fresh cmd_vel): enable=false '
+                  'repeated this often [Hz]', range=(0.1, 1000.0)),
     ParameterSpec('cmd_timeout', 'double', 'cmd_vel age after which the robot is stopped; stamped: the oldest '
                   'stamp accepted [s]', range=(0.01, 10.0)),
     stamped_parameter('subscribe'),
@@ -115,7 +117,7 @@ class ControllerNode(Node):
         else:
             self.create_subscription(Twist, 'cmd_vel', self._on_twist, 10)
         self.create_subscription(Odometry, 'odom', self._on_odom, 10)
-        self.timer = self.create_timer(1.0 / self.parameters['rate'], self._publish_drive)
+        self.timer = self.create_timer(1.0 / self.parameters['rest_rate'], self._publish_drive)
         self.create_timer(DIAGNOSTICS_PERIOD_S, self._publish_diagnostics)
         self.get_logger().info(f'controller_node started: {self._envelope_text()}')
 
@@ -160,10 +162,15 @@ class ControllerNode(Node):
             self.get_logger().info(f'calibration loaded: {self._envelope_text()}')
         if any(p.name in FEEDBACK_PARAMETERS for p in parameters):
             self.feedback.gains = self._gains()
-        if any(p.name == 'rate' for p in parameters):
-            self.timer.cancel()
-            self.destroy_timer(self.timer)
-            self.timer = self.create_timer(1.0 / self.parameters['rate'], self._publish_drive)
+        if any(p.name in ('rate', 'rest_rate') for p in parameters):
+            self._pace(not self.timed_out)
+
+    def _pace(self, driving: bool):
+        """The drive_command timer: at `rate` while a cmd_vel is fresh, at `rest_rate` while stopped."""
+        period_ns = round(1e9 / self.parameters['rate' if driving else 'rest_rate'])
+        if self.timer.timer_period_ns != period_ns:
+            self.timer.timer_period_ns = period_ns
+            self.timer.reset()  # the new period counts from now (and an events executor hears of it)
 
     # commands
 
@@ -271,6 +278,7 @@ class ControllerNode(Node):
         command.header.stamp = stamp if stamp is not None else self.get_clock().now().to_msg()
         command.header.frame_id = 'base_link'
         self.publisher.publish(command)
+        self._pace(fresh)
 
     def _publish_diagnostics(self):
         now = self.steady.now()

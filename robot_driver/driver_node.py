@@ -2,7 +2,10 @@
 
 Every drive_command goes through robot_driver.hv.safety_gate; once per control period the gate's output goes to
 the device (mode real: board or generator, through robot_driver.hv.device_link) or nowhere (mode sim), and what
-the device reports it puts out (sim: the gate's output) is published as `actuation`.
+the device reports it puts out (sim: the gate's output) is published as `actuation`. The control period is
+1 / control_rate; without a device link (sim mode) and with the output off and no command held it is
+1 / rest_rate, and a command arriving then is stepped at once. So the watchdog's guarantee is the same at any
+pace: an output that is on goes off within command_timeout + one control period of the last command.
 
 Lifecycle (rclpy.lifecycle, the `~/change_state` and `~/get_state` services): unconfigured -> configure
 (real mode: the device is connected, its output held off) -> inactive -> activate -> active -> deactivate ->
@@ -57,6 +60,9 @@ PARAMETERS = [
                   range=(0.01, 5.0)),
     ParameterSpec('control_rate', 'double', 'gate steps and actuation messages per second [Hz]', read_only=True,
                   range=(5.0, 500.0)),
+    ParameterSpec('rest_rate', 'double', 'without a device link (sim mode, or not configured): gate steps and '
+                  'actuation messages per second while the output is off and no command is held; a command is '
+                  'stepped at once and control_rate resumes [Hz]', read_only=True, range=(0.1, 500.0)),
     ParameterSpec('max_vpp', 'double', 'hard limit: AC amplitude [Vpp]; more is clamped', read_only=True,
                   range=(1.0, 500.0)),
     ParameterSpec('max_abs_bias_v', 'double', 'hard limit: |footpad bias| [V]; more is clamped', read_only=True,
@@ -141,7 +147,7 @@ class DriverNode(LifecycleNode):
         self.device_values = {}
         self.refusals_reported = 0
         self.reports = ReportThrottle(REPORT_MIN_INTERVAL_S, REPORT_REPEAT_S)
-        self.create_timer(1.0 / p['control_rate'], self.on_control_period)
+        self.control_timer = self.create_timer(1.0 / p['rest_rate'], self.on_control_period)
         self.create_timer(p['diagnostics_period'], self.publish_diagnostics)
         if p['autostart']:
             self.autostart_timer = self.create_timer(0.0, self.on_autostart)
@@ -159,8 +165,10 @@ class DriverNode(LifecycleNode):
         return self._state_machine.current_state[1]
 
     def on_autostart(self) -> None:
+        # One shot. Cancelled first: an events executor may have this zero-period timer due again already.
+        self.autostart_timer.cancel()
         self.destroy_timer(self.autostart_timer)
-        if self.trigger_configure() == TransitionCallbackReturn.SUCCESS:
+        if self.state == 'unconfigured' and self.trigger_configure() == TransitionCallbackReturn.SUCCESS:
             self.trigger_activate()
 
     def on_configure(self, state) -> TransitionCallbackReturn:
@@ -172,6 +180,7 @@ class DriverNode(LifecycleNode):
             self.link = DeviceLink(open_device(p['device'], p['port'], p), p['heartbeat_period'],
                                    p['reconnect_backoff_initial'], p['reconnect_backoff_max'])
             self.link.start()
+            self.pace()  # the link's events come through the control period
         self.get_logger().info('configured: inactive, output off')
         return TransitionCallbackReturn.SUCCESS
 
@@ -375,6 +384,8 @@ class DriverNode(LifecycleNode):
         elif (self.gate.counters['clamped'] > clamped_before
               and self.reports.should_report('clamped', self.gate.last_problem, now)):
             self.get_logger().warning(f'drive_command {self.gate.last_problem} to the limits')
+        if drive.enable and self.control_timer.timer_period_ns != self.period_ns('control_rate'):
+            self.on_control_period()  # from rest: this command's first step now, then control_rate
 
     def on_control_period(self) -> None:
         now = time.monotonic()
@@ -389,6 +400,22 @@ class DriverNode(LifecycleNode):
             applied = self.link.applied if self.link.connected else OFF
         if self.actuation_pub is not None and verdict not in (CLAIMING, YIELD, INACTIVE):
             self.publish_actuation(applied)
+        self.pace()
+
+    def period_ns(self, rate: str) -> int:
+        return round(1e9 / self.parameters[rate])
+
+    def resting(self) -> bool:
+        """No device link to serve and nothing for the gate to do: the control period may run at rest_rate."""
+        return self.link is None and self.gate.idle
+
+    def pace(self) -> None:
+        """The control period: control_rate while a command is held, the output is on or a device is linked (its
+        events and readings come through the control period); rest_rate otherwise."""
+        period_ns = self.period_ns('rest_rate' if self.resting() else 'control_rate')
+        if self.control_timer.timer_period_ns != period_ns:
+            self.control_timer.timer_period_ns = period_ns
+            self.control_timer.reset()  # the new period counts from now (and an events executor hears of it)
 
     def take_link_events(self) -> None:
         log = self.get_logger()

@@ -4,6 +4,7 @@
 # drivers first. With --robots N, one sim_node simulates robot1..robotN and each robot gets its own driver,
 # controller and gas sensor under its namespace. With --camera, the robot is seen through camera_emulator and
 # pose_tracker: sim_node's odom becomes ground_truth/odom and every other node sees only the tracked odom.
+# Above FLEET_ABOVE robots (or with --layout fleet) one fleet_host process hosts every robot's nodes.
 set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -24,10 +25,14 @@ usage: scripts/run_sim.sh [--robots N] [--substrate paper|polymer|metal] [--para
   --camera-config NAME  the virtual camera (config/camera/<name>.yaml; default emulated_overhead: 0.2 mm/px,
                   the figure-8; emulated_overhead_wide: 0.42 mm/px over 242 x 430 mm, the figure-8, square and survey)
   --stamped       cmd_vel as geometry_msgs/TwistStamped on every node (config/stack/stamped_cmd_vel.yaml)
+  --layout L      processes: one process per node; fleet: every robot's nodes (the same topics, parameters,
+                  services) in one fleet_host process (default: fleet above $FLEET_ABOVE robots, else processes)
 DDS stays on this machine unless FOOTPAD_DDS=network is set (see README, "DDS").
 USAGE
 }
 
+FLEET_ABOVE=3  # more robots than this: one fleet_host process (README, bench/fleet_cost.py)
+layout=""
 robots=1 substrate=paper params="" path="" logs="" sim_time=0 markers=0 camera=0 camera_config=emulated_overhead stamped=""
 while (( $# )); do
     case $1 in
@@ -41,11 +46,14 @@ while (( $# )); do
         --camera) camera=1; shift ;;
         --camera-config) camera_config=$2; shift 2 ;;
         --stamped) stamped=1; shift ;;
+        --layout) layout=$2; shift 2 ;;
         -h|--help) usage; exit 0 ;;
         *) echo "run_sim.sh: unknown argument $1" >&2; usage >&2; exit 2 ;;
     esac
 done
 [[ $robots =~ ^[1-9][0-9]*$ ]] || { echo "run_sim.sh: --robots needs a positive whole number, got '$robots'" >&2; exit 2; }
+[[ -z $layout || $layout == processes || $layout == fleet ]] || { echo "run_sim.sh: --layout is processes or fleet, got '$layout'" >&2; exit 2; }
+[[ -n $layout ]] || { (( robots > FLEET_ABOVE )) && layout=fleet || layout=processes; }
 [[ -z $params || -f $params ]] || { echo "run_sim.sh: no parameter file $params" >&2; exit 2; }
 (( camera == 0 || robots == 1 )) || { echo "run_sim.sh: --camera runs one robot (pose_tracker tracks fleets, but this script does not set one up)" >&2; exit 2; }
 
@@ -57,9 +65,14 @@ stack_init "${logs:-$(mktemp -d /tmp/footpad_sim.XXXXXX)}"
 ros_args() {  # ros_args NODE [NAMESPACE] -> the --ros-args of one node
     local node=$1 namespace=${2:-}
     printf '%s\n' --ros-args --params-file "$root/config/$node.yaml"
+    stack_args
+    [[ -n $namespace ]] && printf '%s\n' -r "__ns:=/$namespace"
+    return 0
+}
+
+stack_args() {  # what every node gets after its own parameter file
     [[ -n $stamped ]] && printf '%s\n' --params-file "$root/config/stack/stamped_cmd_vel.yaml"
     [[ -n $params ]] && printf '%s\n' --params-file "$params"
-    [[ -n $namespace ]] && printf '%s\n' -r "__ns:=/$namespace"
     (( sim_time )) && printf '%s\n' -p use_sim_time:=true
     return 0
 }
@@ -81,7 +94,19 @@ if (( camera )); then
     source "$root/scripts/lib/camera.sh"
     camera_start "$camera_config" ros_args || { stack_stop; exit 1; }
 fi
+if [[ $layout == fleet ]]; then
+    hosted=(driver_node controller_node gas_sensor_node)
+    (( markers )) && hosted+=(robot_markers)
+    [[ -n $path ]] && hosted+=(path_follower)
+    mapfile -t args < <(printf '%s\n' --ros-args; printf -- "--params-file\n$root/config/%s.yaml\n" "${hosted[@]}"; stack_args)
+    host_extra=(-p mode:=sim -p "substrate:=$substrate")
+    [[ -n $path ]] && host_extra+=(-p "path_file:=$path" -p "latency_compensation:=$( (( camera )) && echo true || echo false)")
+    stack_log "fleet layout: every robot's ${hosted[*]} in one fleet_host process (--layout processes: one process per node)"
+    stack_start_driver fleet_host fleet_host --robots "$robot_list" --nodes "$(IFS=,; echo "${hosted[*]}")" \
+        "${args[@]}" "${host_extra[@]}"
+fi
 for namespace in "${namespaces[@]:-}"; do
+    [[ $layout == fleet ]] && break  # started above
     prefix=${namespace:+$namespace.}
     mapfile -t args < <(ros_args driver_node "$namespace")
     stack_start_driver "${prefix}driver_node" driver_node "${args[@]}" -p mode:=sim

@@ -98,6 +98,12 @@ class SafetyGate:
         return self._output
 
     @property
+    def idle(self) -> bool:
+        """Output off and no enabled command held: nothing for the watchdog to watch and nothing to ramp, until
+        the next command."""
+        return not self._output.enable and (self._target is None or not self._target.enable)
+
+    @property
     def output_expiry(self) -> float:
         """The time [s] from which the present output must no longer be applied: the watchdog's deadline.
         Whoever applies the output holds it too, so the output goes off even if the steps stop coming."""

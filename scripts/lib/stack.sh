@@ -1,5 +1,6 @@
 # Sourced by the launch-free scripts: start nodes in the background, each with its own log, and stop them all
-# cleanly, drivers first so high voltage goes off before anything else stops.
+# cleanly, drivers first so high voltage goes off before anything else stops (a process named fleet_host
+# hosts drivers: it is stopped with them).
 #
 #   stack_init LOG_DIR            once, before anything else
 #   stack_start NAME COMMAND...   start one process, logged to LOG_DIR/NAME.log
@@ -78,7 +79,8 @@ stack_stop() {
     trap - EXIT
     local index
     for index in "${!STACK_NAMES[@]}"; do
-        [[ ${STACK_NAMES[$index]} == *driver* && ${STACK_PIDS[$index]} != 0 ]] && stack_stop_one "$index"
+        [[ ( ${STACK_NAMES[$index]} == *driver* || ${STACK_NAMES[$index]} == fleet_host ) && ${STACK_PIDS[$index]} != 0 ]] \
+            && stack_stop_one "$index"
     done
     for (( index=${#STACK_NAMES[@]} - 1; index >= 0; index-- )); do
         [[ ${STACK_PIDS[$index]} != 0 ]] && stack_stop_one "$index"
