@@ -38,6 +38,8 @@
   <exec_depend>mcap-ros2-support</exec_depend>  <!-- rosdep key (pip); it brings mcap -->
   <exec_depend>python-cobs-pip</exec_depend>  <!-- rosdep key of the PyPI package cobs -->
   <!-- crc (PyPI) has no rosdep key: it comes from requirements.txt (pip install -r requirements.txt) -->
+  <exec_depend>python3-cryptography</exec_depend>
+  <exec_depend>rmw_fastrtps_cpp</exec_depend>
   <!-- robot_driver/pose: camera tracking (cv2.aruco), its velocity filter, motion capture (pip: requirements.txt) -->
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-filterpy-pip</exec_depend>  <!-- the rosdep key (pip) -->

@@ -27,7 +27,7 @@ usage: scripts/run_sim.sh [--robots N] [--substrate paper|polymer|metal] [--para
   --stamped       cmd_vel as geometry_msgs/TwistStamped on every node (config/stack/stamped_cmd_vel.yaml)
   --layout L      processes: one process per node; fleet: every robot's nodes (the same topics, parameters,
                   services) in one fleet_host process (default: fleet above $FLEET_ABOVE robots, else processes)
-DDS stays on this machine unless FOOTPAD_DDS=network is set (see README, "DDS").
+DDS stays on this machine unless FOOTPAD_DDS=lab or network is set (see README, "DDS").
 USAGE
 }
 
