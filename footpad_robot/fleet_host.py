@@ -11,12 +11,19 @@ sections for every robot, /<robot>/<node> for one), -p NAME:=VALUE (every hosted
 robot is hosted in the root namespace.
 
 The drivers are built first, and on SIGINT or SIGTERM, or when a node fails (which, as the death of a node's
-process does, stops the whole host), every driver switches off, all at once, before anything else stops. The executor is
-rclpy's EventsExecutor: the wait-set executors rebuild their wait set from every entity of every node on each
-wake-up, and with 60 nodes they ran 166-471 of the 2260 timer callbacks a second (load 10).
+process does in the one-process-per-node layout, stops the whole stack), every driver is told to switch off,
+one after the other without waiting for replies (milliseconds for all), then each shuts down in order, before
+anything else stops. The executor is rclpy's EventsExecutor: the wait-set executors rebuild their wait set
+from every entity of every node on each wake-up, and with 60 nodes they ran 166-471 of the 2260 timer
+callbacks a second (load 10).
+
+A host's start and stop cost grows with the square of its DDS entities (each one created or destroyed
+republishes the participant's list of all of them): destroying 20 robots' nodes took 2.7 s, 5 robots' 0.23 s,
+so scripts/run_sim.sh starts one host per 5 robots.
 """
 import argparse
 import importlib
+import os
 import sys
 
 from rclpy.exceptions import NameValidationException
@@ -94,7 +101,14 @@ def main(args=None) -> int:
     others = [factory for factory, (_, _, kind) in zip(factories, built) if kind != FIRST]
     from rclpy.experimental import EventsExecutor
 
-    return run_nodes('fleet_host', [drivers, others], argv, EventsExecutor)
+    code = run_nodes('fleet_host', [drivers, others], argv, EventsExecutor)
+    if args is None:  # the executable: every node is destroyed, so the DDS participant is gone with the last
+        # one; what is left is the interpreter's own teardown of rclpy, numpy and numba, which took 7.7 s of a
+        # 5-robot host's stop at load 21 (measured by hand) and does nothing a ROS peer would notice.
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
+    return code
 
 
 if __name__ == '__main__':

@@ -179,6 +179,7 @@ def run_nodes(name, groups, argv, executor_factory=SingleThreadedExecutor) -> in
     finally:
         if executor is not None:
             executor.shutdown()
+        switch_off_now(nodes)
         for group in built:
             if not shut_down(group):
                 exit_code = 1
@@ -188,6 +189,21 @@ def run_nodes(name, groups, argv, executor_factory=SingleThreadedExecutor) -> in
         for sig, handler in previous.items():
             signal.signal(sig, handler)
     return exit_code
+
+
+def switch_off_now(nodes) -> None:
+    """Before any node's on_shutdown: every node with a switch_device_off_now() (a driver) tells its device and
+    the simulator to switch off, one after the other in this thread without waiting for any reply, so in a host
+    every robot's output is off within milliseconds, whatever its orderly shutdown costs after."""
+    for node in nodes:
+        hook = getattr(node, 'switch_device_off_now', None)
+        if hook is not None:
+            try:
+                hook()
+            except Exception:  # its on_shutdown still switches it off
+                traceback.print_exc()
+    if len(nodes) > 1 and any(hasattr(node, 'switch_device_off_now') for node in nodes):
+        rclpy.logging.get_logger('fleet_host').info('every hosted driver told to switch off; shutting down')
 
 
 def shut_down(nodes) -> bool:

@@ -349,10 +349,12 @@ class DriverNode(LifecycleNode):
         self.publish_diagnostics()
 
     def switch_device_off_now(self) -> None:
-        """Off without waiting for the next control period: the device and the simulator are told at once."""
+        """Off without waiting for the next control period: the device and the simulator are told at once (a
+        driver in standby never said anything: its off would cut the owner's output). Also the first thing a
+        process stop does (footpad_robot.node_runner), before the orderly shutdown."""
         if self.link is not None:
             self.link.set_target(OFF, self.epoch, -math.inf)
-        if self.actuation_pub is not None and not self.claim.discovering(time.monotonic()):
+        if self.actuation_pub is not None and not self.yielding and not self.claim.discovering(time.monotonic()):
             self.publish_actuation(OFF)
 
     # commands and the control period
@@ -376,7 +378,8 @@ class DriverNode(LifecycleNode):
         drive = Drive(ac_amplitude_vpp=message.ac_amplitude_vpp, frequency_hz=message.frequency_hz,
                       bias_v=message.bias_v, waveform=message.waveform, enable=message.enable)
         clamped_before = self.gate.counters['clamped']
-        if not self.gate.command(drive, now):
+        accepted = self.gate.command(drive, now)
+        if not accepted:
             if self.reports.should_report('refused', self.gate.last_problem, now):
                 self.get_logger().warning(f'drive_command {self.gate.last_problem}; output off (repeats of this '
                                           f'are counted in diagnostics, logged every {REPORT_REPEAT_S:.0f} s)')
@@ -384,7 +387,7 @@ class DriverNode(LifecycleNode):
         elif (self.gate.counters['clamped'] > clamped_before
               and self.reports.should_report('clamped', self.gate.last_problem, now)):
             self.get_logger().warning(f'drive_command {self.gate.last_problem} to the limits')
-        if drive.enable and self.control_timer.timer_period_ns != self.period_ns('control_rate'):
+        if accepted and drive.enable and self.control_timer.timer_period_ns != self.period_ns('control_rate'):
             self.on_control_period()  # from rest: this command's first step now, then control_rate
 
     def on_control_period(self) -> None:

@@ -4,7 +4,8 @@
 # drivers first. With --robots N, one sim_node simulates robot1..robotN and each robot gets its own driver,
 # controller and gas sensor under its namespace. With --camera, the robot is seen through camera_emulator and
 # pose_tracker: sim_node's odom becomes ground_truth/odom and every other node sees only the tracked odom.
-# Above FLEET_ABOVE robots (or with --layout fleet) one fleet_host process hosts every robot's nodes.
+# Above FLEET_ABOVE robots (or with --layout fleet) fleet_host processes host the robots' nodes, up to
+# FLEET_HOST_ROBOTS robots each.
 set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
@@ -25,13 +26,17 @@ usage: scripts/run_sim.sh [--robots N] [--substrate paper|polymer|metal] [--para
   --camera-config NAME  the virtual camera (config/camera/<name>.yaml; default emulated_overhead: 0.2 mm/px,
                   the figure-8; emulated_overhead_wide: 0.42 mm/px over 242 x 430 mm, the figure-8, square and survey)
   --stamped       cmd_vel as geometry_msgs/TwistStamped on every node (config/stack/stamped_cmd_vel.yaml)
-  --layout L      processes: one process per node; fleet: every robot's nodes (the same topics, parameters,
-                  services) in one fleet_host process (default: fleet above $FLEET_ABOVE robots, else processes)
+  --layout L      processes: one process per node; fleet: the robots' nodes (the same topics, parameters,
+                  services) in fleet_host processes of up to $FLEET_HOST_ROBOTS robots (default: fleet above
+                  $FLEET_ABOVE robots, else processes)
 DDS stays on this machine unless FOOTPAD_DDS=lab or network is set (see README, "DDS").
 USAGE
 }
 
-FLEET_ABOVE=3  # more robots than this: one fleet_host process (README, bench/fleet_cost.py)
+FLEET_ABOVE=3  # more robots than this: the fleet layout (README, bench/fleet_cost.py)
+# Robots per fleet_host process: a process's start and stop cost grows with the square of its DDS entities
+# (every entity created or destroyed republishes the participant's whole entity list), so 20 robots run in 4.
+FLEET_HOST_ROBOTS=5
 layout=""
 robots=1 substrate=paper params="" path="" logs="" sim_time=0 markers=0 camera=0 camera_config=emulated_overhead stamped=""
 while (( $# )); do
@@ -101,9 +106,14 @@ if [[ $layout == fleet ]]; then
     mapfile -t args < <(printf '%s\n' --ros-args; printf -- "--params-file\n$root/config/%s.yaml\n" "${hosted[@]}"; stack_args)
     host_extra=(-p mode:=sim -p "substrate:=$substrate")
     [[ -n $path ]] && host_extra+=(-p "path_file:=$path" -p "latency_compensation:=$( (( camera )) && echo true || echo false)")
-    stack_log "fleet layout: every robot's ${hosted[*]} in one fleet_host process (--layout processes: one process per node)"
-    stack_start_driver fleet_host fleet_host --robots "$robot_list" --nodes "$(IFS=,; echo "${hosted[*]}")" \
-        "${args[@]}" "${host_extra[@]}"
+    hosts=$(( (${#namespaces[@]} + FLEET_HOST_ROBOTS - 1) / FLEET_HOST_ROBOTS ))
+    (( hosts > 0 )) || hosts=1
+    stack_log "fleet layout: every robot's ${hosted[*]} in $hosts fleet_host process(es) of up to $FLEET_HOST_ROBOTS robots (--layout processes: one process per node)"
+    for (( host = 0; host < hosts; host++ )); do
+        members=$(IFS=,; echo "${namespaces[*]:host * FLEET_HOST_ROBOTS:FLEET_HOST_ROBOTS}")
+        stack_start_driver "fleet_host$((host + 1))" fleet_host --robots "$members" \
+            --nodes "$(IFS=,; echo "${hosted[*]}")" "${args[@]}" "${host_extra[@]}"
+    done
 fi
 for namespace in "${namespaces[@]:-}"; do
     [[ $layout == fleet ]] && break  # started above

@@ -118,38 +118,89 @@ def test_death_of_one_node_stops_the_others_and_fails(tmp_path, cleanup):
     assert stop_order(tmp_path)[0] == 'driver_node'
 
 
-def test_fleet_robots_answer_only_their_own_cmd_vel_and_stop_driver_first(tmp_path, cleanup, ros_node):
+FLEET = 20  # robots in the fleet test: run_sim.sh's fleet layout, the size issue 16 asks for
+
+
+def test_fleet_of_20_in_fleet_hosts_robots_answer_only_their_own_commands_and_faults_and_stop_at_once(
+        tmp_path, cleanup, ros_node):
+    """run_sim.sh --robots 20 hosts the robots' nodes in 4 fleet_host processes. Each robot keeps its own
+    namespaced nodes and services; cmd_vel on robot2 moves robot2 only; a NaN storm into robot4's driver and a
+    command stream that stops on robot6 (its watchdog expires) switch off only those robots, while robot2 keeps
+    driving; SIGTERM: every driver off within 2 s, every process gone within 15 s (issue 16)."""
     from geometry_msgs.msg import Twist
+    from msg_defs.msg import DriveCommand
     from nav_msgs.msg import Odometry
 
-    script, logs = start_stack(tmp_path, '--robots', '3')
+    script, logs = start_stack(tmp_path, '--robots', str(FLEET))
     cleanup(script)
-    names = ['sim_node'] + [f'robot{k}.{node}' for k in (1, 2, 3) for node in SIM_NODES[1:]]
-    nodes = wait_until_started(script, logs, names)
-    assert len(nodes) == len(names)
-
-    poses = {}
-    for k in (1, 2, 3):
-        ros_node.create_subscription(Odometry, f'/robot{k}/odom', lambda m, k=k: poses.__setitem__(
-            k, (m.pose.pose.position.x, m.pose.pose.position.y)), 10)
+    robots = range(1, FLEET + 1)
+    poses, actuation, odom = {}, {k: [] for k in robots}, []
+    for k in robots:
+        odom += [ros_node.create_subscription(Odometry, f'/robot{k}/odom', lambda m, k=k: poses.__setitem__(
+            k, (m.pose.pose.position.x, m.pose.pose.position.y)), 10)]
+        ros_node.create_subscription(DriveCommand, f'/robot{k}/actuation', lambda m, k=k: actuation[k].append(
+            (time.monotonic(), m.enable)), 50)
     cmd_vel = ros_node.create_publisher(Twist, '/robot2/cmd_vel', 10)
-    from msg_defs.msg import DriveCommand
+    injected = {k: ros_node.create_publisher(DriveCommand, f'/robot{k}/drive_command', 10) for k in (4, 6)}
+    # Every driver publishes actuation once active and past its discovery time: ready to drive.
+    assert ros_node.spin_until(lambda: len(poses) == FLEET and all(actuation.values())
+                               and cmd_vel.get_subscription_count() > 0
+                               and all(p.get_subscription_count() > 0 for p in injected.values()), 90.0), \
+        (tmp_path / 'script.err').read_text()
+    nodes = children_of(script.pid)
+    assert len(nodes) == 5, 'sim_node and 4 fleet_host processes of 5 robots'
+    assert 'fleet layout' in (tmp_path / 'script.err').read_text()
+    names = set(ros_node.get_fully_qualified_node_names())
+    assert {f'/robot{k}/{node}' for k in robots for node in SIM_NODES[1:]} <= names
+    services = {name for name, _ in ros_node.get_service_names_and_types_by_node('driver_node', '/robot7')}
+    assert {'/robot7/driver_node/change_state', '/robot7/driver_node/get_state',
+            '/robot7/driver_node/set_parameters'} <= services, services
 
-    actuation = []  # robot2's driver publishes it once active and past its discovery time: ready to drive
-    ros_node.create_subscription(DriveCommand, '/robot2/actuation', actuation.append, 10)
-    assert ros_node.spin_until(lambda: len(poses) == 3 and cmd_vel.get_subscription_count() > 0 and actuation, 30.0)
     start = dict(poses)
     command = Twist()
     command.linear.x = 0.05
-    for _ in range(40):  # 2 s at 20 Hz
+    drive = DriveCommand(ac_amplitude_vpp=400.0, frequency_hz=160.0, waveform='square', enable=True)
+    nan = DriveCommand(ac_amplitude_vpp=math.nan, frequency_hz=160.0, bias_v=math.nan, waveform='square',
+                       enable=True)
+    for tick in range(40):  # 2 s at 20 Hz; robot6 gets commands for the first second only
         cmd_vel.publish(command)
+        for _ in range(10):
+            injected[4].publish(nan)
+        if tick < 20:
+            injected[6].publish(drive)
         ros_node.spin_for(0.05)
     moved = {k: math.dist(poses[k], start[k]) for k in poses}
-    assert moved[2] > 0.03 and moved[1] < 1e-4 and moved[3] < 1e-4, moved
+    assert moved[2] > 0.03, moved
+    assert all(moved[k] < 1e-4 for k in robots if k not in (2, 6)), moved
+    since_fault = [enable for at, enable in actuation[2] if at > time.monotonic() - 1.5]
+    assert since_fault and all(since_fault), 'robot2 drove on through the faults of robots 4 and 6'
+    assert not any(enable for _, enable in actuation[4]), 'the NaN storm never reached robot4\'s output'
+    # robot6's last command is 1 s old: its watchdog (or its controller's enable=false at rest) has it off
+    assert not actuation[6][-1][1], 'robot6: off after its commands stopped'
+    assert 'robot4.driver_node]: drive_command refused' in (logs / 'fleet_host1.log').read_text()
+
+    for _ in range(10):  # robot2 drives again as the stack stops
+        cmd_vel.publish(command)
+        ros_node.spin_for(0.05)
+    for subscription in odom:  # 2000 odom a second: this process's backlog would delay what it sees below
+        ros_node.destroy_subscription(subscription)
+    sigterm_at, sigterm_wall = time.monotonic(), time.time()
     os.kill(script.pid, signal.SIGTERM)
-    assert script.wait(timeout=40) == 0, (tmp_path / 'script.err').read_text()
-    assert not [pid for pid in nodes if alive(pid)]
-    assert stop_order(tmp_path)[:3] == ['robot1.driver_node', 'robot2.driver_node', 'robot3.driver_node']
+    ros_node.spin_until(lambda: script.poll() is not None and not [pid for pid in nodes if alive(pid)], 15.0)
+    gone_s = time.monotonic() - sigterm_at
+    assert script.poll() is not None and not [pid for pid in nodes if alive(pid)] and gone_s < 15.0, \
+        f'still running {gone_s:.1f} s after SIGTERM'
+    assert script.returncode == 0, (tmp_path / 'script.err').read_text()
+    # When the drivers were off: each host's line, stamped (wall clock) once it had told every driver it hosts
+    # to switch off (the simulator hears actuation enable=false); then each driver's orderly stop.
+    host_logs = ''.join(path.read_text() for path in sorted(logs.glob('fleet_host*.log')))
+    told_s = [float(stamp) - sigterm_wall for stamp in re.findall(
+        r'\[(\d+\.\d+)\] \[fleet_host\]: every hosted driver told to switch off', host_logs)]
+    assert len(told_s) == len(nodes) - 1 and max(told_s) < 2.0, told_s
+    stopped = re.findall(r'\[robot(\d+)\.driver_node\]: driver_node stopped: output off', host_logs)
+    assert sorted(map(int, stopped)) == list(robots), stopped
+    assert ros_node.spin_until(lambda: not actuation[2][-1][1], 1.0), 'robot2\'s last actuation: off'
+    assert stop_order(tmp_path) == [f'fleet_host{host}' for host in range(1, len(nodes))] + ['sim_node']
 
 
 def test_run_real_refuses_to_start_without_a_port():

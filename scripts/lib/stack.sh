@@ -1,6 +1,6 @@
 # Sourced by the launch-free scripts: start nodes in the background, each with its own log, and stop them all
-# cleanly, drivers first so high voltage goes off before anything else stops (a process named fleet_host
-# hosts drivers: it is stopped with them).
+# cleanly, drivers first so high voltage goes off before anything else stops (processes named fleet_host*
+# host drivers: they are stopped with them). Every driver is told at once, then every other node at once.
 #
 #   stack_init LOG_DIR            once, before anything else (starts lab_discovery_server if FOOTPAD_LAB_SERVE=1)
 #   stack_start NAME COMMAND...   start one process, logged to LOG_DIR/NAME.log
@@ -62,40 +62,63 @@ stack_signal() {
     STACK_STOPPING=1
 }
 
-# stack_stop_one INDEX: SIGINT, then SIGTERM after 5 s, then SIGKILL after 3 s more; record a failure.
-stack_stop_one() {
-    local index=$1 pid=${STACK_PIDS[$1]} name=${STACK_NAMES[$1]} waited=0 code
-    if kill -0 "$pid" 2>/dev/null; then
-        kill -INT "$pid" 2>/dev/null
-        while kill -0 "$pid" 2>/dev/null && (( waited < 50 )); do sleep 0.1; waited=$((waited + 1)); done
-        if kill -0 "$pid" 2>/dev/null; then
-            stack_log "$name did not stop on SIGINT within 5 s: SIGTERM"
-            kill -TERM "$pid" 2>/dev/null; sleep 3
-            kill -0 "$pid" 2>/dev/null && { stack_log "$name: SIGKILL"; kill -KILL "$pid" 2>/dev/null; }
+# stack_stop_all INDEX...: SIGINT to all of them at once, then SIGTERM to those still running after 5 s, then
+# SIGKILL after 3 s more; then each is reaped and reported in the order given, a failure recorded. At once,
+# because one after the other a 20-robot stack took 20 x a node's exit time before its last driver was off.
+stack_running_any() {  # stack_running_any INDEX...: one of them still runs
+    local index
+    for index in "$@"; do kill -0 "${STACK_PIDS[$index]}" 2>/dev/null && return 0; done
+    return 1
+}
+
+stack_stop_all() {
+    local index pid waited=0 code
+    for index in "$@"; do kill -INT "${STACK_PIDS[$index]}" 2>/dev/null; done
+    while stack_running_any "$@" && (( waited < 50 )); do sleep 0.1; waited=$((waited + 1)); done
+    if stack_running_any "$@"; then
+        for index in "$@"; do
+            pid=${STACK_PIDS[$index]}
+            kill -0 "$pid" 2>/dev/null || continue
+            stack_log "${STACK_NAMES[$index]} did not stop on SIGINT within 5 s: SIGTERM"
+            kill -TERM "$pid" 2>/dev/null
+        done
+        waited=0
+        while stack_running_any "$@" && (( waited < 30 )); do sleep 0.1; waited=$((waited + 1)); done
+        for index in "$@"; do
+            pid=${STACK_PIDS[$index]}
+            kill -0 "$pid" 2>/dev/null && { stack_log "${STACK_NAMES[$index]}: SIGKILL"; kill -KILL "$pid" 2>/dev/null; }
+        done
+    fi
+    for index in "$@"; do
+        wait "${STACK_PIDS[$index]}" 2>/dev/null
+        code=$?
+        # 127: already reaped by stack_wait, whose own check recorded its status.
+        if (( code != 0 && code != 127 )); then
+            stack_log "${STACK_NAMES[$index]} exited with $code (log: $STACK_LOG_DIR/${STACK_NAMES[$index]}.log)"
+            STACK_FAILED=1
+        else
+            stack_log "stopped ${STACK_NAMES[$index]}"
         fi
-    fi
-    wait "$pid" 2>/dev/null
-    code=$?
-    # 127: already reaped by stack_wait, whose own check recorded its status.
-    if (( code != 0 && code != 127 )); then
-        stack_log "$name exited with $code (log: $STACK_LOG_DIR/$name.log)"
-        STACK_FAILED=1
-    else
-        stack_log "stopped $name"
-    fi
-    STACK_PIDS[$index]=0
+        STACK_PIDS[$index]=0
+    done
 }
 
 stack_stop() {
     trap - EXIT
-    local index
+    local index drivers=() others=() servers=()
     for index in "${!STACK_NAMES[@]}"; do
-        [[ ( ${STACK_NAMES[$index]} == *driver* || ${STACK_NAMES[$index]} == fleet_host ) && ${STACK_PIDS[$index]} != 0 ]] \
-            && stack_stop_one "$index"
+        [[ ${STACK_PIDS[$index]} == 0 ]] && continue
+        if [[ ${STACK_NAMES[$index]} == *driver* || ${STACK_NAMES[$index]} == fleet_host* ]]; then
+            drivers+=("$index")
+        elif [[ ${STACK_NAMES[$index]} == lab_discovery_server ]]; then
+            servers+=("$index")  # the nodes' last words may need it
+        else
+            others=("$index" "${others[@]}")  # the last started first
+        fi
     done
-    for (( index=${#STACK_NAMES[@]} - 1; index >= 0; index-- )); do
-        [[ ${STACK_PIDS[$index]} != 0 ]] && stack_stop_one "$index"
-    done
+    (( ${#drivers[@]} )) && stack_stop_all "${drivers[@]}"
+    (( ${#others[@]} )) && stack_stop_all "${others[@]}"
+    (( ${#servers[@]} )) && stack_stop_all "${servers[@]}"
     return 0
 }
 
