@@ -22,10 +22,12 @@ republishes the participant's list of all of them): destroying 20 robots' nodes 
 so scripts/run_sim.sh starts one host per 5 robots.
 """
 import argparse
+import gc
 import importlib
 import os
 import sys
 
+import rclpy
 from rclpy.exceptions import NameValidationException
 from rclpy.validate_namespace import validate_namespace
 
@@ -102,9 +104,12 @@ def main(args=None) -> int:
     from rclpy.experimental import EventsExecutor
 
     code = run_nodes('fleet_host', [drivers, others], argv, EventsExecutor)
-    if args is None:  # the executable: every node is destroyed, so the DDS participant is gone with the last
-        # one; what is left is the interpreter's own teardown of rclpy, numpy and numba, which took 7.7 s of a
-        # 5-robot host's stop at load 21 (measured by hand) and does nothing a ROS peer would notice.
+    if args is None:  # the executable: once the nodes' handles are freed (they sit in reference cycles) and the
+        # context with them, the DDS participant is gone and its peers have heard so; what is left is the
+        # interpreter's own teardown of rclpy, numpy and numba, which took 7.7 s of a 5-robot host's stop at
+        # load 21 (measured by hand) and does nothing a ROS peer would notice.
+        gc.collect()
+        rclpy.get_default_context().destroy()
         sys.stdout.flush()
         sys.stderr.flush()
         os._exit(code)

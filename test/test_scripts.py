@@ -146,7 +146,8 @@ def test_fleet_of_20_in_fleet_hosts_robots_answer_only_their_own_commands_and_fa
     assert ros_node.spin_until(lambda: len(poses) == FLEET and all(actuation.values())
                                and cmd_vel.get_subscription_count() > 0
                                and all(p.get_subscription_count() > 0 for p in injected.values()), 90.0), \
-        (tmp_path / 'script.err').read_text()
+        (f'odom from {sorted(poses)}, actuation from {sorted(k for k in robots if actuation[k])}, cmd_vel '
+         f'subscribers {cmd_vel.get_subscription_count()}\n' + (tmp_path / 'script.err').read_text())
     nodes = children_of(script.pid)
     assert len(nodes) == 5, 'sim_node and 4 fleet_host processes of 5 robots'
     assert 'fleet layout' in (tmp_path / 'script.err').read_text()
@@ -156,12 +157,24 @@ def test_fleet_of_20_in_fleet_hosts_robots_answer_only_their_own_commands_and_fa
     assert {'/robot7/driver_node/change_state', '/robot7/driver_node/get_state',
             '/robot7/driver_node/set_parameters'} <= services, services
 
-    start = dict(poses)
+    at_rest = dict(poses)
     command = Twist()
     command.linear.x = 0.05
     drive = DriveCommand(ac_amplitude_vpp=400.0, frequency_hz=160.0, waveform='square', enable=True)
     nan = DriveCommand(ac_amplitude_vpp=math.nan, frequency_hz=160.0, bias_v=math.nan, waveform='square',
                        enable=True)
+    host1 = logs / 'fleet_host1.log'
+
+    def heard():  # a subscriber seen here may not have matched this process's publisher yet: wait until it has
+        cmd_vel.publish(command)
+        injected[4].publish(nan)
+        injected[6].publish(drive)
+        ros_node.spin_for(0.05)
+        return (any(enable for _, enable in actuation[2]) and any(enable for _, enable in actuation[6])
+                and 'robot4.driver_node]: drive_command refused' in host1.read_text())
+
+    assert ros_node.spin_until(heard, 60.0), 'the hosts heard cmd_vel and drive_command from this process'
+    start = dict(poses)
     for tick in range(40):  # 2 s at 20 Hz; robot6 gets commands for the first second only
         cmd_vel.publish(command)
         for _ in range(10):
@@ -171,13 +184,12 @@ def test_fleet_of_20_in_fleet_hosts_robots_answer_only_their_own_commands_and_fa
         ros_node.spin_for(0.05)
     moved = {k: math.dist(poses[k], start[k]) for k in poses}
     assert moved[2] > 0.03, moved
-    assert all(moved[k] < 1e-4 for k in robots if k not in (2, 6)), moved
+    assert all(math.dist(poses[k], at_rest[k]) < 1e-4 for k in robots if k not in (2, 6)), moved
     since_fault = [enable for at, enable in actuation[2] if at > time.monotonic() - 1.5]
     assert since_fault and all(since_fault), 'robot2 drove on through the faults of robots 4 and 6'
     assert not any(enable for _, enable in actuation[4]), 'the NaN storm never reached robot4\'s output'
     # robot6's last command is 1 s old: its watchdog (or its controller's enable=false at rest) has it off
     assert not actuation[6][-1][1], 'robot6: off after its commands stopped'
-    assert 'robot4.driver_node]: drive_command refused' in (logs / 'fleet_host1.log').read_text()
 
     for _ in range(10):  # robot2 drives again as the stack stops
         cmd_vel.publish(command)
