@@ -255,7 +255,11 @@ def main():
     try:
         for robots in sizes:
             for layout in layouts:
-                result = measure(layout, robots, args, node, executor)
+                try:
+                    result = measure(layout, robots, args, node, executor)
+                except RuntimeError as error:  # one layout not starting on a loaded machine: still measure the rest
+                    print(f'layout={layout} robots={robots} failed: {error} load={os.getloadavg()[0]:.3f}', flush=True)
+                    continue
                 results[layout, robots] = result
                 print(line(result), flush=True)
     finally:
@@ -267,7 +271,7 @@ def main():
         print(' '.join(
             f'n{robots}_{key}_ratio={results[other, robots][key] / results[base, robots][key]:.3f}'
             for robots in sizes for key in ('idle_cores', 'drive_cores', 'rss_mb')
-            if results[base, robots][key]))
+            if (base, robots) in results and (other, robots) in results and results[base, robots][key]))
     print(f'load average {os.getloadavg()}')
 
 
