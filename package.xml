@@ -44,9 +44,11 @@
   <exec_depend>python3-opencv</exec_depend>
   <exec_depend>python3-filterpy-pip</exec_depend>  <!-- the rosdep key (pip) -->
   <exec_depend>builtin_interfaces</exec_depend>
+  <!-- foxglove-sdk (PyPI; foxglove_bridge) has no rosdep key: it comes from requirements.txt -->
 
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-hypothesis</test_depend>
+  <!-- rosbags and websockets (PyPI, tests only) come from requirements.txt -->
 
   <export>
     <build_type>ament_python</build_type>

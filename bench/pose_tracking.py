@@ -106,7 +106,8 @@ class Probe:
         self.node.create_subscription(Odometry, 'ground_truth/odom', lambda m: self.truth.append(m), 200)
         self.node.create_subscription(Odometry, 'ground_truth/camera', lambda m: self.seen.append(m), 200)
         latched = QoSProfile(depth=1, durability=DurabilityPolicy.TRANSIENT_LOCAL, reliability=ReliabilityPolicy.RELIABLE)
-        self.node.create_subscription(PathMessage, 'path', self._on_path, latched)
+        # path_follower's latched plan: follow_path sends its path as a FollowPath goal, not on `path`.
+        self.node.create_subscription(PathMessage, 'plan', self._on_path, latched)
         self.node.create_subscription(DiagnosticArray, 'diagnostics', self._on_diagnostics, 50)
         self.reset_client = self.node.create_client(Trigger, 'reset')
 
@@ -287,6 +288,8 @@ def main():
             results[key.strip('/')] = {k: v for k, v in probe.status.get(key, {}).items()
                                        if k in ('fps_measured', 'render_ms_median', 'encode_ms_median', 'late_frames',
                                                 'frame_rate_measured', 'latency_ms_median', 'latency_ms_p99',
+                                                'arrival_latency_ms_median', 'arrival_latency_ms_p99',
+                                                'processing_ms_median', 'processing_ms_p99',
                                                 'frames_skipped', 'outliers', 'detections', '_message')}
             print(f'{key}: ' + json.dumps(results[key.strip('/')]), flush=True)
         if options.survey:

@@ -39,7 +39,7 @@ class RecordedLegs:
         spot = np.array([int(r['spot']) for r in rows])
         self.legs: List[Leg] = []
         self.targets = []
-        for k in sorted(set(spot[spot >= 0])):
+        for k in sorted(set(spot[spot >= 1])):  # spots are numbered from 1; 0: before the first
             travel = np.array([s in ('moving', 'stopping') for s in state]) & (spot == k)
             dwell = np.array([s == 'dwelling' for s in state]) & (spot == k)
             if not travel.any() or not dwell.any():

@@ -156,7 +156,8 @@ class AdaptiveStrategy:
                                  xy[:, 0], xy[:, 1], self.estimator.sensor_height_m)
         predicted = self.estimator.predicted_log10(np.log10(np.maximum(model, 1e-300)), 0.0)
         rms = float(np.sqrt(np.mean((predicted - observed) ** 2)))
-        return LeakEstimate(summary.position_m, summary.emission_m3_per_s, summary.diffusivity_m2_per_s, rms, len(xy))
+        return LeakEstimate(summary.position_m, summary.emission_m3_per_s, summary.diffusivity_m2_per_s, rms, len(xy),
+                            summary.std_m)
 
 
 def make_strategy(name: str, spots_xy, model: SurveyModel, dwell_s: float,

@@ -11,7 +11,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 usage() {
     cat <<USAGE
 usage: scripts/run_real.sh --device board|generator --port URL [--substrate S] [--params FILE] [--path FILE]
-                           [--gas-port URL] [--namespace NS] [--logs DIR]
+                           [--gas-port URL] [--namespace NS] [--viz] [--logs DIR]
                            [--pose camera --camera URL|DEVICE --camera-config FILE [--marker-id N]]
                            [--pose mocap --mocap TYPE --mocap-host HOST --body NAME [--up-axis z_up|y_up]]
   --device D      board: the untethered board over serial; generator: waveform generator + HV amplifier (SCPI)
@@ -22,6 +22,7 @@ usage: scripts/run_real.sh --device board|generator --port URL [--substrate S] [
   --path FILE     also start path_follower on this path file
   --gas-port URL  read the gas sensor from its own serial line (default with --device board: the board's ADC)
   --namespace NS  run the robot's nodes under this namespace (one per robot in a fleet)
+  --viz           also start foxglove_bridge and robot_markers: the live view in Foxglove (ws://127.0.0.1:8765, see README)
   --logs DIR      where each node's log goes (default: a new folder under /tmp)
   --pose camera   odom from an overhead camera (pose_tracker): --camera is a /dev/videoN, its index, an
                   http(s):// MJPEG or rtsp:// URL or a video file; --camera-config the calibration that
@@ -32,7 +33,7 @@ Without --pose nothing publishes odom: path following, the controller's feedback
 USAGE
 }
 
-device="" port="" substrate=paper params="" path="" gas_port="" namespace="" logs=""
+device="" port="" substrate=paper params="" path="" gas_port="" namespace="" logs="" viz=0
 pose="" camera="" camera_config="" marker_id=0 mocap="" mocap_host="" body="" up_axis=z_up
 while (( $# )); do
     case $1 in
@@ -44,6 +45,7 @@ while (( $# )); do
         --gas-port) gas_port=$2; shift 2 ;;
         --namespace) namespace=$2; shift 2 ;;
         --logs) logs=$2; shift 2 ;;
+        --viz) viz=1; shift ;;
         --pose) pose=$2; shift 2 ;;
         --camera) camera=$2; shift 2 ;;
         --camera-config) camera_config=$2; shift 2 ;;
@@ -106,6 +108,12 @@ if [[ -n $path ]]; then
     stack_start path_follower path_follower "${args[@]}" -p "path_file:=$path" \
         -p "latency_compensation:=$([[ -n $pose ]] && echo true || echo false)"
 fi
+if (( viz )); then
+    mapfile -t args < <(ros_args foxglove_bridge)
+    stack_start foxglove_bridge foxglove_bridge "${args[@]}"
+    mapfile -t args < <(ros_args robot_markers)  # the live view's robot: body and pads coloured by bias
+    stack_start robot_markers robot_markers "${args[@]}"
+fi
 
 cat >&2 <<HOWTO
 
@@ -114,4 +122,5 @@ The robot stack is running on $device at $port, pose from ${pose:-nothing (no od
 Ctrl-C stops every node, the driver first (high voltage off). E-stop, every robot on this ROS domain:
     ros2 service call /${namespace:+$namespace/}estop std_srvs/srv/Trigger   (or data: true on /estop; reset: estop_reset)
 HOWTO
+(( viz )) && stack_live_view_hint "$root"
 stack_wait

@@ -12,7 +12,7 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 usage() {
     cat <<USAGE
 usage: scripts/run_sim.sh [--robots N] [--substrate paper|polymer|metal] [--params FILE] [--path FILE]
-                          [--sim-time] [--markers] [--logs DIR] [--camera [--camera-config NAME]] [--stamped]
+                          [--sim-time] [--markers] [--viz] [--logs DIR] [--camera [--camera-config NAME]] [--stamped]
   --robots N      simulate N robots in one sim_node, namespaces robot1..robotN (default: 1, no namespace)
   --substrate S   substrate preset for the simulator and the controller's calibration (default: paper)
   --params FILE   an extra ROS parameter file passed to every node (after the defaults, so it wins)
@@ -20,6 +20,7 @@ usage: scripts/run_sim.sh [--robots N] [--substrate paper|polymer|metal] [--para
   --sim-time      sim_node publishes /clock and every node runs with use_sim_time:=true (the simulator's time;
                   its real_time_factor in a --params file then speeds up or slows down the whole stack)
   --markers       also start robot_markers per robot: the body and pads coloured by bias, and the path, for RViz
+  --viz           also start foxglove_bridge: the live view in Foxglove (ws://127.0.0.1:8765, see README; implies --markers)
   --logs DIR      where each node's log goes (default: a new folder under /tmp)
   --camera        camera in the loop: camera_emulator renders sim_node's pose (ground_truth/odom) as an HTTP
                   MJPEG stream on 127.0.0.1, pose_tracker tracks it and publishes odom (one robot)
@@ -38,7 +39,7 @@ FLEET_ABOVE=3  # more robots than this: the fleet layout (README, bench/fleet_co
 # (every entity created or destroyed republishes the participant's whole entity list), so 20 robots run in 4.
 FLEET_HOST_ROBOTS=5
 layout=""
-robots=1 substrate=paper params="" path="" logs="" sim_time=0 markers=0 camera=0 camera_config=emulated_overhead stamped=""
+robots=1 substrate=paper params="" path="" logs="" sim_time=0 markers=0 viz=0 camera=0 camera_config=emulated_overhead stamped=""
 while (( $# )); do
     case $1 in
         --robots) robots=$2; shift 2 ;;
@@ -48,6 +49,7 @@ while (( $# )); do
         --sim-time) sim_time=1; shift ;;
         --markers) markers=1; shift ;;
         --logs) logs=$2; shift 2 ;;
+        --viz) viz=1; shift ;;
         --camera) camera=1; shift ;;
         --camera-config) camera_config=$2; shift 2 ;;
         --stamped) stamped=1; shift ;;
@@ -60,6 +62,7 @@ done
 [[ -z $layout || $layout == processes || $layout == fleet ]] || { echo "run_sim.sh: --layout is processes or fleet, got '$layout'" >&2; exit 2; }
 [[ -n $layout ]] || { (( robots > FLEET_ABOVE )) && layout=fleet || layout=processes; }
 [[ -z $params || -f $params ]] || { echo "run_sim.sh: no parameter file $params" >&2; exit 2; }
+(( viz )) && markers=1  # the live view's 3D scene draws the robot from robot_markers
 (( camera == 0 || robots == 1 )) || { echo "run_sim.sh: --camera runs one robot (pose_tracker tracks fleets, but this script does not set one up)" >&2; exit 2; }
 
 "$root/scripts/ensure_venv.sh" || exit 1
@@ -105,6 +108,7 @@ if [[ $layout == fleet ]]; then
     [[ -n $path ]] && hosted+=(path_follower)
     mapfile -t args < <(printf '%s\n' --ros-args; printf -- "--params-file\n$root/config/%s.yaml\n" "${hosted[@]}"; stack_args)
     host_extra=(-p mode:=sim -p "substrate:=$substrate")
+    (( viz )) && host_extra+=(-p plume_view_rate:=1.0)  # the live view's plume
     [[ -n $path ]] && host_extra+=(-p "path_file:=$path" -p "latency_compensation:=$( (( camera )) && echo true || echo false)")
     hosts=$(( (${#namespaces[@]} + FLEET_HOST_ROBOTS - 1) / FLEET_HOST_ROBOTS ))
     (( hosts > 0 )) || hosts=1
@@ -123,6 +127,7 @@ for namespace in "${namespaces[@]:-}"; do
     mapfile -t args < <(ros_args controller_node "$namespace")
     stack_start "${prefix}controller_node" controller_node "${args[@]}" -p "substrate:=$substrate"
     mapfile -t args < <(ros_args gas_sensor_node "$namespace")
+    (( viz )) && args+=(-p plume_view_rate:=1.0)  # the live view's plume
     stack_start "${prefix}gas_sensor_node" gas_sensor_node "${args[@]}" -p mode:=sim
     if (( markers )); then
         mapfile -t args < <(ros_args robot_markers "$namespace")
@@ -134,6 +139,10 @@ for namespace in "${namespaces[@]:-}"; do
             -p "latency_compensation:=$( (( camera )) && echo true || echo false)"
     fi
 done
+if (( viz )); then
+    mapfile -t args < <(ros_args foxglove_bridge)
+    stack_start foxglove_bridge foxglove_bridge "${args[@]}"
+fi
 
 ns_example=${namespaces[0]:+/${namespaces[0]}}
 stamped_example=${stamped:+-p stamped:=true }
@@ -145,5 +154,6 @@ or follow a path (config/paths/):
     source scripts/ros_env.sh && path_follower --ros-args ${stamped_example}${ns_example:+-r __ns:=$ns_example }-p path_file:=figure8_50mm
 Ctrl-C stops every node, the driver first.
 HOWTO
+(( viz )) && stack_live_view_hint "$root"
 (( sim_time )) && echo "Simulated time (--sim-time): give the nodes you start -p use_sim_time:=true too." >&2
 stack_wait

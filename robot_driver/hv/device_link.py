@@ -11,16 +11,24 @@ off, closed and reconnected like a lost one, so the output stays off until a fre
 A target also carries its expiry (the gate's watchdog deadline): from then on the device gets OFF until a
 newer target comes. The thread keeps the board's heartbeat going by itself, so without the expiry a node
 that stopped stepping (a callback stuck) would keep the last drive on forever.
+Off is never delayed by a request the device does not answer: the device asks `off_wanted()` before each
+resend and gives up on a drive that is no longer wanted (Superseded), and the link sends the off at once.
+With `slew` (the gate's limits: its slew rates and control period), a device that does not ramp by itself (the
+generator: whatever reaches it, it puts out at once) is never handed a bigger change than the slew rates allow
+in the time since its previous apply was done, one control period's worth at most; while ramping, an apply waits
+until a control period has passed since the previous one was done (an off does not wait). So the gate's steps
+reach a device that was slow to answer (a busy instrument, a frozen process) as a ramp, never bunched into one
+step, and a slow device ramps slower (by a period over a period plus its answer time), never stalls.
 """
 import math
 import queue
 import time
 import threading
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, Optional
 
-from robot_driver.hv.devices import Device, DeviceError, DeviceMismatch, DeviceRefused
-from robot_driver.hv.safety_gate import OFF, Drive
+from robot_driver.hv.devices import Device, DeviceError, DeviceMismatch, DeviceRefused, Superseded
+from robot_driver.hv.safety_gate import OFF, Drive, GateLimits, slewed
 
 
 @dataclass
@@ -32,8 +40,11 @@ class LinkEvent:
 
 
 class DeviceLink:
-    def __init__(self, device: Device, heartbeat_period_s: float, backoff_initial_s: float, backoff_max_s: float):
+    def __init__(self, device: Device, heartbeat_period_s: float, backoff_initial_s: float, backoff_max_s: float,
+                 slew: Optional[GateLimits] = None):
         self.device = device
+        self.slew = slew
+        device.off_wanted = self._off_wanted
         self.heartbeat_period_s = heartbeat_period_s
         self.backoff_initial_s = backoff_initial_s
         self.backoff_max_s = backoff_max_s
@@ -43,6 +54,8 @@ class DeviceLink:
         self.connects = 0
         self._epoch = 0
         self._target = (OFF, -1, -math.inf)  # drive, epoch, expiry [time.monotonic() s]
+        self._given = OFF  # what the device was last given (after the slew limit), and when that apply was done
+        self._given_at = -math.inf
         self._lock = threading.Lock()
         self._wake = threading.Event()
         self._stop = threading.Event()
@@ -98,15 +111,37 @@ class DeviceLink:
         self._report('connected', info)
         return True
 
-    def _apply_target(self) -> float:
-        """Apply the target (OFF if it is stale or expired); return when the applied drive expires."""
+    def _present_target(self):
+        """(drive, expiry): the target, OFF if it is stale or expired."""
         with self._lock:
             drive, epoch, expires_at = self._target
             current = self._epoch
         if epoch != current or time.monotonic() >= expires_at:
-            drive, expires_at = OFF, math.inf
+            return OFF, math.inf
+        return drive, expires_at
+
+    def _apply_target(self) -> float:
+        """Apply the target (OFF if it is stale or expired); return when the applied drive expires."""
+        drive, expires_at = self._present_target()
+        if drive.enable and self.slew is not None and not self.device.ramps_by_itself:
+            period = self.slew.control_period_s
+            while True:  # a ramp step waits for a full period since the last was done; a new target (off) wakes it
+                since = max(0.0, time.monotonic() - self._given_at)
+                if since >= period or slewed(self._given, drive, since, self.slew) == drive:
+                    break
+                self._wake.clear()
+                self._wake.wait(period - since)
+                drive, expires_at = self._present_target()
+                if not drive.enable:
+                    break
+            if drive.enable:
+                drive = slewed(self._given, drive, min(since, period), self.slew)
+        self._given = OFF  # unknown until the device took it
         try:
             self.applied = self.device.apply(drive)
+            self._given, self._given_at = drive, time.monotonic()
+        except Superseded:
+            return -math.inf  # the present target (an off) goes out at once
         except DeviceRefused as error:
             self.applied = OFF
             with self._lock:
@@ -120,13 +155,17 @@ class DeviceLink:
             self.applied = OFF
             self.connected = False
             detail = str(error) if isinstance(error, DeviceError) else f'{type(error).__name__}: {error}'
-            self.device.close()
+            self.device.close()  # a device that can still hear is told off as it is let go
             self._report('lost', detail)
             return math.inf
         readings = self.device.poll()
         if readings.adc or readings.status or readings.warnings:
             self._report('readings', readings)
         return expires_at if drive.enable else math.inf
+
+    def _off_wanted(self) -> bool:
+        """The output must go off now: the target is off, stale or expired (asked from inside device.apply)."""
+        return not self._present_target()[0].enable
 
     def _switch_off_and_close(self) -> None:
         if self.connected:
