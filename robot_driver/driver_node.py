@@ -200,6 +200,7 @@ class DriverNode(LifecycleNode):
         self.ownership = ''
         self.yielding = False
         self.actuation_pub = self.create_publisher(DriveCommand, 'actuation', 10)
+        self.pace()  # a claim is being made: the graph is looked at every control period from now
         if self.claim.discovering(time.monotonic()):
             self.get_logger().info(f'active: drive_command accepted once discovery is over ({self.claim.discovery_s:g} '
                                    f's after start) and no other driver publishes on {self.actuation_topic}')
@@ -420,8 +421,12 @@ class DriverNode(LifecycleNode):
         return round(1e9 / self.parameters[rate])
 
     def resting(self) -> bool:
-        """No device link to serve and nothing for the gate to do: the control period may run at rest_rate."""
-        return self.link is None and self.gate.idle
+        """No device link to serve, nothing for the gate to do and no claim on the robot being made: the control
+        period may run at rest_rate. While claiming, the graph is looked at every control period, so an older
+        driver discovered late in the discovery time is still seen within it (at 1 Hz a driver discovered 2-3 s
+        after start was first seen after the window, and the newcomer took itself for the owner)."""
+        claiming = self.actuation_pub is not None and self.claim.active and self.claim.discovering(time.monotonic())
+        return self.link is None and self.gate.idle and not claiming
 
     def pace(self) -> None:
         """The control period: control_rate while a command is held, the output is on or a device is linked (its
