@@ -42,50 +42,82 @@ def certificates(tmp_path_factory):
             'empty': root / 'empty'}
 
 
-@pytest.fixture(scope='module')
-def lab(certificates, tmp_path_factory):
+# Fast DDS 2.14.5 over TLS leaves about one node start in 25 connected but never joined (docs/lab_network.md);
+# restarting the stack joins it, as an operator would: the fixture tries twice, and says so.
+JOIN_ATTEMPTS = 2
+JOIN_WAIT_S = 30.0  # after every node has started; joins take 0-3 s here
+
+
+class LabStack:
     """scripts/run_sim.sh on the robot host, which runs the lab's discovery server too (FOOTPAD_LAB_SERVE=1)."""
-    logs = tmp_path_factory.mktemp('lab_logs')
-    port = free_port()
-    env = {name: value for name, value in os.environ.items() if not name.startswith(('FASTRTPS_', 'FASTDDS_'))}
-    env.update(FOOTPAD_DDS='lab', FOOTPAD_LAB_CERTS=str(certificates['lab'] / 'robot'),
-               FOOTPAD_LAB_SERVER=f'127.0.0.1:{port}', FOOTPAD_LAB_SERVE='1')
-    with open(logs / 'run_sim.stderr', 'wb') as stderr:
-        script = subprocess.Popen([str(REPO / 'scripts' / 'run_sim.sh'), '--logs', str(logs)], env=env,
-                                  stdout=subprocess.DEVNULL, stderr=stderr, start_new_session=True)
-    pids = {}
-    try:
+
+    def __init__(self, certificates, logs):
+        self.logs = logs
+        self.port = free_port()
+        env = {name: value for name, value in os.environ.items() if not name.startswith(('FASTRTPS_', 'FASTDDS_'))}
+        env.update(FOOTPAD_DDS='lab', FOOTPAD_LAB_CERTS=str(certificates['lab'] / 'robot'),
+                   FOOTPAD_LAB_SERVER=f'127.0.0.1:{self.port}', FOOTPAD_LAB_SERVE='1')
+        with open(logs / 'run_sim.stderr', 'wb') as stderr:
+            self.script = subprocess.Popen([str(REPO / 'scripts' / 'run_sim.sh'), '--logs', str(logs)], env=env,
+                                           stdout=subprocess.DEVNULL, stderr=stderr, start_new_session=True)
+        self.pids = {}
+        self.server_log = logs / 'lab_discovery_server.log'
+
+    def not_joined(self):
+        """The robot nodes that did not join the lab (after every node started)."""
         expected = {'lab_discovery_server': r'lab_discovery_server started: tls://127\.0\.0\.1', 'sim_node': 'started',
                     'driver_node': 'started', 'controller_node': 'started'}
         deadline = time.monotonic() + 120.0
-        while expected and time.monotonic() < deadline and script.poll() is None:
+        while expected and time.monotonic() < deadline and self.script.poll() is None:
             for name, pattern in list(expected.items()):
-                log = logs / f'{name}.log'
+                log = self.logs / f'{name}.log'
                 if log.exists() and re.search(pattern, log.read_text(errors='replace')):
                     del expected[name]
             time.sleep(0.2)
-        stack = (logs / 'run_sim.stderr').read_text()
-        assert not expected, f'run_sim.sh: no {sorted(expected)} (exit {script.poll()}):\n{stack}'
+        stack = (self.logs / 'run_sim.stderr').read_text()
+        assert not expected, f'run_sim.sh: no {sorted(expected)} (exit {self.script.poll()}):\n{stack}'
+        self.pids = {name: int(pid) for name, pid in re.findall(r'started (\S+) \(pid (\d+)', stack)}
         robot_nodes = ('sim_node', 'driver_node', 'controller_node', 'gas_sensor_node')
-        server_log = logs / 'lab_discovery_server.log'
-        while time.monotonic() < deadline and not all(f'joined: /{node}' in server_log.read_text()
-                                                      for node in robot_nodes):
+        deadline = time.monotonic() + JOIN_WAIT_S
+        missing = robot_nodes
+        while missing and time.monotonic() < deadline:
+            missing = [node for node in robot_nodes if f'joined: /{node}' not in self.server_log.read_text()]
             time.sleep(0.2)
-        assert all(f'joined: /{node}' in server_log.read_text() for node in robot_nodes), \
-            f'not every robot node joined the lab:\n{server_log.read_text()}'
-        pids = {name: int(pid) for name, pid in re.findall(r'started (\S+) \(pid (\d+)', stack)}
-        yield {'port': port, 'pids': pids, 'server_log': logs / 'lab_discovery_server.log',
-               'certificates': certificates}
-    finally:
+        return missing
+
+    def stop(self):
         # Every node at once (the script would stop them one after another, each taking up to a few seconds
         # to close its TLS connections), then the script, which reaps them.
-        signal_all(pids.values(), signal.SIGINT)
-        os.killpg(script.pid, signal.SIGINT)
+        self.pids.update({name: int(pid) for name, pid in re.findall(
+            r'started (\S+) \(pid (\d+)', (self.logs / 'run_sim.stderr').read_text())})
+        signal_all(self.pids.values(), signal.SIGINT)
+        os.killpg(self.script.pid, signal.SIGINT)
         try:
-            script.wait(30)
+            self.script.wait(30)
         except subprocess.TimeoutExpired:
-            signal_all([script.pid, *pids.values()], signal.SIGKILL)
-            script.wait()
+            signal_all([self.script.pid, *self.pids.values()], signal.SIGKILL)
+            self.script.wait()
+
+
+@pytest.fixture(scope='module')
+def lab(certificates, tmp_path_factory):
+    for attempt in range(1, JOIN_ATTEMPTS + 1):
+        stack = LabStack(certificates, tmp_path_factory.mktemp('lab_logs'))
+        try:
+            missing = stack.not_joined()
+        except BaseException:
+            stack.stop()
+            raise
+        if not missing:
+            break
+        stack.stop()
+        message = f'attempt {attempt}: {missing} never joined the lab:\n{stack.server_log.read_text()}'
+        assert attempt < JOIN_ATTEMPTS, message
+        print(message + 'restarting the stack')
+    try:
+        yield {'port': stack.port, 'pids': stack.pids, 'server_log': stack.server_log, 'certificates': certificates}
+    finally:
+        stack.stop()
 
 
 def signal_all(pids, sig):
