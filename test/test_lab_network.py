@@ -76,7 +76,7 @@ class LabStack:
             time.sleep(0.2)
         stack = (self.logs / 'run_sim.stderr').read_text()
         assert not expected, f'run_sim.sh: no {sorted(expected)} (exit {self.script.poll()}):\n{stack}'
-        self.pids = {name: int(pid) for name, pid in re.findall(r'started (\S+) \(pid (\d+)', stack)}
+        self.pids = self.started_pids()
         robot_nodes = ('sim_node', 'driver_node', 'controller_node', 'gas_sensor_node')
         deadline = time.monotonic() + JOIN_WAIT_S
         missing = robot_nodes
@@ -85,11 +85,15 @@ class LabStack:
             time.sleep(0.2)
         return missing
 
+    def started_pids(self):
+        """name -> pid of every node run_sim.sh says it started so far."""
+        return {name: int(pid) for name, pid in re.findall(r'started (\S+) \(pid (\d+)',
+                                                          (self.logs / 'run_sim.stderr').read_text())}
+
     def stop(self):
         # Every node at once (the script would stop them one after another, each taking up to a few seconds
         # to close its TLS connections), then the script, which reaps them.
-        self.pids.update({name: int(pid) for name, pid in re.findall(
-            r'started (\S+) \(pid (\d+)', (self.logs / 'run_sim.stderr').read_text())})
+        self.pids.update(self.started_pids())
         signal_all(self.pids.values(), signal.SIGINT)
         os.killpg(self.script.pid, signal.SIGINT)
         try:
