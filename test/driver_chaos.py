@@ -780,12 +780,20 @@ class Chaos:
 
     def wind_down(self):
         """All streams stopped: the controllers, hearing no cmd_vel, send enable=false after their cmd_timeout, so
-        every device must then be off; every node must still be running."""
+        every device must then be off; every node must still be running. The quiet starts at the last enabled
+        command: a controller thawed here first works off the cmd_vel it was sent while frozen (seen 0.67 s after
+        the thaw at load 2) and drives from it, as it must."""
         for leg in self.legs.values():
             if leg.stopped_controller:
                 self.thaw_controller(leg)
-        quiet = time.monotonic()
-        self.spin_for(COMMAND_TIMEOUT + 1.0)
+        thawed = time.monotonic()
+        quiet = thawed
+        while time.monotonic() < quiet + COMMAND_TIMEOUT + 1.0 and time.monotonic() < thawed + 10.0:
+            self.spin_for(0.05)
+            quiet = max([thawed] + [received for leg in self.legs.values()
+                                    for _, received, kind in leg.commands[-50:] if kind == ON])
+        if time.monotonic() < quiet + COMMAND_TIMEOUT + 1.0:
+            self.failures.append(f'enabled drive_commands still came {quiet - thawed:.1f} s after the streams stopped')
         self.end_quiet = (quiet, time.monotonic())
         for leg in self.legs.values():
             for process in (leg.driver, leg.controller):
