@@ -46,6 +46,8 @@ if [[ ! -x "$venv/bin/python" ]]; then
 fi
 mkdir -p "$stamps"
 pip=("$venv/bin/python" -m pip --disable-pip-version-check -q)
+# The interface packages build with CMake's Makefiles, one compiler at a time unless told: use every core.
+export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}
 cd "$root"
 step requirements "$(inputs_hash requirements.txt)" "${pip[@]}" install -r requirements.txt
 step msg_defs "$(inputs_hash msg_defs)" \

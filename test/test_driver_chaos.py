@@ -14,6 +14,7 @@ each defect it found (each fails on the code before its fix):
 """
 import math
 import os
+import queue
 import signal
 import subprocess
 import sys
@@ -207,13 +208,16 @@ def test_a_slow_instrument_gets_the_ramp_as_a_ramp(emulators, tmp_path):
     assert generator_log.violations(records, 100.0, LIMITS) == []
 
 
-@pytest.mark.parametrize('expired', [True, False], ids=['commands stopped', 'still driving'])
-def test_a_board_whose_replies_are_lost_goes_off_when_due(emulators, tmp_path, expired):
+@pytest.mark.parametrize('expires_after', [0.15, 0.35, math.inf],
+                         ids=['commands stopped', 'commands stopped late', 'still driving'])
+def test_a_board_whose_replies_are_lost_goes_off_when_due(emulators, tmp_path, expires_after):
     """board_emulator --mute-after: the board still hears and acts, nothing it sends arrives. Commands stopped
-    (the target expires 0.15 s into the silence): the board used to get the expired drive's heartbeat resent for
-    0.4 s, be given up without an off and stay on until its own 0.5 s watchdog: 0.9 s late. Now it is off one
-    read slice after the expiry. Still driving: given up after 4 unanswered tries, it is told off as it is let go
-    (it used to stay on for its watchdog's 0.5 s more)."""
+    (the target expires into the silence): the board used to get the expired drive's heartbeat resent for 0.4 s,
+    be given up without an off and stay on until its own 0.5 s watchdog: 0.9 s late. Now it is off one read slice
+    after the expiry. Still driving: given up after 4 unanswered tries, it is told off as it is let go (it used
+    to stay on for its watchdog's 0.5 s more). Either way the board counts as lost (and `actuation` stops saying
+    what it last said) 4 reply timeouts after the first unanswered request: the off that supersedes a heartbeat
+    used to get 4 tries of its own (lost 0.35 + 0.4 s into the silence, found by the chaos test, seed 5)."""
     from robot_driver.board.client import BoardClient
     from robot_driver.board.output_log import read_output_log
     from robot_driver.hv.device_link import DeviceLink
@@ -226,23 +230,33 @@ def test_a_board_whose_replies_are_lost_goes_off_when_due(emulators, tmp_path, e
     link = DeviceLink(BoardClient(emulator.url, reply_timeout_s=0.1, retries=3), heartbeat_period_s=0.1,
                       backoff_initial_s=5.0, backoff_max_s=5.0, slew=LIMITS)
     link.start()
+    lost = math.inf
     try:
         event = link.events.get(timeout=5.0)
         assert event.kind == 'connected', event
-        expiry = muted + 0.15 if expired else math.inf
+        expiry = muted + expires_after
         assert time.monotonic() < muted - 0.3, 'the emulator started too long ago'
         link.set_target(Drive(400.0, 410.0, 0.0, 'square', True), event.epoch, expiry)
-        time.sleep(max(0.0, muted + 0.9 - time.monotonic()))
+        while time.monotonic() < muted + 0.9:
+            try:
+                if link.events.get(timeout=0.005).kind == 'lost':
+                    lost = min(lost, time.monotonic())
+            except queue.Empty:
+                pass
     finally:
         link.stop()
     records = read_output_log(log)
     assert any(r.enable and r.ac_amplitude_vpp == 400.0 and r.time_s < muted for r in records)  # it drove
     off = next((r.time_s for r in records if r.time_s > muted and not r.enable), math.inf)
-    # a read slice and the emulator's own loop after the expiry; or the next heartbeat and its 4 tries
-    due = (expiry if expired else muted + 0.1 + 4 * 0.1) + 0.05
+    # the first unanswered request goes out within a heartbeat of the silence; then 4 reply timeouts
+    lost_due = muted + 0.1 + 4 * 0.1 + 0.05
+    # a read slice and the emulator's own loop after the expiry; or the board let go when lost
+    due = min(expiry, lost_due - 0.05) + 0.05
     print(f'\nreplies lost from {muted:.3f}: board off {1000 * (off - muted):.0f} ms later (due by '
-          f'{1000 * (due - muted):.0f} ms)')
+          f'{1000 * (due - muted):.0f} ms), counted lost {1000 * (lost - muted):.0f} ms later (due by '
+          f'{1000 * (lost_due - muted):.0f} ms)')
     assert off <= due
+    assert lost <= lost_due
 
 
 OPERATOR = '''

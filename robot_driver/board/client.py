@@ -1,7 +1,10 @@
 """The host side of the board protocol over pyserial: handshake, requests with acks, timeouts and retries.
 
 Every request is answered by a frame carrying its seq; a request unanswered within reply_timeout_s is sent
-again (same content, new seq) up to `retries` times, then the board counts as lost (DeviceError). A drive,
+again (same content, new seq) up to `retries` times, then the board counts as lost (DeviceError). The board is
+also lost once it has answered nothing for (1 + retries) reply timeouts since the first unanswered request,
+whichever requests were tried in between: a request given up for an off does not restart the count, so what
+the driver last heard from the board (its `actuation`) is never older than that silence plus a heartbeat. A drive,
 heartbeat or status request that would keep the output on is given up, waiting or not, as soon as the link wants
 the output off (`off_wanted()`: Superseded, and the off goes out at once); closing the port sends an off first,
 unanswered (a board that hears but cannot be heard, a broken reply line, goes off at once instead of at its own
@@ -39,6 +42,7 @@ class BoardClient(SerialDevice):
         self.status_period_s = status_period_s
         self.decoder = bp.FrameDecoder()
         self.retries_used = 0
+        self._unanswered_since: Optional[float] = None  # when the first request since the last reply went out
         self._seq = 0
         self._hello: Optional[bp.HelloReply] = None
         self._sent: Optional[bp.SetDrive] = None
@@ -57,6 +61,7 @@ class BoardClient(SerialDevice):
                                   f'{error}') from error
             raise
         self.decoder.restart()
+        self._unanswered_since = None
         hello = self._request(bp.Hello(session=self.session), bp.HelloReply)
         if isinstance(hello, bp.Ack) and hello.result == bp.RESULT_NOT_OWNER:
             raise DeviceError('board refused HELLO: another host session drives it (another driver_node?); it '
@@ -171,24 +176,32 @@ class BoardClient(SerialDevice):
             raise DeviceError('not connected')
         name = type(message).__name__
         keeps_on = self._keeps_on(message)
+        silence_s = (1 + self.retries) * self.reply_timeout_s
         for attempt in range(1 + self.retries):
             self._seq = (self._seq + 1) & 0xFF
+            sent = time.monotonic()
+            if self._unanswered_since is None:
+                self._unanswered_since = sent
+            deadline = min(sent + self.reply_timeout_s, self._unanswered_since + silence_s)
             try:
                 self._serial.write(bp.encode(message, self._seq))
-                reply = self._wait_reply(self._seq, reply_type, keeps_on)
+                reply = self._wait_reply(self._seq, reply_type, keeps_on, deadline)
             except (serial.SerialException, OSError) as error:
                 raise DeviceError(f'{self.port}: {error}') from error
             if reply is not None:
+                self._unanswered_since = None
                 return reply
+            if time.monotonic() >= self._unanswered_since + silence_s:
+                break
             if attempt < self.retries:
                 self.retries_used += 1
-        raise DeviceError(f'{self.port}: no answer to {name} after {1 + self.retries} tries '
-                          f'of {self.reply_timeout_s * 1000:.0f} ms')
+        self._unanswered_since = None  # lost: the count starts again with the next connection
+        raise DeviceError(f'{self.port}: no answer to {name} after {attempt + 1} tries of at most '
+                          f'{self.reply_timeout_s * 1000:.0f} ms (the board silent for {silence_s * 1000:.0f} ms)')
 
-    def _wait_reply(self, seq: int, reply_type, keeps_on: bool):
-        """The reply to seq, or None after reply_timeout_s; Superseded as soon as the output must go off while
-        the request would keep it on (off is not kept waiting by a reply that may never come)."""
-        deadline = time.monotonic() + self.reply_timeout_s
+    def _wait_reply(self, seq: int, reply_type, keeps_on: bool, deadline: float):
+        """The reply to seq, or None at the deadline; Superseded as soon as the output must go off while the
+        request would keep it on (off is not kept waiting by a reply that may never come)."""
         while time.monotonic() < deadline:
             if keeps_on and self.off_wanted():
                 self._sent = None  # the board may have taken the request or not

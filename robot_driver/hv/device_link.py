@@ -155,8 +155,11 @@ class DeviceLink:
             self.applied = OFF
             self.connected = False
             detail = str(error) if isinstance(error, DeviceError) else f'{type(error).__name__}: {error}'
-            self.device.close()  # a device that can still hear is told off as it is let go
+            # Reported first: closing may take a while (pyserial's socket:// close sleeps 0.3 s for a quick
+            # reconnect), and what the device reports is unknown from now. Closing tells a device that can still
+            # hear to go off as it is let go.
             self._report('lost', detail)
+            self.device.close()
             return math.inf
         readings = self.device.poll()
         if readings.adc or readings.status or readings.warnings:
