@@ -143,6 +143,7 @@ class DriverNode(LifecycleNode):
         self.claim = OwnershipClaim(p['discovery_time'], time.monotonic())
         self.ownership = ''  # what the last look at the graph found, for diagnostics ('' : nothing to say)
         self.yielding = False
+        self.device_held = False  # the device's last answer: it is another driver's (its lock, its session)
         self.link = None
         self.adc_pub = self.battery_pub = None
         self.epoch = -1
@@ -290,10 +291,11 @@ class DriverNode(LifecycleNode):
         if self.actuation_pub is None:
             return INACTIVE
         others = self.count_publishers(self.actuation_topic) - 1
-        verdict = self.claim.verdict(now, others)
+        verdict = self.claim.verdict(now, others, self.device_held)
         if verdict == YIELD:
-            self.ownership = (f'standby: {self.other_drivers()} publish on {self.actuation_topic} too; the first '
-                              'keeps the robot')
+            held = ' and the device is another driver\'s' if self.device_held else ''
+            self.ownership = (f'standby: {self.other_drivers()} publish on {self.actuation_topic} too{held}; the '
+                              'first keeps the robot')
             self.get_logger().error(f'{self.ownership}. This driver goes inactive with its output off; stop the '
                                     'other and activate this one to drive from here.')
             self.yielding = True
@@ -444,6 +446,7 @@ class DriverNode(LifecycleNode):
                 self.take_readings(event.data)
                 continue
             self.epoch = event.epoch
+            self.device_held = event.kind == 'held'
             news = True  # a change of connection is always reported; a repeated refusal or failure only now and then
             if event.kind == 'connected':
                 self.gate.require_fresh_command('device connected')
@@ -462,7 +465,7 @@ class DriverNode(LifecycleNode):
                 news = self.reports.should_report('device refused', str(event.data), time.monotonic())
                 if news:
                     log.warning(f'device {event.data}; {then}')
-            else:  # lost, outside_change, connect_failed
+            else:  # lost, outside_change, connect_failed, held
                 self.gate.require_fresh_command('device lost')
                 self.device_state = (DiagnosticStatus.ERROR, f'{event.kind.replace("_", " ")}: {event.data}')
                 news = event.kind in ('lost', 'outside_change') or self.reports.should_report(

@@ -11,7 +11,7 @@ from robot_driver.board.client import BoardClient
 from robot_driver.board.firmware import HV_HOLD_BATTERY_V, Battery, BoardFirmware, FirmwareLimits
 from robot_driver.board.output_log import OutputRecord, largest_rates, read_output_log, violations
 from robot_driver.hv.device_link import DeviceLink
-from robot_driver.hv.devices import DeviceError, WaveformUnsupported
+from robot_driver.hv.devices import DeviceError, DeviceHeld, WaveformUnsupported
 from robot_driver.hv.safety_gate import Drive
 
 DRIVE = Drive(480.0, 410.0, -60.0, 'square', True)
@@ -312,7 +312,7 @@ def test_a_second_host_cannot_take_the_board(emulators):
     pty = emulators('board_emulator')
     first = BoardClient(pty.url, adc_rate_hz=0)
     first.connect()
-    with pytest.raises(DeviceError, match='open in another process'):
+    with pytest.raises(DeviceHeld, match='open in another process'):
         BoardClient(pty.url, adc_rate_hz=0).connect()
     first.close()
 
@@ -320,7 +320,7 @@ def test_a_second_host_cannot_take_the_board(emulators):
     owner, stranger = BoardClient(tcp.url, adc_rate_hz=0), BoardClient(tcp.url, adc_rate_hz=0, retries=0)
     owner.connect()
     drive_for(owner, 0.3)
-    with pytest.raises(DeviceError, match='another host session drives it'):
+    with pytest.raises(DeviceHeld, match='another host session drives it'):
         stranger.connect()
     assert owner.apply(DRIVE) == DRIVE  # the owner still drives, ramp done, as the board reports it
     owner.close()

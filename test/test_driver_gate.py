@@ -173,7 +173,8 @@ def test_forbidden_waveform_is_refused_and_switches_off():
 
 def test_one_driver_per_actuation_topic():
     """robot_driver.hv.ownership: refused when another driver is visible; silent until discovery is over, and
-    yields if one shows up then; after that, keeps the robot against newcomers."""
+    yields if one shows up then; after that, keeps the robot against newcomers, unless its device says it is
+    another driver's (a discovery slower than discovery_s: this one was the newcomer)."""
     from robot_driver.hv.ownership import CLAIMING, CONTESTED, INACTIVE, OWNER, YIELD, OwnershipClaim
 
     claim = OwnershipClaim(discovery_s=3.0, started_at=100.0)
@@ -183,6 +184,8 @@ def test_one_driver_per_actuation_topic():
     assert claim.verdict(101.0, 0) == CLAIMING and claim.discovering(102.9)
     assert claim.verdict(102.9, 1) == YIELD  # an older driver (or a twin) discovered late: stand by
     assert claim.verdict(103.0, 0) == OWNER and claim.verdict(200.0, 1) == CONTESTED  # a newcomer: keep the robot
+    assert claim.verdict(200.0, 0, device_held=True) == OWNER  # alone on the topic: it retries the device
+    assert claim.verdict(200.0, 1, device_held=True) == YIELD  # the device is the other's: it was the newcomer
     claim.deactivate()
     assert claim.verdict(200.0, 0) == INACTIVE
     assert claim.activate(others=0) and claim.verdict(200.0, 0) == OWNER  # long after the start: no silent wait

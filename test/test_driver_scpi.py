@@ -10,7 +10,7 @@ from hypothesis import strategies as st
 
 from driver_support import Watcher, emulators, visa_of  # noqa: F401  (fixture)
 from robot_driver.generator import scpi
-from robot_driver.hv.devices import DeviceError, DeviceMismatch, DeviceRefused
+from robot_driver.hv.devices import DeviceError, DeviceHeld, DeviceMismatch, DeviceRefused
 from robot_driver.hv.safety_gate import Drive
 from robot_driver.generator.client import GeneratorClient
 from robot_driver.generator.emulator import ERROR_QUEUE_SIZE, Instrument, serve
@@ -327,7 +327,7 @@ def test_a_second_driver_is_refused_and_the_first_keeps_driving(emulators):
             assert time.monotonic() < deadline, link.applied
             time.sleep(0.01)
         second = GeneratorClient(visa_of(emulator), amplifier_gain=100.0)
-        with pytest.raises(DeviceError, match=r'already driven from this machine by pid \d+'):
+        with pytest.raises(DeviceHeld, match=r'already driven from this machine by pid \d+'):
             second.connect()
         second.close()
         time.sleep(0.2)

@@ -24,7 +24,7 @@ from typing import Optional, Type
 import serial
 
 from robot_driver.board import protocol as bp
-from robot_driver.hv.devices import (DeviceError, DeviceInfo, DeviceRefused, SerialDevice, Superseded,
+from robot_driver.hv.devices import (DeviceError, DeviceHeld, DeviceInfo, DeviceRefused, SerialDevice, Superseded,
                                      WaveformUnsupported)
 from robot_driver.hv.safety_gate import Drive, GateLimits
 
@@ -57,14 +57,14 @@ class BoardClient(SerialDevice):
             self._open(baudrate=115200, timeout=READ_SLICE_S, write_timeout=self.reply_timeout_s, exclusive=True)
         except DeviceError as error:
             if 'exclusively lock' in str(error):
-                raise DeviceError(f'{self.port} is open in another process (another driver_node for this board?): '
+                raise DeviceHeld(f'{self.port} is open in another process (another driver_node for this board?): '
                                   f'{error}') from error
             raise
         self.decoder.restart()
         self._unanswered_since = None
         hello = self._request(bp.Hello(session=self.session), bp.HelloReply)
         if isinstance(hello, bp.Ack) and hello.result == bp.RESULT_NOT_OWNER:
-            raise DeviceError('board refused HELLO: another host session drives it (another driver_node?); it '
+            raise DeviceHeld('board refused HELLO: another host session drives it (another driver_node?); it '
                               'keeps control, this one stays off and retries')
         if isinstance(hello, bp.Ack):
             raise DeviceError(f'board refused HELLO: {bp.RESULT_NAMES.get(hello.result, hello.result)}')

@@ -23,7 +23,7 @@ from typing import List, Optional
 
 from robot_driver.generator import scpi
 from robot_driver.generator.resource import visa_resource
-from robot_driver.hv.devices import (Device, DeviceError, DeviceInfo, DeviceMismatch, DeviceReadings,
+from robot_driver.hv.devices import (Device, DeviceError, DeviceHeld, DeviceInfo, DeviceMismatch, DeviceReadings,
                                      DeviceRefused)
 from robot_driver.hv.safety_gate import OFF, Drive
 
@@ -51,7 +51,7 @@ class GuardProcess:
             self.stop()
             raise DeviceError(f'generator guard: {error}') from error
         if 'error' in answer:
-            raise DeviceError(answer['error'])
+            raise (DeviceHeld if answer.get('held') else DeviceError)(answer['error'])
         return answer['ok']
 
     def _start(self) -> None:

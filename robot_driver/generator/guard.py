@@ -39,6 +39,11 @@ class GuardRefusal(RuntimeError):
     """The guard will not do what it was asked (the instrument is someone else's, or not one it can name)."""
 
 
+class InstrumentHeld(GuardRefusal):
+    """The instrument is someone else's: another driver on this machine holds its lock, or another VISA client
+    its VXI-11 lock."""
+
+
 def is_query(line: str) -> bool:
     return line.strip().split(' ', 1)[0].endswith('?')
 
@@ -64,7 +69,7 @@ class InstrumentLock:
         except BlockingIOError:
             holder = os.pread(self.fd, 1000, 0).decode('utf-8', 'replace').strip() or 'another process'
             os.close(self.fd)
-            raise GuardRefusal(f'instrument {serial} is already driven from this machine by {holder}; stop that '
+            raise InstrumentHeld(f'instrument {serial} is already driven from this machine by {holder}; stop that '
                                f'driver first (lock {self.path})') from None
         try:
             os.ftruncate(self.fd, 0)
@@ -109,7 +114,7 @@ class Guard:
                 return {'ok': self.io([str(line) for line in request['lines']])}
             return {'error': f'unknown request {op!r}'}
         except GuardRefusal as error:
-            return {'error': f'{self.resource}: {error}'}
+            return {'error': f'{self.resource}: {error}', 'held': isinstance(error, InstrumentHeld)}
         except Exception as error:  # the instrument failed mid-request: the driver decides (it closes, reconnects)
             return {'error': open_problem(self.resource, error)}
 
@@ -160,7 +165,7 @@ class Guard:
             self.session.lock_excl(timeout_ms)
         except errors.VisaIOError as error:
             if error.error_code == constants.StatusCode.error_resource_locked:
-                raise GuardRefusal('another VISA client holds the instrument\'s VXI-11 lock') from None
+                raise InstrumentHeld('another VISA client holds the instrument\'s VXI-11 lock') from None
             self.log(f'no VXI-11 device lock ({error}); relying on the lock on this machine')
 
     def io(self, lines):

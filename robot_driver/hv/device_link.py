@@ -27,13 +27,14 @@ import threading
 from dataclasses import dataclass
 from typing import Any, Optional
 
-from robot_driver.hv.devices import Device, DeviceError, DeviceMismatch, DeviceRefused, Superseded
+from robot_driver.hv.devices import Device, DeviceError, DeviceHeld, DeviceMismatch, DeviceRefused, Superseded
 from robot_driver.hv.safety_gate import OFF, Drive, GateLimits, slewed
 
 
 @dataclass
 class LinkEvent:
-    kind: str    # 'connected' (data: DeviceInfo), 'lost', 'connect_failed', 'outside_change' (data: text),
+    kind: str    # 'connected' (data: DeviceInfo), 'lost', 'connect_failed', 'held' (another driver's device),
+    #              'outside_change' (data: text),
     #              'refused' (data: the DeviceRefused), 'readings' (data: DeviceReadings)
     epoch: int
     data: Any
@@ -101,7 +102,7 @@ class DeviceLink:
                 raise DeviceError(f'{info.description} states unusable limits: {"; ".join(problems)}')
         except Exception as error:  # DeviceError, or any failure of a half-open device: retry later
             self.device.close()
-            self._report('connect_failed', str(error))
+            self._report('held' if isinstance(error, DeviceHeld) else 'connect_failed', str(error))
             return False
         with self._lock:
             self._epoch += 1

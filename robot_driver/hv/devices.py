@@ -17,6 +17,11 @@ class DeviceError(Exception):
     """The device is gone or not answering: close it and reconnect."""
 
 
+class DeviceHeld(DeviceError):
+    """The device is another driver's: its port or lock is taken, or it is bound to another host session. The
+    driver retries; a driver that is also not alone on its robot's actuation topic goes to standby."""
+
+
 class DeviceMismatch(DeviceError):
     """The device reports an output other than the one it was given: someone else changed it (front panel,
     another controller) or it was reset. Handled like a loss: output off, close, reconnect, fresh command."""

@@ -13,6 +13,9 @@ default, measured here: 0-2.8 s) to see a driver that was already running. So:
   (which yields in its own discovery time) or a foreign node: the owner keeps control and reports it.
 An activation long after the start checks at once and is silent for no time at all. Two drivers started
 within one discovery time of each other both yield: neither drives, both say why.
+A discovery slower than `discovery_s` makes a newcomer take itself for the owner. A real device settles it: a
+driver whose device is held by another driver (its lock, its session: `device_held`) was not first, and yields
+when it sees another publisher on its topic.
 """
 from dataclasses import dataclass
 
@@ -40,10 +43,13 @@ class OwnershipClaim:
     def discovering(self, now: float) -> bool:
         return now - self.started_at < self.discovery_s
 
-    def verdict(self, now: float, others: int) -> str:
-        """What the driver is, given the other publishers on its topic it sees now."""
+    def verdict(self, now: float, others: int, device_held: bool = False) -> str:
+        """What the driver is, given the other publishers on its topic it sees now and whether its device
+        answered that it is another driver's."""
         if not self.active:
             return INACTIVE
         if self.discovering(now):
             return YIELD if others > 0 else CLAIMING
-        return CONTESTED if others > 0 else OWNER
+        if others > 0:
+            return YIELD if device_held else CONTESTED
+        return OWNER
