@@ -259,7 +259,8 @@ def test_client_through_a_visa_resource_string_watched_by_a_second_client(emulat
 
 def test_outside_changes_are_mismatches_and_outputs_found_on_are_switched_off(emulators):
     """Issue 15 finding 3: another client (or the front panel) switching an output on while the driver is idle,
-    changing a setting while it drives, or resetting the instrument, is seen at the next read-back."""
+    or just before the driver switches it on itself, changing a setting while it drives, or resetting the
+    instrument, is seen at the next read-back."""
     emulator = emulators('scpi_emulator', '--port', '0')
     client = GeneratorClient(emulator.url, amplifier_gain=100.0)
     watcher = Watcher(visa_of(emulator))
@@ -280,6 +281,11 @@ def test_outside_changes_are_mismatches_and_outputs_found_on_are_switched_off(em
     watcher.send(':SOUR1:APPL:SQU 160,4,0,0')  # 400 Vpp where the gate applies 300
     with pytest.raises(DeviceMismatch, match='CH1 4 Vpp, applied 3 Vpp'):
         client.apply(drive)
+    client.connect()
+    watcher.send(':OUTP1 ON')  # between the driver's read-back and its own switch-on (chaos seed 5): not absorbed
+    with pytest.raises(DeviceMismatch, match='switched on behind the driver\'s back: CH1 output ON'):
+        client.apply(drive)
+    assert watcher.outputs() == ('OFF', 'OFF')
     client.connect()
     client.apply(drive)
     watcher.send('*RST')

@@ -157,7 +157,9 @@ class GeneratorClient(Device):
         if switching_on:
             # The instrument runs each line on its own: an :OUTP ON after a refused (or clamped) :APPL would put
             # out whatever the channel then holds. So the settings must read back as sent before an output goes on.
-            self._refuse_unless_taken(expected, self._read_back(check_errors=False))
+            readings = self._read_back(check_errors=False)
+            self._refuse_unless_taken(expected, readings)
+            self._refuse_if_switched_on_behind(switching_on, readings)
             self._run_checked(switching_on)
         self._sent = commands
         readings = self._read_back(check_errors=not changed)
@@ -203,6 +205,16 @@ class GeneratorClient(Device):
             raise DeviceMismatch('the generator was changed behind the driver\'s back: ' + '; '.join(outside))
         if refused:
             raise DeviceRefused('the generator did not take the settings as sent: ' + '; '.join(refused))
+
+    def _refuse_if_switched_on_behind(self, switching_on, readings) -> None:
+        """Outputs off (DeviceMismatch) if a channel this driver is about to switch on is on already: someone
+        else switched it on (its ON would otherwise absorb the outside change unnoticed)."""
+        already = [f'CH{channel} output ON' for channel in scpi.CHANNELS
+                   if scpi.on_command(channel) in switching_on and readings[channel].output]
+        if already:
+            self._switch_off()
+            raise DeviceMismatch('the generator was switched on behind the driver\'s back: ' + '; '.join(already)
+                                 + ', applied output OFF')
 
     def _switch_off(self) -> None:
         # *OPC? answers once the lines before it have run: when this returns, the outputs are off.

@@ -73,8 +73,12 @@ def off_commands() -> List[str]:
     return [f':OUTP{AC_CHANNEL} OFF', f':OUTP{BIAS_CHANNEL} OFF']
 
 
+def on_command(channel: int) -> str:
+    return f':OUTP{channel} ON'
+
+
 def on_commands() -> List[str]:
-    return [f':OUTP{AC_CHANNEL} ON', f':OUTP{BIAS_CHANNEL} ON']
+    return [on_command(channel) for channel in CHANNELS]
 
 
 def drive_commands(drive: Drive, amplifier_gain: float) -> List[str]:
