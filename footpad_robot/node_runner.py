@@ -112,13 +112,13 @@ def logger(nodes, name):
     return nodes[0].get_logger() if len(nodes) == 1 else rclpy.logging.get_logger(name)
 
 
-def spin_a_while(executor, never_done) -> None:
+def spin_a_while(executor, signalled) -> None:
     """Run the callbacks that come due within SPIN_PERIOD_S: all of them on rclpy's EventsExecutor (which
-    spins until the future, never done here, or the timeout), the first one on a wait-set executor."""
+    spins until the future `signalled` is done, or the timeout), the first one on a wait-set executor."""
     if isinstance(executor, Executor):
         executor.spin_once(timeout_sec=SPIN_PERIOD_S)  # its spin_until_future_complete adds a callback per call
     else:
-        executor.spin_until_future_complete(never_done, timeout_sec=SPIN_PERIOD_S)
+        executor.spin_until_future_complete(signalled, timeout_sec=SPIN_PERIOD_S)
 
 
 def run_nodes(name, groups, argv, executor_factory=SingleThreadedExecutor) -> int:
@@ -134,7 +134,17 @@ def run_nodes(name, groups, argv, executor_factory=SingleThreadedExecutor) -> in
         print(f'[FATAL] {name}: bad ROS arguments: {" ".join(str(error).split())}', file=sys.stderr)
         return 2
     stop = threading.Event()
-    previous = {sig: signal.signal(sig, lambda *_: stop.set()) for sig in (signal.SIGINT, signal.SIGTERM)}
+    # Done at the first signal: rclpy's EventsExecutor does not return at its spin timeout while callbacks keep
+    # coming (20 driving robots in 4 hosts ignored SIGINT and SIGTERM until SIGKILL), but returns as soon as the
+    # future it spins for is done.
+    signalled = Future()
+
+    def on_signal(*_):
+        stop.set()
+        if not signalled.done():
+            signalled.set_result(True)
+
+    previous = {sig: signal.signal(sig, on_signal) for sig in (signal.SIGINT, signal.SIGTERM)}
     built = [[] for _ in groups]
     nodes = []
     executor = None
@@ -155,9 +165,8 @@ def run_nodes(name, groups, argv, executor_factory=SingleThreadedExecutor) -> in
         executor = executor_factory()
         for node in nodes:
             executor.add_node(node)
-        never_done = Future()
         while not stop.is_set() and rclpy.ok() and finished() is None:
-            spin_a_while(executor, never_done)
+            spin_a_while(executor, signalled)
         exit_code = finished() or 0
     except (KeyboardInterrupt, ExternalShutdownException):
         pass

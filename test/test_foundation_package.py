@@ -90,6 +90,57 @@ def test_node_starts_with_its_parameter_file_and_exits_0_on_signal(start_node, n
     assert time.monotonic() - sent < 5.0
 
 
+BUSY_HOST = '''
+import sys, time
+from rclpy.experimental import EventsExecutor
+from rclpy.node import Node
+from footpad_robot.node_runner import run_nodes
+
+
+class Busy(Node):
+    """Callbacks always due (a fleet host with 20 robots driving): the executor never runs out of work."""
+
+    def __init__(self):
+        super().__init__('busy')
+        for _ in range(5):
+            self.create_timer(0.001, self.work)
+        print('busy started', flush=True)
+
+    def work(self):
+        started = time.monotonic()
+        while time.monotonic() - started < 0.002:
+            pass
+
+
+sys.exit(run_nodes('busy_host', [[('busy', Busy)]], sys.argv, EventsExecutor))
+'''
+
+
+@pytest.mark.parametrize('sig', [signal.SIGINT, signal.SIGTERM], ids=['SIGINT', 'SIGTERM'])
+def test_a_host_whose_executor_never_runs_out_of_work_stops_on_a_signal(tmp_path, sig):
+    """rclpy's EventsExecutor does not return at its spin timeout while callbacks keep coming: four fleet hosts
+    of 20 driving robots ignored SIGINT and SIGTERM until SIGKILL (bench/fleet_cost.py). The signal completes
+    the future the executor spins for, and that it does return for."""
+    import subprocess
+    import sys
+
+    script = tmp_path / 'busy_host.py'
+    script.write_text(BUSY_HOST)
+    process = subprocess.Popen([sys.executable, str(script)], stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    try:
+        assert process.stdout.readline().strip() == b'busy started'
+        time.sleep(0.5)
+        sent = time.monotonic()
+        process.send_signal(sig)
+        process.wait(timeout=5.0)
+        print(f'\n{sig.name} of a host that never runs out of work: exited {time.monotonic() - sent:.3f} s later')
+    finally:
+        if process.poll() is None:
+            process.kill()
+            process.wait()
+    assert process.returncode == 0, process.stdout.read().decode(errors='replace')
+
+
 def test_a_whole_number_given_for_a_double_parameter_is_taken(start_node):
     node = start_node('gas_survey', '--ros-args', '-p', 'dwell_s:=5', '-p', 'exit_when_done:=false')
     node.wait_for_output(r'started', timeout=30.0)
