@@ -97,14 +97,14 @@ def _refusal(name, error, node_label=None) -> str:
     return f'{name} cannot start: {where}{text} (`{kind} --help` lists its parameters, their ranges and defaults)'
 
 
-def run_node(node_factory, args=None) -> int:
+def run_node(node_factory, args=None, executor_factory=SingleThreadedExecutor) -> int:
     """Create the node with node_factory(), spin it until a signal, and return the process exit code."""
     argv = sys.argv if args is None else args
     if wants_help(argv):
         print(help_text(node_factory, argv))
         return 0
     name = node_name_of(node_factory, argv)
-    return run_nodes(name, [[(name, node_factory)]], argv)
+    return run_nodes(name, [[(name, node_factory)]], argv, executor_factory)
 
 
 def logger(nodes, name):

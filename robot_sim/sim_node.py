@@ -300,7 +300,12 @@ class SimNode(Node):
 
 
 def main(args=None) -> int:
-    return run_node(SimNode, args)
+    # rclpy's EventsExecutor: a wait-set executor rebuilds its wait set of every robot's subscriptions, services
+    # and publisher events each time it looks (20 robots at rest: 0.43-0.49 cores with it, 0.30-0.38 without,
+    # A/B runs at load 2-3).
+    from rclpy.experimental import EventsExecutor
+
+    return run_node(SimNode, args, EventsExecutor)
 
 
 if __name__ == '__main__':
