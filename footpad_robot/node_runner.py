@@ -134,17 +134,18 @@ def run_nodes(name, groups, argv, executor_factory=SingleThreadedExecutor) -> in
         print(f'[FATAL] {name}: bad ROS arguments: {" ".join(str(error).split())}', file=sys.stderr)
         return 2
     stop = threading.Event()
-    # Done at the first signal: rclpy's EventsExecutor does not return at its spin timeout while callbacks keep
-    # coming (20 driving robots in 4 hosts ignored SIGINT and SIGTERM until SIGKILL), but returns as soon as the
-    # future it spins for is done.
+    # Done once stopping: rclpy's EventsExecutor does not return at its spin timeout while callbacks keep coming
+    # (20 driving robots in 4 hosts ignored SIGINT and SIGTERM until SIGKILL), but returns as soon as the future
+    # it spins for is done. A thread completes it, not the signal handler: the handler runs between any two
+    # bytecodes of the main thread, also inside the future's own locked methods, where it would wait forever.
     signalled = Future()
 
-    def on_signal(*_):
-        stop.set()
-        if not signalled.done():
-            signalled.set_result(True)
+    def complete_when_stopping():
+        stop.wait()
+        signalled.set_result(True)
 
-    previous = {sig: signal.signal(sig, on_signal) for sig in (signal.SIGINT, signal.SIGTERM)}
+    threading.Thread(target=complete_when_stopping, name='signalled', daemon=True).start()
+    previous = {sig: signal.signal(sig, lambda *_: stop.set()) for sig in (signal.SIGINT, signal.SIGTERM)}
     built = [[] for _ in groups]
     nodes = []
     executor = None
@@ -186,6 +187,7 @@ def run_nodes(name, groups, argv, executor_factory=SingleThreadedExecutor) -> in
             print(f'[FATAL] {name} could not start: {message}', file=sys.stderr)
         traceback.print_exc()
     finally:
+        stop.set()  # ends the thread that completes `signalled`
         if executor is not None:
             executor.shutdown()
         switch_off_now(nodes)

@@ -144,6 +144,8 @@ class DriverNode(LifecycleNode):
         self.ownership = ''  # what the last look at the graph found, for diagnostics ('' : nothing to say)
         self.yielding = False
         self.device_held = False  # the device's last answer: it is another driver's (its lock, its session)
+        self.device_was_ours = False  # connected at least once: a later hold (a VISA client's lock, a port
+        #                               opened by a terminal) is a fault to wait out, not a reason to yield
         self.link = None
         self.adc_pub = self.battery_pub = None
         self.epoch = -1
@@ -291,9 +293,10 @@ class DriverNode(LifecycleNode):
         if self.actuation_pub is None:
             return INACTIVE
         others = self.count_publishers(self.actuation_topic) - 1
-        verdict = self.claim.verdict(now, others, self.device_held)
+        held_elsewhere = self.device_held and not self.device_was_ours
+        verdict = self.claim.verdict(now, others, held_elsewhere)
         if verdict == YIELD:
-            held = ' and the device is another driver\'s' if self.device_held else ''
+            held = ' and the device is another driver\'s' if held_elsewhere else ''
             self.ownership = (f'standby: {self.other_drivers()} publish on {self.actuation_topic} too{held}; the '
                               'first keeps the robot')
             self.get_logger().error(f'{self.ownership}. This driver goes inactive with its output off; stop the '
@@ -447,6 +450,7 @@ class DriverNode(LifecycleNode):
                 continue
             self.epoch = event.epoch
             self.device_held = event.kind == 'held'
+            self.device_was_ours = self.device_was_ours or event.kind == 'connected'
             news = True  # a change of connection is always reported; a repeated refusal or failure only now and then
             if event.kind == 'connected':
                 self.gate.require_fresh_command('device connected')

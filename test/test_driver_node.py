@@ -467,10 +467,11 @@ def test_one_driver_per_board_and_the_board_watchdog_when_the_driver_is_killed(s
                                                                              tmp_path):
     """Issue 15, finding 2 at the device: a second driver (another namespace, so the ROS graph sees no clash) on
     the same board is refused by the board's session rule; the first keeps driving. A third on the same robot
-    whose discovery missed the first (discovery_time 0, as a discovery slower than its discovery time): the board
-    is another's, so once it sees the first on actuation it yields (it used to say it was first and keep
-    publishing beside the owner: the chaos test, seed 7). Issue 11: SIGKILL of the first: the board switches
-    itself off (its 0.5 s watchdog); the second then connects, and stays off."""
+    started with discovery_time 0 ends kept off: refused at activation when discovery was quick (as usual here),
+    or, when its discovery missed the first, in standby because the board is another's (the chaos test, seed 7;
+    that path's decision is tested in test_driver_gate, its order of events cannot be forced here). Issue 11:
+    SIGKILL of the first: the board switches itself off (its 0.5 s watchdog); the second then connects, and
+    stays off."""
     log = tmp_path / 'output.csv'
     board = emulators('board_emulator', '--tcp', '0', '--output-log', log)
     first = board_driver(start_node, board, '-r', '__ns:=/robot_a')
@@ -481,7 +482,6 @@ def test_one_driver_per_board_and_the_board_watchdog_when_the_driver_is_killed(s
     second.wait_for_output('another host session drives it', 20.0)
     late = board_driver(start_node, board, '-r', '__ns:=/robot_a', *ALONE)
     late.wait_for_output(r'(refused to activate|standby: )', 20.0)
-    assert 'this driver was first' not in late.output()
     assert late.stop(signal.SIGINT) == 0
     ros_node.spin_for(0.5)
     assert controller.reached(400.0, -50.0), 'the first driver kept the board'

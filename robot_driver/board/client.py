@@ -201,8 +201,9 @@ class BoardClient(SerialDevice):
 
     def _wait_reply(self, seq: int, reply_type, keeps_on: bool, deadline: float):
         """The reply to seq, or None at the deadline; Superseded as soon as the output must go off while the
-        request would keep it on (off is not kept waiting by a reply that may never come)."""
-        while time.monotonic() < deadline:
+        request would keep it on (off is not kept waiting by a reply that may never come). What has arrived is
+        read at least once, so a host that was descheduled past the deadline still finds a reply that came."""
+        while True:
             if keeps_on and self.off_wanted():
                 self._sent = None  # the board may have taken the request or not
                 raise Superseded('the output must go off: not waiting for the answer')
@@ -212,7 +213,8 @@ class BoardClient(SerialDevice):
                     self._take_sample(frame)
                 elif frame.seq == seq and isinstance(frame.message, (reply_type, bp.Ack)):
                     return frame.message  # an Ack in place of HELLO_REPLY or STATUS is a refusal
-        return None
+            if time.monotonic() >= deadline:
+                return None
 
     def _take_sample(self, frame: bp.Frame) -> None:
         if self._last_sample_seq is not None:

@@ -14,8 +14,8 @@ default, measured here: 0-2.8 s) to see a driver that was already running. So:
 An activation long after the start checks at once and is silent for no time at all. Two drivers started
 within one discovery time of each other both yield: neither drives, both say why.
 A discovery slower than `discovery_s` makes a newcomer take itself for the owner. A real device settles it: a
-driver whose device is held by another driver (its lock, its session: `device_held`) was not first, and yields
-when it sees another publisher on its topic.
+driver whose device is held by another driver (its lock, its session: `device_held`) and that never had it
+was not first, and yields when it sees another publisher on its topic.
 """
 from dataclasses import dataclass
 
