@@ -212,6 +212,9 @@ def test_board_sine_refused_once_no_diagnostics_storm_noisy_line_reported(start_
     assert not any(m.enable for _, m in controller.actuation)
     published = len(controller.diagnostics) - diagnostics_before
     assert published <= 4, f'{published} diagnostics in 3 s of refused commands (period 1 s)'
+    # the count as of the next diagnostics (the last one may be up to a period old: 49 once, at 2.4 s)
+    controller.spin_until(lambda: len(controller.diagnostics) > diagnostics_before + published, 2.0,
+                          'the next diagnostics')
     gate = next(s for s in controller.diagnostics[-1].status if s.name == '/driver_node: safety gate')
     assert gate.message == "refused: waveform='sine': the device makes square only"
     values = {v.key: v.value for v in gate.values}

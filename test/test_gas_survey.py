@@ -16,12 +16,9 @@ def survey_with_a_stand_in_robot(start_node, ros_node, out, *survey_parameters):
     from rclpy.action import ActionServer
     from visualization_msgs.msg import MarkerArray
 
-    gas = start_node('gas_sensor_node', '--ros-args', '-p', 'warmup_s:=0.5', '-p', 'calibration_s:=0.5', '-p', 'seed:=3',
-                     '-p', 'world:=gas_leak')
-    parameters = [('-p', p) for p in (f'output_dir:={out}', 'true_world:=gas_leak', *survey_parameters)]
-    survey = start_node('gas_survey', '--ros-args', *[item for pair in parameters for item in pair])
-    survey.wait_for_output('started')
-
+    # The stand-in robot's odom first, as a robot's is there before the survey: the gas sensor reads only with
+    # fresh odom, and a publisher created after the nodes may be discovered by the survey (which then starts)
+    # before the gas sensor (seen at load 2: no reading in spot 1's dwell, 8 spots of 9).
     odom_pub = ros_node.create_publisher(Odometry, 'odom', 10)
     robot = {'xy': (0.0, 0.0)}
     paths = []
@@ -39,10 +36,15 @@ def survey_with_a_stand_in_robot(start_node, ros_node, out, *survey_parameters):
         odom.pose.pose.position.x, odom.pose.pose.position.y = robot['xy']
         odom_pub.publish(odom)
 
+    ros_node.create_timer(0.05, tick)
+    gas = start_node('gas_sensor_node', '--ros-args', '-p', 'warmup_s:=0.5', '-p', 'calibration_s:=0.5', '-p', 'seed:=3',
+                     '-p', 'world:=gas_leak')
+    parameters = [('-p', p) for p in (f'output_dir:={out}', 'true_world:=gas_leak', *survey_parameters)]
+    survey = start_node('gas_survey', '--ros-args', *[item for pair in parameters for item in pair])
+    survey.wait_for_output('started')
     ActionServer(ros_node, FollowPath, 'follow_path', follow)
     markers = []
     ros_node.create_subscription(MarkerArray, 'markers', markers.append, 10)
-    ros_node.create_timer(0.05, tick)
     assert ros_node.spin_until(lambda: survey.process.poll() is not None, timeout=90), survey.output()
     assert survey.process.returncode == 0, survey.output()
     return gas, survey, paths, markers
