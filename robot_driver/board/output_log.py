@@ -10,12 +10,12 @@ the electrodes what the firmware promises whatever the host sends (docs/board_pr
   one pass): the slew is checked from the output before that instant to the last row of it.
 Pure: no I/O beyond the file, no ROS.
 """
-import csv
 import math
 from dataclasses import dataclass
 from typing import Iterable, List
 
 from robot_driver.board.firmware import FirmwareLimits
+from robot_driver.hv.change_log import ChangeLogWriter, read_change_log
 
 HEADER = ('time_s', 'enable', 'ac_amplitude_vpp', 'frequency_hz', 'left_pad_v', 'right_pad_v', 'delivered_vpp',
           'battery_v')
@@ -35,40 +35,28 @@ class OutputRecord:
     battery_v: float
 
 
-class OutputLogWriter:
+class OutputLogWriter(ChangeLogWriter):
     """Appends a row whenever the firmware's applied output changed since the last row."""
 
     def __init__(self, path):
-        self.file = open(path, 'w', buffering=1) if path else None
-        self.last = None
-        if self.file:
-            self.file.write(','.join(HEADER) + '\n')
+        super().__init__(path, HEADER)
 
     def record(self, firmware, now: float) -> None:
         out = firmware.output
-        if self.file is None or out == self.last:
-            return
-        self.last = out
-        self.file.write(f'{now:.9f},{int(bool(out.enable))},{out.ac_amplitude_vpp:.6f},{out.frequency_hz:.3f},'
-                        f'{out.left_pad_v:.6f},{out.right_pad_v:.6f},{firmware.hv_rail_v:.6f},'
-                        f'{firmware.battery.voltage:.4f}\n')
+        if self.changed(out):
+            self.write(f'{now:.9f},{int(bool(out.enable))},{out.ac_amplitude_vpp:.6f},{out.frequency_hz:.3f},'
+                       f'{out.left_pad_v:.6f},{out.right_pad_v:.6f},{firmware.hv_rail_v:.6f},'
+                       f'{firmware.battery.voltage:.4f}')
 
-    def close(self) -> None:
-        if self.file:
-            self.file.close()
+
+def _output_record(row: dict) -> OutputRecord:
+    values = {name: float(row[name]) for name in HEADER}
+    return OutputRecord(**{**values, 'enable': values['enable'] > 0.5})
 
 
 def read_output_log(path) -> List[OutputRecord]:
     """The rows of a log written by OutputLogWriter (a row cut short by a killed emulator is skipped)."""
-    records = []
-    with open(path, newline='') as handle:
-        for row in csv.DictReader(handle):
-            try:
-                values = {name: float(row[name]) for name in HEADER}
-            except (TypeError, ValueError):
-                continue
-            records.append(OutputRecord(**{**values, 'enable': values['enable'] > 0.5}))
-    return records
+    return read_change_log(path, _output_record)
 
 
 def instants(records: Iterable[OutputRecord]) -> List[OutputRecord]:

@@ -21,10 +21,11 @@ Changes by an outside client (the front panel, another controller) cannot be pre
 gives how long each stood with an output on (until switched off or written over), for the caller to bound.
 Pure: no I/O beyond the file, no ROS.
 """
-import csv
 import math
 from dataclasses import dataclass
 from typing import Iterable, Iterator, List, Optional, Tuple
+
+from robot_driver.hv.change_log import ChangeLogWriter, read_change_log
 
 SOURCE_IMPEDANCE_OHM = 50.0
 CHANNEL_FIELDS = ('output', 'function', 'frequency_hz', 'amplitude_vpp', 'offset_v', 'load_ohm')
@@ -76,45 +77,34 @@ class AtTheRobot:
                           on=ac.output and bias.output)
 
 
-class OutputLogWriter:
+class OutputLogWriter(ChangeLogWriter):
     """Appends a row whenever a command changed either channel (the emulator calls record after each)."""
 
     def __init__(self, path):
-        self.file = open(path, 'w', buffering=1) if path else None
-        self.last = None
-        if self.file:
-            self.file.write(','.join(HEADER) + '\n')
+        super().__init__(path, HEADER)
 
     def record(self, channels, now: float, client: int) -> None:
         """channels: {1: emulator Channel, 2: Channel}."""
         state = tuple(getattr(channels[number], name) for number in (1, 2) for name in CHANNEL_FIELDS)
-        if self.file is None or state == self.last:
+        if not self.changed(state):
             return
-        self.last = state
         values = [f'{now:.9f}', str(client)]
         for index, value in enumerate(state):
             name = CHANNEL_FIELDS[index % len(CHANNEL_FIELDS)]
             values.append(str(int(value)) if name == 'output' else value if name == 'function' else f'{value:.9g}')
-        self.file.write(','.join(values) + '\n')
+        self.write(','.join(values))
 
-    def close(self) -> None:
-        if self.file:
-            self.file.close()
+
+def _generator_record(row: dict) -> GeneratorRecord:
+    channels = [ChannelRecord(output=row[f'ch{n}_output'] == '1', function=row[f'ch{n}_function'],
+                              **{name: float(row[f'ch{n}_{name}']) for name in CHANNEL_FIELDS[2:]})
+                for n in (1, 2)]
+    return GeneratorRecord(float(row['time_s']), int(row['client']), *channels)
 
 
 def read_output_log(path) -> List[GeneratorRecord]:
     """The rows of a log written by OutputLogWriter (a row cut short by a killed emulator is skipped)."""
-    records = []
-    with open(path, newline='') as handle:
-        for row in csv.DictReader(handle):
-            try:
-                channels = [ChannelRecord(output=row[f'ch{n}_output'] == '1', function=row[f'ch{n}_function'],
-                                          **{name: float(row[f'ch{n}_{name}']) for name in CHANNEL_FIELDS[2:]})
-                            for n in (1, 2)]
-                records.append(GeneratorRecord(float(row['time_s']), int(row['client']), *channels))
-            except (TypeError, ValueError, KeyError):
-                continue
-    return records
+    return read_change_log(path, _generator_record)
 
 
 def _settings(record: GeneratorRecord) -> dict:
