@@ -34,6 +34,7 @@ def test_sim_time_stack_publishes_clock_drives_and_every_node_reports_on_diagnos
     from diagnostic_msgs.msg import DiagnosticArray
     from geometry_msgs.msg import Twist
     from nav_msgs.msg import Odometry
+    from msg_defs.msg import DriveCommand
     from rosgraph_msgs.msg import Clock
 
     extra = ['-r', '__ns:=/robot9', '-p', 'use_sim_time:=true']
@@ -51,6 +52,8 @@ def test_sim_time_stack_publishes_clock_drives_and_every_node_reports_on_diagnos
     ros_node.create_subscription(Clock, '/clock', clocks.append, 10)
     ros_node.create_subscription(Odometry, '/odom', lambda m: poses.append((m.pose.pose.position.x, m.pose.pose.position.y)), 10)
     ros_node.create_subscription(DiagnosticArray, '/diagnostics', lambda m: statuses.update((s.name, s) for s in m.status), 50)
+    applied = []
+    ros_node.create_subscription(DriveCommand, '/actuation', lambda m: m.enable and applied.append(m), 10)
     cmd_vel = ros_node.create_publisher(Twist, '/cmd_vel', 10)
     assert ros_node.spin_until(lambda: clocks and poses and cmd_vel.get_subscription_count() > 0, 30.0)
     for node in others:
@@ -58,9 +61,13 @@ def test_sim_time_stack_publishes_clock_drives_and_every_node_reports_on_diagnos
     for name in SIM_NODES:
         wait_in_log(logs / f'{name}.log', '/clock is running')
 
-    start = poses[-1]
     command = Twist()
     command.linear.x = 0.05
+    # Drive until the driver applies it, then measure 2 s of driving: discovery is not symmetric (this publisher
+    # can see the controller's subscription a second or more before that subscription matches it: 1.65 s in a
+    # failed run, the first 33 cmd_vel lost), and the driver takes drive_command only 3 s after its start.
+    assert ros_node.spin_until(lambda: cmd_vel.publish(command) or applied, 10.0), 'no cmd_vel reached the output'
+    start = poses[-1]
     for _ in range(40):  # 2 s at 20 Hz
         cmd_vel.publish(command)
         ros_node.spin_for(0.05)
