@@ -212,13 +212,17 @@ def test_board_sine_refused_once_no_diagnostics_storm_noisy_line_reported(start_
     assert not any(m.enable for _, m in controller.actuation)
     published = len(controller.diagnostics) - diagnostics_before
     assert published <= 4, f'{published} diagnostics in 3 s of refused commands (period 1 s)'
-    # the count as of the next diagnostics (the last one may be up to a period old: 49 once, at 2.4 s)
+    # the counts as of the next diagnostics (the last one may be up to a period old)
     controller.spin_until(lambda: len(controller.diagnostics) > diagnostics_before + published, 2.0,
                           'the next diagnostics')
     gate = next(s for s in controller.diagnostics[-1].status if s.name == '/driver_node: safety gate')
     assert gate.message == "refused: waveform='sine': the device makes square only"
     values = {v.key: v.value for v in gate.values}
-    assert int(values['refused']) >= 50
+    # Every command the driver took was refused but those taken before the board's own refusal of the first
+    # sine came back: at 20 Hz, at most 1 + 20 * (1 + device_retries 3) * device_timeout 0.1 s = 9 (2 seen).
+    # How many this process got out at 20 Hz depends on its load, not on the driver (49 of ~66 once at load 11).
+    commands, refused = int(values['commands']), int(values['refused'])
+    assert commands >= 30 and commands - refused <= 1 + 20 * (1 + 3) * 0.1, values
     output = node.output()
     assert output.count('cannot make a sine wave') == 1 and output.count('the device makes square only') == 1
 
