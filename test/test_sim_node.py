@@ -403,16 +403,19 @@ def test_fleet_of_three_each_robot_answers_only_its_own_actuation(start_node, ro
     robots[0].drive_for(0.3)  # robot2 still walks, robot1 now too; then robot1 off and reset alone
     robots[0].drive_for(0.1, enable=False)
     assert _call(ros_node, 'robot1/reset').success
-    count = len(robots[0].odom)
     x2 = robots[1].pose()[0]
+    # odom sent before the reset can still be queued here (a few, under load): wait for the reset pose
+    assert ros_node.spin_until(lambda: np.allclose(robots[0].pose(), (0.0, 0.0, 0.0), rtol=0, atol=1e-9), timeout=5), robots[0].pose()
+    count = len(robots[0].odom)
     ros_node.spin_until(lambda: len(robots[0].odom) > count + 20, timeout=2)
-    np.testing.assert_allclose(robots[0].pose(), (0.0, 0.0, 0.0), atol=1e-9)
+    np.testing.assert_allclose(robots[0].pose(), (0.0, 0.0, 0.0), atol=1e-9)  # and it stays there
     assert robots[1].pose()[0] > x2 > 0.02  # robot2 not reset, still walking
     robots[1].drive_for(0.1, enable=False)
     assert _call(ros_node, 'reset').success  # the node's own reset: every robot
-    count = len(robots[1].odom)
-    ros_node.spin_until(lambda: len(robots[1].odom) > count + 3, timeout=2)
-    for robot, initial in zip(robots, fleet_poses(3, 0.0, 0.0, 0.0, 0.05)):
+    initials = fleet_poses(3, 0.0, 0.0, 0.0, 0.05)
+    ros_node.spin_until(lambda: all(np.allclose(robot.pose(), initial, rtol=0, atol=1e-9)
+                                    for robot, initial in zip(robots, initials)), timeout=5)
+    for robot, initial in zip(robots, initials):
         np.testing.assert_allclose(robot.pose(), initial, atol=1e-9)
 
 
