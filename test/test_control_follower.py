@@ -22,6 +22,7 @@ class Unicycle:
         self.x, self.y, self.yaw = x, y, yaw
         self.command = Twist()
         self.commands = []
+        self.command_times = []  # when each of commands arrived (time.monotonic)
         self.progress = []
         self.odom = ros_node.create_publisher(Odometry, 'odom', 10)
         ros_node.create_subscription(Twist, 'cmd_vel', self._on_cmd, 10)
@@ -31,6 +32,7 @@ class Unicycle:
     def _on_cmd(self, message):
         self.command = message
         self.commands.append(message)
+        self.command_times.append(time.monotonic())
 
     def run(self, seconds, until=None, dt=0.02):
         end = time.monotonic() + seconds
@@ -44,6 +46,7 @@ class Unicycle:
             message.pose.pose.position.x, message.pose.pose.position.y = self.x, self.y
             message.pose.pose.orientation.z, message.pose.pose.orientation.w = math.sin(self.yaw / 2), math.cos(self.yaw / 2)
             self.odom.publish(message)
+            self.last_odom_sent = time.monotonic()
             self.ros_node.spin_for(dt)
 
 

@@ -93,18 +93,25 @@ def test_follower_lost_track_policy(start_node, ros_node, policy):
     path.publish(path_message([[0.0, 0.0], [0.5, 0.0]], ros_node.get_clock().now().to_msg()))
     robot.run(1.0)
     assert robot.command.linear.x > 0.01
-    robot.commands.clear()
+    odom_stopped = robot.last_odom_sent
     ros_node.spin_for(1.5)  # no odom: the camera lost the robot
-    # cmd_vel comes at 20 Hz: driving for odom_timeout (0.3 s) with stop, 0.3 + 0.6 s with open_loop.
-    driving = sum(command.linear.x > 0 for command in robot.commands)
+    # Driving for odom_timeout (0.3 s) with stop, 0.3 + 0.6 s with open_loop after the last odom sent, timed by
+    # the arrivals of cmd_vel: the first stop not before that time (but 20 ms for the order of the clock
+    # readings), the last drive not after it by more than a 20 Hz period and the delivery both ways. (A count
+    # of the driving commands depends on how often a loaded machine runs the follower's timer: 10 of the
+    # nominal 18 once at load 11.)
+    arrivals = [(t - odom_stopped, command.linear.x > 0) for t, command in zip(robot.command_times, robot.commands)
+                if t > odom_stopped]
+    driving_s = max((t for t, driving in arrivals if driving), default=0.0)
+    first_stop_s = min((t for t, driving in arrivals if not driving), default=float('inf'))
     assert robot.command.linear.x == 0.0, f'{policy}: still driving 1.5 s after odom stopped'
     if policy == 'stop':
         assert follower.wait_for_output('robot stopped', timeout=2)
-        assert driving <= 9, driving
+        assert first_stop_s >= 0.28 and driving_s <= 0.45, (first_stop_s, driving_s)
     else:
         assert follower.wait_for_output('open loop on the last command', timeout=2)
-        assert 14 <= driving <= 22, driving
-    robot.run(1.0)
+        assert first_stop_s >= 0.88 and 0.35 <= driving_s <= 1.1, (first_stop_s, driving_s)
+    robot.run(5.0, until=lambda: robot.command.linear.x > 0.01)
     assert robot.command.linear.x > 0.01, f'{policy}: did not resume when odom came back'
     assert follower.stop() == 0
 
