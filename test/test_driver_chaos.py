@@ -247,7 +247,10 @@ def test_a_board_whose_replies_are_lost_goes_off_when_due(emulators, tmp_path, e
         link.stop()
     records = read_output_log(log)
     assert any(r.enable and r.ac_amplitude_vpp == 400.0 and r.time_s < muted for r in records)  # it drove
-    off = next((r.time_s for r in records if r.time_s > muted and not r.enable), math.inf)
+    # off from then on (earlier than the silence too: a host loaded enough to miss 4 replies in a row lets the
+    # board go, with an off, before it: -72 ms once at load 11)
+    last_on = max(i for i, r in enumerate(records) if r.enable)
+    off = records[last_on + 1].time_s if last_on + 1 < len(records) else math.inf
     # the first unanswered request goes out within a heartbeat of the silence; then 4 reply timeouts
     lost_due = muted + 0.1 + 4 * 0.1 + 0.05
     # a read slice and the emulator's own loop after the expiry; or the board let go when lost
