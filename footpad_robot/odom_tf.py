@@ -2,7 +2,8 @@
 
 Such a node adds TF_PARAMETERS to its own (their defaults go in its config file), creates one OdomTf, calls
 add_robots once with the robots it publishes (each robot's frame ids come back; put them in the Odometry
-messages), and calls publish with each batch of Odometry messages it sends:
+messages), and calls publish with each batch of Odometry messages it sends (or publish_serialized with their
+TFMessage as bytes):
 
 * `/tf`: <prefix>odom -> <prefix>base_link at each odom message's stamp (tf2_msgs/TFMessage, one message per
   batch, so a fleet costs one message per tick);
@@ -90,3 +91,8 @@ class OdomTf:
         """odom -> base_link of each nav_msgs/Odometry, in one message on /tf."""
         if self.enabled:
             self._tf.publish(TFMessage(transforms=[transform_from_odometry(m) for m in odometry_messages]))
+
+    def publish_serialized(self, message: bytes):
+        """A TFMessage already serialized (footpad_robot.odom_cdr.OdometryBatch.tf), as it is."""
+        if self.enabled:
+            self._tf.publish(message)

@@ -22,6 +22,7 @@ keeps the robot stopped.
 import math
 import re
 import sys
+import time
 
 from geometry_msgs.msg import Twist, TwistStamped
 from nav_msgs.msg import Odometry
@@ -33,6 +34,7 @@ from rcl_interfaces.msg import SetParametersResult
 
 from footpad_robot.diagnostics import ERROR, OK, WARN, DiagnosticsPublisher
 from footpad_robot.node_runner import run_node
+from footpad_robot.odom_cdr import read_planar_odometry
 from footpad_robot.parameters import ParameterSpec, declare_parameters
 from footpad_robot.paths import config_path
 from msg_defs.msg import DriveCommand
@@ -116,7 +118,9 @@ class ControllerNode(Node):
             self.create_subscription(TwistStamped, 'cmd_vel', self._on_stamped_twist, 10)
         else:
             self.create_subscription(Twist, 'cmd_vel', self._on_twist, 10)
-        self.create_subscription(Odometry, 'odom', self._on_odom, 10)
+        # Raw: each odom's twist is read from its bytes; rclpy's message objects for 100 odom a second were
+        # most of a fleet host's cost at rest (issue 16).
+        self.create_subscription(Odometry, 'odom', self._on_odom, 10, raw=True)
         self.timer = self.create_timer(1.0 / self.parameters['rest_rate'], self._publish_drive)
         self.create_timer(DIAGNOSTICS_PERIOD_S, self._publish_diagnostics)
         self.get_logger().info(f'controller_node started: {self._envelope_text()}')
@@ -174,14 +178,20 @@ class ControllerNode(Node):
 
     # commands
 
-    def _now_s(self) -> float:
-        return self.steady.now().nanoseconds * 1e-9
+    @staticmethod
+    def _now_s() -> float:
+        """The feedback's clock: the steady clock (as self.steady), without building an rclpy Time for each odom."""
+        return time.monotonic()
 
-    def _on_odom(self, message: Odometry):
-        twist = message.twist.twist
-        if not self.feedback.on_odom(self._now_s(), twist.linear.x, twist.linear.y, twist.angular.z):
-            self._warn_throttled(f'odom with non-finite twist ({twist.linear.x}, {twist.linear.y}, '
-                                 f'{twist.angular.z}) ignored')
+    def _on_odom(self, raw: bytes):
+        """Every odom message (serialized): its twist into the feedback's filter."""
+        try:
+            odom = read_planar_odometry(raw)
+        except ValueError as error:
+            self._warn_throttled(f'odom ignored: {error}')
+            return
+        if not self.feedback.on_odom(self._now_s(), odom.forward, odom.sideways, odom.yaw_rate):
+            self._warn_throttled(f'odom with non-finite twist ({odom.forward}, {odom.sideways}, {odom.yaw_rate}) ignored')
 
     def _drive_for_request(self) -> Drive:
         """The lookup's drive for the last cmd_vel; with feedback, for the demand the feedback corrected."""

@@ -48,8 +48,9 @@ from std_srvs.srv import Trigger
 from footpad_robot.diagnostics import ERROR, OK, WARN, DiagnosticsPublisher, robot_hardware_id, status_name
 from footpad_robot.frames import RobotGeometry, robot_namespace
 from footpad_robot.node_runner import run_node
+from footpad_robot.odom_cdr import OdometryBatch
 from footpad_robot.odom_tf import TF_PARAMETERS, OdomTf
-from footpad_robot.odometry import odometry_message, planar_covariance
+from footpad_robot.odometry import planar_covariance
 from footpad_robot.parameters import ParameterSpec, declare_parameters
 from msg_defs.msg import DriveCommand
 from robot_sim.dynamics import CMD_BIAS, CMD_ENABLE, CMD_FREQ, CMD_SQUARE, CMD_VPP
@@ -106,18 +107,12 @@ def _topic(namespace: str, name: str) -> str:
     return f'{namespace}/{name}' if namespace else name
 
 
-def _odom_template(frames) -> Odometry:
-    return odometry_message(Time(), (0.0, 0.0, 0.0), (0.0, 0.0, 0.0), POSE_COVARIANCE, TWIST_COVARIANCE,
-                            frames.odom, frames.base_link)
-
-
 @dataclass
 class RobotTopics:
     """One simulated robot's topics and what the node reports about it."""
     namespace: str
     odom_publisher: object
     diagnostics: DiagnosticsPublisher
-    odom: Odometry
     refusals: int = 0            # refused actuation messages
     last_refusal: str = ''
     refused_at: float = -math.inf   # wall time since start of the last refusal [s]
@@ -143,6 +138,9 @@ class SimNode(Node):
         self.add_post_set_parameters_callback(self._apply_parameters)
         self.tf = OdomTf(self, p)
         frames = self.tf.add_robots(namespaces, RobotGeometry.from_preset(load_robot(p['robot']), self.tf.gas_sensor_xyz))
+        # Every robot's odom and the /tf message of all of them, serialized together each tick: building rclpy
+        # messages for them was half of this node's work at rest (issue 16).
+        self.odometry = OdometryBatch([(f.odom, f.base_link) for f in frames], POSE_COVARIANCE, TWIST_COVARIANCE)
 
         self.robots = []
         for index, namespace in enumerate(namespaces):
@@ -151,8 +149,7 @@ class SimNode(Node):
             self.robots.append(RobotTopics(
                 namespace, self.create_publisher(Odometry, _topic(namespace, 'odom'), 10),
                 DiagnosticsPublisher(self, f"simulated {robot_hardware_id(robot_namespace(self.get_namespace(), namespace))}",
-                                     status_name(self, namespace.strip('/'))),
-                _odom_template(frames[index])))
+                                     status_name(self, namespace.strip('/')))))
             if namespace:
                 self.create_service(Trigger, _topic(namespace, 'reset'),
                                     lambda request, response, robot=index: self._on_reset(response, [robot]))
@@ -227,13 +224,11 @@ class SimNode(Node):
         stamp = self._stamp(tick.sim_time)
         if self.clock_publisher is not None:
             self.clock_publisher.publish(ClockMessage(clock=stamp))
-        for robot, (x, y, yaw), twist in zip(self.robots, tick.poses.tolist(), tick.twists.tolist()):
-            # The integrator's yaw is unwrapped; odometry_message wraps it. Covariances and frames stay in the template.
-            message = robot.odom
-            odometry_message(stamp, (x, y, yaw), twist, frame_id=message.header.frame_id,
-                             child_frame_id=message.child_frame_id, message=message)
+        # The integrator's yaw is unwrapped; the batch wraps it, as odometry_message does.
+        for robot, message in zip(self.robots, self.odometry.encode(stamp.sec, stamp.nanosec, tick.poses, tick.twists)):
             robot.odom_publisher.publish(message)
-        self.tf.publish([robot.odom for robot in self.robots])
+        if self.tf.enabled:
+            self.tf.publish_serialized(self.odometry.tf())
         for index in tick.diverged.nonzero()[0]:
             robot = self.robots[index]
             robot.resets_after_divergence += 1

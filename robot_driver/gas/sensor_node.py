@@ -22,7 +22,6 @@ import sys
 import time
 
 import serial
-from geometry_msgs.msg import Point
 from msg_defs.msg import AdcSample, GasReading
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
@@ -32,6 +31,7 @@ from visualization_msgs.msg import MarkerArray
 from footpad_robot import diagnostics
 from footpad_robot.diagnostics import DiagnosticsPublisher
 from footpad_robot.node_runner import run_node
+from footpad_robot.odom_cdr import read_planar_odometry
 from footpad_robot.parameters import ParameterSpec, declare_parameters, refuse_unless_valid
 from footpad_robot.paths import resolve_config_file
 from footpad_robot.plume_markers import plume_grid, plume_marker
@@ -118,18 +118,25 @@ class GasSensorNode(Node):
         self.simulated = SimulatedSensor(self.sensor, p['gas'], p['warmup_s'], None if p['seed'] < 0 else p['seed'])
         self.pose = None  # (x, y) from odom
         self.pose_time = None
-        self.create_subscription(Odometry, 'odom', self.on_odom, 10)
+        # Raw: each odom's position is read from its bytes; rclpy's message objects for 100 odom a second were
+        # most of this node's cost at rest (issue 16).
+        self.create_subscription(Odometry, 'odom', self.on_odom, 10, raw=True)
         self.odom_frame = 'odom'  # the frame the world is in: the one odom's positions are in
         if p['plume_view_rate'] > 0:
             self.plume_cells = plume_grid(p['plume_view_area'], p['plume_view_cell_m'])
             self.plume_pub = self.create_publisher(MarkerArray, 'plume', 1)
             self.create_timer(1.0 / p['plume_view_rate'], self.publish_plume_view)
 
-    def on_odom(self, msg: Odometry):
-        position: Point = msg.pose.pose.position
-        if math.isfinite(position.x) and math.isfinite(position.y):
-            self.pose, self.pose_time = (position.x, position.y), time.monotonic()
-            self.odom_frame = msg.header.frame_id or self.odom_frame
+    def on_odom(self, raw: bytes):
+        """Every odom message (serialized): the robot's position and when it came."""
+        try:
+            odom = read_planar_odometry(raw)
+        except ValueError as error:
+            self.get_logger().warn(f'odom ignored: {error}', throttle_duration_sec=LOG_THROTTLE_S)
+            return
+        if math.isfinite(odom.x) and math.isfinite(odom.y):
+            self.pose, self.pose_time = (odom.x, odom.y), time.monotonic()
+            self.odom_frame = odom.frame_id or self.odom_frame
         else:
             self.get_logger().warn('odom with a non-finite position ignored', throttle_duration_sec=LOG_THROTTLE_S)
 
