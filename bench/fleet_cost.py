@@ -6,7 +6,9 @@
 For each layout and fleet size N it starts `scripts/run_sim.sh --robots N --layout L` in this process's ROS
 domain, waits until every robot's driver publishes `actuation` and its controller answers on `drive_command`,
 lets it settle for --warmup seconds, and then measures, summed over the script and every process it started:
-- idle: CPU cores used over --idle seconds with no cmd_vel (utime + stime from /proc, over the wall time);
+- idle: CPU cores used over --idle seconds with no cmd_vel (utime + stime from /proc, over the wall time), and
+  the slowest robot's odom rate meanwhile (below 100 Hz the stack did not get the CPU it needed: its cores
+  then say what the machine gave it, not what it costs);
 - memory at the end of the idle window: resident set (RSS, the sum of each process's own, as `ps` shows it) and
   proportional set (PSS: shared pages split between the processes sharing them, so libraries count once);
 - driving: CPU cores over --drive seconds while this process sends every robot cmd_vel at 20 Hz, the odom rate
@@ -127,6 +129,10 @@ class FleetWatch:
         self.odom_count[index] += 1
         self.last_odom[index] = raw
 
+    def slowest_rate_since(self, counts, since):
+        """The slowest robot's odom rate [Hz] since monotonic `since`, when the counts were `counts`."""
+        return min(now - then for now, then in zip(self.odom_count, counts)) / (time.monotonic() - since)
+
     def _on_actuation(self, index, message):
         if not message.enable and self.off_at[index] is None and time.monotonic() >= self.stop_watch_from:
             self.off_at[index] = time.monotonic()
@@ -185,16 +191,17 @@ def measure(layout, robots, args, node, executor):
         result['start_s'] = time.monotonic() - started
         watch.spin_for(args.warmup)
         result['load'] = os.getloadavg()[0]
+        counts, idle_start = list(watch.odom_count), time.monotonic()
         result['idle_cores'], result['processes'] = cores_over(
             script.pid, args.idle, during=lambda end: watch.spin_for(min(0.2, max(0.0, end - time.monotonic()))))
+        result['idle_odom_hz_min'] = watch.slowest_rate_since(counts, idle_start)
         result['rss_mb'], result['pss_mb'] = memory_mb(descendants(script.pid))
         watch.driving(time.monotonic() + 2.0)  # get every robot going
         start_poses = watch.positions()
         counts = list(watch.odom_count)
         drive_start = time.monotonic()
         result['drive_cores'], _ = cores_over(script.pid, args.drive, during=watch.driving)
-        span = time.monotonic() - drive_start
-        result['odom_hz_min'] = min(now - then for now, then in zip(watch.odom_count, counts)) / span
+        result['odom_hz_min'] = watch.slowest_rate_since(counts, drive_start)
         moved = [math.dist(a, b) if a and b else 0.0 for a, b in zip(watch.positions(), start_poses)]
         result['moved_min_mm'] = min(moved) * 1e3
         # Stopping while driving.
@@ -226,7 +233,7 @@ def measure(layout, robots, args, node, executor):
 
 
 def line(result):
-    keys = ('layout', 'robots', 'processes', 'start_s', 'idle_cores', 'drive_cores', 'rss_mb', 'pss_mb', 'odom_hz_min',
+    keys = ('layout', 'robots', 'processes', 'start_s', 'idle_cores', 'idle_odom_hz_min', 'drive_cores', 'rss_mb', 'pss_mb', 'odom_hz_min',
             'moved_min_mm', 'stop_drivers_off_s', 'stop_all_gone_s', 'exit_code', 'load')
     return ' '.join(f'{key}={result[key]:.3f}' if isinstance(result.get(key), float) else f'{key}={result.get(key)}'
                     for key in keys)
