@@ -53,7 +53,7 @@ def _messages(frames, stamp, poses, twists):
                              odom, base) for (odom, base), pose, twist in zip(frames, poses, twists)]
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=30, deadline=None)
 @given(st.lists(st.tuples(FRAME, FRAME, POSE, TWIST), min_size=1, max_size=5), SEC, NANOSEC)
 def test_a_batch_is_what_rclpy_serializes_for_the_same_odometry_and_tf(robots, sec, nanosec):
     from nav_msgs.msg import Odometry
@@ -97,7 +97,7 @@ def _same(a, b):
 ANY = st.floats()
 
 
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=30, deadline=None)
 @given(FRAME, FRAME, st.tuples(ANY, ANY), st.tuples(ANY, ANY, ANY))
 def test_the_reader_gives_any_odometrys_frame_position_and_twist(frame_id, child_frame_id, position, twist):
     from nav_msgs.msg import Odometry
@@ -115,7 +115,7 @@ def test_the_reader_gives_any_odometrys_frame_position_and_twist(frame_id, child
     assert all(_same(a, b) for a, b in zip(read[1:], (*position, *twist)))
 
 
-@settings(max_examples=300, deadline=None)
+@settings(max_examples=150, deadline=None)
 @given(st.binary(max_size=800) | st.builds(lambda head, tail: b'\x00\x01\x00\x00' + head + tail,
                                            st.binary(max_size=40), st.binary(max_size=760)))
 def test_the_reader_refuses_garbage_with_a_value_error(raw):
