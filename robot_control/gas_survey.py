@@ -47,6 +47,7 @@ LOG_THROTTLE_S = 10.0
 STILL_M = 0.001       # the robot has stopped when it moves less than this ...
 STILL_S = 0.3         # ... over this long
 STOP_TIMEOUT_S = 3.0  # dwell anyway if it has not stopped by then
+EXTRA_DWELLS = 2      # a dwell without one OK reading is dwelt again, this many times at most, then skipped
 
 PARAMETERS = [
     ParameterSpec('route', 'string', 'spots to visit: config/routes/<name>.yaml or a path', read_only=True),
@@ -117,6 +118,7 @@ class GasSurvey(Node):
         self.dwell_clock = []  # (survey time, ppm) of the current dwell, for readings.png
         self.dwell_series = []  # dwell_clock of each spot
         self.dwell_poses = []
+        self.extra_dwells = 0  # dwells of the current spot repeated for want of a reading
         self.recent_poses = []  # (t, x, y) while waiting for the robot to stop
         self.leg_start = 0.0
         self.results = []
@@ -215,8 +217,19 @@ class GasSurvey(Node):
             # Readings count from when the robot stands still, wherever that is: the fit uses the position
             # reached, so a robot that stopped short of or past the spot still gives a good reading.
             self.dwell_readings, self.dwell_poses, self.dwell_clock = [], [], []
+            self.extra_dwells = 0
             self.enter('dwelling')
         elif self.state == 'dwelling' and now - self.state_since >= self.p['dwell_s']:
+            if not self.dwell_readings and self.extra_dwells < EXTRA_DWELLS:
+                # No reading at all: the sensor's readings did not reach us (a gas sensor that found odom only
+                # after its first OK readings, a hiccup of the sensor); dwelling again costs a dwell, skipping
+                # the spot costs the spot.
+                self.extra_dwells += 1
+                self.get_logger().warn(f'spot {len(self.results) + 1}: no OK gas reading in {self.p["dwell_s"]:g} s;'
+                                       f' dwelling again ({self.extra_dwells} of {EXTRA_DWELLS})')
+                self.dwell_poses, self.dwell_clock = [], []
+                self.enter('dwelling')
+                return
             self.record_spot(reached=True)
             self.go_to_next_spot()
 
