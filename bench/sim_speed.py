@@ -1,117 +1,213 @@
-"""Benchmark of the robot_sim integrator: real-time factors for 1 and 100 robots at the converged step.
+"""Benchmark of the robot_sim integrator: real-time factors for 1 and 100 robots at the shipped step.
 
-    python bench/sim_speed.py [--seconds 2.0]
+    python bench/sim_speed.py [--seconds 2.0] [--baseline-commit 8aa2449]
 
-Runs the compiled integrator (robot_sim.dynamics, numba) and, in the same run, a straightforward numpy
-implementation of the same step (vectorized over robots, one Python-level iteration per time step, written
-below from the same equations), checks that both give the same trajectory, and prints the real-time factors
-and the speed-up. One robot runs on one core; 100 robots are timed on one thread and on two (Fleet(threads=2):
-two groups of SIMD blocks on two cores). The last line is `real_time_factor=<x>` for one robot.
+Runs, in one process:
+
+* the compiled integrator (robot_sim.dynamics, numba): 1 robot on one core, 100 robots on one thread and on
+  two (Fleet(threads=2): two groups of SIMD blocks on two cores), with the 2-vs-1-thread pose mismatch;
+* the integrator as it was before the converged scheme (robot_sim/dynamics.py at --baseline-commit, read
+  with git from this checkout): the same three timings, and the ratio of each to it;
+* a straightforward numpy implementation of the shipped step (vectorized over robots, one Python-level
+  iteration per time step, written below from the same equations), as a check that both give the same
+  trajectory and as the speed-up of the compiled kernel.
+
+The last line is `real_time_factor=<x>` for one robot. Print the load average beside it (the machine is shared).
 """
 import argparse
+import dataclasses
+import importlib.util
 import math
 import os
+import subprocess
 import sys
+import tempfile
 import time
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..')
+sys.path.insert(0, ROOT)
 
 from robot_sim import dynamics as d  # noqa: E402
 from robot_sim.gait import DEFAULT_DT  # noqa: E402
-from robot_sim.presets import load_params_row  # noqa: E402
+from robot_sim.presets import load_robot, load_substrate  # noqa: E402
+
+BASELINE_COMMIT = '8aa2449'  # the SIMD integrator with the lagged friction coefficient (docs/model.md)
+COMPARE_STEPS = 20
+
+
+def numpy_drive_means(phase, phase_step, square):
+    """robot_sim.dynamics._drive_means over the robot axis."""
+    safe_step = np.where(phase_step > 0, phase_step, 1.0)
+    end = phase + phase_step
+    positive = np.clip(math.pi - phase, 0, phase_step) + np.clip(end - 2 * math.pi, 0, phase_step)
+    square_mean = 2 * positive / safe_step - 1
+    sine_mean = (np.cos(phase) - np.cos(end)) / safe_step
+    sine_square = 0.5 - (np.sin(2 * end) - np.sin(2 * phase)) / (4 * safe_step)
+    point = np.where(square, np.where(phase == 0, 0.0, np.where(phase <= math.pi, 1.0, -1.0)), np.sin(phase))
+    mean = np.where(phase_step > 0, np.where(square, square_mean, sine_mean), point)
+    mean_square = np.where(phase_step > 0, np.where(square, 1.0, sine_square), point * point)
+    return mean, mean_square
+
+
+def numpy_friction_tangent(normal, ux, uy, mu_s, mu_d, v_s, kt):
+    """robot_sim.dynamics._friction_tangent (exponent 2) over arrays."""
+    slip = np.maximum(np.hypot(ux, uy), d.SLIP_EPSILON)
+    gaussian = np.exp(-(slip / v_s) ** 2)
+    mu = mu_d + (mu_s - mu_d) * gaussian
+    mu_slope = -2 * (mu_s - mu_d) * gaussian * slip / v_s ** 2
+    tanh = np.tanh(kt * slip)
+    alpha = normal * mu * tanh / slip
+    phi_slope = normal * (mu_slope * tanh + mu * kt * (1 - tanh ** 2))
+    return alpha, (phi_slope - alpha) / slip ** 2
+
+
+def numpy_stage(p, c, sn, arch, vz, load, adhesion_left, adhesion_right, guess, explicit, step):
+    """robot_sim.dynamics._stage over the robot axis: one Newton step of V = explicit + step M^-1 F(V)."""
+    arch_l, leg = p[d.P_ARCH_HALF_LENGTH], p[d.P_LEG_HEIGHT]
+    h = np.clip(arch, d.ARCH_MIN_FRACTION * arch_l, d.ARCH_MAX_FRACTION * arch_l)
+    span = np.sqrt(arch_l ** 2 - h ** 2)
+    slides = [-(h / span) * (1 + leg / h) * vz] * 2 + [(h / span) * vz] * 2
+    front_x = p[d.P_CTF] * np.sin(np.arccos(h / arch_l) - p[d.P_BETA]) + p[d.P_BODY_SHIFT_X]
+    rear_x = -front_x - p[d.P_REAR_OFFSET] + 2 * p[d.P_BODY_SHIFT_X]
+    front = np.where(load >= 0, 0.25 * load, 0.5 * load)
+    rear = np.maximum(0.25 * load, 0.0)
+    normals = [np.maximum(front + adhesion_left, 0), np.maximum(front + adhesion_right, 0), rear, rear]
+    points = [(front_x, p[d.P_PAD_LATERAL]), (front_x, -p[d.P_PAD_LATERAL]), (rear_x, p[d.P_REAR_LATERAL]),
+              (rear_x, -p[d.P_REAR_LATERAL])]
+    gx, gy, gw = guess
+    n = len(gx)
+    matrix = np.zeros((n, 3, 3))
+    force = np.zeros((n, 3))
+    for (bx, by), normal, slide in zip(points, normals, slides):
+        rx, ry = c * bx - sn * by, sn * bx + c * by
+        ux, uy = gx - gw * ry + c * slide, gy + gw * rx + sn * slide
+        alpha, curvature = numpy_friction_tangent(normal, ux, uy, p[d.P_MU_STATIC], p[d.P_MU_DYNAMIC],
+                                                  p[d.P_STRIBECK_V], p[d.P_KT])
+        jacobian = np.zeros((n, 2, 3))
+        jacobian[:, 0, 0] = jacobian[:, 1, 1] = 1.0
+        jacobian[:, 0, 2], jacobian[:, 1, 2] = -ry, rx
+        w = np.stack([ux, uy, rx * uy - ry * ux], axis=1)
+        matrix += (alpha[:, None, None] * np.einsum('nki,nkj->nij', jacobian, jacobian)
+                   + curvature[:, None, None] * w[:, :, None] * w[:, None, :])
+        force -= alpha[:, None] * w
+    inertia = np.stack([p[d.P_MASS], p[d.P_MASS], p[d.P_INERTIA]], axis=1)
+    matrix += np.einsum('ni,ij->nij', inertia / step, np.eye(3))
+    guess_v, explicit_v = np.stack(guess, axis=1), np.stack(explicit, axis=1)
+    rhs = force - inertia * (guess_v - explicit_v) / step
+    return tuple((guess_v + np.linalg.solve(matrix, rhs[:, :, None])[:, :, 0]).T)
+
+
+def turned(c, sn, turn):
+    cos_turn, sin_turn = 1 - 0.5 * turn ** 2, turn * (1 - turn ** 2 / 6)
+    c, sn = c * cos_turn - sn * sin_turn, sn * cos_turn + c * sin_turn
+    norm = 0.5 * (3 - (c ** 2 + sn ** 2))
+    return c * norm, sn * norm
 
 
 def numpy_advance(state, contact, phase, commands, params, dt, n_steps):
-    """The same step as robot_sim.dynamics, written as plain numpy over the robot axis."""
+    """The same step as robot_sim.dynamics (SDIRK2, friction at the stage ends), plain numpy over the robots."""
     p = params.T
-    mass, inertia, kb, db, pe = p[d.P_MASS], p[d.P_INERTIA], p[d.P_KB], p[d.P_DB], p[d.P_PE]
-    h0, arch_l, leg = p[d.P_ARCH_REST], p[d.P_ARCH_HALF_LENGTH], p[d.P_LEG_HEIGHT]
+    kb, db, pe, h0 = p[d.P_KB], p[d.P_DB], p[d.P_PE], p[d.P_ARCH_REST]
+    arch_l, leg = p[d.P_ARCH_HALF_LENGTH], p[d.P_LEG_HEIGHT]
     lo, hi = d.ARCH_MIN_FRACTION * arch_l, d.ARCH_MAX_FRACTION * arch_l
+    gain, static = p[d.P_LOAD_GAIN], p[d.P_LOAD_STATIC]
     enabled = commands[:, d.CMD_ENABLE] > 0.5
     half_vpp = np.where(enabled, 0.5 * commands[:, d.CMD_VPP], 0.0)
     bias = np.where(enabled, commands[:, d.CMD_BIAS], 0.0)
     phase_step = np.where(enabled, 2 * math.pi * commands[:, d.CMD_FREQ] * dt, 0.0)
     square = commands[:, d.CMD_SQUARE] > 0.5
     relax = np.exp(-dt * kb / db)
+    gamma = d.SDIRK_GAMMA
+    stage_map, step_map = (np.array([d.oscillator_propagator(row[d.P_KB], row[d.P_DB], row[d.P_VERTICAL_MASS], tau)
+                                     for row in params]).T for tau in (gamma * dt, dt))
     x, y, yaw, z, vx, vy, wz, vz, arch = (state[:, i].copy() for i in range(d.STATE_SIZE))
+    c, sn = np.cos(yaw), np.sin(yaw)
     ground = contact > 0
-    lateral = np.array([p[d.P_PAD_LATERAL], -p[d.P_PAD_LATERAL], p[d.P_REAR_LATERAL], -p[d.P_REAR_LATERAL]])
     for _ in range(n_steps):
-        s = np.sin(phase)
-        voltage = half_vpp * np.where(square, np.sign(s), s)
-        f_act = pe * voltage
-        arch_c = z - leg
-        f_s = kb * (h0 - arch_c) - f_act - db * vz
-        ad_l = p[d.P_ADHESION] * (voltage + bias) ** 2
-        ad_r = p[d.P_ADHESION] * (voltage - bias) ** 2
-        ground = ground & (f_s + ad_l + ad_r >= 0.0)
-        front = np.where(f_s >= 0, 0.25 * f_s, 0.5 * f_s)
-        rear = np.where(f_s >= 0, 0.25 * f_s, 0.0)
-        normals = np.array([np.maximum(front + ad_l, 0), np.maximum(front + ad_r, 0), rear, rear])
-        h = np.clip(arch_c, lo, hi)
-        span = np.sqrt(arch_l ** 2 - h ** 2)
-        slide = np.array([-(h / span) * (1 + leg / h) * vz] * 2 + [(h / span) * vz] * 2)
-        fx = p[d.P_CTF] * np.sin(np.arccos(h / arch_l) - p[d.P_BETA]) + p[d.P_BODY_SHIFT_X]
-        rear_x = -fx - p[d.P_REAR_OFFSET] + 2 * p[d.P_BODY_SHIFT_X]
-        bx = np.array([fx, fx, rear_x, rear_x])
-        c, sn = np.cos(yaw), np.sin(yaw)
-        rx, ry = c * bx - sn * lateral, sn * bx + c * lateral
-        dvx, dvy = c * slide, sn * slide
-        pvx, pvy = vx - wz * ry + dvx, vy + wz * rx + dvy
-        speed = np.hypot(pvx, pvy)
-        mu = p[d.P_MU_DYNAMIC] + (p[d.P_MU_STATIC] - p[d.P_MU_DYNAMIC]) * np.exp(
-            -(speed / p[d.P_STRIBECK_V]) ** p[d.P_STRIBECK_EXP])
-        gain = np.where(speed < d.SLIP_EPSILON, p[d.P_KT], np.tanh(p[d.P_KT] * speed) / np.maximum(speed, d.SLIP_EPSILON))
-        ci = np.where(normals > 0, normals * mu * gain, 0.0)
-        a = np.zeros((len(x), 3, 3))
-        a[:, 0, 0] = mass / dt + ci.sum(0)
-        a[:, 1, 1] = mass / dt + ci.sum(0)
-        a[:, 2, 2] = inertia / dt + (ci * (rx ** 2 + ry ** 2)).sum(0)
-        a[:, 0, 2] = a[:, 2, 0] = -(ci * ry).sum(0)
-        a[:, 1, 2] = a[:, 2, 1] = (ci * rx).sum(0)
-        b = np.stack([mass / dt * vx - (ci * dvx).sum(0), mass / dt * vy - (ci * dvy).sum(0),
-                      inertia / dt * wz - (ci * (-ry * dvx + rx * dvy)).sum(0)], axis=1)
-        v_new = np.linalg.solve(a, b[:, :, None])[:, :, 0]
-        vz_c = vz + dt * (f_s / mass - d.GRAVITY)
-        z_c = z + dt * vz_c
-        arch_new = z_c - leg
-        low, high = arch_new < lo, arch_new > hi
-        arch_new = np.clip(arch_new, lo, hi)
-        z_c = np.where(low | high, leg + arch_new, z_c)
-        vz_c = np.where(low, np.maximum(vz_c, 0), np.where(high, np.minimum(vz_c, 0), vz_c))
-        # aerial branch
-        vz_a = vz - dt * d.GRAVITY
-        z_a = z + dt * vz_a
-        rest = h0 - f_act / kb
-        arch_a = np.clip(rest + (arch - rest) * relax, lo, hi)
-        lands = z_a - leg - arch_a <= 0
-        z_a = np.where(lands, leg + arch_a, z_a)
-        vx = np.where(ground, v_new[:, 0], vx)
-        vy = np.where(ground, v_new[:, 1], vy)
-        wz = np.where(ground, v_new[:, 2], wz)
-        vz = np.where(ground, vz_c, vz_a)
-        z = np.where(ground, z_c, z_a)
-        arch = np.where(ground, arch_new, arch_a)
-        ground = ground | lands
-        x = x + dt * vx
-        y = y + dt * vy
-        yaw = yaw + dt * wz
+        mean, mean_square = numpy_drive_means(phase, phase_step, square)
+        voltage, voltage_square = half_vpp * mean, half_vpp ** 2 * mean_square
         phase = phase + phase_step
         phase = np.where(phase > 2 * math.pi, phase - 2 * math.pi, phase)
+        f_act = pe * voltage
+        adhesion_left = p[d.P_ADHESION] * (voltage_square + 2 * bias * voltage + bias ** 2)
+        adhesion_right = p[d.P_ADHESION] * (voltage_square - 2 * bias * voltage + bias ** 2)
+        load = gain * (kb * (h0 - (z - leg)) - f_act - db * vz) + static
+        ground = ground & (load + adhesion_left + adhesion_right >= 0.0)
+        equilibrium = leg + h0 - (f_act + p[d.P_VERTICAL_WEIGHT]) / kb
+        offset = z - equilibrium
+        stage_arch = equilibrium + stage_map[0] * offset + stage_map[1] * vz - leg
+        stage_vz = stage_map[2] * offset + stage_map[3] * vz
+        end_arch = equilibrium + step_map[0] * offset + step_map[1] * vz - leg
+        end_vz = step_map[2] * offset + step_map[3] * vz
+        stage_load = gain * (kb * (h0 - stage_arch) - f_act - db * stage_vz) + static
+        end_load = gain * (kb * (h0 - end_arch) - f_act - db * end_vz) + static
+        velocity = (vx, vy, wz)
+        first = numpy_stage(p, *turned(c, sn, gamma * dt * wz), stage_arch, stage_vz, stage_load, adhesion_left,
+                            adhesion_right, velocity, velocity, gamma * dt)
+        weight = (1 - gamma) / gamma
+        explicit = tuple(v + weight * (f - v) for v, f in zip(velocity, first))
+        second = numpy_stage(p, *turned(c, sn, dt * wz), end_arch, end_vz, end_load, adhesion_left,
+                             adhesion_right, first, explicit, gamma * dt)
+        contact_arch = np.clip(end_arch, lo, hi)
+        contact_z = np.where((end_arch < lo) | (end_arch > hi), leg + contact_arch, end_arch + leg)
+        contact_vz = np.where(end_arch < lo, np.maximum(end_vz, 0), np.where(end_arch > hi, np.minimum(end_vz, 0),
+                                                                             end_vz))
+        aerial_vz = vz - dt * d.GRAVITY
+        aerial_z = z + dt * vz - 0.5 * dt ** 2 * d.GRAVITY
+        rest = h0 - f_act / kb
+        aerial_arch = np.clip(rest + (arch - rest) * relax, lo, hi)
+        lands = aerial_z - leg - aerial_arch <= 0
+        aerial_z = np.where(lands, leg + aerial_arch, aerial_z)
+        b1, b2 = (1 - gamma) * dt, gamma * dt
+        dx = np.where(ground, b1 * first[0] + b2 * second[0], dt * vx)
+        dy = np.where(ground, b1 * first[1] + b2 * second[1], dt * vy)
+        turn = np.where(ground, b1 * first[2] + b2 * second[2], dt * wz)
+        vx, vy, wz = (np.where(ground, s, v) for s, v in zip(second, (vx, vy, wz)))
+        vz = np.where(ground, contact_vz, aerial_vz)
+        z = np.where(ground, contact_z, aerial_z)
+        arch = np.where(ground, contact_arch, aerial_arch)
+        ground = ground | lands
+        x, y, yaw = x + dx, y + dy, yaw + turn
+        c, sn = turned(c, sn, turn)
     return np.stack([x, y, yaw, z, vx, vy, wz, vz, arch], axis=1)
 
 
-def fleet(n, threads=1):
-    rows = np.array([load_params_row('tethered', 'paper')] * n)
-    f = d.Fleet(rows, dt=DEFAULT_DT, threads=threads)
+def baseline_module(commit):
+    """robot_sim/dynamics.py at `commit` as a module of its own, or None (no git, or no such commit)."""
+    try:
+        source = subprocess.run(['git', '-C', ROOT, 'show', f'{commit}:robot_sim/dynamics.py'], check=True,
+                                capture_output=True, text=True).stdout
+    except (OSError, subprocess.CalledProcessError) as error:
+        print(f'baseline {commit}: not available ({error})')
+        return None
+    folder = tempfile.mkdtemp(prefix='sim_speed_baseline_')
+    path = os.path.join(folder, f'dynamics_{commit}.py')
+    with open(path, 'w') as stream:
+        stream.write(source)
+    spec = importlib.util.spec_from_file_location(f'dynamics_{commit}', path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def params_for(module):
+    """The tethered robot on paper as `module`'s parameter row (an old module has fewer robot fields)."""
+    robot = load_robot('tethered')
+    fields = {field.name for field in dataclasses.fields(module.RobotParams)}
+    robot = module.RobotParams(**{k: v for k, v in dataclasses.asdict(robot).items() if k in fields})
+    return module.params_row(robot, load_substrate('paper'))
+
+
+def fleet(module, n, threads=1):
+    f = module.Fleet(np.array([params_for(module)] * n), dt=DEFAULT_DT, threads=threads)
     f.set_commands(500.0, 160.0, np.linspace(-150.0, 150.0, n) if n > 1 else -150.0, square=True)
     return f
 
 
-def time_compiled(n, seconds, threads=1):
-    f = fleet(n, threads)
+def time_compiled(module, n, seconds, threads=1):
+    f = fleet(module, n, threads)
     f.advance(10)  # compile (or load the cache) outside the timing
     f.reset()
     start = time.perf_counter()
@@ -119,39 +215,57 @@ def time_compiled(n, seconds, threads=1):
     return time.perf_counter() - start, f
 
 
+def timings(module, seconds):
+    """Wall times of 1 robot, 100 robots on 1 thread, 100 robots on 2 threads, and the 2-thread fleet."""
+    one, _ = time_compiled(module, 1, seconds)
+    hundred, _ = time_compiled(module, 100, seconds)
+    two, two_fleet = time_compiled(module, 100, seconds, threads=2)
+    return (one, hundred, two), two_fleet
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
     parser.add_argument('--seconds', type=float, default=2.0, help='simulated seconds per timing')
+    parser.add_argument('--baseline-commit', default=BASELINE_COMMIT,
+                        help='commit whose robot_sim/dynamics.py is timed as the baseline')
     args = parser.parse_args(argv)
     seconds = args.seconds
-    print(f'dt={DEFAULT_DT} s, simulated {seconds} s per run, 500 Vpp 160 Hz square, tethered on paper')
-    one_wall, one = time_compiled(1, seconds)
-    one_rtf = seconds / one_wall
-    print(f'compiled, 1 robot:    {one_wall:.3f} s wall -> {one_rtf:.1f}x real time')
-    hundred_wall, _ = time_compiled(100, seconds)
-    print(f'compiled, 100 robots: {hundred_wall:.3f} s wall -> {seconds / hundred_wall:.1f}x real time '
-          f'(all 100 robots, 1 thread)')
-    two_wall, two = time_compiled(100, seconds, threads=2)
-    print(f'compiled, 100 robots: {two_wall:.3f} s wall -> {seconds / two_wall:.1f}x real time '
-          f'(all 100 robots, 2 threads)')
-    one_thread = fleet(100)
+    print(f'dt={DEFAULT_DT} s, simulated {seconds} s per run, 500 Vpp 160 Hz square, tethered on paper; '
+          f'load average {" ".join(f"{v:.2f}" for v in os.getloadavg())}')
+    labels = ('1 robot:   ', '100 robots:', '100 robots:')
+    notes = ('', ' (1 thread)', ' (2 threads)')
+    shipped, two = timings(d, seconds)
+    baseline = None
+    old = baseline_module(args.baseline_commit)
+    if old is not None:
+        baseline, _ = timings(old, seconds)
+    for i, (label, note) in enumerate(zip(labels, notes)):
+        line = f'compiled, {label} {shipped[i]:.3f} s wall -> {seconds / shipped[i]:.1f}x real time{note}'
+        if baseline is not None:
+            line += (f'; baseline {args.baseline_commit}: {seconds / baseline[i]:.1f}x, shipped/baseline speed '
+                     f'{baseline[i] / shipped[i]:.2f}')
+        print(line)
+    one_thread = fleet(d, 100)
     one_thread.advance(int(round(seconds / DEFAULT_DT)))
     print(f'2 threads vs 1: pose mismatch after {seconds} s: '
           f'{np.abs(two.state[:, :3] - one_thread.state[:, :3]).max():.1e} m')
-    # The numpy implementation is slow: time it over a shorter stretch and scale.
-    numpy_seconds = min(seconds, 0.05)
+    # The numpy implementation is slow: time it over a shorter stretch and scale. Both agree to rounding, and
+    # the Stribeck slope near a sticking foot amplifies rounding within milliseconds (docs/model.md "Time
+    # step"), so the trajectories are compared after COMPARE_STEPS steps.
+    numpy_seconds = min(seconds, 0.005)
     steps = int(round(numpy_seconds / DEFAULT_DT))
-    for n in (1, 100):
-        f = fleet(n)
+    for n, compiled_wall in ((1, shipped[0]), (100, shipped[1])):
+        f = fleet(d, n)
         start = time.perf_counter()
-        numpy_state = numpy_advance(f.state, f.contact, f.phase, f.commands, f.params, f.dt, steps)
+        numpy_advance(f.state, f.contact, f.phase, f.commands, f.params, f.dt, steps)
         wall = time.perf_counter() - start
-        f.advance(steps)
-        mismatch = np.abs(numpy_state[:, :3] - f.state[:, :3]).max()
-        compiled_wall = (one_wall if n == 1 else hundred_wall) * numpy_seconds / seconds
-        print(f'numpy,    {n:3d} robot(s): {numpy_seconds / wall:.2f}x real time; compiled is '
-              f'{wall / compiled_wall:.0f}x faster (pose mismatch after {numpy_seconds} s: {mismatch:.1e} m)')
-    print(f'real_time_factor={one_rtf:.1f}')
+        numpy_state = numpy_advance(f.state, f.contact, f.phase, f.commands, f.params, f.dt, COMPARE_STEPS)
+        f.advance(COMPARE_STEPS)
+        mismatch = np.abs(numpy_state - f.state).max(axis=0) / np.maximum(np.abs(f.state).max(axis=0), 1e-300)
+        print(f'numpy,    {n:3d} robot(s): {numpy_seconds / wall:.3f}x real time; compiled is '
+              f'{wall / (compiled_wall * numpy_seconds / seconds):.0f}x faster (largest relative state mismatch '
+              f'after {COMPARE_STEPS} steps: {mismatch.max():.1e})')
+    print(f'real_time_factor={seconds / shipped[0]:.1f}')
     return 0
 
 

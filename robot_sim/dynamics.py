@@ -6,8 +6,10 @@ the short version:
 * u(t) is a unit signal (sine, or square = sign of the sine); the voltage on the body is U = Vpp/2 * u.
 * f_act = pe * U (Eq. 6); pe < 0 in the presets, the one sign with which a negative bias turns left.
 * Contact phase: the feet stand on the ground, the arch height is h = z - leg_height and the spring-damper-
-  actuator force on the CG is f_s = kb (h0 - h) - f_act - db dz/dt (Eq. 14); m d2z/dt2 = f_s - m g (Eq. 15
-  and Eq. 24 with the force where the printed matrix has f_s/m - g).
+  actuator force on the CG is F = kb (h0 - h) - f_act - db dz/dt (Eq. 14); M_v d2z/dt2 = F - W_v (Eq. 15
+  and Eq. 24 with the force where the printed matrix has f_s/m - g). A payload rides the arch with coupling
+  phi (docs/model.md "Payload"): M_v = m_body + phi^2 m_payload, W_v = (m_body + phi m_payload) g, and the ground
+  carries f_s = a F + N_static; phi = 1 is the one-mass model (the payload on the arch, f_s = F).
 * Normal forces Eqs. 16-21 with U in volts; a pad's normal force is clipped at 0 (a pad that is being
   pulled off carries no friction); the robot leaves the ground when their sum f_s + E_1 + E_4 < 0.
 * Aerial phase: the CG falls freely (Eq. 7); the feet are massless, so the spring-damper-actuator carries no
@@ -15,8 +17,11 @@ the short version:
   step. Touch-down when the foot height z - leg_height - h reaches 0.
 * Point velocities Eqs. 9-10 with omega x r as a real cross product; friction Eq. 22 with tanh(k_t |v_i|);
   yaw torque Eq. 23; planar translation and yaw from Eq. 24.
-* The friction is integrated semi-implicitly (its coefficient taken at the current velocity, the velocity
-  solved implicitly), so sticking feet neither chatter nor go unstable at the regularization's stiff slope.
+* Integration (docs/model.md "Time step"): in contact the vertical motion is the linear spring-damper under the
+  drive averaged over the step, propagated exactly; the planar motion is integrated by a two-stage, L-stable,
+  second-order diagonally implicit Runge-Kutta scheme (SDIRK2), the friction taken at each stage's end and
+  solved by one Newton step with its exact tangent. The drive enters as its mean over each step (mean U and
+  mean U^2), so a square wave's switch between two steps is accounted for where it happens.
 
 State per robot (rows of `state`, columns STATE_*): x, y, yaw (unwrapped), z, vx, vy, yaw rate, vz, arch
 height; plus a contact flag and the drive phase. Parameters per robot (rows of `params`, columns P_*) come from
@@ -46,11 +51,12 @@ COMMAND_SIZE = 5
 # 100-450 Hz; the limits leave headroom and keep >= 100 steps per drive period at the default 1e-5 s step.
 COMMAND_RANGE = {'vpp': (0.0, 800.0), 'freq_hz': (0.0, 1000.0), 'bias_v': (-400.0, 400.0)}
 
-# Parameter columns (all SI).
+# Parameter columns (all SI). P_MASS is the whole robot's (planar motion); P_VERTICAL_MASS, P_VERTICAL_WEIGHT,
+# P_LOAD_GAIN and P_LOAD_STATIC carry the payload's coupling to the arch (docs/model.md "Payload").
 (P_MASS, P_INERTIA, P_KB, P_DB, P_PE, P_ARCH_REST, P_ARCH_HALF_LENGTH, P_LEG_HEIGHT, P_CTF, P_BETA,
  P_REAR_OFFSET, P_PAD_LATERAL, P_REAR_LATERAL, P_ADHESION, P_MU_STATIC, P_MU_DYNAMIC, P_STRIBECK_V,
- P_STRIBECK_EXP, P_KT, P_BODY_SHIFT_X) = range(20)
-PARAM_SIZE = 20
+ P_STRIBECK_EXP, P_KT, P_BODY_SHIFT_X, P_VERTICAL_MASS, P_VERTICAL_WEIGHT, P_LOAD_GAIN, P_LOAD_STATIC) = range(24)
+PARAM_SIZE = 24
 
 # The arch stays between these fractions of its half length: the geometry (Eqs. 9-13) has no meaning for a
 # flat or a folded body, and a bound keeps sqrt(Arc_l^2 - h^2) away from 0 whatever the command.
@@ -61,6 +67,8 @@ ARCH_MAX_FRACTION = 0.95
 EXTREME_CLEARANCE, EXTREME_ARCH_MIN, EXTREME_ARCH_MAX = range(3)
 # Below this slip speed [m/s] tanh(k_t s)/s is replaced by its limit k_t (0/0 otherwise).
 SLIP_EPSILON = 1e-12
+# SDIRK2's diagonal coefficient: L-stable and second order (Alexander 1977); stages at gamma dt and dt.
+SDIRK_GAMMA = 1.0 - math.sqrt(0.5)
 
 
 @dataclass(frozen=True)
@@ -68,11 +76,13 @@ class RobotParams:
     """A robot's physical parameters (SI). See config/robots/*.yaml for the reasons behind each value."""
     body_length_m: float
     body_width_m: float
-    mass_kg: float                       # body mass
-    payload_mass_kg: float               # carried on top of the body, counted in mass and inertia
+    mass_kg: float                       # the resonating body's mass (the arch: PVDF/PET laminate)
+    frame_mass_kg: float                 # rigid structure on the legs, not on the arch (untethered: PI frames)
+    payload_mass_kg: float               # carried by the body, counted in the planar mass and inertia
     payload_offset_m: float              # payload position ahead of the body centre (Fig. S15A)
-    resonance_hz: float                  # the spring kb is set to give this with the total mass
-    damping_ratio: float                 # db = 2 zeta sqrt(kb m)
+    payload_coupling: float              # phi: the payload's vertical motion per unit arch motion (1: on the arch)
+    resonance_hz: float                  # the unloaded body's resonance: kb = mass (2 pi f)^2
+    damping_ratio: float                 # db = 2 zeta sqrt(kb M_v) (the loaded mode's damping ratio)
     actuator_coefficient_n_per_v: float  # pe of Eq. 6 (signed)
     arch_rest_height_m: float            # Arc_h0
     arch_half_length_m: float            # Arc_l
@@ -87,7 +97,22 @@ class RobotParams:
 
     @property
     def total_mass_kg(self) -> float:
-        return self.mass_kg + self.payload_mass_kg
+        return self.mass_kg + self.frame_mass_kg + self.payload_mass_kg
+
+    @property
+    def vertical_mass_kg(self) -> float:
+        """The mass the arch's spring moves: the body and phi^2 of the payload (docs/model.md "Payload")."""
+        return self.mass_kg + self.payload_coupling ** 2 * self.payload_mass_kg
+
+    @property
+    def body_stiffness_n_per_m(self) -> float:
+        """kb of Eq. 14, from the unloaded body's resonance."""
+        return self.mass_kg * (2.0 * math.pi * self.resonance_hz) ** 2
+
+    @property
+    def loaded_resonance_hz(self) -> float:
+        """The arch's resonance with the payload on (contact phase, linear model)."""
+        return math.sqrt(self.body_stiffness_n_per_m / self.vertical_mass_kg) / (2.0 * math.pi)
 
 
 @dataclass(frozen=True)
@@ -103,16 +128,25 @@ class SubstrateParams:
 
 def params_row(robot: RobotParams, substrate: SubstrateParams) -> np.ndarray:
     """The flat parameter vector (length PARAM_SIZE) the integrator reads for one robot on one substrate."""
+    if not 0.0 <= robot.payload_coupling <= 1.0:
+        raise ValueError(f'payload_coupling {robot.payload_coupling} is outside [0, 1]')
     mass = robot.total_mass_kg
-    kb = mass * (2.0 * math.pi * robot.resonance_hz) ** 2
-    db = 2.0 * robot.damping_ratio * math.sqrt(kb * mass)
+    kb = robot.body_stiffness_n_per_m
+    vertical_mass = robot.vertical_mass_kg
+    db = 2.0 * robot.damping_ratio * math.sqrt(kb * vertical_mass)
+    # Lagrange with the payload's height phi * z (docs/model.md "Payload"): M_v z'' = F - W_v, and the ground
+    # carries the rate of change of the vertical momentum plus the whole weight.
+    moving = robot.mass_kg + robot.payload_coupling * robot.payload_mass_kg
+    load_gain = moving / vertical_mass
+    load_static = GRAVITY * (mass - moving * moving / vertical_mass)
     # The payload moves the CG forward; the contact points are measured from the body centre, so they shift
-    # back by the CG's offset.
+    # back by the CG's offset. The frames spread over the body like the laminate.
     body_shift = -robot.payload_offset_m * robot.payload_mass_kg / mass
     length, width = robot.body_length_m, robot.body_width_m
-    inertia = (robot.mass_kg * (length ** 2 + width ** 2) / 12.0
+    plate = robot.mass_kg + robot.frame_mass_kg
+    inertia = (plate * (length ** 2 + width ** 2) / 12.0
                + robot.payload_mass_kg * (robot.payload_offset_m + body_shift) ** 2
-               + robot.mass_kg * body_shift ** 2)
+               + plate * body_shift ** 2)
     # Eqs. 11 and 13: r_11 = c_tf sin(arccos(h/Arc_l) - beta). c_tf and beta are chosen so that at rest the
     # pad is pad_forward_m ahead and leg + arch height below the CG, which makes Eq. 11's derivative agree
     # with Eq. 9's velocity factor (1 + Leg_z/h) h / sqrt(Arc_l^2 - h^2) at rest.
@@ -145,6 +179,10 @@ def params_row(robot: RobotParams, substrate: SubstrateParams) -> np.ndarray:
     row[P_STRIBECK_EXP] = substrate.stribeck_exponent
     row[P_KT] = substrate.friction_slope_s_per_m
     row[P_BODY_SHIFT_X] = body_shift
+    row[P_VERTICAL_MASS] = vertical_mass
+    row[P_VERTICAL_WEIGHT] = moving * GRAVITY
+    row[P_LOAD_GAIN] = load_gain
+    row[P_LOAD_STATIC] = load_static
     return row
 
 
@@ -153,13 +191,37 @@ def rest_state(params: np.ndarray, x=0.0, y=0.0, yaw=0.0) -> np.ndarray:
     params = np.atleast_2d(params)
     n = params.shape[0]
     state = np.zeros((n, STATE_SIZE))
-    arch = params[:, P_ARCH_REST] - params[:, P_MASS] * GRAVITY / params[:, P_KB]
+    arch = params[:, P_ARCH_REST] - params[:, P_VERTICAL_WEIGHT] / params[:, P_KB]
     state[:, STATE_X] = x
     state[:, STATE_Y] = y
     state[:, STATE_YAW] = yaw
     state[:, STATE_ARCH] = arch
     state[:, STATE_Z] = params[:, P_LEG_HEIGHT] + arch
     return state
+
+
+@numba.njit(cache=True)
+def oscillator_propagator(stiffness, damping, mass, tau):
+    """(p00, p01, p10, p11): the exact map of (y, dy/dt) over time tau for m y'' + d y' + k y = 0 (any damping),
+    by scaling and squaring of the matrix exponential's Taylor series."""
+    g00, g01, g10, g11 = 0.0, tau, -stiffness / mass * tau, -damping / mass * tau
+    norm = max(abs(g01), abs(g10), abs(g11))
+    squarings = 0
+    while norm > 0.25:
+        norm *= 0.5
+        squarings += 1
+    scale = 0.5 ** squarings
+    g00, g01, g10, g11 = g00 * scale, g01 * scale, g10 * scale, g11 * scale
+    r00, r01, r10, r11 = 1.0, 0.0, 0.0, 1.0
+    t00, t01, t10, t11 = 1.0, 0.0, 0.0, 1.0
+    for order in range(1, 18):
+        t00, t01, t10, t11 = ((t00 * g00 + t01 * g10) / order, (t00 * g01 + t01 * g11) / order,
+                              (t10 * g00 + t11 * g10) / order, (t10 * g01 + t11 * g11) / order)
+        r00, r01, r10, r11 = r00 + t00, r01 + t01, r10 + t10, r11 + t11
+    for _ in range(squarings):
+        r00, r01, r10, r11 = (r00 * r00 + r01 * r10, r00 * r01 + r01 * r11,
+                              r10 * r00 + r11 * r10, r10 * r01 + r11 * r11)
+    return r00, r01, r10, r11
 
 
 @numba.njit(cache=True, fastmath=True)
@@ -171,6 +233,23 @@ def _drive(phase, square):
         # sin(math.pi) is +1.2e-16 in double precision, so the positive half ends at pi inclusive.
         return 1.0 if phase <= math.pi else -1.0
     return math.sin(phase)
+
+
+@numba.njit(cache=True, fastmath=True)
+def _drive_means(phase, phase_step, inverse_phase_step, square):
+    """(mean u, mean u^2) of the unit drive over the phase interval [phase, phase + phase_step] (phase in
+    [0, 2 pi], phase_step < pi): a square wave's switch inside the step counts with the time on each side."""
+    if phase_step <= 0.0:
+        u = _drive(phase, square)
+        return u, u * u
+    end = phase + phase_step
+    if square > 0.5:
+        positive = (min(max(math.pi - phase, 0.0), phase_step)
+                    + min(max(end - 2.0 * math.pi, 0.0), phase_step))
+        return 2.0 * positive * inverse_phase_step - 1.0, 1.0
+    mean = (math.cos(phase) - math.cos(end)) * inverse_phase_step
+    mean_square = 0.5 - (math.sin(2.0 * end) - math.sin(2.0 * phase)) * (0.25 * inverse_phase_step)
+    return mean, mean_square
 
 
 # exp on the robot axis without a libm call, so the loop over robots compiles to SIMD: ln 2 split in a part with
@@ -223,156 +302,238 @@ def _expm1_neg(t):
 
 
 @numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
-def _friction_coefficient(normal, vx, vy, friction):
-    """c with f = -c v for Eq. 22: N (mu_d + (mu_s - mu_d) exp(-(|v|/v_s)^2)) tanh(k_t |v|) / |v|, with the
-    limit k_t of tanh(k_t s)/s at s = 0 (normal >= 0); friction = (mu_s, mu_d, v_s, p, k_t), p = 2 (the
-    caller checks). Branch-free, so it vectorizes over robots."""
-    mu_static, mu_dynamic, stribeck_v, _, kt = friction
-    slip = math.sqrt(vx * vx + vy * vy)
-    ratio = slip / stribeck_v
-    mu = mu_dynamic + (mu_static - mu_dynamic) * (1.0 + _expm1_neg(_smaller(ratio * ratio, _EXP_ARGUMENT_MAX)))
+def _friction_tangent(normal, vx, vy, friction):
+    """Eq. 22 at slip velocity v = (vx, vy) and its tangent: (alpha, curvature) with the friction force
+    f = -alpha v and its Jacobian df/dv = -(alpha I + curvature v v^T). With phi(s) = N mu(s) tanh(k_t s):
+    alpha = phi/s, curvature = (phi' - alpha)/s^2; at s -> 0, alpha -> N mu_s k_t. friction = (mu_s, mu_d,
+    1/v_s, p, k_t), p = 2 (the caller checks); normal >= 0. Branch-free, so it vectorizes over robots, and with
+    one division (divisions and square roots bound the step's time)."""
+    mu_static, mu_dynamic, inverse_stribeck_v, _, kt = friction
+    slip = _larger(math.sqrt(vx * vx + vy * vy), SLIP_EPSILON)
+    ratio = slip * inverse_stribeck_v
+    gaussian = 1.0 + _expm1_neg(_smaller(ratio * ratio, _EXP_ARGUMENT_MAX))
+    mu = mu_dynamic + (mu_static - mu_dynamic) * gaussian
+    mu_slope = -2.0 * (mu_static - mu_dynamic) * gaussian * ratio * inverse_stribeck_v
     # tanh(x) = -expm1(-2x) / (2 + expm1(-2x)), x >= 0; tanh(k_t eps)/eps equals k_t in double precision.
-    slip = _larger(slip, SLIP_EPSILON)
     e = _expm1_neg(_smaller(2.0 * kt * slip, _EXP_ARGUMENT_MAX))
-    return normal * mu * -e / ((2.0 + e) * slip)
+    reciprocal = 1.0 / ((2.0 + e) * slip)
+    tanh = -e * slip * reciprocal
+    inverse_slip = (2.0 + e) * reciprocal
+    alpha = normal * mu * tanh * inverse_slip
+    phi_slope = normal * (mu_slope * tanh + mu * kt * (1.0 - tanh * tanh))
+    return alpha, (phi_slope - alpha) * (inverse_slip * inverse_slip)
 
 
 @numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
-def _friction_coefficient_scalar(normal, vx, vy, friction):
-    """_friction_coefficient for a robot outside a full SIMD block: the same law, with branches that skip exp
-    and tanh where they equal their limits, which is faster for a robot computed alone."""
-    mu_static, mu_dynamic, stribeck_v, exponent, kt = friction
+def _friction_tangent_scalar(normal, vx, vy, friction):
+    """_friction_tangent for a robot outside a full SIMD block: the same law (any Stribeck exponent), with
+    branches that skip exp and tanh where they equal their limits, which is faster for a robot computed alone."""
+    mu_static, mu_dynamic, inverse_stribeck_v, exponent, kt = friction
     if normal <= 0.0:
-        return 0.0
-    slip = math.sqrt(vx * vx + vy * vy)
-    ratio = slip / stribeck_v
-    # The common exponent 2 without a pow call: this runs four times a step.
+        return 0.0, 0.0
+    slip = max(math.sqrt(vx * vx + vy * vy), SLIP_EPSILON)
+    ratio = slip * inverse_stribeck_v
+    # The common exponent 2 without a pow call: this runs eight times a step.
     stribeck = ratio * ratio if exponent == 2.0 else ratio ** exponent
     # exp and tanh only where they differ from their limits in double precision (exp(-40) < 1e-17, and
     # tanh(x) rounds to 1 for x > 19): a sliding foot, the common case, then costs no transcendental call.
-    mu = mu_dynamic
+    mu, mu_slope = mu_dynamic, 0.0
     if stribeck < 40.0:
-        mu += (mu_static - mu_dynamic) * math.exp(-stribeck)
-    if slip < SLIP_EPSILON:
-        return normal * mu * kt
+        gaussian = math.exp(-stribeck)
+        mu += (mu_static - mu_dynamic) * gaussian
+        mu_slope = -(mu_static - mu_dynamic) * gaussian * exponent * stribeck / slip
     regularized = kt * slip
     if regularized > 20.0:
-        return normal * mu / slip
-    return normal * mu * math.tanh(regularized) / slip
+        alpha = normal * mu / slip
+        return alpha, (normal * mu_slope - alpha) / (slip * slip)
+    tanh = math.tanh(regularized)
+    alpha = normal * mu * tanh / slip
+    phi_slope = normal * (mu_slope * tanh + mu * kt * (1.0 - tanh * tanh))
+    return alpha, (phi_slope - alpha) / (slip * slip)
 
 
 @numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
-def _add_point(system, bx, by, normal, slide, motion, friction, friction_coefficient):
-    """Add one contact point's friction to the implicit planar system (a00, a02, a12, a22, b0, b1, b2): point
-    at (bx, by) in the body frame, its normal force, its deformation velocity along the body."""
-    a00, a02, a12, a22, b0, b1, b2 = system
+def _point_terms(bx, by, normal, slide, motion, friction, friction_tangent):
+    """One contact point's friction and its tangent, as terms of the planar Newton system (a00, a01, a02, a11,
+    a12, a22, f0, f1, f2): point at (bx, by) in the body frame, its normal force, its deformation velocity
+    along the body; motion = (cos yaw, sin yaw, vx, vy, yaw rate) at which the friction is linearized."""
     c, sn, vx, vy, wz = motion
     rx, ry = c * bx - sn * by, sn * bx + c * by
-    dvx, dvy = c * slide, sn * slide
-    # Point velocity: v_cg + omega x r + deformation velocity.
-    pvx, pvy = vx - wz * ry + dvx, vy + wz * rx + dvy
-    ci = friction_coefficient(normal, pvx, pvy, friction)
-    return (a00 + ci, a02 - ci * ry, a12 + ci * rx, a22 + ci * (rx * rx + ry * ry), b0 - ci * dvx, b1 - ci * dvy,
-            b2 - ci * (-ry * dvx + rx * dvy))
+    # Point velocity: v_cg + omega x r + deformation velocity along the body.
+    ux, uy = vx - wz * ry + c * slide, vy + wz * rx + sn * slide
+    alpha, curvature = friction_tangent(normal, ux, uy, friction)
+    # The point's velocity moved by the body's (vx, vy, omega) is J (vx, vy, omega), J = [[1, 0, -ry], [0, 1, rx]];
+    # J^T u = (ux, uy, t), so the force is -alpha (ux, uy, t) and the tangent adds alpha J^T J + curvature w w^T.
+    t = rx * uy - ry * ux
+    return (alpha + curvature * ux * ux, curvature * ux * uy, curvature * ux * t - alpha * ry,
+            alpha + curvature * uy * uy, alpha * rx + curvature * uy * t,
+            alpha * (rx * rx + ry * ry) + curvature * t * t, -alpha * ux, -alpha * uy, -alpha * t)
+
+
+@numba.njit(cache=True, fastmath=True, inline='always')
+def _pair(a, b):
+    """Element-wise a + b of two terms tuples: one rounding per element, the same for (b, a)."""
+    return (a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3], a[4] + b[4], a[5] + b[5], a[6] + b[6], a[7] + b[7],
+            a[8] + b[8])
 
 
 # Rows of the work array of _advance (robots along columns): the state rows STATE_*, then these.
 (_W_GROUND, _W_COS_YAW, _W_SIN_YAW, _W_PHASE, _W_SUM_X, _W_SUM_Y, _W_SUM_YAW, _W_CLEARANCE, _W_ARCH_MIN,
- _W_ARCH_MAX, _W_VOLTAGE) = range(STATE_SIZE, STATE_SIZE + 11)
-_WORK_SIZE = STATE_SIZE + 11
-# Rows of the constants array of _advance: the parameter rows P_*, then these.
-_K_HALF_VPP, _K_BIAS, _K_PHASE_STEP, _K_SQUARE, _K_RELAX, _K_COS_BETA, _K_SIN_BETA = range(
-    PARAM_SIZE, PARAM_SIZE + 7)
-_CONSTANTS_SIZE = PARAM_SIZE + 7
+ _W_ARCH_MAX, _W_VOLTAGE_MEAN, _W_VOLTAGE_SQUARE_MEAN) = range(STATE_SIZE, STATE_SIZE + 12)
+_WORK_SIZE = STATE_SIZE + 12
+# Rows of the constants array of _advance: the parameter rows P_*, then these: the drive, the aerial arch
+# relaxation over a step, the exact contact-phase vertical propagators over the SDIRK stage (gamma dt) and over
+# the step.
+(_K_HALF_VPP, _K_BIAS, _K_PHASE_STEP, _K_SQUARE, _K_RELAX, _K_COS_BETA, _K_SIN_BETA, _K_STAGE00, _K_STAGE01,
+ _K_STAGE10, _K_STAGE11, _K_STEP00, _K_STEP01, _K_STEP10, _K_STEP11, _K_CTF_PER_LENGTH, _K_INVERSE_STRIBECK_V,
+ _K_MASS_RATE, _K_INERTIA_RATE, _K_INVERSE_PHASE_STEP) = range(PARAM_SIZE, PARAM_SIZE + 20)
+_CONSTANTS_SIZE = PARAM_SIZE + 20
 # Robots per SIMD block: 8 doubles fill an AVX-512 register (two AVX2 ones).
 _LANES = 8
 
 
 @numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
-def _step_robot(w, k, block, lane, dt, friction_coefficient):
-    """One step of the robot in lane `lane` of block `block` of the work rows w and constant rows k. Both the
-    contact and the aerial update are computed and one is selected, with no branch, so the loop over robots
-    compiles to SIMD. friction_coefficient is _friction_coefficient (SIMD) or _friction_coefficient_scalar."""
-    mass, inertia = k[block, P_MASS, lane], k[block, P_INERTIA, lane]
-    kb, db = k[block, P_KB, lane], k[block, P_DB, lane]
-    h0, arch_l, leg = k[block, P_ARCH_REST, lane], k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
-    arch_lo, arch_hi = ARCH_MIN_FRACTION * arch_l, ARCH_MAX_FRACTION * arch_l
-    z, vx, vy = w[block, STATE_Z, lane], w[block, STATE_VX, lane], w[block, STATE_VY, lane]
-    wz, vz = w[block, STATE_YAW_RATE, lane], w[block, STATE_VZ, lane]
-    c, sn = w[block, _W_COS_YAW, lane], w[block, _W_SIN_YAW, lane]
-    voltage = w[block, _W_VOLTAGE, lane]
-    f_act = k[block, P_PE, lane] * voltage
-    # Contact: the feet stand, h = z - leg; the robot leaves the ground when the pads' total normal force < 0.
-    arch = z - leg
-    f_s = kb * (h0 - arch) - f_act - db * vz
-    # Squares multiplied out: numba's ** is a loop, which stops vectorization.
-    left, right = voltage + k[block, _K_BIAS, lane], voltage - k[block, _K_BIAS, lane]
-    adhesion_left = k[block, P_ADHESION, lane] * (left * left)
-    adhesion_right = k[block, P_ADHESION, lane] * (right * right)
-    # & and | rather than and/or: no short-circuit branch, so the loop stays branch-free.
-    ground = (w[block, _W_GROUND, lane] > 0.5) & (f_s + adhesion_left + adhesion_right >= 0.0)
-    front_share = 0.25 * f_s if f_s >= 0.0 else 0.5 * f_s
-    rear_normal = _larger(0.25 * f_s, 0.0)
-    h = _smaller(_larger(arch, arch_lo), arch_hi)
+def _turned(c, sn, turn):
+    """(cos, sin) of yaw + turn from (cos, sin) of yaw, without cos and sin calls: the series is exact to
+    ~turn^4/24 (< 1e-17 at gait yaw rates over a step) and the first-order renormalization keeps the length 1."""
+    cos_turn, sin_turn = 1.0 - 0.5 * turn * turn, turn * (1.0 - turn * turn / 6.0)
+    c, sn = c * cos_turn - sn * sin_turn, sn * cos_turn + c * sin_turn
+    norm = 0.5 * (3.0 - (c * c + sn * sn))
+    return c * norm, sn * norm
+
+
+@numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
+def _stage(k, block, lane, rotation, arch, vz, normal, adhesion_left, adhesion_right, guess, explicit,
+           friction_tangent):
+    """One implicit stage of the planar motion, V = explicit + gamma dt M^-1 F(V), solved by one Newton step from
+    `guess` with the friction's exact tangent; the body's geometry, vertical velocity and total normal force
+    at the stage's time are given. Returns V = (vx, vy, yaw rate)."""
+    arch_l, leg = k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
+    h = _smaller(_larger(arch, ARCH_MIN_FRACTION * arch_l), ARCH_MAX_FRACTION * arch_l)
     span = math.sqrt(arch_l * arch_l - h * h)
     # Eqs. 9-10: foot velocities along the body from the arch's rise (contraction moves the front pads back and
-    # the rear legs forward).
-    front_slide = -(h / span) * (1.0 + leg / h) * vz
-    rear_slide = (h / span) * vz
-    # Eqs. 11, 13: c_tf sin(arccos(h/Arc_l) - beta), expanded (sin(arccos(q)) = span/Arc_l).
-    front_x = (k[block, P_CTF, lane] * (span * k[block, _K_COS_BETA, lane] - h * k[block, _K_SIN_BETA, lane]) / arch_l
-               + k[block, P_BODY_SHIFT_X, lane])
-    rear_x = -front_x - k[block, P_REAR_OFFSET, lane] + 2.0 * k[block, P_BODY_SHIFT_X, lane]
-    # Implicit planar update: (M/dt + sum c_i J_i^T J_i) v' = M v/dt - sum c_i J_i^T v_def_i, summed over the
-    # points 1 (left pad), 4 (right pad), 2 (left rear), 3 (right rear), written out (no loop: the robot loop
-    # must be the innermost one to vectorize).
-    friction = (k[block, P_MU_STATIC, lane], k[block, P_MU_DYNAMIC, lane], k[block, P_STRIBECK_V, lane],
+    # the rear legs forward): h/span (1 + leg/h) = (h + leg)/span.
+    rise = vz / span
+    front_slide = -(h + leg) * rise
+    rear_slide = h * rise
+    # Eqs. 11, 13: c_tf sin(arccos(h/Arc_l) - beta), expanded (sin(arccos(q)) = span/Arc_l); c_tf/Arc_l is a
+    # constant row.
+    shift = k[block, P_BODY_SHIFT_X, lane]
+    front_x = k[block, _K_CTF_PER_LENGTH, lane] * (span * k[block, _K_COS_BETA, lane]
+                                                   - h * k[block, _K_SIN_BETA, lane]) + shift
+    rear_x = -front_x - k[block, P_REAR_OFFSET, lane] + 2.0 * shift
+    # Eqs. 16-21: a quarter of the load per point pressing, half on each pad when pulling (rear legs then 0).
+    front_share = 0.25 * normal if normal >= 0.0 else 0.5 * normal
+    rear_normal = _larger(0.25 * normal, 0.0)
+    friction = (k[block, P_MU_STATIC, lane], k[block, P_MU_DYNAMIC, lane], k[block, _K_INVERSE_STRIBECK_V, lane],
                 k[block, P_STRIBECK_EXP, lane], k[block, P_KT, lane])
     pad_lateral, rear_lateral = k[block, P_PAD_LATERAL, lane], k[block, P_REAR_LATERAL, lane]
-    motion = (c, sn, vx, vy, wz)
-    a00 = mass / dt
-    a22 = inertia / dt
-    system = (a00, 0.0, 0.0, a22, a00 * vx, a00 * vy, a22 * wz)
-    system = _add_point(system, front_x, pad_lateral, _larger(front_share + adhesion_left, 0.0), front_slide, motion,
-                        friction, friction_coefficient)
-    system = _add_point(system, front_x, -pad_lateral, _larger(front_share + adhesion_right, 0.0), front_slide,
-                        motion, friction, friction_coefficient)
-    system = _add_point(system, rear_x, rear_lateral, rear_normal, rear_slide, motion, friction, friction_coefficient)
-    system = _add_point(system, rear_x, -rear_lateral, rear_normal, rear_slide, motion, friction, friction_coefficient)
-    a00, a02, a12, a22, b0, b1, b2 = system
-    # a11 = a00 (both get every c_i) and a01 = 0 (no point couples x and y).
-    a11, a01 = a00, 0.0
-    # Solve the symmetric 3x3 system by cofactors.
+    c, sn = rotation
+    gx, gy, gw = guess
+    motion = (c, sn, gx, gy, gw)
+    # Points 1 (left pad), 4 (right pad), 2 (left rear), 3 (right rear), written out (no loop: the robot loop
+    # must be the innermost one to vectorize). Each left/right pair is summed on its own, one rounding per term:
+    # a + b = b + a exactly, so a mirrored robot (bias of the other sign) gets the mirrored sums to the last bit.
+    # It must: near a sticking foot the Stribeck slope amplifies any difference (docs/model.md "Time step").
+    pads = _pair(_point_terms(front_x, pad_lateral, _larger(front_share + adhesion_left, 0.0), front_slide, motion,
+                              friction, friction_tangent),
+                 _point_terms(front_x, -pad_lateral, _larger(front_share + adhesion_right, 0.0), front_slide, motion,
+                              friction, friction_tangent))
+    rears = _pair(_point_terms(rear_x, rear_lateral, rear_normal, rear_slide, motion, friction, friction_tangent),
+                  _point_terms(rear_x, -rear_lateral, rear_normal, rear_slide, motion, friction, friction_tangent))
+    system = _pair(pads, rears)
+    a00, a01, a02, a11, a12, a22, f0, f1, f2 = system
+    # M/step and I/step are constant rows (the stage's step is gamma dt).
+    mass_rate, inertia_rate = k[block, _K_MASS_RATE, lane], k[block, _K_INERTIA_RATE, lane]
+    a00 += mass_rate
+    a11 += mass_rate
+    a22 += inertia_rate
+    ex, ey, ew = explicit
+    # Newton: (M/step + J_F) delta = -(M (guess - explicit)/step - F(guess)); symmetric 3x3 by cofactors.
+    b0 = f0 - mass_rate * (gx - ex)
+    b1 = f1 - mass_rate * (gy - ey)
+    b2 = f2 - inertia_rate * (gw - ew)
     c00 = a11 * a22 - a12 * a12
     c01 = a02 * a12 - a01 * a22
     c02 = a01 * a12 - a02 * a11
-    det = a00 * c00 + a01 * c01 + a02 * c02
+    inverse_det = 1.0 / (a00 * c00 + a01 * c01 + a02 * c02)
     c11 = a00 * a22 - a02 * a02
     c12 = a01 * a02 - a00 * a12
     c22 = a00 * a11 - a01 * a01
-    contact_vz = vz + dt * (f_s / mass - GRAVITY)
-    contact_z = z + dt * contact_vz
-    contact_arch = contact_z - leg
+    return (gx + (c00 * b0 + c01 * b1 + c02 * b2) * inverse_det, gy + (c01 * b0 + c11 * b1 + c12 * b2) * inverse_det,
+            gw + (c02 * b0 + c12 * b1 + c22 * b2) * inverse_det)
+
+
+@numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
+def _step_robot(w, k, block, lane, dt, friction_tangent):
+    """One step of the robot in lane `lane` of block `block` of the work rows w and constant rows k. Both the
+    contact and the aerial update are computed and one is selected, with no branch, so the loop over robots
+    compiles to SIMD. friction_tangent is _friction_tangent (SIMD) or _friction_tangent_scalar."""
+    kb, db = k[block, P_KB, lane], k[block, P_DB, lane]
+    h0, arch_l, leg = k[block, P_ARCH_REST, lane], k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
+    arch_lo, arch_hi = ARCH_MIN_FRACTION * arch_l, ARCH_MAX_FRACTION * arch_l
+    gain, static = k[block, P_LOAD_GAIN, lane], k[block, P_LOAD_STATIC, lane]
+    z, vx, vy = w[block, STATE_Z, lane], w[block, STATE_VX, lane], w[block, STATE_VY, lane]
+    wz, vz = w[block, STATE_YAW_RATE, lane], w[block, STATE_VZ, lane]
+    c, sn = w[block, _W_COS_YAW, lane], w[block, _W_SIN_YAW, lane]
+    # The drive's means over this step: U for the actuator, U^2 for the adhesion (U +- bias)^2.
+    voltage, voltage_square = w[block, _W_VOLTAGE_MEAN, lane], w[block, _W_VOLTAGE_SQUARE_MEAN, lane]
+    f_act = k[block, P_PE, lane] * voltage
+    bias = k[block, _K_BIAS, lane]
+    adhesion = k[block, P_ADHESION, lane]
+    adhesion_left = adhesion * (voltage_square + 2.0 * bias * voltage + bias * bias)
+    adhesion_right = adhesion * (voltage_square - 2.0 * bias * voltage + bias * bias)
+    # Contact: the feet stand, h = z - leg; the robot leaves the ground when the pads' total normal force < 0.
+    arch = z - leg
+    load = gain * (kb * (h0 - arch) - f_act - db * vz) + static
+    # & and | rather than and/or: no short-circuit branch, so the loop stays branch-free.
+    ground = (w[block, _W_GROUND, lane] > 0.5) & (load + adhesion_left + adhesion_right >= 0.0)
+    # The vertical motion in contact is linear: exact over the stage and the step about this step's equilibrium.
+    equilibrium = leg + h0 - (f_act + k[block, P_VERTICAL_WEIGHT, lane]) / kb
+    offset = z - equilibrium
+    stage_offset = k[block, _K_STAGE00, lane] * offset + k[block, _K_STAGE01, lane] * vz
+    stage_vz = k[block, _K_STAGE10, lane] * offset + k[block, _K_STAGE11, lane] * vz
+    end_offset = k[block, _K_STEP00, lane] * offset + k[block, _K_STEP01, lane] * vz
+    end_vz = k[block, _K_STEP10, lane] * offset + k[block, _K_STEP11, lane] * vz
+    stage_arch = equilibrium + stage_offset - leg
+    end_arch = equilibrium + end_offset - leg
+    stage_load = gain * (kb * (h0 - stage_arch) - f_act - db * stage_vz) + static
+    end_load = gain * (kb * (h0 - end_arch) - f_act - db * end_vz) + static
+    # SDIRK2 on the planar motion: stage 1 at gamma dt, stage 2 at dt (stiffly accurate), each implicit with the
+    # friction at its end; yaw at the stage times extrapolated with this step's yaw rate.
+    velocity = (vx, vy, wz)
+    stage_step = SDIRK_GAMMA * dt
+    first = _stage(k, block, lane, _turned(c, sn, stage_step * wz), stage_arch, stage_vz, stage_load, adhesion_left,
+                   adhesion_right, velocity, velocity, friction_tangent)
+    # The second stage's explicit part uses the first stage's derivative, (first - velocity) / (gamma dt).
+    weight = (1.0 - SDIRK_GAMMA) / SDIRK_GAMMA
+    explicit = (vx + weight * (first[0] - vx), vy + weight * (first[1] - vy), wz + weight * (first[2] - wz))
+    second = _stage(k, block, lane, _turned(c, sn, dt * wz), end_arch, end_vz, end_load, adhesion_left,
+                    adhesion_right, first, explicit, friction_tangent)
+    contact_z = equilibrium + end_offset
+    contact_vz = end_vz
+    contact_arch = end_arch
     # The body cannot fold flat through the ground (or over-extend): it stops at the bound.
     folded, stretched = contact_arch < arch_lo, contact_arch > arch_hi
     contact_arch = _smaller(_larger(contact_arch, arch_lo), arch_hi)
     contact_z = leg + contact_arch if folded | stretched else contact_z
     contact_vz = _smaller(_larger(contact_vz, 0.0 if folded else -_HUGE), 0.0 if stretched else _HUGE)
-    # Aerial: free fall; the massless feet relax the arch towards h0 - f_act/kb exactly over the step.
+    # Aerial: free fall, exact; the massless feet relax the arch towards h0 - f_act/kb exactly over the step.
     aerial_vz = vz - dt * GRAVITY
-    aerial_z = z + dt * aerial_vz
+    aerial_z = z + dt * vz - 0.5 * dt * dt * GRAVITY
     rest = h0 - f_act / kb
     relaxed = rest + (w[block, STATE_ARCH, lane] - rest) * k[block, _K_RELAX, lane]
     aerial_arch = _smaller(_larger(relaxed, arch_lo), arch_hi)
     lands = aerial_z - leg - aerial_arch <= 0.0
     aerial_z = leg + aerial_arch if lands else aerial_z
-    # Solved unconditionally: a division left inside a branch keeps the branch.
-    contact_vx = (c00 * b0 + c01 * b1 + c02 * b2) / det
-    contact_vy = (c01 * b0 + c11 * b1 + c12 * b2) / det
-    contact_wz = (c02 * b0 + c12 * b1 + c22 * b2) / det
-    vx = contact_vx if ground else vx
-    vy = contact_vy if ground else vy
-    wz = contact_wz if ground else wz
+    # The step's planar displacement: SDIRK2's weights (1 - gamma, gamma) on the stage velocities in contact.
+    b1, b2 = (1.0 - SDIRK_GAMMA) * dt, SDIRK_GAMMA * dt
+    dx = b1 * first[0] + b2 * second[0] if ground else dt * vx
+    dy = b1 * first[1] + b2 * second[1] if ground else dt * vy
+    turn = b1 * first[2] + b2 * second[2] if ground else dt * wz
+    vx = second[0] if ground else vx
+    vy = second[1] if ground else vy
+    wz = second[2] if ground else wz
     vz = contact_vz if ground else aerial_vz
     z = contact_z if ground else aerial_z
     arch = contact_arch if ground else aerial_arch
@@ -382,19 +543,14 @@ def _step_robot(w, k, block, lane, dt, friction_coefficient):
     w[block, _W_GROUND, lane] = 0.0 if airborne else 1.0
     w[block, _W_ARCH_MIN, lane] = _smaller(w[block, _W_ARCH_MIN, lane], arch)
     w[block, _W_ARCH_MAX, lane] = _larger(w[block, _W_ARCH_MAX, lane], arch)
-    x = w[block, STATE_X, lane] + dt * vx
-    y = w[block, STATE_Y, lane] + dt * vy
-    yaw = w[block, STATE_YAW, lane] + dt * wz
+    x = w[block, STATE_X, lane] + dx
+    y = w[block, STATE_Y, lane] + dy
+    yaw = w[block, STATE_YAW, lane] + turn
     w[block, STATE_X, lane], w[block, STATE_Y, lane], w[block, STATE_YAW, lane] = x, y, yaw
     w[block, STATE_Z, lane], w[block, STATE_VX, lane], w[block, STATE_VY, lane] = z, vx, vy
     w[block, STATE_YAW_RATE, lane], w[block, STATE_VZ, lane], w[block, STATE_ARCH, lane] = wz, vz, arch
-    # Turn (cos yaw, sin yaw) by this step's angle instead of calling cos and sin: the series is exact to
-    # ~turn^4/24 (< 1e-17 at gait yaw rates) and the first-order renormalization keeps the length at 1.
-    turn = dt * wz
-    cos_turn, sin_turn = 1.0 - 0.5 * turn * turn, turn * (1.0 - turn * turn / 6.0)
-    c, sn = c * cos_turn - sn * sin_turn, sn * cos_turn + c * sin_turn
-    norm = 0.5 * (3.0 - (c * c + sn * sn))
-    w[block, _W_COS_YAW, lane], w[block, _W_SIN_YAW, lane] = c * norm, sn * norm
+    # Turn (cos yaw, sin yaw) by this step's angle instead of calling cos and sin.
+    w[block, _W_COS_YAW, lane], w[block, _W_SIN_YAW, lane] = _turned(c, sn, turn)
     w[block, _W_SUM_X, lane] += x
     w[block, _W_SUM_Y, lane] += y
     w[block, _W_SUM_YAW, lane] += yaw
@@ -426,6 +582,19 @@ def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps,
         k[block, _K_SQUARE, lane] = cmd[CMD_SQUARE]
         k[block, _K_RELAX, lane] = math.exp(-dt * p[P_KB] / p[P_DB])
         k[block, _K_COS_BETA, lane], k[block, _K_SIN_BETA, lane] = math.cos(p[P_BETA]), math.sin(p[P_BETA])
+        stage = oscillator_propagator(p[P_KB], p[P_DB], p[P_VERTICAL_MASS], SDIRK_GAMMA * dt)
+        step = oscillator_propagator(p[P_KB], p[P_DB], p[P_VERTICAL_MASS], dt)
+        k[block, _K_STAGE00, lane], k[block, _K_STAGE01, lane] = stage[0], stage[1]
+        k[block, _K_STAGE10, lane], k[block, _K_STAGE11, lane] = stage[2], stage[3]
+        k[block, _K_STEP00, lane], k[block, _K_STEP01, lane] = step[0], step[1]
+        k[block, _K_STEP10, lane], k[block, _K_STEP11, lane] = step[2], step[3]
+        # Reciprocals of constants, so that the step divides only by what changes.
+        k[block, _K_CTF_PER_LENGTH, lane] = p[P_CTF] / p[P_ARCH_HALF_LENGTH]
+        k[block, _K_INVERSE_STRIBECK_V, lane] = 1.0 / p[P_STRIBECK_V]
+        k[block, _K_MASS_RATE, lane] = p[P_MASS] / (SDIRK_GAMMA * dt)
+        k[block, _K_INERTIA_RATE, lane] = p[P_INERTIA] / (SDIRK_GAMMA * dt)
+        phase_step = k[block, _K_PHASE_STEP, lane]
+        k[block, _K_INVERSE_PHASE_STEP, lane] = 1.0 / phase_step if phase_step > 0.0 else 0.0
         w[block, :STATE_SIZE, lane] = state[r]
         w[block, _W_GROUND, lane] = 1.0 if contact[r] > 0 else 0.0
         w[block, _W_COS_YAW, lane] = math.cos(state[r, STATE_YAW])
@@ -443,18 +612,22 @@ def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps,
             vectorized = vectorized and k[block, P_STRIBECK_EXP, lane] == 2.0
         sample = 0
         for step in range(n_steps):
-            # The drive (a sin call for sine robots) stays out of the vectorized loop.
-            for lane in range(_LANES):
-                w[block, _W_VOLTAGE, lane] = k[block, _K_HALF_VPP, lane] * _drive(w[block, _W_PHASE, lane],
-                                                                                  k[block, _K_SQUARE, lane])
-                next_phase = w[block, _W_PHASE, lane] + k[block, _K_PHASE_STEP, lane]
+            # The drive (trigonometric calls for sine robots) stays out of the vectorized loop; lanes past the
+            # last robot are never read in a block that is not full.
+            for lane in range(block_lanes):
+                half_vpp, phase_step = k[block, _K_HALF_VPP, lane], k[block, _K_PHASE_STEP, lane]
+                mean, mean_square = _drive_means(w[block, _W_PHASE, lane], phase_step,
+                                                 k[block, _K_INVERSE_PHASE_STEP, lane], k[block, _K_SQUARE, lane])
+                w[block, _W_VOLTAGE_MEAN, lane] = half_vpp * mean
+                w[block, _W_VOLTAGE_SQUARE_MEAN, lane] = half_vpp * half_vpp * mean_square
+                next_phase = w[block, _W_PHASE, lane] + phase_step
                 w[block, _W_PHASE, lane] = next_phase - 2.0 * math.pi if next_phase > 2.0 * math.pi else next_phase
             if vectorized:
                 for lane in range(lanes):
-                    _step_robot(w, k, block, lane, dt, _friction_coefficient)
+                    _step_robot(w, k, block, lane, dt, _friction_tangent)
             else:
                 for lane in range(block_lanes):
-                    _step_robot(w, k, block, lane, dt, _friction_coefficient_scalar)
+                    _step_robot(w, k, block, lane, dt, _friction_tangent_scalar)
             if (step + 1) % sample_steps == 0 and sample < samples.shape[1]:
                 for lane in range(min(_LANES, n - block * _LANES)):
                     r = block * _LANES + lane

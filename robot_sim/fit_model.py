@@ -1,7 +1,7 @@
 """fit_model: fit a robot preset's unknown parameters to measured speeds and turning radii.
 
     fit_model --targets config/targets/table_s4.yaml --robot tethered [--output-dir DIR] [--seed 1]
-              [--popsize 8] [--maxiter 20] [--jobs 1]
+              [--popsize 8] [--maxiter 20] [--jobs 1] [--local 0]
 
 For each candidate parameter set, every substrate of the targets file is simulated at every bias of its bias
 grid (all in one integrator call per generation, or split over --jobs processes); the bias with the best
@@ -15,10 +15,17 @@ Table S4. The cost is the sum of squared log ratios (model/measured) of speed an
 * TREND_COST times the squared log ratios of the steps, from one |bias| of the grid to the next larger, where
   the speed or the radius grows although the targets' `trends` (speed_falls_with_bias,
   radius_falls_with_bias) say it falls.
+A targets file may instead (or as well) hold straight-line speeds against payload (`payloads`, the form of
+Fig. S15B): each payload_mass_kg is simulated at bias 0 on `payload_substrate` and its speed in BL/s compared
+with the measured one (squared log ratio), the speed must fall with payload over those and the
+`monotone_payloads_kg` (TREND_COST), every payload point must go straight, and the loaded resonance
+(RobotParams.loaded_resonance_hz) must stay inside `resonance_range_hz` over the payloads (LIMIT_COST per squared
+log ratio outside); the vertical-motion limits apply to the payload points too.
 The search is scipy's differential evolution: bounded by the targets file, seeded, deterministic, started from
 the given presets (the population's first member), progress on stderr; a joint search over all fields, then,
 since a ground's own fields change only that ground's gaits, one search per ground over its fields alone
-(robot held, started from the joint result). The targets file names the robot
+(robot held, started from the joint result); with --local N each search's result is then refined by a bounded
+Nelder-Mead simplex of up to N cost evaluations. The targets file names the robot
 fields to fit (`parameters`) and, optionally, substrate fields per substrate (`substrate_parameters`; fitting
 static_friction alone keeps the preset's dynamic/static ratio). It writes <output-dir>/robots/<robot>_fitted.yaml
 and, for fitted substrates, <output-dir>/substrates/<name>_fitted.yaml (default output-dir: the config folder),
@@ -34,7 +41,7 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
 import numpy as np
-from scipy.optimize import differential_evolution
+from scipy.optimize import differential_evolution, minimize
 
 from footpad_robot.bounded_files import load_yaml_mapping, schema_errors
 from footpad_robot.paths import config_path
@@ -68,25 +75,43 @@ def _rises(values) -> float:
 TARGETS_FILE = 'targets file'
 MAX_BIAS_POINTS = 64
 MAX_SECONDS = 60.0  # simulated per point: a fit runs thousands of them
+MAX_PAYLOAD_KG = 0.1  # a payload point heavier than 100 g is a typo (the paper's heaviest is 2.5 g)
 
 
 def load_targets(path) -> dict:
-    """A targets file (config/targets/table_s4.yaml shows one), read bounded and checked before any fit runs."""
+    """A targets file (config/targets/table_s4.yaml and untethered_s15.yaml show the two kinds), read bounded
+    and checked before any fit runs."""
     targets = load_yaml_mapping(path, TARGETS_FILE)
-    with schema_errors(path, TARGETS_FILE + ' (as config/targets/table_s4.yaml)'):
-        for key in ('drive', 'bias_grid_v', 'substrates', 'parameters'):
+    with schema_errors(path, TARGETS_FILE + ' (as config/targets/table_s4.yaml or untethered_s15.yaml)'):
+        turns = 'substrates' in targets or 'payloads' not in targets
+        required = ['drive', 'parameters'] + (['bias_grid_v', 'substrates'] if turns else [])
+        if 'payloads' in targets:
+            required.append('payload_substrate')
+        for key in required:
             if key not in targets:
                 raise KeyError(key)
         drive = targets['drive']
         command_problem = _drive_problem(float(drive['vpp']), float(drive['freq_hz']),
-                                         [float(b) for b in targets['bias_grid_v']])
+                                         [float(b) for b in targets.get('bias_grid_v') or []])
         if command_problem:
             raise ValueError(command_problem)
-        if not 1 <= len(targets['bias_grid_v']) <= MAX_BIAS_POINTS:
+        if turns and not 1 <= len(targets['bias_grid_v']) <= MAX_BIAS_POINTS:
             raise ValueError(f'bias_grid_v needs 1..{MAX_BIAS_POINTS} values')
-        for name, measured in dict(targets['substrates']).items():
+        for name, measured in dict(targets.get('substrates') or {}).items():
             if not (float(measured['speed_mm_s']) > 0 and float(measured['turn_radius_mm']) > 0):
                 raise ValueError(f'substrates.{name}: speed_mm_s and turn_radius_mm must be > 0')
+        payloads = list(targets.get('payloads') or []) + [
+            {'payload_mass_kg': m, 'speed_bl_s': 1.0} for m in targets.get('monotone_payloads_kg') or []]
+        if len(payloads) > MAX_BIAS_POINTS:
+            raise ValueError(f'payloads and monotone_payloads_kg: at most {MAX_BIAS_POINTS} together')
+        for point in payloads:
+            if not (0 <= float(point['payload_mass_kg']) <= MAX_PAYLOAD_KG and float(point['speed_bl_s']) > 0):
+                raise ValueError(f'payloads: payload_mass_kg must be in [0, {MAX_PAYLOAD_KG:g}] kg and '
+                                 'speed_bl_s > 0')
+        if 'resonance_range_hz' in targets:
+            low, high = (float(f) for f in targets['resonance_range_hz'])
+            if not 0 < low <= high:
+                raise ValueError('resonance_range_hz must be [low, high] with 0 < low <= high')
         owners = [('parameters', RobotParams, targets['parameters'])] + [
             (f'substrate_parameters.{name}', SubstrateParams, fields)
             for name, fields in dict(targets.get('substrate_parameters') or {}).items()]
@@ -110,6 +135,10 @@ def _drive_problem(vpp, freq_hz, biases):
     return None
 
 
+# The key of the payload entry in a residual report (substrate entries are keyed by substrate name).
+PAYLOADS = 'payloads'
+
+
 class Objective:
     """Vectorized cost of candidate parameter sets against a targets dict."""
 
@@ -118,8 +147,16 @@ class Objective:
         self.robot = robot
         self.targets = targets
         self.executor, self.jobs = executor, jobs
-        self.substrates = {name: (substrates or {}).get(name) or load_substrate(name)
-                           for name in targets['substrates']}
+        names = list(targets.get('substrates') or {})
+        if 'payloads' in targets and targets['payload_substrate'] not in names:
+            names.append(targets['payload_substrate'])
+        self.substrates = {name: (substrates or {}).get(name) or load_substrate(name) for name in names}
+        self.turn_substrates = list(targets.get('substrates') or {})
+        # Payload points: the measured ones and those only the trend is checked at, in increasing mass.
+        measured = [float(p['payload_mass_kg']) for p in targets.get('payloads') or []]
+        self.payload_masses = sorted(set(measured) | {float(m) for m in targets.get('monotone_payloads_kg') or []})
+        self.measured_payloads = {float(p['payload_mass_kg']): float(p['speed_bl_s'])
+                                  for p in targets.get('payloads') or []}
         # Fitted values: ('robot', field) or (substrate name, field), in the order of x.
         self.names = [('robot', field) for field in targets['parameters']]
         bounds = [targets['parameters'][field] for field in targets['parameters']]
@@ -129,7 +166,7 @@ class Objective:
             self.names += [(substrate, field) for field in fields]
             bounds += [fields[field] for field in fields]
         self.bounds = [tuple(float(b) for b in pair) for pair in bounds]
-        self.biases = np.asarray(targets['bias_grid_v'], dtype=float)
+        self.biases = np.asarray(targets.get('bias_grid_v') or [], dtype=float)
         self.seconds = float(targets.get('seconds', 1.5))
 
     def start(self):
@@ -152,15 +189,20 @@ class Objective:
         return robot, substrates
 
     def simulate(self, candidates):
-        """candidates (S, n_params) -> per candidate {substrate: list of gait dicts over the bias grid}."""
+        """candidates (S, n_params) -> per candidate {substrate: gait dicts over the bias grid, PAYLOADS: gait
+        dicts over the payload masses (with the candidate robot carrying each)}."""
         drive = self.targets['drive']
         rows, biases = [], []
         for values in candidates:
             robot, substrates = self.presets_for(values)
-            for substrate in substrates.values():
+            for name in self.turn_substrates:
                 for bias in self.biases:
-                    rows.append(params_row(robot, substrate))
+                    rows.append(params_row(robot, substrates[name]))
                     biases.append(bias)
+            for mass in self.payload_masses:
+                rows.append(params_row(dataclasses.replace(robot, payload_mass_kg=mass),
+                                       substrates[self.targets['payload_substrate']]))
+                biases.append(0.0)
         square = drive.get('waveform', 'square') == 'square'
         chunks = [(np.array(rows[i::self.jobs]), biases[i::self.jobs]) for i in range(self.jobs)]
         runs = [(chunk, self.robot.body_length_m, drive['vpp'], drive['freq_hz'], chunk_biases, square,
@@ -169,21 +211,47 @@ class Objective:
         # Rows are dealt round-robin to the jobs (neighbouring rows cost alike), then put back in order.
         chunk_gaits = list(mapper(_measure, runs))
         gaits = [chunk_gaits[i % len(runs)][i // len(runs)] for i in range(len(rows))]
-        per_candidate = len(self.substrates) * len(self.biases)
+        per_candidate = len(self.turn_substrates) * len(self.biases) + len(self.payload_masses)
         results = []
         for c in range(len(candidates)):
             block = gaits[c * per_candidate:(c + 1) * per_candidate]
-            results.append({name: block[i * len(self.biases):(i + 1) * len(self.biases)]
-                            for i, name in enumerate(self.substrates)})
+            result = {name: block[i * len(self.biases):(i + 1) * len(self.biases)]
+                      for i, name in enumerate(self.turn_substrates)}
+            if self.payload_masses:
+                result[PAYLOADS] = block[len(self.turn_substrates) * len(self.biases):]
+            results.append(result)
         return results
 
-    def residuals(self, by_substrate) -> dict:
+    def payload_residuals(self, gaits, robot) -> dict:
+        """The payload entry of a report: per payload its speed (BL/s), direction, loaded resonance and, where
+        measured, the log ratio; the trend's violations; the highest hop and widest stroke; the resonance range."""
+        points = []
+        for mass, gait in zip(self.payload_masses, gaits):
+            loaded = dataclasses.replace(robot, payload_mass_kg=mass).loaded_resonance_hz
+            point = {'payload_mass_kg': mass, 'speed_bl_s': gait['speed_bl_s'], 'direction': gait['direction'],
+                     'loaded_resonance_hz': loaded}
+            if mass in self.measured_payloads:
+                point['measured_bl_s'] = self.measured_payloads[mass]
+                point['speed_error'] = gait['speed_bl_s'] / self.measured_payloads[mass] - 1.0
+            points.append(point)
+        resonances = [p['loaded_resonance_hz'] for p in points]
+        return {'points': points, 'wrong_turns': sum(p['direction'] != 'straight' for p in points),
+                'hop_height_mm': max(g['hop_height_mm'] for g in gaits),
+                'arch_stroke_mm': max(g['arch_stroke_mm'] for g in gaits),
+                'speed_rises': _rises([g['speed_bl_s'] for g in gaits]),
+                'resonance_hz': [min(resonances), max(resonances)]}
+
+    def residuals(self, by_substrate, robot=None) -> dict:
         """Per substrate: the best-a_r gait and log ratios of speed and radius, the wrong-turn count, the
         highest hop and widest arch stroke over the bias grid, and the trend violations (log ratios by which
-        speed or radius grows from one |bias| of the grid to the next larger one)."""
+        speed or radius grows from one |bias| of the grid to the next larger one); under PAYLOADS the payload
+        entry (payload_residuals) of `robot` (default: the starting robot)."""
         report = {}
         trends = self.targets.get('trends') or {}
         for name, gaits in by_substrate.items():
+            if name == PAYLOADS:
+                report[name] = self.payload_residuals(gaits, robot or self.robot)
+                continue
             wanted = [_wanted_direction(g['bias_v']) for g in gaits]
             right = [g for g, w in zip(gaits, wanted) if g['direction'] == w and w != 'straight']
             measured = self.targets['substrates'][name]
@@ -210,7 +278,10 @@ class Objective:
     def cost_of(self, report) -> float:
         limits = self.targets.get('limits') or {}
         cost = 0.0
-        for entry in report.values():
+        for name, entry in report.items():
+            if name == PAYLOADS:
+                cost += self.payload_cost(entry, limits)
+                continue
             cost += WRONG_TURN_COST * entry['wrong_turns']
             if entry['best_at_edge'] and self.targets.get('best_bias_interior', False):
                 cost += INTERIOR_BEST_COST
@@ -224,25 +295,51 @@ class Objective:
             cost += TREND_COST * (entry['speed_rises'] + entry['radius_rises'])
         return cost
 
+    def payload_cost(self, entry, limits) -> float:
+        cost = WRONG_TURN_COST * entry['wrong_turns'] + TREND_COST * entry['speed_rises']
+        for point in entry['points']:
+            if 'speed_error' in point:
+                # A stuck robot (speed 0) counts as a factor-e^2 miss rather than an infinite one.
+                cost += max(math.log1p(point['speed_error']), -2.0) ** 2
+        for key in ('hop_height_mm', 'arch_stroke_mm'):
+            if key in limits and entry[key] > limits[key]:
+                cost += LIMIT_COST * math.log(entry[key] / limits[key]) ** 2
+        low, high = self.targets.get('resonance_range_hz') or (0.0, math.inf)
+        lowest, highest = entry['resonance_hz']
+        if lowest < low:
+            cost += LIMIT_COST * math.log(lowest / low) ** 2
+        if highest > high:
+            cost += LIMIT_COST * math.log(highest / high) ** 2
+        return cost
+
     def __call__(self, x):
         """differential_evolution's vectorized call: x (n_params, S) -> costs (S,)."""
         candidates = np.atleast_2d(np.asarray(x).T)
-        return np.array([self.cost_of(self.residuals(r)) for r in self.simulate(candidates)])
+        return np.array([self.cost_of(self.residuals(r, self.presets_for(values)[0]))
+                         for r, values in zip(self.simulate(candidates), candidates)])
 
 
-def fit(robot, targets, seed=1, popsize=8, maxiter=20, jobs=1):
+def fit(robot, targets, seed=1, popsize=8, maxiter=20, jobs=1, local=0):
     """Returns (fitted RobotParams, {substrate: SubstrateParams}, residual report, cost, {name: value}).
 
     jobs > 1 splits each generation's simulations over that many processes (the result does not change).
+    local > 0 refines each search's result with up to that many cost evaluations of a bounded Nelder-Mead
+    simplex (deterministic): far cheaper per step than a generation once the search is near a minimum.
     """
     def progress(intermediate_result):  # scipy passes an OptimizeResult to a callback of this parameter name
         print(f'fit_model: generation cost {intermediate_result.fun:.4f} at '
               f'{np.array2string(intermediate_result.x, precision=4)}', file=sys.stderr, flush=True)
 
     def search(objective):
-        return differential_evolution(objective, objective.bounds, seed=seed, popsize=popsize, maxiter=maxiter,
+        best = differential_evolution(objective, objective.bounds, seed=seed, popsize=popsize, maxiter=maxiter,
                                       vectorized=True, updating='deferred', polish=False, tol=0.0,
-                                      x0=objective.start(), callback=progress).x
+                                      x0=objective.start(), callback=progress)
+        if local <= 0:
+            return best.x
+        refined = minimize(lambda x: objective(np.asarray(x)[:, None])[0], best.x, method='Nelder-Mead',
+                           bounds=objective.bounds, callback=progress,
+                           options={'maxfev': local, 'adaptive': True, 'xatol': 1e-9, 'fatol': 1e-5})
+        return refined.x if refined.fun < best.fun else best.x
 
     with ProcessPoolExecutor(jobs) if jobs > 1 else contextlib.nullcontext() as executor:
         joint = Objective(robot, targets, executor, jobs)
@@ -251,17 +348,28 @@ def fit(robot, targets, seed=1, popsize=8, maxiter=20, jobs=1):
         # held at the joint result. Each small search starts from the joint values, so it can only improve.
         for name, fields in (targets.get('substrate_parameters') or {}).items():
             print(f'fit_model: refining {name} alone', file=sys.stderr, flush=True)
-            alone = Objective(fitted_robot, dict(targets, substrates={name: targets['substrates'][name]},
+            only_turns = {key: value for key, value in targets.items()
+                          if key not in ('payloads', 'monotone_payloads_kg')}
+            alone = Objective(fitted_robot, dict(only_turns, substrates={name: targets['substrates'][name]},
                                                  parameters={}, substrate_parameters={name: fields}),
                               executor, jobs, {name: fitted_substrates[name]})
             fitted_substrates[name] = alone.presets_for(search(alone))[1][name]
         final = Objective(fitted_robot, dict(targets, parameters={}, substrate_parameters={}), executor, jobs,
                           fitted_substrates)
-        report = final.residuals(final.simulate([[]])[0])
+        report = final.residuals(final.simulate([[]])[0], fitted_robot)
     values = {f'{owner}.{field}': float(getattr(fitted_robot if owner == 'robot' else fitted_substrates[owner],
                                                 field))
               for owner, field in joint.names}
     return fitted_robot, fitted_substrates, report, final.cost_of(report), values
+
+
+def _describe(name, entry) -> str:
+    """One report entry as the preset header's residual line."""
+    if name == PAYLOADS:
+        return ', '.join(f'{p["payload_mass_kg"] * 1e3:g} g speed {p["speed_error"]:+.3f}'
+                         for p in entry['points'] if 'speed_error' in p)
+    return (f'{name} speed {entry.get("speed_error", float("nan")):+.3f} radius '
+            f'{entry.get("radius_error", float("nan")):+.3f}')
 
 
 def main(argv=None) -> int:
@@ -273,10 +381,14 @@ def main(argv=None) -> int:
     parser.add_argument('--popsize', type=int, default=8, help='differential evolution population multiplier')
     parser.add_argument('--maxiter', type=int, default=20, help='differential evolution generations')
     parser.add_argument('--jobs', type=int, default=1, help='processes that share the simulations')
+    parser.add_argument('--local', type=int, default=0,
+                        help='cost evaluations of a Nelder-Mead refinement after each search (0: none)')
     args = parser.parse_args(argv)
     for option, value in (('--popsize', args.popsize), ('--maxiter', args.maxiter), ('--jobs', args.jobs)):
         if not 1 <= value <= 1000:
             parser.error(f'{option} {value} must be 1..1000')
+    if not 0 <= args.local <= 100000:
+        parser.error(f'--local {args.local} must be 0..100000')
     try:
         targets = load_targets(args.targets)
         robot = load_robot(args.robot)
@@ -284,13 +396,11 @@ def main(argv=None) -> int:
         print(f'fit_model: {error}', file=sys.stderr)
         return 2
     robot_preset, substrate_presets, report, cost, values = fit(robot, targets, args.seed, args.popsize,
-                                                               args.maxiter, args.jobs)
+                                                               args.maxiter, args.jobs, args.local)
     output_dir = Path(args.output_dir) if args.output_dir else config_path()
     header = (f'Fitted by fit_model to {args.targets} (seed {args.seed}, popsize {args.popsize}, maxiter '
-              f'{args.maxiter}); cost {cost:.4f}. Fitted: {", ".join(values)}.\n'
-              'Residuals (model/measured - 1): ' + '; '.join(
-                  f'{name} speed {e.get("speed_error", float("nan")):+.3f} radius '
-                  f'{e.get("radius_error", float("nan")):+.3f}' for name, e in report.items()))
+              f'{args.maxiter}, local {args.local}); cost {cost:.4f}. Fitted: {", ".join(values)}.\n'
+              'Residuals (model/measured - 1): ' + '; '.join(_describe(name, e) for name, e in report.items()))
     written = [write_preset(robot_preset, output_dir / 'robots' / f'{Path(args.robot).stem}_fitted.yaml',
                             header + f'\nOther fields as robot preset {args.robot}.')]
     for name in targets.get('substrate_parameters') or {}:

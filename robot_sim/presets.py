@@ -1,4 +1,9 @@
-"""Robot and substrate presets: plain YAML dicts in config/robots and config/substrates, by name or path."""
+"""Robot and substrate presets: plain YAML dicts in config/robots and config/substrates, by name or path.
+
+A preset may start from another: `inherits: <name or path>` takes every field of that preset (resolved the same
+way, in the same folder), and the file's own fields replace them. A variant of a fitted robot (another sample of
+Table S2, a payload) thus follows every refit of its base.
+"""
 import dataclasses
 from pathlib import Path
 
@@ -11,10 +16,23 @@ from footpad_robot.paths import resolve_config_file
 from robot_sim.dynamics import RobotParams, SubstrateParams, params_row
 
 
-def _load(cls, name_or_path, folder):
+def _values(name_or_path, folder, seen=()):
+    """The preset's fields, with those of the preset it inherits from underneath."""
     path = resolve_config_file(str(name_or_path), folder)
     what = f'{folder[:-1]} preset'  # 'robot preset', 'substrate preset'
+    if path in seen:
+        raise InputFileError(f'{path}: not a {what}: it inherits from itself')
     values = load_yaml_mapping(path, what)
+    base = values.pop('inherits', None)
+    if base is None:
+        return path, values
+    _, inherited = _values(base, folder, seen + (path,))
+    return path, {**inherited, **values}
+
+
+def _load(cls, name_or_path, folder):
+    path, values = _values(name_or_path, folder)
+    what = f'{folder[:-1]} preset'
     fields = {field.name for field in dataclasses.fields(cls)}
     unknown = sorted(set(values) - fields, key=str)
     missing = sorted(fields - set(values))

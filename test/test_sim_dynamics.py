@@ -1,13 +1,21 @@
 """robot_sim.dynamics: rest without drift, forward motion with both waveforms, mirror symmetry of the bias,
-the hop and arch-stroke tracking, and a property test: random in-range command sequences keep every pose finite
+the hop and arch-stroke tracking, the payload's coupling to the arch and its one-mass limit, the exact vertical
+propagator, preset inheritance, and a property test: random in-range command sequences keep every pose finite
 and bounded."""
+import dataclasses
+import math
+
 import numpy as np
+import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy.integrate import solve_ivp
 
-from robot_sim.dynamics import (COMMAND_RANGE, EXTREME_ARCH_MIN, EXTREME_CLEARANCE, STATE_ARCH, STATE_VX, STATE_X,
-                                STATE_Y, STATE_YAW, STATE_Z, Fleet, rest_state)
-from robot_sim.presets import load_params_row
+from robot_sim.dynamics import (COMMAND_RANGE, EXTREME_ARCH_MIN, EXTREME_CLEARANCE, GRAVITY, P_ARCH_REST, P_KB,
+                                P_LOAD_GAIN, P_LOAD_STATIC, P_MASS, P_VERTICAL_MASS, P_VERTICAL_WEIGHT, STATE_ARCH,
+                                STATE_VX, STATE_X, STATE_Y, STATE_YAW, STATE_Z, Fleet, oscillator_propagator,
+                                params_row, rest_state)
+from robot_sim.presets import load_params_row, load_robot, load_substrate
 
 DT = 1e-5
 
@@ -47,13 +55,15 @@ def test_both_waveforms_walk_forward_and_straight_without_bias():
 
 
 def test_bias_sign_mirrors_the_motion():
+    """The equations are mirror-symmetric in the bias: the states mirror to rounding over the first steps.
+    Rounding is not mirrored exactly, and near a sticking foot the Stribeck slope amplifies it within
+    milliseconds (docs/model.md "Time step"), so the gait is compared after that (test_sim_gait)."""
     f = fleet(2)
     f.set_commands(500.0, 160.0, [-150.0, 150.0])
-    f.advance(40000)
+    f.advance(20)
     left, right = f.state
-    assert np.isclose(left[STATE_X], right[STATE_X], rtol=1e-9, atol=1e-12)
-    assert np.isclose(left[STATE_Y], -right[STATE_Y], rtol=1e-9, atol=1e-12)
-    assert np.isclose(left[STATE_YAW], -right[STATE_YAW], rtol=1e-9, atol=1e-12)
+    mirror = np.array([1, -1, -1, 1, 1, -1, -1, 1, 1.0])
+    assert np.allclose(left, mirror * right, rtol=1e-12, atol=1e-20)
 
 
 def test_extremes_track_the_hop_and_the_arch_stroke():
@@ -105,3 +115,71 @@ def test_random_command_sequences_keep_poses_finite_and_bounded(seed):
         # 80 ms at well under 2 m/s: inside 0.2 m; the CG stays above the ground and below 0.5 m.
         assert np.abs(f.state[:, [STATE_X, STATE_Y]]).max() < 0.2
         assert (f.state[:, STATE_Z] > 0).all() and (f.state[:, STATE_Z] < 0.5).all()
+
+
+def test_payload_coupling_one_is_the_one_mass_model():
+    """phi = 1 puts the payload on the arch: the vertical rows are those of a body of the total mass (the ground
+    carries the spring's force, f_s = F); phi = 0 leaves the arch's resonance and rest height to the body and
+    lays the payload's weight on the feet."""
+    base = load_robot('tethered')
+    on_arch = dataclasses.replace(base, payload_mass_kg=195e-6, payload_coupling=1.0)
+    row = params_row(on_arch, load_substrate('paper'))
+    assert row[P_VERTICAL_MASS] == row[P_MASS] == on_arch.total_mass_kg
+    assert row[P_VERTICAL_WEIGHT] == pytest.approx(on_arch.total_mass_kg * GRAVITY, rel=1e-15)
+    assert row[P_LOAD_GAIN] == 1.0 and abs(row[P_LOAD_STATIC]) < 1e-18
+    assert on_arch.loaded_resonance_hz == pytest.approx(
+        base.resonance_hz * math.sqrt(base.mass_kg / on_arch.total_mass_kg))
+    on_legs = dataclasses.replace(on_arch, payload_coupling=0.0)
+    legs_row = params_row(on_legs, load_substrate('paper'))
+    assert on_legs.loaded_resonance_hz == pytest.approx(base.resonance_hz)
+    assert legs_row[P_LOAD_STATIC] == pytest.approx(195e-6 * GRAVITY)
+    assert rest_state(legs_row)[0, STATE_ARCH] == pytest.approx(rest_state(params_row(base, load_substrate('paper')))
+                                                                 [0, STATE_ARCH])
+    with pytest.raises(ValueError):
+        params_row(dataclasses.replace(base, payload_coupling=1.5), load_substrate('paper'))
+
+
+def test_payload_on_the_legs_loads_the_feet_at_rest():
+    """At rest the feet carry the whole weight whatever the coupling (the spring carries the moving share)."""
+    for coupling in (0.0, 0.4, 1.0):
+        robot = dataclasses.replace(load_robot('tethered'), payload_mass_kg=1e-3, payload_coupling=coupling)
+        row = params_row(robot, load_substrate('paper'))
+        state = rest_state(row)[0]
+        spring = row[P_KB] * (row[P_ARCH_REST] - state[STATE_ARCH])
+        assert row[P_LOAD_GAIN] * spring + row[P_LOAD_STATIC] == pytest.approx(robot.total_mass_kg * GRAVITY)
+
+
+def test_oscillator_propagator_is_the_exact_free_vibration():
+    """The contact phase's vertical map over a step: a damped oscillator's exact solution, at any damping."""
+    mass, stiffness = 65e-6, 65.7
+    omega = math.sqrt(stiffness / mass)
+    for zeta in (0.08, 1.0, 3.0):
+        damping = 2 * zeta * math.sqrt(stiffness * mass)
+        p00, p01, p10, p11 = oscillator_propagator(stiffness, damping, mass, 1e-3)
+        solution = solve_ivp(lambda t, y: [y[1], -(stiffness * y[0] + damping * y[1]) / mass], (0, 1e-3), [1e-3, 0.0],
+                             rtol=1e-11, atol=1e-15).y[:, -1]
+        assert [p00 * 1e-3, p10 * 1e-3] == pytest.approx(solution, rel=1e-7, abs=1e-12 * omega)
+        p00, p01, p10, p11 = oscillator_propagator(stiffness, damping, mass, 2e-3)
+        q = oscillator_propagator(stiffness, damping, mass, 1e-3)
+        assert p01 == pytest.approx(q[0] * q[1] + q[1] * q[3], rel=1e-12)  # two steps are one step of twice the time
+
+
+def test_presets_inherit_their_base():
+    """gas_sensing and sample5..7 start from the tethered preset, so a refit of the tethered robot carries over."""
+    tethered = load_robot('tethered')
+    gas = load_robot('gas_sensing')
+    assert gas.actuator_coefficient_n_per_v == tethered.actuator_coefficient_n_per_v
+    assert gas.loaded_resonance_hz == pytest.approx(111.0, abs=0.01)  # Table S2 sample #8
+    assert gas.total_mass_kg == pytest.approx(260e-6)
+    for name, x, y, resonance in (('sample5', 12.5e-3, 9.66e-3, 113), ('sample6', 12.5e-3, 5e-3, 117),
+                                  ('sample7', 4e-3, 5e-3, 127)):
+        sample = load_robot(name)
+        assert (sample.pad_lateral_m, sample.pad_forward_m, sample.resonance_hz) == (x, y, resonance)
+        assert sample.damping_ratio == tethered.damping_ratio
+
+
+def test_a_preset_that_inherits_from_itself_is_refused(tmp_path):
+    path = tmp_path / 'loop.yaml'
+    path.write_text(f'inherits: {path}\n')
+    with pytest.raises(ValueError, match='inherits from itself'):
+        load_robot(str(path))

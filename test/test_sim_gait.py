@@ -1,6 +1,7 @@
 """robot_sim.gait: metrics on synthetic paths of known radius, the gait and fit_model commands, and trend checks
 of the model at a few points (short runs)."""
 import csv
+import dataclasses
 import io
 import json
 import math
@@ -221,3 +222,118 @@ def test_fit_cost_penalises_hops_and_trend_violations():
     assert objective.cost_of({'paper': entry}) == 0.0  # at the hop limit; no stroke limit given
     higher = dict(entry, hop_height_mm=0.5 * math.e, speed_rises=0.25)
     assert objective.cost_of({'paper': higher}) == pytest.approx(fit_model.LIMIT_COST + fit_model.TREND_COST * 0.25)
+
+
+def test_bias_sign_mirrors_the_gait():
+    """Negative bias turns left as positive turns right, at the same speed and radius. The trajectories agree
+    only to amplified rounding (test_sim_dynamics), the gaits to well below a per cent."""
+    substrates = [name for name in TABLE_S4 for _ in range(4)]
+    biases = [-150.0, 150.0, -50.0, 50.0] * len(TABLE_S4)
+    gaits = measure_grid('tethered', substrates, 500.0, 160.0, biases, seconds=2.0)
+    for left, right in zip(gaits[::2], gaits[1::2]):
+        assert (left['direction'], right['direction']) == ('ccw', 'cw')
+        assert right['speed_mm_s'] == pytest.approx(left['speed_mm_s'], rel=5e-3)
+        assert right['turn_radius_mm'] == pytest.approx(left['turn_radius_mm'], rel=5e-3)
+        assert -right['yaw_rate_deg_s'] == pytest.approx(left['yaw_rate_deg_s'], rel=5e-3)
+
+
+def test_square_drive_is_faster_than_sine():
+    """Fig. S11: the experiments' square wave (measured) drives the robot faster than the simulations' sine of
+    the same Vpp (docs/model.md reports the ratio)."""
+    points = [('paper', 0.0), ('paper', -100.0), ('polymer', -150.0), ('metal', -100.0)]
+    for waveform in ('square', 'sine'):
+        gaits = measure_grid('tethered', [p[0] for p in points], 500.0, 160.0, [p[1] for p in points], waveform,
+                             seconds=2.0)
+        if waveform == 'square':
+            square = gaits
+    for fast, slow in zip(square, gaits):
+        assert fast['speed_mm_s'] > slow['speed_mm_s'], (fast, slow)
+
+
+def _resonance_sweep(robot, resonance):
+    frequencies = resonance * np.array([0.6, 0.75, 0.9, 1.0, 1.1, 1.25, 1.5])
+    gaits = measure_grid(robot, 'paper', 500.0, frequencies, 0.0, seconds=1.0)
+    return frequencies, [g['speed_mm_s'] for g in gaits]
+
+
+@pytest.mark.parametrize('name', ['tethered', 'untethered', 'gas_sensing'])
+def test_speed_peaks_near_the_resonance(name):
+    """Speed against drive frequency (bias 0, 500 Vpp square, paper) peaks within 15 % of the preset's loaded
+    resonance (Table S2: the robots are driven at resonance; the untethered one with its 1.66 g payload)."""
+    robot = load_robot(name)
+    frequencies, speeds = _resonance_sweep(robot, robot.loaded_resonance_hz)
+    peak = frequencies[int(np.argmax(speeds))]
+    assert peak == pytest.approx(robot.loaded_resonance_hz, rel=0.15), dict(zip(frequencies.round(), speeds))
+
+
+UNTETHERED_S15B = {0.0: 3.4, 1.66e-3: 1.2, 2.5e-3: 0.4}  # payload [kg] -> straight speed [BL/s] (Section 8)
+UNTETHERED_PAYLOADS = [0.0, 0.5e-3, 1.0e-3, 1.66e-3, 2.0e-3, 2.5e-3]
+
+
+@pytest.fixture(scope='module')
+def untethered_payload_sweep():
+    """The untethered robot at the board's 500 Vpp, 410 Hz square, bias 0, on paper, carrying 0-2.5 g."""
+    robots = [dataclasses.replace(load_robot('untethered'), payload_mass_kg=m) for m in UNTETHERED_PAYLOADS]
+    return robots, measure_grid(robots, 'paper', 500.0, 410.0, [0.0] * len(robots), seconds=2.0)
+
+
+def test_untethered_speed_against_payload_matches_fig_s15b(untethered_payload_sweep):
+    """Fig. S15B within +-30 %, the speed falling with the payload, the loaded resonance inside 380-420 Hz."""
+    robots, gaits = untethered_payload_sweep
+    for robot, gait in zip(robots, gaits):
+        assert gait['direction'] == 'straight'
+        assert 380.0 <= robot.loaded_resonance_hz <= 420.0
+        if robot.payload_mass_kg in UNTETHERED_S15B:
+            assert gait['speed_bl_s'] == pytest.approx(UNTETHERED_S15B[robot.payload_mass_kg], rel=0.3)
+    speeds = [g['speed_bl_s'] for g in gaits]
+    assert all(later < earlier for earlier, later in zip(speeds, speeds[1:])), speeds
+    assert max(g['hop_height_mm'] for g in gaits) <= 0.5 and max(g['arch_stroke_mm'] for g in gaits) <= 2.0
+
+
+def test_gas_sensing_robot_walks_and_turns_at_its_resonance():
+    """Table S2 sample #8 at 500 Vpp, 111 Hz on paper: straight at bias 0, left for negative bias, right for
+    positive, slower than the bare tethered robot at its own resonance."""
+    gaits = measure_grid('gas_sensing', 'paper', 500.0, 111.0, [0.0, -150.0, 150.0], seconds=2.0)
+    assert [g['direction'] for g in gaits] == ['straight', 'ccw', 'cw']
+    bare = measure_gait('tethered', 'paper', 500.0, 160.0, 0.0, seconds=2.0)
+    assert 0.0 < gaits[0]['speed_mm_s'] < bare['speed_mm_s']
+
+
+@pytest.mark.parametrize('name', ['sample5', 'sample6', 'sample7'])
+def test_structure_samples_turn_through_gait(name):
+    """Table S2 samples #5-#7 (footpad positions) at their resonance: negative bias turns left."""
+    robot = load_robot(name)
+    gait = measure_gait(name, 'paper', 500.0, robot.resonance_hz, -100.0, seconds=2.0)
+    assert gait['direction'] == 'ccw' and gait['rel_centripetal_bl_s2'] > 0.0
+
+
+def test_fit_model_fits_speeds_against_payload(tmp_path):
+    """A payload targets file (config/targets/untethered_s15.yaml's form) runs and reports every payload point."""
+    targets = {'drive': {'vpp': 500.0, 'freq_hz': 410.0, 'waveform': 'square'}, 'payload_substrate': 'paper',
+               'payloads': [{'payload_mass_kg': 0.0, 'speed_bl_s': 3.4},
+                            {'payload_mass_kg': 2.5e-3, 'speed_bl_s': 0.4}],
+               'monotone_payloads_kg': [1e-3], 'resonance_range_hz': [380.0, 420.0], 'seconds': 0.3,
+               'parameters': {'damping_ratio': [0.05, 0.3]}}
+    path = tmp_path / 'targets.yaml'
+    path.write_text(yaml.safe_dump(targets))
+    assert fit_model.main(['--targets', str(path), '--robot', 'untethered', '--output-dir', str(tmp_path),
+                           '--popsize', '1', '--maxiter', '1']) == 0
+    robot = load_robot(str(tmp_path / 'robots' / 'untethered_fitted.yaml'))
+    assert 0.05 <= robot.damping_ratio <= 0.3
+    objective = fit_model.Objective(robot, fit_model.load_targets(path))
+    report = objective.residuals(objective.simulate([[]])[0], robot)
+    masses = [p['payload_mass_kg'] for p in report[fit_model.PAYLOADS]['points']]
+    assert masses == [0.0, 1e-3, 2.5e-3]
+    assert all('speed_error' in p for p in report[fit_model.PAYLOADS]['points'] if p['payload_mass_kg'] != 1e-3)
+
+
+def test_payload_cost_penalises_a_resonance_outside_the_range():
+    targets = {'drive': {'vpp': 500.0, 'freq_hz': 410.0}, 'payload_substrate': 'paper',
+               'payloads': [{'payload_mass_kg': 0.0, 'speed_bl_s': 3.4}], 'resonance_range_hz': [380.0, 420.0],
+               'parameters': {'damping_ratio': [0.05, 0.3]}}
+    objective = fit_model.Objective(load_robot('untethered'), targets)
+    entry = {'points': [{'payload_mass_kg': 0.0, 'speed_bl_s': 3.4, 'speed_error': 0.0}], 'wrong_turns': 0,
+             'hop_height_mm': 0.0, 'arch_stroke_mm': 0.0, 'speed_rises': 0.0, 'resonance_hz': [380.0, 420.0]}
+    assert objective.payload_cost(entry, {}) == 0.0
+    low = dict(entry, resonance_hz=[380.0 / math.e, 420.0])
+    assert objective.payload_cost(low, {}) == pytest.approx(fit_model.LIMIT_COST)

@@ -2,13 +2,15 @@
 # Geometry as the tethered robot except where Section 8 differs; unknowns carry a reason each.
 body_length_m: 0.024            # 24 x 22 mm body (Section 8)
 body_width_m: 0.022
-mass_kg: 240.0e-6               # 240 mg robot without payload (Section 8)
+mass_kg: 65.0e-6                # the resonating PVDF/PET body, as the tethered robot's (Section 8: 240 mg robot = the body + 175 mg)
+frame_mass_kg: 175.0e-6         # Section 8: the PI supporting frames and front structure ("2.7 times (175 mg) additional weight"); they carry the payload on the legs
 payload_mass_kg: 1.66e-3        # battery, photoresistors and circuit (Table S3 total 1660 mg)
 payload_offset_m: 0.006         # "mounted 6 mm from the center of the robot and close to the head" (Fig. S15B)
-resonance_hz: 400.0             # Fig. S15B: 380-420 Hz for payloads 0-2.5 g, so kb scales with the carried mass
-damping_ratio: 0.2              # unknown: as the tethered robot (same body laminate)
-actuator_coefficient_n_per_v: -1.5e-4  # unknown pe: the tethered robot's pre-fit value (same PVDF laminate); not fitted
-arch_rest_height_m: 0.004       # unknown: as the tethered robot
+payload_coupling: 0.05            # start of the fit: the payload mostly on the legs
+resonance_hz: 400.0             # the unloaded body's (kb = mass (2 pi f)^2); Fig. S15B: 380-420 Hz for payloads 0-2.5 g
+damping_ratio: 0.1              # start of the fit
+actuator_coefficient_n_per_v: -3.0e-4  # start of the fit
+arch_rest_height_m: 0.005       # start of the fit
 arch_half_length_m: 0.012       # half of the 24 mm body length
 leg_height_m: 0.002             # unknown: as the tethered robot
 pad_forward_m: 0.008            # unknown: pads near the head of the shorter body

@@ -1,7 +1,7 @@
 # Frosted PVC (Section 2): the roughest ground (Ra 94.90 um) with the largest friction coefficient. Eq. 22.
-static_friction: 0.6088038350650588  # fitted to Table S4 (fit_model, docs/model.md); Fig. S2B is only a plot
-dynamic_friction: 0.4870430904503266  # 0.8 x static, a common ratio for polymer films (kept by the fit)
+static_friction: 0.5  # fitted to Table S4 (fit_model, docs/model.md); Fig. S2B is only a plot
+dynamic_friction: 0.4000000183953174  # 0.8 x static, a common ratio for polymer films (kept by the fit)
 stribeck_velocity_m_s: 0.005    # unknown: as paper
 stribeck_exponent: 2.0          # unknown: as paper
 friction_slope_s_per_m: 1.0e4   # k_t: as paper
-adhesion_factor: 1.1091899378696768  # fitted to Table S4 (fit_model): electroadhesion relative to the ideal parallel plate of Eqs. 16-20 with d = 25 um
+adhesion_factor: 1.2614658006739408  # fitted to Table S4 (fit_model): electroadhesion relative to the ideal parallel plate of Eqs. 16-20 with d = 25 um
