@@ -10,28 +10,33 @@ root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 usage() {
     cat <<USAGE
 usage: scripts/run_sim.sh [--robots N] [--substrate paper|polymer|metal] [--params FILE] [--path FILE]
-                          [--logs DIR] [--camera [--camera-config NAME]] [--stamped]
+                          [--sim-time] [--markers] [--logs DIR] [--camera [--camera-config NAME]] [--stamped]
   --robots N      simulate N robots in one sim_node, namespaces robot1..robotN (default: 1, no namespace)
   --substrate S   substrate preset for the simulator and the controller's calibration (default: paper)
   --params FILE   an extra ROS parameter file passed to every node (after the defaults, so it wins)
   --path FILE     also start path_follower on this path file (config/paths/*.yaml or a path)
+  --sim-time      sim_node publishes /clock and every node runs with use_sim_time:=true (the simulator's time;
+                  its real_time_factor in a --params file then speeds up or slows down the whole stack)
+  --markers       also start robot_markers per robot: the body and pads coloured by bias, and the path, for RViz
   --logs DIR      where each node's log goes (default: a new folder under /tmp)
   --camera        camera in the loop: camera_emulator renders sim_node's pose (ground_truth/odom) as an HTTP
                   MJPEG stream on 127.0.0.1, pose_tracker tracks it and publishes odom (one robot)
   --camera-config NAME  the virtual camera (config/camera/<name>.yaml; default emulated_overhead: 0.2 mm/px,
-                  the figure-8; emulated_overhead_wide: 0.3 mm/px, the square and the gas survey)
+                  the figure-8; emulated_overhead_wide: 0.42 mm/px over 242 x 430 mm, the figure-8, square and survey)
   --stamped       cmd_vel as geometry_msgs/TwistStamped on every node (config/stack/stamped_cmd_vel.yaml)
-DDS stays on this machine unless FOOTPAD_DDS=network is set (see README, "DDS").
+DDS stays on this machine unless FOOTPAD_DDS=lab or network is set (see README, "DDS").
 USAGE
 }
 
-robots=1 substrate=paper params="" path="" logs="" camera=0 camera_config=emulated_overhead stamped=""
+robots=1 substrate=paper params="" path="" logs="" sim_time=0 markers=0 camera=0 camera_config=emulated_overhead stamped=""
 while (( $# )); do
     case $1 in
         --robots) robots=$2; shift 2 ;;
         --substrate) substrate=$2; shift 2 ;;
         --params) params=$2; shift 2 ;;
         --path) path=$2; shift 2 ;;
+        --sim-time) sim_time=1; shift ;;
+        --markers) markers=1; shift ;;
         --logs) logs=$2; shift 2 ;;
         --camera) camera=1; shift ;;
         --camera-config) camera_config=$2; shift 2 ;;
@@ -55,6 +60,7 @@ ros_args() {  # ros_args NODE [NAMESPACE] -> the --ros-args of one node
     [[ -n $stamped ]] && printf '%s\n' --params-file "$root/config/stack/stamped_cmd_vel.yaml"
     [[ -n $params ]] && printf '%s\n' --params-file "$params"
     [[ -n $namespace ]] && printf '%s\n' -r "__ns:=/$namespace"
+    (( sim_time )) && printf '%s\n' -p use_sim_time:=true
     return 0
 }
 
@@ -65,8 +71,10 @@ fi
 robot_list=$(IFS=,; echo "${namespaces[*]:-}")
 
 sim_remap=()
-(( camera )) && sim_remap=(-r odom:=ground_truth/odom)
+# The simulator is the ground truth here: its TF goes under ground_truth/, beside the tracker's own frames.
+(( camera )) && sim_remap=(-r odom:=ground_truth/odom -p frame_prefix:=ground_truth/)
 mapfile -t args < <(ros_args sim_node)
+(( sim_time )) && args+=(-p publish_clock:=true)
 stack_start sim_node sim_node "${args[@]}" -p "substrate:=$substrate" ${robot_list:+-p "robots:=[$robot_list]"} \
     "${sim_remap[@]}"
 if (( camera )); then
@@ -81,9 +89,14 @@ for namespace in "${namespaces[@]:-}"; do
     stack_start "${prefix}controller_node" controller_node "${args[@]}" -p "substrate:=$substrate"
     mapfile -t args < <(ros_args gas_sensor_node "$namespace")
     stack_start "${prefix}gas_sensor_node" gas_sensor_node "${args[@]}" -p mode:=sim
+    if (( markers )); then
+        mapfile -t args < <(ros_args robot_markers "$namespace")
+        stack_start "${prefix}robot_markers" robot_markers "${args[@]}"
+    fi
     if [[ -n $path ]]; then
         mapfile -t args < <(ros_args path_follower "$namespace")
-        stack_start "${prefix}path_follower" path_follower "${args[@]}" -p "path_file:=$path"
+        stack_start "${prefix}path_follower" path_follower "${args[@]}" -p "path_file:=$path" \
+            -p "latency_compensation:=$( (( camera )) && echo true || echo false)"
     fi
 done
 
@@ -97,4 +110,5 @@ or follow a path (config/paths/):
     source scripts/ros_env.sh && path_follower --ros-args ${stamped_example}${ns_example:+-r __ns:=$ns_example }-p path_file:=figure8_50mm
 Ctrl-C stops every node, the driver first.
 HOWTO
+(( sim_time )) && echo "Simulated time (--sim-time): give the nodes you start -p use_sim_time:=true too." >&2
 stack_wait

@@ -40,7 +40,9 @@ class Controller:
         self.publisher = ros_node.create_publisher(DriveCommand, prefix + 'drive_command', 10)
         ros_node.create_subscription(DriveCommand, prefix + 'actuation',
                                      lambda m: self.actuation.append((time.monotonic(), m)), 50)
-        ros_node.create_subscription(DiagnosticArray, prefix + 'diagnostics', lambda m: self.diagnostics.append(m), 50)
+        # /diagnostics is absolute; this driver's statuses are the ones named with its namespace.
+        self.status_prefix = prefix or '/'
+        ros_node.create_subscription(DiagnosticArray, '/diagnostics', lambda m: self.diagnostics.append(m), 50)
         ros_node.create_subscription(AdcSample, prefix + 'adc', lambda m: self.adc.append(m), 50)
         ros_node.create_subscription(BatteryState, prefix + 'battery', lambda m: self.battery.append(m), 10)
         ros_node.create_timer(0.05, self._publish)
@@ -77,7 +79,7 @@ class Controller:
         """The latest 'driver_node: device' diagnostic status, or None."""
         for array in reversed(self.diagnostics):
             for status in array.status:
-                if status.name == 'driver_node: device':
+                if status.name == self.status_prefix + 'driver_node: device':
                     return status
         return None
 
@@ -207,7 +209,7 @@ def test_board_sine_refused_once_no_diagnostics_storm_noisy_line_reported(start_
     assert not any(m.enable for _, m in controller.actuation)
     published = len(controller.diagnostics) - diagnostics_before
     assert published <= 4, f'{published} diagnostics in 3 s of refused commands (period 1 s)'
-    gate = next(s for s in controller.diagnostics[-1].status if s.name == 'driver_node: safety gate')
+    gate = next(s for s in controller.diagnostics[-1].status if s.name == '/driver_node: safety gate')
     assert gate.message == "refused: waveform='sine': the device makes square only"
     values = {v.key: v.value for v in gate.values}
     assert int(values['refused']) >= 50

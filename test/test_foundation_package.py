@@ -13,8 +13,10 @@ from conftest import REPO, executable_path
 # DESIGN.md, "Executables".
 NODES = ['sim_node', 'controller_node', 'driver_node', 'gas_sensor_node', 'path_follower', 'gas_survey', 'teleop_key',
          'recorder',  # recorder: the MCAP recorder of the demo (not in DESIGN.md, which predates it)
+         'robot_markers',  # robot_markers: the robot for RViz (issue 14)
          'pose_tracker', 'camera_emulator', 'mocap_tracker', 'mocap_emulator']
-TOOLS = ['gait', 'fit_model', 'calibrate', 'board_emulator', 'scpi_emulator', 'follow_path', 'run_report']
+TOOLS = ['gait', 'fit_model', 'calibrate', 'board_emulator', 'scpi_emulator', 'follow_path', 'run_report',
+         'calibrate_camera']
 
 
 def node_module(name):
@@ -134,7 +136,7 @@ ROSDEP_KEYS = {'numpy': 'python3-numpy', 'scipy': 'python3-scipy', 'numba': 'pyt
                'serial': 'python3-serial', 'yaml': 'python3-yaml', 'matplotlib': 'python3-matplotlib',
                'mcap': 'mcap-ros2-support', 'mcap_ros2': 'mcap-ros2-support', 'cobs': 'python-cobs-pip', 'crc': None,
                'pyvisa': 'python3-pyvisa', 'cv2': 'python3-opencv', 'filterpy': 'python3-filterpy-pip',
-               'motioncapture': None}
+               'motioncapture': None, 'cryptography': 'python3-cryptography'}
 PYPI_NAMES = {'crc': 'crc', 'motioncapture': 'motioncapture'}
 
 

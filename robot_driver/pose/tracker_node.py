@@ -27,16 +27,20 @@ import numpy as np
 from nav_msgs.msg import Odometry
 from rclpy.node import Node
 
-from footpad_robot.diagnostics import ERROR, OK, WARN, DiagnosticsPublisher
+from footpad_robot.diagnostics import ERROR, OK, WARN, DiagnosticsPublisher, status_name
+from footpad_robot.frames import RobotGeometry
 from footpad_robot.node_runner import run_node
+from footpad_robot.odom_tf import ROBOT_PARAMETER, TF_PARAMETERS, OdomTf
 from footpad_robot.odometry import odometry_message, planar_covariance_matrix, time_message
 from footpad_robot.parameters import ParameterSpec, declare_parameters
 from robot_driver.pose import frame_clock
 from robot_driver.pose.camera_model import load_camera
 from robot_driver.pose.frame_source import FrameSource, LatestFrame
 from robot_driver.pose.markers import load_marker_spec
+from robot_driver.pose.pose_source_parameters import POSE_SOURCE_PARAMETERS
 from robot_driver.pose.track_filter import FilterSettings
 from robot_driver.pose.tracker import PoseTracker
+from robot_sim.presets import load_robot
 from robot_sim.sim_node import robot_namespaces
 
 LATENCY_WINDOW = 600  # frames kept for the latency figures in diagnostics
@@ -53,12 +57,6 @@ PARAMETERS = [
                   '(the time the camera wrote into the frame)', read_only=True, choices=('arrival', 'frame_clock')),
     ParameterSpec('capture_latency_s', 'double', 'live sources, arrival stamping: capture -> arrival delay [s]',
                   read_only=True, range=(0.0, 1.0)),
-    ParameterSpec('lost_after_s', 'double', 'no accepted detection for this long: the robot is lost [s]',
-                  read_only=True, range=(0.01, 10.0)),
-    ParameterSpec('acceleration_sigma', 'double', "velocity filter: the robot's white acceleration [m/s^2]",
-                  read_only=True, range=(0.001, 100.0)),
-    ParameterSpec('angular_acceleration_sigma', 'double', 'velocity filter: angular [rad/s^2]', read_only=True,
-                  range=(0.01, 10000.0)),
     ParameterSpec('width', 'int', 'device: requested image width (0: the driver\'s)', read_only=True, range=(0, 16384)),
     ParameterSpec('height', 'int', 'device: requested image height (0: the driver\'s)', read_only=True,
                   range=(0, 16384)),
@@ -66,11 +64,8 @@ PARAMETERS = [
                   range=(0.0, 1000.0)),
     ParameterSpec('exposure', 'double', 'device: requested exposure, in the driver\'s units (0: automatic)',
                   read_only=True, range=(-10000.0, 10000.0)),
-    ParameterSpec('reconnect_s', 'double', 'wait between attempts to (re)open the source [s]', read_only=True,
-                  range=(0.1, 60.0)),
-    ParameterSpec('warn_period_s', 'double', 'lost track or source: a warning this often [s]', read_only=True,
-                  range=(0.1, 600.0)),
-]
+    ROBOT_PARAMETER,
+] + POSE_SOURCE_PARAMETERS + TF_PARAMETERS
 
 
 @dataclass
@@ -79,6 +74,7 @@ class RobotOutput:
     publisher: object
     diagnostics: DiagnosticsPublisher
     message: Odometry
+    frames: object  # footpad_robot.frames.RobotFrames
     published: int = 0
     warned_at: float = -math.inf
     lost_at: float = None  # steady time the robot was last seen before it was lost
@@ -99,14 +95,15 @@ class PoseTrackerNode(Node):
                                    p['lost_after_s'])
         self.source = FrameSource(p['source'], p['width'], p['height'], p['fps'], p['exposure'])
         self.reader = LatestFrame(self.source, p['reconnect_s'], self._on_source)
+        self.tf = OdomTf(self, p)
+        frames = self.tf.add_robots(namespaces, RobotGeometry.from_preset(load_robot(p['robot']), self.tf.gas_sensor_xyz))
         self.outputs = []
-        for namespace, marker_id in zip(namespaces, ids):
+        for namespace, marker_id, robot_frames in zip(namespaces, ids, frames):
             prefix = f'{namespace}/' if namespace else ''
             label = f'{namespace or "robot"} (marker {marker_id})'
-            status = self.get_fully_qualified_name() + ('/' + namespace.strip('/') if namespace else '')
             self.outputs.append(RobotOutput(label, self.create_publisher(Odometry, prefix + 'odom', 10),
-                                            DiagnosticsPublisher(self, 'camera', prefix + 'diagnostics', status),
-                                            Odometry()))
+                                            DiagnosticsPublisher(self, 'camera', status_name(self, namespace.strip('/'))),
+                                            Odometry(), robot_frames))
         self.lock = threading.Lock()
         self.source_problem = 'not opened yet'
         self.source_text = ''
@@ -153,15 +150,20 @@ class PoseTrackerNode(Node):
 
     def _process(self, image, stamp):
         result = self.tracker.process(image, stamp)
+        published = []
         for index, estimate in enumerate(result.estimates):
             if estimate is None:
                 continue
             output = self.outputs[index]
             message = odometry_message(time_message(estimate.time_s), estimate.pose, estimate.twist,
                                        planar_covariance_matrix(estimate.pose_covariance),
-                                       planar_covariance_matrix(estimate.twist_covariance), message=output.message)
+                                       planar_covariance_matrix(estimate.twist_covariance),
+                                       output.frames.odom, output.frames.base_link, message=output.message)
             output.publisher.publish(message)
             output.published += 1
+            published.append(message)
+        if published:
+            self.tf.publish(published)
         published = time.time()
         for index, event, seconds in result.events:
             label = self.outputs[index].label
