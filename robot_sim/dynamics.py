@@ -69,6 +69,11 @@ EXTREME_CLEARANCE, EXTREME_ARCH_MIN, EXTREME_ARCH_MAX = range(3)
 SLIP_EPSILON = 1e-12
 # SDIRK2's diagonal coefficient: L-stable and second order (Alexander 1977); stages at gamma dt and dt.
 SDIRK_GAMMA = 1.0 - math.sqrt(0.5)
+# numba's fastmath without 'contract' and 'reassoc': a fused multiply-add of a left and a right foot's terms
+# rounds one product and not the other, so the robot's left/right (and bias-sign) symmetry would no longer be
+# exact, and near a sticking foot the Stribeck slope amplifies that asymmetry into a sideways drift within
+# milliseconds. The other flags keep the integrator vectorized.
+_FAST_MATH = {'nnan', 'ninf', 'nsz', 'arcp', 'afn'}
 
 
 @dataclass(frozen=True)
@@ -224,7 +229,7 @@ def oscillator_propagator(stiffness, damping, mass, tau):
     return r00, r01, r10, r11
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, fastmath=_FAST_MATH)
 def _drive(phase, square):
     """The unit drive signal at a phase in [0, 2 pi]: sin, or its sign (read off the phase: no sin call)."""
     if square > 0.5:
@@ -235,7 +240,7 @@ def _drive(phase, square):
     return math.sin(phase)
 
 
-@numba.njit(cache=True, fastmath=True)
+@numba.njit(cache=True, fastmath=_FAST_MATH)
 def _drive_means(phase, phase_step, inverse_phase_step, square):
     """(mean u, mean u^2) of the unit drive over the phase interval [phase, phase + phase_step] (phase in
     [0, 2 pi], phase_step < pi): a square wave's switch inside the step counts with the time on each side."""
@@ -266,19 +271,19 @@ _TAYLOR = tuple(1.0 / math.factorial(k) for k in range(1, 14))
 _HUGE = 1e300
 
 
-@numba.njit(cache=True, fastmath=True, inline='always')
+@numba.njit(cache=True, fastmath=_FAST_MATH, inline='always')
 def _larger(a, b):
     """max(a, b) as one select (the builtin's generic lowering branches, which stops vectorization)."""
     return a if a > b else b
 
 
-@numba.njit(cache=True, fastmath=True, inline='always')
+@numba.njit(cache=True, fastmath=_FAST_MATH, inline='always')
 def _smaller(a, b):
     """min(a, b) as one select."""
     return a if a < b else b
 
 
-@numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
 def _expm1_neg(t):
     """exp(-t) - 1 for 0 <= t <= _EXP_ARGUMENT_MAX, accurate to a few ulp also near t = 0 (no cancellation)."""
     k = np.floor(t * (1.0 / math.log(2.0)) + 0.5)
@@ -301,7 +306,7 @@ def _expm1_neg(t):
     return scale * q + (scale - 1.0)
 
 
-@numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
 def _friction_tangent(normal, vx, vy, friction):
     """Eq. 22 at slip velocity v = (vx, vy) and its tangent: (alpha, curvature) with the friction force
     f = -alpha v and its Jacobian df/dv = -(alpha I + curvature v v^T). With phi(s) = N mu(s) tanh(k_t s):
@@ -324,7 +329,7 @@ def _friction_tangent(normal, vx, vy, friction):
     return alpha, (phi_slope - alpha) * (inverse_slip * inverse_slip)
 
 
-@numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
 def _friction_tangent_scalar(normal, vx, vy, friction):
     """_friction_tangent for a robot outside a full SIMD block: the same law (any Stribeck exponent), with
     branches that skip exp and tanh where they equal their limits, which is faster for a robot computed alone."""
@@ -352,7 +357,7 @@ def _friction_tangent_scalar(normal, vx, vy, friction):
     return alpha, (phi_slope - alpha) / (slip * slip)
 
 
-@numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
 def _point_terms(bx, by, normal, slide, motion, friction, friction_tangent):
     """One contact point's friction and its tangent, as terms of the planar Newton system (a00, a01, a02, a11,
     a12, a22, f0, f1, f2): point at (bx, by) in the body frame, its normal force, its deformation velocity
@@ -370,7 +375,7 @@ def _point_terms(bx, by, normal, slide, motion, friction, friction_tangent):
             alpha * (rx * rx + ry * ry) + curvature * t * t, -alpha * ux, -alpha * uy, -alpha * t)
 
 
-@numba.njit(cache=True, fastmath=True, inline='always')
+@numba.njit(cache=True, fastmath=_FAST_MATH, inline='always')
 def _pair(a, b):
     """Element-wise a + b of two terms tuples: one rounding per element, the same for (b, a)."""
     return (a[0] + b[0], a[1] + b[1], a[2] + b[2], a[3] + b[3], a[4] + b[4], a[5] + b[5], a[6] + b[6], a[7] + b[7],
@@ -392,7 +397,7 @@ _CONSTANTS_SIZE = PARAM_SIZE + 20
 _LANES = 8
 
 
-@numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
 def _turned(c, sn, turn):
     """(cos, sin) of yaw + turn from (cos, sin) of yaw, without cos and sin calls: the series is exact to
     ~turn^4/24 (< 1e-17 at gait yaw rates over a step) and the first-order renormalization keeps the length 1."""
@@ -402,7 +407,7 @@ def _turned(c, sn, turn):
     return c * norm, sn * norm
 
 
-@numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
 def _stage(k, block, lane, rotation, arch, vz, normal, adhesion_left, adhesion_right, guess, explicit,
            friction_tangent):
     """One implicit stage of the planar motion, V = explicit + gamma dt M^-1 F(V), solved by one Newton step from
@@ -464,7 +469,7 @@ def _stage(k, block, lane, rotation, arch, vz, normal, adhesion_left, adhesion_r
             gw + (c02 * b0 + c12 * b1 + c22 * b2) * inverse_det)
 
 
-@numba.njit(cache=True, fastmath=True, error_model='numpy', inline='always')
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
 def _step_robot(w, k, block, lane, dt, friction_tangent):
     """One step of the robot in lane `lane` of block `block` of the work rows w and constant rows k. Both the
     contact and the aerial update are computed and one is selected, with no branch, so the loop over robots
@@ -556,7 +561,7 @@ def _step_robot(w, k, block, lane, dt, friction_tangent):
     w[block, _W_SUM_YAW, lane] += yaw
 
 
-@numba.njit(cache=True, fastmath=True, error_model='numpy', nogil=True)
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', nogil=True)
 def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps, samples, extremes, lanes):
     """Advance every robot by n_steps of dt; write the mean (x, y, yaw) of each window of sample_steps; raise
     extremes (EXTREME_*) to the highest foot clearance and the widest arch range reached.

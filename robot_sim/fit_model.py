@@ -20,7 +20,10 @@ Fig. S15B): each payload_mass_kg is simulated at bias 0 on `payload_substrate` a
 with the measured one (squared log ratio), the speed must fall with payload over those and the
 `monotone_payloads_kg` (TREND_COST), every payload point must go straight, and the loaded resonance
 (RobotParams.loaded_resonance_hz) must stay inside `resonance_range_hz` over the payloads (LIMIT_COST per squared
-log ratio outside); the vertical-motion limits apply to the payload points too.
+log ratio outside); the vertical-motion limits apply to the payload points too. `frequency_peak`
+({payload_mass_kg, ratios}) asks the speed against drive frequency to peak at the resonance (Table S2: the robots
+are driven there): with that payload, bias 0, the speed at each ratio times the loaded resonance must stay below
+the speed at the resonance (TREND_COST per squared log ratio above it).
 The search is scipy's differential evolution: bounded by the targets file, seeded, deterministic, started from
 the given presets (the population's first member), progress on stderr; a joint search over all fields, then,
 since a ground's own fields change only that ground's gaits, one search per ground over its fields alone
@@ -112,6 +115,13 @@ def load_targets(path) -> dict:
             low, high = (float(f) for f in targets['resonance_range_hz'])
             if not 0 < low <= high:
                 raise ValueError('resonance_range_hz must be [low, high] with 0 < low <= high')
+        if FREQUENCY_PEAK in targets:
+            peak = targets[FREQUENCY_PEAK]
+            ratios = [float(r) for r in peak['ratios']]
+            if not (0 <= float(peak['payload_mass_kg']) <= MAX_PAYLOAD_KG and 1 <= len(ratios) <= 8
+                    and all(0.2 <= r <= 2.0 and r != 1.0 for r in ratios)):
+                raise ValueError(f'{FREQUENCY_PEAK}: payload_mass_kg in [0, {MAX_PAYLOAD_KG:g}] kg and 1..8 '
+                                 'ratios in [0.2, 2], not 1')
         owners = [('parameters', RobotParams, targets['parameters'])] + [
             (f'substrate_parameters.{name}', SubstrateParams, fields)
             for name, fields in dict(targets.get('substrate_parameters') or {}).items()]
@@ -137,6 +147,7 @@ def _drive_problem(vpp, freq_hz, biases):
 
 # The key of the payload entry in a residual report (substrate entries are keyed by substrate name).
 PAYLOADS = 'payloads'
+FREQUENCY_PEAK = 'frequency_peak'
 
 
 class Objective:
@@ -157,6 +168,9 @@ class Objective:
         self.payload_masses = sorted(set(measured) | {float(m) for m in targets.get('monotone_payloads_kg') or []})
         self.measured_payloads = {float(p['payload_mass_kg']): float(p['speed_bl_s'])
                                   for p in targets.get('payloads') or []}
+        peak = targets.get(FREQUENCY_PEAK)
+        # (payload mass, [1.0, ratios...]): the resonance itself first, then the frequencies that must be slower.
+        self.peak = (float(peak['payload_mass_kg']), [1.0] + [float(r) for r in peak['ratios']]) if peak else None
         # Fitted values: ('robot', field) or (substrate name, field), in the order of x.
         self.names = [('robot', field) for field in targets['parameters']]
         bounds = [targets['parameters'][field] for field in targets['parameters']]
@@ -192,7 +206,7 @@ class Objective:
         """candidates (S, n_params) -> per candidate {substrate: gait dicts over the bias grid, PAYLOADS: gait
         dicts over the payload masses (with the candidate robot carrying each)}."""
         drive = self.targets['drive']
-        rows, biases = [], []
+        rows, biases, frequencies = [], [], []
         for values in candidates:
             robot, substrates = self.presets_for(values)
             for name in self.turn_substrates:
@@ -203,22 +217,34 @@ class Objective:
                 rows.append(params_row(dataclasses.replace(robot, payload_mass_kg=mass),
                                        substrates[self.targets['payload_substrate']]))
                 biases.append(0.0)
+            frequencies += [drive['freq_hz']] * (len(rows) - len(frequencies))
+            if self.peak:
+                loaded = dataclasses.replace(robot, payload_mass_kg=self.peak[0])
+                for ratio in self.peak[1]:
+                    rows.append(params_row(loaded, substrates[self.targets['payload_substrate']]))
+                    biases.append(0.0)
+                    frequencies.append(ratio * loaded.loaded_resonance_hz)
         square = drive.get('waveform', 'square') == 'square'
-        chunks = [(np.array(rows[i::self.jobs]), biases[i::self.jobs]) for i in range(self.jobs)]
-        runs = [(chunk, self.robot.body_length_m, drive['vpp'], drive['freq_hz'], chunk_biases, square,
-                 self.seconds) for chunk, chunk_biases in chunks if len(chunk)]
+        chunks = [(np.array(rows[i::self.jobs]), biases[i::self.jobs], frequencies[i::self.jobs])
+                  for i in range(self.jobs)]
+        runs = [(chunk, self.robot.body_length_m, drive['vpp'], chunk_frequencies, chunk_biases, square,
+                 self.seconds) for chunk, chunk_biases, chunk_frequencies in chunks if len(chunk)]
         mapper = self.executor.map if self.executor else map
         # Rows are dealt round-robin to the jobs (neighbouring rows cost alike), then put back in order.
         chunk_gaits = list(mapper(_measure, runs))
         gaits = [chunk_gaits[i % len(runs)][i // len(runs)] for i in range(len(rows))]
-        per_candidate = len(self.turn_substrates) * len(self.biases) + len(self.payload_masses)
+        peak_rows = len(self.peak[1]) if self.peak else 0
+        per_candidate = len(self.turn_substrates) * len(self.biases) + len(self.payload_masses) + peak_rows
         results = []
         for c in range(len(candidates)):
             block = gaits[c * per_candidate:(c + 1) * per_candidate]
             result = {name: block[i * len(self.biases):(i + 1) * len(self.biases)]
                       for i, name in enumerate(self.turn_substrates)}
+            turns = len(self.turn_substrates) * len(self.biases)
             if self.payload_masses:
-                result[PAYLOADS] = block[len(self.turn_substrates) * len(self.biases):]
+                result[PAYLOADS] = block[turns:turns + len(self.payload_masses)]
+            if self.peak:
+                result[FREQUENCY_PEAK] = block[per_candidate - peak_rows:]
             results.append(result)
         return results
 
@@ -252,6 +278,12 @@ class Objective:
             if name == PAYLOADS:
                 report[name] = self.payload_residuals(gaits, robot or self.robot)
                 continue
+            if name == FREQUENCY_PEAK:
+                at_resonance = max(gaits[0]['speed_mm_s'], 1e-9)
+                report[name] = {'ratios': self.peak[1], 'speed_mm_s': [g['speed_mm_s'] for g in gaits],
+                                'above_resonance': sum(math.log(g['speed_mm_s'] / at_resonance) ** 2
+                                                       for g in gaits[1:] if g['speed_mm_s'] > at_resonance)}
+                continue
             wanted = [_wanted_direction(g['bias_v']) for g in gaits]
             right = [g for g, w in zip(gaits, wanted) if g['direction'] == w and w != 'straight']
             measured = self.targets['substrates'][name]
@@ -281,6 +313,9 @@ class Objective:
         for name, entry in report.items():
             if name == PAYLOADS:
                 cost += self.payload_cost(entry, limits)
+                continue
+            if name == FREQUENCY_PEAK:
+                cost += TREND_COST * entry['above_resonance']
                 continue
             cost += WRONG_TURN_COST * entry['wrong_turns']
             if entry['best_at_edge'] and self.targets.get('best_bias_interior', False):
@@ -349,7 +384,7 @@ def fit(robot, targets, seed=1, popsize=8, maxiter=20, jobs=1, local=0):
         for name, fields in (targets.get('substrate_parameters') or {}).items():
             print(f'fit_model: refining {name} alone', file=sys.stderr, flush=True)
             only_turns = {key: value for key, value in targets.items()
-                          if key not in ('payloads', 'monotone_payloads_kg')}
+                          if key not in ('payloads', 'monotone_payloads_kg', FREQUENCY_PEAK)}
             alone = Objective(fitted_robot, dict(only_turns, substrates={name: targets['substrates'][name]},
                                                  parameters={}, substrate_parameters={name: fields}),
                               executor, jobs, {name: fitted_substrates[name]})
@@ -365,6 +400,10 @@ def fit(robot, targets, seed=1, popsize=8, maxiter=20, jobs=1, local=0):
 
 def _describe(name, entry) -> str:
     """One report entry as the preset header's residual line."""
+    if name == FREQUENCY_PEAK:
+        at_resonance = entry['speed_mm_s'][0]
+        return 'speed at ' + ', '.join(f'{r:g}' for r in entry['ratios'][1:]) + ' x resonance / at it: ' + ', '.join(
+            f'{v / at_resonance:.2f}' for v in entry['speed_mm_s'][1:])
     if name == PAYLOADS:
         return ', '.join(f'{p["payload_mass_kg"] * 1e3:g} g speed {p["speed_error"]:+.3f}'
                          for p in entry['points'] if 'speed_error' in p)

@@ -38,6 +38,8 @@ started=$SECONDS
 
 params() {
     printf '%s\n' --ros-args --params-file "$root/config/$1.yaml"
+    # The survey's robot: the gas-sensing robot of Fig. S14 (Table S2 #8), in the simulator and the controller.
+    printf '%s\n' --params-file "$root/config/stack/gas_sensing_robot.yaml"
     [[ -z $stamped ]] || printf '%s\n' --params-file "$root/config/stack/stamped_cmd_vel.yaml"
 }
 mapfile -t args < <(params recorder)

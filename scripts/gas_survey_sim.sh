@@ -56,6 +56,8 @@ stack_init "${logs:-$(mktemp -d /tmp/footpad_gas_survey.XXXXXX)}"
 
 params() {
     printf '%s\n' --ros-args --params-file "$root/config/$1.yaml"
+    # The survey's robot: the gas-sensing robot of Fig. S14 (Table S2 #8), in the simulator and the controller.
+    printf '%s\n' --params-file "$root/config/stack/gas_sensing_robot.yaml"
     [[ -z $stamped ]] || printf '%s\n' --params-file "$root/config/stack/stamped_cmd_vel.yaml"
 }
 

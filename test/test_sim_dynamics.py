@@ -55,15 +55,12 @@ def test_both_waveforms_walk_forward_and_straight_without_bias():
 
 
 def test_bias_sign_mirrors_the_motion():
-    """The equations are mirror-symmetric in the bias: the states mirror to rounding over the first steps.
-    Rounding is not mirrored exactly, and near a sticking foot the Stribeck slope amplifies it within
-    milliseconds (docs/model.md "Time step"), so the gait is compared after that (test_sim_gait)."""
     f = fleet(2)
     f.set_commands(500.0, 160.0, [-150.0, 150.0])
-    f.advance(20)
+    f.advance(40000)
     left, right = f.state
     mirror = np.array([1, -1, -1, 1, 1, -1, -1, 1, 1.0])
-    assert np.allclose(left, mirror * right, rtol=1e-12, atol=1e-20)
+    assert np.array_equal(left, mirror * right)  # the equations and their rounding are mirror-symmetric
 
 
 def test_extremes_track_the_hop_and_the_arch_stroke():

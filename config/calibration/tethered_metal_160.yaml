@@ -6,375 +6,375 @@ frequency_hz: 160.0
 waveform: square
 min_speed_m_s: 0.0006
 provenance:
-  command: calibrate --robot tethered --substrate metal --freq 160 --seconds 6 --out config/calibration/tethered_metal_160.yaml
+  command: calibrate --robot tethered --substrate metal --freq 160 --seconds 6 --jobs 1 --out config/calibration/tethered_metal_160.yaml
   vpp: [100.0, 125.0, 150.0, 175.0, 200.0, 225.0, 250.0, 275.0, 300.0, 325.0, 350.0, 375.0, 400.0, 425.0, 450.0, 475.0, 500.0]
   bias_v: [-250.0, -225.0, -200.0, -175.0, -150.0, -125.0, -100.0, -75.0, -50.0, -25.0, 0.0, 25.0, 50.0, 75.0, 100.0, 125.0,
     150.0, 175.0, 200.0, 225.0, 250.0]
   seconds_per_point: 6.0
   transient_s: 1.5
-  jobs: 2
-  run_time_s: 9.2
+  jobs: 1
+  run_time_s: 117.6
 points:
-- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.000123591, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -225.0, speed_m_s: 0.000193152, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.000252566, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -175.0, speed_m_s: 0.00150869, curvature_1_m: -2.75521, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.00559209, curvature_1_m: 23.582, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -125.0, speed_m_s: 0.0138339, curvature_1_m: 62.6132, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0209927, curvature_1_m: 83.0167, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -75.0, speed_m_s: 0.0203501, curvature_1_m: 80.1596, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.0113046, curvature_1_m: 66.9052, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -25.0, speed_m_s: 0.0076833, curvature_1_m: 47.5421, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.0074899, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 100.0, bias_v: 25.0, speed_m_s: 0.0076833, curvature_1_m: -47.5421, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.0113046, curvature_1_m: -66.9052, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 75.0, speed_m_s: 0.0203501, curvature_1_m: -80.1596, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0209927, curvature_1_m: -83.0167, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 125.0, speed_m_s: 0.0138339, curvature_1_m: -62.6132, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.00559209, curvature_1_m: -23.582, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 175.0, speed_m_s: 0.00150869, curvature_1_m: 2.75521, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.000252566, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: 225.0, speed_m_s: 0.000193152, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.000123591, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.000281154, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 125.0, bias_v: -225.0, speed_m_s: 0.00034229, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00143296, curvature_1_m: -1.09753, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: -175.0, speed_m_s: 0.00496875, curvature_1_m: 24.76, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0133165, curvature_1_m: 59.5276, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -125.0, speed_m_s: 0.0220696, curvature_1_m: 86.4322, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0287279, curvature_1_m: 90.9783, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -75.0, speed_m_s: 0.0256762, curvature_1_m: 83.5645, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.0136269, curvature_1_m: 57.2857, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -25.0, speed_m_s: 0.0100173, curvature_1_m: 36.1509, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.00987818, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 125.0, bias_v: 25.0, speed_m_s: 0.0100173, curvature_1_m: -36.1509, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.0136269, curvature_1_m: -57.2857, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 75.0, speed_m_s: 0.0256762, curvature_1_m: -83.5645, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0287279, curvature_1_m: -90.9783, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 125.0, speed_m_s: 0.0220696, curvature_1_m: -86.4322, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0133165, curvature_1_m: -59.5276, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 175.0, speed_m_s: 0.00496875, curvature_1_m: -24.76, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00143296, curvature_1_m: 1.09753, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: 225.0, speed_m_s: 0.00034229, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.000281154, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.000384681, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 150.0, bias_v: -225.0, speed_m_s: 0.00120547, curvature_1_m: 2.28228, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.00397725, curvature_1_m: 25.6577, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -175.0, speed_m_s: 0.0114798, curvature_1_m: 61.3859, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0203134, curvature_1_m: 83.1586, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -125.0, speed_m_s: 0.0313473, curvature_1_m: 94.6606, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0363471, curvature_1_m: 94.2964, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -75.0, speed_m_s: 0.0312538, curvature_1_m: 84.829, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0165813, curvature_1_m: 49.5801, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -25.0, speed_m_s: 0.0137152, curvature_1_m: 28.2866, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.017813, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 150.0, bias_v: 25.0, speed_m_s: 0.0137152, curvature_1_m: -28.2866, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0165813, curvature_1_m: -49.5801, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 75.0, speed_m_s: 0.0312538, curvature_1_m: -84.829, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0363471, curvature_1_m: -94.2964, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 125.0, speed_m_s: 0.0313473, curvature_1_m: -94.6606, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0203134, curvature_1_m: -83.1586, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 175.0, speed_m_s: 0.0114798, curvature_1_m: -61.3859, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.00397725, curvature_1_m: -25.6577, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 225.0, speed_m_s: 0.00120547, curvature_1_m: -2.28228, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.000384681, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00095019, curvature_1_m: 9.32686, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -225.0, speed_m_s: 0.00295468, curvature_1_m: 27.405, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.00889944, curvature_1_m: 63.5427, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -175.0, speed_m_s: 0.018195, curvature_1_m: 80.0635, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0283603, curvature_1_m: 94.0141, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -125.0, speed_m_s: 0.0404864, curvature_1_m: 97.96, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0438119, curvature_1_m: 95.7352, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -75.0, speed_m_s: 0.0370765, curvature_1_m: 84.9653, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0222429, curvature_1_m: 46.2107, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -25.0, speed_m_s: 0.0176662, curvature_1_m: 22.2244, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0180729, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 175.0, bias_v: 25.0, speed_m_s: 0.0176662, curvature_1_m: -22.2244, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0222429, curvature_1_m: -46.2107, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 75.0, speed_m_s: 0.0370765, curvature_1_m: -84.9653, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0438119, curvature_1_m: -95.7352, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 125.0, speed_m_s: 0.0404864, curvature_1_m: -97.96, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0283603, curvature_1_m: -94.0141, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 175.0, speed_m_s: 0.018195, curvature_1_m: -80.0635, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.00889944, curvature_1_m: -63.5427, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 225.0, speed_m_s: 0.00295468, curvature_1_m: -27.405, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00095019, curvature_1_m: -9.32686, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.00209962, curvature_1_m: 31.2852, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -225.0, speed_m_s: 0.00658777, curvature_1_m: 66.9007, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.015871, curvature_1_m: 82.7766, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -175.0, speed_m_s: 0.0248819, curvature_1_m: 91.5045, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0368199, curvature_1_m: 98.351, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -125.0, speed_m_s: 0.0491764, curvature_1_m: 99.4443, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0510727, curvature_1_m: 96.2393, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -75.0, speed_m_s: 0.0431206, curvature_1_m: 84.4, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0304767, curvature_1_m: 44.2533, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -25.0, speed_m_s: 0.0254521, curvature_1_m: 20.159, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.022633, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 200.0, bias_v: 25.0, speed_m_s: 0.0254521, curvature_1_m: -20.159, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0304767, curvature_1_m: -44.2533, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 75.0, speed_m_s: 0.0431206, curvature_1_m: -84.4, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0510727, curvature_1_m: -96.2393, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 125.0, speed_m_s: 0.0491764, curvature_1_m: -99.4443, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0368199, curvature_1_m: -98.351, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 175.0, speed_m_s: 0.0248819, curvature_1_m: -91.5045, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.015871, curvature_1_m: -82.7766, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 225.0, speed_m_s: 0.00658777, curvature_1_m: -66.9007, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.00209962, curvature_1_m: -31.2852, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.00472253, curvature_1_m: 72.8008, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -225.0, speed_m_s: 0.0127666, curvature_1_m: 86.9682, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0218465, curvature_1_m: 92.2785, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -175.0, speed_m_s: 0.0319929, curvature_1_m: 96.7521, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0450871, curvature_1_m: 100.27, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -125.0, speed_m_s: 0.0573026, curvature_1_m: 100.075, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0580845, curvature_1_m: 96.1797, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -75.0, speed_m_s: 0.0493459, curvature_1_m: 83.3382, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0418734, curvature_1_m: 48.8612, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -25.0, speed_m_s: 0.0343909, curvature_1_m: 17.9694, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0329294, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 225.0, bias_v: 25.0, speed_m_s: 0.0343909, curvature_1_m: -17.9694, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0418734, curvature_1_m: -48.8612, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 75.0, speed_m_s: 0.0493459, curvature_1_m: -83.3382, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0580845, curvature_1_m: -96.1797, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 125.0, speed_m_s: 0.0573026, curvature_1_m: -100.075, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0450871, curvature_1_m: -100.27, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 175.0, speed_m_s: 0.0319929, curvature_1_m: -96.7521, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0218465, curvature_1_m: -92.2785, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 225.0, speed_m_s: 0.0127666, curvature_1_m: -86.9682, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.00472253, curvature_1_m: -72.8008, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.00986835, curvature_1_m: 92.1582, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -225.0, speed_m_s: 0.0193563, curvature_1_m: 96.4172, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0280371, curvature_1_m: 96.7389, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -175.0, speed_m_s: 0.0390587, curvature_1_m: 99.3116, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.05287, curvature_1_m: 101.126, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -125.0, speed_m_s: 0.0648008, curvature_1_m: 100.224, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0648003, curvature_1_m: 95.7177, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -75.0, speed_m_s: 0.0557034, curvature_1_m: 81.883, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0494126, curvature_1_m: 55.1407, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -25.0, speed_m_s: 0.04988, curvature_1_m: 18.5469, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0466301, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 250.0, bias_v: 25.0, speed_m_s: 0.04988, curvature_1_m: -18.5469, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0494126, curvature_1_m: -55.1407, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 75.0, speed_m_s: 0.0557034, curvature_1_m: -81.883, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0648003, curvature_1_m: -95.7177, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 125.0, speed_m_s: 0.0648008, curvature_1_m: -100.224, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.05287, curvature_1_m: -101.126, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 175.0, speed_m_s: 0.0390587, curvature_1_m: -99.3116, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0280371, curvature_1_m: -96.7389, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 225.0, speed_m_s: 0.0193563, curvature_1_m: -96.4172, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.00986835, curvature_1_m: -92.1582, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0164921, curvature_1_m: 99.8051, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -225.0, speed_m_s: 0.0250938, curvature_1_m: 99.4637, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0341825, curvature_1_m: 99.2193, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -175.0, speed_m_s: 0.0458216, curvature_1_m: 100.581, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.060013, curvature_1_m: 101.44, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -125.0, speed_m_s: 0.0716275, curvature_1_m: 100.048, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.071171, curvature_1_m: 94.9238, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -75.0, speed_m_s: 0.0621405, curvature_1_m: 80.086, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0566876, curvature_1_m: 52.5393, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -25.0, speed_m_s: 0.0598247, curvature_1_m: 22.4621, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0650299, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 275.0, bias_v: 25.0, speed_m_s: 0.0598247, curvature_1_m: -22.4621, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0566876, curvature_1_m: -52.5393, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 75.0, speed_m_s: 0.0621405, curvature_1_m: -80.086, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.071171, curvature_1_m: -94.9238, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 125.0, speed_m_s: 0.0716275, curvature_1_m: -100.048, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.060013, curvature_1_m: -101.44, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 175.0, speed_m_s: 0.0458216, curvature_1_m: -100.581, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0341825, curvature_1_m: -99.2193, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 225.0, speed_m_s: 0.0250938, curvature_1_m: -99.4637, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0164921, curvature_1_m: -99.8051, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0229354, curvature_1_m: 102.517, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -225.0, speed_m_s: 0.0306281, curvature_1_m: 100.911, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0401286, curvature_1_m: 100.575, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -175.0, speed_m_s: 0.0521313, curvature_1_m: 101.167, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0664403, curvature_1_m: 101.423, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -125.0, speed_m_s: 0.0777604, curvature_1_m: 99.6138, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0771557, curvature_1_m: 93.8234, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -75.0, speed_m_s: 0.0686122, curvature_1_m: 77.9659, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0643373, curvature_1_m: 49.809, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -25.0, speed_m_s: 0.0692822, curvature_1_m: 20.2449, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0724931, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 300.0, bias_v: 25.0, speed_m_s: 0.0692822, curvature_1_m: -20.2449, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0643373, curvature_1_m: -49.809, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 75.0, speed_m_s: 0.0686122, curvature_1_m: -77.9659, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0771557, curvature_1_m: -93.8234, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 125.0, speed_m_s: 0.0777604, curvature_1_m: -99.6138, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0664403, curvature_1_m: -101.423, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 175.0, speed_m_s: 0.0521313, curvature_1_m: -101.167, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0401286, curvature_1_m: -100.575, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 225.0, speed_m_s: 0.0306281, curvature_1_m: -100.911, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0229354, curvature_1_m: -102.517, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0284688, curvature_1_m: 103.424, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -225.0, speed_m_s: 0.0360082, curvature_1_m: 101.863, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.045747, curvature_1_m: 101.278, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -175.0, speed_m_s: 0.057902, curvature_1_m: 101.344, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0721225, curvature_1_m: 101.165, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -125.0, speed_m_s: 0.08318, curvature_1_m: 98.9441, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0827266, curvature_1_m: 92.4183, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -75.0, speed_m_s: 0.0750792, curvature_1_m: 75.5279, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0723185, curvature_1_m: 46.9403, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -25.0, speed_m_s: 0.0777342, curvature_1_m: 18.9848, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0796541, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 325.0, bias_v: 25.0, speed_m_s: 0.0777342, curvature_1_m: -18.9848, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0723185, curvature_1_m: -46.9403, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 75.0, speed_m_s: 0.0750792, curvature_1_m: -75.5279, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0827266, curvature_1_m: -92.4183, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 125.0, speed_m_s: 0.08318, curvature_1_m: -98.9441, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0721225, curvature_1_m: -101.165, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 175.0, speed_m_s: 0.057902, curvature_1_m: -101.344, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.045747, curvature_1_m: -101.278, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 225.0, speed_m_s: 0.0360082, curvature_1_m: -101.863, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0284688, curvature_1_m: -103.424, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0334086, curvature_1_m: 103.738, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -225.0, speed_m_s: 0.0411306, curvature_1_m: 102.422, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0509572, curvature_1_m: 101.579, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -175.0, speed_m_s: 0.0630899, curvature_1_m: 101.239, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0770536, curvature_1_m: 100.699, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -125.0, speed_m_s: 0.0878811, curvature_1_m: 98.0393, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0878671, curvature_1_m: 90.6921, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -75.0, speed_m_s: 0.0815077, curvature_1_m: 72.7673, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0805834, curvature_1_m: 43.9137, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -25.0, speed_m_s: 0.085444, curvature_1_m: 18.1527, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.0866382, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 350.0, bias_v: 25.0, speed_m_s: 0.085444, curvature_1_m: -18.1527, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0805834, curvature_1_m: -43.9137, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 75.0, speed_m_s: 0.0815077, curvature_1_m: -72.7673, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0878671, curvature_1_m: -90.6921, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 125.0, speed_m_s: 0.0878811, curvature_1_m: -98.0393, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0770536, curvature_1_m: -100.699, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 175.0, speed_m_s: 0.0630899, curvature_1_m: -101.239, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0509572, curvature_1_m: -101.579, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 225.0, speed_m_s: 0.0411306, curvature_1_m: -102.422, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0334086, curvature_1_m: -103.738, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0382146, curvature_1_m: 103.959, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -225.0, speed_m_s: 0.0459378, curvature_1_m: 102.708, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0557147, curvature_1_m: 101.611, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -175.0, speed_m_s: 0.0676796, curvature_1_m: 100.914, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0812522, curvature_1_m: 100.031, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -125.0, speed_m_s: 0.0918821, curvature_1_m: 96.8799, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.092573, curvature_1_m: 88.6224, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -75.0, speed_m_s: 0.0878672, curvature_1_m: 69.6747, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0890959, curvature_1_m: 40.7609, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -25.0, speed_m_s: 0.0923263, curvature_1_m: 17.4703, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.0925259, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 375.0, bias_v: 25.0, speed_m_s: 0.0923263, curvature_1_m: -17.4703, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0890959, curvature_1_m: -40.7609, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 75.0, speed_m_s: 0.0878672, curvature_1_m: -69.6747, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.092573, curvature_1_m: -88.6224, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 125.0, speed_m_s: 0.0918821, curvature_1_m: -96.8799, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0812522, curvature_1_m: -100.031, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 175.0, speed_m_s: 0.0676796, curvature_1_m: -100.914, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0557147, curvature_1_m: -101.611, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 225.0, speed_m_s: 0.0459378, curvature_1_m: -102.708, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0382146, curvature_1_m: -103.959, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0427617, curvature_1_m: 104.097, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -225.0, speed_m_s: 0.0503849, curvature_1_m: 102.799, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0599979, curvature_1_m: 101.44, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -175.0, speed_m_s: 0.0716752, curvature_1_m: 100.391, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0847503, curvature_1_m: 99.1459, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -125.0, speed_m_s: 0.0951997, curvature_1_m: 95.4391, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0968476, curvature_1_m: 86.1795, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -75.0, speed_m_s: 0.0941237, curvature_1_m: 66.2401, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.0966536, curvature_1_m: 38.5486, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -25.0, speed_m_s: 0.0987358, curvature_1_m: 16.8068, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.0992006, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 400.0, bias_v: 25.0, speed_m_s: 0.0987358, curvature_1_m: -16.8068, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.0966536, curvature_1_m: -38.5486, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 75.0, speed_m_s: 0.0941237, curvature_1_m: -66.2401, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0968476, curvature_1_m: -86.1795, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 125.0, speed_m_s: 0.0951997, curvature_1_m: -95.4391, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0847503, curvature_1_m: -99.1459, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 175.0, speed_m_s: 0.0716752, curvature_1_m: -100.391, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0599979, curvature_1_m: -101.44, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 225.0, speed_m_s: 0.0503849, curvature_1_m: -102.799, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0427617, curvature_1_m: -104.097, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0470083, curvature_1_m: 104.149, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -225.0, speed_m_s: 0.0544456, curvature_1_m: 102.742, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0638016, curvature_1_m: 101.1, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -175.0, speed_m_s: 0.075095, curvature_1_m: 99.6747, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0875971, curvature_1_m: 98.0178, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -125.0, speed_m_s: 0.097877, curvature_1_m: 93.6778, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.100694, curvature_1_m: 83.3341, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -75.0, speed_m_s: 0.100343, curvature_1_m: 62.4177, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.103119, curvature_1_m: 36.9731, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -25.0, speed_m_s: 0.104432, curvature_1_m: 16.2906, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.105169, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 425.0, bias_v: 25.0, speed_m_s: 0.104432, curvature_1_m: -16.2906, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.103119, curvature_1_m: -36.9731, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 75.0, speed_m_s: 0.100343, curvature_1_m: -62.4177, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.100694, curvature_1_m: -83.3341, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 125.0, speed_m_s: 0.097877, curvature_1_m: -93.6778, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0875971, curvature_1_m: -98.0178, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 175.0, speed_m_s: 0.075095, curvature_1_m: -99.6747, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0638016, curvature_1_m: -101.1, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 225.0, speed_m_s: 0.0544456, curvature_1_m: -102.742, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0470083, curvature_1_m: -104.149, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.050935, curvature_1_m: 104.129, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -225.0, speed_m_s: 0.0581078, curvature_1_m: 102.564, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0671312, curvature_1_m: 100.606, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -175.0, speed_m_s: 0.0779694, curvature_1_m: 98.7546, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.0898543, curvature_1_m: 96.6113, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -125.0, speed_m_s: 0.0999583, curvature_1_m: 91.5562, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.104124, curvature_1_m: 80.0522, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -75.0, speed_m_s: 0.10653, curvature_1_m: 58.3494, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.108769, curvature_1_m: 35.4777, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -25.0, speed_m_s: 0.109807, curvature_1_m: 15.7238, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.110437, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 450.0, bias_v: 25.0, speed_m_s: 0.109807, curvature_1_m: -15.7238, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.108769, curvature_1_m: -35.4777, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 75.0, speed_m_s: 0.10653, curvature_1_m: -58.3494, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.104124, curvature_1_m: -80.0522, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 125.0, speed_m_s: 0.0999583, curvature_1_m: -91.5562, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.0898543, curvature_1_m: -96.6113, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 175.0, speed_m_s: 0.0779694, curvature_1_m: -98.7546, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0671312, curvature_1_m: -100.606, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 225.0, speed_m_s: 0.0581078, curvature_1_m: -102.564, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.050935, curvature_1_m: -104.129, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0545258, curvature_1_m: 104.045, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -225.0, speed_m_s: 0.0613691, curvature_1_m: 102.281, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0700011, curvature_1_m: 99.9593, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -175.0, speed_m_s: 0.0803374, curvature_1_m: 97.613, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.0915949, curvature_1_m: 94.884, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -125.0, speed_m_s: 0.101519, curvature_1_m: 89.0155, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.107318, curvature_1_m: 76.2552, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -75.0, speed_m_s: 0.111765, curvature_1_m: 54.9634, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.113406, curvature_1_m: 33.9818, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -25.0, speed_m_s: 0.114658, curvature_1_m: 15.1611, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.11459, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 475.0, bias_v: 25.0, speed_m_s: 0.114658, curvature_1_m: -15.1611, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.113406, curvature_1_m: -33.9818, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 75.0, speed_m_s: 0.111765, curvature_1_m: -54.9634, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.107318, curvature_1_m: -76.2552, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 125.0, speed_m_s: 0.101519, curvature_1_m: -89.0155, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.0915949, curvature_1_m: -94.884, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 175.0, speed_m_s: 0.0803374, curvature_1_m: -97.613, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0700011, curvature_1_m: -99.9593, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 225.0, speed_m_s: 0.0613691, curvature_1_m: -102.281, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0545258, curvature_1_m: -104.045, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0577729, curvature_1_m: 103.905, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -225.0, speed_m_s: 0.064235, curvature_1_m: 101.899, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0724329, curvature_1_m: 99.1562, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -175.0, speed_m_s: 0.0822454, curvature_1_m: 96.2256, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0928986, curvature_1_m: 92.7887, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -125.0, speed_m_s: 0.102692, curvature_1_m: 85.9821, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.110434, curvature_1_m: 71.8794, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -75.0, speed_m_s: 0.115795, curvature_1_m: 52.1709, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.117425, curvature_1_m: 32.4691, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -25.0, speed_m_s: 0.118852, curvature_1_m: 14.5912, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.118688, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 500.0, bias_v: 25.0, speed_m_s: 0.118852, curvature_1_m: -14.5912, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.117425, curvature_1_m: -32.4691, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 75.0, speed_m_s: 0.115795, curvature_1_m: -52.1709, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.110434, curvature_1_m: -71.8794, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 125.0, speed_m_s: 0.102692, curvature_1_m: -85.9821, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0928986, curvature_1_m: -92.7887, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 175.0, speed_m_s: 0.0822454, curvature_1_m: -96.2256, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0724329, curvature_1_m: -99.1562, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 225.0, speed_m_s: 0.064235, curvature_1_m: -101.899, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0577729, curvature_1_m: -103.905, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.000142447, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -225.0, speed_m_s: 0.000955109, curvature_1_m: 95.3918, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.00240991, curvature_1_m: 42.0445, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -175.0, speed_m_s: 0.00577973, curvature_1_m: 11.4633, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.01158, curvature_1_m: 27.5773, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -125.0, speed_m_s: 0.019972, curvature_1_m: 44.2671, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0210076, curvature_1_m: 52.6665, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -75.0, speed_m_s: 0.0153886, curvature_1_m: 32.1376, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.0126287, curvature_1_m: 26.4483, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -25.0, speed_m_s: 0.0117145, curvature_1_m: 13.1595, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.00936789, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 100.0, bias_v: 25.0, speed_m_s: 0.0117145, curvature_1_m: -13.1595, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.0126287, curvature_1_m: -26.4483, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 75.0, speed_m_s: 0.0153886, curvature_1_m: -32.1376, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0210076, curvature_1_m: -52.6665, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 125.0, speed_m_s: 0.019972, curvature_1_m: -44.2671, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.01158, curvature_1_m: -27.5773, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 175.0, speed_m_s: 0.00577973, curvature_1_m: -11.4633, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.00240991, curvature_1_m: -42.0445, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 225.0, speed_m_s: 0.000955109, curvature_1_m: -95.3918, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.000142447, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.00144546, curvature_1_m: 95.3543, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -225.0, speed_m_s: 0.0030554, curvature_1_m: 45.8415, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00656259, curvature_1_m: 15.6135, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -175.0, speed_m_s: 0.0101046, curvature_1_m: 30.8584, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.020781, curvature_1_m: 41.8549, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -125.0, speed_m_s: 0.025918, curvature_1_m: 59.3391, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0187229, curvature_1_m: 39.1306, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -75.0, speed_m_s: 0.0173685, curvature_1_m: 33.7407, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.0146549, curvature_1_m: 36.1804, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -25.0, speed_m_s: 0.0148552, curvature_1_m: 8.64927, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.017062, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 125.0, bias_v: 25.0, speed_m_s: 0.0148552, curvature_1_m: -8.64927, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.0146549, curvature_1_m: -36.1804, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 75.0, speed_m_s: 0.0173685, curvature_1_m: -33.7407, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0187229, curvature_1_m: -39.1306, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 125.0, speed_m_s: 0.025918, curvature_1_m: -59.3391, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.020781, curvature_1_m: -41.8549, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 175.0, speed_m_s: 0.0101046, curvature_1_m: -30.8584, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00656259, curvature_1_m: -15.6135, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 225.0, speed_m_s: 0.0030554, curvature_1_m: -45.8415, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.00144546, curvature_1_m: -95.3543, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00339413, curvature_1_m: 52.5377, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -225.0, speed_m_s: 0.00674919, curvature_1_m: 22.43, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.00912243, curvature_1_m: 32.7043, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -175.0, speed_m_s: 0.0190221, curvature_1_m: 47.4535, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0267474, curvature_1_m: 59.8963, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -125.0, speed_m_s: 0.0317089, curvature_1_m: 65.8691, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0217643, curvature_1_m: 39.6909, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -75.0, speed_m_s: 0.0196666, curvature_1_m: 32.6846, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0171674, curvature_1_m: 32.689, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -25.0, speed_m_s: 0.0163673, curvature_1_m: 3.72861, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.0272341, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 150.0, bias_v: 25.0, speed_m_s: 0.0163673, curvature_1_m: -3.72861, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0171674, curvature_1_m: -32.689, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 75.0, speed_m_s: 0.0196666, curvature_1_m: -32.6846, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0217643, curvature_1_m: -39.6909, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 125.0, speed_m_s: 0.0317089, curvature_1_m: -65.8691, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0267474, curvature_1_m: -59.8963, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 175.0, speed_m_s: 0.0190221, curvature_1_m: -47.4535, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.00912243, curvature_1_m: -32.7043, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 225.0, speed_m_s: 0.00674919, curvature_1_m: -22.43, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00339413, curvature_1_m: -52.5377, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.0065755, curvature_1_m: 28.8907, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -225.0, speed_m_s: 0.0100691, curvature_1_m: 35.5755, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0158179, curvature_1_m: 54.3362, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -175.0, speed_m_s: 0.0254603, curvature_1_m: 57.2308, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0339865, curvature_1_m: 68.2195, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -125.0, speed_m_s: 0.0375603, curvature_1_m: 68.97, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0253558, curvature_1_m: 38.1442, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -75.0, speed_m_s: 0.0223353, curvature_1_m: 30.2908, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0203402, curvature_1_m: 28.2129, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -25.0, speed_m_s: 0.0172144, curvature_1_m: 22.5602, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0165101, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 175.0, bias_v: 25.0, speed_m_s: 0.0172144, curvature_1_m: -22.5602, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0203402, curvature_1_m: -28.2129, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 75.0, speed_m_s: 0.0223353, curvature_1_m: -30.2908, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0253558, curvature_1_m: -38.1442, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 125.0, speed_m_s: 0.0375603, curvature_1_m: -68.97, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0339865, curvature_1_m: -68.2195, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 175.0, speed_m_s: 0.0254603, curvature_1_m: -57.2308, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0158179, curvature_1_m: -54.3362, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 225.0, speed_m_s: 0.0100691, curvature_1_m: -35.5755, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.0065755, curvature_1_m: -28.8907, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.010085, curvature_1_m: 37.2077, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -225.0, speed_m_s: 0.0111603, curvature_1_m: 64.8695, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0218866, curvature_1_m: 65.6903, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -175.0, speed_m_s: 0.0318478, curvature_1_m: 63.6973, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0408577, curvature_1_m: 72.1048, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -125.0, speed_m_s: 0.0380674, curvature_1_m: 45.3165, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0295652, curvature_1_m: 36.326, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -75.0, speed_m_s: 0.0255017, curvature_1_m: 27.2191, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0241515, curvature_1_m: 23.8691, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -25.0, speed_m_s: 0.0219473, curvature_1_m: 17.4568, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0217492, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 200.0, bias_v: 25.0, speed_m_s: 0.0219473, curvature_1_m: -17.4568, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0241515, curvature_1_m: -23.8691, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 75.0, speed_m_s: 0.0255017, curvature_1_m: -27.2191, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0295652, curvature_1_m: -36.326, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 125.0, speed_m_s: 0.0380674, curvature_1_m: -45.3165, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0408577, curvature_1_m: -72.1048, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 175.0, speed_m_s: 0.0318478, curvature_1_m: -63.6973, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0218866, curvature_1_m: -65.6903, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 225.0, speed_m_s: 0.0111603, curvature_1_m: -64.8695, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.010085, curvature_1_m: -37.2077, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.0125643, curvature_1_m: 58.7934, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -225.0, speed_m_s: 0.0166066, curvature_1_m: 79.5473, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0279378, curvature_1_m: 70.344, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -175.0, speed_m_s: 0.0380508, curvature_1_m: 67.8367, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0475011, curvature_1_m: 75.2327, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -125.0, speed_m_s: 0.042577, curvature_1_m: 39.5856, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0353877, curvature_1_m: 33.3291, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -75.0, speed_m_s: 0.0290944, curvature_1_m: 24.1054, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0287964, curvature_1_m: 20.01, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -25.0, speed_m_s: 0.0273648, curvature_1_m: 13.2139, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0270653, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 225.0, bias_v: 25.0, speed_m_s: 0.0273648, curvature_1_m: -13.2139, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0287964, curvature_1_m: -20.01, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 75.0, speed_m_s: 0.0290944, curvature_1_m: -24.1054, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0353877, curvature_1_m: -33.3291, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 125.0, speed_m_s: 0.042577, curvature_1_m: -39.5856, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0475011, curvature_1_m: -75.2327, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 175.0, speed_m_s: 0.0380508, curvature_1_m: -67.8367, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0279378, curvature_1_m: -70.344, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 225.0, speed_m_s: 0.0166066, curvature_1_m: -79.5473, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.0125643, curvature_1_m: -58.7934, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0144555, curvature_1_m: 86.8362, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -225.0, speed_m_s: 0.0226549, curvature_1_m: 82.8264, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0335199, curvature_1_m: 74.9741, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -175.0, speed_m_s: 0.0441572, curvature_1_m: 70.5964, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0538037, curvature_1_m: 76.7491, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -125.0, speed_m_s: 0.0520331, curvature_1_m: 41.2703, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0427334, curvature_1_m: 31.55, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -75.0, speed_m_s: 0.0334405, curvature_1_m: 21.232, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0406798, curvature_1_m: 16.1103, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -25.0, speed_m_s: 0.037428, curvature_1_m: 9.21616, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0364095, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 250.0, bias_v: 25.0, speed_m_s: 0.037428, curvature_1_m: -9.21616, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0406798, curvature_1_m: -16.1103, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 75.0, speed_m_s: 0.0334405, curvature_1_m: -21.232, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0427334, curvature_1_m: -31.55, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 125.0, speed_m_s: 0.0520331, curvature_1_m: -41.2703, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0538037, curvature_1_m: -76.7491, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 175.0, speed_m_s: 0.0441572, curvature_1_m: -70.5964, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0335199, curvature_1_m: -74.9741, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 225.0, speed_m_s: 0.0226549, curvature_1_m: -82.8264, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0144555, curvature_1_m: -86.8362, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0176186, curvature_1_m: 98.0918, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -225.0, speed_m_s: 0.0283016, curvature_1_m: 84.1096, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0386121, curvature_1_m: 78.7037, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -175.0, speed_m_s: 0.050358, curvature_1_m: 71.9736, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0600697, curvature_1_m: 76.9715, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -125.0, speed_m_s: 0.0626023, curvature_1_m: 43.3796, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0513075, curvature_1_m: 29.868, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -75.0, speed_m_s: 0.0422347, curvature_1_m: 18.0925, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0444152, curvature_1_m: 13.5973, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -25.0, speed_m_s: 0.0478806, curvature_1_m: 6.66397, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0480441, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 275.0, bias_v: 25.0, speed_m_s: 0.0478806, curvature_1_m: -6.66397, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0444152, curvature_1_m: -13.5973, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 75.0, speed_m_s: 0.0422347, curvature_1_m: -18.0925, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0513075, curvature_1_m: -29.868, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 125.0, speed_m_s: 0.0626023, curvature_1_m: -43.3796, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0600697, curvature_1_m: -76.9715, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 175.0, speed_m_s: 0.050358, curvature_1_m: -71.9736, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0386121, curvature_1_m: -78.7037, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 225.0, speed_m_s: 0.0283016, curvature_1_m: -84.1096, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0176186, curvature_1_m: -98.0918, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0211268, curvature_1_m: 101.695, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -225.0, speed_m_s: 0.0333252, curvature_1_m: 86.3048, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0443311, curvature_1_m: 79.6507, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -175.0, speed_m_s: 0.0562926, curvature_1_m: 72.9482, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0658623, curvature_1_m: 77.9171, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -125.0, speed_m_s: 0.0752846, curvature_1_m: 40.3357, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0611713, curvature_1_m: 29.0711, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -75.0, speed_m_s: 0.050069, curvature_1_m: 15.765, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0541391, curvature_1_m: 11.1362, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -25.0, speed_m_s: 0.0561502, curvature_1_m: 5.45241, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0585189, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 300.0, bias_v: 25.0, speed_m_s: 0.0561502, curvature_1_m: -5.45241, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0541391, curvature_1_m: -11.1362, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 75.0, speed_m_s: 0.050069, curvature_1_m: -15.765, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0611713, curvature_1_m: -29.0711, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 125.0, speed_m_s: 0.0752846, curvature_1_m: -40.3357, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0658623, curvature_1_m: -77.9171, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 175.0, speed_m_s: 0.0562926, curvature_1_m: -72.9482, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0443311, curvature_1_m: -79.6507, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 225.0, speed_m_s: 0.0333252, curvature_1_m: -86.3048, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0211268, curvature_1_m: -101.695, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0260528, curvature_1_m: 101.109, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -225.0, speed_m_s: 0.0383385, curvature_1_m: 87.8849, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0495496, curvature_1_m: 80.5581, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -175.0, speed_m_s: 0.0615924, curvature_1_m: 73.5664, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0718465, curvature_1_m: 77.4447, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -125.0, speed_m_s: 0.079983, curvature_1_m: 43.8181, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0723223, curvature_1_m: 28.4938, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -75.0, speed_m_s: 0.0565889, curvature_1_m: 13.7194, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0619117, curvature_1_m: 9.17382, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -25.0, speed_m_s: 0.0645471, curvature_1_m: 4.51741, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0646751, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 325.0, bias_v: 25.0, speed_m_s: 0.0645471, curvature_1_m: -4.51741, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0619117, curvature_1_m: -9.17382, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 75.0, speed_m_s: 0.0565889, curvature_1_m: -13.7194, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0723223, curvature_1_m: -28.4938, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 125.0, speed_m_s: 0.079983, curvature_1_m: -43.8181, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0718465, curvature_1_m: -77.4447, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 175.0, speed_m_s: 0.0615924, curvature_1_m: -73.5664, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0495496, curvature_1_m: -80.5581, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 225.0, speed_m_s: 0.0383385, curvature_1_m: -87.8849, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0260528, curvature_1_m: -101.109, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0315832, curvature_1_m: 98.5265, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -225.0, speed_m_s: 0.0430152, curvature_1_m: 89.1079, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0541067, curvature_1_m: 81.6449, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -175.0, speed_m_s: 0.0669341, curvature_1_m: 73.8532, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0774911, curvature_1_m: 77.9143, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -125.0, speed_m_s: 0.084285, curvature_1_m: 43.002, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0832754, curvature_1_m: 20.8484, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -75.0, speed_m_s: 0.0620302, curvature_1_m: 11.6128, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0694822, curvature_1_m: 7.25279, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -25.0, speed_m_s: 0.0715957, curvature_1_m: 3.75451, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.071938, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 350.0, bias_v: 25.0, speed_m_s: 0.0715957, curvature_1_m: -3.75451, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0694822, curvature_1_m: -7.25279, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 75.0, speed_m_s: 0.0620302, curvature_1_m: -11.6128, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0832754, curvature_1_m: -20.8484, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 125.0, speed_m_s: 0.084285, curvature_1_m: -43.002, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0774911, curvature_1_m: -77.9143, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 175.0, speed_m_s: 0.0669341, curvature_1_m: -73.8532, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0541067, curvature_1_m: -81.6449, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 225.0, speed_m_s: 0.0430152, curvature_1_m: -89.1079, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0315832, curvature_1_m: -98.5265, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0363086, curvature_1_m: 98.0548, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -225.0, speed_m_s: 0.0469205, curvature_1_m: 91.0044, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0588452, curvature_1_m: 81.8213, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -175.0, speed_m_s: 0.0720168, curvature_1_m: 73.4396, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0830797, curvature_1_m: 77.0507, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -125.0, speed_m_s: 0.0846163, curvature_1_m: 70.3148, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.091112, curvature_1_m: 30.4099, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -75.0, speed_m_s: 0.0890944, curvature_1_m: 15.6723, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0753446, curvature_1_m: 5.56219, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -25.0, speed_m_s: 0.0775018, curvature_1_m: 3.05675, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.0776532, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 375.0, bias_v: 25.0, speed_m_s: 0.0775018, curvature_1_m: -3.05675, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0753446, curvature_1_m: -5.56219, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 75.0, speed_m_s: 0.0890944, curvature_1_m: -15.6723, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.091112, curvature_1_m: -30.4099, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 125.0, speed_m_s: 0.0846163, curvature_1_m: -70.3148, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0830797, curvature_1_m: -77.0507, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 175.0, speed_m_s: 0.0720168, curvature_1_m: -73.4396, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0588452, curvature_1_m: -81.8213, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 225.0, speed_m_s: 0.0469205, curvature_1_m: -91.0044, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0363086, curvature_1_m: -98.0548, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0400435, curvature_1_m: 100.201, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -225.0, speed_m_s: 0.0514266, curvature_1_m: 90.5813, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0635003, curvature_1_m: 81.5424, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -175.0, speed_m_s: 0.0768931, curvature_1_m: 72.5405, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0887274, curvature_1_m: 75.5133, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -125.0, speed_m_s: 0.0908469, curvature_1_m: 68.6475, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0957759, curvature_1_m: 28.3542, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -75.0, speed_m_s: 0.0964746, curvature_1_m: 18.4724, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.0990733, curvature_1_m: 9.06907, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -25.0, speed_m_s: 0.100288, curvature_1_m: 4.64656, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.1015, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 400.0, bias_v: 25.0, speed_m_s: 0.100288, curvature_1_m: -4.64656, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.0990733, curvature_1_m: -9.06907, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 75.0, speed_m_s: 0.0964746, curvature_1_m: -18.4724, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0957759, curvature_1_m: -28.3542, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 125.0, speed_m_s: 0.0908469, curvature_1_m: -68.6475, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0887274, curvature_1_m: -75.5133, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 175.0, speed_m_s: 0.0768931, curvature_1_m: -72.5405, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0635003, curvature_1_m: -81.5424, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 225.0, speed_m_s: 0.0514266, curvature_1_m: -90.5813, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0400435, curvature_1_m: -100.201, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0442701, curvature_1_m: 99.6879, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -225.0, speed_m_s: 0.0556856, curvature_1_m: 90.2096, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.067884, curvature_1_m: 81.1353, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -175.0, speed_m_s: 0.0815107, curvature_1_m: 71.6517, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0937126, curvature_1_m: 75.2802, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -125.0, speed_m_s: 0.0965898, curvature_1_m: 67.8605, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.100788, curvature_1_m: 32.4323, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -75.0, speed_m_s: 0.104855, curvature_1_m: 20.0116, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.104446, curvature_1_m: 7.54626, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -25.0, speed_m_s: 0.106178, curvature_1_m: 3.77734, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.106713, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 425.0, bias_v: 25.0, speed_m_s: 0.106178, curvature_1_m: -3.77734, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.104446, curvature_1_m: -7.54626, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 75.0, speed_m_s: 0.104855, curvature_1_m: -20.0116, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.100788, curvature_1_m: -32.4323, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 125.0, speed_m_s: 0.0965898, curvature_1_m: -67.8605, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0937126, curvature_1_m: -75.2802, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 175.0, speed_m_s: 0.0815107, curvature_1_m: -71.6517, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.067884, curvature_1_m: -81.1353, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 225.0, speed_m_s: 0.0556856, curvature_1_m: -90.2096, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0442701, curvature_1_m: -99.6879, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.048441, curvature_1_m: 98.6725, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -225.0, speed_m_s: 0.0595301, curvature_1_m: 90.1279, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0718548, curvature_1_m: 80.6962, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -175.0, speed_m_s: 0.0858806, curvature_1_m: 70.7443, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.0979365, curvature_1_m: 75.0218, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -125.0, speed_m_s: 0.102813, curvature_1_m: 65.8561, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.105769, curvature_1_m: 37.0181, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -75.0, speed_m_s: 0.1116, curvature_1_m: 17.7313, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.11625, curvature_1_m: 11.4904, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -25.0, speed_m_s: 0.11838, curvature_1_m: 5.60117, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.12059, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 450.0, bias_v: 25.0, speed_m_s: 0.11838, curvature_1_m: -5.60117, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.11625, curvature_1_m: -11.4904, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 75.0, speed_m_s: 0.1116, curvature_1_m: -17.7313, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.105769, curvature_1_m: -37.0181, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 125.0, speed_m_s: 0.102813, curvature_1_m: -65.8561, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.0979365, curvature_1_m: -75.0218, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 175.0, speed_m_s: 0.0858806, curvature_1_m: -70.7443, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0718548, curvature_1_m: -80.6962, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 225.0, speed_m_s: 0.0595301, curvature_1_m: -90.1279, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.048441, curvature_1_m: -98.6725, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0522479, curvature_1_m: 97.9518, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -225.0, speed_m_s: 0.0632382, curvature_1_m: 89.6366, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0757609, curvature_1_m: 79.8797, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -175.0, speed_m_s: 0.0905621, curvature_1_m: 69.4973, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.103169, curvature_1_m: 72.9439, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -125.0, speed_m_s: 0.108416, curvature_1_m: 64.9127, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.111267, curvature_1_m: 52.256, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -75.0, speed_m_s: 0.118186, curvature_1_m: 20.3041, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.123146, curvature_1_m: 10.0889, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -25.0, speed_m_s: 0.125193, curvature_1_m: 5.04876, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.128692, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 475.0, bias_v: 25.0, speed_m_s: 0.125193, curvature_1_m: -5.04876, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.123146, curvature_1_m: -10.0889, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 75.0, speed_m_s: 0.118186, curvature_1_m: -20.3041, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.111267, curvature_1_m: -52.256, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 125.0, speed_m_s: 0.108416, curvature_1_m: -64.9127, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.103169, curvature_1_m: -72.9439, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 175.0, speed_m_s: 0.0905621, curvature_1_m: -69.4973, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0757609, curvature_1_m: -79.8797, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 225.0, speed_m_s: 0.0632382, curvature_1_m: -89.6366, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0522479, curvature_1_m: -97.9518, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0553588, curvature_1_m: 97.9893, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -225.0, speed_m_s: 0.0667541, curvature_1_m: 88.914, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0792808, curvature_1_m: 79.246, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -175.0, speed_m_s: 0.09462, curvature_1_m: 68.2822, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.107982, curvature_1_m: 71.4477, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -125.0, speed_m_s: 0.114367, curvature_1_m: 62.8484, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.118715, curvature_1_m: 50.2227, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -75.0, speed_m_s: 0.124268, curvature_1_m: 35.4003, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.131478, curvature_1_m: 11.4193, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -25.0, speed_m_s: 0.131524, curvature_1_m: 4.47281, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.136043, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 500.0, bias_v: 25.0, speed_m_s: 0.131524, curvature_1_m: -4.47281, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.131478, curvature_1_m: -11.4193, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 75.0, speed_m_s: 0.124268, curvature_1_m: -35.4003, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.118715, curvature_1_m: -50.2227, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 125.0, speed_m_s: 0.114367, curvature_1_m: -62.8484, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.107982, curvature_1_m: -71.4477, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 175.0, speed_m_s: 0.09462, curvature_1_m: -68.2822, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0792808, curvature_1_m: -79.246, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 225.0, speed_m_s: 0.066763, curvature_1_m: -88.9058, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0553585, curvature_1_m: -97.9884, direction: cw, source: sim}
 fit:
   method: robust P-spline (robot_control/lookup_fit.py); curvature non-increasing in bias
-  rms_residual: {curvature_1_m: 17.1514, speed_m_s: 0.00405373}
+  rms_residual: {curvature_1_m: 11.217, speed_m_s: 0.00400692}
   curvature_1_m:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 233.33333333333334, 366.6666666666667, 500.0, 500.0, 500.0, 500.0]
     vpp_degree: 3
@@ -382,18 +382,18 @@ fit:
       107.14285714285717, 178.57142857142856, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [65.43620554235197, 65.43620554235197, 65.43620554235197, 65.43620554235197, 36.09294919335507, -36.0929491933549, -65.43620554235218,
-      -65.43620554235218, -65.43620554235218, -65.43620554235218]
-    - [84.43162641406074, 84.43162641406074, 84.43162641406074, 84.43162641406074, 40.8869757781272, -40.886975778127216,
-      -84.43162641406089, -84.43162641406089, -84.43162641406089, -84.43162641406089]
-    - [100.31246442621628, 100.31246442621628, 100.31246442621628, 100.31246442621628, 43.346765034445156, -43.34676503444531,
-      -100.31246442621628, -100.31246442621628, -100.31246442621628, -100.31246442621628]
-    - [104.9200128004147, 104.9200128004147, 104.9200128004147, 101.04272120415978, 37.709168837957215, -37.709168837956824,
-      -101.04272120415952, -104.92001280041472, -104.92001280041472, -104.92001280041472]
-    - [104.16468497441646, 104.05365075813461, 104.05365075813461, 86.34054364852318, 28.986769367185225, -28.98676936718538,
-      -86.34054364852332, -104.05365075813452, -104.05365075813452, -104.16468497441649]
-    - [103.65669253826039, 103.58141288575081, 101.12304139827765, 76.61696238682573, 25.110189457983726, -25.110189457983473,
-      -76.61696238682549, -101.12304139827732, -103.58141288575038, -103.65669253826027]
+    - [40.59977614148351, 40.58426641166689, 40.58426641166689, 40.58426641166689, 21.00303217564257, -21.003031222146312,
+      -40.58426809643274, -40.58426809643274, -40.58426809643274, -40.59977131749751]
+    - [55.39226115861868, 55.39226115861868, 55.39226115861868, 46.83571265471902, 19.797531517015482, -19.797540416009486,
+      -46.8357130700262, -55.39222768303347, -55.39222768303347, -55.39222768303347]
+    - [83.6017448139751, 81.23349010540248, 72.39888005943742, 37.608703160275184, 9.011497960157861, -9.011508118788292,
+      -37.6086874164236, -72.39884061664938, -81.23347789108134, -83.60172640824146]
+    - [103.23524384110623, 94.70929147999225, 78.64348163854132, 31.500145154614046, 0.3429312744264479, -0.3429158422389378,
+      -31.50012473900994, -78.64355020947391, -94.7095128517609, -103.2354663655554]
+    - [101.68686873416291, 92.47598207069422, 78.2541610286288, 40.405530410172446, 4.758930998036448, -4.758914192441367,
+      -40.40561473891951, -78.2542888124875, -92.47594374007413, -101.68695286755049]
+    - [97.124791647791, 87.03755917738145, 76.89712542778327, 52.72510044798612, 13.376809942322843, -13.376859091654914,
+      -52.72537794684988, -76.89665328976187, -87.03496164949371, -97.12285941753629]
   speed_m_s:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 233.33333333333334, 366.6666666666667, 500.0, 500.0, 500.0, 500.0]
     vpp_degree: 3
@@ -401,72 +401,72 @@ fit:
       107.14285714285717, 178.57142857142856, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [-0.0019919517218508643, -0.005143031464525992, 0.0019787899116514296, 0.014045470234278323, 0.008029955199277017, 0.0080299551992771,
-      0.014045470234278198, 0.0019787899116514573, -0.005143031464526174, -0.0019919517218512234]
-    - [-0.004876418354035211, -0.002510901954714831, 0.01519704310810543, 0.0314042918489663, 0.015542212376332694, 0.015542212376332548,
-      0.03140429184896647, 0.015197043108105442, -0.0025109019547147893, -0.00487641835403526]
-    - [0.00750278293566807, 0.015159924417946545, 0.04178989929239333, 0.061904645415004, 0.04538370140546216, 0.04538370140546233,
-      0.0619046454150039, 0.04178989929239349, 0.01515992441794671, 0.007502782935668306]
-    - [0.03336586810137391, 0.04197845221189436, 0.07004495001892017, 0.09295788646406752, 0.08815183137709331, 0.08815183137709337,
-      0.09295788646406751, 0.07004495001892014, 0.04197845221189453, 0.033365868101373736]
-    - [0.0507443756915207, 0.05895702348054031, 0.08244059184129685, 0.1067646786596601, 0.11345678219613028, 0.11345678219613028,
-      0.10676467865966008, 0.08244059184129686, 0.05895702348054033, 0.05074437569152045]
-    - [0.05776544866389697, 0.06530952780066829, 0.08408974036664787, 0.10920824382244547, 0.12191047100129528, 0.12191047100129547,
-      0.10920824382244522, 0.0840897403666476, 0.06530952780066838, 0.0577654486638972]
+    - [-0.0021360706917517825, -0.0018811976210391795, 0.007727067182109401, 0.016495484971780744, 0.012594688498945072, 0.012594687893887402,
+      0.01649548016851033, 0.007727062390673972, -0.001881198354832317, -0.002136077288615798]
+    - [0.0013143932348287368, 0.006573170080228313, 0.02142626886474327, 0.022273864057456495, 0.010247578845999054, 0.010247573233136992,
+      0.022273858575833333, 0.021426283716991346, 0.006573200705404902, 0.0013144201954637044]
+    - [0.011999210031670739, 0.02344302889307618, 0.04578465486991535, 0.04531359293194881, 0.028291281233601046, 0.028291281191608064,
+      0.04531361367880852, 0.0457846892225684, 0.02344303510549136, 0.011999245211768067]
+    - [0.03104824776403585, 0.045925398163548764, 0.0739367200030079, 0.084986513590489, 0.0760069138200716, 0.07600693814384973,
+      0.08498655564070337, 0.07393664750297554, 0.04592516635191338, 0.031048095611927683]
+    - [0.04698078017067184, 0.06181332144066674, 0.08932291277134577, 0.11158338996614625, 0.11941374854297768, 0.11941376340367202,
+      0.11158333775918744, 0.08932279633121229, 0.061813370205070495, 0.04698069998208001]
+    - [0.055057538830512856, 0.07003719059787428, 0.09553491647493675, 0.12069036514921394, 0.1367640686883988, 0.13676400123185745,
+      0.12069009477738452, 0.09553549040932226, 0.07003993128156634, 0.0550589133880051]
   residuals:
-    curvature_1_m: [null, null, null, -68.19, -41.54, -0.7598, 24.09, 29.39, 28.64, 26.64, -8.615e-14, -26.64, -28.64, -29.39,
-      -24.09, 0.7598, 41.54, 68.19, null, null, null, null, null, -76.1, -50.25, -15.09, 14.0, 24.08, 26.65, 15.03, 13.35,
-      -3.848e-14, -13.35, -15.03, -26.65, -24.08, -14.0, 15.09, 50.25, 76.1, null, null, null, -80.27, -56.9, -21.16, 1.069,
-      15.11, 21.18, 23.15, 4.282, 4.067, -9.739e-15, -4.067, -4.282, -23.15, -21.18, -15.11, -1.069, 21.16, 56.9, 80.27, null,
-      -79.07, -60.99, -24.85, -8.308, 6.171, 12.96, 17.88, 19.73, -1.305, -3.003, 9.805e-15, 3.003, 1.305, -19.73, -17.88,
-      -12.96, -6.171, 8.308, 24.85, 60.99, 79.07, -61.55, -25.93, -10.04, -1.275, 6.176, 10.37, 14.91, 16.62, -4.782, -5.724,
-      1.735e-14, 5.724, 4.782, -16.62, -14.91, -10.37, -6.176, 1.275, 10.04, 25.93, 61.55, -23.38, -9.21, -3.873, 0.6735,
-      4.888, 8.04, 12.39, 13.84, -1.118, -8.276, 1.305e-14, 8.276, 1.118, -13.84, -12.39, -8.04, -4.888, -0.6735, 3.873, 9.21,
-      23.38, -6.583, -2.317, -1.95, 0.7496, 3.377, 6.066, 10.24, 11.31, 4.674, -7.826, -1.961e-15, 7.826, -4.674, -11.31,
-      -10.24, -6.066, -3.377, -0.7496, 1.95, 2.317, 6.583, -0.8774, -1.207, -1.376, 0.1915, 2.019, 4.483, 8.447, 9.005, 1.99,
-      -3.829, -3.106e-14, 3.829, -1.99, -9.005, -8.447, -4.483, -2.019, -0.1915, 1.376, 1.207, 0.8774, 0.4211, -1.166, -1.382,
-      -0.4669, 0.9741, 3.325, 7.006, 6.94, -0.4258, -5.761, -5.623e-14, 5.761, 0.4258, -6.94, -7.006, -3.325, -0.9741, 0.4669,
-      1.382, 1.166, -0.4211, 0.3521, -1.176, -1.579, -1.023, 0.2782, 2.587, 5.909, 5.108, -2.591, -6.538, -8.132e-14, 6.538,
-      2.591, -5.108, -5.909, -2.587, -0.2782, 1.023, 1.579, 1.176, -0.3521, 0.04075, -1.223, -1.798, -1.42, -0.08528, 2.239,
-      5.125, 3.494, -4.532, -6.693, -8.837e-14, 6.693, 4.532, -3.494, -5.125, -2.239, 0.08528, 1.42, 1.798, 1.223, -0.04075,
-      -0.1018, -1.275, -1.989, -1.667, -0.1624, 2.23, 4.617, 2.082, -6.226, -6.511, -7.941e-14, 6.511, 6.226, -2.082, -4.617,
-      -2.23, 0.1624, 1.667, 1.989, 1.275, 0.1018, -0.1345, -1.315, -2.136, -1.779, 0.002532, 2.508, 4.328, 0.8336, -6.629,
-      -6.137, -5.277e-14, 6.137, 6.629, -0.8336, -4.328, -2.508, -0.002532, 1.779, 2.136, 1.315, 0.1345, -0.09377, -1.323,
-      -2.207, -1.742, 0.3854, 3.013, 4.187, -0.3509, -6.097, -5.475, -2.598e-14, 5.475, 6.097, 0.3509, -4.187, -3.013, -0.3854,
-      1.742, 2.207, 1.323, 0.09377, -0.0004521, -1.292, -2.186, -1.547, 0.9559, 3.684, 4.113, -1.386, -5.239, -4.754, -1.871e-14,
-      4.754, 5.239, 1.386, -4.113, -3.684, -0.9559, 1.547, 2.186, 1.292, 0.0004521, 0.1221, -1.232, -2.067, -1.196, 1.677,
-      4.442, 3.985, -1.4, -4.189, -3.953, -4.652e-14, 3.953, 4.189, 1.4, -3.985, -4.442, -1.677, 1.196, 2.067, 1.232, -0.1221,
-      0.2479, -1.156, -1.852, -0.6967, 2.506, 5.191, 3.694, -0.5388, -3.016, -3.117, -1.299e-13, 3.117, 3.016, 0.5388, -3.694,
-      -5.191, -2.506, 0.6967, 1.852, 1.156, -0.2479]
-    speed_m_s: [0.002116, 0.003305, 0.001218, -0.001271, -0.00107, 0.004073, 0.009745, 0.009422, 0.001582, -0.0009658, -0.0007907,
-      -0.0009658, 0.001582, 0.009422, 0.009745, 0.004073, -0.00107, -0.001271, 0.001218, 0.003305, 0.002116, 0.00299, 0.001308,
-      -0.00229, -0.004504, -0.001336, 0.003782, 0.009211, 0.007387, -0.00235, -0.004059, -0.003549, -0.004059, -0.00235, 0.007387,
-      0.009211, 0.003782, -0.001336, -0.004504, -0.00229, 0.001308, 0.00299, 0.002208, -0.001014, -0.004951, -0.004789, -0.002178,
-      0.004741, 0.008592, 0.005257, -0.006421, -0.006869, -0.001947, -0.006869, -0.006421, 0.005257, 0.008592, 0.004741, -0.002178,
-      -0.004789, -0.004951, -0.001014, 0.002208, 0.000595, -0.003253, -0.00559, -0.00487, -0.001754, 0.005825, 0.007936, 0.003178,
-      -0.008331, -0.01023, -0.00891, -0.01023, -0.008331, 0.003178, 0.007936, 0.005825, -0.001754, -0.00487, -0.00559, -0.003253,
-      0.000595, -0.001416, -0.004173, -0.004371, -0.004877, -0.0006377, 0.00678, 0.007279, 0.001276, -0.007993, -0.01028,
-      -0.01217, -0.01028, -0.007993, 0.001276, 0.007279, 0.00678, -0.0006377, -0.004877, -0.004371, -0.004173, -0.001416,
-      -0.002624, -0.002877, -0.004177, -0.004257, 0.0006286, 0.007545, 0.006663, -0.0003395, -0.004593, -0.009437, -0.009998,
-      -0.009437, -0.004593, -0.0003395, 0.006663, 0.007545, 0.0006286, -0.004257, -0.004177, -0.002877, -0.002624, -0.001682,
-      -0.001274, -0.003641, -0.003382, 0.001813, 0.00811, 0.006121, -0.001573, -0.004939, -0.002029, -0.004444, -0.002029,
-      -0.004939, -0.001573, 0.006121, 0.00811, 0.001813, -0.003382, -0.003641, -0.001274, -0.001682, 0.0005111, -0.0005274,
-      -0.002962, -0.002478, 0.002772, 0.008439, 0.005628, -0.002425, -0.00535, -4.136e-05, 0.005908, -4.136e-05, -0.00535,
-      -0.002425, 0.005628, 0.008439, 0.002772, -0.002478, -0.002962, -0.0005274, 0.0005111, 0.002345, 3.074e-05, -0.002294,
-      -0.001705, 0.003413, 0.008489, 0.005127, -0.002946, -0.005181, 0.001598, 0.005439, 0.001598, -0.005181, -0.002946, 0.005127,
-      0.008489, 0.003413, -0.001705, -0.002294, 3.074e-05, 0.002345, 0.003137, 0.0004661, -0.001765, -0.001161, 0.003688,
-      0.008222, 0.004572, -0.003182, -0.004469, 0.002384, 0.0048, 0.002384, -0.004469, -0.003182, 0.004572, 0.008222, 0.003688,
-      -0.001161, -0.001765, 0.0004661, 0.003137, 0.00325, 0.0006924, -0.001457, -0.0008999, 0.003575, 0.007611, 0.003933,
-      -0.003173, -0.003259, 0.002595, 0.004135, 0.002595, -0.003259, -0.003173, 0.003933, 0.007611, 0.003575, -0.0008999,
-      -0.001457, 0.0006924, 0.00325, 0.003192, 0.0006694, -0.001414, -0.0009473, 0.003073, 0.006655, 0.003188, -0.002954,
-      -0.001579, 0.002158, 0.00254, 0.002158, -0.001579, -0.002954, 0.003188, 0.006655, 0.003073, -0.0009473, -0.001414, 0.0006694,
-      0.003192, 0.002891, 0.0003928, -0.001622, -0.001266, 0.002247, 0.005402, 0.002374, -0.002519, -0.0005813, 0.001488,
-      0.001959, 0.001488, -0.0005813, -0.002519, 0.002374, 0.005402, 0.002247, -0.001266, -0.001622, 0.0003928, 0.002891,
-      0.002371, -8.738e-05, -0.001997, -0.001738, 0.001249, 0.003999, 0.001603, -0.001688, -0.0002824, 0.0004694, 0.001027,
-      0.0004694, -0.0002824, -0.001688, 0.001603, 0.003999, 0.001249, -0.001738, -0.001997, -8.738e-05, 0.002371, 0.001682,
-      -0.0007038, -0.002438, -0.002226, 0.0002517, 0.002604, 0.001001, -0.0003342, -0.0002779, -0.000374, -0.0001177, -0.000374,
-      -0.0002779, -0.0003342, 0.001001, 0.002604, 0.0002517, -0.002226, -0.002438, -0.0007038, 0.001682, 0.0008744, -0.001379,
-      -0.002839, -0.002585, -0.00056, 0.001404, 0.0008646, 0.0007412, -0.0006391, -0.001114, -0.001755, -0.001114, -0.0006391,
-      0.0007412, 0.0008646, 0.001404, -0.00056, -0.002585, -0.002839, -0.001379, 0.0008744, 7.462e-06, -0.002029, -0.003081,
-      -0.002664, -0.0009963, 0.0006442, 0.001467, 0.001408, -0.0008446, -0.001751, -0.002693, -0.001751, -0.0008446, 0.001408,
-      0.001467, 0.0006442, -0.0009963, -0.002664, -0.003081, -0.002029, 7.462e-06]
+    curvature_1_m: [null, 54.8, 1.46, -29.12, -12.8, 5.06, 16.42, 1.248, 3.469, 0.74, -4.218e-07, -0.74, -3.469, -1.248, -16.42,
+      -5.06, 12.8, 29.12, -1.46, -54.8, null, 46.53, -2.79, -32.58, -16.49, -3.965, 16.26, 0.5827, 1.858, 13.09, -3.592, 1.754e-06,
+      3.592, -13.09, -1.858, -0.5827, -16.26, 3.965, 16.49, 32.58, 2.79, -46.53, -4.25, -33.7, -22.25, -5.495, 10.05, 20.46,
+      0.3229, 1.053, 10.36, -7.886, 3.064e-06, 7.886, -10.36, -1.053, -0.3229, -20.46, -10.05, 5.495, 22.25, 33.7, 4.25, -35.47,
+      -27.45, -6.535, -0.2906, 15.49, 22.42, -0.9375, -0.1849, 7.278, 11.89, 3.604e-06, -11.89, -7.278, 0.1849, 0.9375, -22.42,
+      -15.49, 0.2906, 6.535, 27.45, 35.47, -34.21, -4.379, -0.3, 2.482, 17.39, -1.53, -1.741, -1.538, 4.696, 7.903, 3.471e-06,
+      -7.903, -4.696, 1.538, 1.741, 1.53, -17.39, -2.482, 0.3, 4.379, 34.21, -19.05, 4.815, 0.005343, 3.662, 19.17, -7.067,
+      -3.374, -2.712, 2.717, 4.828, 2.761e-06, -4.828, -2.717, 2.712, 3.374, 7.067, -19.17, -3.662, -0.005346, -4.815, 19.05,
+      3.32, 3.408, 1.027, 4.053, 19.71, -5.028, -3.803, -3.753, 0.5715, 1.916, 1.575e-06, -1.916, -0.5715, 3.753, 3.803, 5.028,
+      -19.71, -4.053, -1.026, -3.408, -3.32, 9.695, 0.799, 1.834, 3.552, 19.2, -2.583, -4.336, -5.334, -0.4391, 0.299, 6.074e-08,
+      -0.299, 0.4391, 5.334, 4.336, 2.583, -19.2, -3.552, -1.834, -0.7989, -9.695, 9.207, -0.1491, 0.4781, 3.061, 19.56, -5.388,
+      -4.258, -6.443, -1.701, -0.1558, -1.601e-06, 0.1558, 1.701, 6.443, 4.258, 5.388, -19.56, -3.061, -0.4781, 0.1492, -9.207,
+      5.314, -1.009, -0.3636, 2.553, 18.58, -1.841, -4.307, -7.675, -2.817, -0.5409, -3.229e-06, 0.5409, 2.817, 7.675, 4.307,
+      1.841, -18.58, -2.553, 0.3637, 1.009, -5.314, 0.2043, -1.569, -0.5392, 1.976, 18.54, -2.843, -11.84, -9.435, -4.295,
+      -0.9889, -4.644e-06, 0.9889, 4.295, 9.435, 11.84, 2.843, -18.54, -1.976, 0.5393, 1.569, -0.2042, -2.019, -0.8436, -1.205,
+      0.887, 17.08, 23.96, -2.666, -5.563, -5.997, -1.635, -5.657e-06, 1.635, 5.996, 5.563, 2.666, -23.96, -17.08, -0.8869,
+      1.205, 0.8437, 2.019, -0.8507, -1.841, -1.939, -0.5555, 14.8, 21.35, -5.7, -3.581, -3.036, -0.3043, -5.674e-06, 0.3043,
+      3.036, 3.581, 5.7, -21.35, -14.8, 0.5555, 1.939, 1.841, 0.8508, -1.563, -2.159, -2.399, -1.88, 13.59, 19.09, -3.344,
+      -3.648, -5.771, -1.82, -3.466e-06, 1.82, 5.771, 3.648, 3.344, -19.09, -13.59, 1.88, 2.399, 2.159, 1.563, -1.993, -1.525,
+      -2.47, -3.136, 12.05, 14.94, -1.379, -8.48, -3.84, -1.108, 2.25e-06, 1.108, 3.84, 8.48, 1.379, -14.94, -12.05, 3.136,
+      2.469, 1.525, 1.993, -1.341, -0.6047, -2.476, -4.668, 8.312, 11.07, 10.19, -9.564, -8.191, -3.317, 1.275e-05, 3.317,
+      8.191, 9.564, -10.19, -11.07, -8.312, 4.668, 2.475, 0.6036, 1.34, 0.8645, 0.8162, -1.837, -6.125, 4.704, 5.171, 3.274,
+      0.6115, -10.88, -6.173, 2.933e-05, 6.173, 10.88, -0.6113, -3.274, -5.171, -4.704, 6.125, 1.836, -0.81, -0.8655]
+    speed_m_s: [0.002279, 0.001387, -0.0007936, -0.001579, 0.0006838, 0.006574, 0.006441, 0.0009405, -0.001062, -0.001282,
+      -0.003389, -0.001282, -0.001062, 0.0009405, 0.006441, 0.006574, 0.0006838, -0.001579, -0.0007936, 0.001387, 0.002279,
+      0.00145, -0.0009411, -0.002444, -0.003483, 0.004116, 0.007806, 0.0007649, 0.0008423, -2.601e-06, 0.001621, 0.004312,
+      0.001621, -2.598e-06, 0.0008423, 0.0007649, 0.007806, 0.004116, -0.003483, -0.002444, -0.0009411, 0.00145, 0.0009235,
+      -0.001719, -0.00561, -0.000799, 0.004034, 0.008212, -0.0006768, -0.0004119, -0.0002367, 0.0009205, 0.01245, 0.0009205,
+      -0.0002367, -0.0004119, -0.0006768, 0.008212, 0.004034, -0.000799, -0.00561, -0.001719, 0.0009235, 0.00134, -0.002889,
+      -0.004546, -0.0005603, 0.005028, 0.008148, -0.002464, -0.002526, -0.001311, -0.002119, -0.002038, -0.002119, -0.001311,
+      -0.002526, -0.002464, 0.008148, 0.005028, -0.0005603, -0.004546, -0.002889, 0.00134, 0.001851, -0.006279, -0.003993,
+      -0.0003003, 0.00554, 0.002346, -0.004334, -0.00513, -0.002969, -0.002645, -0.001987, -0.002645, -0.002969, -0.00513,
+      -0.004334, 0.002346, 0.00554, -0.0003003, -0.003993, -0.006279, 0.001851, 0.001151, -0.00528, -0.003324, -0.0001144,
+      0.005792, 0.0002942, -0.005095, -0.008052, -0.004735, -0.003557, -0.002974, -0.003557, -0.004735, -0.008052, -0.005095,
+      0.0002942, 0.005792, -0.0001144, -0.003324, -0.00528, 0.001151, -0.0002639, -0.00362, -0.002972, 0.0001209, 0.005747,
+      0.003068, -0.004649, -0.01073, 6.145e-05, -0.0006083, -0.0007525, -0.0006083, 6.144e-05, -0.01073, -0.004649, 0.003068,
+      0.005747, 0.0001209, -0.002972, -0.00362, -0.0002638, -0.0005217, -0.002308, -0.002965, 0.0006033, 0.005743, 0.006896,
+      -0.003204, -0.009366, -0.003846, 0.002074, 0.003069, 0.002074, -0.003846, -0.009366, -0.003204, 0.006896, 0.005743,
+      0.0006033, -0.002965, -0.002308, -0.0005217, -0.0005609, -0.001587, -0.002206, 0.0009598, 0.005343, 0.01279, -0.0006729,
+      -0.009336, -0.002294, 0.001941, 0.005064, 0.001941, -0.002294, -0.009336, -0.0006729, 0.01279, 0.005343, 0.0009598,
+      -0.002206, -0.001587, -0.0005609, 0.0006794, -0.0008657, -0.001844, 0.0008091, 0.005213, 0.01067, 0.002964, -0.01097,
+      -0.003198, 0.001325, 0.002095, 0.001325, -0.003198, -0.01097, 0.002964, 0.01067, 0.005213, 0.0008091, -0.001844, -0.0008656,
+      0.0006794, 0.002374, -0.0004926, -0.002062, 0.0008153, 0.004823, 0.008144, 0.006246, -0.01401, -0.004785, -0.001225,
+      -0.0003893, -0.001225, -0.004785, -0.01401, 0.006246, 0.008144, 0.004823, 0.0008154, -0.002062, -0.0004925, 0.002374,
+      0.003101, -0.0009244, -0.002038, 0.0006655, 0.004458, 0.001643, 0.006278, 0.004274, -0.008535, -0.005481, -0.005021,
+      -0.005481, -0.008535, 0.004274, 0.006278, 0.001643, 0.004458, 0.0006655, -0.002038, -0.0009243, 0.003101, 0.002678,
+      -0.0007984, -0.002042, 0.0004218, 0.004265, 0.001098, 0.003084, 0.002677, 0.005237, 0.006697, 0.007999, 0.006697, 0.005237,
+      0.002677, 0.003084, 0.001098, 0.004265, 0.0004218, -0.002042, -0.0007983, 0.002678, 0.002613, -0.0009529, -0.002245,
+      7.552e-05, 0.003603, 0.0002469, 0.000356, 0.002089, 0.0005496, 0.001797, 0.002176, 0.001797, 0.0005496, 0.002089, 0.000356,
+      0.000247, 0.003603, 7.551e-05, -0.002245, -0.000953, 0.002613, 0.002386, -0.001544, -0.002768, -0.0003153, 0.00246,
+      0.000189, -0.002111, 9.333e-05, 0.002444, 0.003298, 0.005087, 0.003298, 0.002444, 9.337e-05, -0.002111, 0.0001891, 0.00246,
+      -0.0003155, -0.002768, -0.001545, 0.002386, 0.001717, -0.002283, -0.003243, -0.000145, 0.002691, -4.712e-05, -0.003592,
+      -0.001613, -0.0001673, -0.0002227, 0.002576, -0.0002227, -0.0001672, -0.001613, -0.003592, -4.711e-05, 0.002691, -0.0001454,
+      -0.003243, -0.002284, 0.001717, 0.0003012, -0.003214, -0.003971, -0.0003019, 0.002953, 0.0006383, -0.002477, -0.00316,
+      -0.0006874, -0.003586, -5.095e-05, -0.003586, -0.0006872, -0.00316, -0.002477, 0.0006383, 0.002953, -0.0003027, -0.003973,
+      -0.003207, 0.0002996]

@@ -6,10 +6,10 @@ mass_kg: 65.0e-6                # Table S2 samples #1-#4 weigh 60-70 mg
 frame_mass_kg: 0.0               # no frames: the whole body is the laminate
 payload_mass_kg: 0.0
 payload_offset_m: 0.0
-payload_coupling: 1.0            # no payload (Table S2 samples #1-#4 carry none); 1 would put one on the arch
+payload_coupling: 1.0            # no payload (Table S2 samples #1-#4 carry none), so phi does not enter (docs/model.md "Payload")
 resonance_hz: 160.0             # Table S2: 143-190 Hz; kb = m (2 pi f)^2 = 65.7 N/m (docs/model.md: not 1.4 N/m)
 damping_ratio: 0.17785261718206097  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown zeta of the laminate, a lightly damped polymer body
-actuator_coefficient_n_per_v: -2.396804806137183e-05  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); negative so bias<0 turns left; 3.6 mN at 250 V swings the arch 0.9 mm at resonance (Fig. S1F: <= ~2 mm)
+actuator_coefficient_n_per_v: -2.396804806137183e-05  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); negative so bias<0 turns left; 6.0 mN at 250 V swings the arch 0.66 mm (Fig. S1F: <= ~2 mm)
 arch_rest_height_m: 0.010728441812577583  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown Arc_h0, the arched body below its 15 mm half length
 arch_half_length_m: 0.015       # Arc_l = half of the 30 mm body length (symbol list)
 leg_height_m: 0.00335301658763125  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown Leg_z: folded PI legs of a few mm

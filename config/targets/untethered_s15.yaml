@@ -30,3 +30,4 @@ parameters:
   leg_height_m: [0.0005, 0.004]        # folded PI legs, a few mm at most
   payload_coupling: [0.0, 1.0]         # 0: the payload loads the legs only; 1: it rides the arch
   resonance_hz: [380.0, 420.0]         # the unloaded body's resonance (Fig. S15B at 0 g)
+  pad_forward_m: [0.004, 0.011]        # unknown: the pads' distance ahead of the CG on the 24 mm body

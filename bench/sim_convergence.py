@@ -1,0 +1,63 @@
+"""Time-step convergence of the gait at the Table S4 points: speed and radius against dt, and their dt -> 0 limit.
+
+    python bench/sim_convergence.py [--robot tethered] [--points paper:-75,polymer:-100,metal:-150]
+                                    [--seconds 2.0] [--halvings 4]
+
+Runs `measure_grid` (the `gait` command's measurement: 500 Vpp, 160 Hz square, 2 s runs) at the shipped step
+(robot_sim.gait.DEFAULT_DT) and at `--halvings` successive halvings of it, and at twice the step. The limit is
+estimated by refinement: the value at the finest step, with the change over the last halving as the estimate's
+uncertainty (the contact and flight switches make the error too irregular for a Richardson extrapolation). The
+table printed (markdown) gives each step's deviation from that limit; docs/model.md "Time step" holds it.
+"""
+import argparse
+import os
+import sys
+import time
+
+ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..')
+sys.path.insert(0, ROOT)
+
+from robot_sim.gait import DEFAULT_DT, measure_grid  # noqa: E402
+
+# The best-a_r biases of the shipped presets on the three grounds of Table S4 (docs/model.md).
+DEFAULT_POINTS = 'paper:-75,polymer:-100,metal:-150'
+
+
+def main(argv=None) -> int:
+    parser = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    parser.add_argument('--robot', default='tethered')
+    parser.add_argument('--points', default=DEFAULT_POINTS, help='substrate:bias_V, comma separated')
+    parser.add_argument('--vpp', type=float, default=500.0)
+    parser.add_argument('--freq', type=float, default=160.0)
+    parser.add_argument('--seconds', type=float, default=2.0)
+    parser.add_argument('--halvings', type=int, default=4)
+    args = parser.parse_args(argv)
+    points = [(name, float(bias)) for name, bias in (p.split(':') for p in args.points.split(','))]
+    steps = [2.0 * DEFAULT_DT] + [DEFAULT_DT / 2 ** k for k in range(args.halvings + 1)]
+    print(f'load average {" ".join(f"{x:.2f}" for x in os.getloadavg())}', flush=True)
+    results = []
+    for dt in steps:
+        started = time.monotonic()
+        gaits = measure_grid(args.robot, [p[0] for p in points], args.vpp, args.freq, [p[1] for p in points],
+                             seconds=args.seconds, dt=dt)
+        results.append([(g['speed_mm_s'], g['turn_radius_mm'] or float('nan')) for g in gaits])
+        print(f'dt {dt:.3g} s done in {time.monotonic() - started:.1f} s', file=sys.stderr, flush=True)
+    limit, previous = results[-1], results[-2]
+    print('| dt | ' + ' | '.join(f'{name} {bias:g} V' for name, bias in points) + ' |')
+    print('|---|' + '---|' * len(points))
+    for dt, row in zip(steps, results):
+        shipped = ' (shipped)' if dt == DEFAULT_DT else ''
+        cells = [f'{v:.2f} / {r:.2f} ({100 * (v / lv - 1):+.2f} % / {100 * (r / lr - 1):+.2f} %)'
+                 for (v, r), (lv, lr) in zip(row, limit)]
+        print(f'| {dt:.3g}{shipped} | ' + ' | '.join(cells) + ' |')
+    uncertainty = [f'{100 * abs(v / pv - 1):.2f} % / {100 * abs(r / pr - 1):.2f} %'
+                   for (v, r), (pv, pr) in zip(limit, previous)]
+    print('| limit uncertainty (last halving) | ' + ' | '.join(uncertainty) + ' |')
+    worst = max(max(abs(v / lv - 1), abs(r / lr - 1))
+                for (v, r), (lv, lr) in zip(results[steps.index(DEFAULT_DT)], limit))
+    print(f'shipped_max_deviation_percent={100 * worst:.2f}')
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())
