@@ -68,7 +68,9 @@ def load_marker_spec(name_or_path) -> MarkerSpec:
     known = {f.name for f in fields(MarkerSpec)}
     unknown = sorted(set(document) - known)
     if unknown:
-        raise ValueError(f'{path}: unknown marker setting(s) {unknown} (known: {sorted(known)})')
+        # At most a few named: a file of another kind (a robot preset) has dozens, and the message stays one line.
+        shown = ', '.join(map(repr, unknown[:4])) + (f' and {len(unknown) - 4} more' if len(unknown) > 4 else '')
+        raise ValueError(f'{path}: unknown marker setting(s) {shown} (known: {sorted(known)})')
     try:
         return MarkerSpec(**document)
     except (TypeError, ValueError) as error:
