@@ -182,7 +182,8 @@ class GasSurvey(Node):
 
     def log_route(self, now):
         target = self.targets[-1] if self.targets else (math.nan, math.nan)
-        self.route_rows.append((now - self.started, *self.pose, self.state, len(self.targets) - 1, *target))
+        # the spot it is going to, numbered from 1 as everywhere (0: none yet)
+        self.route_rows.append((now - self.started, *self.pose, self.state, len(self.targets), *target))
 
     def on_tick(self):
         now = time.monotonic()
@@ -296,7 +297,7 @@ class GasSurvey(Node):
             self.get_logger().error(f'no leak estimate: {error}')
         true_xy = self.true_source_xy(estimate)
         if estimate is not None:
-            self.leak_markers = leak_marker(self.odom_frame, estimate.position_m)
+            self.leak_markers = leak_marker(self.odom_frame, estimate.position_m, estimate.position_std_m)
         self.publish_markers()
         output_dir = FilePath(self.p['output_dir']).expanduser().resolve()
         result = summary(estimate, self.results, true_xy, float(self.route.get('spacing_m', math.nan)),

@@ -2,26 +2,28 @@
 # The main job: the simulated robot, headless, no hardware. Starts the sim stack with a recorder, drives the
 # figure-8 of two 50 mm circles with the path follower, runs the gas-leak survey of Fig. S14 with a short
 # dwell, stops everything (driver first), then writes the plots and prints the summary. Everything lands in
-# one folder: demo.mcap (every topic; Foxglove opens it), path.png, drive.png, gas_map.png, gas_readings.png,
-# spots.csv, readings.csv, route.csv, summary.json and the nodes' logs.
+# one folder: demo_bag/ (every topic, a rosbag2 bag: ros2 bag play, Foxglove), path.png, drive.png, gas_map.png,
+# gas_readings.png, spots.csv, readings.csv, route.csv, summary.json and the nodes' logs.
 set -uo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 
 usage() {
     cat <<USAGE
-usage: scripts/demo.sh [--out DIR] [--dwell SECONDS] [--substrate paper|polymer|metal] [--stamped]
+usage: scripts/demo.sh [--out DIR] [--dwell SECONDS] [--substrate paper|polymer|metal] [--stamped] [--viz]
   --out DIR       output folder (default: out/demo in the checkout)
   --dwell S       survey dwell at each of the 9 spots [s] (default: 5; the paper used 60)
   --substrate S   substrate preset (default: paper)
   --stamped       cmd_vel as geometry_msgs/TwistStamped on every node (config/stack/stamped_cmd_vel.yaml)
+  --viz           also start foxglove_bridge, to watch the run live in Foxglove (ws://127.0.0.1:8765)
 USAGE
 }
-out="$root/out/demo" dwell=5 substrate=paper stamped=""
+out="$root/out/demo" dwell=5 substrate=paper stamped="" viz=0
 while (( $# )); do
     case $1 in
         --out) out=$2; shift 2 ;;
         --dwell) dwell=$2; shift 2 ;;
         --substrate) substrate=$2; shift 2 ;;
+        --viz) viz=1; shift ;;
         --stamped) stamped=1; shift ;;
         -h|--help) usage; exit 0 ;;
         *) echo "demo.sh: unknown argument $1" >&2; usage >&2; exit 2 ;;
@@ -43,7 +45,14 @@ params() {
     [[ -z $stamped ]] || printf '%s\n' --params-file "$root/config/stack/stamped_cmd_vel.yaml"
 }
 mapfile -t args < <(params recorder)
-stack_start recorder recorder "${args[@]}" -p "output:=$out/demo.mcap"
+stack_start recorder recorder "${args[@]}" -p "output:=$out/demo_bag"
+if (( viz )); then
+    mapfile -t args < <(params foxglove_bridge)
+    stack_start foxglove_bridge foxglove_bridge "${args[@]}"
+    mapfile -t args < <(params robot_markers)
+    stack_start robot_markers robot_markers "${args[@]}"
+    stack_live_view_hint "$root"
+fi
 mapfile -t args < <(params sim_node)
 stack_start sim_node sim_node "${args[@]}" -p "substrate:=$substrate"
 mapfile -t args < <(params driver_node)
@@ -51,6 +60,7 @@ stack_start_driver driver_node driver_node "${args[@]}" -p mode:=sim
 mapfile -t args < <(params controller_node)
 stack_start controller_node controller_node "${args[@]}" -p "substrate:=$substrate"
 mapfile -t args < <(params gas_sensor_node)
+(( viz )) && args+=(-p plume_view_rate:=1.0)  # the live view's plume
 # The simulated heater needs no 3-minute warm-up: 5 s, then R0 from 5 s of clean air during the figure-8.
 stack_start gas_sensor_node gas_sensor_node "${args[@]}" -p mode:=sim -p warmup_s:=5.0 -p calibration_s:=5.0
 mapfile -t args < <(params path_follower)
@@ -68,7 +78,7 @@ stack_wait_for gas_survey || { stack_log "the survey did not complete: see $out/
 stack_log "3/3 stopping the stack and writing the report"
 stack_stop
 (( STACK_FAILED == 0 )) || { stack_log "a node failed while stopping: see $out/logs"; exit 1; }
-run_report "$out/demo.mcap" --out "$out" > "$out/logs/run_report.json" || exit 1
+run_report "$out/demo_bag" --out "$out" > "$out/logs/run_report.json" || exit 1
 python - "$out" "$((SECONDS - started))" <<'PY'
 import json, sys
 from pathlib import Path
