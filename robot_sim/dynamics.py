@@ -33,6 +33,7 @@ import math
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
+import llvmlite.binding
 import numba
 import numpy as np
 
@@ -74,6 +75,21 @@ SDIRK_GAMMA = 1.0 - math.sqrt(0.5)
 # exact, and near a sticking foot the Stribeck slope amplifies that asymmetry into a sideways drift within
 # milliseconds. The other flags keep the integrator vectorized.
 _FAST_MATH = {'nnan', 'ninf', 'nsz', 'arcp', 'afn'}
+
+
+def _prefer_512_bit_vectors():
+    """Let LLVM use 512-bit vectors where the CPU has AVX-512: on such CPUs it prefers 256-bit ones unless told
+    otherwise, and the robot loop (8 doubles a block) then takes two instructions for each operation, 1.3x the
+    time of one (docs/model.md "Benchmark"). The results are the same: each lane does the same operations. A user's
+    NUMBA_CPU_FEATURES is kept. Takes effect if no numba function has been compiled yet in the process."""
+    if numba.config.CPU_FEATURES is not None:
+        return
+    features = llvmlite.binding.get_host_cpu_features().flatten()
+    if '+avx512f' in features.split(','):
+        numba.config.CPU_FEATURES = features + ',-prefer-256-bit'
+
+
+_prefer_512_bit_vectors()
 
 
 @dataclass(frozen=True)
