@@ -107,7 +107,8 @@ def turned(c, sn, turn):
 
 
 def numpy_advance(state, contact, phase, commands, params, dt, n_steps):
-    """The same step as robot_sim.dynamics (SDIRK2, friction at the stage ends), plain numpy over the robots."""
+    """The same step as robot_sim.dynamics (implicit midpoint, friction at the step's midpoint), plain numpy over
+    the robots."""
     p = params.T
     kb, db, pe, h0 = p[d.P_KB], p[d.P_DB], p[d.P_PE], p[d.P_ARCH_REST]
     arch_l, leg = p[d.P_ARCH_HALF_LENGTH], p[d.P_LEG_HEIGHT]
@@ -119,9 +120,9 @@ def numpy_advance(state, contact, phase, commands, params, dt, n_steps):
     phase_step = np.where(enabled, 2 * math.pi * commands[:, d.CMD_FREQ] * dt, 0.0)
     square = commands[:, d.CMD_SQUARE] > 0.5
     relax = np.exp(-dt * kb / db)
-    gamma = d.SDIRK_GAMMA
-    stage_map, step_map = (np.array([d.oscillator_propagator(row[d.P_KB], row[d.P_DB], row[d.P_VERTICAL_MASS], tau)
-                                     for row in params]).T for tau in (gamma * dt, dt))
+    half = d.MIDPOINT_FRACTION
+    mid_map, step_map = (np.array([d.oscillator_propagator(row[d.P_KB], row[d.P_DB], row[d.P_VERTICAL_MASS], tau)
+                                   for row in params]).T for tau in (half * dt, dt))
     x, y, yaw, z, vx, vy, wz, vz, arch = (state[:, i].copy() for i in range(d.STATE_SIZE))
     c, sn = np.cos(yaw), np.sin(yaw)
     ground = contact > 0
@@ -137,19 +138,14 @@ def numpy_advance(state, contact, phase, commands, params, dt, n_steps):
         ground = ground & (load + adhesion_left + adhesion_right >= 0.0)
         equilibrium = leg + h0 - (f_act + p[d.P_VERTICAL_WEIGHT]) / kb
         offset = z - equilibrium
-        stage_arch = equilibrium + stage_map[0] * offset + stage_map[1] * vz - leg
-        stage_vz = stage_map[2] * offset + stage_map[3] * vz
+        mid_arch = equilibrium + mid_map[0] * offset + mid_map[1] * vz - leg
+        mid_vz = mid_map[2] * offset + mid_map[3] * vz
         end_arch = equilibrium + step_map[0] * offset + step_map[1] * vz - leg
         end_vz = step_map[2] * offset + step_map[3] * vz
-        stage_load = gain * (kb * (h0 - stage_arch) - f_act - db * stage_vz) + static
-        end_load = gain * (kb * (h0 - end_arch) - f_act - db * end_vz) + static
+        mid_load = gain * (kb * (h0 - mid_arch) - f_act - db * mid_vz) + static
         velocity = (vx, vy, wz)
-        first = numpy_stage(p, *turned(c, sn, gamma * dt * wz), stage_arch, stage_vz, stage_load, adhesion_left,
-                            adhesion_right, velocity, velocity, gamma * dt)
-        weight = (1 - gamma) / gamma
-        explicit = tuple(v + weight * (f - v) for v, f in zip(velocity, first))
-        second = numpy_stage(p, *turned(c, sn, dt * wz), end_arch, end_vz, end_load, adhesion_left,
-                             adhesion_right, first, explicit, gamma * dt)
+        mid = numpy_stage(p, *turned(c, sn, half * dt * wz), mid_arch, mid_vz, mid_load, adhesion_left,
+                          adhesion_right, velocity, velocity, half * dt)
         contact_arch = np.clip(end_arch, lo, hi)
         contact_z = np.where((end_arch < lo) | (end_arch > hi), leg + contact_arch, end_arch + leg)
         contact_vz = np.where(end_arch < lo, np.maximum(end_vz, 0), np.where(end_arch > hi, np.minimum(end_vz, 0),
@@ -160,11 +156,10 @@ def numpy_advance(state, contact, phase, commands, params, dt, n_steps):
         aerial_arch = np.clip(rest + (arch - rest) * relax, lo, hi)
         lands = aerial_z - leg - aerial_arch <= 0
         aerial_z = np.where(lands, leg + aerial_arch, aerial_z)
-        b1, b2 = (1 - gamma) * dt, gamma * dt
-        dx = np.where(ground, b1 * first[0] + b2 * second[0], dt * vx)
-        dy = np.where(ground, b1 * first[1] + b2 * second[1], dt * vy)
-        turn = np.where(ground, b1 * first[2] + b2 * second[2], dt * wz)
-        vx, vy, wz = (np.where(ground, s, v) for s, v in zip(second, (vx, vy, wz)))
+        dx = np.where(ground, dt * mid[0], dt * vx)
+        dy = np.where(ground, dt * mid[1], dt * vy)
+        turn = np.where(ground, dt * mid[2], dt * wz)
+        vx, vy, wz = (np.where(ground, 2 * m - v, v) for m, v in zip(mid, (vx, vy, wz)))
         vz = np.where(ground, contact_vz, aerial_vz)
         z = np.where(ground, contact_z, aerial_z)
         arch = np.where(ground, contact_arch, aerial_arch)

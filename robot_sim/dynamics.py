@@ -18,9 +18,9 @@ the short version:
 * Point velocities Eqs. 9-10 with omega x r as a real cross product; friction Eq. 22 with tanh(k_t |v_i|);
   yaw torque Eq. 23; planar translation and yaw from Eq. 24.
 * Integration (docs/model.md "Time step"): in contact the vertical motion is the linear spring-damper under the
-  drive averaged over the step, propagated exactly; the planar motion is integrated by a two-stage, L-stable,
-  second-order diagonally implicit Runge-Kutta scheme (SDIRK2), the friction taken at each stage's end and
-  solved by one Newton step with its exact tangent. The drive enters as its mean over each step (mean U and
+  drive averaged over the step, propagated exactly; the planar motion is integrated by the implicit midpoint
+  rule (one implicit stage, second order, A-stable), the friction taken at the step's midpoint and solved by
+  one Newton step with its exact tangent. The drive enters as its mean over each step (mean U and
   mean U^2), so a square wave's switch between two steps is accounted for where it happens.
 
 State per robot (rows of `state`, columns STATE_*): x, y, yaw (unwrapped), z, vx, vy, yaw rate, vz, arch
@@ -68,13 +68,17 @@ ARCH_MAX_FRACTION = 0.95
 EXTREME_CLEARANCE, EXTREME_ARCH_MIN, EXTREME_ARCH_MAX = range(3)
 # Below this slip speed [m/s] tanh(k_t s)/s is replaced by its limit k_t (0/0 otherwise).
 SLIP_EPSILON = 1e-12
-# SDIRK2's diagonal coefficient: L-stable and second order (Alexander 1977); stages at gamma dt and dt.
-SDIRK_GAMMA = 1.0 - math.sqrt(0.5)
+# The implicit midpoint rule's stage: the planar velocity at the step's midpoint, W = V0 + (dt/2) M^-1 F(W); then
+# V1 = 2 W - V0 and the displacement dt W (second order with one friction evaluation per step; docs/model.md
+# "Time step" has the two-stage SDIRK2 it replaced: 2 evaluations for the same 1-2 % error at 1e-5 s).
+MIDPOINT_FRACTION = 0.5
 # numba's fastmath without 'contract' and 'reassoc': a fused multiply-add of a left and a right foot's terms
 # rounds one product and not the other, so the robot's left/right (and bias-sign) symmetry would no longer be
 # exact, and near a sticking foot the Stribeck slope amplifies that asymmetry into a sideways drift within
 # milliseconds. The other flags keep the integrator vectorized.
 _FAST_MATH = {'nnan', 'ninf', 'nsz', 'arcp', 'afn'}
+
+
 
 
 def _prefer_512_bit_vectors():
@@ -403,10 +407,10 @@ def _pair(a, b):
  _W_ARCH_MAX, _W_VOLTAGE_MEAN, _W_VOLTAGE_SQUARE_MEAN) = range(STATE_SIZE, STATE_SIZE + 12)
 _WORK_SIZE = STATE_SIZE + 12
 # Rows of the constants array of _advance: the parameter rows P_*, then these: the drive, the aerial arch
-# relaxation over a step, the exact contact-phase vertical propagators over the SDIRK stage (gamma dt) and over
-# the step.
-(_K_HALF_VPP, _K_BIAS, _K_PHASE_STEP, _K_SQUARE, _K_RELAX, _K_COS_BETA, _K_SIN_BETA, _K_STAGE00, _K_STAGE01,
- _K_STAGE10, _K_STAGE11, _K_STEP00, _K_STEP01, _K_STEP10, _K_STEP11, _K_CTF_PER_LENGTH, _K_INVERSE_STRIBECK_V,
+# relaxation over a step, the exact contact-phase vertical propagators over half a step (to the midpoint) and
+# over the step.
+(_K_HALF_VPP, _K_BIAS, _K_PHASE_STEP, _K_SQUARE, _K_RELAX, _K_COS_BETA, _K_SIN_BETA, _K_MID00, _K_MID01,
+ _K_MID10, _K_MID11, _K_STEP00, _K_STEP01, _K_STEP10, _K_STEP11, _K_CTF_PER_LENGTH, _K_INVERSE_STRIBECK_V,
  _K_MASS_RATE, _K_INERTIA_RATE, _K_INVERSE_PHASE_STEP) = range(PARAM_SIZE, PARAM_SIZE + 20)
 _CONSTANTS_SIZE = PARAM_SIZE + 20
 # Robots per SIMD block: 8 doubles fill an AVX-512 register (two AVX2 ones).
@@ -426,9 +430,9 @@ def _turned(c, sn, turn):
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
 def _stage(k, block, lane, rotation, arch, vz, normal, adhesion_left, adhesion_right, guess, explicit,
            friction_tangent):
-    """One implicit stage of the planar motion, V = explicit + gamma dt M^-1 F(V), solved by one Newton step from
+    """The implicit stage of the planar motion, V = explicit + (dt/2) M^-1 F(V), solved by one Newton step from
     `guess` with the friction's exact tangent; the body's geometry, vertical velocity and total normal force
-    at the stage's time are given. Returns V = (vx, vy, yaw rate)."""
+    at the stage's time (the step's midpoint) are given. Returns V = (vx, vy, yaw rate)."""
     arch_l, leg = k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
     h = _smaller(_larger(arch, ARCH_MIN_FRACTION * arch_l), ARCH_MAX_FRACTION * arch_l)
     span = math.sqrt(arch_l * arch_l - h * h)
@@ -464,7 +468,7 @@ def _stage(k, block, lane, rotation, arch, vz, normal, adhesion_left, adhesion_r
                   _point_terms(rear_x, -rear_lateral, rear_normal, rear_slide, motion, friction, friction_tangent))
     system = _pair(pads, rears)
     a00, a01, a02, a11, a12, a22, f0, f1, f2 = system
-    # M/step and I/step are constant rows (the stage's step is gamma dt).
+    # M/step and I/step are constant rows (the stage's step is dt/2).
     mass_rate, inertia_rate = k[block, _K_MASS_RATE, lane], k[block, _K_INERTIA_RATE, lane]
     a00 += mass_rate
     a11 += mass_rate
@@ -509,28 +513,22 @@ def _step_robot(w, k, block, lane, dt, friction_tangent):
     load = gain * (kb * (h0 - arch) - f_act - db * vz) + static
     # & and | rather than and/or: no short-circuit branch, so the loop stays branch-free.
     ground = (w[block, _W_GROUND, lane] > 0.5) & (load + adhesion_left + adhesion_right >= 0.0)
-    # The vertical motion in contact is linear: exact over the stage and the step about this step's equilibrium.
+    # The vertical motion in contact is linear: exact to the midpoint and over the step about this step's
+    # equilibrium.
     equilibrium = leg + h0 - (f_act + k[block, P_VERTICAL_WEIGHT, lane]) / kb
     offset = z - equilibrium
-    stage_offset = k[block, _K_STAGE00, lane] * offset + k[block, _K_STAGE01, lane] * vz
-    stage_vz = k[block, _K_STAGE10, lane] * offset + k[block, _K_STAGE11, lane] * vz
+    mid_offset = k[block, _K_MID00, lane] * offset + k[block, _K_MID01, lane] * vz
+    mid_vz = k[block, _K_MID10, lane] * offset + k[block, _K_MID11, lane] * vz
     end_offset = k[block, _K_STEP00, lane] * offset + k[block, _K_STEP01, lane] * vz
     end_vz = k[block, _K_STEP10, lane] * offset + k[block, _K_STEP11, lane] * vz
-    stage_arch = equilibrium + stage_offset - leg
+    mid_arch = equilibrium + mid_offset - leg
     end_arch = equilibrium + end_offset - leg
-    stage_load = gain * (kb * (h0 - stage_arch) - f_act - db * stage_vz) + static
-    end_load = gain * (kb * (h0 - end_arch) - f_act - db * end_vz) + static
-    # SDIRK2 on the planar motion: stage 1 at gamma dt, stage 2 at dt (stiffly accurate), each implicit with the
-    # friction at its end; yaw at the stage times extrapolated with this step's yaw rate.
+    mid_load = gain * (kb * (h0 - mid_arch) - f_act - db * mid_vz) + static
+    # The implicit midpoint rule on the planar motion: the friction at the step's midpoint, where the geometry,
+    # vertical velocity and normal forces are the exact ones and yaw is extrapolated with this step's yaw rate.
     velocity = (vx, vy, wz)
-    stage_step = SDIRK_GAMMA * dt
-    first = _stage(k, block, lane, _turned(c, sn, stage_step * wz), stage_arch, stage_vz, stage_load, adhesion_left,
-                   adhesion_right, velocity, velocity, friction_tangent)
-    # The second stage's explicit part uses the first stage's derivative, (first - velocity) / (gamma dt).
-    weight = (1.0 - SDIRK_GAMMA) / SDIRK_GAMMA
-    explicit = (vx + weight * (first[0] - vx), vy + weight * (first[1] - vy), wz + weight * (first[2] - wz))
-    second = _stage(k, block, lane, _turned(c, sn, dt * wz), end_arch, end_vz, end_load, adhesion_left,
-                    adhesion_right, first, explicit, friction_tangent)
+    mid = _stage(k, block, lane, _turned(c, sn, MIDPOINT_FRACTION * dt * wz), mid_arch, mid_vz, mid_load,
+                 adhesion_left, adhesion_right, velocity, velocity, friction_tangent)
     contact_z = equilibrium + end_offset
     contact_vz = end_vz
     contact_arch = end_arch
@@ -547,14 +545,13 @@ def _step_robot(w, k, block, lane, dt, friction_tangent):
     aerial_arch = _smaller(_larger(relaxed, arch_lo), arch_hi)
     lands = aerial_z - leg - aerial_arch <= 0.0
     aerial_z = leg + aerial_arch if lands else aerial_z
-    # The step's planar displacement: SDIRK2's weights (1 - gamma, gamma) on the stage velocities in contact.
-    b1, b2 = (1.0 - SDIRK_GAMMA) * dt, SDIRK_GAMMA * dt
-    dx = b1 * first[0] + b2 * second[0] if ground else dt * vx
-    dy = b1 * first[1] + b2 * second[1] if ground else dt * vy
-    turn = b1 * first[2] + b2 * second[2] if ground else dt * wz
-    vx = second[0] if ground else vx
-    vy = second[1] if ground else vy
-    wz = second[2] if ground else wz
+    # In contact the step moves by dt times the midpoint velocity and ends at V1 = 2 W - V0.
+    dx = dt * mid[0] if ground else dt * vx
+    dy = dt * mid[1] if ground else dt * vy
+    turn = dt * mid[2] if ground else dt * wz
+    vx = 2.0 * mid[0] - vx if ground else vx
+    vy = 2.0 * mid[1] - vy if ground else vy
+    wz = 2.0 * mid[2] - wz if ground else wz
     vz = contact_vz if ground else aerial_vz
     z = contact_z if ground else aerial_z
     arch = contact_arch if ground else aerial_arch
@@ -603,17 +600,17 @@ def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps,
         k[block, _K_SQUARE, lane] = cmd[CMD_SQUARE]
         k[block, _K_RELAX, lane] = math.exp(-dt * p[P_KB] / p[P_DB])
         k[block, _K_COS_BETA, lane], k[block, _K_SIN_BETA, lane] = math.cos(p[P_BETA]), math.sin(p[P_BETA])
-        stage = oscillator_propagator(p[P_KB], p[P_DB], p[P_VERTICAL_MASS], SDIRK_GAMMA * dt)
+        to_mid = oscillator_propagator(p[P_KB], p[P_DB], p[P_VERTICAL_MASS], MIDPOINT_FRACTION * dt)
         step = oscillator_propagator(p[P_KB], p[P_DB], p[P_VERTICAL_MASS], dt)
-        k[block, _K_STAGE00, lane], k[block, _K_STAGE01, lane] = stage[0], stage[1]
-        k[block, _K_STAGE10, lane], k[block, _K_STAGE11, lane] = stage[2], stage[3]
+        k[block, _K_MID00, lane], k[block, _K_MID01, lane] = to_mid[0], to_mid[1]
+        k[block, _K_MID10, lane], k[block, _K_MID11, lane] = to_mid[2], to_mid[3]
         k[block, _K_STEP00, lane], k[block, _K_STEP01, lane] = step[0], step[1]
         k[block, _K_STEP10, lane], k[block, _K_STEP11, lane] = step[2], step[3]
         # Reciprocals of constants, so that the step divides only by what changes.
         k[block, _K_CTF_PER_LENGTH, lane] = p[P_CTF] / p[P_ARCH_HALF_LENGTH]
         k[block, _K_INVERSE_STRIBECK_V, lane] = 1.0 / p[P_STRIBECK_V]
-        k[block, _K_MASS_RATE, lane] = p[P_MASS] / (SDIRK_GAMMA * dt)
-        k[block, _K_INERTIA_RATE, lane] = p[P_INERTIA] / (SDIRK_GAMMA * dt)
+        k[block, _K_MASS_RATE, lane] = p[P_MASS] / (MIDPOINT_FRACTION * dt)
+        k[block, _K_INERTIA_RATE, lane] = p[P_INERTIA] / (MIDPOINT_FRACTION * dt)
         phase_step = k[block, _K_PHASE_STEP, lane]
         k[block, _K_INVERSE_PHASE_STEP, lane] = 1.0 / phase_step if phase_step > 0.0 else 0.0
         w[block, :STATE_SIZE, lane] = state[r]

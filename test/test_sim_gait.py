@@ -255,14 +255,7 @@ def _resonance_sweep(robot, resonance):
     return frequencies, [g['speed_mm_s'] for g in gaits]
 
 
-# Not met by the shipped untethered preset: fitted to Fig. S15B, its speed rises below the resonance (1.3 x the
-# resonance's speed at 0.6 x); a fit with the peak as a target (fit_model's frequency_peak) meets the peak but
-# misses Fig. S15B's 2.5 g point by +46 % (docs/model.md "The untethered robot").
-UNTETHERED_PEAK_NOT_MET = pytest.mark.xfail(strict=True, reason='the untethered fit trades the peak for Fig. S15B')
-
-
-@pytest.mark.parametrize('name', ['tethered', pytest.param('untethered', marks=UNTETHERED_PEAK_NOT_MET),
-                                  'gas_sensing'])
+@pytest.mark.parametrize('name', ['tethered', 'untethered', 'gas_sensing'])
 def test_speed_peaks_near_the_resonance(name):
     """Speed against drive frequency (bias 0, 500 Vpp square, paper) peaks within 15 % of the preset's loaded
     resonance (Table S2: the robots are driven at resonance; the untethered one with its 1.66 g payload)."""

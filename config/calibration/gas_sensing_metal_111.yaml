@@ -13,368 +13,368 @@ provenance:
   seconds_per_point: 6.0
   transient_s: 1.5
   jobs: 1
-  run_time_s: 38.0
+  run_time_s: 23.4
 points:
-- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.00232073, curvature_1_m: 54.7826, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -225.0, speed_m_s: 0.00310032, curvature_1_m: 38.8381, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.00520495, curvature_1_m: 39.344, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -175.0, speed_m_s: 0.0112571, curvature_1_m: 52.7342, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0119471, curvature_1_m: 65.2935, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -125.0, speed_m_s: 0.0108909, curvature_1_m: 72.1321, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.00854249, curvature_1_m: 83.7029, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -75.0, speed_m_s: 0.0102614, curvature_1_m: 37.5712, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.00712468, curvature_1_m: 41.4901, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -25.0, speed_m_s: 0.00541156, curvature_1_m: 28.4256, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.00436595, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 100.0, bias_v: 25.0, speed_m_s: 0.00541156, curvature_1_m: -28.4256, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.00712468, curvature_1_m: -41.4901, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 75.0, speed_m_s: 0.0102614, curvature_1_m: -37.5712, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.00854249, curvature_1_m: -83.7029, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 125.0, speed_m_s: 0.0108909, curvature_1_m: -72.1321, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0119471, curvature_1_m: -65.2935, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 175.0, speed_m_s: 0.0112571, curvature_1_m: -52.7342, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.00520495, curvature_1_m: -39.344, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 225.0, speed_m_s: 0.00310032, curvature_1_m: -38.8381, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.00232073, curvature_1_m: -54.7826, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.00422736, curvature_1_m: 35.788, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -225.0, speed_m_s: 0.00686324, curvature_1_m: 46.9112, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.0138774, curvature_1_m: 58.9214, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -175.0, speed_m_s: 0.0152782, curvature_1_m: 73.5009, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0146833, curvature_1_m: 79.9256, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -125.0, speed_m_s: 0.0122491, curvature_1_m: 90.6191, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0131265, curvature_1_m: 49.8279, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -75.0, speed_m_s: 0.0114043, curvature_1_m: 40.711, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.00803079, curvature_1_m: 42.8803, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -25.0, speed_m_s: 0.00787963, curvature_1_m: 20.9006, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.00685659, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 125.0, bias_v: 25.0, speed_m_s: 0.00787963, curvature_1_m: -20.9006, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.00803079, curvature_1_m: -42.8803, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 75.0, speed_m_s: 0.0114043, curvature_1_m: -40.711, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0131265, curvature_1_m: -49.8279, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 125.0, speed_m_s: 0.0122491, curvature_1_m: -90.6191, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0146833, curvature_1_m: -79.9256, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 175.0, speed_m_s: 0.0152782, curvature_1_m: -73.5009, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.0138774, curvature_1_m: -58.9214, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 225.0, speed_m_s: 0.00686324, curvature_1_m: -46.9112, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.00422736, curvature_1_m: -35.788, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00785194, curvature_1_m: 52.7086, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -225.0, speed_m_s: 0.0160963, curvature_1_m: 59.742, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.0183919, curvature_1_m: 79.2985, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -175.0, speed_m_s: 0.0187024, curvature_1_m: 85.7699, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0166831, curvature_1_m: 94.7177, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -125.0, speed_m_s: 0.0150609, curvature_1_m: 77.4336, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0146098, curvature_1_m: 47.9682, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -75.0, speed_m_s: 0.0120197, curvature_1_m: 45.7644, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.00909715, curvature_1_m: 42.789, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -25.0, speed_m_s: 0.0102435, curvature_1_m: 16.744, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.00929183, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 150.0, bias_v: 25.0, speed_m_s: 0.0102435, curvature_1_m: -16.744, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.00909715, curvature_1_m: -42.789, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 75.0, speed_m_s: 0.0120197, curvature_1_m: -45.7644, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0146098, curvature_1_m: -47.9682, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 125.0, speed_m_s: 0.0150609, curvature_1_m: -77.4336, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0166831, curvature_1_m: -94.7177, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 175.0, speed_m_s: 0.0187024, curvature_1_m: -85.7699, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.0183919, curvature_1_m: -79.2985, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 225.0, speed_m_s: 0.0160963, curvature_1_m: -59.742, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00785194, curvature_1_m: -52.7086, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.017201, curvature_1_m: 62.604, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -225.0, speed_m_s: 0.0208087, curvature_1_m: 83.001, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0226266, curvature_1_m: 89.7069, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -175.0, speed_m_s: 0.0215321, curvature_1_m: 97.4893, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0189205, curvature_1_m: 103.586, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -125.0, speed_m_s: 0.0173042, curvature_1_m: 67.6111, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0152228, curvature_1_m: 53.8713, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -75.0, speed_m_s: 0.0126925, curvature_1_m: 50.11, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0101853, curvature_1_m: 43.0177, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -25.0, speed_m_s: 0.00859122, curvature_1_m: 33.2946, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.00797648, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 175.0, bias_v: 25.0, speed_m_s: 0.00859122, curvature_1_m: -33.2946, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0101853, curvature_1_m: -43.0177, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 75.0, speed_m_s: 0.0126925, curvature_1_m: -50.11, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0152228, curvature_1_m: -53.8713, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 125.0, speed_m_s: 0.0173042, curvature_1_m: -67.6111, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0189205, curvature_1_m: -103.586, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 175.0, speed_m_s: 0.0215321, curvature_1_m: -97.4893, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0226266, curvature_1_m: -89.7069, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 225.0, speed_m_s: 0.0208087, curvature_1_m: -83.001, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.017201, curvature_1_m: -62.604, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.0219389, curvature_1_m: 84.7114, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -225.0, speed_m_s: 0.0259232, curvature_1_m: 92.2345, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0263802, curvature_1_m: 99.3679, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -175.0, speed_m_s: 0.0245587, curvature_1_m: 104.56, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0213644, curvature_1_m: 108.938, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -125.0, speed_m_s: 0.0188779, curvature_1_m: 69.5922, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0166671, curvature_1_m: 54.7491, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -75.0, speed_m_s: 0.0133588, curvature_1_m: 54.04, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0116665, curvature_1_m: 49.4537, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -25.0, speed_m_s: 0.0103153, curvature_1_m: 30.2221, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.00983112, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 200.0, bias_v: 25.0, speed_m_s: 0.0103153, curvature_1_m: -30.2221, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0116665, curvature_1_m: -49.4537, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 75.0, speed_m_s: 0.0133588, curvature_1_m: -54.04, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0166671, curvature_1_m: -54.7491, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 125.0, speed_m_s: 0.0188779, curvature_1_m: -69.5922, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0213644, curvature_1_m: -108.938, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 175.0, speed_m_s: 0.0245587, curvature_1_m: -104.56, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0263802, curvature_1_m: -99.3679, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 225.0, speed_m_s: 0.0259232, curvature_1_m: -92.2345, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.0219389, curvature_1_m: -84.7114, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.0277506, curvature_1_m: 94.0772, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -225.0, speed_m_s: 0.0306056, curvature_1_m: 100.501, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0303445, curvature_1_m: 105.078, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -175.0, speed_m_s: 0.0277474, curvature_1_m: 108.917, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0227184, curvature_1_m: 84.8302, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -125.0, speed_m_s: 0.0205025, curvature_1_m: 69.8371, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0184805, curvature_1_m: 54.1764, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -75.0, speed_m_s: 0.0144998, curvature_1_m: 55.244, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0124871, curvature_1_m: 50.4046, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -25.0, speed_m_s: 0.0115022, curvature_1_m: 35.852, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0112005, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 225.0, bias_v: 25.0, speed_m_s: 0.0115022, curvature_1_m: -35.852, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0124871, curvature_1_m: -50.4046, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 75.0, speed_m_s: 0.0144998, curvature_1_m: -55.244, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0184805, curvature_1_m: -54.1764, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 125.0, speed_m_s: 0.0205025, curvature_1_m: -69.8371, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0227184, curvature_1_m: -84.8302, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 175.0, speed_m_s: 0.0277474, curvature_1_m: -108.917, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0303445, curvature_1_m: -105.078, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 225.0, speed_m_s: 0.0306056, curvature_1_m: -100.501, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.0277506, curvature_1_m: -94.0772, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.033305, curvature_1_m: 101.318, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -225.0, speed_m_s: 0.0355045, curvature_1_m: 105.409, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0344349, curvature_1_m: 108.656, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -175.0, speed_m_s: 0.031059, curvature_1_m: 111.682, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0243232, curvature_1_m: 78.6618, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -125.0, speed_m_s: 0.0221477, curvature_1_m: 69.0078, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0201735, curvature_1_m: 52.3627, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -75.0, speed_m_s: 0.0163222, curvature_1_m: 52.7378, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0134633, curvature_1_m: 50.3008, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -25.0, speed_m_s: 0.0124222, curvature_1_m: 34.6079, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0122126, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 250.0, bias_v: 25.0, speed_m_s: 0.0124222, curvature_1_m: -34.6079, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0134633, curvature_1_m: -50.3008, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 75.0, speed_m_s: 0.0163222, curvature_1_m: -52.7378, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0201735, curvature_1_m: -52.3627, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 125.0, speed_m_s: 0.0221477, curvature_1_m: -69.0078, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0243232, curvature_1_m: -78.6618, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 175.0, speed_m_s: 0.031059, curvature_1_m: -111.682, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0344349, curvature_1_m: -108.656, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 225.0, speed_m_s: 0.0355045, curvature_1_m: -105.409, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.033305, curvature_1_m: -101.318, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0391383, curvature_1_m: 105.498, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -225.0, speed_m_s: 0.0404927, curvature_1_m: 108.469, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0386145, curvature_1_m: 110.974, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -175.0, speed_m_s: 0.0345045, curvature_1_m: 113.362, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.026243, curvature_1_m: 78.0599, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -125.0, speed_m_s: 0.0238935, curvature_1_m: 67.3213, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0218526, curvature_1_m: 49.5451, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -75.0, speed_m_s: 0.0184971, curvature_1_m: 49.7332, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0153514, curvature_1_m: 45.7514, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -25.0, speed_m_s: 0.0136809, curvature_1_m: 31.5586, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0133447, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 275.0, bias_v: 25.0, speed_m_s: 0.0136809, curvature_1_m: -31.5586, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0153514, curvature_1_m: -45.7514, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 75.0, speed_m_s: 0.0184971, curvature_1_m: -49.7332, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0218526, curvature_1_m: -49.5451, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 125.0, speed_m_s: 0.0238935, curvature_1_m: -67.3213, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.026243, curvature_1_m: -78.0599, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 175.0, speed_m_s: 0.0345045, curvature_1_m: -113.362, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0386145, curvature_1_m: -110.974, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 225.0, speed_m_s: 0.0404927, curvature_1_m: -108.469, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0391383, curvature_1_m: -105.498, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0449827, curvature_1_m: 108.122, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -225.0, speed_m_s: 0.0455683, curvature_1_m: 110.382, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0428954, curvature_1_m: 112.406, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -175.0, speed_m_s: 0.0380741, curvature_1_m: 114.348, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0276744, curvature_1_m: 65.3176, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -125.0, speed_m_s: 0.025784, curvature_1_m: 64.9603, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0236494, curvature_1_m: 46.2143, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -75.0, speed_m_s: 0.0209147, curvature_1_m: 46.406, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0176071, curvature_1_m: 41.0458, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -25.0, speed_m_s: 0.0160246, curvature_1_m: 25.2709, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0159598, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 300.0, bias_v: 25.0, speed_m_s: 0.0160246, curvature_1_m: -25.2709, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0176071, curvature_1_m: -41.0458, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 75.0, speed_m_s: 0.0209147, curvature_1_m: -46.406, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0236494, curvature_1_m: -46.2143, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 125.0, speed_m_s: 0.025784, curvature_1_m: -64.9603, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0276744, curvature_1_m: -65.3176, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 175.0, speed_m_s: 0.0380741, curvature_1_m: -114.348, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0428954, curvature_1_m: -112.406, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 225.0, speed_m_s: 0.0455683, curvature_1_m: -110.382, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0449827, curvature_1_m: -108.122, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0508296, curvature_1_m: 109.9, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -225.0, speed_m_s: 0.0506841, curvature_1_m: 111.62, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0472636, curvature_1_m: 113.26, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -175.0, speed_m_s: 0.0417523, curvature_1_m: 114.827, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0297643, curvature_1_m: 63.1658, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -125.0, speed_m_s: 0.0278662, curvature_1_m: 62.2249, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0256151, curvature_1_m: 42.5662, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -75.0, speed_m_s: 0.0227178, curvature_1_m: 42.4697, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0203557, curvature_1_m: 36.2419, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -25.0, speed_m_s: 0.0189051, curvature_1_m: 20.4715, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0190082, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 325.0, bias_v: 25.0, speed_m_s: 0.0189051, curvature_1_m: -20.4715, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0203557, curvature_1_m: -36.2419, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 75.0, speed_m_s: 0.0227178, curvature_1_m: -42.4697, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0256151, curvature_1_m: -42.5662, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 125.0, speed_m_s: 0.0278662, curvature_1_m: -62.2249, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0297643, curvature_1_m: -63.1658, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 175.0, speed_m_s: 0.0417523, curvature_1_m: -114.827, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0472636, curvature_1_m: -113.26, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 225.0, speed_m_s: 0.0506841, curvature_1_m: -111.62, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0508296, curvature_1_m: -109.9, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0566679, curvature_1_m: 111.072, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -225.0, speed_m_s: 0.055852, curvature_1_m: 112.437, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0516564, curvature_1_m: 113.854, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -175.0, speed_m_s: 0.0455582, curvature_1_m: 114.926, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0320462, curvature_1_m: 60.8206, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -125.0, speed_m_s: 0.0302927, curvature_1_m: 59.1399, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0277314, curvature_1_m: 38.8546, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -75.0, speed_m_s: 0.0247681, curvature_1_m: 38.284, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0228964, curvature_1_m: 31.181, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -25.0, speed_m_s: 0.0222022, curvature_1_m: 17.0417, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.0226915, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 350.0, bias_v: 25.0, speed_m_s: 0.0222022, curvature_1_m: -17.0417, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0228964, curvature_1_m: -31.181, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 75.0, speed_m_s: 0.0247681, curvature_1_m: -38.284, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0277314, curvature_1_m: -38.8546, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 125.0, speed_m_s: 0.0302927, curvature_1_m: -59.1399, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0320462, curvature_1_m: -60.8206, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 175.0, speed_m_s: 0.0455582, curvature_1_m: -114.926, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0516564, curvature_1_m: -113.854, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 225.0, speed_m_s: 0.055852, curvature_1_m: -112.437, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0566679, curvature_1_m: -111.072, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0625333, curvature_1_m: 111.784, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -225.0, speed_m_s: 0.0610638, curvature_1_m: 112.88, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0561671, curvature_1_m: 114.043, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -175.0, speed_m_s: 0.0494613, curvature_1_m: 114.812, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0346107, curvature_1_m: 58.3669, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -125.0, speed_m_s: 0.0329627, curvature_1_m: 56.2069, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0300753, curvature_1_m: 35.034, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -75.0, speed_m_s: 0.0272202, curvature_1_m: 33.7152, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0255239, curvature_1_m: 26.038, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -25.0, speed_m_s: 0.0253528, curvature_1_m: 13.9776, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.0263074, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 375.0, bias_v: 25.0, speed_m_s: 0.0253528, curvature_1_m: -13.9776, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0255239, curvature_1_m: -26.038, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 75.0, speed_m_s: 0.0272202, curvature_1_m: -33.7152, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0300753, curvature_1_m: -35.034, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 125.0, speed_m_s: 0.0329627, curvature_1_m: -56.2069, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0346107, curvature_1_m: -58.3669, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 175.0, speed_m_s: 0.0494613, curvature_1_m: -114.812, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0561671, curvature_1_m: -114.043, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 225.0, speed_m_s: 0.0610638, curvature_1_m: -112.88, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0625333, curvature_1_m: -111.784, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.068365, curvature_1_m: 112.182, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -225.0, speed_m_s: 0.066195, curvature_1_m: 113.264, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0607045, curvature_1_m: 114.15, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -175.0, speed_m_s: 0.0534765, curvature_1_m: 114.438, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0373397, curvature_1_m: 56.2703, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -125.0, speed_m_s: 0.0358094, curvature_1_m: 53.5621, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0326761, curvature_1_m: 31.204, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -75.0, speed_m_s: 0.0303091, curvature_1_m: 28.6223, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.0287748, curvature_1_m: 21.4962, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -25.0, speed_m_s: 0.0291006, curvature_1_m: 11.0586, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.0297576, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 400.0, bias_v: 25.0, speed_m_s: 0.0291006, curvature_1_m: -11.0586, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.0287748, curvature_1_m: -21.4962, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 75.0, speed_m_s: 0.0303091, curvature_1_m: -28.6223, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0326761, curvature_1_m: -31.204, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 125.0, speed_m_s: 0.0358094, curvature_1_m: -53.5621, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0373397, curvature_1_m: -56.2703, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 175.0, speed_m_s: 0.0534765, curvature_1_m: -114.438, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0607045, curvature_1_m: -114.15, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 225.0, speed_m_s: 0.066195, curvature_1_m: -113.264, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.068365, curvature_1_m: -112.182, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0741295, curvature_1_m: 112.503, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -225.0, speed_m_s: 0.0714391, curvature_1_m: 113.32, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0653122, curvature_1_m: 114.008, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -175.0, speed_m_s: 0.0575809, curvature_1_m: 113.979, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.047274, curvature_1_m: 64.2482, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -125.0, speed_m_s: 0.039399, curvature_1_m: 50.3446, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.0384517, curvature_1_m: 44.7116, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -75.0, speed_m_s: 0.0341876, curvature_1_m: 23.2538, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.0329572, curvature_1_m: 17.0716, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -25.0, speed_m_s: 0.0331251, curvature_1_m: 8.65353, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.0331028, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 425.0, bias_v: 25.0, speed_m_s: 0.0331251, curvature_1_m: -8.65353, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.0329572, curvature_1_m: -17.0716, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 75.0, speed_m_s: 0.0341876, curvature_1_m: -23.2538, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.0384517, curvature_1_m: -44.7116, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 125.0, speed_m_s: 0.039399, curvature_1_m: -50.3446, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.047274, curvature_1_m: -64.2482, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 175.0, speed_m_s: 0.0575809, curvature_1_m: -113.979, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0653122, curvature_1_m: -114.008, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 225.0, speed_m_s: 0.0714391, curvature_1_m: -113.32, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0741295, curvature_1_m: -112.503, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0797771, curvature_1_m: 112.715, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -225.0, speed_m_s: 0.076568, curvature_1_m: 113.385, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0699796, curvature_1_m: 113.78, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -175.0, speed_m_s: 0.0617826, curvature_1_m: 113.377, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.0526553, curvature_1_m: 61.7327, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -125.0, speed_m_s: 0.0442142, curvature_1_m: 47.1674, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.0437741, curvature_1_m: 41.0297, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -75.0, speed_m_s: 0.0379591, curvature_1_m: 18.7828, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.0371371, curvature_1_m: 13.5773, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -25.0, speed_m_s: 0.036633, curvature_1_m: 7.08798, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.0365497, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 450.0, bias_v: 25.0, speed_m_s: 0.036633, curvature_1_m: -7.08798, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.0371371, curvature_1_m: -13.5773, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 75.0, speed_m_s: 0.0379591, curvature_1_m: -18.7828, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.0437741, curvature_1_m: -41.0297, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 125.0, speed_m_s: 0.0442142, curvature_1_m: -47.1674, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.0526553, curvature_1_m: -61.7327, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 175.0, speed_m_s: 0.0617826, curvature_1_m: -113.377, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0699796, curvature_1_m: -113.78, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 225.0, speed_m_s: 0.076568, curvature_1_m: -113.385, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0797771, curvature_1_m: -112.715, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0854583, curvature_1_m: 112.74, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -225.0, speed_m_s: 0.0817896, curvature_1_m: 113.26, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0746962, curvature_1_m: 113.442, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -175.0, speed_m_s: 0.0660783, curvature_1_m: 112.631, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.0586374, curvature_1_m: 59.4799, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -125.0, speed_m_s: 0.0494074, curvature_1_m: 44.2877, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.0493109, curvature_1_m: 37.7857, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -75.0, speed_m_s: 0.0496605, curvature_1_m: 29.5726, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.0405976, curvature_1_m: 11.2997, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -25.0, speed_m_s: 0.0402343, curvature_1_m: 5.93515, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.0401434, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 475.0, bias_v: 25.0, speed_m_s: 0.0402343, curvature_1_m: -5.93515, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.0405976, curvature_1_m: -11.2997, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 75.0, speed_m_s: 0.0496605, curvature_1_m: -29.5726, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.0493109, curvature_1_m: -37.7857, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 125.0, speed_m_s: 0.0494074, curvature_1_m: -44.2877, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.0586374, curvature_1_m: -59.4799, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 175.0, speed_m_s: 0.0660783, curvature_1_m: -112.631, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0746962, curvature_1_m: -113.442, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 225.0, speed_m_s: 0.0817896, curvature_1_m: -113.26, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0854583, curvature_1_m: -112.74, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.091087, curvature_1_m: 112.713, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -225.0, speed_m_s: 0.0869477, curvature_1_m: 113.07, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0794654, curvature_1_m: 112.996, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -175.0, speed_m_s: 0.0704454, curvature_1_m: 111.84, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0657562, curvature_1_m: 61.9615, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -125.0, speed_m_s: 0.0548607, curvature_1_m: 41.6236, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.0551875, curvature_1_m: 34.8202, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -75.0, speed_m_s: 0.0557926, curvature_1_m: 26.9481, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.0441614, curvature_1_m: 9.45092, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -25.0, speed_m_s: 0.0439614, curvature_1_m: 4.98786, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.0438148, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 500.0, bias_v: 25.0, speed_m_s: 0.0439614, curvature_1_m: -4.98786, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.0441614, curvature_1_m: -9.45092, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 75.0, speed_m_s: 0.0557926, curvature_1_m: -26.9481, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.0551875, curvature_1_m: -34.8202, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 125.0, speed_m_s: 0.0548607, curvature_1_m: -41.6236, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0657562, curvature_1_m: -61.9615, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 175.0, speed_m_s: 0.0704454, curvature_1_m: -111.84, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0794654, curvature_1_m: -112.996, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 225.0, speed_m_s: 0.0869477, curvature_1_m: -113.07, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0910893, curvature_1_m: -112.705, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.0020885, curvature_1_m: 54.2812, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -225.0, speed_m_s: 0.00308228, curvature_1_m: 37.0928, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.0049102, curvature_1_m: 37.064, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -175.0, speed_m_s: 0.011516, curvature_1_m: 49.9867, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0124539, curvature_1_m: 65.2876, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -125.0, speed_m_s: 0.011498, curvature_1_m: 72.1897, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.00905244, curvature_1_m: 83.8512, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -75.0, speed_m_s: 0.0106994, curvature_1_m: 37.6648, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.00740939, curvature_1_m: 40.9895, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -25.0, speed_m_s: 0.00574417, curvature_1_m: 27.81, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.00463925, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 100.0, bias_v: 25.0, speed_m_s: 0.00574417, curvature_1_m: -27.81, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.00740939, curvature_1_m: -40.9895, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 75.0, speed_m_s: 0.0106994, curvature_1_m: -37.6648, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.00905244, curvature_1_m: -83.8512, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 125.0, speed_m_s: 0.011498, curvature_1_m: -72.1897, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0124539, curvature_1_m: -65.2876, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 175.0, speed_m_s: 0.011516, curvature_1_m: -49.9867, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.0049102, curvature_1_m: -37.064, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 225.0, speed_m_s: 0.00308228, curvature_1_m: -37.0928, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.0020885, curvature_1_m: -54.2812, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.00416098, curvature_1_m: 35.0635, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -225.0, speed_m_s: 0.00642822, curvature_1_m: 44.9463, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.0141557, curvature_1_m: 54.2674, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -175.0, speed_m_s: 0.0158268, curvature_1_m: 73.3081, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0154668, curvature_1_m: 79.8511, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -125.0, speed_m_s: 0.0129959, curvature_1_m: 90.522, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0130717, curvature_1_m: 57.1292, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -75.0, speed_m_s: 0.0117719, curvature_1_m: 41.3366, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.00834951, curvature_1_m: 42.3582, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -25.0, speed_m_s: 0.00827708, curvature_1_m: 20.6003, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.00719667, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 125.0, bias_v: 25.0, speed_m_s: 0.00827708, curvature_1_m: -20.6003, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.00834951, curvature_1_m: -42.3582, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 75.0, speed_m_s: 0.0117719, curvature_1_m: -41.3366, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0130717, curvature_1_m: -57.1292, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 125.0, speed_m_s: 0.0129959, curvature_1_m: -90.522, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0154668, curvature_1_m: -79.8511, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 175.0, speed_m_s: 0.0158268, curvature_1_m: -73.3081, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.0141557, curvature_1_m: -54.2674, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 225.0, speed_m_s: 0.00642822, curvature_1_m: -44.9463, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.00416098, curvature_1_m: -35.0635, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00735142, curvature_1_m: 51.2978, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -225.0, speed_m_s: 0.015772, curvature_1_m: 59.1095, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.0188147, curvature_1_m: 78.9485, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -175.0, speed_m_s: 0.0195685, curvature_1_m: 85.634, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0176844, curvature_1_m: 94.4322, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -125.0, speed_m_s: 0.0152734, curvature_1_m: 89.0865, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.015137, curvature_1_m: 49.2593, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -75.0, speed_m_s: 0.0123852, curvature_1_m: 46.5675, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.00943767, curvature_1_m: 42.5228, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -25.0, speed_m_s: 0.0107537, curvature_1_m: 16.3943, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.00975237, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 150.0, bias_v: 25.0, speed_m_s: 0.0107537, curvature_1_m: -16.3943, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.00943767, curvature_1_m: -42.5228, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 75.0, speed_m_s: 0.0123852, curvature_1_m: -46.5675, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.015137, curvature_1_m: -49.2593, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 125.0, speed_m_s: 0.0152734, curvature_1_m: -89.0865, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0176844, curvature_1_m: -94.4322, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 175.0, speed_m_s: 0.0195685, curvature_1_m: -85.634, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.0188147, curvature_1_m: -78.9485, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 225.0, speed_m_s: 0.015772, curvature_1_m: -59.1095, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00735142, curvature_1_m: -51.2978, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.0165049, curvature_1_m: 63.395, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -225.0, speed_m_s: 0.0208482, curvature_1_m: 82.3631, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0234955, curvature_1_m: 89.2616, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -175.0, speed_m_s: 0.0226797, curvature_1_m: 97.3027, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0201047, curvature_1_m: 103.275, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -125.0, speed_m_s: 0.0180545, curvature_1_m: 66.9557, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.016112, curvature_1_m: 53.4786, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -75.0, speed_m_s: 0.0130957, curvature_1_m: 50.9994, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.010669, curvature_1_m: 42.3886, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -25.0, speed_m_s: 0.00898962, curvature_1_m: 32.9477, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.00835613, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 175.0, bias_v: 25.0, speed_m_s: 0.00898962, curvature_1_m: -32.9477, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.010669, curvature_1_m: -42.3886, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 75.0, speed_m_s: 0.0130957, curvature_1_m: -50.9994, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.016112, curvature_1_m: -53.4786, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 125.0, speed_m_s: 0.0180545, curvature_1_m: -66.9557, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0201047, curvature_1_m: -103.275, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 175.0, speed_m_s: 0.0226797, curvature_1_m: -97.3027, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0234955, curvature_1_m: -89.2616, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 225.0, speed_m_s: 0.0208482, curvature_1_m: -82.3631, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.0165049, curvature_1_m: -63.395, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.0220357, curvature_1_m: 82.118, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -225.0, speed_m_s: 0.0264176, curvature_1_m: 92.0411, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0275551, curvature_1_m: 99.0554, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -175.0, speed_m_s: 0.0260373, curvature_1_m: 104.029, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0227625, curvature_1_m: 108.447, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -125.0, speed_m_s: 0.019736, curvature_1_m: 68.5803, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0177294, curvature_1_m: 54.0212, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -75.0, speed_m_s: 0.0138178, curvature_1_m: 55.0419, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0120537, curvature_1_m: 49.3394, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -25.0, speed_m_s: 0.010944, curvature_1_m: 29.5548, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0104405, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 200.0, bias_v: 25.0, speed_m_s: 0.010944, curvature_1_m: -29.5548, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0120537, curvature_1_m: -49.3394, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 75.0, speed_m_s: 0.0138178, curvature_1_m: -55.0419, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0177294, curvature_1_m: -54.0212, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 125.0, speed_m_s: 0.019736, curvature_1_m: -68.5803, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0227625, curvature_1_m: -108.447, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 175.0, speed_m_s: 0.0260373, curvature_1_m: -104.029, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0275551, curvature_1_m: -99.0554, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 225.0, speed_m_s: 0.0264176, curvature_1_m: -92.0411, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.0220357, curvature_1_m: -82.118, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.02777, curvature_1_m: 93.5139, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -225.0, speed_m_s: 0.0314561, curvature_1_m: 100.409, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0319446, curvature_1_m: 104.461, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -175.0, speed_m_s: 0.0295291, curvature_1_m: 108.214, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0255844, curvature_1_m: 111.629, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -125.0, speed_m_s: 0.0213633, curvature_1_m: 69.0088, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0194382, curvature_1_m: 53.0004, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -75.0, speed_m_s: 0.015401, curvature_1_m: 54.0934, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0128759, curvature_1_m: 50.5164, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -25.0, speed_m_s: 0.0118952, curvature_1_m: 35.6265, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0116064, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 225.0, bias_v: 25.0, speed_m_s: 0.0118952, curvature_1_m: -35.6265, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0128759, curvature_1_m: -50.5164, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 75.0, speed_m_s: 0.015401, curvature_1_m: -54.0934, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0194382, curvature_1_m: -53.0004, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 125.0, speed_m_s: 0.0213633, curvature_1_m: -69.0088, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0255844, curvature_1_m: -111.629, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 175.0, speed_m_s: 0.0295291, curvature_1_m: -108.214, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0319446, curvature_1_m: -104.461, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 225.0, speed_m_s: 0.0314561, curvature_1_m: -100.409, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.02777, curvature_1_m: -93.5139, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0334932, curvature_1_m: 101.326, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -225.0, speed_m_s: 0.036784, curvature_1_m: 105.103, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0363891, curvature_1_m: 107.943, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -175.0, speed_m_s: 0.0330545, curvature_1_m: 111.157, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.025341, curvature_1_m: 77.961, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -125.0, speed_m_s: 0.0230839, curvature_1_m: 68.071, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.021125, curvature_1_m: 50.609, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -75.0, speed_m_s: 0.0173975, curvature_1_m: 51.451, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0142874, curvature_1_m: 48.4666, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -25.0, speed_m_s: 0.0128463, curvature_1_m: 34.2379, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0126919, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 250.0, bias_v: 25.0, speed_m_s: 0.0128463, curvature_1_m: -34.2379, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0142874, curvature_1_m: -48.4666, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 75.0, speed_m_s: 0.0173975, curvature_1_m: -51.451, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.021125, curvature_1_m: -50.609, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 125.0, speed_m_s: 0.0230839, curvature_1_m: -68.071, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.025341, curvature_1_m: -77.961, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 175.0, speed_m_s: 0.0330545, curvature_1_m: -111.157, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0363891, curvature_1_m: -107.943, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 225.0, speed_m_s: 0.036784, curvature_1_m: -105.103, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0334932, curvature_1_m: -101.326, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0397161, curvature_1_m: 105.422, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -225.0, speed_m_s: 0.0421816, curvature_1_m: 108.045, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0407691, curvature_1_m: 110.571, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -175.0, speed_m_s: 0.0367898, curvature_1_m: 112.749, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0273794, curvature_1_m: 77.1775, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -125.0, speed_m_s: 0.0248845, curvature_1_m: 66.3819, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0229175, curvature_1_m: 47.5118, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -75.0, speed_m_s: 0.0199031, curvature_1_m: 48.3198, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0163782, curvature_1_m: 43.8571, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -25.0, speed_m_s: 0.0145753, curvature_1_m: 29.522, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0143663, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 275.0, bias_v: 25.0, speed_m_s: 0.0145753, curvature_1_m: -29.522, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0163782, curvature_1_m: -43.8571, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 75.0, speed_m_s: 0.0199031, curvature_1_m: -48.3198, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0229175, curvature_1_m: -47.5118, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 125.0, speed_m_s: 0.0248845, curvature_1_m: -66.3819, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0273794, curvature_1_m: -77.1775, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 175.0, speed_m_s: 0.0367898, curvature_1_m: -112.749, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0407691, curvature_1_m: -110.571, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 225.0, speed_m_s: 0.0421816, curvature_1_m: -108.045, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0397161, curvature_1_m: -105.422, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0459968, curvature_1_m: 107.948, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -225.0, speed_m_s: 0.0477299, curvature_1_m: 109.691, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0453683, curvature_1_m: 111.969, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -175.0, speed_m_s: 0.040655, curvature_1_m: 113.66, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0296035, curvature_1_m: 75.6194, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -125.0, speed_m_s: 0.0268572, curvature_1_m: 64.0262, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0248206, curvature_1_m: 44.1379, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -75.0, speed_m_s: 0.0219594, curvature_1_m: 44.5708, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0189409, curvature_1_m: 39.1161, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -25.0, speed_m_s: 0.0172703, curvature_1_m: 23.3969, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0172479, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 300.0, bias_v: 25.0, speed_m_s: 0.0172703, curvature_1_m: -23.3969, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0189409, curvature_1_m: -39.1161, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 75.0, speed_m_s: 0.0219594, curvature_1_m: -44.5708, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0248206, curvature_1_m: -44.1379, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 125.0, speed_m_s: 0.0268572, curvature_1_m: -64.0262, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0296035, curvature_1_m: -75.6194, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 175.0, speed_m_s: 0.040655, curvature_1_m: -113.66, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0453683, curvature_1_m: -111.969, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 225.0, speed_m_s: 0.0477299, curvature_1_m: -109.691, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0459968, curvature_1_m: -107.948, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0523095, curvature_1_m: 109.463, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -225.0, speed_m_s: 0.0532116, curvature_1_m: 110.945, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0501414, curvature_1_m: 112.674, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -175.0, speed_m_s: 0.0446422, curvature_1_m: 114.073, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0322311, curvature_1_m: 73.6892, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -125.0, speed_m_s: 0.0291129, curvature_1_m: 61.0918, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.02688, curvature_1_m: 40.4949, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -75.0, speed_m_s: 0.0239323, curvature_1_m: 40.4078, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0217998, curvature_1_m: 34.2924, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -25.0, speed_m_s: 0.0204824, curvature_1_m: 19.0854, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0207533, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 325.0, bias_v: 25.0, speed_m_s: 0.0204824, curvature_1_m: -19.0854, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0217998, curvature_1_m: -34.2924, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 75.0, speed_m_s: 0.0239323, curvature_1_m: -40.4078, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.02688, curvature_1_m: -40.4949, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 125.0, speed_m_s: 0.0291129, curvature_1_m: -61.0918, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0322311, curvature_1_m: -73.6892, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 175.0, speed_m_s: 0.0446422, curvature_1_m: -114.073, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0501414, curvature_1_m: -112.674, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 225.0, speed_m_s: 0.0532116, curvature_1_m: -110.945, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0523095, curvature_1_m: -109.463, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0584673, curvature_1_m: 110.512, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -225.0, speed_m_s: 0.0586672, curvature_1_m: 111.845, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0548855, curvature_1_m: 113.169, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -175.0, speed_m_s: 0.0487224, curvature_1_m: 114.187, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0353034, curvature_1_m: 71.5768, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -125.0, speed_m_s: 0.0316609, curvature_1_m: 58.1184, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0291538, curvature_1_m: 36.7728, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -75.0, speed_m_s: 0.0262209, curvature_1_m: 35.9494, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0242935, curvature_1_m: 28.977, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -25.0, speed_m_s: 0.0238737, curvature_1_m: 15.8375, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.0246358, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 350.0, bias_v: 25.0, speed_m_s: 0.0238737, curvature_1_m: -15.8375, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0242935, curvature_1_m: -28.977, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 75.0, speed_m_s: 0.0262209, curvature_1_m: -35.9494, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0291538, curvature_1_m: -36.7728, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 125.0, speed_m_s: 0.0316609, curvature_1_m: -58.1184, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0353034, curvature_1_m: -71.5768, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 175.0, speed_m_s: 0.0487224, curvature_1_m: -114.187, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0548855, curvature_1_m: -113.169, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 225.0, speed_m_s: 0.0586672, curvature_1_m: -111.845, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0584673, curvature_1_m: -110.512, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0646368, curvature_1_m: 111.322, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -225.0, speed_m_s: 0.0640646, curvature_1_m: 112.484, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.059687, curvature_1_m: 113.266, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -175.0, speed_m_s: 0.0528838, curvature_1_m: 114.066, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0398181, curvature_1_m: 68.727, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -125.0, speed_m_s: 0.0344589, curvature_1_m: 55.2229, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0316073, curvature_1_m: 33.0194, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -75.0, speed_m_s: 0.0290936, curvature_1_m: 30.9538, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0273347, curvature_1_m: 23.6736, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -25.0, speed_m_s: 0.0273596, curvature_1_m: 12.5937, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.0282103, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 375.0, bias_v: 25.0, speed_m_s: 0.0273596, curvature_1_m: -12.5937, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0273347, curvature_1_m: -23.6736, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 75.0, speed_m_s: 0.0290936, curvature_1_m: -30.9538, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0316073, curvature_1_m: -33.0194, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 125.0, speed_m_s: 0.0344589, curvature_1_m: -55.2229, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0398181, curvature_1_m: -68.727, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 175.0, speed_m_s: 0.0528838, curvature_1_m: -114.066, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.059687, curvature_1_m: -113.266, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 225.0, speed_m_s: 0.0640646, curvature_1_m: -112.484, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0646368, curvature_1_m: -111.322, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0707729, curvature_1_m: 111.829, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -225.0, speed_m_s: 0.0697615, curvature_1_m: 112.522, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0644821, curvature_1_m: 113.547, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -175.0, speed_m_s: 0.0571428, curvature_1_m: 113.812, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0447288, curvature_1_m: 66.1068, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -125.0, speed_m_s: 0.0376425, curvature_1_m: 52.3932, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0362003, curvature_1_m: 47.1811, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -75.0, speed_m_s: 0.0326407, curvature_1_m: 25.6579, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.0312291, curvature_1_m: 18.9516, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -25.0, speed_m_s: 0.0314704, curvature_1_m: 9.74832, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.0316355, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 400.0, bias_v: 25.0, speed_m_s: 0.0314704, curvature_1_m: -9.74832, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.0312291, curvature_1_m: -18.9516, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 75.0, speed_m_s: 0.0326407, curvature_1_m: -25.6579, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0362003, curvature_1_m: -47.1811, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 125.0, speed_m_s: 0.0376425, curvature_1_m: -52.3932, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0447288, curvature_1_m: -66.1068, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 175.0, speed_m_s: 0.0571428, curvature_1_m: -113.812, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0644821, curvature_1_m: -113.547, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 225.0, speed_m_s: 0.0697615, curvature_1_m: -112.522, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0707729, curvature_1_m: -111.829, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0767524, curvature_1_m: 112.022, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -225.0, speed_m_s: 0.0750667, curvature_1_m: 112.923, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0695168, curvature_1_m: 113.329, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -175.0, speed_m_s: 0.0615335, curvature_1_m: 113.277, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0500566, curvature_1_m: 63.4139, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -125.0, speed_m_s: 0.041651, curvature_1_m: 49.056, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.0410502, curvature_1_m: 43.4144, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -75.0, speed_m_s: 0.0365228, curvature_1_m: 20.7546, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.0356069, curvature_1_m: 14.8996, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -25.0, speed_m_s: 0.0350319, curvature_1_m: 7.94255, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.0350799, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 425.0, bias_v: 25.0, speed_m_s: 0.0350319, curvature_1_m: -7.94255, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.0356069, curvature_1_m: -14.8996, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 75.0, speed_m_s: 0.0365228, curvature_1_m: -20.7546, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.0410502, curvature_1_m: -43.4144, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 125.0, speed_m_s: 0.041651, curvature_1_m: -49.056, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0500566, curvature_1_m: -63.4139, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 175.0, speed_m_s: 0.0615335, curvature_1_m: -113.277, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0695168, curvature_1_m: -113.329, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 225.0, speed_m_s: 0.0750667, curvature_1_m: -112.923, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0767524, curvature_1_m: -112.022, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0827773, curvature_1_m: 112.265, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -225.0, speed_m_s: 0.0806143, curvature_1_m: 112.771, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0744958, curvature_1_m: 112.939, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -175.0, speed_m_s: 0.0659924, curvature_1_m: 112.758, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.0558347, curvature_1_m: 61.0267, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -125.0, speed_m_s: 0.0466947, curvature_1_m: 46.2158, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.0465344, curvature_1_m: 39.9769, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -75.0, speed_m_s: 0.0398094, curvature_1_m: 17.1871, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.0390422, curvature_1_m: 12.4229, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -25.0, speed_m_s: 0.0385756, curvature_1_m: 6.6074, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.0386792, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 450.0, bias_v: 25.0, speed_m_s: 0.0385756, curvature_1_m: -6.6074, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.0390422, curvature_1_m: -12.4229, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 75.0, speed_m_s: 0.0398094, curvature_1_m: -17.1871, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.0465344, curvature_1_m: -39.9769, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 125.0, speed_m_s: 0.0466947, curvature_1_m: -46.2158, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.0558347, curvature_1_m: -61.0267, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 175.0, speed_m_s: 0.0659924, curvature_1_m: -112.758, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0744958, curvature_1_m: -112.939, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 225.0, speed_m_s: 0.0806143, curvature_1_m: -112.771, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0827773, curvature_1_m: -112.265, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0886474, curvature_1_m: 112.166, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -225.0, speed_m_s: 0.0859297, curvature_1_m: 112.774, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0794076, curvature_1_m: 112.667, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -175.0, speed_m_s: 0.0705368, curvature_1_m: 112.073, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.065387, curvature_1_m: 69.4489, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -125.0, speed_m_s: 0.0520815, curvature_1_m: 43.4509, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.0523003, curvature_1_m: 36.8458, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -75.0, speed_m_s: 0.0528479, curvature_1_m: 28.629, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.0426284, curvature_1_m: 10.4002, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -25.0, speed_m_s: 0.0422749, curvature_1_m: 5.50833, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.0424245, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 475.0, bias_v: 25.0, speed_m_s: 0.0422749, curvature_1_m: -5.50833, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.0426284, curvature_1_m: -10.4002, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 75.0, speed_m_s: 0.0528479, curvature_1_m: -28.629, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.0523003, curvature_1_m: -36.8458, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 125.0, speed_m_s: 0.0520815, curvature_1_m: -43.4509, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.065387, curvature_1_m: -69.4489, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 175.0, speed_m_s: 0.0705368, curvature_1_m: -112.073, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0794076, curvature_1_m: -112.667, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 225.0, speed_m_s: 0.0859297, curvature_1_m: -112.774, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0886474, curvature_1_m: -112.166, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0944879, curvature_1_m: 112.318, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -225.0, speed_m_s: 0.0912686, curvature_1_m: 112.687, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0843211, curvature_1_m: 112.397, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -175.0, speed_m_s: 0.07521, curvature_1_m: 111.21, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0663221, curvature_1_m: 107.651, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -125.0, speed_m_s: 0.0616538, curvature_1_m: 50.2358, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.0584059, curvature_1_m: 34.0301, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -75.0, speed_m_s: 0.0592537, curvature_1_m: 26.1632, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.0603562, curvature_1_m: 17.5929, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -25.0, speed_m_s: 0.0461254, curvature_1_m: 4.5849, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.0463164, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 500.0, bias_v: 25.0, speed_m_s: 0.0461254, curvature_1_m: -4.5849, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.0603562, curvature_1_m: -17.5929, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 75.0, speed_m_s: 0.0592537, curvature_1_m: -26.1632, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.0584059, curvature_1_m: -34.0301, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 125.0, speed_m_s: 0.0616538, curvature_1_m: -50.2358, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0663221, curvature_1_m: -107.651, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 175.0, speed_m_s: 0.07521, curvature_1_m: -111.21, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0843173, curvature_1_m: -112.396, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 225.0, speed_m_s: 0.0912656, curvature_1_m: -112.679, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0944771, curvature_1_m: -112.324, direction: cw, source: sim}
 fit:
   method: robust P-spline (robot_control/lookup_fit.py); curvature non-increasing in bias
-  rms_residual: {curvature_1_m: 11.2281, speed_m_s: 0.00186453}
+  rms_residual: {curvature_1_m: 11.1876, speed_m_s: 0.00199516}
   curvature_1_m:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 233.33333333333334, 366.6666666666667, 500.0, 500.0, 500.0, 500.0]
     vpp_degree: 3
@@ -382,18 +382,18 @@ fit:
       107.14285714285717, 178.57142857142856, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [56.095123015509074, 56.095123015509074, 56.095123015509074, 56.095123015509074, 28.861152768595183, -28.861151335410504,
-      -56.09512430187655, -56.09512430187655, -56.09512430187655, -56.09512430187655]
-    - [82.98279509774272, 82.98279509774272, 82.98279509774272, 72.106373583385, 34.411051086965266, -34.4110546551906, -72.10637530146244,
-      -82.98276206358403, -82.98276206358403, -82.98276206358403]
-    - [105.8742975017679, 105.8742975017679, 105.5330894831928, 68.96639512834705, 35.29613291925664, -35.29614171838203,
-      -68.96639130023038, -105.53306074336567, -105.87427341779112, -105.87427341779112]
-    - [119.18793580192722, 119.18793580192722, 100.24524164866996, 45.74881561812244, 20.159024242374137, -20.159021805790942,
-      -45.74879149835759, -100.24528864184086, -119.1881560994274, -119.1881560994274]
-    - [120.53687444248385, 120.53687444248385, 92.46187864534087, 34.76066002309552, 7.863638713673602, -7.86361945922377,
-      -34.76067743497346, -92.46197837140188, -120.53689296171896, -120.53689296171896]
-    - [119.07500343860622, 119.07500343860622, 89.82267625655595, 35.86389305938643, 6.2111914715769245, -6.2111790934942945,
-      -35.86408667640831, -89.8225748598731, -119.07274477216791, -119.07274477216791]
+    - [55.72453853700725, 55.72453853700725, 55.72453853700725, 55.72453853700725, 29.065236470722986, -29.065236264559402,
+      -55.72453954511005, -55.72453954511005, -55.72453954511005, -55.72453954511005]
+    - [82.7516710308745, 82.7516710308745, 82.7516710308745, 73.8003343016622, 34.82705125323166, -34.827055592533085, -73.80033187968942,
+      -82.75165704175555, -82.75165704175555, -82.75165704175555]
+    - [106.09114426346987, 106.09114426346987, 106.09114426346987, 68.80868920959651, 33.98998012304148, -33.98998095673126,
+      -68.80867646768729, -106.09113263986197, -106.09113263986197, -106.09113263986197]
+    - [118.5477698550372, 118.5477698550372, 101.97926152579954, 44.79756930077406, 17.690013289090174, -17.68999710067618,
+      -44.79758365076793, -101.97933907869762, -118.54783756036925, -118.54783756036925]
+    - [119.62750686578998, 119.62750686578998, 94.26171671975571, 34.281504996828005, 6.002343971500537, -6.002346859531201,
+      -34.28155417763694, -94.2617096822342, -119.62753668530968, -119.62753668530968]
+    - [118.80435491486524, 118.80435491486524, 98.6554014605769, 42.016755939797704, 6.993075867871141, -6.993169752326992,
+      -42.01664732586859, -98.654416297803, -118.80372978602284, -118.80372978602284]
   speed_m_s:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 233.33333333333334, 366.6666666666667, 500.0, 500.0, 500.0, 500.0]
     vpp_degree: 3
@@ -401,72 +401,72 @@ fit:
       107.14285714285717, 178.57142857142856, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [-0.003980080702334587, 0.0038537294366629456, 0.010863398264364804, 0.011029136334985923, 0.00640156502102239, 0.006401565020693306,
-      0.011029136334849643, 0.010863398265529008, 0.00385372943479681, -0.003980080713391461]
-    - [0.010410158640287069, 0.017564271851897885, 0.018903257053664108, 0.013907442227667561, 0.007698043161137938, 0.007698043161158533,
-      0.0139074422288854, 0.018903257056346722, 0.01756427185081137, 0.010410158624713735]
-    - [0.03206155658004303, 0.03607283799810928, 0.029616262356815068, 0.017810111633895506, 0.01044182311324543, 0.010441823114251746,
-      0.017810111634956546, 0.029616262354015994, 0.0360728379995045, 0.03206155658971924]
-    - [0.059440191043400176, 0.05827749425861738, 0.0445229885912152, 0.027309905461424474, 0.02127060214950655, 0.02127060214979475,
-      0.02730990545659904, 0.04452298857268565, 0.05827749425366131, 0.05944019111725402]
-    - [0.08151543734868463, 0.07573776256470327, 0.05950211385219316, 0.04137675779116056, 0.0348153484658333, 0.03481534846505743,
-      0.04137675779312833, 0.05950211385326974, 0.07573776252151108, 0.08151543721842108]
-    - [0.09657506899774822, 0.08736674753902794, 0.07175632245157605, 0.05503802564597385, 0.044455997430946526, 0.04445599743240905,
-      0.055038025676735915, 0.07175632254272568, 0.0873667474508805, 0.09657506811399415]
+    - [-0.0043480676173323985, 0.0035400343709339616, 0.011156509859691327, 0.011514934710583291, 0.0066678020838666086, 0.006667803328909316,
+      0.011514937675127599, 0.01115651016904702, 0.0035400284158002976, -0.00434807445257334]
+    - [0.00964006400469982, 0.01774952971717629, 0.019844610826610314, 0.01449548593060623, 0.007890517950780634, 0.007890519850893677,
+      0.014495483845789296, 0.019844597736869845, 0.01774950618861066, 0.009640024934143846]
+    - [0.0322080490971596, 0.037685446851860864, 0.03150083322697306, 0.018665086561431593, 0.011051335454558067, 0.011051329061914942,
+      0.01866507491441432, 0.03150083829330529, 0.037685468392238415, 0.03220804614650778]
+    - [0.06143284422228985, 0.061771799231325364, 0.047600280142575564, 0.0289370197495919, 0.02287700332246808, 0.022876991752578832,
+      0.028937036879167988, 0.0476003697822265, 0.06177193762648814, 0.061433028713507164]
+    - [0.08476391185483065, 0.080364236189712, 0.06372596879363167, 0.044156523596468156, 0.03693064923003543, 0.036930672671309915,
+      0.04415657199457611, 0.06372585178083967, 0.08036390977437648, 0.08476373675648531]
+    - [0.10030086795895614, 0.09211335377956781, 0.07608955921140526, 0.058826732388227894, 0.048453531660321486, 0.04845363977509071,
+      0.058826712490257435, 0.07608843828003801, 0.09211104589202107, 0.10029887964684092]
   residuals:
-    curvature_1_m: [-1.312, -17.26, -16.75, -3.36, 9.489, 17.95, 33.65, -5.05, 9.82, 11.33, -6.599e-07, -11.33, -9.82, 5.05,
-      -33.65, -17.95, -9.489, 3.36, 16.75, 17.26, 1.312, -33.88, -22.71, -10.37, 5.074, 13.31, 27.52, -7.212, -7.103, 7.726,
-      2.038, 5.632e-07, -2.038, -7.726, 7.103, 7.212, -27.52, -13.31, -5.074, 10.37, 22.71, 33.88, -27.75, -20.59, -0.3236,
-      7.952, 20.27, 8.334, -13.42, -5.138, 5.578, -3.174, 1.517e-06, 3.174, -5.578, 5.138, 13.42, -8.334, -20.27, -7.952,
-      0.3235, 20.59, 27.75, -26.33, -5.695, 2.192, 12.79, 23.85, -5.041, -9.671, -2.119, 4.963, 12.93, 2.187e-06, -12.93,
-      -4.963, 2.119, 9.671, 5.041, -23.85, -12.79, -2.192, 5.695, 26.33, -10.86, -2.928, 5.967, 15.08, 26.0, -4.638, -9.196,
-      1.905, 11.55, 9.933, 2.561e-06, -9.933, -11.55, -1.905, 9.196, 4.638, -26.0, -15.08, -5.967, 2.928, 10.86, -6.76, 0.3108,
-      7.366, 16.32, 0.321, -4.468, -8.861, 4.279, 13.45, 16.06, 2.622e-06, -16.06, -13.45, -4.279, 8.861, 4.468, -0.321, -16.32,
-      -7.366, -0.3108, 6.76, -3.87, 1.192, 7.793, 17.22, -6.222, -4.327, -8.883, 3.687, 14.86, 15.64, 2.36e-06, -15.64, -14.86,
-      -3.687, 8.883, 4.327, 6.222, -17.22, -7.793, -1.192, 3.87, -3.341, 1.001, 7.875, 18.01, -6.289, -4.286, -9.287, 3.133,
-      12.27, 13.67, 1.788e-06, -13.67, -12.27, -3.133, 9.287, 4.285, 6.289, -18.01, -7.875, -1.001, 3.341, -3.736, 0.3481,
-      7.848, 18.93, -17.77, -4.338, -9.741, 2.662, 9.87, 8.678, 9.337e-07, -8.678, -9.87, -2.662, 9.741, 4.338, 17.77, -18.93,
-      -7.848, -0.348, 3.736, -4.409, -0.3817, 7.889, 19.97, -18.13, -4.361, -10.2, 1.861, 7.618, 5.33, -1.732e-07, -5.33,
-      -7.618, -1.861, 10.2, 4.361, 18.13, -19.97, -7.889, 0.3818, 4.409, -5.185, -1.019, 8.181, 21.1, -18.33, -4.505, -10.57,
-      0.959, 5.264, 3.459, -1.504e-06, -3.459, -5.264, -0.959, 10.57, 4.505, 18.33, -21.1, -8.181, 1.02, 5.185, -5.979, -1.606,
-      8.446, 22.3, -18.48, -4.445, -11.05, -0.3048, 2.886, 2.01, -3.026e-06, -2.01, -2.886, 0.3048, 11.05, 4.445, 18.48, -22.3,
-      -8.446, 1.606, 5.98, -6.684, -1.882, 8.906, 23.38, -18.26, -4.219, -11.7, -2.227, 1.047, 0.6907, -4.553e-06, -0.6907,
-      -1.047, 2.227, 11.71, 4.219, 18.26, -23.38, -8.906, 1.882, 6.685, -7.057, -2.126, 9.344, 24.43, -8.123, -4.865, 4.609,
-      -4.754, -0.9062, -0.2268, -5.654e-06, 0.2268, 0.9062, 4.755, -4.609, 4.865, 8.123, -24.43, -9.344, 2.126, 7.057, -7.117,
-      -2.009, 9.879, 25.29, -8.758, -5.943, 3.17, -6.913, -2.329, -0.5183, -5.879e-06, 0.5183, 2.329, 6.914, -3.17, 5.944,
-      8.758, -25.29, -9.879, 2.008, 7.117, -6.934, -1.735, 10.44, 25.86, -9.553, -7.374, 1.408, 5.46, -3.105, -0.7114, -4.777e-06,
-      0.7114, 3.105, -5.46, -1.408, 7.374, 9.553, -25.86, -10.44, 1.734, 6.933, -6.362, -1.185, 10.98, 26.16, -6.174, -9.413,
-      -1.035, 3.492, -4.194, -1.114, -1.897e-06, 1.114, 4.194, -3.492, 1.035, 9.413, 6.174, -26.16, -10.98, 1.183, 6.368]
-    speed_m_s: [0.006301, 0.0003341, -0.001796, 0.001864, 0.001441, 0.0002672, -0.001442, 0.001377, -0.0005909, -0.001466,
-      -0.002228, -0.001466, -0.0005909, 0.001377, -0.001442, 0.0002672, 0.001441, 0.001864, -0.001796, 0.0003341, 0.006301,
-      0.000471, -0.002822, 0.001192, 0.00151, 0.0009261, -0.000728, 0.001454, 0.001277, -0.0006561, 0.0001767, -0.0005147,
-      0.0001767, -0.0006561, 0.001277, 0.001454, -0.000728, 0.0009261, 0.00151, 0.001192, -0.002822, 0.000471, -0.002996,
-      0.0001966, 0.0006403, 0.001033, 1.672e-05, -4.121e-05, 0.001381, 0.0007053, -0.0005633, 0.001678, 0.001094, 0.001678,
-      -0.0005633, 0.0007053, 0.001381, -4.121e-05, 1.672e-05, 0.001033, 0.0006403, 0.0001966, -0.002996, -0.0002021, -0.0007248,
-      0.0003099, 0.0003372, -0.0003975, 0.0002339, 0.0005109, 0.000193, -0.0004977, -0.0009175, -0.001138, -0.0009175, -0.0004977,
-      0.000193, 0.0005109, 0.0002339, -0.0003975, 0.0003372, 0.0003099, -0.0007248, -0.0002021, -0.001589, -0.0007878, -0.0001175,
-      0.0001125, -0.0004321, -7.522e-05, 0.0004824, -0.000376, -0.0001349, -0.0002606, -0.0003342, -0.0002606, -0.0001349,
-      -0.000376, 0.0004824, -7.522e-05, -0.0004321, 0.0001125, -0.0001175, -0.0007878, -0.001589, -0.00158, -0.000951, -6.667e-05,
-      0.0002247, -0.001468, -0.0003195, 0.0007728, -0.0005733, -0.0005754, -0.0003081, -0.000191, -0.0003081, -0.0005754,
-      -0.0005733, 0.0007728, -0.0003195, -0.001468, 0.0002247, -6.667e-05, -0.000951, -0.00158, -0.001612, -0.000687, 0.0002634,
-      0.0005366, -0.002247, -0.0005999, 0.0008323, -0.0002442, -0.001049, -0.0008319, -0.0006213, -0.0008319, -0.001049, -0.0002442,
-      0.0008323, -0.0005999, -0.002247, 0.0005366, 0.0002634, -0.000687, -0.001612, -0.001232, -0.00021, 0.0007544, 0.0009855,
-      -0.002772, -0.0008954, 0.0007163, 0.0002396, -0.0008344, -0.001256, -0.001176, -0.001256, -0.0008344, 0.0002396, 0.0007163,
-      -0.0008954, -0.002772, 0.0009855, 0.0007544, -0.00021, -0.001232, -0.0007814, 0.0004135, 0.001358, 0.001504, -0.003901,
-      -0.001214, 0.0005106, 0.0007314, -0.000504, -0.000857, -0.0005125, -0.000857, -0.000504, 0.0007314, 0.0005106, -0.001214,
-      -0.003901, 0.001504, 0.001358, 0.0004135, -0.0007814, -0.0003394, 0.001072, 0.001999, 0.002018, -0.004543, -0.00156,
-      0.000221, 0.0003373, 3.949e-05, -0.000204, 0.0003005, -0.000204, 3.949e-05, 0.0003373, 0.000221, -0.00156, -0.004543,
-      0.002018, 0.001999, 0.001072, -0.0003394, 1.143e-05, 0.001712, 0.002556, 0.00249, -0.005219, -0.001832, -0.0002163,
-      -0.0001179, 6.736e-05, 0.0005607, 0.001445, 0.0005607, 6.736e-05, -0.0001179, -0.0002163, -0.001832, -0.005219, 0.00249,
-      0.002556, 0.001712, 1.143e-05, 0.0002351, 0.002263, 0.00306, 0.002831, -0.005895, -0.002184, -0.0007705, -0.0005168,
-      -0.0001543, 0.0008522, 0.002197, 0.0008522, -0.0001543, -0.0005168, -0.0007705, -0.002184, -0.005895, 0.002831, 0.00306,
-      0.002263, 0.0002351, 0.0001806, 0.002518, 0.003339, 0.002968, -0.006782, -0.002776, -0.001497, -0.0006933, -0.0001396,
-      0.001376, 0.002427, 0.001376, -0.0001396, -0.0006933, -0.001497, -0.002776, -0.006782, 0.002968, 0.003339, 0.002518,
-      0.0001806, -0.0003045, 0.002569, 0.003325, 0.002746, -0.0009881, -0.003196, 0.0003768, -0.0006125, 0.0003332, 0.001748,
-      0.00214, 0.001748, 0.0003332, -0.0006125, 0.0003768, -0.003196, -0.0009881, 0.002746, 0.003325, 0.002569, -0.0003045,
-      -0.001391, 0.002081, 0.002889, 0.002035, -0.0004263, -0.003124, 0.001073, -0.001293, 0.0002411, 0.001112, 0.001486,
-      0.001112, 0.0002411, -0.001293, 0.001073, -0.003124, -0.0004263, 0.002035, 0.002889, 0.002081, -0.001391, -0.00305,
-      0.001158, 0.001906, 0.0006956, -9.714e-05, -0.003568, 0.001109, 0.00518, -0.001222, 1.236e-05, 0.0004539, 1.236e-05,
-      -0.001222, 0.00518, 0.001109, -0.003568, -9.714e-05, 0.0006956, 0.001906, 0.001158, -0.00305, -0.005488, -0.000462,
-      0.0002636, -0.001432, 0.0003806, -0.004806, 0.0004604, 0.005186, -0.003322, -0.001584, -0.001082, -0.001584, -0.003322,
-      0.005186, 0.0004604, -0.004806, 0.0003806, -0.001432, 0.0002636, -0.000462, -0.005486]
+    curvature_1_m: [-1.443, -18.63, -18.66, -5.737, 9.847, 18.34, 34.04, -4.846, 9.314, 10.67, -7.778e-08, -10.67, -9.314,
+      4.846, -34.04, -18.34, -9.847, 5.737, 18.66, 18.63, 1.443, -34.32, -24.4, -14.79, 5.005, 13.18, 27.19, -0.2532, -6.818,
+      6.945, 1.601, 8.0e-07, -1.601, -6.945, 6.818, 0.2532, -27.19, -13.18, -5.005, 14.79, 24.4, 34.32, -28.96, -21.05, -0.5703,
+      7.762, 19.7, 19.49, -12.7, -4.798, 5.035, -3.636, 1.123e-06, 3.636, -5.035, 4.798, 12.7, -19.49, -19.7, -7.762, 0.5703,
+      21.05, 28.96, -25.42, -6.25, 1.732, 12.43, 23.16, -6.23, -10.59, -1.576, 4.211, 12.59, 9.808e-07, -12.59, -4.211, 1.576,
+      10.59, 6.23, -23.16, -12.43, -1.732, 6.25, 25.42, -13.4, -3.116, 5.537, 14.28, 25.12, -6.078, -10.24, 2.828, 11.58,
+      9.429, 4.629e-07, -9.429, -11.58, -2.828, 10.24, 6.078, -25.12, -14.28, -5.537, 3.116, 13.4, -7.288, 0.1765, 6.548,
+      15.28, 26.76, -5.557, -10.07, 3.379, 13.99, 16.18, -3.414e-07, -16.18, -13.99, -3.379, 10.07, 5.557, -26.76, -15.28,
+      -6.548, -0.1765, 7.288, -3.801, 0.8365, 6.818, 16.29, -7.258, -5.372, -10.41, 2.957, 13.74, 15.78, -1.338e-06, -15.78,
+      -13.74, -2.957, 10.41, 5.372, 7.258, -16.29, -6.818, -0.8365, 3.801, -3.286, 0.5572, 7.17, 16.94, -7.506, -5.224, -10.89,
+      2.526, 11.32, 12.29, -2.382e-06, -12.29, -11.32, -2.526, 10.89, 5.224, 7.506, -16.94, -7.17, -0.5572, 3.286, -3.676,
+      -0.3037, 7.088, 17.72, -7.825, -5.201, -11.24, 1.826, 9.065, 7.569, -3.294e-06, -7.569, -9.065, -1.826, 11.24, 5.201,
+      7.825, -17.72, -7.088, 0.3037, 3.676, -4.491, -0.9395, 6.974, 18.64, -7.996, -5.389, -11.59, 0.9327, 6.923, 4.79, -3.897e-06,
+      -4.79, -6.923, -0.9327, 11.59, 5.389, 7.996, -18.64, -6.974, 0.9395, 4.491, -5.261, -1.409, 7.171, 19.72, -8.008, -5.419,
+      -11.92, -0.1638, 4.391, 3.15, -4.01e-06, -3.15, -4.391, 0.1638, 11.92, 5.42, 8.008, -19.72, -7.171, 1.409, 5.261, -5.839,
+      -1.715, 7.354, 20.87, -8.6, -5.349, -12.33, -1.835, 1.877, 1.536, -3.449e-06, -1.536, -1.877, 1.835, 12.33, 5.349, 8.6,
+      -20.87, -7.353, 1.715, 5.839, -6.341, -2.287, 7.945, 21.95, -9.066, -5.455, 4.883, -4.061, -0.217, 0.2508, -1.631e-06,
+      -0.2508, 0.217, 4.061, -4.883, 5.455, 9.066, -21.95, -7.945, 2.287, 6.341, -6.799, -2.232, 8.074, 22.52, -10.09, -6.717,
+      3.47, -6.504, -2.075, -0.2162, 2.644e-06, 0.2162, 2.075, 6.504, -3.47, 6.717, 10.09, -22.52, -8.074, 2.232, 6.799, -6.867,
+      -2.542, 7.872, 22.54, -11.67, -8.549, 1.282, -8.583, -3.075, -0.5905, 1.063e-05, 0.5905, 3.075, 8.583, -1.282, 8.549,
+      11.67, -22.54, -7.872, 2.542, 6.867, -6.955, -2.577, 7.436, 21.53, -3.715, -11.79, -2.113, 3.008, -4.619, -1.263, 2.357e-05,
+      1.263, 4.619, -3.008, 2.113, 11.79, 3.715, -21.53, -7.436, 2.577, 6.955, -6.486, -2.658, 6.457, 19.16, 32.37, -7.392,
+      -7.114, -1.012, 1.771, -2.452, 4.272e-05, 2.452, -1.771, 1.012, 7.114, 7.391, -32.37, -19.16, -6.456, 2.665, 6.48]
+    speed_m_s: [0.006437, 0.0005513, -0.002076, 0.001923, 0.001608, 0.0004675, -0.001346, 0.001436, -0.0006345, -0.001422,
+      -0.002231, -0.001422, -0.0006345, 0.001436, -0.001346, 0.0004675, 0.001608, 0.001923, -0.002076, 0.0005513, 0.006437,
+      0.0009132, -0.003207, 0.00119, 0.001576, 0.001148, -0.0005344, 0.0009057, 0.001231, -0.000674, 0.0002908, -0.0004399,
+      0.0002908, -0.000674, 0.001231, 0.0009057, -0.0005344, 0.001148, 0.001576, 0.00119, -0.003207, 0.0009132, -0.002998,
+      -0.0003193, 0.0004789, 0.001145, 0.0002448, -0.0005269, 0.001324, 0.000596, -0.0006062, 0.001864, 0.001251, 0.001864,
+      -0.0006062, 0.000596, 0.001324, -0.0005269, 0.0002448, 0.001145, 0.0004789, -0.0003193, -0.002998, -0.0005292, -0.001162,
+      0.000286, 0.0004664, -0.0001896, 0.0001407, 0.0007112, 3.691e-05, -0.0004769, -0.0009228, -0.001143, -0.0009228, -0.0004769,
+      3.691e-05, 0.0007112, 0.0001407, -0.0001896, 0.0004664, 0.000286, -0.001162, -0.0005292, -0.001342, -0.001086, -0.0001455,
+      0.0003161, -0.0002081, -0.0002082, 0.0007402, -0.000581, -0.000317, -0.0001462, -0.0002209, -0.0001462, -0.000317, -0.000581,
+      0.0007402, -0.0002082, -0.0002081, 0.0003161, -0.0001455, -0.001086, -0.001342, -0.001686, -0.001224, 2.23e-05, 0.0004805,
+      2.898e-05, -0.0006012, 0.0007994, -0.0004576, -0.000883, -0.0005633, -0.0004173, -0.0005633, -0.000883, -0.0004576,
+      0.0007994, -0.0006012, 2.897e-05, 0.0004805, 2.228e-05, -0.001224, -0.001686, -0.001853, -0.0008665, 0.0004035, 0.0007597,
+      -0.002794, -0.0009636, 0.0007153, -8.962e-05, -0.001064, -0.001206, -0.0009266, -0.001206, -0.001064, -8.962e-05, 0.0007153,
+      -0.0009636, -0.002794, 0.0007597, 0.0004035, -0.0008665, -0.001853, -0.001403, -0.0003136, 0.0007968, 0.001253, -0.003399,
+      -0.001371, 0.0005631, 0.0005769, -0.0008006, -0.001321, -0.001102, -0.001321, -0.0008006, 0.0005769, 0.0005631, -0.001371,
+      -0.003399, 0.001253, 0.0007968, -0.0003137, -0.001403, -0.0008475, 0.0004503, 0.001423, 0.00182, -0.003942, -0.001786,
+      0.0003, 0.0005466, -0.0003275, -0.0007384, -0.0003417, -0.0007384, -0.0003274, 0.0005466, 0.0003, -0.001786, -0.003942,
+      0.00182, 0.001423, 0.0004502, -0.0008476, -0.0002797, 0.001143, 0.002173, 0.002391, -0.004265, -0.002153, -7.622e-05,
+      0.0001483, 0.0001537, 7.318e-05, 0.000755, 7.319e-05, 0.0001537, 0.0001483, -7.623e-05, -0.002153, -0.004265, 0.00239,
+      0.002173, 0.001143, -0.0002798, 4.458e-05, 0.001741, 0.002783, 0.002874, -0.004387, -0.002518, -0.0005552, -0.000256,
+      -4.482e-05, 0.0007578, 0.001925, 0.0007578, -4.482e-05, -0.000256, -0.0005552, -0.002519, -0.004387, 0.002874, 0.002783,
+      0.001741, 4.45e-05, 0.0002231, 0.002147, 0.003275, 0.003197, -0.003368, -0.002981, -0.00122, -0.0004357, -3.713e-05,
+      0.001211, 0.002468, 0.001211, -3.713e-05, -0.0004357, -0.00122, -0.002981, -0.003368, 0.003197, 0.003275, 0.002147,
+      0.000223, 0.0001246, 0.002644, 0.00351, 0.003291, -0.002349, -0.003501, -0.0002044, -0.0003828, 0.0004136, 0.001906,
+      0.002485, 0.001906, 0.0004136, -0.0003828, -0.0002044, -0.003501, -0.002349, 0.003291, 0.00351, 0.002645, 0.0001246,
+      -0.0004869, 0.002452, 0.003635, 0.003071, -0.001451, -0.003799, 0.0004459, -0.0005881, 0.0008038, 0.001547, 0.002032,
+      0.001547, 0.0008038, -0.0005882, 0.0004459, -0.003799, -0.001451, 0.003071, 0.003635, 0.002452, -0.0004867, -0.001524,
+      0.002112, 0.003257, 0.002351, -0.0007888, -0.003831, 0.000939, -0.00214, -0.0004316, 0.0005407, 0.001123, 0.0005407,
+      -0.0004317, -0.00214, 0.0009391, -0.003831, -0.0007886, 0.002351, 0.003258, 0.002113, -0.001524, -0.003303, 0.00106,
+      0.002265, 0.001026, 0.002815, -0.004454, 0.0007534, 0.005152, -0.002339, -0.001064, -0.0003713, -0.001064, -0.002339,
+      0.005152, 0.0007534, -0.004454, 0.002815, 0.001026, 0.002266, 0.001061, -0.003302, -0.005813, -0.0005408, 0.000629,
+      -0.0009844, -0.00318, -0.001991, -0.0002223, 0.004746, 0.008934, -0.003396, -0.002569, -0.003396, 0.008934, 0.004746,
+      -0.0002222, -0.00199, -0.003179, -0.0009832, 0.0006268, -0.0005418, -0.005822]

@@ -13,368 +13,368 @@ provenance:
   seconds_per_point: 6.0
   transient_s: 1.5
   jobs: 1
-  run_time_s: 120.7
+  run_time_s: 35.6
 points:
-- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.00085367, curvature_1_m: 98.0455, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -225.0, speed_m_s: 0.00185272, curvature_1_m: 73.7867, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.003146, curvature_1_m: 44.3692, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -175.0, speed_m_s: 0.00452327, curvature_1_m: 47.3204, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0110548, curvature_1_m: 60.8709, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -125.0, speed_m_s: 0.0117501, curvature_1_m: 75.4147, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0100041, curvature_1_m: 86.7144, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -75.0, speed_m_s: 0.0103164, curvature_1_m: 55.614, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.00879162, curvature_1_m: 37.7503, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -25.0, speed_m_s: 0.00615345, curvature_1_m: 37.8583, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.0057407, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 100.0, bias_v: 25.0, speed_m_s: 0.00615345, curvature_1_m: -37.8583, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.00879162, curvature_1_m: -37.7503, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 75.0, speed_m_s: 0.0103164, curvature_1_m: -55.614, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0100041, curvature_1_m: -86.7144, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 125.0, speed_m_s: 0.0117501, curvature_1_m: -75.4147, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0110548, curvature_1_m: -60.8709, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 175.0, speed_m_s: 0.00452327, curvature_1_m: -47.3204, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.003146, curvature_1_m: -44.3692, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 225.0, speed_m_s: 0.00185272, curvature_1_m: -73.7867, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.00085367, curvature_1_m: -98.0455, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.0027638, curvature_1_m: 65.1016, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -225.0, speed_m_s: 0.00418987, curvature_1_m: 43.1877, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00525194, curvature_1_m: 54.6921, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -175.0, speed_m_s: 0.0130772, curvature_1_m: 62.4315, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0151292, curvature_1_m: 82.6167, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -125.0, speed_m_s: 0.0143084, curvature_1_m: 92.3849, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0117194, curvature_1_m: 101.708, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -75.0, speed_m_s: 0.0132864, curvature_1_m: 43.9007, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.00990532, curvature_1_m: 38.9414, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -25.0, speed_m_s: 0.00770827, curvature_1_m: 33.2254, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.00889747, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 125.0, bias_v: 25.0, speed_m_s: 0.00770827, curvature_1_m: -33.2254, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.00990532, curvature_1_m: -38.9414, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 75.0, speed_m_s: 0.0132864, curvature_1_m: -43.9007, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0117194, curvature_1_m: -101.708, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 125.0, speed_m_s: 0.0143084, curvature_1_m: -92.3849, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0151292, curvature_1_m: -82.6167, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 175.0, speed_m_s: 0.0130772, curvature_1_m: -62.4315, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00525194, curvature_1_m: -54.6921, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 225.0, speed_m_s: 0.00418987, curvature_1_m: -43.1877, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.0027638, curvature_1_m: -65.1016, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00519245, curvature_1_m: 43.8139, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -225.0, speed_m_s: 0.00549373, curvature_1_m: 61.4069, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.0134439, curvature_1_m: 68.2388, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -175.0, speed_m_s: 0.0176456, curvature_1_m: 87.0136, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0187058, curvature_1_m: 96.1164, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -125.0, speed_m_s: 0.016849, curvature_1_m: 103.623, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0152639, curvature_1_m: 77.2849, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -75.0, speed_m_s: 0.014194, curvature_1_m: 49.3075, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0118716, curvature_1_m: 42.4297, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -25.0, speed_m_s: 0.00938015, curvature_1_m: 29.5208, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.00868489, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 150.0, bias_v: 25.0, speed_m_s: 0.00938015, curvature_1_m: -29.5208, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0118716, curvature_1_m: -42.4297, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 75.0, speed_m_s: 0.014194, curvature_1_m: -49.3075, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0152639, curvature_1_m: -77.2849, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 125.0, speed_m_s: 0.016849, curvature_1_m: -103.623, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0187058, curvature_1_m: -96.1164, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 175.0, speed_m_s: 0.0176456, curvature_1_m: -87.0136, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.0134439, curvature_1_m: -68.2388, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 225.0, speed_m_s: 0.00549373, curvature_1_m: -61.4069, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00519245, curvature_1_m: -43.8139, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00590056, curvature_1_m: 66.8816, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -225.0, speed_m_s: 0.0126446, curvature_1_m: 75.5381, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0185511, curvature_1_m: 87.0918, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -175.0, speed_m_s: 0.0223035, curvature_1_m: 98.3763, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0223019, curvature_1_m: 104.715, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -125.0, speed_m_s: 0.0196158, curvature_1_m: 109.734, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0175126, curvature_1_m: 70.2874, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -75.0, speed_m_s: 0.0152623, curvature_1_m: 53.6974, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0130145, curvature_1_m: 44.2192, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -25.0, speed_m_s: 0.0111062, curvature_1_m: 27.0539, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0105035, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 175.0, bias_v: 25.0, speed_m_s: 0.0111062, curvature_1_m: -27.0539, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0130145, curvature_1_m: -44.2192, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 75.0, speed_m_s: 0.0152623, curvature_1_m: -53.6974, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0175126, curvature_1_m: -70.2874, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 125.0, speed_m_s: 0.0196158, curvature_1_m: -109.734, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0223019, curvature_1_m: -104.715, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 175.0, speed_m_s: 0.0223035, curvature_1_m: -98.3763, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0185511, curvature_1_m: -87.0918, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 225.0, speed_m_s: 0.0126446, curvature_1_m: -75.5381, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00590056, curvature_1_m: -66.8816, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.010115, curvature_1_m: 87.5005, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -225.0, speed_m_s: 0.0191645, curvature_1_m: 82.0377, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0237106, curvature_1_m: 99.7804, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -175.0, speed_m_s: 0.027054, curvature_1_m: 105.248, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.026114, curvature_1_m: 109.36, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -125.0, speed_m_s: 0.0226074, curvature_1_m: 112.947, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0193603, curvature_1_m: 70.3841, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -75.0, speed_m_s: 0.0173118, curvature_1_m: 52.7014, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0141379, curvature_1_m: 45.8483, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -25.0, speed_m_s: 0.0132164, curvature_1_m: 29.3259, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0130203, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 200.0, bias_v: 25.0, speed_m_s: 0.0132164, curvature_1_m: -29.3259, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0141379, curvature_1_m: -45.8483, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 75.0, speed_m_s: 0.0173118, curvature_1_m: -52.7014, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0193603, curvature_1_m: -70.3841, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 125.0, speed_m_s: 0.0226074, curvature_1_m: -112.947, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.026114, curvature_1_m: -109.36, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 175.0, speed_m_s: 0.027054, curvature_1_m: -105.248, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0237106, curvature_1_m: -99.7804, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 225.0, speed_m_s: 0.0191645, curvature_1_m: -82.0377, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.010115, curvature_1_m: -87.5005, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.0175533, curvature_1_m: 89.7243, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -225.0, speed_m_s: 0.0236712, curvature_1_m: 94.8868, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.029437, curvature_1_m: 105.793, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -175.0, speed_m_s: 0.0319418, curvature_1_m: 108.998, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0300672, curvature_1_m: 111.998, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -125.0, speed_m_s: 0.0257993, curvature_1_m: 114.463, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0212184, curvature_1_m: 69.1466, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -75.0, speed_m_s: 0.0192693, curvature_1_m: 50.2001, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0158656, curvature_1_m: 44.8165, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -25.0, speed_m_s: 0.0145507, curvature_1_m: 27.4987, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0143857, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 225.0, bias_v: 25.0, speed_m_s: 0.0145507, curvature_1_m: -27.4987, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0158656, curvature_1_m: -44.8165, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 75.0, speed_m_s: 0.0192693, curvature_1_m: -50.2001, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0212184, curvature_1_m: -69.1466, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 125.0, speed_m_s: 0.0257993, curvature_1_m: -114.463, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0300672, curvature_1_m: -111.998, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 175.0, speed_m_s: 0.0319418, curvature_1_m: -108.998, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.029437, curvature_1_m: -105.793, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 225.0, speed_m_s: 0.0236712, curvature_1_m: -94.8868, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.0175533, curvature_1_m: -89.7243, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0229525, curvature_1_m: 94.4276, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -225.0, speed_m_s: 0.0285966, curvature_1_m: 104.284, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0353139, curvature_1_m: 108.852, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -175.0, speed_m_s: 0.0369056, curvature_1_m: 111.194, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0341703, curvature_1_m: 113.389, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -125.0, speed_m_s: 0.0291695, curvature_1_m: 114.958, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0230795, curvature_1_m: 67.1276, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -75.0, speed_m_s: 0.0211575, curvature_1_m: 46.3995, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0185383, curvature_1_m: 41.0774, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -25.0, speed_m_s: 0.0163297, curvature_1_m: 24.878, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0159621, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 250.0, bias_v: 25.0, speed_m_s: 0.0163297, curvature_1_m: -24.878, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0185383, curvature_1_m: -41.0774, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 75.0, speed_m_s: 0.0211575, curvature_1_m: -46.3995, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0230795, curvature_1_m: -67.1276, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 125.0, speed_m_s: 0.0291695, curvature_1_m: -114.958, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0341703, curvature_1_m: -113.389, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 175.0, speed_m_s: 0.0369056, curvature_1_m: -111.194, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0353139, curvature_1_m: -108.852, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 225.0, speed_m_s: 0.0285966, curvature_1_m: -104.284, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0229525, curvature_1_m: -94.4276, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0279678, curvature_1_m: 98.1809, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -225.0, speed_m_s: 0.0343494, curvature_1_m: 108.266, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0411795, curvature_1_m: 110.563, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -175.0, speed_m_s: 0.0419361, curvature_1_m: 112.409, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0384033, curvature_1_m: 113.997, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -125.0, speed_m_s: 0.0327188, curvature_1_m: 114.742, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0250377, curvature_1_m: 64.3975, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -75.0, speed_m_s: 0.023166, curvature_1_m: 42.0249, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0208655, curvature_1_m: 36.5311, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -25.0, speed_m_s: 0.0194044, curvature_1_m: 21.4032, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.019308, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 275.0, bias_v: 25.0, speed_m_s: 0.0194044, curvature_1_m: -21.4032, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0208655, curvature_1_m: -36.5311, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 75.0, speed_m_s: 0.023166, curvature_1_m: -42.0249, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0250377, curvature_1_m: -64.3975, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 125.0, speed_m_s: 0.0327188, curvature_1_m: -114.742, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0384033, curvature_1_m: -113.997, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 175.0, speed_m_s: 0.0419361, curvature_1_m: -112.409, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0411795, curvature_1_m: -110.563, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 225.0, speed_m_s: 0.0343494, curvature_1_m: -108.266, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0279678, curvature_1_m: -98.1809, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0327863, curvature_1_m: 102.59, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -225.0, speed_m_s: 0.0403846, curvature_1_m: 110.354, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0469828, curvature_1_m: 111.622, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -175.0, speed_m_s: 0.0470571, curvature_1_m: 112.987, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0427462, curvature_1_m: 114.144, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -125.0, speed_m_s: 0.0364136, curvature_1_m: 114.161, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0271593, curvature_1_m: 61.0585, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -75.0, speed_m_s: 0.0253467, curvature_1_m: 37.3446, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0231247, curvature_1_m: 31.1913, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -25.0, speed_m_s: 0.0224626, curvature_1_m: 17.3695, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0231061, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 300.0, bias_v: 25.0, speed_m_s: 0.0224626, curvature_1_m: -17.3695, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0231247, curvature_1_m: -31.1913, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 75.0, speed_m_s: 0.0253467, curvature_1_m: -37.3446, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0271593, curvature_1_m: -61.0585, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 125.0, speed_m_s: 0.0364136, curvature_1_m: -114.161, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0427462, curvature_1_m: -114.144, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 175.0, speed_m_s: 0.0470571, curvature_1_m: -112.987, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0469828, curvature_1_m: -111.622, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 225.0, speed_m_s: 0.0403846, curvature_1_m: -110.354, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0327863, curvature_1_m: -102.59, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0376652, curvature_1_m: 105.603, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -225.0, speed_m_s: 0.0466141, curvature_1_m: 111.325, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0527325, curvature_1_m: 112.224, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -175.0, speed_m_s: 0.0521399, curvature_1_m: 113.331, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0471342, curvature_1_m: 114.039, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -125.0, speed_m_s: 0.0402592, curvature_1_m: 113.24, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0295402, curvature_1_m: 57.3032, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -75.0, speed_m_s: 0.0281729, curvature_1_m: 49.2611, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0259207, curvature_1_m: 25.68, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -25.0, speed_m_s: 0.025659, curvature_1_m: 13.63, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0260676, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 325.0, bias_v: 25.0, speed_m_s: 0.025659, curvature_1_m: -13.63, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0259207, curvature_1_m: -25.68, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 75.0, speed_m_s: 0.0281729, curvature_1_m: -49.2611, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0295402, curvature_1_m: -57.3032, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 125.0, speed_m_s: 0.0402592, curvature_1_m: -113.24, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0471342, curvature_1_m: -114.039, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 175.0, speed_m_s: 0.0521399, curvature_1_m: -113.331, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0527325, curvature_1_m: -112.224, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 225.0, speed_m_s: 0.0466141, curvature_1_m: -111.325, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0376652, curvature_1_m: -105.603, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0426474, curvature_1_m: 107.659, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -225.0, speed_m_s: 0.0527208, curvature_1_m: 111.875, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0583583, curvature_1_m: 112.615, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -175.0, speed_m_s: 0.0572564, curvature_1_m: 113.314, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0516187, curvature_1_m: 113.676, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -125.0, speed_m_s: 0.0442359, curvature_1_m: 112.127, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0336005, curvature_1_m: 64.5123, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -75.0, speed_m_s: 0.0311463, curvature_1_m: 44.852, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0293714, curvature_1_m: 20.4127, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -25.0, speed_m_s: 0.0290572, curvature_1_m: 10.5387, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.0290513, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 350.0, bias_v: 25.0, speed_m_s: 0.0290572, curvature_1_m: -10.5387, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0293714, curvature_1_m: -20.4127, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 75.0, speed_m_s: 0.0311463, curvature_1_m: -44.852, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0336005, curvature_1_m: -64.5123, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 125.0, speed_m_s: 0.0442359, curvature_1_m: -112.127, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0516187, curvature_1_m: -113.676, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 175.0, speed_m_s: 0.0572564, curvature_1_m: -113.314, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0583583, curvature_1_m: -112.615, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 225.0, speed_m_s: 0.0527208, curvature_1_m: -111.875, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0426474, curvature_1_m: -107.659, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0476825, curvature_1_m: 109.059, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -225.0, speed_m_s: 0.0586744, curvature_1_m: 112.129, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0639742, curvature_1_m: 112.674, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -175.0, speed_m_s: 0.0623321, curvature_1_m: 113.177, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0561669, curvature_1_m: 113.101, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -125.0, speed_m_s: 0.0483464, curvature_1_m: 110.814, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0379103, curvature_1_m: 60.1683, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -75.0, speed_m_s: 0.0346253, curvature_1_m: 40.2825, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0344125, curvature_1_m: 28.4229, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -25.0, speed_m_s: 0.0322676, curvature_1_m: 8.45357, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.0321108, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 375.0, bias_v: 25.0, speed_m_s: 0.0322676, curvature_1_m: -8.45357, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0344125, curvature_1_m: -28.4229, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 75.0, speed_m_s: 0.0346253, curvature_1_m: -40.2825, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0379103, curvature_1_m: -60.1683, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 125.0, speed_m_s: 0.0483464, curvature_1_m: -110.814, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0561669, curvature_1_m: -113.101, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 175.0, speed_m_s: 0.0623321, curvature_1_m: -113.177, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0639742, curvature_1_m: -112.674, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 225.0, speed_m_s: 0.0586744, curvature_1_m: -112.129, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0476825, curvature_1_m: -109.059, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0526805, curvature_1_m: 109.955, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -225.0, speed_m_s: 0.0644091, curvature_1_m: 112.297, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0694069, curvature_1_m: 112.659, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -175.0, speed_m_s: 0.0673762, curvature_1_m: 112.902, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0607657, curvature_1_m: 112.395, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -125.0, speed_m_s: 0.0525588, curvature_1_m: 109.372, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0444576, curvature_1_m: 60.4991, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -75.0, speed_m_s: 0.0383723, curvature_1_m: 36.3601, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.0386541, curvature_1_m: 24.8199, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -25.0, speed_m_s: 0.0392954, curvature_1_m: 12.5373, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.0399199, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 400.0, bias_v: 25.0, speed_m_s: 0.0392954, curvature_1_m: -12.5373, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.0386541, curvature_1_m: -24.8199, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 75.0, speed_m_s: 0.0383723, curvature_1_m: -36.3601, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0444576, curvature_1_m: -60.4991, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 125.0, speed_m_s: 0.0525588, curvature_1_m: -109.372, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0607657, curvature_1_m: -112.395, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 175.0, speed_m_s: 0.0673762, curvature_1_m: -112.902, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0694069, curvature_1_m: -112.659, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 225.0, speed_m_s: 0.0644091, curvature_1_m: -112.297, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0526805, curvature_1_m: -109.955, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0575569, curvature_1_m: 110.51, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -225.0, speed_m_s: 0.0699235, curvature_1_m: 112.286, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0746583, curvature_1_m: 112.583, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -175.0, speed_m_s: 0.0723086, curvature_1_m: 112.615, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0654024, curvature_1_m: 111.53, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -125.0, speed_m_s: 0.0568663, curvature_1_m: 107.862, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.0501072, curvature_1_m: 97.932, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -75.0, speed_m_s: 0.0490453, curvature_1_m: 40.6643, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.0433986, curvature_1_m: 21.8647, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -25.0, speed_m_s: 0.0443333, curvature_1_m: 11.2218, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.0449299, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 425.0, bias_v: 25.0, speed_m_s: 0.0443333, curvature_1_m: -11.2218, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.0433986, curvature_1_m: -21.8647, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 75.0, speed_m_s: 0.0490453, curvature_1_m: -40.6643, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.0501072, curvature_1_m: -97.932, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 125.0, speed_m_s: 0.0568663, curvature_1_m: -107.862, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0654024, curvature_1_m: -111.53, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 175.0, speed_m_s: 0.0723086, curvature_1_m: -112.615, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0746583, curvature_1_m: -112.583, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 225.0, speed_m_s: 0.0699235, curvature_1_m: -112.286, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0575569, curvature_1_m: -110.51, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0622751, curvature_1_m: 110.808, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -225.0, speed_m_s: 0.0750697, curvature_1_m: 112.295, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0797754, curvature_1_m: 112.414, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -175.0, speed_m_s: 0.0771962, curvature_1_m: 112.151, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.069962, curvature_1_m: 110.673, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -125.0, speed_m_s: 0.0612626, curvature_1_m: 106.224, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.0544442, curvature_1_m: 95.4486, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -75.0, speed_m_s: 0.0554643, curvature_1_m: 37.4509, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.0491177, curvature_1_m: 19.6781, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -25.0, speed_m_s: 0.0501142, curvature_1_m: 10.1281, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.0506833, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 450.0, bias_v: 25.0, speed_m_s: 0.0501142, curvature_1_m: -10.1281, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.0491177, curvature_1_m: -19.6781, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 75.0, speed_m_s: 0.0554643, curvature_1_m: -37.4509, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.0544442, curvature_1_m: -95.4486, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 125.0, speed_m_s: 0.0612626, curvature_1_m: -106.224, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.069962, curvature_1_m: -110.673, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 175.0, speed_m_s: 0.0771962, curvature_1_m: -112.151, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0797754, curvature_1_m: -112.414, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 225.0, speed_m_s: 0.0750697, curvature_1_m: -112.295, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0622751, curvature_1_m: -110.808, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0667974, curvature_1_m: 110.928, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -225.0, speed_m_s: 0.0801302, curvature_1_m: 112.187, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0847456, curvature_1_m: 112.129, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -175.0, speed_m_s: 0.0820167, curvature_1_m: 111.537, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.074538, curvature_1_m: 109.738, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -125.0, speed_m_s: 0.0656991, curvature_1_m: 104.571, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.0589187, curvature_1_m: 92.9424, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -75.0, speed_m_s: 0.0563517, curvature_1_m: 72.553, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.0644885, curvature_1_m: 22.4945, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -25.0, speed_m_s: 0.062425, curvature_1_m: 10.6154, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.0565646, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 475.0, bias_v: 25.0, speed_m_s: 0.062425, curvature_1_m: -10.6154, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.0644885, curvature_1_m: -22.4945, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 75.0, speed_m_s: 0.0563517, curvature_1_m: -72.553, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.0589187, curvature_1_m: -92.9424, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 125.0, speed_m_s: 0.0656991, curvature_1_m: -104.571, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.074538, curvature_1_m: -109.738, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 175.0, speed_m_s: 0.0820167, curvature_1_m: -111.537, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0847456, curvature_1_m: -112.129, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 225.0, speed_m_s: 0.0801302, curvature_1_m: -112.187, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0667974, curvature_1_m: -110.928, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0711079, curvature_1_m: 110.896, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -225.0, speed_m_s: 0.0847984, curvature_1_m: 111.989, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0895042, curvature_1_m: 111.789, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -175.0, speed_m_s: 0.0866117, curvature_1_m: 110.984, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0791194, curvature_1_m: 108.622, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -125.0, speed_m_s: 0.0702225, curvature_1_m: 102.749, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.0635635, curvature_1_m: 90.3163, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -75.0, speed_m_s: 0.0614297, curvature_1_m: 69.3933, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.0720948, curvature_1_m: 27.3307, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -25.0, speed_m_s: 0.0741633, curvature_1_m: 10.4677, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.0755354, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 500.0, bias_v: 25.0, speed_m_s: 0.0741633, curvature_1_m: -10.4677, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.0720948, curvature_1_m: -27.3307, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 75.0, speed_m_s: 0.0614297, curvature_1_m: -69.3933, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.0635635, curvature_1_m: -90.3163, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 125.0, speed_m_s: 0.0702225, curvature_1_m: -102.749, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0791194, curvature_1_m: -108.622, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 175.0, speed_m_s: 0.0866117, curvature_1_m: -110.984, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0895111, curvature_1_m: -111.792, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 225.0, speed_m_s: 0.0848215, curvature_1_m: -112.051, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0711079, curvature_1_m: -110.896, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.000587997, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -225.0, speed_m_s: 0.00180585, curvature_1_m: 63.5416, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.00322398, curvature_1_m: 38.9065, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -175.0, speed_m_s: 0.00472018, curvature_1_m: 46.8769, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.011551, curvature_1_m: 60.0125, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -125.0, speed_m_s: 0.0122827, curvature_1_m: 74.7227, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0104468, curvature_1_m: 86.0709, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -75.0, speed_m_s: 0.0106516, curvature_1_m: 55.3206, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.0089246, curvature_1_m: 37.8439, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -25.0, speed_m_s: 0.00624867, curvature_1_m: 37.9941, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.0059088, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 100.0, bias_v: 25.0, speed_m_s: 0.00624867, curvature_1_m: -37.9941, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.0089246, curvature_1_m: -37.8439, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 75.0, speed_m_s: 0.0106516, curvature_1_m: -55.3206, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0104468, curvature_1_m: -86.0709, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 125.0, speed_m_s: 0.0122827, curvature_1_m: -74.7227, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.011551, curvature_1_m: -60.0125, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 175.0, speed_m_s: 0.00472018, curvature_1_m: -46.8769, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.00322398, curvature_1_m: -38.9065, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 225.0, speed_m_s: 0.00180585, curvature_1_m: -63.5416, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.000587997, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.00272786, curvature_1_m: 52.9842, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -225.0, speed_m_s: 0.00423626, curvature_1_m: 39.045, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00548997, curvature_1_m: 54.6655, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -175.0, speed_m_s: 0.0136348, curvature_1_m: 61.6674, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0157631, curvature_1_m: 81.9185, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -125.0, speed_m_s: 0.0149235, curvature_1_m: 91.6719, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0122371, curvature_1_m: 100.698, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -75.0, speed_m_s: 0.0135037, curvature_1_m: 44.323, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.0100628, curvature_1_m: 38.9758, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -25.0, speed_m_s: 0.00783459, curvature_1_m: 33.2938, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.00907033, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 125.0, bias_v: 25.0, speed_m_s: 0.00783459, curvature_1_m: -33.2938, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.0100628, curvature_1_m: -38.9758, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 75.0, speed_m_s: 0.0135037, curvature_1_m: -44.323, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0122371, curvature_1_m: -100.698, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 125.0, speed_m_s: 0.0149235, curvature_1_m: -91.6719, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0157631, curvature_1_m: -81.9185, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 175.0, speed_m_s: 0.0136348, curvature_1_m: -61.6674, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00548997, curvature_1_m: -54.6655, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 225.0, speed_m_s: 0.00423626, curvature_1_m: -39.045, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.00272786, curvature_1_m: -52.9842, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00520217, curvature_1_m: 40.939, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -225.0, speed_m_s: 0.00571251, curvature_1_m: 61.2529, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.0139702, curvature_1_m: 68.1705, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -175.0, speed_m_s: 0.0183456, curvature_1_m: 86.1843, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0194465, curvature_1_m: 95.4991, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -125.0, speed_m_s: 0.0175321, curvature_1_m: 102.836, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0157359, curvature_1_m: 76.7624, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -75.0, speed_m_s: 0.014421, curvature_1_m: 49.8285, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0120363, curvature_1_m: 42.8296, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -25.0, speed_m_s: 0.00950581, curvature_1_m: 29.8135, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.0087817, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 150.0, bias_v: 25.0, speed_m_s: 0.00950581, curvature_1_m: -29.8135, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0120363, curvature_1_m: -42.8296, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 75.0, speed_m_s: 0.014421, curvature_1_m: -49.8285, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0157359, curvature_1_m: -76.7624, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 125.0, speed_m_s: 0.0175321, curvature_1_m: -102.836, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0194465, curvature_1_m: -95.4991, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 175.0, speed_m_s: 0.0183456, curvature_1_m: -86.1843, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.0139702, curvature_1_m: -68.1705, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 225.0, speed_m_s: 0.00571251, curvature_1_m: -61.2529, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00520217, curvature_1_m: -40.939, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00611564, curvature_1_m: 67.7282, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -225.0, speed_m_s: 0.0132098, curvature_1_m: 75.359, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0193675, curvature_1_m: 86.2024, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -175.0, speed_m_s: 0.0231878, curvature_1_m: 97.4708, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0232236, curvature_1_m: 103.698, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -125.0, speed_m_s: 0.0203993, curvature_1_m: 108.839, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0180002, curvature_1_m: 69.5214, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -75.0, speed_m_s: 0.0156822, curvature_1_m: 53.3181, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0131901, curvature_1_m: 44.6948, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -25.0, speed_m_s: 0.011352, curvature_1_m: 27.1699, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0107336, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 175.0, bias_v: 25.0, speed_m_s: 0.011352, curvature_1_m: -27.1699, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0131901, curvature_1_m: -44.6948, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 75.0, speed_m_s: 0.0156822, curvature_1_m: -53.3181, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0180002, curvature_1_m: -69.5214, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 125.0, speed_m_s: 0.0203993, curvature_1_m: -108.839, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0232236, curvature_1_m: -103.698, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 175.0, speed_m_s: 0.0231878, curvature_1_m: -97.4708, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0193675, curvature_1_m: -86.2024, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 225.0, speed_m_s: 0.0132098, curvature_1_m: -75.359, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00611564, curvature_1_m: -67.7282, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.010704, curvature_1_m: 87.0139, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -225.0, speed_m_s: 0.0199287, curvature_1_m: 82.0256, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0245801, curvature_1_m: 99.1175, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -175.0, speed_m_s: 0.0281084, curvature_1_m: 104.291, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0270636, curvature_1_m: 108.676, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -125.0, speed_m_s: 0.0235036, curvature_1_m: 111.934, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0198885, curvature_1_m: 69.5044, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -75.0, speed_m_s: 0.017831, curvature_1_m: 52.1346, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0143212, curvature_1_m: 46.4393, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -25.0, speed_m_s: 0.0133536, curvature_1_m: 29.8164, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0131028, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 200.0, bias_v: 25.0, speed_m_s: 0.0133536, curvature_1_m: -29.8164, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0143212, curvature_1_m: -46.4393, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 75.0, speed_m_s: 0.017831, curvature_1_m: -52.1346, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0198885, curvature_1_m: -69.5044, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 125.0, speed_m_s: 0.0235036, curvature_1_m: -111.934, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0270636, curvature_1_m: -108.676, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 175.0, speed_m_s: 0.0281084, curvature_1_m: -104.291, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0245801, curvature_1_m: -99.1175, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 225.0, speed_m_s: 0.0199287, curvature_1_m: -82.0256, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.010704, curvature_1_m: -87.0139, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.018394, curvature_1_m: 89.3098, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -225.0, speed_m_s: 0.0246227, curvature_1_m: 95.0318, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.030466, curvature_1_m: 105.062, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -175.0, speed_m_s: 0.0330131, curvature_1_m: 108.42, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.031216, curvature_1_m: 110.98, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -125.0, speed_m_s: 0.026797, curvature_1_m: 113.417, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0217552, curvature_1_m: 68.3349, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -75.0, speed_m_s: 0.0197715, curvature_1_m: 49.2679, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0163161, curvature_1_m: 44.3631, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -25.0, speed_m_s: 0.0146781, curvature_1_m: 28.0199, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0145031, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 225.0, bias_v: 25.0, speed_m_s: 0.0146781, curvature_1_m: -28.0199, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0163161, curvature_1_m: -44.3631, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 75.0, speed_m_s: 0.0197715, curvature_1_m: -49.2679, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0217552, curvature_1_m: -68.3349, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 125.0, speed_m_s: 0.026797, curvature_1_m: -113.417, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.031216, curvature_1_m: -110.98, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 175.0, speed_m_s: 0.0330131, curvature_1_m: -108.42, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.030466, curvature_1_m: -105.062, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 225.0, speed_m_s: 0.0246227, curvature_1_m: -95.0318, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.018394, curvature_1_m: -89.3098, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0239734, curvature_1_m: 94.1641, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -225.0, speed_m_s: 0.029827, curvature_1_m: 104.238, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0364814, curvature_1_m: 108.191, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -175.0, speed_m_s: 0.0382027, curvature_1_m: 110.345, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0354057, curvature_1_m: 112.49, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -125.0, speed_m_s: 0.0302672, curvature_1_m: 113.954, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0236815, curvature_1_m: 66.0691, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -75.0, speed_m_s: 0.0217478, curvature_1_m: 45.2431, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0191791, curvature_1_m: 40.4975, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -25.0, speed_m_s: 0.016797, curvature_1_m: 24.5906, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0165384, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 250.0, bias_v: 25.0, speed_m_s: 0.016797, curvature_1_m: -24.5906, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0191791, curvature_1_m: -40.4975, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 75.0, speed_m_s: 0.0217478, curvature_1_m: -45.2431, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0236815, curvature_1_m: -66.0691, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 125.0, speed_m_s: 0.0302672, curvature_1_m: -113.954, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0354057, curvature_1_m: -112.49, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 175.0, speed_m_s: 0.0382027, curvature_1_m: -110.345, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0364814, curvature_1_m: -108.191, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 225.0, speed_m_s: 0.029827, curvature_1_m: -104.238, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0239734, curvature_1_m: -94.1641, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0294581, curvature_1_m: 96.6608, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -225.0, speed_m_s: 0.0357932, curvature_1_m: 107.987, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0424366, curvature_1_m: 110.119, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -175.0, speed_m_s: 0.0433798, curvature_1_m: 111.664, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.039642, curvature_1_m: 113.41, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -125.0, speed_m_s: 0.0339276, curvature_1_m: 113.74, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0257261, curvature_1_m: 63.2815, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -75.0, speed_m_s: 0.0238505, curvature_1_m: 40.7638, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.021426, curvature_1_m: 35.6723, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -25.0, speed_m_s: 0.0201553, curvature_1_m: 20.9382, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0201003, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 275.0, bias_v: 25.0, speed_m_s: 0.0201553, curvature_1_m: -20.9382, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.021426, curvature_1_m: -35.6723, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 75.0, speed_m_s: 0.0238505, curvature_1_m: -40.7638, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0257261, curvature_1_m: -63.2815, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 125.0, speed_m_s: 0.0339276, curvature_1_m: -113.74, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.039642, curvature_1_m: -113.41, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 175.0, speed_m_s: 0.0433798, curvature_1_m: -111.664, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0424366, curvature_1_m: -110.119, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 225.0, speed_m_s: 0.0357932, curvature_1_m: -107.987, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0294581, curvature_1_m: -96.6608, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0343324, curvature_1_m: 102.442, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -225.0, speed_m_s: 0.0422073, curvature_1_m: 109.793, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0483974, curvature_1_m: 111.182, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -175.0, speed_m_s: 0.0484678, curvature_1_m: 112.502, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0441555, curvature_1_m: 113.452, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -125.0, speed_m_s: 0.0377354, curvature_1_m: 113.189, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0279419, curvature_1_m: 59.8115, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -75.0, speed_m_s: 0.0260878, curvature_1_m: 36.1639, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0238592, curvature_1_m: 30.1785, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -25.0, speed_m_s: 0.0232273, curvature_1_m: 16.7279, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0239095, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 300.0, bias_v: 25.0, speed_m_s: 0.0232273, curvature_1_m: -16.7279, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0238592, curvature_1_m: -30.1785, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 75.0, speed_m_s: 0.0260878, curvature_1_m: -36.1639, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0279419, curvature_1_m: -59.8115, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 125.0, speed_m_s: 0.0377354, curvature_1_m: -113.189, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0441555, curvature_1_m: -113.452, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 175.0, speed_m_s: 0.0484678, curvature_1_m: -112.502, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0483974, curvature_1_m: -111.182, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 225.0, speed_m_s: 0.0422073, curvature_1_m: -109.793, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0343324, curvature_1_m: -102.442, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0395648, curvature_1_m: 105.782, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -225.0, speed_m_s: 0.0484513, curvature_1_m: 110.86, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0541888, curvature_1_m: 111.861, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -175.0, speed_m_s: 0.0538148, curvature_1_m: 112.539, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.048748, curvature_1_m: 113.144, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -125.0, speed_m_s: 0.041702, curvature_1_m: 112.302, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0304548, curvature_1_m: 56.0275, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -75.0, speed_m_s: 0.0290261, curvature_1_m: 48.4406, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0269341, curvature_1_m: 24.2841, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -25.0, speed_m_s: 0.0266827, curvature_1_m: 12.8941, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0269371, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 325.0, bias_v: 25.0, speed_m_s: 0.0266827, curvature_1_m: -12.8941, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0269341, curvature_1_m: -24.2841, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 75.0, speed_m_s: 0.0290261, curvature_1_m: -48.4406, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0304548, curvature_1_m: -56.0275, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 125.0, speed_m_s: 0.041702, curvature_1_m: -112.302, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.048748, curvature_1_m: -113.144, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 175.0, speed_m_s: 0.0538148, curvature_1_m: -112.539, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0541888, curvature_1_m: -111.861, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 225.0, speed_m_s: 0.0484513, curvature_1_m: -110.86, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0395648, curvature_1_m: -105.782, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0449872, curvature_1_m: 108.043, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -225.0, speed_m_s: 0.0546619, curvature_1_m: 111.448, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0600807, curvature_1_m: 112.111, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -175.0, speed_m_s: 0.0588594, curvature_1_m: 112.838, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0533843, curvature_1_m: 112.759, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -125.0, speed_m_s: 0.0458302, curvature_1_m: 111.122, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0332828, curvature_1_m: 52.1796, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -75.0, speed_m_s: 0.032306, curvature_1_m: 43.6794, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0305609, curvature_1_m: 19.0333, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -25.0, speed_m_s: 0.0300695, curvature_1_m: 10.1497, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.0300637, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 350.0, bias_v: 25.0, speed_m_s: 0.0300695, curvature_1_m: -10.1497, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0305609, curvature_1_m: -19.0333, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 75.0, speed_m_s: 0.032306, curvature_1_m: -43.6794, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0332828, curvature_1_m: -52.1796, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 125.0, speed_m_s: 0.0458302, curvature_1_m: -111.122, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0533843, curvature_1_m: -112.759, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 175.0, speed_m_s: 0.0588594, curvature_1_m: -112.838, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0600807, curvature_1_m: -112.111, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 225.0, speed_m_s: 0.0546619, curvature_1_m: -111.448, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0449872, curvature_1_m: -108.043, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0503963, curvature_1_m: 109.243, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -225.0, speed_m_s: 0.0607514, curvature_1_m: 111.856, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0657131, curvature_1_m: 112.148, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -175.0, speed_m_s: 0.0641816, curvature_1_m: 112.697, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0580574, curvature_1_m: 112.241, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -125.0, speed_m_s: 0.0500675, curvature_1_m: 109.807, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0399516, curvature_1_m: 58.7093, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -75.0, speed_m_s: 0.0358828, curvature_1_m: 39.3968, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.03579, curvature_1_m: 27.6958, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -25.0, speed_m_s: 0.0332264, curvature_1_m: 8.25769, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.0332238, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 375.0, bias_v: 25.0, speed_m_s: 0.0332264, curvature_1_m: -8.25769, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.03579, curvature_1_m: -27.6958, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 75.0, speed_m_s: 0.0358828, curvature_1_m: -39.3968, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0399516, curvature_1_m: -58.7093, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 125.0, speed_m_s: 0.0500675, curvature_1_m: -109.807, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0580574, curvature_1_m: -112.241, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 175.0, speed_m_s: 0.0641816, curvature_1_m: -112.697, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0657131, curvature_1_m: -112.148, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 225.0, speed_m_s: 0.0607514, curvature_1_m: -111.856, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0503963, curvature_1_m: -109.243, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0557785, curvature_1_m: 110.127, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -225.0, speed_m_s: 0.0665134, curvature_1_m: 112.004, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.071314, curvature_1_m: 112.247, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -175.0, speed_m_s: 0.0693716, curvature_1_m: 112.38, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.062734, curvature_1_m: 111.662, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -125.0, speed_m_s: 0.0544514, curvature_1_m: 108.34, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0454007, curvature_1_m: 54.8113, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -75.0, speed_m_s: 0.0399146, curvature_1_m: 35.4426, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.0401535, curvature_1_m: 24.2644, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -25.0, speed_m_s: 0.0410838, curvature_1_m: 12.159, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.041738, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 400.0, bias_v: 25.0, speed_m_s: 0.0410838, curvature_1_m: -12.159, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.0401535, curvature_1_m: -24.2644, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 75.0, speed_m_s: 0.0399146, curvature_1_m: -35.4426, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0454007, curvature_1_m: -54.8113, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 125.0, speed_m_s: 0.0544514, curvature_1_m: -108.34, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.062734, curvature_1_m: -111.662, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 175.0, speed_m_s: 0.0693716, curvature_1_m: -112.38, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.071314, curvature_1_m: -112.247, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 225.0, speed_m_s: 0.0665134, curvature_1_m: -112.004, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0557785, curvature_1_m: -110.127, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0611434, curvature_1_m: 110.821, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -225.0, speed_m_s: 0.0721918, curvature_1_m: 112.067, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0768109, curvature_1_m: 112.108, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -175.0, speed_m_s: 0.0744443, curvature_1_m: 112.006, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0673585, curvature_1_m: 110.96, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -125.0, speed_m_s: 0.0588605, curvature_1_m: 106.935, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.0543145, curvature_1_m: 67.0096, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -75.0, speed_m_s: 0.0517892, curvature_1_m: 39.6537, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.0456511, curvature_1_m: 21.1433, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -25.0, speed_m_s: 0.0467202, curvature_1_m: 10.8749, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.047588, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 425.0, bias_v: 25.0, speed_m_s: 0.0467202, curvature_1_m: -10.8749, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.0456511, curvature_1_m: -21.1433, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 75.0, speed_m_s: 0.0517892, curvature_1_m: -39.6537, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.0543145, curvature_1_m: -67.0096, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 125.0, speed_m_s: 0.0588605, curvature_1_m: -106.935, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0673585, curvature_1_m: -110.96, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 175.0, speed_m_s: 0.0744443, curvature_1_m: -112.006, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0768109, curvature_1_m: -112.108, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 225.0, speed_m_s: 0.0721918, curvature_1_m: -112.067, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0611434, curvature_1_m: -110.821, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0662713, curvature_1_m: 111.155, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -225.0, speed_m_s: 0.0776289, curvature_1_m: 112.024, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0819962, curvature_1_m: 111.95, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -175.0, speed_m_s: 0.079427, curvature_1_m: 111.594, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.0721695, curvature_1_m: 109.817, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -125.0, speed_m_s: 0.0634436, curvature_1_m: 105.21, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.0566364, curvature_1_m: 94.234, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -75.0, speed_m_s: 0.0585944, curvature_1_m: 36.6129, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.0516541, curvature_1_m: 19.0472, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -25.0, speed_m_s: 0.0527683, curvature_1_m: 9.80415, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.0536741, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 450.0, bias_v: 25.0, speed_m_s: 0.0527683, curvature_1_m: -9.80415, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.0516541, curvature_1_m: -19.0472, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 75.0, speed_m_s: 0.0585944, curvature_1_m: -36.6129, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.0566364, curvature_1_m: -94.234, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 125.0, speed_m_s: 0.0634436, curvature_1_m: -105.21, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.0721695, curvature_1_m: -109.817, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 175.0, speed_m_s: 0.079427, curvature_1_m: -111.594, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0819962, curvature_1_m: -111.95, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 225.0, speed_m_s: 0.0776289, curvature_1_m: -112.024, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0662713, curvature_1_m: -111.155, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0711377, curvature_1_m: 111.135, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -225.0, speed_m_s: 0.082797, curvature_1_m: 111.899, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0870363, curvature_1_m: 111.677, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -175.0, speed_m_s: 0.0843861, curvature_1_m: 111.037, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.0770081, curvature_1_m: 108.856, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -125.0, speed_m_s: 0.0681163, curvature_1_m: 103.458, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.0612995, curvature_1_m: 91.7338, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -75.0, speed_m_s: 0.0660387, curvature_1_m: 46.617, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.0682123, curvature_1_m: 21.9116, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -25.0, speed_m_s: 0.0634331, curvature_1_m: 9.89641, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.0595421, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 475.0, bias_v: 25.0, speed_m_s: 0.0634331, curvature_1_m: -9.89641, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.0682123, curvature_1_m: -21.9116, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 75.0, speed_m_s: 0.0660387, curvature_1_m: -46.617, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.0612995, curvature_1_m: -91.7338, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 125.0, speed_m_s: 0.0681163, curvature_1_m: -103.458, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.0770081, curvature_1_m: -108.856, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 175.0, speed_m_s: 0.0843861, curvature_1_m: -111.037, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0870363, curvature_1_m: -111.677, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 225.0, speed_m_s: 0.082797, curvature_1_m: -111.899, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0711377, curvature_1_m: -111.135, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0758858, curvature_1_m: 111.158, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -225.0, speed_m_s: 0.0876492, curvature_1_m: 111.708, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0919296, curvature_1_m: 111.375, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -175.0, speed_m_s: 0.0891146, curvature_1_m: 110.444, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0814573, curvature_1_m: 108.023, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -125.0, speed_m_s: 0.0728293, curvature_1_m: 101.591, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.0661223, curvature_1_m: 89.1719, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -75.0, speed_m_s: 0.064127, curvature_1_m: 68.3542, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.0762271, curvature_1_m: 25.6171, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -25.0, speed_m_s: 0.0784764, curvature_1_m: 10.1682, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.0800086, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 500.0, bias_v: 25.0, speed_m_s: 0.0784764, curvature_1_m: -10.1682, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.0762271, curvature_1_m: -25.6171, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 75.0, speed_m_s: 0.064127, curvature_1_m: -68.3542, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.0661223, curvature_1_m: -89.1719, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 125.0, speed_m_s: 0.0728293, curvature_1_m: -101.591, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0814573, curvature_1_m: -108.023, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 175.0, speed_m_s: 0.0890915, curvature_1_m: -110.455, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0918992, curvature_1_m: -111.35, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 225.0, speed_m_s: 0.0876409, curvature_1_m: -111.696, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0758889, curvature_1_m: -111.195, direction: cw, source: sim}
 fit:
   method: robust P-spline (robot_control/lookup_fit.py); curvature non-increasing in bias
-  rms_residual: {curvature_1_m: 12.5397, speed_m_s: 0.00254789}
+  rms_residual: {curvature_1_m: 12.4413, speed_m_s: 0.0026128}
   curvature_1_m:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 233.33333333333334, 366.6666666666667, 500.0, 500.0, 500.0, 500.0]
     vpp_degree: 3
@@ -382,18 +382,18 @@ fit:
       107.14285714285717, 178.57142857142856, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [67.85041127777758, 65.49148170863307, 65.49148170863307, 65.49148170863307, 34.950620181088055, -34.950623323488756,
-      -65.49144695935733, -65.49144695935733, -65.49144695935733, -67.85037177225506]
-    - [84.69477129053814, 84.69477129053814, 84.69477129053814, 84.69477129053814, 35.00610003215661, -35.006048955804644,
-      -84.69489501840789, -84.69489501840789, -84.69489501840789, -84.69489501840789]
-    - [107.53707977871042, 107.53707977871042, 107.53707977871042, 90.9165989019485, 25.698768219859296, -25.698715056696813,
-      -90.91678162504043, -107.53729194522201, -107.53729194522201, -107.53729194522201]
-    - [118.13918290560429, 118.13918290560429, 118.13918290560429, 82.14222235966369, 13.008088454362635, -13.008260412365331,
-      -82.14216657980616, -118.13824237135576, -118.13824237135576, -118.13824237135576]
-    - [117.55533790649513, 117.55533790649513, 117.55533790649513, 86.44861991732577, 17.413774095305445, -17.41380664195225,
-      -86.44782056387261, -117.55486590357735, -117.55486590357735, -117.55486590357735]
-    - [114.87329687095247, 114.87329687095247, 114.87329687095247, 95.90278578373373, 28.75740818933627, -28.756573375838713,
-      -95.90185930517598, -114.88360420424664, -114.88360420424664, -114.88360420424664]
+    - [60.233199057637584, 60.233199057637584, 60.233199057637584, 60.233199057637584, 34.558518544597966, -34.558518410754026,
+      -60.23319532368741, -60.23319532368741, -60.23319532368741, -60.23319532368741]
+    - [83.72277369453613, 83.72277369453613, 83.72277369453613, 83.72277369453613, 35.51128851338231, -35.51128151439477,
+      -83.72279365033378, -83.72279365033378, -83.72279365033378, -83.72279365033378]
+    - [107.49905792484587, 107.49905792484587, 107.49905792484587, 89.95456195463588, 25.84365460564246, -25.84364760698554,
+      -89.95458616576224, -107.49909005623668, -107.49909005623668, -107.49909005623668]
+    - [117.86480183867585, 117.86480183867585, 117.86480183867585, 78.179168969574, 11.672931534211493, -11.67295611154411,
+      -78.1791487067003, -117.86466247244792, -117.86466247244792, -117.86466247244792]
+    - [117.26788507132723, 117.26788507132723, 117.26788507132723, 79.64339063226618, 13.961048025269996, -13.961058701800624,
+      -79.6432910461334, -117.26781046322601, -117.26781046322601, -117.26781046322601]
+    - [114.99836536212088, 114.99836536212088, 114.99836536212088, 92.1799551635782, 25.92679512990239, -25.926665507646405,
+      -92.17999671496831, -114.99988010530883, -114.99988010530883, -114.99988010530883]
   speed_m_s:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 233.33333333333334, 366.6666666666667, 500.0, 500.0, 500.0, 500.0]
     vpp_degree: 3
@@ -401,73 +401,72 @@ fit:
       107.14285714285717, 178.57142857142856, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [-0.0025239234516967204, -0.00047012964771877067, 0.006847634507201147, 0.01122790592827888, 0.007476805728372324, 0.007476805516701518,
-      0.011227894730503375, 0.006847627582614729, -0.0004701049949405213, -0.002523927355580567]
-    - [0.00276137902625255, 0.0105205204958429, 0.01783165706094403, 0.015666173562755254, 0.009057721439922279, 0.009057700271477738,
-      0.015666146483093765, 0.017831699481884247, 0.010520664411084374, 0.0027616728232249116]
-    - [0.019763489296619002, 0.03185229233237657, 0.036528599288903285, 0.023875312859728416, 0.013469080903221235, 0.01346907926728461,
-      0.023875364616646695, 0.03652865132385631, 0.03185218430861125, 0.019763546264406465]
-    - [0.04488681706671332, 0.05997350818254316, 0.06051558822656537, 0.03948393693159953, 0.02664060677103578, 0.026640681495229933,
-      0.039484072230993886, 0.060515373928928445, 0.059972507217232615, 0.04488539723674444]
-    - [0.06478561787740555, 0.07981884633303322, 0.07742983183009923, 0.057604498033105106, 0.04727955375404891, 0.04727946372219454,
-      0.05760425295457995, 0.07742993693819356, 0.07981959820779187, 0.06478654912307845]
-    - [0.07802065690807568, 0.09004219777654185, 0.08649680322703313, 0.07326039588489709, 0.07068951530474274, 0.07068884102578307,
-      0.07325897709842122, 0.08649915057162433, 0.09005284169679487, 0.07803514138342477]
+    - [-0.0029581098436123267, -0.0005416123268852692, 0.007222442090259976, 0.011686538830646534, 0.007603891485376421, 0.007603908516538485,
+      0.011686579192231476, 0.0072224490024396515, -0.0005416429024126604, -0.0029580800298721274]
+    - [0.0027470043753302295, 0.010976344175173888, 0.01863770078024248, 0.01618938515748456, 0.009071526581134933, 0.009071530945769478,
+      0.01618932938594385, 0.018637539144569962, 0.010976172812401819, 0.002746882051688493]
+    - [0.020709550444952124, 0.03300919731922167, 0.03778836587759272, 0.02462488258921272, 0.013659498050332106, 0.013659422219549711,
+      0.02462470848125927, 0.03778834067556108, 0.03300934610575297, 0.020709439428670606]
+    - [0.047364271523584814, 0.06194182568132624, 0.06233405121283196, 0.04102369387665735, 0.027657268569493826, 0.027657312754312928,
+      0.04102414451490285, 0.062335118075143886, 0.06194306920203607, 0.04736471153117039]
+    - [0.06840920928801039, 0.08230486206659601, 0.07972085273345261, 0.06040881708623343, 0.049898390820996605, 0.04989867634462321,
+      0.060409088643301, 0.0797194906388044, 0.08230337452868702, 0.06840941529556578]
+    - [0.08181584042990825, 0.09263555630419415, 0.08887657824154907, 0.07678511179131753, 0.07484774317105666, 0.07484788762935743,
+      0.07678148930732778, 0.08886219292461826, 0.09262041681297549, 0.08181245627609389]
   residuals:
-    curvature_1_m: [30.2, 7.647, -21.19, -18.17, -4.295, 12.07, 27.99, 5.311, 0.091, 17.4, 7.818e-07, -17.4, -0.091, -5.311,
-      -27.99, -12.07, 4.295, 18.17, 21.19, -7.647, -30.2, -11.66, -32.65, -20.79, -12.91, 7.894, 20.27, 35.83, -11.18, -1.093,
-      12.0, -9.608e-06, -12.0, 1.093, 11.18, -35.83, -20.27, -7.894, 12.91, 20.79, 32.65, 11.66, -40.78, -22.74, -15.62, 3.582,
-      13.89, 25.02, 6.493, -8.693, 1.271, 8.141, -1.542e-05, -8.141, -1.271, 8.693, -6.493, -25.02, -13.89, -3.582, 15.62,
-      22.74, 40.78, -24.51, -15.66, -3.75, 8.389, 16.75, 26.56, -3.569, -5.724, 2.935, 5.996, -1.687e-05, -5.996, -2.935,
-      5.724, 3.569, -26.56, -16.75, -8.388, 3.75, 15.66, 24.51, -9.722, -15.09, 3.172, 10.02, 17.1, 26.74, -5.09, -6.991,
-      5.184, 8.939, -1.419e-05, -8.939, -5.184, 6.991, 5.09, -26.74, -17.1, -10.02, -3.172, 15.09, 9.722, -12.42, -7.155,
-      4.466, 9.614, 16.59, 26.37, -6.902, -8.966, 5.265, 8.003, -7.599e-06, -8.003, -5.265, 8.967, 6.902, -26.37, -16.59,
-      -9.614, -4.466, 7.155, 12.42, -11.79, -1.802, 3.688, 8.53, 15.68, 25.77, -8.841, -11.79, 2.887, 6.367, 2.573e-06, -6.367,
-      -2.887, 11.79, 8.841, -25.77, -15.68, -8.53, -3.688, 1.802, 11.79, -11.33, -1.085, 2.323, 7.189, 14.64, 25.0, -11.1,
-      -14.96, -0.2264, 3.877, 1.489e-05, -3.877, 0.2264, 14.96, 11.1, -25.0, -14.64, -7.189, -2.324, 1.085, 11.33, -9.516,
-      -1.569, 0.9814, 5.827, 13.65, 24.24, -13.76, -18.39, -4.188, 0.7612, 2.72e-05, -0.7611, 4.188, 18.39, 13.76, -24.24,
-      -13.65, -5.827, -0.9817, 1.569, 9.515, -8.481, -2.556, -0.2328, 4.739, 12.78, 23.33, -16.81, -5.334, -8.503, -2.198,
-      3.734e-05, 2.199, 8.503, 5.334, 16.81, -23.33, -12.78, -4.74, 0.2323, 2.555, 8.48, -7.866, -3.431, -1.161, 3.691, 11.89,
-      22.27, -9.041, -8.883, -12.88, -4.717, 4.313e-05, 4.717, 12.88, 8.883, 9.041, -22.27, -11.89, -3.691, 1.16, 3.431, 7.865,
-      -7.448, -4.151, -2.011, 2.817, 10.88, 20.87, -13.16, -13.04, -4.423, -6.505, 4.234e-05, 6.505, 4.423, 13.04, 13.16,
-      -20.87, -10.88, -2.818, 2.011, 4.15, 7.448, -7.121, -4.55, -2.58, 2.025, 9.72, 19.06, -13.12, -17.17, -8.159, -2.486,
-      2.857e-05, 2.486, 8.159, 17.17, 13.12, -19.06, -9.721, -2.026, 2.579, 4.549, 7.12, -6.706, -4.707, -2.85, 1.416, 8.312,
-      16.76, 23.34, -13.89, -12.01, -4.338, -1.106e-05, 4.338, 12.01, 13.89, -23.34, -16.76, -8.312, -1.416, 2.85, 4.707,
-      6.706, -6.099, -4.406, -2.846, 0.8016, 6.751, 13.79, 19.03, -19.14, -16.04, -6.55, -8.997e-05, 6.55, 16.03, 19.14, -19.03,
-      -13.79, -6.75, -0.8001, 2.848, 4.408, 6.101, -5.205, -3.768, -2.586, 0.1909, 4.883, 10.15, 13.67, 12.71, -16.18, -7.876,
-      -0.0002216, 7.876, 16.18, -12.71, -13.67, -10.15, -4.88, -0.1868, 2.591, 3.774, 5.21, -3.978, -2.749, -2.0, -0.2287,
-      2.534, 5.54, 6.98, 4.895, -15.61, -10.64, -0.0004193, 10.64, 15.61, -4.896, -6.979, -5.537, -2.528, 0.2368, 2.006, 2.697,
-      3.988]
-    speed_m_s: [0.003378, 0.001746, -7.488e-05, -0.001601, 0.002779, 0.002206, 0.0001386, 0.000945, 0.0002553, -0.001709,
-      -0.001892, -0.001709, 0.0002553, 0.000945, 0.0001386, 0.002206, 0.002779, -0.001601, -7.489e-05, 0.001746, 0.003378,
-      0.001997, -0.001233, -0.003771, 0.001596, 0.002358, 0.001277, -0.00071, 0.002047, -2.245e-05, -0.001268, 0.0002433,
-      -0.001268, -2.244e-05, 0.002048, -0.00071, 0.001277, 0.002358, 0.001596, -0.003771, -0.001233, 0.001997, 0.0005867,
-      -0.005305, -0.001225, 0.001014, 0.001616, 0.0004371, 0.0002979, 0.001045, 0.0004552, -0.0008409, -0.001133, -0.0008409,
-      0.0004552, 0.001045, 0.0002979, 0.0004371, 0.001616, 0.001014, -0.001225, -0.005305, 0.0005865, -0.002963, -0.003551,
-      -0.001615, 0.0007005, 0.001038, -0.0001029, 5.805e-06, 0.0001322, -1.095e-05, -0.0005109, -0.0006398, -0.0005109, -1.094e-05,
-      0.0001322, 5.801e-06, -0.000103, 0.001038, 0.0007004, -0.001615, -0.003552, -0.002963, -0.003296, -0.002415, -0.001813,
-      0.0006331, 0.0007854, -0.0003793, -0.0007233, 0.0001032, -0.00064, 3.168e-05, 0.0003708, 3.168e-05, -0.00064, 0.0001032,
-      -0.0007233, -0.0003794, 0.0007854, 0.0006331, -0.001813, -0.002415, -0.003296, -0.0005648, -0.003239, -0.001311, 0.0008298,
-      0.0007501, -0.0004512, -0.00151, -0.0001429, -0.0008315, -0.0003933, 2.977e-05, -0.0003933, -0.0008315, -0.0001429,
-      -0.00151, -0.0004513, 0.0007501, 0.0008299, -0.001311, -0.003239, -0.0005648, 8.942e-05, -0.003559, -0.0005367, 0.001202,
-      0.0009065, -0.0003759, -0.002393, -0.0006127, -0.00027, -0.0005881, -0.0003221, -0.0005881, -0.00027, -0.0006127, -0.002393,
-      -0.0003759, 0.0009065, 0.001202, -0.0005365, -0.003558, 8.967e-05, 0.0003498, -0.002974, 0.0003228, 0.001706, 0.001195,
-      -0.0001966, -0.003328, -0.001166, -0.0002975, 0.0002458, 0.0008207, 0.0002458, -0.0002975, -0.001166, -0.003328, -0.0001966,
-      0.001195, 0.001706, 0.0003231, -0.002973, 0.0003502, 0.0003706, -0.002064, 0.001179, 0.002326, 0.00155, 2.983e-06, -0.004303,
-      -0.001814, -0.0007046, 0.0007245, 0.002068, 0.0007245, -0.0007047, -0.001814, -0.004303, 2.957e-06, 0.00155, 0.002326,
-      0.00118, -0.002064, 0.0003712, 0.0003755, -0.0009541, 0.002004, 0.002894, 0.001865, 0.0001783, -0.005279, -0.002146,
-      -0.0009551, 0.0009307, 0.002058, 0.0009307, -0.0009552, -0.002146, -0.005279, 0.0001783, 0.001865, 0.002894, 0.002005,
-      -0.0009536, 0.0003762, 0.0003736, 3.956e-06, 0.002691, 0.003441, 0.002145, 0.0002597, -0.004894, -0.002724, -0.0009997,
-      0.000856, 0.001576, 0.000856, -0.0009997, -0.002724, -0.004894, 0.0002597, 0.002145, 0.003442, 0.002691, 4.441e-06,
-      0.0003742, 0.0002805, 0.0007441, 0.003315, 0.003855, 0.002315, 0.000199, -0.004633, -0.003254, 2.747e-05, 3.673e-05,
-      0.0005997, 3.673e-05, 2.746e-05, -0.003254, -0.004633, 0.000199, 0.002315, 0.003855, 0.003315, 0.0007445, 0.000281,
-      -5.189e-05, 0.001166, 0.003673, 0.004102, 0.002299, -0.0001214, -0.002626, -0.004117, -0.000434, 0.002291, 0.003611,
-      0.002291, -0.000434, -0.004117, -0.002626, -0.0001213, 0.002299, 0.004102, 0.003673, 0.001166, -5.19e-05, -0.0008038,
-      0.001238, 0.003747, 0.004058, 0.002, -0.0008496, -0.00221, 0.001074, -0.001407, 0.001448, 0.002685, 0.001448, -0.001407,
-      0.001075, -0.00221, -0.0008496, 0.002, 0.004057, 0.003746, 0.001237, -0.0008051, -0.002111, 0.0007796, 0.003562, 0.003745,
-      0.001212, -0.002138, -0.004012, 0.0008614, -0.00276, -0.0001376, 0.0009731, -0.0001375, -0.00276, 0.0008617, -0.004012,
-      -0.002138, 0.001212, 0.003744, 0.003561, 0.0007768, -0.002114, -0.004109, 4.28e-05, 0.003087, 0.003096, -5.833e-05,
-      -0.00418, -0.006795, -0.006314, 0.003847, 0.002943, -0.002532, 0.002943, 0.003847, -0.006313, -0.006794, -0.00418, -5.897e-05,
-      0.003094, 0.003084, 3.697e-05, -0.004117, -0.006913, -0.00131, 0.002237, 0.001908, -0.001912, -0.007076, -0.01074, -0.01101,
-      0.0006575, 0.003209, 0.004739, 0.00321, 0.0006583, -0.01101, -0.01074, -0.007076, -0.001913, 0.001905, 0.002237, -0.001298,
-      -0.006927]
+    curvature_1_m: [null, 3.308, -21.33, -13.36, 0.05315, 16.29, 31.53, 8.013, 1.892, 18.23, -1.419e-07, -18.23, -1.892, -8.013,
+      -31.53, -16.29, -0.05315, 13.36, 21.33, -3.308, null, -19.29, -33.22, -17.56, -10.44, 10.41, 22.58, 37.36, -8.999, -0.1317,
+      12.4, -1.418e-06, -12.4, 0.1317, 8.999, -37.36, -22.58, -10.41, 10.44, 17.56, 33.22, 19.29, -41.22, -20.88, -13.8, 4.649,
+      15.19, 26.06, 7.493, -7.17, 2.136, 8.558, -2.115e-06, -8.558, -2.136, 7.17, -7.493, -26.06, -15.19, -4.649, 13.8, 20.88,
+      41.22, -22.45, -14.77, -3.592, 8.579, 16.9, 26.84, -3.338, -5.467, 3.668, 6.152, -2.252e-06, -6.152, -3.668, 5.467,
+      3.338, -26.84, -16.9, -8.579, 3.592, 14.77, 22.45, -9.609, -14.52, 3.113, 9.754, 17.25, 26.65, -5.127, -6.993, 6.02,
+      9.479, -1.849e-06, -9.479, -6.02, 6.993, 5.127, -26.65, -17.25, -9.754, -3.113, 14.52, 9.609, -12.48, -6.652, 4.145,
+      9.585, 16.34, 26.28, -6.776, -9.208, 5.175, 8.645, -9.245e-07, -8.645, -5.175, 9.208, 6.776, -26.28, -16.34, -9.585,
+      -4.145, 6.652, 12.48, -11.8, -1.587, 3.358, 8.206, 15.62, 25.88, -8.736, -12.02, 2.86, 6.307, 4.887e-07, -6.307, -2.86,
+      12.02, 8.736, -25.88, -15.62, -8.206, -3.358, 1.587, 11.8, -12.65, -1.152, 2.187, 7.004, 15.03, 25.36, -10.75, -15.0,
+      -0.2943, 3.772, 2.216e-06, -3.772, 0.2943, 15.0, 10.75, -25.36, -15.03, -7.004, -2.187, 1.152, 12.65, -9.479, -1.927,
+      0.8628, 5.984, 14.13, 24.93, -13.16, -17.98, -4.125, 0.6359, 3.99e-06, -0.6358, 4.125, 17.98, 13.16, -24.93, -14.13,
+      -5.984, -0.8629, 1.927, 9.479, -8.105, -2.803, -0.232, 4.706, 13.3, 24.43, -15.8, -4.145, -8.491, -2.235, 5.543e-06,
+      2.235, 8.491, 4.145, 15.8, -24.43, -13.3, -4.706, 0.232, 2.803, 8.105, -7.261, -3.612, -1.244, 4.113, 12.66, 23.71,
+      -18.6, -7.57, -12.48, -4.197, 6.605e-06, 4.197, 12.48, 7.57, 18.6, -23.71, -12.66, -4.113, 1.244, 3.612, 7.261, -7.019,
+      -4.149, -2.055, 3.384, 12.0, 22.76, -11.31, -10.91, -2.942, -5.556, 6.897e-06, 5.556, 2.942, 10.91, 11.31, -22.76, -12.0,
+      -3.384, 2.055, 4.149, 7.019, -6.692, -4.55, -2.46, 2.684, 11.25, 21.35, -14.97, -14.54, -6.076, -1.474, 5.422e-06, 1.474,
+      6.076, 14.54, 14.97, -21.35, -11.25, -2.684, 2.46, 4.55, 6.692, -6.153, -4.647, -2.783, 2.06, 10.18, 19.45, -3.36, -10.96,
+      -9.743, -3.086, 7.237e-08, 3.086, 9.743, 10.96, 3.36, -19.45, -10.18, -2.06, 2.783, 4.647, 6.153, -5.57, -4.457, -2.822,
+      1.461, 8.328, 16.43, 22.13, -15.89, -13.5, -5.156, -1.135e-05, 5.156, 13.5, 15.89, -22.13, -16.43, -8.328, -1.461, 2.822,
+      4.457, 5.57, -4.933, -3.956, -2.689, 0.7102, 6.149, 12.34, 16.43, -9.363, -13.7, -6.894, -3.106e-05, 6.894, 13.7, 9.363,
+      -16.43, -12.34, -6.149, -0.7096, 2.69, 3.956, 4.934, -3.84, -3.127, -2.319, -0.1522, 3.436, 6.82, 8.892, 6.974, -14.73,
+      -9.446, -6.125e-05, 9.446, 14.73, -6.974, -8.892, -6.819, -3.435, 0.1423, 2.346, 3.141, 3.805]
+    speed_m_s: [0.003546, 0.001802, -0.0001336, -0.001699, 0.002893, 0.002332, 0.0002062, 0.0009772, 0.0001672, -0.001775,
+      -0.001865, -0.001775, 0.0001672, 0.0009772, 0.0002062, 0.002332, 0.002893, -0.001699, -0.0001336, 0.001802, 0.003546,
+      0.002153, -0.001342, -0.00391, 0.001659, 0.002462, 0.001391, -0.0006121, 0.001954, -6.728e-05, -0.001269, 0.0003148,
+      -0.001269, -6.728e-05, 0.001954, -0.0006121, 0.001391, 0.002462, 0.001659, -0.00391, -0.001342, 0.002153, 0.0005352,
+      -0.00548, -0.001287, 0.001045, 0.001695, 0.0005285, 0.0002937, 0.0009314, 0.0004059, -0.0008431, -0.001135, -0.0008431,
+      0.000406, 0.0009314, 0.0002938, 0.0005285, 0.001695, 0.001045, -0.001286, -0.00548, 0.0005353, -0.003072, -0.003603,
+      -0.001573, 0.0007629, 0.001176, -3.542e-06, -5.132e-05, 0.0001608, -8.878e-05, -0.0004257, -0.000539, -0.0004256, -8.875e-05,
+      0.0001608, -5.126e-05, -3.477e-06, 0.001176, 0.0007629, -0.001573, -0.003603, -0.003072, -0.0033, -0.002476, -0.001885,
+      0.0007267, 0.0008358, -0.0002632, -0.0008211, 0.00016, -0.0007746, -5.246e-05, 0.0002644, -5.244e-05, -0.0007746, 0.0001601,
+      -0.000821, -0.0002631, 0.0008358, 0.0007267, -0.001885, -0.002476, -0.0033, -0.0005926, -0.003312, -0.00138, 0.0008103,
+      0.0008863, -0.0003357, -0.001694, -0.0001929, -0.0007857, -0.0005724, -0.0001262, -0.0005724, -0.0007856, -0.0001929,
+      -0.001694, -0.0003357, 0.0008863, 0.0008102, -0.00138, -0.003312, -0.0005926, -3.728e-05, -0.003547, -0.000615, 0.001282,
+      0.001014, -0.0002712, -0.002621, -0.0006822, -0.0001406, -0.0005335, -0.0001252, -0.0005335, -0.0001406, -0.0006822,
+      -0.002621, -0.0002713, 0.001014, 0.001282, -0.0006152, -0.003547, -3.729e-05, 0.0004097, -0.002938, 0.0001898, 0.001806,
+      0.001183, -0.000104, -0.003595, -0.00127, -0.0003777, 0.0004542, 0.001104, 0.0004542, -0.0003778, -0.00127, -0.003595,
+      -0.0001042, 0.001183, 0.001805, 0.0001894, -0.002939, 0.0004096, 0.0001992, -0.001837, 0.001062, 0.002264, 0.001579,
+      6.961e-05, -0.004624, -0.002015, -0.0007689, 0.0007867, 0.002201, 0.0007867, -0.000769, -0.002015, -0.004624, 6.939e-05,
+      0.001579, 0.002263, 0.001061, -0.001838, 0.0001991, 0.0002655, -0.0008991, 0.001787, 0.002962, 0.001955, 0.0002074,
+      -0.005643, -0.002421, -0.0009333, 0.001055, 0.002059, 0.001055, -0.0009333, -0.002421, -0.005643, 0.0002071, 0.001955,
+      0.002961, 0.001786, -0.0008996, 0.0002653, 0.0004063, -2.357e-05, 0.002596, 0.003297, 0.002231, 0.0002585, -0.006695,
+      -0.002915, -0.001035, 0.0007298, 0.001478, 0.0007297, -0.001035, -0.002915, -0.006696, 0.0002582, 0.00223, 0.003297,
+      0.002596, -2.4e-05, 0.000406, 0.0003837, 0.0006648, 0.003091, 0.003808, 0.002351, 0.0001161, -0.004317, -0.003611, -9.99e-05,
+      -0.000432, 0.0003113, -0.0004321, -0.0001, -0.003611, -0.004317, 0.0001159, 0.00235, 0.003807, 0.003091, 0.0006645,
+      0.0003834, 0.0001319, 0.0009279, 0.003471, 0.004043, 0.002221, -0.0002694, -0.003687, -0.004502, -0.0007748, 0.002303,
+      0.003675, 0.002303, -0.0007749, -0.004502, -0.003687, -0.0002694, 0.002221, 0.004043, 0.003471, 0.0009281, 0.0001317,
+      -0.0004188, 0.0009869, 0.003647, 0.00398, 0.001705, -0.001158, -0.0003256, 0.001524, -0.001397, 0.001634, 0.003157,
+      0.001634, -0.001398, 0.001524, -0.0003254, -0.001157, 0.001706, 0.003981, 0.003649, 0.0009882, -0.0004188, -0.00157,
+      0.000662, 0.003399, 0.003606, 0.0009578, -0.002543, -0.004502, 0.00127, -0.002948, -0.000201, 0.001249, -0.000201, -0.002948,
+      0.00127, -0.004502, -0.002541, 0.0009605, 0.003609, 0.003403, 0.0006653, -0.001569, -0.003427, -9.693e-05, 0.00288,
+      0.002949, -0.0002634, -0.004651, -0.007497, 0.0001564, 0.004272, 0.0006085, -0.002912, 0.0006086, 0.004273, 0.0001575,
+      -0.007495, -0.004648, -0.0002579, 0.002956, 0.002887, -9.028e-05, -0.003426, -0.00593, -0.001359, 0.002073, 0.001765,
+      -0.002459, -0.007676, -0.0117, -0.0121, 0.000813, 0.003429, 0.00508, 0.00343, 0.000814, -0.0121, -0.0117, -0.007669,
+      -0.002449, 0.001754, 0.002057, -0.001355, -0.005924]

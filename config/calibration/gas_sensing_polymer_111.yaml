@@ -13,368 +13,368 @@ provenance:
   seconds_per_point: 6.0
   transient_s: 1.5
   jobs: 1
-  run_time_s: 28.1
+  run_time_s: 22.6
 points:
-- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.000937694, curvature_1_m: 97.7723, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -225.0, speed_m_s: 0.00202213, curvature_1_m: 66.1193, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.00331188, curvature_1_m: 40.2075, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -175.0, speed_m_s: 0.00515232, curvature_1_m: 43.4819, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0118516, curvature_1_m: 55.4413, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -125.0, speed_m_s: 0.0122569, curvature_1_m: 68.4245, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0103181, curvature_1_m: 79.1466, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -75.0, speed_m_s: 0.011901, curvature_1_m: 37.9813, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.00861386, curvature_1_m: 36.8551, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -25.0, speed_m_s: 0.00594559, curvature_1_m: 37.8096, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.00545589, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 100.0, bias_v: 25.0, speed_m_s: 0.00594559, curvature_1_m: -37.8096, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.00861386, curvature_1_m: -36.8551, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 75.0, speed_m_s: 0.011901, curvature_1_m: -37.9813, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0103181, curvature_1_m: -79.1466, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 125.0, speed_m_s: 0.0122569, curvature_1_m: -68.4245, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0118516, curvature_1_m: -55.4413, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 175.0, speed_m_s: 0.00515232, curvature_1_m: -43.4819, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.00331188, curvature_1_m: -40.2075, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 225.0, speed_m_s: 0.00202213, curvature_1_m: -66.1193, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.000937694, curvature_1_m: -97.7723, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.00299211, curvature_1_m: 57.9245, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -225.0, speed_m_s: 0.00441932, curvature_1_m: 39.0577, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00609569, curvature_1_m: 49.7517, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -175.0, speed_m_s: 0.0138715, curvature_1_m: 59.0246, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0156857, curvature_1_m: 75.5622, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -125.0, speed_m_s: 0.0145243, curvature_1_m: 85.358, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0132712, curvature_1_m: 70.6289, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -75.0, speed_m_s: 0.0132014, curvature_1_m: 41.4934, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.00975702, curvature_1_m: 37.7992, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -25.0, speed_m_s: 0.00751559, curvature_1_m: 33.0326, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.0084672, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 125.0, bias_v: 25.0, speed_m_s: 0.00751559, curvature_1_m: -33.0326, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.00975702, curvature_1_m: -37.7992, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 75.0, speed_m_s: 0.0132014, curvature_1_m: -41.4934, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0132712, curvature_1_m: -70.6289, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 125.0, speed_m_s: 0.0145243, curvature_1_m: -85.358, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0156857, curvature_1_m: -75.5622, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 175.0, speed_m_s: 0.0138715, curvature_1_m: -59.0246, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00609569, curvature_1_m: -49.7517, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 225.0, speed_m_s: 0.00441932, curvature_1_m: -39.0577, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.00299211, curvature_1_m: -57.9245, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00547427, curvature_1_m: 39.9643, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -225.0, speed_m_s: 0.00639921, curvature_1_m: 55.2803, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.014457, curvature_1_m: 64.3405, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -175.0, speed_m_s: 0.0183557, curvature_1_m: 80.229, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0188462, curvature_1_m: 89.5559, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -125.0, speed_m_s: 0.0168342, curvature_1_m: 96.4718, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0156585, curvature_1_m: 63.762, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -75.0, speed_m_s: 0.0140819, curvature_1_m: 46.4747, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0111949, curvature_1_m: 37.1723, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -25.0, speed_m_s: 0.00920014, curvature_1_m: 29.2837, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.0114324, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 150.0, bias_v: 25.0, speed_m_s: 0.00920014, curvature_1_m: -29.2837, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0111949, curvature_1_m: -37.1723, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 75.0, speed_m_s: 0.0140819, curvature_1_m: -46.4747, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0156585, curvature_1_m: -63.762, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 125.0, speed_m_s: 0.0168342, curvature_1_m: -96.4718, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0188462, curvature_1_m: -89.5559, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 175.0, speed_m_s: 0.0183557, curvature_1_m: -80.229, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.014457, curvature_1_m: -64.3405, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 225.0, speed_m_s: 0.00639921, curvature_1_m: -55.2803, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00547427, curvature_1_m: -39.9643, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00652316, curvature_1_m: 60.2442, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -225.0, speed_m_s: 0.0139768, curvature_1_m: 70.4056, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0195593, curvature_1_m: 80.9385, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -175.0, speed_m_s: 0.0224782, curvature_1_m: 92.3668, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0220096, curvature_1_m: 98.4572, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -125.0, speed_m_s: 0.0193513, curvature_1_m: 102.838, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0173831, curvature_1_m: 66.2687, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -75.0, speed_m_s: 0.0150975, curvature_1_m: 50.6209, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0129979, curvature_1_m: 42.2002, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -25.0, speed_m_s: 0.0110271, curvature_1_m: 26.5981, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0104165, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 175.0, bias_v: 25.0, speed_m_s: 0.0110271, curvature_1_m: -26.5981, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0129979, curvature_1_m: -42.2002, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 75.0, speed_m_s: 0.0150975, curvature_1_m: -50.6209, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0173831, curvature_1_m: -66.2687, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 125.0, speed_m_s: 0.0193513, curvature_1_m: -102.838, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0220096, curvature_1_m: -98.4572, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 175.0, speed_m_s: 0.0224782, curvature_1_m: -92.3668, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0195593, curvature_1_m: -80.9385, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 225.0, speed_m_s: 0.0139768, curvature_1_m: -70.4056, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00652316, curvature_1_m: -60.2442, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.0121529, curvature_1_m: 78.6115, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -225.0, speed_m_s: 0.0202471, curvature_1_m: 77.9435, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.024256, curvature_1_m: 94.2143, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -175.0, speed_m_s: 0.0266579, curvature_1_m: 99.6532, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0253319, curvature_1_m: 103.671, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -125.0, speed_m_s: 0.0213648, curvature_1_m: 85.2838, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0192088, curvature_1_m: 66.4645, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -75.0, speed_m_s: 0.0170456, curvature_1_m: 50.0885, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0141348, curvature_1_m: 43.5097, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -25.0, speed_m_s: 0.0131677, curvature_1_m: 29.0656, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0131833, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 200.0, bias_v: 25.0, speed_m_s: 0.0131677, curvature_1_m: -29.0656, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0141348, curvature_1_m: -43.5097, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 75.0, speed_m_s: 0.0170456, curvature_1_m: -50.0885, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0192088, curvature_1_m: -66.4645, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 125.0, speed_m_s: 0.0213648, curvature_1_m: -85.2838, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0253319, curvature_1_m: -103.671, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 175.0, speed_m_s: 0.0266579, curvature_1_m: -99.6532, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.024256, curvature_1_m: -94.2143, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 225.0, speed_m_s: 0.0202471, curvature_1_m: -77.9435, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.0121529, curvature_1_m: -78.6115, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.0188729, curvature_1_m: 84.6183, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -225.0, speed_m_s: 0.0246249, curvature_1_m: 90.1253, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0294493, curvature_1_m: 100.518, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -175.0, speed_m_s: 0.030873, curvature_1_m: 104.079, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0288261, curvature_1_m: 106.678, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -125.0, speed_m_s: 0.0231192, curvature_1_m: 75.4399, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0210554, curvature_1_m: 65.4349, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -75.0, speed_m_s: 0.0191614, curvature_1_m: 47.8104, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0157734, curvature_1_m: 42.8645, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -25.0, speed_m_s: 0.0145823, curvature_1_m: 27.2863, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0143897, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 225.0, bias_v: 25.0, speed_m_s: 0.0145823, curvature_1_m: -27.2863, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0157734, curvature_1_m: -42.8645, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 75.0, speed_m_s: 0.0191614, curvature_1_m: -47.8104, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0210554, curvature_1_m: -65.4349, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 125.0, speed_m_s: 0.0231192, curvature_1_m: -75.4399, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0288261, curvature_1_m: -106.678, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 175.0, speed_m_s: 0.030873, curvature_1_m: -104.079, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0294493, curvature_1_m: -100.518, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 225.0, speed_m_s: 0.0246249, curvature_1_m: -90.1253, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.0188729, curvature_1_m: -84.6183, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0240028, curvature_1_m: 90.7893, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -225.0, speed_m_s: 0.0292809, curvature_1_m: 99.6236, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0346078, curvature_1_m: 104.203, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -175.0, speed_m_s: 0.0352037, curvature_1_m: 106.684, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0324492, curvature_1_m: 108.434, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -125.0, speed_m_s: 0.0250507, curvature_1_m: 75.0988, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.02297, curvature_1_m: 63.4251, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -75.0, speed_m_s: 0.0210878, curvature_1_m: 44.2656, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0184068, curvature_1_m: 39.2754, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -25.0, speed_m_s: 0.0164345, curvature_1_m: 24.301, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0160111, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 250.0, bias_v: 25.0, speed_m_s: 0.0164345, curvature_1_m: -24.301, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0184068, curvature_1_m: -39.2754, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 75.0, speed_m_s: 0.0210878, curvature_1_m: -44.2656, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.02297, curvature_1_m: -63.4251, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 125.0, speed_m_s: 0.0250507, curvature_1_m: -75.0988, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0324492, curvature_1_m: -108.434, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 175.0, speed_m_s: 0.0352037, curvature_1_m: -106.684, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0346078, curvature_1_m: -104.203, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 225.0, speed_m_s: 0.0292809, curvature_1_m: -99.6236, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0240028, curvature_1_m: -90.7893, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0290794, curvature_1_m: 94.3345, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -225.0, speed_m_s: 0.034631, curvature_1_m: 103.97, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0397398, curvature_1_m: 106.452, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -175.0, speed_m_s: 0.0396002, curvature_1_m: 108.259, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0361863, curvature_1_m: 109.391, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -125.0, speed_m_s: 0.027189, curvature_1_m: 73.5793, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0249719, curvature_1_m: 60.832, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -75.0, speed_m_s: 0.0231181, curvature_1_m: 40.218, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0209323, curvature_1_m: 35.0808, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -25.0, speed_m_s: 0.0195134, curvature_1_m: 20.5272, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0194299, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 275.0, bias_v: 25.0, speed_m_s: 0.0195134, curvature_1_m: -20.5272, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0209323, curvature_1_m: -35.0808, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 75.0, speed_m_s: 0.0231181, curvature_1_m: -40.218, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0249719, curvature_1_m: -60.832, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 125.0, speed_m_s: 0.027189, curvature_1_m: -73.5793, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0361863, curvature_1_m: -109.391, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 175.0, speed_m_s: 0.0396002, curvature_1_m: -108.259, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0397398, curvature_1_m: -106.452, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 225.0, speed_m_s: 0.034631, curvature_1_m: -103.97, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0290794, curvature_1_m: -94.3345, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0337761, curvature_1_m: 98.6014, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -225.0, speed_m_s: 0.0403101, curvature_1_m: 106.177, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0448034, curvature_1_m: 107.966, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -175.0, speed_m_s: 0.0440453, curvature_1_m: 109.203, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0400737, curvature_1_m: 109.679, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -125.0, speed_m_s: 0.0295767, curvature_1_m: 71.2094, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.027184, curvature_1_m: 57.6571, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -75.0, speed_m_s: 0.0253479, curvature_1_m: 35.8689, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0232546, curvature_1_m: 30.1291, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -25.0, speed_m_s: 0.0227584, curvature_1_m: 16.6845, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0233277, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 300.0, bias_v: 25.0, speed_m_s: 0.0227584, curvature_1_m: -16.6845, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0232546, curvature_1_m: -30.1291, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 75.0, speed_m_s: 0.0253479, curvature_1_m: -35.8689, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.027184, curvature_1_m: -57.6571, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 125.0, speed_m_s: 0.0295767, curvature_1_m: -71.2094, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0400737, curvature_1_m: -109.679, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 175.0, speed_m_s: 0.0440453, curvature_1_m: -109.203, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0448034, curvature_1_m: -107.966, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 225.0, speed_m_s: 0.0403101, curvature_1_m: -106.177, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0337761, curvature_1_m: -98.6014, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0384902, curvature_1_m: 101.619, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -225.0, speed_m_s: 0.0459818, curvature_1_m: 107.552, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0498859, curvature_1_m: 108.844, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -175.0, speed_m_s: 0.0485961, curvature_1_m: 109.632, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0440941, curvature_1_m: 109.549, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -125.0, speed_m_s: 0.0322819, curvature_1_m: 68.5566, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0297108, curvature_1_m: 53.9755, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -75.0, speed_m_s: 0.0277679, curvature_1_m: 31.4457, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0261717, curvature_1_m: 24.703, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -25.0, speed_m_s: 0.0259716, curvature_1_m: 13.0826, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0262525, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 325.0, bias_v: 25.0, speed_m_s: 0.0259716, curvature_1_m: -13.0826, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0261717, curvature_1_m: -24.703, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 75.0, speed_m_s: 0.0277679, curvature_1_m: -31.4457, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0297108, curvature_1_m: -53.9755, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 125.0, speed_m_s: 0.0322819, curvature_1_m: -68.5566, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0440941, curvature_1_m: -109.549, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 175.0, speed_m_s: 0.0485961, curvature_1_m: -109.632, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0498859, curvature_1_m: -108.844, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 225.0, speed_m_s: 0.0459818, curvature_1_m: -107.552, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0384902, curvature_1_m: -101.619, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0432428, curvature_1_m: 103.793, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -225.0, speed_m_s: 0.05145, curvature_1_m: 108.475, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0548944, curvature_1_m: 109.4, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -175.0, speed_m_s: 0.0531631, curvature_1_m: 109.755, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0481937, curvature_1_m: 109.165, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -125.0, speed_m_s: 0.0353386, curvature_1_m: 65.8817, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0325154, curvature_1_m: 50.3111, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -75.0, speed_m_s: 0.0304819, curvature_1_m: 26.8891, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0296551, curvature_1_m: 19.5045, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -25.0, speed_m_s: 0.0292922, curvature_1_m: 10.1561, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.0292463, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 350.0, bias_v: 25.0, speed_m_s: 0.0292922, curvature_1_m: -10.1561, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0296551, curvature_1_m: -19.5045, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 75.0, speed_m_s: 0.0304819, curvature_1_m: -26.8891, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0325154, curvature_1_m: -50.3111, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 125.0, speed_m_s: 0.0353386, curvature_1_m: -65.8817, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0481937, curvature_1_m: -109.165, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 175.0, speed_m_s: 0.0531631, curvature_1_m: -109.755, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0548944, curvature_1_m: -109.4, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 225.0, speed_m_s: 0.05145, curvature_1_m: -108.475, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0432428, curvature_1_m: -103.793, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0480483, curvature_1_m: 105.308, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -225.0, speed_m_s: 0.0568433, curvature_1_m: 108.932, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0599154, curvature_1_m: 109.61, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -175.0, speed_m_s: 0.0576802, curvature_1_m: 109.741, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0523935, curvature_1_m: 108.563, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -125.0, speed_m_s: 0.0391829, curvature_1_m: 62.5656, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0355734, curvature_1_m: 46.7057, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -75.0, speed_m_s: 0.0349955, curvature_1_m: 38.2065, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0330859, curvature_1_m: 15.4389, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -25.0, speed_m_s: 0.0325231, curvature_1_m: 8.15873, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.0323879, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 375.0, bias_v: 25.0, speed_m_s: 0.0325231, curvature_1_m: -8.15873, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0330859, curvature_1_m: -15.4389, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 75.0, speed_m_s: 0.0349955, curvature_1_m: -38.2065, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0355734, curvature_1_m: -46.7057, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 125.0, speed_m_s: 0.0391829, curvature_1_m: -62.5656, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0523935, curvature_1_m: -108.563, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 175.0, speed_m_s: 0.0576802, curvature_1_m: -109.741, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0599154, curvature_1_m: -109.61, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 225.0, speed_m_s: 0.0568433, curvature_1_m: -108.932, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0480483, curvature_1_m: -105.308, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0528154, curvature_1_m: 106.352, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -225.0, speed_m_s: 0.0620865, curvature_1_m: 109.289, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0648749, curvature_1_m: 109.68, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -175.0, speed_m_s: 0.0622745, curvature_1_m: 109.496, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0566568, curvature_1_m: 107.809, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -125.0, speed_m_s: 0.0470361, curvature_1_m: 67.0711, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0389354, curvature_1_m: 43.1937, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -75.0, speed_m_s: 0.0389457, curvature_1_m: 34.2485, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.0361358, curvature_1_m: 12.5761, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -25.0, speed_m_s: 0.0357797, curvature_1_m: 6.66369, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.0356064, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 400.0, bias_v: 25.0, speed_m_s: 0.0357797, curvature_1_m: -6.66369, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.0361358, curvature_1_m: -12.5761, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 75.0, speed_m_s: 0.0389457, curvature_1_m: -34.2485, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0389354, curvature_1_m: -43.1937, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 125.0, speed_m_s: 0.0470361, curvature_1_m: -67.0711, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0566568, curvature_1_m: -107.809, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 175.0, speed_m_s: 0.0622745, curvature_1_m: -109.496, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0648749, curvature_1_m: -109.68, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 225.0, speed_m_s: 0.0620865, curvature_1_m: -109.289, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0528154, curvature_1_m: -106.352, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0575045, curvature_1_m: 107.001, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -225.0, speed_m_s: 0.067173, curvature_1_m: 109.34, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0696534, curvature_1_m: 109.653, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -175.0, speed_m_s: 0.0668697, curvature_1_m: 109.068, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0610104, curvature_1_m: 106.903, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -125.0, speed_m_s: 0.0544559, curvature_1_m: 101.644, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.042784, curvature_1_m: 39.4604, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -75.0, speed_m_s: 0.0434657, curvature_1_m: 30.7177, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.0442238, curvature_1_m: 20.8047, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -25.0, speed_m_s: 0.0454334, curvature_1_m: 10.3916, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.0388881, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 425.0, bias_v: 25.0, speed_m_s: 0.0454334, curvature_1_m: -10.3916, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.0442238, curvature_1_m: -20.8047, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 75.0, speed_m_s: 0.0434657, curvature_1_m: -30.7177, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.042784, curvature_1_m: -39.4604, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 125.0, speed_m_s: 0.0544559, curvature_1_m: -101.644, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0610104, curvature_1_m: -106.903, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 175.0, speed_m_s: 0.0668697, curvature_1_m: -109.068, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0696534, curvature_1_m: -109.653, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 225.0, speed_m_s: 0.067173, curvature_1_m: -109.34, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0575045, curvature_1_m: -107.001, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0620615, curvature_1_m: 107.381, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -225.0, speed_m_s: 0.0720378, curvature_1_m: 109.465, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0744345, curvature_1_m: 109.439, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -175.0, speed_m_s: 0.0714585, curvature_1_m: 108.537, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.0654782, curvature_1_m: 105.817, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -125.0, speed_m_s: 0.0588017, curvature_1_m: 99.8569, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.0556938, curvature_1_m: 45.4147, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -75.0, speed_m_s: 0.0489453, curvature_1_m: 27.6362, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.0503637, curvature_1_m: 18.1884, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -25.0, speed_m_s: 0.0515747, curvature_1_m: 9.30997, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.0522418, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 450.0, bias_v: 25.0, speed_m_s: 0.0515747, curvature_1_m: -9.30997, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.0503637, curvature_1_m: -18.1884, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 75.0, speed_m_s: 0.0489453, curvature_1_m: -27.6362, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.0556938, curvature_1_m: -45.4147, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 125.0, speed_m_s: 0.0588017, curvature_1_m: -99.8569, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.0654782, curvature_1_m: -105.817, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 175.0, speed_m_s: 0.0714585, curvature_1_m: -108.537, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0744345, curvature_1_m: -109.439, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 225.0, speed_m_s: 0.0720378, curvature_1_m: -109.465, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0620615, curvature_1_m: -107.381, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0664607, curvature_1_m: 107.556, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -225.0, speed_m_s: 0.0767523, curvature_1_m: 109.338, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0791044, curvature_1_m: 109.135, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -175.0, speed_m_s: 0.0760982, curvature_1_m: 107.796, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.0698835, curvature_1_m: 104.756, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -125.0, speed_m_s: 0.0632426, curvature_1_m: 98.0584, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.0624817, curvature_1_m: 42.5163, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -75.0, speed_m_s: 0.0548316, curvature_1_m: 24.9966, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.0565774, curvature_1_m: 16.4328, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -25.0, speed_m_s: 0.0577976, curvature_1_m: 8.45175, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.0584835, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 475.0, bias_v: 25.0, speed_m_s: 0.0577976, curvature_1_m: -8.45175, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.0565774, curvature_1_m: -16.4328, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 75.0, speed_m_s: 0.0548316, curvature_1_m: -24.9966, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.0624817, curvature_1_m: -42.5163, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 125.0, speed_m_s: 0.0632426, curvature_1_m: -98.0584, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.0698835, curvature_1_m: -104.756, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 175.0, speed_m_s: 0.0760982, curvature_1_m: -107.796, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0791044, curvature_1_m: -109.135, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 225.0, speed_m_s: 0.0767523, curvature_1_m: -109.338, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0664607, curvature_1_m: -107.556, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0706892, curvature_1_m: 107.563, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -225.0, speed_m_s: 0.0813501, curvature_1_m: 109.203, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0836556, curvature_1_m: 108.765, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -175.0, speed_m_s: 0.0805624, curvature_1_m: 107.155, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0744264, curvature_1_m: 103.483, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -125.0, speed_m_s: 0.0678067, curvature_1_m: 96.1321, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.0633744, curvature_1_m: 82.9049, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -75.0, speed_m_s: 0.0714276, curvature_1_m: 29.9162, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.062924, curvature_1_m: 15.0194, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -25.0, speed_m_s: 0.0641529, curvature_1_m: 7.74219, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.0648009, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 500.0, bias_v: 25.0, speed_m_s: 0.0641529, curvature_1_m: -7.74219, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.062924, curvature_1_m: -15.0194, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 75.0, speed_m_s: 0.0714276, curvature_1_m: -29.9162, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.0633744, curvature_1_m: -82.9049, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 125.0, speed_m_s: 0.0678067, curvature_1_m: -96.1321, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0744264, curvature_1_m: -103.483, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 175.0, speed_m_s: 0.0805624, curvature_1_m: -107.155, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0836521, curvature_1_m: -108.773, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 225.0, speed_m_s: 0.0813233, curvature_1_m: -109.204, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0706892, curvature_1_m: -107.563, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.000637321, curvature_1_m: 85.3409, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -225.0, speed_m_s: 0.0019196, curvature_1_m: 59.0073, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.00339928, curvature_1_m: 35.329, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -175.0, speed_m_s: 0.00513984, curvature_1_m: 43.3627, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0121728, curvature_1_m: 55.2612, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -125.0, speed_m_s: 0.0127135, curvature_1_m: 69.1719, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0107451, curvature_1_m: 80.0356, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -75.0, speed_m_s: 0.0122601, curvature_1_m: 38.3606, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.00882786, curvature_1_m: 37.0293, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -25.0, speed_m_s: 0.00611445, curvature_1_m: 37.8251, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.00570618, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 100.0, bias_v: 25.0, speed_m_s: 0.00611445, curvature_1_m: -37.8251, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.00882786, curvature_1_m: -37.0293, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 75.0, speed_m_s: 0.0122601, curvature_1_m: -38.3606, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0107451, curvature_1_m: -80.0356, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 125.0, speed_m_s: 0.0127135, curvature_1_m: -69.1719, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0121728, curvature_1_m: -55.2612, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 175.0, speed_m_s: 0.00513984, curvature_1_m: -43.3627, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.00339928, curvature_1_m: -35.329, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 225.0, speed_m_s: 0.0019196, curvature_1_m: -59.0073, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.000637321, curvature_1_m: -85.3409, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.00287926, curvature_1_m: 48.8522, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -225.0, speed_m_s: 0.00447383, curvature_1_m: 35.5213, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00606865, curvature_1_m: 50.1047, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -175.0, speed_m_s: 0.0140836, curvature_1_m: 59.318, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0162125, curvature_1_m: 76.2794, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -125.0, speed_m_s: 0.0151404, curvature_1_m: 86.0758, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0134879, curvature_1_m: 75.1686, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -75.0, speed_m_s: 0.0134785, curvature_1_m: 42.4226, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.0100021, curvature_1_m: 37.9391, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -25.0, speed_m_s: 0.00771845, curvature_1_m: 33.03, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.00877188, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 125.0, bias_v: 25.0, speed_m_s: 0.00771845, curvature_1_m: -33.03, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.0100021, curvature_1_m: -37.9391, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 75.0, speed_m_s: 0.0134785, curvature_1_m: -42.4226, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0134879, curvature_1_m: -75.1686, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 125.0, speed_m_s: 0.0151404, curvature_1_m: -86.0758, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0162125, curvature_1_m: -76.2794, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 175.0, speed_m_s: 0.0140836, curvature_1_m: -59.318, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00606865, curvature_1_m: -50.1047, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 225.0, speed_m_s: 0.00447383, curvature_1_m: -35.5213, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.00287926, curvature_1_m: -48.8522, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00552996, curvature_1_m: 36.8143, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -225.0, speed_m_s: 0.00636045, curvature_1_m: 55.5635, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.0145675, curvature_1_m: 65.2539, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -175.0, speed_m_s: 0.018849, curvature_1_m: 80.7161, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0196251, curvature_1_m: 90.0756, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -125.0, speed_m_s: 0.0175881, curvature_1_m: 97.1373, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0161799, curvature_1_m: 63.9931, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -75.0, speed_m_s: 0.0143918, curvature_1_m: 47.568, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0115421, curvature_1_m: 37.1363, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -25.0, speed_m_s: 0.00943612, curvature_1_m: 29.4377, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.00866655, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 150.0, bias_v: 25.0, speed_m_s: 0.00943612, curvature_1_m: -29.4377, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0115421, curvature_1_m: -37.1363, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 75.0, speed_m_s: 0.0143918, curvature_1_m: -47.568, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0161799, curvature_1_m: -63.9931, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 125.0, speed_m_s: 0.0175881, curvature_1_m: -97.1373, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0196251, curvature_1_m: -90.0756, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 175.0, speed_m_s: 0.018849, curvature_1_m: -80.7161, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.0145675, curvature_1_m: -65.2539, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 225.0, speed_m_s: 0.00636045, curvature_1_m: -55.5635, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00552996, curvature_1_m: -36.8143, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00655163, curvature_1_m: 61.8895, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -225.0, speed_m_s: 0.014001, curvature_1_m: 71.5365, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0200931, curvature_1_m: 80.6997, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -175.0, speed_m_s: 0.0232218, curvature_1_m: 93.0038, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.022991, curvature_1_m: 98.896, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -125.0, speed_m_s: 0.0202618, curvature_1_m: 103.364, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0179527, curvature_1_m: 66.3012, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -75.0, speed_m_s: 0.0155779, curvature_1_m: 51.1484, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0132333, curvature_1_m: 42.9995, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -25.0, speed_m_s: 0.0113776, curvature_1_m: 26.6167, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0107522, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 175.0, bias_v: 25.0, speed_m_s: 0.0113776, curvature_1_m: -26.6167, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0132333, curvature_1_m: -42.9995, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 75.0, speed_m_s: 0.0155779, curvature_1_m: -51.1484, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0179527, curvature_1_m: -66.3012, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 125.0, speed_m_s: 0.0202618, curvature_1_m: -103.364, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.022991, curvature_1_m: -98.896, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 175.0, speed_m_s: 0.0232218, curvature_1_m: -93.0038, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0200931, curvature_1_m: -80.6997, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 225.0, speed_m_s: 0.014001, curvature_1_m: -71.5365, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00655163, curvature_1_m: -61.8895, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.0119174, curvature_1_m: 80.6709, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -225.0, speed_m_s: 0.0205367, curvature_1_m: 79.1262, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0248597, curvature_1_m: 94.5957, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -175.0, speed_m_s: 0.0277297, curvature_1_m: 100.011, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0265026, curvature_1_m: 104.137, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -125.0, speed_m_s: 0.0231603, curvature_1_m: 106.724, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0198068, curvature_1_m: 66.4862, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -75.0, speed_m_s: 0.0177515, curvature_1_m: 49.9552, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0143876, curvature_1_m: 44.48, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -25.0, speed_m_s: 0.013437, curvature_1_m: 29.3113, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0131547, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 200.0, bias_v: 25.0, speed_m_s: 0.013437, curvature_1_m: -29.3113, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0143876, curvature_1_m: -44.48, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 75.0, speed_m_s: 0.0177515, curvature_1_m: -49.9552, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0198068, curvature_1_m: -66.4862, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 125.0, speed_m_s: 0.0231603, curvature_1_m: -106.724, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0265026, curvature_1_m: -104.137, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 175.0, speed_m_s: 0.0277297, curvature_1_m: -100.011, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0248597, curvature_1_m: -94.5957, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 225.0, speed_m_s: 0.0205367, curvature_1_m: -79.1262, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.0119174, curvature_1_m: -80.6709, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.01914, curvature_1_m: 85.7637, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -225.0, speed_m_s: 0.0252799, curvature_1_m: 90.3571, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0302334, curvature_1_m: 101.117, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -175.0, speed_m_s: 0.0322418, curvature_1_m: 104.266, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0302726, curvature_1_m: 106.831, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -125.0, speed_m_s: 0.0238582, curvature_1_m: 77.7493, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0217303, curvature_1_m: 65.1745, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -75.0, speed_m_s: 0.0197628, curvature_1_m: 47.2641, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0163721, curvature_1_m: 42.6319, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -25.0, speed_m_s: 0.0148394, curvature_1_m: 27.5757, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0146262, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 225.0, bias_v: 25.0, speed_m_s: 0.0148394, curvature_1_m: -27.5757, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0163721, curvature_1_m: -42.6319, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 75.0, speed_m_s: 0.0197628, curvature_1_m: -47.2641, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0217303, curvature_1_m: -65.1745, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 125.0, speed_m_s: 0.0238582, curvature_1_m: -77.7493, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0302726, curvature_1_m: -106.831, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 175.0, speed_m_s: 0.0322418, curvature_1_m: -104.266, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0302334, curvature_1_m: -101.117, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 225.0, speed_m_s: 0.0252799, curvature_1_m: -90.3571, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.01914, curvature_1_m: -85.7637, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0244997, curvature_1_m: 91.7858, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -225.0, speed_m_s: 0.0301369, curvature_1_m: 100.139, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0357934, curvature_1_m: 104.497, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -175.0, speed_m_s: 0.0368105, curvature_1_m: 106.88, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0341113, curvature_1_m: 108.572, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -125.0, speed_m_s: 0.0258444, curvature_1_m: 74.9964, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0236582, curvature_1_m: 63.2319, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -75.0, speed_m_s: 0.0217854, curvature_1_m: 43.3992, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0192489, curvature_1_m: 38.9221, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -25.0, speed_m_s: 0.0170142, curvature_1_m: 23.9258, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0166728, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 250.0, bias_v: 25.0, speed_m_s: 0.0170142, curvature_1_m: -23.9258, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0192489, curvature_1_m: -38.9221, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 75.0, speed_m_s: 0.0217854, curvature_1_m: -43.3992, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0236582, curvature_1_m: -63.2319, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 125.0, speed_m_s: 0.0258444, curvature_1_m: -74.9964, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0341113, curvature_1_m: -108.572, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 175.0, speed_m_s: 0.0368105, curvature_1_m: -106.88, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0357934, curvature_1_m: -104.497, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 225.0, speed_m_s: 0.0301369, curvature_1_m: -100.139, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0244997, curvature_1_m: -91.7858, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0299114, curvature_1_m: 94.6358, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -225.0, speed_m_s: 0.0357296, curvature_1_m: 104.353, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.041188, curvature_1_m: 106.771, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -175.0, speed_m_s: 0.0414629, curvature_1_m: 108.437, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.037978, curvature_1_m: 109.716, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -125.0, speed_m_s: 0.0279838, curvature_1_m: 73.3209, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.025716, curvature_1_m: 60.5601, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -75.0, speed_m_s: 0.0238993, curvature_1_m: 39.2236, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.021581, curvature_1_m: 34.3495, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -25.0, speed_m_s: 0.0204216, curvature_1_m: 20.117, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0203985, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 275.0, bias_v: 25.0, speed_m_s: 0.0204216, curvature_1_m: -20.117, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.021581, curvature_1_m: -34.3495, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 75.0, speed_m_s: 0.0238993, curvature_1_m: -39.2236, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.025716, curvature_1_m: -60.5601, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 125.0, speed_m_s: 0.0279838, curvature_1_m: -73.3209, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.037978, curvature_1_m: -109.716, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 175.0, speed_m_s: 0.0414629, curvature_1_m: -108.437, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.041188, curvature_1_m: -106.771, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 225.0, speed_m_s: 0.0357296, curvature_1_m: -104.353, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0299114, curvature_1_m: -94.6358, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0348474, curvature_1_m: 98.9054, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -225.0, speed_m_s: 0.0416627, curvature_1_m: 106.466, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0465145, curvature_1_m: 108.228, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -175.0, speed_m_s: 0.0460827, curvature_1_m: 109.501, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0421664, curvature_1_m: 109.767, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -125.0, speed_m_s: 0.0305064, curvature_1_m: 70.8201, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0280329, curvature_1_m: 57.1532, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -75.0, speed_m_s: 0.0261982, curvature_1_m: 34.8446, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0240938, curvature_1_m: 29.1483, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -25.0, speed_m_s: 0.0236103, curvature_1_m: 16.0208, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0241925, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 300.0, bias_v: 25.0, speed_m_s: 0.0236103, curvature_1_m: -16.0208, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0240938, curvature_1_m: -29.1483, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 75.0, speed_m_s: 0.0261982, curvature_1_m: -34.8446, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0280329, curvature_1_m: -57.1532, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 125.0, speed_m_s: 0.0305064, curvature_1_m: -70.8201, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0421664, curvature_1_m: -109.767, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 175.0, speed_m_s: 0.0460827, curvature_1_m: -109.501, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0465145, curvature_1_m: -108.228, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 225.0, speed_m_s: 0.0416627, curvature_1_m: -106.466, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0348474, curvature_1_m: -98.9054, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0397894, curvature_1_m: 102.299, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -225.0, speed_m_s: 0.0474312, curvature_1_m: 107.901, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0519519, curvature_1_m: 108.971, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -175.0, speed_m_s: 0.0509733, curvature_1_m: 109.732, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0464342, curvature_1_m: 109.589, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -125.0, speed_m_s: 0.0334694, curvature_1_m: 68.0548, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0306373, curvature_1_m: 53.4644, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -75.0, speed_m_s: 0.0287178, curvature_1_m: 30.3369, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0273119, curvature_1_m: 23.2257, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -25.0, speed_m_s: 0.0270129, curvature_1_m: 12.3853, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.027202, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 325.0, bias_v: 25.0, speed_m_s: 0.0270129, curvature_1_m: -12.3853, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0273119, curvature_1_m: -23.2257, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 75.0, speed_m_s: 0.0287178, curvature_1_m: -30.3369, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0306373, curvature_1_m: -53.4644, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 125.0, speed_m_s: 0.0334694, curvature_1_m: -68.0548, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0464342, curvature_1_m: -109.589, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 175.0, speed_m_s: 0.0509733, curvature_1_m: -109.732, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0519519, curvature_1_m: -108.971, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 225.0, speed_m_s: 0.0474312, curvature_1_m: -107.901, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0397894, curvature_1_m: -102.299, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0448637, curvature_1_m: 104.769, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -225.0, speed_m_s: 0.0531315, curvature_1_m: 108.891, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0571356, curvature_1_m: 109.608, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -175.0, speed_m_s: 0.0558291, curvature_1_m: 109.659, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0507646, curvature_1_m: 109.139, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -125.0, speed_m_s: 0.0368571, curvature_1_m: 65.1942, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0335995, curvature_1_m: 49.7359, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -75.0, speed_m_s: 0.0315571, curvature_1_m: 25.7055, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0309115, curvature_1_m: 18.1688, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -25.0, speed_m_s: 0.0303582, curvature_1_m: 9.76801, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.030338, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 350.0, bias_v: 25.0, speed_m_s: 0.0303582, curvature_1_m: -9.76801, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0309115, curvature_1_m: -18.1688, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 75.0, speed_m_s: 0.0315571, curvature_1_m: -25.7055, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0335995, curvature_1_m: -49.7359, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 125.0, speed_m_s: 0.0368571, curvature_1_m: -65.1942, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0507646, curvature_1_m: -109.139, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 175.0, speed_m_s: 0.0558291, curvature_1_m: -109.659, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0571356, curvature_1_m: -109.608, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 225.0, speed_m_s: 0.0531315, curvature_1_m: -108.891, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0448637, curvature_1_m: -104.769, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0500105, curvature_1_m: 106.372, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -225.0, speed_m_s: 0.058642, curvature_1_m: 109.36, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0624792, curvature_1_m: 109.753, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -175.0, speed_m_s: 0.0604743, curvature_1_m: 109.901, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0551397, curvature_1_m: 108.67, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -125.0, speed_m_s: 0.0441165, curvature_1_m: 69.6616, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0368111, curvature_1_m: 46.1015, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -75.0, speed_m_s: 0.036319, curvature_1_m: 37.6733, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0340539, curvature_1_m: 14.7321, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -25.0, speed_m_s: 0.0335139, curvature_1_m: 7.95811, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.033588, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 375.0, bias_v: 25.0, speed_m_s: 0.0335139, curvature_1_m: -7.95811, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0340539, curvature_1_m: -14.7321, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 75.0, speed_m_s: 0.036319, curvature_1_m: -37.6733, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0368111, curvature_1_m: -46.1015, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 125.0, speed_m_s: 0.0441165, curvature_1_m: -69.6616, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0551397, curvature_1_m: -108.67, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 175.0, speed_m_s: 0.0604743, curvature_1_m: -109.901, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0624792, curvature_1_m: -109.753, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 225.0, speed_m_s: 0.058642, curvature_1_m: -109.36, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0500105, curvature_1_m: -106.372, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0551174, curvature_1_m: 107.394, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -225.0, speed_m_s: 0.0641099, curvature_1_m: 109.746, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0675567, curvature_1_m: 109.843, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -175.0, speed_m_s: 0.0652579, curvature_1_m: 109.634, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0595482, curvature_1_m: 108.036, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -125.0, speed_m_s: 0.0511262, curvature_1_m: 77.593, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0404064, curvature_1_m: 42.4737, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -75.0, speed_m_s: 0.0405809, curvature_1_m: 33.6017, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.040862, curvature_1_m: 23.2159, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -25.0, speed_m_s: 0.0368706, curvature_1_m: 6.46208, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.0369729, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 400.0, bias_v: 25.0, speed_m_s: 0.0368706, curvature_1_m: -6.46208, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.040862, curvature_1_m: -23.2159, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 75.0, speed_m_s: 0.0405809, curvature_1_m: -33.6017, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0404064, curvature_1_m: -42.4737, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 125.0, speed_m_s: 0.0511262, curvature_1_m: -77.593, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0595482, curvature_1_m: -108.036, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 175.0, speed_m_s: 0.0652579, curvature_1_m: -109.634, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0675567, curvature_1_m: -109.843, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 225.0, speed_m_s: 0.0641099, curvature_1_m: -109.746, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0551174, curvature_1_m: -107.394, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0601893, curvature_1_m: 108.028, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -225.0, speed_m_s: 0.0694309, curvature_1_m: 109.8, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0725933, curvature_1_m: 109.803, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -175.0, speed_m_s: 0.0700152, curvature_1_m: 109.203, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.064104, curvature_1_m: 107.031, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -125.0, speed_m_s: 0.0571774, curvature_1_m: 101.916, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.0520247, curvature_1_m: 48.3014, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -75.0, speed_m_s: 0.0454174, curvature_1_m: 30.0797, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.0465122, curvature_1_m: 20.2861, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -25.0, speed_m_s: 0.0477856, curvature_1_m: 10.1769, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.0487887, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 425.0, bias_v: 25.0, speed_m_s: 0.0477856, curvature_1_m: -10.1769, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.0465122, curvature_1_m: -20.2861, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 75.0, speed_m_s: 0.0454174, curvature_1_m: -30.0797, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.0520247, curvature_1_m: -48.3014, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 125.0, speed_m_s: 0.0571774, curvature_1_m: -101.916, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.064104, curvature_1_m: -107.031, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 175.0, speed_m_s: 0.0700152, curvature_1_m: -109.203, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0725933, curvature_1_m: -109.803, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 225.0, speed_m_s: 0.0694309, curvature_1_m: -109.8, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0601893, curvature_1_m: -108.028, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0650137, curvature_1_m: 108.362, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -225.0, speed_m_s: 0.0744514, curvature_1_m: 109.797, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0776397, curvature_1_m: 109.62, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -175.0, speed_m_s: 0.0748255, curvature_1_m: 108.733, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.068894, curvature_1_m: 105.8, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -125.0, speed_m_s: 0.0616992, curvature_1_m: 100.165, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.0586566, curvature_1_m: 45.1484, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -75.0, speed_m_s: 0.0512582, curvature_1_m: 27.18, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.0528401, curvature_1_m: 17.7834, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -25.0, speed_m_s: 0.0541041, curvature_1_m: 9.13198, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.0551481, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 450.0, bias_v: 25.0, speed_m_s: 0.0541041, curvature_1_m: -9.13198, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.0528401, curvature_1_m: -17.7834, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 75.0, speed_m_s: 0.0512582, curvature_1_m: -27.18, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.0586566, curvature_1_m: -45.1484, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 125.0, speed_m_s: 0.0616992, curvature_1_m: -100.165, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.068894, curvature_1_m: -105.8, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 175.0, speed_m_s: 0.0748255, curvature_1_m: -108.733, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0776397, curvature_1_m: -109.62, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 225.0, speed_m_s: 0.0744514, curvature_1_m: -109.797, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0650137, curvature_1_m: -108.362, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.069713, curvature_1_m: 108.543, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -225.0, speed_m_s: 0.0794056, curvature_1_m: 109.7, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0824919, curvature_1_m: 109.238, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -175.0, speed_m_s: 0.0798079, curvature_1_m: 107.835, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.0733252, curvature_1_m: 105.048, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -125.0, speed_m_s: 0.0663561, curvature_1_m: 98.3423, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.0680566, curvature_1_m: 50.6152, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -75.0, speed_m_s: 0.067294, curvature_1_m: 31.9021, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.0592142, curvature_1_m: 16.1158, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -25.0, speed_m_s: 0.0605266, curvature_1_m: 8.29605, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.0613231, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 475.0, bias_v: 25.0, speed_m_s: 0.0605266, curvature_1_m: -8.29605, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.0592142, curvature_1_m: -16.1158, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 75.0, speed_m_s: 0.067294, curvature_1_m: -31.9021, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.0680566, curvature_1_m: -50.6152, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 125.0, speed_m_s: 0.0663561, curvature_1_m: -98.3423, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.0733252, curvature_1_m: -105.048, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 175.0, speed_m_s: 0.0798079, curvature_1_m: -107.835, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0824919, curvature_1_m: -109.238, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 225.0, speed_m_s: 0.0794056, curvature_1_m: -109.7, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.069713, curvature_1_m: -108.543, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0742893, curvature_1_m: 108.645, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -225.0, speed_m_s: 0.0841162, curvature_1_m: 109.574, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0871515, curvature_1_m: 108.851, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -175.0, speed_m_s: 0.0844259, curvature_1_m: 107.248, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0782133, curvature_1_m: 103.489, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -125.0, speed_m_s: 0.0711156, curvature_1_m: 96.412, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.0662467, curvature_1_m: 83.3323, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -75.0, speed_m_s: 0.0750314, curvature_1_m: 30.0663, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.0715413, curvature_1_m: 17.8345, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -25.0, speed_m_s: 0.0670291, curvature_1_m: 7.59664, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.0678468, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 500.0, bias_v: 25.0, speed_m_s: 0.0670291, curvature_1_m: -7.59664, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.0715413, curvature_1_m: -17.8345, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 75.0, speed_m_s: 0.0750314, curvature_1_m: -30.0663, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.0662467, curvature_1_m: -83.3323, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 125.0, speed_m_s: 0.0711156, curvature_1_m: -96.412, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0782133, curvature_1_m: -103.489, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 175.0, speed_m_s: 0.084422, curvature_1_m: -107.245, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0871552, curvature_1_m: -108.87, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 225.0, speed_m_s: 0.0841069, curvature_1_m: -109.614, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0742829, curvature_1_m: -108.59, direction: cw, source: sim}
 fit:
   method: robust P-spline (robot_control/lookup_fit.py); curvature non-increasing in bias
-  rms_residual: {curvature_1_m: 11.4172, speed_m_s: 0.00212108}
+  rms_residual: {curvature_1_m: 11.4811, speed_m_s: 0.00222958}
   curvature_1_m:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 233.33333333333334, 366.6666666666667, 500.0, 500.0, 500.0, 500.0]
     vpp_degree: 3
@@ -382,18 +382,18 @@ fit:
       107.14285714285717, 178.57142857142856, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [58.92315098079769, 58.499862518371025, 58.499862518371025, 58.499862518371025, 30.403026309258514, -30.403025262205524,
-      -58.49985881526834, -58.49985881526834, -58.49985881526834, -58.92314697362512]
-    - [78.18671547595135, 78.18671547595135, 78.18671547595135, 78.18671547595135, 34.61668708434148, -34.616681107058525,
-      -78.18673393786625, -78.18673393786625, -78.18673393786625, -78.18673393786625]
-    - [101.73061653914431, 101.73061653914431, 101.73061653914431, 77.05313044625848, 26.47774995008438, -26.477746288652384,
-      -77.05314924722637, -101.73064357196654, -101.73064357196654, -101.73064357196654]
-    - [113.227472195792, 113.227472195792, 113.227472195792, 58.12983391563888, 9.248874390312096, -9.248891281574714, -58.12981282221728,
-      -113.2273412389772, -113.2273412389772, -113.2273412389772]
-    - [113.82336501718035, 113.82336501718035, 113.82336501718035, 57.402460260241945, 6.637887938508683, -6.637886627153115,
-      -57.4024140666076, -113.82330374167057, -113.82330374167057, -113.82330374167057]
-    - [112.92258385377022, 112.92258385377022, 112.92258385377022, 71.82437069823973, 13.695468015357186, -13.695384352422366,
-      -71.8246059335138, -112.92395738684655, -112.92395738684655, -112.92395738684655]
+    - [57.517995296912716, 57.517995296912716, 57.517995296912716, 57.517995296912716, 30.51576014009803, -30.51575907871139,
+      -57.517994529021706, -57.517994529021706, -57.517994529021706, -57.517994529021706]
+    - [78.9037490998965, 78.9037490998965, 78.9037490998965, 78.9037490998965, 34.96670320264463, -34.966701560497405, -78.90375260534904,
+      -78.90375260534904, -78.90375260534904, -78.90375260534904]
+    - [102.33623538175698, 102.33623538175698, 102.33623538175698, 76.69756122953463, 25.821088156886123, -25.821093206156796,
+      -76.69756594585203, -102.33624099740916, -102.33624099740916, -102.33624099740916]
+    - [113.63471963103787, 113.63471963103787, 113.63471963103787, 58.7142785979497, 8.985499049398193, -8.985500924305349,
+      -58.714254834874275, -113.63470085423444, -113.63470085423444, -113.63470085423444]
+    - [114.4281926081808, 114.4281926081808, 114.4281926081808, 59.86934118586353, 7.649105294881373, -7.649079981888555,
+      -59.86933459069374, -114.42817743508948, -114.42817743508948, -114.42817743508948]
+    - [113.18454853812531, 113.18454853812531, 113.18454853812531, 73.50168613761745, 14.888624087649099, -14.88862001759292,
+      -73.50205652013392, -113.18473627115647, -113.18473627115647, -113.18473627115647]
   speed_m_s:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 233.33333333333334, 366.6666666666667, 500.0, 500.0, 500.0, 500.0]
     vpp_degree: 3
@@ -401,73 +401,72 @@ fit:
       107.14285714285717, 178.57142857142856, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [-0.002986308521834322, 1.89854800857793e-05, 0.00790920443570084, 0.012085559667386683, 0.007352252948703869, 0.007352248622314719,
-      0.012085568046476924, 0.007909221936218055, 1.897472209431289e-05, -0.0029862953999353625]
-    - [0.0037174397250338345, 0.0118002714822628, 0.01849341821076876, 0.015811927155360995, 0.00914613286873122, 0.00914615915265532,
-      0.015811972849580275, 0.01849338472069749, 0.011800095975605294, 0.0037171026947325353]
-    - [0.021276219673421824, 0.03203078345223015, 0.03447209524959115, 0.02211699362108952, 0.014148219619342612, 0.014148245044369815,
-      0.0221169541488649, 0.034471976842146444, 0.0320307743092312, 0.02127613478944579]
-    - [0.04568911422061414, 0.05781845073620892, 0.055663411729030055, 0.035959231924055035, 0.027078218323739803, 0.02707813034236625,
-      0.035959018584914446, 0.055663600599563025, 0.057819495056638484, 0.04569070538359823]
-    - [0.0642231037738724, 0.0760376024978901, 0.07228617974026327, 0.05421138240416353, 0.04590803982702259, 0.04590801955795115,
-      0.05421156454430302, 0.07228664616075611, 0.0760373840060781, 0.06422198871690117]
-    - [0.07583043817679891, 0.08520706872045675, 0.08134527956313063, 0.06935763697314683, 0.0641763541215803, 0.0641770166238054,
-      0.06935935110970126, 0.08134417630721966, 0.08519674025279905, 0.07581374144630898]
+    - [-0.0030573086897860333, -0.00019716630874934762, 0.008053378010749304, 0.012518870103007604, 0.007503469058101793,
+      0.00750346947767247, 0.01251887418759444, 0.008053382626133601, -0.0001971645030797997, -0.0030572872794587813]
+    - [0.003310666599990353, 0.011792942679335686, 0.019162036565807193, 0.01643411611209873, 0.009101522023285437, 0.00910152644990108,
+      0.016434121149765123, 0.019162020453456857, 0.011792893419209971, 0.0033105864867736118]
+    - [0.021541092595615055, 0.0329110837201049, 0.03602807327646601, 0.022954882377574863, 0.014324543793214408, 0.014324540752487333,
+      0.02295486281777074, 0.03602803914692225, 0.03291105607083961, 0.021541019989765646]
+    - [0.04744273078222531, 0.05994358725087741, 0.058350378545950446, 0.03775203499921258, 0.028127473534207817, 0.028127462107020246,
+      0.037752044618972816, 0.05835050619341754, 0.05994385331282496, 0.04744305570130078]
+    - [0.06690922642806314, 0.07885968721174638, 0.07580840676707483, 0.058022164964096075, 0.04922203281077896, 0.04922204412685058,
+      0.058022246767952416, 0.07580857318130516, 0.07885973918258346, 0.06690933898732457]
+    - [0.07824041808628879, 0.08809594482656682, 0.08526959759656758, 0.07490985563709437, 0.06920364526376066, 0.06920368788453043,
+      0.07490972642539713, 0.08526872408578075, 0.08809342842705811, 0.07823721914180677]
   residuals:
-    curvature_1_m: [38.85, 7.503, -18.3, -15.02, -2.759, 11.9, 26.88, -6.599, 3.661, 19.86, -5.789e-07, -19.86, -3.661, 6.599,
-      -26.88, -11.9, 2.759, 15.02, 18.3, -7.503, -38.85, -11.07, -29.76, -18.95, -9.506, 7.693, 19.92, 10.82, -8.654, 1.19,
-      13.55, -1.397e-06, -13.55, -1.19, 8.654, -10.82, -19.92, -7.693, 9.506, 18.95, 29.76, 11.07, -37.66, -22.23, -12.92,
-      3.581, 14.39, 24.9, -0.7236, -6.742, -1.045, 9.206, -1.745e-06, -9.206, 1.045, 6.742, 0.7237, -24.9, -14.39, -3.581,
-      12.92, 22.23, 37.66, -24.7, -14.45, -3.44, 9.255, 17.99, 27.42, -0.569, -3.651, 3.828, 6.68, -1.672e-06, -6.68, -3.828,
-      3.651, 0.569, -27.42, -17.99, -9.255, 3.44, 14.45, 24.7, -12.5, -13.05, 3.977, 11.47, 19.51, 7.817, -0.9363, -3.705,
-      6.079, 9.872, -1.227e-06, -9.872, -6.079, 3.705, 0.9363, -7.817, -19.51, -11.47, -3.977, 13.05, 12.5, -11.63, -5.972,
-      5.494, 11.97, 20.07, -2.776, -1.276, -4.455, 7.118, 9.196, -4.586e-07, -9.196, -7.118, 4.455, 1.276, 2.776, -20.07,
-      -11.97, -5.494, 5.972, 11.63, -9.716, -0.683, 5.283, 11.53, 20.25, -3.038, -1.861, -5.886, 5.61, 7.514, 5.767e-07, -7.514,
-      -5.61, 5.886, 1.861, 3.038, -20.25, -11.53, -5.283, 0.683, 9.716, -9.645, 0.2309, 4.398, 10.78, 20.26, -3.945, -2.615,
-      -7.526, 3.68, 5.128, 1.736e-06, -5.128, -3.68, 7.526, 2.615, 3.945, -20.26, -10.78, -4.398, -0.2309, 9.645, -8.161,
-      -0.3048, 3.442, 9.995, 20.1, -5.35, -3.728, -9.346, 1.042, 2.686, 2.822e-06, -2.686, -1.042, 9.346, 3.728, 5.35, -20.1,
-      -9.995, -3.442, 0.3048, 8.161, -7.32, -1.073, 2.421, 9.184, 19.86, -6.863, -5.312, -11.29, -2.152, 0.4251, 3.634e-06,
-      -0.4251, 2.153, 11.29, 5.312, 6.863, -19.86, -9.184, -2.421, 1.072, 7.32, -6.806, -1.78, 1.552, 8.438, 19.56, -8.399,
-      -7.035, -13.6, -5.332, -1.289, 3.974e-06, 1.289, 5.332, 13.6, 7.035, 8.399, -19.56, -8.439, -1.552, 1.78, 6.806, -6.519,
-      -2.528, 0.7163, 7.812, 19.09, -10.76, -9.044, -0.4224, -7.724, -2.277, 3.638e-06, 2.277, 7.724, 0.4224, 9.044, 10.76,
-      -19.09, -7.812, -0.7163, 2.528, 6.519, -6.335, -3.017, 0.04315, 7.099, 18.35, -5.703, -11.56, -3.159, -9.44, -3.061,
-      2.126e-06, 3.061, 9.44, 3.159, 11.56, 5.703, -18.35, -7.099, -0.04322, 3.017, 6.335, -6.203, -3.479, -0.4762, 6.239,
-      17.12, 28.71, -15.25, -6.439, -0.8487, 0.9373, -1.518e-06, -0.9373, 0.8487, 6.439, 15.25, -28.71, -17.12, -6.239, 0.4762,
-      3.479, 6.203, -6.019, -3.563, -0.9776, 5.203, 15.17, 25.74, -10.57, -10.58, -4.152, -0.4569, -8.288e-06, 0.4569, 4.152,
-      10.58, 10.57, -25.74, -15.17, -5.203, 0.9778, 3.563, 6.019, -5.743, -3.617, -1.414, 3.776, 12.5, 21.42, -16.43, -15.94,
-      -7.909, -2.354, -1.918e-05, 2.354, 7.909, 15.94, 16.43, -21.42, -12.5, -3.775, 1.415, 3.618, 5.744, -5.359, -3.426,
-      -1.808, 2.16, 8.661, 15.34, 18.96, -15.74, -12.9, -4.974, -3.519e-05, 4.973, 12.9, 15.74, -18.96, -15.34, -8.66, -2.159,
-      1.802, 3.426, 5.361]
-    speed_m_s: [0.003924, 0.001603, -0.0006343, -0.001871, 0.002643, 0.001862, -0.0002124, 0.002121, -7.709e-05, -0.001894,
-      -0.002094, -0.001894, -7.709e-05, 0.002121, -0.0002124, 0.001862, 0.002643, -0.001871, -0.0006343, 0.001603, 0.003924,
-      0.002004, -0.001634, -0.003667, 0.001694, 0.002304, 0.0009899, 0.0004654, 0.001719, -0.0002961, -0.001507, -0.0002072,
-      -0.001507, -0.0002962, 0.001719, 0.0004653, 0.0009899, 0.002304, 0.001695, -0.003667, -0.001634, 0.002005, 0.0001696,
-      -0.005133, -0.0007772, 0.001381, 0.001577, 0.0003386, 0.0006445, 0.0008737, -0.0003126, -0.00114, 0.001486, -0.00114,
-      -0.0003126, 0.0008737, 0.0006445, 0.0003386, 0.001577, 0.001381, -0.0007771, -0.005133, 0.0001698, -0.003347, -0.002888,
-      -0.0008539, 0.0009928, 0.001071, 1.361e-05, 0.0001823, 0.0001067, -7.648e-05, -0.0007766, -0.00096, -0.0007766, -7.649e-05,
-      0.0001067, 0.0001823, 1.362e-05, 0.001071, 0.0009929, -0.0008538, -0.002887, -0.003347, -0.002436, -0.001809, -0.001098,
-      0.0008827, 0.0008748, -0.0007544, -0.0002035, 0.0001833, -0.0006391, -0.0002576, 0.0002104, -0.0002576, -0.0006391,
-      0.0001833, -0.0002035, -0.0007543, 0.0008748, 0.0008827, -0.001098, -0.001809, -0.002436, -0.0004933, -0.002491, -0.00066,
-      0.0009604, 0.0009335, -0.00178, -0.000639, 0.0003064, -0.000853, -0.0006352, -0.000356, -0.0006352, -0.000853, 0.0003064,
-      -0.0006389, -0.00178, 0.0009335, 0.0009604, -0.00066, -0.002491, -0.0004934, -0.0001111, -0.002769, -0.0001252, 0.00124,
-      0.001138, -0.002685, -0.001123, 8.531e-05, -0.0002475, -0.0007607, -0.0006962, -0.0007606, -0.0002475, 8.534e-05, -0.001123,
-      -0.002684, 0.001138, 0.00124, -0.0001253, -0.002769, -0.0001114, 0.0002612, -0.002257, 0.0004683, 0.001617, 0.001416,
-      -0.003496, -0.001692, -0.0002376, 2.725e-05, 0.0001101, 0.000528, 0.0001101, 2.728e-05, -0.0002376, -0.001692, -0.003496,
-      0.001416, 0.001617, 0.0004681, -0.002257, 0.0002607, 0.0002629, -0.001357, 0.001036, 0.00203, 0.001755, -0.004226, -0.00228,
-      -0.0006285, -0.0001876, 0.0008521, 0.001934, 0.0008521, -0.0001876, -0.0006285, -0.00228, -0.004226, 0.001755, 0.00203,
-      0.001036, -0.001358, 0.0002623, 0.0002564, -0.0004465, 0.001623, 0.002488, 0.002086, -0.004863, -0.002844, -0.001159,
-      -0.0001577, 0.001203, 0.002004, 0.001203, -0.0001577, -0.001159, -0.002844, -0.004863, 0.002086, 0.002488, 0.001623,
-      -0.0004471, 0.0002557, 0.0002277, 0.00024, 0.002095, 0.002858, 0.002306, -0.005426, -0.003479, -0.001787, 2.452e-05,
-      0.001237, 0.001716, 0.001237, 2.457e-05, -0.001787, -0.003479, -0.005426, 0.002306, 0.002858, 0.002094, 0.0002394, 0.0002269,
-      0.0001558, 0.0007919, 0.002494, 0.003027, 0.002384, -0.005536, -0.00427, -0.001071, -0.0003245, 0.000691, 0.001081,
-      0.0006911, -0.0003244, -0.00107, -0.00427, -0.005536, 0.002384, 0.003026, 0.002494, 0.0007914, 0.0001552, -9.875e-05,
-      0.001103, 0.002719, 0.003082, 0.002229, -0.002047, -0.00526, -0.001483, -0.001656, -0.0004491, -0.0001021, -0.0004491,
-      -0.001656, -0.001483, -0.00526, -0.002048, 0.002229, 0.003082, 0.002718, 0.001103, -9.87e-05, -0.000644, 0.001149, 0.002638,
-      0.002917, 0.001801, 0.0004906, -0.006417, -0.002075, 0.001237, 0.003957, -0.002085, 0.003957, 0.001237, -0.002075, -0.006417,
-      0.0004904, 0.001801, 0.002917, 0.002638, 0.00115, -0.0006424, -0.001604, 0.0008486, 0.002427, 0.002494, 0.001057, -0.0006731,
-      0.0006821, -0.00265, 0.001146, 0.003762, 0.004896, 0.003762, 0.001146, -0.00265, 0.0006817, -0.0006734, 0.001057, 0.002495,
-      0.002429, 0.0008512, -0.0016, -0.003076, 0.0002562, 0.001964, 0.001841, -0.0002457, -0.002479, 0.0006989, -0.003951,
-      -0.0001253, 0.00232, 0.003413, 0.00232, -0.0001257, -0.003951, 0.0006982, -0.00248, -0.0002456, 0.001843, 0.001967,
-      0.0002621, -0.003066, -0.005141, -0.0006109, 0.001232, 0.0007016, -0.001973, -0.00501, -0.006293, 0.004134, -0.00274,
-      -0.0005568, 0.0004083, -0.0005573, -0.002741, 0.004133, -0.006294, -0.005011, -0.001973, 0.0007041, 0.001234, -0.0006269,
-      -0.005125]
+    curvature_1_m: [27.82, 1.489, -22.19, -14.15, -1.969, 13.55, 28.5, -5.741, 4.053, 19.93, -5.246e-07, -19.93, -4.053, 5.741,
+      -28.5, -13.55, 1.969, 14.15, 22.19, -1.489, -27.82, -19.71, -33.03, -18.39, -9.004, 8.624, 20.84, 15.51, -7.67, 1.304,
+      13.5, -4.602e-07, -13.5, -1.304, 7.67, -15.51, -20.84, -8.624, 9.004, 18.39, 33.03, 19.71, -40.98, -22.2, -12.28, 3.816,
+      14.69, 25.39, -0.6372, -5.775, -1.184, 9.299, -1.324e-07, -9.299, 1.184, 5.775, 0.6372, -25.39, -14.69, -3.816, 12.28,
+      22.2, 40.98, -23.55, -13.84, -4.192, 9.418, 18.02, 27.64, -0.7562, -3.258, 4.56, 6.675, 3.417e-07, -6.675, -4.56, 3.258,
+      0.7562, -27.64, -18.02, -9.418, 4.192, 13.84, 23.55, -11.05, -12.48, 3.765, 11.3, 19.55, 28.96, -1.08, -3.885, 7.08,
+      10.16, 8.446e-07, -10.16, -7.08, 3.885, 1.08, -28.96, -19.55, -11.3, -3.765, 12.48, 11.05, -11.1, -6.348, 5.512, 11.64,
+      19.84, -0.6973, -1.606, -4.936, 7.022, 9.595, 1.259e-06, -9.595, -7.022, 4.936, 1.606, 0.6973, -19.84, -11.64, -5.512,
+      6.348, 11.1, -9.296, -0.7411, 5.031, 11.25, 20.04, -3.325, -2.069, -6.622, 5.458, 7.29, 1.471e-06, -7.29, -5.458, 6.622,
+      2.069, 3.325, -20.04, -11.25, -5.031, 0.7411, 9.296, -9.888, 0.07263, 4.199, 10.5, 20.25, -4.399, -2.916, -8.396, 3.154,
+      4.876, 1.394e-06, -4.876, -3.154, 8.396, 2.916, 4.399, -20.25, -10.5, -4.199, -0.07263, 9.888, -8.373, -0.5295, 3.206,
+      9.836, 19.81, -6.003, -4.344, -10.32, 0.2137, 2.154, 9.636e-07, -2.154, -0.2137, 10.32, 4.344, 6.003, -19.81, -9.836,
+      -3.206, 0.5295, 8.373, -7.136, -1.219, 2.057, 8.805, 19.45, -7.75, -6.085, -12.49, -3.585, -0.1973, 1.139e-07, 0.1972,
+      3.585, 12.49, 6.085, 7.75, -19.45, -8.805, -2.057, 1.219, 7.136, -6.317, -1.853, 1.262, 7.818, 18.98, -9.647, -8.083,
+      -15.08, -6.782, -1.69, -1.221e-06, 1.69, 6.782, 15.08, 8.083, 9.647, -18.98, -7.818, -1.262, 1.853, 6.317, -5.949, -2.598,
+      0.3357, 7.377, 18.49, -4.447, -10.39, -1.517, -8.755, -2.606, -3.098e-06, 2.606, 8.755, 1.517, 10.39, 4.447, -18.49,
+      -7.377, -0.3357, 2.598, 5.949, -5.802, -3.075, -0.3544, 6.557, 17.7, 3.781, -13.33, -4.668, 0.6336, -3.529, -5.155e-06,
+      3.529, -0.6336, 4.668, 13.33, -3.781, -17.7, -6.557, 0.3544, 3.075, 5.802, -5.69, -3.543, -0.91, 5.625, 16.23, 27.72,
+      -7.737, -8.224, -2.173, 0.3175, -6.372e-06, -0.3175, 2.173, 8.224, 7.737, -27.72, -16.23, -5.625, 0.91, 3.543, 5.69,
+      -5.527, -3.73, -1.369, 4.63, 14.06, 24.64, -12.36, -12.4, -5.562, -1.162, -5.674e-06, 1.162, 5.562, 12.4, 12.36, -24.64,
+      -14.06, -4.63, 1.369, 3.73, 5.527, -5.168, -3.678, -1.811, 3.106, 11.73, 20.31, -9.894, -10.5, -9.35, -3.122, -1.986e-06,
+      3.122, 9.35, 10.5, 9.894, -20.31, -11.73, -3.106, 1.811, 3.678, 5.168, -4.54, -3.327, -2.065, 1.719, 7.809, 14.42, 17.99,
+      -16.97, -11.21, -5.761, 5.766e-06, 5.761, 11.21, 16.97, -17.99, -14.42, -7.808, -1.715, 2.046, 3.287, 4.594]
+    speed_m_s: [0.003695, 0.00162, -0.0005233, -0.002006, 0.002719, 0.001998, -0.0001211, 0.002185, -9.403e-05, -0.001905,
+      -0.002006, -0.001905, -9.403e-05, 0.002185, -0.0001211, 0.001998, 0.002719, -0.002006, -0.0005233, 0.00162, 0.003695,
+      0.002085, -0.001549, -0.003863, 0.001565, 0.002389, 0.00114, 0.0002641, 0.00168, -0.0002536, -0.001424, 6.376e-06, -0.001424,
+      -0.0002536, 0.00168, 0.0002641, 0.00114, 0.002389, 0.001565, -0.003863, -0.001549, 0.002085, 0.0004219, -0.005284, -0.001044,
+      0.001315, 0.001726, 0.0004878, 0.0006614, 0.0008248, -0.0001769, -0.001012, -0.001353, -0.001012, -0.0001769, 0.0008248,
+      0.0006614, 0.0004878, 0.001726, 0.001315, -0.001044, -0.005284, 0.0004219, -0.003213, -0.003159, -0.0009179, 0.0009628,
+      0.001241, 0.0001827, 0.0001535, 0.0001656, -9.481e-05, -0.0005646, -0.0007238, -0.0005646, -9.481e-05, 0.0001656, 0.0001535,
+      0.0001828, 0.001241, 0.0009628, -0.0009179, -0.003159, -0.003213, -0.002729, -0.002028, -0.001319, 0.0009673, 0.001054,
+      0.0001608, -0.0003082, 0.0003847, -0.0007117, -0.0001929, 1.782e-05, -0.0001929, -0.0007117, 0.0003848, -0.0003082,
+      0.0001608, 0.001054, 0.0009673, -0.001319, -0.002028, -0.002729, -0.0004943, -0.002575, -0.0009316, 0.00113, 0.001208,
+      -0.002067, -0.0007848, 0.0003003, -0.0006765, -0.0006776, -0.0003776, -0.0006776, -0.0006765, 0.0003003, -0.0007848,
+      -0.002067, 0.001208, 0.00113, -0.0009316, -0.002575, -0.0004943, -0.0001189, -0.00289, -0.0002248, 0.001436, 0.001442,
+      -0.003074, -0.001391, 5.189e-05, 5.336e-05, -0.0005979, -0.0004096, -0.0005979, 5.336e-05, 5.189e-05, -0.001391, -0.003074,
+      0.001442, 0.001436, -0.0002248, -0.00289, -0.0001189, 0.0003375, -0.002374, 0.000404, 0.001856, 0.001656, -0.004059,
+      -0.002063, -0.0003383, -1.217e-05, 0.000456, 0.0009766, 0.000456, -1.217e-05, -0.0003383, -0.002063, -0.004059, 0.001656,
+      0.001856, 0.000404, -0.002374, 0.0003374, 0.0003169, -0.001459, 0.001009, 0.002225, 0.002087, -0.004854, -0.00274, -0.0008492,
+      -0.0002235, 0.0009558, 0.002093, 0.0009558, -0.0002235, -0.0008492, -0.00274, -0.004854, 0.002087, 0.002225, 0.001009,
+      -0.001459, 0.0003168, 0.0002697, -0.0006894, 0.001725, 0.002799, 0.002438, -0.005465, -0.003463, -0.001518, -0.0001315,
+      0.001257, 0.002009, 0.001257, -0.0001315, -0.001518, -0.003463, -0.005465, 0.002438, 0.002799, 0.001725, -0.0006896,
+      0.0002695, 0.0002909, -6.766e-06, 0.002144, 0.003222, 0.002636, -0.00597, -0.004228, -0.002319, -0.0001361, 0.00101,
+      0.001557, 0.00101, -0.0001361, -0.002319, -0.004228, -0.00597, 0.002636, 0.003222, 0.002144, -6.926e-06, 0.0002907,
+      0.0002894, 0.0004293, 0.002638, 0.003271, 0.002608, -0.002984, -0.005216, -0.001724, -0.001152, 5.774e-06, 0.0006458,
+      5.773e-06, -0.001152, -0.001724, -0.005216, -0.002984, 0.002608, 0.003271, 0.002638, 0.0004291, 0.0002892, 0.0001179,
+      0.0007411, 0.002751, 0.003252, 0.002281, -0.0007137, -0.006395, -0.002275, 0.0008084, -0.001507, -0.0008466, -0.001507,
+      0.0008084, -0.002275, -0.006395, -0.0007138, 0.002281, 0.003252, 0.002751, 0.0007409, 0.0001177, -0.0002599, 0.0008195,
+      0.002705, 0.002971, 0.001699, 1.645e-05, -0.0002868, -0.003095, 0.0007012, 0.003591, 0.005132, 0.003591, 0.0007012,
+      -0.003095, -0.0002868, 1.641e-05, 0.001699, 0.002971, 0.002705, 0.0008196, -0.0002598, -0.001098, 0.0005081, 0.002545,
+      0.002477, 0.0008759, -0.001484, -6.583e-05, -0.003955, 0.0001322, 0.002899, 0.004444, 0.002899, 0.0001322, -0.003955,
+      -6.583e-05, -0.001484, 0.0008759, 0.002477, 0.002545, 0.0005086, -0.001097, -0.002315, 3.814e-05, 0.002065, 0.001858,
+      -0.0008523, -0.003671, 0.001858, 0.004133, -0.00176, 0.0008713, 0.002108, 0.0008713, -0.00176, 0.004133, 0.001858, -0.003671,
+      -0.000852, 0.001859, 0.002066, 3.941e-05, -0.002314, -0.003951, -0.0007707, 0.001264, 0.0005487, -0.002742, -0.006695,
+      -0.008659, 0.002474, 0.0007033, -0.002762, -0.001595, -0.002762, 0.0007033, 0.002474, -0.008659, -0.006695, -0.002741,
+      0.0005459, 0.00127, -0.0007775, -0.003954]

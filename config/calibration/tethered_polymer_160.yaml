@@ -13,368 +13,368 @@ provenance:
   seconds_per_point: 6.0
   transient_s: 1.5
   jobs: 1
-  run_time_s: 187.5
+  run_time_s: 15.3
 points:
-- {vpp: 100.0, bias_v: -250.0, speed_m_s: 2.02461e-05, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -225.0, speed_m_s: 0.000180522, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.0010752, curvature_1_m: 95.0976, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -175.0, speed_m_s: 0.00255461, curvature_1_m: 38.2847, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.00644041, curvature_1_m: 11.7801, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -125.0, speed_m_s: 0.0136117, curvature_1_m: 37.1338, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0207652, curvature_1_m: 51.1693, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -75.0, speed_m_s: 0.0165426, curvature_1_m: 38.9198, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.0145382, curvature_1_m: 33.3438, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -25.0, speed_m_s: 0.0140264, curvature_1_m: 10.3206, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.0119278, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 100.0, bias_v: 25.0, speed_m_s: 0.0140264, curvature_1_m: -10.3206, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.0145382, curvature_1_m: -33.3438, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 75.0, speed_m_s: 0.0165426, curvature_1_m: -38.9198, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0207652, curvature_1_m: -51.1693, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 125.0, speed_m_s: 0.0136117, curvature_1_m: -37.1338, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.00644041, curvature_1_m: -11.7801, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 175.0, speed_m_s: 0.00255461, curvature_1_m: -38.2847, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.0010752, curvature_1_m: -95.0976, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 225.0, speed_m_s: 0.000180522, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: 250.0, speed_m_s: 2.02461e-05, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.000447295, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 125.0, bias_v: -225.0, speed_m_s: 0.00184219, curvature_1_m: 94.4629, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00281764, curvature_1_m: 46.805, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -175.0, speed_m_s: 0.00656848, curvature_1_m: 17.9033, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0107389, curvature_1_m: 43.134, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -125.0, speed_m_s: 0.0204007, curvature_1_m: 51.3299, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.026699, curvature_1_m: 59.0658, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -75.0, speed_m_s: 0.0168004, curvature_1_m: 33.3195, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.0169877, curvature_1_m: 31.4695, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -25.0, speed_m_s: 0.0136851, curvature_1_m: 26.4981, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.0155627, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 125.0, bias_v: 25.0, speed_m_s: 0.0136851, curvature_1_m: -26.4981, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.0169877, curvature_1_m: -31.4695, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 75.0, speed_m_s: 0.0168004, curvature_1_m: -33.3195, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.026699, curvature_1_m: -59.0658, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 125.0, speed_m_s: 0.0204007, curvature_1_m: -51.3299, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0107389, curvature_1_m: -43.134, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 175.0, speed_m_s: 0.00656848, curvature_1_m: -17.9033, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00281764, curvature_1_m: -46.805, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 225.0, speed_m_s: 0.00184219, curvature_1_m: -94.4629, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.000447295, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00232163, curvature_1_m: 94.8977, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -225.0, speed_m_s: 0.00283855, curvature_1_m: 63.0312, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.0061477, curvature_1_m: 27.2073, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -175.0, speed_m_s: 0.00913966, curvature_1_m: 45.3026, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0169932, curvature_1_m: 61.8685, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -125.0, speed_m_s: 0.0269209, curvature_1_m: 59.3954, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0258052, curvature_1_m: 44.1252, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -75.0, speed_m_s: 0.0189263, curvature_1_m: 32.1915, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.019803, curvature_1_m: 28.1514, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -25.0, speed_m_s: 0.0175063, curvature_1_m: 21.915, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.0172255, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 150.0, bias_v: 25.0, speed_m_s: 0.0175063, curvature_1_m: -21.915, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.019803, curvature_1_m: -28.1514, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 75.0, speed_m_s: 0.0189263, curvature_1_m: -32.1915, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0258052, curvature_1_m: -44.1252, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 125.0, speed_m_s: 0.0269209, curvature_1_m: -59.3954, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0169932, curvature_1_m: -61.8685, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 175.0, speed_m_s: 0.00913966, curvature_1_m: -45.3026, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.0061477, curvature_1_m: -27.2073, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 225.0, speed_m_s: 0.00283855, curvature_1_m: -63.0312, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00232163, curvature_1_m: -94.8977, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00285492, curvature_1_m: 77.3879, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -225.0, speed_m_s: 0.00547409, curvature_1_m: 39.4484, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.00917862, curvature_1_m: 47.1597, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -175.0, speed_m_s: 0.0118073, curvature_1_m: 77.5596, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0231178, curvature_1_m: 67.1434, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -125.0, speed_m_s: 0.0333244, curvature_1_m: 63.8152, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0289512, curvature_1_m: 38.499, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -75.0, speed_m_s: 0.021166, curvature_1_m: 29.4728, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0233666, curvature_1_m: 24.1743, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -25.0, speed_m_s: 0.0220902, curvature_1_m: 16.6362, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0219335, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 175.0, bias_v: 25.0, speed_m_s: 0.0220902, curvature_1_m: -16.6362, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0233666, curvature_1_m: -24.1743, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 75.0, speed_m_s: 0.021166, curvature_1_m: -29.4728, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0289512, curvature_1_m: -38.499, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 125.0, speed_m_s: 0.0333244, curvature_1_m: -63.8152, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0231178, curvature_1_m: -67.1434, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 175.0, speed_m_s: 0.0118073, curvature_1_m: -77.5596, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.00917862, curvature_1_m: -47.1597, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 225.0, speed_m_s: 0.00547409, curvature_1_m: -39.4484, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00285492, curvature_1_m: -77.3879, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.00473212, curvature_1_m: 54.2222, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -225.0, speed_m_s: 0.00826302, curvature_1_m: 57.9682, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0124456, curvature_1_m: 71.8773, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -175.0, speed_m_s: 0.0176331, curvature_1_m: 82.6809, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0285025, curvature_1_m: 72.4727, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -125.0, speed_m_s: 0.0397418, curvature_1_m: 66.3224, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0351472, curvature_1_m: 37.1213, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -75.0, speed_m_s: 0.0234941, curvature_1_m: 26.1053, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.027191, curvature_1_m: 20.4926, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -25.0, speed_m_s: 0.0275196, curvature_1_m: 11.9648, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0273746, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 200.0, bias_v: 25.0, speed_m_s: 0.0275196, curvature_1_m: -11.9648, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.027191, curvature_1_m: -20.4926, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 75.0, speed_m_s: 0.0234941, curvature_1_m: -26.1053, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0351472, curvature_1_m: -37.1213, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 125.0, speed_m_s: 0.0397418, curvature_1_m: -66.3224, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0285025, curvature_1_m: -72.4727, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 175.0, speed_m_s: 0.0176331, curvature_1_m: -82.6809, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0124456, curvature_1_m: -71.8773, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 225.0, speed_m_s: 0.00826302, curvature_1_m: -57.9682, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.00473212, curvature_1_m: -54.2222, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.0073333, curvature_1_m: 68.4296, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -225.0, speed_m_s: 0.011643, curvature_1_m: 78.0143, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0147565, curvature_1_m: 93.3774, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -175.0, speed_m_s: 0.0229663, curvature_1_m: 84.4333, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.033718, curvature_1_m: 75.1611, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -125.0, speed_m_s: 0.0457637, curvature_1_m: 68.6992, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0435623, curvature_1_m: 35.8369, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -75.0, speed_m_s: 0.0258031, curvature_1_m: 22.5791, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0314422, curvature_1_m: 16.7698, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -25.0, speed_m_s: 0.0363101, curvature_1_m: 8.1593, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0331064, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 225.0, bias_v: 25.0, speed_m_s: 0.0363101, curvature_1_m: -8.1593, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0314422, curvature_1_m: -16.7698, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 75.0, speed_m_s: 0.0258031, curvature_1_m: -22.5791, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0435623, curvature_1_m: -35.8369, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 125.0, speed_m_s: 0.0457637, curvature_1_m: -68.6992, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.033718, curvature_1_m: -75.1611, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 175.0, speed_m_s: 0.0229663, curvature_1_m: -84.4333, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0147565, curvature_1_m: -93.3774, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 225.0, speed_m_s: 0.011643, curvature_1_m: -78.0143, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.0073333, curvature_1_m: -68.4296, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0105445, curvature_1_m: 86.6665, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -225.0, speed_m_s: 0.0157925, curvature_1_m: 87.9921, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0178518, curvature_1_m: 99.9477, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -175.0, speed_m_s: 0.0276515, curvature_1_m: 86.6093, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.038985, curvature_1_m: 76.0756, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -125.0, speed_m_s: 0.0514882, curvature_1_m: 69.3555, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0535305, curvature_1_m: 35.5913, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -75.0, speed_m_s: 0.0447918, curvature_1_m: 25.8429, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0363306, curvature_1_m: 13.2756, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -25.0, speed_m_s: 0.0395761, curvature_1_m: 6.16695, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0395965, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 250.0, bias_v: 25.0, speed_m_s: 0.0395761, curvature_1_m: -6.16695, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0363306, curvature_1_m: -13.2756, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 75.0, speed_m_s: 0.0447918, curvature_1_m: -25.8429, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0535305, curvature_1_m: -35.5913, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 125.0, speed_m_s: 0.0514882, curvature_1_m: -69.3555, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.038985, curvature_1_m: -76.0756, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 175.0, speed_m_s: 0.0276515, curvature_1_m: -86.6093, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0178518, curvature_1_m: -99.9477, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 225.0, speed_m_s: 0.0157925, curvature_1_m: -87.9921, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0105445, curvature_1_m: -86.6665, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0150629, curvature_1_m: 95.5413, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -225.0, speed_m_s: 0.019757, curvature_1_m: 93.5282, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0205895, curvature_1_m: 104.631, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -175.0, speed_m_s: 0.0322236, curvature_1_m: 87.9642, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0438801, curvature_1_m: 76.4151, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -125.0, speed_m_s: 0.0568959, curvature_1_m: 69.3401, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0694227, curvature_1_m: 38.0607, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -75.0, speed_m_s: 0.0539503, curvature_1_m: 23.2657, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0453392, curvature_1_m: 9.46515, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -25.0, speed_m_s: 0.0501407, curvature_1_m: 4.55212, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0503028, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 275.0, bias_v: 25.0, speed_m_s: 0.0501407, curvature_1_m: -4.55212, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0453392, curvature_1_m: -9.46515, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 75.0, speed_m_s: 0.0539503, curvature_1_m: -23.2657, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0694227, curvature_1_m: -38.0607, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 125.0, speed_m_s: 0.0568959, curvature_1_m: -69.3401, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0438801, curvature_1_m: -76.4151, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 175.0, speed_m_s: 0.0322236, curvature_1_m: -87.9642, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0205895, curvature_1_m: -104.631, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 225.0, speed_m_s: 0.019757, curvature_1_m: -93.5282, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0150629, curvature_1_m: -95.5413, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0195092, curvature_1_m: 98.9386, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -225.0, speed_m_s: 0.0223478, curvature_1_m: 101.947, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0239458, curvature_1_m: 104.809, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -175.0, speed_m_s: 0.0364987, curvature_1_m: 88.4997, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0483115, curvature_1_m: 76.712, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -125.0, speed_m_s: 0.0622469, curvature_1_m: 69.3763, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0751501, curvature_1_m: 38.8971, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -75.0, speed_m_s: 0.0798312, curvature_1_m: 19.6621, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0532534, curvature_1_m: 6.64741, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -25.0, speed_m_s: 0.0584853, curvature_1_m: 3.33, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0588241, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 300.0, bias_v: 25.0, speed_m_s: 0.0584853, curvature_1_m: -3.33, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0532534, curvature_1_m: -6.64741, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 75.0, speed_m_s: 0.0798312, curvature_1_m: -19.6621, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0751501, curvature_1_m: -38.8971, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 125.0, speed_m_s: 0.0622469, curvature_1_m: -69.3763, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0483115, curvature_1_m: -76.712, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 175.0, speed_m_s: 0.0364987, curvature_1_m: -88.4997, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0239458, curvature_1_m: -104.809, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 225.0, speed_m_s: 0.0223478, curvature_1_m: -101.947, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0195092, curvature_1_m: -98.9386, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0234649, curvature_1_m: 100.411, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -225.0, speed_m_s: 0.0256193, curvature_1_m: 102.649, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0280151, curvature_1_m: 103.488, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -175.0, speed_m_s: 0.040433, curvature_1_m: 88.8969, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0526356, curvature_1_m: 76.3373, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -125.0, speed_m_s: 0.0665928, curvature_1_m: 67.5852, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0735532, curvature_1_m: 62.4196, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -75.0, speed_m_s: 0.0856766, curvature_1_m: 20.6554, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.084786, curvature_1_m: 13.4913, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -25.0, speed_m_s: 0.0640412, curvature_1_m: 2.41085, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0641396, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 325.0, bias_v: 25.0, speed_m_s: 0.0640412, curvature_1_m: -2.41085, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.084786, curvature_1_m: -13.4913, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 75.0, speed_m_s: 0.0856766, curvature_1_m: -20.6554, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0735532, curvature_1_m: -62.4196, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 125.0, speed_m_s: 0.0665928, curvature_1_m: -67.5852, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0526356, curvature_1_m: -76.3373, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 175.0, speed_m_s: 0.040433, curvature_1_m: -88.8969, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0280151, curvature_1_m: -103.488, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 225.0, speed_m_s: 0.0256193, curvature_1_m: -102.649, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0234649, curvature_1_m: -100.411, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0270363, curvature_1_m: 102.756, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -225.0, speed_m_s: 0.0281191, curvature_1_m: 106.59, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0319341, curvature_1_m: 102.569, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -175.0, speed_m_s: 0.0441581, curvature_1_m: 88.6294, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.056799, curvature_1_m: 75.4484, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -125.0, speed_m_s: 0.0712753, curvature_1_m: 68.1392, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0794637, curvature_1_m: 60.7832, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -75.0, speed_m_s: 0.0924854, curvature_1_m: 21.4131, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0948699, curvature_1_m: 7.89869, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -25.0, speed_m_s: 0.0980706, curvature_1_m: 4.31343, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.0989659, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 350.0, bias_v: 25.0, speed_m_s: 0.0980706, curvature_1_m: -4.31343, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0948699, curvature_1_m: -7.89869, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 75.0, speed_m_s: 0.0924854, curvature_1_m: -21.4131, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0794637, curvature_1_m: -60.7832, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 125.0, speed_m_s: 0.0712753, curvature_1_m: -68.1392, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.056799, curvature_1_m: -75.4484, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 175.0, speed_m_s: 0.0441581, curvature_1_m: -88.6294, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0319341, curvature_1_m: -102.569, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 225.0, speed_m_s: 0.0281191, curvature_1_m: -106.59, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0270363, curvature_1_m: -102.756, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.030302, curvature_1_m: 103.731, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -225.0, speed_m_s: 0.0312669, curvature_1_m: 105.326, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0354689, curvature_1_m: 101.69, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -175.0, speed_m_s: 0.0476383, curvature_1_m: 88.0757, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0609549, curvature_1_m: 74.1204, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -125.0, speed_m_s: 0.0754618, curvature_1_m: 63.9179, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0852258, curvature_1_m: 59.0269, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -75.0, speed_m_s: 0.0971005, curvature_1_m: 24.1434, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.10514, curvature_1_m: 12.5556, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -25.0, speed_m_s: 0.106449, curvature_1_m: 4.92082, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.102029, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 375.0, bias_v: 25.0, speed_m_s: 0.106449, curvature_1_m: -4.92082, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.10514, curvature_1_m: -12.5556, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 75.0, speed_m_s: 0.0971005, curvature_1_m: -24.1434, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0852258, curvature_1_m: -59.0269, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 125.0, speed_m_s: 0.0754618, curvature_1_m: -63.9179, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0609549, curvature_1_m: -74.1204, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 175.0, speed_m_s: 0.0476383, curvature_1_m: -88.0757, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0354689, curvature_1_m: -101.69, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 225.0, speed_m_s: 0.0312669, curvature_1_m: -105.326, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.030302, curvature_1_m: -103.731, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0333009, curvature_1_m: 104.752, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -225.0, speed_m_s: 0.0336408, curvature_1_m: 106.798, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0385581, curvature_1_m: 101.066, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -175.0, speed_m_s: 0.0508985, curvature_1_m: 87.1983, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0644287, curvature_1_m: 72.9714, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -125.0, speed_m_s: 0.0798703, curvature_1_m: 61.8052, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0906278, curvature_1_m: 57.3506, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -75.0, speed_m_s: 0.0986603, curvature_1_m: 41.9052, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.112272, curvature_1_m: 13.5098, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -25.0, speed_m_s: 0.115946, curvature_1_m: 5.20942, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.118987, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 400.0, bias_v: 25.0, speed_m_s: 0.115946, curvature_1_m: -5.20942, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.112272, curvature_1_m: -13.5098, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 75.0, speed_m_s: 0.0986603, curvature_1_m: -41.9052, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0906278, curvature_1_m: -57.3506, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 125.0, speed_m_s: 0.0798703, curvature_1_m: -61.8052, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0644287, curvature_1_m: -72.9714, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 175.0, speed_m_s: 0.0508985, curvature_1_m: -87.1983, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0385581, curvature_1_m: -101.066, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 225.0, speed_m_s: 0.0336408, curvature_1_m: -106.798, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0333009, curvature_1_m: -104.752, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0362072, curvature_1_m: 105.123, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -225.0, speed_m_s: 0.0360729, curvature_1_m: 106.963, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0412135, curvature_1_m: 100.869, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -175.0, speed_m_s: 0.0541282, curvature_1_m: 85.6489, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0677062, curvature_1_m: 71.6976, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -125.0, speed_m_s: 0.0835579, curvature_1_m: 59.7209, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.0962014, curvature_1_m: 54.4809, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -75.0, speed_m_s: 0.106417, curvature_1_m: 39.6553, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.11817, curvature_1_m: 22.9105, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -25.0, speed_m_s: 0.123286, curvature_1_m: 5.79582, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.126421, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 425.0, bias_v: 25.0, speed_m_s: 0.123286, curvature_1_m: -5.79582, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.11817, curvature_1_m: -22.9105, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 75.0, speed_m_s: 0.106417, curvature_1_m: -39.6553, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.0962014, curvature_1_m: -54.4809, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 125.0, speed_m_s: 0.0835579, curvature_1_m: -59.7209, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0677062, curvature_1_m: -71.6976, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 175.0, speed_m_s: 0.0541282, curvature_1_m: -85.6489, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0412135, curvature_1_m: -100.869, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 225.0, speed_m_s: 0.0360729, curvature_1_m: -106.963, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0362072, curvature_1_m: -105.123, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0388071, curvature_1_m: 105.768, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -225.0, speed_m_s: 0.0383753, curvature_1_m: 106.888, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0439437, curvature_1_m: 99.4906, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -175.0, speed_m_s: 0.0562207, curvature_1_m: 85.7524, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.0703196, curvature_1_m: 70.643, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -125.0, speed_m_s: 0.0872255, curvature_1_m: 56.0622, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.100928, curvature_1_m: 52.1549, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -75.0, speed_m_s: 0.11438, curvature_1_m: 37.0261, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.127057, curvature_1_m: 21.6807, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -25.0, speed_m_s: 0.135441, curvature_1_m: 10.0287, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.144185, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 450.0, bias_v: 25.0, speed_m_s: 0.135441, curvature_1_m: -10.0287, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.127057, curvature_1_m: -21.6807, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 75.0, speed_m_s: 0.11438, curvature_1_m: -37.0261, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.100928, curvature_1_m: -52.1549, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 125.0, speed_m_s: 0.0872255, curvature_1_m: -56.0622, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.0703196, curvature_1_m: -70.643, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 175.0, speed_m_s: 0.0562207, curvature_1_m: -85.7524, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0439437, curvature_1_m: -99.4906, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 225.0, speed_m_s: 0.0383753, curvature_1_m: -106.888, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0388071, curvature_1_m: -105.768, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0413477, curvature_1_m: 105.637, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -225.0, speed_m_s: 0.0406913, curvature_1_m: 106.056, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0461416, curvature_1_m: 98.7103, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -175.0, speed_m_s: 0.0592913, curvature_1_m: 83.2061, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.0738513, curvature_1_m: 68.0985, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -125.0, speed_m_s: 0.0907922, curvature_1_m: 53.6902, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.105631, curvature_1_m: 49.5128, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -75.0, speed_m_s: 0.122426, curvature_1_m: 34.1437, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.13511, curvature_1_m: 20.6512, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -25.0, speed_m_s: 0.142852, curvature_1_m: 9.77005, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.151177, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 475.0, bias_v: 25.0, speed_m_s: 0.142852, curvature_1_m: -9.77005, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.13511, curvature_1_m: -20.6512, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 75.0, speed_m_s: 0.122426, curvature_1_m: -34.1437, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.105631, curvature_1_m: -49.5128, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 125.0, speed_m_s: 0.0907922, curvature_1_m: -53.6902, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.0738513, curvature_1_m: -68.0985, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 175.0, speed_m_s: 0.0592913, curvature_1_m: -83.2061, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0461416, curvature_1_m: -98.7103, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 225.0, speed_m_s: 0.0406913, curvature_1_m: -106.056, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0413477, curvature_1_m: -105.637, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0436848, curvature_1_m: 105.781, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -225.0, speed_m_s: 0.0425239, curvature_1_m: 106.26, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0480526, curvature_1_m: 97.8226, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -175.0, speed_m_s: 0.0611739, curvature_1_m: 82.3391, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0766351, curvature_1_m: 65.9835, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -125.0, speed_m_s: 0.0943955, curvature_1_m: 50.9167, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.10903, curvature_1_m: 46.6178, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -75.0, speed_m_s: 0.130563, curvature_1_m: 31.3234, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.142513, curvature_1_m: 19.6419, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -25.0, speed_m_s: 0.150717, curvature_1_m: 9.31629, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.156874, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 500.0, bias_v: 25.0, speed_m_s: 0.150717, curvature_1_m: -9.31629, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.142513, curvature_1_m: -19.6419, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 75.0, speed_m_s: 0.130563, curvature_1_m: -31.3234, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.10903, curvature_1_m: -46.6178, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 125.0, speed_m_s: 0.0943955, curvature_1_m: -50.9167, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0766351, curvature_1_m: -65.9835, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 175.0, speed_m_s: 0.0611643, curvature_1_m: -82.3647, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0480514, curvature_1_m: -97.8252, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 225.0, speed_m_s: 0.042506, curvature_1_m: -106.367, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0436847, curvature_1_m: -105.802, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.000113812, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -225.0, speed_m_s: 0.000281734, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.000700898, curvature_1_m: 91.5877, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -175.0, speed_m_s: 0.00244402, curvature_1_m: 29.5901, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.00633336, curvature_1_m: 11.6792, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -125.0, speed_m_s: 0.0135203, curvature_1_m: 37.7913, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0213241, curvature_1_m: 51.4758, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -75.0, speed_m_s: 0.0167517, curvature_1_m: 39.2042, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.0148938, curvature_1_m: 33.2433, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -25.0, speed_m_s: 0.0142444, curvature_1_m: 10.0794, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.0125425, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 100.0, bias_v: 25.0, speed_m_s: 0.0142444, curvature_1_m: -10.0794, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.0148938, curvature_1_m: -33.2433, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 75.0, speed_m_s: 0.0167517, curvature_1_m: -39.2042, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0213241, curvature_1_m: -51.4758, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 125.0, speed_m_s: 0.0135203, curvature_1_m: -37.7913, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.00633336, curvature_1_m: -11.6792, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 175.0, speed_m_s: 0.00244402, curvature_1_m: -29.5901, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.000700898, curvature_1_m: -91.5877, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 225.0, speed_m_s: 0.000281734, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.000113812, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.000382741, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 125.0, bias_v: -225.0, speed_m_s: 0.00100652, curvature_1_m: 90.0792, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.0026327, curvature_1_m: 33.8224, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -175.0, speed_m_s: 0.00645441, curvature_1_m: 16.3582, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0103271, curvature_1_m: 43.5955, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -125.0, speed_m_s: 0.0205173, curvature_1_m: 52.2766, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0273509, curvature_1_m: 60.4221, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -75.0, speed_m_s: 0.0166652, curvature_1_m: 33.8369, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.0173968, curvature_1_m: 31.3226, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -25.0, speed_m_s: 0.0143149, curvature_1_m: 26.3331, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.0157705, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 125.0, bias_v: 25.0, speed_m_s: 0.0143149, curvature_1_m: -26.3331, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.0173968, curvature_1_m: -31.3226, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 75.0, speed_m_s: 0.0166652, curvature_1_m: -33.8369, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0273509, curvature_1_m: -60.4221, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 125.0, speed_m_s: 0.0205173, curvature_1_m: -52.2766, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0103271, curvature_1_m: -43.5955, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 175.0, speed_m_s: 0.00645441, curvature_1_m: -16.3582, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.0026327, curvature_1_m: -33.8224, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 225.0, speed_m_s: 0.00100652, curvature_1_m: -90.0792, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.000382741, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00126388, curvature_1_m: 98.7817, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -225.0, speed_m_s: 0.00252668, curvature_1_m: 43.0797, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.00591903, curvature_1_m: 25.5646, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -175.0, speed_m_s: 0.00963055, curvature_1_m: 41.539, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0170849, curvature_1_m: 62.5329, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -125.0, speed_m_s: 0.0273709, curvature_1_m: 59.7148, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.028419, curvature_1_m: 50.4542, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -75.0, speed_m_s: 0.018837, curvature_1_m: 32.4413, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0202767, curvature_1_m: 27.8914, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -25.0, speed_m_s: 0.0181484, curvature_1_m: 21.5222, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.0179227, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 150.0, bias_v: 25.0, speed_m_s: 0.0181484, curvature_1_m: -21.5222, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0202767, curvature_1_m: -27.8914, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 75.0, speed_m_s: 0.018837, curvature_1_m: -32.4413, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.028419, curvature_1_m: -50.4542, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 125.0, speed_m_s: 0.0273709, curvature_1_m: -59.7148, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0170849, curvature_1_m: -62.5329, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 175.0, speed_m_s: 0.00963055, curvature_1_m: -41.539, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.00591903, curvature_1_m: -25.5646, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 225.0, speed_m_s: 0.00252668, curvature_1_m: -43.0797, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00126388, curvature_1_m: -98.7817, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00232581, curvature_1_m: 57.4736, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -225.0, speed_m_s: 0.00519019, curvature_1_m: 35.6335, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.00908783, curvature_1_m: 48.3683, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -175.0, speed_m_s: 0.0116857, curvature_1_m: 78.4586, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0231733, curvature_1_m: 68.8612, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -125.0, speed_m_s: 0.0338996, curvature_1_m: 64.2138, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0295275, curvature_1_m: 38.3012, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -75.0, speed_m_s: 0.021167, curvature_1_m: 29.4826, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0239722, curvature_1_m: 24.105, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -25.0, speed_m_s: 0.0230421, curvature_1_m: 16.02, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0228985, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 175.0, bias_v: 25.0, speed_m_s: 0.0230421, curvature_1_m: -16.02, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0239722, curvature_1_m: -24.105, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 75.0, speed_m_s: 0.021167, curvature_1_m: -29.4826, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0295275, curvature_1_m: -38.3012, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 125.0, speed_m_s: 0.0338996, curvature_1_m: -64.2138, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0231733, curvature_1_m: -68.8612, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 175.0, speed_m_s: 0.0116857, curvature_1_m: -78.4586, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.00908783, curvature_1_m: -48.3683, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 225.0, speed_m_s: 0.00519019, curvature_1_m: -35.6335, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00232581, curvature_1_m: -57.4736, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.00439894, curvature_1_m: 47.908, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -225.0, speed_m_s: 0.00804189, curvature_1_m: 58.0384, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0127349, curvature_1_m: 69.5594, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -175.0, speed_m_s: 0.0175552, curvature_1_m: 84.2935, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0286633, curvature_1_m: 74.0224, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -125.0, speed_m_s: 0.0404818, curvature_1_m: 66.9496, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0364831, curvature_1_m: 36.8845, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -75.0, speed_m_s: 0.0233961, curvature_1_m: 25.9892, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0279944, curvature_1_m: 19.9495, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -25.0, speed_m_s: 0.0285704, curvature_1_m: 11.4692, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0286028, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 200.0, bias_v: 25.0, speed_m_s: 0.0285704, curvature_1_m: -11.4692, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0279944, curvature_1_m: -19.9495, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 75.0, speed_m_s: 0.0233961, curvature_1_m: -25.9892, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0364831, curvature_1_m: -36.8845, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 125.0, speed_m_s: 0.0404818, curvature_1_m: -66.9496, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0286633, curvature_1_m: -74.0224, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 175.0, speed_m_s: 0.0175552, curvature_1_m: -84.2935, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0127349, curvature_1_m: -69.5594, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 225.0, speed_m_s: 0.00804189, curvature_1_m: -58.0384, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.00439894, curvature_1_m: -47.908, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.00708834, curvature_1_m: 68.0998, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -225.0, speed_m_s: 0.01159, curvature_1_m: 79.1079, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0153687, curvature_1_m: 91.3023, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -175.0, speed_m_s: 0.0230537, curvature_1_m: 86.2181, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0339725, curvature_1_m: 76.7835, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -125.0, speed_m_s: 0.0463641, curvature_1_m: 70.1949, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0452763, curvature_1_m: 36.1485, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -75.0, speed_m_s: 0.0384503, curvature_1_m: 28.0151, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0321982, curvature_1_m: 16.4129, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -25.0, speed_m_s: 0.0392095, curvature_1_m: 7.73461, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0349239, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 225.0, bias_v: 25.0, speed_m_s: 0.0392095, curvature_1_m: -7.73461, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0321982, curvature_1_m: -16.4129, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 75.0, speed_m_s: 0.0384503, curvature_1_m: -28.0151, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0452763, curvature_1_m: -36.1485, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 125.0, speed_m_s: 0.0463641, curvature_1_m: -70.1949, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0339725, curvature_1_m: -76.7835, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 175.0, speed_m_s: 0.0230537, curvature_1_m: -86.2181, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0153687, curvature_1_m: -91.3023, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 225.0, speed_m_s: 0.01159, curvature_1_m: -79.1079, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.00708834, curvature_1_m: -68.0998, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0104834, curvature_1_m: 86.4777, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -225.0, speed_m_s: 0.0160116, curvature_1_m: 89.4222, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0184045, curvature_1_m: 100.363, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -175.0, speed_m_s: 0.0278518, curvature_1_m: 88.2489, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0392715, curvature_1_m: 77.7127, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -125.0, speed_m_s: 0.0523773, curvature_1_m: 70.0804, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0557111, curvature_1_m: 36.0157, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -75.0, speed_m_s: 0.0467052, curvature_1_m: 25.4648, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0377657, curvature_1_m: 12.2728, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -25.0, speed_m_s: 0.0436053, curvature_1_m: 5.7629, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.044001, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 250.0, bias_v: 25.0, speed_m_s: 0.0436053, curvature_1_m: -5.7629, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0377657, curvature_1_m: -12.2728, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 75.0, speed_m_s: 0.0467052, curvature_1_m: -25.4648, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0557111, curvature_1_m: -36.0157, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 125.0, speed_m_s: 0.0523773, curvature_1_m: -70.0804, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0392715, curvature_1_m: -77.7127, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 175.0, speed_m_s: 0.0278518, curvature_1_m: -88.2489, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0184045, curvature_1_m: -100.363, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 225.0, speed_m_s: 0.0160116, curvature_1_m: -89.4222, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0104834, curvature_1_m: -86.4777, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0153373, curvature_1_m: 96.7801, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -225.0, speed_m_s: 0.0194819, curvature_1_m: 99.5568, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0216376, curvature_1_m: 102.52, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -175.0, speed_m_s: 0.0320947, curvature_1_m: 90.9524, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0445639, curvature_1_m: 77.4402, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -125.0, speed_m_s: 0.0582179, curvature_1_m: 69.8183, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0716441, curvature_1_m: 37.0536, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -75.0, speed_m_s: 0.0562754, curvature_1_m: 23.0617, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0485057, curvature_1_m: 9.16416, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -25.0, speed_m_s: 0.0538319, curvature_1_m: 4.2798, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0544452, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 275.0, bias_v: 25.0, speed_m_s: 0.0538319, curvature_1_m: -4.2798, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0485057, curvature_1_m: -9.16416, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 75.0, speed_m_s: 0.0562754, curvature_1_m: -23.0617, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0716441, curvature_1_m: -37.0536, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 125.0, speed_m_s: 0.0582179, curvature_1_m: -69.8183, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0445639, curvature_1_m: -77.4402, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 175.0, speed_m_s: 0.0320947, curvature_1_m: -90.9524, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0216376, curvature_1_m: -102.52, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 225.0, speed_m_s: 0.0194819, curvature_1_m: -99.5568, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0153373, curvature_1_m: -96.7801, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0200221, curvature_1_m: 99.5311, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -225.0, speed_m_s: 0.0226767, curvature_1_m: 104.749, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0244271, curvature_1_m: 105.037, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -175.0, speed_m_s: 0.0367107, curvature_1_m: 90.486, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0492784, curvature_1_m: 77.4454, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -125.0, speed_m_s: 0.0632577, curvature_1_m: 69.694, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0743559, curvature_1_m: 47.9898, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -75.0, speed_m_s: 0.0810336, curvature_1_m: 18.2576, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0560645, curvature_1_m: 6.20929, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -25.0, speed_m_s: 0.0614278, curvature_1_m: 3.21852, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0619348, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 300.0, bias_v: 25.0, speed_m_s: 0.0614278, curvature_1_m: -3.21852, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0560645, curvature_1_m: -6.20929, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 75.0, speed_m_s: 0.0810336, curvature_1_m: -18.2576, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0743559, curvature_1_m: -47.9898, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 125.0, speed_m_s: 0.0632577, curvature_1_m: -69.694, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0492784, curvature_1_m: -77.4454, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 175.0, speed_m_s: 0.0367107, curvature_1_m: -90.486, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0244271, curvature_1_m: -105.037, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 225.0, speed_m_s: 0.0226767, curvature_1_m: -104.749, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0200221, curvature_1_m: -99.5311, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0241484, curvature_1_m: 102.313, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -225.0, speed_m_s: 0.0261082, curvature_1_m: 105.617, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0280019, curvature_1_m: 104.775, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -175.0, speed_m_s: 0.0411184, curvature_1_m: 89.5756, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0537345, curvature_1_m: 76.888, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -125.0, speed_m_s: 0.0682365, curvature_1_m: 68.0217, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0758164, curvature_1_m: 63.0913, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -75.0, speed_m_s: 0.0888687, curvature_1_m: 23.9202, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0884941, curvature_1_m: 13.385, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -25.0, speed_m_s: 0.0666457, curvature_1_m: 2.2802, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.06683, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 325.0, bias_v: 25.0, speed_m_s: 0.0666457, curvature_1_m: -2.2802, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0884941, curvature_1_m: -13.385, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 75.0, speed_m_s: 0.0888687, curvature_1_m: -23.9202, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0758164, curvature_1_m: -63.0913, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 125.0, speed_m_s: 0.0682365, curvature_1_m: -68.0217, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0537345, curvature_1_m: -76.888, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 175.0, speed_m_s: 0.0411184, curvature_1_m: -89.5756, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0280019, curvature_1_m: -104.775, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 225.0, speed_m_s: 0.0261082, curvature_1_m: -105.617, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0241484, curvature_1_m: -102.313, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0278282, curvature_1_m: 103.276, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -225.0, speed_m_s: 0.0293964, curvature_1_m: 105.05, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0320915, curvature_1_m: 104.128, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -175.0, speed_m_s: 0.044766, curvature_1_m: 89.8298, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0579222, curvature_1_m: 76.1059, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -125.0, speed_m_s: 0.0724194, curvature_1_m: 67.4714, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0818526, curvature_1_m: 61.4203, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -75.0, speed_m_s: 0.094253, curvature_1_m: 21.1518, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0991742, curvature_1_m: 11.244, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -25.0, speed_m_s: 0.099938, curvature_1_m: 4.0089, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.100736, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 350.0, bias_v: 25.0, speed_m_s: 0.099938, curvature_1_m: -4.0089, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0991742, curvature_1_m: -11.244, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 75.0, speed_m_s: 0.094253, curvature_1_m: -21.1518, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0818526, curvature_1_m: -61.4203, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 125.0, speed_m_s: 0.0724194, curvature_1_m: -67.4714, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0579222, curvature_1_m: -76.1059, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 175.0, speed_m_s: 0.044766, curvature_1_m: -89.8298, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0320915, curvature_1_m: -104.128, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 225.0, speed_m_s: 0.0293964, curvature_1_m: -105.05, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0278282, curvature_1_m: -103.276, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0311083, curvature_1_m: 106.313, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -225.0, speed_m_s: 0.0320969, curvature_1_m: 107.02, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0357837, curvature_1_m: 103.281, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -175.0, speed_m_s: 0.048325, curvature_1_m: 89.2186, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0615532, curvature_1_m: 75.52, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -125.0, speed_m_s: 0.0769071, curvature_1_m: 64.0134, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0878872, curvature_1_m: 59.1038, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -75.0, speed_m_s: 0.0978201, curvature_1_m: 29.8816, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.107781, curvature_1_m: 12.1744, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -25.0, speed_m_s: 0.112368, curvature_1_m: 5.87226, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.115131, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 375.0, bias_v: 25.0, speed_m_s: 0.112368, curvature_1_m: -5.87226, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.107781, curvature_1_m: -12.1744, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 75.0, speed_m_s: 0.0978201, curvature_1_m: -29.8816, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0878872, curvature_1_m: -59.1038, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 125.0, speed_m_s: 0.0769071, curvature_1_m: -64.0134, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0615532, curvature_1_m: -75.52, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 175.0, speed_m_s: 0.048325, curvature_1_m: -89.2186, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0357837, curvature_1_m: -103.281, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 225.0, speed_m_s: 0.0320969, curvature_1_m: -107.02, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0311083, curvature_1_m: -106.313, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0344089, curvature_1_m: 106.002, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -225.0, speed_m_s: 0.0348196, curvature_1_m: 107.349, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.038972, curvature_1_m: 102.879, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -175.0, speed_m_s: 0.0518288, curvature_1_m: 87.8498, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0650491, curvature_1_m: 74.3251, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -125.0, speed_m_s: 0.0810376, curvature_1_m: 62.2682, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0929715, curvature_1_m: 58.0099, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -75.0, speed_m_s: 0.101764, curvature_1_m: 42.4374, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.114952, curvature_1_m: 13.3074, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -25.0, speed_m_s: 0.118211, curvature_1_m: 5.14238, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.121849, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 400.0, bias_v: 25.0, speed_m_s: 0.118211, curvature_1_m: -5.14238, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.114952, curvature_1_m: -13.3074, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 75.0, speed_m_s: 0.101764, curvature_1_m: -42.4374, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0929715, curvature_1_m: -58.0099, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 125.0, speed_m_s: 0.0810376, curvature_1_m: -62.2682, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0650491, curvature_1_m: -74.3251, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 175.0, speed_m_s: 0.0518288, curvature_1_m: -87.8498, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.038972, curvature_1_m: -102.879, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 225.0, speed_m_s: 0.0348196, curvature_1_m: -107.349, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0344089, curvature_1_m: -106.002, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0373306, curvature_1_m: 106.112, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -225.0, speed_m_s: 0.0373906, curvature_1_m: 107.438, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0418837, curvature_1_m: 102.085, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -175.0, speed_m_s: 0.0548669, curvature_1_m: 86.8127, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0679054, curvature_1_m: 73.6062, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -125.0, speed_m_s: 0.0847567, curvature_1_m: 60.5684, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.0986593, curvature_1_m: 54.7134, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -75.0, speed_m_s: 0.109783, curvature_1_m: 39.9711, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.122136, curvature_1_m: 23.1791, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -25.0, speed_m_s: 0.12728, curvature_1_m: 6.43435, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.129394, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 425.0, bias_v: 25.0, speed_m_s: 0.12728, curvature_1_m: -6.43435, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.122136, curvature_1_m: -23.1791, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 75.0, speed_m_s: 0.109783, curvature_1_m: -39.9711, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.0986593, curvature_1_m: -54.7134, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 125.0, speed_m_s: 0.0847567, curvature_1_m: -60.5684, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0679054, curvature_1_m: -73.6062, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 175.0, speed_m_s: 0.0548669, curvature_1_m: -86.8127, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0418837, curvature_1_m: -102.085, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 225.0, speed_m_s: 0.0373906, curvature_1_m: -107.438, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0373306, curvature_1_m: -106.112, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0401122, curvature_1_m: 106.53, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -225.0, speed_m_s: 0.0397277, curvature_1_m: 107.518, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0446447, curvature_1_m: 100.869, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -175.0, speed_m_s: 0.0570086, curvature_1_m: 86.7984, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.071777, curvature_1_m: 71.0253, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -125.0, speed_m_s: 0.0882916, curvature_1_m: 58.6945, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.103616, curvature_1_m: 52.928, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -75.0, speed_m_s: 0.118153, curvature_1_m: 36.9232, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.131443, curvature_1_m: 21.7287, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -25.0, speed_m_s: 0.139413, curvature_1_m: 10.1524, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.148959, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 450.0, bias_v: 25.0, speed_m_s: 0.139413, curvature_1_m: -10.1524, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.131443, curvature_1_m: -21.7287, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 75.0, speed_m_s: 0.118153, curvature_1_m: -36.9232, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.103616, curvature_1_m: -52.928, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 125.0, speed_m_s: 0.0882916, curvature_1_m: -58.6945, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.071777, curvature_1_m: -71.0253, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 175.0, speed_m_s: 0.0570086, curvature_1_m: -86.7984, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0446447, curvature_1_m: -100.869, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 225.0, speed_m_s: 0.0397277, curvature_1_m: -107.518, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0401122, curvature_1_m: -106.53, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0427502, curvature_1_m: 106.511, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -225.0, speed_m_s: 0.0419677, curvature_1_m: 107.158, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0468576, curvature_1_m: 100.203, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -175.0, speed_m_s: 0.0594349, curvature_1_m: 85.4899, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.0748097, curvature_1_m: 69.0169, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -125.0, speed_m_s: 0.0920542, curvature_1_m: 55.1323, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.107724, curvature_1_m: 50.0144, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -75.0, speed_m_s: 0.125959, curvature_1_m: 34.3318, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.139532, curvature_1_m: 20.7464, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -25.0, speed_m_s: 0.14799, curvature_1_m: 9.77598, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.156371, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 475.0, bias_v: 25.0, speed_m_s: 0.14799, curvature_1_m: -9.77598, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.139532, curvature_1_m: -20.7464, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 75.0, speed_m_s: 0.125959, curvature_1_m: -34.3318, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.107724, curvature_1_m: -50.0144, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 125.0, speed_m_s: 0.0920542, curvature_1_m: -55.1323, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.0748097, curvature_1_m: -69.0169, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 175.0, speed_m_s: 0.0594349, curvature_1_m: -85.4899, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0468576, curvature_1_m: -100.203, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 225.0, speed_m_s: 0.0419677, curvature_1_m: -107.158, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0427502, curvature_1_m: -106.511, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0452393, curvature_1_m: 106.446, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -225.0, speed_m_s: 0.0441443, curvature_1_m: 106.489, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0489217, curvature_1_m: 99.1584, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -175.0, speed_m_s: 0.0616615, curvature_1_m: 84.0661, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0766595, curvature_1_m: 67.9356, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -125.0, speed_m_s: 0.0951276, curvature_1_m: 53.9911, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.111608, curvature_1_m: 46.6644, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -75.0, speed_m_s: 0.134283, curvature_1_m: 31.691, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.147353, curvature_1_m: 19.6411, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -25.0, speed_m_s: 0.155156, curvature_1_m: 9.38444, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.161324, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 500.0, bias_v: 25.0, speed_m_s: 0.155156, curvature_1_m: -9.38444, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.147353, curvature_1_m: -19.6411, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 75.0, speed_m_s: 0.134283, curvature_1_m: -31.691, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.111608, curvature_1_m: -46.6644, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 125.0, speed_m_s: 0.0951276, curvature_1_m: -53.9911, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0766595, curvature_1_m: -67.9356, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 175.0, speed_m_s: 0.0616621, curvature_1_m: -84.0664, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0489005, curvature_1_m: -99.2179, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 225.0, speed_m_s: 0.0441463, curvature_1_m: -106.499, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0452364, curvature_1_m: -106.446, direction: cw, source: sim}
 fit:
   method: robust P-spline (robot_control/lookup_fit.py); curvature non-increasing in bias
-  rms_residual: {curvature_1_m: 10.0894, speed_m_s: 0.00487026}
+  rms_residual: {curvature_1_m: 10.5682, speed_m_s: 0.00470149}
   curvature_1_m:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 233.33333333333334, 366.6666666666667, 500.0, 500.0, 500.0, 500.0]
     vpp_degree: 3
@@ -382,18 +382,18 @@ fit:
       107.14285714285717, 178.57142857142856, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [53.458409099248904, 45.760035804205685, 43.31203720714342, 43.31203720714342, 24.102817172565633, -24.102829320935804,
-      -43.31197788393515, -43.31197788393515, -45.76030048691719, -53.45922261957434]
-    - [68.45314302246389, 67.18081405947888, 67.18081405947888, 50.036643602176184, 17.289422574561385, -17.289315299993987,
-      -50.036655863266596, -67.18135134456094, -67.18135134456094, -68.45415819201918]
-    - [91.69402437164707, 91.69402437164707, 91.69402437164707, 49.83128681287161, 6.0599059354763085, -6.0598012790137545,
-      -49.831643606191406, -91.69453615949186, -91.69453615949186, -91.69453615949186]
-    - [108.544035088999, 108.544035088999, 98.16244240465075, 52.47390521315278, 6.346147824568632, -6.346368162220166, -52.474332849012356,
-      -98.1612499591058, -108.54072424565089, -108.54072424565089]
-    - [109.92529029512079, 109.92529029512079, 89.65489487564194, 53.44865371530742, 14.342859188609431, -14.343146393094841,
-      -53.4476386248965, -89.65294484881919, -109.92464160613963, -109.92464160613963]
-    - [108.92440601189975, 106.62294194108303, 81.6619462817763, 47.013214378971846, 15.0819805657678, -15.081214349431448,
-      -47.011111925801885, -81.67401886883687, -106.660722835001, -108.95408255698415]
+    - [43.39787245205368, 42.00613042880302, 42.00613042880302, 42.00613042880302, 24.267961985975496, -24.267962863039266,
+      -42.006127655702876, -42.006127655702876, -42.006127655702876, -43.398053206005955]
+    - [64.20324745140384, 64.20324745140384, 64.20324745140384, 51.48395474986978, 17.768991668394236, -17.768916054701734,
+      -51.48397924878649, -64.20354384049239, -64.20354384049239, -64.20354384049239]
+    - [92.40230886215882, 92.40230886215882, 92.40230886215882, 51.831641267984814, 6.096324256039928, -6.0962685374381, -51.83187293969672,
+      -92.40253694199495, -92.40253694199495, -92.40253694199495]
+    - [110.56208611861989, 110.56208611861989, 99.9115326382187, 53.89961046427245, 6.482343469475978, -6.482534461169941,
+      -53.899676612435066, -99.91053646989315, -110.56107790986833, -110.56107790986833]
+    - [111.00536526023367, 111.00536526023367, 90.875820248326, 54.26096278926999, 14.471383519217149, -14.471552557178498,
+      -54.2601038090085, -90.87485633486588, -111.00518629377781, -111.00518629377781]
+    - [109.24532268361706, 107.56852399500285, 83.53599942339257, 48.16107346689976, 15.104488486232107, -15.103636518096138,
+      -48.16019628703389, -83.54746868951813, -107.58741668368523, -109.24750434457971]
   speed_m_s:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 233.33333333333334, 366.6666666666667, 500.0, 500.0, 500.0, 500.0]
     vpp_degree: 3
@@ -401,71 +401,71 @@ fit:
       107.14285714285717, 178.57142857142856, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [-0.0018222372389337018, -0.0024926474840269944, 0.0036658341779008258, 0.013830004693579645, 0.013497072809534522,
-      0.013497080219918578, 0.013830023583974088, 0.0036658473344186836, -0.002492644825521202, -0.001822220706625896]
-    - [-0.0007014407769739724, 0.0012998896004442345, 0.012344486367058592, 0.021551950056649154, 0.011841198578513928, 0.011841207299443227,
-      0.021551949099640928, 0.012344436945012374, 0.0012998132987208297, -0.0007014972850152706]
-    - [0.009486611151209301, 0.010914007133957362, 0.028212014649561794, 0.047300608907066416, 0.038834168746461, 0.03883412375513243,
-      0.047300488959609185, 0.028211923598028404, 0.01091400018394371, 0.009486523208299298]
-    - [0.026825553138146375, 0.024707395473166097, 0.04578502018230491, 0.08283626036256471, 0.09850947806137364, 0.09850938359939844,
-      0.08283618333079942, 0.04578536568623075, 0.02470803961828332, 0.026825868561891092]
-    - [0.037739611794961284, 0.03453306833562991, 0.05521149011335774, 0.10132910710502833, 0.14017289944690955, 0.14017292645353496,
-      0.10132938987993204, 0.05521181983318687, 0.03453305656753259, 0.03773982659691389]
-    - [0.04192803410504465, 0.03905503055101691, 0.05881946479785975, 0.10781324706501555, 0.1558989783405359, 0.15589931001112173,
-      0.10781338602252885, 0.058815833283398566, 0.039048007649420215, 0.04192513784465236]
+    - [-0.001981154679694579, -0.002835381549328747, 0.003475673177185154, 0.014013860864622668, 0.013785400312175206, 0.013785404975719895,
+      0.014013874421545558, 0.00347568494550066, -0.0028353757047678493, -0.0019811427739372667]
+    - [-0.0014128334600126617, 0.0008914397286581277, 0.012359714003573736, 0.022076491619407907, 0.01218058813978913, 0.012180599489227235,
+      0.02207649674315097, 0.012359673726101313, 0.0008913794955902471, -0.00141286462121043]
+    - [0.009344591746410759, 0.01077810529373173, 0.02846884981823296, 0.04882163368342466, 0.040479390341666074, 0.0404793629225802,
+      0.04882154888313414, 0.02846876812100658, 0.01077807050431083, 0.009344531631933141]
+    - [0.027721046824286336, 0.025099283987034232, 0.04614394114766234, 0.08511478158917773, 0.10246300393758025, 0.10246292438647285,
+      0.08511472645005513, 0.04614423703815165, 0.025099745757031007, 0.027721223471094066]
+    - [0.039215316176678616, 0.03535022407487749, 0.05552456733962307, 0.10348758605427358, 0.1450039763951138, 0.1450039964738266,
+      0.10348782811904632, 0.0555247956204065, 0.03535024741517984, 0.03921547411043208]
+    - [0.04366815948391001, 0.03998854019830889, 0.05890716760212136, 0.10975061353133583, 0.160914816020022, 0.16091513624200904,
+      0.1097508530949641, 0.058903742875259235, 0.03998343830814096, 0.043666564670719055]
   residuals:
-    curvature_1_m: [null, null, 50.3, -5.552, -31.46, -4.837, 12.12, 5.225, 7.899, -3.6, 4.585e-06, 3.6, -7.899, -5.225, -12.12,
-      4.837, 31.46, 5.552, -50.3, null, null, null, 36.57, -9.047, -36.18, -8.332, 3.829, 17.3, -0.7036, 7.144, 13.72, -2.068e-05,
-      -13.72, -7.144, 0.7036, -17.3, -3.829, 8.332, 36.18, 9.047, -36.57, null, 25.97, -3.762, -37.85, -17.13, 3.882, 7.741,
-      0.5939, -1.65, 5.1, 10.27, -3.471e-05, -10.27, -5.1, 1.65, -0.5939, -7.74, -3.882, 17.13, 37.85, 3.763, -25.97, 1.763,
-      -34.93, -25.49, 8.392, 4.074, 9.118, -6.08, -3.861, 2.434, 6.06, -3.894e-05, -6.06, -2.434, 3.861, 6.08, -9.118, -4.074,
-      -8.392, 25.5, 34.93, -1.762, -27.44, -22.85, -7.007, 8.149, 5.489, 9.43, -8.026, -6.577, -0.01839, 2.338, -3.478e-05,
-      -2.338, 0.01839, 6.577, 8.026, -9.43, -5.489, -8.148, 7.007, 22.85, 27.44, -18.61, -8.283, 9.39, 5.643, 5.165, 10.19,
-      -9.636, -9.491, -2.711, -0.6915, -2.364e-05, 0.6914, 2.711, 9.491, 9.636, -10.19, -5.164, -5.643, -9.39, 8.283, 18.61,
-      -5.118, -2.989, 11.75, 4.419, 3.71, 9.571, -10.19, -5.827, -5.485, -2.134, -6.975e-06, 2.134, 5.485, 5.828, 10.19, -9.571,
-      -3.71, -4.419, -11.75, 2.989, 5.118, -0.3677, -1.431, 13.01, 3.108, 2.207, 8.506, -8.083, -8.269, -8.912, -3.436, 1.346e-05,
-      3.436, 8.912, 8.269, 8.083, -8.506, -2.207, -3.108, -13.01, 1.431, 0.3669, -0.4973, 3.679, 10.48, 1.662, 1.157, 7.718,
-      -7.655, -11.97, -11.66, -4.566, 3.568e-05, 4.566, 11.66, 11.97, 7.655, -7.718, -1.157, -1.663, -10.48, -3.68, 0.496,
-      -1.975, 1.706, 7.14, 0.72, -0.09686, 5.323, 15.43, -11.29, -5.026, -5.595, 5.774e-05, 5.595, 5.026, 11.29, -15.43, -5.323,
-      0.09655, -0.7206, -7.141, -1.708, 1.973, -2.026, 3.57, 4.835, -0.2918, -1.425, 5.49, 13.35, -11.03, -11.09, -3.989,
-      7.766e-05, 3.989, 11.09, 11.03, -13.35, -5.49, 1.424, 0.2909, -4.836, -3.572, 2.024, -2.912, 0.7926, 3.161, -1.039,
-      -2.779, 1.096, 11.16, -8.955, -7.129, -3.848, 9.336e-05, 3.848, 7.129, 8.955, -11.16, -1.097, 2.779, 1.038, -3.163,
-      -0.7945, 2.91, -3.244, 1.303, 2.322, -1.558, -3.512, -0.9074, 9.148, 8.102, -7.014, -4.142, 9.613e-05, 4.142, 7.014,
-      -8.102, -9.149, 0.9068, 3.511, 1.557, -2.323, -1.304, 3.243, -3.747, 1.087, 2.54, -2.126, -3.808, -2.427, 6.261, 5.31,
-      1.585, -4.153, 6.697e-05, 4.153, -1.586, -5.31, -6.261, 2.426, 3.808, 2.126, -2.539, -1.086, 3.748, -3.528, 1.243, 2.258,
-      -0.3421, -3.196, -4.88, 4.455, 2.526, -0.2196, -0.4221, -1.401e-05, 0.422, 0.2194, -2.526, -4.456, 4.88, 3.197, 0.3447,
-      -2.253, -1.236, 3.534, -3.667, 1.284, 3.31, -0.432, -3.258, -5.222, 3.096, 0.1012, -1.411, -0.9798, -0.0001667, 0.9794,
-      1.41, -0.102, -3.096, 5.223, 3.261, 0.4392, -3.298, -1.268, 3.683, -3.144, 3.037, 5.043, 2.011, -1.948, -4.957, 2.467,
-      -1.423, -1.981, -1.421, -0.0004109, 1.42, 1.98, 1.422, -2.467, 4.96, 1.956, -2.021, -5.022, -3.112, 3.152]
-    speed_m_s: [0.001842, 0.001483, 2.648e-05, -0.001752, -0.001212, 0.003058, 0.008244, 0.003148, 0.0009601, 0.0004951, -0.001583,
-      0.000495, 0.0009601, 0.003148, 0.008244, 0.003058, -0.001212, -0.001752, 2.648e-05, 0.001483, 0.001842, 0.001244, 0.0008535,
-      -0.001661, -0.001998, -0.001552, 0.005323, 0.01028, 0.0005291, 0.001611, -0.0008727, 0.001286, -0.0008727, 0.001611,
-      0.0005291, 0.01028, 0.005323, -0.001552, -0.001998, -0.001661, 0.0008535, 0.001244, 0.001398, -0.0007111, -0.001842,
-      -0.003789, -0.0002432, 0.006651, 0.004334, -0.001917, 0.000435, -0.0006099, -0.0004622, -0.0006099, 0.000435, -0.001917,
-      0.004334, 0.006651, -0.0002431, -0.003789, -0.001842, -0.0007111, 0.001398, -0.0003395, -0.0008384, -0.00236, -0.005528,
-      0.0007339, 0.00737, 0.001534, -0.00561, -0.001785, -0.001669, -0.001349, -0.001669, -0.001785, -0.00561, 0.001534, 0.00737,
-      0.000734, -0.005528, -0.00236, -0.0008383, -0.0003395, -0.001141, -0.0009459, -0.002637, -0.004092, 0.0008759, 0.007784,
-      0.001142, -0.01024, -0.005133, -0.00352, -0.003223, -0.00352, -0.005133, -0.01024, 0.001142, 0.007784, 0.000876, -0.004092,
-      -0.002637, -0.0009459, -0.001141, -0.001482, -0.000528, -0.00382, -0.003072, 0.0008598, 0.007658, 0.00258, -0.01559,
-      -0.009043, -0.0032, -0.006066, -0.0032, -0.009043, -0.01559, 0.00258, 0.007658, 0.0008598, -0.003072, -0.00382, -0.000528,
-      -0.001482, -0.001339, 0.0006584, -0.004128, -0.002568, 0.001008, 0.007257, 0.005425, -0.004634, -0.01292, -0.009165,
-      -0.008963, -0.009165, -0.01292, -0.004634, 0.005425, 0.007257, 0.001008, -0.002568, -0.004128, 0.0006583, -0.001339,
-      5.14e-05, 0.001683, -0.004694, -0.002027, 0.0009385, 0.006639, 0.01417, -0.003715, -0.01307, -0.008361, -0.008219, -0.008361,
-      -0.01307, -0.003715, 0.01417, 0.006639, 0.0009385, -0.002027, -0.004694, 0.001682, 5.134e-05, 0.00133, 0.001354, -0.004552,
-      -0.00164, 0.0005652, 0.006088, 0.01277, 0.01378, -0.01462, -0.0102, -0.01013, -0.0102, -0.01462, 0.01378, 0.01277, 0.006088,
-      0.0005651, -0.00164, -0.004552, 0.001353, 0.00133, 0.0021, 0.001723, -0.003618, -0.001456, 0.0002479, 0.004674, 0.004101,
-      0.01117, 0.007221, -0.01516, -0.0156, -0.01516, 0.007221, 0.01117, 0.004101, 0.004674, 0.0002478, -0.001457, -0.003618,
-      0.001722, 0.0021, 0.002486, 0.001335, -0.002766, -0.001353, -6.293e-05, 0.003761, 0.003046, 0.009509, 0.007477, 0.008125,
-      0.008172, 0.008125, 0.007477, 0.009509, 0.003046, 0.003761, -6.307e-05, -0.001353, -0.002766, 0.001334, 0.002485, 0.002586,
-      0.001606, -0.002239, -0.001373, -0.0002099, 0.002537, 0.001987, 0.005708, 0.00787, 0.005634, 3.227e-05, 0.005634, 0.00787,
-      0.005708, 0.001987, 0.002537, -0.0002101, -0.001373, -0.002239, 0.001606, 0.002586, 0.00247, 0.001125, -0.002098, -0.001484,
-      -0.0008509, 0.001754, 0.0007731, -0.001004, 0.005194, 0.004275, 0.00578, 0.004275, 0.005194, -0.001004, 0.0007731, 0.001754,
-      -0.0008511, -0.001484, -0.002098, 0.001124, 0.00247, 0.002354, 0.0007479, -0.002307, -0.00147, -0.001463, 0.000526,
-      2.307e-05, -0.001246, 0.001523, 0.0009688, 0.002206, 0.0009687, 0.001523, -0.001246, 2.297e-05, 0.0005259, -0.001463,
-      -0.00147, -0.002307, 0.0007481, 0.002354, 0.002068, 0.0003165, -0.002335, -0.002411, -0.002476, -0.0003893, -0.001193,
-      -0.000875, 0.001254, 0.002893, 0.009376, 0.002893, 0.001254, -0.0008751, -0.001193, -0.0003893, -0.002476, -0.00241,
-      -0.002334, 0.0003176, 0.002068, 0.001902, 1.361e-06, -0.002763, -0.002161, -0.002269, -0.001015, -0.001961, 0.0001156,
-      0.000739, 0.0006915, 0.006403, 0.0006914, 0.0007388, 0.0001154, -0.001961, -0.001015, -0.002268, -0.002159, -0.002761,
-      4.164e-06, 0.001904, 0.001757, -0.0006664, -0.003323, -0.00286, -0.002469, -0.001156, -0.003474, 0.001866, 0.0003355,
-      -0.0002336, 0.002979, -0.0002337, 0.0003352, 0.001866, -0.003473, -0.001155, -0.002466, -0.002866, -0.003319, -0.0006789,
-      0.00176]
+    curvature_1_m: [null, null, 49.54, -12.42, -30.14, -2.968, 13.4, 6.14, 8.079, -3.773, 3.625e-07, 3.773, -8.079, -6.14,
+      -13.4, 2.968, 30.14, 12.42, -49.54, null, null, null, 36.26, -19.44, -35.9, -6.707, 5.368, 18.82, -0.2568, 6.843, 13.44,
+      -1.558e-05, -13.44, -6.843, 0.2568, -18.82, -5.368, 6.707, 35.9, 19.44, -36.26, null, 34.67, -20.67, -37.35, -19.38,
+      5.325, 8.123, 6.516, -1.929, 4.42, 9.659, -2.353e-05, -9.659, -4.42, 1.929, -6.516, -8.123, -5.325, 19.38, 37.35, 20.67,
+      -34.67, -15.15, -36.7, -22.77, 10.32, 6.114, 9.138, -7.069, -4.648, 1.808, 5.182, -2.457e-05, -5.182, -1.808, 4.648,
+      7.07, -9.138, -6.114, -10.32, 22.77, 36.7, 15.15, -32.12, -21.66, -8.51, 10.2, 6.888, 9.323, -9.292, -7.618, -1.163,
+      1.576, -1.978e-05, -1.576, 1.163, 7.618, 9.292, -9.323, -6.888, -10.2, 8.51, 21.66, 32.12, -18.34, -6.877, 7.444, 7.285,
+      6.2, 10.68, -10.49, -5.022, -3.663, -1.367, -1.025e-05, 1.367, 3.663, 5.022, 10.49, -10.68, -6.2, -7.285, -7.444, 6.877,
+      18.34, -5.494, -1.901, 11.72, 5.432, 4.414, 9.095, -11.0, -7.176, -7.062, -2.772, 2.917e-06, 2.772, 7.062, 7.176, 11.0,
+      -9.095, -4.414, -5.432, -11.72, 1.901, 5.494, 0.09913, 3.758, 10.01, 5.109, 2.054, 7.662, -10.35, -9.43, -9.766, -3.929,
+      1.827e-05, 3.929, 9.766, 9.43, 10.35, -7.662, -2.054, -5.109, -10.01, -3.758, -0.09934, -1.084, 5.287, 9.516, 2.414,
+      0.5569, 6.653, 0.1805, -14.31, -12.63, -4.887, 3.415e-05, 4.887, 12.63, 14.31, -0.1805, -6.654, -0.557, -2.414, -9.516,
+      -5.287, 1.083, -1.503, 3.256, 7.037, 0.01373, -0.9578, 4.372, 14.89, -8.915, -5.637, -5.927, 4.887e-05, 5.927, 5.637,
+      8.915, -14.89, -4.372, 0.9575, -0.01415, -7.038, -3.256, 1.503, -3.055, 0.5011, 4.908, -0.5424, -2.193, 3.473, 12.83,
+      -12.13, -8.217, -4.486, 6.078e-05, 4.486, 8.217, 12.13, -12.83, -3.473, 2.192, 0.5418, -4.908, -0.5017, 3.054, -1.887,
+      0.9467, 3.254, -1.343, -2.767, -0.08539, 10.16, -3.982, -7.951, -3.078, 6.809e-05, 3.078, 7.951, 3.982, -10.16, 0.08503,
+      2.766, 1.342, -3.255, -0.9473, 1.887, -3.466, 0.384, 2.691, -2.303, -3.478, -1.633, 8.829, 7.939, -7.62, -4.378, 6.309e-05,
+      4.379, 7.62, -7.939, -8.83, 1.632, 3.477, 2.302, -2.691, -0.3844, 3.465, -4.056, 0.2176, 2.392, -2.302, -3.158, -2.693,
+      5.593, 4.991, 1.486, -3.67, 2.886e-05, 3.67, -1.486, -4.991, -5.593, 2.692, 3.158, 2.302, -2.391, -0.217, 4.056, -3.81,
+      0.681, 2.344, -0.6128, -4.057, -3.333, 4.368, 1.826, -0.5138, -0.4413, -5.233e-05, 0.4411, 0.5135, -1.826, -4.368, 3.333,
+      4.058, 0.6148, -2.341, -0.6781, 3.81, -3.509, 1.348, 3.533, 0.4837, -3.652, -4.915, 2.716, -0.307, -1.646, -1.106, -0.0001982,
+      1.106, 1.646, 0.3065, -2.715, 4.917, 3.655, -0.4783, -3.526, -1.341, 3.51, -2.799, 2.356, 5.048, 2.203, -1.499, -3.178,
+      1.527, -1.702, -2.321, -1.479, -0.0004265, 1.478, 2.32, 1.702, -1.526, 3.182, 1.506, -2.192, -5.094, -2.353, 2.802]
+    speed_m_s: [0.002095, 0.001851, -0.0001043, -0.001711, -0.001281, 0.002895, 0.008641, 0.003136, 0.001058, 0.0004355, -0.001252,
+      0.0004355, 0.001058, 0.003136, 0.008641, 0.002895, -0.001281, -0.001711, -0.0001043, 0.00185, 0.002095, 0.001566, 0.0003396,
+      -0.001645, -0.002061, -0.002067, 0.005202, 0.0106, 2.305e-05, 0.001641, -0.0006213, 0.001117, -0.0006213, 0.001641,
+      2.305e-05, 0.0106, 0.005202, -0.002067, -0.002061, -0.001645, 0.0003396, 0.001566, 0.0008103, -0.0007038, -0.001928,
+      -0.003349, -0.0003996, 0.006681, 0.006413, -0.002586, 0.000325, -0.0005437, -0.000338, -0.0005437, 0.000325, -0.002586,
+      0.006413, 0.006681, -0.0003996, -0.003349, -0.001928, -0.0007038, 0.0008103, -0.0004285, -0.0008507, -0.002378, -0.005801,
+      0.0003969, 0.007335, 0.001348, -0.006442, -0.00203, -0.001567, -0.001233, -0.001567, -0.00203, -0.006442, 0.001348,
+      0.007335, 0.0003969, -0.005801, -0.002378, -0.0008507, -0.0004285, -0.001144, -0.0009755, -0.002351, -0.00442, 0.0005047,
+      0.007723, 0.001475, -0.01146, -0.005492, -0.003649, -0.003181, -0.003649, -0.005492, -0.01146, 0.001475, 0.007723, 0.0005047,
+      -0.004419, -0.002351, -0.0009755, -0.001144, -0.001557, -0.0004892, -0.00329, -0.003327, 0.000452, 0.007275, 0.00305,
+      -0.004352, -0.009787, -0.001847, -0.005809, -0.001847, -0.009787, -0.004352, 0.00305, 0.007275, 0.000452, -0.003327,
+      -0.00329, -0.0004893, -0.001557, -0.001408, 0.0008621, -0.003736, -0.002794, 0.0005152, 0.006994, 0.006132, -0.004421,
+      -0.01333, -0.007063, -0.006513, -0.007063, -0.01333, -0.004421, 0.006132, 0.006994, 0.0005153, -0.002794, -0.003736,
+      0.0008621, -0.001408, 0.0001345, 0.001283, -0.003882, -0.002656, 0.0007421, 0.00666, 0.0147, -0.003372, -0.01209, -0.006981,
+      -0.006429, -0.006981, -0.01209, -0.003372, 0.0147, 0.00666, 0.0007421, -0.002656, -0.003882, 0.001282, 0.0001345, 0.001466,
+      0.001446, -0.004379, -0.001993, 0.0005663, 0.005667, 0.01009, 0.01274, -0.01433, -0.009952, -0.009764, -0.009952, -0.01433,
+      0.01274, 0.01009, 0.005667, 0.0005662, -0.001993, -0.004379, 0.001446, 0.001466, 0.00222, 0.001863, -0.004009, -0.001392,
+      0.0003114, 0.004778, 0.004316, 0.01187, 0.00809, -0.01562, -0.01604, -0.01562, 0.00809, 0.01187, 0.004316, 0.004778,
+      0.0003114, -0.001392, -0.004009, 0.001863, 0.00222, 0.00253, 0.00215, -0.003052, -0.001413, -2.822e-05, 0.003279, 0.003242,
+      0.008564, 0.008649, 0.00659, 0.006449, 0.00659, 0.008649, 0.008564, 0.003242, 0.003279, -2.833e-05, -0.001413, -0.003052,
+      0.00215, 0.00253, 0.002466, 0.001862, -0.002432, -0.001391, -0.0007365, 0.002294, 0.00234, 0.003525, 0.007114, 0.007835,
+      0.009307, 0.007835, 0.007114, 0.003525, 0.00234, 0.002293, -0.0007367, -0.001391, -0.002433, 0.001862, 0.002466, 0.002478,
+      0.001618, -0.002251, -0.001284, -0.001373, 0.001196, 0.0007228, -0.0009599, 0.004248, 0.002541, 0.004518, 0.002541,
+      0.004248, -0.0009599, 0.0007227, 0.001196, -0.001373, -0.001284, -0.002251, 0.001618, 0.002477, 0.002208, 0.001275,
+      -0.002254, -0.001473, -0.002402, -9.959e-06, 3.386e-05, -0.001059, 0.001672, 0.000723, 0.0007959, 0.000723, 0.001672,
+      -0.001059, 3.377e-05, -1.002e-05, -0.002402, -0.001472, -0.002253, 0.001275, 0.002208, 0.001941, 0.0007816, -0.002285,
+      -0.002353, -0.002127, -0.001037, -0.0009702, -0.0003659, 0.001672, 0.002425, 0.009552, 0.002425, 0.001672, -0.000366,
+      -0.0009702, -0.001037, -0.002126, -0.002352, -0.002284, 0.0007824, 0.001942, 0.001716, 0.0003061, -0.002714, -0.002711,
+      -0.002358, -0.001412, -0.002317, 0.0003408, 0.001084, 0.001236, 0.00683, 0.001236, 0.001084, 0.0003407, -0.002317, -0.001412,
+      -0.002357, -0.00271, -0.002712, 0.0003081, 0.001717, 0.001571, -8.601e-05, -0.003111, -0.002998, -0.003397, -0.001993,
+      -0.00329, 0.002276, 0.001037, -0.0004934, 0.002541, -0.0004935, 0.001037, 0.002276, -0.00329, -0.001992, -0.003395,
+      -0.002994, -0.003128, -8.02e-05, 0.00157]
