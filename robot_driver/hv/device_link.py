@@ -27,13 +27,14 @@ import threading
 from dataclasses import dataclass
 from typing import Any, Optional
 
-from robot_driver.hv.devices import Device, DeviceError, DeviceMismatch, DeviceRefused, Superseded
+from robot_driver.hv.devices import Device, DeviceError, DeviceHeld, DeviceMismatch, DeviceRefused, Superseded
 from robot_driver.hv.safety_gate import OFF, Drive, GateLimits, slewed
 
 
 @dataclass
 class LinkEvent:
-    kind: str    # 'connected' (data: DeviceInfo), 'lost', 'connect_failed', 'outside_change' (data: text),
+    kind: str    # 'connected' (data: DeviceInfo), 'lost', 'connect_failed', 'held' (another driver's device),
+    #              'outside_change' (data: text),
     #              'refused' (data: the DeviceRefused), 'readings' (data: DeviceReadings)
     epoch: int
     data: Any
@@ -101,7 +102,7 @@ class DeviceLink:
                 raise DeviceError(f'{info.description} states unusable limits: {"; ".join(problems)}')
         except Exception as error:  # DeviceError, or any failure of a half-open device: retry later
             self.device.close()
-            self._report('connect_failed', str(error))
+            self._report('held' if isinstance(error, DeviceHeld) else 'connect_failed', str(error))
             return False
         with self._lock:
             self._epoch += 1
@@ -155,8 +156,11 @@ class DeviceLink:
             self.applied = OFF
             self.connected = False
             detail = str(error) if isinstance(error, DeviceError) else f'{type(error).__name__}: {error}'
-            self.device.close()  # a device that can still hear is told off as it is let go
+            # Reported first: closing may take a while (pyserial's socket:// close sleeps 0.3 s for a quick
+            # reconnect), and what the device reports is unknown from now. Closing tells a device that can still
+            # hear to go off as it is let go.
             self._report('lost', detail)
+            self.device.close()
             return math.inf
         readings = self.device.poll()
         if readings.adc or readings.status or readings.warnings:
