@@ -33,9 +33,9 @@ import math
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
-import llvmlite.binding
 import numba
 import numpy as np
+from numba.core.codegen import get_host_cpu_features
 
 GRAVITY = 9.81  # m/s^2
 VACUUM_PERMITTIVITY = 8.8541878128e-12  # F/m
@@ -88,7 +88,7 @@ def _prefer_512_bit_vectors():
     NUMBA_CPU_FEATURES is kept. Takes effect if no numba function has been compiled yet in the process."""
     if numba.config.CPU_FEATURES is not None:
         return
-    features = llvmlite.binding.get_host_cpu_features().flatten()
+    features = get_host_cpu_features()  # numba's: '' where LLVM cannot tell, AVX off if NUMBA_ENABLE_AVX=0
     if '+avx512f' in features.split(','):
         numba.config.CPU_FEATURES = features + ',-prefer-256-bit'
 
