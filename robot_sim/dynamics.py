@@ -35,7 +35,6 @@ from dataclasses import dataclass
 
 import numba
 import numpy as np
-from numba.core.codegen import get_host_cpu_features
 
 GRAVITY = 9.81  # m/s^2
 VACUUM_PERMITTIVITY = 8.8541878128e-12  # F/m
@@ -80,20 +79,6 @@ _FAST_MATH = {'nnan', 'ninf', 'nsz', 'arcp', 'afn'}
 
 
 
-
-def _prefer_512_bit_vectors():
-    """Let LLVM use 512-bit vectors where the CPU has AVX-512: on such CPUs it prefers 256-bit ones unless told
-    otherwise, and the robot loop (8 doubles a block) then takes two instructions for each operation, 1.3x the
-    time of one (docs/model.md "Benchmark"). The results are the same: each lane does the same operations. A user's
-    NUMBA_CPU_FEATURES is kept. Takes effect if no numba function has been compiled yet in the process."""
-    if numba.config.CPU_FEATURES is not None:
-        return
-    features = get_host_cpu_features()  # numba's: '' where LLVM cannot tell, AVX off if NUMBA_ENABLE_AVX=0
-    if '+avx512f' in features.split(','):
-        numba.config.CPU_FEATURES = features + ',-prefer-256-bit'
-
-
-_prefer_512_bit_vectors()
 
 
 @dataclass(frozen=True)
