@@ -1,9 +1,11 @@
 """calibrate: make the controller's calibration table, from a sim sweep or from a tracked video.
 
     calibrate --robot tethered --substrate paper --freq 160 --out config/calibration/tethered_paper_160.yaml
-        [--vpp 100:500:25] [--bias -250:250:25] [--seconds 3] [--waveform square] [--jobs N]
+        [--vpp 100:500:25] [--bias=-250:250:10] [--seconds 3] [--waveform square] [--jobs N]
         sweeps the sim over the Vpp x bias grid (robot_sim.gait.measure_grid, split over N processes, by default
-        one per available core), fits the lookup and writes the table with its fit and residuals.
+        one per available core), fits the lookup at the grid's resolution (lookup_fit.grid_fit_options: the
+        sim's curvature is a staircase in bias, a smooth fit misplaces its steps) and writes the table with its
+        fit and residuals.
     calibrate --dltdv8 run1xypts.csv --fps 50 --mm-per-px 0.1 --vpp 500 --bias -150 --freq 160 --table FILE
         [--robot tethered] [--substrate NAME] [--point 1] [--camera 1]
         measures speed and turning radius of a DLTdv8 track as the sim measures a gait, adds the point to the
@@ -30,6 +32,7 @@ import numpy as np
 from robot_control.calibration_table import CalibrationTable, TableError, TablePoint, load_table
 from robot_control.dltdv8 import TrackFileError, measure_track
 from robot_control.lookup import lookup_from_table
+from robot_control.lookup_fit import grid_fit_options
 from robot_sim.gait import STUCK_SPEED_BL_S, WAVEFORMS, measure_grid
 from robot_sim.gait_cli import argument_problem, parse_values
 from robot_sim.presets import load_robot, load_substrate
@@ -99,8 +102,9 @@ def run_sweep(args) -> int:
         STUCK_SPEED_BL_S * robot.body_length_m, tuple(TablePoint.from_gait(g, 'sim') for g in gaits),
         provenance={'command': 'calibrate ' + shlex.join(sys.argv[1:] if args.argv is None else args.argv),
                     'vpp': vpps, 'bias_v': biases, 'seconds_per_point': args.seconds,
-                    'transient_s': gaits[0]['transient_s'], 'jobs': jobs, 'run_time_s': round(run_time, 1)},
-    ).refit()
+                    'transient_s': gaits[0]['transient_s'], 'jobs': jobs, 'run_time_s': round(run_time, 1),
+                    'fit': 'grid resolution (robot_control.lookup_fit.grid_fit_options)'},
+    ).refit(**grid_fit_options(vpps, biases))
     table.save(args.out)
     print(f'{args.out}: sweep took {run_time:.1f} s\n{describe(table)}')
     return 0
@@ -169,7 +173,7 @@ def build_parser() -> argparse.ArgumentParser:
     parser.add_argument('--vpp', default=None, help='sweep: Vpp list or start:stop:step (default 100:500:25); '
                         '--dltdv8: the video\'s Vpp')
     parser.add_argument('--bias', default=None, help='sweep: bias list or start:stop:step [V] (default '
-                        '-250:250:25); --dltdv8: the video\'s bias')
+                        '-250:250:10: the steps of the sim\'s curvature are 5-10 V wide); --dltdv8: the video\'s bias')
     parser.add_argument('--seconds', type=float, default=3.0, help='sweep: simulated time per point [s]')
     parser.add_argument('--jobs', type=int, default=None, help='sweep: processes (default: available cores)')
     parser.add_argument('--out', help='sweep: the table file to write')
@@ -205,7 +209,7 @@ def main(argv=None) -> int:
         if not args.out:
             parser.error('a sweep needs --out FILE (or use --dltdv8)')
         args.vpp = args.vpp or '100:500:25'
-        args.bias = args.bias or '-250:250:25'
+        args.bias = args.bias or '-250:250:10'
         return run_sweep(args)
     except (TrackFileError, TableError, FileNotFoundError, ValueError, argparse.ArgumentTypeError) as error:
         print(f'calibrate: error: {error}', file=sys.stderr)

@@ -69,8 +69,9 @@ class CalibrationTable:
                 np.array([p.speed_m_s for p in self.points], dtype=float),
                 np.array([np.nan if p.curvature_1_m is None else p.curvature_1_m for p in self.points]))
 
-    def refit(self) -> 'CalibrationTable':
-        return replace(self, fit=fit_lookup(*self.arrays()))
+    def refit(self, **fit_options) -> 'CalibrationTable':
+        """This table fitted again (fit_options: robot_control.lookup_fit.fit_lookup's, e.g. grid_fit_options)."""
+        return replace(self, fit=fit_lookup(*self.arrays(), **fit_options))
 
     def with_points(self, new_points) -> 'CalibrationTable':
         """This table with new_points added, refitted."""

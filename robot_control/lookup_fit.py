@@ -18,6 +18,15 @@ Hopping gaits at high Vpp are chaotic and single measurements scatter. Each surf
 reweighted least squares with Huber weights (scale: the median absolute residual), every step a linear
 least-squares problem with bounds (scipy.optimize.lsq_linear), so an outlier pulls the surface little. The
 residual of every point is returned with the fit and kept in the table file.
+
+A sim sweep is another kind of data: the simulated robot is deterministic, and its curvature is a staircase
+in bias (gait regimes: at 269 Vpp on paper, R 14 mm up to -95 V, 24-27 mm at -90..-85 V, 40-54 mm at
+-80..-50 V, > 118 mm from -45 V), with steps of up to 48 1/m between two 25 V grid points. The smooth fit
+(knots ~70 V apart) spreads each step over +-50 V and put the closed-loop test's turn (0.06 m/s, 2 rad/s) on a
+drive the simulator turns on R 46.6 mm, not 30 (bench/lookup_accuracy.py). So `calibrate` fits its sweeps at
+the grid's resolution (grid_fit_options: one basis function per swept value along each axis, a tenth of the
+roughness penalty), on a 10 V bias grid; the shape constraint and the robust weights stay. Measured points
+added to such a table (a tracked video) refit it with the defaults, robust to their scatter.
 """
 from dataclasses import dataclass
 
@@ -34,6 +43,8 @@ IRLS_ITERATIONS = 30
 MAD_TO_SIGMA = 1.4826
 MAX_DEGREE = 5         # a surface read from a file: higher degrees, or more knots, are not a fit of ours
 MAX_KNOTS = 64
+MAX_GRID_BASIS = MAX_KNOTS - DEGREE - 1  # grid_fit_options: the most basis functions a table file can hold
+GRID_SMOOTHING = 0.005  # grid_fit_options: enough to bridge a missing (stuck) point, not to smear a step
 
 
 @dataclass(frozen=True)
@@ -129,7 +140,7 @@ def _steps_to_coefficients(n_vpp: int, n_bias: int) -> np.ndarray:
     return matrix
 
 
-def fit_surface(vpp, bias, values, vpp_knots, bias_knots, non_increasing_in_bias: bool):
+def fit_surface(vpp, bias, values, vpp_knots, bias_knots, non_increasing_in_bias: bool, smoothing=SMOOTHING):
     """Robust P-spline fit of values at (vpp, bias) on the given knots; returns (Surface, residuals)."""
     vpp, bias, values = (np.asarray(v, dtype=float) for v in (vpp, bias, values))
     (vpp_knots, vpp_degree), (bias_knots, bias_degree) = vpp_knots, bias_knots
@@ -147,7 +158,7 @@ def fit_surface(vpp, bias, values, vpp_knots, bias_knots, non_increasing_in_bias
         to_coefficients = np.eye(n_vpp * n_bias)
         lower = np.full(n_vpp * n_bias, -np.inf)
     design, roughness = design @ to_coefficients, roughness @ to_coefficients
-    penalty = np.sqrt(SMOOTHING * len(values) / max(len(roughness), 1)) * roughness
+    penalty = np.sqrt(smoothing * len(values) / max(len(roughness), 1)) * roughness
     weights = np.ones(len(values))
     parameters = None
     for _ in range(IRLS_ITERATIONS):
@@ -181,8 +192,18 @@ class LookupFit:
                 'speed_m_s': float(np.sqrt(np.mean(self.speed_residuals ** 2)))}
 
 
-def fit_lookup(vpp, bias, speed, curvature) -> LookupFit:
-    """Fit both surfaces to table points; curvature is NaN at stuck points, which only the speed fit uses."""
+def grid_fit_options(vpps, biases) -> dict:
+    """fit_lookup options for a sweep over the grid vpps x biases: a basis function per swept value."""
+    return {'max_basis': (min(len(np.unique(vpps)), MAX_GRID_BASIS), min(len(np.unique(biases)), MAX_GRID_BASIS)),
+            'smoothing': GRID_SMOOTHING}
+
+
+def fit_lookup(vpp, bias, speed, curvature, max_basis=(MAX_BASIS_VPP, MAX_BASIS_BIAS),
+               smoothing=SMOOTHING) -> LookupFit:
+    """Fit both surfaces to table points; curvature is NaN at stuck points, which only the speed fit uses.
+
+    max_basis: basis functions along (Vpp, bias) at most; smoothing: the roughness penalty weight per point.
+    """
     vpp, bias, speed, curvature = (np.asarray(v, dtype=float) for v in (vpp, bias, speed, curvature))
     if len(vpp) == 0:
         raise ValueError('no table points to fit')
@@ -191,10 +212,10 @@ def fit_lookup(vpp, bias, speed, curvature) -> LookupFit:
     moving = np.isfinite(curvature)
     if not moving.any():
         raise ValueError('no table point moves: nothing to fit a curvature to')
-    knots = axis_knots(vpp, MAX_BASIS_VPP), axis_knots(bias, MAX_BASIS_BIAS)
-    speed_surface, speed_residuals = fit_surface(vpp, bias, speed, *knots, non_increasing_in_bias=False)
+    knots = axis_knots(vpp, max_basis[0]), axis_knots(bias, max_basis[1])
+    speed_surface, speed_residuals = fit_surface(vpp, bias, speed, *knots, False, smoothing)
     curvature_surface, moving_residuals = fit_surface(vpp[moving], bias[moving], curvature[moving], *knots,
-                                                      non_increasing_in_bias=True)
+                                                      True, smoothing)
     curvature_residuals = np.full(len(vpp), np.nan)
     curvature_residuals[moving] = moving_residuals
     return LookupFit(curvature_surface, speed_surface, curvature_residuals, speed_residuals)

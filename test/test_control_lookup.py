@@ -9,7 +9,7 @@ from hypothesis import given, settings, strategies as st
 
 from robot_control.calibration_table import CalibrationTable, TableError, TablePoint, load_table
 from robot_control.lookup import TurnLookup, lookup_from_table
-from robot_control.lookup_fit import fit_lookup
+from robot_control.lookup_fit import fit_lookup, grid_fit_options
 
 VPP = np.arange(100.0, 501.0, 25.0)
 BIAS = np.arange(-250.0, 251.0, 25.0)
@@ -214,3 +214,17 @@ def test_bad_table_files_name_the_file_and_the_problem(tmp_path, content, proble
     assert str(path) in str(error.value)
     with pytest.raises(TableError, match='cannot read the calibration table'):
         load_table(tmp_path / 'missing.yaml')
+
+
+def test_a_sweep_is_fitted_at_its_grid_resolution_and_keeps_the_steps_of_a_staircase():
+    """The sim's curvature is a staircase in bias (gait regimes); the smooth fit spreads a step over +-50 V."""
+    vpp, bias = (a.ravel() for a in np.meshgrid([200.0, 300.0], np.arange(-120.0, 121.0, 10.0), indexing='ij'))
+    curvature = -np.sign(bias) * np.select([np.abs(bias) >= 95, np.abs(bias) >= 45], [72.0, 22.0], 7.0) * (bias != 0)
+    speed = true_speed(vpp, bias)
+    smooth = fit_lookup(vpp, bias, speed, curvature)
+    grid = fit_lookup(vpp, bias, speed, curvature, **grid_fit_options(vpp, bias))
+    assert grid.curvature.coefficients.shape == (2, 25)
+    assert np.all(np.diff(grid.curvature.grid([250.0], np.linspace(-120, 120, 241)), axis=1) <= 1e-9)
+    at_the_step = np.abs(bias) == 80  # one grid point on the low side of the 22 -> 72 step
+    assert np.max(np.abs(smooth.curvature_residuals[at_the_step])) > 5.0
+    assert np.max(np.abs(grid.curvature_residuals[at_the_step])) < 2.0
