@@ -2,16 +2,18 @@
 # Geometry as the tethered robot except where Section 8 differs; unknowns carry a reason each.
 body_length_m: 0.024            # 24 x 22 mm body (Section 8)
 body_width_m: 0.022
-mass_kg: 240.0e-6               # 240 mg robot without payload (Section 8)
+mass_kg: 65.0e-6                # the resonating PVDF/PET body, as the tethered robot's (Section 8: 240 mg robot = the body + 175 mg)
+frame_mass_kg: 175.0e-6         # Section 8: the PI supporting frames and front structure ("2.7 times (175 mg) additional weight"); they carry the payload on the legs
 payload_mass_kg: 1.66e-3        # battery, photoresistors and circuit (Table S3 total 1660 mg)
 payload_offset_m: 0.006         # "mounted 6 mm from the center of the robot and close to the head" (Fig. S15B)
-resonance_hz: 400.0             # Fig. S15B: 380-420 Hz for payloads 0-2.5 g, so kb scales with the carried mass
-damping_ratio: 0.2              # unknown: as the tethered robot (same body laminate)
-actuator_coefficient_n_per_v: -1.5e-4  # unknown pe: the tethered robot's pre-fit value (same PVDF laminate); not fitted
-arch_rest_height_m: 0.004       # unknown: as the tethered robot
+payload_coupling: 0.0012551486111221366  # fitted to Fig. S15B / Section 8 (fit_model, config/targets/untethered_s15.yaml, docs/model.md): the payload moves 0.1 % of the arch, i.e. it rides the frames on the legs
+resonance_hz: 412.4785375915856  # fitted to Fig. S15B / Section 8 (fit_model, config/targets/untethered_s15.yaml, docs/model.md); the unloaded body's (kb = mass (2 pi f)^2); loaded 412.5 Hz over 0-2.5 g (Fig. S15B: 380-420 Hz)
+damping_ratio: 0.4571948256640125  # fitted to Fig. S15B / Section 8 (fit_model, config/targets/untethered_s15.yaml, docs/model.md); the laminate with the frames glued on, more damped than the bare tethered body
+actuator_coefficient_n_per_v: -9.324164713322839e-05  # fitted to Fig. S15B / Section 8 (fit_model, config/targets/untethered_s15.yaml, docs/model.md); negative as the tethered robot; 23 mN at 250 V on its 437 N/m body
+arch_rest_height_m: 0.008190065423205061  # fitted to Fig. S15B / Section 8 (fit_model, config/targets/untethered_s15.yaml, docs/model.md); below the 12 mm half length
 arch_half_length_m: 0.012       # half of the 24 mm body length
-leg_height_m: 0.002             # unknown: as the tethered robot
-pad_forward_m: 0.008            # unknown: pads near the head of the shorter body
+leg_height_m: 0.0034753689335561837  # fitted to Fig. S15B / Section 8 (fit_model, config/targets/untethered_s15.yaml, docs/model.md); folded PI legs
+pad_forward_m: 0.005591809269230756  # fitted to Fig. S15B / Section 8 (fit_model, config/targets/untethered_s15.yaml, docs/model.md); the pads 5.6 mm ahead of the CG on the 24 mm body
 pad_lateral_m: 0.006            # unknown: the wider body spreads the pads
 rear_forward_m: 0.010           # unknown: near the tail of the 24 mm body
 rear_lateral_m: 0.011           # unknown: outer points at the 22 mm width
