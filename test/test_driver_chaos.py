@@ -299,7 +299,7 @@ def test_a_driver_joining_during_an_estop_does_not_reset_it(start_node, ros_node
         operator.send_signal(signal.SIGSTOP)
         joiner = start_node('driver_node', '--ros-args', '-r', '__ns:=/robot2', *AUTOSTART)
         joiner.wait_for_output('active', 20.0)
-        assert call(ros_node, ros_node.create_client(Trigger, '/robot2/estop'), Trigger.Request()).success
+        assert call(ros_node, ros_node.create_client(Trigger, '/robot2/estop'), Trigger.Request(), attempts=5).success
         assert ros_node.spin_until(lambda: heard[-1:] == [True], 5.0), 'the driver tells the fleet'
         operator.send_signal(signal.SIGCONT)  # now the joiner discovers it, and its history
         ros_node.spin_for(2.5)

@@ -315,11 +315,18 @@ class Lifecycle:
         return call(self.ros_node, self.change, ChangeState.Request(transition=Transition(label=transition))).success
 
 
-def call(ros_node, client, request):
+def call(ros_node, client, request, attempts=1):
+    """The service's answer. attempts > 1, for a service that may be called twice (an e-stop): the request is
+    sent again after 10 / attempts s without an answer, since service_is_ready says only that this client
+    sees the server: a request sent before the server's side of discovery has matched this client is lost
+    (/robot2/estop never answered once in a CI run, with the service ready)."""
     assert ros_node.spin_until(client.service_is_ready, 10.0), f'no service {client.srv_name}'
-    future = client.call_async(request)
-    assert ros_node.spin_until(future.done, 10.0), f'{client.srv_name} did not answer'
-    return future.result()
+    for _ in range(attempts):
+        future = client.call_async(request)
+        if ros_node.spin_until(future.done, 10.0 / attempts):
+            return future.result()
+        client.remove_pending_request(future)
+    raise AssertionError(f'{client.srv_name} did not answer ({attempts} request(s) in 10 s)')
 
 
 def steps(actuation, slew_per_period=50.0):
