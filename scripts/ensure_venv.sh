@@ -49,7 +49,19 @@ pip=("$venv/bin/python" -m pip --disable-pip-version-check -q)
 # The interface packages build with CMake's Makefiles, one compiler at a time unless told: use every core.
 export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}
 cd "$root"
-step requirements "$(inputs_hash requirements.txt)" "${pip[@]}" install -r requirements.txt
+# uv installs the pinned wheels in a sixth of pip's time (10 s against 58 s, empty caches, on this project's
+# 2-core machines), mostly because it does not byte-compile every module of every wheel: Python compiles what
+# is imported, once. pip installs uv itself (its pin is in requirements.txt) and stays the fallback: uv reads
+# its own UV_* settings, not pip's configuration, so an index only pip is set up for is still reached.
+install_requirements() {
+    if "${pip[@]}" install "$(grep -E '^uv==' requirements.txt)" &&
+        "$venv/bin/uv" pip install --quiet --python "$venv/bin/python" -r requirements.txt; then
+        return 0
+    fi
+    echo "ensure_venv: uv could not install requirements.txt; installing with pip" >&2
+    "${pip[@]}" install -r requirements.txt
+}
+step requirements "$(inputs_hash requirements.txt)" install_requirements
 step msg_defs "$(inputs_hash msg_defs)" \
     "${pip[@]}" install --no-build-isolation --no-deps --force-reinstall ./msg_defs
 # tf2_msgs has no Jazzy wheel: build it from its definition (third_party/tf2_msgs) only where the environment
