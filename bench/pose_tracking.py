@@ -18,6 +18,9 @@ path_follower, which see only the tracked `odom`, in a ROS domain of its own (20
   (ground truth against the reference path);
 * the emulator's measured frame rate and its render and encode times, and the tracker's frame rate.
 
+With --realtime-priority P1 P2 ..., camera_emulator and pose_tracker run at each realtime_priority in turn (a
+stack each; 0: normal scheduling) and the capture -> odom figures of each are printed against the last's.
+
 With --video-fps, the ground truth of the first path is rendered again offline into a video file at that rate
 and tracked from the file (robot_driver.pose.frame_source, as pose_tracker replays one): the accuracy on a
 recorded video at a lower frame rate. The load average is printed beside the figures.
@@ -246,17 +249,38 @@ def main():
     parser.add_argument('--latency-compensation', default='true', choices=('true', 'false'),
                         help="path_follower's latency_compensation")
     parser.add_argument('--capture-stamp', default='frame_clock', choices=('frame_clock', 'arrival'))
+    parser.add_argument('--realtime-priority', type=int, nargs='*', default=[],
+                        help="camera_emulator's and pose_tracker's realtime_priority, one stack per value in turn "
+                             '(none: their parameter files\'), then the latencies of each against the last')
     options = parser.parse_args()
+    runs = [(priority, run(options, priority)) for priority in options.realtime_priority or [None]]
+    if len(runs) > 1:
+        keys = [(path, key) for path in options.paths for key in ('capture_to_publish_ms_median',
+                                                                   'capture_to_publish_ms_p99')]
+        baseline_priority, baseline = runs[-1]
+        for priority, results in runs:
+            figures = ', '.join(f'{path} {key.split("_ms_")[1]} {results[path].get(key)} ms '
+                                f'({results[path].get(key, math.nan) / baseline[path].get(key, math.nan):.2f}x)'
+                                for path, key in keys)
+            print(f'realtime_priority {priority}: capture -> odom {figures} against realtime_priority '
+                  f'{baseline_priority}; load {results["load_average_start"][0]:.2f} -> '
+                  f'{results["load_average_end"][0]:.2f}', flush=True)
+    return 0
 
+
+def run(options, priority):
+    """One stack, its paths (and survey, video); returns the results."""
     os.environ['ROS_DOMAIN_ID'] = str(200 + os.getpid() % 30)
     global LOG_DIR
     log_dir = LOG_DIR = Path(tempfile.mkdtemp(prefix='pose_tracking.'))
-    print(f'domain {os.environ["ROS_DOMAIN_ID"]}, camera {options.camera_config} at {options.fps:g} fps, logs in '
-          f'{log_dir}; load average {os.getloadavg()}', flush=True)
+    print(f'domain {os.environ["ROS_DOMAIN_ID"]}, camera {options.camera_config} at {options.fps:g} fps, realtime_priority '
+          f'{"from the parameter files" if priority is None else priority}, logs in {log_dir}; load average '
+          f'{os.getloadavg()}', flush=True)
     stack = Stack(log_dir)
     camera = ['-p', f'camera_config:={options.camera_config}']
     stack.start('sim_node', '--ros-args', '-r', 'odom:=ground_truth/odom')
-    stack.start('camera_emulator', '--ros-args', *camera, '-p', f'fps:={options.fps}', '-p', 'port:=0')
+    scheduling = [] if priority is None else ['-p', f'realtime_priority:={priority}']
+    stack.start('camera_emulator', '--ros-args', *camera, '-p', f'fps:={options.fps}', '-p', 'port:=0', *scheduling)
     stack.start('driver_node', '--ros-args', '-p', 'mode:=sim', '-p', 'autostart:=true')
     stack.start('controller_node', '--ros-args', '-p', f'feedback:={options.feedback}')
     stack.start('path_follower', '--ros-args', '-p', f'latency_compensation:={options.latency_compensation}')
@@ -264,7 +288,7 @@ def main():
     url = next(line.split('started: ')[1].split(' ')[0] for line in stack.log('camera_emulator').splitlines()
                if 'started: ' in line)
     stack.start('pose_tracker', '--ros-args', *camera, '-p', f'source:={url}', '-p',
-                f'capture_stamp:={options.capture_stamp}')
+                f'capture_stamp:={options.capture_stamp}', *scheduling)
     if options.survey:
         stack.start('gas_sensor_node', '--ros-args', '-p', 'mode:=sim', '-p', 'warmup_s:=5.0')
     stack.wait_started()
@@ -290,7 +314,7 @@ def main():
                                                 'frame_rate_measured', 'latency_ms_median', 'latency_ms_p99',
                                                 'arrival_latency_ms_median', 'arrival_latency_ms_p99',
                                                 'processing_ms_median', 'processing_ms_p99',
-                                                'frames_skipped', 'outliers', 'detections', '_message')}
+                                                'frames_skipped', 'outliers', 'detections', 'scheduling', '_message')}
             print(f'{key}: ' + json.dumps(results[key.strip('/')]), flush=True)
         if options.survey:
             probe.reset()
@@ -312,7 +336,7 @@ def main():
         print('video: ' + json.dumps(results['video']), flush=True)
     results['load_average_end'] = os.getloadavg()
     print('summary ' + json.dumps(results), flush=True)
-    return 0
+    return results
 
 
 if __name__ == '__main__':

@@ -33,10 +33,12 @@ from footpad_robot.diagnostics import ERROR, OK, DiagnosticsPublisher
 from footpad_robot.node_runner import run_node
 from footpad_robot.odometry import odometry_message, time_message
 from footpad_robot.parameters import ParameterSpec, declare_parameters
+from footpad_robot.realtime_priority import apply_and_log
 from robot_driver.pose.camera_model import load_camera
 from robot_driver.pose.ground_truth import HISTORY_S, GroundTruth, odometry_sample
 from robot_driver.pose.markers import load_marker_spec
 from robot_driver.pose.mjpeg_server import FrameHub, MjpegServer
+from robot_driver.pose.pose_source_parameters import REALTIME_PRIORITY_PARAMETER
 from robot_driver.pose.render import Renderer, RenderSettings, RobotLook, exposure_times
 
 PARAMETERS = [
@@ -62,6 +64,7 @@ PARAMETERS = [
     ParameterSpec('video_file', 'string', "also write the frames to this video file (.mp4/.avi); '' = none",
                   read_only=True),
     ParameterSpec('seed', 'int', 'noise, texture and occluder seed', read_only=True, range=(0, 2 ** 31 - 1)),
+    REALTIME_PRIORITY_PARAMETER,  # a real camera exposes, reads out and encodes on hardware of its own
 ]
 
 
@@ -102,6 +105,7 @@ class CameraEmulator(Node):
         self.stop_event = threading.Event()
         self.thread = threading.Thread(target=self._run, name='render', daemon=True)
         self.thread.start()
+        self.scheduling = apply_and_log(self.get_logger(), p['realtime_priority'])
         self.report_at = time.monotonic()
         self.create_timer(1.0, self._publish_diagnostics)
         self.get_logger().info(
@@ -210,7 +214,7 @@ class CameraEmulator(Node):
         self.diagnostics.publish(level, message, {
             'url': self.server.url, 'fps_measured': f'{rate:.1f}', 'render_ms_median': f'{render:.2f}',
             'encode_ms_median': f'{encode:.2f}', 'late_frames': self.late_frames, 'clients': self.server.clients,
-            'occluded': time.time() < self.occluded_until})
+            'occluded': time.time() < self.occluded_until, 'scheduling': self.scheduling})
 
     def on_shutdown(self):
         self.stop_event.set()

@@ -25,6 +25,7 @@ from footpad_robot.frames import RobotGeometry
 from footpad_robot.odom_tf import ROBOT_PARAMETER, TF_PARAMETERS, OdomTf
 from footpad_robot.odometry import odometry_message, planar_covariance_matrix, time_message
 from footpad_robot.parameters import ParameterSpec, declare_parameters
+from footpad_robot.realtime_priority import apply_and_log
 from robot_driver.pose.mocap import SYSTEMS, UP_AXES, MocapClient, options, planar_pose
 from robot_driver.pose.pose_source_parameters import POSE_SOURCE_PARAMETERS
 from robot_driver.pose.track_filter import FilterSettings, PoseFilter
@@ -65,6 +66,7 @@ class MocapTracker(Node):
         self.warned_at = -math.inf
         self.thread = threading.Thread(target=self._run, name='mocap', daemon=True)
         self.thread.start()
+        self.scheduling = apply_and_log(self.get_logger(), p['realtime_priority'])
         self.create_timer(1.0, self._publish_diagnostics)
         self.create_timer(0.05, self._check)
         self.get_logger().info(f"mocap_tracker started: {p['mocap_type']} at {p['mocap_host']}, body {p['body']!r}, "
@@ -159,6 +161,7 @@ class MocapTracker(Node):
         reason = self._lost_reason()
         with self.lock:
             values = {'frames': self.frames, 'body_missing_frames': self.missing, 'odom_published': self.published,
+                      'scheduling': self.scheduling,
                       'body': self.parameters['body']}
         level, text = (ERROR, f'lost: {reason}') if reason else (OK, 'tracking')
         if reason and self.last_seen is None and self.problem is None and self.last_frame is not None:

@@ -33,6 +33,7 @@ from footpad_robot.node_runner import run_node
 from footpad_robot.odom_tf import ROBOT_PARAMETER, TF_PARAMETERS, OdomTf
 from footpad_robot.odometry import odometry_message, planar_covariance_matrix, time_message
 from footpad_robot.parameters import ParameterSpec, declare_parameters
+from footpad_robot.realtime_priority import apply_and_log
 from robot_driver.pose import frame_clock
 from robot_driver.pose.camera_model import load_camera
 from robot_driver.pose.frame_source import FrameSource, LatestFrame
@@ -130,6 +131,7 @@ class PoseTrackerNode(Node):
         self.create_timer(1.0, self._publish_diagnostics)
         self.reader.start()
         self.thread.start()
+        self.scheduling = apply_and_log(self.get_logger(), p['realtime_priority'])
         self.get_logger().info(
             f"pose_tracker started: source {p['source'] or '(none)'}, camera {p['camera_config']} "
             f"({self.camera.metres_per_px() * 1e3:.3f} mm/px), marker {p['marker']} ({self.spec.kind}), "
@@ -235,6 +237,7 @@ class PoseTrackerNode(Node):
                 values = {'source': self.parameters['source'], 'frame_rate_measured': f'{rate:.1f}',
                           'state': robot.state, 'marker_id': robot.marker_id, 'frames': robot.frames,
                           'detections': robot.detections, 'frames_skipped': self.reader.skipped, 'outliers': robot.outliers, 'odom_published': output.published,
+                          'scheduling': self.scheduling,
                           **latency_figures(latencies)}
                 if measurement is not None:
                     values.update(quality=f'{measurement.quality:.3f}', residual_px=f'{measurement.residual_px:.3f}',
