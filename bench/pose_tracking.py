@@ -18,8 +18,9 @@ path_follower, which see only the tracked `odom`, in a ROS domain of its own (20
   (ground truth against the reference path);
 * the emulator's measured frame rate and its render and encode times, and the tracker's frame rate.
 
-With --realtime-priority P1 P2 ..., camera_emulator and pose_tracker run at each realtime_priority in turn (a
-stack each; 0: normal scheduling) and the capture -> odom figures of each are printed against the last's.
+sim_node, camera_emulator and pose_tracker run at realtime_priority 40 (SCHED_FIFO, as scripts/run_sim.sh
+--camera runs them); with --realtime-priority P1 P2 ... at each in turn (a stack each; 0: normal scheduling),
+and the capture -> odom figures of each are printed against the last's.
 
 With --video-fps, the ground truth of the first path is rendered again offline into a video file at that rate
 and tracked from the file (robot_driver.pose.frame_source, as pose_tracker replays one): the accuracy on a
@@ -249,11 +250,12 @@ def main():
     parser.add_argument('--latency-compensation', default='true', choices=('true', 'false'),
                         help="path_follower's latency_compensation")
     parser.add_argument('--capture-stamp', default='frame_clock', choices=('frame_clock', 'arrival'))
-    parser.add_argument('--realtime-priority', type=int, nargs='*', default=[],
-                        help="camera_emulator's and pose_tracker's realtime_priority, one stack per value in turn "
-                             '(none: their parameter files\'), then the latencies of each against the last')
+    parser.add_argument('--realtime-priority', type=int, nargs='+', default=[40],
+                        help="sim_node's, camera_emulator's and pose_tracker's realtime_priority (40: as run_sim.sh "
+                             '--camera runs them; 0: normal scheduling), one stack per value in turn, then the '
+                             'latencies of each against the last')
     options = parser.parse_args()
-    runs = [(priority, run(options, priority)) for priority in options.realtime_priority or [None]]
+    runs = [(priority, run(options, priority)) for priority in options.realtime_priority]
     if len(runs) > 1:
         keys = [(path, key) for path in options.paths for key in ('capture_to_publish_ms_median',
                                                                    'capture_to_publish_ms_p99')]
@@ -274,12 +276,11 @@ def run(options, priority):
     global LOG_DIR
     log_dir = LOG_DIR = Path(tempfile.mkdtemp(prefix='pose_tracking.'))
     print(f'domain {os.environ["ROS_DOMAIN_ID"]}, camera {options.camera_config} at {options.fps:g} fps, realtime_priority '
-          f'{"from the parameter files" if priority is None else priority}, logs in {log_dir}; load average '
-          f'{os.getloadavg()}', flush=True)
+          f'{priority}, logs in {log_dir}; load average {os.getloadavg()}', flush=True)
     stack = Stack(log_dir)
     camera = ['-p', f'camera_config:={options.camera_config}']
-    stack.start('sim_node', '--ros-args', '-r', 'odom:=ground_truth/odom')
-    scheduling = [] if priority is None else ['-p', f'realtime_priority:={priority}']
+    scheduling = ['-p', f'realtime_priority:={priority}']
+    stack.start('sim_node', '--ros-args', '-r', 'odom:=ground_truth/odom', *scheduling)
     stack.start('camera_emulator', '--ros-args', *camera, '-p', f'fps:={options.fps}', '-p', 'port:=0', *scheduling)
     stack.start('driver_node', '--ros-args', '-p', 'mode:=sim', '-p', 'autostart:=true')
     stack.start('controller_node', '--ros-args', '-p', f'feedback:={options.feedback}')

@@ -12,6 +12,7 @@
     initial_yaw: 0.0         # [rad], counterclockwise
     fleet_spacing: 0.05      # robot k starts at initial_y + k * fleet_spacing [m] (the robot is 15 mm wide)
     actuation_timeout: 0.5   # actuation older than this (on the sim and the wall clock): the robot rests [s]
+    realtime_priority: 0     # SCHED_FIFO for all threads (run_sim.sh --camera: 40, as the camera's); 0: normal
     threads: 1               # integrator threads; 2 for a fleet of dozens of robots on 2 cores
     publish_tf: true         # odom -> base_link on /tf, footprint, pads and gas sensor on /tf_static
     odom_frame_id: odom      # after frame_prefix: robot2/odom in a fleet

@@ -13,6 +13,7 @@ from rclpy.parameter import Parameter
 
 from footpad_robot.bounded_files import InputFileError, load_yaml_mapping, schema_errors
 from footpad_robot.paths import config_path
+from footpad_robot.realtime_priority import PRIORITY_RANGE
 
 _TYPES = {
     'bool': Parameter.Type.BOOL,
@@ -53,6 +54,13 @@ class ParameterSpec:
             return f'{self.name}={value!r} refused: must be one of {", ".join(self.choices)}'
         return None
 
+
+
+# Shared by the camera loop's nodes (sim_node, camera_emulator, pose_tracker, mocap_tracker):
+# footpad_robot.realtime_priority.
+REALTIME_PRIORITY_PARAMETER = ParameterSpec(
+    'realtime_priority', 'int', "SCHED_FIFO priority of all the node's threads (1-98; 0: normal scheduling); "
+    'where not permitted, a warning and normal scheduling', read_only=True, range=PRIORITY_RANGE)
 
 def node_defaults(node_name: str, path=None) -> dict:
     """The ros__parameters of node_name in its parameter file (config/<node_name>.yaml by default)."""

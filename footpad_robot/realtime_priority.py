@@ -47,8 +47,9 @@ def apply_to_process(priority: int):
 
 
 def apply_and_log(logger, priority: int) -> str:
-    """apply_to_process, told on a node's logger (info when done or not asked for, a warning when refused);
+    """apply_to_process, told on a node's logger when asked for (info when done, a warning when refused);
     returns the text, for the node's diagnostics."""
     applied, text = apply_to_process(priority)
-    (logger.info if applied or priority <= 0 else logger.warning)(text)
+    if priority > 0:
+        (logger.info if applied else logger.warning)(text)
     return text

@@ -51,7 +51,8 @@ from footpad_robot.node_runner import run_node
 from footpad_robot.odom_cdr import OdometryBatch
 from footpad_robot.odom_tf import TF_PARAMETERS, OdomTf
 from footpad_robot.odometry import planar_covariance
-from footpad_robot.parameters import ParameterSpec, declare_parameters
+from footpad_robot.parameters import REALTIME_PRIORITY_PARAMETER, ParameterSpec, declare_parameters
+from footpad_robot.realtime_priority import apply_and_log
 from msg_defs.msg import DriveCommand
 from robot_sim.dynamics import CMD_BIAS, CMD_ENABLE, CMD_FREQ, CMD_SQUARE, CMD_VPP
 from robot_sim.gait import DEFAULT_DT
@@ -79,6 +80,7 @@ PARAMETERS = [
                   range=(0.01, 10.0)),
     ParameterSpec('threads', 'int', 'integrator threads for a large fleet (groups of 8 robots each; bench/sim_speed.py: '
                   '100 robots 3.2x real time on 1, 5.3x on 2)', read_only=True, range=(1, 64)),
+    REALTIME_PRIORITY_PARAMETER,  # the world of a camera loop must keep to the wall clock the camera sees it on
 ] + TF_PARAMETERS
 INITIAL_POSE_PARAMETERS = ('initial_x', 'initial_y', 'initial_yaw', 'fleet_spacing')
 NAMESPACE = re.compile(r'^/?[A-Za-z][A-Za-z0-9_]*(/[A-Za-z][A-Za-z0-9_]*)*$')
@@ -165,6 +167,7 @@ class SimNode(Node):
         self.wall_at_diagnostics, self.sim_at_diagnostics, self.skipped_at_diagnostics = 0.0, 0.0, 0.0
         self.create_timer(1.0 / p['publish_rate'], self._tick, clock=steady)
         self.create_timer(DIAGNOSTICS_PERIOD_S, self._publish_all_diagnostics, clock=steady)
+        apply_and_log(self.get_logger(), p['realtime_priority'])
         listed = ', '.join(namespace or '(own topics)' for namespace in namespaces)
         self.get_logger().info(
             f"sim_node started: {len(namespaces)} robot(s) [{listed}], {p['robot']} on {p['substrate']}, "

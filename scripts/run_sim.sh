@@ -93,7 +93,8 @@ robot_list=$(IFS=,; echo "${namespaces[*]:-}")
 
 sim_remap=()
 # The simulator is the ground truth here: its TF goes under ground_truth/, beside the tracker's own frames.
-(( camera )) && sim_remap=(-r odom:=ground_truth/odom -p frame_prefix:=ground_truth/)
+# The camera sees it on the wall clock, so it runs real-time as the camera and the tracker do (config/*.yaml).
+(( camera )) && sim_remap=(-r odom:=ground_truth/odom -p frame_prefix:=ground_truth/ -p realtime_priority:=40)
 mapfile -t args < <(ros_args sim_node)
 (( sim_time )) && args+=(-p publish_clock:=true)
 stack_start sim_node sim_node "${args[@]}" -p "substrate:=$substrate" ${robot_list:+-p "robots:=[$robot_list]"} \

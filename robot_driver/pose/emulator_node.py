@@ -32,13 +32,12 @@ from std_srvs.srv import Trigger
 from footpad_robot.diagnostics import ERROR, OK, DiagnosticsPublisher
 from footpad_robot.node_runner import run_node
 from footpad_robot.odometry import odometry_message, time_message
-from footpad_robot.parameters import ParameterSpec, declare_parameters
+from footpad_robot.parameters import REALTIME_PRIORITY_PARAMETER, ParameterSpec, declare_parameters
 from footpad_robot.realtime_priority import apply_and_log
 from robot_driver.pose.camera_model import load_camera
 from robot_driver.pose.ground_truth import HISTORY_S, GroundTruth, odometry_sample
 from robot_driver.pose.markers import load_marker_spec
 from robot_driver.pose.mjpeg_server import FrameHub, MjpegServer
-from robot_driver.pose.pose_source_parameters import REALTIME_PRIORITY_PARAMETER
 from robot_driver.pose.render import Renderer, RenderSettings, RobotLook, exposure_times
 
 PARAMETERS = [

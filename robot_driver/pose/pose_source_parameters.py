@@ -1,12 +1,7 @@
 """The parameters every pose source node shares (pose_tracker, mocap_tracker): when a robot counts as lost, its
 velocity filter, how often a lost robot or a lost source is retried and reported, and the real-time priority
-of the frame pipeline (footpad_robot.realtime_priority; camera_emulator shares that one)."""
-from footpad_robot.parameters import ParameterSpec
-from footpad_robot.realtime_priority import PRIORITY_RANGE
-
-REALTIME_PRIORITY_PARAMETER = ParameterSpec(
-    'realtime_priority', 'int', "SCHED_FIFO priority of all the node's threads (1-98; 0: normal scheduling); "
-    'where not permitted, a warning and normal scheduling', read_only=True, range=PRIORITY_RANGE)
+of the frame pipeline."""
+from footpad_robot.parameters import REALTIME_PRIORITY_PARAMETER, ParameterSpec
 
 POSE_SOURCE_PARAMETERS = [
     ParameterSpec('lost_after_s', 'double', 'no accepted pose for this long: the robot is lost, no odom [s]',
