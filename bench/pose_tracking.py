@@ -18,8 +18,8 @@ path_follower, which see only the tracked `odom`, in a ROS domain of its own (20
   (ground truth against the reference path);
 * the emulator's measured frame rate and its render and encode times, and the tracker's frame rate.
 
-sim_node, camera_emulator and pose_tracker run at realtime_priority 40 (SCHED_FIFO, as scripts/run_sim.sh
---camera runs them); with --realtime-priority P1 P2 ... at each in turn (a stack each; 0: normal scheduling),
+sim_node, camera_emulator and pose_tracker run at realtime_priority 40 (SCHED_FIFO) with the DDS profile
+without shared memory, as scripts/run_sim.sh --camera runs them; with --realtime-priority P1 P2 ... at each in turn (a stack each; 0: normal scheduling),
 and the capture -> odom figures of each are printed against the last's.
 
 With --video-fps, the ground truth of the first path is rendered again offline into a video file at that rate
@@ -57,6 +57,16 @@ STOP_ORDER = ('gas_survey', 'gas_sensor_node', 'path_follower', 'controller_node
               'camera_emulator', 'sim_node')
 
 
+def realtime_environment():
+    """This environment with the DDS profile of real-time nodes (config/dds/fastdds_localhost_realtime.xml), where
+    DDS is kept on this machine."""
+    env = dict(os.environ)
+    profile = env.get('FASTRTPS_DEFAULT_PROFILES_FILE', '')
+    if profile.endswith('config/dds/fastdds_localhost.xml'):
+        env['FASTRTPS_DEFAULT_PROFILES_FILE'] = env['FASTDDS_DEFAULT_PROFILES_FILE'] = profile[:-4] + '_realtime.xml'
+    return env
+
+
 def stamp_s(stamp):
     return stamp.sec + stamp.nanosec * 1e-9
 
@@ -65,10 +75,10 @@ class Stack:
     def __init__(self, log_dir: Path):
         self.log_dir, self.processes = log_dir, {}
 
-    def start(self, name, *args):
+    def start(self, name, *args, env=None):
         log = open(self.log_dir / f'{name}.log', 'wb')
         self.processes[name] = subprocess.Popen([name, *args], stdout=log, stderr=subprocess.STDOUT,
-                                                start_new_session=True)
+                                                start_new_session=True, env=env)
 
     def log(self, name):
         return (self.log_dir / f'{name}.log').read_text(errors='replace')
@@ -279,9 +289,12 @@ def run(options, priority):
           f'{priority}, logs in {log_dir}; load average {os.getloadavg()}', flush=True)
     stack = Stack(log_dir)
     camera = ['-p', f'camera_config:={options.camera_config}']
+    # As scripts/lib/stack.sh's stack_realtime starts them: real-time, and without DDS shared memory.
     scheduling = ['-p', f'realtime_priority:={priority}']
-    stack.start('sim_node', '--ros-args', '-r', 'odom:=ground_truth/odom', *scheduling)
-    stack.start('camera_emulator', '--ros-args', *camera, '-p', f'fps:={options.fps}', '-p', 'port:=0', *scheduling)
+    realtime = realtime_environment() if priority > 0 else None
+    stack.start('sim_node', '--ros-args', '-r', 'odom:=ground_truth/odom', *scheduling, env=realtime)
+    stack.start('camera_emulator', '--ros-args', *camera, '-p', f'fps:={options.fps}', '-p', 'port:=0', *scheduling,
+                env=realtime)
     stack.start('driver_node', '--ros-args', '-p', 'mode:=sim', '-p', 'autostart:=true')
     stack.start('controller_node', '--ros-args', '-p', f'feedback:={options.feedback}')
     stack.start('path_follower', '--ros-args', '-p', f'latency_compensation:={options.latency_compensation}')
@@ -289,7 +302,7 @@ def run(options, priority):
     url = next(line.split('started: ')[1].split(' ')[0] for line in stack.log('camera_emulator').splitlines()
                if 'started: ' in line)
     stack.start('pose_tracker', '--ros-args', *camera, '-p', f'source:={url}', '-p',
-                f'capture_stamp:={options.capture_stamp}', *scheduling)
+                f'capture_stamp:={options.capture_stamp}', *scheduling, env=realtime)
     if options.survey:
         stack.start('gas_sensor_node', '--ros-args', '-p', 'mode:=sim', '-p', 'warmup_s:=5.0')
     stack.wait_started()

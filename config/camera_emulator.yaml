@@ -18,4 +18,4 @@
     occlusion_rate: 0.0        # random occluders per second (0: only when the occlude service is called)
     video_file: ''             # also write the frames here (.mp4/.avi) and their ground truth beside (.csv)
     seed: 1
-    realtime_priority: 40      # SCHED_FIFO for all threads, as a camera's own hardware (0: normal)
+    realtime_priority: 0       # SCHED_FIFO for all threads, as a camera's own hardware (run_sim.sh --camera: 40); 0: normal

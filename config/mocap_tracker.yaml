@@ -12,7 +12,7 @@
     lost_after_s: 0.2          # the body unseen for this long: lost, no odom [s]
     acceleration_sigma: 0.5    # velocity filter [m/s^2]
     angular_acceleration_sigma: 30.0  # [rad/s^2]
-    realtime_priority: 40      # SCHED_FIFO for all threads (0: normal); not permitted: a warning, normal scheduling
+    realtime_priority: 0       # SCHED_FIFO for all threads (run_real.sh: 40, with the DDS profile it needs); 0: normal
     reconnect_s: 1.0           # wait between connection attempts [s]
     warn_period_s: 2.0         # one warning this often while there is no pose [s]
     robot: tethered            # config/robots/<name>.yaml: where the pads' frames sit on the robot

@@ -15,7 +15,7 @@
     height: 0                  # device: requested height
     fps: 0.0                   # device: requested frame rate
     exposure: 0.0              # device: requested exposure in the driver's units (0: automatic)
-    realtime_priority: 40      # SCHED_FIFO for all threads (0: normal); not permitted: a warning, normal scheduling
+    realtime_priority: 0       # SCHED_FIFO for all threads (run_real.sh: 40, with the DDS profile it needs); 0: normal
     reconnect_s: 1.0           # wait between attempts to (re)open the source [s]
     warn_period_s: 2.0         # lost track or source: one warning this often [s]
     robot: tethered            # config/robots/<name>.yaml: where the pads' frames sit on the robot

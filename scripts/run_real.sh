@@ -85,10 +85,10 @@ ros_args() {  # ros_args NODE -> the --ros-args of one node
 # The pose source first: the follower and the controller's feedback wait for its odom.
 case $pose in
     camera) mapfile -t args < <(ros_args pose_tracker)
-            stack_start pose_tracker pose_tracker "${args[@]}" -p "source:=$camera" -p "camera_config:=$camera_config" \
+            stack_realtime pose_tracker pose_tracker "${args[@]}" -p "source:=$camera" -p "camera_config:=$camera_config" \
                 -p "marker_ids:=[$marker_id]" ;;
     mocap) mapfile -t args < <(ros_args mocap_tracker)
-           stack_start mocap_tracker mocap_tracker "${args[@]}" -p "mocap_type:=$mocap" -p "mocap_host:=$mocap_host" \
+           stack_realtime mocap_tracker mocap_tracker "${args[@]}" -p "mocap_type:=$mocap" -p "mocap_host:=$mocap_host" \
                -p "body:=$body" -p "up_axis:=$up_axis" ;;
     '') stack_log "no pose source (--pose camera|mocap): nothing publishes odom, so path following, the controller's feedback (open loop instead) and the gas survey cannot work; teleop does"
         [[ -n $path ]] && stack_log "--path $path: path_follower starts but waits for odom until a pose source runs" ;;

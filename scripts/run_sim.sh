@@ -93,11 +93,14 @@ robot_list=$(IFS=,; echo "${namespaces[*]:-}")
 
 sim_remap=()
 # The simulator is the ground truth here: its TF goes under ground_truth/, beside the tracker's own frames.
-# The camera sees it on the wall clock, so it runs real-time as the camera and the tracker do (config/*.yaml).
-(( camera )) && sim_remap=(-r odom:=ground_truth/odom -p frame_prefix:=ground_truth/ -p realtime_priority:=40)
+(( camera )) && sim_remap=(-r odom:=ground_truth/odom -p frame_prefix:=ground_truth/)
 mapfile -t args < <(ros_args sim_node)
 (( sim_time )) && args+=(-p publish_clock:=true)
-stack_start sim_node sim_node "${args[@]}" -p "substrate:=$substrate" ${robot_list:+-p "robots:=[$robot_list]"} \
+# With the camera in the loop the world runs real-time as the camera and the tracker do: a ground truth that
+# comes late makes the emulated camera's capture that much earlier (docs/pose_tracking.md).
+sim_start=stack_start
+(( camera )) && sim_start=stack_realtime
+$sim_start sim_node sim_node "${args[@]}" -p "substrate:=$substrate" ${robot_list:+-p "robots:=[$robot_list]"} \
     "${sim_remap[@]}"
 if (( camera )); then
     source "$root/scripts/lib/camera.sh"

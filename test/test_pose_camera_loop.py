@@ -40,9 +40,6 @@ def test_marker_covered_mid_path_stops_the_robot_and_it_resumes(start_node, ros_
     nodes = [sim, emulator, tracker, *others]
     for node in nodes:
         node.wait_for_output('started', timeout=60)
-    for node in (emulator, tracker):  # the frame pipeline's default: real-time where the machine allows it
-        assert node.wait_for_output(r'SCHED_FIFO priority 40 on all \d+ threads|realtime_priority 40 not applied',
-                                    timeout=5)
 
     odom, truth, drive, progress, tracker_status = [], [], [], [], []
     ros_node.create_subscription(Odometry, 'odom', lambda m: odom.append(time.monotonic()), 50)

@@ -59,3 +59,24 @@ def test_refused_it_says_why_and_how_to_allow_it_and_nothing_is_half_real_time()
     assert result['text'].startswith(f'realtime_priority {PRIORITY_RANGE[1]} not applied (Operation not permitted)')
     assert 'rtprio' in result['text']
     assert result['policies'] == [result['other']] and result['late'] == result['other']
+
+
+def test_the_real_time_dds_profile_is_the_localhost_one_without_shared_memory():
+    import xml.etree.ElementTree as ElementTree
+    from conftest import REPO
+
+    def canonical(name, drop_shared_memory):
+        root = ElementTree.parse(REPO / 'config' / 'dds' / name).getroot()
+        for parent in list(root.iter()):
+            for child in list(parent):
+                ids = [e.text for e in child.iter() if e.tag.endswith('transport_id')]
+                is_shm = child.tag.endswith('transport_descriptor') and ids == ['shared_memory']
+                if drop_shared_memory and (is_shm or (child.tag.endswith('transport_id') and child.text == 'shared_memory')):
+                    parent.remove(child)
+        for element in root.iter():
+            element.attrib.pop('profile_name', None)
+            element.text, element.tail = (element.text or '').strip(), ''
+        return ElementTree.tostring(root)
+
+    assert b'shared_memory' not in canonical('fastdds_localhost_realtime.xml', False)
+    assert canonical('fastdds_localhost_realtime.xml', False) == canonical('fastdds_localhost.xml', True)

@@ -7,7 +7,7 @@
 camera_start() {
     local config=$1 ros_args_function=$2 url="" waited=0 args
     mapfile -t args < <("$ros_args_function" camera_emulator)
-    stack_start camera_emulator camera_emulator "${args[@]}" -p "camera_config:=$config" -p port:=0
+    stack_realtime camera_emulator camera_emulator "${args[@]}" -p "camera_config:=$config" -p port:=0
     # The emulator prints its URL when it is ready; the tracker reads the stream like an IP camera's.
     while [[ -z $url ]] && (( waited < 600 )); do
         url=$(grep -o 'started: http://[^ ]*' "$STACK_LOG_DIR/camera_emulator.log" 2>/dev/null | head -n 1 | cut -d' ' -f2)
@@ -15,5 +15,5 @@ camera_start() {
     done
     [[ -n $url ]] || { stack_log "camera_emulator did not start within 60 s"; return 1; }
     mapfile -t args < <("$ros_args_function" pose_tracker)
-    stack_start pose_tracker pose_tracker "${args[@]}" -p "camera_config:=$config" -p "source:=$url"
+    stack_realtime pose_tracker pose_tracker "${args[@]}" -p "camera_config:=$config" -p "source:=$url"
 }

@@ -4,6 +4,9 @@
 #
 #   stack_init LOG_DIR            once, before anything else (starts lab_discovery_server if FOOTPAD_LAB_SERVE=1)
 #   stack_start NAME COMMAND...   start one process, logged to LOG_DIR/NAME.log
+#   stack_realtime NAME COMMAND...  the same for a node that runs real-time: -p realtime_priority:=$STACK_REALTIME_PRIORITY
+#                                 (40) appended to COMMAND (which holds --ros-args), and on localhost DDS the
+#                                 profile without shared memory (config/dds/fastdds_localhost_realtime.xml)
 #   stack_start_driver NAME COMMAND...  the same for a driver_node (its COMMAND holds --ros-args), which is
 #                                 then configured and activated at once (its autostart, as nav2's lifecycle
 #                                 manager does): a driver_node started otherwise waits unconfigured, HV off
@@ -51,6 +54,21 @@ stack_start() {
     STACK_NAMES+=("$name")
     STACK_PIDS+=($!)
     stack_log "started $name (pid $!, log $STACK_LOG_DIR/$name.log)"
+}
+
+# The camera loop's nodes (sim_node under --camera, camera_emulator, pose_tracker, mocap_tracker): SCHED_FIFO,
+# as ros2_control's loop, and where DDS is kept on this machine, no shared memory, whose locks a normal-priority
+# process can hold while a real-time writer waits (docs/pose_tracking.md, "Real-time scheduling").
+STACK_REALTIME_PRIORITY=${STACK_REALTIME_PRIORITY:-40}
+stack_realtime() {
+    local name=$1 profile=${FASTRTPS_DEFAULT_PROFILES_FILE:-}; shift
+    if [[ $profile == */config/dds/fastdds_localhost.xml ]]; then
+        profile=${profile%.xml}_realtime.xml
+        stack_start "$name" env FASTRTPS_DEFAULT_PROFILES_FILE="$profile" FASTDDS_DEFAULT_PROFILES_FILE="$profile" \
+            "$@" -p "realtime_priority:=$STACK_REALTIME_PRIORITY"
+    else
+        stack_start "$name" "$@" -p "realtime_priority:=$STACK_REALTIME_PRIORITY"
+    fi
 }
 
 stack_start_driver() {
