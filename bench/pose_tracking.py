@@ -207,6 +207,7 @@ def path_run(probe, name):
         published = np.array([t - stamp_s(m.header.stamp) for t, m in odom]) * 1e3
         figures['capture_to_publish_ms_median'] = round(float(np.median(published)), 1)
         figures['capture_to_publish_ms_p99'] = round(float(np.percentile(published, 99)), 1)
+        figures['capture_to_publish_ms_max'] = round(float(published.max()), 1)
         np.savez(LOG_DIR / f'{name}.npz', odom=[(stamp_s(m.header.stamp), m.pose.pose.position.x, m.pose.pose.position.y,
                                                 yaw_of(m.pose.pose.orientation)) for _, m in odom],
                  seen=truth_track(seen), truth=truth_track(truth))
