@@ -33,8 +33,10 @@ import math
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
+import llvmlite.ir
 import numba
 import numpy as np
+from numba.extending import intrinsic
 
 GRAVITY = 9.81  # m/s^2
 VACUUM_PERMITTIVITY = 8.8541878128e-12  # F/m
@@ -272,6 +274,22 @@ _EXP_ARGUMENT_MAX = 40.0
 _TAYLOR = tuple(1.0 / math.factorial(k) for k in range(1, 14))
 
 
+# IEEE-754 double: 52 mantissa bits, exponent bias 1023.
+_MANTISSA_BITS = 52
+_EXPONENT_BIAS = 1023
+
+
+@intrinsic
+def _double_from_bits(typingctx, bits):
+    """The float64 whose IEEE-754 bit pattern is the int64 `bits` (a bit cast, no conversion)."""
+    if bits != numba.types.int64:
+        return None
+
+    def codegen(context, builder, signature, args):
+        return builder.bitcast(args[0], llvmlite.ir.DoubleType())
+    return numba.types.float64(numba.types.int64), codegen
+
+
 # A bound that no state reaches (fastmath assumes no infinities, so not inf).
 _HUGE = 1e300
 
@@ -301,13 +319,9 @@ def _expm1_neg(t):
     low = (c[0] + y * c[1]) + y2 * (c[2] + y * c[3]) + y4 * ((c[4] + y * c[5]) + y2 * (c[6] + y * c[7]))
     high = (c[8] + y * c[9]) + y2 * (c[10] + y * c[11]) + y4 * c[12]
     q = y * (low + y8 * high)
-    # 2^-k, 0 <= k <= 58, from the bits of k in floating point (exact: powers of two), without an integer
-    # conversion or a table lookup (which would stop vectorization).
-    scale = 1.0
-    for bit in (32.0, 16.0, 8.0, 4.0, 2.0, 1.0):
-        has_bit = k >= bit
-        scale *= 2.0 ** -bit if has_bit else 1.0
-        k -= bit if has_bit else 0.0
+    # 2^-k, 0 <= k <= 58, written as its IEEE-754 bits: biased exponent 1023 - k, zero mantissa (a conversion,
+    # a shift and a bit cast, which vectorize; a table lookup would not).
+    scale = _double_from_bits((_EXPONENT_BIAS - np.int64(k)) << _MANTISSA_BITS)
     return scale * q + (scale - 1.0)
 
 
