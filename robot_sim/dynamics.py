@@ -326,20 +326,39 @@ def _expm1_neg(t):
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
-def _friction_tangent(normal, vx, vy, friction):
-    """Eq. 22 at slip velocity v = (vx, vy) and its tangent: (alpha, curvature) with the friction force
+def _stribeck_gaussian(slip, inverse_stribeck_v):
+    """exp(-(slip/v_s)^2) of Eq. 22 with the Gaussian exponent 2: exactly 0 from (slip/v_s)^2 >= _EXP_ARGUMENT_MAX
+    on (_expm1_neg(_EXP_ARGUMENT_MAX) is -1 in double precision; test_sim_dynamics checks it)."""
+    ratio = slip * inverse_stribeck_v
+    return 1.0 + _expm1_neg(_smaller(ratio * ratio, _EXP_ARGUMENT_MAX))
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _tanh_expm1(slip, kt):
+    """expm1(-2 k_t slip), from which _friction_tangent forms tanh(k_t slip): exactly -1 from 2 k_t slip >=
+    _EXP_ARGUMENT_MAX on."""
+    return _expm1_neg(_smaller(2.0 * kt * slip, _EXP_ARGUMENT_MAX))
+
+
+# The values of _stribeck_gaussian and _tanh_expm1 at and beyond their arguments' clamp: a block whose every
+# lane is there (a sliding foot: ~90 % of a walking gait's foot-steps) skips their exponentials.
+_GAUSSIAN_SATURATED = 0.0
+_TANH_EXPM1_SATURATED = -1.0
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _friction_tangent(normal, slip, gaussian, e, friction):
+    """Eq. 22 at slip speed `slip` (>= SLIP_EPSILON) and its tangent: (alpha, curvature) with the friction force
     f = -alpha v and its Jacobian df/dv = -(alpha I + curvature v v^T). With phi(s) = N mu(s) tanh(k_t s):
     alpha = phi/s, curvature = (phi' - alpha)/s^2; at s -> 0, alpha -> N mu_s k_t. friction = (mu_s, mu_d,
-    1/v_s, p, k_t), p = 2 (the caller checks); normal >= 0. Branch-free, so it vectorizes over robots, and with
-    one division (divisions and square roots bound the step's time)."""
+    1/v_s, p, k_t), p = 2 (the caller checks); normal >= 0; gaussian = _stribeck_gaussian(slip, 1/v_s) and
+    e = _tanh_expm1(slip, k_t), computed for a whole SIMD block at once (_friction_exponentials). Branch-free, so
+    it vectorizes over robots, and with one division (divisions and square roots bound the step's time)."""
     mu_static, mu_dynamic, inverse_stribeck_v, _, kt = friction
-    slip = _larger(math.sqrt(vx * vx + vy * vy), SLIP_EPSILON)
     ratio = slip * inverse_stribeck_v
-    gaussian = 1.0 + _expm1_neg(_smaller(ratio * ratio, _EXP_ARGUMENT_MAX))
     mu = mu_dynamic + (mu_static - mu_dynamic) * gaussian
     mu_slope = -2.0 * (mu_static - mu_dynamic) * gaussian * ratio * inverse_stribeck_v
     # tanh(x) = -expm1(-2x) / (2 + expm1(-2x)), x >= 0; tanh(k_t eps)/eps equals k_t in double precision.
-    e = _expm1_neg(_smaller(2.0 * kt * slip, _EXP_ARGUMENT_MAX))
     reciprocal = 1.0 / ((2.0 + e) * slip)
     tanh = -e * slip * reciprocal
     inverse_slip = (2.0 + e) * reciprocal
@@ -349,13 +368,13 @@ def _friction_tangent(normal, vx, vy, friction):
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
-def _friction_tangent_scalar(normal, vx, vy, friction):
+def _friction_tangent_scalar(normal, slip, gaussian, e, friction):
     """_friction_tangent for a robot outside a full SIMD block: the same law (any Stribeck exponent), with
-    branches that skip exp and tanh where they equal their limits, which is faster for a robot computed alone."""
+    branches that skip exp and tanh where they equal their limits, which is faster for a robot computed alone
+    (gaussian and e are not used: this law computes its own)."""
     mu_static, mu_dynamic, inverse_stribeck_v, exponent, kt = friction
     if normal <= 0.0:
         return 0.0, 0.0
-    slip = max(math.sqrt(vx * vx + vy * vy), SLIP_EPSILON)
     ratio = slip * inverse_stribeck_v
     # The common exponent 2 without a pow call: this runs eight times a step.
     stribeck = ratio * ratio if exponent == 2.0 else ratio ** exponent
@@ -377,15 +396,19 @@ def _friction_tangent_scalar(normal, vx, vy, friction):
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
-def _point_terms(bx, by, normal, slide, motion, friction, friction_tangent):
-    """One contact point's friction and its tangent, as terms of the planar Newton system (a00, a01, a02, a11,
-    a12, a22, f0, f1, f2): point at (bx, by) in the body frame, its normal force, its deformation velocity
-    along the body; motion = (cos yaw, sin yaw, vx, vy, yaw rate) at which the friction is linearized."""
+def _point_velocity(bx, by, slide, motion):
+    """(rx, ry, ux, uy): a contact point at (bx, by) in the body frame, turned into the world frame, and its
+    velocity: v_cg + omega x r + its deformation velocity `slide` along the body; motion = (cos yaw, sin yaw, vx,
+    vy, yaw rate) at which the friction is linearized."""
     c, sn, vx, vy, wz = motion
     rx, ry = c * bx - sn * by, sn * bx + c * by
-    # Point velocity: v_cg + omega x r + deformation velocity along the body.
-    ux, uy = vx - wz * ry + c * slide, vy + wz * rx + sn * slide
-    alpha, curvature = friction_tangent(normal, ux, uy, friction)
+    return rx, ry, vx - wz * ry + c * slide, vy + wz * rx + sn * slide
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _point_terms(rx, ry, ux, uy, alpha, curvature):
+    """One contact point's friction and its tangent, as terms of the planar Newton system (a00, a01, a02, a11,
+    a12, a22, f0, f1, f2): point at (rx, ry) from the CG, velocity (ux, uy), friction f = -alpha u."""
     # The point's velocity moved by the body's (vx, vy, omega) is J (vx, vy, omega), J = [[1, 0, -ry], [0, 1, rx]];
     # J^T u = (ux, uy, t), so the force is -alpha (ux, uy, t) and the tangent adds alpha J^T J + curvature w w^T.
     t = rx * uy - ry * ux
@@ -404,14 +427,21 @@ def _pair(a, b):
 # Rows of the work array of _advance (robots along columns): the state rows STATE_*, then these.
 (_W_GROUND, _W_COS_YAW, _W_SIN_YAW, _W_PHASE, _W_SUM_X, _W_SUM_Y, _W_SUM_YAW, _W_CLEARANCE, _W_ARCH_MIN,
  _W_ARCH_MAX, _W_VOLTAGE_MEAN, _W_VOLTAGE_SQUARE_MEAN) = range(STATE_SIZE, STATE_SIZE + 12)
-_WORK_SIZE = STATE_SIZE + 12
+# Then, per contact point (1 left pad, 4 right pad, 2 left rear, 3 right rear: POINTS), the point at the step's
+# midpoint as _contact_points leaves it for _step_robot: its offset from the CG (world frame), velocity, normal
+# force, slip speed, and the exponentials of its friction law (_friction_exponentials).
+_POINTS = 4
+(_PT_RX, _PT_RY, _PT_UX, _PT_UY, _PT_NORMAL, _PT_SLIP, _PT_GAUSSIAN, _PT_TANH_EXPM1) = range(8)
+_POINT_ROWS = 8
+_W_POINTS = STATE_SIZE + 12
+_WORK_SIZE = _W_POINTS + _POINTS * _POINT_ROWS
 # Rows of the constants array of _advance: the parameter rows P_*, then these: the drive, the aerial arch
 # relaxation over a step, the exact contact-phase vertical propagators over half a step (to the midpoint) and
 # over the step.
 (_K_HALF_VPP, _K_BIAS, _K_PHASE_STEP, _K_SQUARE, _K_RELAX, _K_COS_BETA, _K_SIN_BETA, _K_MID00, _K_MID01,
  _K_MID10, _K_MID11, _K_STEP00, _K_STEP01, _K_STEP10, _K_STEP11, _K_CTF_PER_LENGTH, _K_INVERSE_STRIBECK_V,
- _K_MASS_RATE, _K_INERTIA_RATE, _K_INVERSE_PHASE_STEP) = range(PARAM_SIZE, PARAM_SIZE + 20)
-_CONSTANTS_SIZE = PARAM_SIZE + 20
+ _K_MASS_RATE, _K_INERTIA_RATE, _K_INVERSE_PHASE_STEP, _K_INVERSE_KB) = range(PARAM_SIZE, PARAM_SIZE + 21)
+_CONSTANTS_SIZE = PARAM_SIZE + 21
 # Robots per SIMD block: 8 doubles fill an AVX-512 register (two AVX2 ones).
 _LANES = 8
 
@@ -427,17 +457,57 @@ def _turned(c, sn, turn):
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
-def _stage(k, block, lane, rotation, arch, vz, normal, adhesion_left, adhesion_right, guess, explicit,
-           friction_tangent):
-    """The implicit stage of the planar motion, V = explicit + (dt/2) M^-1 F(V), solved by one Newton step from
-    `guess` with the friction's exact tangent; the body's geometry, vertical velocity and total normal force
-    at the stage's time (the step's midpoint) are given. Returns V = (vx, vy, yaw rate)."""
-    arch_l, leg = k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
-    h = _smaller(_larger(arch, ARCH_MIN_FRACTION * arch_l), ARCH_MAX_FRACTION * arch_l)
+def _drive_forces(w, k, block, lane):
+    """(f_act, left pad's adhesion, right pad's adhesion) from this step's drive means: U for the actuator, U^2
+    for the adhesion (U +- bias)^2."""
+    voltage, voltage_square = w[block, _W_VOLTAGE_MEAN, lane], w[block, _W_VOLTAGE_SQUARE_MEAN, lane]
+    bias = k[block, _K_BIAS, lane]
+    adhesion = k[block, P_ADHESION, lane]
+    return (k[block, P_PE, lane] * voltage, adhesion * (voltage_square + 2.0 * bias * voltage + bias * bias),
+            adhesion * (voltage_square - 2.0 * bias * voltage + bias * bias))
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _contact_offset(w, k, block, lane, f_act):
+    """(equilibrium, offset): the CG height about which the contact phase's linear vertical motion is
+    propagated exactly over this step, and the CG's offset from it."""
+    equilibrium = (k[block, P_LEG_HEIGHT, lane] + k[block, P_ARCH_REST, lane]
+                   - (f_act + k[block, P_VERTICAL_WEIGHT, lane]) * k[block, _K_INVERSE_KB, lane])
+    return equilibrium, w[block, STATE_Z, lane] - equilibrium
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _store_point(w, block, lane, point, bx, by, slide, normal, motion):
+    """Leave contact point `point` (body frame (bx, by), deformation velocity `slide`, normal force) at the
+    motion (cos yaw, sin yaw, vx, vy, yaw rate) in its work rows."""
+    rx, ry, ux, uy = _point_velocity(bx, by, slide, motion)
+    row = _W_POINTS + point * _POINT_ROWS
+    w[block, row + _PT_RX, lane], w[block, row + _PT_RY, lane] = rx, ry
+    w[block, row + _PT_UX, lane], w[block, row + _PT_UY, lane] = ux, uy
+    w[block, row + _PT_NORMAL, lane] = normal
+    w[block, row + _PT_SLIP, lane] = _larger(math.sqrt(ux * ux + uy * uy), SLIP_EPSILON)
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _contact_points(w, k, block, lane, dt):
+    """The first part of a step (then _friction_exponentials for a SIMD block, then _step_robot): the contact
+    points at the step's midpoint, where the implicit midpoint rule takes the friction: the geometry, vertical
+    velocity and normal forces are the exact ones and yaw is extrapolated with this step's yaw rate; the planar
+    velocity is the step's start (the Newton step's starting point). Written to the points' work rows."""
+    kb, db = k[block, P_KB, lane], k[block, P_DB, lane]
+    h0, arch_l, leg = k[block, P_ARCH_REST, lane], k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
+    vz, wz = w[block, STATE_VZ, lane], w[block, STATE_YAW_RATE, lane]
+    f_act, adhesion_left, adhesion_right = _drive_forces(w, k, block, lane)
+    # The vertical motion in contact is linear: exact to the midpoint about this step's equilibrium.
+    equilibrium, offset = _contact_offset(w, k, block, lane, f_act)
+    mid_arch = equilibrium + (k[block, _K_MID00, lane] * offset + k[block, _K_MID01, lane] * vz) - leg
+    mid_vz = k[block, _K_MID10, lane] * offset + k[block, _K_MID11, lane] * vz
+    normal = k[block, P_LOAD_GAIN, lane] * (kb * (h0 - mid_arch) - f_act - db * mid_vz) + k[block, P_LOAD_STATIC, lane]
+    h = _smaller(_larger(mid_arch, ARCH_MIN_FRACTION * arch_l), ARCH_MAX_FRACTION * arch_l)
     span = math.sqrt(arch_l * arch_l - h * h)
     # Eqs. 9-10: foot velocities along the body from the arch's rise (contraction moves the front pads back and
     # the rear legs forward): h/span (1 + leg/h) = (h + leg)/span.
-    rise = vz / span
+    rise = mid_vz / span
     front_slide = -(h + leg) * rise
     rear_slide = h * rise
     # Eqs. 11, 13: c_tf sin(arccos(h/Arc_l) - beta), expanded (sin(arccos(q)) = span/Arc_l); c_tf/Arc_l is a
@@ -449,22 +519,69 @@ def _stage(k, block, lane, rotation, arch, vz, normal, adhesion_left, adhesion_r
     # Eqs. 16-21: a quarter of the load per point pressing, half on each pad when pulling (rear legs then 0).
     front_share = 0.25 * normal if normal >= 0.0 else 0.5 * normal
     rear_normal = _larger(0.25 * normal, 0.0)
+    pad_lateral, rear_lateral = k[block, P_PAD_LATERAL, lane], k[block, P_REAR_LATERAL, lane]
+    c, sn = _turned(w[block, _W_COS_YAW, lane], w[block, _W_SIN_YAW, lane], MIDPOINT_FRACTION * dt * wz)
+    motion = (c, sn, w[block, STATE_VX, lane], w[block, STATE_VY, lane], wz)
+    # Points 1 (left pad), 4 (right pad), 2 (left rear), 3 (right rear), written out (no loop: the robot loop
+    # must be the innermost one to vectorize).
+    _store_point(w, block, lane, 0, front_x, pad_lateral, front_slide, _larger(front_share + adhesion_left, 0.0),
+                 motion)
+    _store_point(w, block, lane, 1, front_x, -pad_lateral, front_slide, _larger(front_share + adhesion_right, 0.0),
+                 motion)
+    _store_point(w, block, lane, 2, rear_x, rear_lateral, rear_slide, rear_normal, motion)
+    _store_point(w, block, lane, 3, rear_x, -rear_lateral, rear_slide, rear_normal, motion)
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy')
+def _friction_exponentials(w, k, block, lanes):
+    """The exponentials of the friction law (_stribeck_gaussian, _tanh_expm1) at each contact point of a full
+    SIMD block, into the points' work rows: computed for the block's lanes only where one of them needs them,
+    otherwise set to their saturated values, which is what the computation gives there (the same bits)."""
+    for point in range(_POINTS):
+        row = _W_POINTS + point * _POINT_ROWS
+        gaussian_needed, tanh_needed = False, False
+        for lane in range(lanes):
+            slip = w[block, row + _PT_SLIP, lane]
+            ratio = slip * k[block, _K_INVERSE_STRIBECK_V, lane]
+            gaussian_needed |= ratio * ratio < _EXP_ARGUMENT_MAX
+            tanh_needed |= 2.0 * k[block, P_KT, lane] * slip < _EXP_ARGUMENT_MAX
+        w[block, row + _PT_GAUSSIAN, :] = _GAUSSIAN_SATURATED
+        w[block, row + _PT_TANH_EXPM1, :] = _TANH_EXPM1_SATURATED
+        if gaussian_needed:
+            for lane in range(lanes):
+                w[block, row + _PT_GAUSSIAN, lane] = _stribeck_gaussian(w[block, row + _PT_SLIP, lane],
+                                                                        k[block, _K_INVERSE_STRIBECK_V, lane])
+        if tanh_needed:
+            for lane in range(lanes):
+                w[block, row + _PT_TANH_EXPM1, lane] = _tanh_expm1(w[block, row + _PT_SLIP, lane], k[block, P_KT, lane])
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _stored_point_terms(w, block, lane, point, friction, friction_tangent):
+    """_point_terms of a contact point left in its work rows by _contact_points (and _friction_exponentials)."""
+    row = _W_POINTS + point * _POINT_ROWS
+    alpha, curvature = friction_tangent(w[block, row + _PT_NORMAL, lane], w[block, row + _PT_SLIP, lane],
+                                        w[block, row + _PT_GAUSSIAN, lane], w[block, row + _PT_TANH_EXPM1, lane],
+                                        friction)
+    return _point_terms(w[block, row + _PT_RX, lane], w[block, row + _PT_RY, lane], w[block, row + _PT_UX, lane],
+                        w[block, row + _PT_UY, lane], alpha, curvature)
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _stage(w, k, block, lane, velocity, friction_tangent):
+    """The implicit stage of the planar motion, V = v + (dt/2) M^-1 F(V) from the step's start velocity v,
+    solved by one Newton step from v with the friction's exact tangent at the contact points _contact_points left
+    (the step's midpoint, linearized at v). Returns V = (vx, vy, yaw rate)."""
     friction = (k[block, P_MU_STATIC, lane], k[block, P_MU_DYNAMIC, lane], k[block, _K_INVERSE_STRIBECK_V, lane],
                 k[block, P_STRIBECK_EXP, lane], k[block, P_KT, lane])
-    pad_lateral, rear_lateral = k[block, P_PAD_LATERAL, lane], k[block, P_REAR_LATERAL, lane]
-    c, sn = rotation
-    gx, gy, gw = guess
-    motion = (c, sn, gx, gy, gw)
-    # Points 1 (left pad), 4 (right pad), 2 (left rear), 3 (right rear), written out (no loop: the robot loop
-    # must be the innermost one to vectorize). Each left/right pair is summed on its own, one rounding per term:
-    # a + b = b + a exactly, so a mirrored robot (bias of the other sign) gets the mirrored sums to the last bit.
-    # It must: near a sticking foot the Stribeck slope amplifies any difference (docs/model.md "Time step").
-    pads = _pair(_point_terms(front_x, pad_lateral, _larger(front_share + adhesion_left, 0.0), front_slide, motion,
-                              friction, friction_tangent),
-                 _point_terms(front_x, -pad_lateral, _larger(front_share + adhesion_right, 0.0), front_slide, motion,
-                              friction, friction_tangent))
-    rears = _pair(_point_terms(rear_x, rear_lateral, rear_normal, rear_slide, motion, friction, friction_tangent),
-                  _point_terms(rear_x, -rear_lateral, rear_normal, rear_slide, motion, friction, friction_tangent))
+    vx, vy, wz = velocity
+    # Each left/right pair is summed on its own, one rounding per term: a + b = b + a exactly, so a mirrored robot
+    # (bias of the other sign) gets the mirrored sums to the last bit. It must: near a sticking foot the Stribeck
+    # slope amplifies any difference (docs/model.md "Time step").
+    pads = _pair(_stored_point_terms(w, block, lane, 0, friction, friction_tangent),
+                 _stored_point_terms(w, block, lane, 1, friction, friction_tangent))
+    rears = _pair(_stored_point_terms(w, block, lane, 2, friction, friction_tangent),
+                  _stored_point_terms(w, block, lane, 3, friction, friction_tangent))
     system = _pair(pads, rears)
     a00, a01, a02, a11, a12, a22, f0, f1, f2 = system
     # M/step and I/step are constant rows (the stage's step is dt/2).
@@ -472,11 +589,7 @@ def _stage(k, block, lane, rotation, arch, vz, normal, adhesion_left, adhesion_r
     a00 += mass_rate
     a11 += mass_rate
     a22 += inertia_rate
-    ex, ey, ew = explicit
-    # Newton: (M/step + J_F) delta = -(M (guess - explicit)/step - F(guess)); symmetric 3x3 by cofactors.
-    b0 = f0 - mass_rate * (gx - ex)
-    b1 = f1 - mass_rate * (gy - ey)
-    b2 = f2 - inertia_rate * (gw - ew)
+    # Newton from v: (M/step + J_F) delta = F(v); symmetric 3x3 by cofactors.
     c00 = a11 * a22 - a12 * a12
     c01 = a02 * a12 - a01 * a22
     c02 = a01 * a12 - a02 * a11
@@ -484,53 +597,37 @@ def _stage(k, block, lane, rotation, arch, vz, normal, adhesion_left, adhesion_r
     c11 = a00 * a22 - a02 * a02
     c12 = a01 * a02 - a00 * a12
     c22 = a00 * a11 - a01 * a01
-    return (gx + (c00 * b0 + c01 * b1 + c02 * b2) * inverse_det, gy + (c01 * b0 + c11 * b1 + c12 * b2) * inverse_det,
-            gw + (c02 * b0 + c12 * b1 + c22 * b2) * inverse_det)
+    return (vx + (c00 * f0 + c01 * f1 + c02 * f2) * inverse_det, vy + (c01 * f0 + c11 * f1 + c12 * f2) * inverse_det,
+            wz + (c02 * f0 + c12 * f1 + c22 * f2) * inverse_det)
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
 def _step_robot(w, k, block, lane, dt, friction_tangent):
-    """One step of the robot in lane `lane` of block `block` of the work rows w and constant rows k. Both the
-    contact and the aerial update are computed and one is selected, with no branch, so the loop over robots
-    compiles to SIMD. friction_tangent is _friction_tangent (SIMD) or _friction_tangent_scalar."""
+    """The rest of the step of the robot in lane `lane` of block `block` of the work rows w and constant rows k,
+    after _contact_points (and _friction_exponentials). Both the contact and the aerial update are computed and
+    one is selected, with no branch, so the loop over robots compiles to SIMD. friction_tangent is
+    _friction_tangent (SIMD) or _friction_tangent_scalar."""
     kb, db = k[block, P_KB, lane], k[block, P_DB, lane]
     h0, arch_l, leg = k[block, P_ARCH_REST, lane], k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
     arch_lo, arch_hi = ARCH_MIN_FRACTION * arch_l, ARCH_MAX_FRACTION * arch_l
-    gain, static = k[block, P_LOAD_GAIN, lane], k[block, P_LOAD_STATIC, lane]
     z, vx, vy = w[block, STATE_Z, lane], w[block, STATE_VX, lane], w[block, STATE_VY, lane]
     wz, vz = w[block, STATE_YAW_RATE, lane], w[block, STATE_VZ, lane]
     c, sn = w[block, _W_COS_YAW, lane], w[block, _W_SIN_YAW, lane]
-    # The drive's means over this step: U for the actuator, U^2 for the adhesion (U +- bias)^2.
-    voltage, voltage_square = w[block, _W_VOLTAGE_MEAN, lane], w[block, _W_VOLTAGE_SQUARE_MEAN, lane]
-    f_act = k[block, P_PE, lane] * voltage
-    bias = k[block, _K_BIAS, lane]
-    adhesion = k[block, P_ADHESION, lane]
-    adhesion_left = adhesion * (voltage_square + 2.0 * bias * voltage + bias * bias)
-    adhesion_right = adhesion * (voltage_square - 2.0 * bias * voltage + bias * bias)
+    f_act, adhesion_left, adhesion_right = _drive_forces(w, k, block, lane)
     # Contact: the feet stand, h = z - leg; the robot leaves the ground when the pads' total normal force < 0.
-    arch = z - leg
-    load = gain * (kb * (h0 - arch) - f_act - db * vz) + static
+    load = (k[block, P_LOAD_GAIN, lane] * (kb * (h0 - (z - leg)) - f_act - db * vz)
+            + k[block, P_LOAD_STATIC, lane])
     # & and | rather than and/or: no short-circuit branch, so the loop stays branch-free.
     ground = (w[block, _W_GROUND, lane] > 0.5) & (load + adhesion_left + adhesion_right >= 0.0)
-    # The vertical motion in contact is linear: exact to the midpoint and over the step about this step's
-    # equilibrium.
-    equilibrium = leg + h0 - (f_act + k[block, P_VERTICAL_WEIGHT, lane]) / kb
-    offset = z - equilibrium
-    mid_offset = k[block, _K_MID00, lane] * offset + k[block, _K_MID01, lane] * vz
-    mid_vz = k[block, _K_MID10, lane] * offset + k[block, _K_MID11, lane] * vz
+    # The vertical motion in contact is linear: exact over the step about this step's equilibrium.
+    equilibrium, offset = _contact_offset(w, k, block, lane, f_act)
     end_offset = k[block, _K_STEP00, lane] * offset + k[block, _K_STEP01, lane] * vz
     end_vz = k[block, _K_STEP10, lane] * offset + k[block, _K_STEP11, lane] * vz
-    mid_arch = equilibrium + mid_offset - leg
-    end_arch = equilibrium + end_offset - leg
-    mid_load = gain * (kb * (h0 - mid_arch) - f_act - db * mid_vz) + static
-    # The implicit midpoint rule on the planar motion: the friction at the step's midpoint, where the geometry,
-    # vertical velocity and normal forces are the exact ones and yaw is extrapolated with this step's yaw rate.
-    velocity = (vx, vy, wz)
-    mid = _stage(k, block, lane, _turned(c, sn, MIDPOINT_FRACTION * dt * wz), mid_arch, mid_vz, mid_load,
-                 adhesion_left, adhesion_right, velocity, velocity, friction_tangent)
+    # The implicit midpoint rule on the planar motion: the friction at the step's midpoint.
+    mid = _stage(w, k, block, lane, (vx, vy, wz), friction_tangent)
     contact_z = equilibrium + end_offset
     contact_vz = end_vz
-    contact_arch = end_arch
+    contact_arch = equilibrium + end_offset - leg
     # The body cannot fold flat through the ground (or over-extend): it stops at the bound.
     folded, stretched = contact_arch < arch_lo, contact_arch > arch_hi
     contact_arch = _smaller(_larger(contact_arch, arch_lo), arch_hi)
@@ -539,7 +636,7 @@ def _step_robot(w, k, block, lane, dt, friction_tangent):
     # Aerial: free fall, exact; the massless feet relax the arch towards h0 - f_act/kb exactly over the step.
     aerial_vz = vz - dt * GRAVITY
     aerial_z = z + dt * vz - 0.5 * dt * dt * GRAVITY
-    rest = h0 - f_act / kb
+    rest = h0 - f_act * k[block, _K_INVERSE_KB, lane]
     relaxed = rest + (w[block, STATE_ARCH, lane] - rest) * k[block, _K_RELAX, lane]
     aerial_arch = _smaller(_larger(relaxed, arch_lo), arch_hi)
     lands = aerial_z - leg - aerial_arch <= 0.0
@@ -581,7 +678,10 @@ def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps,
     One robot's contact step is a chain of dependent square roots and divisions; the robots are independent,
     so they run side by side in SIMD lanes: blocks of _LANES robots, rows (work w, constants k) of _LANES
     values each, so that the compiler sees rows a constant stride apart and vectorizes the loop over lanes.
-    Lanes past the last robot repeat it and are never written back."""
+    Lanes past the last robot repeat it and are never written back. A full block's step is three loops over its
+    lanes: the contact points (_contact_points), their friction law's exponentials, skipped for a point whose
+    feet all slide (_friction_exponentials: a branch per block, which a loop over lanes cannot have), the rest
+    (_step_robot)."""
     n = state.shape[0]
     blocks = (n + _LANES - 1) // _LANES
     k = np.empty((blocks, _CONSTANTS_SIZE, _LANES))
@@ -608,6 +708,7 @@ def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps,
         # Reciprocals of constants, so that the step divides only by what changes.
         k[block, _K_CTF_PER_LENGTH, lane] = p[P_CTF] / p[P_ARCH_HALF_LENGTH]
         k[block, _K_INVERSE_STRIBECK_V, lane] = 1.0 / p[P_STRIBECK_V]
+        k[block, _K_INVERSE_KB, lane] = 1.0 / p[P_KB]
         k[block, _K_MASS_RATE, lane] = p[P_MASS] / (MIDPOINT_FRACTION * dt)
         k[block, _K_INERTIA_RATE, lane] = p[P_INERTIA] / (MIDPOINT_FRACTION * dt)
         phase_step = k[block, _K_PHASE_STEP, lane]
@@ -641,9 +742,13 @@ def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps,
                 w[block, _W_PHASE, lane] = next_phase - 2.0 * math.pi if next_phase > 2.0 * math.pi else next_phase
             if vectorized:
                 for lane in range(lanes):
+                    _contact_points(w, k, block, lane, dt)
+                _friction_exponentials(w, k, block, lanes)
+                for lane in range(lanes):
                     _step_robot(w, k, block, lane, dt, _friction_tangent)
             else:
                 for lane in range(block_lanes):
+                    _contact_points(w, k, block, lane, dt)
                     _step_robot(w, k, block, lane, dt, _friction_tangent_scalar)
             if (step + 1) % sample_steps == 0 and sample < samples.shape[1]:
                 for lane in range(min(_LANES, n - block * _LANES)):

@@ -1,7 +1,7 @@
 """robot_sim.dynamics: rest without drift, forward motion with both waveforms, mirror symmetry of the bias,
 the hop and arch-stroke tracking, the payload's coupling to the arch and its one-mass limit, the exact vertical
-propagator, preset inheritance, and a property test: random in-range command sequences keep every pose finite
-and bounded."""
+propagator, the friction exponentials' saturated values, preset inheritance, and a property test: random
+in-range command sequences keep every pose finite and bounded."""
 import dataclasses
 import math
 
@@ -15,6 +15,7 @@ from robot_sim.dynamics import (COMMAND_RANGE, EXTREME_ARCH_MIN, EXTREME_CLEARAN
                                 P_LOAD_GAIN, P_LOAD_STATIC, P_MASS, P_VERTICAL_MASS, P_VERTICAL_WEIGHT, STATE_ARCH,
                                 STATE_VX, STATE_X, STATE_Y, STATE_YAW, STATE_Z, Fleet, oscillator_propagator,
                                 params_row, rest_state)
+from robot_sim import dynamics
 from robot_sim.presets import load_params_row, load_robot, load_substrate
 
 DT = 1e-5
@@ -159,6 +160,19 @@ def test_oscillator_propagator_is_the_exact_free_vibration():
         p00, p01, p10, p11 = oscillator_propagator(stiffness, damping, mass, 2e-3)
         q = oscillator_propagator(stiffness, damping, mass, 1e-3)
         assert p01 == pytest.approx(q[0] * q[1] + q[1] * q[3], rel=1e-12)  # two steps are one step of twice the time
+
+
+def test_friction_exponentials_saturate_to_the_constants_a_block_skips_them_for():
+    """A SIMD block whose feet all slide takes the friction law's exponentials as constants: they must be the
+    values the computation gives there to the last bit, or a robot's path would depend on its block-mates."""
+    inverse_stribeck_v, kt = 1.0 / 0.005, 1.0e4
+    limit = dynamics._EXP_ARGUMENT_MAX
+    for slip in (math.sqrt(limit) / inverse_stribeck_v, 0.04, 1.0, 50.0):
+        assert dynamics._stribeck_gaussian(slip, inverse_stribeck_v) == dynamics._GAUSSIAN_SATURATED
+    for slip in (limit / (2.0 * kt), 0.01, 50.0):
+        assert dynamics._tanh_expm1(slip, kt) == dynamics._TANH_EXPM1_SATURATED
+    assert dynamics._stribeck_gaussian(0.01, inverse_stribeck_v) == pytest.approx(math.exp(-4.0), rel=1e-15)
+    assert dynamics._tanh_expm1(1e-4, kt) == pytest.approx(math.expm1(-2.0), rel=1e-15)
 
 
 def test_presets_inherit_their_base():
