@@ -477,15 +477,21 @@ def _contact_offset(w, k, block, lane, f_act):
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
-def _store_point(w, block, lane, point, bx, by, slide, normal, motion):
+def _store_point(w, k, block, lane, point, bx, by, slide, normal, motion):
     """Leave contact point `point` (body frame (bx, by), deformation velocity `slide`, normal force) at the
-    motion (cos yaw, sin yaw, vx, vy, yaw rate) in its work rows."""
+    motion (cos yaw, sin yaw, vx, vy, yaw rate) in its work rows. Returns the point's bits of the mask of
+    friction exponentials to compute (_EXPONENTIALS_NEEDED): (slip/v_s)^2 and 2 k_t slip below their clamp."""
     rx, ry, ux, uy = _point_velocity(bx, by, slide, motion)
     row = _W_POINTS + point * _POINT_ROWS
     w[block, row + _PT_RX, lane], w[block, row + _PT_RY, lane] = rx, ry
     w[block, row + _PT_UX, lane], w[block, row + _PT_UY, lane] = ux, uy
     w[block, row + _PT_NORMAL, lane] = normal
-    w[block, row + _PT_SLIP, lane] = _larger(math.sqrt(ux * ux + uy * uy), SLIP_EPSILON)
+    slip = _larger(math.sqrt(ux * ux + uy * uy), SLIP_EPSILON)
+    w[block, row + _PT_SLIP, lane] = slip
+    ratio = slip * k[block, _K_INVERSE_STRIBECK_V, lane]
+    # An integer mask: a bitwise-or over the lanes vectorizes (a boolean or a floating-point min did not).
+    return ((np.int64(ratio * ratio < _EXP_ARGUMENT_MAX) << (2 * point))
+            | (np.int64(2.0 * k[block, P_KT, lane] * slip < _EXP_ARGUMENT_MAX) << (2 * point + 1)))
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
@@ -493,7 +499,8 @@ def _contact_points(w, k, block, lane, dt):
     """The first part of a step (then _friction_exponentials for a SIMD block, then _step_robot): the contact
     points at the step's midpoint, where the implicit midpoint rule takes the friction: the geometry, vertical
     velocity and normal forces are the exact ones and yaw is extrapolated with this step's yaw rate; the planar
-    velocity is the step's start (the Newton step's starting point). Written to the points' work rows."""
+    velocity is the step's start (the Newton step's starting point). Written to the points' work rows; returns
+    which friction exponentials the points need (bits 2 p and 2 p + 1: point p's Gaussian and tanh)."""
     kb, db = k[block, P_KB, lane], k[block, P_DB, lane]
     h0, arch_l, leg = k[block, P_ARCH_REST, lane], k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
     vz, wz = w[block, STATE_VZ, lane], w[block, STATE_YAW_RATE, lane]
@@ -524,36 +531,35 @@ def _contact_points(w, k, block, lane, dt):
     motion = (c, sn, w[block, STATE_VX, lane], w[block, STATE_VY, lane], wz)
     # Points 1 (left pad), 4 (right pad), 2 (left rear), 3 (right rear), written out (no loop: the robot loop
     # must be the innermost one to vectorize).
-    _store_point(w, block, lane, 0, front_x, pad_lateral, front_slide, _larger(front_share + adhesion_left, 0.0),
-                 motion)
-    _store_point(w, block, lane, 1, front_x, -pad_lateral, front_slide, _larger(front_share + adhesion_right, 0.0),
-                 motion)
-    _store_point(w, block, lane, 2, rear_x, rear_lateral, rear_slide, rear_normal, motion)
-    _store_point(w, block, lane, 3, rear_x, -rear_lateral, rear_slide, rear_normal, motion)
+    return (_store_point(w, k, block, lane, 0, front_x, pad_lateral, front_slide,
+                         _larger(front_share + adhesion_left, 0.0), motion)
+            | _store_point(w, k, block, lane, 1, front_x, -pad_lateral, front_slide,
+                           _larger(front_share + adhesion_right, 0.0), motion)
+            | _store_point(w, k, block, lane, 2, rear_x, rear_lateral, rear_slide, rear_normal, motion)
+            | _store_point(w, k, block, lane, 3, rear_x, -rear_lateral, rear_slide, rear_normal, motion))
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy')
-def _friction_exponentials(w, k, block, lanes):
+def _friction_exponentials(w, k, block, lanes, needed):
     """The exponentials of the friction law (_stribeck_gaussian, _tanh_expm1) at each contact point of a full
-    SIMD block, into the points' work rows: computed for the block's lanes only where one of them needs them,
-    otherwise set to their saturated values, which is what the computation gives there (the same bits)."""
+    SIMD block, into the points' work rows: computed for the block's lanes only where one of them needs them
+    (`needed`: the bitwise or over the lanes of _contact_points), otherwise set to their saturated values, which
+    is what the computation gives there (the same bits)."""
     for point in range(_POINTS):
         row = _W_POINTS + point * _POINT_ROWS
-        gaussian_needed, tanh_needed = False, False
-        for lane in range(lanes):
-            slip = w[block, row + _PT_SLIP, lane]
-            ratio = slip * k[block, _K_INVERSE_STRIBECK_V, lane]
-            gaussian_needed |= ratio * ratio < _EXP_ARGUMENT_MAX
-            tanh_needed |= 2.0 * k[block, P_KT, lane] * slip < _EXP_ARGUMENT_MAX
-        w[block, row + _PT_GAUSSIAN, :] = _GAUSSIAN_SATURATED
-        w[block, row + _PT_TANH_EXPM1, :] = _TANH_EXPM1_SATURATED
-        if gaussian_needed:
+        if (needed >> (2 * point)) & 1:
             for lane in range(lanes):
                 w[block, row + _PT_GAUSSIAN, lane] = _stribeck_gaussian(w[block, row + _PT_SLIP, lane],
                                                                         k[block, _K_INVERSE_STRIBECK_V, lane])
-        if tanh_needed:
+        else:
+            for lane in range(lanes):
+                w[block, row + _PT_GAUSSIAN, lane] = _GAUSSIAN_SATURATED
+        if (needed >> (2 * point + 1)) & 1:
             for lane in range(lanes):
                 w[block, row + _PT_TANH_EXPM1, lane] = _tanh_expm1(w[block, row + _PT_SLIP, lane], k[block, P_KT, lane])
+        else:
+            for lane in range(lanes):
+                w[block, row + _PT_TANH_EXPM1, lane] = _TANH_EXPM1_SATURATED
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
@@ -741,14 +747,15 @@ def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps,
                 next_phase = w[block, _W_PHASE, lane] + phase_step
                 w[block, _W_PHASE, lane] = next_phase - 2.0 * math.pi if next_phase > 2.0 * math.pi else next_phase
             if vectorized:
+                needed = 0
                 for lane in range(lanes):
-                    _contact_points(w, k, block, lane, dt)
-                _friction_exponentials(w, k, block, lanes)
+                    needed |= _contact_points(w, k, block, lane, dt)
+                _friction_exponentials(w, k, block, lanes, needed)
                 for lane in range(lanes):
                     _step_robot(w, k, block, lane, dt, _friction_tangent)
             else:
                 for lane in range(block_lanes):
-                    _contact_points(w, k, block, lane, dt)
+                    _contact_points(w, k, block, lane, dt)  # the scalar law computes its own exponentials
                     _step_robot(w, k, block, lane, dt, _friction_tangent_scalar)
             if (step + 1) % sample_steps == 0 and sample < samples.shape[1]:
                 for lane in range(min(_LANES, n - block * _LANES)):
