@@ -444,6 +444,9 @@ _WORK_SIZE = _W_POINTS + _POINTS * _POINT_ROWS
 _CONSTANTS_SIZE = PARAM_SIZE + 21
 # Robots per SIMD block: 8 doubles fill an AVX-512 register (two AVX2 ones).
 _LANES = 8
+# A robot of a block that is not full (the scalar friction law) costs about this many of a full block's robots
+# (docs/model.md "Benchmark": ~80 against ~30 ns per robot-step); Fleet's thread split weighs blocks by it.
+_SCALAR_ROBOT_COST = 2.7
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
@@ -851,8 +854,15 @@ class Fleet:
         if groups == 1:
             advance_rows(slice(None))
         else:
-            edges = [round(i * blocks / groups) * _LANES for i in range(groups)] + [self.size]
-            list(self._pool.map(advance_rows, [slice(a, b) for a, b in zip(edges[:-1], edges[1:])]))
+            # Whole blocks per thread (a robot's arithmetic then does not depend on the split), balanced by cost:
+            # the last block, if not full, runs the scalar law.
+            costs = np.ones(blocks)
+            if self.size % _LANES:
+                costs[-1] = (self.size % _LANES) * _SCALAR_ROBOT_COST / _LANES
+            cumulative = np.concatenate([[0.0], np.cumsum(costs)])
+            edges = [int(np.argmin(np.abs(cumulative - i * cumulative[-1] / groups))) * _LANES
+                     for i in range(groups)] + [self.size]
+            list(self._pool.map(advance_rows, [slice(a, b) for a, b in zip(edges[:-1], edges[1:]) if a < b]))
         return samples
 
     def poses(self) -> np.ndarray:

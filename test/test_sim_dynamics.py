@@ -162,6 +162,18 @@ def test_oscillator_propagator_is_the_exact_free_vibration():
         assert p01 == pytest.approx(q[0] * q[1] + q[1] * q[3], rel=1e-12)  # two steps are one step of twice the time
 
 
+def test_two_threads_give_the_one_thread_result_to_the_bit():
+    """The thread split keeps whole SIMD blocks together (balanced by cost, the last one not full), so a robot's
+    arithmetic does not depend on it."""
+    states = []
+    for threads in (1, 2):
+        robots = Fleet(np.array([load_params_row('tethered', 'paper')] * 17), dt=DT, threads=threads)
+        robots.set_commands(vpp=500.0, freq=160.0, bias=np.linspace(-200.0, 200.0, 17))
+        robots.advance(3000)
+        states.append(robots.state.copy())
+    assert np.array_equal(states[0], states[1])
+
+
 def test_friction_exponentials_saturate_to_the_constants_a_block_skips_them_for():
     """A SIMD block whose feet all slide takes the friction law's exponentials as constants: they must be the
     values the computation gives there to the last bit, or a robot's path would depend on its block-mates."""
