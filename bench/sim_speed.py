@@ -1,6 +1,6 @@
 """Benchmark of the robot_sim integrator: real-time factors for 1 and 100 robots at the shipped step.
 
-    python bench/sim_speed.py [--seconds 2.0] [--baseline-commit 8aa2449]
+    python bench/sim_speed.py [--seconds 2.0] [--baseline-commit 8aa2449] [--repeats 3]
 
 Runs, in one process:
 
@@ -12,7 +12,9 @@ Runs, in one process:
   iteration per time step, written below from the same equations), as a check that both give the same
   trajectory and as the speed-up of the compiled kernel.
 
-The last line is `real_time_factor=<x>` for one robot. Print the load average beside it (the machine is shared).
+Each timing is the best of --repeats, the shipped and the baseline integrator taking turns, so that a burst of
+other work on the shared machine does not land on one of them only. The last line is `real_time_factor=<x>` for
+one robot. Print the load average beside it (the machine is shared).
 """
 import argparse
 import dataclasses
@@ -202,20 +204,38 @@ def fleet(module, n, threads=1):
 
 
 def time_compiled(module, n, seconds, threads=1):
+    """(wall time, the fleet, CPU time per robot-step [ns]) of `seconds` simulated."""
     f = fleet(module, n, threads)
     f.advance(10)  # compile (or load the cache) outside the timing
     f.reset()
-    start = time.perf_counter()
-    f.advance(int(round(seconds / f.dt)))
-    return time.perf_counter() - start, f
+    steps = int(round(seconds / f.dt))
+    start, cpu = time.perf_counter(), time.process_time()
+    f.advance(steps)
+    return time.perf_counter() - start, f, (time.process_time() - cpu) / (steps * n) * 1e9
 
 
 def timings(module, seconds):
-    """Wall times of 1 robot, 100 robots on 1 thread, 100 robots on 2 threads, and the 2-thread fleet."""
-    one, _ = time_compiled(module, 1, seconds)
-    hundred, _ = time_compiled(module, 100, seconds)
-    two, two_fleet = time_compiled(module, 100, seconds, threads=2)
-    return (one, hundred, two), two_fleet
+    """Wall times of 1 robot, 100 robots on 1 thread, 100 robots on 2 threads, the CPU time per robot-step of the
+    1-thread 100 (less sensitive to other work on the machine than the wall times), and the 2-thread fleet."""
+    one = time_compiled(module, 1, seconds)[0]
+    hundred, _, cpu = time_compiled(module, 100, seconds)
+    two, two_fleet, _ = time_compiled(module, 100, seconds, threads=2)
+    return (one, hundred, two, cpu), two_fleet
+
+
+def best_timings(modules, seconds, repeats):
+    """timings() of each module (None: skipped), best of `repeats` per figure, the modules taking turns; and the
+    first module's 2-thread fleet."""
+    best = [None] * len(modules)
+    two = None
+    for _ in range(repeats):
+        for i, module in enumerate(modules):
+            if module is None:
+                continue
+            walls, fleet_two = timings(module, seconds)
+            best[i] = walls if best[i] is None else tuple(map(min, best[i], walls))
+            two = fleet_two if i == 0 else two
+    return best, two
 
 
 def main(argv=None) -> int:
@@ -223,23 +243,25 @@ def main(argv=None) -> int:
     parser.add_argument('--seconds', type=float, default=2.0, help='simulated seconds per timing')
     parser.add_argument('--baseline-commit', default=BASELINE_COMMIT,
                         help='commit whose robot_sim/dynamics.py is timed as the baseline')
+    parser.add_argument('--repeats', type=int, default=3, help='each timing is the best of this many')
     args = parser.parse_args(argv)
     seconds = args.seconds
     print(f'dt={DEFAULT_DT} s, simulated {seconds} s per run, 500 Vpp 160 Hz square, tethered on paper; '
           f'load average {" ".join(f"{v:.2f}" for v in os.getloadavg())}')
     labels = ('1 robot:   ', '100 robots:', '100 robots:')
     notes = ('', ' (1 thread)', ' (2 threads)')
-    shipped, two = timings(d, seconds)
-    baseline = None
-    old = baseline_module(args.baseline_commit)
-    if old is not None:
-        baseline, _ = timings(old, seconds)
+    (shipped, baseline), two = best_timings([d, baseline_module(args.baseline_commit)], seconds,
+                                            max(1, args.repeats))
     for i, (label, note) in enumerate(zip(labels, notes)):
         line = f'compiled, {label} {shipped[i]:.3f} s wall -> {seconds / shipped[i]:.1f}x real time{note}'
         if baseline is not None:
             line += (f'; baseline {args.baseline_commit}: {seconds / baseline[i]:.1f}x, shipped/baseline speed '
                      f'{baseline[i] / shipped[i]:.2f}')
         print(line)
+    line = f'compiled, 100 robots, 1 thread: {shipped[3]:.1f} ns CPU per robot-step'
+    if baseline is not None:
+        line += f'; baseline {args.baseline_commit}: {baseline[3]:.1f} ns, ratio {baseline[3] / shipped[3]:.2f}'
+    print(line)
     one_thread = fleet(d, 100)
     one_thread.advance(int(round(seconds / DEFAULT_DT)))
     print(f'2 threads vs 1: pose mismatch after {seconds} s: '
@@ -260,6 +282,7 @@ def main(argv=None) -> int:
         print(f'numpy,    {n:3d} robot(s): {numpy_seconds / wall:.3f}x real time; compiled is '
               f'{wall / (compiled_wall * numpy_seconds / seconds):.0f}x faster (largest relative state mismatch '
               f'after {COMPARE_STEPS} steps: {mismatch.max():.1e})')
+    print(f'load average at the end {" ".join(f"{v:.2f}" for v in os.getloadavg())}')
     print(f'real_time_factor={seconds / shipped[0]:.1f}')
     return 0
 
