@@ -1,6 +1,7 @@
 """The parameters every pose source node shares (pose_tracker, mocap_tracker): when a robot counts as lost, its
-velocity filter, and how often a lost robot or a lost source is retried and reported."""
-from footpad_robot.parameters import ParameterSpec
+velocity filter, how often a lost robot or a lost source is retried and reported, and the real-time priority
+of the frame pipeline."""
+from footpad_robot.parameters import REALTIME_PRIORITY_PARAMETER, ParameterSpec
 
 POSE_SOURCE_PARAMETERS = [
     ParameterSpec('lost_after_s', 'double', 'no accepted pose for this long: the robot is lost, no odom [s]',
@@ -13,4 +14,5 @@ POSE_SOURCE_PARAMETERS = [
                   range=(0.1, 60.0)),
     ParameterSpec('warn_period_s', 'double', 'a lost robot or source: a warning this often [s]', read_only=True,
                   range=(0.1, 600.0)),
+    REALTIME_PRIORITY_PARAMETER,
 ]
