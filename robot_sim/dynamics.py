@@ -33,7 +33,6 @@ import math
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
-import llvmlite.ir
 import numba
 import numpy as np
 from numba.extending import intrinsic
@@ -286,7 +285,7 @@ def _double_from_bits(typingctx, bits):
         return None
 
     def codegen(context, builder, signature, args):
-        return builder.bitcast(args[0], llvmlite.ir.DoubleType())
+        return builder.bitcast(args[0], context.get_value_type(signature.return_type))
     return numba.types.float64(numba.types.int64), codegen
 
 
