@@ -541,7 +541,7 @@ def _contact_points(w, k, block, lane, dt):
             | _store_point(w, k, block, lane, 3, rear_x, -rear_lateral, rear_slide, rear_normal, motion))
 
 
-@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy')
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
 def _friction_exponentials(w, k, block, lanes, needed):
     """The exponentials of the friction law (_stribeck_gaussian, _tanh_expm1) at each contact point of a full
     SIMD block, into the points' work rows: computed for the block's lanes only where one of them needs them
