@@ -49,13 +49,15 @@ pip=("$venv/bin/python" -m pip --disable-pip-version-check -q)
 # The interface packages build with CMake's Makefiles, one compiler at a time unless told: use every core.
 export CMAKE_BUILD_PARALLEL_LEVEL=${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}
 cd "$root"
-# uv installs the pinned wheels in a sixth of pip's time (10 s against 58 s, empty caches, on this project's
-# 2-core machines), mostly because it does not byte-compile every module of every wheel: Python compiles what
-# is imported, once. pip installs uv itself (its pin is in requirements.txt) and stays the fallback: uv reads
-# its own UV_* settings, not pip's configuration, so an index only pip is set up for is still reached.
+# uv installs the pinned wheels in well under half pip's time (about 25 s against 58 s with empty caches on
+# this project's 2-core machines), byte-compiled as pip does: these machines set PYTHONDONTWRITEBYTECODE=1, so
+# a module not compiled at install is compiled again at every import (without it every node started 0.7-1.2 s
+# slower and the suite took 100 s longer). pip installs uv itself (its pin is in requirements.txt) and stays
+# the fallback: uv reads its own UV_* settings, not pip's configuration, so an index only pip is set up for is
+# still reached.
 install_requirements() {
     if "${pip[@]}" install "$(grep -E '^uv==' requirements.txt)" &&
-        "$venv/bin/uv" pip install --quiet --python "$venv/bin/python" -r requirements.txt; then
+        "$venv/bin/uv" pip install --quiet --compile-bytecode --python "$venv/bin/python" -r requirements.txt; then
         return 0
     fi
     echo "ensure_venv: uv could not install requirements.txt; installing with pip" >&2
