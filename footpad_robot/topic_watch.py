@@ -5,15 +5,23 @@
 subscribers only offers nothing yet). `subscribe` then takes the topic's messages undecoded (raw=True) with
 the strictest QoS every publisher offers, and follows the publishers: when one comes later that offers less
 (a volatile publisher beside a latched one), it subscribes again with less, or that publisher's
-messages would be lost. Neither the recorder nor the bridge decodes a message.
+messages would be lost; the latched subscription stays beside the new one for LATCHED_GRACE_S, since what the
+latched publishers hold may still be on its way to it (DDS matches a subscription up to 1.65 s after its
+publisher saw it, on this project's loaded 2-core machines), and a message both deliver is taken once.
+Neither the recorder nor the bridge decodes a message.
 """
+import collections
 import importlib
-from dataclasses import dataclass
+import time
+from dataclasses import dataclass, field
 from typing import Callable, Dict, Optional, Sequence
 
 from rclpy.qos import DurabilityPolicy, QoSProfile, ReliabilityPolicy
 
 from footpad_robot.msg_definitions import schema_text
+
+LATCHED_GRACE_S = 3.0  # a replaced latched subscription is kept this long [s]
+SEEN_KEPT = 1000       # (source timestamp, sequence number) of the last messages, while two subscriptions overlap
 
 
 @dataclass(frozen=True)
@@ -58,7 +66,9 @@ class _Subscription:
     info: TopicInfo
     callback: Callable
     qos: QoSProfile
-    handle: object
+    handle: object = None
+    retiring: list = field(default_factory=list)  # (handle, steady time to destroy it) of replaced subscriptions
+    seen: collections.deque = field(default_factory=lambda: collections.deque(maxlen=SEEN_KEPT))
 
 
 class TopicWatch:
@@ -73,6 +83,7 @@ class TopicWatch:
         node.create_timer(scan_period, self.scan)
 
     def scan(self):
+        self._retire()
         for topic, types in self.node.get_topic_names_and_types():
             if topic in self.subscriptions:
                 self._follow_publishers(self.subscriptions[topic])
@@ -94,28 +105,44 @@ class TopicWatch:
         """callback(data: bytes, receive_time_ns, send_time_ns) for every message of a topic on_topic reported."""
         info = self.topics[topic]
         qos = qos_offered_by(self.node.get_publishers_info_by_topic(topic), self.depth)
-        self.subscriptions[topic] = _Subscription(info, callback, qos, self._create(info, callback, qos))
+        entry = self.subscriptions[topic] = _Subscription(info, callback, qos)
+        entry.handle = self._create(entry)
 
     def resubscribe(self, topic: str):
         """Subscribe again as before: a latched topic's publishers send what they hold once more."""
         entry = self.subscriptions[topic]
         self.node.destroy_subscription(entry.handle)
-        entry.handle = self._create(entry.info, entry.callback, entry.qos)
+        entry.handle = self._create(entry)
 
     def unsubscribe(self, topic: str):
         entry = self.subscriptions.pop(topic, None)
         if entry is not None:
-            self.node.destroy_subscription(entry.handle)
+            for handle in [entry.handle] + [handle for handle, _ in entry.retiring]:
+                self.node.destroy_subscription(handle)
 
-    def _create(self, info: TopicInfo, callback: Callable, qos: QoSProfile):
+    def _create(self, entry: _Subscription):
         clock = self.node.get_clock()
 
         def receive(data: bytes, message_info: dict):
+            if entry.retiring:  # two subscriptions may deliver the same message: take it once
+                key = (message_info['source_timestamp'], message_info['publication_sequence_number'])
+                if key in entry.seen:
+                    return
+                entry.seen.append(key)
             # As rosbag2's recorder: the middleware's receive time, or the node's clock under use_sim_time.
             received = (clock.now().nanoseconds if clock.ros_time_is_active
                         else message_info['received_timestamp'])
-            callback(data, received, message_info['source_timestamp'])
-        return self.node.create_subscription(info.msg_class, info.name, receive, qos, raw=True)
+            entry.callback(data, received, message_info['source_timestamp'])
+        return self.node.create_subscription(entry.info.msg_class, entry.info.name, receive, entry.qos, raw=True)
+
+    def _retire(self):
+        now = time.monotonic()
+        for entry in self.subscriptions.values():
+            if entry.retiring and all(deadline <= now for _, deadline in entry.retiring):
+                for handle, _ in entry.retiring:
+                    self.node.destroy_subscription(handle)
+                entry.retiring = []
+                entry.seen.clear()
 
     def _follow_publishers(self, entry: _Subscription):
         publishers = self.node.get_publishers_info_by_topic(entry.info.name)
@@ -127,6 +154,7 @@ class TopicWatch:
                          and offered.durability != entry.qos.durability))
         if asks_more:
             entry.qos = offered
-            self.resubscribe(entry.info.name)
+            entry.retiring.append((entry.handle, time.monotonic() + LATCHED_GRACE_S))
+            entry.handle = self._create(entry)
             self.node.get_logger().info(f'{entry.info.name}: a publisher offers less, subscribed again as '
                                         f'{offered.reliability.name.lower()}, {offered.durability.name.lower()}')
