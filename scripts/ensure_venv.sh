@@ -63,7 +63,8 @@ install_requirements() {
     echo "ensure_venv: uv could not install requirements.txt; installing with pip" >&2
     "${pip[@]}" install -r requirements.txt
 }
-step requirements "$(inputs_hash requirements.txt)" install_requirements
+# The stamp names the way of installing too: a venv of the uv install before it byte-compiled is redone once.
+step requirements "$(inputs_hash requirements.txt) uv --compile-bytecode" install_requirements
 step msg_defs "$(inputs_hash msg_defs)" \
     "${pip[@]}" install --no-build-isolation --no-deps --force-reinstall ./msg_defs
 # tf2_msgs has no Jazzy wheel: build it from its definition (third_party/tf2_msgs) only where the environment
