@@ -19,8 +19,9 @@ path_follower, which see only the tracked `odom`, in a ROS domain of its own (20
 * the emulator's measured frame rate and its render and encode times, and the tracker's frame rate.
 
 sim_node, camera_emulator and pose_tracker run at realtime_priority 40 (SCHED_FIFO) with the DDS profile
-without shared memory, as scripts/run_sim.sh --camera runs them; with --realtime-priority P1 P2 ... at each in turn (a stack each; 0: normal scheduling),
-and the capture -> odom figures of each are printed against the last's.
+without shared memory, as scripts/run_sim.sh --camera runs them; with --realtime-priority P1 P2 ... at each in
+turn (a stack each; 0: normal scheduling), and the capture -> odom figures of each are printed against the
+last's.
 
 With --video-fps, the ground truth of the first path is rendered again offline into a video file at that rate
 and tracked from the file (robot_driver.pose.frame_source, as pose_tracker replays one): the accuracy on a
@@ -286,8 +287,8 @@ def run(options, priority):
     os.environ['ROS_DOMAIN_ID'] = str(200 + os.getpid() % 30)
     global LOG_DIR
     log_dir = LOG_DIR = Path(tempfile.mkdtemp(prefix='pose_tracking.'))
-    print(f'domain {os.environ["ROS_DOMAIN_ID"]}, camera {options.camera_config} at {options.fps:g} fps, realtime_priority '
-          f'{priority}, logs in {log_dir}; load average {os.getloadavg()}', flush=True)
+    print(f'domain {os.environ["ROS_DOMAIN_ID"]}, camera {options.camera_config} at {options.fps:g} fps, '
+          f'realtime_priority {priority}, logs in {log_dir}; load average {os.getloadavg()}', flush=True)
     stack = Stack(log_dir)
     camera = ['-p', f'camera_config:={options.camera_config}']
     # As scripts/lib/stack.sh's stack_realtime starts them: real-time, and without DDS shared memory.

@@ -55,12 +55,12 @@ class ParameterSpec:
         return None
 
 
-
 # Shared by the camera loop's nodes (sim_node, camera_emulator, pose_tracker, mocap_tracker):
 # footpad_robot.realtime_priority.
 REALTIME_PRIORITY_PARAMETER = ParameterSpec(
     'realtime_priority', 'int', "SCHED_FIFO priority of all the node's threads (1-98; 0: normal scheduling); "
     'where not permitted, a warning and normal scheduling', read_only=True, range=PRIORITY_RANGE)
+
 
 def node_defaults(node_name: str, path=None) -> dict:
     """The ros__parameters of node_name in its parameter file (config/<node_name>.yaml by default)."""

@@ -1,10 +1,13 @@
 """footpad_robot.realtime_priority: every thread of the process real-time, or none of them, and why not.
 
 Each case runs in a child process of its own: the test process itself stays at normal priority."""
+import json
 import subprocess
 import sys
 import textwrap
+import xml.etree.ElementTree as ElementTree
 
+from conftest import REPO
 from footpad_robot.realtime_priority import PRIORITY_RANGE
 
 CHILD = textwrap.dedent('''
@@ -31,7 +34,6 @@ CHILD = textwrap.dedent('''
 
 
 def run_child(priority, refuse=False):
-    import json
     result = subprocess.run([sys.executable, '-c', CHILD, str(priority), 'refuse' if refuse else 'allow'],
                             capture_output=True, text=True, timeout=30)
     assert result.returncode == 0, result.stderr
@@ -62,9 +64,6 @@ def test_refused_it_says_why_and_how_to_allow_it_and_nothing_is_half_real_time()
 
 
 def test_the_real_time_dds_profile_is_the_localhost_one_without_shared_memory():
-    import xml.etree.ElementTree as ElementTree
-    from conftest import REPO
-
     def canonical(name, drop_shared_memory):
         root = ElementTree.parse(REPO / 'config' / 'dds' / name).getroot()
         for parent in list(root.iter()):

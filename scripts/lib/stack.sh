@@ -61,14 +61,12 @@ stack_start() {
 # process can hold while a real-time writer waits (docs/pose_tracking.md, "Real-time scheduling").
 STACK_REALTIME_PRIORITY=${STACK_REALTIME_PRIORITY:-40}
 stack_realtime() {
-    local name=$1 profile=${FASTRTPS_DEFAULT_PROFILES_FILE:-}; shift
+    local name=$1 profile=${FASTRTPS_DEFAULT_PROFILES_FILE:-} environment=(); shift
     if [[ $profile == */config/dds/fastdds_localhost.xml ]]; then
         profile=${profile%.xml}_realtime.xml
-        stack_start "$name" env FASTRTPS_DEFAULT_PROFILES_FILE="$profile" FASTDDS_DEFAULT_PROFILES_FILE="$profile" \
-            "$@" -p "realtime_priority:=$STACK_REALTIME_PRIORITY"
-    else
-        stack_start "$name" "$@" -p "realtime_priority:=$STACK_REALTIME_PRIORITY"
+        environment=(env FASTRTPS_DEFAULT_PROFILES_FILE="$profile" FASTDDS_DEFAULT_PROFILES_FILE="$profile")
     fi
+    stack_start "$name" "${environment[@]}" "$@" -p "realtime_priority:=$STACK_REALTIME_PRIORITY"
 }
 
 stack_start_driver() {
