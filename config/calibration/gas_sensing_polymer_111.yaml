@@ -15,879 +15,879 @@ provenance:
   seconds_per_point: 6.0
   transient_s: 1.5
   jobs: 1
-  run_time_s: 41.8
+  run_time_s: 35.2
   fit: grid resolution (robot_control.lookup_fit.grid_fit_options)
 points:
-- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.000637321, curvature_1_m: 85.3409, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -240.0, speed_m_s: 0.00101594, curvature_1_m: 87.9844, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -230.0, speed_m_s: 0.00159102, curvature_1_m: 69.2865, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -220.0, speed_m_s: 0.00225775, curvature_1_m: 50.9777, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -210.0, speed_m_s: 0.00290123, curvature_1_m: 42.0239, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.00339928, curvature_1_m: 35.329, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -190.0, speed_m_s: 0.0035305, curvature_1_m: 34.3212, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -180.0, speed_m_s: 0.0043974, curvature_1_m: 38.4522, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -170.0, speed_m_s: 0.00633968, curvature_1_m: 48.3111, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -160.0, speed_m_s: 0.00973682, curvature_1_m: 51.9927, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0121728, curvature_1_m: 55.2612, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -140.0, speed_m_s: 0.0126938, curvature_1_m: 63.3022, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -130.0, speed_m_s: 0.0128071, curvature_1_m: 67.5342, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -120.0, speed_m_s: 0.0125247, curvature_1_m: 70.713, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -110.0, speed_m_s: 0.0117826, curvature_1_m: 74.8651, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0107451, curvature_1_m: 80.0356, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -90.0, speed_m_s: 0.00969084, curvature_1_m: 84.212, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -80.0, speed_m_s: 0.0113971, curvature_1_m: 51.8563, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -70.0, speed_m_s: 0.0116258, curvature_1_m: 38.4144, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -60.0, speed_m_s: 0.0104147, curvature_1_m: 38.5399, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.00882786, curvature_1_m: 37.0293, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -40.0, speed_m_s: 0.00763824, curvature_1_m: 38.4485, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -30.0, speed_m_s: 0.00658166, curvature_1_m: 39.0772, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -20.0, speed_m_s: 0.00656717, curvature_1_m: 22.866, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -10.0, speed_m_s: 0.00591478, curvature_1_m: 13.2326, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.00570618, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 100.0, bias_v: 10.0, speed_m_s: 0.00591478, curvature_1_m: -13.2326, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 20.0, speed_m_s: 0.00656717, curvature_1_m: -22.866, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 30.0, speed_m_s: 0.00658166, curvature_1_m: -39.0772, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 40.0, speed_m_s: 0.00763824, curvature_1_m: -38.4485, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.00882786, curvature_1_m: -37.0293, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 60.0, speed_m_s: 0.0104147, curvature_1_m: -38.5399, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 70.0, speed_m_s: 0.0116258, curvature_1_m: -38.4144, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 80.0, speed_m_s: 0.0113971, curvature_1_m: -51.8563, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 90.0, speed_m_s: 0.00969084, curvature_1_m: -84.212, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0107451, curvature_1_m: -80.0356, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 110.0, speed_m_s: 0.0117826, curvature_1_m: -74.8651, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 120.0, speed_m_s: 0.0125247, curvature_1_m: -70.713, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 130.0, speed_m_s: 0.0128071, curvature_1_m: -67.5342, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 140.0, speed_m_s: 0.0126938, curvature_1_m: -63.3022, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0121728, curvature_1_m: -55.2612, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 160.0, speed_m_s: 0.00973682, curvature_1_m: -51.9927, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 170.0, speed_m_s: 0.00633968, curvature_1_m: -48.3111, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 180.0, speed_m_s: 0.0043974, curvature_1_m: -38.4522, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 190.0, speed_m_s: 0.0035305, curvature_1_m: -34.3212, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.00339928, curvature_1_m: -35.329, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 210.0, speed_m_s: 0.00290123, curvature_1_m: -42.0239, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 220.0, speed_m_s: 0.00225775, curvature_1_m: -50.9777, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 230.0, speed_m_s: 0.00159102, curvature_1_m: -69.2865, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 240.0, speed_m_s: 0.00101594, curvature_1_m: -87.9844, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.000637321, curvature_1_m: -85.3409, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.00287926, curvature_1_m: 48.8522, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -240.0, speed_m_s: 0.00362962, curvature_1_m: 40.4558, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -230.0, speed_m_s: 0.00424937, curvature_1_m: 36.6886, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -220.0, speed_m_s: 0.00452658, curvature_1_m: 36.6226, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -210.0, speed_m_s: 0.00475261, curvature_1_m: 41.3541, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00606865, curvature_1_m: 50.1047, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -190.0, speed_m_s: 0.00925111, curvature_1_m: 56.2635, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -180.0, speed_m_s: 0.0126477, curvature_1_m: 58.7201, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -170.0, speed_m_s: 0.014862, curvature_1_m: 63.2421, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -160.0, speed_m_s: 0.0157096, curvature_1_m: 72.1988, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0162125, curvature_1_m: 76.2794, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -140.0, speed_m_s: 0.0161787, curvature_1_m: 79.5531, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -130.0, speed_m_s: 0.0155552, curvature_1_m: 84.082, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -120.0, speed_m_s: 0.01466, curvature_1_m: 87.9871, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -110.0, speed_m_s: 0.0135854, curvature_1_m: 91.4478, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0134879, curvature_1_m: 75.1686, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -90.0, speed_m_s: 0.0139168, curvature_1_m: 58.1508, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -80.0, speed_m_s: 0.014113, curvature_1_m: 42.9623, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -70.0, speed_m_s: 0.0129128, curvature_1_m: 41.8073, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -60.0, speed_m_s: 0.0118542, curvature_1_m: 40.4689, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.0100021, curvature_1_m: 37.9391, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -40.0, speed_m_s: 0.00897875, curvature_1_m: 37.2935, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -30.0, speed_m_s: 0.00809396, curvature_1_m: 35.2761, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -20.0, speed_m_s: 0.00962299, curvature_1_m: 16.1285, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -10.0, speed_m_s: 0.00898875, curvature_1_m: 9.03518, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.00877188, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 125.0, bias_v: 10.0, speed_m_s: 0.00898875, curvature_1_m: -9.03518, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 20.0, speed_m_s: 0.00962299, curvature_1_m: -16.1285, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 30.0, speed_m_s: 0.00809396, curvature_1_m: -35.2761, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 40.0, speed_m_s: 0.00897875, curvature_1_m: -37.2935, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.0100021, curvature_1_m: -37.9391, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 60.0, speed_m_s: 0.0118542, curvature_1_m: -40.4689, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 70.0, speed_m_s: 0.0129128, curvature_1_m: -41.8073, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 80.0, speed_m_s: 0.014113, curvature_1_m: -42.9623, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 90.0, speed_m_s: 0.0139168, curvature_1_m: -58.1508, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0134879, curvature_1_m: -75.1686, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 110.0, speed_m_s: 0.0135854, curvature_1_m: -91.4478, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 120.0, speed_m_s: 0.01466, curvature_1_m: -87.9871, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 130.0, speed_m_s: 0.0155552, curvature_1_m: -84.082, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 140.0, speed_m_s: 0.0161787, curvature_1_m: -79.5531, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0162125, curvature_1_m: -76.2794, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 160.0, speed_m_s: 0.0157096, curvature_1_m: -72.1988, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 170.0, speed_m_s: 0.014862, curvature_1_m: -63.2421, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 180.0, speed_m_s: 0.0126477, curvature_1_m: -58.7201, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 190.0, speed_m_s: 0.00925111, curvature_1_m: -56.2635, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00606865, curvature_1_m: -50.1047, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 210.0, speed_m_s: 0.00475261, curvature_1_m: -41.3541, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 220.0, speed_m_s: 0.00452658, curvature_1_m: -36.6226, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 230.0, speed_m_s: 0.00424937, curvature_1_m: -36.6886, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 240.0, speed_m_s: 0.00362962, curvature_1_m: -40.4558, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.00287926, curvature_1_m: -48.8522, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00552996, curvature_1_m: 36.8143, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -240.0, speed_m_s: 0.00556694, curvature_1_m: 42.9627, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -230.0, speed_m_s: 0.00573816, curvature_1_m: 51.3256, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -220.0, speed_m_s: 0.00731871, curvature_1_m: 60.9147, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -210.0, speed_m_s: 0.0111138, curvature_1_m: 63.7754, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.0145675, curvature_1_m: 65.2539, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -190.0, speed_m_s: 0.0172921, curvature_1_m: 66.6644, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -180.0, speed_m_s: 0.0181167, curvature_1_m: 78.4399, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -170.0, speed_m_s: 0.0193731, curvature_1_m: 82.5217, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -160.0, speed_m_s: 0.0197368, curvature_1_m: 86.6192, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0196251, curvature_1_m: 90.0756, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -140.0, speed_m_s: 0.019054, curvature_1_m: 93.1079, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -130.0, speed_m_s: 0.0181499, curvature_1_m: 95.7794, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -120.0, speed_m_s: 0.0170011, curvature_1_m: 98.2719, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -110.0, speed_m_s: 0.0163545, curvature_1_m: 81.7562, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0161799, curvature_1_m: 63.9931, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -90.0, speed_m_s: 0.0160493, curvature_1_m: 49.2897, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -80.0, speed_m_s: 0.0150062, curvature_1_m: 48.6324, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -70.0, speed_m_s: 0.0138194, curvature_1_m: 46.4886, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -60.0, speed_m_s: 0.0128603, curvature_1_m: 43.9805, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0115421, curvature_1_m: 37.1363, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -40.0, speed_m_s: 0.0105075, curvature_1_m: 35.6092, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -30.0, speed_m_s: 0.00975411, curvature_1_m: 32.1504, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -20.0, speed_m_s: 0.0091561, curvature_1_m: 25.769, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -10.0, speed_m_s: 0.00879627, curvature_1_m: 14.1425, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.00866655, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 150.0, bias_v: 10.0, speed_m_s: 0.00879627, curvature_1_m: -14.1425, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 20.0, speed_m_s: 0.0091561, curvature_1_m: -25.769, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 30.0, speed_m_s: 0.00975411, curvature_1_m: -32.1504, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 40.0, speed_m_s: 0.0105075, curvature_1_m: -35.6092, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0115421, curvature_1_m: -37.1363, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 60.0, speed_m_s: 0.0128603, curvature_1_m: -43.9805, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 70.0, speed_m_s: 0.0138194, curvature_1_m: -46.4886, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 80.0, speed_m_s: 0.0150062, curvature_1_m: -48.6324, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 90.0, speed_m_s: 0.0160493, curvature_1_m: -49.2897, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0161799, curvature_1_m: -63.9931, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 110.0, speed_m_s: 0.0163545, curvature_1_m: -81.7562, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 120.0, speed_m_s: 0.0170011, curvature_1_m: -98.2719, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 130.0, speed_m_s: 0.0181499, curvature_1_m: -95.7794, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 140.0, speed_m_s: 0.019054, curvature_1_m: -93.1079, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0196251, curvature_1_m: -90.0756, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 160.0, speed_m_s: 0.0197368, curvature_1_m: -86.6192, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 170.0, speed_m_s: 0.0193731, curvature_1_m: -82.5217, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 180.0, speed_m_s: 0.0181167, curvature_1_m: -78.4399, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 190.0, speed_m_s: 0.0172921, curvature_1_m: -66.6644, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.0145675, curvature_1_m: -65.2539, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 210.0, speed_m_s: 0.0111138, curvature_1_m: -63.7754, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 220.0, speed_m_s: 0.00731871, curvature_1_m: -60.9147, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 230.0, speed_m_s: 0.00573816, curvature_1_m: -51.3256, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 240.0, speed_m_s: 0.00556694, curvature_1_m: -42.9627, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00552996, curvature_1_m: -36.8143, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00655163, curvature_1_m: 61.8895, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -240.0, speed_m_s: 0.00798517, curvature_1_m: 70.9844, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -230.0, speed_m_s: 0.012015, curvature_1_m: 71.5838, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -220.0, speed_m_s: 0.0156707, curvature_1_m: 71.8121, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -210.0, speed_m_s: 0.0185465, curvature_1_m: 72.7559, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0200931, curvature_1_m: 80.6997, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -190.0, speed_m_s: 0.0216417, curvature_1_m: 87.1295, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -180.0, speed_m_s: 0.0229288, curvature_1_m: 91.0787, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -170.0, speed_m_s: 0.0235089, curvature_1_m: 94.1648, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -160.0, speed_m_s: 0.0234574, curvature_1_m: 96.8959, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.022991, curvature_1_m: 98.896, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -140.0, speed_m_s: 0.0221271, curvature_1_m: 100.722, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -130.0, speed_m_s: 0.0209329, curvature_1_m: 102.541, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -120.0, speed_m_s: 0.0195831, curvature_1_m: 103.988, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -110.0, speed_m_s: 0.0189174, curvature_1_m: 64.54, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0179527, curvature_1_m: 66.3012, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -90.0, speed_m_s: 0.0176619, curvature_1_m: 50.1265, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -80.0, speed_m_s: 0.0164877, curvature_1_m: 51.0632, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -70.0, speed_m_s: 0.0148844, curvature_1_m: 50.3415, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -60.0, speed_m_s: 0.0139513, curvature_1_m: 46.8717, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0132333, curvature_1_m: 42.9995, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -40.0, speed_m_s: 0.0126334, curvature_1_m: 39.1552, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -30.0, speed_m_s: 0.0116781, curvature_1_m: 29.5556, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -20.0, speed_m_s: 0.0111296, curvature_1_m: 22.8794, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -10.0, speed_m_s: 0.0108377, curvature_1_m: 11.9952, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0107522, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 175.0, bias_v: 10.0, speed_m_s: 0.0108377, curvature_1_m: -11.9952, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 20.0, speed_m_s: 0.0111296, curvature_1_m: -22.8794, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 30.0, speed_m_s: 0.0116781, curvature_1_m: -29.5556, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 40.0, speed_m_s: 0.0126334, curvature_1_m: -39.1552, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0132333, curvature_1_m: -42.9995, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 60.0, speed_m_s: 0.0139513, curvature_1_m: -46.8717, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 70.0, speed_m_s: 0.0148844, curvature_1_m: -50.3415, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 80.0, speed_m_s: 0.0164877, curvature_1_m: -51.0632, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 90.0, speed_m_s: 0.0176619, curvature_1_m: -50.1265, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0179527, curvature_1_m: -66.3012, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 110.0, speed_m_s: 0.0189174, curvature_1_m: -64.54, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 120.0, speed_m_s: 0.0195831, curvature_1_m: -103.988, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 130.0, speed_m_s: 0.0209329, curvature_1_m: -102.541, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 140.0, speed_m_s: 0.0221271, curvature_1_m: -100.722, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.022991, curvature_1_m: -98.896, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 160.0, speed_m_s: 0.0234574, curvature_1_m: -96.8959, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 170.0, speed_m_s: 0.0235089, curvature_1_m: -94.1648, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 180.0, speed_m_s: 0.0229288, curvature_1_m: -91.0787, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 190.0, speed_m_s: 0.0216417, curvature_1_m: -87.1295, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0200931, curvature_1_m: -80.6997, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 210.0, speed_m_s: 0.0185465, curvature_1_m: -72.7559, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 220.0, speed_m_s: 0.0156707, curvature_1_m: -71.8121, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 230.0, speed_m_s: 0.012015, curvature_1_m: -71.5838, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 240.0, speed_m_s: 0.00798517, curvature_1_m: -70.9844, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00655163, curvature_1_m: -61.8895, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.0119174, curvature_1_m: 80.6709, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -240.0, speed_m_s: 0.0160457, curvature_1_m: 78.9892, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -230.0, speed_m_s: 0.0191143, curvature_1_m: 79.1028, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -220.0, speed_m_s: 0.0219969, curvature_1_m: 78.6053, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -210.0, speed_m_s: 0.023107, curvature_1_m: 88.9995, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0248597, curvature_1_m: 94.5957, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -190.0, speed_m_s: 0.0265571, curvature_1_m: 97.1633, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -180.0, speed_m_s: 0.0275434, curvature_1_m: 99.0599, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -170.0, speed_m_s: 0.0277426, curvature_1_m: 100.906, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -160.0, speed_m_s: 0.0273406, curvature_1_m: 102.652, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0265026, curvature_1_m: 104.137, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -140.0, speed_m_s: 0.0253814, curvature_1_m: 105.125, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -130.0, speed_m_s: 0.0239237, curvature_1_m: 106.335, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -120.0, speed_m_s: 0.0214679, curvature_1_m: 75.1363, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -110.0, speed_m_s: 0.0207133, curvature_1_m: 65.6046, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0198068, curvature_1_m: 66.4862, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -90.0, speed_m_s: 0.0194455, curvature_1_m: 48.8469, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -80.0, speed_m_s: 0.0184049, curvature_1_m: 49.9273, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -70.0, speed_m_s: 0.0168376, curvature_1_m: 49.6453, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -60.0, speed_m_s: 0.0153049, curvature_1_m: 48.3651, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0143876, curvature_1_m: 44.48, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -40.0, speed_m_s: 0.0139067, curvature_1_m: 39.1747, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -30.0, speed_m_s: 0.0135573, curvature_1_m: 33.0995, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -20.0, speed_m_s: 0.0133101, curvature_1_m: 24.8507, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -10.0, speed_m_s: 0.0132206, curvature_1_m: 12.4329, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0131547, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 200.0, bias_v: 10.0, speed_m_s: 0.0132206, curvature_1_m: -12.4329, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 20.0, speed_m_s: 0.0133101, curvature_1_m: -24.8507, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 30.0, speed_m_s: 0.0135573, curvature_1_m: -33.0995, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 40.0, speed_m_s: 0.0139067, curvature_1_m: -39.1747, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0143876, curvature_1_m: -44.48, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 60.0, speed_m_s: 0.0153049, curvature_1_m: -48.3651, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 70.0, speed_m_s: 0.0168376, curvature_1_m: -49.6453, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 80.0, speed_m_s: 0.0184049, curvature_1_m: -49.9273, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 90.0, speed_m_s: 0.0194455, curvature_1_m: -48.8469, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0198068, curvature_1_m: -66.4862, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 110.0, speed_m_s: 0.0207133, curvature_1_m: -65.6046, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 120.0, speed_m_s: 0.0214679, curvature_1_m: -75.1363, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 130.0, speed_m_s: 0.0239237, curvature_1_m: -106.335, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 140.0, speed_m_s: 0.0253814, curvature_1_m: -105.125, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0265026, curvature_1_m: -104.137, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 160.0, speed_m_s: 0.0273406, curvature_1_m: -102.652, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 170.0, speed_m_s: 0.0277426, curvature_1_m: -100.906, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 180.0, speed_m_s: 0.0275434, curvature_1_m: -99.0599, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 190.0, speed_m_s: 0.0265571, curvature_1_m: -97.1633, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0248597, curvature_1_m: -94.5957, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 210.0, speed_m_s: 0.023107, curvature_1_m: -88.9995, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 220.0, speed_m_s: 0.0219969, curvature_1_m: -78.6053, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 230.0, speed_m_s: 0.0191143, curvature_1_m: -79.1028, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 240.0, speed_m_s: 0.0160457, curvature_1_m: -78.9892, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.0119174, curvature_1_m: -80.6709, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.01914, curvature_1_m: 85.7637, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -240.0, speed_m_s: 0.0220532, curvature_1_m: 85.4311, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -230.0, speed_m_s: 0.0249106, curvature_1_m: 84.4701, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -220.0, speed_m_s: 0.0259714, curvature_1_m: 95.0366, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -210.0, speed_m_s: 0.0282745, curvature_1_m: 98.8968, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0302334, curvature_1_m: 101.117, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -190.0, speed_m_s: 0.031748, curvature_1_m: 102.15, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -180.0, speed_m_s: 0.0321684, curvature_1_m: 103.819, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -170.0, speed_m_s: 0.0321377, curvature_1_m: 104.729, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -160.0, speed_m_s: 0.0313207, curvature_1_m: 106.195, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0302726, curvature_1_m: 106.831, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -140.0, speed_m_s: 0.0287145, curvature_1_m: 108.004, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -130.0, speed_m_s: 0.0271011, curvature_1_m: 108.396, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -120.0, speed_m_s: 0.0233802, curvature_1_m: 75.6633, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -110.0, speed_m_s: 0.022556, curvature_1_m: 65.1515, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0217303, curvature_1_m: 65.1745, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -90.0, speed_m_s: 0.0213061, curvature_1_m: 46.3363, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -80.0, speed_m_s: 0.0202981, curvature_1_m: 47.1055, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -70.0, speed_m_s: 0.0192473, curvature_1_m: 47.1328, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -60.0, speed_m_s: 0.0177342, curvature_1_m: 45.4827, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0163721, curvature_1_m: 42.6319, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -40.0, speed_m_s: 0.0153815, curvature_1_m: 38.4763, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -30.0, speed_m_s: 0.0149062, curvature_1_m: 31.9452, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -20.0, speed_m_s: 0.0147884, curvature_1_m: 22.3467, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -10.0, speed_m_s: 0.0146739, curvature_1_m: 11.0473, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0146262, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 225.0, bias_v: 10.0, speed_m_s: 0.0146739, curvature_1_m: -11.0473, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 20.0, speed_m_s: 0.0147884, curvature_1_m: -22.3467, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 30.0, speed_m_s: 0.0149062, curvature_1_m: -31.9452, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 40.0, speed_m_s: 0.0153815, curvature_1_m: -38.4763, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0163721, curvature_1_m: -42.6319, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 60.0, speed_m_s: 0.0177342, curvature_1_m: -45.4827, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 70.0, speed_m_s: 0.0192473, curvature_1_m: -47.1328, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 80.0, speed_m_s: 0.0202981, curvature_1_m: -47.1055, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 90.0, speed_m_s: 0.0213061, curvature_1_m: -46.3363, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0217303, curvature_1_m: -65.1745, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 110.0, speed_m_s: 0.022556, curvature_1_m: -65.1515, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 120.0, speed_m_s: 0.0233802, curvature_1_m: -75.6633, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 130.0, speed_m_s: 0.0271011, curvature_1_m: -108.396, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 140.0, speed_m_s: 0.0287145, curvature_1_m: -108.004, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0302726, curvature_1_m: -106.831, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 160.0, speed_m_s: 0.0313207, curvature_1_m: -106.195, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 170.0, speed_m_s: 0.0321377, curvature_1_m: -104.729, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 180.0, speed_m_s: 0.0321684, curvature_1_m: -103.819, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 190.0, speed_m_s: 0.031748, curvature_1_m: -102.15, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0302334, curvature_1_m: -101.117, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 210.0, speed_m_s: 0.0282745, curvature_1_m: -98.8968, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 220.0, speed_m_s: 0.0259714, curvature_1_m: -95.0366, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 230.0, speed_m_s: 0.0249106, curvature_1_m: -84.4701, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 240.0, speed_m_s: 0.0220532, curvature_1_m: -85.4311, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.01914, curvature_1_m: -85.7637, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0244997, curvature_1_m: 91.7858, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -240.0, speed_m_s: 0.0274994, curvature_1_m: 89.7945, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -230.0, speed_m_s: 0.0290519, curvature_1_m: 97.4563, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -220.0, speed_m_s: 0.0313398, curvature_1_m: 101.857, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -210.0, speed_m_s: 0.0338705, curvature_1_m: 103.65, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0357934, curvature_1_m: 104.497, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -190.0, speed_m_s: 0.0368374, curvature_1_m: 105.358, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -180.0, speed_m_s: 0.0370642, curvature_1_m: 106.19, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -170.0, speed_m_s: 0.0364289, curvature_1_m: 107.486, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -160.0, speed_m_s: 0.0354522, curvature_1_m: 108.153, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0341113, curvature_1_m: 108.572, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -140.0, speed_m_s: 0.0323686, curvature_1_m: 109.064, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -130.0, speed_m_s: 0.0268054, curvature_1_m: 81.9389, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -120.0, speed_m_s: 0.0250315, curvature_1_m: 63.9684, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -110.0, speed_m_s: 0.0243897, curvature_1_m: 63.904, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0236582, curvature_1_m: 63.2319, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -90.0, speed_m_s: 0.0231932, curvature_1_m: 43.3458, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -80.0, speed_m_s: 0.0223139, curvature_1_m: 43.3872, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -70.0, speed_m_s: 0.0212551, curvature_1_m: 43.1819, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -60.0, speed_m_s: 0.0202892, curvature_1_m: 41.8329, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0192489, curvature_1_m: 38.9221, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -40.0, speed_m_s: 0.0180598, curvature_1_m: 34.313, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -30.0, speed_m_s: 0.0172938, curvature_1_m: 27.9409, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -20.0, speed_m_s: 0.0168008, curvature_1_m: 19.4999, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -10.0, speed_m_s: 0.0166141, curvature_1_m: 9.88756, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0166728, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 250.0, bias_v: 10.0, speed_m_s: 0.0166141, curvature_1_m: -9.88756, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 20.0, speed_m_s: 0.0168008, curvature_1_m: -19.4999, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 30.0, speed_m_s: 0.0172938, curvature_1_m: -27.9409, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 40.0, speed_m_s: 0.0180598, curvature_1_m: -34.313, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0192489, curvature_1_m: -38.9221, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 60.0, speed_m_s: 0.0202892, curvature_1_m: -41.8329, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 70.0, speed_m_s: 0.0212551, curvature_1_m: -43.1819, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 80.0, speed_m_s: 0.0223139, curvature_1_m: -43.3872, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 90.0, speed_m_s: 0.0231932, curvature_1_m: -43.3458, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0236582, curvature_1_m: -63.2319, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 110.0, speed_m_s: 0.0243897, curvature_1_m: -63.904, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 120.0, speed_m_s: 0.0250315, curvature_1_m: -63.9684, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 130.0, speed_m_s: 0.0268054, curvature_1_m: -81.9389, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 140.0, speed_m_s: 0.0323686, curvature_1_m: -109.064, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0341113, curvature_1_m: -108.572, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 160.0, speed_m_s: 0.0354522, curvature_1_m: -108.153, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 170.0, speed_m_s: 0.0364289, curvature_1_m: -107.486, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 180.0, speed_m_s: 0.0370642, curvature_1_m: -106.19, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 190.0, speed_m_s: 0.0368374, curvature_1_m: -105.358, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0357934, curvature_1_m: -104.497, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 210.0, speed_m_s: 0.0338705, curvature_1_m: -103.65, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 220.0, speed_m_s: 0.0313398, curvature_1_m: -101.857, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 230.0, speed_m_s: 0.0290519, curvature_1_m: -97.4563, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 240.0, speed_m_s: 0.0274994, curvature_1_m: -89.7945, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0244997, curvature_1_m: -91.7858, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0299114, curvature_1_m: 94.6358, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -240.0, speed_m_s: 0.0320457, curvature_1_m: 98.5229, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -230.0, speed_m_s: 0.0343477, curvature_1_m: 103.217, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -220.0, speed_m_s: 0.0372689, curvature_1_m: 105.054, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -210.0, speed_m_s: 0.0395526, curvature_1_m: 106.19, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.041188, curvature_1_m: 106.771, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -190.0, speed_m_s: 0.0418844, curvature_1_m: 107.432, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -180.0, speed_m_s: 0.0418503, curvature_1_m: 107.938, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -170.0, speed_m_s: 0.0409881, curvature_1_m: 108.831, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -160.0, speed_m_s: 0.0397019, curvature_1_m: 109.236, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.037978, curvature_1_m: 109.716, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -140.0, speed_m_s: 0.0360771, curvature_1_m: 109.708, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -130.0, speed_m_s: 0.0292678, curvature_1_m: 80.7294, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -120.0, speed_m_s: 0.0269853, curvature_1_m: 62.0434, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -110.0, speed_m_s: 0.0264231, curvature_1_m: 61.5523, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.025716, curvature_1_m: 60.5601, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -90.0, speed_m_s: 0.025126, curvature_1_m: 40.1663, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -80.0, speed_m_s: 0.0243942, curvature_1_m: 39.4814, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -70.0, speed_m_s: 0.023379, curvature_1_m: 38.8458, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -60.0, speed_m_s: 0.0223937, curvature_1_m: 37.3017, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.021581, curvature_1_m: 34.3495, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -40.0, speed_m_s: 0.0210417, curvature_1_m: 29.7725, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -30.0, speed_m_s: 0.0206721, curvature_1_m: 23.6778, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -20.0, speed_m_s: 0.0202676, curvature_1_m: 16.2925, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -10.0, speed_m_s: 0.0201594, curvature_1_m: 8.22947, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0203985, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 275.0, bias_v: 10.0, speed_m_s: 0.0201594, curvature_1_m: -8.22947, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 20.0, speed_m_s: 0.0202676, curvature_1_m: -16.2925, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 30.0, speed_m_s: 0.0206721, curvature_1_m: -23.6778, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 40.0, speed_m_s: 0.0210417, curvature_1_m: -29.7725, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.021581, curvature_1_m: -34.3495, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 60.0, speed_m_s: 0.0223937, curvature_1_m: -37.3017, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 70.0, speed_m_s: 0.023379, curvature_1_m: -38.8458, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 80.0, speed_m_s: 0.0243942, curvature_1_m: -39.4814, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 90.0, speed_m_s: 0.025126, curvature_1_m: -40.1663, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.025716, curvature_1_m: -60.5601, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 110.0, speed_m_s: 0.0264231, curvature_1_m: -61.5523, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 120.0, speed_m_s: 0.0269853, curvature_1_m: -62.0434, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 130.0, speed_m_s: 0.0292678, curvature_1_m: -80.7294, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 140.0, speed_m_s: 0.0360771, curvature_1_m: -109.708, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.037978, curvature_1_m: -109.716, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 160.0, speed_m_s: 0.0397019, curvature_1_m: -109.236, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 170.0, speed_m_s: 0.0409881, curvature_1_m: -108.831, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 180.0, speed_m_s: 0.0418503, curvature_1_m: -107.938, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 190.0, speed_m_s: 0.0418844, curvature_1_m: -107.432, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.041188, curvature_1_m: -106.771, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 210.0, speed_m_s: 0.0395526, curvature_1_m: -106.19, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 220.0, speed_m_s: 0.0372689, curvature_1_m: -105.054, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 230.0, speed_m_s: 0.0343477, curvature_1_m: -103.217, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 240.0, speed_m_s: 0.0320457, curvature_1_m: -98.5229, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0299114, curvature_1_m: -94.6358, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0348474, curvature_1_m: 98.9054, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -240.0, speed_m_s: 0.0371922, curvature_1_m: 103.055, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -230.0, speed_m_s: 0.0400013, curvature_1_m: 105.853, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -220.0, speed_m_s: 0.0430014, curvature_1_m: 107.054, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -210.0, speed_m_s: 0.045218, curvature_1_m: 107.776, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0465145, curvature_1_m: 108.228, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -190.0, speed_m_s: 0.0470232, curvature_1_m: 108.508, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -180.0, speed_m_s: 0.0466844, curvature_1_m: 109.02, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -170.0, speed_m_s: 0.0456381, curvature_1_m: 109.483, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -160.0, speed_m_s: 0.0440807, curvature_1_m: 109.728, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0421664, curvature_1_m: 109.767, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -140.0, speed_m_s: 0.0400085, curvature_1_m: 109.563, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -130.0, speed_m_s: 0.0321401, curvature_1_m: 78.593, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -120.0, speed_m_s: 0.0291379, curvature_1_m: 59.4348, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -110.0, speed_m_s: 0.0286301, curvature_1_m: 58.6061, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0280329, curvature_1_m: 57.1532, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -90.0, speed_m_s: 0.0273949, curvature_1_m: 55.0591, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -80.0, speed_m_s: 0.026607, curvature_1_m: 35.4072, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -70.0, speed_m_s: 0.0256907, curvature_1_m: 34.3112, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -60.0, speed_m_s: 0.0247511, curvature_1_m: 32.4873, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0240938, curvature_1_m: 29.1483, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -40.0, speed_m_s: 0.0237436, curvature_1_m: 24.2616, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -30.0, speed_m_s: 0.0235821, curvature_1_m: 18.9975, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -20.0, speed_m_s: 0.0236919, curvature_1_m: 12.9022, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -10.0, speed_m_s: 0.0239551, curvature_1_m: 6.38863, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0241925, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 300.0, bias_v: 10.0, speed_m_s: 0.0239551, curvature_1_m: -6.38863, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 20.0, speed_m_s: 0.0236919, curvature_1_m: -12.9022, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 30.0, speed_m_s: 0.0235821, curvature_1_m: -18.9975, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 40.0, speed_m_s: 0.0237436, curvature_1_m: -24.2616, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0240938, curvature_1_m: -29.1483, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 60.0, speed_m_s: 0.0247511, curvature_1_m: -32.4873, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 70.0, speed_m_s: 0.0256907, curvature_1_m: -34.3112, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 80.0, speed_m_s: 0.026607, curvature_1_m: -35.4072, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 90.0, speed_m_s: 0.0273949, curvature_1_m: -55.0591, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0280329, curvature_1_m: -57.1532, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 110.0, speed_m_s: 0.0286301, curvature_1_m: -58.6061, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 120.0, speed_m_s: 0.0291379, curvature_1_m: -59.4348, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 130.0, speed_m_s: 0.0321401, curvature_1_m: -78.593, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 140.0, speed_m_s: 0.0400085, curvature_1_m: -109.563, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0421664, curvature_1_m: -109.767, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 160.0, speed_m_s: 0.0440807, curvature_1_m: -109.728, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 170.0, speed_m_s: 0.0456381, curvature_1_m: -109.483, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 180.0, speed_m_s: 0.0466844, curvature_1_m: -109.02, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 190.0, speed_m_s: 0.0470232, curvature_1_m: -108.508, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0465145, curvature_1_m: -108.228, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 210.0, speed_m_s: 0.045218, curvature_1_m: -107.776, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 220.0, speed_m_s: 0.0430014, curvature_1_m: -107.054, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 230.0, speed_m_s: 0.0400013, curvature_1_m: -105.853, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 240.0, speed_m_s: 0.0371922, curvature_1_m: -103.055, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0348474, curvature_1_m: -98.9054, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0397894, curvature_1_m: 102.299, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -240.0, speed_m_s: 0.0426135, curvature_1_m: 105.378, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -230.0, speed_m_s: 0.0458527, curvature_1_m: 107.398, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -220.0, speed_m_s: 0.0487092, curvature_1_m: 108.297, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -210.0, speed_m_s: 0.0507899, curvature_1_m: 108.813, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0519519, curvature_1_m: 108.971, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -190.0, speed_m_s: 0.0520892, curvature_1_m: 109.382, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -180.0, speed_m_s: 0.0513965, curvature_1_m: 109.82, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -170.0, speed_m_s: 0.0502869, curvature_1_m: 109.78, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -160.0, speed_m_s: 0.0486065, curvature_1_m: 109.639, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0464342, curvature_1_m: 109.589, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -140.0, speed_m_s: 0.0440498, curvature_1_m: 109.146, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -130.0, speed_m_s: 0.0353431, curvature_1_m: 76.5082, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -120.0, speed_m_s: 0.033114, curvature_1_m: 67.4179, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -110.0, speed_m_s: 0.0311712, curvature_1_m: 55.0901, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0306373, curvature_1_m: 53.4644, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -90.0, speed_m_s: 0.0301171, curvature_1_m: 51.1028, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -80.0, speed_m_s: 0.0290174, curvature_1_m: 31.1744, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -70.0, speed_m_s: 0.0283483, curvature_1_m: 29.4361, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -60.0, speed_m_s: 0.0277315, curvature_1_m: 26.9529, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0273119, curvature_1_m: 23.2257, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -40.0, speed_m_s: 0.0270488, curvature_1_m: 19.2878, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -30.0, speed_m_s: 0.0270064, curvature_1_m: 14.759, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -20.0, speed_m_s: 0.0270442, curvature_1_m: 9.91077, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -10.0, speed_m_s: 0.0270905, curvature_1_m: 4.90524, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.027202, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 325.0, bias_v: 10.0, speed_m_s: 0.0270905, curvature_1_m: -4.90524, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 20.0, speed_m_s: 0.0270442, curvature_1_m: -9.91077, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 30.0, speed_m_s: 0.0270064, curvature_1_m: -14.759, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 40.0, speed_m_s: 0.0270488, curvature_1_m: -19.2878, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0273119, curvature_1_m: -23.2257, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 60.0, speed_m_s: 0.0277315, curvature_1_m: -26.9529, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 70.0, speed_m_s: 0.0283483, curvature_1_m: -29.4361, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 80.0, speed_m_s: 0.0290174, curvature_1_m: -31.1744, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 90.0, speed_m_s: 0.0301171, curvature_1_m: -51.1028, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0306373, curvature_1_m: -53.4644, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 110.0, speed_m_s: 0.0311712, curvature_1_m: -55.0901, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 120.0, speed_m_s: 0.033114, curvature_1_m: -67.4179, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 130.0, speed_m_s: 0.0353431, curvature_1_m: -76.5082, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 140.0, speed_m_s: 0.0440498, curvature_1_m: -109.146, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0464342, curvature_1_m: -109.589, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 160.0, speed_m_s: 0.0486065, curvature_1_m: -109.639, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 170.0, speed_m_s: 0.0502869, curvature_1_m: -109.78, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 180.0, speed_m_s: 0.0513965, curvature_1_m: -109.82, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 190.0, speed_m_s: 0.0520892, curvature_1_m: -109.382, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0519519, curvature_1_m: -108.971, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 210.0, speed_m_s: 0.0507899, curvature_1_m: -108.813, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 220.0, speed_m_s: 0.0487092, curvature_1_m: -108.297, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 230.0, speed_m_s: 0.0458527, curvature_1_m: -107.398, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 240.0, speed_m_s: 0.0426135, curvature_1_m: -105.378, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0397894, curvature_1_m: -102.299, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0448637, curvature_1_m: 104.769, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -240.0, speed_m_s: 0.0481103, curvature_1_m: 107.069, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -230.0, speed_m_s: 0.0515302, curvature_1_m: 108.453, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -220.0, speed_m_s: 0.0543909, curvature_1_m: 109.12, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -210.0, speed_m_s: 0.056333, curvature_1_m: 109.336, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0571356, curvature_1_m: 109.608, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -190.0, speed_m_s: 0.0572131, curvature_1_m: 109.6, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -180.0, speed_m_s: 0.05642, curvature_1_m: 109.825, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -170.0, speed_m_s: 0.0548537, curvature_1_m: 110.011, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -160.0, speed_m_s: 0.0531239, curvature_1_m: 109.51, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0507646, curvature_1_m: 109.139, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -140.0, speed_m_s: 0.0481883, curvature_1_m: 108.515, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -130.0, speed_m_s: 0.0395163, curvature_1_m: 73.6054, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -120.0, speed_m_s: 0.0364375, curvature_1_m: 64.559, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -110.0, speed_m_s: 0.0339588, curvature_1_m: 51.622, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0335995, curvature_1_m: 49.7359, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -90.0, speed_m_s: 0.0332136, curvature_1_m: 47.0584, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -80.0, speed_m_s: 0.0327752, curvature_1_m: 43.8851, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -70.0, speed_m_s: 0.0314692, curvature_1_m: 24.367, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -60.0, speed_m_s: 0.0312326, curvature_1_m: 21.2533, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0309115, curvature_1_m: 18.1688, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -40.0, speed_m_s: 0.0306158, curvature_1_m: 15.0865, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -30.0, speed_m_s: 0.030445, curvature_1_m: 11.5933, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -20.0, speed_m_s: 0.0302921, curvature_1_m: 7.88127, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -10.0, speed_m_s: 0.0302019, curvature_1_m: 3.97558, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.030338, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 350.0, bias_v: 10.0, speed_m_s: 0.0302019, curvature_1_m: -3.97558, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 20.0, speed_m_s: 0.0302921, curvature_1_m: -7.88127, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 30.0, speed_m_s: 0.030445, curvature_1_m: -11.5933, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 40.0, speed_m_s: 0.0306158, curvature_1_m: -15.0865, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0309115, curvature_1_m: -18.1688, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 60.0, speed_m_s: 0.0312326, curvature_1_m: -21.2533, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 70.0, speed_m_s: 0.0314692, curvature_1_m: -24.367, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 80.0, speed_m_s: 0.0327752, curvature_1_m: -43.8851, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 90.0, speed_m_s: 0.0332136, curvature_1_m: -47.0584, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0335995, curvature_1_m: -49.7359, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 110.0, speed_m_s: 0.0339588, curvature_1_m: -51.622, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 120.0, speed_m_s: 0.0364375, curvature_1_m: -64.559, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 130.0, speed_m_s: 0.0395163, curvature_1_m: -73.6054, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 140.0, speed_m_s: 0.0481883, curvature_1_m: -108.515, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0507646, curvature_1_m: -109.139, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 160.0, speed_m_s: 0.0531239, curvature_1_m: -109.51, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 170.0, speed_m_s: 0.0548537, curvature_1_m: -110.011, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 180.0, speed_m_s: 0.05642, curvature_1_m: -109.825, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 190.0, speed_m_s: 0.0572131, curvature_1_m: -109.6, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0571356, curvature_1_m: -109.608, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 210.0, speed_m_s: 0.056333, curvature_1_m: -109.336, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 220.0, speed_m_s: 0.0543909, curvature_1_m: -109.12, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 230.0, speed_m_s: 0.0515302, curvature_1_m: -108.453, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 240.0, speed_m_s: 0.0481103, curvature_1_m: -107.069, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0448637, curvature_1_m: -104.769, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0500105, curvature_1_m: 106.372, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -240.0, speed_m_s: 0.0535192, curvature_1_m: 108.15, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -230.0, speed_m_s: 0.0572311, curvature_1_m: 109.065, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -220.0, speed_m_s: 0.0598998, curvature_1_m: 109.556, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -210.0, speed_m_s: 0.0616848, curvature_1_m: 109.657, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0624792, curvature_1_m: 109.753, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -190.0, speed_m_s: 0.0621329, curvature_1_m: 110.008, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -180.0, speed_m_s: 0.0613733, curvature_1_m: 109.709, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -170.0, speed_m_s: 0.05962, curvature_1_m: 109.797, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -160.0, speed_m_s: 0.0576842, curvature_1_m: 109.067, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0551397, curvature_1_m: 108.67, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -140.0, speed_m_s: 0.0524123, curvature_1_m: 107.746, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -130.0, speed_m_s: 0.0497887, curvature_1_m: 106.15, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -120.0, speed_m_s: 0.0410558, curvature_1_m: 60.9759, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -110.0, speed_m_s: 0.0369543, curvature_1_m: 48.3682, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0368111, curvature_1_m: 46.1015, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -90.0, speed_m_s: 0.0365692, curvature_1_m: 43.2937, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -80.0, speed_m_s: 0.0363893, curvature_1_m: 39.666, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -70.0, speed_m_s: 0.0363908, curvature_1_m: 35.3312, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -60.0, speed_m_s: 0.0343515, curvature_1_m: 17.0315, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0340539, curvature_1_m: 14.7321, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -40.0, speed_m_s: 0.0337735, curvature_1_m: 12.2046, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -30.0, speed_m_s: 0.033586, curvature_1_m: 9.4489, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -20.0, speed_m_s: 0.0334556, curvature_1_m: 6.42029, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -10.0, speed_m_s: 0.0333827, curvature_1_m: 3.23824, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.033588, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 375.0, bias_v: 10.0, speed_m_s: 0.0333827, curvature_1_m: -3.23824, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 20.0, speed_m_s: 0.0334556, curvature_1_m: -6.42029, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 30.0, speed_m_s: 0.033586, curvature_1_m: -9.4489, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 40.0, speed_m_s: 0.0337735, curvature_1_m: -12.2046, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0340539, curvature_1_m: -14.7321, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 60.0, speed_m_s: 0.0343515, curvature_1_m: -17.0315, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 70.0, speed_m_s: 0.0363908, curvature_1_m: -35.3312, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 80.0, speed_m_s: 0.0363893, curvature_1_m: -39.666, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 90.0, speed_m_s: 0.0365692, curvature_1_m: -43.2937, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0368111, curvature_1_m: -46.1015, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 110.0, speed_m_s: 0.0369543, curvature_1_m: -48.3682, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 120.0, speed_m_s: 0.0410558, curvature_1_m: -60.9759, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 130.0, speed_m_s: 0.0497887, curvature_1_m: -106.15, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 140.0, speed_m_s: 0.0524123, curvature_1_m: -107.746, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0551397, curvature_1_m: -108.67, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 160.0, speed_m_s: 0.0576842, curvature_1_m: -109.067, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 170.0, speed_m_s: 0.05962, curvature_1_m: -109.797, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 180.0, speed_m_s: 0.0613733, curvature_1_m: -109.709, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 190.0, speed_m_s: 0.0621329, curvature_1_m: -110.008, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0624792, curvature_1_m: -109.753, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 210.0, speed_m_s: 0.0616848, curvature_1_m: -109.657, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 220.0, speed_m_s: 0.0598998, curvature_1_m: -109.556, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 230.0, speed_m_s: 0.0572311, curvature_1_m: -109.065, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 240.0, speed_m_s: 0.0535192, curvature_1_m: -108.15, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0500105, curvature_1_m: -106.372, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0551174, curvature_1_m: 107.394, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -240.0, speed_m_s: 0.058956, curvature_1_m: 108.705, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -230.0, speed_m_s: 0.0626565, curvature_1_m: 109.477, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -220.0, speed_m_s: 0.0653581, curvature_1_m: 109.75, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -210.0, speed_m_s: 0.0669716, curvature_1_m: 109.831, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0675567, curvature_1_m: 109.843, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -190.0, speed_m_s: 0.0672668, curvature_1_m: 109.829, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -180.0, speed_m_s: 0.0662006, curvature_1_m: 109.492, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -170.0, speed_m_s: 0.064378, curvature_1_m: 109.461, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -160.0, speed_m_s: 0.0623452, curvature_1_m: 108.548, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0595482, curvature_1_m: 108.036, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -140.0, speed_m_s: 0.0568923, curvature_1_m: 106.504, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -130.0, speed_m_s: 0.0540974, curvature_1_m: 104.799, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -120.0, speed_m_s: 0.0492564, curvature_1_m: 65.3947, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -110.0, speed_m_s: 0.0460641, curvature_1_m: 55.1732, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0404064, curvature_1_m: 42.4737, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -90.0, speed_m_s: 0.0404166, curvature_1_m: 39.3872, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -80.0, speed_m_s: 0.0404558, curvature_1_m: 35.7334, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -70.0, speed_m_s: 0.0406067, curvature_1_m: 31.653, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -60.0, speed_m_s: 0.0406076, curvature_1_m: 27.6522, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.040862, curvature_1_m: 23.2159, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -40.0, speed_m_s: 0.0370608, curvature_1_m: 9.938, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -30.0, speed_m_s: 0.0369311, curvature_1_m: 7.66455, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -20.0, speed_m_s: 0.036819, curvature_1_m: 5.2152, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -10.0, speed_m_s: 0.0367412, curvature_1_m: 2.63223, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.0369729, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 400.0, bias_v: 10.0, speed_m_s: 0.0367412, curvature_1_m: -2.63223, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 20.0, speed_m_s: 0.036819, curvature_1_m: -5.2152, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 30.0, speed_m_s: 0.0369311, curvature_1_m: -7.66455, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 40.0, speed_m_s: 0.0370608, curvature_1_m: -9.938, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.040862, curvature_1_m: -23.2159, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 60.0, speed_m_s: 0.0406076, curvature_1_m: -27.6522, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 70.0, speed_m_s: 0.0406067, curvature_1_m: -31.653, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 80.0, speed_m_s: 0.0404558, curvature_1_m: -35.7334, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 90.0, speed_m_s: 0.0404166, curvature_1_m: -39.3872, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0404064, curvature_1_m: -42.4737, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 110.0, speed_m_s: 0.0460641, curvature_1_m: -55.1732, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 120.0, speed_m_s: 0.0492564, curvature_1_m: -65.3947, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 130.0, speed_m_s: 0.0540974, curvature_1_m: -104.799, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 140.0, speed_m_s: 0.0568923, curvature_1_m: -106.504, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0595482, curvature_1_m: -108.036, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 160.0, speed_m_s: 0.0623452, curvature_1_m: -108.548, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 170.0, speed_m_s: 0.064378, curvature_1_m: -109.461, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 180.0, speed_m_s: 0.0662006, curvature_1_m: -109.492, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 190.0, speed_m_s: 0.0672668, curvature_1_m: -109.829, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0675567, curvature_1_m: -109.843, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 210.0, speed_m_s: 0.0669716, curvature_1_m: -109.831, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 220.0, speed_m_s: 0.0653581, curvature_1_m: -109.75, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 230.0, speed_m_s: 0.0626565, curvature_1_m: -109.477, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 240.0, speed_m_s: 0.058956, curvature_1_m: -108.705, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0551174, curvature_1_m: -107.394, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0601893, curvature_1_m: 108.028, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -240.0, speed_m_s: 0.0643178, curvature_1_m: 109.014, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -230.0, speed_m_s: 0.0680011, curvature_1_m: 109.613, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -220.0, speed_m_s: 0.0705875, curvature_1_m: 109.786, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -210.0, speed_m_s: 0.0721279, curvature_1_m: 109.896, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0725933, curvature_1_m: 109.803, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -190.0, speed_m_s: 0.072233, curvature_1_m: 109.665, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -180.0, speed_m_s: 0.0711406, curvature_1_m: 109.169, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -170.0, speed_m_s: 0.0691251, curvature_1_m: 108.976, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -160.0, speed_m_s: 0.0669563, curvature_1_m: 107.995, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.064104, curvature_1_m: 107.031, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -140.0, speed_m_s: 0.0613332, curvature_1_m: 105.478, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -130.0, speed_m_s: 0.0585544, curvature_1_m: 103.199, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -120.0, speed_m_s: 0.0565101, curvature_1_m: 80.9048, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -110.0, speed_m_s: 0.0519391, curvature_1_m: 51.8833, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.0520247, curvature_1_m: 48.3014, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -90.0, speed_m_s: 0.0448916, curvature_1_m: 35.4787, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -80.0, speed_m_s: 0.0453056, curvature_1_m: 31.8031, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -70.0, speed_m_s: 0.0455973, curvature_1_m: 28.2672, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -60.0, speed_m_s: 0.0459616, curvature_1_m: 24.4614, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.0465122, curvature_1_m: 20.2861, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -40.0, speed_m_s: 0.0470814, curvature_1_m: 16.1325, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -30.0, speed_m_s: 0.0475697, curvature_1_m: 12.1646, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -20.0, speed_m_s: 0.048009, curvature_1_m: 8.15458, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -10.0, speed_m_s: 0.0483868, curvature_1_m: 4.11941, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.0487887, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 425.0, bias_v: 10.0, speed_m_s: 0.0483868, curvature_1_m: -4.11941, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 20.0, speed_m_s: 0.048009, curvature_1_m: -8.15458, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 30.0, speed_m_s: 0.0475697, curvature_1_m: -12.1646, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 40.0, speed_m_s: 0.0470814, curvature_1_m: -16.1325, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.0465122, curvature_1_m: -20.2861, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 60.0, speed_m_s: 0.0459616, curvature_1_m: -24.4614, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 70.0, speed_m_s: 0.0455973, curvature_1_m: -28.2672, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 80.0, speed_m_s: 0.0453056, curvature_1_m: -31.8031, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 90.0, speed_m_s: 0.0448916, curvature_1_m: -35.4787, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.0520247, curvature_1_m: -48.3014, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 110.0, speed_m_s: 0.0519391, curvature_1_m: -51.8833, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 120.0, speed_m_s: 0.0565101, curvature_1_m: -80.9048, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 130.0, speed_m_s: 0.0585544, curvature_1_m: -103.199, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 140.0, speed_m_s: 0.0613332, curvature_1_m: -105.478, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.064104, curvature_1_m: -107.031, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 160.0, speed_m_s: 0.0669563, curvature_1_m: -107.995, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 170.0, speed_m_s: 0.0691251, curvature_1_m: -108.976, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 180.0, speed_m_s: 0.0711406, curvature_1_m: -109.169, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 190.0, speed_m_s: 0.072233, curvature_1_m: -109.665, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0725933, curvature_1_m: -109.803, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 210.0, speed_m_s: 0.0721279, curvature_1_m: -109.896, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 220.0, speed_m_s: 0.0705875, curvature_1_m: -109.786, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 230.0, speed_m_s: 0.0680011, curvature_1_m: -109.613, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 240.0, speed_m_s: 0.0643178, curvature_1_m: -109.014, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0601893, curvature_1_m: -108.028, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0650137, curvature_1_m: 108.362, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -240.0, speed_m_s: 0.0693382, curvature_1_m: 109.249, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -230.0, speed_m_s: 0.07312, curvature_1_m: 109.651, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -220.0, speed_m_s: 0.0756845, curvature_1_m: 109.775, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -210.0, speed_m_s: 0.0771513, curvature_1_m: 109.775, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0776397, curvature_1_m: 109.62, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -190.0, speed_m_s: 0.0771253, curvature_1_m: 109.306, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -180.0, speed_m_s: 0.0759027, curvature_1_m: 108.783, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -170.0, speed_m_s: 0.0738022, curvature_1_m: 108.412, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -160.0, speed_m_s: 0.0714902, curvature_1_m: 107.403, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.068894, curvature_1_m: 105.8, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -140.0, speed_m_s: 0.0658635, curvature_1_m: 104.194, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -130.0, speed_m_s: 0.0630066, curvature_1_m: 101.789, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -120.0, speed_m_s: 0.0604654, curvature_1_m: 98.3309, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -110.0, speed_m_s: 0.0614272, curvature_1_m: 56.0249, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.0586566, curvature_1_m: 45.1484, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -90.0, speed_m_s: 0.0590756, curvature_1_m: 40.9675, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -80.0, speed_m_s: 0.0509808, curvature_1_m: 28.844, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -70.0, speed_m_s: 0.0515398, curvature_1_m: 25.4161, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -60.0, speed_m_s: 0.0521501, curvature_1_m: 21.6968, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.0528401, curvature_1_m: 17.7834, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -40.0, speed_m_s: 0.053374, curvature_1_m: 14.3987, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -30.0, speed_m_s: 0.0538841, curvature_1_m: 10.9038, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -20.0, speed_m_s: 0.0542733, curvature_1_m: 7.356, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -10.0, speed_m_s: 0.0547224, curvature_1_m: 3.69815, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.0551481, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 450.0, bias_v: 10.0, speed_m_s: 0.0547224, curvature_1_m: -3.69815, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 20.0, speed_m_s: 0.0542733, curvature_1_m: -7.356, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 30.0, speed_m_s: 0.0538841, curvature_1_m: -10.9038, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 40.0, speed_m_s: 0.053374, curvature_1_m: -14.3987, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.0528401, curvature_1_m: -17.7834, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 60.0, speed_m_s: 0.0521501, curvature_1_m: -21.6968, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 70.0, speed_m_s: 0.0515398, curvature_1_m: -25.4161, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 80.0, speed_m_s: 0.0509808, curvature_1_m: -28.844, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 90.0, speed_m_s: 0.0590756, curvature_1_m: -40.9675, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.0586566, curvature_1_m: -45.1484, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 110.0, speed_m_s: 0.0614272, curvature_1_m: -56.0249, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 120.0, speed_m_s: 0.0604654, curvature_1_m: -98.3309, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 130.0, speed_m_s: 0.0630066, curvature_1_m: -101.789, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 140.0, speed_m_s: 0.0658635, curvature_1_m: -104.194, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.068894, curvature_1_m: -105.8, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 160.0, speed_m_s: 0.0714902, curvature_1_m: -107.403, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 170.0, speed_m_s: 0.0738022, curvature_1_m: -108.412, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 180.0, speed_m_s: 0.0759027, curvature_1_m: -108.783, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 190.0, speed_m_s: 0.0771253, curvature_1_m: -109.306, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0776397, curvature_1_m: -109.62, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 210.0, speed_m_s: 0.0771513, curvature_1_m: -109.775, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 220.0, speed_m_s: 0.0756845, curvature_1_m: -109.775, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 230.0, speed_m_s: 0.07312, curvature_1_m: -109.651, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 240.0, speed_m_s: 0.0693382, curvature_1_m: -109.249, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0650137, curvature_1_m: -108.362, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.069713, curvature_1_m: 108.543, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -240.0, speed_m_s: 0.0741907, curvature_1_m: 109.289, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -230.0, speed_m_s: 0.0779474, curvature_1_m: 109.561, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -220.0, speed_m_s: 0.080587, curvature_1_m: 109.705, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -210.0, speed_m_s: 0.0819929, curvature_1_m: 109.534, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0824919, curvature_1_m: 109.238, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -190.0, speed_m_s: 0.0819618, curvature_1_m: 108.897, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -180.0, speed_m_s: 0.0806878, curvature_1_m: 108.223, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -170.0, speed_m_s: 0.0786239, curvature_1_m: 107.502, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -160.0, speed_m_s: 0.0759543, curvature_1_m: 106.652, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.0733252, curvature_1_m: 105.048, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -140.0, speed_m_s: 0.0704872, curvature_1_m: 102.857, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -130.0, speed_m_s: 0.0676919, curvature_1_m: 100.028, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -120.0, speed_m_s: 0.0650979, curvature_1_m: 96.4124, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -110.0, speed_m_s: 0.062932, curvature_1_m: 91.7203, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.0680566, curvature_1_m: 50.6152, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -90.0, speed_m_s: 0.0663367, curvature_1_m: 38.1634, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -80.0, speed_m_s: 0.0669628, curvature_1_m: 34.0275, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -70.0, speed_m_s: 0.0588517, curvature_1_m: 23.7266, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -60.0, speed_m_s: 0.058579, curvature_1_m: 19.2199, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.0592142, curvature_1_m: 16.1158, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -40.0, speed_m_s: 0.0597222, curvature_1_m: 13.0692, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -30.0, speed_m_s: 0.0602586, curvature_1_m: 9.90824, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -20.0, speed_m_s: 0.0607109, curvature_1_m: 6.68419, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -10.0, speed_m_s: 0.0610732, curvature_1_m: 3.33359, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.0613231, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 475.0, bias_v: 10.0, speed_m_s: 0.0610732, curvature_1_m: -3.33359, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 20.0, speed_m_s: 0.0607109, curvature_1_m: -6.68419, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 30.0, speed_m_s: 0.0602586, curvature_1_m: -9.90824, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 40.0, speed_m_s: 0.0597222, curvature_1_m: -13.0692, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.0592142, curvature_1_m: -16.1158, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 60.0, speed_m_s: 0.058579, curvature_1_m: -19.2199, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 70.0, speed_m_s: 0.0588517, curvature_1_m: -23.7266, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 80.0, speed_m_s: 0.0669628, curvature_1_m: -34.0275, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 90.0, speed_m_s: 0.0663367, curvature_1_m: -38.1634, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.0680566, curvature_1_m: -50.6152, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 110.0, speed_m_s: 0.062932, curvature_1_m: -91.7203, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 120.0, speed_m_s: 0.0650979, curvature_1_m: -96.4124, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 130.0, speed_m_s: 0.0676919, curvature_1_m: -100.028, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 140.0, speed_m_s: 0.0704872, curvature_1_m: -102.857, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.0733252, curvature_1_m: -105.048, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 160.0, speed_m_s: 0.0759543, curvature_1_m: -106.652, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 170.0, speed_m_s: 0.0786239, curvature_1_m: -107.502, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 180.0, speed_m_s: 0.0806878, curvature_1_m: -108.223, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 190.0, speed_m_s: 0.0819618, curvature_1_m: -108.897, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0824919, curvature_1_m: -109.238, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 210.0, speed_m_s: 0.0819929, curvature_1_m: -109.534, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 220.0, speed_m_s: 0.080587, curvature_1_m: -109.705, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 230.0, speed_m_s: 0.0779474, curvature_1_m: -109.561, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 240.0, speed_m_s: 0.0741907, curvature_1_m: -109.289, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.069713, curvature_1_m: -108.543, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0742893, curvature_1_m: 108.645, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -240.0, speed_m_s: 0.0788519, curvature_1_m: 109.194, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -230.0, speed_m_s: 0.0826736, curvature_1_m: 109.472, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -220.0, speed_m_s: 0.0853957, curvature_1_m: 109.485, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -210.0, speed_m_s: 0.0867719, curvature_1_m: 109.204, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0871515, curvature_1_m: 108.851, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -190.0, speed_m_s: 0.0866308, curvature_1_m: 108.396, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -180.0, speed_m_s: 0.0853326, curvature_1_m: 107.758, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -170.0, speed_m_s: 0.0833432, curvature_1_m: 106.671, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -160.0, speed_m_s: 0.0809962, curvature_1_m: 105.241, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0782133, curvature_1_m: 103.489, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -140.0, speed_m_s: 0.075301, curvature_1_m: 101.218, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -130.0, speed_m_s: 0.0724502, curvature_1_m: 98.2387, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -120.0, speed_m_s: 0.0698631, curvature_1_m: 94.3824, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -110.0, speed_m_s: 0.0677579, curvature_1_m: 89.4496, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.0662467, curvature_1_m: 83.3323, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -90.0, speed_m_s: 0.0741859, curvature_1_m: 50.3147, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -80.0, speed_m_s: 0.0746434, curvature_1_m: 32.1232, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -70.0, speed_m_s: 0.0755501, curvature_1_m: 27.8657, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -60.0, speed_m_s: 0.0767579, curvature_1_m: 23.3435, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.0715413, curvature_1_m: 17.8345, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -40.0, speed_m_s: 0.0662907, curvature_1_m: 11.9446, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -30.0, speed_m_s: 0.066818, curvature_1_m: 9.06667, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -20.0, speed_m_s: 0.0672624, curvature_1_m: 6.0833, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -10.0, speed_m_s: 0.0674958, curvature_1_m: 3.06099, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.0678468, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 500.0, bias_v: 10.0, speed_m_s: 0.0674958, curvature_1_m: -3.06099, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 20.0, speed_m_s: 0.0672624, curvature_1_m: -6.0833, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 30.0, speed_m_s: 0.066818, curvature_1_m: -9.06667, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 40.0, speed_m_s: 0.0662907, curvature_1_m: -11.9446, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.0715413, curvature_1_m: -17.8345, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 60.0, speed_m_s: 0.0767579, curvature_1_m: -23.3435, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 70.0, speed_m_s: 0.0755501, curvature_1_m: -27.8657, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 80.0, speed_m_s: 0.0746434, curvature_1_m: -32.1232, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 90.0, speed_m_s: 0.0741859, curvature_1_m: -50.3147, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.0662467, curvature_1_m: -83.3323, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 110.0, speed_m_s: 0.0677579, curvature_1_m: -89.4496, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 120.0, speed_m_s: 0.0698631, curvature_1_m: -94.3824, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 130.0, speed_m_s: 0.0724502, curvature_1_m: -98.2387, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 140.0, speed_m_s: 0.075301, curvature_1_m: -101.218, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0782133, curvature_1_m: -103.489, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 160.0, speed_m_s: 0.0809962, curvature_1_m: -105.241, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 170.0, speed_m_s: 0.0833432, curvature_1_m: -106.671, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 180.0, speed_m_s: 0.0853326, curvature_1_m: -107.758, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 190.0, speed_m_s: 0.0866308, curvature_1_m: -108.396, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0871515, curvature_1_m: -108.851, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 210.0, speed_m_s: 0.0867719, curvature_1_m: -109.204, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 220.0, speed_m_s: 0.0853957, curvature_1_m: -109.485, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 230.0, speed_m_s: 0.0826997, curvature_1_m: -109.51, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 240.0, speed_m_s: 0.0788262, curvature_1_m: -109.287, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0742829, curvature_1_m: -108.59, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.000677116, curvature_1_m: 94.7053, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -240.0, speed_m_s: 0.001004, curvature_1_m: 86.6754, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -230.0, speed_m_s: 0.00157244, curvature_1_m: 60.9273, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -220.0, speed_m_s: 0.00225871, curvature_1_m: 43.3498, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -210.0, speed_m_s: 0.00294495, curvature_1_m: 35.7832, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.00333251, curvature_1_m: 35.204, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -190.0, speed_m_s: 0.0038767, curvature_1_m: 37.4238, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -180.0, speed_m_s: 0.00507415, curvature_1_m: 44.6794, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -170.0, speed_m_s: 0.00723022, curvature_1_m: 52.0682, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -160.0, speed_m_s: 0.01027, curvature_1_m: 55.3531, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0122976, curvature_1_m: 59.5963, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -140.0, speed_m_s: 0.012927, curvature_1_m: 65.8221, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -130.0, speed_m_s: 0.0130995, curvature_1_m: 69.4388, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -120.0, speed_m_s: 0.0128324, curvature_1_m: 72.4197, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -110.0, speed_m_s: 0.0120894, curvature_1_m: 76.5505, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0110498, curvature_1_m: 81.6128, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -90.0, speed_m_s: 0.00997029, curvature_1_m: 85.7702, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -80.0, speed_m_s: 0.0116438, curvature_1_m: 52.7859, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -70.0, speed_m_s: 0.0119022, curvature_1_m: 38.8159, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -60.0, speed_m_s: 0.010659, curvature_1_m: 38.9527, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.00899713, curvature_1_m: 37.3198, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -40.0, speed_m_s: 0.00779272, curvature_1_m: 38.7075, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -30.0, speed_m_s: 0.00673945, curvature_1_m: 39.0361, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -20.0, speed_m_s: 0.00589366, curvature_1_m: 34.5287, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -10.0, speed_m_s: 0.00625566, curvature_1_m: 12.7763, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.00603579, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 100.0, bias_v: 10.0, speed_m_s: 0.00625566, curvature_1_m: -12.7763, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 20.0, speed_m_s: 0.00589366, curvature_1_m: -34.5287, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 30.0, speed_m_s: 0.00673945, curvature_1_m: -39.0361, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 40.0, speed_m_s: 0.00779272, curvature_1_m: -38.7075, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.00899713, curvature_1_m: -37.3198, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 60.0, speed_m_s: 0.010659, curvature_1_m: -38.9527, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 70.0, speed_m_s: 0.0119022, curvature_1_m: -38.8159, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 80.0, speed_m_s: 0.0116438, curvature_1_m: -52.7859, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 90.0, speed_m_s: 0.00997029, curvature_1_m: -85.7702, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0110498, curvature_1_m: -81.6128, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 110.0, speed_m_s: 0.0120894, curvature_1_m: -76.5505, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 120.0, speed_m_s: 0.0128324, curvature_1_m: -72.4197, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 130.0, speed_m_s: 0.0130995, curvature_1_m: -69.4388, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 140.0, speed_m_s: 0.012927, curvature_1_m: -65.8221, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0122976, curvature_1_m: -59.5963, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 160.0, speed_m_s: 0.01027, curvature_1_m: -55.3531, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 170.0, speed_m_s: 0.00723022, curvature_1_m: -52.0682, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 180.0, speed_m_s: 0.00507415, curvature_1_m: -44.6794, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 190.0, speed_m_s: 0.0038767, curvature_1_m: -37.4238, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.00333251, curvature_1_m: -35.204, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 210.0, speed_m_s: 0.00294495, curvature_1_m: -35.7832, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 220.0, speed_m_s: 0.00225871, curvature_1_m: -43.3498, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 230.0, speed_m_s: 0.00157244, curvature_1_m: -60.9273, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 240.0, speed_m_s: 0.001004, curvature_1_m: -86.6754, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.000677116, curvature_1_m: -94.7053, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.00283149, curvature_1_m: 46.8333, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -240.0, speed_m_s: 0.00363222, curvature_1_m: 37.9031, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -230.0, speed_m_s: 0.00417531, curvature_1_m: 36.7934, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -220.0, speed_m_s: 0.0045938, curvature_1_m: 38.6305, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -210.0, speed_m_s: 0.00533643, curvature_1_m: 44.8456, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00703318, curvature_1_m: 53.4471, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -190.0, speed_m_s: 0.010004, curvature_1_m: 58.5966, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -180.0, speed_m_s: 0.0133382, curvature_1_m: 60.8284, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -170.0, speed_m_s: 0.0152735, curvature_1_m: 67.3399, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -160.0, speed_m_s: 0.0161784, curvature_1_m: 74.1425, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0167087, curvature_1_m: 77.7234, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -140.0, speed_m_s: 0.0166861, curvature_1_m: 80.8678, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -130.0, speed_m_s: 0.0160381, curvature_1_m: 85.4514, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -120.0, speed_m_s: 0.0151329, curvature_1_m: 89.2868, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -110.0, speed_m_s: 0.0140411, curvature_1_m: 92.6452, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.012853, curvature_1_m: 95.5307, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -90.0, speed_m_s: 0.0140882, curvature_1_m: 59.7231, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -80.0, speed_m_s: 0.0142763, curvature_1_m: 44.0896, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -70.0, speed_m_s: 0.0130753, curvature_1_m: 42.8148, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -60.0, speed_m_s: 0.0119886, curvature_1_m: 41.386, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.0101744, curvature_1_m: 38.215, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -40.0, speed_m_s: 0.00914194, curvature_1_m: 37.4796, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -30.0, speed_m_s: 0.00826343, curvature_1_m: 35.2663, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -20.0, speed_m_s: 0.00994864, curvature_1_m: 15.86, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -10.0, speed_m_s: 0.00933141, curvature_1_m: 8.86304, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.00912395, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 125.0, bias_v: 10.0, speed_m_s: 0.00933141, curvature_1_m: -8.86304, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 20.0, speed_m_s: 0.00994864, curvature_1_m: -15.86, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 30.0, speed_m_s: 0.00826343, curvature_1_m: -35.2663, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 40.0, speed_m_s: 0.00914194, curvature_1_m: -37.4796, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.0101744, curvature_1_m: -38.215, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 60.0, speed_m_s: 0.0119886, curvature_1_m: -41.386, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 70.0, speed_m_s: 0.0130753, curvature_1_m: -42.8148, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 80.0, speed_m_s: 0.0142763, curvature_1_m: -44.0896, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 90.0, speed_m_s: 0.0140882, curvature_1_m: -59.7231, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.012853, curvature_1_m: -95.5307, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 110.0, speed_m_s: 0.0140411, curvature_1_m: -92.6452, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 120.0, speed_m_s: 0.0151329, curvature_1_m: -89.2868, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 130.0, speed_m_s: 0.0160381, curvature_1_m: -85.4514, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 140.0, speed_m_s: 0.0166861, curvature_1_m: -80.8678, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0167087, curvature_1_m: -77.7234, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 160.0, speed_m_s: 0.0161784, curvature_1_m: -74.1425, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 170.0, speed_m_s: 0.0152735, curvature_1_m: -67.3399, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 180.0, speed_m_s: 0.0133382, curvature_1_m: -60.8284, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 190.0, speed_m_s: 0.010004, curvature_1_m: -58.5966, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00703318, curvature_1_m: -53.4471, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 210.0, speed_m_s: 0.00533643, curvature_1_m: -44.8456, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 220.0, speed_m_s: 0.0045938, curvature_1_m: -38.6305, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 230.0, speed_m_s: 0.00417531, curvature_1_m: -36.7934, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 240.0, speed_m_s: 0.00363222, curvature_1_m: -37.9031, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.00283149, curvature_1_m: -46.8333, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.0052777, curvature_1_m: 40.513, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -240.0, speed_m_s: 0.00569441, curvature_1_m: 45.1742, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -230.0, speed_m_s: 0.00645438, curvature_1_m: 53.7601, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -220.0, speed_m_s: 0.00846755, curvature_1_m: 61.7752, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -210.0, speed_m_s: 0.011975, curvature_1_m: 64.7661, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.0154365, curvature_1_m: 66.2317, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -190.0, speed_m_s: 0.0176692, curvature_1_m: 71.5978, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -180.0, speed_m_s: 0.0189598, curvature_1_m: 79.8463, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -170.0, speed_m_s: 0.0200773, curvature_1_m: 83.6025, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -160.0, speed_m_s: 0.0204478, curvature_1_m: 87.5316, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0202726, curvature_1_m: 91.2321, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -140.0, speed_m_s: 0.0196849, curvature_1_m: 94.291, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -130.0, speed_m_s: 0.0187678, curvature_1_m: 96.9361, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -120.0, speed_m_s: 0.0176232, curvature_1_m: 99.2184, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -110.0, speed_m_s: 0.0163407, curvature_1_m: 101.122, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0165064, curvature_1_m: 65.1788, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -90.0, speed_m_s: 0.0152561, curvature_1_m: 66.6011, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -80.0, speed_m_s: 0.0151595, curvature_1_m: 49.9308, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -70.0, speed_m_s: 0.0139581, curvature_1_m: 47.7261, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -60.0, speed_m_s: 0.0129715, curvature_1_m: 45.1337, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0121385, curvature_1_m: 42.2997, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -40.0, speed_m_s: 0.0106691, curvature_1_m: 35.9537, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -30.0, speed_m_s: 0.00989905, curvature_1_m: 32.4185, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -20.0, speed_m_s: 0.00931528, curvature_1_m: 25.8992, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -10.0, speed_m_s: 0.00895715, curvature_1_m: 14.2584, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.00886018, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 150.0, bias_v: 10.0, speed_m_s: 0.00895715, curvature_1_m: -14.2584, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 20.0, speed_m_s: 0.00931528, curvature_1_m: -25.8992, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 30.0, speed_m_s: 0.00989905, curvature_1_m: -32.4185, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 40.0, speed_m_s: 0.0106691, curvature_1_m: -35.9537, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0121385, curvature_1_m: -42.2997, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 60.0, speed_m_s: 0.0129715, curvature_1_m: -45.1337, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 70.0, speed_m_s: 0.0139581, curvature_1_m: -47.7261, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 80.0, speed_m_s: 0.0151595, curvature_1_m: -49.9308, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 90.0, speed_m_s: 0.0152561, curvature_1_m: -66.6011, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0165064, curvature_1_m: -65.1788, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 110.0, speed_m_s: 0.0163407, curvature_1_m: -101.122, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 120.0, speed_m_s: 0.0176232, curvature_1_m: -99.2184, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 130.0, speed_m_s: 0.0187678, curvature_1_m: -96.9361, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 140.0, speed_m_s: 0.0196849, curvature_1_m: -94.291, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0202726, curvature_1_m: -91.2321, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 160.0, speed_m_s: 0.0204478, curvature_1_m: -87.5316, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 170.0, speed_m_s: 0.0200773, curvature_1_m: -83.6025, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 180.0, speed_m_s: 0.0189598, curvature_1_m: -79.8463, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 190.0, speed_m_s: 0.0176692, curvature_1_m: -71.5978, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.0154365, curvature_1_m: -66.2317, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 210.0, speed_m_s: 0.011975, curvature_1_m: -64.7661, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 220.0, speed_m_s: 0.00846755, curvature_1_m: -61.7752, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 230.0, speed_m_s: 0.00645438, curvature_1_m: -53.7601, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 240.0, speed_m_s: 0.00569441, curvature_1_m: -45.1742, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.0052777, curvature_1_m: -40.513, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00722105, curvature_1_m: 62.7433, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -240.0, speed_m_s: 0.0093176, curvature_1_m: 69.8277, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -230.0, speed_m_s: 0.0130723, curvature_1_m: 71.2444, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -220.0, speed_m_s: 0.0166963, curvature_1_m: 71.7868, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -210.0, speed_m_s: 0.0195828, curvature_1_m: 73.1521, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0209666, curvature_1_m: 83.1059, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -190.0, speed_m_s: 0.0227166, curvature_1_m: 87.7684, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -180.0, speed_m_s: 0.0238012, curvature_1_m: 91.9054, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -170.0, speed_m_s: 0.0243553, curvature_1_m: 95.0202, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -160.0, speed_m_s: 0.0243444, curvature_1_m: 97.563, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.023827, curvature_1_m: 99.7724, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -140.0, speed_m_s: 0.0229148, curvature_1_m: 101.706, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -130.0, speed_m_s: 0.0217144, curvature_1_m: 103.386, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -120.0, speed_m_s: 0.0203297, curvature_1_m: 104.768, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -110.0, speed_m_s: 0.0190628, curvature_1_m: 75.4483, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0182768, curvature_1_m: 67.438, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -90.0, speed_m_s: 0.0178943, curvature_1_m: 51.0278, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -80.0, speed_m_s: 0.0167188, curvature_1_m: 51.7886, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -70.0, speed_m_s: 0.01507, curvature_1_m: 51.3328, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -60.0, speed_m_s: 0.0140015, curvature_1_m: 48.2847, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0132851, curvature_1_m: 44.1437, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -40.0, speed_m_s: 0.0127154, curvature_1_m: 39.9223, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -30.0, speed_m_s: 0.0118431, curvature_1_m: 29.7609, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -20.0, speed_m_s: 0.0112715, curvature_1_m: 23.1556, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -10.0, speed_m_s: 0.0109807, curvature_1_m: 12.1945, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0109, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 175.0, bias_v: 10.0, speed_m_s: 0.0109807, curvature_1_m: -12.1945, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 20.0, speed_m_s: 0.0112715, curvature_1_m: -23.1556, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 30.0, speed_m_s: 0.0118431, curvature_1_m: -29.7609, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 40.0, speed_m_s: 0.0127154, curvature_1_m: -39.9223, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0132851, curvature_1_m: -44.1437, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 60.0, speed_m_s: 0.0140015, curvature_1_m: -48.2847, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 70.0, speed_m_s: 0.01507, curvature_1_m: -51.3328, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 80.0, speed_m_s: 0.0167188, curvature_1_m: -51.7886, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 90.0, speed_m_s: 0.0178943, curvature_1_m: -51.0278, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0182768, curvature_1_m: -67.438, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 110.0, speed_m_s: 0.0190628, curvature_1_m: -75.4483, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 120.0, speed_m_s: 0.0203297, curvature_1_m: -104.768, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 130.0, speed_m_s: 0.0217144, curvature_1_m: -103.386, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 140.0, speed_m_s: 0.0229148, curvature_1_m: -101.706, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.023827, curvature_1_m: -99.7724, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 160.0, speed_m_s: 0.0243444, curvature_1_m: -97.563, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 170.0, speed_m_s: 0.0243553, curvature_1_m: -95.0202, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 180.0, speed_m_s: 0.0238012, curvature_1_m: -91.9054, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 190.0, speed_m_s: 0.0227166, curvature_1_m: -87.7684, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0209666, curvature_1_m: -83.1059, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 210.0, speed_m_s: 0.0195828, curvature_1_m: -73.1521, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 220.0, speed_m_s: 0.0166963, curvature_1_m: -71.7868, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 230.0, speed_m_s: 0.0130723, curvature_1_m: -71.2444, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 240.0, speed_m_s: 0.0093176, curvature_1_m: -69.8277, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00722105, curvature_1_m: -62.7433, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.0132852, curvature_1_m: 78.5947, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -240.0, speed_m_s: 0.0172479, curvature_1_m: 77.7764, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -230.0, speed_m_s: 0.0203556, curvature_1_m: 78.1959, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -220.0, speed_m_s: 0.0227502, curvature_1_m: 81.4975, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -210.0, speed_m_s: 0.024275, curvature_1_m: 90.4043, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0261439, curvature_1_m: 94.8611, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -190.0, speed_m_s: 0.0276785, curvature_1_m: 97.6048, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -180.0, speed_m_s: 0.0285718, curvature_1_m: 99.726, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -170.0, speed_m_s: 0.028779, curvature_1_m: 101.588, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -160.0, speed_m_s: 0.0284064, curvature_1_m: 103.225, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0275578, curvature_1_m: 104.668, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -140.0, speed_m_s: 0.0263413, curvature_1_m: 105.931, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -130.0, speed_m_s: 0.0248676, curvature_1_m: 106.989, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -120.0, speed_m_s: 0.0221267, curvature_1_m: 82.2185, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -110.0, speed_m_s: 0.0210947, curvature_1_m: 66.3844, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0201486, curvature_1_m: 67.3602, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -90.0, speed_m_s: 0.0196295, curvature_1_m: 49.812, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -80.0, speed_m_s: 0.0186112, curvature_1_m: 50.6409, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -70.0, speed_m_s: 0.0170903, curvature_1_m: 50.3081, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -60.0, speed_m_s: 0.0155171, curvature_1_m: 48.9985, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0144268, curvature_1_m: 45.7435, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -40.0, speed_m_s: 0.0139372, curvature_1_m: 40.1554, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -30.0, speed_m_s: 0.0136136, curvature_1_m: 33.7392, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -20.0, speed_m_s: 0.0134037, curvature_1_m: 25.1829, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -10.0, speed_m_s: 0.013295, curvature_1_m: 12.626, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.013267, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 200.0, bias_v: 10.0, speed_m_s: 0.013295, curvature_1_m: -12.626, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 20.0, speed_m_s: 0.0134037, curvature_1_m: -25.1829, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 30.0, speed_m_s: 0.0136136, curvature_1_m: -33.7392, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 40.0, speed_m_s: 0.0139372, curvature_1_m: -40.1554, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0144268, curvature_1_m: -45.7435, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 60.0, speed_m_s: 0.0155171, curvature_1_m: -48.9985, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 70.0, speed_m_s: 0.0170903, curvature_1_m: -50.3081, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 80.0, speed_m_s: 0.0186112, curvature_1_m: -50.6409, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 90.0, speed_m_s: 0.0196295, curvature_1_m: -49.812, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0201486, curvature_1_m: -67.3602, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 110.0, speed_m_s: 0.0210947, curvature_1_m: -66.3844, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 120.0, speed_m_s: 0.0221267, curvature_1_m: -82.2185, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 130.0, speed_m_s: 0.0248676, curvature_1_m: -106.989, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 140.0, speed_m_s: 0.0263413, curvature_1_m: -105.931, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0275578, curvature_1_m: -104.668, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 160.0, speed_m_s: 0.0284064, curvature_1_m: -103.225, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 170.0, speed_m_s: 0.028779, curvature_1_m: -101.588, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 180.0, speed_m_s: 0.0285718, curvature_1_m: -99.726, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 190.0, speed_m_s: 0.0276785, curvature_1_m: -97.6048, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0261439, curvature_1_m: -94.8611, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 210.0, speed_m_s: 0.024275, curvature_1_m: -90.4043, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 220.0, speed_m_s: 0.0227502, curvature_1_m: -81.4975, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 230.0, speed_m_s: 0.0203556, curvature_1_m: -78.1959, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 240.0, speed_m_s: 0.0172479, curvature_1_m: -77.7764, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.0132852, curvature_1_m: -78.5947, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.0204976, curvature_1_m: 84.0315, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -240.0, speed_m_s: 0.0234644, curvature_1_m: 83.9844, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -230.0, speed_m_s: 0.0255572, curvature_1_m: 88.6353, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -220.0, speed_m_s: 0.0272886, curvature_1_m: 96.1528, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -210.0, speed_m_s: 0.0295887, curvature_1_m: 99.4067, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0316287, curvature_1_m: 101.259, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -190.0, speed_m_s: 0.0329114, curvature_1_m: 102.807, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -180.0, speed_m_s: 0.0334417, curvature_1_m: 104.195, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -170.0, speed_m_s: 0.0333096, curvature_1_m: 105.432, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -160.0, speed_m_s: 0.0326109, curvature_1_m: 106.527, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0314513, curvature_1_m: 107.485, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -140.0, speed_m_s: 0.0299461, curvature_1_m: 108.288, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -130.0, speed_m_s: 0.0282139, curvature_1_m: 108.878, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -120.0, speed_m_s: 0.0240169, curvature_1_m: 75.9837, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -110.0, speed_m_s: 0.0229561, curvature_1_m: 65.7295, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0220604, curvature_1_m: 65.9192, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -90.0, speed_m_s: 0.0214414, curvature_1_m: 47.3851, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -80.0, speed_m_s: 0.0204857, curvature_1_m: 47.88, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -70.0, speed_m_s: 0.0194359, curvature_1_m: 47.6702, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -60.0, speed_m_s: 0.017928, curvature_1_m: 46.0618, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0165341, curvature_1_m: 43.1941, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -40.0, speed_m_s: 0.0155585, curvature_1_m: 38.8264, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -30.0, speed_m_s: 0.0149994, curvature_1_m: 32.4154, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -20.0, speed_m_s: 0.0148271, curvature_1_m: 22.723, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -10.0, speed_m_s: 0.0147433, curvature_1_m: 11.3468, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0147453, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 225.0, bias_v: 10.0, speed_m_s: 0.0147433, curvature_1_m: -11.3468, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 20.0, speed_m_s: 0.0148271, curvature_1_m: -22.723, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 30.0, speed_m_s: 0.0149994, curvature_1_m: -32.4154, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 40.0, speed_m_s: 0.0155585, curvature_1_m: -38.8264, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0165341, curvature_1_m: -43.1941, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 60.0, speed_m_s: 0.017928, curvature_1_m: -46.0618, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 70.0, speed_m_s: 0.0194359, curvature_1_m: -47.6702, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 80.0, speed_m_s: 0.0204857, curvature_1_m: -47.88, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 90.0, speed_m_s: 0.0214414, curvature_1_m: -47.3851, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0220604, curvature_1_m: -65.9192, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 110.0, speed_m_s: 0.0229561, curvature_1_m: -65.7295, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 120.0, speed_m_s: 0.0240169, curvature_1_m: -75.9837, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 130.0, speed_m_s: 0.0282139, curvature_1_m: -108.878, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 140.0, speed_m_s: 0.0299461, curvature_1_m: -108.288, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0314513, curvature_1_m: -107.485, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 160.0, speed_m_s: 0.0326109, curvature_1_m: -106.527, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 170.0, speed_m_s: 0.0333096, curvature_1_m: -105.432, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 180.0, speed_m_s: 0.0334417, curvature_1_m: -104.195, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 190.0, speed_m_s: 0.0329114, curvature_1_m: -102.807, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0316287, curvature_1_m: -101.259, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 210.0, speed_m_s: 0.0295887, curvature_1_m: -99.4067, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 220.0, speed_m_s: 0.0272886, curvature_1_m: -96.1528, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 230.0, speed_m_s: 0.0255572, curvature_1_m: -88.6353, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 240.0, speed_m_s: 0.0234644, curvature_1_m: -83.9844, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.0204976, curvature_1_m: -84.0315, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0260613, curvature_1_m: 89.856, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -240.0, speed_m_s: 0.0283244, curvature_1_m: 93.1235, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -230.0, speed_m_s: 0.0303332, curvature_1_m: 99.3727, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -220.0, speed_m_s: 0.0329135, curvature_1_m: 102.234, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -210.0, speed_m_s: 0.035408, curvature_1_m: 103.72, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0371932, curvature_1_m: 104.865, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -190.0, speed_m_s: 0.0381629, curvature_1_m: 105.91, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -180.0, speed_m_s: 0.0383846, curvature_1_m: 106.858, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -170.0, speed_m_s: 0.0379441, curvature_1_m: 107.702, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -160.0, speed_m_s: 0.036941, curvature_1_m: 108.438, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.03549, curvature_1_m: 109.046, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -140.0, speed_m_s: 0.0337155, curvature_1_m: 109.488, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -130.0, speed_m_s: 0.0317439, curvature_1_m: 109.68, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -120.0, speed_m_s: 0.0261376, curvature_1_m: 74.7811, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -110.0, speed_m_s: 0.0249104, curvature_1_m: 63.9638, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0240687, curvature_1_m: 63.563, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -90.0, speed_m_s: 0.0233165, curvature_1_m: 44.3194, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -80.0, speed_m_s: 0.0224271, curvature_1_m: 44.3156, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -70.0, speed_m_s: 0.0214452, curvature_1_m: 43.8, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -60.0, speed_m_s: 0.0204612, curvature_1_m: 42.3324, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0193179, curvature_1_m: 39.317, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -40.0, speed_m_s: 0.0181911, curvature_1_m: 34.5772, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -30.0, speed_m_s: 0.0174782, curvature_1_m: 27.9148, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -20.0, speed_m_s: 0.0170165, curvature_1_m: 19.5058, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -10.0, speed_m_s: 0.0168181, curvature_1_m: 9.99127, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0167837, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 250.0, bias_v: 10.0, speed_m_s: 0.0168181, curvature_1_m: -9.99127, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 20.0, speed_m_s: 0.0170165, curvature_1_m: -19.5058, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 30.0, speed_m_s: 0.0174782, curvature_1_m: -27.9148, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 40.0, speed_m_s: 0.0181911, curvature_1_m: -34.5772, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0193179, curvature_1_m: -39.317, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 60.0, speed_m_s: 0.0204612, curvature_1_m: -42.3324, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 70.0, speed_m_s: 0.0214452, curvature_1_m: -43.8, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 80.0, speed_m_s: 0.0224271, curvature_1_m: -44.3156, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 90.0, speed_m_s: 0.0233165, curvature_1_m: -44.3194, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0240687, curvature_1_m: -63.563, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 110.0, speed_m_s: 0.0249104, curvature_1_m: -63.9638, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 120.0, speed_m_s: 0.0261376, curvature_1_m: -74.7811, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 130.0, speed_m_s: 0.0317439, curvature_1_m: -109.68, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 140.0, speed_m_s: 0.0337155, curvature_1_m: -109.488, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.03549, curvature_1_m: -109.046, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 160.0, speed_m_s: 0.036941, curvature_1_m: -108.438, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 170.0, speed_m_s: 0.0379441, curvature_1_m: -107.702, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 180.0, speed_m_s: 0.0383846, curvature_1_m: -106.858, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 190.0, speed_m_s: 0.0381629, curvature_1_m: -105.91, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0371932, curvature_1_m: -104.865, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 210.0, speed_m_s: 0.035408, curvature_1_m: -103.72, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 220.0, speed_m_s: 0.0329135, curvature_1_m: -102.234, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 230.0, speed_m_s: 0.0303332, curvature_1_m: -99.3727, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 240.0, speed_m_s: 0.0283244, curvature_1_m: -93.1235, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0260613, curvature_1_m: -89.856, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0311463, curvature_1_m: 95.5004, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -240.0, speed_m_s: 0.0332943, curvature_1_m: 100.956, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -230.0, speed_m_s: 0.0359756, curvature_1_m: 103.868, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -220.0, speed_m_s: 0.0388348, curvature_1_m: 105.376, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -210.0, speed_m_s: 0.0412116, curvature_1_m: 106.268, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0427441, curvature_1_m: 107.053, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -190.0, speed_m_s: 0.043445, curvature_1_m: 107.783, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -180.0, speed_m_s: 0.0433882, curvature_1_m: 108.443, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -170.0, speed_m_s: 0.0426636, curvature_1_m: 109.017, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -160.0, speed_m_s: 0.0413794, curvature_1_m: 109.483, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0396605, curvature_1_m: 109.809, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -140.0, speed_m_s: 0.0376396, curvature_1_m: 109.935, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -130.0, speed_m_s: 0.030307, curvature_1_m: 80.3888, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -120.0, speed_m_s: 0.0285258, curvature_1_m: 72.5713, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -110.0, speed_m_s: 0.0270472, curvature_1_m: 61.3462, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0262591, curvature_1_m: 60.4779, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -90.0, speed_m_s: 0.0253139, curvature_1_m: 40.7979, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -80.0, speed_m_s: 0.0245211, curvature_1_m: 40.2605, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -70.0, speed_m_s: 0.0235521, curvature_1_m: 39.4666, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -60.0, speed_m_s: 0.0226074, curvature_1_m: 37.7239, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0218015, curvature_1_m: 34.6235, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -40.0, speed_m_s: 0.0212214, curvature_1_m: 29.8697, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -30.0, speed_m_s: 0.020716, curvature_1_m: 23.5955, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -20.0, speed_m_s: 0.0203319, curvature_1_m: 16.2804, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -10.0, speed_m_s: 0.0202121, curvature_1_m: 8.2666, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0202126, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 275.0, bias_v: 10.0, speed_m_s: 0.0202121, curvature_1_m: -8.2666, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 20.0, speed_m_s: 0.0203319, curvature_1_m: -16.2804, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 30.0, speed_m_s: 0.020716, curvature_1_m: -23.5955, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 40.0, speed_m_s: 0.0212214, curvature_1_m: -29.8697, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0218015, curvature_1_m: -34.6235, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 60.0, speed_m_s: 0.0226074, curvature_1_m: -37.7239, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 70.0, speed_m_s: 0.0235521, curvature_1_m: -39.4666, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 80.0, speed_m_s: 0.0245211, curvature_1_m: -40.2605, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 90.0, speed_m_s: 0.0253139, curvature_1_m: -40.7979, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0262591, curvature_1_m: -60.4779, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 110.0, speed_m_s: 0.0270472, curvature_1_m: -61.3462, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 120.0, speed_m_s: 0.0285258, curvature_1_m: -72.5713, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 130.0, speed_m_s: 0.030307, curvature_1_m: -80.3888, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 140.0, speed_m_s: 0.0376396, curvature_1_m: -109.935, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0396605, curvature_1_m: -109.809, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 160.0, speed_m_s: 0.0413794, curvature_1_m: -109.483, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 170.0, speed_m_s: 0.0426636, curvature_1_m: -109.017, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 180.0, speed_m_s: 0.0433882, curvature_1_m: -108.443, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 190.0, speed_m_s: 0.043445, curvature_1_m: -107.783, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0427441, curvature_1_m: -107.053, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 210.0, speed_m_s: 0.0412116, curvature_1_m: -106.268, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 220.0, speed_m_s: 0.0388348, curvature_1_m: -105.376, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 230.0, speed_m_s: 0.0359756, curvature_1_m: -103.868, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 240.0, speed_m_s: 0.0332943, curvature_1_m: -100.956, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0311463, curvature_1_m: -95.5004, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0360988, curvature_1_m: 101.341, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -240.0, speed_m_s: 0.0387727, curvature_1_m: 104.514, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -230.0, speed_m_s: 0.0418033, curvature_1_m: 106.347, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -220.0, speed_m_s: 0.0447536, curvature_1_m: 107.228, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -210.0, speed_m_s: 0.0469665, curvature_1_m: 107.83, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0482788, curvature_1_m: 108.388, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -190.0, speed_m_s: 0.0487411, curvature_1_m: 108.904, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -180.0, speed_m_s: 0.0484324, curvature_1_m: 109.357, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -170.0, speed_m_s: 0.0474499, curvature_1_m: 109.721, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -160.0, speed_m_s: 0.0459116, curvature_1_m: 109.964, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0439515, curvature_1_m: 110.038, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -140.0, speed_m_s: 0.04171, curvature_1_m: 109.87, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -130.0, speed_m_s: 0.0334053, curvature_1_m: 78.0779, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -120.0, speed_m_s: 0.0312453, curvature_1_m: 69.7508, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -110.0, speed_m_s: 0.0294169, curvature_1_m: 58.0613, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0287198, curvature_1_m: 56.8251, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -90.0, speed_m_s: 0.0279743, curvature_1_m: 54.9066, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -80.0, speed_m_s: 0.0268221, curvature_1_m: 35.8668, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -70.0, speed_m_s: 0.0259449, curvature_1_m: 34.6716, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -60.0, speed_m_s: 0.0250607, curvature_1_m: 32.6935, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0243714, curvature_1_m: 29.3084, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -40.0, speed_m_s: 0.0239454, curvature_1_m: 24.4973, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -30.0, speed_m_s: 0.0237155, curvature_1_m: 19.2968, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -20.0, speed_m_s: 0.02372, curvature_1_m: 13.263, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -10.0, speed_m_s: 0.0238392, curvature_1_m: 6.73019, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0238991, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 300.0, bias_v: 10.0, speed_m_s: 0.0238392, curvature_1_m: -6.73019, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 20.0, speed_m_s: 0.02372, curvature_1_m: -13.263, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 30.0, speed_m_s: 0.0237155, curvature_1_m: -19.2968, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 40.0, speed_m_s: 0.0239454, curvature_1_m: -24.4973, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0243714, curvature_1_m: -29.3084, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 60.0, speed_m_s: 0.0250607, curvature_1_m: -32.6935, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 70.0, speed_m_s: 0.0259449, curvature_1_m: -34.6716, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 80.0, speed_m_s: 0.0268221, curvature_1_m: -35.8668, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 90.0, speed_m_s: 0.0279743, curvature_1_m: -54.9066, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0287198, curvature_1_m: -56.8251, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 110.0, speed_m_s: 0.0294169, curvature_1_m: -58.0613, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 120.0, speed_m_s: 0.0312453, curvature_1_m: -69.7508, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 130.0, speed_m_s: 0.0334053, curvature_1_m: -78.0779, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 140.0, speed_m_s: 0.04171, curvature_1_m: -109.87, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0439515, curvature_1_m: -110.038, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 160.0, speed_m_s: 0.0459116, curvature_1_m: -109.964, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 170.0, speed_m_s: 0.0474499, curvature_1_m: -109.721, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 180.0, speed_m_s: 0.0484324, curvature_1_m: -109.357, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 190.0, speed_m_s: 0.0487411, curvature_1_m: -108.904, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0482788, curvature_1_m: -108.388, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 210.0, speed_m_s: 0.0469665, curvature_1_m: -107.83, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 220.0, speed_m_s: 0.0447536, curvature_1_m: -107.228, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 230.0, speed_m_s: 0.0418033, curvature_1_m: -106.347, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 240.0, speed_m_s: 0.0387727, curvature_1_m: -104.514, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0360988, curvature_1_m: -101.341, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0413554, curvature_1_m: 104.311, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -240.0, speed_m_s: 0.0443799, curvature_1_m: 106.556, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -230.0, speed_m_s: 0.0476616, curvature_1_m: 107.791, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -220.0, speed_m_s: 0.050601, curvature_1_m: 108.359, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -210.0, speed_m_s: 0.0526576, curvature_1_m: 108.786, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0537787, curvature_1_m: 109.184, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -190.0, speed_m_s: 0.0540304, curvature_1_m: 109.541, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -180.0, speed_m_s: 0.0534981, curvature_1_m: 109.83, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -170.0, speed_m_s: 0.0522871, curvature_1_m: 110.016, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -160.0, speed_m_s: 0.0505242, curvature_1_m: 110.058, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0483518, curvature_1_m: 109.894, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -140.0, speed_m_s: 0.0459172, curvature_1_m: 109.443, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -130.0, speed_m_s: 0.0379926, curvature_1_m: 81.7126, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -120.0, speed_m_s: 0.0343641, curvature_1_m: 66.8422, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -110.0, speed_m_s: 0.0320859, curvature_1_m: 54.5185, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0315244, curvature_1_m: 52.917, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -90.0, speed_m_s: 0.0309201, curvature_1_m: 50.6493, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -80.0, speed_m_s: 0.0303461, curvature_1_m: 47.6471, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -70.0, speed_m_s: 0.0287438, curvature_1_m: 29.4807, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -60.0, speed_m_s: 0.0280974, curvature_1_m: 27.055, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0276171, curvature_1_m: 23.3748, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -40.0, speed_m_s: 0.0272209, curvature_1_m: 19.7243, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -30.0, speed_m_s: 0.027073, curvature_1_m: 15.3219, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -20.0, speed_m_s: 0.027094, curvature_1_m: 10.3887, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -10.0, speed_m_s: 0.0271229, curvature_1_m: 5.22938, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0271119, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 325.0, bias_v: 10.0, speed_m_s: 0.0271229, curvature_1_m: -5.22938, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 20.0, speed_m_s: 0.027094, curvature_1_m: -10.3887, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 30.0, speed_m_s: 0.027073, curvature_1_m: -15.3219, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 40.0, speed_m_s: 0.0272209, curvature_1_m: -19.7243, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0276171, curvature_1_m: -23.3748, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 60.0, speed_m_s: 0.0280974, curvature_1_m: -27.055, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 70.0, speed_m_s: 0.0287438, curvature_1_m: -29.4807, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 80.0, speed_m_s: 0.0303461, curvature_1_m: -47.6471, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 90.0, speed_m_s: 0.0309201, curvature_1_m: -50.6493, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0315244, curvature_1_m: -52.917, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 110.0, speed_m_s: 0.0320859, curvature_1_m: -54.5185, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 120.0, speed_m_s: 0.0343641, curvature_1_m: -66.8422, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 130.0, speed_m_s: 0.0379926, curvature_1_m: -81.7126, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 140.0, speed_m_s: 0.0459172, curvature_1_m: -109.443, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0483518, curvature_1_m: -109.894, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 160.0, speed_m_s: 0.0505242, curvature_1_m: -110.058, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 170.0, speed_m_s: 0.0522871, curvature_1_m: -110.016, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 180.0, speed_m_s: 0.0534981, curvature_1_m: -109.83, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 190.0, speed_m_s: 0.0540304, curvature_1_m: -109.541, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0537787, curvature_1_m: -109.184, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 210.0, speed_m_s: 0.0526576, curvature_1_m: -108.786, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 220.0, speed_m_s: 0.050601, curvature_1_m: -108.359, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 230.0, speed_m_s: 0.0476616, curvature_1_m: -107.791, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 240.0, speed_m_s: 0.0443799, curvature_1_m: -106.556, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0413554, curvature_1_m: -104.311, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0467052, curvature_1_m: 106.019, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -240.0, speed_m_s: 0.0500046, curvature_1_m: 107.771, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -230.0, speed_m_s: 0.0534529, curvature_1_m: 108.652, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -220.0, speed_m_s: 0.0563434, curvature_1_m: 109.045, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -210.0, speed_m_s: 0.0582651, curvature_1_m: 109.35, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0592232, curvature_1_m: 109.626, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -190.0, speed_m_s: 0.0592935, curvature_1_m: 109.853, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -180.0, speed_m_s: 0.0585681, curvature_1_m: 109.999, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -170.0, speed_m_s: 0.0571599, curvature_1_m: 110.023, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -160.0, speed_m_s: 0.0552035, curvature_1_m: 109.873, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0528489, curvature_1_m: 109.48, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -140.0, speed_m_s: 0.0502502, curvature_1_m: 108.752, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -130.0, speed_m_s: 0.0475614, curvature_1_m: 107.555, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -120.0, speed_m_s: 0.0380715, curvature_1_m: 63.7222, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -110.0, speed_m_s: 0.0350389, curvature_1_m: 51.0045, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0346129, curvature_1_m: 49.1553, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -90.0, speed_m_s: 0.0341434, curvature_1_m: 46.5991, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -80.0, speed_m_s: 0.0337179, curvature_1_m: 43.2836, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -70.0, speed_m_s: 0.0319517, curvature_1_m: 24.2591, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -60.0, speed_m_s: 0.0316855, curvature_1_m: 21.21, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0313004, curvature_1_m: 18.3677, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -40.0, speed_m_s: 0.0309626, curvature_1_m: 15.4149, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -30.0, speed_m_s: 0.0307582, curvature_1_m: 11.9446, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -20.0, speed_m_s: 0.0306159, curvature_1_m: 8.13133, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -10.0, speed_m_s: 0.0305104, curvature_1_m: 4.10913, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.0304708, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 350.0, bias_v: 10.0, speed_m_s: 0.0305104, curvature_1_m: -4.10913, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 20.0, speed_m_s: 0.0306159, curvature_1_m: -8.13133, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 30.0, speed_m_s: 0.0307582, curvature_1_m: -11.9446, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 40.0, speed_m_s: 0.0309626, curvature_1_m: -15.4149, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0313004, curvature_1_m: -18.3677, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 60.0, speed_m_s: 0.0316855, curvature_1_m: -21.21, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 70.0, speed_m_s: 0.0319517, curvature_1_m: -24.2591, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 80.0, speed_m_s: 0.0337179, curvature_1_m: -43.2836, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 90.0, speed_m_s: 0.0341434, curvature_1_m: -46.5991, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0346129, curvature_1_m: -49.1553, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 110.0, speed_m_s: 0.0350389, curvature_1_m: -51.0045, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 120.0, speed_m_s: 0.0380715, curvature_1_m: -63.7222, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 130.0, speed_m_s: 0.0475614, curvature_1_m: -107.555, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 140.0, speed_m_s: 0.0502502, curvature_1_m: -108.752, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0528489, curvature_1_m: -109.48, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 160.0, speed_m_s: 0.0552035, curvature_1_m: -109.873, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 170.0, speed_m_s: 0.0571599, curvature_1_m: -110.023, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 180.0, speed_m_s: 0.0585681, curvature_1_m: -109.999, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 190.0, speed_m_s: 0.0592935, curvature_1_m: -109.853, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0592232, curvature_1_m: -109.626, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 210.0, speed_m_s: 0.0582651, curvature_1_m: -109.35, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 220.0, speed_m_s: 0.0563434, curvature_1_m: -109.045, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 230.0, speed_m_s: 0.0534529, curvature_1_m: -108.652, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 240.0, speed_m_s: 0.0500046, curvature_1_m: -107.771, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0467052, curvature_1_m: -106.019, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.052028, curvature_1_m: 107.075, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -240.0, speed_m_s: 0.0555612, curvature_1_m: 108.494, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -230.0, speed_m_s: 0.0591176, curvature_1_m: 109.159, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -220.0, speed_m_s: 0.0619562, curvature_1_m: 109.44, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -210.0, speed_m_s: 0.0637686, curvature_1_m: 109.649, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0645927, curvature_1_m: 109.822, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -190.0, speed_m_s: 0.0645123, curvature_1_m: 109.933, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -180.0, speed_m_s: 0.0636258, curvature_1_m: 109.947, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -170.0, speed_m_s: 0.0620529, curvature_1_m: 109.816, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -160.0, speed_m_s: 0.0599354, curvature_1_m: 109.48, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0574296, curvature_1_m: 108.862, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -140.0, speed_m_s: 0.0546964, curvature_1_m: 107.862, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -130.0, speed_m_s: 0.0518949, curvature_1_m: 106.342, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -120.0, speed_m_s: 0.0439457, curvature_1_m: 62.8757, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -110.0, speed_m_s: 0.0426307, curvature_1_m: 58.0407, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0379927, curvature_1_m: 45.4952, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -90.0, speed_m_s: 0.0377099, curvature_1_m: 42.6668, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -80.0, speed_m_s: 0.0375084, curvature_1_m: 39.0956, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -70.0, speed_m_s: 0.0374789, curvature_1_m: 34.8398, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -60.0, speed_m_s: 0.0373874, curvature_1_m: 30.613, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0347581, curvature_1_m: 14.6492, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -40.0, speed_m_s: 0.0344658, curvature_1_m: 12.2072, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -30.0, speed_m_s: 0.0342329, curvature_1_m: 9.45703, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -20.0, speed_m_s: 0.0340676, curvature_1_m: 6.43822, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -10.0, speed_m_s: 0.0339668, curvature_1_m: 3.25232, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.0339276, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 375.0, bias_v: 10.0, speed_m_s: 0.0339668, curvature_1_m: -3.25232, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 20.0, speed_m_s: 0.0340676, curvature_1_m: -6.43822, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 30.0, speed_m_s: 0.0342329, curvature_1_m: -9.45703, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 40.0, speed_m_s: 0.0344658, curvature_1_m: -12.2072, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0347581, curvature_1_m: -14.6492, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 60.0, speed_m_s: 0.0373874, curvature_1_m: -30.613, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 70.0, speed_m_s: 0.0374789, curvature_1_m: -34.8398, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 80.0, speed_m_s: 0.0375084, curvature_1_m: -39.0956, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 90.0, speed_m_s: 0.0377099, curvature_1_m: -42.6668, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0379927, curvature_1_m: -45.4952, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 110.0, speed_m_s: 0.0426307, curvature_1_m: -58.0407, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 120.0, speed_m_s: 0.0439457, curvature_1_m: -62.8757, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 130.0, speed_m_s: 0.0518949, curvature_1_m: -106.342, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 140.0, speed_m_s: 0.0546964, curvature_1_m: -107.862, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0574296, curvature_1_m: -108.862, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 160.0, speed_m_s: 0.0599354, curvature_1_m: -109.48, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 170.0, speed_m_s: 0.0620529, curvature_1_m: -109.816, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 180.0, speed_m_s: 0.0636258, curvature_1_m: -109.947, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 190.0, speed_m_s: 0.0645123, curvature_1_m: -109.933, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0645927, curvature_1_m: -109.822, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 210.0, speed_m_s: 0.0637686, curvature_1_m: -109.649, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 220.0, speed_m_s: 0.0619562, curvature_1_m: -109.44, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 230.0, speed_m_s: 0.0591176, curvature_1_m: -109.159, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 240.0, speed_m_s: 0.0555612, curvature_1_m: -108.494, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.052028, curvature_1_m: -107.075, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0572418, curvature_1_m: 107.749, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -240.0, speed_m_s: 0.0609847, curvature_1_m: 108.912, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -230.0, speed_m_s: 0.0646186, curvature_1_m: 109.436, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -220.0, speed_m_s: 0.0674189, curvature_1_m: 109.633, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -210.0, speed_m_s: 0.0691495, curvature_1_m: 109.759, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0698696, curvature_1_m: 109.838, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -190.0, speed_m_s: 0.06967, curvature_1_m: 109.841, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -180.0, speed_m_s: 0.0686548, curvature_1_m: 109.728, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -170.0, speed_m_s: 0.0669502, curvature_1_m: 109.445, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -160.0, speed_m_s: 0.0647039, curvature_1_m: 108.926, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0620785, curvature_1_m: 108.085, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -140.0, speed_m_s: 0.0592417, curvature_1_m: 106.816, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -130.0, speed_m_s: 0.0563572, curvature_1_m: 104.982, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -120.0, speed_m_s: 0.052646, curvature_1_m: 70.471, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -110.0, speed_m_s: 0.0483126, curvature_1_m: 54.5882, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.048101, curvature_1_m: 51.2533, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -90.0, speed_m_s: 0.0417527, curvature_1_m: 38.7778, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -80.0, speed_m_s: 0.0418427, curvature_1_m: 35.0727, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -70.0, speed_m_s: 0.0419428, curvature_1_m: 31.1525, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -60.0, speed_m_s: 0.0420576, curvature_1_m: 27.1393, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.0423021, curvature_1_m: 22.7941, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -40.0, speed_m_s: 0.0427478, curvature_1_m: 18.0691, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -30.0, speed_m_s: 0.043183, curvature_1_m: 13.5844, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -20.0, speed_m_s: 0.0375848, curvature_1_m: 5.10744, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -10.0, speed_m_s: 0.0375002, curvature_1_m: 2.57959, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.0374555, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 400.0, bias_v: 10.0, speed_m_s: 0.0375002, curvature_1_m: -2.57959, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 20.0, speed_m_s: 0.0375848, curvature_1_m: -5.10744, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 30.0, speed_m_s: 0.043183, curvature_1_m: -13.5844, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 40.0, speed_m_s: 0.0427478, curvature_1_m: -18.0691, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.0423021, curvature_1_m: -22.7941, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 60.0, speed_m_s: 0.0420576, curvature_1_m: -27.1393, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 70.0, speed_m_s: 0.0419428, curvature_1_m: -31.1525, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 80.0, speed_m_s: 0.0418427, curvature_1_m: -35.0727, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 90.0, speed_m_s: 0.0417527, curvature_1_m: -38.7778, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.048101, curvature_1_m: -51.2533, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 110.0, speed_m_s: 0.0483126, curvature_1_m: -54.5882, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 120.0, speed_m_s: 0.052646, curvature_1_m: -70.471, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 130.0, speed_m_s: 0.0563572, curvature_1_m: -104.982, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 140.0, speed_m_s: 0.0592417, curvature_1_m: -106.816, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0620785, curvature_1_m: -108.085, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 160.0, speed_m_s: 0.0647039, curvature_1_m: -108.926, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 170.0, speed_m_s: 0.0669502, curvature_1_m: -109.445, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 180.0, speed_m_s: 0.0686548, curvature_1_m: -109.728, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 190.0, speed_m_s: 0.06967, curvature_1_m: -109.841, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0698696, curvature_1_m: -109.838, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 210.0, speed_m_s: 0.0691495, curvature_1_m: -109.759, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 220.0, speed_m_s: 0.0674189, curvature_1_m: -109.633, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 230.0, speed_m_s: 0.0646186, curvature_1_m: -109.436, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 240.0, speed_m_s: 0.0609847, curvature_1_m: -108.912, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0572418, curvature_1_m: -107.749, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0622901, curvature_1_m: 108.179, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -240.0, speed_m_s: 0.0662291, curvature_1_m: 109.128, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -230.0, speed_m_s: 0.0699299, curvature_1_m: 109.554, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -220.0, speed_m_s: 0.0727134, curvature_1_m: 109.679, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -210.0, speed_m_s: 0.0743911, curvature_1_m: 109.727, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0750375, curvature_1_m: 109.715, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -190.0, speed_m_s: 0.0747503, curvature_1_m: 109.613, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -180.0, speed_m_s: 0.0736388, curvature_1_m: 109.374, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -170.0, speed_m_s: 0.0718348, curvature_1_m: 108.941, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -160.0, speed_m_s: 0.0694923, curvature_1_m: 108.238, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0667804, curvature_1_m: 107.177, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -140.0, speed_m_s: 0.0638715, curvature_1_m: 105.645, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -130.0, speed_m_s: 0.0609352, curvature_1_m: 103.504, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -120.0, speed_m_s: 0.058152, curvature_1_m: 100.564, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -110.0, speed_m_s: 0.0574472, curvature_1_m: 58.5097, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.0543785, curvature_1_m: 47.8552, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -90.0, speed_m_s: 0.0465873, curvature_1_m: 34.7705, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -80.0, speed_m_s: 0.0470973, curvature_1_m: 31.2915, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -70.0, speed_m_s: 0.0474547, curvature_1_m: 27.8308, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -60.0, speed_m_s: 0.04787, curvature_1_m: 24.0289, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.0484243, curvature_1_m: 19.8746, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -40.0, speed_m_s: 0.0489716, curvature_1_m: 15.8635, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -30.0, speed_m_s: 0.0494457, curvature_1_m: 12.0042, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -20.0, speed_m_s: 0.0498679, curvature_1_m: 8.06917, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -10.0, speed_m_s: 0.0502271, curvature_1_m: 4.08281, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.0503446, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 425.0, bias_v: 10.0, speed_m_s: 0.0502271, curvature_1_m: -4.08281, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 20.0, speed_m_s: 0.0498679, curvature_1_m: -8.06917, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 30.0, speed_m_s: 0.0494457, curvature_1_m: -12.0042, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 40.0, speed_m_s: 0.0489716, curvature_1_m: -15.8635, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.0484243, curvature_1_m: -19.8746, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 60.0, speed_m_s: 0.04787, curvature_1_m: -24.0289, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 70.0, speed_m_s: 0.0474547, curvature_1_m: -27.8308, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 80.0, speed_m_s: 0.0470973, curvature_1_m: -31.2915, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 90.0, speed_m_s: 0.0465873, curvature_1_m: -34.7705, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.0543785, curvature_1_m: -47.8552, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 110.0, speed_m_s: 0.0574472, curvature_1_m: -58.5097, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 120.0, speed_m_s: 0.058152, curvature_1_m: -100.564, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 130.0, speed_m_s: 0.0609352, curvature_1_m: -103.504, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 140.0, speed_m_s: 0.0638715, curvature_1_m: -105.645, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0667804, curvature_1_m: -107.177, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 160.0, speed_m_s: 0.0694923, curvature_1_m: -108.238, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 170.0, speed_m_s: 0.0718348, curvature_1_m: -108.941, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 180.0, speed_m_s: 0.0736388, curvature_1_m: -109.374, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 190.0, speed_m_s: 0.0747503, curvature_1_m: -109.613, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0750375, curvature_1_m: -109.715, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 210.0, speed_m_s: 0.0743911, curvature_1_m: -109.727, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 220.0, speed_m_s: 0.0727134, curvature_1_m: -109.679, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 230.0, speed_m_s: 0.0699299, curvature_1_m: -109.554, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 240.0, speed_m_s: 0.0662291, curvature_1_m: -109.128, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0622901, curvature_1_m: -108.179, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0671404, curvature_1_m: 108.433, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -240.0, speed_m_s: 0.0712633, curvature_1_m: 109.2, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -230.0, speed_m_s: 0.0750315, curvature_1_m: 109.552, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -220.0, speed_m_s: 0.0778234, curvature_1_m: 109.61, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -210.0, speed_m_s: 0.0794775, curvature_1_m: 109.582, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0800805, curvature_1_m: 109.48, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -190.0, speed_m_s: 0.079736, curvature_1_m: 109.273, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -180.0, speed_m_s: 0.0785605, curvature_1_m: 108.908, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -170.0, speed_m_s: 0.0766899, curvature_1_m: 108.323, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -160.0, speed_m_s: 0.074284, curvature_1_m: 107.439, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.0715178, curvature_1_m: 106.158, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -140.0, speed_m_s: 0.0685704, curvature_1_m: 104.366, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -130.0, speed_m_s: 0.0656158, curvature_1_m: 101.924, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -120.0, speed_m_s: 0.0628311, curvature_1_m: 98.664, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -110.0, speed_m_s: 0.060434, curvature_1_m: 94.3427, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.062646, curvature_1_m: 48.3682, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -90.0, speed_m_s: 0.0616983, curvature_1_m: 40.6464, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -80.0, speed_m_s: 0.0577501, curvature_1_m: 33.7173, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -70.0, speed_m_s: 0.0536053, curvature_1_m: 24.9899, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -60.0, speed_m_s: 0.0542317, curvature_1_m: 21.2914, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.0549074, curvature_1_m: 17.5219, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -40.0, speed_m_s: 0.055409, curvature_1_m: 14.2042, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -30.0, speed_m_s: 0.0559453, curvature_1_m: 10.7582, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -20.0, speed_m_s: 0.0563533, curvature_1_m: 7.25266, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -10.0, speed_m_s: 0.0566994, curvature_1_m: 3.65729, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.0567968, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 450.0, bias_v: 10.0, speed_m_s: 0.0566994, curvature_1_m: -3.65729, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 20.0, speed_m_s: 0.0563533, curvature_1_m: -7.25266, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 30.0, speed_m_s: 0.0559453, curvature_1_m: -10.7582, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 40.0, speed_m_s: 0.055409, curvature_1_m: -14.2042, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.0549074, curvature_1_m: -17.5219, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 60.0, speed_m_s: 0.0542317, curvature_1_m: -21.2914, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 70.0, speed_m_s: 0.0536053, curvature_1_m: -24.9899, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 80.0, speed_m_s: 0.0577501, curvature_1_m: -33.7173, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 90.0, speed_m_s: 0.0616983, curvature_1_m: -40.6464, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.062646, curvature_1_m: -48.3682, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 110.0, speed_m_s: 0.060434, curvature_1_m: -94.3427, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 120.0, speed_m_s: 0.0628311, curvature_1_m: -98.664, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 130.0, speed_m_s: 0.0656158, curvature_1_m: -101.924, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 140.0, speed_m_s: 0.0685704, curvature_1_m: -104.366, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.0715178, curvature_1_m: -106.158, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 160.0, speed_m_s: 0.074284, curvature_1_m: -107.439, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 170.0, speed_m_s: 0.0766899, curvature_1_m: -108.323, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 180.0, speed_m_s: 0.0785605, curvature_1_m: -108.908, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 190.0, speed_m_s: 0.079736, curvature_1_m: -109.273, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0800805, curvature_1_m: -109.48, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 210.0, speed_m_s: 0.0794775, curvature_1_m: -109.582, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 220.0, speed_m_s: 0.0778234, curvature_1_m: -109.61, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 230.0, speed_m_s: 0.0750315, curvature_1_m: -109.552, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 240.0, speed_m_s: 0.0712633, curvature_1_m: -109.2, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0671404, curvature_1_m: -108.433, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0717822, curvature_1_m: 108.536, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -240.0, speed_m_s: 0.0760664, curvature_1_m: 109.161, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -230.0, speed_m_s: 0.0799067, curvature_1_m: 109.455, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -220.0, speed_m_s: 0.0827337, curvature_1_m: 109.448, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -210.0, speed_m_s: 0.0843938, curvature_1_m: 109.342, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0849822, curvature_1_m: 109.151, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -190.0, speed_m_s: 0.0846114, curvature_1_m: 108.836, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -180.0, speed_m_s: 0.0834027, curvature_1_m: 108.344, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -170.0, speed_m_s: 0.0814982, curvature_1_m: 107.606, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -160.0, speed_m_s: 0.0790626, curvature_1_m: 106.537, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.0762762, curvature_1_m: 105.038, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -140.0, speed_m_s: 0.0733243, curvature_1_m: 102.988, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -130.0, speed_m_s: 0.0703855, curvature_1_m: 100.256, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -120.0, speed_m_s: 0.0676371, curvature_1_m: 96.6828, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -110.0, speed_m_s: 0.0652822, curvature_1_m: 92.0744, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.0635189, curvature_1_m: 86.244, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -90.0, speed_m_s: 0.0703885, curvature_1_m: 46.664, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -80.0, speed_m_s: 0.0698327, curvature_1_m: 33.8546, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -70.0, speed_m_s: 0.070527, curvature_1_m: 29.5345, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -60.0, speed_m_s: 0.0609272, curvature_1_m: 18.8313, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.0615043, curvature_1_m: 15.8795, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -40.0, speed_m_s: 0.0620459, curvature_1_m: 12.8704, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -30.0, speed_m_s: 0.0625598, curvature_1_m: 9.76285, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -20.0, speed_m_s: 0.0630155, curvature_1_m: 6.5733, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -10.0, speed_m_s: 0.0632656, curvature_1_m: 3.3012, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.0633479, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 475.0, bias_v: 10.0, speed_m_s: 0.0632656, curvature_1_m: -3.3012, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 20.0, speed_m_s: 0.0630155, curvature_1_m: -6.5733, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 30.0, speed_m_s: 0.0625598, curvature_1_m: -9.76285, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 40.0, speed_m_s: 0.0620459, curvature_1_m: -12.8704, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.0615043, curvature_1_m: -15.8795, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 60.0, speed_m_s: 0.0609272, curvature_1_m: -18.8313, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 70.0, speed_m_s: 0.070527, curvature_1_m: -29.5345, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 80.0, speed_m_s: 0.0698327, curvature_1_m: -33.8546, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 90.0, speed_m_s: 0.0703885, curvature_1_m: -46.664, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.0635189, curvature_1_m: -86.244, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 110.0, speed_m_s: 0.0652822, curvature_1_m: -92.0744, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 120.0, speed_m_s: 0.0676371, curvature_1_m: -96.6828, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 130.0, speed_m_s: 0.0703855, curvature_1_m: -100.256, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 140.0, speed_m_s: 0.0733243, curvature_1_m: -102.988, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.0762762, curvature_1_m: -105.038, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 160.0, speed_m_s: 0.0790626, curvature_1_m: -106.537, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 170.0, speed_m_s: 0.0814982, curvature_1_m: -107.606, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 180.0, speed_m_s: 0.0834027, curvature_1_m: -108.344, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 190.0, speed_m_s: 0.0846114, curvature_1_m: -108.836, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0849822, curvature_1_m: -109.151, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 210.0, speed_m_s: 0.0843938, curvature_1_m: -109.342, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 220.0, speed_m_s: 0.0827337, curvature_1_m: -109.448, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 230.0, speed_m_s: 0.0799067, curvature_1_m: -109.455, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 240.0, speed_m_s: 0.0760664, curvature_1_m: -109.161, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0717822, curvature_1_m: -108.536, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0762111, curvature_1_m: 108.504, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -240.0, speed_m_s: 0.0806245, curvature_1_m: 109.029, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -230.0, speed_m_s: 0.0845406, curvature_1_m: 109.279, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -220.0, speed_m_s: 0.0874306, curvature_1_m: 109.206, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -210.0, speed_m_s: 0.0891249, curvature_1_m: 109.021, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0897279, curvature_1_m: 108.736, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -190.0, speed_m_s: 0.0893598, curvature_1_m: 108.312, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -180.0, speed_m_s: 0.0881485, curvature_1_m: 107.69, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -170.0, speed_m_s: 0.0862422, curvature_1_m: 106.796, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -160.0, speed_m_s: 0.0838112, curvature_1_m: 105.542, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0810403, curvature_1_m: 103.823, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -140.0, speed_m_s: 0.0781197, curvature_1_m: 101.52, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -130.0, speed_m_s: 0.0752331, curvature_1_m: 98.5007, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -120.0, speed_m_s: 0.0725582, curvature_1_m: 94.6267, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -110.0, speed_m_s: 0.0702871, curvature_1_m: 89.7385, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.0686223, curvature_1_m: 83.6843, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -90.0, speed_m_s: 0.0676756, curvature_1_m: 76.4454, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -80.0, speed_m_s: 0.0783085, curvature_1_m: 40.615, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -70.0, speed_m_s: 0.0781867, curvature_1_m: 28.2893, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -60.0, speed_m_s: 0.0793295, curvature_1_m: 23.7348, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.0804994, curvature_1_m: 19.4215, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -40.0, speed_m_s: 0.0748512, curvature_1_m: 14.3802, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -30.0, speed_m_s: 0.0693556, curvature_1_m: 8.93743, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -20.0, speed_m_s: 0.069705, curvature_1_m: 6.00377, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -10.0, speed_m_s: 0.0699976, curvature_1_m: 3.00859, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.0700761, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 500.0, bias_v: 10.0, speed_m_s: 0.0699976, curvature_1_m: -3.00859, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 20.0, speed_m_s: 0.069705, curvature_1_m: -6.00377, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 30.0, speed_m_s: 0.0693556, curvature_1_m: -8.93743, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 40.0, speed_m_s: 0.0748512, curvature_1_m: -14.3802, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.0804994, curvature_1_m: -19.4215, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 60.0, speed_m_s: 0.0793295, curvature_1_m: -23.7348, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 70.0, speed_m_s: 0.0781867, curvature_1_m: -28.2893, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 80.0, speed_m_s: 0.0783085, curvature_1_m: -40.615, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 90.0, speed_m_s: 0.0676756, curvature_1_m: -76.4454, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.0686223, curvature_1_m: -83.6843, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 110.0, speed_m_s: 0.0702871, curvature_1_m: -89.7385, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 120.0, speed_m_s: 0.0725582, curvature_1_m: -94.6267, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 130.0, speed_m_s: 0.0752331, curvature_1_m: -98.5007, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 140.0, speed_m_s: 0.0781197, curvature_1_m: -101.52, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0810403, curvature_1_m: -103.823, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 160.0, speed_m_s: 0.0838112, curvature_1_m: -105.542, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 170.0, speed_m_s: 0.0862422, curvature_1_m: -106.796, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 180.0, speed_m_s: 0.0881485, curvature_1_m: -107.69, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 190.0, speed_m_s: 0.0893598, curvature_1_m: -108.312, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0897279, curvature_1_m: -108.736, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 210.0, speed_m_s: 0.0891249, curvature_1_m: -109.021, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 220.0, speed_m_s: 0.0874306, curvature_1_m: -109.206, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 230.0, speed_m_s: 0.0845406, curvature_1_m: -109.279, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 240.0, speed_m_s: 0.0806245, curvature_1_m: -109.029, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0762111, curvature_1_m: -108.504, direction: cw, source: sim}
 fit:
   method: robust P-spline (robot_control/lookup_fit.py); curvature non-increasing in bias
-  rms_residual: {curvature_1_m: 7.29802, speed_m_s: 0.000571816}
+  rms_residual: {curvature_1_m: 7.6309, speed_m_s: 0.000763868}
   curvature_1_m:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 128.57142857142858, 157.14285714285714, 185.71428571428572, 214.28571428571428,
       242.85714285714286, 271.42857142857144, 300.0, 328.57142857142856, 357.14285714285717, 385.7142857142857, 414.2857142857143,
@@ -902,154 +902,155 @@ fit:
       218.75, 229.16666666666663, 239.58333333333331, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [86.15518274949925, 86.15518274949925, 86.15518274949925, 66.5588405660793, 54.88018992282596, 54.88018992282596, 54.88018992282596,
-      54.88018992282596, 54.88018992282596, 54.88018992282596, 54.88018992282596, 54.88018992282596, 54.88018992282596, 54.88018992282596,
-      54.88018992282596, 54.88018992282596, 54.88018992282596, 54.88018992282596, 38.62464317545319, 38.15909207904427, 38.15909207904427,
-      38.15909207904427, 38.15909207904427, 23.522136075983575, 14.195881580931548, -9.237055564881302e-13, -14.195881580931058,
-      -23.522136075984747, -38.15909207904417, -38.15909207904417, -38.15909207904417, -38.15909207904417, -38.6246431754573,
-      -54.880189922767734, -54.880189922767734, -54.880189922767734, -54.880189922767734, -54.880189922767734, -54.880189922767734,
-      -54.880189922767734, -54.880189922767734, -54.880189922767734, -54.880189922767734, -54.880189922767734, -54.880189922767734,
-      -54.880189922767734, -54.880189922767734, -66.55884056608207, -86.15518274948737, -86.15518274948737, -86.15518274948737]
-    - [58.51335703274846, 58.51335703274846, 58.51335703274846, 58.51335703274846, 58.51335703274846, 58.51335703274846, 58.51335703274846,
-      58.51335703274846, 58.51335703274846, 58.51335703274846, 58.51335703274846, 58.51335703274846, 58.51335703274846, 58.51335703274846,
-      58.51335703274846, 58.51335703274846, 58.51335703274846, 45.396050146411255, 38.92884129167648, 38.92884129167648, 38.92884129167648,
-      38.92884129167648, 38.92884129167648, 15.209512960890436, 3.751423375539801, -2.913225216616411e-13, -3.751423375540945,
-      -15.209512960888873, -38.928841291666224, -38.928841291666224, -38.928841291666224, -38.928841291666224, -38.928841291666224,
-      -45.39605014616404, -58.51335703184391, -58.51335703184391, -58.51335703184391, -58.51335703184391, -58.51335703184391,
-      -58.51335703184391, -58.51335703184391, -58.51335703184391, -58.51335703184391, -58.51335703184391, -58.51335703184391,
-      -58.51335703184391, -58.51335703184391, -58.51335703184391, -58.51335703184391, -58.51335703184391, -58.51335703184391]
-    - [63.61379485089313, 63.61379485089313, 63.61379485089313, 63.61379485089313, 63.61379485089313, 63.61379485089313, 63.61379485089313,
-      63.61379485089313, 63.61379485089313, 63.61379485089313, 63.61379485089313, 63.61379485089313, 63.61379485089313, 63.61379485089313,
-      63.61379485089313, 63.61379485089313, 63.61379485089313, 44.27092612472452, 41.58961715056049, 41.58961715056049, 37.20978698201579,
-      37.20978698201579, 37.20978698201579, 22.566012306809306, 10.985204332769761, 2.0605739337042905e-13, -10.985204332769356,
-      -22.566012306809675, -37.20978698202009, -37.20978698202009, -37.20978698202009, -41.589617150592005, -41.589617150592005,
-      -44.27092612475403, -63.613794850822075, -63.613794850822075, -63.613794850822075, -63.613794850822075, -63.613794850822075,
-      -63.613794850822075, -63.613794850822075, -63.613794850822075, -63.613794850822075, -63.613794850822075, -63.613794850822075,
-      -63.613794850822075, -63.613794850822075, -63.613794850822075, -63.613794850822075, -63.613794850822075, -63.613794850822075]
-    - [78.41231382376347, 78.41231382376347, 78.41231382376347, 78.41231382376347, 78.41231382376347, 78.41231382376347, 78.41231382376347,
-      78.41231382376347, 78.41231382376347, 78.41231382376347, 78.41231382376347, 78.41231382376347, 78.41231382376347, 78.41231382376347,
-      78.41231382376347, 77.3039419462602, 49.36810215075198, 49.36810215075198, 49.36810215075198, 47.79961696622324, 36.688713072297304,
-      35.88208642837035, 31.401245698367255, 28.296194603934254, 16.821035296140412, -4.440892098500626e-13, -16.821035296140288,
-      -28.296194603933458, -31.401245698367582, -35.88208642836896, -36.688713072285154, -47.79961696622159, -49.36810215068837,
-      -49.36810215068837, -49.36810215068837, -77.30394194627344, -78.41231382775668, -78.41231382775668, -78.41231382775668,
-      -78.41231382775668, -78.41231382775668, -78.41231382775668, -78.41231382775668, -78.41231382775668, -78.41231382775668,
-      -78.41231382775668, -78.41231382775668, -78.41231382775668, -78.41231382775668, -78.41231382775668, -78.41231382775668]
-    - [92.63722180473087, 92.63722180473087, 92.63722180473087, 92.63722180473087, 92.63722180473087, 92.63722180473087, 92.63722180473087,
-      92.63722180473087, 92.63722180473087, 92.63722180473087, 92.63722180473087, 92.63722180473087, 92.63722180473087, 92.63722180473087,
-      67.21544688303425, 67.21544688303425, 51.23936448711242, 51.23936448711242, 51.23936448711242, 50.66757054954917, 46.78405236538866,
-      43.43893351628374, 30.20036338056241, 23.582790871313932, 11.327691109696696, 1.3500311979441904e-13, -11.327691109696751,
-      -23.582790871315986, -30.200363380559168, -43.43893351628091, -46.78405236541364, -50.66757054955091, -51.239364487181795,
-      -51.239364487181795, -51.239364487181795, -67.2154468827047, -67.2154468827047, -92.63722181513175, -92.63722181513175,
-      -92.63722181513175, -92.63722181513175, -92.63722181513175, -92.63722181513175, -92.63722181513175, -92.63722181513175,
-      -92.63722181513175, -92.63722181513175, -92.63722181513175, -92.63722181513175, -92.63722181513175, -92.63722181513175]
-    - [100.79608608788271, 100.79608608788271, 100.79608608788271, 100.79608608788271, 100.79608608788271, 100.79608608788271,
-      100.79608608788271, 100.79608608788271, 100.79608608788271, 100.79608608788271, 100.79608608788271, 100.79608608788271,
-      100.79608608788271, 96.15665659463242, 64.56632467808012, 64.56632467808012, 48.28082803005671, 48.28082803005671, 48.28082803005671,
-      48.28082803005671, 44.832491282378314, 40.273443432999144, 36.420524194423535, 27.65420475293243, 13.065744090668204,
-      -4.867217739956686e-13, -13.065744090669345, -27.654204752928877, -36.42052419442705, -40.2734434330155, -44.832491282337344,
-      -48.2808280299955, -48.2808280299955, -48.2808280299955, -48.2808280299955, -64.56632468121796, -64.56632468121796,
-      -96.15665657265666, -100.79608604927671, -100.79608604927671, -100.79608604927671, -100.79608604927671, -100.79608604927671,
-      -100.79608604927671, -100.79608604927671, -100.79608604927671, -100.79608604927671, -100.79608604927671, -100.79608604927671,
-      -100.79608604927671, -100.79608604927671]
-    - [104.12703129768765, 104.12703129768765, 104.12703129768765, 104.12703129768765, 104.12703129768765, 104.12703129768765,
-      104.12703129768765, 104.12703129768765, 104.12703129768765, 104.12703129768765, 104.12703129768765, 104.12703129768765,
-      104.12703129768765, 67.37446408300829, 65.63942558466765, 65.63942558466765, 44.72457670115263, 44.26000322284375, 44.26000322284375,
-      44.26000322284375, 41.26284709761339, 37.33491732772025, 30.41471472123625, 20.4246404084014, 10.1336993347347, -8.597567102697212e-13,
-      -10.133699334730856, -20.42464040840835, -30.414714721234944, -37.334917327697795, -41.262847097602645, -44.26000322313858,
-      -44.26000322313858, -44.26000322313858, -44.72457669159623, -65.63942556565792, -65.63942556565792, -67.37446415349726,
-      -104.12703125612359, -104.12703125612359, -104.12703125612359, -104.12703125612359, -104.12703125612359, -104.12703125612359,
-      -104.12703125612359, -104.12703125612359, -104.12703125612359, -104.12703125612359, -104.12703125612359, -104.12703125612359,
-      -104.12703125612359]
-    - [106.81169373562867, 106.81169373562867, 106.81169373562867, 106.81169373562867, 106.81169373562867, 106.81169373562867,
-      106.81169373562867, 106.81169373562867, 106.81169373562867, 106.81169373562867, 106.81169373562867, 106.81169373562867,
-      103.37883176675695, 61.47376985124042, 61.47376985124042, 61.47376985124042, 49.57453748666039, 39.083085515272245,
-      39.083085515272245, 39.083085515272245, 36.05839748975298, 31.819125073423216, 25.583575065982323, 17.95389162853617,
-      9.245876476832223, -1.4210854715202004e-12, -9.245876476826183, -17.95389162856057, -25.58357506590051, -31.819125073596133,
-      -36.05839748959634, -39.083085515021374, -39.083085515021374, -39.083085515021374, -49.574537470928476, -61.47376988781784,
-      -61.47376988781784, -61.47376988781784, -103.37883175181028, -106.81169427605495, -106.81169427605495, -106.81169427605495,
-      -106.81169427605495, -106.81169427605495, -106.81169427605495, -106.81169427605495, -106.81169427605495, -106.81169427605495,
-      -106.81169427605495, -106.81169427605495, -106.81169427605495]
-    - [108.37211294754005, 108.37211294754005, 108.37211294754005, 108.37211294754005, 108.37211294754005, 108.37211294754005,
-      108.37211294754005, 108.37211294754005, 108.37211294754005, 108.37211294754005, 108.37211294754005, 108.37211294754005,
-      99.60555409717705, 58.22469812599952, 58.22469812599952, 58.22469812599952, 58.22469812599952, 35.099464636626266, 33.993845070763356,
-      33.993845070763356, 30.248045827796957, 25.0649886128638, 19.881788286040845, 13.467236276601426, 6.444197333229795,
-      -1.7905676941154525e-12, -6.444197333221496, -13.467236276628228, -19.881788285940587, -25.064988613259914, -30.248045826579784,
-      -33.99384507312999, -33.99384507312999, -35.09946464300417, -58.22469810539983, -58.22469810539983, -58.22469810539983,
-      -58.22469810539983, -99.60555331777233, -108.37211077307151, -108.37211077307151, -108.37211077307151, -108.37211077307151,
-      -108.37211077307151, -108.37211077307151, -108.37211077307151, -108.37211077307151, -108.37211077307151, -108.37211077307151,
-      -108.37211077307151, -108.37211077307151]
-    - [109.03694624240372, 109.03694624240372, 109.03694624240372, 109.03694624240372, 109.03694624240372, 109.03694624240372,
-      109.03694624240372, 109.03694624240372, 109.03694624240372, 109.03694624240372, 109.03694624240372, 109.03694624240372,
-      100.71060219525084, 65.73788426961022, 57.785935980317646, 53.63889878432051, 53.63889878432051, 40.698928912416214,
-      26.526114591287275, 26.526114591287275, 24.45715182258821, 19.04931935324224, 14.078841742788569, 9.426749275209353,
-      4.686946369044755, -5.684341886080802e-14, -4.686946369039973, -9.426749275238151, -14.07884174269067, -19.049319353444517,
-      -24.457151822024812, -26.526114592524095, -26.526114592524095, -40.698928844355436, -53.638898873236194, -53.638898873236194,
-      -57.785935792160934, -65.73788414112116, -100.71060693148415, -109.03695255357955, -109.03695255357955, -109.03695255357955,
-      -109.03695255357955, -109.03695255357955, -109.03695255357955, -109.03695255357955, -109.03695255357955, -109.03695255357955,
-      -109.03695255357955, -109.03695255357955, -109.03695255357955]
-    - [109.24059322327606, 109.24059322327606, 109.24059322327606, 109.24059322327606, 109.24059322327606, 109.24059322327606,
-      109.24059322327606, 109.24059322327606, 109.24059322327606, 109.24059322327606, 109.24059322327606, 109.24059322327606,
-      108.7077982704334, 74.2920801877002, 51.10735173722699, 47.844774957160794, 47.844774957160794, 47.844774957160794,
-      32.835794251121285, 17.249319696443216, 14.736072034368682, 14.736072034368682, 12.645182257944207, 8.311537719937647,
-      4.258339508800702, -6.110667527536862e-13, -4.258339508800397, -8.311537719927223, -12.645182257954495, -14.736072034461266,
-      -14.736072034461266, -17.249319696255917, -32.83579423828511, -47.844774990990324, -47.844774990990324, -47.844774990990324,
-      -51.107351067216364, -74.29208142803091, -108.707805896278, -109.24057690176598, -109.24057690176598, -109.24057690176598,
-      -109.24057690176598, -109.24057690176598, -109.24057690176598, -109.24057690176598, -109.24057690176598, -109.24057690176598,
-      -109.24057690176598, -109.24057690176598, -109.24057690176598]
-    - [109.33193578997214, 109.33193578997214, 109.33193578997214, 109.33193578997214, 109.33193578997214, 109.33193578997214,
-      109.33193578997214, 109.33193578997214, 109.33193578997214, 109.33193578997214, 108.82577643756306, 108.82577643756306,
-      108.82577643756306, 82.63654048010406, 45.92651368151457, 45.92651368151457, 41.75853327020754, 39.60940625295512, 38.55255855517071,
-      27.259739682572715, 17.43500470130146, 8.876714678476723, 6.408585404695003, 4.653864795625552, 2.289151329121623, -5.684341886080801e-13,
-      -2.2891513291200525, -4.653864795625154, -6.40858540477096, -8.87671467808935, -17.435004701408317, -27.259739687377504,
-      -38.55255853259115, -39.60940625922498, -41.75853321152571, -45.926513804568934, -45.926513804568934, -82.63654072072461,
-      -108.82577790108712, -108.82577790108712, -108.82577790108712, -109.33198200701017, -109.33198200701017, -109.33198200701017,
-      -109.33198200701017, -109.33198200701017, -109.33198200701017, -109.33198200701017, -109.33198200701017, -109.33198200701017,
-      -109.33198200701017]
-    - [109.4049567401865, 109.4049567401865, 109.4049567401865, 109.4049567401865, 109.4049567401865, 109.4049567401865, 109.4049567401865,
-      109.4049567401865, 109.4049567401865, 109.3989186994016, 107.6990627304314, 107.0262419120408, 107.0262419120408, 98.78616217436704,
-      53.73822149851821, 44.249923821115885, 38.38724026978274, 32.54812873024407, 30.847321157237456, 29.03514978126833,
-      26.23749121871623, 15.3833519735158, 10.629754045626278, 7.432869644504123, 3.7084640484880396, -9.947598300641403e-14,
-      -3.708464048486263, -7.432869644507697, -10.629754045533382, -15.383351973971621, -26.237491218272737, -29.03514978028177,
-      -30.8473211593475, -32.54812877668689, -38.387240214110996, -44.24992377043094, -53.7382220011237, -98.78616228661942,
-      -107.02624455846399, -107.02624455846399, -107.69903910008145, -109.39895190106924, -109.40482423220865, -109.40482423220865,
-      -109.40482423220865, -109.40482423220865, -109.40482423220865, -109.40482423220865, -109.40482423220865, -109.40482423220865,
-      -109.40482423220865]
-    - [109.42904680659788, 109.42904680659788, 109.42904680659788, 109.42904680659788, 109.42904680659788, 109.42904680659788,
-      109.42904680659788, 109.42904680659788, 108.81035346837282, 108.5174623409171, 107.2359897078728, 104.75441638670092,
-      104.74260884363343, 104.74260884363343, 68.86438347653537, 42.783861560299485, 42.783861560299485, 29.79918558406645,
-      25.189531732086337, 23.021123133744382, 17.90915381633321, 16.582844582562316, 13.725006229566318, 9.107453189384962,
-      4.60296811276563, -2.2737367544323206e-13, -4.602968112760649, -9.10745318942761, -13.72500622946766, -16.582844582799474,
-      -17.909153814883872, -23.021123135637914, -25.189531739621565, -29.79918553123874, -42.783861366901135, -42.783861366901135,
-      -68.86438491844395, -104.74260637734109, -104.74260637734109, -104.75442630696851, -107.23597304870472, -108.5175039231529,
-      -108.81030222088239, -109.42944689990262, -109.42944689990262, -109.42944689990262, -109.42944689990262, -109.42944689990262,
-      -109.42944689990262, -109.42944689990262, -109.42944689990262]
-    - [109.35408233592103, 109.35408233592103, 109.35408233592103, 109.35408233592103, 109.35408233592103, 109.35408233592103,
-      109.35408233592103, 108.9994127674216, 108.06253206671663, 107.62402884000223, 106.37334928295562, 104.95338739616605,
-      100.29338816329636, 100.29338816329636, 93.90705989900438, 54.48537729792994, 36.543594245232725, 36.543594245232725,
-      25.35986691844326, 19.57412105140193, 16.94871376149294, 12.87970071516532, 8.877347422789704, 5.8561625138823885, 2.9244638163432555,
-      -2.0961010704922955e-12, -2.9244638163381893, -5.856162513880449, -8.87734742271897, -12.879700715359924, -16.94871376233985,
-      -19.574121054460065, -25.35986690097775, -36.54359419665772, -36.54359419665772, -54.485378105364646, -93.90706229705953,
-      -100.29338814676427, -100.29338814676427, -104.95338644738621, -106.37334503169048, -107.62404835210748, -108.06244954740093,
-      -108.99919837021643, -109.35288724372877, -109.35288724372877, -109.35288724372877, -109.35288724372877, -109.35288724372877,
-      -109.35288724372877, -109.35288724372877]
-    - [109.2449791212328, 109.2449791212328, 109.2449791212328, 109.2449791212328, 109.2449791212328, 109.2449791212328, 109.1262037659646,
-      108.41346426105788, 107.51566614858164, 106.70605810513328, 105.54680472832203, 104.2141766457654, 99.92255016063064,
-      99.92255016063064, 99.92255016063064, 70.919135693958, 41.11024681769786, 38.45947593507218, 27.53868598205893, 18.248650922763552,
-      16.344108284648136, 13.595008087536876, 10.962454319981617, 7.747703420958771, 3.8537134519883836, -4.263256414560601e-14,
-      -3.853713451983367, -7.747703420998221, -10.962454319956791, -13.595008087736659, -16.344108282170282, -18.248650921398806,
-      -27.53868599162429, -38.45947607900575, -41.110246870672555, -70.91913435267791, -99.92254812024447, -99.92254812024447,
-      -99.92254812024447, -104.21419464700645, -105.54676768875453, -106.7061235258989, -107.51553339923605, -108.41430063646493,
-      -109.12655314164272, -109.24707199871801, -109.24707199871801, -109.24707199871801, -109.24707199871801, -109.24707199871801,
-      -109.24707199871801]
-    - [109.20698222862562, 109.20698222862562, 109.20698222862562, 109.20698222862562, 109.20698222862562, 109.20698222862562,
-      108.77595484526628, 108.30691258035719, 107.57253488243317, 106.30769106978651, 104.6009139544984, 102.92943596684748,
-      99.70877236138993, 97.34426872790607, 90.54522753623318, 90.54522753623318, 62.430537738351305, 30.91264274586669, 29.275106957186793,
-      24.691659450495983, 19.418068216619794, 11.97961345405868, 9.425553134951066, 6.401461746256778, 3.178571947562965,
-      -1.7216450487467228e-11, -3.1785719474724345, -6.401461746612242, -9.425553133697917, -11.979613457968, -19.418068205745,
-      -24.69165947708879, -29.27510690443866, -30.912642782583717, -62.430538310018854, -90.54522034507073, -90.54522034507073,
-      -97.34430782261498, -99.70868174749351, -102.92962223739862, -104.60053086635787, -106.30851365207175, -107.57066678912523,
-      -108.31130371331383, -108.76613717673689, -109.22289997311637, -109.22289997311637, -109.22289997311637, -109.22289997311637,
-      -109.22289997311637, -109.22289997311637]
+    - [94.8340466304679, 94.8340466304679, 88.61115018074636, 56.60751653136877, 56.60751653136877, 56.60751653136877, 56.60751653136877,
+      56.60751653136877, 56.60751653136877, 56.60751653136877, 56.60751653136877, 56.60751653136877, 56.60751653136877, 56.60751653136877,
+      56.60751653136877, 56.60751653136877, 56.60751653136877, 56.60751653136877, 38.963886574657195, 38.58959655479798, 38.58959655479798,
+      38.58959655479798, 38.58959655479798, 38.58959655479798, 11.569901788027849, -6.110667527536862e-13, -11.569901788027842,
+      -38.58959655479823, -38.58959655479823, -38.58959655479823, -38.58959655479823, -38.58959655479823, -38.963886574656975,
+      -56.607516531368965, -56.607516531368965, -56.607516531368965, -56.607516531368965, -56.607516531368965, -56.607516531368965,
+      -56.607516531368965, -56.607516531368965, -56.607516531368965, -56.607516531368965, -56.607516531368965, -56.607516531368965,
+      -56.607516531368965, -56.607516531368965, -56.607516531368965, -88.61115018074688, -94.83404663046849, -94.83404663046849]
+    - [62.060015478906735, 62.060015478906735, 62.060015478906735, 62.060015478906735, 62.060015478906735, 62.060015478906735,
+      62.060015478906735, 62.060015478906735, 62.060015478906735, 62.060015478906735, 62.060015478906735, 62.060015478906735,
+      62.060015478906735, 62.060015478906735, 62.060015478906735, 62.060015478906735, 62.060015478906735, 46.57737319419668,
+      39.5555706291135, 39.5555706291135, 37.9150359559731, 37.9150359559731, 37.9150359559731, 17.025108245839164, 3.3956033874297162,
+      -2.913225216616411e-13, -3.3956033874288423, -17.025108245838467, -37.91503595597277, -37.91503595597277, -37.91503595597277,
+      -39.555570629113944, -39.555570629113944, -46.577373194195474, -62.06001547890584, -62.06001547890584, -62.06001547890584,
+      -62.06001547890584, -62.06001547890584, -62.06001547890584, -62.06001547890584, -62.06001547890584, -62.06001547890584,
+      -62.06001547890584, -62.06001547890584, -62.06001547890584, -62.06001547890584, -62.06001547890584, -62.06001547890584,
+      -62.06001547890584, -62.06001547890584]
+    - [68.22937370574519, 68.22937370574519, 68.22937370574519, 68.22937370574519, 68.22937370574519, 68.22937370574519, 68.22937370574519,
+      68.22937370574519, 68.22937370574519, 68.22937370574519, 68.22937370574519, 68.22937370574519, 68.22937370574519, 68.22937370574519,
+      68.22937370574519, 68.22937370574519, 68.22937370574519, 47.931110062725324, 42.201386528917595, 42.201386528917595,
+      38.3811029027121, 38.06834261399313, 38.06834261399313, 22.158820562991984, 10.55584134358137, -4.973799150320701e-13,
+      -10.555841343581804, -22.158820562991863, -38.068342613993394, -38.068342613993394, -38.381102902712286, -42.20138652891783,
+      -42.20138652891783, -47.93111006272599, -68.22937370574584, -68.22937370574584, -68.22937370574584, -68.22937370574584,
+      -68.22937370574584, -68.22937370574584, -68.22937370574584, -68.22937370574584, -68.22937370574584, -68.22937370574584,
+      -68.22937370574584, -68.22937370574584, -68.22937370574584, -68.22937370574584, -68.22937370574584, -68.22937370574584,
+      -68.22937370574584]
+    - [81.0448255307768, 81.0448255307768, 81.0448255307768, 81.0448255307768, 81.0448255307768, 81.0448255307768, 81.0448255307768,
+      81.0448255307768, 81.0448255307768, 81.0448255307768, 81.0448255307768, 81.0448255307768, 81.0448255307768, 81.0448255307768,
+      81.0448255307768, 78.89418188194321, 64.85782066377199, 51.940915234105375, 50.66841595229528, 48.099081000756314, 44.3455731953245,
+      36.69055272118021, 30.77458687389781, 28.735119944982465, 17.20401373472162, 2.3447910280083306e-13, -17.204013734720355,
+      -28.735119944982024, -30.77458687389747, -36.69055272117962, -44.34557319532449, -48.09908100075614, -50.66841595229484,
+      -51.94091523410582, -64.85782066377297, -78.89418188194313, -81.04482553077803, -81.04482553077803, -81.04482553077803,
+      -81.04482553077803, -81.04482553077803, -81.04482553077803, -81.04482553077803, -81.04482553077803, -81.04482553077803,
+      -81.04482553077803, -81.04482553077803, -81.04482553077803, -81.04482553077803, -81.04482553077803, -81.04482553077803]
+    - [92.9717621617987, 92.9717621617987, 92.9717621617987, 92.9717621617987, 92.9717621617987, 92.9717621617987, 92.9717621617987,
+      92.9717621617987, 92.9717621617987, 92.9717621617987, 92.9717621617987, 92.9717621617987, 92.9717621617987, 92.9717621617987,
+      76.16198345967877, 71.11473496458703, 51.43965797081441, 51.43965797081441, 51.43965797081441, 51.43965797081441, 46.57583082094568,
+      43.900765173711704, 30.852513907941823, 23.79186504843414, 11.425672119179815, -1.2789769243681803e-13, -11.425672119179787,
+      -23.791865048434452, -30.85251390794206, -43.900765173712244, -46.575830820945946, -51.43965797081485, -51.43965797081485,
+      -51.43965797081485, -51.43965797081485, -71.11473496458711, -76.16198345967902, -92.97176216179929, -92.97176216179929,
+      -92.97176216179929, -92.97176216179929, -92.97176216179929, -92.97176216179929, -92.97176216179929, -92.97176216179929,
+      -92.97176216179929, -92.97176216179929, -92.97176216179929, -92.97176216179929, -92.97176216179929, -92.97176216179929]
+    - [100.88343948571233, 100.88343948571233, 100.88343948571233, 100.88343948571233, 100.88343948571233, 100.88343948571233,
+      100.88343948571233, 100.88343948571233, 100.88343948571233, 100.88343948571233, 100.88343948571233, 100.88343948571233,
+      100.88343948571233, 96.8990423760455, 64.54724625114909, 64.54724625114909, 49.032449846875565, 49.032449846875565,
+      49.032449846875565, 49.032449846875565, 46.11507339986274, 41.458433906837676, 37.24100266323824, 28.175360384641742,
+      13.459340486606642, 4.725109192804666e-13, -13.459340486606205, -28.175360384641394, -37.24100266323788, -41.4584339068375,
+      -46.115073399862695, -49.03244984687577, -49.03244984687577, -49.03244984687577, -49.03244984687577, -64.54724625114969,
+      -64.54724625114969, -96.899042376045, -100.88343948571315, -100.88343948571315, -100.88343948571315, -100.88343948571315,
+      -100.88343948571315, -100.88343948571315, -100.88343948571315, -100.88343948571315, -100.88343948571315, -100.88343948571315,
+      -100.88343948571315, -100.88343948571315, -100.88343948571315]
+    - [105.29671036804103, 105.29671036804103, 105.29671036804103, 105.29671036804103, 105.29671036804103, 105.29671036804103,
+      105.29671036804103, 105.29671036804103, 105.29671036804103, 105.29671036804103, 105.29671036804103, 105.29671036804103,
+      105.29671036804103, 89.25072215868279, 64.43745012481902, 64.43745012481902, 46.23245950307053, 45.1554707406506, 45.1554707406506,
+      44.82880359495553, 41.438127405612704, 37.31657401208366, 30.31783308568721, 20.483943631841917, 10.39128788431146,
+      -1.8474111129762605e-13, -10.39128788431183, -20.483943631842365, -30.317833085687703, -37.31657401208409, -41.43812740561292,
+      -44.828803594955765, -45.15547074065068, -45.15547074065068, -46.23245950307065, -64.43745012481907, -64.43745012481907,
+      -89.25072215868278, -105.29671036804116, -105.29671036804116, -105.29671036804116, -105.29671036804116, -105.29671036804116,
+      -105.29671036804116, -105.29671036804116, -105.29671036804116, -105.29671036804116, -105.29671036804116, -105.29671036804116,
+      -105.29671036804116, -105.29671036804116]
+    - [107.0853916439917, 107.0853916439917, 107.0853916439917, 107.0853916439917, 107.0853916439917, 107.0853916439917, 107.0853916439917,
+      107.0853916439917, 107.0853916439917, 107.0853916439917, 107.0853916439917, 107.0853916439917, 107.0853916439917, 79.24077274425878,
+      62.60185378619088, 62.60185378619088, 49.41162544036701, 39.39272729836247, 39.39272729836247, 39.39272729836247, 36.48766794802485,
+      32.1102861155185, 25.48127819082675, 17.762519495093485, 9.15970084581361, -1.7053025658242404e-13, -9.15970084581408,
+      -17.762519495094026, -25.481278190827425, -32.110286115518704, -36.48766794802529, -39.39272729836303, -39.39272729836303,
+      -39.39272729836303, -49.41162544036736, -62.60185378619167, -62.60185378619167, -79.24077274425986, -107.08539164399275,
+      -107.08539164399275, -107.08539164399275, -107.08539164399275, -107.08539164399275, -107.08539164399275, -107.08539164399275,
+      -107.08539164399275, -107.08539164399275, -107.08539164399275, -107.08539164399275, -107.08539164399275, -107.08539164399275]
+    - [108.57745339537917, 108.57745339537917, 108.57745339537917, 108.57745339537917, 108.57745339537917, 108.57745339537917,
+      108.57745339537917, 108.57745339537917, 108.57745339537917, 108.57745339537917, 108.57745339537917, 108.57745339537917,
+      106.25404905815893, 74.65033632587638, 60.337285791551025, 57.737945091373845, 57.737945091373845, 40.96170683782881,
+      34.08661296915994, 34.08661296915994, 31.034368081612676, 24.699029205700207, 19.80972933442451, 13.777461612867775,
+      7.000348696597882, 4.831690603168681e-13, -7.00034869659666, -13.777461612866716, -19.809729334423068, -24.69902920569929,
+      -31.034368081611817, -34.08661296915872, -34.08661296915872, -40.96170683782634, -57.737945091372794, -57.737945091372794,
+      -60.337285791550144, -74.65033632587563, -106.25404905815687, -108.5774533953783, -108.5774533953783, -108.5774533953783,
+      -108.5774533953783, -108.5774533953783, -108.5774533953783, -108.5774533953783, -108.5774533953783, -108.5774533953783,
+      -108.5774533953783, -108.5774533953783, -108.5774533953783]
+    - [109.13793261171608, 109.13793261171608, 109.13793261171608, 109.13793261171608, 109.13793261171608, 109.13793261171608,
+      109.13793261171608, 109.13793261171608, 109.13793261171608, 109.13793261171608, 109.13793261171608, 109.13793261171608,
+      109.13793261171608, 73.96104309971933, 54.647684154215824, 52.324018727126024, 52.324018727126024, 52.324018727126024,
+      29.53626198435183, 23.941881090852398, 23.941881090852398, 20.84173876875638, 15.932544445303158, 10.263558134984464,
+      4.928621849784662, -6.039613253960852e-13, -4.928621849786111, -10.26355813498602, -15.932544445304337, -20.841738768757587,
+      -23.94188109085318, -23.94188109085318, -29.53626198435311, -52.32401872712692, -52.32401872712692, -52.32401872712692,
+      -54.6476841542159, -73.96104309971949, -109.13793261171637, -109.13793261171637, -109.13793261171637, -109.13793261171637,
+      -109.13793261171637, -109.13793261171637, -109.13793261171637, -109.13793261171637, -109.13793261171637, -109.13793261171637,
+      -109.13793261171637, -109.13793261171637, -109.13793261171637]
+    - [109.4326309508796, 109.4326309508796, 109.4326309508796, 109.4326309508796, 109.4326309508796, 109.4326309508796, 109.4326309508796,
+      109.4326309508796, 109.4326309508796, 109.4326309508796, 109.4326309508796, 109.4326309508796, 109.4326309508796, 78.31220155989774,
+      48.21684068235875, 48.21684068235875, 45.390327841941655, 45.390327841941655, 33.741295962098505, 20.993267687419575,
+      14.971049593015877, 12.093776314401396, 10.00763985320804, 8.30272261463196, 4.560334858443667, 5.684341886080802e-14,
+      -4.560334858443021, -8.302722614631591, -10.007639853207863, -12.093776314400984, -14.971049593015891, -20.993267687419674,
+      -33.74129596209872, -45.39032784194171, -45.39032784194171, -48.21684068235902, -48.21684068235902, -78.31220155989806,
+      -109.43263095087957, -109.43263095087957, -109.43263095087957, -109.43263095087957, -109.43263095087957, -109.43263095087957,
+      -109.43263095087957, -109.43263095087957, -109.43263095087957, -109.43263095087957, -109.43263095087957, -109.43263095087957,
+      -109.43263095087957]
+    - [109.32809730666825, 109.32809730666825, 109.32809730666825, 109.32809730666825, 109.32809730666825, 109.32809730666825,
+      109.32809730666825, 109.32809730666825, 109.32809730666825, 109.32809730666825, 109.19523678356597, 109.06057928373846,
+      109.06057928373846, 86.1009611887739, 49.21664987809329, 49.21664987809329, 42.73007148538106, 39.107585484770084, 38.087217679406734,
+      34.74154352786829, 21.65882013021337, 13.828788439544688, 11.831473390085733, 3.9443768752268724, 2.154982755948403,
+      2.3447910280083306e-13, -2.1549827559483745, -3.944376875226709, -11.831473390085932, -13.828788439545256, -21.65882013021428,
+      -34.741543527868885, -38.08721767940776, -39.107585484771235, -42.730071485382325, -49.216649878094216, -49.216649878094216,
+      -86.10096118877597, -109.06057928373966, -109.06057928373966, -109.19523678356614, -109.32809730666827, -109.32809730666827,
+      -109.32809730666827, -109.32809730666827, -109.32809730666827, -109.32809730666827, -109.32809730666827, -109.32809730666827,
+      -109.32809730666827, -109.32809730666827]
+    - [109.4387499065044, 109.4387499065044, 109.4387499065044, 109.4387499065044, 109.4387499065044, 109.4387499065044, 109.4387499065044,
+      109.4387499065044, 109.4387499065044, 109.4387499065044, 108.18105863318486, 106.67645664320405, 106.67645664320405,
+      102.96651263051467, 65.35393212669031, 48.678187674076725, 36.87131019158765, 30.77430650583151, 28.430053106169503,
+      25.644086339141275, 23.900403770146916, 20.567149871122282, 16.499444477257576, 6.801305758737854, 3.6211971419104287,
+      -1.8474111129762605e-13, -3.6211971419105637, -6.801305758738209, -16.499444477257796, -20.567149871122872, -23.90040377014798,
+      -25.64408633914163, -28.430053106170284, -30.774306505831795, -36.871310191588265, -48.67818767407783, -65.35393212669155,
+      -102.9665126305167, -106.67645664320449, -106.67645664320449, -108.1810586331858, -109.43874990650481, -109.43874990650481,
+      -109.43874990650481, -109.43874990650481, -109.43874990650481, -109.43874990650481, -109.43874990650481, -109.43874990650481,
+      -109.43874990650481, -109.43874990650481]
+    - [109.32651672425634, 109.32651672425634, 109.32651672425634, 109.32651672425634, 109.32651672425634, 109.32651672425634,
+      109.32651672425634, 109.32651672425634, 109.16106179265591, 108.14538517563905, 107.5988431883534, 105.68869135549666,
+      103.87615013859819, 103.87615013859819, 97.49143109087797, 61.377318198361635, 35.88025646448922, 35.88025646448922,
+      26.601370546740014, 21.70441851907752, 18.68187356666035, 13.244025572697865, 10.181231905069005, 8.574633064642818,
+      4.743169976705339, 4.334310688136611e-13, -4.74316997670487, -8.574633064642114, -10.181231905068373, -13.244025572697417,
+      -18.68187356665961, -21.704418519078416, -26.601370546741734, -35.88025646448928, -35.88025646448928, -61.37731819836162,
+      -97.49143109087817, -103.87615013859806, -103.87615013859806, -105.68869135549772, -107.5988431883521, -108.14538517563957,
+      -109.16106179265529, -109.32651672425612, -109.32651672425612, -109.32651672425612, -109.32651672425612, -109.32651672425612,
+      -109.32651672425612, -109.32651672425612, -109.32651672425612]
+    - [109.23755183817012, 109.23755183817012, 109.23755183817012, 109.23755183817012, 109.23755183817012, 109.23755183817012,
+      109.23755183817012, 108.95837378231579, 108.27492087717184, 107.48650519955005, 106.25872184918289, 104.61655074420811,
+      101.66144204166947, 98.5834554009474, 98.5834554009474, 88.67684370810635, 51.47058483574601, 33.231988526854565, 32.13367913102471,
+      19.200121368258237, 15.94174773785825, 14.798378148648226, 10.886779294300965, 6.692743698267066, 2.895638449709523,
+      -1.4210854715202004e-14, -2.895638449709786, -6.692743698267108, -10.886779294300986, -14.79837814864917, -15.941747737857625,
+      -19.200121368258856, -32.133679131025154, -33.23198852685406, -51.470584835745555, -88.67684370810636, -98.58345540094675,
+      -98.58345540094675, -101.66144204166913, -104.61655074420658, -106.25872184918299, -107.4865051995495, -108.27492087717005,
+      -108.9583737823151, -109.23755183816917, -109.23755183816917, -109.23755183816917, -109.23755183816917, -109.23755183816917,
+      -109.23755183816917, -109.23755183816917]
+    - [109.07399783941739, 109.07399783941739, 109.07399783941739, 109.07399783941739, 109.07399783941739, 109.07399783941739,
+      109.03345467239322, 108.35841145989843, 107.77446538533711, 106.89956903100062, 105.38832326931919, 103.87015523204346,
+      101.71889889254659, 95.10118546423082, 94.3213085941347, 94.3213085941347, 64.75057678268085, 34.90174856510204, 33.71027581532209,
+      21.561127972083035, 14.655901844290831, 12.476999871040505, 9.074991495871288, 6.514715802029279, 3.611581780079952,
+      -2.7000623958883807e-13, -3.611581780080485, -6.514715802029954, -9.074991495871672, -12.476999871040988, -14.655901844291392,
+      -21.561127972083526, -33.71027581532137, -34.90174856510279, -64.75057678268075, -94.32130859413479, -94.32130859413479,
+      -95.10118546423077, -101.71889889254632, -103.87015523204296, -105.38832326931835, -106.89956903099984, -107.7744653853371,
+      -108.35841145989866, -109.03345467239251, -109.07399783941719, -109.07399783941719, -109.07399783941719, -109.07399783941719,
+      -109.07399783941719, -109.07399783941719]
+    - [109.01233733677188, 109.01233733677188, 109.01233733677188, 109.01233733677188, 109.01233733677188, 109.01233733677188,
+      108.69836701081991, 108.20190079292684, 107.52986755563501, 106.46154201914527, 105.11608652521389, 102.91485144682011,
+      100.65576571864969, 96.32833718853894, 93.2423851914836, 84.64593654529432, 84.64593654529432, 47.24845191075192, 27.028398332710644,
+      25.439013179913104, 20.197313403273, 15.65265585112374, 8.825627260734976, 6.274273529851428, 3.1663765806949584, 1.9895196601282805e-13,
+      -3.1663765806942408, -6.274273529850696, -8.825627260734628, -15.652655851123221, -20.19731340327246, -25.43901317991272,
+      -27.02839833271051, -47.248451910751385, -84.64593654529429, -84.64593654529429, -93.2423851914836, -96.32833718853917,
+      -100.65576571864942, -102.9148514468205, -105.11608652521349, -106.46154201914536, -107.52986755563511, -108.20190079292664,
+      -108.69836701081957, -109.0123373367716, -109.0123373367716, -109.0123373367716, -109.0123373367716, -109.0123373367716,
+      -109.0123373367716]
   speed_m_s:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 128.57142857142858, 157.14285714285714, 185.71428571428572, 214.28571428571428,
       242.85714285714286, 271.42857142857144, 300.0, 328.57142857142856, 357.14285714285717, 385.7142857142857, 414.2857142857143,
@@ -1064,297 +1065,297 @@ fit:
       218.75, 229.16666666666663, 239.58333333333331, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [0.0006332368685082879, 0.0006879442480301328, 0.0010237813445537862, 0.0016323808498749572, 0.0023374753900864227,
-      0.003035097281144215, 0.003494255317390009, 0.003448047012976363, 0.0046061968934242616, 0.007066056278688334, 0.011387503576984107,
-      0.012786446460795343, 0.012701584815529899, 0.012899522834716508, 0.012172378732372702, 0.011321999719005577, 0.009774222164262408,
-      0.011026492080452383, 0.012115407462829936, 0.010916977080960913, 0.009001843429456619, 0.007890317550619835, 0.006356335887778675,
-      0.006771213171560486, 0.005863620035184314, 0.005614912317256804, 0.005863620035183925, 0.006771213171561194, 0.006356335887778765,
-      0.007890317550620033, 0.009001843429457248, 0.010916977080961343, 0.012115407462829755, 0.011026492080452952, 0.009774222164262322,
-      0.011321999719005575, 0.012172378732373023, 0.012899522834715762, 0.012701584815532812, 0.012786446460792465, 0.011387503576988098,
-      0.00706605627867459, 0.004606196893445905, 0.0034480470129502694, 0.0034942553174286753, 0.003035097281171071, 0.0023374753899181784,
-      0.0016323808503279494, 0.0010237813416960437, 0.0006879442544956975, 0.0006332368692193914]
-    - [0.0014169698340600863, 0.002067107830689828, 0.0028698042230330383, 0.0034722835968527513, 0.002702638121563441, 0.0016395663491416037,
-      0.0027829570682802785, 0.005946143023588791, 0.009796834524398383, 0.012122225167978121, 0.013415208046141526, 0.014410251127308949,
-      0.014319420468636181, 0.013849220692374148, 0.012517723503283028, 0.011461440008137104, 0.011888653963861628, 0.013014137161263222,
-      0.012716191253372583, 0.011630563214750195, 0.009510014626358435, 0.008218099016772977, 0.007429089444535459, 0.008398192065619921,
-      0.008955737737088644, 0.008763767824215448, 0.008955737737088488, 0.008398192065619777, 0.0074290894445357405, 0.0082180990167732,
-      0.009510014626358537, 0.011630563214751432, 0.012716191253371588, 0.013014137161256911, 0.011888653963867837, 0.011461440008144782,
-      0.012517723503289434, 0.013849220692445164, 0.014319420468728751, 0.014410251127247876, 0.013415208046055185, 0.012122225167628954,
-      0.00979683452543691, 0.005946143022113657, 0.0027829570619335615, 0.0016395663409929171, 0.002702638110715408, 0.0034722835767989125,
-      0.002869804215529141, 0.0020671078605422116, 0.0014169699528954892]
-    - [0.003410594228200161, 0.0034088530690839446, 0.0038263788941904665, 0.0043250786407588405, 0.004479541334260125, 0.004979981532869195,
-      0.007734499260849353, 0.011385651157446046, 0.014973360798496524, 0.01655646261002818, 0.01662523636514194, 0.016938498375682846,
-      0.016414649127481536, 0.01553746918541759, 0.014185985143313116, 0.013612222394714216, 0.014432095503801154, 0.01466343713761146,
-      0.013389898633245629, 0.012536851006519467, 0.01029500739021624, 0.009015468324475171, 0.008308923452135355, 0.008717967822184838,
-      0.00900146967648861, 0.008687121645574392, 0.0090014696764888, 0.00871796782218516, 0.008308923452135764, 0.009015468324475607,
-      0.010295007390215508, 0.01253685100651833, 0.013389898633245734, 0.01466343713760844, 0.01443209550380911, 0.013612222394693863,
-      0.014185985143307803, 0.015537469185388418, 0.01641464912735337, 0.01693849837560969, 0.016625236365482278, 0.01655646260986302,
-      0.014973360799554518, 0.011385651154185937, 0.007734499242294484, 0.004979981517689394, 0.004479541336437469, 0.004325078643051857,
-      0.0038263788981836005, 0.003408853053604032, 0.0034105942199057705]
-    - [0.00516544875460996, 0.005367063490178396, 0.005614683716127949, 0.006848120957808939, 0.010246711402937309, 0.013767193256430173,
-      0.017013641532200814, 0.018673563428670686, 0.020066543889446058, 0.020761821538470143, 0.020824585243796198, 0.020394146548558426,
-      0.01947989606706858, 0.01814861703555599, 0.017266984314278824, 0.01700910217746256, 0.01697234379873896, 0.015908121325026812,
-      0.014013146273815147, 0.013506135047416813, 0.012305879923952524, 0.011226713339268998, 0.01012568538553063, 0.009082063596644926,
-      0.008572089584364125, 0.008377135902319742, 0.008572089584363897, 0.009082063596644544, 0.010125685385530575, 0.011226713339268796,
-      0.012305879923952644, 0.013506135047417947, 0.01401314627381806, 0.01590812132502451, 0.016972343798737147, 0.01700910217744615,
-      0.017266984314326994, 0.018148617035469595, 0.019479896067285073, 0.020394146548751775, 0.020824585243550867, 0.020761821537782048,
-      0.020066543889564185, 0.018673563430324003, 0.017013641502827328, 0.013767193246904364, 0.01024671143981384, 0.0068481210139510265,
-      0.005614683750005539, 0.005367063390732807, 0.005165448397493995]
-    - [0.007718789055162122, 0.010076236123846135, 0.012170782672833893, 0.01550850462973881, 0.019232505151195265, 0.021125635284806585,
-      0.022778354929772406, 0.024091761139191564, 0.02527949954309926, 0.02533475096598541, 0.02497188872019703, 0.024009744164314555,
-      0.023094595142072596, 0.02136554045711784, 0.020131189552774886, 0.019050301085893576, 0.018548387538613213, 0.017929413825822034,
-      0.015781806256205285, 0.014355611158646135, 0.013827989930691615, 0.013688402998472224, 0.012876620114678371, 0.012322166536862196,
-      0.012190696675475055, 0.012141407120091964, 0.012190696675475319, 0.012322166536862647, 0.012876620114678619, 0.013688402998470581,
-      0.013827989930690777, 0.014355611158645455, 0.015781806256198915, 0.017929413825823127, 0.018548387538620772, 0.01905030108599311,
-      0.02013118955288445, 0.021365540457034586, 0.023094595142295667, 0.02400974416313459, 0.02497188872110166, 0.025334750967142838,
-      0.02527949954367792, 0.024091761139252835, 0.02277835493395657, 0.021125635336394607, 0.01923250520123567, 0.01550850468233307,
-      0.01217078271305584, 0.01007623604312334, 0.007718788624811246]
-    - [0.015949412304160256, 0.017421191418708674, 0.020242340592565616, 0.02348676435988475, 0.02474782716663554, 0.026004315913184944,
-      0.028158267159559658, 0.029870866512706012, 0.03032916604467644, 0.030261901146656032, 0.029224451397734906, 0.02816831302975832,
-      0.02694411791278947, 0.023833799251751678, 0.02209619971155452, 0.021066281950887524, 0.020706184242801393, 0.02009074655702704,
-      0.018744579612610595, 0.016835822164615134, 0.015029594840237286, 0.014237450000625372, 0.014148087509204234, 0.014324107180142834,
-      0.014298035346921902, 0.014164775916706899, 0.014298035346922025, 0.014324107180142159, 0.014148087509203293, 0.014237450000626987,
-      0.015029594840241195, 0.016835822164612425, 0.018744579612622544, 0.020090746557030328, 0.02070618424275975, 0.021066281950924963,
-      0.022096199711324784, 0.02383379925133941, 0.026944117912406692, 0.028168313029580606, 0.02922445140102489, 0.030261901137734377,
-      0.030329166049543905, 0.029870866501602717, 0.028158267198269856, 0.026004316013495052, 0.02474782711815789, 0.02348676429879419,
-      0.020242340552459746, 0.01742119148532761, 0.015949412746771672]
-    - [0.023057858907085563, 0.024473261660780635, 0.026233094592720035, 0.0277329942893709, 0.029658642765607337, 0.032703012796908,
-      0.034823874965473095, 0.035784948581951304, 0.03566785297611285, 0.0349699546602584, 0.03381810641897615, 0.032694718496085386,
-      0.029562989073747898, 0.024817860755085415, 0.023999612719750277, 0.023325907066708954, 0.022882680487146905, 0.022124501409979024,
-      0.02094812442074573, 0.020099189950269616, 0.018919411746657323, 0.017177736645341737, 0.01606835505190562, 0.015576397047027932,
-      0.01533174272500068, 0.015405940078726471, 0.01533174272500065, 0.01557639704702878, 0.016068355051909046, 0.01717773664534119,
-      0.018919411746648126, 0.020099189950259982, 0.020948124420803082, 0.022124501409940257, 0.02288268048720933, 0.023325907066778766,
-      0.023999612719339865, 0.024817860755117525, 0.029562989074189947, 0.03269471849681285, 0.033818106414631524, 0.034969954662986,
-      0.035667853006941946, 0.03578494852958349, 0.03482387485626525, 0.03270301269778453, 0.029658642576554355, 0.027732994293610782,
-      0.026233094586032155, 0.024473261761834366, 0.023057859650312807]
-    - [0.0292540042605299, 0.0301248458788909, 0.031314577491609846, 0.03345407868025351, 0.0368531542366098, 0.03930144955933931,
-      0.040788185825342854, 0.04133185950388317, 0.0411586403090505, 0.03992523929984075, 0.03853519975660332, 0.03680158902564462,
-      0.031765506901282194, 0.02653595323444638, 0.026457088443705486, 0.02567267773200795, 0.02493076334907609, 0.024469353106887023,
-      0.023315946290165066, 0.02222788489218154, 0.021410058749710074, 0.0208353957239732, 0.02045984550400832, 0.019748960269159732,
-      0.01942701646182641, 0.01988709524668196, 0.019427016461826666, 0.019748960269159378, 0.02045984550399923, 0.020835395723968843,
-      0.021410058749736352, 0.02222788489220889, 0.023315946290101086, 0.024469353106794968, 0.024930763349268015, 0.025672677731483212,
-      0.026457088444510144, 0.026535953235429035, 0.0317655068992707, 0.03680158902129051, 0.038535199761495616, 0.03992523931287894,
-      0.041158640235632496, 0.04133185954085824, 0.040788186140350076, 0.039301449841720106, 0.036853154583398114, 0.03345407908633587,
-      0.03131457751067438, 0.030124845981673566, 0.02925400243784254]
-    - [0.0348556756461554, 0.035524042842723896, 0.03709508994235741, 0.04019943187888739, 0.04358875357796821, 0.04561730011009151,
-      0.0468444052586149, 0.0471677073352829, 0.04660209174263216, 0.04522832370121504, 0.043477291086621996, 0.04149175584051431,
-      0.035206421918877434, 0.028975589277726303, 0.02866240572562162, 0.028293461644355363, 0.0275338785315626, 0.026833715986876172,
-      0.02594556261717669, 0.024814436957549806, 0.023881649110837178, 0.023523446497896762, 0.02339312524129122, 0.023652295973830225,
-      0.02410467608327849, 0.0245637444174504, 0.02410467608327701, 0.023652295973833563, 0.023393125241295262, 0.023523446497927175,
-      0.023881649110789105, 0.024814436957482748, 0.025945562617151037, 0.02683371598723776, 0.027533878531199193, 0.028293461644664616,
-      0.02866240572643909, 0.028975589270719637, 0.03520642191418896, 0.04149175585307275, 0.04347729108678114, 0.04522832365957261,
-      0.04660209182916005, 0.04716770752503212, 0.04684440441887364, 0.04561729906730552, 0.04358875278691953, 0.04019943093202337,
-      0.03709508929509213, 0.03552404371681683, 0.0348556805497048]
-    - [0.040452200353178806, 0.04134970103872396, 0.04351401319372823, 0.047030487136474626, 0.05000621583646382, 0.05205493644051425,
-      0.053013984949601176, 0.05282734017603212, 0.05179140744706824, 0.05053320553793116, 0.048606290658351085, 0.04624606948425612,
-      0.040333359469484374, 0.03355188918205678, 0.031681757949085586, 0.03121469308478056, 0.030804001952052528, 0.029738931710518612,
-      0.02864360530922034, 0.028154178854048518, 0.02788458269782309, 0.027592943009419085, 0.027522865111152834, 0.027567985115142184,
-      0.027504056406072758, 0.027638321985430685, 0.027504056406078108, 0.027567985115137337, 0.027522865111133676, 0.027592943009379024,
-      0.0278845826977065, 0.02815417885437552, 0.028643605309511398, 0.02973893171053187, 0.030804001951009057, 0.031214693087162026,
-      0.03168175794511511, 0.03355188916558775, 0.040333359450940486, 0.046246069454304393, 0.04860629065373166, 0.050533205587583056,
-      0.05179140747851238, 0.052827339443877144, 0.05301398609359978, 0.05205494064952919, 0.05000621790367116, 0.047030488886782386,
-      0.043514015396373305, 0.04134969921856922, 0.04045218707241852]
-    - [0.046336280639786995, 0.04733027425069513, 0.049820824727975374, 0.05360654568237877, 0.05646229499906502, 0.058307784276644084,
-      0.05882079076498952, 0.058715848444717, 0.05759866639375767, 0.055592438032413136, 0.05364902070693321, 0.05112263104766282,
-      0.047140302127672014, 0.03962617193300711, 0.034671472598158316, 0.03400157435566824, 0.03437501771267733, 0.034125732979445024,
-      0.03314305021793763, 0.03216599508652126, 0.031827101849480004, 0.03148999610244344, 0.03150210074838705, 0.03123285350898201,
-      0.03095771511699361, 0.03131159268214763, 0.03095771511698441, 0.031232853508980245, 0.03150210074843157, 0.031489996102585995,
-      0.03182710185028542, 0.03216599508632678, 0.03314305021362449, 0.03412573297648959, 0.03437501771421533, 0.03400157435693367,
-      0.034671472595633704, 0.03962617194414192, 0.047140302133985436, 0.05112263095641148, 0.05364902090041582, 0.05559243779108587,
-      0.057598666432965746, 0.058715849145180965, 0.05882079306580513, 0.05830777021908663, 0.05646228748291852, 0.05360654423767159,
-      0.04982082455308417, 0.04733026157224955, 0.046336314284268175]
-    - [0.052194706768012834, 0.05331000909415807, 0.05602361246031998, 0.06012231640645109, 0.0627147877668983, 0.06440281000947562,
-      0.06490524450945652, 0.06429263474147698, 0.06311977501919491, 0.06105119500994757, 0.05890596101813875, 0.055809011472392145,
-      0.05377725977785422, 0.04818100784676635, 0.04179648029103413, 0.03846217834395462, 0.03737893495148253, 0.037838882070878224,
-      0.03836428725076001, 0.03768732220395019, 0.036471690352859194, 0.034817487323558355, 0.03448466907298432, 0.034466101144021356,
-      0.03437531160730019, 0.034748678217017104, 0.034375311607299966, 0.03446610114405889, 0.03448466907293383, 0.034817487323410695,
-      0.03647169035358903, 0.03768732220321041, 0.038364287247361906, 0.03783888207701079, 0.0373789349600717, 0.03846217833931085,
-      0.041796480308454585, 0.04818100789787987, 0.053777259846007536, 0.055809011408153544, 0.05890596114044974, 0.061051194443850675,
-      0.06311977680479884, 0.0642926308594921, 0.06490523113321593, 0.06440283698912252, 0.06271483247543763, 0.06012229009092174,
-      0.05602364365158525, 0.05330999305333207, 0.052194626701060884]
-    - [0.05806431288133529, 0.05950425687706129, 0.06231269591802413, 0.06621364287484247, 0.06884393540010673, 0.07027759812083226,
-      0.07052212454609116, 0.07010158203507838, 0.06867532300336399, 0.06644391234071985, 0.06416888280460026, 0.06055378161451908,
-      0.05833723541879011, 0.05545873304825236, 0.051317797435026305, 0.04716249602401845, 0.043439112962066324, 0.04196277172381913,
-      0.04290942497935243, 0.04369862190297886, 0.043898612051847245, 0.04321760359131357, 0.04291624925343653, 0.04305269761026386,
-      0.04339463704682553, 0.04377961051794698, 0.04339463704689066, 0.04305269761019222, 0.04291624925240315, 0.04321760359037008,
-      0.04389861205305851, 0.04369862190330194, 0.042909424983831386, 0.04196277172954651, 0.04343911294429323, 0.04716249598114992,
-      0.051317797400029036, 0.055458733003085424, 0.0583372354859203, 0.060553781511052784, 0.06416888295658561, 0.0664439116884878,
-      0.06867532381912562, 0.07010158008664114, 0.07052214495731716, 0.07027759553712461, 0.06884375069349723, 0.06621371944717643,
-      0.062312672376313175, 0.0595043028271226, 0.058064499455303516]
-    - [0.0637221104084723, 0.06536318337224929, 0.06828587364517108, 0.07227661108635677, 0.07473850867958659, 0.07613127609771184,
-      0.07638792630243546, 0.07568241091543557, 0.07420646321275552, 0.07167122028728896, 0.06952360445718583, 0.06639371477466538,
-      0.06311916426175544, 0.06036944527253839, 0.05861423655046571, 0.0575825513533894, 0.055157441619106296, 0.050957391188530266,
-      0.04906874578754987, 0.049858997627424954, 0.051284045604607795, 0.05179008800410412, 0.052276511364188455, 0.0526359678785849,
-      0.05316113001164568, 0.05387964449675103, 0.053161130011671394, 0.0526359678787864, 0.052276511363062265, 0.05179008800401122,
-      0.05128404560606705, 0.04985899760866145, 0.04906874578326003, 0.0509573912070334, 0.05515744158181021, 0.057582551290411364,
-      0.05861423651017121, 0.06036944516085727, 0.06311916441446463, 0.0663937145358033, 0.06952360490110263, 0.07167121982761554,
-      0.07420646482596335, 0.07568240703765927, 0.07638792311686964, 0.07613119520405938, 0.07473886571733392, 0.07227698047749329,
-      0.06828502271132704, 0.0653635628176432, 0.06372164705896624]
-    - [0.06904052607225374, 0.07068789350791573, 0.07377381689510364, 0.07778972810468332, 0.08038048907101566, 0.08163118253410434,
-      0.08200895137951242, 0.0811090042155603, 0.07964710834779284, 0.0770516665341377, 0.07429669222849337, 0.07160913190075813,
-      0.06847503875955102, 0.06517721414342163, 0.06348184840007631, 0.06529945760544792, 0.06632174398492295, 0.06273450890286696,
-      0.05752085342937264, 0.05584959791855141, 0.0574285426241144, 0.05852230281124301, 0.05929932653390355, 0.05978850784830539,
-      0.060169648345861595, 0.06062987585194401, 0.06016964834577823, 0.05978850784824876, 0.059299326534726915, 0.058522302815538406,
-      0.05742854262293676, 0.055849597899148444, 0.057520853461815055, 0.06273450904007095, 0.066321744112712, 0.06529945768418302,
-      0.063481848507224, 0.06517721398947006, 0.06847503891707282, 0.07160913161709581, 0.07429669278796212, 0.0770516648741948,
-      0.0796471103025593, 0.08110899952726303, 0.08200898978248027, 0.08163121158786199, 0.08038042822387956, 0.07778711435698135,
-      0.07377618373366017, 0.07069177053824542, 0.06904180571627473]
-    - [0.07254290822262618, 0.07435721976694044, 0.07745302533102337, 0.08128227046504258, 0.08398682157974185, 0.08521942499163251,
-      0.0855531769446636, 0.08477303059895826, 0.08330197003389056, 0.08077648103338647, 0.07769865906930194, 0.07495749402984879,
-      0.0720685381019924, 0.06880601832165863, 0.0665623872882149, 0.06819130083360152, 0.07114981646480294, 0.07046176316522547,
-      0.0666733672751979, 0.06441848520294297, 0.06412884644169793, 0.0637416104862887, 0.06401117579212949, 0.06454861601755293,
-      0.06483651844942098, 0.06504949949414374, 0.06483651844944137, 0.06454861601772408, 0.06401117579151401, 0.06374161047815832,
-      0.06412884644615774, 0.06441848522534986, 0.06667336729708867, 0.07046176340788797, 0.0711498171498768, 0.06819130142980548,
-      0.06656238718494263, 0.06880601852071855, 0.07206853758393672, 0.07495749489274217, 0.07769865741873339, 0.08077648494476483,
-      0.08330196397422523, 0.08477304740406688, 0.08555308430531994, 0.0852195536751125, 0.08398622667367747, 0.08128744098056132,
-      0.07744978955673888, 0.07434626954234003, 0.0725408424946069]
-    - [0.07429138027085234, 0.07619448278952787, 0.0790919628536913, 0.08316289630083969, 0.08590718790185471, 0.0870593989965261,
-      0.08728068066346278, 0.0865241853510196, 0.08492305082515826, 0.0826619817350658, 0.08006942054632654, 0.07702804503488846,
-      0.0738837437648184, 0.07120471280737264, 0.0682557214739653, 0.06690078660909338, 0.07155264023029086, 0.07459258156673727,
-      0.07524952862220587, 0.0763681331156952, 0.07284519568285729, 0.06716717220416428, 0.06653850249139016, 0.06734549728766293,
-      0.06742329397130599, 0.06802260559320926, 0.06742329397082301, 0.0673454972876601, 0.06653850249955444, 0.06716717214445769,
-      0.07284519568721504, 0.07636813331579449, 0.07524952848853833, 0.07459258152968701, 0.07155264200293804, 0.06690078875503437,
-      0.06825571913448647, 0.07120471612017194, 0.07388373801503528, 0.0770280559858251, 0.08006939834185027, 0.08266203025806165,
-      0.08492293292755729, 0.08652451418132001, 0.08727962622652158, 0.08706311458038948, 0.08589379595656749, 0.08320863241506869,
-      0.07906718754202734, 0.07613516438991923, 0.07428479935624674]
+    - [0.0006741007946419952, 0.0007019927921088798, 0.0010054007277835947, 0.0015966192217843412, 0.0023482532511775924,
+      0.0030982932991940595, 0.003339042903120366, 0.003969772077100013, 0.0053669226905995095, 0.008073702640902437, 0.011621571497275045,
+      0.01282646953301161, 0.01307104656024714, 0.013132554377345507, 0.012571860102549695, 0.011483398806736322, 0.010332311220536745,
+      0.011300932389105102, 0.01235357075384421, 0.011208712900934156, 0.009185165350971553, 0.007948895465323791, 0.006842899017032833,
+      0.005812714313114142, 0.0063320211434137325, 0.006218798659628169, 0.006332021143413413, 0.005812714313114356, 0.006842899017033388,
+      0.007948895465323562, 0.009185165350971435, 0.011208712900934168, 0.012353570753844294, 0.011300932389104684, 0.010332311220537039,
+      0.011483398806736381, 0.012571860102549409, 0.013132554377345442, 0.013071046560247278, 0.012826469533011383, 0.011621571497275078,
+      0.008073702640902259, 0.005366922690599201, 0.003969772077100269, 0.0033390429031203454, 0.0030982932991940187, 0.0023482532511777945,
+      0.0015966192217844323, 0.0010054007277836168, 0.0007019927921088696, 0.000674100794642514]
+    - [0.001511534893686801, 0.0020995845731922804, 0.0025778292724910378, 0.0025868028939314367, 0.002367641563295262, 0.003110851799879297,
+      0.004899672975466965, 0.007320411134884155, 0.010106652265415317, 0.01243034587904106, 0.01384562583961753, 0.014774199969997273,
+      0.014761280676880428, 0.014158547790720675, 0.013056949548297165, 0.012081750146328995, 0.012473189707670564, 0.013256148790150092,
+      0.012899341070251138, 0.011763539609009308, 0.00989428404587145, 0.008248456618305552, 0.0072812227342895575, 0.007664662245814369,
+      0.008532590392799763, 0.008857157059924679, 0.00853259039279914, 0.007664662245813804, 0.007281222734289623, 0.008248456618305646,
+      0.009894284045871499, 0.011763539609009452, 0.0128993410702515, 0.013256148790150444, 0.01247318970767037, 0.012081750146329083,
+      0.013056949548297024, 0.014158547790720604, 0.01476128067688004, 0.014774199969998238, 0.013845625839617546, 0.012430345879040872,
+      0.010106652265415435, 0.00732041113488442, 0.004899672975467245, 0.0031108517998797106, 0.0023676415632949933, 0.002586802893931173,
+      0.002577829272491248, 0.002099584573192322, 0.0015115348936870748]
+    - [0.0031783830071717067, 0.0034272549296138523, 0.003793446515673057, 0.004076485868824544, 0.004637733352874699, 0.006693238542742696,
+      0.009845992221585399, 0.01276272963546565, 0.01536125962619338, 0.01697910669878496, 0.017235315259880594, 0.017460943390849075,
+      0.016954566555572433, 0.016007614134793374, 0.01465915965177314, 0.013815044320914953, 0.014390192454715784, 0.014641359768185454,
+      0.013559797536066197, 0.012517876927700095, 0.011147550256012311, 0.009421884619475974, 0.00826498622394561, 0.008501223451771503,
+      0.009102372980194043, 0.009364734113505337, 0.009102372980193597, 0.008501223451770993, 0.008264986223945631, 0.009421884619476089,
+      0.011147550256012556, 0.01251787692769997, 0.013559797536065812, 0.014641359768185242, 0.014390192454715922, 0.013815044320915211,
+      0.014659159651773382, 0.016007614134793017, 0.016954566555572467, 0.0174609433908493, 0.0172353152598807, 0.016979106698784947,
+      0.015361259626193323, 0.012762729635465474, 0.009845992221584974, 0.006693238542742789, 0.004637733352874788, 0.004076485868824162,
+      0.003793446515673012, 0.003427254929613497, 0.0031783830071715554]
+    - [0.005453815354645063, 0.005854463353961774, 0.0064544120111802526, 0.008090262247347046, 0.010909247135038522, 0.014355709147171328,
+      0.017685239676750775, 0.019654536116038387, 0.020847258711146403, 0.021592672684866417, 0.02154415256766076, 0.021043894846048412,
+      0.020069824996132534, 0.018984043286331888, 0.01767706829377006, 0.016847448377733148, 0.016649741280202978, 0.01594201907103052,
+      0.01436884831744949, 0.0133237422158161, 0.012835646524380427, 0.011641041743034118, 0.010355963168784626, 0.009524651827918989,
+      0.009236477737135767, 0.00919701907381345, 0.009236477737135563, 0.009524651827919041, 0.010355963168784642, 0.011641041743033825,
+      0.012835646524380503, 0.013323742215816302, 0.014368848317449672, 0.01594201907103064, 0.01664974128020305, 0.016847448377733314,
+      0.017677068293770276, 0.01898404328633217, 0.020069824996132742, 0.021043894846048312, 0.021544152567660936, 0.02159267268486637,
+      0.020847258711146517, 0.01965453611603851, 0.01768523967675066, 0.014355709147170924, 0.010909247135038927, 0.008090262247347144,
+      0.006454412011180086, 0.005854463353961174, 0.0054538153546447535]
+    - [0.009296346664845476, 0.011455470938591793, 0.013453478232417295, 0.01622657899008715, 0.019322140488252645, 0.0218236739017039,
+      0.023908755408913265, 0.025245935640929994, 0.02606944054244851, 0.026274168610734713, 0.025934297621826193, 0.025006117804131006,
+      0.023839501056747668, 0.022345891384175767, 0.020636879176610386, 0.019364703951333072, 0.018933343424711216, 0.018152600063348914,
+      0.016230118066713106, 0.014481550966208413, 0.013689522464941888, 0.013454665549695025, 0.01292042224835396, 0.012326761762651411,
+      0.011986511750363919, 0.011881169156163789, 0.011986511750363938, 0.01232676176265151, 0.01292042224835393, 0.013454665549694806,
+      0.013689522464941704, 0.014481550966208411, 0.016230118066713064, 0.018152600063348574, 0.018933343424711032, 0.019364703951333096,
+      0.02063687917661062, 0.022345891384175573, 0.023839501056747807, 0.025006117804130878, 0.025934297621826086, 0.026274168610734682,
+      0.02606944054244862, 0.025245935640929817, 0.023908755408913046, 0.02182367390170369, 0.019322140488252624, 0.016226578990087327,
+      0.013453478232417167, 0.011455470938591781, 0.009296346664845367]
+    - [0.017141992115246786, 0.019095940832572426, 0.02156255180003452, 0.023856182905672457, 0.025565062857916387, 0.02753909461406545,
+      0.02964879735672389, 0.03097007060948326, 0.03152949641277966, 0.03131564854400273, 0.030504846147018615, 0.029199275840267998,
+      0.02784665960414776, 0.025216502467712638, 0.022604326520772135, 0.021363047711332277, 0.020913320209220425, 0.02015750511091606,
+      0.018900466455939135, 0.017116213721680668, 0.015327867588160021, 0.014463321930136448, 0.014203518713599301, 0.01417587668921265,
+      0.014192932271848153, 0.014234687536170541, 0.014192932271848088, 0.014175876689212275, 0.014203518713599041, 0.014463321930136427,
+      0.015327867588160252, 0.017116213721680765, 0.018900466455939142, 0.02015750511091601, 0.020913320209220203, 0.021363047711332274,
+      0.02260432652077223, 0.02521650246771252, 0.027846659604147644, 0.0291992758402682, 0.03050484614701858, 0.0313156485440027,
+      0.03152949641277963, 0.03097007060948333, 0.029648797356723884, 0.027539094614065632, 0.025565062857916526, 0.0238561829056721,
+      0.021562551800034812, 0.01909594083257258, 0.017141992115246765]
+    - [0.024769439557038468, 0.025578131836275997, 0.027165269525912066, 0.029094722937539175, 0.031377398377844805, 0.03414370143123158,
+      0.03609814196903618, 0.03694771566262455, 0.037016785074937095, 0.0364442928920753, 0.0352224916858017, 0.03377542737125287,
+      0.03169109816910593, 0.02755568391324581, 0.024639041853817444, 0.023720123138191447, 0.023072856206339976, 0.022176306346291558,
+      0.0211696987828152, 0.020270689791741486, 0.018877452418500983, 0.017304875327906945, 0.01637384507165793, 0.015870376628373335,
+      0.015655720371701144, 0.015643178106445957, 0.01565572037170131, 0.015870376628373293, 0.01637384507165777, 0.0173048753279069,
+      0.018877452418500664, 0.02027068979174139, 0.021169698782815258, 0.022176306346291464, 0.02307285620634001, 0.023720123138191457,
+      0.024639041853817486, 0.027555683913245758, 0.03169109816910615, 0.033775427371253164, 0.035222491685801785, 0.03644429289207515,
+      0.03701678507493695, 0.03694771566262473, 0.03609814196903626, 0.03414370143123161, 0.031377398377844694, 0.029094722937539366,
+      0.027165269525912132, 0.025578131836276236, 0.024769439557038784]
+    - [0.030474551581724796, 0.031014062598421904, 0.03240692766313554, 0.03520973343230075, 0.03842811068620364, 0.04093288272049092,
+      0.04231354261786398, 0.04286287969753612, 0.042643756895785104, 0.04170424359695429, 0.04019255855730794, 0.03840245607007915,
+      0.03459556198720878, 0.02933080607645292, 0.026881870012902633, 0.026249545954407996, 0.025265191649509456, 0.024416379248844468,
+      0.02347069836837094, 0.022462837872051264, 0.021594145416775977, 0.020969329926931287, 0.020396966842627862, 0.019807504097015687,
+      0.019583255125341176, 0.019587811645653888, 0.01958325512534152, 0.01980750409701559, 0.020396966842627696, 0.02096932992693131,
+      0.021594145416775935, 0.022462837872050924, 0.023470698368370797, 0.024416379248844506, 0.02526519164950935, 0.026249545954408003,
+      0.026881870012902973, 0.029330806076453098, 0.03459556198720916, 0.03840245607007915, 0.04019255855730797, 0.04170424359695439,
+      0.042643756895785034, 0.04286287969753572, 0.04231354261786393, 0.04093288272049097, 0.03842811068620355, 0.03520973343230078,
+      0.03240692766313544, 0.03101406259842182, 0.03047455158172476]
+    - [0.036007215477801266, 0.03689850555519119, 0.0387970184111387, 0.042087286163607185, 0.04528464011442798, 0.04741433249830618,
+      0.04859443551389705, 0.0488720566638635, 0.04833113720266671, 0.04704480509455965, 0.04530784157889436, 0.04317014560252676,
+      0.03817219255938595, 0.03221127731167994, 0.029579642698586837, 0.029012681337071293, 0.028274185713770925, 0.02717951794041449,
+      0.02604019478669045, 0.025098396218164183, 0.02428730634970387, 0.023827341298641377, 0.02359866677784499, 0.023685715949202775,
+      0.023955558958193273, 0.024071937612756084, 0.02395555895819332, 0.023685715949202678, 0.023598666777844904, 0.023827341298641443,
+      0.02428730634970384, 0.025098396218164305, 0.02604019478669048, 0.027179517940414514, 0.02827418571377092, 0.029012681337071577,
+      0.029579642698586577, 0.032211277311680095, 0.03817219255938639, 0.04317014560252699, 0.04530784157889435, 0.04704480509455965,
+      0.04833113720266693, 0.048872056663863093, 0.048594435513896854, 0.04741433249830607, 0.04528464011442783, 0.04208728616360688,
+      0.038797018411138626, 0.03689850555519095, 0.03600721547780155]
+    - [0.04210808724937986, 0.04307966854810401, 0.04530120174588034, 0.048848291126854244, 0.05194899428432316, 0.05389388723518444,
+      0.05484888688316294, 0.054855265900795515, 0.05404312711170606, 0.05251681453501669, 0.05044941067178492, 0.04813976948813255,
+      0.04354348930751937, 0.03677936639692079, 0.03248918110366595, 0.03158897847003704, 0.03154464300229671, 0.031129219721681364,
+      0.02955754587022303, 0.02843827940989858, 0.028057005873152165, 0.027651428651323192, 0.02747968965932618, 0.02759826142540988,
+      0.02763627915830812, 0.027581805482669617, 0.027636279158308092, 0.027598261425409713, 0.027479689659325967, 0.027651428651323137,
+      0.028057005873151998, 0.028438279409898473, 0.029557545870222964, 0.031129219721681357, 0.03154464300229664, 0.0315889784700371,
+      0.03248918110366599, 0.036779366396920955, 0.04354348930751945, 0.04813976948813248, 0.05044941067178491, 0.052516814535016734,
+      0.05404312711170579, 0.05485526590079536, 0.054848886883162994, 0.053893887235184124, 0.051948994284323056, 0.04884829112685396,
+      0.04530120174588038, 0.04307966854810408, 0.042108087249380005]
+    - [0.04823890385348501, 0.049329814174570254, 0.05176310376999996, 0.05550311915099714, 0.05848392703322774, 0.06025702980427111,
+      0.06101395276568368, 0.06081482903091706, 0.05976494981069915, 0.058044581162559394, 0.05567263221067093, 0.05322142206215729,
+      0.050015768905896416, 0.04389157868895614, 0.03823801957872186, 0.03559996843684927, 0.03483497818443898, 0.035029005872055985,
+      0.03426254085376596, 0.03306653925353743, 0.03225586425566273, 0.0318502706384329, 0.03168435963796574, 0.031373241191177216,
+      0.031019880200750395, 0.030948118493287664, 0.031019880200750492, 0.031373241191177396, 0.031684359637965814, 0.03185027063843276,
+      0.03225586425566276, 0.033066539253537565, 0.03426254085376586, 0.035029005872056256, 0.03483497818443896, 0.035599968436849184,
+      0.038238019578721874, 0.0438915786889563, 0.05001576890589664, 0.05322142206215722, 0.05567263221067084, 0.058044581162559596,
+      0.05976494981069911, 0.060814829030917, 0.06101395276568366, 0.060257029804271174, 0.058483927033227884, 0.055503119150997045,
+      0.05176310376999958, 0.049329814174570594, 0.04823890385348517]
+    - [0.05431268574987569, 0.05552721675287402, 0.0581203056967389, 0.06196736732535048, 0.06484184478609142, 0.06649382390502624,
+      0.06709987189265698, 0.06672956970868801, 0.0654983614191336, 0.06358427669057838, 0.06109070250736745, 0.05827347222896635,
+      0.05560304282600586, 0.05149710526832634, 0.04666219006398887, 0.04294390827641233, 0.039869269643438406, 0.03873823623636688,
+      0.03911533950663533, 0.039071048857291034, 0.03867488598896181, 0.038481445336249205, 0.0380137825374335, 0.03656112957268088,
+      0.03549276288760101, 0.035308199085836746, 0.03549276288760104, 0.036561129572681005, 0.03801378253743329, 0.038481445336249025,
+      0.03867488598896167, 0.0390710488572913, 0.03911533950663534, 0.03873823623636698, 0.03986926964343834, 0.04294390827641233,
+      0.04666219006398898, 0.05149710526832623, 0.05560304282600579, 0.058273472228966075, 0.061090702507367124, 0.06358427669057838,
+      0.06549836141913347, 0.06672956970868799, 0.0670998718926568, 0.06649382390502637, 0.06484184478609119, 0.06196736732535042,
+      0.058120305696738504, 0.05552721675287384, 0.05431268574987581]
+    - [0.06017624619354472, 0.061536412102152264, 0.06422034587738665, 0.06815437568656381, 0.0709730811751759, 0.07254037335095723,
+      0.07303425149848086, 0.07253393941117764, 0.07117693370629753, 0.06909738098071602, 0.06653301362430093, 0.06352099561107499,
+      0.060514980468154005, 0.05757471443580758, 0.05464177425478969, 0.052210923085404815, 0.04858181752427293, 0.045307305203877435,
+      0.04440169524688993, 0.04496604212048601, 0.04575847306203262, 0.04639605925073944, 0.04669373656320906, 0.04573956464248785,
+      0.044951677795111375, 0.04477419877730333, 0.044951677795111125, 0.045739564642487504, 0.04669373656320875, 0.04639605925073948,
+      0.045758473062032824, 0.04496604212048614, 0.04440169524689028, 0.04530730520387744, 0.04858181752427262, 0.05221092308540464,
+      0.05464177425478978, 0.05757471443580737, 0.06051498046815365, 0.06352099561107466, 0.06653301362430121, 0.06909738098071579,
+      0.07117693370629735, 0.0725339394111772, 0.0730342514984808, 0.07254037335095713, 0.07097308117517609, 0.06815437568656378,
+      0.06422034587738663, 0.061536412102151675, 0.06017624619354463]
+    - [0.06583931132474499, 0.06736169747426947, 0.07014381829203968, 0.07413550276948713, 0.07693256883874364, 0.07845265448063751,
+      0.07888242821773182, 0.07829349483551022, 0.07684601659497058, 0.0746704076393762, 0.07199845331166531, 0.06898635810831721,
+      0.06584392653828305, 0.06275315274389154, 0.06035968703246859, 0.05970172165166454, 0.05865490846765658, 0.05606685945299916,
+      0.053065033421748946, 0.05188131006972456, 0.05250448701923782, 0.053594254931193096, 0.05433079849598165, 0.05466807030992664,
+      0.0550578884169662, 0.0552134223911998, 0.05505788841696608, 0.054668070309926486, 0.05433079849598151, 0.05359425493119298,
+      0.0525044870192378, 0.051881310069724317, 0.053065033421748876, 0.056066859452999517, 0.058654908467656766, 0.05970172165166429,
+      0.060359687032468544, 0.06275315274389136, 0.06584392653828276, 0.06898635810831698, 0.07199845331166534, 0.07467040763937612,
+      0.07684601659497035, 0.07829349483551061, 0.07888242821773181, 0.07845265448063753, 0.07693256883874339, 0.07413550276948683,
+      0.07014381829204014, 0.06736169747426914, 0.06583931132474474]
+    - [0.07116551640859234, 0.07265388890502507, 0.07566063420660521, 0.0797135718567582, 0.0825754999371612, 0.08407086660891752,
+      0.08446903773412051, 0.08384418766351365, 0.08234598041983433, 0.08013283356269761, 0.07741053150670874, 0.07435050678403606,
+      0.07130766653760093, 0.06809747194488625, 0.06488879091785277, 0.06414759354887865, 0.06562877748703948, 0.06577324473599488,
+      0.06322745922279169, 0.06020273641087218, 0.05924171463763538, 0.060114773185383476, 0.06125361754452099, 0.06208649444037807,
+      0.06246790851861013, 0.06256846097495528, 0.06246790851861036, 0.06208649444037825, 0.06125361754452112, 0.06011477318538347,
+      0.05924171463763556, 0.060202736410872204, 0.06322745922279137, 0.06577324473599468, 0.06562877748703966, 0.06414759354887895,
+      0.06488879091785284, 0.06809747194488619, 0.07130766653760093, 0.07435050678403596, 0.07741053150670885, 0.08013283356269758,
+      0.08234598041983451, 0.08384418766351331, 0.08446903773412007, 0.08407086660891762, 0.08257549993716129, 0.07971357185675797,
+      0.07566063420660557, 0.07265388890502499, 0.07116551640859244]
+    - [0.0745186009386971, 0.07619379532893555, 0.07925291539309649, 0.08321766843211216, 0.08616445165394665, 0.08771430182843175,
+      0.0881105310942781, 0.08747975704715674, 0.08596941688409125, 0.08375205245106426, 0.08103095339667088, 0.07798419427281493,
+      0.0749279793554567, 0.07174690970650456, 0.0684513751471609, 0.06699738692875072, 0.06868559375898542, 0.07112422056348625,
+      0.07138209468087361, 0.0696520362057808, 0.06810307795158028, 0.06728930526029654, 0.06690026335737033, 0.06697322916761596,
+      0.06711985958774637, 0.0671420841528293, 0.06711985958774613, 0.0669732291676158, 0.06690026335737051, 0.06728930526029665,
+      0.06810307795158035, 0.06965203620578077, 0.07138209468087311, 0.07112422056348572, 0.06868559375898523, 0.0669973869287509,
+      0.06845137514716142, 0.07174690970650473, 0.07492797935545654, 0.0779841942728146, 0.08103095339667074, 0.08375205245106421,
+      0.08596941688409132, 0.087479757047157, 0.08811053109427848, 0.0877143018284318, 0.0861644516539466, 0.08321766843211205,
+      0.07925291539309637, 0.07619379532893461, 0.0745186009386969]
+    - [0.07621256409140499, 0.07795970260596964, 0.08084591390057451, 0.08502876741817084, 0.08794169627698803, 0.08949133300238386,
+      0.08990523737826007, 0.08928156560503604, 0.08778026004436211, 0.08556911851159317, 0.08285736222219496, 0.0798434329576504,
+      0.076774352832603, 0.07379013513417838, 0.07122575374720116, 0.06876759567722987, 0.0691489761879995, 0.07398338656118342,
+      0.07789787883890281, 0.07951673036349767, 0.07933322462383362, 0.07571654235806079, 0.0709587918140033, 0.06935936931418457,
+      0.07008185914402297, 0.07010596524808632, 0.070081859144023, 0.06935936931418461, 0.0709587918140037, 0.07571654235806075,
+      0.07933322462383371, 0.07951673036349771, 0.0778978788389028, 0.07398338656118304, 0.06914897618799884, 0.06876759567722955,
+      0.07122575374720146, 0.0737901351341787, 0.07677435283260282, 0.07984343295765042, 0.08285736222219496, 0.08556911851159292,
+      0.08778026004436161, 0.08928156560503614, 0.08990523737826046, 0.0894913330023842, 0.08794169627698793, 0.08502876741817049,
+      0.0808459139005747, 0.07795970260596896, 0.07621256409140532]
   residuals:
-    curvature_1_m: [-0.8143, 4.719, 0.134, -6.633, -12.86, -19.55, -20.56, -16.43, -6.569, -2.887, 0.381, 8.422, 12.65, 15.83,
-      19.98, 25.16, 29.46, 2.944, -1.064, 0.3468, -1.13, 0.2994, 4.335, -0.5988, 0.3226, 5.578e-13, -0.3226, 0.5988, -4.335,
-      -0.2994, 1.13, -0.3468, 1.064, -2.944, -29.46, -25.16, -19.98, -15.83, -12.65, -8.422, -0.381, 2.887, 6.569, 16.43,
-      20.56, 19.55, 12.86, 6.633, -0.134, -4.719, 0.8143, -14.66, -23.05, -26.79, -26.84, -22.1, -13.35, -7.19, -4.733, -0.2113,
-      8.745, 12.83, 16.1, 20.63, 24.54, 28.09, 13.32, 3.753, -1.704, 0.1317, 0.2298, -0.09889, -0.2435, 1.915, -4.22, -0.05495,
-      7.294e-14, 0.05495, 4.22, -1.915, 0.2435, 0.09889, -0.2298, -0.1317, 1.704, -3.753, -13.32, -28.09, -24.54, -20.63,
-      -16.1, -12.83, -8.745, 0.2113, 4.733, 7.19, 13.35, 22.1, 26.84, 26.79, 23.05, 14.66, -37.88, -31.73, -23.37, -13.78,
-      -10.92, -9.437, -8.027, 3.749, 7.831, 11.93, 15.38, 18.42, 21.13, 24.46, 9.368, -0.4419, -3.082, 0.7504, -0.2138, 0.517,
-      -0.9434, -0.352, 0.2131, 1.164, 0.6129, 1.242e-13, -0.6129, -1.164, -0.2131, 0.352, 0.9434, -0.517, 0.2138, -0.7504,
-      3.082, 0.4419, -9.368, -24.46, -21.13, -18.42, -15.38, -11.93, -7.831, -3.749, 8.027, 9.437, 10.92, 13.78, 23.37, 31.73,
-      37.88, -25.16, -16.07, -15.47, -15.24, -14.3, -6.351, 0.07851, 4.028, 7.114, 9.845, 11.84, 13.68, 15.95, 24.56, -6.949,
-      3.961, -1.189, 0.7553, 0.3938, -0.443, 0.5033, 1.068, -1.231, -0.9099, -0.8155, 1.066e-13, 0.8155, 0.9099, 1.231, -1.068,
-      -0.5033, 0.443, -0.3938, -0.7553, 1.189, -3.961, 6.949, -24.56, -15.95, -13.68, -11.84, -9.845, -7.114, -4.028, -0.07851,
-      6.351, 14.3, 15.24, 15.47, 16.07, 25.16, -15.82, -17.5, -17.39, -17.88, -7.49, -1.894, 0.6736, 2.57, 4.417, 6.162, 7.647,
-      8.722, 12.03, -5.167, -1.098, 7.37, -1.516, 0.2911, 0.1257, 0.2044, -0.2535, -0.6665, 0.7192, 1.086, 0.5157, 2.325e-13,
-      -0.5157, -1.086, -0.7192, 0.6665, 0.2535, -0.2044, -0.1257, -0.2911, 1.516, -7.37, 1.098, 5.167, -12.03, -8.722, -7.647,
-      -6.162, -4.417, -2.57, -0.6736, 1.894, 7.49, 17.88, 17.39, 17.5, 15.82, -16.08, -16.41, -17.37, -6.806, -2.946, -0.7261,
-      0.3066, 1.976, 2.886, 4.352, 4.989, 6.692, 16.08, 0.302, -0.2272, 7.792, -1.341, 0.3715, 0.4331, -0.1852, 0.154, 0.3177,
-      -0.2184, -0.6961, -0.4132, 2.731e-13, 0.4132, 0.6961, 0.2184, -0.3177, -0.154, 0.1852, -0.4331, -0.3715, 1.341, -7.792,
-      0.2272, -0.302, -16.08, -6.692, -4.989, -4.352, -2.886, -1.976, -0.3066, 0.7261, 2.946, 6.806, 17.37, 16.41, 16.08,
-      -12.96, -14.96, -7.294, -2.892, -1.099, -0.2525, 0.6084, 1.44, 2.736, 3.404, 3.862, 5.973, -3.043, -2.801, -0.1729,
-      6.565, -2.52, 0.3094, 0.3081, -0.0976, -0.01692, -0.1811, 0.05491, 0.2917, 0.2339, -7.293e-15, -0.2339, -0.2917, -0.05491,
-      0.1811, 0.01692, 0.0976, -0.3081, -0.3094, 2.52, -6.565, 0.1729, 2.801, 3.043, -5.973, -3.862, -3.404, -2.736, -1.44,
-      -0.6084, 0.2525, 1.099, 2.892, 7.294, 14.96, 12.96, -12.25, -8.358, -3.664, -1.827, -0.6905, -0.1101, 0.5513, 1.057,
-      1.95, 2.355, 2.99, 6.381, -0.6966, -0.1942, 0.5196, 3.816, -6.457, 0.2099, 0.385, -0.152, 0.07828, 0.06842, -0.007686,
-      -0.08248, -0.07658, -7.641e-14, 0.07658, 0.08248, 0.007686, -0.06842, -0.07828, 0.152, -0.385, -0.2099, 6.457, -3.816,
-      -0.5196, 0.1942, 0.6966, -6.381, -2.99, -2.355, -1.95, -1.057, -0.5513, 0.1101, 0.6905, 1.827, 3.664, 8.358, 12.25,
-      -9.317, -5.168, -2.37, -1.169, -0.4467, 0.004726, 0.2851, 0.7967, 1.261, 1.505, 1.825, 6.775, -1.132, -0.8748, 0.2169,
-      0.176, 6.628, -1.165, 0.5332, -0.05833, 0.05653, -0.04843, 0.005108, -0.007715, -0.00989, -2.517e-13, 0.00989, 0.007715,
-      -0.005108, 0.04843, -0.05653, 0.05833, -0.5332, 1.165, -6.628, -0.176, -0.2169, 0.8748, 1.132, -6.775, -1.825, -1.505,
-      -1.261, -0.7967, -0.2851, -0.004726, 0.4467, 1.169, 2.37, 5.168, 9.317, -6.603, -3.524, -1.504, -0.6047, -0.08899, 0.06852,
-      0.4798, 0.918, 0.8783, 0.7367, 0.9593, 5.429, -6.034, 5.472, -0.8861, -0.573, 2.619, -5.618, 0.342, 0.3614, -0.3756,
-      0.04335, 0.109, 0.09049, 0.03033, -4.914e-13, -0.03033, -0.09049, -0.109, -0.04335, 0.3756, -0.3614, -0.342, 5.618,
-      -2.619, 0.573, 0.8861, -5.472, 6.034, -5.429, -0.9593, -0.7367, -0.8783, -0.918, -0.4798, -0.06852, 0.08899, 0.6047,
-      1.504, 3.524, 6.603, -4.412, -2.112, -0.7281, -0.06046, 0.1555, 0.4278, 0.4191, 0.6444, 0.8326, 0.3508, 0.1003, 1.986,
-      -14.64, 1.03, -0.3008, 0.2247, -0.4193, 3.773, -4.231, 0.4813, 0.5555, -0.06704, -0.4339, -0.2181, -0.09957, -6.2e-15,
-      0.09957, 0.2181, 0.4339, 0.06704, -0.5555, -0.4813, 4.231, -3.773, 0.4193, -0.2247, 0.3008, -1.03, 14.64, -1.986, -0.1003,
-      -0.3508, -0.8326, -0.6444, -0.4191, -0.4278, -0.1555, 0.06046, 0.7281, 2.112, 4.412, -2.924, -1.146, -0.2308, 0.2604,
-      0.3614, 0.457, 0.7122, 0.4134, 0.5198, -0.01653, -0.2542, -0.1753, 13.08, -4.256, -0.143, 0.4469, -0.3045, -0.4786,
-      3.315, -5.173, -1.123, 0.7556, 0.7114, 0.4364, 0.2181, 1.959e-13, -0.2181, -0.4364, -0.7114, -0.7556, 1.123, 5.173,
-      -3.315, 0.4786, 0.3045, -0.4469, 0.143, 4.256, -13.08, 0.1753, 0.2542, 0.01654, -0.5198, -0.4134, -0.7122, -0.4569,
-      -0.3614, -0.2604, 0.2309, 1.146, 2.924, -1.973, -0.6616, 0.11, 0.3831, 0.4637, 0.4756, 0.4626, 0.1339, 0.1692, -0.1263,
-      -0.02132, -0.8787, 6.735, -5.978, 6.15, -0.7216, 0.5219, -0.003246, -0.6437, 1.303, 3.734, -2.339, -0.8559, -0.6219,
-      -0.3094, -5.555e-14, 0.3094, 0.6219, 0.8559, 2.339, -3.734, -1.303, 0.6437, 0.003246, -0.5219, 0.7216, -6.15, 5.978,
-      -6.735, 0.8787, 0.02131, 0.1263, -0.1692, -0.1339, -0.4626, -0.4756, -0.4637, -0.3832, -0.11, 0.6616, 1.973, -1.383,
-      -0.397, 0.2021, 0.3754, 0.4846, 0.3922, 0.2751, -0.06308, -0.02302, -0.08143, 0.2569, -0.5286, 0.9141, 0.3024, -1.785,
-      5.509, -1.555, 0.6654, 0.04423, -0.9374, -0.5705, 0.8849, 0.9117, 0.5349, 0.2835, -3.807e-13, -0.2835, -0.5349, -0.9117,
-      -0.8849, 0.5705, 0.9374, -0.04423, -0.6654, 1.555, -5.509, 1.785, -0.3024, -0.9141, 0.5286, -0.2569, 0.08144, 0.02301,
-      0.06306, -0.275, -0.3922, -0.4846, -0.3753, -0.202, 0.3971, 1.383, -1.041, -0.1539, 0.2482, 0.3722, 0.372, 0.227, 0.03129,
-      -0.03871, 0.06677, -0.018, 0.006871, 0.01797, -0.7929, 9.102, -7.214, 0.1404, 3.552, -1.337, 0.4968, 0.4099, 0.05888,
-      -0.3416, -0.515, -0.2993, -0.1435, -2.543e-13, 0.1435, 0.2993, 0.515, 0.3416, -0.05888, -0.4099, -0.4968, 1.337, -3.552,
-      -0.1404, 7.214, -9.102, 0.7929, -0.01796, -0.006873, 0.018, -0.06677, 0.03873, -0.03124, -0.2271, -0.3721, -0.3723,
-      -0.2483, 0.1538, 1.041, -0.7808, -0.03521, 0.2369, 0.3809, 0.2147, -0.01762, -0.0152, 0.003458, -0.04052, 0.05386, -0.1296,
-      0.3533, -0.5283, -0.00697, 14.12, -1.06, -0.5667, 1.275, -0.7834, 0.06651, -0.01555, 0.07654, 0.1328, 0.097, 0.0306,
-      -6.594e-14, -0.0306, -0.097, -0.1328, -0.07654, 0.01555, -0.06651, 0.7834, -1.275, 0.5667, 1.06, -14.12, 0.00697, 0.5283,
-      -0.3533, 0.1296, -0.05386, 0.04051, -0.00344, 0.01518, 0.01738, -0.2146, -0.3807, -0.2367, 0.03539, 0.781, -0.562, -0.01275,
-      0.2654, 0.2779, 0.03975, -0.007449, -0.004225, 0.01355, -0.01495, 0.02802, -0.05322, 0.08946, -0.1524, 0.2802, -0.8955,
-      5.081, -0.853, 0.1848, 0.05974, -0.02706, 0.08234, -0.1086, 0.05745, -0.03454, 0.003024, -3.606e-12, -0.003024, 0.03454,
-      -0.05745, 0.1086, -0.08234, 0.02706, -0.05974, -0.1848, 0.853, -5.081, 0.8955, -0.2802, 0.1524, -0.08943, 0.05316, -0.02792,
-      0.01476, -0.01318, 0.0038, 0.006153, -0.02637, -0.262, -0.2867, -0.06433, 0.6325]
-    speed_m_s: [4.084e-06, -3.162e-06, -5.202e-06, 5.707e-06, 1.317e-06, 4.03e-05, -1.559e-05, 3.01e-05, -4.389e-05, 1.825e-05,
-      3.054e-05, -3.236e-05, 1.902e-05, -1.837e-06, -2.063e-06, 3.745e-05, -0.0006553, 4.323e-05, -9.171e-06, 7.915e-06, -1.969e-05,
-      3.376e-05, -4.543e-05, 4.014e-05, -3.605e-05, 8.36e-06, -3.605e-05, 4.014e-05, -4.543e-05, 3.376e-05, -1.969e-05, 7.915e-06,
-      -9.171e-06, 4.323e-05, -0.0006553, 3.745e-05, -2.063e-06, -1.837e-06, 1.902e-05, -3.236e-05, 3.054e-05, 1.825e-05, -4.389e-05,
-      3.01e-05, -1.559e-05, 4.03e-05, 1.317e-06, 5.707e-06, -5.202e-06, -3.162e-06, 4.084e-06, -1.999e-05, 4.901e-06, 5.265e-05,
-      4.526e-05, -0.0001754, -0.0005918, -0.0002534, 1.295e-05, 4.885e-05, -5.031e-05, 7.539e-06, 7.836e-06, -3.124e-05, 5.123e-05,
-      -7.68e-05, -1.901e-05, -2.099e-05, 0.0002894, -5.762e-05, 0.0001159, -5.7e-05, 7.605e-05, -0.0002967, 0.0009778, 0.0001484,
-      1.245e-05, 0.0001484, 0.0009778, -0.0002967, 7.605e-05, -5.7e-05, 0.0001159, -5.762e-05, 0.0002894, -2.099e-05, -1.901e-05,
-      -7.68e-05, 5.123e-05, -3.124e-05, 7.836e-06, 7.539e-06, -5.031e-05, 4.885e-05, 1.295e-05, -0.0002534, -0.0005918, -0.0001754,
-      4.526e-05, 5.265e-05, 4.901e-06, -1.999e-05, 0.0007503, 1.559e-05, -0.0009829, -0.001441, -2.806e-05, 0.0007698, 0.001134,
-      -2.479e-05, -4.372e-06, 1.936e-07, 1.592e-05, -2.466e-05, 3.296e-05, -4.625e-05, 2.8e-05, 2.085e-05, 4.987e-05, -4.281e-05,
-      1.259e-05, 1.957e-05, -4.833e-05, -4.601e-05, 3.442e-05, -5.936e-05, -0.0001588, -0.0001481, -0.0001588, -5.936e-05,
-      3.442e-05, -4.601e-05, -4.833e-05, 1.957e-05, 1.259e-05, -4.281e-05, 4.987e-05, 2.085e-05, 2.8e-05, -4.625e-05, 3.296e-05,
-      -2.466e-05, 1.592e-05, 1.936e-07, -4.372e-06, -2.479e-05, 0.001134, 0.0007698, -2.806e-05, -0.001441, -0.0009829, 1.559e-05,
-      0.0007503, -0.0004477, -0.001809, -0.0002031, 0.0004451, 0.0007132, 5.753e-05, -4.084e-05, 2.227e-05, 6.529e-06, -1.407e-05,
-      2.849e-05, -9.949e-06, 2.258e-05, -3.416e-05, 0.0002102, -0.0002104, 4.097e-06, 4.623e-06, -5.062e-05, 3.97e-05, 7.731e-05,
-      0.0001213, -5.081e-05, 1.281e-05, 1.066e-05, 1.972e-05, 1.066e-05, 1.281e-05, -5.081e-05, 0.0001213, 7.731e-05, 3.97e-05,
-      -5.062e-05, 4.623e-06, 4.097e-06, -0.0002104, 0.0002102, -3.416e-05, 2.258e-05, -9.949e-06, 2.849e-05, -1.407e-05, 6.529e-06,
-      2.227e-05, -4.084e-05, 5.753e-05, 0.0007132, 0.0004451, -0.0002031, -0.001809, -0.0004477, -1.156e-05, 5.158e-05, 5.786e-05,
-      0.0004888, -0.0002089, -0.0002038, -2.201e-05, 1.829e-05, -1.991e-05, 2.128e-06, 1.992e-06, -6.473e-05, 0.0001982, -0.0004157,
-      5.2e-05, -0.0001065, 4.997e-05, 8.194e-06, 1.209e-05, -9.586e-05, -4.606e-05, 7.373e-06, 5.779e-05, 1.985e-05, 3.355e-05,
-      2.414e-05, 3.355e-05, 1.985e-05, 5.779e-05, 7.373e-06, -4.606e-05, -9.586e-05, 1.209e-05, 8.194e-06, 4.997e-05, -0.0001065,
-      5.2e-05, -0.0004157, 0.0001982, -6.473e-05, 1.992e-06, 2.128e-06, -1.991e-05, 1.829e-05, -2.201e-05, -0.0002038, -0.0002089,
-      0.0004888, 5.786e-05, 5.158e-05, -1.156e-05, 0.0005786, -5.599e-05, 0.0002907, -0.0004567, -5.381e-06, 1.426e-05, 7.45e-05,
-      -6.485e-05, 5.51e-05, -1.556e-05, -5.021e-06, 2.345e-05, 0.001141, -0.0001914, 0.0001144, -4.769e-05, 4.237e-05, -9.949e-05,
-      0.0001242, 1.361e-05, -1.599e-05, -3.875e-05, -4.026e-05, 8.138e-06, -4.851e-06, -1.463e-05, -4.851e-06, 8.138e-06,
-      -4.026e-05, -3.875e-05, -1.599e-05, 1.361e-05, 0.0001242, -9.949e-05, 4.237e-05, -4.769e-05, 0.0001144, -0.0001914,
-      0.001141, 2.345e-05, -5.021e-06, -1.556e-05, 5.51e-05, -6.485e-05, 7.45e-05, 1.426e-05, -5.381e-06, -0.0004567, 0.0002907,
-      -5.599e-05, 0.0005786, -4.148e-05, 0.0002537, -0.0001387, -3.865e-05, 4.168e-05, 1.585e-06, -2.404e-05, 3.529e-05, -3.716e-05,
-      1.332e-05, -2.391e-05, 0.0007615, -0.0008683, -5.351e-05, 5.946e-05, -5.421e-05, 5.116e-05, -1.449e-05, -2.814e-05,
-      1.109e-05, 8.186e-05, -1.22e-06, -1.42e-05, -3.701e-05, -2.95e-05, -2.098e-05, -2.95e-05, -3.701e-05, -1.42e-05, -1.22e-06,
-      8.186e-05, 1.109e-05, -2.814e-05, -1.449e-05, 5.116e-05, -5.421e-05, 5.946e-05, -5.351e-05, -0.0008683, 0.0007615, -2.391e-05,
-      1.332e-05, -3.716e-05, 3.529e-05, -2.404e-05, 1.585e-06, 4.168e-05, -3.865e-05, -0.0001387, 0.0002537, -4.148e-05, 2.356e-05,
-      -3.049e-05, -1.718e-06, 0.0001055, -2.895e-05, 1.471e-05, -1.947e-05, 5.69e-06, -7.2e-06, 1.611e-05, -3.998e-05, 0.001547,
-      -0.0003686, 5.408e-05, 2.868e-05, -3.024e-05, 3.172e-06, 5.085e-06, 2.987e-06, -1.057e-05, -2.566e-05, 1.699e-05, 6.933e-05,
-      2.879e-05, -1.43e-05, 4.439e-05, -1.43e-05, 2.879e-05, 6.933e-05, 1.699e-05, -2.566e-05, -1.057e-05, 2.987e-06, 5.085e-06,
-      3.172e-06, -3.024e-05, 2.868e-05, 5.408e-05, -0.0003686, 0.001547, -3.998e-05, 1.611e-05, -7.2e-06, 5.69e-06, -1.947e-05,
-      1.471e-05, -2.895e-05, 0.0001055, -1.718e-06, -3.049e-05, 2.356e-05, -7.37e-06, -1.81e-06, -1.165e-05, 2.837e-06, 4.077e-06,
-      -2.135e-05, 1.556e-05, 1.258e-05, 7.999e-06, -3.147e-05, 8.893e-06, 0.001935, -0.0002755, -7.09e-05, 3.321e-05, -2.225e-05,
-      1.241e-05, 5.718e-06, 2.081e-05, -1.274e-05, -2.592e-06, -6.353e-06, -4.327e-05, -4.256e-06, 2.254e-05, 3.075e-05, 2.254e-05,
-      -4.256e-06, -4.327e-05, -6.353e-06, -2.592e-06, -1.274e-05, 2.081e-05, 5.718e-06, 1.241e-05, -2.225e-05, 3.321e-05,
-      -7.09e-05, -0.0002755, 0.001935, 8.893e-06, -3.147e-05, 7.999e-06, 1.258e-05, 1.556e-05, -2.135e-05, 4.077e-06, 2.837e-06,
-      -1.165e-05, -1.81e-06, -7.371e-06, 4.688e-06, -1.506e-05, 3.083e-05, -1.37e-05, -1.202e-05, 3.337e-05, -3.282e-06, -4.631e-05,
-      3.571e-05, -6.778e-06, -1.72e-05, 0.001701, -0.001133, 0.0007126, 3.397e-05, -3.211e-05, 2.981e-05, -0.0001874, 1.35e-05,
-      4.281e-06, -1.428e-05, -2.814e-05, -6.485e-06, -5.663e-06, -3.337e-05, -3.979e-05, -3.337e-05, -5.663e-06, -6.485e-06,
-      -2.814e-05, -1.428e-05, 4.281e-06, 1.35e-05, -0.0001874, 2.981e-05, -3.211e-05, 3.397e-05, 0.0007126, -0.001133, 0.001701,
-      -1.72e-05, -6.778e-06, 3.571e-05, -4.631e-05, -3.282e-06, 3.337e-05, -1.202e-05, -1.37e-05, 3.083e-05, -1.506e-05, 4.692e-06,
-      -4.817e-07, 2.442e-07, -2.008e-05, 1.33e-05, 2.74e-05, -4.954e-05, 2.09e-05, 3.1e-05, -5.58e-05, 4.395e-05, -5.486e-05,
-      0.0009014, -0.002222, -2.671e-05, -1.469e-05, 0.0001447, -4.039e-05, 0.0001047, -0.000388, 2.208e-05, 0.0001064, 0.0001096,
-      3.91e-05, 2.745e-05, 2.776e-05, 5.518e-05, 2.776e-05, 2.745e-05, 3.91e-05, 0.0001096, 0.0001064, 2.208e-05, -0.000388,
-      0.0001047, -4.039e-05, 0.0001447, -1.469e-05, -2.671e-05, -0.002222, 0.0009014, -5.486e-05, 4.395e-05, -5.58e-05, 3.1e-05,
-      2.09e-05, -4.954e-05, 2.74e-05, 1.33e-05, -2.008e-05, 2.456e-07, -4.925e-07, 1.243e-05, -2.724e-05, 5.025e-05, -2.995e-05,
-      -1.955e-05, 5.061e-05, -0.0001131, 5.801e-05, -3.266e-05, 3.878e-05, -5.894e-05, 5.526e-05, 0.001891, -0.001235, -0.001424,
-      8.587e-06, 0.0001377, -3.295e-05, 0.000253, -0.001101, -0.0005573, -5.446e-05, 1.108e-05, 4.075e-06, -2.843e-05, 2.4e-05,
-      -2.843e-05, 4.075e-06, 1.108e-05, -5.446e-05, -0.0005573, -0.001101, 0.000253, -3.295e-05, 0.0001377, 8.587e-06, -0.001424,
-      -0.001235, 0.001891, 5.526e-05, -5.894e-05, 3.878e-05, -3.266e-05, 5.801e-05, -0.0001131, 5.061e-05, -1.956e-05, -2.995e-05,
-      5.025e-05, -2.725e-05, 1.245e-05, -7.943e-06, -2.076e-05, -3.044e-06, 1.949e-05, 4.701e-06, -4.072e-07, 6.37e-06, -4.859e-06,
-      -4.717e-05, 6.236e-05, -2.01e-05, -4.37e-05, 0.0003614, -7.047e-06, 0.001034, -0.001657, -5.194e-05, 0.0001774, -2.474e-05,
-      5.179e-05, 0.0008974, -0.002101, -0.001949, -0.002091, -0.00233, -0.002301, -0.00233, -0.002091, -0.001949, -0.002101,
-      0.0008974, 5.179e-05, -2.474e-05, 0.0001774, -5.194e-05, -0.001657, 0.001034, -7.047e-06, 0.0003614, -4.37e-05, -2.01e-05,
-      6.236e-05, -4.717e-05, -4.858e-06, 6.371e-06, -4.117e-07, 4.71e-06, 1.952e-05, -3.054e-06, -2.076e-05, -7.985e-06, 1.494e-05,
-      2.504e-06, 1.517e-05, -1.848e-05, 3.176e-06, -1.386e-05, -1.482e-05, 5.086e-05, -2.69e-05, 3.051e-05, -5.06e-05, 2.601e-05,
-      -4.744e-05, 0.0008718, -0.0007691, 0.002134, -0.002309, -0.0002947, 3.437e-05, -0.000199, -2.257e-05, 0.0006299, 0.001077,
-      0.001289, 0.001285, 0.00138, 0.001285, 0.001289, 0.001077, 0.0006299, -2.257e-05, -0.000199, 3.437e-05, -0.0002947,
-      -0.002309, 0.002134, -0.0007691, 0.0008718, -4.744e-05, 2.601e-05, -5.06e-05, 3.051e-05, -2.69e-05, 5.086e-05, -1.483e-05,
-      -1.386e-05, 3.185e-06, -1.854e-05, 1.512e-05, 2.609e-06, 1.501e-05, -1.395e-05, -4.003e-05, 1.544e-05, -1.159e-05, -8.568e-06,
-      1.356e-05, -2.717e-05, 1.053e-07, -3.963e-05, -4.933e-06, 4.322e-05, -2.773e-05, 4.954e-06, -0.0002383, 0.00189, -2.704e-05,
-      0.002641, -0.00231, 5.547e-06, 0.0003574, 4.273e-05, -4.778e-05, -1.465e-05, -2.77e-05, -4.294e-05, 2.071e-05, -4.294e-05,
-      -2.77e-05, -1.465e-05, -4.778e-05, 4.273e-05, 0.0003574, 5.547e-06, -0.00231, 0.002641, -2.704e-05, 0.00189, -0.0002383,
-      4.954e-06, -2.773e-05, 4.322e-05, -4.933e-06, -3.963e-05, 1.056e-07, -2.717e-05, 1.356e-05, -8.59e-06, -1.158e-05, 1.575e-05,
-      -4.047e-05, -1.408e-05, 2.307e-05, 5.347e-06, 2.179e-05, 2.454e-05, -5.5e-06, 2.444e-05, 6.515e-06, 1.089e-05, 4.879e-05,
-      -2.666e-05, 1.7e-05, -4.389e-06, 0.000187, -1.338e-05, -0.001824, 0.002113, 0.0006812, 0.00426, -0.0007144, -5.428e-05,
-      1.809e-05, 3.133e-07, 1.946e-05, 1.798e-05, 7.159e-06, 1.062e-05, 7.159e-06, 1.798e-05, 1.946e-05, 3.133e-07, 1.809e-05,
-      -5.428e-05, -0.0007144, 0.00426, 0.0006812, 0.002113, -0.001824, -1.338e-05, 0.000187, -4.389e-06, 1.7e-05, -2.666e-05,
-      4.879e-05, 1.089e-05, 6.517e-06, 2.443e-05, -5.478e-06, 2.456e-05, 2.146e-05, 5.797e-06, 2.317e-05, -2.104e-06, -2.556e-05,
-      8.54e-06, -9.258e-07, -1.009e-05, -1.964e-07, -1.093e-05, 5.364e-06, -2.133e-05, 1.561e-05, -2.284e-05, 2.161e-05, -4.271e-05,
-      5.089e-05, -3.362e-05, -0.002714, 0.001628, -3.704e-05, -2.441e-05, 0.00158, 8.887e-06, -0.001276, 1.98e-05, 5.315e-06,
-      -2.833e-05, 2.401e-05, -2.833e-05, 5.315e-06, 1.98e-05, -0.001276, 8.887e-06, 0.00158, -2.441e-05, -3.704e-05, 0.001628,
-      -0.002714, -3.362e-05, 5.089e-05, -4.271e-05, 2.161e-05, -2.283e-05, 1.561e-05, -2.132e-05, 5.325e-06, -1.081e-05, -5.919e-07,
-      -8.96e-06, -3.251e-06, 1.139e-05, -2.723e-05, -1.87e-06]
+    curvature_1_m: [-0.1288, 1.034, -2.392, -13.27, -20.82, -21.4, -19.18, -11.93, -4.539, -1.254, 2.989, 9.215, 12.83, 15.81,
+      19.94, 25.01, 29.3, 2.655, -1.119, 0.3358, -1.27, 0.1179, 0.4543, 1.606, -0.6089, 4.254e-13, 0.6089, -1.606, -0.4543,
+      -0.1179, 1.27, -0.3358, 1.119, -2.655, -29.3, -25.01, -19.94, -15.81, -12.83, -9.215, -2.989, 1.254, 4.539, 11.93, 19.18,
+      21.4, 20.82, 13.27, 2.392, -1.034, 0.1288, -20.71, -29.62, -30.69, -28.84, -22.62, -14.02, -8.869, -6.637, -0.1257,
+      6.677, 10.26, 13.4, 17.99, 21.83, 25.31, 29.15, 1.064, -2.662, 0.359, 0.3903, -0.6366, -0.3014, 1.746, -4.757, -0.08995,
+      2.074e-13, 0.08995, 4.757, -1.746, 0.3014, 0.6366, -0.3903, -0.359, 2.662, -1.064, -29.15, -25.31, -21.83, -17.99, -13.4,
+      -10.26, -6.677, 0.1257, 6.637, 8.869, 14.02, 22.62, 28.84, 30.69, 29.62, 20.71, -37.27, -32.61, -24.03, -16.01, -13.02,
+      -11.56, -6.19, 2.059, 5.815, 9.744, 13.44, 16.5, 19.18, 22.03, 25.38, -5.421, 6.9, -0.4827, 0.08823, -0.2247, 0.7838,
+      -0.9961, 0.4004, 1.174, 0.6349, -6.761e-14, -0.6349, -1.174, -0.4004, 0.9961, -0.7838, 0.2247, -0.08823, 0.4827, -6.9,
+      5.421, -25.38, -22.03, -19.18, -16.5, -13.44, -9.744, -5.815, -2.059, 6.19, 11.56, 13.02, 16.01, 24.03, 32.61, 37.27,
+      -25.58, -18.5, -17.08, -16.54, -15.18, -5.222, -0.5596, 3.577, 6.692, 9.235, 11.44, 13.38, 15.39, 21.81, -0.5246, 0.7124,
+      -4.439, 0.2093, 0.7068, -0.3628, -0.4705, 1.093, -1.268, -0.9026, -0.8071, -9.058e-14, 0.8071, 0.9026, 1.268, -1.093,
+      0.4705, 0.3628, -0.7068, -0.2093, 4.439, -0.7124, 0.5246, -21.81, -15.39, -13.38, -11.44, -9.235, -6.692, -3.577, 0.5596,
+      5.222, 15.18, 16.54, 17.08, 18.5, 25.58, -18.18, -18.99, -18.58, -15.27, -6.367, -1.91, 0.8337, 2.955, 4.817, 6.454,
+      7.897, 9.226, 11.94, -0.6405, -3.404, 6.741, -1.296, 0.4699, 0.2019, 0.1291, 0.2898, -0.4488, 0.7324, 1.038, 0.4901,
+      -1.304e-13, -0.4901, -1.038, -0.7324, 0.4488, -0.2898, -0.1291, -0.2019, -0.4699, 1.296, -6.741, 3.404, 0.6405, -11.94,
+      -9.226, -7.897, -6.454, -4.817, -2.955, -0.8337, 1.91, 6.367, 15.27, 18.58, 18.99, 18.18, -18.34, -18.39, -13.74, -6.22,
+      -2.966, -1.114, 0.4336, 1.822, 3.059, 4.154, 5.112, 6.173, 11.72, -3.897, 0.265, 8.281, -1.16, 0.3514, 0.2237, -0.3198,
+      -0.01892, 0.0478, -0.186, -0.6549, -0.3756, -1.156e-13, 0.3756, 0.6549, 0.186, -0.0478, 0.01892, 0.3198, -0.2237, -0.3514,
+      1.16, -8.281, -0.265, 3.897, -11.72, -6.173, -5.112, -4.154, -3.059, -1.822, -0.4336, 1.114, 2.966, 6.22, 13.74, 18.39,
+      18.34, -15.7, -12.44, -6.186, -3.324, -1.838, -0.6939, 0.3511, 1.299, 2.144, 2.879, 3.488, 4.488, 14.42, -1.23, -0.3222,
+      6.725, -2.329, 0.5197, 0.2949, -0.06004, 0.07829, -0.04595, 0.02931, 0.2598, 0.2295, 1.616e-13, -0.2295, -0.2598, -0.02931,
+      0.04595, -0.07829, 0.06004, -0.2949, -0.5197, 2.329, -6.725, 0.3222, 1.23, -14.42, -4.488, -3.488, -2.879, -2.144, -1.299,
+      -0.3511, 0.6939, 1.838, 3.324, 6.186, 12.44, 15.7, -11.74, -6.283, -3.37, -1.863, -0.9708, -0.1851, 0.545, 1.205, 1.778,
+      2.245, 2.59, 3.798, -11.79, 0.9136, -0.9908, 3.436, -6.475, -0.108, 0.6084, -0.07984, -0.006689, 0.07631, -0.02986,
+      -0.0747, -0.102, 3.641e-14, 0.102, 0.0747, 0.02986, -0.07631, 0.006689, 0.07984, -0.6084, 0.108, 6.475, -3.436, 0.9908,
+      -0.9136, 11.79, -3.798, -2.59, -2.245, -1.778, -1.205, -0.545, 0.1851, 0.9708, 1.863, 3.37, 6.283, 11.74, -7.081, -3.908,
+      -2.075, -1.194, -0.5923, -0.03433, 0.4818, 0.9345, 1.299, 1.542, 1.671, 3.216, -12.2, 1.284, -1.164, 0.1747, 4.517,
+      -4.32, 0.2625, 0.1407, -0.1074, 0.007484, 0.06004, 0.03064, 0.02148, -1.995e-13, -0.02148, -0.03064, -0.06004, -0.007484,
+      0.1074, -0.1407, -0.2625, 4.32, -4.517, -0.1747, 1.164, -1.284, 12.2, -3.216, -1.671, -1.542, -1.299, -0.9345, -0.4818,
+      0.03433, 0.5923, 1.194, 2.075, 3.908, 7.081, -4.727, -2.482, -1.247, -0.6792, -0.252, 0.1463, 0.5033, 0.7917, 0.9783,
+      1.02, 0.8757, 1.695, -8.887, 0.8544, -0.3492, -0.1278, -0.4842, 5.128, -0.9864, 1.114, -0.2658, -0.2457, -0.1475, -0.02363,
+      0.04888, 2.887e-13, -0.04888, 0.02363, 0.1475, 0.2457, 0.2658, -1.114, 0.9864, -5.128, 0.4842, 0.1278, 0.3492, -0.8544,
+      8.887, -1.695, -0.8757, -1.02, -0.9783, -0.7917, -0.5033, -0.1463, 0.252, 0.6792, 1.247, 2.482, 4.727, -3.311, -1.559,
+      -0.6786, -0.2852, 0.01992, 0.2958, 0.5229, 0.6687, 0.6932, 0.5488, 0.1646, 0.3749, 15.28, -1.329, 0.2325, 0.4555, -0.6866,
+      1.483, -6.025, -0.9885, 0.6066, 0.8539, 0.3725, -0.07508, -0.1651, 1.087e-13, 0.1651, 0.07508, -0.3725, -0.8539, -0.6066,
+      0.9885, 6.025, -1.483, 0.6866, -0.4555, -0.2325, 1.329, -15.28, -0.3749, -0.1646, -0.5488, -0.6932, -0.6687, -0.5229,
+      -0.2958, -0.01992, 0.2852, 0.6786, 1.559, 3.311, -2.298, -0.8782, -0.2135, 0.0676, 0.2765, 0.4492, 0.561, 0.5747, 0.4504,
+      0.1891, -0.3092, -0.5054, 11.18, -4.772, 7.913, -1.123, -0.2617, -0.3524, 1.043, 4.318, -3.683, -1.266, -0.8385, 0.4327,
+      0.2635, -1.301e-13, -0.2635, -0.4327, 0.8385, 1.266, 3.683, -4.318, -1.043, 0.3524, 0.2617, 1.123, -7.913, 4.772, -11.18,
+      0.5054, 0.3092, -0.1891, -0.4504, -0.5747, -0.561, -0.4492, -0.2765, -0.0676, 0.2135, 0.8782, 2.298, -1.635, -0.4712,
+      0.05318, 0.2502, 0.376, 0.4546, 0.4581, 0.3484, 0.1142, 0.01213, -0.1275, -0.6374, 4.933, -6.391, -0.3014, 5.776, 0.3934,
+      0.42, -0.9591, -0.6471, 1.213, 1.298, 1.229, -0.963, -0.2012, -1.32e-14, 0.2012, 0.963, -1.229, -1.298, -1.213, 0.6471,
+      0.9591, -0.42, -0.3934, -5.776, 0.3014, 6.391, -4.933, 0.6374, 0.1275, -0.01213, -0.1142, -0.3484, -0.4581, -0.4546,
+      -0.376, -0.2502, -0.05318, 0.4712, 1.635, -1.209, -0.2598, 0.1659, 0.2913, 0.3392, 0.3278, 0.2321, 0.06187, -0.0643,
+      -0.03559, 0.1464, -0.2448, 0.007552, 10.36, -8.981, 0.2776, -1.333, -0.199, 0.6653, 0.2241, -0.7839, -0.9627, -0.664,
+      0.5652, 0.3315, -6.505e-14, -0.3315, -0.5652, 0.664, 0.9627, 0.7839, -0.2241, -0.6653, 0.199, 1.333, -0.2776, 8.981,
+      -10.36, -0.007552, 0.2448, -0.1464, 0.03559, 0.0643, -0.06187, -0.2321, -0.3278, -0.3392, -0.2913, -0.1659, 0.2598,
+      1.209, -0.8722, -0.105, 0.246, 0.3049, 0.2766, 0.1828, 0.05271, -0.04294, 0.01905, -0.02259, 0.04412, 0.07652, -0.6845,
+      0.183, 11.0, -9.69, 0.9882, 1.015, -1.407, 0.5108, 0.2114, 0.4523, 0.2283, -0.1957, -0.2141, -1.899e-13, 0.2141, 0.1957,
+      -0.2283, -0.4523, -0.2114, -0.5108, 1.407, -1.015, -0.9882, 9.69, -11.0, -0.183, 0.6845, -0.07652, -0.04412, 0.02259,
+      -0.01905, 0.04294, -0.05271, -0.1828, -0.2766, -0.3049, -0.246, 0.105, 0.8722, -0.653, -0.02806, 0.2656, 0.2589, 0.1545,
+      0.004851, -0.02843, -0.001387, 0.006471, 0.006695, -0.04682, -0.002511, 0.3561, -0.7005, -0.1833, 12.61, -1.19, -0.5255,
+      1.334, -0.941, 0.2617, -0.1932, -0.03996, 0.03322, 0.06165, 8.717e-14, -0.06165, -0.03322, 0.03996, 0.1932, -0.2617,
+      0.941, -1.334, 0.5255, 1.19, -12.61, 0.1833, 0.7005, -0.3561, 0.002511, 0.04682, -0.006695, -0.006471, 0.001387, 0.02843,
+      -0.004851, -0.1545, -0.2589, -0.2656, 0.02806, 0.653, -0.5086, 0.01676, 0.2667, 0.1941, 0.03954, -0.009231, 0.003942,
+      -0.0032, 0.009378, -0.01846, 0.0391, -0.06879, 0.1042, -0.1479, 0.3178, -0.8722, 6.763, -1.165, 0.5603, -0.1806, 0.07673,
+      0.04244, -0.0675, 0.05036, -0.02251, -2.47e-13, 0.02251, -0.05036, 0.0675, -0.04244, -0.07673, 0.1806, -0.5603, 1.165,
+      -6.763, 0.8722, -0.3178, 0.1479, -0.1042, 0.06879, -0.0391, 0.01846, -0.009378, 0.0032, -0.003942, 0.009231, -0.03954,
+      -0.1941, -0.2667, -0.01676, 0.5086]
+    speed_m_s: [3.016e-06, -3.27e-06, 2.287e-06, 7.873e-07, 1.697e-05, 9.014e-06, 1.329e-06, 1.416e-05, -2.854e-05, 2.148e-05,
+      1.268e-05, -1.741e-05, 1.446e-05, -6.701e-06, 1.279e-05, 6.481e-06, -0.000804, 1.367e-05, 9.136e-06, -1.567e-06, -8.141e-06,
+      7.859e-06, 1.112e-05, -0.0001616, 2.143e-05, -0.0002207, 2.143e-05, -0.0001616, 1.112e-05, 7.859e-06, -8.141e-06, -1.567e-06,
+      9.136e-06, 1.367e-05, -0.000804, 6.481e-06, 1.279e-05, -6.701e-06, 1.446e-05, -1.741e-05, 1.268e-05, 2.148e-05, -2.854e-05,
+      1.416e-05, 1.329e-06, 9.014e-06, 1.697e-05, 7.873e-07, 2.287e-06, -3.27e-06, 3.016e-06, -9.248e-06, 4.658e-05, 0.000181,
+      -1.302e-05, -0.0007585, -0.001393, -0.000954, -1.852e-05, 2.825e-05, -8.508e-05, -9.246e-06, 1.914e-05, -2.999e-05,
+      5.509e-05, -2.498e-05, -0.0009004, 2.199e-05, 0.0003291, -2.514e-05, 2.435e-05, -0.0003737, 1.144e-05, -5.033e-05, 0.00153,
+      0.0004611, 4.605e-05, 0.0004611, 0.00153, -5.033e-05, 1.144e-05, -0.0003737, 2.435e-05, -2.514e-05, 0.0003291, 2.199e-05,
+      -0.0009004, -2.498e-05, 5.509e-05, -2.999e-05, 1.914e-05, -9.246e-06, -8.508e-05, 2.825e-05, -1.852e-05, -0.000954,
+      -0.001393, -0.0007585, -1.302e-05, 0.000181, 4.658e-05, -9.248e-06, 0.0002831, -0.0004159, -0.0009323, -0.0008705, -1.314e-05,
+      0.000541, 0.0004129, 2.024e-06, 8.417e-06, 1.059e-05, 3.077e-06, -5.523e-06, -2.121e-06, 2.772e-08, -0.0002253, 0.0004122,
+      -0.0006555, -6.701e-06, 1.769e-06, -5.593e-06, 8.599e-05, -0.0002102, 6.463e-06, -0.0001379, -0.0004388, -0.0005595,
+      -0.0004388, -0.0001379, 6.463e-06, -0.0002102, 8.599e-05, -5.593e-06, 1.769e-06, -6.701e-06, -0.0006555, 0.0004122,
+      -0.0002253, 2.772e-08, -2.121e-06, -5.523e-06, 3.077e-06, 1.059e-05, 8.417e-06, 2.024e-06, 0.0004129, 0.000541, -1.314e-05,
+      -0.0008705, -0.0009323, -0.0004159, 0.0002831, -0.000811, -0.001524, -1.791e-05, 0.0009533, 0.001115, 2.84e-05, 6.092e-06,
+      -7.091e-06, -8.391e-06, -9.266e-06, 6.218e-06, 6.003e-06, -2.986e-06, 1.659e-05, 3.156e-05, -9.167e-06, 0.0001222, 6.443e-06,
+      -0.000115, 8.176e-06, 1.736e-05, 0.0001264, -8.121e-06, -4.531e-06, -6.076e-06, -9.514e-06, -6.076e-06, -4.531e-06,
+      -8.121e-06, 0.0001264, 1.736e-05, 8.176e-06, -0.000115, 6.443e-06, 0.0001222, -9.167e-06, 3.156e-05, 1.659e-05, -2.986e-06,
+      6.003e-06, 6.218e-06, -9.266e-06, -8.391e-06, -7.091e-06, 6.092e-06, 2.84e-05, 0.001115, 0.0009533, -1.791e-05, -0.001524,
+      -0.000811, -1.282e-05, 1.443e-05, 0.000587, 0.0006651, -9.23e-06, -0.0001481, -6.882e-05, 4.987e-06, 8.519e-06, -2.686e-07,
+      9.427e-06, -3.641e-05, 0.0001238, -0.0006122, 1.036e-06, -6.13e-05, 6.552e-06, 8.038e-06, 9.852e-06, -5.228e-05, -8.032e-05,
+      9.401e-06, 8.736e-05, 0.0001679, 0.0002137, 0.0002251, 0.0002137, 0.0001679, 8.736e-05, 9.401e-06, -8.032e-05, -5.228e-05,
+      9.852e-06, 8.038e-06, 6.552e-06, -6.13e-05, 1.036e-06, -0.0006122, 0.0001238, -3.641e-05, 9.427e-06, -2.686e-07, 8.519e-06,
+      4.987e-06, -6.882e-05, -0.0001481, -9.23e-06, 0.0006651, 0.000587, 1.443e-05, -1.282e-05, 0.0005211, 0.0001728, 2.159e-05,
+      -0.0002436, -6.742e-05, 2.097e-05, 1.82e-05, 2.411e-06, -8.508e-06, 4.378e-06, -5.188e-06, -7.126e-06, 0.0006243, -0.0007978,
+      1.744e-05, -7.482e-06, 1.869e-05, -3.263e-05, 0.0001147, 6.537e-06, -1.19e-05, -2.294e-05, -7.457e-05, -1.021e-05, -5.689e-06,
+      3.171e-06, -5.689e-06, -1.021e-05, -7.457e-05, -2.294e-05, -1.19e-05, 6.537e-06, 0.0001147, -3.263e-05, 1.869e-05, -7.482e-06,
+      1.744e-05, -0.0007978, 0.0006243, -7.126e-06, -5.188e-06, 4.378e-06, -8.508e-06, 2.411e-06, 1.82e-05, 2.097e-05, -6.742e-05,
+      -0.0002436, 2.159e-05, 0.0001728, 0.0005211, 1.191e-06, -1.156e-05, -0.0002148, -1.84e-05, 5.838e-05, 9.718e-08, -1.166e-05,
+      -8.875e-07, -1.114e-06, 1.126e-05, -2.483e-05, 0.0002936, 0.001669, -0.0005799, 1.191e-05, -3.092e-06, 1.194e-05, 2.513e-06,
+      -2.357e-05, 2.88e-05, 6.076e-05, -7.455e-06, -1.237e-06, -1.807e-05, -2.292e-05, -2.64e-05, -2.292e-05, -1.807e-05,
+      -1.237e-06, -7.455e-06, 6.076e-05, 2.88e-05, -2.357e-05, 2.513e-06, 1.194e-05, -3.092e-06, 1.191e-05, -0.0005799, 0.001669,
+      0.0002936, -2.483e-05, 1.126e-05, -1.114e-06, -8.875e-07, -1.166e-05, 9.718e-08, 5.838e-05, -1.84e-05, -0.0002148, -1.156e-05,
+      1.191e-06, -8.086e-07, -2.416e-05, 9.206e-06, 1.969e-05, -1.892e-06, -6.051e-06, 4.101e-06, 6.216e-07, 1.773e-06, -3.1e-06,
+      -9.843e-06, 0.0008776, -0.002092, -0.0001671, 1.069e-05, 2.355e-06, -8.862e-05, 2.442e-05, 2.975e-06, -2.074e-05, -7.871e-06,
+      5.357e-05, 4.797e-05, 1.4e-05, 1.17e-05, 1.405e-05, 1.17e-05, 1.4e-05, 4.797e-05, 5.357e-05, -7.871e-06, -2.074e-05,
+      2.975e-06, 2.442e-05, -8.862e-05, 2.355e-06, 1.069e-05, -0.0001671, -0.002092, 0.0008776, -9.843e-06, -3.1e-06, 1.773e-06,
+      6.216e-07, 4.101e-06, -6.051e-06, -1.892e-06, 1.969e-05, 9.206e-06, -2.416e-05, -8.086e-07, -3.103e-06, 2.421e-06, 4.24e-06,
+      -5.449e-07, -3.685e-06, 1.921e-06, 1.348e-06, -3.191e-06, 6.74e-06, -1.302e-05, 2.534e-06, 0.00123, -0.002007, 1.995e-05,
+      1.535e-05, 7.825e-06, 9.055e-06, -0.0001664, 8.756e-06, 7.027e-06, -2.299e-05, -1.881e-05, -2.303e-05, -5.302e-06, 7.896e-06,
+      1.259e-05, 7.896e-06, -5.302e-06, -2.303e-05, -1.881e-05, -2.299e-05, 7.027e-06, 8.756e-06, -0.0001664, 9.055e-06, 7.825e-06,
+      1.535e-05, 1.995e-05, -0.002007, 0.00123, 2.534e-06, -1.302e-05, 6.74e-06, -3.191e-06, 1.348e-06, 1.921e-06, -3.685e-06,
+      -5.449e-07, 4.24e-06, 2.421e-06, -3.103e-06, 6.408e-06, -1.101e-05, 2.549e-06, 2.484e-06, -2.61e-07, 2.46e-07, -5.458e-07,
+      -1.402e-06, 2.643e-06, -4.481e-06, -9.442e-06, 0.001015, -0.001643, -0.0002981, -9.005e-06, 0.0001891, -1.888e-05, 0.0002014,
+      -0.0002232, 1.906e-05, 5.688e-05, 1.164e-05, 6.459e-06, -1.964e-06, -9.621e-06, -2.021e-05, -9.621e-06, -1.964e-06,
+      6.459e-06, 1.164e-05, 5.688e-05, 1.906e-05, -0.0002232, 0.0002014, -1.888e-05, 0.0001891, -9.005e-06, -0.0002981, -0.001643,
+      0.001015, -9.442e-06, -4.481e-06, 2.643e-06, -1.402e-06, -5.458e-07, 2.46e-07, -2.61e-07, 2.484e-06, 2.549e-06, -1.101e-05,
+      6.408e-06, 2.975e-06, -1.083e-05, 9.463e-06, 2.945e-06, -2.089e-07, 1.093e-06, 6.451e-07, 2.265e-06, -2.929e-06, 1.221e-05,
+      -2.884e-05, 0.0004151, 0.002462, -0.001687, -0.001115, -1.359e-06, 2.25e-05, 2.354e-05, -0.0008352, -0.0002021, -6.877e-06,
+      4.169e-07, 1.289e-05, 0.0001128, 0.0002333, 0.0002702, 0.0002333, 0.0001128, 1.289e-05, 4.169e-07, -6.877e-06, -0.0002021,
+      -0.0008352, 2.354e-05, 2.25e-05, -1.359e-06, -0.001115, -0.001687, 0.002462, 0.0004151, -2.884e-05, 1.221e-05, -2.929e-06,
+      2.265e-06, 6.451e-07, 1.093e-06, -2.089e-07, 2.945e-06, 9.463e-06, -1.083e-05, 2.975e-06, 2.022e-06, -1.356e-05, 7.074e-06,
+      -2.154e-06, -2.593e-06, -1.165e-06, -2.475e-06, 9.19e-08, -6.518e-06, 8.571e-06, -1.6e-05, 2.732e-06, 0.001004, -0.002234,
+      0.0004653, -0.001498, -0.0002584, 6.735e-05, 0.0003222, 0.0006847, -0.00153, -0.001545, -0.001332, -0.000688, -0.0001477,
+      -8.167e-06, -0.0001477, -0.000688, -0.001332, -0.001545, -0.00153, 0.0006847, 0.0003222, 6.735e-05, -0.0002584, -0.001498,
+      0.0004653, -0.002234, 0.001004, 2.732e-06, -1.6e-05, 8.571e-06, -6.518e-06, 9.19e-08, -2.475e-06, -1.165e-06, -2.593e-06,
+      -2.154e-06, 7.074e-06, -1.356e-05, 2.022e-06, 5.849e-06, -8.593e-06, 1.41e-05, 2.405e-06, 2.481e-06, 3.38e-06, 2.474e-06,
+      3.565e-06, 2.143e-06, 1.37e-06, 1.196e-05, -4.67e-05, 0.0001799, 1.914e-05, -0.0009786, 0.001817, -0.001862, -0.0003195,
+      1.598e-05, -2.363e-05, 3.013e-05, 0.0003384, 0.001063, -0.003607, -0.002938, -0.00277, -0.002938, -0.003607, 0.001063,
+      0.0003384, 3.013e-05, -2.363e-05, 1.598e-05, -0.0003195, -0.001862, 0.001817, -0.0009786, 1.914e-05, 0.0001799, -4.67e-05,
+      1.196e-05, 1.37e-06, 2.143e-06, 3.565e-06, 2.474e-06, 3.38e-06, 2.481e-06, 2.405e-06, 1.41e-05, -8.593e-06, 5.849e-06,
+      1.323e-06, -1.946e-05, 9.03e-06, -3.584e-06, -2.658e-06, -2.532e-06, -2.306e-06, -2.996e-06, -1.817e-08, -7.518e-06,
+      5.924e-06, 5.398e-08, -1.616e-05, -1.15e-05, 0.00152, 0.0005025, -0.004756, -0.001932, -0.000391, 3.576e-05, -1.743e-05,
+      -0.0001265, 9.156e-05, 0.000813, 0.001444, 0.001629, 0.001444, 0.000813, 9.156e-05, -0.0001265, -1.743e-05, 3.576e-05,
+      -0.000391, -0.001932, -0.004756, 0.0005025, 0.00152, -1.15e-05, -1.616e-05, 5.398e-08, 5.924e-06, -7.518e-06, -1.817e-08,
+      -2.996e-06, -2.306e-06, -2.532e-06, -2.658e-06, -3.584e-06, 9.03e-06, -1.946e-05, 1.323e-06, -5.971e-06, -2.114e-05,
+      5.263e-06, -1.02e-05, -7.407e-06, -6.675e-06, -7.295e-06, -8.279e-06, -5.931e-06, -9.704e-06, -7.212e-06, -1.191e-05,
+      8.228e-06, -2.323e-05, -0.0006797, 0.002217, 0.002223, 0.0002421, -0.001724, -6.614e-06, 0.0004331, 0.0001044, -6.967e-05,
+      -7.459e-05, 3.006e-06, 8.68e-07, 3.006e-06, -7.459e-05, -6.967e-05, 0.0001044, 0.0004331, -6.614e-06, -0.001724, 0.0002421,
+      0.002223, 0.002217, -0.0006797, -2.323e-05, 8.228e-06, -1.191e-05, -7.212e-06, -9.704e-06, -5.931e-06, -8.279e-06, -7.295e-06,
+      -6.675e-06, -7.407e-06, -1.02e-05, 5.263e-06, -2.114e-05, -5.971e-06, 2.11e-05, -1.601e-06, 3.991e-05, 1.605e-05, 1.101e-05,
+      1.345e-05, 1.328e-05, 1.308e-05, 1.354e-05, 1.182e-05, 1.851e-05, -4.872e-07, 6.089e-05, 0.0003102, -2.879e-05, -0.001727,
+      0.004263, 0.003877, 0.006236, -0.001576, -0.0003129, -8.884e-06, 1.617e-05, 2.53e-05, 1.991e-06, 2.061e-06, 1.991e-06,
+      2.53e-05, 1.617e-05, -8.884e-06, -0.0003129, -0.001576, 0.006236, 0.003877, 0.004263, -0.001727, -2.879e-05, 0.0003102,
+      6.089e-05, -4.872e-07, 1.851e-05, 1.182e-05, 1.354e-05, 1.308e-05, 1.328e-05, 1.345e-05, 1.101e-05, 1.605e-05, 3.991e-05,
+      -1.601e-06, 2.11e-05, -1.45e-06, -2.66e-05, 1.133e-05, -6.38e-06, -5.341e-06, -4.487e-06, -4.843e-06, -4.749e-06, -4.4e-06,
+      -5.297e-06, -3.544e-06, -6.733e-06, -8.83e-07, -1.279e-05, 9.951e-05, -0.0004475, -0.003401, 0.003133, -1.505e-05, -3.42e-06,
+      0.002184, 6.466e-06, -0.001771, -1.343e-05, 1.778e-05, -2.184e-05, 1.778e-05, -1.343e-05, -0.001771, 6.466e-06, 0.002184,
+      -3.42e-06, -1.505e-05, 0.003133, -0.003401, -0.0004475, 9.951e-05, -1.279e-05, -8.83e-07, -6.733e-06, -3.544e-06, -5.297e-06,
+      -4.4e-06, -4.749e-06, -4.843e-06, -4.487e-06, -5.341e-06, -6.38e-06, 1.133e-05, -2.66e-05, -1.45e-06]

@@ -15,879 +15,879 @@ provenance:
   seconds_per_point: 6.0
   transient_s: 1.5
   jobs: 1
-  run_time_s: 135.6
+  run_time_s: 27.2
   fit: grid resolution (robot_control.lookup_fit.grid_fit_options)
 points:
-- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.000248029, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -240.0, speed_m_s: 0.000311072, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -230.0, speed_m_s: 0.000468976, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -220.0, speed_m_s: 0.00070295, curvature_1_m: 92.6173, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -210.0, speed_m_s: 0.00109757, curvature_1_m: 80.7827, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.00208771, curvature_1_m: 38.9372, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -190.0, speed_m_s: 0.00330665, curvature_1_m: 20.2789, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -180.0, speed_m_s: 0.00477589, curvature_1_m: 11.0695, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -170.0, speed_m_s: 0.00597969, curvature_1_m: 10.9324, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -160.0, speed_m_s: 0.00721955, curvature_1_m: 14.5014, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0103692, curvature_1_m: 26.3575, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -140.0, speed_m_s: 0.015293, curvature_1_m: 33.0166, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -130.0, speed_m_s: 0.0190015, curvature_1_m: 37.3371, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -120.0, speed_m_s: 0.0208772, curvature_1_m: 47.4457, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -110.0, speed_m_s: 0.021916, curvature_1_m: 51.912, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0218413, curvature_1_m: 53.2513, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -90.0, speed_m_s: 0.0166558, curvature_1_m: 37.4891, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -80.0, speed_m_s: 0.0156882, curvature_1_m: 30.8928, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -70.0, speed_m_s: 0.0154778, curvature_1_m: 32.8998, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -60.0, speed_m_s: 0.0144087, curvature_1_m: 34.9824, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.0127261, curvature_1_m: 36.5511, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -40.0, speed_m_s: 0.0112829, curvature_1_m: 27.7929, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -30.0, speed_m_s: 0.0135418, curvature_1_m: 12.6921, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -20.0, speed_m_s: 0.011546, curvature_1_m: 11.6002, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -10.0, speed_m_s: 0.00544033, curvature_1_m: 20.2884, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.00500383, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 100.0, bias_v: 10.0, speed_m_s: 0.00544033, curvature_1_m: -20.2884, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 20.0, speed_m_s: 0.011546, curvature_1_m: -11.6002, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 30.0, speed_m_s: 0.0135418, curvature_1_m: -12.6921, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 40.0, speed_m_s: 0.0112829, curvature_1_m: -27.7929, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.0127261, curvature_1_m: -36.5511, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 60.0, speed_m_s: 0.0144087, curvature_1_m: -34.9824, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 70.0, speed_m_s: 0.0154778, curvature_1_m: -32.8998, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 80.0, speed_m_s: 0.0156882, curvature_1_m: -30.8928, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 90.0, speed_m_s: 0.0166558, curvature_1_m: -37.4891, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0218413, curvature_1_m: -53.2513, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 110.0, speed_m_s: 0.021916, curvature_1_m: -51.912, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 120.0, speed_m_s: 0.0208772, curvature_1_m: -47.4457, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 130.0, speed_m_s: 0.0190015, curvature_1_m: -37.3371, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 140.0, speed_m_s: 0.015293, curvature_1_m: -33.0166, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0103692, curvature_1_m: -26.3575, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 160.0, speed_m_s: 0.00721955, curvature_1_m: -14.5014, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 170.0, speed_m_s: 0.00597969, curvature_1_m: -10.9324, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 180.0, speed_m_s: 0.00477589, curvature_1_m: -11.0695, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 190.0, speed_m_s: 0.00330665, curvature_1_m: -20.2789, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.00208771, curvature_1_m: -38.9372, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 210.0, speed_m_s: 0.00109757, curvature_1_m: -80.7827, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 220.0, speed_m_s: 0.00070295, curvature_1_m: -92.6173, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 230.0, speed_m_s: 0.000468976, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: 240.0, speed_m_s: 0.000311072, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.000248029, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.000986071, curvature_1_m: 89.1003, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -240.0, speed_m_s: 0.00132039, curvature_1_m: 83.557, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -230.0, speed_m_s: 0.00217079, curvature_1_m: 47.5293, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -220.0, speed_m_s: 0.00324866, curvature_1_m: 27.3473, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -210.0, speed_m_s: 0.00459385, curvature_1_m: 17.407, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00618384, curvature_1_m: 12.4677, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -190.0, speed_m_s: 0.00739091, curvature_1_m: 17.2272, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -180.0, speed_m_s: 0.00826541, curvature_1_m: 22.1845, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -170.0, speed_m_s: 0.0112641, curvature_1_m: 34.1388, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -160.0, speed_m_s: 0.0164817, curvature_1_m: 39.6869, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0202283, curvature_1_m: 42.3817, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -140.0, speed_m_s: 0.0228807, curvature_1_m: 50.8919, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -130.0, speed_m_s: 0.0253215, curvature_1_m: 58.1365, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -120.0, speed_m_s: 0.0269634, curvature_1_m: 60.4141, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -110.0, speed_m_s: 0.0273786, curvature_1_m: 60.0323, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0190946, curvature_1_m: 37.9886, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -90.0, speed_m_s: 0.0192924, curvature_1_m: 40.9129, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -80.0, speed_m_s: 0.0177795, curvature_1_m: 33.0223, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -70.0, speed_m_s: 0.017607, curvature_1_m: 33.6674, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -60.0, speed_m_s: 0.0166289, curvature_1_m: 34.1556, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.0152529, curvature_1_m: 35.5265, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -40.0, speed_m_s: 0.0132773, curvature_1_m: 35.1864, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -30.0, speed_m_s: 0.0152784, curvature_1_m: 8.97285, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -20.0, speed_m_s: 0.0217327, curvature_1_m: 15.3516, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -10.0, speed_m_s: 0.0190734, curvature_1_m: 8.6061, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.0181754, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 125.0, bias_v: 10.0, speed_m_s: 0.0190734, curvature_1_m: -8.6061, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 20.0, speed_m_s: 0.0217327, curvature_1_m: -15.3516, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 30.0, speed_m_s: 0.0152784, curvature_1_m: -8.97285, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 40.0, speed_m_s: 0.0132773, curvature_1_m: -35.1864, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.0152529, curvature_1_m: -35.5265, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 60.0, speed_m_s: 0.0166289, curvature_1_m: -34.1556, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 70.0, speed_m_s: 0.017607, curvature_1_m: -33.6674, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 80.0, speed_m_s: 0.0177795, curvature_1_m: -33.0223, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 90.0, speed_m_s: 0.0192924, curvature_1_m: -40.9129, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0190946, curvature_1_m: -37.9886, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 110.0, speed_m_s: 0.0273786, curvature_1_m: -60.0323, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 120.0, speed_m_s: 0.0269634, curvature_1_m: -60.4141, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 130.0, speed_m_s: 0.0253215, curvature_1_m: -58.1365, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 140.0, speed_m_s: 0.0228807, curvature_1_m: -50.8919, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0202283, curvature_1_m: -42.3817, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 160.0, speed_m_s: 0.0164817, curvature_1_m: -39.6869, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 170.0, speed_m_s: 0.0112641, curvature_1_m: -34.1388, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 180.0, speed_m_s: 0.00826541, curvature_1_m: -22.1845, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 190.0, speed_m_s: 0.00739091, curvature_1_m: -17.2272, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00618384, curvature_1_m: -12.4677, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 210.0, speed_m_s: 0.00459385, curvature_1_m: -17.407, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 220.0, speed_m_s: 0.00324866, curvature_1_m: -27.3473, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 230.0, speed_m_s: 0.00217079, curvature_1_m: -47.5293, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 240.0, speed_m_s: 0.00132039, curvature_1_m: -83.557, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.000986071, curvature_1_m: -89.1003, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00290105, curvature_1_m: 38.391, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -240.0, speed_m_s: 0.00405661, curvature_1_m: 26.1595, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -230.0, speed_m_s: 0.00547716, curvature_1_m: 19.3502, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -220.0, speed_m_s: 0.00708717, curvature_1_m: 18.0641, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -210.0, speed_m_s: 0.0085931, curvature_1_m: 23.6605, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.00938613, curvature_1_m: 29.4663, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -190.0, speed_m_s: 0.01079, curvature_1_m: 41.6851, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -180.0, speed_m_s: 0.0161269, curvature_1_m: 47.0444, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -170.0, speed_m_s: 0.0197768, curvature_1_m: 50.7516, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -160.0, speed_m_s: 0.0236846, curvature_1_m: 51.4794, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0268488, curvature_1_m: 57.5395, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -140.0, speed_m_s: 0.0299416, curvature_1_m: 64.2256, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -130.0, speed_m_s: 0.0321545, curvature_1_m: 65.7599, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -120.0, speed_m_s: 0.0330382, curvature_1_m: 65.4326, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -110.0, speed_m_s: 0.0250268, curvature_1_m: 40.6688, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0221861, curvature_1_m: 38.9616, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -90.0, speed_m_s: 0.0194613, curvature_1_m: 32.4156, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -80.0, speed_m_s: 0.0201674, curvature_1_m: 32.2428, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -70.0, speed_m_s: 0.0200653, curvature_1_m: 32.1604, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -60.0, speed_m_s: 0.0192168, curvature_1_m: 31.4843, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0180564, curvature_1_m: 31.4545, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -40.0, speed_m_s: 0.0165104, curvature_1_m: 31.4996, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -30.0, speed_m_s: 0.014737, curvature_1_m: 29.0378, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -20.0, speed_m_s: 0.0303723, curvature_1_m: 12.7711, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -10.0, speed_m_s: 0.0284424, curvature_1_m: 7.35892, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.0164731, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 150.0, bias_v: 10.0, speed_m_s: 0.0284424, curvature_1_m: -7.35892, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 20.0, speed_m_s: 0.0303723, curvature_1_m: -12.7711, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 30.0, speed_m_s: 0.014737, curvature_1_m: -29.0378, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 40.0, speed_m_s: 0.0165104, curvature_1_m: -31.4996, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0180564, curvature_1_m: -31.4545, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 60.0, speed_m_s: 0.0192168, curvature_1_m: -31.4843, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 70.0, speed_m_s: 0.0200653, curvature_1_m: -32.1604, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 80.0, speed_m_s: 0.0201674, curvature_1_m: -32.2428, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 90.0, speed_m_s: 0.0194613, curvature_1_m: -32.4156, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0221861, curvature_1_m: -38.9616, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 110.0, speed_m_s: 0.0250268, curvature_1_m: -40.6688, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 120.0, speed_m_s: 0.0330382, curvature_1_m: -65.4326, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 130.0, speed_m_s: 0.0321545, curvature_1_m: -65.7599, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 140.0, speed_m_s: 0.0299416, curvature_1_m: -64.2256, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0268488, curvature_1_m: -57.5395, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 160.0, speed_m_s: 0.0236846, curvature_1_m: -51.4794, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 170.0, speed_m_s: 0.0197768, curvature_1_m: -50.7516, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 180.0, speed_m_s: 0.0161269, curvature_1_m: -47.0444, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 190.0, speed_m_s: 0.01079, curvature_1_m: -41.6851, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.00938613, curvature_1_m: -29.4663, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 210.0, speed_m_s: 0.0085931, curvature_1_m: -23.6605, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 220.0, speed_m_s: 0.00708717, curvature_1_m: -18.0641, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 230.0, speed_m_s: 0.00547716, curvature_1_m: -19.3502, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 240.0, speed_m_s: 0.00405661, curvature_1_m: -26.1595, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00290105, curvature_1_m: -38.391, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00597593, curvature_1_m: 25.5941, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -240.0, speed_m_s: 0.00759131, curvature_1_m: 25.8078, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -230.0, speed_m_s: 0.00926757, curvature_1_m: 29.8754, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -220.0, speed_m_s: 0.0108135, curvature_1_m: 33.6759, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -210.0, speed_m_s: 0.0103105, curvature_1_m: 49.8263, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0143342, curvature_1_m: 56.2256, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -190.0, speed_m_s: 0.0185533, curvature_1_m: 59.3389, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -180.0, speed_m_s: 0.0226205, curvature_1_m: 59.2444, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -170.0, speed_m_s: 0.0267206, curvature_1_m: 58.6196, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -160.0, speed_m_s: 0.0303852, curvature_1_m: 60.7497, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0336125, curvature_1_m: 68.5089, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -140.0, speed_m_s: 0.0370456, curvature_1_m: 69.2855, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -130.0, speed_m_s: 0.0384402, curvature_1_m: 70.4028, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -120.0, speed_m_s: 0.0389208, curvature_1_m: 68.683, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -110.0, speed_m_s: 0.0261181, curvature_1_m: 34.2968, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0261153, curvature_1_m: 37.0635, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -90.0, speed_m_s: 0.022187, curvature_1_m: 30.4455, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -80.0, speed_m_s: 0.0229899, curvature_1_m: 29.8316, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -70.0, speed_m_s: 0.0229977, curvature_1_m: 29.2678, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -60.0, speed_m_s: 0.0222981, curvature_1_m: 28.0107, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0214947, curvature_1_m: 26.9658, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -40.0, speed_m_s: 0.0199984, curvature_1_m: 26.3559, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -30.0, speed_m_s: 0.0188706, curvature_1_m: 23.7623, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -20.0, speed_m_s: 0.0181362, curvature_1_m: 18.5364, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -10.0, speed_m_s: 0.0177686, curvature_1_m: 10.3579, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0179536, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 175.0, bias_v: 10.0, speed_m_s: 0.0177686, curvature_1_m: -10.3579, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 20.0, speed_m_s: 0.0181362, curvature_1_m: -18.5364, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 30.0, speed_m_s: 0.0188706, curvature_1_m: -23.7623, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 40.0, speed_m_s: 0.0199984, curvature_1_m: -26.3559, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0214947, curvature_1_m: -26.9658, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 60.0, speed_m_s: 0.0222981, curvature_1_m: -28.0107, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 70.0, speed_m_s: 0.0229977, curvature_1_m: -29.2678, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 80.0, speed_m_s: 0.0229899, curvature_1_m: -29.8316, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 90.0, speed_m_s: 0.022187, curvature_1_m: -30.4455, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0261153, curvature_1_m: -37.0635, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 110.0, speed_m_s: 0.0261181, curvature_1_m: -34.2968, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 120.0, speed_m_s: 0.0389208, curvature_1_m: -68.683, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 130.0, speed_m_s: 0.0384402, curvature_1_m: -70.4028, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 140.0, speed_m_s: 0.0370456, curvature_1_m: -69.2855, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0336125, curvature_1_m: -68.5089, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 160.0, speed_m_s: 0.0303852, curvature_1_m: -60.7497, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 170.0, speed_m_s: 0.0267206, curvature_1_m: -58.6196, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 180.0, speed_m_s: 0.0226205, curvature_1_m: -59.2444, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 190.0, speed_m_s: 0.0185533, curvature_1_m: -59.3389, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0143342, curvature_1_m: -56.2256, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 210.0, speed_m_s: 0.0103105, curvature_1_m: -49.8263, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 220.0, speed_m_s: 0.0108135, curvature_1_m: -33.6759, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 230.0, speed_m_s: 0.00926757, curvature_1_m: -29.8754, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 240.0, speed_m_s: 0.00759131, curvature_1_m: -25.8078, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00597593, curvature_1_m: -25.5941, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.00945954, curvature_1_m: 38.4196, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -240.0, speed_m_s: 0.0111294, curvature_1_m: 40.43, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -230.0, speed_m_s: 0.0113568, curvature_1_m: 54.6714, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -220.0, speed_m_s: 0.0116575, curvature_1_m: 68.3742, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -210.0, speed_m_s: 0.0161518, curvature_1_m: 70.4244, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0205914, curvature_1_m: 69.2213, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -190.0, speed_m_s: 0.0249875, curvature_1_m: 66.6482, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -180.0, speed_m_s: 0.0291963, curvature_1_m: 65.0817, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -170.0, speed_m_s: 0.0332933, curvature_1_m: 64.8103, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -160.0, speed_m_s: 0.0370617, curvature_1_m: 67.2411, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0411361, curvature_1_m: 72.2313, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -140.0, speed_m_s: 0.0435904, curvature_1_m: 73.4889, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -130.0, speed_m_s: 0.0447901, curvature_1_m: 72.3466, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -120.0, speed_m_s: 0.0365502, curvature_1_m: 38.6041, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -110.0, speed_m_s: 0.0303233, curvature_1_m: 33.4787, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0306226, curvature_1_m: 34.9568, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -90.0, speed_m_s: 0.0249278, curvature_1_m: 27.899, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -80.0, speed_m_s: 0.026095, curvature_1_m: 26.9159, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -70.0, speed_m_s: 0.0263645, curvature_1_m: 25.9912, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -60.0, speed_m_s: 0.0266598, curvature_1_m: 24.4614, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.025515, curvature_1_m: 22.7843, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -40.0, speed_m_s: 0.0246595, curvature_1_m: 21.0887, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -30.0, speed_m_s: 0.0237742, curvature_1_m: 18.4642, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -20.0, speed_m_s: 0.0232297, curvature_1_m: 13.9011, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -10.0, speed_m_s: 0.0232001, curvature_1_m: 7.13166, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0231875, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 200.0, bias_v: 10.0, speed_m_s: 0.0232001, curvature_1_m: -7.13166, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 20.0, speed_m_s: 0.0232297, curvature_1_m: -13.9011, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 30.0, speed_m_s: 0.0237742, curvature_1_m: -18.4642, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 40.0, speed_m_s: 0.0246595, curvature_1_m: -21.0887, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.025515, curvature_1_m: -22.7843, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 60.0, speed_m_s: 0.0266598, curvature_1_m: -24.4614, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 70.0, speed_m_s: 0.0263645, curvature_1_m: -25.9912, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 80.0, speed_m_s: 0.026095, curvature_1_m: -26.9159, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 90.0, speed_m_s: 0.0249278, curvature_1_m: -27.899, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0306226, curvature_1_m: -34.9568, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 110.0, speed_m_s: 0.0303233, curvature_1_m: -33.4787, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 120.0, speed_m_s: 0.0365502, curvature_1_m: -38.6041, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 130.0, speed_m_s: 0.0447901, curvature_1_m: -72.3466, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 140.0, speed_m_s: 0.0435904, curvature_1_m: -73.4889, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0411361, curvature_1_m: -72.2313, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 160.0, speed_m_s: 0.0370617, curvature_1_m: -67.2411, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 170.0, speed_m_s: 0.0332933, curvature_1_m: -64.8103, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 180.0, speed_m_s: 0.0291963, curvature_1_m: -65.0817, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 190.0, speed_m_s: 0.0249875, curvature_1_m: -66.6482, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0205914, curvature_1_m: -69.2213, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 210.0, speed_m_s: 0.0161518, curvature_1_m: -70.4244, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 220.0, speed_m_s: 0.0116575, curvature_1_m: -68.3742, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 230.0, speed_m_s: 0.0113568, curvature_1_m: -54.6714, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 240.0, speed_m_s: 0.0111294, curvature_1_m: -40.43, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.00945954, curvature_1_m: -38.4196, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.0128227, curvature_1_m: 53.8994, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -240.0, speed_m_s: 0.0128055, curvature_1_m: 70.7593, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -230.0, speed_m_s: 0.0135286, curvature_1_m: 83.1792, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -220.0, speed_m_s: 0.0175149, curvature_1_m: 81.3795, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -210.0, speed_m_s: 0.0224794, curvature_1_m: 76.4579, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0268339, curvature_1_m: 73.3484, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -190.0, speed_m_s: 0.0310121, curvature_1_m: 71.5806, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -180.0, speed_m_s: 0.0352759, curvature_1_m: 70.2567, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -170.0, speed_m_s: 0.0398435, curvature_1_m: 68.2191, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -160.0, speed_m_s: 0.0438411, curvature_1_m: 71.6996, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0479706, curvature_1_m: 74.0866, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -140.0, speed_m_s: 0.0501706, curvature_1_m: 75.2846, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -130.0, speed_m_s: 0.0510191, curvature_1_m: 73.569, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -120.0, speed_m_s: 0.0447949, curvature_1_m: 39.8648, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -110.0, speed_m_s: 0.0358474, curvature_1_m: 31.4575, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0368005, curvature_1_m: 32.4715, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -90.0, speed_m_s: 0.0280827, curvature_1_m: 25.1163, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -80.0, speed_m_s: 0.0295277, curvature_1_m: 24.0385, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -70.0, speed_m_s: 0.0301184, curvature_1_m: 22.9568, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -60.0, speed_m_s: 0.0303613, curvature_1_m: 21.4255, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0303719, curvature_1_m: 19.2654, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -40.0, speed_m_s: 0.0299397, curvature_1_m: 17.1635, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -30.0, speed_m_s: 0.0294923, curvature_1_m: 14.1714, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -20.0, speed_m_s: 0.0293743, curvature_1_m: 9.90478, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -10.0, speed_m_s: 0.0294806, curvature_1_m: 4.862, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0294009, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 225.0, bias_v: 10.0, speed_m_s: 0.0294806, curvature_1_m: -4.862, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 20.0, speed_m_s: 0.0293743, curvature_1_m: -9.90478, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 30.0, speed_m_s: 0.0294923, curvature_1_m: -14.1714, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 40.0, speed_m_s: 0.0299397, curvature_1_m: -17.1635, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0303719, curvature_1_m: -19.2654, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 60.0, speed_m_s: 0.0303613, curvature_1_m: -21.4255, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 70.0, speed_m_s: 0.0301184, curvature_1_m: -22.9568, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 80.0, speed_m_s: 0.0295277, curvature_1_m: -24.0385, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 90.0, speed_m_s: 0.0280827, curvature_1_m: -25.1163, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0368005, curvature_1_m: -32.4715, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 110.0, speed_m_s: 0.0358474, curvature_1_m: -31.4575, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 120.0, speed_m_s: 0.0447949, curvature_1_m: -39.8648, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 130.0, speed_m_s: 0.0510191, curvature_1_m: -73.569, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 140.0, speed_m_s: 0.0501706, curvature_1_m: -75.2846, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0479706, curvature_1_m: -74.0866, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 160.0, speed_m_s: 0.0438411, curvature_1_m: -71.6996, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 170.0, speed_m_s: 0.0398435, curvature_1_m: -68.2191, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 180.0, speed_m_s: 0.0352759, curvature_1_m: -70.2567, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 190.0, speed_m_s: 0.0310121, curvature_1_m: -71.5806, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0268339, curvature_1_m: -73.3484, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 210.0, speed_m_s: 0.0224794, curvature_1_m: -76.4579, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 220.0, speed_m_s: 0.0175149, curvature_1_m: -81.3795, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 230.0, speed_m_s: 0.0135286, curvature_1_m: -83.1792, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 240.0, speed_m_s: 0.0128055, curvature_1_m: -70.7593, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.0128227, curvature_1_m: -53.8994, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0147863, curvature_1_m: 83.9068, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -240.0, speed_m_s: 0.0157218, curvature_1_m: 91.8914, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -230.0, speed_m_s: 0.0181145, curvature_1_m: 92.3654, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -220.0, speed_m_s: 0.0236276, curvature_1_m: 84.4626, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -210.0, speed_m_s: 0.0283036, curvature_1_m: 79.3759, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0323347, curvature_1_m: 77.6826, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -190.0, speed_m_s: 0.0369526, curvature_1_m: 75.0679, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -180.0, speed_m_s: 0.0412321, curvature_1_m: 73.3127, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -170.0, speed_m_s: 0.0457027, curvature_1_m: 71.0102, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -160.0, speed_m_s: 0.0507935, curvature_1_m: 75.3777, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0545065, curvature_1_m: 77.5662, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -140.0, speed_m_s: 0.0564615, curvature_1_m: 76.3557, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -130.0, speed_m_s: 0.0570156, curvature_1_m: 74.8079, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -120.0, speed_m_s: 0.0548823, curvature_1_m: 41.2341, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -110.0, speed_m_s: 0.0436047, curvature_1_m: 30.2172, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.044562, curvature_1_m: 30.7399, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -90.0, speed_m_s: 0.0320984, curvature_1_m: 22.1206, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -80.0, speed_m_s: 0.0341568, curvature_1_m: 20.7058, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -70.0, speed_m_s: 0.0352707, curvature_1_m: 19.2832, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -60.0, speed_m_s: 0.0378759, curvature_1_m: 17.7372, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.038224, curvature_1_m: 15.8386, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -40.0, speed_m_s: 0.0407806, curvature_1_m: 12.9275, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -30.0, speed_m_s: 0.0414932, curvature_1_m: 10.0862, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -20.0, speed_m_s: 0.0418422, curvature_1_m: 6.61279, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -10.0, speed_m_s: 0.0417713, curvature_1_m: 3.29206, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0419641, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 250.0, bias_v: 10.0, speed_m_s: 0.0417713, curvature_1_m: -3.29206, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 20.0, speed_m_s: 0.0418422, curvature_1_m: -6.61279, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 30.0, speed_m_s: 0.0414932, curvature_1_m: -10.0862, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 40.0, speed_m_s: 0.0407806, curvature_1_m: -12.9275, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.038224, curvature_1_m: -15.8386, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 60.0, speed_m_s: 0.0378759, curvature_1_m: -17.7372, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 70.0, speed_m_s: 0.0352707, curvature_1_m: -19.2832, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 80.0, speed_m_s: 0.0341568, curvature_1_m: -20.7058, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 90.0, speed_m_s: 0.0320984, curvature_1_m: -22.1206, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.044562, curvature_1_m: -30.7399, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 110.0, speed_m_s: 0.0436047, curvature_1_m: -30.2172, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 120.0, speed_m_s: 0.0548823, curvature_1_m: -41.2341, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 130.0, speed_m_s: 0.0570156, curvature_1_m: -74.8079, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 140.0, speed_m_s: 0.0564615, curvature_1_m: -76.3557, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0545065, curvature_1_m: -77.5662, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 160.0, speed_m_s: 0.0507935, curvature_1_m: -75.3777, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 170.0, speed_m_s: 0.0457027, curvature_1_m: -71.0102, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 180.0, speed_m_s: 0.0412321, curvature_1_m: -73.3127, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 190.0, speed_m_s: 0.0369526, curvature_1_m: -75.0679, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0323347, curvature_1_m: -77.6826, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 210.0, speed_m_s: 0.0283036, curvature_1_m: -79.3759, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 220.0, speed_m_s: 0.0236276, curvature_1_m: -84.4626, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 230.0, speed_m_s: 0.0181145, curvature_1_m: -92.3654, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 240.0, speed_m_s: 0.0157218, curvature_1_m: -91.8914, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0147863, curvature_1_m: -83.9068, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0181684, curvature_1_m: 96.3254, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -240.0, speed_m_s: 0.0190658, curvature_1_m: 99.7301, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -230.0, speed_m_s: 0.0245628, curvature_1_m: 90.7408, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -220.0, speed_m_s: 0.0293527, curvature_1_m: 85.3252, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -210.0, speed_m_s: 0.0334816, curvature_1_m: 82.8941, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0380737, curvature_1_m: 80.0839, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -190.0, speed_m_s: 0.0422214, curvature_1_m: 78.2201, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -180.0, speed_m_s: 0.04706, curvature_1_m: 75.013, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -170.0, speed_m_s: 0.0520988, curvature_1_m: 72.0966, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -160.0, speed_m_s: 0.0576857, curvature_1_m: 75.4507, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0609241, curvature_1_m: 77.9994, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -140.0, speed_m_s: 0.0626554, curvature_1_m: 77.1034, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -130.0, speed_m_s: 0.0631348, curvature_1_m: 74.9943, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -120.0, speed_m_s: 0.0711639, curvature_1_m: 44.2105, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -110.0, speed_m_s: 0.0520543, curvature_1_m: 29.4011, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0535305, curvature_1_m: 29.3196, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -90.0, speed_m_s: 0.0414512, curvature_1_m: 19.941, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -80.0, speed_m_s: 0.0440358, curvature_1_m: 18.4215, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -70.0, speed_m_s: 0.0461682, curvature_1_m: 16.7241, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -60.0, speed_m_s: 0.0473401, curvature_1_m: 14.8724, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0484316, curvature_1_m: 12.7176, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -40.0, speed_m_s: 0.0491502, curvature_1_m: 10.5031, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -30.0, speed_m_s: 0.0533784, curvature_1_m: 9.02323, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -20.0, speed_m_s: 0.0518319, curvature_1_m: 5.05707, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -10.0, speed_m_s: 0.0517131, curvature_1_m: 2.5702, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0518665, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 275.0, bias_v: 10.0, speed_m_s: 0.0517131, curvature_1_m: -2.5702, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 20.0, speed_m_s: 0.0518319, curvature_1_m: -5.05707, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 30.0, speed_m_s: 0.0533784, curvature_1_m: -9.02323, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 40.0, speed_m_s: 0.0491502, curvature_1_m: -10.5031, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0484316, curvature_1_m: -12.7176, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 60.0, speed_m_s: 0.0473401, curvature_1_m: -14.8724, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 70.0, speed_m_s: 0.0461682, curvature_1_m: -16.7241, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 80.0, speed_m_s: 0.0440358, curvature_1_m: -18.4215, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 90.0, speed_m_s: 0.0414512, curvature_1_m: -19.941, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0535305, curvature_1_m: -29.3196, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 110.0, speed_m_s: 0.0520543, curvature_1_m: -29.4011, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 120.0, speed_m_s: 0.0711639, curvature_1_m: -44.2105, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 130.0, speed_m_s: 0.0631348, curvature_1_m: -74.9943, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 140.0, speed_m_s: 0.0626554, curvature_1_m: -77.1034, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0609241, curvature_1_m: -77.9994, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 160.0, speed_m_s: 0.0576857, curvature_1_m: -75.4507, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 170.0, speed_m_s: 0.0520988, curvature_1_m: -72.0966, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 180.0, speed_m_s: 0.04706, curvature_1_m: -75.013, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 190.0, speed_m_s: 0.0422214, curvature_1_m: -78.2201, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0380737, curvature_1_m: -80.0839, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 210.0, speed_m_s: 0.0334816, curvature_1_m: -82.8941, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 220.0, speed_m_s: 0.0293527, curvature_1_m: -85.3252, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 230.0, speed_m_s: 0.0245628, curvature_1_m: -90.7408, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 240.0, speed_m_s: 0.0190658, curvature_1_m: -99.7301, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0181684, curvature_1_m: -96.3254, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0215372, curvature_1_m: 102.7, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -240.0, speed_m_s: 0.0243012, curvature_1_m: 100.045, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -230.0, speed_m_s: 0.0299649, curvature_1_m: 91.3865, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -220.0, speed_m_s: 0.0343021, curvature_1_m: 87.8804, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -210.0, speed_m_s: 0.0386877, curvature_1_m: 85.2348, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0429455, curvature_1_m: 82.6809, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -190.0, speed_m_s: 0.0481395, curvature_1_m: 78.7222, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -180.0, speed_m_s: 0.0527111, curvature_1_m: 75.9979, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -170.0, speed_m_s: 0.0582996, curvature_1_m: 72.6136, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -160.0, speed_m_s: 0.0637536, curvature_1_m: 77.8779, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0671515, curvature_1_m: 78.7076, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -140.0, speed_m_s: 0.068732, curvature_1_m: 77.2943, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -130.0, speed_m_s: 0.0693722, curvature_1_m: 74.3838, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -120.0, speed_m_s: 0.0775378, curvature_1_m: 38.4858, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -110.0, speed_m_s: 0.0773208, curvature_1_m: 24.6926, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0640058, curvature_1_m: 28.6022, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -90.0, speed_m_s: 0.0655124, curvature_1_m: 27.517, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -80.0, speed_m_s: 0.0509314, curvature_1_m: 16.2876, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -70.0, speed_m_s: 0.0535164, curvature_1_m: 14.6641, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -60.0, speed_m_s: 0.0557893, curvature_1_m: 12.6558, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0573731, curvature_1_m: 10.6949, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -40.0, speed_m_s: 0.0590558, curvature_1_m: 8.40083, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -30.0, speed_m_s: 0.0600519, curvature_1_m: 6.09705, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -20.0, speed_m_s: 0.0600187, curvature_1_m: 4.1873, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -10.0, speed_m_s: 0.0598916, curvature_1_m: 2.1415, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0599187, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 300.0, bias_v: 10.0, speed_m_s: 0.0598916, curvature_1_m: -2.1415, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 20.0, speed_m_s: 0.0600187, curvature_1_m: -4.1873, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 30.0, speed_m_s: 0.0600519, curvature_1_m: -6.09705, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 40.0, speed_m_s: 0.0590558, curvature_1_m: -8.40083, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0573731, curvature_1_m: -10.6949, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 60.0, speed_m_s: 0.0557893, curvature_1_m: -12.6558, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 70.0, speed_m_s: 0.0535164, curvature_1_m: -14.6641, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 80.0, speed_m_s: 0.0509314, curvature_1_m: -16.2876, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 90.0, speed_m_s: 0.0655124, curvature_1_m: -27.517, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0640058, curvature_1_m: -28.6022, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 110.0, speed_m_s: 0.0773208, curvature_1_m: -24.6926, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 120.0, speed_m_s: 0.0775378, curvature_1_m: -38.4858, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 130.0, speed_m_s: 0.0693722, curvature_1_m: -74.3838, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 140.0, speed_m_s: 0.068732, curvature_1_m: -77.2943, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0671515, curvature_1_m: -78.7076, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 160.0, speed_m_s: 0.0637536, curvature_1_m: -77.8779, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 170.0, speed_m_s: 0.0582996, curvature_1_m: -72.6136, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 180.0, speed_m_s: 0.0527111, curvature_1_m: -75.9979, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 190.0, speed_m_s: 0.0481395, curvature_1_m: -78.7222, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0429455, curvature_1_m: -82.6809, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 210.0, speed_m_s: 0.0386877, curvature_1_m: -85.2348, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 220.0, speed_m_s: 0.0343021, curvature_1_m: -87.8804, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 230.0, speed_m_s: 0.0299649, curvature_1_m: -91.3865, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 240.0, speed_m_s: 0.0243012, curvature_1_m: -100.045, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0215372, curvature_1_m: -102.7, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.024627, curvature_1_m: 106.234, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -240.0, speed_m_s: 0.0302607, curvature_1_m: 96.5065, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -230.0, speed_m_s: 0.0348429, curvature_1_m: 92.5417, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -220.0, speed_m_s: 0.0389224, curvature_1_m: 90.4811, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -210.0, speed_m_s: 0.0437762, curvature_1_m: 86.2018, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0484156, curvature_1_m: 82.9706, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -190.0, speed_m_s: 0.0531995, curvature_1_m: 79.7267, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -180.0, speed_m_s: 0.0583283, curvature_1_m: 76.2821, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -170.0, speed_m_s: 0.0637808, curvature_1_m: 73.892, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -160.0, speed_m_s: 0.069384, curvature_1_m: 78.6692, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0730095, curvature_1_m: 78.65, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -140.0, speed_m_s: 0.0748844, curvature_1_m: 76.2217, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -130.0, speed_m_s: 0.075303, curvature_1_m: 74.3347, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -120.0, speed_m_s: 0.0822831, curvature_1_m: 42.6122, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -110.0, speed_m_s: 0.08348, curvature_1_m: 34.6769, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0813937, curvature_1_m: 22.2167, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -90.0, speed_m_s: 0.0773202, curvature_1_m: 26.6469, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -80.0, speed_m_s: 0.0568823, curvature_1_m: 14.1487, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -70.0, speed_m_s: 0.0602481, curvature_1_m: 12.5196, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -60.0, speed_m_s: 0.0630519, curvature_1_m: 10.7406, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0655344, curvature_1_m: 8.80246, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -40.0, speed_m_s: 0.0673707, curvature_1_m: 6.70369, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -30.0, speed_m_s: 0.0679675, curvature_1_m: 5.08437, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -20.0, speed_m_s: 0.0682438, curvature_1_m: 3.44171, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -10.0, speed_m_s: 0.0681499, curvature_1_m: 1.76271, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0683797, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 325.0, bias_v: 10.0, speed_m_s: 0.0681499, curvature_1_m: -1.76271, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 20.0, speed_m_s: 0.0682438, curvature_1_m: -3.44171, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 30.0, speed_m_s: 0.0679675, curvature_1_m: -5.08437, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 40.0, speed_m_s: 0.0673707, curvature_1_m: -6.70369, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0655344, curvature_1_m: -8.80246, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 60.0, speed_m_s: 0.0630519, curvature_1_m: -10.7406, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 70.0, speed_m_s: 0.0602481, curvature_1_m: -12.5196, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 80.0, speed_m_s: 0.0568823, curvature_1_m: -14.1487, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 90.0, speed_m_s: 0.0773202, curvature_1_m: -26.6469, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0813937, curvature_1_m: -22.2167, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 110.0, speed_m_s: 0.08348, curvature_1_m: -34.6769, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 120.0, speed_m_s: 0.0822831, curvature_1_m: -42.6122, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 130.0, speed_m_s: 0.075303, curvature_1_m: -74.3347, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 140.0, speed_m_s: 0.0748844, curvature_1_m: -76.2217, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0730095, curvature_1_m: -78.65, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 160.0, speed_m_s: 0.069384, curvature_1_m: -78.6692, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 170.0, speed_m_s: 0.0637808, curvature_1_m: -73.892, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 180.0, speed_m_s: 0.0583283, curvature_1_m: -76.2821, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 190.0, speed_m_s: 0.0531995, curvature_1_m: -79.7267, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0484156, curvature_1_m: -82.9706, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 210.0, speed_m_s: 0.0437762, curvature_1_m: -86.2018, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 220.0, speed_m_s: 0.0389224, curvature_1_m: -90.4811, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 230.0, speed_m_s: 0.0348429, curvature_1_m: -92.5417, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 240.0, speed_m_s: 0.0302607, curvature_1_m: -96.5065, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.024627, curvature_1_m: -106.234, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0289317, curvature_1_m: 104.591, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -240.0, speed_m_s: 0.0351147, curvature_1_m: 96.8983, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -230.0, speed_m_s: 0.0392058, curvature_1_m: 94.6066, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -220.0, speed_m_s: 0.0443805, curvature_1_m: 89.3988, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -210.0, speed_m_s: 0.0480747, curvature_1_m: 88.0254, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0535269, curvature_1_m: 83.287, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -190.0, speed_m_s: 0.0579653, curvature_1_m: 80.4582, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -180.0, speed_m_s: 0.0636777, curvature_1_m: 76.2966, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -170.0, speed_m_s: 0.0693318, curvature_1_m: 72.7444, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -160.0, speed_m_s: 0.075075, curvature_1_m: 77.7492, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0792295, curvature_1_m: 77.1891, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -140.0, speed_m_s: 0.0805973, curvature_1_m: 76.2682, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -130.0, speed_m_s: 0.0813125, curvature_1_m: 73.6571, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -120.0, speed_m_s: 0.0857848, curvature_1_m: 46.7918, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -110.0, speed_m_s: 0.0879421, curvature_1_m: 33.494, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0887793, curvature_1_m: 31.7033, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -90.0, speed_m_s: 0.0857565, curvature_1_m: 18.8354, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -80.0, speed_m_s: 0.0861169, curvature_1_m: 17.9354, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -70.0, speed_m_s: 0.0862987, curvature_1_m: 16.5355, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -60.0, speed_m_s: 0.0692665, curvature_1_m: 8.55822, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0723494, curvature_1_m: 6.72483, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -40.0, speed_m_s: 0.0737405, curvature_1_m: 5.4056, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -30.0, speed_m_s: 0.0744657, curvature_1_m: 4.19118, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -20.0, speed_m_s: 0.0749124, curvature_1_m: 2.86009, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -10.0, speed_m_s: 0.0751705, curvature_1_m: 1.43817, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.0754391, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 350.0, bias_v: 10.0, speed_m_s: 0.0751705, curvature_1_m: -1.43817, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 20.0, speed_m_s: 0.0749124, curvature_1_m: -2.86009, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 30.0, speed_m_s: 0.0744657, curvature_1_m: -4.19118, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 40.0, speed_m_s: 0.0737405, curvature_1_m: -5.4056, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0723494, curvature_1_m: -6.72483, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 60.0, speed_m_s: 0.0692665, curvature_1_m: -8.55822, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 70.0, speed_m_s: 0.0862987, curvature_1_m: -16.5355, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 80.0, speed_m_s: 0.0861169, curvature_1_m: -17.9354, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 90.0, speed_m_s: 0.0857565, curvature_1_m: -18.8354, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0887793, curvature_1_m: -31.7033, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 110.0, speed_m_s: 0.0879421, curvature_1_m: -33.494, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 120.0, speed_m_s: 0.0857848, curvature_1_m: -46.7918, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 130.0, speed_m_s: 0.0813125, curvature_1_m: -73.6571, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 140.0, speed_m_s: 0.0805973, curvature_1_m: -76.2682, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0792295, curvature_1_m: -77.1891, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 160.0, speed_m_s: 0.075075, curvature_1_m: -77.7492, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 170.0, speed_m_s: 0.0693318, curvature_1_m: -72.7444, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 180.0, speed_m_s: 0.0636777, curvature_1_m: -76.2966, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 190.0, speed_m_s: 0.0579653, curvature_1_m: -80.4582, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0535269, curvature_1_m: -83.287, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 210.0, speed_m_s: 0.0480747, curvature_1_m: -88.0254, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 220.0, speed_m_s: 0.0443805, curvature_1_m: -89.3988, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 230.0, speed_m_s: 0.0392058, curvature_1_m: -94.6066, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 240.0, speed_m_s: 0.0351147, curvature_1_m: -96.8983, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0289317, curvature_1_m: -104.591, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0345272, curvature_1_m: 101.857, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -240.0, speed_m_s: 0.0394662, curvature_1_m: 97.8775, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -230.0, speed_m_s: 0.0440501, curvature_1_m: 94.0589, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -220.0, speed_m_s: 0.0485219, curvature_1_m: 90.704, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -210.0, speed_m_s: 0.0528593, curvature_1_m: 87.8839, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0584181, curvature_1_m: 83.058, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -190.0, speed_m_s: 0.0630161, curvature_1_m: 80.0902, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -180.0, speed_m_s: 0.0687924, curvature_1_m: 76.0402, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -170.0, speed_m_s: 0.0745259, curvature_1_m: 73.6248, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -160.0, speed_m_s: 0.0804317, curvature_1_m: 77.0907, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0844255, curvature_1_m: 76.9623, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -140.0, speed_m_s: 0.0862636, curvature_1_m: 75.5914, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -130.0, speed_m_s: 0.087317, curvature_1_m: 72.5701, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -120.0, speed_m_s: 0.087768, curvature_1_m: 68.372, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -110.0, speed_m_s: 0.0922571, curvature_1_m: 38.6093, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0931654, curvature_1_m: 29.9425, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -90.0, speed_m_s: 0.0941002, curvature_1_m: 27.5915, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -80.0, speed_m_s: 0.0930494, curvature_1_m: 21.0379, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -70.0, speed_m_s: 0.0927512, curvature_1_m: 13.7207, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -60.0, speed_m_s: 0.0941647, curvature_1_m: 12.1149, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0772227, curvature_1_m: 5.08411, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -40.0, speed_m_s: 0.0787519, curvature_1_m: 4.25689, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -30.0, speed_m_s: 0.0796823, curvature_1_m: 3.32899, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -20.0, speed_m_s: 0.0801809, curvature_1_m: 2.28415, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -10.0, speed_m_s: 0.0804271, curvature_1_m: 1.17927, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.0805381, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 375.0, bias_v: 10.0, speed_m_s: 0.0804271, curvature_1_m: -1.17927, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 20.0, speed_m_s: 0.0801809, curvature_1_m: -2.28415, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 30.0, speed_m_s: 0.0796823, curvature_1_m: -3.32899, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 40.0, speed_m_s: 0.0787519, curvature_1_m: -4.25689, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0772227, curvature_1_m: -5.08411, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 60.0, speed_m_s: 0.0941647, curvature_1_m: -12.1149, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 70.0, speed_m_s: 0.0927512, curvature_1_m: -13.7207, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 80.0, speed_m_s: 0.0930494, curvature_1_m: -21.0379, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 90.0, speed_m_s: 0.0941002, curvature_1_m: -27.5915, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0931654, curvature_1_m: -29.9425, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 110.0, speed_m_s: 0.0922571, curvature_1_m: -38.6093, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 120.0, speed_m_s: 0.087768, curvature_1_m: -68.372, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 130.0, speed_m_s: 0.087317, curvature_1_m: -72.5701, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 140.0, speed_m_s: 0.0862636, curvature_1_m: -75.5914, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0844255, curvature_1_m: -76.9623, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 160.0, speed_m_s: 0.0804317, curvature_1_m: -77.0907, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 170.0, speed_m_s: 0.0745259, curvature_1_m: -73.6248, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 180.0, speed_m_s: 0.0687924, curvature_1_m: -76.0402, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 190.0, speed_m_s: 0.0630161, curvature_1_m: -80.0902, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0584181, curvature_1_m: -83.058, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 210.0, speed_m_s: 0.0528593, curvature_1_m: -87.8839, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 220.0, speed_m_s: 0.0485219, curvature_1_m: -90.704, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 230.0, speed_m_s: 0.0440501, curvature_1_m: -94.0589, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 240.0, speed_m_s: 0.0394662, curvature_1_m: -97.8775, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0345272, curvature_1_m: -101.857, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0389629, curvature_1_m: 101.809, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -240.0, speed_m_s: 0.0433047, curvature_1_m: 99.3693, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -230.0, speed_m_s: 0.0483304, curvature_1_m: 94.4076, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -220.0, speed_m_s: 0.0525078, curvature_1_m: 91.4822, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -210.0, speed_m_s: 0.0576411, curvature_1_m: 87.0767, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0628584, curvature_1_m: 83.0249, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -190.0, speed_m_s: 0.0676022, curvature_1_m: 79.7642, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -180.0, speed_m_s: 0.0736529, curvature_1_m: 75.4848, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -170.0, speed_m_s: 0.0792679, curvature_1_m: 71.8132, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -160.0, speed_m_s: 0.0857234, curvature_1_m: 76.2196, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.08958, curvature_1_m: 76.1812, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -140.0, speed_m_s: 0.0920753, curvature_1_m: 74.3875, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -130.0, speed_m_s: 0.093451, curvature_1_m: 70.8629, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -120.0, speed_m_s: 0.0937572, curvature_1_m: 67.6221, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -110.0, speed_m_s: 0.0959661, curvature_1_m: 44.473, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0980379, curvature_1_m: 34.1855, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -90.0, speed_m_s: 0.0995244, curvature_1_m: 25.2368, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -80.0, speed_m_s: 0.10102, curvature_1_m: 22.6802, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -70.0, speed_m_s: 0.102295, curvature_1_m: 20.277, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -60.0, speed_m_s: 0.102084, curvature_1_m: 14.1818, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.102246, curvature_1_m: 8.23382, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -40.0, speed_m_s: 0.102926, curvature_1_m: 6.86992, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -30.0, speed_m_s: 0.103474, curvature_1_m: 5.19378, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -20.0, speed_m_s: 0.103992, curvature_1_m: 3.35708, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -10.0, speed_m_s: 0.104184, curvature_1_m: 1.63296, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.104628, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 400.0, bias_v: 10.0, speed_m_s: 0.104184, curvature_1_m: -1.63296, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 20.0, speed_m_s: 0.103992, curvature_1_m: -3.35708, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 30.0, speed_m_s: 0.103474, curvature_1_m: -5.19378, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 40.0, speed_m_s: 0.102926, curvature_1_m: -6.86992, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.102246, curvature_1_m: -8.23382, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 60.0, speed_m_s: 0.102084, curvature_1_m: -14.1818, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 70.0, speed_m_s: 0.102295, curvature_1_m: -20.277, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 80.0, speed_m_s: 0.10102, curvature_1_m: -22.6802, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 90.0, speed_m_s: 0.0995244, curvature_1_m: -25.2368, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0980379, curvature_1_m: -34.1855, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 110.0, speed_m_s: 0.0959661, curvature_1_m: -44.473, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 120.0, speed_m_s: 0.0937572, curvature_1_m: -67.6221, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 130.0, speed_m_s: 0.093451, curvature_1_m: -70.8629, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 140.0, speed_m_s: 0.0920753, curvature_1_m: -74.3875, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.08958, curvature_1_m: -76.1812, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 160.0, speed_m_s: 0.0857234, curvature_1_m: -76.2196, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 170.0, speed_m_s: 0.0792679, curvature_1_m: -71.8132, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 180.0, speed_m_s: 0.0736529, curvature_1_m: -75.4848, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 190.0, speed_m_s: 0.0676022, curvature_1_m: -79.7642, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0628584, curvature_1_m: -83.0249, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 210.0, speed_m_s: 0.0576411, curvature_1_m: -87.0767, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 220.0, speed_m_s: 0.0525078, curvature_1_m: -91.4822, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 230.0, speed_m_s: 0.0483304, curvature_1_m: -94.4076, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 240.0, speed_m_s: 0.0433047, curvature_1_m: -99.3693, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0389629, curvature_1_m: -101.809, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0429033, curvature_1_m: 102.313, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -240.0, speed_m_s: 0.0476849, curvature_1_m: 98.1486, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -230.0, speed_m_s: 0.0526495, curvature_1_m: 93.6751, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -220.0, speed_m_s: 0.0564037, curvature_1_m: 91.7039, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -210.0, speed_m_s: 0.0619185, curvature_1_m: 86.6901, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0673242, curvature_1_m: 82.5404, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -190.0, speed_m_s: 0.0718374, curvature_1_m: 79.5139, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -180.0, speed_m_s: 0.0782042, curvature_1_m: 74.8793, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -170.0, speed_m_s: 0.0840561, curvature_1_m: 71.4695, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -160.0, speed_m_s: 0.0901023, curvature_1_m: 75.1849, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0947173, curvature_1_m: 74.9235, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -140.0, speed_m_s: 0.0975745, curvature_1_m: 72.4634, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -130.0, speed_m_s: 0.0990476, curvature_1_m: 70.2483, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -120.0, speed_m_s: 0.100252, curvature_1_m: 65.6396, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -110.0, speed_m_s: 0.100632, curvature_1_m: 61.3227, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.102947, curvature_1_m: 35.9931, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -90.0, speed_m_s: 0.105099, curvature_1_m: 28.6908, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -80.0, speed_m_s: 0.107388, curvature_1_m: 20.3212, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -70.0, speed_m_s: 0.109633, curvature_1_m: 17.7974, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -60.0, speed_m_s: 0.111333, curvature_1_m: 15.2883, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.112884, curvature_1_m: 12.6812, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -40.0, speed_m_s: 0.11435, curvature_1_m: 9.89056, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -30.0, speed_m_s: 0.112064, curvature_1_m: 5.95403, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -20.0, speed_m_s: 0.108672, curvature_1_m: 2.66549, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -10.0, speed_m_s: 0.108709, curvature_1_m: 1.40345, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.108968, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 425.0, bias_v: 10.0, speed_m_s: 0.108709, curvature_1_m: -1.40345, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 20.0, speed_m_s: 0.108672, curvature_1_m: -2.66549, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 30.0, speed_m_s: 0.112064, curvature_1_m: -5.95403, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 40.0, speed_m_s: 0.11435, curvature_1_m: -9.89056, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.112884, curvature_1_m: -12.6812, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 60.0, speed_m_s: 0.111333, curvature_1_m: -15.2883, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 70.0, speed_m_s: 0.109633, curvature_1_m: -17.7974, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 80.0, speed_m_s: 0.107388, curvature_1_m: -20.3212, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 90.0, speed_m_s: 0.105099, curvature_1_m: -28.6908, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.102947, curvature_1_m: -35.9931, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 110.0, speed_m_s: 0.100632, curvature_1_m: -61.3227, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 120.0, speed_m_s: 0.100252, curvature_1_m: -65.6396, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 130.0, speed_m_s: 0.0990476, curvature_1_m: -70.2483, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 140.0, speed_m_s: 0.0975745, curvature_1_m: -72.4634, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0947173, curvature_1_m: -74.9235, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 160.0, speed_m_s: 0.0901023, curvature_1_m: -75.1849, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 170.0, speed_m_s: 0.0840561, curvature_1_m: -71.4695, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 180.0, speed_m_s: 0.0782042, curvature_1_m: -74.8793, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 190.0, speed_m_s: 0.0718374, curvature_1_m: -79.5139, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0673242, curvature_1_m: -82.5404, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 210.0, speed_m_s: 0.0619185, curvature_1_m: -86.6901, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 220.0, speed_m_s: 0.0564037, curvature_1_m: -91.7039, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 230.0, speed_m_s: 0.0526495, curvature_1_m: -93.6751, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 240.0, speed_m_s: 0.0476849, curvature_1_m: -98.1486, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0429033, curvature_1_m: -102.313, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0466848, curvature_1_m: 102.468, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -240.0, speed_m_s: 0.0515189, curvature_1_m: 98.0963, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -230.0, speed_m_s: 0.0564897, curvature_1_m: 93.6298, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -220.0, speed_m_s: 0.0603238, curvature_1_m: 91.3399, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -210.0, speed_m_s: 0.065611, curvature_1_m: 86.6959, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0713037, curvature_1_m: 81.9504, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -190.0, speed_m_s: 0.076197, curvature_1_m: 78.6887, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -180.0, speed_m_s: 0.0823062, curvature_1_m: 74.1663, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -170.0, speed_m_s: 0.0883021, curvature_1_m: 70.5936, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -160.0, speed_m_s: 0.0945254, curvature_1_m: 76.6482, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.098987, curvature_1_m: 74.9579, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -140.0, speed_m_s: 0.102866, curvature_1_m: 72.2492, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -130.0, speed_m_s: 0.105026, curvature_1_m: 68.1632, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -120.0, speed_m_s: 0.106171, curvature_1_m: 64.6237, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -110.0, speed_m_s: 0.107247, curvature_1_m: 59.7907, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.108246, curvature_1_m: 54.3567, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -90.0, speed_m_s: 0.110992, curvature_1_m: 32.6084, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -80.0, speed_m_s: 0.113905, curvature_1_m: 23.238, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -70.0, speed_m_s: 0.116481, curvature_1_m: 20.1204, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -60.0, speed_m_s: 0.118625, curvature_1_m: 13.3191, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.120672, curvature_1_m: 10.8265, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -40.0, speed_m_s: 0.121513, curvature_1_m: 8.69189, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -30.0, speed_m_s: 0.122214, curvature_1_m: 6.49341, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -20.0, speed_m_s: 0.122982, curvature_1_m: 4.27374, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -10.0, speed_m_s: 0.124219, curvature_1_m: 2.05532, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.125579, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 450.0, bias_v: 10.0, speed_m_s: 0.124219, curvature_1_m: -2.05532, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 20.0, speed_m_s: 0.122982, curvature_1_m: -4.27374, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 30.0, speed_m_s: 0.122214, curvature_1_m: -6.49341, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 40.0, speed_m_s: 0.121513, curvature_1_m: -8.69189, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.120672, curvature_1_m: -10.8265, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 60.0, speed_m_s: 0.118625, curvature_1_m: -13.3191, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 70.0, speed_m_s: 0.116481, curvature_1_m: -20.1204, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 80.0, speed_m_s: 0.113905, curvature_1_m: -23.238, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 90.0, speed_m_s: 0.110992, curvature_1_m: -32.6084, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.108246, curvature_1_m: -54.3567, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 110.0, speed_m_s: 0.107247, curvature_1_m: -59.7907, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 120.0, speed_m_s: 0.106171, curvature_1_m: -64.6237, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 130.0, speed_m_s: 0.105026, curvature_1_m: -68.1632, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 140.0, speed_m_s: 0.102866, curvature_1_m: -72.2492, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.098987, curvature_1_m: -74.9579, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 160.0, speed_m_s: 0.0945254, curvature_1_m: -76.6482, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 170.0, speed_m_s: 0.0883021, curvature_1_m: -70.5936, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 180.0, speed_m_s: 0.0823062, curvature_1_m: -74.1663, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 190.0, speed_m_s: 0.076197, curvature_1_m: -78.6887, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0713037, curvature_1_m: -81.9504, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 210.0, speed_m_s: 0.065611, curvature_1_m: -86.6959, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 220.0, speed_m_s: 0.0603238, curvature_1_m: -91.3399, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 230.0, speed_m_s: 0.0564897, curvature_1_m: -93.6298, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 240.0, speed_m_s: 0.0515189, curvature_1_m: -98.0963, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0466848, curvature_1_m: -102.468, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0502119, curvature_1_m: 102.251, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -240.0, speed_m_s: 0.0550211, curvature_1_m: 97.9891, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -230.0, speed_m_s: 0.0599459, curvature_1_m: 93.463, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -220.0, speed_m_s: 0.0641118, curvature_1_m: 90.4084, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -210.0, speed_m_s: 0.0696115, curvature_1_m: 85.631, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0751937, curvature_1_m: 81.2629, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -190.0, speed_m_s: 0.0802468, curvature_1_m: 77.5642, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -180.0, speed_m_s: 0.0860265, curvature_1_m: 73.4356, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -170.0, speed_m_s: 0.0924725, curvature_1_m: 69.5416, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -160.0, speed_m_s: 0.0979081, curvature_1_m: 74.0203, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.104054, curvature_1_m: 73.3676, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -140.0, speed_m_s: 0.107616, curvature_1_m: 69.5245, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -130.0, speed_m_s: 0.110335, curvature_1_m: 67.1974, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -120.0, speed_m_s: 0.112401, curvature_1_m: 62.672, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -110.0, speed_m_s: 0.114179, curvature_1_m: 57.6434, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.115654, curvature_1_m: 52.41, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -90.0, speed_m_s: 0.1175, curvature_1_m: 46.4461, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -80.0, speed_m_s: 0.119786, curvature_1_m: 40.1531, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -70.0, speed_m_s: 0.123736, curvature_1_m: 20.6283, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -60.0, speed_m_s: 0.126561, curvature_1_m: 14.9818, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.129288, curvature_1_m: 12.0899, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -40.0, speed_m_s: 0.128278, curvature_1_m: 7.67646, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -30.0, speed_m_s: 0.129077, curvature_1_m: 5.76238, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -20.0, speed_m_s: 0.129727, curvature_1_m: 3.8225, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -10.0, speed_m_s: 0.130936, curvature_1_m: 1.87712, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.132678, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 475.0, bias_v: 10.0, speed_m_s: 0.130936, curvature_1_m: -1.87712, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 20.0, speed_m_s: 0.129727, curvature_1_m: -3.8225, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 30.0, speed_m_s: 0.129077, curvature_1_m: -5.76238, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 40.0, speed_m_s: 0.128278, curvature_1_m: -7.67646, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.129288, curvature_1_m: -12.0899, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 60.0, speed_m_s: 0.126561, curvature_1_m: -14.9818, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 70.0, speed_m_s: 0.123736, curvature_1_m: -20.6283, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 80.0, speed_m_s: 0.119786, curvature_1_m: -40.1531, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 90.0, speed_m_s: 0.1175, curvature_1_m: -46.4461, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.115654, curvature_1_m: -52.41, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 110.0, speed_m_s: 0.114179, curvature_1_m: -57.6434, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 120.0, speed_m_s: 0.112401, curvature_1_m: -62.672, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 130.0, speed_m_s: 0.110335, curvature_1_m: -67.1974, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 140.0, speed_m_s: 0.107616, curvature_1_m: -69.5245, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.104054, curvature_1_m: -73.3676, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 160.0, speed_m_s: 0.0979081, curvature_1_m: -74.0203, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 170.0, speed_m_s: 0.0924725, curvature_1_m: -69.5416, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 180.0, speed_m_s: 0.0860265, curvature_1_m: -73.4356, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 190.0, speed_m_s: 0.0802468, curvature_1_m: -77.5642, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0751937, curvature_1_m: -81.2629, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 210.0, speed_m_s: 0.0696115, curvature_1_m: -85.631, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 220.0, speed_m_s: 0.0641118, curvature_1_m: -90.4084, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 230.0, speed_m_s: 0.0599459, curvature_1_m: -93.463, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 240.0, speed_m_s: 0.0550211, curvature_1_m: -97.9891, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0502119, curvature_1_m: -102.251, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0536791, curvature_1_m: 101.447, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -240.0, speed_m_s: 0.0589186, curvature_1_m: 96.3646, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -230.0, speed_m_s: 0.063575, curvature_1_m: 92.619, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -220.0, speed_m_s: 0.0675384, curvature_1_m: 89.8051, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -210.0, speed_m_s: 0.0729446, curvature_1_m: 85.1424, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0789071, curvature_1_m: 80.1954, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -190.0, speed_m_s: 0.0845817, curvature_1_m: 75.9737, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -180.0, speed_m_s: 0.0898912, curvature_1_m: 72.2151, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -170.0, speed_m_s: 0.0963504, curvature_1_m: 68.8846, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -160.0, speed_m_s: 0.102349, curvature_1_m: 71.368, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.107999, curvature_1_m: 71.5008, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -140.0, speed_m_s: 0.112328, curvature_1_m: 68.9298, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -130.0, speed_m_s: 0.11642, curvature_1_m: 64.4235, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -120.0, speed_m_s: 0.118785, curvature_1_m: 60.1161, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -110.0, speed_m_s: 0.121153, curvature_1_m: 55.309, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.123181, curvature_1_m: 50.2734, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -90.0, speed_m_s: 0.125609, curvature_1_m: 44.4861, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -80.0, speed_m_s: 0.128767, curvature_1_m: 38.1361, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -70.0, speed_m_s: 0.132152, curvature_1_m: 31.9993, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -60.0, speed_m_s: 0.136046, curvature_1_m: 26.0343, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.137476, curvature_1_m: 12.3689, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -40.0, speed_m_s: 0.137722, curvature_1_m: 8.65784, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -30.0, speed_m_s: 0.138847, curvature_1_m: 6.44062, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -20.0, speed_m_s: 0.139805, curvature_1_m: 4.20344, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -10.0, speed_m_s: 0.141976, curvature_1_m: 1.99551, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.141665, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 500.0, bias_v: 10.0, speed_m_s: 0.141976, curvature_1_m: -1.99551, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 20.0, speed_m_s: 0.139805, curvature_1_m: -4.20344, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 30.0, speed_m_s: 0.138847, curvature_1_m: -6.44062, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 40.0, speed_m_s: 0.137722, curvature_1_m: -8.65784, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.137476, curvature_1_m: -12.3689, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 60.0, speed_m_s: 0.136046, curvature_1_m: -26.0343, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 70.0, speed_m_s: 0.132152, curvature_1_m: -31.9993, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 80.0, speed_m_s: 0.128767, curvature_1_m: -38.1361, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 90.0, speed_m_s: 0.125609, curvature_1_m: -44.4861, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.123181, curvature_1_m: -50.2734, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 110.0, speed_m_s: 0.121153, curvature_1_m: -55.309, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 120.0, speed_m_s: 0.118785, curvature_1_m: -60.1161, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 130.0, speed_m_s: 0.11642, curvature_1_m: -64.4235, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 140.0, speed_m_s: 0.112328, curvature_1_m: -68.9298, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.107999, curvature_1_m: -71.5008, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 160.0, speed_m_s: 0.102349, curvature_1_m: -71.368, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 170.0, speed_m_s: 0.0963504, curvature_1_m: -68.8846, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 180.0, speed_m_s: 0.0898912, curvature_1_m: -72.2151, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 190.0, speed_m_s: 0.0845817, curvature_1_m: -75.9737, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0789071, curvature_1_m: -80.1954, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 210.0, speed_m_s: 0.0729446, curvature_1_m: -85.1424, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 220.0, speed_m_s: 0.0675384, curvature_1_m: -89.8051, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 230.0, speed_m_s: 0.063575, curvature_1_m: -92.619, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 240.0, speed_m_s: 0.0589133, curvature_1_m: -96.4215, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0536761, curvature_1_m: -101.425, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.000198116, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -240.0, speed_m_s: 0.000318671, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -230.0, speed_m_s: 0.000492378, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -220.0, speed_m_s: 0.00066069, curvature_1_m: 91.41, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -210.0, speed_m_s: 0.00105198, curvature_1_m: 70.6786, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.00202125, curvature_1_m: 33.1521, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -190.0, speed_m_s: 0.00324379, curvature_1_m: 16.7049, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -180.0, speed_m_s: 0.00472652, curvature_1_m: 10.0203, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -170.0, speed_m_s: 0.00601681, curvature_1_m: 12.7649, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -160.0, speed_m_s: 0.00762374, curvature_1_m: 20.4013, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0113205, curvature_1_m: 29.1554, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -140.0, speed_m_s: 0.0160101, curvature_1_m: 34.3783, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -130.0, speed_m_s: 0.0196915, curvature_1_m: 39.6112, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -120.0, speed_m_s: 0.0215089, curvature_1_m: 49.0065, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -110.0, speed_m_s: 0.0224653, curvature_1_m: 53.1252, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0223501, curvature_1_m: 54.4506, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -90.0, speed_m_s: 0.0170046, curvature_1_m: 38.3568, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -80.0, speed_m_s: 0.0158021, curvature_1_m: 31.937, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -70.0, speed_m_s: 0.0154507, curvature_1_m: 34.333, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -60.0, speed_m_s: 0.0143735, curvature_1_m: 36.312, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.0128172, curvature_1_m: 37.3638, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -40.0, speed_m_s: 0.011331, curvature_1_m: 28.3669, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -30.0, speed_m_s: 0.0137424, curvature_1_m: 12.362, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -20.0, speed_m_s: 0.011945, curvature_1_m: 11.1339, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -10.0, speed_m_s: 0.00510709, curvature_1_m: 22.8029, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.00461346, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 100.0, bias_v: 10.0, speed_m_s: 0.00510709, curvature_1_m: -22.8029, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 20.0, speed_m_s: 0.011945, curvature_1_m: -11.1339, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 30.0, speed_m_s: 0.0137424, curvature_1_m: -12.362, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 40.0, speed_m_s: 0.011331, curvature_1_m: -28.3669, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.0128172, curvature_1_m: -37.3638, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 60.0, speed_m_s: 0.0143735, curvature_1_m: -36.312, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 70.0, speed_m_s: 0.0154507, curvature_1_m: -34.333, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 80.0, speed_m_s: 0.0158021, curvature_1_m: -31.937, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 90.0, speed_m_s: 0.0170046, curvature_1_m: -38.3568, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0223501, curvature_1_m: -54.4506, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 110.0, speed_m_s: 0.0224653, curvature_1_m: -53.1252, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 120.0, speed_m_s: 0.0215089, curvature_1_m: -49.0065, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 130.0, speed_m_s: 0.0196915, curvature_1_m: -39.6112, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 140.0, speed_m_s: 0.0160101, curvature_1_m: -34.3783, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0113205, curvature_1_m: -29.1554, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 160.0, speed_m_s: 0.00762374, curvature_1_m: -20.4013, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 170.0, speed_m_s: 0.00601681, curvature_1_m: -12.7649, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 180.0, speed_m_s: 0.00472652, curvature_1_m: -10.0203, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 190.0, speed_m_s: 0.00324379, curvature_1_m: -16.7049, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.00202125, curvature_1_m: -33.1521, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 210.0, speed_m_s: 0.00105198, curvature_1_m: -70.6786, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 220.0, speed_m_s: 0.00066069, curvature_1_m: -91.41, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 230.0, speed_m_s: 0.000492378, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: 240.0, speed_m_s: 0.000318671, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.000198116, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.00100417, curvature_1_m: 92.8885, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -240.0, speed_m_s: 0.00125461, curvature_1_m: 82.282, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -230.0, speed_m_s: 0.00204947, curvature_1_m: 47.0226, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -220.0, speed_m_s: 0.003101, curvature_1_m: 27.3339, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -210.0, speed_m_s: 0.00445842, curvature_1_m: 17.2822, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.0060511, curvature_1_m: 14.1273, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -190.0, speed_m_s: 0.00740958, curvature_1_m: 19.0726, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -180.0, speed_m_s: 0.00866816, curvature_1_m: 27.3434, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -170.0, speed_m_s: 0.0124981, curvature_1_m: 35.6745, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -160.0, speed_m_s: 0.0173921, curvature_1_m: 39.976, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0212153, curvature_1_m: 43.4408, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -140.0, speed_m_s: 0.0237439, curvature_1_m: 52.9505, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -130.0, speed_m_s: 0.0262734, curvature_1_m: 58.889, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -120.0, speed_m_s: 0.0277584, curvature_1_m: 61.1576, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -110.0, speed_m_s: 0.0279772, curvature_1_m: 61.5478, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.021352, curvature_1_m: 43.4916, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -90.0, speed_m_s: 0.019754, curvature_1_m: 41.1741, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -80.0, speed_m_s: 0.0179232, curvature_1_m: 33.5442, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -70.0, speed_m_s: 0.0175875, curvature_1_m: 34.6214, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -60.0, speed_m_s: 0.0165371, curvature_1_m: 35.3242, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.01523, curvature_1_m: 36.2493, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -40.0, speed_m_s: 0.0132398, curvature_1_m: 35.9393, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -30.0, speed_m_s: 0.0154984, curvature_1_m: 9.03059, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -20.0, speed_m_s: 0.0153563, curvature_1_m: 6.94288, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -10.0, speed_m_s: 0.0201631, curvature_1_m: 8.45499, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.0191271, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 125.0, bias_v: 10.0, speed_m_s: 0.0201631, curvature_1_m: -8.45499, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 20.0, speed_m_s: 0.0153563, curvature_1_m: -6.94288, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 30.0, speed_m_s: 0.0154984, curvature_1_m: -9.03059, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 40.0, speed_m_s: 0.0132398, curvature_1_m: -35.9393, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.01523, curvature_1_m: -36.2493, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 60.0, speed_m_s: 0.0165371, curvature_1_m: -35.3242, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 70.0, speed_m_s: 0.0175875, curvature_1_m: -34.6214, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 80.0, speed_m_s: 0.0179232, curvature_1_m: -33.5442, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 90.0, speed_m_s: 0.019754, curvature_1_m: -41.1741, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.021352, curvature_1_m: -43.4916, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 110.0, speed_m_s: 0.0279772, curvature_1_m: -61.5478, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 120.0, speed_m_s: 0.0277584, curvature_1_m: -61.1576, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 130.0, speed_m_s: 0.0262734, curvature_1_m: -58.889, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 140.0, speed_m_s: 0.0237439, curvature_1_m: -52.9505, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0212153, curvature_1_m: -43.4408, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 160.0, speed_m_s: 0.0173921, curvature_1_m: -39.976, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 170.0, speed_m_s: 0.0124981, curvature_1_m: -35.6745, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 180.0, speed_m_s: 0.00866816, curvature_1_m: -27.3434, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 190.0, speed_m_s: 0.00740958, curvature_1_m: -19.0726, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.0060511, curvature_1_m: -14.1273, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 210.0, speed_m_s: 0.00445842, curvature_1_m: -17.2822, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 220.0, speed_m_s: 0.003101, curvature_1_m: -27.3339, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 230.0, speed_m_s: 0.00204947, curvature_1_m: -47.0226, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 240.0, speed_m_s: 0.00125461, curvature_1_m: -82.282, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.00100417, curvature_1_m: -92.8885, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00274163, curvature_1_m: 44.1873, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -240.0, speed_m_s: 0.00385265, curvature_1_m: 29.7849, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -230.0, speed_m_s: 0.00526539, curvature_1_m: 22.2546, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -220.0, speed_m_s: 0.0068964, curvature_1_m: 20.8789, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -210.0, speed_m_s: 0.00860331, curvature_1_m: 24.79, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.0092648, curvature_1_m: 34.1431, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -190.0, speed_m_s: 0.0122809, curvature_1_m: 42.6312, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -180.0, speed_m_s: 0.0172557, curvature_1_m: 46.6099, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -170.0, speed_m_s: 0.0211403, curvature_1_m: 49.8586, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -160.0, speed_m_s: 0.0246542, curvature_1_m: 52.717, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0276659, curvature_1_m: 60.6252, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -140.0, speed_m_s: 0.0308484, curvature_1_m: 65.1806, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -130.0, speed_m_s: 0.0330217, curvature_1_m: 66.8515, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -120.0, speed_m_s: 0.0337846, curvature_1_m: 66.9506, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -110.0, speed_m_s: 0.0257277, curvature_1_m: 41.1382, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0229615, curvature_1_m: 38.5223, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -90.0, speed_m_s: 0.0198273, curvature_1_m: 32.3018, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -80.0, speed_m_s: 0.0204202, curvature_1_m: 32.348, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -70.0, speed_m_s: 0.0201705, curvature_1_m: 32.5573, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -60.0, speed_m_s: 0.0192407, curvature_1_m: 32.1178, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0179982, curvature_1_m: 32.2738, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -40.0, speed_m_s: 0.0164772, curvature_1_m: 31.9197, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -30.0, speed_m_s: 0.0147605, curvature_1_m: 29.4006, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -20.0, speed_m_s: 0.0165479, curvature_1_m: 3.52016, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -10.0, speed_m_s: 0.029431, curvature_1_m: 7.36098, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.0281908, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 150.0, bias_v: 10.0, speed_m_s: 0.029431, curvature_1_m: -7.36098, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 20.0, speed_m_s: 0.0165479, curvature_1_m: -3.52016, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 30.0, speed_m_s: 0.0147605, curvature_1_m: -29.4006, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 40.0, speed_m_s: 0.0164772, curvature_1_m: -31.9197, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0179982, curvature_1_m: -32.2738, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 60.0, speed_m_s: 0.0192407, curvature_1_m: -32.1178, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 70.0, speed_m_s: 0.0201705, curvature_1_m: -32.5573, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 80.0, speed_m_s: 0.0204202, curvature_1_m: -32.348, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 90.0, speed_m_s: 0.0198273, curvature_1_m: -32.3018, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0229615, curvature_1_m: -38.5223, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 110.0, speed_m_s: 0.0257277, curvature_1_m: -41.1382, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 120.0, speed_m_s: 0.0337846, curvature_1_m: -66.9506, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 130.0, speed_m_s: 0.0330217, curvature_1_m: -66.8515, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 140.0, speed_m_s: 0.0308484, curvature_1_m: -65.1806, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0276659, curvature_1_m: -60.6252, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 160.0, speed_m_s: 0.0246542, curvature_1_m: -52.717, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 170.0, speed_m_s: 0.0211403, curvature_1_m: -49.8586, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 180.0, speed_m_s: 0.0172557, curvature_1_m: -46.6099, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 190.0, speed_m_s: 0.0122809, curvature_1_m: -42.6312, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.0092648, curvature_1_m: -34.1431, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 210.0, speed_m_s: 0.00860331, curvature_1_m: -24.79, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 220.0, speed_m_s: 0.0068964, curvature_1_m: -20.8789, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 230.0, speed_m_s: 0.00526539, curvature_1_m: -22.2546, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 240.0, speed_m_s: 0.00385265, curvature_1_m: -29.7849, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00274163, curvature_1_m: -44.1873, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00574082, curvature_1_m: 29.5835, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -240.0, speed_m_s: 0.00736802, curvature_1_m: 29.0438, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -230.0, speed_m_s: 0.00913, curvature_1_m: 31.9183, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -220.0, speed_m_s: 0.0101449, curvature_1_m: 40.083, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -210.0, speed_m_s: 0.0110382, curvature_1_m: 50.3601, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0158679, curvature_1_m: 54.6168, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -190.0, speed_m_s: 0.0199711, curvature_1_m: 57.8051, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -180.0, speed_m_s: 0.0239421, curvature_1_m: 58.7104, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -170.0, speed_m_s: 0.0277855, curvature_1_m: 59.4712, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -160.0, speed_m_s: 0.0313043, curvature_1_m: 64.4683, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0348616, curvature_1_m: 69.1764, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -140.0, speed_m_s: 0.0379317, curvature_1_m: 70.9131, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -130.0, speed_m_s: 0.039492, curvature_1_m: 71.0787, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -120.0, speed_m_s: 0.0398082, curvature_1_m: 70.0159, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -110.0, speed_m_s: 0.0306424, curvature_1_m: 40.9399, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.027069, curvature_1_m: 36.7448, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -90.0, speed_m_s: 0.0225318, curvature_1_m: 30.3222, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -80.0, speed_m_s: 0.0232925, curvature_1_m: 29.8251, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -70.0, speed_m_s: 0.0232217, curvature_1_m: 29.4254, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -60.0, speed_m_s: 0.0225188, curvature_1_m: 28.2191, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0214892, curvature_1_m: 27.5437, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -40.0, speed_m_s: 0.0201453, curvature_1_m: 26.643, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -30.0, speed_m_s: 0.0188997, curvature_1_m: 24.0428, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -20.0, speed_m_s: 0.0180071, curvature_1_m: 18.7614, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -10.0, speed_m_s: 0.0175626, curvature_1_m: 10.5655, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0175032, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 175.0, bias_v: 10.0, speed_m_s: 0.0175626, curvature_1_m: -10.5655, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 20.0, speed_m_s: 0.0180071, curvature_1_m: -18.7614, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 30.0, speed_m_s: 0.0188997, curvature_1_m: -24.0428, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 40.0, speed_m_s: 0.0201453, curvature_1_m: -26.643, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0214892, curvature_1_m: -27.5437, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 60.0, speed_m_s: 0.0225188, curvature_1_m: -28.2191, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 70.0, speed_m_s: 0.0232217, curvature_1_m: -29.4254, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 80.0, speed_m_s: 0.0232925, curvature_1_m: -29.8251, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 90.0, speed_m_s: 0.0225318, curvature_1_m: -30.3222, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.027069, curvature_1_m: -36.7448, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 110.0, speed_m_s: 0.0306424, curvature_1_m: -40.9399, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 120.0, speed_m_s: 0.0398082, curvature_1_m: -70.0159, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 130.0, speed_m_s: 0.039492, curvature_1_m: -71.0787, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 140.0, speed_m_s: 0.0379317, curvature_1_m: -70.9131, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0348616, curvature_1_m: -69.1764, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 160.0, speed_m_s: 0.0313043, curvature_1_m: -64.4683, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 170.0, speed_m_s: 0.0277855, curvature_1_m: -59.4712, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 180.0, speed_m_s: 0.0239421, curvature_1_m: -58.7104, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 190.0, speed_m_s: 0.0199711, curvature_1_m: -57.8051, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0158679, curvature_1_m: -54.6168, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 210.0, speed_m_s: 0.0110382, curvature_1_m: -50.3601, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 220.0, speed_m_s: 0.0101449, curvature_1_m: -40.083, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 230.0, speed_m_s: 0.00913, curvature_1_m: -31.9183, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 240.0, speed_m_s: 0.00736802, curvature_1_m: -29.0438, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00574082, curvature_1_m: -29.5835, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.00927098, curvature_1_m: 40.7526, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -240.0, speed_m_s: 0.0109685, curvature_1_m: 44.439, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -230.0, speed_m_s: 0.0115331, curvature_1_m: 55.7512, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -220.0, speed_m_s: 0.0131849, curvature_1_m: 64.9915, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -210.0, speed_m_s: 0.0179625, curvature_1_m: 67.084, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0221949, curvature_1_m: 66.9936, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -190.0, speed_m_s: 0.0263398, curvature_1_m: 65.915, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -180.0, speed_m_s: 0.0303258, curvature_1_m: 65.5871, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -170.0, speed_m_s: 0.0342921, curvature_1_m: 66.5148, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -160.0, speed_m_s: 0.0382605, curvature_1_m: 70.861, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0421084, curvature_1_m: 73.5584, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -140.0, speed_m_s: 0.0447439, curvature_1_m: 74.1031, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -130.0, speed_m_s: 0.0458767, curvature_1_m: 73.3985, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -120.0, speed_m_s: 0.0411834, curvature_1_m: 46.1939, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -110.0, speed_m_s: 0.031406, curvature_1_m: 33.0925, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0316819, curvature_1_m: 34.6124, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -90.0, speed_m_s: 0.0254603, curvature_1_m: 27.6122, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -80.0, speed_m_s: 0.0265184, curvature_1_m: 26.7763, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -70.0, speed_m_s: 0.0267495, curvature_1_m: 25.962, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -60.0, speed_m_s: 0.0271584, curvature_1_m: 24.5609, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0258212, curvature_1_m: 22.9617, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -40.0, speed_m_s: 0.0249424, curvature_1_m: 21.2864, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -30.0, speed_m_s: 0.0240477, curvature_1_m: 18.5729, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -20.0, speed_m_s: 0.023438, curvature_1_m: 14.0057, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -10.0, speed_m_s: 0.0232446, curvature_1_m: 7.2647, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0231095, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 200.0, bias_v: 10.0, speed_m_s: 0.0232446, curvature_1_m: -7.2647, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 20.0, speed_m_s: 0.023438, curvature_1_m: -14.0057, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 30.0, speed_m_s: 0.0240477, curvature_1_m: -18.5729, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 40.0, speed_m_s: 0.0249424, curvature_1_m: -21.2864, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0258212, curvature_1_m: -22.9617, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 60.0, speed_m_s: 0.0271584, curvature_1_m: -24.5609, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 70.0, speed_m_s: 0.0267495, curvature_1_m: -25.962, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 80.0, speed_m_s: 0.0265184, curvature_1_m: -26.7763, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 90.0, speed_m_s: 0.0254603, curvature_1_m: -27.6122, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0316819, curvature_1_m: -34.6124, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 110.0, speed_m_s: 0.031406, curvature_1_m: -33.0925, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 120.0, speed_m_s: 0.0411834, curvature_1_m: -46.1939, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 130.0, speed_m_s: 0.0458767, curvature_1_m: -73.3985, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 140.0, speed_m_s: 0.0447439, curvature_1_m: -74.1031, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0421084, curvature_1_m: -73.5584, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 160.0, speed_m_s: 0.0382605, curvature_1_m: -70.861, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 170.0, speed_m_s: 0.0342921, curvature_1_m: -66.5148, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 180.0, speed_m_s: 0.0303258, curvature_1_m: -65.5871, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 190.0, speed_m_s: 0.0263398, curvature_1_m: -65.915, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0221949, curvature_1_m: -66.9936, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 210.0, speed_m_s: 0.0179625, curvature_1_m: -67.084, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 220.0, speed_m_s: 0.0131849, curvature_1_m: -64.9915, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 230.0, speed_m_s: 0.0115331, curvature_1_m: -55.7512, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 240.0, speed_m_s: 0.0109685, curvature_1_m: -44.439, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.00927098, curvature_1_m: -40.7526, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.0126752, curvature_1_m: 57.1472, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -240.0, speed_m_s: 0.0130748, curvature_1_m: 70.5726, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -230.0, speed_m_s: 0.0145354, curvature_1_m: 79.9418, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -220.0, speed_m_s: 0.0195532, curvature_1_m: 77.2059, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -210.0, speed_m_s: 0.024036, curvature_1_m: 74.5702, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0282601, curvature_1_m: 72.3553, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -190.0, speed_m_s: 0.0323233, curvature_1_m: 71.4258, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -180.0, speed_m_s: 0.0365539, curvature_1_m: 70.586, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -170.0, speed_m_s: 0.0408826, curvature_1_m: 70.6053, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -160.0, speed_m_s: 0.0452767, curvature_1_m: 74.4626, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0491035, curvature_1_m: 76.0418, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -140.0, speed_m_s: 0.0513768, curvature_1_m: 75.9005, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -130.0, speed_m_s: 0.0522132, curvature_1_m: 74.6469, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -120.0, speed_m_s: 0.0465633, curvature_1_m: 40.3056, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -110.0, speed_m_s: 0.0373504, curvature_1_m: 31.2936, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0382898, curvature_1_m: 32.4035, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -90.0, speed_m_s: 0.0288066, curvature_1_m: 24.9919, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -80.0, speed_m_s: 0.0302604, curvature_1_m: 23.9314, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -70.0, speed_m_s: 0.0308795, curvature_1_m: 22.8323, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -60.0, speed_m_s: 0.0309569, curvature_1_m: 21.4594, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0359732, curvature_1_m: 18.8948, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -40.0, speed_m_s: 0.0319843, curvature_1_m: 17.0779, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -30.0, speed_m_s: 0.0316136, curvature_1_m: 14.0594, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -20.0, speed_m_s: 0.031619, curvature_1_m: 9.79803, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -10.0, speed_m_s: 0.0317081, curvature_1_m: 4.83209, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0316846, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 225.0, bias_v: 10.0, speed_m_s: 0.0317081, curvature_1_m: -4.83209, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 20.0, speed_m_s: 0.031619, curvature_1_m: -9.79803, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 30.0, speed_m_s: 0.0316136, curvature_1_m: -14.0594, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 40.0, speed_m_s: 0.0319843, curvature_1_m: -17.0779, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0359732, curvature_1_m: -18.8948, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 60.0, speed_m_s: 0.0309569, curvature_1_m: -21.4594, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 70.0, speed_m_s: 0.0308795, curvature_1_m: -22.8323, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 80.0, speed_m_s: 0.0302604, curvature_1_m: -23.9314, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 90.0, speed_m_s: 0.0288066, curvature_1_m: -24.9919, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0382898, curvature_1_m: -32.4035, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 110.0, speed_m_s: 0.0373504, curvature_1_m: -31.2936, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 120.0, speed_m_s: 0.0465633, curvature_1_m: -40.3056, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 130.0, speed_m_s: 0.0522132, curvature_1_m: -74.6469, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 140.0, speed_m_s: 0.0513768, curvature_1_m: -75.9005, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0491035, curvature_1_m: -76.0418, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 160.0, speed_m_s: 0.0452767, curvature_1_m: -74.4626, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 170.0, speed_m_s: 0.0408826, curvature_1_m: -70.6053, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 180.0, speed_m_s: 0.0365539, curvature_1_m: -70.586, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 190.0, speed_m_s: 0.0323233, curvature_1_m: -71.4258, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0282601, curvature_1_m: -72.3553, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 210.0, speed_m_s: 0.024036, curvature_1_m: -74.5702, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 220.0, speed_m_s: 0.0195532, curvature_1_m: -77.2059, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 230.0, speed_m_s: 0.0145354, curvature_1_m: -79.9418, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 240.0, speed_m_s: 0.0130748, curvature_1_m: -70.5726, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.0126752, curvature_1_m: -57.1472, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0151426, curvature_1_m: 82.8175, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -240.0, speed_m_s: 0.0164125, curvature_1_m: 89.4297, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -230.0, speed_m_s: 0.0206945, curvature_1_m: 85.9359, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -220.0, speed_m_s: 0.0254888, curvature_1_m: 81.2774, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -210.0, speed_m_s: 0.0297673, curvature_1_m: 78.2992, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0338771, curvature_1_m: 76.8472, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -190.0, speed_m_s: 0.0382135, curvature_1_m: 75.288, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -180.0, speed_m_s: 0.0425893, curvature_1_m: 73.608, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -170.0, speed_m_s: 0.0472203, curvature_1_m: 73.5189, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -160.0, speed_m_s: 0.0520601, curvature_1_m: 76.6107, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0558203, curvature_1_m: 77.4852, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -140.0, speed_m_s: 0.057855, curvature_1_m: 76.8644, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -130.0, speed_m_s: 0.0585197, curvature_1_m: 75.2008, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -120.0, speed_m_s: 0.05709, curvature_1_m: 42.0345, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -110.0, speed_m_s: 0.0451427, curvature_1_m: 30.3463, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.046346, curvature_1_m: 30.6306, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -90.0, speed_m_s: 0.0364084, curvature_1_m: 21.8641, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -80.0, speed_m_s: 0.0374841, curvature_1_m: 20.6421, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -70.0, speed_m_s: 0.038902, curvature_1_m: 19.3908, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -60.0, speed_m_s: 0.0396524, curvature_1_m: 17.8097, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0399548, curvature_1_m: 15.9857, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -40.0, speed_m_s: 0.0445416, curvature_1_m: 13.8248, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -30.0, speed_m_s: 0.0428434, curvature_1_m: 10.3441, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -20.0, speed_m_s: 0.0435129, curvature_1_m: 6.69786, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -10.0, speed_m_s: 0.0434542, curvature_1_m: 3.35232, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0434273, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 250.0, bias_v: 10.0, speed_m_s: 0.0434542, curvature_1_m: -3.35232, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 20.0, speed_m_s: 0.0435129, curvature_1_m: -6.69786, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 30.0, speed_m_s: 0.0428434, curvature_1_m: -10.3441, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 40.0, speed_m_s: 0.0445416, curvature_1_m: -13.8248, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0399548, curvature_1_m: -15.9857, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 60.0, speed_m_s: 0.0396524, curvature_1_m: -17.8097, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 70.0, speed_m_s: 0.038902, curvature_1_m: -19.3908, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 80.0, speed_m_s: 0.0374841, curvature_1_m: -20.6421, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 90.0, speed_m_s: 0.0364084, curvature_1_m: -21.8641, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.046346, curvature_1_m: -30.6306, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 110.0, speed_m_s: 0.0451427, curvature_1_m: -30.3463, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 120.0, speed_m_s: 0.05709, curvature_1_m: -42.0345, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 130.0, speed_m_s: 0.0585197, curvature_1_m: -75.2008, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 140.0, speed_m_s: 0.057855, curvature_1_m: -76.8644, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0558203, curvature_1_m: -77.4852, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 160.0, speed_m_s: 0.0520601, curvature_1_m: -76.6107, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 170.0, speed_m_s: 0.0472203, curvature_1_m: -73.5189, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 180.0, speed_m_s: 0.0425893, curvature_1_m: -73.608, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 190.0, speed_m_s: 0.0382135, curvature_1_m: -75.288, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0338771, curvature_1_m: -76.8472, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 210.0, speed_m_s: 0.0297673, curvature_1_m: -78.2992, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 220.0, speed_m_s: 0.0254888, curvature_1_m: -81.2774, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 230.0, speed_m_s: 0.0206945, curvature_1_m: -85.9359, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 240.0, speed_m_s: 0.0164125, curvature_1_m: -89.4297, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0151426, curvature_1_m: -82.8175, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0187437, curvature_1_m: 94.7547, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -240.0, speed_m_s: 0.02104, curvature_1_m: 94.9187, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -230.0, speed_m_s: 0.0265497, curvature_1_m: 87.4967, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -220.0, speed_m_s: 0.0309133, curvature_1_m: 83.877, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -210.0, speed_m_s: 0.035079, curvature_1_m: 81.8221, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0394202, curvature_1_m: 79.8847, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -190.0, speed_m_s: 0.0437848, curvature_1_m: 77.8541, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -180.0, speed_m_s: 0.0486589, curvature_1_m: 75.1074, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -170.0, speed_m_s: 0.0534621, curvature_1_m: 75.2254, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -160.0, speed_m_s: 0.0585639, curvature_1_m: 77.8299, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0622894, curvature_1_m: 78.2119, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -140.0, speed_m_s: 0.0642033, curvature_1_m: 77.2362, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -130.0, speed_m_s: 0.064798, curvature_1_m: 75.2733, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -120.0, speed_m_s: 0.0731774, curvature_1_m: 43.4159, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -110.0, speed_m_s: 0.0541196, curvature_1_m: 29.4668, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0557468, curvature_1_m: 29.4181, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -90.0, speed_m_s: 0.0571801, curvature_1_m: 28.5974, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -80.0, speed_m_s: 0.0459154, curvature_1_m: 18.4999, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -70.0, speed_m_s: 0.0478864, curvature_1_m: 16.8876, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -60.0, speed_m_s: 0.049228, curvature_1_m: 15.0472, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.050191, curvature_1_m: 13.1239, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -40.0, speed_m_s: 0.0509711, curvature_1_m: 10.8507, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -30.0, speed_m_s: 0.0518794, curvature_1_m: 7.95054, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -20.0, speed_m_s: 0.0543991, curvature_1_m: 5.54678, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -10.0, speed_m_s: 0.0535014, curvature_1_m: 2.67584, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0534402, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 275.0, bias_v: 10.0, speed_m_s: 0.0535014, curvature_1_m: -2.67584, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 20.0, speed_m_s: 0.0543991, curvature_1_m: -5.54678, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 30.0, speed_m_s: 0.0518794, curvature_1_m: -7.95054, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 40.0, speed_m_s: 0.0509711, curvature_1_m: -10.8507, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.050191, curvature_1_m: -13.1239, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 60.0, speed_m_s: 0.049228, curvature_1_m: -15.0472, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 70.0, speed_m_s: 0.0478864, curvature_1_m: -16.8876, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 80.0, speed_m_s: 0.0459154, curvature_1_m: -18.4999, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 90.0, speed_m_s: 0.0571801, curvature_1_m: -28.5974, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0557468, curvature_1_m: -29.4181, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 110.0, speed_m_s: 0.0541196, curvature_1_m: -29.4668, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 120.0, speed_m_s: 0.0731774, curvature_1_m: -43.4159, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 130.0, speed_m_s: 0.064798, curvature_1_m: -75.2733, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 140.0, speed_m_s: 0.0642033, curvature_1_m: -77.2362, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0622894, curvature_1_m: -78.2119, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 160.0, speed_m_s: 0.0585639, curvature_1_m: -77.8299, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 170.0, speed_m_s: 0.0534621, curvature_1_m: -75.2254, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 180.0, speed_m_s: 0.0486589, curvature_1_m: -75.1074, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 190.0, speed_m_s: 0.0437848, curvature_1_m: -77.8541, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0394202, curvature_1_m: -79.8847, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 210.0, speed_m_s: 0.035079, curvature_1_m: -81.8221, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 220.0, speed_m_s: 0.0309133, curvature_1_m: -83.877, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 230.0, speed_m_s: 0.0265497, curvature_1_m: -87.4967, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 240.0, speed_m_s: 0.02104, curvature_1_m: -94.9187, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0187437, curvature_1_m: -94.7547, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0223382, curvature_1_m: 100.0, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -240.0, speed_m_s: 0.0271191, curvature_1_m: 93.6034, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -230.0, speed_m_s: 0.0317227, curvature_1_m: 89.1818, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -220.0, speed_m_s: 0.0360041, curvature_1_m: 86.2989, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -210.0, speed_m_s: 0.0401901, curvature_1_m: 84.5017, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0446366, curvature_1_m: 81.955, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -190.0, speed_m_s: 0.0494707, curvature_1_m: 78.9192, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -180.0, speed_m_s: 0.0542264, curvature_1_m: 76.3027, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -170.0, speed_m_s: 0.0595577, curvature_1_m: 75.9922, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -160.0, speed_m_s: 0.0647952, curvature_1_m: 78.3409, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0685046, curvature_1_m: 78.4945, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -140.0, speed_m_s: 0.0704212, curvature_1_m: 77.2394, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -130.0, speed_m_s: 0.0710322, curvature_1_m: 75.0396, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -120.0, speed_m_s: 0.0790608, curvature_1_m: 38.221, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -110.0, speed_m_s: 0.0795911, curvature_1_m: 38.0419, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0778268, curvature_1_m: 25.2612, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -90.0, speed_m_s: 0.0682668, curvature_1_m: 27.6744, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -80.0, speed_m_s: 0.0529225, curvature_1_m: 16.4634, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -70.0, speed_m_s: 0.0556572, curvature_1_m: 14.7534, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -60.0, speed_m_s: 0.0577643, curvature_1_m: 12.9239, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0595056, curvature_1_m: 10.9491, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -40.0, speed_m_s: 0.0610697, curvature_1_m: 8.57575, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -30.0, speed_m_s: 0.0618691, curvature_1_m: 6.30471, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -20.0, speed_m_s: 0.0618671, curvature_1_m: 4.31304, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -10.0, speed_m_s: 0.061807, curvature_1_m: 2.18209, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0617661, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 300.0, bias_v: 10.0, speed_m_s: 0.061807, curvature_1_m: -2.18209, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 20.0, speed_m_s: 0.0618671, curvature_1_m: -4.31304, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 30.0, speed_m_s: 0.0618691, curvature_1_m: -6.30471, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 40.0, speed_m_s: 0.0610697, curvature_1_m: -8.57575, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0595056, curvature_1_m: -10.9491, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 60.0, speed_m_s: 0.0577643, curvature_1_m: -12.9239, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 70.0, speed_m_s: 0.0556572, curvature_1_m: -14.7534, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 80.0, speed_m_s: 0.0529225, curvature_1_m: -16.4634, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 90.0, speed_m_s: 0.0682668, curvature_1_m: -27.6744, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0778268, curvature_1_m: -25.2612, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 110.0, speed_m_s: 0.0795911, curvature_1_m: -38.0419, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 120.0, speed_m_s: 0.0790608, curvature_1_m: -38.221, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 130.0, speed_m_s: 0.0710322, curvature_1_m: -75.0396, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 140.0, speed_m_s: 0.0704212, curvature_1_m: -77.2394, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0685046, curvature_1_m: -78.4945, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 160.0, speed_m_s: 0.0647952, curvature_1_m: -78.3409, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 170.0, speed_m_s: 0.0595577, curvature_1_m: -75.9922, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 180.0, speed_m_s: 0.0542264, curvature_1_m: -76.3027, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 190.0, speed_m_s: 0.0494707, curvature_1_m: -78.9192, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0446366, curvature_1_m: -81.955, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 210.0, speed_m_s: 0.0401901, curvature_1_m: -84.5017, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 220.0, speed_m_s: 0.0360041, curvature_1_m: -86.2989, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 230.0, speed_m_s: 0.0317227, curvature_1_m: -89.1818, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 240.0, speed_m_s: 0.0271191, curvature_1_m: -93.6034, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0223382, curvature_1_m: -100.0, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0262142, curvature_1_m: 102.943, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -240.0, speed_m_s: 0.0321226, curvature_1_m: 94.5788, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -230.0, speed_m_s: 0.0365963, curvature_1_m: 90.599, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -220.0, speed_m_s: 0.040629, curvature_1_m: 89.0328, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -210.0, speed_m_s: 0.0453197, curvature_1_m: 85.6234, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0497069, curvature_1_m: 83.1073, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -190.0, speed_m_s: 0.0548064, curvature_1_m: 79.6267, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -180.0, speed_m_s: 0.0597089, curvature_1_m: 76.7578, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -170.0, speed_m_s: 0.0653447, curvature_1_m: 76.1525, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -160.0, speed_m_s: 0.0707282, curvature_1_m: 78.4108, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0745204, curvature_1_m: 78.3801, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -140.0, speed_m_s: 0.0765285, curvature_1_m: 76.8202, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -130.0, speed_m_s: 0.0772313, curvature_1_m: 74.4784, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -120.0, speed_m_s: 0.0834942, curvature_1_m: 43.0018, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -110.0, speed_m_s: 0.0847767, curvature_1_m: 34.8793, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0837277, curvature_1_m: 29.148, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -90.0, speed_m_s: 0.0806955, curvature_1_m: 27.1206, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -80.0, speed_m_s: 0.0824602, curvature_1_m: 25.1694, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -70.0, speed_m_s: 0.0620183, curvature_1_m: 12.5299, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -60.0, speed_m_s: 0.0649326, curvature_1_m: 10.7987, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.067559, curvature_1_m: 8.76611, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -40.0, speed_m_s: 0.0693798, curvature_1_m: 6.7162, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -30.0, speed_m_s: 0.0698949, curvature_1_m: 5.15065, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -20.0, speed_m_s: 0.0701033, curvature_1_m: 3.49771, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -10.0, speed_m_s: 0.0701481, curvature_1_m: 1.76547, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0701155, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 325.0, bias_v: 10.0, speed_m_s: 0.0701481, curvature_1_m: -1.76547, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 20.0, speed_m_s: 0.0701033, curvature_1_m: -3.49771, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 30.0, speed_m_s: 0.0698949, curvature_1_m: -5.15065, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 40.0, speed_m_s: 0.0693798, curvature_1_m: -6.7162, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.067559, curvature_1_m: -8.76611, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 60.0, speed_m_s: 0.0649326, curvature_1_m: -10.7987, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 70.0, speed_m_s: 0.0620183, curvature_1_m: -12.5299, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 80.0, speed_m_s: 0.0824602, curvature_1_m: -25.1694, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 90.0, speed_m_s: 0.0806955, curvature_1_m: -27.1206, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0837277, curvature_1_m: -29.148, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 110.0, speed_m_s: 0.0847767, curvature_1_m: -34.8793, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 120.0, speed_m_s: 0.0834942, curvature_1_m: -43.0018, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 130.0, speed_m_s: 0.0772313, curvature_1_m: -74.4784, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 140.0, speed_m_s: 0.0765285, curvature_1_m: -76.8202, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0745204, curvature_1_m: -78.3801, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 160.0, speed_m_s: 0.0707282, curvature_1_m: -78.4108, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 170.0, speed_m_s: 0.0653447, curvature_1_m: -76.1525, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 180.0, speed_m_s: 0.0597089, curvature_1_m: -76.7578, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 190.0, speed_m_s: 0.0548064, curvature_1_m: -79.6267, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0497069, curvature_1_m: -83.1073, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 210.0, speed_m_s: 0.0453197, curvature_1_m: -85.6234, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 220.0, speed_m_s: 0.040629, curvature_1_m: -89.0328, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 230.0, speed_m_s: 0.0365963, curvature_1_m: -90.599, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 240.0, speed_m_s: 0.0321226, curvature_1_m: -94.5788, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0262142, curvature_1_m: -102.943, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0317379, curvature_1_m: 100.762, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -240.0, speed_m_s: 0.0367347, curvature_1_m: 95.5955, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -230.0, speed_m_s: 0.0407831, curvature_1_m: 93.4411, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -220.0, speed_m_s: 0.0456256, curvature_1_m: 89.2765, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -210.0, speed_m_s: 0.0498401, curvature_1_m: 86.9412, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0548339, curvature_1_m: 83.3021, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -190.0, speed_m_s: 0.0597148, curvature_1_m: 80.1498, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -180.0, speed_m_s: 0.0650385, curvature_1_m: 76.7247, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -170.0, speed_m_s: 0.0707359, curvature_1_m: 75.8709, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -160.0, speed_m_s: 0.0763525, curvature_1_m: 78.0324, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0803769, curvature_1_m: 77.7468, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -140.0, speed_m_s: 0.0824286, curvature_1_m: 76.3527, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -130.0, speed_m_s: 0.0833778, curvature_1_m: 73.6602, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -120.0, speed_m_s: 0.0835199, curvature_1_m: 70.1557, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -110.0, speed_m_s: 0.0890504, curvature_1_m: 40.2193, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0898978, curvature_1_m: 31.7995, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -90.0, speed_m_s: 0.0885785, curvature_1_m: 25.4843, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -80.0, speed_m_s: 0.0869466, curvature_1_m: 17.9109, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -70.0, speed_m_s: 0.0877052, curvature_1_m: 16.2425, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -60.0, speed_m_s: 0.0709805, curvature_1_m: 8.30066, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0740812, curvature_1_m: 6.52467, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -40.0, speed_m_s: 0.0755314, curvature_1_m: 5.2962, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -30.0, speed_m_s: 0.0762993, curvature_1_m: 4.08873, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -20.0, speed_m_s: 0.0767275, curvature_1_m: 2.78194, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -10.0, speed_m_s: 0.0768606, curvature_1_m: 1.40238, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.07682, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 350.0, bias_v: 10.0, speed_m_s: 0.0768606, curvature_1_m: -1.40238, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 20.0, speed_m_s: 0.0767275, curvature_1_m: -2.78194, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 30.0, speed_m_s: 0.0762993, curvature_1_m: -4.08873, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 40.0, speed_m_s: 0.0755314, curvature_1_m: -5.2962, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0740812, curvature_1_m: -6.52467, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 60.0, speed_m_s: 0.0709805, curvature_1_m: -8.30066, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 70.0, speed_m_s: 0.0877052, curvature_1_m: -16.2425, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 80.0, speed_m_s: 0.0869466, curvature_1_m: -17.9109, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 90.0, speed_m_s: 0.0885785, curvature_1_m: -25.4843, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0898978, curvature_1_m: -31.7995, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 110.0, speed_m_s: 0.0890504, curvature_1_m: -40.2193, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 120.0, speed_m_s: 0.0835199, curvature_1_m: -70.1557, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 130.0, speed_m_s: 0.0833778, curvature_1_m: -73.6602, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 140.0, speed_m_s: 0.0824286, curvature_1_m: -76.3527, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0803769, curvature_1_m: -77.7468, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 160.0, speed_m_s: 0.0763525, curvature_1_m: -78.0324, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 170.0, speed_m_s: 0.0707359, curvature_1_m: -75.8709, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 180.0, speed_m_s: 0.0650385, curvature_1_m: -76.7247, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 190.0, speed_m_s: 0.0597148, curvature_1_m: -80.1498, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0548339, curvature_1_m: -83.3021, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 210.0, speed_m_s: 0.0498401, curvature_1_m: -86.9412, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 220.0, speed_m_s: 0.0456256, curvature_1_m: -89.2765, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 230.0, speed_m_s: 0.0407831, curvature_1_m: -93.4411, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 240.0, speed_m_s: 0.0367347, curvature_1_m: -95.5955, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0317379, curvature_1_m: -100.762, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0364627, curvature_1_m: 100.087, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -240.0, speed_m_s: 0.0409541, curvature_1_m: 96.8915, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -230.0, speed_m_s: 0.0449921, curvature_1_m: 94.7148, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -220.0, speed_m_s: 0.0500812, curvature_1_m: 90.1024, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -210.0, speed_m_s: 0.0542987, curvature_1_m: 87.5461, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0596657, curvature_1_m: 83.2778, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -190.0, speed_m_s: 0.0644386, curvature_1_m: 80.2369, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -180.0, speed_m_s: 0.0700692, curvature_1_m: 76.4495, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -170.0, speed_m_s: 0.0757025, curvature_1_m: 75.1992, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -160.0, speed_m_s: 0.0816168, curvature_1_m: 77.5631, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.085943, curvature_1_m: 77.0844, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -140.0, speed_m_s: 0.0882081, curvature_1_m: 75.5622, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -130.0, speed_m_s: 0.0893746, curvature_1_m: 72.7761, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -120.0, speed_m_s: 0.0898281, curvature_1_m: 69.059, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -110.0, speed_m_s: 0.0934608, curvature_1_m: 38.645, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0947209, curvature_1_m: 29.7327, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -90.0, speed_m_s: 0.0958771, curvature_1_m: 27.494, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -80.0, speed_m_s: 0.0965376, curvature_1_m: 25.1748, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -70.0, speed_m_s: 0.0937208, curvature_1_m: 13.4499, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -60.0, speed_m_s: 0.0954835, curvature_1_m: 11.726, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0973953, curvature_1_m: 9.67153, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -40.0, speed_m_s: 0.0804788, curvature_1_m: 4.04296, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -30.0, speed_m_s: 0.081482, curvature_1_m: 3.14823, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -20.0, speed_m_s: 0.0820297, curvature_1_m: 2.15408, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -10.0, speed_m_s: 0.0821594, curvature_1_m: 1.08914, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.0820538, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 375.0, bias_v: 10.0, speed_m_s: 0.0821594, curvature_1_m: -1.08914, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 20.0, speed_m_s: 0.0820297, curvature_1_m: -2.15408, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 30.0, speed_m_s: 0.081482, curvature_1_m: -3.14823, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 40.0, speed_m_s: 0.0804788, curvature_1_m: -4.04296, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0973953, curvature_1_m: -9.67153, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 60.0, speed_m_s: 0.0954835, curvature_1_m: -11.726, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 70.0, speed_m_s: 0.0937208, curvature_1_m: -13.4499, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 80.0, speed_m_s: 0.0965376, curvature_1_m: -25.1748, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 90.0, speed_m_s: 0.0958771, curvature_1_m: -27.494, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0947209, curvature_1_m: -29.7327, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 110.0, speed_m_s: 0.0934608, curvature_1_m: -38.645, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 120.0, speed_m_s: 0.0898281, curvature_1_m: -69.059, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 130.0, speed_m_s: 0.0893746, curvature_1_m: -72.7761, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 140.0, speed_m_s: 0.0882081, curvature_1_m: -75.5622, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.085943, curvature_1_m: -77.0844, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 160.0, speed_m_s: 0.0816168, curvature_1_m: -77.5631, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 170.0, speed_m_s: 0.0757025, curvature_1_m: -75.1992, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 180.0, speed_m_s: 0.0700692, curvature_1_m: -76.4495, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 190.0, speed_m_s: 0.0644386, curvature_1_m: -80.2369, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0596657, curvature_1_m: -83.2778, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 210.0, speed_m_s: 0.0542987, curvature_1_m: -87.5461, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 220.0, speed_m_s: 0.0500812, curvature_1_m: -90.1024, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 230.0, speed_m_s: 0.0449921, curvature_1_m: -94.7148, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 240.0, speed_m_s: 0.0409541, curvature_1_m: -96.8915, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0364627, curvature_1_m: -100.087, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0406627, curvature_1_m: 100.493, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -240.0, speed_m_s: 0.0447603, curvature_1_m: 98.1559, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -230.0, speed_m_s: 0.0498084, curvature_1_m: 93.4588, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -220.0, speed_m_s: 0.0539937, curvature_1_m: 90.8344, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -210.0, speed_m_s: 0.0587302, curvature_1_m: 87.3155, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0641419, curvature_1_m: 83.1113, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -190.0, speed_m_s: 0.0689688, curvature_1_m: 79.983, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -180.0, speed_m_s: 0.0747656, curvature_1_m: 76.0051, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -170.0, speed_m_s: 0.0803613, curvature_1_m: 74.0235, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -160.0, speed_m_s: 0.0865744, curvature_1_m: 76.4398, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.091208, curvature_1_m: 76.1673, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -140.0, speed_m_s: 0.0939477, curvature_1_m: 74.4121, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -130.0, speed_m_s: 0.0954438, curvature_1_m: 71.3756, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -120.0, speed_m_s: 0.0962591, curvature_1_m: 67.4955, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -110.0, speed_m_s: 0.0965123, curvature_1_m: 63.1532, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0999008, curvature_1_m: 33.9793, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -90.0, speed_m_s: 0.101158, curvature_1_m: 24.976, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -80.0, speed_m_s: 0.102913, curvature_1_m: 22.4818, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -70.0, speed_m_s: 0.104383, curvature_1_m: 19.9925, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -60.0, speed_m_s: 0.105948, curvature_1_m: 17.2525, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.103469, curvature_1_m: 7.95299, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -40.0, speed_m_s: 0.104374, curvature_1_m: 6.56132, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -30.0, speed_m_s: 0.105034, curvature_1_m: 4.91459, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -20.0, speed_m_s: 0.105672, curvature_1_m: 3.18752, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -10.0, speed_m_s: 0.105902, curvature_1_m: 1.57375, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.105805, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 400.0, bias_v: 10.0, speed_m_s: 0.105902, curvature_1_m: -1.57375, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 20.0, speed_m_s: 0.105672, curvature_1_m: -3.18752, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 30.0, speed_m_s: 0.105034, curvature_1_m: -4.91459, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 40.0, speed_m_s: 0.104374, curvature_1_m: -6.56132, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.103469, curvature_1_m: -7.95299, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 60.0, speed_m_s: 0.105948, curvature_1_m: -17.2525, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 70.0, speed_m_s: 0.104383, curvature_1_m: -19.9925, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 80.0, speed_m_s: 0.102913, curvature_1_m: -22.4818, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 90.0, speed_m_s: 0.101158, curvature_1_m: -24.976, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0999008, curvature_1_m: -33.9793, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 110.0, speed_m_s: 0.0965123, curvature_1_m: -63.1532, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 120.0, speed_m_s: 0.0962591, curvature_1_m: -67.4955, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 130.0, speed_m_s: 0.0954438, curvature_1_m: -71.3756, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 140.0, speed_m_s: 0.0939477, curvature_1_m: -74.4121, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.091208, curvature_1_m: -76.1673, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 160.0, speed_m_s: 0.0865744, curvature_1_m: -76.4398, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 170.0, speed_m_s: 0.0803613, curvature_1_m: -74.0235, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 180.0, speed_m_s: 0.0747656, curvature_1_m: -76.0051, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 190.0, speed_m_s: 0.0689688, curvature_1_m: -79.983, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0641419, curvature_1_m: -83.1113, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 210.0, speed_m_s: 0.0587302, curvature_1_m: -87.3155, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 220.0, speed_m_s: 0.0539937, curvature_1_m: -90.8344, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 230.0, speed_m_s: 0.0498084, curvature_1_m: -93.4588, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 240.0, speed_m_s: 0.0447603, curvature_1_m: -98.1559, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0406627, curvature_1_m: -100.493, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0444182, curvature_1_m: 101.187, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -240.0, speed_m_s: 0.0484184, curvature_1_m: 99.1137, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -230.0, speed_m_s: 0.0535947, curvature_1_m: 94.0865, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -220.0, speed_m_s: 0.0578378, curvature_1_m: 91.0743, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -210.0, speed_m_s: 0.0628722, curvature_1_m: 87.0682, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0683908, curvature_1_m: 82.8776, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -190.0, speed_m_s: 0.0733214, curvature_1_m: 79.4702, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -180.0, speed_m_s: 0.0791243, curvature_1_m: 75.4221, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -170.0, speed_m_s: 0.0851287, curvature_1_m: 72.1164, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -160.0, speed_m_s: 0.0911892, curvature_1_m: 75.1922, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0961049, curvature_1_m: 74.9, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -140.0, speed_m_s: 0.0994126, curvature_1_m: 72.8444, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -130.0, speed_m_s: 0.101379, curvature_1_m: 69.8941, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -120.0, speed_m_s: 0.102476, curvature_1_m: 66.1868, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -110.0, speed_m_s: 0.103291, curvature_1_m: 61.523, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.104053, curvature_1_m: 56.0644, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -90.0, speed_m_s: 0.107302, curvature_1_m: 28.4404, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -80.0, speed_m_s: 0.109628, curvature_1_m: 25.2126, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -70.0, speed_m_s: 0.111836, curvature_1_m: 17.466, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -60.0, speed_m_s: 0.113796, curvature_1_m: 14.9816, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.115619, curvature_1_m: 12.3114, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -40.0, speed_m_s: 0.117037, curvature_1_m: 9.62334, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -30.0, speed_m_s: 0.117916, curvature_1_m: 7.14094, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -20.0, speed_m_s: 0.118644, curvature_1_m: 4.68327, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -10.0, speed_m_s: 0.119407, curvature_1_m: 2.27741, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.120318, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 425.0, bias_v: 10.0, speed_m_s: 0.119407, curvature_1_m: -2.27741, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 20.0, speed_m_s: 0.118644, curvature_1_m: -4.68327, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 30.0, speed_m_s: 0.117916, curvature_1_m: -7.14094, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 40.0, speed_m_s: 0.117037, curvature_1_m: -9.62334, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.115619, curvature_1_m: -12.3114, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 60.0, speed_m_s: 0.113796, curvature_1_m: -14.9816, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 70.0, speed_m_s: 0.111836, curvature_1_m: -17.466, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 80.0, speed_m_s: 0.109628, curvature_1_m: -25.2126, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 90.0, speed_m_s: 0.107302, curvature_1_m: -28.4404, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.104053, curvature_1_m: -56.0644, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 110.0, speed_m_s: 0.103291, curvature_1_m: -61.523, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 120.0, speed_m_s: 0.102476, curvature_1_m: -66.1868, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 130.0, speed_m_s: 0.101379, curvature_1_m: -69.8941, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 140.0, speed_m_s: 0.0994126, curvature_1_m: -72.8444, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0961049, curvature_1_m: -74.9, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 160.0, speed_m_s: 0.0911892, curvature_1_m: -75.1922, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 170.0, speed_m_s: 0.0851287, curvature_1_m: -72.1164, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 180.0, speed_m_s: 0.0791243, curvature_1_m: -75.4221, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 190.0, speed_m_s: 0.0733214, curvature_1_m: -79.4702, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0683908, curvature_1_m: -82.8776, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 210.0, speed_m_s: 0.0628722, curvature_1_m: -87.0682, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 220.0, speed_m_s: 0.0578378, curvature_1_m: -91.0743, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 230.0, speed_m_s: 0.0535947, curvature_1_m: -94.0865, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 240.0, speed_m_s: 0.0484184, curvature_1_m: -99.1137, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0444182, curvature_1_m: -101.187, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0477035, curvature_1_m: 102.051, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -240.0, speed_m_s: 0.0521157, curvature_1_m: 98.9132, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -230.0, speed_m_s: 0.057383, curvature_1_m: 93.837, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -220.0, speed_m_s: 0.0615363, curvature_1_m: 90.926, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -210.0, speed_m_s: 0.0667044, curvature_1_m: 86.7218, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.072321, curvature_1_m: 82.4172, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -190.0, speed_m_s: 0.0774187, curvature_1_m: 78.7135, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -180.0, speed_m_s: 0.083179, curvature_1_m: 74.6976, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -170.0, speed_m_s: 0.0895664, curvature_1_m: 70.5487, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -160.0, speed_m_s: 0.0954827, curvature_1_m: 74.0535, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.1006, curvature_1_m: 74.3755, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -140.0, speed_m_s: 0.104374, curvature_1_m: 72.0419, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -130.0, speed_m_s: 0.107082, curvature_1_m: 68.3975, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -120.0, speed_m_s: 0.10872, curvature_1_m: 64.5477, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -110.0, speed_m_s: 0.11024, curvature_1_m: 59.5037, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.111526, curvature_1_m: 54.1306, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -90.0, speed_m_s: 0.112818, curvature_1_m: 48.3671, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -80.0, speed_m_s: 0.116409, curvature_1_m: 26.115, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -70.0, speed_m_s: 0.119089, curvature_1_m: 19.809, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -60.0, speed_m_s: 0.12111, curvature_1_m: 12.8462, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.123157, curvature_1_m: 10.4959, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -40.0, speed_m_s: 0.124167, curvature_1_m: 8.43482, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -30.0, speed_m_s: 0.124967, curvature_1_m: 6.32608, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -20.0, speed_m_s: 0.125705, curvature_1_m: 4.17308, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -10.0, speed_m_s: 0.126569, curvature_1_m: 2.04084, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.127692, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 450.0, bias_v: 10.0, speed_m_s: 0.126569, curvature_1_m: -2.04084, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 20.0, speed_m_s: 0.125705, curvature_1_m: -4.17308, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 30.0, speed_m_s: 0.124967, curvature_1_m: -6.32608, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 40.0, speed_m_s: 0.124167, curvature_1_m: -8.43482, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.123157, curvature_1_m: -10.4959, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 60.0, speed_m_s: 0.12111, curvature_1_m: -12.8462, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 70.0, speed_m_s: 0.119089, curvature_1_m: -19.809, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 80.0, speed_m_s: 0.116409, curvature_1_m: -26.115, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 90.0, speed_m_s: 0.112818, curvature_1_m: -48.3671, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.111526, curvature_1_m: -54.1306, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 110.0, speed_m_s: 0.11024, curvature_1_m: -59.5037, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 120.0, speed_m_s: 0.10872, curvature_1_m: -64.5477, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 130.0, speed_m_s: 0.107082, curvature_1_m: -68.3975, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 140.0, speed_m_s: 0.104374, curvature_1_m: -72.0419, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.1006, curvature_1_m: -74.3755, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 160.0, speed_m_s: 0.0954827, curvature_1_m: -74.0535, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 170.0, speed_m_s: 0.0895664, curvature_1_m: -70.5487, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 180.0, speed_m_s: 0.083179, curvature_1_m: -74.6976, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 190.0, speed_m_s: 0.0774187, curvature_1_m: -78.7135, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.072321, curvature_1_m: -82.4172, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 210.0, speed_m_s: 0.0667044, curvature_1_m: -86.7218, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 220.0, speed_m_s: 0.0615363, curvature_1_m: -90.926, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 230.0, speed_m_s: 0.057383, curvature_1_m: -93.837, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 240.0, speed_m_s: 0.0521157, curvature_1_m: -98.9132, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0477035, curvature_1_m: -102.051, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0510071, curvature_1_m: 102.256, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -240.0, speed_m_s: 0.0560437, curvature_1_m: 97.4157, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -230.0, speed_m_s: 0.0608703, curvature_1_m: 93.5281, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -220.0, speed_m_s: 0.0650628, curvature_1_m: 90.4918, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -210.0, speed_m_s: 0.0700411, curvature_1_m: 86.6614, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.075892, curvature_1_m: 81.901, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -190.0, speed_m_s: 0.0815155, curvature_1_m: 77.629, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -180.0, speed_m_s: 0.0870669, curvature_1_m: 73.7344, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -170.0, speed_m_s: 0.0934425, curvature_1_m: 69.4637, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -160.0, speed_m_s: 0.0995945, curvature_1_m: 71.8819, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.10497, curvature_1_m: 72.1394, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -140.0, speed_m_s: 0.109528, curvature_1_m: 69.6883, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -130.0, speed_m_s: 0.11245, curvature_1_m: 67.0213, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -120.0, speed_m_s: 0.115186, curvature_1_m: 62.2932, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -110.0, speed_m_s: 0.11707, curvature_1_m: 57.5556, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.119015, curvature_1_m: 52.1471, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -90.0, speed_m_s: 0.121046, curvature_1_m: 46.3426, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -80.0, speed_m_s: 0.123262, curvature_1_m: 40.3457, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -70.0, speed_m_s: 0.126781, curvature_1_m: 24.738, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -60.0, speed_m_s: 0.130111, curvature_1_m: 16.712, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.132044, curvature_1_m: 11.8113, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -40.0, speed_m_s: 0.133519, curvature_1_m: 9.38629, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -30.0, speed_m_s: 0.134578, curvature_1_m: 6.95607, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -20.0, speed_m_s: 0.132312, curvature_1_m: 3.68365, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -10.0, speed_m_s: 0.133079, curvature_1_m: 1.79529, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.135916, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 475.0, bias_v: 10.0, speed_m_s: 0.133079, curvature_1_m: -1.79529, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 20.0, speed_m_s: 0.132312, curvature_1_m: -3.68365, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 30.0, speed_m_s: 0.134578, curvature_1_m: -6.95607, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 40.0, speed_m_s: 0.133519, curvature_1_m: -9.38629, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.132044, curvature_1_m: -11.8113, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 60.0, speed_m_s: 0.130111, curvature_1_m: -16.712, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 70.0, speed_m_s: 0.126781, curvature_1_m: -24.738, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 80.0, speed_m_s: 0.123262, curvature_1_m: -40.3457, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 90.0, speed_m_s: 0.121046, curvature_1_m: -46.3426, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.119015, curvature_1_m: -52.1471, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 110.0, speed_m_s: 0.11707, curvature_1_m: -57.5556, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 120.0, speed_m_s: 0.115186, curvature_1_m: -62.2932, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 130.0, speed_m_s: 0.11245, curvature_1_m: -67.0213, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 140.0, speed_m_s: 0.109528, curvature_1_m: -69.6883, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.10497, curvature_1_m: -72.1394, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 160.0, speed_m_s: 0.0995945, curvature_1_m: -71.8819, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 170.0, speed_m_s: 0.0934425, curvature_1_m: -69.4637, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 180.0, speed_m_s: 0.0870669, curvature_1_m: -73.7344, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 190.0, speed_m_s: 0.0815155, curvature_1_m: -77.629, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.075892, curvature_1_m: -81.901, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 210.0, speed_m_s: 0.0700411, curvature_1_m: -86.6614, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 220.0, speed_m_s: 0.0650628, curvature_1_m: -90.4918, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 230.0, speed_m_s: 0.0608703, curvature_1_m: -93.5281, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 240.0, speed_m_s: 0.0560437, curvature_1_m: -97.4157, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0510071, curvature_1_m: -102.256, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0541782, curvature_1_m: 101.916, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -240.0, speed_m_s: 0.0593224, curvature_1_m: 96.9869, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -230.0, speed_m_s: 0.0641114, curvature_1_m: 93.0904, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -220.0, speed_m_s: 0.0684514, curvature_1_m: 89.7645, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -210.0, speed_m_s: 0.0734486, curvature_1_m: 85.9009, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0794153, curvature_1_m: 80.9051, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -190.0, speed_m_s: 0.0854241, curvature_1_m: 76.4719, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -180.0, speed_m_s: 0.0912181, curvature_1_m: 72.3428, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -170.0, speed_m_s: 0.0971518, curvature_1_m: 68.2531, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -160.0, speed_m_s: 0.103506, curvature_1_m: 69.7194, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.108456, curvature_1_m: 71.4414, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -140.0, speed_m_s: 0.114047, curvature_1_m: 68.3701, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -130.0, speed_m_s: 0.118273, curvature_1_m: 64.4586, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -120.0, speed_m_s: 0.121244, curvature_1_m: 60.3092, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -110.0, speed_m_s: 0.123831, curvature_1_m: 55.5398, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.12655, curvature_1_m: 50.0419, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -90.0, speed_m_s: 0.129354, curvature_1_m: 44.2378, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -80.0, speed_m_s: 0.13235, curvature_1_m: 38.3013, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -70.0, speed_m_s: 0.136336, curvature_1_m: 31.8932, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -60.0, speed_m_s: 0.140721, curvature_1_m: 25.8025, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.144088, curvature_1_m: 20.6124, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -40.0, speed_m_s: 0.142871, curvature_1_m: 9.47597, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -30.0, speed_m_s: 0.144323, curvature_1_m: 7.00747, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -20.0, speed_m_s: 0.143149, curvature_1_m: 4.02956, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -10.0, speed_m_s: 0.145306, curvature_1_m: 1.85862, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.146595, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 500.0, bias_v: 10.0, speed_m_s: 0.145306, curvature_1_m: -1.85862, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 20.0, speed_m_s: 0.143149, curvature_1_m: -4.02956, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 30.0, speed_m_s: 0.144323, curvature_1_m: -7.00747, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 40.0, speed_m_s: 0.142871, curvature_1_m: -9.47597, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.144088, curvature_1_m: -20.6124, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 60.0, speed_m_s: 0.140721, curvature_1_m: -25.8025, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 70.0, speed_m_s: 0.136336, curvature_1_m: -31.8932, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 80.0, speed_m_s: 0.13235, curvature_1_m: -38.3013, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 90.0, speed_m_s: 0.129354, curvature_1_m: -44.2378, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.12655, curvature_1_m: -50.0419, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 110.0, speed_m_s: 0.123831, curvature_1_m: -55.5398, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 120.0, speed_m_s: 0.121244, curvature_1_m: -60.3092, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 130.0, speed_m_s: 0.118273, curvature_1_m: -64.4586, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 140.0, speed_m_s: 0.114047, curvature_1_m: -68.3701, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.108456, curvature_1_m: -71.4414, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 160.0, speed_m_s: 0.103506, curvature_1_m: -69.7194, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 170.0, speed_m_s: 0.0971518, curvature_1_m: -68.2531, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 180.0, speed_m_s: 0.0912181, curvature_1_m: -72.3428, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 190.0, speed_m_s: 0.0854241, curvature_1_m: -76.4719, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0794153, curvature_1_m: -80.9051, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 210.0, speed_m_s: 0.0734486, curvature_1_m: -85.9009, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 220.0, speed_m_s: 0.0684514, curvature_1_m: -89.7645, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 230.0, speed_m_s: 0.0641114, curvature_1_m: -93.0904, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 240.0, speed_m_s: 0.0593224, curvature_1_m: -96.9869, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0541771, curvature_1_m: -101.916, direction: cw, source: sim}
 fit:
   method: robust P-spline (robot_control/lookup_fit.py); curvature non-increasing in bias
-  rms_residual: {curvature_1_m: 6.80586, speed_m_s: 0.00167961}
+  rms_residual: {curvature_1_m: 6.43173, speed_m_s: 0.00152165}
   curvature_1_m:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 128.57142857142858, 157.14285714285714, 185.71428571428572, 214.28571428571428,
       242.85714285714286, 271.42857142857144, 300.0, 328.57142857142856, 357.14285714285717, 385.7142857142857, 414.2857142857143,
@@ -902,157 +902,156 @@ fit:
       218.75, 229.16666666666663, 239.58333333333331, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [184.98112204658773, 149.29383425264868, 116.94816574731246, 95.9900664871484, 94.0389985188836, 78.2201190873096, 33.240671395455834,
-      33.240671395455834, 33.240671395455834, 33.240671395455834, 33.240671395455834, 33.240671395455834, 33.240671395455834,
-      33.240671395455834, 33.240671395455834, 33.240671395455834, 33.240671395455834, 33.240671395455834, 33.240671395455834,
-      33.240671395455834, 33.240671395455834, 33.240671395455834, 11.668432854568778, 11.668432854568778, 11.668432854568778,
-      -5.115907697472721e-13, -11.668432854565609, -11.668432854565609, -11.668432854565609, -33.24067139547505, -33.24067139547505,
-      -33.24067139547505, -33.24067139547505, -33.24067139547505, -33.24067139547505, -33.24067139547505, -33.24067139547505,
-      -33.24067139547505, -33.24067139547505, -33.24067139547505, -33.24067139547505, -33.24067139547505, -33.24067139547505,
-      -33.24067139547505, -33.24067139547505, -78.22011908729847, -94.0389985187781, -95.99006648750017, -116.94816574781825,
-      -149.29383425310343, -184.9811220471561]
-    - [129.1629428089068, 111.9986773617137, 86.25790802720488, 51.01535951573444, 37.391719084271834, 37.391719084271834,
-      37.391719084271834, 37.391719084271834, 37.391719084271834, 37.391719084271834, 37.391719084271834, 37.391719084271834,
-      37.391719084271834, 37.391719084271834, 37.391719084271834, 37.391719084271834, 37.391719084271834, 35.08215426321008,
-      35.08215426321008, 35.08215426321008, 35.08215426321008, 35.08215426321008, 19.09335175416647, 15.078226697188718, 12.353908931016072,
-      -1.8474111129762605e-12, -12.353908931013287, -15.078226697189201, -19.093351754172268, -35.08215426323029, -35.08215426323029,
-      -35.08215426323029, -35.08215426323029, -35.08215426323029, -37.39171908451379, -37.39171908451379, -37.39171908451379,
-      -37.39171908451379, -37.39171908451379, -37.39171908451379, -37.39171908451379, -37.39171908451379, -37.39171908451379,
-      -37.39171908451379, -37.39171908451379, -37.39171908451379, -37.39171908451379, -51.01535951635554, -86.25790802734937,
-      -111.99867736140715, -129.16294280900144]
-    - [70.20795406730436, 70.20795406730436, 56.286936847147786, 38.884758495086075, 38.884758495086075, 38.884758495086075,
-      38.884758495086075, 38.884758495086075, 38.884758495086075, 38.884758495086075, 38.884758495086075, 38.884758495086075,
-      38.884758495086075, 38.884758495086075, 38.884758495086075, 38.884758495086075, 38.884758495086075, 34.4859610886895,
-      34.4859610886895, 34.4859610886895, 34.4859610886895, 34.4859610886895, 27.18510558505993, 13.943129909934555, 7.401016415974922,
-      1.4210854715202004e-12, -7.401016415974716, -13.9431299099354, -27.185105585060203, -34.485961088676945, -34.485961088676945,
-      -34.485961088676945, -34.485961088676945, -34.485961088676945, -38.88475849399518, -38.88475849399518, -38.88475849399518,
-      -38.88475849399518, -38.88475849399518, -38.88475849399518, -38.88475849399518, -38.88475849399518, -38.88475849399518,
-      -38.88475849399518, -38.88475849399518, -38.88475849399518, -38.88475849399518, -38.88475849399518, -56.28693684669008,
-      -70.2079540667686, -70.2079540667686]
-    - [48.986752987992986, 48.986752987992986, 48.986752987992986, 48.986752987992986, 48.986752987992986, 48.986752987992986,
-      48.986752987992986, 48.986752987992986, 48.986752987992986, 48.986752987992986, 48.986752987992986, 48.986752987992986,
-      48.986752987992986, 48.986752987992986, 45.86595393480988, 41.53996616499644, 33.30940427165457, 31.20689873102134,
-      31.20689873102134, 31.20689873102134, 31.20689873102134, 31.20689873102134, 31.20689873102134, 17.638006832374938, 8.05384948345877,
-      -6.465938895416912e-13, -8.053849483460315, -17.638006832374444, -31.20689873102765, -31.20689873102765, -31.20689873102765,
-      -31.20689873102765, -31.20689873102765, -31.20689873102765, -33.30940427199726, -41.53996616565373, -45.86595393506627,
-      -48.98675298995656, -48.98675298995656, -48.98675298995656, -48.98675298995656, -48.98675298995656, -48.98675298995656,
-      -48.98675298995656, -48.98675298995656, -48.98675298995656, -48.98675298995656, -48.98675298995656, -48.98675298995656,
-      -48.98675298995656, -48.98675298995656]
-    - [62.621926496298066, 62.621926496298066, 62.621926496298066, 62.621926496298066, 62.621926496298066, 62.621926496298066,
-      62.621926496298066, 62.621926496298066, 62.621926496298066, 62.621926496298066, 62.621926496298066, 62.621926496298066,
-      62.621926496298066, 62.621926496298066, 35.90221258210222, 35.90221258210222, 31.07102637902736, 28.220403690125583,
-      28.220403690125583, 26.641362716785313, 24.357055387404028, 23.63485801630337, 21.926179309373598, 19.77417383383966,
-      12.267578287811638, 7.354117315117037e-13, -12.267578287810792, -19.77417383383997, -21.926179309372184, -23.634858016299496,
-      -24.357055387398837, -26.641362716790162, -28.220403690099403, -28.220403690099403, -31.07102637892664, -35.90221258212369,
-      -35.90221258212369, -62.62192651000649, -62.62192651000649, -62.62192651000649, -62.62192651000649, -62.62192651000649,
-      -62.62192651000649, -62.62192651000649, -62.62192651000649, -62.62192651000649, -62.62192651000649, -62.62192651000649,
-      -62.62192651000649, -62.62192651000649, -62.62192651000649]
-    - [72.64009238344562, 72.64009238344562, 72.64009238344562, 72.64009238344562, 72.64009238344562, 72.64009238344562, 72.64009238344562,
-      71.49167124145873, 71.49167124145873, 71.49167124145873, 71.49167124145873, 71.49167124145873, 71.49167124145873, 58.512636976245105,
-      30.55352072451706, 30.55352072451706, 28.657453656753606, 25.072028112974927, 25.072028112974927, 23.549645984403035,
-      21.29572742427181, 19.65273498628961, 16.61167913407295, 11.398384811205705, 4.5028944948072045, -7.069900220812997e-13,
-      -4.502894494807432, -11.398384811204203, -16.611679134072943, -19.652734986292316, -21.29572742427306, -23.549645984397436,
-      -25.072028113002524, -25.072028113002524, -28.65745365680074, -30.55352072435052, -30.55352072435052, -58.512636980994415,
-      -71.49167123404571, -71.49167123404571, -71.49167123404571, -71.49167123404571, -71.49167123404571, -71.49167123404571,
-      -72.6400923937419, -72.6400923937419, -72.6400923937419, -72.6400923937419, -72.6400923937419, -72.6400923937419, -72.6400923937419]
-    - [86.96727346465742, 86.96727346465742, 86.96727346465742, 86.96727346465742, 86.96727346465742, 79.03365011877072, 74.8599675044286,
-      74.57003652673777, 74.57003652673777, 74.57003652673777, 74.57003652673777, 74.57003652673777, 74.57003652673777, 57.54125730595234,
-      30.137613815924894, 30.137613815924894, 24.259725739244345, 20.80764950054552, 20.80764950054552, 19.036736813114228,
-      17.518568038139232, 14.049594766951259, 10.995667104436833, 7.459208960526276, 4.040595045484217, -7.815970093361102e-14,
-      -4.04059504548384, -7.45920896052737, -10.995667104438333, -14.049594766951351, -17.51856803813881, -19.03673681311667,
-      -20.80764950053146, -20.80764950053146, -24.25972573913898, -30.137613815411086, -30.137613815411086, -57.54125731264631,
-      -74.5700365401145, -74.5700365401145, -74.5700365401145, -74.5700365401145, -74.5700365401145, -74.5700365401145, -74.85996753984958,
-      -79.03364989798123, -86.96727308472292, -86.96727308472292, -86.96727308472292, -86.96727308472292, -86.96727308472292]
-    - [96.97824743660838, 96.97824743660838, 96.97824743660838, 91.96528941436341, 82.78692463884171, 81.17562936205263, 80.22630910116575,
-      76.64485951111631, 76.64485951111631, 76.64485951111631, 76.64485951111631, 76.64485951111631, 76.64485951111631, 60.205700413226026,
-      28.78774049813333, 28.78774049813333, 24.72233432833697, 17.627442774010234, 17.627442774010234, 15.482184265603038,
-      13.336226466149895, 10.774845893706924, 10.294126048802703, 5.087596283153253, 2.449590431779818, -8.455458555545192e-13,
-      -2.4495904317800807, -5.087596283152067, -10.294126048802212, -10.77484589370573, -13.336226466149235, -15.48218426560959,
-      -17.62744277400418, -17.62744277400418, -24.722334328671145, -28.787740499310722, -28.787740499310722, -60.20570041245337,
-      -76.64485946760101, -76.64485946760101, -76.64485946760101, -76.64485946760101, -76.64485946760101, -76.64485946760101,
-      -80.2263090404733, -81.17562965487218, -82.78692618339372, -91.96529090733549, -96.97824743677208, -96.97824743677208,
-      -96.97824743677208]
-    - [102.9977038451788, 102.9977038451788, 102.9977038451788, 88.79268319384386, 87.68824630520365, 85.5703180521919, 82.51811805673094,
-      77.62772552310948, 77.62772552310948, 77.62772552310948, 77.62772552310948, 77.62772552310948, 77.62772552310948, 56.60242420300837,
-      27.826909004786927, 27.826909004786927, 27.826909004786927, 18.024530408969355, 14.203940403919333, 13.773258644083853,
-      11.195138478333234, 8.459540907493277, 6.1730363715445975, 4.125279294583265, 2.325372475480286, 9.237055564881302e-14,
-      -2.325372475480279, -4.125279294583933, -6.173036371546473, -8.45954090749354, -11.195138478334101, -13.773258644073344,
-      -14.203940403936166, -18.024530408973582, -27.826909004162694, -27.826909004162694, -27.826909004162694, -56.602424194151176,
-      -77.62772558817511, -77.62772558817511, -77.62772558817511, -77.62772558817511, -77.62772558817511, -77.62772558817511,
-      -82.51811843833838, -85.57031748087054, -87.68824268171731, -88.7926771140545, -102.997704444297, -102.997704444297,
-      -102.997704444297]
-    - [107.76420279444125, 99.29149068751438, 94.61173954981079, 92.61026986931037, 90.98762703885421, 85.51390703657316,
-      82.5851526297961, 77.69988991436853, 77.69988991436853, 77.69988991436853, 77.69988991436853, 77.69988991436853, 77.69988991436853,
-      56.78640243895296, 29.275998561462927, 29.275998561462927, 29.275998561462927, 14.082289252026683, 11.773776556647775,
-      10.362382263251106, 9.040581228310458, 7.093139394698774, 5.0404137154274125, 3.7527175167772597, 1.9052379351964106,
-      -7.247535904753022e-13, -1.9052379351969293, -3.7527175167775226, -5.0404137154275475, -7.093139394695115, -9.040581228320669,
-      -10.362382263256656, -11.773776556654461, -14.082289252104864, -29.27599856150112, -29.27599856150112, -29.27599856150112,
-      -56.78640242565255, -77.6998899231548, -77.6998899231548, -77.6998899231548, -77.6998899231548, -77.6998899231548, -77.6998899231548,
-      -82.58515081277652, -85.51390840308133, -90.98763464478279, -92.61028703310546, -94.61174968107248, -99.29149393589869,
-      -107.76419337239975]
-    - [103.29678787386037, 98.83389401663032, 96.81325696468043, 94.9201826776071, 88.33236628707306, 88.33236628707306, 82.82500655341656,
-      79.00108188259622, 76.48763834867233, 76.48763834867233, 76.48763834867233, 76.48763834867233, 76.48763834867233, 66.8786300337446,
-      35.57678382650306, 31.225467557854515, 29.899444134232596, 19.120685773993294, 17.293406604746366, 9.739492163215722,
-      5.0396490050155265, 5.0396490050155265, 3.8831068498726182, 2.275425477961406, 1.0738386030286193, -7.105427357601002e-13,
-      -1.0738386030297562, -2.275425477960397, -3.883106849871538, -5.039649005017374, -5.039649005017374, -9.739492163166759,
-      -17.293406604695306, -19.120685773905933, -29.899444134269494, -31.225467556871884, -35.57678382600054, -66.87863003236936,
-      -76.48763831782793, -76.48763831782793, -76.48763831782793, -76.48763831782793, -76.48763831782793, -79.00107865952671,
-      -82.82501418584187, -88.33236148463843, -88.33236148463843, -94.9201185925557, -96.81323561812206, -98.83387579813126,
-      -103.29681610604051]
-    - [100.97507315239817, 100.97507315239817, 99.17845741892629, 93.4930616960091, 91.06042790539016, 87.08398450271534,
-      82.1140652957449, 78.09911962517032, 76.20897684055586, 76.20897684055586, 76.20897684055586, 76.20897684055586, 74.78576552467221,
-      74.78576552467221, 51.61087973235971, 28.613307456320392, 28.613307456320392, 24.48574785600978, 20.520709748926905,
-      16.285133178812117, 3.8526714504391464, 3.373190501299092, 3.373190501299092, 3.195325820987179, 1.6451950987785864,
-      7.105427357601002e-13, -1.6451950987778616, -3.1953258209888986, -3.373190501300016, -3.373190501300016, -3.852671450386829,
-      -16.28513317896671, -20.52070974914927, -24.485747856131432, -28.613307456799205, -28.613307456799205, -51.610879734040324,
-      -74.78576553470165, -74.78576553470165, -76.20897689592826, -76.20897689592826, -76.20897689592826, -76.20897689592826,
-      -78.09912050819844, -82.11406844155479, -87.08395549987975, -91.06044381212428, -93.49322272201712, -99.1785824288801,
-      -100.975000963356, -100.975000963356]
-    - [102.37370398615988, 102.28873883991793, 98.89164043114343, 93.25460407301732, 92.20072431525615, 84.98482592311285,
-      82.74348449537976, 78.28853176295382, 74.46014724605871, 74.46014724605871, 74.46014724605871, 74.46014724605871, 70.97976789037412,
-      70.28328102308255, 64.04974067692463, 42.55847567485859, 27.830255931111658, 21.42415284432542, 20.873838424926802,
-      17.574025827167475, 12.873874729008513, 11.361025582687724, 6.803473441853484, 2.5060639721576834, 1.4154583589475678,
-      -8.881784197001252e-13, -1.4154583589496852, -2.5060639721585503, -6.803473441851473, -11.36102558267364, -12.873874729126314,
-      -17.57402582698142, -20.873838424314023, -21.4241528444255, -27.830255927635832, -42.55847567500366, -64.04974069847842,
-      -70.28328100752469, -70.97976792015703, -74.46014713334279, -74.46014713334279, -74.46014713334279, -74.46014713334279,
-      -78.28853237467204, -82.74347506810192, -84.98486550124592, -92.20079484818419, -93.25417736144172, -98.89133393809192,
-      -102.2885626769012, -102.37389666866925]
-    - [102.48534056292593, 101.37205822453713, 97.02487432531984, 92.48431881993835, 92.30546718796343, 85.45426034413406,
-      81.76475313647755, 77.18474375381739, 74.50007080787238, 74.50007080787238, 74.50007080787238, 74.50007080787238, 71.44377286858851,
-      65.97289125040264, 64.87224584214283, 58.50628909641411, 35.65160408084961, 17.697182525785465, 17.697182525785465,
-      14.321105731538395, 11.791662353104854, 10.071267925524111, 6.863555071812748, 3.661296003081567, 1.9090217376674374,
-      2.913225216616411e-13, -1.9090217376671816, -3.6612960030791086, -6.863555071824415, -10.071267925523323, -11.791662353058484,
-      -14.321105731299241, -17.69718252758227, -17.69718252758227, -35.65160406556422, -58.50628907078822, -64.87224586954305,
-      -65.9728911977368, -71.44377293881146, -74.50007082171669, -74.50007082171669, -74.50007082171669, -74.50007082171669,
-      -77.18474568858673, -81.7647548974414, -85.45424632657003, -92.30523234812819, -92.4848377728317, -97.02683083182984,
-      -101.37210947945039, -102.48486015825489]
-    - [102.42226728921418, 101.59007117239481, 98.14546424929755, 93.16166788320596, 90.78955116994072, 84.77417694702834,
-      80.89467643925742, 76.1394069868229, 73.6178993696333, 73.6178993696333, 73.6178993696333, 73.6178993696333, 68.27787959141097,
-      66.09744810652674, 59.45817087905186, 56.629292728805545, 48.59545146032392, 40.24701666386393, 23.22482513996127, 12.2828834432514,
-      11.810962288153114, 7.0500478083671965, 6.186500587729185, 5.1190529948488575, 2.4723089487482923, 1.2789769243681803e-13,
-      -2.472308948748193, -5.119052994847003, -6.186500587733086, -7.050047808304129, -11.810962288353537, -12.28288344320444,
-      -23.224825141844192, -40.24701665632179, -48.59545145868491, -56.62929271556609, -59.45817091182432, -66.09744806596325,
-      -68.27787969436021, -73.61789905870465, -73.61789905870465, -73.61789905870465, -73.61789905870465, -76.13940426526453,
-      -80.89466963394847, -84.77422879639732, -90.78981095670721, -93.16180933243413, -98.13947651400784, -101.5847620224811,
-      -102.42350297244279]
-    - [101.96854229591308, 100.50724969201822, 97.14910329650593, 92.63193634390372, 89.27908877724889, 83.9374561549368,
-      79.98558247646261, 75.3206911828751, 71.52675647265887, 71.52675647265887, 71.52675647265887, 71.47798601007327, 66.65352069354738,
-      65.18776614683222, 57.621173023737214, 53.10622126434575, 53.10622126434575, 51.582403702706415, 29.02117347086019,
-      17.660132607041604, 15.329889154656527, 8.484377794046978, 5.107224718599831, 2.9574022025782725, 1.1912400157123457,
-      -3.552713678800501e-14, -1.1912400157099654, -2.957402202589442, -5.107224718566023, -8.484377794203155, -15.32988915429717,
-      -17.660132607284048, -29.021173466305406, -51.58240371215553, -53.10622128121279, -53.10622128121279, -57.62117295955604,
-      -65.18776624983138, -66.65352046568948, -71.47798652750446, -71.52675690205628, -71.52675690205628, -71.52675690205628,
-      -75.32069466077581, -79.98559947654006, -83.93733009405709, -89.27901958520911, -92.63063097787631, -97.15838467761506,
-      -100.52066919936021, -101.96675055972028]
-    - [101.45028385484646, 99.34975357863591, 95.93648036996136, 92.18752401489151, 89.84246471385353, 84.18240022966633,
-      79.16923247759794, 74.81992978128775, 70.97234891431053, 70.97234891431053, 70.97234891431053, 70.97234891431053, 67.30923108424591,
-      62.08216503544944, 57.72005435893848, 52.522203955502846, 46.70022060765116, 41.03259099492468, 32.068120255617025,
-      31.323266836890753, 12.449940337424785, 8.332907318649426, 6.99230087472759, 4.291359260984223, 2.0501652685109377,
-      -8.917311333789257e-12, -2.0501652684650153, -4.2913592611698235, -6.992300874069052, -8.332907320738542, -12.44994033142973,
-      -31.323266852641353, -32.06812021733002, -41.03259108173893, -46.70022042184095, -52.522204335990594, -57.72005360856577,
-      -62.08216647092103, -67.30922847870468, -70.97235254094716, -70.97235254094716, -70.97235254094716, -70.97235254094716,
-      -74.81986883166715, -79.16949199458155, -84.18131332029837, -89.84702314769585, -92.16941917589067, -96.00130992036212,
-      -99.42378732134185, -101.42922973593139]
+    - [188.34858958840658, 153.3842376129361, 122.62404587426968, 101.9831729898579, 91.7040749512276, 66.86150382449392,
+      34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276,
+      34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276,
+      34.5401314268276, 34.23610928480319, 11.141189700246443, 11.141189700246443, 11.141189700246443, -1.5063505998114124e-12,
+      -11.141189700238812, -11.141189700238812, -11.141189700238812, -34.23610928487642, -34.540131427083836, -34.540131427083836,
+      -34.540131427083836, -34.540131427083836, -34.540131427083836, -34.540131427083836, -34.540131427083836, -34.540131427083836,
+      -34.540131427083836, -34.540131427083836, -34.540131427083836, -34.540131427083836, -34.540131427083836, -34.540131427083836,
+      -34.540131427083836, -66.86150382570112, -91.70407494755815, -101.98317300052287, -122.62404591327879, -153.38423768154382,
+      -188.34858968621788]
+    - [133.48071430425216, 112.8500043067587, 86.02470052375287, 53.083470055135145, 39.02271198785861, 39.02271198785861,
+      39.02271198785861, 39.02271198785861, 39.02271198785861, 39.02271198785861, 39.02271198785861, 39.02271198785861, 39.02271198785861,
+      39.02271198785861, 39.02271198785861, 39.02271198785861, 39.02271198785861, 36.09050612127561, 36.09050612127561, 36.09050612127561,
+      36.09050612127561, 36.09050612127561, 13.924011324296742, 4.74810950546923, 4.74810950546923, 5.242384304438019e-11,
+      -4.748109506131911, -4.748109506131911, -13.924011322898224, -36.09050612576996, -36.09050612576996, -36.09050612576996,
+      -36.09050612576996, -36.09050612576996, -39.02271199725305, -39.02271199725305, -39.02271199725305, -39.02271199725305,
+      -39.02271199725305, -39.02271199725305, -39.02271199725305, -39.02271199725305, -39.02271199725305, -39.02271199725305,
+      -39.02271199725305, -39.02271199725305, -39.02271199725305, -53.083470070963635, -86.02470054051943, -112.85000433022935,
+      -133.48071434474235]
+    - [74.60582443959025, 70.76732848872061, 55.320443133415566, 39.75064963852914, 39.75064963852914, 39.75064963852914,
+      39.75064963852914, 39.75064963852914, 39.75064963852914, 39.75064963852914, 39.75064963852914, 39.75064963852914, 39.75064963852914,
+      39.75064963852914, 39.75064963852914, 39.75064963852914, 39.75064963852914, 35.523051260680205, 35.523051260680205,
+      35.523051260680205, 35.523051260680205, 35.523051260680205, 22.00613227794523, 3.9851118040687936, 3.9851118040687936,
+      1.5403855968543212e-10, -3.985111804626989, -3.985111804626989, -22.006132273090437, -35.52305125310763, -35.52305125310763,
+      -35.52305125310763, -35.52305125310763, -35.52305125310763, -39.75064964654002, -39.75064964654002, -39.75064964654002,
+      -39.75064964654002, -39.75064964654002, -39.75064964654002, -39.75064964654002, -39.75064964654002, -39.75064964654002,
+      -39.75064964654002, -39.75064964654002, -39.75064964654002, -39.75064964654002, -39.75064964654002, -55.32044311690232,
+      -70.76732846501226, -74.60582442332078]
+    - [48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493,
+      48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493,
+      48.28979615938493, 41.87944506872135, 31.913304099712672, 31.526584582223386, 31.526584582223386, 31.526584582223386,
+      31.526584582223386, 31.526584582223386, 31.526584582223386, 16.4834849884415, 10.464059048547181, -1.2001066806988092e-11,
+      -10.464059048789565, -16.483484984740947, -31.52658458951494, -31.52658458951494, -31.52658458951494, -31.52658458951494,
+      -31.52658458951494, -31.52658458951494, -31.913304169867573, -41.879445054296845, -48.28979610589572, -48.28979610589572,
+      -48.28979610589572, -48.28979610589572, -48.28979610589572, -48.28979610589572, -48.28979610589572, -48.28979610589572,
+      -48.28979610589572, -48.28979610589572, -48.28979610589572, -48.28979610589572, -48.28979610589572, -48.28979610589572,
+      -48.28979610589572]
+    - [61.076592249040665, 61.076592249040665, 61.076592249040665, 61.076592249040665, 61.076592249040665, 61.076592249040665,
+      61.076592249040665, 61.076592249040665, 61.076592249040665, 61.076592249040665, 61.076592249040665, 61.076592249040665,
+      61.076592249040665, 61.076592249040665, 38.794250021990266, 38.542236240907904, 30.613430606816102, 28.223896039204206,
+      28.223896039204206, 26.612891421704056, 25.303928275674714, 24.247387465479136, 22.6203534906582, 20.176628026438436,
+      12.026677903588798, -5.630340638163034e-11, -12.026677904083744, -20.176628023548428, -22.620353491312894, -24.247387456954492,
+      -25.303928266818552, -26.612891451337696, -28.223895991682895, -28.223895991682895, -30.613430558864835, -38.54223605553991,
+      -38.79425035904415, -61.076592225358205, -61.076592225358205, -61.076592225358205, -61.076592225358205, -61.076592225358205,
+      -61.076592225358205, -61.076592225358205, -61.076592225358205, -61.076592225358205, -61.076592225358205, -61.076592225358205,
+      -61.076592225358205, -61.076592225358205, -61.076592225358205]
+    - [71.90869868940995, 71.90869868940995, 71.90869868940995, 71.90869868940995, 71.90869868940995, 71.90869868940995, 71.90869868940995,
+      71.90869868940995, 71.90869868940995, 71.90869868940995, 71.90869868940995, 71.90869868940995, 71.90869868940995, 57.17327070128095,
+      30.131884689889127, 30.131884689889127, 27.180392043068217, 24.91047332526426, 24.91047332526426, 23.66546667951572,
+      20.73383583236036, 18.978449551487397, 16.052416874524216, 11.167180141785536, 4.661924617756583, -7.608136343151273e-11,
+      -4.661924617112742, -11.167180144222343, -16.05241687393609, -18.978449549052804, -20.73383586709074, -23.665466606024196,
+      -24.910473359660976, -24.910473359660976, -27.18039247962009, -30.13188464923318, -30.13188464923318, -57.17327637404434,
+      -71.90869879082787, -71.90869879082787, -71.90869879082787, -71.90869879082787, -71.90869879082787, -71.90869879082787,
+      -71.90869879082787, -71.90869879082787, -71.90869879082787, -71.90869879082787, -71.90869879082787, -71.90869879082787,
+      -71.90869879082787]
+    - [84.39526245349586, 84.39526245349586, 84.39526245349586, 84.39526245349586, 82.39790781178503, 76.73666500519948, 75.86325669470072,
+      75.86325669470072, 75.86325669470072, 75.86325669470072, 75.86325669470072, 75.86325669470072, 75.86325669470072, 55.53220730428404,
+      30.029357453281314, 30.029357453281314, 26.14952266520492, 20.64557664544566, 20.64557664544566, 19.4019812020424, 16.90842342002812,
+      15.474192599538355, 11.782055942927435, 7.507718695665623, 3.896581549996945, 1.6562751170567935e-10, -3.8965815499340977,
+      -7.507718697672765, -11.782055932633206, -15.47419262524484, -16.908423364587442, -19.401981223648754, -20.645576856255268,
+      -20.645576856255268, -26.14952102557897, -30.02935776896581, -30.02935776896581, -55.53221528186935, -75.86325700396175,
+      -75.86325700396175, -75.86325700396175, -75.86325700396175, -75.86325700396175, -75.86325700396175, -75.86325700396175,
+      -76.73666485494505, -82.39790780645338, -84.39526251806893, -84.39526251806893, -84.39526251806893, -84.39526251806893]
+    - [94.97304953340917, 94.97304953340917, 94.97304953340917, 87.91889926753073, 81.72624169562194, 81.24213867641168, 78.59641297782612,
+      77.7071529809892, 77.7071529809892, 77.7071529809892, 77.7071529809892, 77.7071529809892, 77.7071529809892, 56.58808122208745,
+      28.903199721326214, 28.903199721326214, 28.903199721326214, 18.842912563062868, 16.76342353126912, 16.156056415577225,
+      13.512119672516803, 11.833571914154632, 8.193106807693283, 5.74656572147569, 2.7352774894485066, 2.8747848546117893e-10,
+      -2.7352774910440445, -5.746565717418719, -8.193106811442433, -11.833571932804766, -13.51211957369837, -16.156056801235046,
+      -16.763422588341903, -18.842911720273854, -28.903198308230998, -28.903198308230998, -28.903198308230998, -56.58808294321615,
+      -77.70715294687412, -77.70715294687412, -77.70715294687412, -77.70715294687412, -77.70715294687412, -77.70715294687412,
+      -78.59641286893024, -81.24213868669662, -81.72624171220184, -87.91889924832695, -94.9730495610408, -94.9730495610408,
+      -94.9730495610408]
+    - [100.23138370819314, 97.96279913617606, 93.43500461920219, 87.57008111290436, 86.39354018116431, 84.77604152694983,
+      81.86801389106938, 77.83106571649574, 77.83106571649574, 77.83106571649574, 77.83106571649574, 77.83106571649574, 77.83106571649574,
+      58.35086695780022, 30.066129918834605, 30.042828214639535, 30.042828214639535, 22.28446866801945, 13.711751767384904,
+      13.711751767384904, 11.77408547851278, 8.808690552520652, 6.329051318032775, 4.574049495408097, 2.279586018108297, -4.488143190428673e-10,
+      -2.2795860174344753, -4.5740494916599985, -6.329051343318646, -8.808690471728944, -11.774085620537171, -13.71175156821176,
+      -13.71175156821176, -22.284477111458237, -30.042835796763022, -30.042835796763022, -30.066129533845107, -58.350862977892724,
+      -77.83106570961564, -77.83106570961564, -77.83106570961564, -77.83106570961564, -77.83106570961564, -77.83106570961564,
+      -81.86801391890921, -84.77604154363739, -86.3935401737507, -87.57008110645216, -93.4350045954185, -97.96279915051585,
+      -100.23138359585727]
+    - [104.24142056228504, 98.10499085755563, 93.44382147933516, 90.5690323006994, 89.4460223940919, 85.08888572689004, 83.12861043479866,
+      77.71244272431241, 77.71244272431241, 77.71244272431241, 77.71244272431241, 77.71244272431241, 77.71244272431241, 66.87283388901841,
+      38.26519669694202, 28.917524300130964, 28.917524300130964, 25.002245768758613, 13.414827670794182, 10.007138169072334,
+      8.784206250622532, 6.6706329320977815, 5.283805691238214, 3.507397877598301, 1.7743485613527454, -9.178080517813214e-11,
+      -1.7743485598395097, -3.5073978850854246, -5.283805675936307, -6.6706329073444195, -8.78420654631131, -10.00713740044521,
+      -13.414827659070873, -25.002246429366018, -28.91752178508883, -28.91752178508883, -38.26519655036682, -66.87283135033962,
+      -77.71244272229733, -77.71244272229733, -77.71244272229733, -77.71244272229733, -77.71244272229733, -77.71244272229733,
+      -83.12861043854204, -85.08888570912927, -89.44602237880102, -90.56903234510206, -93.44382147645837, -98.10499095215195,
+      -104.24142087566793]
+    - [99.34647208316335, 97.15978054480844, 96.05647448352227, 95.06101499425108, 88.3622558582617, 87.03935066338248, 82.98444922449033,
+      78.50373510898777, 77.05999087010711, 77.05999087010711, 77.05999087010711, 77.05999087010711, 75.5523630275863, 75.5523630275863,
+      53.00844840139271, 29.12868797280416, 27.44289412191705, 22.68931785524004, 15.832720982783151, 6.837387286359764, 6.1533480715174065,
+      4.663123888469727, 3.926342648768127, 2.699791412358735, 1.3329038976573457, 3.8895819898243644e-10, -1.332903898878591,
+      -2.699791412524995, -3.9263426238707737, -4.663124035296114, -6.15334761856289, -6.837387646785885, -15.832727796946486,
+      -22.68932236689421, -27.44289179794722, -29.12868668370438, -53.008450161676365, -75.55236342719168, -75.55236342719168,
+      -77.05999082898694, -77.05999082898694, -77.05999082898694, -77.05999082898694, -78.50373509837803, -82.98444923047165,
+      -87.03935064954365, -88.36225594911718, -95.0610148833666, -96.05647445924262, -97.15978024685514, -99.34647128334558]
+    - [100.29776903491704, 98.93551721766465, 97.58362626452724, 94.02036839517022, 89.98998696957955, 87.25689859718038,
+      82.42151061435317, 78.73322021108298, 76.65662018097171, 76.65662018097171, 76.65662018097171, 76.65662018097171, 73.23039770224798,
+      72.48757377437842, 62.94791295050895, 32.21631713707921, 24.01391465658819, 24.01391465658819, 21.007897445871286, 16.339301022894062,
+      11.467963710272315, 3.0104092321395797, 2.311119211849743, 1.7954201752410057, 0.8860624288456904, 4.767031214214512e-10,
+      -0.886062430376569, -1.7954201705806199, -2.311119224347628, -3.0104092668768914, -11.467962996493569, -16.339300650781155,
+      -21.007899479561388, -24.01391547336894, -24.01391547336894, -32.21631834633699, -62.947913746435916, -72.48757364762386,
+      -73.23039751035051, -76.6566201649841, -76.6566201649841, -76.6566201649841, -76.6566201649841, -78.73322021294638,
+      -82.42151061198206, -87.25689861812637, -89.98998691371841, -94.02036809427679, -97.58362763127911, -98.93551608060397,
+      -100.29777097924581]
+    - [100.7852821358168, 100.7852821358168, 99.31935743722863, 92.32706483187282, 91.2264925416636, 86.27917711346718, 82.43696731425915,
+      78.44183481249956, 74.82649436670735, 74.82649436670735, 74.82649436670735, 74.82649436670735, 72.37475836828854, 68.31318362284023,
+      68.31318362284023, 54.91239460885778, 26.58489065909521, 22.21512731148458, 20.44095751506579, 18.9542273941288, 13.815773790462892,
+      9.851950946072222, 8.115777537189892, 5.046248350689204, 2.3484597149826314, 3.3870861670948216e-10, -2.348459716286122,
+      -5.046248348814835, -8.115777532728394, -9.851950963194646, -13.815773909880157, -18.954227052150095, -20.440956052816986,
+      -22.215126460652968, -26.584890109930818, -54.912394826268844, -68.31318346732284, -68.31318346732284, -72.37475850367616,
+      -74.82649437688517, -74.82649437688517, -74.82649437688517, -74.82649437688517, -78.44183481607462, -82.43696730149176,
+      -86.27917712908402, -91.22649251158532, -92.3270653144209, -99.31935728178595, -100.7852771658061, -100.7852771658061]
+    - [101.98832743634642, 101.98832743634642, 99.86016656966663, 93.32398671777105, 91.19435088096267, 85.78564591001589,
+      81.87412810725233, 77.78556088915843, 74.23664621143925, 74.23664621143925, 74.23664621143925, 74.23664621143925, 71.30727910821939,
+      66.63122604185804, 62.14067448078413, 60.808330596597045, 49.689814116466266, 32.326605800141785, 18.20131302294393,
+      11.485357258631751, 10.854233087932698, 9.539852516483215, 6.772220298892712, 4.702252485083889, 2.4102899725356792,
+      -3.802114179052296e-11, -2.4102899722410243, -4.702252484846412, -6.772220306554971, -9.539852472776502, -10.854233163801986,
+      -11.485357372959157, -18.20131313389777, -32.32660706978485, -49.68981422088116, -60.80833049371037, -62.140674485010265,
+      -66.63122612257645, -71.30727907638818, -74.23664619991852, -74.23664619991852, -74.23664619991852, -74.23664619991852,
+      -77.785560888253, -81.87412811865161, -85.78564592807568, -91.19435075510093, -93.3239866687082, -99.86016336441386,
+      -101.98834227557174, -101.98834227557174]
+    - [102.41502474275983, 100.66852588798793, 97.25510144813961, 92.7910888130585, 90.41430244743597, 85.97894077072297,
+      80.89480619784086, 77.05731407119725, 72.26344971991743, 72.26344971991743, 72.26344971991743, 72.26344971991743, 69.16675513138678,
+      65.90588252620165, 59.23578392212257, 54.46246961940129, 50.835752939713714, 43.68115656637573, 26.807544047320807,
+      15.286389757185795, 10.103505253370678, 8.386619059322136, 6.771053074551119, 3.3109204626653934, 1.699792913972189,
+      1.1188205917278538e-10, -1.6997929142505441, -3.3109204616195385, -6.771053082538991, -8.386619057732212, -10.103505194195186,
+      -15.286389664691384, -26.807544069626616, -43.68115688433381, -50.835752904571955, -54.46246968271027, -59.23578392229829,
+      -65.90588250403633, -69.16675512201545, -72.26344972650449, -72.26344972650449, -72.26344972650449, -72.26344972650449,
+      -77.05731406673033, -80.89480619993614, -85.9789407005654, -90.41430254013524, -92.79109038975746, -97.25509994979052,
+      -100.66851996861286, -102.41497956482293]
+    - [102.13462335717038, 99.47519150113732, 96.19322750544684, 93.08473965640532, 90.13331956200827, 85.97912286351516,
+      80.38983138125957, 75.99276315577384, 70.20718383614448, 70.20718383614448, 70.20718383614448, 70.20718383614448, 67.15647353258291,
+      63.92314954075452, 59.079152270601966, 52.37573578986803, 46.36019044563467, 45.31284591820271, 32.95422911518694, 21.783719044316513,
+      15.896948144462812, 11.266324801762174, 8.607027081982842, 4.00038013447768, 1.735420531852995, -5.773159728050814e-11,
+      -1.7354205327714922, -4.000380131658254, -8.60702707361046, -11.266324820130826, -15.89694820760387, -21.783719090396872,
+      -32.95422903876394, -45.31284566101159, -46.360190205787326, -52.3757358109007, -59.079152258810424, -63.92314954437012,
+      -67.15647354968067, -70.20718383347575, -70.20718383347575, -70.20718383347575, -70.20718383347575, -75.99276315138849,
+      -80.38983140911155, -85.97912291666073, -90.13331929475007, -93.08473918956943, -96.19322024451704, -99.4752190671867,
+      -102.13469481197872]
+    - [101.91819481175305, 99.76522349843349, 96.68725190901742, 92.6918074510657, 89.47026378403142, 85.4305707478851, 79.50203946903969,
+      75.90781614248075, 69.95206645959246, 69.95206645959246, 69.95206645959246, 69.95206645959246, 67.20719739857248, 62.15454425389409,
+      58.182174904463054, 52.395170839003946, 46.45075198071874, 40.305893982084406, 34.25390188889411, 25.89082747460629,
+      24.585496224998252, 8.719407222048929, 7.30003854715148, 4.256601019469969, 1.8041575271101777, 7.389644451905042e-13,
+      -1.8041575271078756, -4.256601019514093, -7.300038547015319, -8.719407221915588, -24.585496225830553, -25.890827474948125,
+      -34.253901890036715, -40.30589397726378, -46.45075198030526, -52.39517083955763, -58.18217490402812, -62.154544253922104,
+      -67.2071973993477, -69.95206645845604, -69.95206645845604, -69.95206645845604, -69.95206645845604, -75.90781615893471,
+      -79.50203936771496, -85.43057130841049, -89.47026096738145, -92.69182017828646, -96.68720093427063, -99.76532879678393,
+      -101.91871269593258]
   speed_m_s:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 128.57142857142858, 157.14285714285714, 185.71428571428572, 214.28571428571428,
       242.85714285714286, 271.42857142857144, 300.0, 328.57142857142856, 357.14285714285717, 385.7142857142857, 414.2857142857143,
@@ -1067,297 +1066,298 @@ fit:
       218.75, 229.16666666666663, 239.58333333333331, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [0.00024629978235015624, 0.0001906255794340702, 0.00031535523292045356, 0.00047387337492515655, 0.0006948569392222371,
-      0.0010803913872990054, 0.0023234129524715534, 0.0035970300707051546, 0.005256721871406619, 0.006259918694789715, 0.007512717744515014,
-      0.012248406264812446, 0.017702551873851134, 0.02041807541878746, 0.021326078188835557, 0.02309952070390207, 0.018032536227913787,
-      0.015163248083003233, 0.015952994632400325, 0.014728307082317177, 0.01351673055490038, 0.010011378429986728, 0.01417735132764214,
-      0.013104251676502428, 0.0046316838729614, 0.004950160265957057, 0.004631683872961784, 0.013104251676502268, 0.014177351327642293,
-      0.010011378429986457, 0.01351673055489977, 0.014728307082316885, 0.015952994632400477, 0.015163248083003103, 0.018032536227912666,
-      0.02309952070390173, 0.021326078188836015, 0.0204180754187874, 0.0177025518738511, 0.012248406264811275, 0.007512717744515614,
-      0.0062599186947897125, 0.005256721871406477, 0.0035970300707033574, 0.002323412952471158, 0.0010803913872982854, 0.0006948569392318169,
-      0.00047387337488878335, 0.0003153552330729952, 0.0001906255790800141, 0.00024629978226147273]
-    - [0.0003239852527447116, 7.136380500800477e-05, 0.00015648375909612777, 0.0005481962375139428, 0.0009500990734404464,
-      0.002521001241405271, 0.004914036996363244, 0.0048916988159105335, 0.003757460937611707, 0.007527684687421252, 0.013612959784403932,
-      0.01703430586126429, 0.019610239309228544, 0.022654818417306398, 0.025468258775749247, 0.023081979687563824, 0.019512796525538355,
-      0.016887664645142488, 0.016191818212859217, 0.01551508719503914, 0.014043208553577182, 0.011005657095935404, 0.013729614865060408,
-      0.018378360391232765, 0.01638286640077047, 0.015359220063792253, 0.01638286640076988, 0.01837836039123263, 0.013729614865060417,
-      0.011005657095935865, 0.014043208553577838, 0.015515087195038855, 0.016191818212858616, 0.016887664645142818, 0.019512796525538955,
-      0.02308197968756528, 0.025468258775756054, 0.022654818417315432, 0.019610239309218125, 0.01703430586124043, 0.01361295978441027,
-      0.0075276846873965405, 0.003757460937545703, 0.004891698815774158, 0.00491403699635243, 0.002521001241499345, 0.0009500990735470018,
-      0.0005481962372983635, 0.00015648375916688394, 7.136380356556e-05, 0.0003239852428509611]
-    - [0.0008677271764384778, 0.0010419783012888106, 0.0013543963373494647, 0.0022452736191586886, 0.003842101543630428, 0.0056442702199105705,
-      0.006821771261003563, 0.007878996733003777, 0.009189472437939395, 0.013994664923251013, 0.02011281354304895, 0.022708372962857062,
-      0.0248580768164874, 0.02780076394801066, 0.028448066713302154, 0.02301946197340819, 0.019304587739131143, 0.0180296970792482,
-      0.01815046381123271, 0.017406456608579635, 0.01640714429541016, 0.013186278989868344, 0.013928956753881441, 0.021715198637714674,
-      0.021603826643123446, 0.019115478981439775, 0.02160382664312402, 0.02171519863771398, 0.013928956753881385, 0.01318627898986828,
-      0.016407144295410507, 0.01740645660857968, 0.018150463811233194, 0.018029697079248425, 0.019304587739130488, 0.023019461973407963,
-      0.028448066713302324, 0.027800763947997166, 0.02485807681648466, 0.022708372962891625, 0.020112813543080862, 0.01399466492320571,
-      0.009189472437939206, 0.007878996733052862, 0.006821771261047687, 0.0056442702198044445, 0.0038421015434159434, 0.0022452736190198674,
-      0.0013543963380251009, 0.0010419783028466122, 0.000867727188009165]
-    - [0.003542285868454321, 0.003754774107102841, 0.004651329966507482, 0.006910856987144351, 0.008913974033532803, 0.009120290836585334,
-      0.010062520107089109, 0.014170395691629194, 0.019604946751654962, 0.023710533853214182, 0.026781105099890925, 0.029697166700025156,
-      0.03355620097083945, 0.03546552143360198, 0.029453017750552403, 0.023234092523643012, 0.01980695960702308, 0.020270179750948466,
-      0.021206133800957712, 0.019841500766465226, 0.0191709842096374, 0.017462599394285707, 0.014872543901077248, 0.019097573349414407,
-      0.019080820319160214, 0.015662298196878675, 0.0190808203191603, 0.019097573349413744, 0.014872543901077541, 0.017462599394285665,
-      0.019170984209637396, 0.019841500766465188, 0.021206133800957504, 0.02027017975094833, 0.01980695960702139, 0.023234092523643106,
-      0.0294530177505545, 0.035465521433606706, 0.03355620097087121, 0.029697166699972542, 0.026781105099809906, 0.023710533853281073,
-      0.019604946751724188, 0.01417039569205889, 0.010062520106827599, 0.00912029083691171, 0.008913974033752322, 0.00691085698838468,
-      0.004651329964506824, 0.003754774104420403, 0.0035422858528013066]
-    - [0.0072011816518160795, 0.0084907905903284, 0.009896669276362, 0.011121643253909661, 0.010945674465650188, 0.01230248201708878,
-      0.017854212874917084, 0.022802872182616, 0.02665824674913552, 0.0307164411495741, 0.03450509275843051, 0.038266161006509446,
-      0.04195277806651088, 0.04061112694047468, 0.029432267352613038, 0.025603352696364386, 0.02305373804657115, 0.024112822310005836,
-      0.024811439318465828, 0.024043873751926823, 0.023585138555878866, 0.022308305871166046, 0.020440270334719155, 0.01963386743296699,
-      0.01895988465204876, 0.01815587329050458, 0.018959884652048974, 0.01963386743296692, 0.020440270334719166, 0.022308305871166056,
-      0.023585138555878925, 0.024043873751926813, 0.02481143931846635, 0.02411282231000614, 0.023053738046571893, 0.025603352696372983,
-      0.029432267352619012, 0.04061112694047723, 0.041952778066479644, 0.03826616100651148, 0.03450509275866963, 0.030716441149519796,
-      0.02665824674873819, 0.02280287218282762, 0.017854212873775515, 0.012302482019921967, 0.010945674462848559, 0.011121643251901023,
-      0.00989666927800112, 0.008490790596762297, 0.007201181684222591]
-    - [0.01206237101606111, 0.01240480901544937, 0.012013011967784128, 0.011183870038044635, 0.014814401646922583, 0.0207167836637687,
-      0.025435618740431928, 0.02941887391578011, 0.03418960024041314, 0.03855402080580926, 0.042676468142866714, 0.04667946409806097,
-      0.04904798285632296, 0.04678865007265027, 0.03397072101915287, 0.029947701430107516, 0.025984406371647138, 0.027042838855511366,
-      0.028577531159270902, 0.028101572852002123, 0.027640401622894297, 0.026907783382037167, 0.02649702968303669, 0.025994272102556143,
-      0.025766682165409664, 0.025865989914904106, 0.025766682165409692, 0.02599427210255608, 0.026497029683036744, 0.026907783382037188,
-      0.02764040162289441, 0.02810157285200193, 0.028577531159270343, 0.027042838855510926, 0.02598440637164708, 0.02994770143011355,
-      0.033970721019135744, 0.04678865007253602, 0.04904798285608791, 0.04667946409846475, 0.042676468142634476, 0.038554020805203974,
-      0.03418960024177946, 0.02941887391558878, 0.025435618740441316, 0.020716783665578064, 0.014814401634700342, 0.011183870031891441,
-      0.012013011991830443, 0.012404809023230691, 0.012062370942471094]
-    - [0.013924436996577728, 0.014426077903560357, 0.014158896337738884, 0.015488888165847082, 0.022954108635963904, 0.02780971651523982,
-      0.03158224639278709, 0.03654955583857613, 0.04075988014024176, 0.045399216033417844, 0.050670235629910396, 0.054106838392111445,
-      0.055128743629600366, 0.055292642956400975, 0.046908057172049294, 0.0392890350046356, 0.03139327516059446, 0.029693239374892197,
-      0.03248274186226944, 0.03432827051510776, 0.034527565076882066, 0.036048444788223326, 0.03820567867218554, 0.03851266154822645,
-      0.03845388536653581, 0.03883685842689287, 0.03845388536653596, 0.03851266154822648, 0.03820567867218573, 0.03604844478822327,
-      0.03452756507688234, 0.03432827051510773, 0.03248274186227148, 0.029693239374892946, 0.03139327516058416, 0.039289035004631954,
-      0.046908057172093814, 0.055292642956543986, 0.05512874362975371, 0.05410683839209408, 0.05067023562897011, 0.045399216036241793,
-      0.04075988013787815, 0.036549555835631145, 0.03158224639655504, 0.027809716510728603, 0.02295410864922073, 0.015488888202422843,
-      0.014158896302267113, 0.014426077867393803, 0.013924437176998976]
-    - [0.017480126461851236, 0.01591625036083561, 0.017837906069751167, 0.02446050181986908, 0.02959479130940466, 0.033391947133870434,
-      0.03816875086170829, 0.042589560708202134, 0.04735448700522239, 0.053179937619730513, 0.05902520914088173, 0.061253731073420956,
-      0.061801291679889916, 0.0652877445370144, 0.06424792093207891, 0.05453428127825247, 0.04432533749770938, 0.04070240653413923,
-      0.04394164950803931, 0.046665349833749106, 0.04694049531355095, 0.047638240345261, 0.05172785262326566, 0.05138224162411123,
-      0.05095968921827539, 0.05141262897531857, 0.05095968921827542, 0.05138224162411133, 0.05172785262326561, 0.047638240345260985,
-      0.04694049531355075, 0.04666534983374901, 0.043941649508043426, 0.040702406534134164, 0.044325337497687654, 0.05453428127826027,
-      0.0642479209322068, 0.06528774453734561, 0.061801291680206955, 0.061253731072622324, 0.05902520914279295, 0.05317993761796878,
-      0.047354486997654974, 0.04258956073161606, 0.03816875084368593, 0.03339194714182845, 0.029594791294791065, 0.024460501710889544,
-      0.01783790592038276, 0.01591625026292982, 0.017480125976735556]
-    - [0.0217468420989714, 0.020763762901833797, 0.024099475791699215, 0.03104503322596114, 0.03473559152651352, 0.03936402684032596,
-      0.04385254916917151, 0.049546358925477096, 0.05401311573076177, 0.060599019841431845, 0.06592996751354313, 0.06816984717093813,
-      0.06880785303741296, 0.07523196266369339, 0.08061819008531217, 0.07288245448904633, 0.06482877824042783, 0.05509983941087607,
-      0.05154800184852015, 0.05551860660179491, 0.05782105209609815, 0.059005417672742484, 0.06024588934945403, 0.05985321661996815,
-      0.059577424652809796, 0.059714822384222786, 0.05957742465280962, 0.059853216619968334, 0.0602458893494539, 0.05900541767274244,
-      0.057821052096097864, 0.05551860660179545, 0.051548001848521235, 0.0550998394108591, 0.06482877824039844, 0.0728824544890707,
-      0.08061819008540226, 0.07523196266364617, 0.0688078530371046, 0.06816984717134102, 0.06592996751400658, 0.06059901983469279,
-      0.054013115757120776, 0.04954635889925751, 0.04385254910567602, 0.03936402689970236, 0.03473559149865566, 0.031045033777381943,
-      0.024099476167296168, 0.02076376319608749, 0.02174684346148195]
-    - [0.02467827585037697, 0.027950595721073484, 0.03175169524928928, 0.03574554667316414, 0.040065512331166064, 0.04536177600593787,
-      0.05024543653734414, 0.055082532928486146, 0.060615358883452056, 0.06648293816032005, 0.07220367110761551, 0.07543446564433574,
-      0.07561647715425956, 0.08059500272672997, 0.08599558898971897, 0.08507573002373674, 0.08259629041234805, 0.07227582956085553,
-      0.06409062477906421, 0.062172002532823706, 0.06510238336841637, 0.06930163231415812, 0.06955636265640587, 0.06989390152393797,
-      0.06975453407174753, 0.07014937787470828, 0.06975453407174766, 0.06989390152393771, 0.06955636265640625, 0.0693016323141584,
-      0.06510238336841648, 0.06217200253282417, 0.06409062477906097, 0.07227582956083524, 0.08259629041231656, 0.08507573002376409,
-      0.0859955889897427, 0.0805950027265203, 0.07561647715418104, 0.07543446564508727, 0.07220367110417261, 0.06648293817090349,
-      0.06061535886679241, 0.05508253285586791, 0.05024543686917959, 0.0453617758231074, 0.04006551197042678, 0.0357455447006795,
-      0.03175169419978669, 0.02795059521235871, 0.024678272122239515]
-    - [0.030346622783890397, 0.03362271047033303, 0.03679818008424912, 0.040815557479682074, 0.04630953414552419, 0.04980278815463371,
-      0.05631358036678107, 0.06020155391081952, 0.06713463981272666, 0.07279364886904745, 0.07930508164563171, 0.08232692683735116,
-      0.08198422173736693, 0.08386382120341994, 0.0880649774687565, 0.0903919119323697, 0.0906058046372269, 0.08836829047845397,
-      0.08623938543478384, 0.07924571650558879, 0.07268077238225647, 0.0739070261106428, 0.07522108256968757, 0.07593305313072565,
-      0.07637084568849982, 0.07686578906631591, 0.07637084568850015, 0.07593305313072568, 0.07522108256968763, 0.07390702611064297,
-      0.07268077238225651, 0.07924571650558851, 0.08623938543478243, 0.08836829047844534, 0.09060580463721343, 0.09039191193238928,
-      0.08806497746872702, 0.08386382120310094, 0.08198422173728183, 0.08232692683654523, 0.07930508164771469, 0.07279364886968163,
-      0.06713463978732444, 0.06020155410506827, 0.05631358001872295, 0.04980278714498657, 0.0463095401600544, 0.04081556238796926,
-      0.03679818337486287, 0.03362271098886014, 0.030346632259101444]
-    - [0.03702470943562339, 0.0380332271030545, 0.04125954532728978, 0.046528755367456195, 0.05079557700294843, 0.05565679720824522,
-      0.061743500186810914, 0.06617902558718658, 0.07285526394294531, 0.07845712502371036, 0.08525103795925683, 0.0875352988222255,
-      0.08999538987909445, 0.08942210479477018, 0.09164155398473521, 0.0949627675040266, 0.09632967270309774, 0.09697331250545639,
-      0.09876453906821954, 0.09768382123919123, 0.09285751387858708, 0.09144179864617583, 0.09000733169823594, 0.08834001358577469,
-      0.08775113260163395, 0.08774633772754922, 0.08775113260163407, 0.08834001358577492, 0.09000733169823687, 0.09144179864617678,
-      0.09285751387858743, 0.09768382123918887, 0.09876453906822291, 0.09697331250544908, 0.09632967270306879, 0.09496276750395824,
-      0.09164155398479476, 0.08942210479468847, 0.08999538987969427, 0.08753529882233768, 0.08525103796113906, 0.07845712501055259,
-      0.07285526398140983, 0.06617902542932669, 0.06174350002603366, 0.05565679992305847, 0.050795574090631804, 0.04652873954876024,
-      0.041259538899625185, 0.038033220090029664, 0.03702468693747713]
-    - [0.04110650385502821, 0.042360016707224585, 0.04599492637024247, 0.05139838443728638, 0.05484644742383693, 0.061536813015162554,
-      0.06645459040760905, 0.07096390626025603, 0.07840659684723575, 0.08383604330178648, 0.09107096771847735, 0.0939772242897382,
-      0.09650322178713315, 0.09691418044466847, 0.09741392438396061, 0.09972525927507245, 0.10203398708840285, 0.10369508179079301,
-      0.10616903954313889, 0.10808223621587676, 0.10972114490289363, 0.11251563818067402, 0.1091556562654625, 0.10561523308940034,
-      0.10485411726272569, 0.10494477481095237, 0.10485411726272595, 0.10561523308940081, 0.10915565626546335, 0.1125156381806734,
-      0.10972114490289306, 0.10808223621587693, 0.10616903954314466, 0.10369508179078289, 0.102033987088464, 0.09972525927510988,
-      0.09741392438405501, 0.09691418044431008, 0.09650322178835215, 0.09397722428678304, 0.09107096771859083, 0.08383604328799688,
-      0.07840659689478664, 0.07096390619100716, 0.0664545912659019, 0.061536809633569604, 0.054846440411731284, 0.05139842447133728,
-      0.045994952732572876, 0.04236003777418818, 0.04110655628809927]
-    - [0.045755964025016735, 0.04712992140935386, 0.05107270261527713, 0.056317416102745835, 0.05923450754077693, 0.0656755886499955,
-      0.07146278571420575, 0.07606274036922522, 0.0833106473766275, 0.08927264622261805, 0.09571635671902867, 0.09957042419718638,
-      0.10290196215379965, 0.10418096945165468, 0.10493768763242863, 0.10511560169648479, 0.10789641486997885, 0.11141886381714529,
-      0.11417681084905248, 0.11583275893203021, 0.11816729446990085, 0.12012426567951164, 0.12046888113238828, 0.12109482418310687,
-      0.12230152503267633, 0.12356156232296635, 0.12230152503267606, 0.12109482418310667, 0.1204688811323888, 0.12012426567951075,
-      0.11816729446990357, 0.11583275893202967, 0.11417681084904725, 0.11141886381713165, 0.10789641486997378, 0.1051156016962251,
-      0.10493768763280086, 0.10418096945084693, 0.10290196215450495, 0.0995704241961175, 0.0957163567338271, 0.0892726462097323,
-      0.08331064737208761, 0.0760627402062903, 0.07146278547848815, 0.06567558949627707, 0.059234530425541145, 0.056317372141768275,
-      0.05107251178430288, 0.047129928625866686, 0.04575583462815403]
-    - [0.04971356622382139, 0.05104366298139434, 0.05473049910423515, 0.05996916372201627, 0.06378615695149185, 0.06999706290199496,
-      0.07586780789969487, 0.08067910307731474, 0.08743700286710819, 0.09390542194812514, 0.09978441892974514, 0.10537917116594665,
-      0.10855541803129817, 0.11055687151175188, 0.11262603831116141, 0.11361726990739618, 0.1154528300144595, 0.11737256526965739,
-      0.12156885342743749, 0.12457025996740693, 0.12747944412664683, 0.12654152998307344, 0.12791848237163578, 0.12910805489486066,
-      0.1305735481020497, 0.13338951816080016, 0.13057354810204985, 0.12910805489486066, 0.1279184823716363, 0.12654152998307172,
-      0.12747944412665305, 0.12457025996738867, 0.12156885342746883, 0.11737256526966913, 0.11545283001452782, 0.11361726990706814,
-      0.11262603831168723, 0.11055687151107199, 0.10855541803334469, 0.10537917116204686, 0.09978441893976876, 0.0939054219087164,
-      0.08743700298025445, 0.08067910330542662, 0.07586780861634086, 0.06999705901950455, 0.06378613097855886, 0.059969142664865124,
-      0.05473103759273105, 0.05104424292282178, 0.04971391674531191]
-    - [0.05229828382008227, 0.05398671538617661, 0.05754726535081001, 0.06242546345458821, 0.06688473439567062, 0.07302872417957637,
-      0.0787596909197039, 0.08385296665545108, 0.09022473530675483, 0.09676046643537577, 0.10275023363751223, 0.10887024073421664,
-      0.11203006113659468, 0.11495829614928257, 0.11765137242532499, 0.11985921318224967, 0.12137157505116643, 0.12255970143337598,
-      0.1270195549865183, 0.1314140992340737, 0.13417066084870513, 0.133002898052537, 0.13313156542016252, 0.13308426516863928,
-      0.13437371678362817, 0.13640911974538117, 0.13437371678362867, 0.1330842651686395, 0.13313156542016205, 0.1330028980525409,
-      0.13417066084869314, 0.13141409923409877, 0.12701955498645523, 0.12255970143365491, 0.12137157505076261, 0.11985921318330489,
-      0.11765137242333654, 0.1149582961529186, 0.11203006112876025, 0.10887024074721469, 0.1027502336244807, 0.0967604665100094,
-      0.0902247351305909, 0.08385296637470646, 0.07875968915204476, 0.07302873506315886, 0.06688474183906831, 0.06242559386929907,
-      0.05754647730685853, 0.053985201979700886, 0.05229773355894559]
-    - [0.05367809959397325, 0.055664733911611974, 0.05924708262770305, 0.06406160226504859, 0.06775174173589486, 0.07388431311179938,
-      0.08027519656566878, 0.08588789552731063, 0.09142310187080897, 0.09861544138203855, 0.10466810457714233, 0.11009307837139079,
-      0.11442052301602672, 0.11808210340408043, 0.11987721985642633, 0.12257716607134467, 0.12425370471220872, 0.12783118816086025,
-      0.13070517457205083, 0.13570588461377162, 0.13780211644462884, 0.1373282524976839, 0.13885583457022221, 0.13926285813061978,
-      0.14253524229181105, 0.1414121014826843, 0.14253524229180986, 0.1392628581306258, 0.13885583457020279, 0.137328252497747,
-      0.13780211644444856, 0.1357058846142472, 0.13070517457089292, 0.1278311881634948, 0.12425370470655786, 0.12257716608291505,
-      0.11987721983353816, 0.11808210344848094, 0.11442052293012392, 0.11009307854046727, 0.10466810422960038, 0.09861544215706805,
-      0.09142309989096226, 0.08588790164086194, 0.08027517386988761, 0.07388440659363618, 0.06775135153990672, 0.06406314457982687,
-      0.059241558049534196, 0.055656861108912624, 0.05367508985656862]
+    - [0.00019681919036051523, 0.00017206930622002385, 0.00033313349961585845, 0.0005096194960815363, 0.0006283090102487138,
+      0.001045001963056083, 0.0022481019750054364, 0.0035225086494198726, 0.005231532829337755, 0.00624453990930527, 0.008241133543172671,
+      0.013301857599399634, 0.0182549408433726, 0.02111780325110159, 0.022016616597302686, 0.02332916662790572, 0.018667267783288435,
+      0.0154445497956094, 0.015847721628978448, 0.014723989998891851, 0.013436700809909274, 0.010570013531537192, 0.01429391453646274,
+      0.013418339324072104, 0.005530373757853073, 0.00402909266740277, 0.0055303737578531985, 0.01341833932407284, 0.014293914536463191,
+      0.01057001353153772, 0.013436700809909496, 0.01472398999889242, 0.01584772162897932, 0.015444549795608973, 0.01866726778328788,
+      0.023329166627905087, 0.022016616597303112, 0.021117803251101595, 0.01825494084337288, 0.013301857599399756, 0.008241133543172376,
+      0.006244539909305369, 0.005231532829337571, 0.0035225086494204577, 0.0022481019750053228, 0.0010450019630558818, 0.000628309010251248,
+      0.0005096194960706785, 0.0003331334996659217, 0.00017206930611225347, 0.0001968191903334304]
+    - [0.000402260618812053, 0.0001270759648830445, 0.00014505070899564635, 0.00037471303526376244, 0.0008449503873444595,
+      0.0024714799936763113, 0.0044875472180476595, 0.004464247972392534, 0.004495975371020844, 0.008595628741006427, 0.01447383805960576,
+      0.018087770199383707, 0.020497543286128815, 0.02364956771330368, 0.02557802670844748, 0.023141335432569618, 0.019560927088134956,
+      0.01691292723792108, 0.016211598635948347, 0.015430017278536207, 0.014040903435159074, 0.01190060546642451, 0.013038306714241882,
+      0.014065227329309227, 0.01571367331008075, 0.015694789633014624, 0.015713673310080733, 0.014065227329309092, 0.0130383067142412,
+      0.011900605466423785, 0.014040903435159296, 0.015430017278536089, 0.016211598635948236, 0.016912927237921215, 0.0195609270881355,
+      0.02314133543256988, 0.025578026708448436, 0.023649567713303666, 0.020497543286128732, 0.018087770199383332, 0.01447383805960527,
+      0.008595628741006877, 0.0044959753710197255, 0.004464247972386395, 0.00448754721803522, 0.0024714799936672465, 0.0008449503873476443,
+      0.0003747130353229214, 0.00014505070911681751, 0.00012707596445620464, 0.00040226061574965405]
+    - [0.0009088976997951091, 0.0009343428558824191, 0.0012093702242739976, 0.002233711540905843, 0.0037889081442969577, 0.005301326377245361,
+      0.0065500339933287285, 0.00799539156461073, 0.010470320427231847, 0.01557982068130889, 0.02078825967231164, 0.023624673296451376,
+      0.025803293940765807, 0.028782390855838544, 0.028920608607497275, 0.02342893232667871, 0.019423688937851596, 0.018208920074977757,
+      0.01815243280321594, 0.01725489717801944, 0.016021648016761925, 0.013651375020582923, 0.01287286745581774, 0.01494213934058684,
+      0.02161914720180034, 0.02347498191842056, 0.02161914720180011, 0.014942139340587225, 0.012872867455817888, 0.013651375020581993,
+      0.01602164801676166, 0.017254897178020125, 0.018152432803216163, 0.018208920074977115, 0.019423688937850705, 0.023428932326679506,
+      0.028920608607497324, 0.028782390855838526, 0.025803293940764957, 0.023624673296450273, 0.02078825967231283, 0.015579820681308037,
+      0.010470320427231282, 0.007995391564611766, 0.006550033993332345, 0.005301326377250821, 0.003788908144296355, 0.002233711540864975,
+      0.001209370224173103, 0.0009343428561941062, 0.0009088977033758241]
+    - [0.0032622366953768966, 0.0036252459945858777, 0.004541341884177333, 0.0066141903190090326, 0.008322990381793738, 0.009379296576558945,
+      0.011112180970133, 0.015599137129181146, 0.020994678416447726, 0.024912586671569776, 0.027480970558621826, 0.03092362230380437,
+      0.03412410970442341, 0.03615365823437017, 0.03212505781758885, 0.02480783682048262, 0.020131926656354934, 0.020824853096635516,
+      0.02130099245976407, 0.02008246806097336, 0.01912737870090693, 0.01768232393256597, 0.01521801741955942, 0.015414809502526938,
+      0.020488286071160093, 0.02270290492548145, 0.020488286071160444, 0.01541480950252679, 0.015218017419559318, 0.01768232393256592,
+      0.019127378700906653, 0.020082468060973212, 0.021300992459763593, 0.020824853096635513, 0.020131926656355128, 0.02480783682048296,
+      0.032125057817588544, 0.03615365823437001, 0.034124109704423845, 0.030923622303805753, 0.027480970558622763, 0.024912586671565706,
+      0.02099467841644704, 0.01559913712919011, 0.011112180970164778, 0.009379296576557332, 0.008322990381790374, 0.006614190319026481,
+      0.0045413418843038116, 0.0036252459942900197, 0.0032622366905319606]
+    - [0.007051129595837547, 0.008303067895546122, 0.009484018427041975, 0.010177467558179075, 0.011043035181039187, 0.014648438350965229,
+      0.019726952492262688, 0.02417503043427915, 0.02781350201278861, 0.0315374891229708, 0.035642950981504586, 0.03962489237529678,
+      0.042342983098568494, 0.04293459403761918, 0.03487534288563936, 0.02777253428494404, 0.023164785134659124, 0.02424644359015485,
+      0.02515795798996848, 0.024389795926306176, 0.02326474706157514, 0.021942899869925526, 0.020868900233406023, 0.019276044815073654,
+      0.019302251980291188, 0.019354306240422597, 0.01930225198029123, 0.019276044815073834, 0.02086890023340577, 0.02194289986992522,
+      0.02326474706157507, 0.024389795926306326, 0.02515795798996824, 0.024246443590154577, 0.02316478513465935, 0.02777253428494397,
+      0.03487534288563929, 0.04293459403761942, 0.04234298309856863, 0.039624892375295685, 0.03564295098150343, 0.03153748912297432,
+      0.027813502012795185, 0.024175030434262144, 0.01972695249225163, 0.014648438350894768, 0.011043035181064014, 0.010177467558105585,
+      0.00948401842675279, 0.008303067896202929, 0.0070511296058768085]
+    - [0.011731378432632562, 0.011785284640413446, 0.011901647887952192, 0.012397052579575584, 0.01710107182317309, 0.02244962865554782,
+      0.026684379322448444, 0.030730441105676003, 0.03516674555935661, 0.039501415221768726, 0.044153720665604745, 0.04746981061415424,
+      0.050018600493335535, 0.04857124264857003, 0.03756103733134853, 0.03166541122752612, 0.027067365313759955, 0.026921150784764095,
+      0.028587738260242128, 0.028467110997461707, 0.02888346677018177, 0.028046412251139952, 0.027077534226147434, 0.02677135405021574,
+      0.02633220177767741, 0.026020611238921916, 0.026332201777677228, 0.026771354050215794, 0.02707753422614746, 0.028046412251139956,
+      0.028883466770182012, 0.028467110997461575, 0.028587738260242322, 0.02692115078476407, 0.027067365313760385, 0.03166541122752776,
+      0.03756103733135018, 0.04857124264856939, 0.05001860049333334, 0.047469810614156116, 0.044153720665608465, 0.0395014152217631,
+      0.035166745559341024, 0.030730441105686374, 0.026684379322507442, 0.022449628655571822, 0.017101071823370933, 0.012397052579576138,
+      0.0119016478884902, 0.011785284638792696, 0.011731378409814464]
+    - [0.014130027260629964, 0.013519543954157318, 0.014584616761786545, 0.01902901568173566, 0.024836210728115815, 0.029009396794939288,
+      0.033168538722367476, 0.037638083215634256, 0.04215089265169073, 0.04695420874413977, 0.052182887031512276, 0.05525834998026802,
+      0.056896598851311944, 0.05617047146054906, 0.04771004628792789, 0.04143849682473067, 0.03592852147633218, 0.03301013978918913,
+      0.03571080079814677, 0.036346145489389164, 0.03660417399101609, 0.03834249621270103, 0.03957193318877699, 0.040519227817159394,
+      0.040294414604158196, 0.040436588640678436, 0.04029441460415812, 0.04051922781715928, 0.0395719331887768, 0.038342496212700874,
+      0.03660417399101653, 0.03634614548938876, 0.0357108007981466, 0.03301013978918901, 0.03592852147633257, 0.04143849682473194,
+      0.047710046287928264, 0.05617047146054712, 0.05689659885131362, 0.05525834998026983, 0.05218288703150153, 0.046954208744142543,
+      0.042150892651728875, 0.03763808321564773, 0.033168538722223466, 0.029009396794809555, 0.024836210727959183, 0.019029015681061266,
+      0.014584616760501226, 0.013519543958079892, 0.014130027316493519]
+    - [0.018143061338033964, 0.017300118439815337, 0.020007508651616962, 0.026590679359235952, 0.03086154205691198, 0.03498838359503735,
+      0.03953425980638242, 0.04414314861804128, 0.04923054573666946, 0.0542627723998679, 0.059752159222203845, 0.0627758536396275,
+      0.06362425508316202, 0.06621836512184524, 0.06458827190336522, 0.05824675949013609, 0.05295033953388014, 0.04570767975400919,
+      0.04552189940510865, 0.04862241452195312, 0.04873859771341819, 0.04895616692369272, 0.05070447718992297, 0.05346830162156154,
+      0.05279874578273796, 0.05260493391421069, 0.05279874578273801, 0.05346830162156164, 0.05070447718992281, 0.04895616692369248,
+      0.04873859771341775, 0.048622414521953025, 0.04552189940510874, 0.04570767975400915, 0.052950339533880404, 0.058246759490135476,
+      0.06458827190336308, 0.06621836512184442, 0.0636242550831684, 0.06277585363961398, 0.05975215922222283, 0.05426277239988948,
+      0.04923054573658103, 0.04414314861793743, 0.03953425980663853, 0.03498838359567296, 0.030861542057018198, 0.026590679360982923,
+      0.020007508653546256, 0.017300118432270833, 0.018143061188295728]
+    - [0.022310750140384316, 0.023923236755293786, 0.02756394430917675, 0.032401094893254004, 0.03642959454525181, 0.040945987688584026,
+      0.0455543503238248, 0.05077775483058241, 0.055571111669309406, 0.06157883602494582, 0.0668292660858955, 0.06990173042330258,
+      0.07061660425735838, 0.07534762033036198, 0.08069570036425101, 0.07799504582840623, 0.07294041174779631, 0.06249213657314759,
+      0.05441653780233596, 0.05609363195082725, 0.059959694968771134, 0.06170375592479501, 0.062218442569838606, 0.06215574731802945,
+      0.06161498895268559, 0.06167548673962414, 0.06161498895268525, 0.06215574731802904, 0.062218442569838814, 0.061703755924794684,
+      0.059959694968770835, 0.05609363195082734, 0.05441653780233646, 0.062492136573147505, 0.0729404117477963, 0.07799504582840582,
+      0.08069570036424938, 0.07534762033035598, 0.07061660425734802, 0.06990173042331194, 0.0668292660859163, 0.06157883602480912,
+      0.05557111166948512, 0.05077775483095925, 0.04555435032355339, 0.04094598768646881, 0.036429594544035396, 0.03240109489175922,
+      0.027563944297758006, 0.023923236786429675, 0.022310750560399106]
+    - [0.026485034626050834, 0.02979741083387929, 0.033346011787109706, 0.03757956368908756, 0.04186062201388739, 0.04679724049950808,
+      0.051392358566683935, 0.05689216757969109, 0.06186685043121832, 0.06833535615162749, 0.07357348948418907, 0.07690917981277093,
+      0.07759803367798584, 0.08036035969347116, 0.08617987228677824, 0.08624899429583832, 0.08462055299645717, 0.08031214098199162,
+      0.07042846320848084, 0.06434348709784736, 0.06700738751398155, 0.0702964935500954, 0.07152809533526584, 0.0715726520486621,
+      0.07164128936248773, 0.0717538077767504, 0.07164128936248795, 0.07157265204866228, 0.07152809533526638, 0.0702964935500954,
+      0.06700738751398184, 0.06434348709784768, 0.07042846320848097, 0.08031214098199174, 0.08462055299645697, 0.08624899429583766,
+      0.08617987228677998, 0.08036035969347176, 0.07759803367796536, 0.07690917981281074, 0.07357348948408406, 0.06833535615184544,
+      0.061866850431322715, 0.056892167578177194, 0.05139235856704073, 0.046797240503915885, 0.04186062202243661, 0.03757956368620866,
+      0.03334601182262773, 0.02979741075419645, 0.02648503347822987]
+    - [0.0336039021946442, 0.0355580686408158, 0.03814521583204547, 0.04203999150254823, 0.04788537611904415, 0.051658342416747174,
+      0.057475848133939966, 0.06223250568262471, 0.06822697003976452, 0.074276673227647, 0.08022410452520123, 0.0834931125066957,
+      0.08465934677675291, 0.08458172480520049, 0.08862913719870341, 0.09164494961104924, 0.09146575264767126, 0.09231145889698045,
+      0.08824556852425948, 0.08200780110243419, 0.07862092701002511, 0.07620389896358983, 0.07665604267966553, 0.0774797854139135,
+      0.07762159441364651, 0.07744832862316091, 0.07762159441364645, 0.07747978541391323, 0.07665604267966544, 0.07620389896358994,
+      0.0786209270100249, 0.08200780110243394, 0.08824556852425972, 0.09231145889698075, 0.09146575264767236, 0.09164494961104833,
+      0.08862913719870551, 0.08458172480521606, 0.08465934677673802, 0.08349311250672131, 0.08022410452514817, 0.07427667322787096,
+      0.06822697003840385, 0.06223250568606134, 0.05747584813603098, 0.05165834240545712, 0.04788537609757978, 0.04203999148599537,
+      0.03814521579802225, 0.035558068717161745, 0.033603905105393385]
+    - [0.03827110679388962, 0.03996741682665501, 0.042837597974852176, 0.047499657957814356, 0.052516323977250305, 0.05682924734957809,
+      0.0629639085364058, 0.06748264557605588, 0.07396708831532099, 0.07951006180394148, 0.08642379555935184, 0.08964064854719017,
+      0.0917820355150912, 0.09214341001551546, 0.0931788714738859, 0.09621727807122875, 0.09772409322285278, 0.09941518315299847,
+      0.09978768958464244, 0.1006166969562209, 0.09806602191732378, 0.0944934727444838, 0.09435522890081449, 0.09529922834948534,
+      0.0953013229958487, 0.09472295094051014, 0.0953013229958473, 0.09529922834948479, 0.09435522890081474, 0.09449347274448344,
+      0.09806602191732408, 0.1006166969562213, 0.09978768958464254, 0.0994151831529981, 0.09772409322285273, 0.09621727807122861,
+      0.09317887147387764, 0.09214341001552533, 0.09178203551506901, 0.08964064854721325, 0.08642379555933316, 0.07951006180390656,
+      0.07396708831596967, 0.06748264557686615, 0.0629639085163615, 0.05682924738632114, 0.05251632400361314, 0.047499658098304684,
+      0.042837598304446334, 0.03996741608809343, 0.03827109990215202]
+    - [0.04305220657428725, 0.04362791504452752, 0.047014410224260575, 0.052746625310918685, 0.05649288402674675, 0.06202965955965907,
+      0.06787107954985636, 0.07258979024034215, 0.07916573860706258, 0.08495159398337955, 0.09189349345562522, 0.09588917511371801,
+      0.09836044917348208, 0.09965728788247656, 0.09969359130828889, 0.10070492340940497, 0.10325066150981703, 0.10585725936250262,
+      0.10813945208449798, 0.11091589809615442, 0.11244032498543377, 0.1140224854591963, 0.11518714597959634, 0.11606284830664651,
+      0.11664551951340922, 0.11711285108526014, 0.11664551951340978, 0.11606284830664648, 0.11518714597959667, 0.11402248545919605,
+      0.11244032498543402, 0.11091589809615435, 0.10813945208449748, 0.10585725936250213, 0.10325066150981783, 0.10070492340941184,
+      0.09969359130827826, 0.0996572878824924, 0.09836044917346037, 0.09588917511377253, 0.09189349345552845, 0.08495159398343947,
+      0.0791657386066218, 0.07258979023808895, 0.06787107957090394, 0.06202965958368468, 0.05649288374745289, 0.05274662543931843,
+      0.0470144094427124, 0.04362791662386644, 0.043052222600579865]
+    - [0.04677909027772621, 0.04760470132246139, 0.05116093640016256, 0.057008631236968046, 0.060807645158422616, 0.06674752623729494,
+      0.0725721511813113, 0.07734145708902425, 0.08398806307057724, 0.090673797422624, 0.09657767298959626, 0.10127290581557102,
+      0.10454458387930146, 0.10641304867053736, 0.10780915797384562, 0.10860795663913193, 0.11016754450920986, 0.11363400886802755,
+      0.11656606447024814, 0.11802572389266415, 0.12038252310223237, 0.12272173301659575, 0.12354988974388262, 0.12412293403780086,
+      0.1252100170074303, 0.1270463160267434, 0.12521001700742979, 0.1241229340378004, 0.12354988974388272, 0.12272173301659532,
+      0.12038252310223192, 0.11802572389266419, 0.116566064470249, 0.11363400886802733, 0.110167544509207, 0.10860795663913717,
+      0.10780915797383926, 0.10641304867055071, 0.1045445838792693, 0.10127290581561099, 0.0965776729894668, 0.09067379742319621,
+      0.08398806307027216, 0.07734145709215814, 0.07257215116044764, 0.06674752615552039, 0.060807645464921276, 0.05700863233311963,
+      0.0511609342036322, 0.04760470390114051, 0.04677905097270854]
+    - [0.05051536666083845, 0.0520672258569291, 0.05582170751875867, 0.06102147237530635, 0.06491212283914856, 0.07040545052620974,
+      0.07677097519677771, 0.08215635620451679, 0.08810062558656448, 0.0952616479699889, 0.10118884177937372, 0.10668587599720737,
+      0.11039715771588375, 0.11299501231994132, 0.11549725422977519, 0.11714635173053616, 0.11900872115739086, 0.12077478580898736,
+      0.12432158241660154, 0.12802464645215586, 0.12963885793210062, 0.13155702796425234, 0.1320290875040096, 0.1301512206694953,
+      0.1309188489215431, 0.13330325015417616, 0.13091884892154246, 0.13015122066949533, 0.13202908750400932, 0.13155702796425253,
+      0.1296388579321005, 0.128024646452156, 0.12432158241660139, 0.12077478580898786, 0.11900872115738893, 0.11714635173053634,
+      0.11549725422977251, 0.11299501231994351, 0.11039715771588324, 0.10668587599727211, 0.10118884177931572, 0.09526164796969654,
+      0.08810062558413582, 0.08215635620791148, 0.0767709752117649, 0.07040545071870537, 0.0649121224200183, 0.06102147026533728,
+      0.055821703681076196, 0.05206724568442268, 0.05051547160261703]
+    - [0.05301161066778272, 0.05508777597879627, 0.05870951487727513, 0.06329186188892823, 0.06750825027995308, 0.07280148066748132,
+      0.0793702767130587, 0.08537440477882575, 0.09108510772424155, 0.09798052978966657, 0.1042833404479896, 0.11004088962507995,
+      0.11442601137082002, 0.11757473779210705, 0.12037655883495577, 0.12258788039190589, 0.12530398993001093, 0.12686655051576573,
+      0.1304546413852283, 0.1356388515577516, 0.13845607790155218, 0.1399260652932243, 0.13982824745743466, 0.13717199761108612,
+      0.13804362327870454, 0.14004475047399056, 0.13804362327870495, 0.1371719976110862, 0.13982824745743452, 0.13992606529322432,
+      0.1384560779015523, 0.13563885155775174, 0.13045464138522808, 0.12686655051576673, 0.12530398993001143, 0.1225878803919081,
+      0.12037655883495421, 0.1175747377921113, 0.11442601137081154, 0.11004088962507166, 0.10428334044793301, 0.09798052979028905,
+      0.09108510772723022, 0.08537440477794606, 0.0793702766672197, 0.07280148052531045, 0.06750825043212916, 0.06329186439576563,
+      0.058709531692575374, 0.05508771534621439, 0.05301144905238345]
+    - [0.05417802299339504, 0.056166077889428304, 0.059571035856328704, 0.06458556027985984, 0.06885245093707552, 0.07420083258725292,
+      0.08073152769540931, 0.0869813508208469, 0.09274381030492189, 0.09936259623027954, 0.10577024988492069, 0.11054803265024828,
+      0.11677604931363364, 0.11987135163386314, 0.12271837520054879, 0.12529484935461477, 0.12841490428777508, 0.1310373123447441,
+      0.13499418586520665, 0.13957455664803814, 0.1445501605010009, 0.1440856288418287, 0.1448975288687462, 0.14230718345077528,
+      0.1453357076370962, 0.14724037987852928, 0.14533570763709622, 0.1423071834507757, 0.14489752886874635, 0.14408562884182868,
+      0.14455016050100136, 0.1395745566480388, 0.13499418586520576, 0.1310373123447472, 0.12841490428776944, 0.1252948493546261,
+      0.12271837520052577, 0.11987135163390633, 0.1167760493135522, 0.11054803265037433, 0.10577024988512464, 0.0993625962294616,
+      0.09274381031003522, 0.08698135078711793, 0.08073152790551408, 0.07420083139650956, 0.06885245699439405, 0.06458553273800233,
+      0.059571146444750735, 0.056165849353591944, 0.054176904551418346]
   residuals:
-    curvature_1_m: [null, null, null, -0.08626, 2.922, -7.099, -13.07, -22.17, -22.31, -18.74, -6.883, -0.2241, 4.096, 14.21,
-      18.67, 20.01, 4.248, -2.348, -0.3409, 1.742, 3.339, 0.1201, -1.426, -0.0672, 10.81, -1.676e-13, -10.81, 0.0672, 1.426,
-      -0.1201, -3.339, -1.742, 0.3409, 2.348, -4.248, -20.01, -18.67, -14.21, -4.096, 0.2241, 6.883, 18.74, 22.31, 22.17,
-      13.07, 7.099, -2.922, 0.08626, null, null, null, 0.2824, 15.96, -0.8049, -13.37, -22.16, -27.03, -22.25, -17.29, -5.337,
-      0.2109, 2.906, 11.42, 18.67, 21.12, 21.13, -0.2463, 4.493, -1.483, -0.6599, -0.1717, 1.212, 3.337, -14.53, 0.4618, 0.295,
-      -1.625e-13, -0.295, -0.4618, 14.53, -3.337, -1.212, 0.1717, 0.6599, 1.483, -4.493, 0.2463, -21.13, -21.12, -18.67, -11.42,
-      -2.906, -0.2109, 5.337, 17.29, 22.25, 27.03, 22.16, 13.37, 0.8049, -15.96, -0.2824, -18.53, -26.65, -28.6, -28.68, -23.07,
-      -17.26, -5.045, 0.3142, 4.021, 4.749, 10.81, 17.5, 19.12, 20.59, -1.103, 0.8897, -1.598, 0.05162, 0.1575, -0.4038, -0.3108,
-      0.4231, 2.46, -3.712, -0.5201, 8.563e-14, 0.5201, 3.712, -2.46, -0.4231, 0.3108, 0.4038, -0.1575, -0.05162, 1.598, -0.8897,
-      1.103, -20.59, -19.12, -17.5, -10.81, -4.749, -4.021, -0.3142, 5.045, 17.26, 23.07, 28.68, 28.6, 26.65, 18.53, -32.07,
-      -31.75, -27.55, -23.72, -7.566, -1.163, 1.979, 1.898, 1.274, 3.404, 11.16, 11.96, 13.73, 20.2, -5.013, 1.636, -0.7224,
-      0.3643, 0.2527, -0.03793, -0.06439, 0.024, -0.2005, 0.8482, 0.8205, -4.537e-14, -0.8205, -0.8482, 0.2005, -0.024, 0.06439,
-      0.03793, -0.2527, -0.3643, 0.7224, -1.636, 5.013, -20.2, -13.73, -11.96, -11.16, -3.404, -1.274, -1.898, -1.979, 1.163,
-      7.566, 23.72, 27.55, 31.75, 32.07, -29.23, -27.22, -12.97, 0.7476, 2.91, 1.851, -0.3618, -1.757, -2.027, 0.4042, 5.394,
-      6.844, 9.524, -8.796, -0.6426, 3.147, -0.8071, 0.137, -0.1047, -0.05805, 0.05111, -0.1087, -0.2382, -0.5583, -0.6601,
-      -3.056e-14, 0.6601, 0.5583, 0.2382, 0.1087, -0.05111, 0.05805, 0.1047, -0.137, 0.8071, -3.147, 0.6426, 8.796, -9.524,
-      -6.844, -5.394, -0.4042, 2.027, 1.757, 0.3618, -1.851, -2.91, -0.7476, 12.97, 27.22, 29.23, -24.25, -7.384, 5.074, 3.696,
-      0.9511, -0.2464, -1.068, -2.148, -4.183, -0.702, 1.685, 3.296, 9.075, -5.33, 0.1076, 3.459, -0.6132, 0.4252, 0.07851,
-      0.1135, -0.07991, 0.1956, 0.3305, 0.369, 0.2999, 2.644e-13, -0.2999, -0.369, -0.3305, -0.1956, 0.07991, -0.1135, -0.07851,
-      -0.4252, 0.6132, -3.459, -0.1076, 5.33, -9.075, -3.296, -1.685, 0.702, 4.183, 2.148, 1.068, 0.2464, -0.9511, -3.696,
-      -5.074, 7.384, 24.25, -5.249, 2.974, 4.863, -0.248, -1.005, 0.5674, -0.3891, -1.708, -4.005, 0.3624, 2.551, 1.825, 8.998,
-      -3.676, -0.2875, 3.185, -0.9909, 0.3791, -0.1667, -0.06233, 0.1077, -0.1901, -0.3497, -0.1935, -0.1098, 2.266e-13, 0.1098,
-      0.1935, 0.3497, 0.1901, -0.1077, 0.06233, 0.1667, -0.3791, 0.9909, -3.185, 0.2875, 3.676, -8.998, -1.825, -2.551, -0.3624,
-      4.005, 1.708, 0.3891, -0.5674, 1.005, 0.248, -4.863, -2.974, 5.249, -0.9592, 3.426, -0.4959, -0.2699, 0.464, -0.3004,
-      0.4752, -1.645, -4.549, -1.195, 1.354, 0.9727, 8.118, -0.5411, -0.152, 2.093, -2.699, 0.3027, 0.07831, -0.04276, 0.004742,
-      -0.04555, 0.487, -0.09223, 0.08678, 3.846e-13, -0.08678, 0.09223, -0.487, 0.04555, -0.004742, 0.04276, -0.07831, -0.3027,
-      2.699, -2.093, 0.152, 0.5411, -8.118, -0.9727, -1.354, 1.195, 4.549, 1.645, -0.4752, 0.3004, -0.464, 0.2699, 0.4959,
-      -3.426, 0.9592, -0.08876, 0.7973, -0.4731, 0.1588, 0.0002911, 0.1673, -0.2121, -1.495, -4.862, 0.4019, 1.232, 0.4108,
-      8.012, -5.155, -4.375, 0.7711, 4.017, -0.4702, 0.4185, -0.1783, 0.03997, 0.03284, -0.2236, 0.05466, 0.004938, 1.581e-13,
-      -0.004938, -0.05466, 0.2236, -0.03284, -0.03997, 0.1783, -0.4185, 0.4702, -4.017, -0.7711, 4.375, 5.155, -8.012, -0.4108,
-      -1.232, -0.4019, 4.862, 1.495, 0.2121, -0.1673, -0.0002914, -0.1588, 0.4731, -0.7973, 0.08876, 0.09659, -0.5344, -0.18,
-      0.5521, -0.3698, -0.145, 0.4299, -1.378, -3.657, 1.122, 1.103, -0.7495, 7.582, -2.018, 4.436, -6.746, 2.974, -1.163,
-      0.03075, 0.1294, 0.07529, -0.154, 0.02757, -0.05948, -0.05084, 4.34e-13, 0.05084, 0.05948, -0.02757, 0.154, -0.07529,
-      -0.1294, -0.03075, 1.163, -2.974, 6.746, -4.436, 2.018, -7.582, 0.7495, -1.103, -1.122, 3.657, 1.378, -0.4299, 0.145,
-      0.3698, -0.5521, 0.18, 0.5344, -0.09659, 0.0505, 0.1265, 0.6756, -0.8331, 0.6135, -0.3789, 0.748, -1.137, -4.118, 0.8962,
-      0.3397, -0.1637, 4.045, -3.329, -0.1097, 1.6, -6.159, 0.2274, 2.462, -0.942, 0.3234, 0.1146, 0.1475, 0.1672, 0.1064,
-      5.457e-13, -0.1064, -0.1672, -0.1475, -0.1146, -0.3234, 0.942, -2.462, -0.2274, 6.159, -1.6, 0.1097, 3.329, -4.045,
-      0.1637, -0.3397, -0.8962, 4.118, 1.137, -0.748, 0.3789, -0.6135, 0.8331, -0.6757, -0.1265, -0.05049, -0.1589, -0.2526,
-      -0.3313, 0.03234, 0.2436, -0.4695, 0.5448, -0.9812, -2.649, 0.8288, 0.7338, -0.0467, -0.09803, 9.756, -0.6985, -0.2815,
-      1.224, -0.3447, -3.744, 0.8137, -0.3184, 0.0005936, -0.2608, -0.3491, -0.1727, -1.854e-14, 0.1727, 0.3491, 0.2608, -0.0005936,
-      0.3184, -0.8137, 3.744, 0.3447, -1.224, 0.2815, 0.6985, -9.756, 0.09803, 0.0467, -0.7338, -0.8288, 2.649, 0.9812, -0.5448,
-      0.4695, -0.2436, -0.03233, 0.3313, 0.2527, 0.1589, 0.08394, 0.5052, 0.0891, 0.1074, -0.05546, -0.08012, 0.4586, -0.8363,
-      -3.544, 0.8784, 0.9269, 0.3803, -1.43, 2.886, -3.563, 0.7137, -1.253, 0.4477, 0.9063, -0.2234, -0.5607, -0.01423, 0.3592,
-      0.4885, 0.1952, 1.794e-13, -0.1952, -0.4885, -0.3592, 0.01423, 0.5607, 0.2234, -0.9063, -0.4477, 1.253, -0.7137, 3.563,
-      -2.886, 1.43, -0.3803, -0.9269, -0.8784, 3.544, 0.8363, -0.4586, 0.08012, 0.05547, -0.1074, -0.08918, -0.5053, -0.08389,
-      -0.04895, -0.282, -0.2715, 0.1253, -0.0632, -0.2336, 0.5292, -0.7882, -3.088, 0.6451, 0.5005, -0.2329, 0.337, -0.4831,
-      4.588, -5.547, 1.108, -0.2375, -0.6782, 0.1393, 0.7179, 0.2335, -0.3047, -0.5363, -0.1259, 4.054e-13, 0.1259, 0.5363,
-      0.3047, -0.2335, -0.7179, -0.1393, 0.6782, 0.2375, -1.108, 5.547, -4.588, 0.4831, -0.337, 0.2329, -0.5005, -0.6451,
-      3.088, 0.7882, -0.5292, 0.2336, 0.0632, -0.1254, 0.2716, 0.2822, 0.04887, 0.01194, 0.1667, 0.002376, 0.05897, 0.148,
-      -0.2533, 0.5139, -0.9797, -3.63, 2.439, 0.8863, 0.2362, -0.1256, -0.1037, -0.2692, 4.966, -1.779, -0.6287, 2.044, -0.3878,
-      -0.4703, -0.116, 0.1701, 0.3176, 0.09809, -1.085e-13, -0.09809, -0.3176, -0.1701, 0.116, 0.4703, 0.3878, -2.044, 0.6287,
-      1.779, -4.966, 0.2692, 0.1037, 0.1256, -0.2362, -0.8863, -2.439, 3.63, 0.9797, -0.5139, 0.2533, -0.148, -0.05893, -0.002307,
-      -0.1675, -0.01184, -0.01665, 0.03858, -0.114, 0.07183, -0.05646, -0.1157, 0.3467, -0.569, -3.45, 1.046, 0.5789, -0.6959,
-      0.3837, 0.009341, -0.1182, -0.3272, 0.3213, 4.379, -1.632, 0.2375, 0.3886, -0.2073, 0.04516, -0.1214, -0.04323, -2.123e-13,
-      0.04323, 0.1214, -0.04516, 0.2073, -0.3886, -0.2375, 1.632, -4.379, -0.3213, 0.3272, 0.1182, -0.009341, -0.3837, 0.6959,
-      -0.5789, -1.046, 3.45, 0.569, -0.3467, 0.1156, 0.05648, -0.07185, 0.1138, -0.03783, 0.01659, -0.003679, 0.02118, -0.05078,
-      0.05733, -0.007271, -0.03395, 0.0717, -0.07579, -2.109, 0.3956, 0.6604, 0.1066, -0.1591, 0.1229, -0.09065, 0.1009, -0.1548,
-      0.1001, -0.3053, 0.533, -0.5206, 0.2661, -0.07319, 0.03169, -0.0008134, -1.705e-12, 0.0008134, -0.03169, 0.07319, -0.2661,
-      0.5206, -0.533, 0.3053, -0.1001, 0.1548, -0.1009, 0.09065, -0.1229, 0.1591, -0.1065, -0.6603, -0.3956, 2.109, 0.07577,
-      -0.07166, 0.03381, 0.007758, -0.05868, 0.05298, -0.02287, 0.004004]
-    speed_m_s: [1.729e-06, 7.406e-06, -3.203e-07, 1.59e-05, -5.954e-06, 9.146e-06, -1.303e-05, 2.33e-05, 3.13e-05, 3.734e-06,
-      -4.791e-05, 6.025e-05, -2.029e-05, 4.967e-05, -0.0001186, 0.0009914, -0.0004682, 9.15e-05, -6.994e-06, -2.449e-05, 9.598e-05,
-      -0.0001493, 9.037e-05, 7.915e-05, -0.0005004, 0.0001598, -0.0005004, 7.915e-05, 9.037e-05, -0.0001493, 9.598e-05, -2.449e-05,
-      -6.994e-06, 9.15e-05, -0.0004682, 0.0009914, -0.0001186, 4.967e-05, -2.029e-05, 6.025e-05, -4.791e-05, 3.734e-06, 3.13e-05,
-      2.33e-05, -1.303e-05, 9.146e-06, -5.954e-06, 1.59e-05, -3.203e-07, 7.406e-06, 1.729e-06, 1.236e-05, -2.257e-05, 2.907e-05,
-      -2.576e-05, -8.782e-05, 4.431e-05, 0.000123, -0.0001258, -0.0002222, 0.0001224, -2.63e-05, 6.983e-06, -9.014e-05, -4.17e-05,
-      0.001969, -0.002568, 0.0003201, -0.0001428, 7.633e-05, -7.826e-05, 0.0001259, -0.0001894, -2.585e-05, 0.002478, -0.0001044,
-      0.0001052, -0.0001044, 0.002478, -2.585e-05, -0.0001894, 0.0001259, -7.826e-05, 7.633e-05, -0.0001428, 0.0003201, -0.002568,
-      0.001969, -4.17e-05, -9.014e-05, 6.983e-06, -2.63e-05, 0.0001224, -0.0002222, -0.0001258, 0.000123, 4.431e-05, -8.782e-05,
-      -2.576e-05, 2.907e-05, -2.257e-05, 1.236e-05, -4.665e-05, 4.029e-05, -9.65e-05, -3.622e-05, 0.0004386, -7.642e-05, -0.001274,
-      0.0004547, 7.868e-05, 3.125e-05, -6.005e-05, 6.527e-05, -8.246e-05, 0.001882, -0.001535, 0.0001156, -0.0005505, 0.0001056,
-      8.691e-06, 2.035e-05, 1.212e-05, 0.0002378, -0.001558, 0.01109, 0.009124, -0.001425, 0.009124, 0.01109, -0.001558, 0.0002378,
-      1.212e-05, 2.035e-05, 8.691e-06, 0.0001056, -0.0005505, 0.0001156, -0.001535, 0.001882, -8.246e-05, 6.527e-05, -6.005e-05,
-      3.125e-05, 7.868e-05, 0.0004547, -0.001274, -7.642e-05, 0.0004386, -3.622e-05, -9.65e-05, 4.029e-05, -4.665e-05, 8.927e-05,
-      -0.0001417, 0.0001111, 0.0006597, -0.001088, 1.939e-05, 0.0001398, -9.771e-05, -3.636e-05, 3.161e-05, -8.642e-05, 2.549e-05,
-      -3.118e-06, 0.004713, -0.001537, 0.002382, -0.0001137, 8.688e-05, -8.372e-05, -7.855e-05, -6.903e-05, -9.613e-05, -7.733e-05,
-      -0.001313, -0.001255, -0.0001393, -0.001255, -0.001313, -7.733e-05, -9.613e-05, -6.903e-05, -7.855e-05, -8.372e-05,
-      8.688e-05, -0.0001137, 0.002382, -0.001537, 0.004713, -3.118e-06, 2.549e-05, -8.642e-05, 3.161e-05, -3.636e-05, -9.771e-05,
-      0.0001398, 1.939e-05, -0.001088, 0.0006597, 0.0001111, -0.0001417, 8.927e-05, -0.0001348, 0.0003405, 1.717e-05, -0.001325,
-      -8.924e-06, 2.969e-05, -8.432e-06, 3.754e-06, 2.511e-05, -0.0001006, 0.0002599, -0.0003911, 0.0005361, -0.001462, -0.0001025,
-      0.003973, -0.0001834, 0.0001759, -6.485e-05, 0.0006443, 8.834e-05, 0.000151, 0.000177, 0.0001878, 0.0005812, 0.0008246,
-      0.0005812, 0.0001878, 0.000177, 0.000151, 8.834e-05, 0.0006443, -6.485e-05, 0.0001759, -0.0001834, 0.003973, -0.0001025,
-      -0.001462, 0.0005361, -0.0003911, 0.0002599, -0.0001006, 2.511e-05, 3.754e-06, -8.432e-06, 2.969e-05, -8.924e-06, -0.001325,
-      1.717e-05, 0.0003405, -0.0001348, 0.0001693, -0.0001233, -9.657e-05, 5.764e-05, 0.0001042, 2.073e-05, -3.859e-05, -7.385e-05,
-      0.0001811, -0.0001443, 0.0001259, -0.000182, 0.0006379, 6.068e-05, -0.001094, 0.005248, -0.0003221, 0.0006826, -2.682e-05,
-      -0.000124, -7.613e-05, -0.0007395, -0.001529, -0.001555, -0.001342, -0.00148, -0.001342, -0.001555, -0.001529, -0.0007395,
-      -7.613e-05, -0.000124, -2.682e-05, 0.0006826, -0.0003221, 0.005248, -0.001094, 6.068e-05, 0.0006379, -0.000182, 0.0001259,
-      -0.0001443, 0.0001811, -7.385e-05, -3.859e-05, 2.073e-05, 0.0001042, 5.764e-05, -9.657e-05, -0.0001233, 0.0001693, -0.000148,
-      0.0002258, -0.0001766, 0.0001065, -1.674e-05, -0.0001394, 0.0001229, 2.62e-05, -0.0001296, 4.325e-05, -2.886e-05, 7.479e-05,
-      -0.0002015, 0.0002368, -0.00436, 0.004323, -0.002619, -4.493e-05, -0.001088, 0.0001273, -9.228e-05, 0.001105, 7.598e-05,
-      0.0001434, 0.0001144, 0.0001504, 0.0001144, 0.0001434, 7.598e-05, 0.001105, -9.228e-05, 0.0001273, -0.001088, -4.493e-05,
-      -0.002619, 0.004323, -0.00436, 0.0002368, -0.0002015, 7.479e-05, -2.886e-05, 4.325e-05, -0.0001296, 2.62e-05, 0.0001229,
-      -0.0001394, -1.674e-05, 0.0001065, -0.0001766, 0.0002258, -0.000148, 7.6e-05, -0.0001786, 0.0001714, -3.616e-06, -8.968e-05,
-      0.0001979, -0.0001814, 8.665e-05, -8.408e-05, 0.0001426, -0.000124, 0.0001461, -0.001522, 0.005061, -0.009904, 0.0001006,
-      -0.004785, 0.0003036, 0.000812, -6.272e-05, 0.0001055, -0.0006201, 0.001574, -8.265e-05, -1.085e-05, 1.61e-05, -1.085e-05,
-      -8.265e-05, 0.001574, -0.0006201, 0.0001055, -6.272e-05, 0.000812, 0.0003036, -0.004785, 0.0001006, -0.009904, 0.005061,
-      -0.001522, 0.0001461, -0.000124, 0.0001426, -8.408e-05, 8.665e-05, -0.0001814, 0.0001979, -8.968e-05, -3.616e-06, 0.0001714,
-      -0.0001786, 7.6e-05, 1.29e-05, -8.034e-05, 5.244e-05, -4.419e-05, 5.504e-05, -0.0001676, 0.0001568, -7.828e-05, 2.101e-05,
-      4.332e-05, -1.556e-05, 7.347e-05, -0.002426, 0.001236, 0.001921, -0.004823, 0.004325, -0.003937, -2.055e-06, 0.0001939,
-      -0.0001296, -1.267e-05, -8.845e-05, -7.207e-05, -3.032e-05, -7.387e-05, -3.032e-05, -7.207e-05, -8.845e-05, -1.267e-05,
-      -0.0001296, 0.0001939, -2.055e-06, -0.003937, 0.004325, -0.004823, 0.001921, 0.001236, -0.002426, 7.347e-05, -1.556e-05,
-      4.332e-05, 2.101e-05, -7.828e-05, 0.0001568, -0.0001676, 5.504e-05, -4.419e-05, 5.244e-05, -8.034e-05, 1.29e-05, 1.002e-05,
-      8.197e-05, 7.057e-05, -0.0001346, 0.0001239, 2.954e-06, 3.146e-06, 3.225e-05, -7.696e-05, 5.267e-05, -0.0001581, 0.0001701,
-      -0.002093, 0.0001987, -0.0002799, 0.0001202, 0.001605, -0.01125, -0.003384, -7.35e-05, 0.0005603, 0.0001467, 2.484e-06,
-      0.0001005, -1.596e-05, 6.419e-05, -1.596e-05, 0.0001005, 2.484e-06, 0.0001467, 0.0005603, -7.35e-05, -0.003384, -0.01125,
-      0.001605, 0.0001202, -0.0002799, 0.0001987, -0.002093, 0.0001701, -0.0001581, 5.267e-05, -7.696e-05, 3.225e-05, 3.146e-06,
-      2.954e-06, 0.0001239, -0.0001346, 7.057e-05, 8.197e-05, 1.002e-05, -7.591e-05, -2.982e-05, -0.0001803, 0.000456, -0.0002249,
-      0.0001141, -0.0001602, 7.825e-05, -3.342e-05, 2.226e-05, 0.0001016, 6.49e-05, -0.000686, 0.0004662, -0.0001779, 0.000129,
-      -0.0008349, 0.003469, 0.007702, -0.005135, -0.0001784, 8.247e-05, 1.933e-05, 6.867e-05, 7.476e-05, 0.0001118, 7.476e-05,
-      6.867e-05, 1.933e-05, 8.247e-05, -0.0001784, -0.005135, 0.007702, 0.003469, -0.0008349, 0.000129, -0.0001779, 0.0004662,
-      -0.000686, 6.49e-05, 0.0001016, 2.226e-05, -3.342e-05, 7.825e-05, -0.0001602, 0.0001141, -0.0002249, 0.000456, -0.0001803,
-      -2.982e-05, -7.592e-05, 0.0001036, 7.859e-05, 7.92e-05, 4.568e-05, -9.036e-05, 0.0001511, -5.054e-05, 6.413e-05, -4.143e-05,
-      3.902e-06, -5.771e-05, -5.434e-05, 7.404e-05, -0.001148, 0.0006324, -0.0003642, 0.0001975, -0.0006284, 0.0001303, 0.00508,
-      -0.008446, -0.006281, -0.004902, -0.003823, -0.003396, -0.003355, -0.003396, -0.003823, -0.004902, -0.006281, -0.008446,
-      0.00508, 0.0001303, -0.0006284, 0.0001975, -0.0003642, 0.0006324, -0.001148, 7.404e-05, -5.434e-05, -5.771e-05, 3.902e-06,
-      -4.143e-05, 6.413e-05, -5.054e-05, 0.0001511, -9.036e-05, 4.568e-05, 7.921e-05, 7.859e-05, 0.0001036, -6.043e-05, -0.0001518,
-      -5.856e-06, -5.858e-05, 1.852e-05, -3.47e-05, -6.745e-05, 0.0001018, -0.0001734, 0.0002858, -7.92e-05, 1.282e-05, 0.0002537,
-      -0.0001796, 0.0001194, -1.189e-05, -4.441e-05, 7.464e-06, -4.158e-05, -5.452e-05, 0.0008594, 0.001812, 0.004283, 0.006759,
-      0.00765, 0.008147, 0.00765, 0.006759, 0.004283, 0.001812, 0.0008594, -5.452e-05, -4.158e-05, 7.464e-06, -4.441e-05,
-      -1.189e-05, 0.0001194, -0.0001796, 0.0002537, 1.282e-05, -7.92e-05, 0.0002858, -0.0001734, 0.0001018, -6.745e-05, -3.47e-05,
-      1.852e-05, -5.858e-05, -5.864e-06, -0.0001518, -6.044e-05, 3.626e-05, 4.987e-05, 0.0001096, -7.797e-05, 5.645e-05, 0.0001164,
-      -0.0001581, 0.0001373, -5.9e-05, -2.937e-05, 4.211e-05, 4.791e-06, -0.0001839, 0.0002869, -0.0003692, 0.0001325, -3.132e-06,
-      -5.89e-05, 2.048e-05, 4.52e-05, -0.0001659, 0.0002193, -0.0007707, -0.002849, -0.002722, -0.002746, -0.002722, -0.002849,
-      -0.0007707, 0.0002193, -0.0001659, 4.52e-05, 2.048e-05, -5.89e-05, -3.132e-06, 0.0001325, -0.0003692, 0.0002869, -0.0001839,
-      4.791e-06, 4.211e-05, -2.937e-05, -5.9e-05, 0.0001373, -0.0001581, 0.0001164, 5.645e-05, -7.797e-05, 0.0001096, 4.99e-05,
-      3.628e-05, -1.169e-05, -6.492e-05, 2.947e-05, -2.753e-05, -7.631e-05, 2.654e-05, -4.365e-05, 6.22e-05, -0.0001306, 0.0001915,
-      -0.000251, 9.174e-05, 4.88e-05, -8.057e-05, 0.0001061, -0.0002655, 2.578e-05, 8.373e-05, -2.617e-05, -8.108e-05, 1.242e-05,
-      -0.000138, 8.067e-05, 0.0002385, 0.0003577, 0.0007484, 0.0003577, 0.0002385, 8.067e-05, -0.000138, 1.242e-05, -8.108e-05,
-      -2.617e-05, 8.373e-05, 2.578e-05, -0.0002655, 0.0001061, -8.057e-05, 4.88e-05, 9.174e-05, -0.000251, 0.0001915, -0.0001306,
-      6.22e-05, -4.365e-05, 2.654e-05, -7.631e-05, -2.753e-05, 2.948e-05, -6.5e-05, -1.172e-05, 2.255e-05, -2.309e-05, 7.24e-05,
-      -4.924e-05, 5.405e-05, 3.31e-05, 3.358e-07, -6.195e-05, 0.000155, -0.0003016, 0.0004099, -7.822e-05, 2.559e-05, -1.897e-05,
-      5.869e-05, 2.195e-05, 0.0001071, -0.0002042, 0.00017, -8.551e-05, 0.0009065, -0.0001243, 6.557e-05, -0.0001054, -0.0003138,
-      9.333e-05, -0.0003138, -0.0001054, 6.557e-05, -0.0001243, 0.0009065, -8.551e-05, 0.00017, -0.0002042, 0.0001071, 2.195e-05,
-      5.869e-05, -1.897e-05, 2.559e-05, -7.822e-05, 0.0004099, -0.0003016, 0.000155, -6.195e-05, 3.359e-07, 3.31e-05, 5.405e-05,
-      -4.924e-05, 7.238e-05, -2.301e-05, 2.257e-05, 1.018e-06, -3.109e-05, 4.457e-05, -4.756e-05, 1.427e-05, -2.389e-05, 4.828e-05,
-      -8.489e-05, 8.716e-05, -0.0001041, 0.0001217, -0.0001534, 0.000151, -0.0001316, 7.616e-05, -5.047e-05, -1.017e-05, 4.18e-05,
-      -7.545e-05, 5.495e-05, -1.421e-05, -4.745e-05, 6.844e-05, -9.088e-05, 0.0001339, -0.0001212, 0.0001339, -9.088e-05,
-      6.844e-05, -4.745e-05, -1.421e-05, 5.495e-05, -7.545e-05, 4.18e-05, -1.017e-05, -5.047e-05, 7.616e-05, -0.0001316, 0.000151,
-      -0.0001534, 0.0001217, -0.0001041, 8.716e-05, -8.489e-05, 4.828e-05, -2.39e-05, 1.431e-05, -4.767e-05, 4.474e-05, -3.123e-05,
-      1.033e-06]
+    curvature_1_m: [null, null, null, 0.1235, 0.591, -10.6, -17.91, -24.52, -21.78, -14.14, -5.385, -0.1618, 5.071, 14.47,
+      18.59, 19.91, 3.817, -2.603, -0.2071, 1.773, 2.941, 0.06162, -1.402, -0.006383, 13.75, -2.491e-13, -13.75, 0.006383,
+      1.402, -0.06162, -2.941, -1.773, 0.2071, 2.603, -3.817, -19.91, -18.59, -14.47, -5.071, 0.1618, 5.385, 14.14, 21.78,
+      24.52, 17.91, 10.6, -0.591, -0.1235, null, null, null, 0.2719, 14.76, -2.039, -14.38, -23.23, -26.33, -21.37, -13.09,
+      -4.763, -0.4617, 3.003, 12.51, 18.45, 20.73, 21.45, 4.253, 3.837, -1.905, -0.6533, 0.04949, 0.9948, 4.565, -9.492, -0.4659,
+      4.3, 2.683e-11, -4.3, 0.4659, 9.492, -4.565, -0.9948, -0.04949, 0.6533, 1.905, -3.837, -4.253, -21.45, -20.73, -18.45,
+      -12.51, -3.003, 0.4617, 4.763, 13.09, 21.37, 26.33, 23.23, 14.38, 2.039, -14.76, -0.2719, -13.59, -22.41, -25.32, -25.61,
+      -21.68, -12.33, -3.842, 0.1369, 3.386, 6.244, 14.15, 18.71, 20.42, 21.31, -1.926, 0.2647, -1.608, -0.309, 0.02974, -0.3147,
+      -0.06801, 0.7826, 4.569, -10.32, -0.1884, 3.534e-11, 0.1884, 10.32, -4.569, -0.7826, 0.06801, 0.3147, -0.02974, 0.309,
+      1.608, -0.2647, 1.926, -21.31, -20.42, -18.71, -14.15, -6.244, -3.386, -0.1369, 3.842, 12.33, 21.68, 25.61, 25.32, 22.41,
+      13.59, -26.96, -27.35, -24.35, -16.16, -5.879, -1.623, 1.566, 2.471, 3.232, 8.229, 12.94, 14.69, 15.46, 20.92, -0.3382,
+      0.7274, -0.4845, 0.2782, 0.2788, -0.1138, -0.02572, -0.1531, -0.1822, 1.068, 0.5435, 8.32e-11, -0.5435, -1.068, 0.1822,
+      0.1531, 0.02572, 0.1138, -0.2788, -0.2782, 0.4845, -0.7274, 0.3382, -20.92, -15.46, -14.69, -12.94, -8.229, -3.232,
+      -2.471, -1.566, 1.623, 5.879, 16.16, 24.35, 27.35, 26.96, -25.73, -22.05, -10.73, -1.45, 0.7285, 0.6796, -0.3936, -0.7215,
+      0.2062, 4.552, 7.25, 8.013, 11.51, -1.081, -2.08, 2.564, -0.5982, 0.1134, -0.1054, -0.04287, 0.1093, 0.04437, -0.2013,
+      -0.5057, -0.5411, 2.89e-11, 0.5411, 0.5057, 0.2013, -0.04437, -0.1093, 0.04287, 0.1054, -0.1134, 0.5982, -2.564, 2.08,
+      1.081, -11.51, -8.013, -7.25, -4.552, -0.2062, 0.7215, 0.3936, -0.6796, -0.7285, 1.45, 10.73, 22.05, 25.73, -19.49,
+      -6.06, 3.459, 1.534, 0.5514, -0.8535, -1.671, -2.507, -2.488, 1.369, 2.949, 3.288, 10.62, -4.026, 0.1471, 3.507, -0.6481,
+      0.4606, -0.0103, 0.1851, -0.2098, 0.01007, 0.2035, 0.3125, 0.2672, -7.384e-11, -0.2672, -0.3125, -0.2035, -0.01007,
+      0.2098, -0.1851, 0.0103, -0.4606, 0.6481, -3.507, -0.1471, 4.026, -10.62, -3.288, -2.949, -1.369, 2.488, 2.507, 1.671,
+      0.8535, -0.5514, -1.534, -3.459, 6.06, 19.49, -4.074, 2.882, 1.243, -0.5121, -0.3396, 0.01444, -0.9769, -2.564, -2.652,
+      0.4393, 1.314, 1.284, 10.04, -1.668, -0.06881, 2.119, -2.683, 0.1627, 0.006019, -0.128, 0.1141, 0.05342, -0.1318, -0.2294,
+      -0.0909, -5.407e-11, 0.0909, 0.2294, 0.1318, -0.05342, -0.1141, 0.128, -0.006019, -0.1627, 2.683, -2.119, 0.06881, 1.668,
+      -10.04, -1.284, -1.314, -0.4393, 2.652, 2.564, 0.9769, -0.01444, 0.3396, 0.5121, -1.243, -2.882, 4.074, -0.2813, 2.072,
+      -0.6133, 0.06237, 0.1491, 0.2363, -0.1592, -2.429, -2.305, 0.2994, 0.6814, 0.3098, 9.019, -0.5793, -0.637, 0.4002, 3.306,
+      -0.5863, 0.392, -0.1624, -0.005903, 0.004962, -0.004278, 0.1684, 0.006691, 7.898e-11, -0.006691, -0.1684, 0.004278,
+      -0.004962, 0.005903, 0.1624, -0.392, 0.5863, -3.306, -0.4002, 0.637, 0.5793, -9.019, -0.3098, -0.6814, -0.2994, 2.305,
+      2.429, 0.1592, -0.2363, -0.1491, -0.06237, 0.6133, -2.072, 0.2813, -0.02309, -0.3361, 0.1464, -0.08038, 0.04195, -0.02964,
+      -0.04095, -1.502, -1.798, 0.5503, 0.7039, -0.01521, 7.342, -7.961, 6.693, -4.381, 1.041, -3.157, 0.3189, -0.01882, -0.03732,
+      0.005739, -0.00592, -0.03507, -0.005614, 1.051e-10, 0.005614, 0.03507, 0.00592, -0.005739, 0.03732, 0.01882, -0.3189,
+      3.157, -1.041, 4.381, -6.693, 7.961, -7.342, 0.01521, -0.7039, -0.5503, 1.798, 1.502, 0.04095, 0.02964, -0.04195, 0.08038,
+      -0.1464, 0.3361, 0.02309, 0.1978, 0.1523, -0.2422, 0.4019, -0.2404, 0.02793, 0.2545, -0.9826, -1.516, 0.7432, 0.7186,
+      -0.414, 3.64, -9.428, 0.08288, -0.2418, 0.1214, 4.625, -0.7724, 0.4523, 0.09447, -0.05118, -0.008365, -0.01106, -0.002472,
+      -8.664e-11, 0.002472, 0.01106, 0.008365, 0.05118, -0.09447, -0.4523, 0.7724, -4.625, -0.1214, 0.2418, -0.08288, 9.428,
+      -3.64, 0.414, -0.7186, -0.7432, 1.516, 0.9826, -0.2545, -0.02793, 0.2404, -0.4019, 0.2422, -0.1523, -0.1978, -0.1958,
+      -0.1087, 0.1296, -0.3727, 0.2303, -0.2647, 0.4816, -0.8803, -1.374, 0.7932, 0.5495, -0.1495, -0.07292, 9.304, -0.4751,
+      2.536, -0.5482, -2.814, 2.653, -0.3639, -0.3238, 0.135, 0.05044, 0.01572, 0.01566, -9.823e-11, -0.01566, -0.01572, -0.05044,
+      -0.135, 0.3238, 0.3639, -2.653, 2.814, 0.5482, -2.536, 0.4751, -9.304, 0.07292, 0.1495, -0.5495, -0.7932, 1.374, 0.8803,
+      -0.4816, 0.2647, -0.2303, 0.3727, -0.1296, 0.1087, 0.1958, 0.1131, -0.08585, 0.4605, -0.1816, 0.2843, -0.3, 0.4891,
+      -0.95, -1.563, 0.8111, 0.4257, 0.2426, -0.7459, 3.085, -8.344, -0.3995, 2.558, 3.351, -3.564, -0.3365, 1.523, -0.2764,
+      0.05864, -0.02152, -0.002812, -5.884e-11, 0.002812, 0.02152, -0.05864, 0.2764, -1.523, 0.3365, 3.564, -3.351, -2.558,
+      0.3995, 8.344, -3.085, 0.7459, -0.2426, -0.4257, -0.8111, 1.563, 0.95, -0.4891, 0.3, -0.2843, 0.1816, -0.4605, 0.08585,
+      -0.1131, -0.05344, 0.09532, -0.5081, 0.07671, 0.001524, -0.2217, 0.4112, -0.7053, -1.73, 0.7021, 0.5343, 0.3299, -0.1507,
+      -0.1003, 7.823, -2.838, -0.62, 0.06909, 0.3798, 1.233, -3.219, -0.1703, -0.02804, -0.09829, -0.01507, -3.578e-11, 0.01507,
+      0.09829, 0.02804, 0.1703, 3.219, -1.233, -0.3798, -0.06909, 0.62, 2.838, -7.823, 0.1003, 0.1507, -0.3299, -0.5343, -0.7021,
+      1.73, 0.7053, -0.4112, 0.2217, -0.001524, -0.07671, 0.5081, -0.09532, 0.05344, -0.07142, 0.1585, 0.108, 0.1054, 0.0347,
+      -0.0985, 0.2905, -0.4335, -2.547, 0.5486, 0.3531, -0.213, 0.08503, -0.4493, 0.3883, 8.194, -4.574, 0.7612, -1.296, -0.09425,
+      0.3937, 0.4281, 0.1697, 0.1026, 0.04033, -1.698e-11, -0.04033, -0.1026, -0.1697, -0.4281, -0.3937, 0.09425, 1.296, -0.7612,
+      4.574, -8.194, -0.3883, 0.4493, -0.08503, 0.213, -0.3531, -0.5486, 2.547, 0.4335, -0.2905, 0.0985, -0.0347, -0.1054,
+      -0.108, -0.1585, 0.07142, 0.01295, 0.09359, -0.2098, 0.05325, -0.04601, -0.06425, 0.1519, -0.2985, -3.116, 0.4103, 0.8384,
+      0.128, -0.08303, 0.356, -0.6549, 0.01891, 4.849, -4.584, 0.4884, -0.2245, -0.08638, -0.3299, -0.2084, -0.007724, -0.04144,
+      -2.324e-11, 0.04144, 0.007724, 0.2084, 0.3299, 0.08638, 0.2245, -0.4884, 4.584, -4.849, -0.01891, 0.6549, -0.356, 0.08303,
+      -0.128, -0.8384, -0.4103, 3.116, 0.2985, -0.1519, 0.06425, 0.04601, -0.05325, 0.2098, -0.09359, -0.01295, -0.01129,
+      -0.03975, 0.02094, -0.0009119, 0.06322, -0.03962, -0.0409, 0.2693, -2.319, 0.1265, 0.4943, -0.2991, 0.1636, -0.1722,
+      0.2664, -0.1443, -0.4648, 2.59, -0.5246, 0.2818, -0.08653, 0.1347, 0.1632, -0.1058, 0.05635, 4.972e-11, -0.05635, 0.1058,
+      -0.1632, -0.1347, 0.08653, -0.2818, 0.5246, -2.59, 0.4648, 0.1443, -0.2664, 0.1722, -0.1636, 0.2991, -0.4943, -0.1265,
+      2.319, -0.2693, 0.0409, 0.03962, -0.06322, 0.000912, -0.02094, 0.03975, 0.0113, -0.002299, 0.02324, -0.02155, 0.0003885,
+      0.01109, 0.0207, -0.1312, 0.3612, -1.732, -0.2326, 1.588, 0.06166, -0.104, 0.06952, -0.04073, 0.03234, 0.007258, -0.06019,
+      0.09886, -0.2578, 0.4233, -0.4423, 0.2569, -0.1076, 0.03103, -8.734e-13, -0.03103, 0.1076, -0.2569, 0.4423, -0.4233,
+      0.2578, -0.09886, 0.06019, -0.007258, -0.03234, 0.04073, -0.06952, 0.104, -0.06166, -1.588, 0.2326, 1.732, -0.3612,
+      0.1312, -0.0207, -0.01109, -0.0003873, 0.02155, -0.02324, 0.002297]
+    speed_m_s: [1.297e-06, 4.796e-06, 4.384e-06, 1.279e-05, -4.238e-06, 6.633e-06, -4.824e-06, 1.522e-05, 4.869e-05, -4.014e-05,
+      1.417e-05, -2.788e-06, 3.239e-05, -1.97e-06, -5.611e-05, 0.001085, -0.0005936, 4.691e-05, 1.318e-05, -2.593e-05, 7.984e-05,
+      -0.0004828, 7.801e-05, 6.722e-05, -0.001305, 8.394e-05, -0.001305, 6.722e-05, 7.801e-05, -0.0004828, 7.984e-05, -2.593e-05,
+      1.318e-05, 4.691e-05, -0.0005936, 0.001085, -5.611e-05, -1.97e-06, 3.239e-05, -2.788e-06, 1.417e-05, -4.014e-05, 4.869e-05,
+      1.522e-05, -4.824e-06, 6.633e-06, -4.238e-06, 1.279e-05, 4.384e-06, 4.796e-06, 1.297e-06, 1.226e-05, -5.254e-06, 1.073e-05,
+      -4.457e-05, -6.119e-05, 6.671e-05, 7.286e-05, -0.0004895, -0.000213, 3.716e-05, 6.783e-05, -6.364e-05, -5.048e-05, -1.919e-05,
+      0.00205, -0.0006068, 0.0006323, -0.0001085, 6.431e-05, -5.56e-05, 7.814e-05, -0.0003832, 0.001922, -0.0001194, 0.001243,
+      -0.001075, 0.001243, -0.0001194, 0.001922, -0.0003832, 7.814e-05, -5.56e-05, 6.431e-05, -0.0001085, 0.0006323, -0.0006068,
+      0.00205, -1.919e-05, -5.048e-05, -6.364e-05, 6.783e-05, 3.716e-05, -0.000213, -0.0004895, 7.286e-05, 6.671e-05, -6.119e-05,
+      -4.457e-05, 1.073e-05, -5.254e-06, 1.226e-05, -3.736e-05, -9.971e-06, -6.364e-05, 5.025e-05, 0.0003382, -0.0007774,
+      -0.0007128, 0.0003627, 0.0001637, 3.261e-05, -0.000194, 8.582e-05, -4.26e-05, 0.001138, -0.00253, 3.715e-05, -0.0005337,
+      7.962e-05, -1.906e-06, 1.381e-05, -2.216e-05, 8.22e-05, -0.0004734, 8.693e-06, 0.009094, 0.006156, 0.009094, 8.693e-06,
+      -0.0004734, 8.22e-05, -2.216e-05, 1.381e-05, -1.906e-06, 7.962e-05, -0.0005337, 3.715e-05, -0.00253, 0.001138, -4.26e-05,
+      8.582e-05, -0.000194, 3.261e-05, 0.0001637, 0.0003627, -0.0007128, -0.0007774, 0.0003382, 5.025e-05, -6.364e-05, -9.971e-06,
+      -3.736e-05, 6.164e-05, -6.836e-05, 0.0004333, 2.021e-05, -0.001428, 7.432e-05, 0.0001494, -4.997e-05, -5.083e-05, -4.234e-05,
+      4.2e-05, 3.356e-05, -0.0001077, 0.002779, -7.724e-05, 0.00206, -9.886e-05, 0.0001234, -0.0001156, -1.425e-05, 1.015e-05,
+      7.578e-06, 9.916e-05, -0.0005372, -0.002384, -0.003187, -0.002384, -0.0005372, 9.916e-05, 7.578e-06, 1.015e-05, -1.425e-05,
+      -0.0001156, 0.0001234, -9.886e-05, 0.00206, -7.724e-05, 0.002779, -0.0001077, 3.356e-05, 4.2e-05, -4.234e-05, -5.083e-05,
+      -4.997e-05, 0.0001494, 7.432e-05, -0.001428, 2.021e-05, 0.0004333, -6.836e-05, 6.164e-05, -9.131e-05, 0.0004052, -3.675e-05,
+      -0.000832, 7.102e-05, -2.154e-05, -4.259e-05, -2.392e-05, 3.284e-05, -3.658e-05, 7.719e-05, -0.0001518, 0.0001897, 8.237e-05,
+      -0.002213, 0.003549, -0.0001484, 0.0004249, 3.921e-05, 0.0007359, -6.441e-05, -1.97e-05, 2.455e-05, 0.0001137, 0.0001116,
+      2.681e-05, 0.0001116, 0.0001137, 2.455e-05, -1.97e-05, -6.441e-05, 0.0007359, 3.921e-05, 0.0004249, -0.0001484, 0.003549,
+      -0.002213, 8.237e-05, 0.0001897, -0.0001518, 7.719e-05, -3.658e-05, 3.284e-05, -2.392e-05, -4.259e-05, -2.154e-05, 7.102e-05,
+      -0.000832, -3.675e-05, 0.0004052, -9.131e-05, 0.000123, -2.429e-05, -0.0007366, 0.0001163, 5.078e-06, 1.405e-05, -6.579e-06,
+      2.087e-05, 2.982e-05, -4.424e-05, 7.127e-05, -0.0001195, 0.0004553, -0.0001217, -0.00182, 0.004565, -0.00159, 4.632e-05,
+      -0.0004897, -0.0007348, 0.004044, -5.999e-05, -0.0004406, -0.0004628, -0.0001573, -7.596e-05, -0.0001573, -0.0004628,
+      -0.0004406, -5.999e-05, 0.004044, -0.0007348, -0.0004897, 4.632e-05, -0.00159, 0.004565, -0.00182, -0.0001217, 0.0004553,
+      -0.0001195, 7.127e-05, -4.424e-05, 2.982e-05, 2.087e-05, -6.579e-06, 1.405e-05, 5.078e-06, 0.0001163, -0.0007366, -2.429e-05,
+      0.000123, -0.0001046, -1.197e-05, 4.954e-05, 9.93e-06, -2.102e-05, -3.311e-05, 3.836e-05, -3.377e-05, -2.341e-05, 8.364e-06,
+      1.5e-05, -1.796e-05, -1.705e-05, 0.001489, -0.004523, 0.002309, -0.00298, -1.861e-05, 0.0001951, -3.507e-05, -0.0002788,
+      0.003304, 0.0003903, 8.901e-05, 8.883e-05, 0.0001161, 8.883e-05, 8.901e-05, 0.0003903, 0.003304, -0.0002788, -3.507e-05,
+      0.0001951, -1.861e-05, -0.00298, 0.002309, -0.004523, 0.001489, -1.705e-05, -1.796e-05, 1.5e-05, 8.364e-06, -2.341e-05,
+      -3.377e-05, 3.836e-05, -3.311e-05, -2.102e-05, 9.93e-06, 4.954e-05, -1.197e-05, -0.0001046, 6.243e-05, -0.0002527, 0.0001036,
+      -4.82e-05, -4.634e-06, 5.629e-05, -8.092e-05, 8.695e-05, -5.015e-05, 2.948e-05, -1.486e-05, 5.064e-05, -0.001101, 0.006447,
+      -0.009849, -0.003172, 0.004161, -0.00212, 0.0003996, 7.167e-05, 2.552e-05, -0.0001039, -0.0005887, 0.0006897, -5.684e-05,
+      1.496e-05, -5.684e-05, 0.0006897, -0.0005887, -0.0001039, 2.552e-05, 7.167e-05, 0.0003996, -0.00212, 0.004161, -0.003172,
+      -0.009849, 0.006447, -0.001101, 5.064e-05, -1.486e-05, 2.948e-05, -5.015e-05, 8.695e-05, -8.092e-05, 5.629e-05, -4.634e-06,
+      -4.82e-05, 0.0001036, -0.0002527, 6.243e-05, 2.635e-05, 8.518e-05, -5.191e-05, 4.43e-05, -2.233e-05, -1.715e-05, 3.997e-05,
+      -3.709e-05, -5.411e-06, 2.529e-05, -2.534e-05, 6.557e-05, -0.001753, 0.002479, 0.00215, 0.003664, 8.859e-05, -0.00762,
+      -0.0006061, 0.000637, 3.596e-06, 1.395e-05, 1.408e-05, -0.0002583, -8.259e-05, -6.838e-05, -8.259e-05, -0.0002583, 1.408e-05,
+      1.395e-05, 3.596e-06, 0.000637, -0.0006061, -0.00762, 8.859e-05, 0.003664, 0.00215, 0.002479, -0.001753, 6.557e-05,
+      -2.534e-05, 2.529e-05, -5.411e-06, -3.709e-05, 3.997e-05, -1.715e-05, -2.233e-05, 4.43e-05, -5.191e-05, 8.518e-05, 2.635e-05,
+      -7.781e-05, -5.646e-05, 8.415e-05, -0.0001268, 0.0001147, -8.874e-05, 7.039e-05, -4.302e-05, 1.02e-05, 2.11e-05, -4.655e-05,
+      9.597e-05, -0.001117, 0.001252, -6.455e-05, -0.0001525, 9.849e-05, 0.008007, -0.005724, -0.0004546, 0.0004673, 0.0004326,
+      8.398e-05, 0.0001274, 0.0001888, 0.0001333, 0.0001888, 0.0001274, 8.398e-05, 0.0004326, 0.0004673, -0.0004546, -0.005724,
+      0.008007, 9.849e-05, -0.0001525, -6.455e-05, 0.001252, -0.001117, 9.597e-05, -4.655e-05, 2.11e-05, 1.02e-05, -4.302e-05,
+      7.039e-05, -8.874e-05, 0.0001147, -0.0001268, 8.415e-05, -5.646e-05, -7.781e-05, 7.844e-05, 2.009e-05, -4.535e-05, 0.0001033,
+      -7.83e-05, 4.935e-05, -3.242e-05, 1.215e-05, -2.066e-05, 1.958e-05, -1.811e-05, 4.446e-05, -4.702e-05, -0.00239, 8.622e-05,
+      -2.474e-05, -0.0008054, 4.007e-05, 0.005928, -0.00668, -0.002124, -0.0002972, -9.604e-06, -5.052e-05, -4.142e-05, -4.454e-05,
+      -4.142e-05, -5.052e-05, -9.604e-06, -0.0002972, -0.002124, -0.00668, 0.005928, 4.007e-05, -0.0008054, -2.474e-05, 8.622e-05,
+      -0.00239, -4.702e-05, 4.446e-05, -1.811e-05, 1.958e-05, -2.066e-05, 1.215e-05, -3.242e-05, 4.935e-05, -7.83e-05, 0.0001033,
+      -4.535e-05, 2.009e-05, 7.843e-05, -4.127e-05, 3.273e-05, -0.0002244, 0.0001037, -0.0001108, 9.825e-05, -7.496e-05, 6.661e-05,
+      -3.984e-05, 3.301e-05, 4.736e-06, -4.4e-05, 0.0001386, -0.0006396, 0.0006139, -4.191e-05, 5.273e-05, 0.0004534, -0.0009658,
+      0.002868, 0.007338, -0.007639, -0.006662, -0.006714, -0.006683, -0.006624, -0.006683, -0.006714, -0.006662, -0.007639,
+      0.007338, 0.002868, -0.0009658, 0.0004534, 5.273e-05, -4.191e-05, 0.0006139, -0.0006396, 0.0001386, -4.4e-05, 4.736e-06,
+      3.301e-05, -3.984e-05, 6.661e-05, -7.496e-05, 9.825e-05, -0.0001108, 0.0001037, -0.0002244, 3.273e-05, -4.126e-05, 2.062e-05,
+      -3.975e-05, 0.0002266, -3.541e-05, -7.238e-06, 5.139e-05, -8.273e-05, 8.886e-05, -0.0001157, 5.966e-05, -9.877e-06,
+      -2.902e-05, -8.565e-06, 5.377e-05, -0.0009271, 0.000582, -0.0001179, -9.191e-05, 1.296e-05, 0.0007017, -0.001317, 8.738e-05,
+      0.0003057, 0.0002471, 0.0001668, 3.345e-05, 0.0001668, 0.0002471, 0.0003057, 8.738e-05, -0.001317, 0.0007017, 1.296e-05,
+      -9.191e-05, -0.0001179, 0.000582, -0.0009271, 5.377e-05, -8.565e-06, -2.902e-05, -9.877e-06, 5.966e-05, -0.0001157,
+      8.886e-05, -8.273e-05, 5.139e-05, -7.238e-06, -3.541e-05, 0.0002266, -3.975e-05, 2.061e-05, 1.124e-05, -3.298e-05, -1.677e-06,
+      -3.352e-05, -1.56e-05, 3.474e-05, -3.3e-05, 3.934e-05, -2.039e-05, 1.445e-05, 1.098e-05, 3.712e-05, -1.674e-05, 2.356e-05,
+      1.939e-05, -0.0006499, 0.0003069, 3.826e-05, -5.153e-05, -5.184e-05, 0.0001175, 0.0001059, 3.854e-05, 2.919e-05, 2.199e-05,
+      0.0003486, 2.199e-05, 2.919e-05, 3.854e-05, 0.0001059, 0.0001175, -5.184e-05, -5.153e-05, 3.826e-05, 0.0003069, -0.0006499,
+      1.939e-05, 2.356e-05, -1.674e-05, 3.712e-05, 1.098e-05, 1.445e-05, -2.039e-05, 3.934e-05, -3.3e-05, 3.474e-05, -1.56e-05,
+      -3.352e-05, -1.677e-06, -3.298e-05, 1.125e-05, -1.035e-05, -6.198e-05, 7.506e-05, -4.326e-05, 1.615e-05, 2.286e-05,
+      -4.363e-05, -1.873e-05, 3.321e-05, -3.438e-05, 2.506e-07, -7.389e-05, 5.784e-05, -0.0001009, 6.983e-05, 1.353e-05, -0.0007794,
+      3.631e-05, 4.261e-05, -0.0001038, -7.764e-05, -0.0007604, -0.0005921, -1.763e-05, -9.897e-05, -3.236e-05, -9.897e-05,
+      -1.763e-05, -0.0005921, -0.0007604, -7.764e-05, -0.0001038, 4.261e-05, 3.631e-05, -0.0007794, 1.353e-05, 6.983e-05,
+      -0.0001009, 5.784e-05, -7.389e-05, 2.506e-07, -3.438e-05, 3.321e-05, -1.873e-05, -4.363e-05, 2.286e-05, 1.615e-05, -4.326e-05,
+      7.506e-05, -6.198e-05, -1.036e-05, 2.296e-05, 9.225e-06, 3.244e-05, -6.281e-07, -2.165e-05, 1.296e-05, 5.545e-05, -3.936e-05,
+      1.644e-05, 3.481e-05, -3.771e-05, 0.0001288, -0.0001072, 0.0001258, -5.68e-05, 2.721e-05, 0.0001096, -8.502e-05, 8.712e-06,
+      0.0001251, -2.553e-05, 7.623e-05, 0.001199, -8.241e-05, -2.412e-05, 0.00164, -2.412e-05, -8.241e-05, 0.001199, 7.623e-05,
+      -2.553e-05, 0.0001251, 8.712e-06, -8.502e-05, 0.0001096, 2.721e-05, -5.68e-05, 0.0001258, -0.0001072, 0.0001288, -3.771e-05,
+      3.481e-05, 1.644e-05, -3.936e-05, 5.545e-05, 1.296e-05, -2.165e-05, -6.28e-07, 3.244e-05, 9.226e-06, 2.297e-05, 1.933e-07,
+      -3.059e-05, 2.407e-05, -1.165e-05, -1.403e-05, 1.227e-05, -2.1e-05, 3.629e-05, -8.636e-05, 0.000115, -0.0002158, 8.276e-05,
+      -4.88e-05, 1.645e-05, -2.125e-05, -6.788e-06, 6.345e-06, -2.699e-05, 1.907e-05, -6.423e-05, 9.36e-05, -0.001468, 0.0001212,
+      -0.00013, 6.031e-05, -1.04e-05, 6.031e-05, -0.00013, 0.0001212, -0.001468, 9.36e-05, -6.423e-05, 1.907e-05, -2.699e-05,
+      6.345e-06, -6.788e-06, -2.125e-05, 1.645e-05, -4.88e-05, 8.276e-05, -0.0002158, 0.000115, -8.636e-05, 3.629e-05, -2.1e-05,
+      1.227e-05, -1.403e-05, -1.165e-05, 2.406e-05, -3.058e-05, 1.899e-07]

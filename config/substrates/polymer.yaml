@@ -4,4 +4,4 @@ dynamic_friction: 0.4000000183953174  # 0.8 x static, a common ratio for polymer
 stribeck_velocity_m_s: 0.005    # unknown: as paper
 stribeck_exponent: 2.0          # unknown: as paper
 friction_slope_s_per_m: 1.0e3   # k_t: as paper
-adhesion_factor: 1.3233741541095365  # fitted to Table S4 (fit_model): electroadhesion relative to the ideal parallel plate of Eqs. 16-20 with d = 25 um
+adhesion_factor: 1.3778734714570993  # fitted to Table S4 (fit_model): electroadhesion relative to the ideal parallel plate of Eqs. 16-20 with d = 25 um
