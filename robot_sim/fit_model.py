@@ -23,7 +23,10 @@ with the measured one (squared log ratio), the speed must fall with payload over
 log ratio outside); the vertical-motion limits apply to the payload points too. `frequency_peak`
 ({payload_mass_kg, ratios}) asks the speed against drive frequency to peak at the resonance (Table S2: the robots
 are driven there): with that payload, bias 0, the speed at each ratio times the loaded resonance must stay below
-the speed at the resonance (TREND_COST per squared log ratio above it).
+the speed at the resonance (TREND_COST per squared log ratio above it). `step_check` ({dt_s}) asks the payload
+points' gaits not to depend on the time step: each is simulated again at dt_s (finer than the shipped
+gait.DEFAULT_DT) and the squared log ratio of the two speeds costs LIMIT_COST (a robot that hops every drive
+cycle can have gait attractors the step selects between; docs/model.md "Time step").
 The search is scipy's differential evolution: bounded by the targets file, seeded, deterministic, started from
 the given presets (the population's first member), progress on stderr; a joint search over all fields, then,
 since a ground's own fields change only that ground's gaits, one search per ground over its fields alone
@@ -49,13 +52,14 @@ from scipy.optimize import differential_evolution, minimize
 from footpad_robot.bounded_files import load_yaml_mapping, schema_errors
 from footpad_robot.paths import config_path
 from robot_sim.dynamics import COMMAND_RANGE, RobotParams, SubstrateParams, params_row
-from robot_sim.gait import measure_params
+from robot_sim.gait import DEFAULT_DT, measure_params
 from robot_sim.presets import load_robot, load_substrate, write_preset
 
 WRONG_TURN_COST = 1.0  # a point that does not turn the way its bias asks counts like a factor-e miss
 INTERIOR_BEST_COST = 0.5  # best a_r at the grid's edge: the peak is not where the paper has it
 LIMIT_COST = 10.0  # per squared log ratio over a vertical-motion limit: exceeding a limit by 37 % costs 1
 TREND_COST = 4.0   # per summed squared log ratio of growth against a trend: 28 % growth in one step costs 0.25
+MIN_STEP_CHECK_DT = 1e-7  # s: a step_check finer than this would take hours per generation
 
 
 def _wanted_direction(bias):
@@ -64,6 +68,11 @@ def _wanted_direction(bias):
 
 def _measure(run):
     return measure_params(*run)
+
+
+def _ratio(a, b) -> float:
+    """a / b for speeds, with a stuck robot (0) on either side counted as a factor e^-2 or e^2."""
+    return min(max(a / b, math.exp(-2.0)), math.exp(2.0)) if b > 0 else (math.exp(2.0) if a > 0 else 1.0)
 
 
 def _rises(values) -> float:
@@ -131,6 +140,13 @@ def load_targets(path) -> dict:
                 low, high = (float(b) for b in bounds)
                 if field not in known or not (math.isfinite(low) and math.isfinite(high) and low <= high):
                     raise ValueError(f'{where}.{field}: must be a field of {cls.__name__} with bounds [low, high]')
+        if STEP_CHECK in targets:
+            fine = float(targets[STEP_CHECK]['dt_s'])
+            if not MIN_STEP_CHECK_DT <= fine < DEFAULT_DT:
+                raise ValueError(f'{STEP_CHECK}.dt_s must be in [{MIN_STEP_CHECK_DT:g}, {DEFAULT_DT:g}) s '
+                                 '(finer than the shipped step)')
+            if 'payloads' not in targets:
+                raise ValueError(f'{STEP_CHECK} checks the payload points: the targets have none')
         if not 0 < float(targets.get('seconds', 1.5)) <= MAX_SECONDS:
             raise ValueError(f'seconds must be in (0, {MAX_SECONDS:g}]')
     return targets
@@ -148,6 +164,7 @@ def _drive_problem(vpp, freq_hz, biases):
 # The key of the payload entry in a residual report (substrate entries are keyed by substrate name).
 PAYLOADS = 'payloads'
 FREQUENCY_PEAK = 'frequency_peak'
+STEP_CHECK = 'step_check'
 
 
 class Objective:
@@ -233,6 +250,7 @@ class Objective:
         # Rows are dealt round-robin to the jobs (neighbouring rows cost alike), then put back in order.
         chunk_gaits = list(mapper(_measure, runs))
         gaits = [chunk_gaits[i % len(runs)][i // len(runs)] for i in range(len(rows))]
+        fine_gaits = self._simulate_payloads_at_fine_step(rows, frequencies, square, mapper)
         peak_rows = len(self.peak[1]) if self.peak else 0
         per_candidate = len(self.turn_substrates) * len(self.biases) + len(self.payload_masses) + peak_rows
         results = []
@@ -245,8 +263,27 @@ class Objective:
                 result[PAYLOADS] = block[turns:turns + len(self.payload_masses)]
             if self.peak:
                 result[FREQUENCY_PEAK] = block[per_candidate - peak_rows:]
+            if fine_gaits:
+                result[STEP_CHECK] = fine_gaits[c * len(self.payload_masses):(c + 1) * len(self.payload_masses)]
             results.append(result)
         return results
+
+    def _simulate_payloads_at_fine_step(self, rows, frequencies, square, mapper):
+        """The payload rows of every candidate (in simulate's order) again at step_check's dt_s, or []."""
+        if STEP_CHECK not in self.targets or not self.payload_masses:
+            return []
+        peak_rows = len(self.peak[1]) if self.peak else 0
+        per_candidate = len(self.turn_substrates) * len(self.biases) + len(self.payload_masses) + peak_rows
+        first = len(self.turn_substrates) * len(self.biases)
+        picked = [c * per_candidate + first + i for c in range(len(rows) // per_candidate)
+                  for i in range(len(self.payload_masses))]
+        fine_rows, fine_frequencies = np.array([rows[i] for i in picked]), [frequencies[i] for i in picked]
+        dt = float(self.targets[STEP_CHECK]['dt_s'])
+        runs = [(fine_rows[j::self.jobs], self.robot.body_length_m, self.targets['drive']['vpp'],
+                 fine_frequencies[j::self.jobs], 0.0, square, self.seconds, None, dt)
+                for j in range(self.jobs) if len(fine_rows[j::self.jobs])]
+        chunk_gaits = list(mapper(_measure, runs))
+        return [chunk_gaits[i % len(runs)][i // len(runs)] for i in range(len(picked))]
 
     def payload_residuals(self, gaits, robot) -> dict:
         """The payload entry of a report: per payload its speed (BL/s), direction, loaded resonance and, where
@@ -277,6 +314,13 @@ class Objective:
         for name, gaits in by_substrate.items():
             if name == PAYLOADS:
                 report[name] = self.payload_residuals(gaits, robot or self.robot)
+                continue
+            if name == STEP_CHECK:
+                shipped = by_substrate[PAYLOADS]
+                report[name] = {'dt_s': float(self.targets[STEP_CHECK]['dt_s']),
+                                'fine_speed_bl_s': [g['speed_bl_s'] for g in gaits],
+                                'step_error': [_ratio(s['speed_bl_s'], g['speed_bl_s']) - 1.0
+                                               for s, g in zip(shipped, gaits)]}
                 continue
             if name == FREQUENCY_PEAK:
                 at_resonance = max(gaits[0]['speed_mm_s'], 1e-9)
@@ -316,6 +360,9 @@ class Objective:
                 continue
             if name == FREQUENCY_PEAK:
                 cost += TREND_COST * entry['above_resonance']
+                continue
+            if name == STEP_CHECK:
+                cost += LIMIT_COST * sum(math.log1p(e) ** 2 for e in entry['step_error'])
                 continue
             cost += WRONG_TURN_COST * entry['wrong_turns']
             if entry['best_at_edge'] and self.targets.get('best_bias_interior', False):
@@ -384,7 +431,7 @@ def fit(robot, targets, seed=1, popsize=8, maxiter=20, jobs=1, local=0):
         for name, fields in (targets.get('substrate_parameters') or {}).items():
             print(f'fit_model: refining {name} alone', file=sys.stderr, flush=True)
             only_turns = {key: value for key, value in targets.items()
-                          if key not in ('payloads', 'monotone_payloads_kg', FREQUENCY_PEAK)}
+                          if key not in ('payloads', 'monotone_payloads_kg', FREQUENCY_PEAK, STEP_CHECK)}
             alone = Objective(fitted_robot, dict(only_turns, substrates={name: targets['substrates'][name]},
                                                  parameters={}, substrate_parameters={name: fields}),
                               executor, jobs, {name: fitted_substrates[name]})
@@ -404,6 +451,9 @@ def _describe(name, entry) -> str:
         at_resonance = entry['speed_mm_s'][0]
         return 'speed at ' + ', '.join(f'{r:g}' for r in entry['ratios'][1:]) + ' x resonance / at it: ' + ', '.join(
             f'{v / at_resonance:.2f}' for v in entry['speed_mm_s'][1:])
+    if name == STEP_CHECK:
+        return f'speed at {entry["dt_s"]:g} s against the shipped step: ' + ', '.join(
+            f'{e:+.3f}' for e in entry['step_error'])
     if name == PAYLOADS:
         return ', '.join(f'{p["payload_mass_kg"] * 1e3:g} g speed {p["speed_error"]:+.3f}'
                          for p in entry['points'] if 'speed_error' in p)

@@ -324,6 +324,28 @@ def test_fit_model_fits_speeds_against_payload(tmp_path):
     masses = [p['payload_mass_kg'] for p in report[fit_model.PAYLOADS]['points']]
     assert masses == [0.0, 1e-3, 2.5e-3]
     assert all('speed_error' in p for p in report[fit_model.PAYLOADS]['points'] if p['payload_mass_kg'] != 1e-3)
+    # step_check: every payload point again at the finer step, the same gait as measure_params gives there.
+    checked = fit_model.Objective(robot, dict(fit_model.load_targets(path), step_check={'dt_s': 5e-6}))
+    check = checked.residuals(checked.simulate([[]])[0], robot)[fit_model.STEP_CHECK]
+    fine = measure_grid([dataclasses.replace(robot, payload_mass_kg=m) for m in masses], 'paper', 500.0, 410.0,
+                        [0.0] * 3, seconds=0.3, dt=5e-6)
+    assert check['fine_speed_bl_s'] == [g['speed_bl_s'] for g in fine]
+    shipped = [p['speed_bl_s'] for p in report[fit_model.PAYLOADS]['points']]
+    assert check['step_error'] == pytest.approx([s / g['speed_bl_s'] - 1.0 for s, g in zip(shipped, fine)])
+    assert checked.cost_of({fit_model.STEP_CHECK: {'step_error': [math.e - 1.0, 0.0]}}) == pytest.approx(
+        fit_model.LIMIT_COST)
+
+
+@pytest.mark.parametrize('step_check, words', [({'dt_s': 1e-5}, 'finer than the shipped step'),
+                                               ({'dt_s': 1e-9}, 'step_check.dt_s must be in')])
+def test_a_step_check_not_finer_than_the_shipped_step_is_refused(tmp_path, step_check, words):
+    targets = {'drive': {'vpp': 500.0, 'freq_hz': 410.0}, 'payload_substrate': 'paper',
+               'payloads': [{'payload_mass_kg': 0.0, 'speed_bl_s': 3.4}], 'step_check': step_check,
+               'parameters': {'damping_ratio': [0.05, 0.3]}}
+    path = tmp_path / 'targets.yaml'
+    path.write_text(yaml.safe_dump(targets))
+    with pytest.raises(ValueError, match=words):
+        fit_model.load_targets(path)
 
 
 def test_payload_costs_penalise_a_resonance_outside_the_range_and_a_peak_off_resonance():

@@ -19,6 +19,9 @@ monotone_payloads_kg: [0.5e-3, 1.0e-3, 2.0e-3]
 resonance_range_hz: [380.0, 420.0]
 # As for the tethered robot (config/targets/table_s4.yaml, docs/model.md "Vertical motion").
 limits: {arch_stroke_mm: 2.0, hop_height_mm: 0.5}
+# The gait must not depend on the time step: this robot hops every drive cycle, and at some parameters the step
+# selects between gait attractors (docs/model.md "Time step"); each payload point is run again at this step.
+step_check: {dt_s: 2.5e-6}
 seconds: 2.0            # simulated per point (820 drive periods); the first quarter is discarded as transient
 # Robot preset fields to fit, with bounds. Other fields keep the --robot preset's values; the ground is the
 # tethered fit's paper (the same PI pads).
