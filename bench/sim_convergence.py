@@ -1,13 +1,16 @@
 """Time-step convergence of the gait at the Table S4 points: speed and radius against dt, and their dt -> 0 limit.
 
     python bench/sim_convergence.py [--robot tethered] [--points paper:-75,polymer:-100,metal:-150]
-                                    [--seconds 2.0] [--halvings 4]
+                                    [--seconds 2.0] [--halvings 4] [--waveform square]
+                                    [--locate-events | --no-locate-events]
 
 Runs `measure_grid` (the `gait` command's measurement: 500 Vpp, 160 Hz square, 2 s runs) at the shipped step
 (robot_sim.gait.DEFAULT_DT) and at `--halvings` successive halvings of it, and at twice the step. The limit is
 estimated by refinement: the value at the finest step, with the change over the last halving as the estimate's
 uncertainty (the contact and flight switches make the error too irregular for a Richardson extrapolation). The
 table printed (markdown) gives each step's deviation from that limit; docs/model.md "Time step" holds it.
+--locate-events / --no-locate-events runs the integrator with or without the contact <-> flight switches
+located inside the step (default: robot_sim.dynamics.LOCATE_EVENTS).
 """
 import argparse
 import os
@@ -17,7 +20,8 @@ import time
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..')
 sys.path.insert(0, ROOT)
 
-from robot_sim.gait import DEFAULT_DT, measure_grid  # noqa: E402
+from robot_sim import dynamics  # noqa: E402
+from robot_sim.gait import DEFAULT_DT, WAVEFORMS, measure_grid  # noqa: E402
 
 # The best-a_r biases of the shipped presets on the three grounds of Table S4 (docs/model.md).
 DEFAULT_POINTS = 'paper:-75,polymer:-100,metal:-150'
@@ -31,15 +35,22 @@ def main(argv=None) -> int:
     parser.add_argument('--freq', type=float, default=160.0)
     parser.add_argument('--seconds', type=float, default=2.0)
     parser.add_argument('--halvings', type=int, default=4)
+    parser.add_argument('--waveform', default='square', choices=WAVEFORMS)
+    parser.add_argument('--locate-events', action=argparse.BooleanOptionalAction, default=None,
+                        help='locate the contact <-> flight switches inside the step (default: '
+                             f'robot_sim.dynamics.LOCATE_EVENTS = {dynamics.LOCATE_EVENTS})')
     args = parser.parse_args(argv)
+    if args.locate_events is not None:
+        dynamics.LOCATE_EVENTS = args.locate_events  # the fleets measure_grid makes read it
     points = [(name, float(bias)) for name, bias in (p.split(':') for p in args.points.split(','))]
     steps = [2.0 * DEFAULT_DT] + [DEFAULT_DT / 2 ** k for k in range(args.halvings + 1)]
-    print(f'load average {" ".join(f"{x:.2f}" for x in os.getloadavg())}', flush=True)
+    print(f'load average {" ".join(f"{x:.2f}" for x in os.getloadavg())}; {args.waveform}, '
+          f'locate_events={dynamics.LOCATE_EVENTS}', flush=True)
     results = []
     for dt in steps:
         started = time.monotonic()
         gaits = measure_grid(args.robot, [p[0] for p in points], args.vpp, args.freq, [p[1] for p in points],
-                             seconds=args.seconds, dt=dt)
+                             waveform=args.waveform, seconds=args.seconds, dt=dt)
         results.append([(g['speed_mm_s'], g['turn_radius_mm'] or float('nan')) for g in gaits])
         print(f'dt {dt:.3g} s done in {time.monotonic() - started:.1f} s', file=sys.stderr, flush=True)
     limit, previous = results[-1], results[-2]

@@ -77,6 +77,12 @@ MIDPOINT_FRACTION = 0.5
 # exact, and near a sticking foot the Stribeck slope amplifies that asymmetry into a sideways drift within
 # milliseconds. The other flags keep the integrator vectorized.
 _FAST_MATH = {'nnan', 'ninf', 'nsz', 'arcp', 'afn'}
+# Locate the contact <-> flight switches inside the step (lift-off where the load crosses 0, touch-down where the
+# feet's clearance does; docs/model.md "Time step"): the untethered robot, which hops every drive cycle, converges
+# in the step with it (0.3 % at 1e-5 s) and not without it (-23 %). Off until the presets fitted on the step
+# without it (config/robots/untethered.yaml, Fig. S15B) are refitted with it; gaits that never leave the ground
+# (the Table S4 points) are the same to the bit either way.
+LOCATE_EVENTS = False
 
 
 
@@ -263,6 +269,22 @@ def _drive_means(phase, phase_step, inverse_phase_step, square):
     return mean, mean_square
 
 
+@numba.njit(cache=True, fastmath=_FAST_MATH)
+def _drive_ends(phase, phase_step, inverse_phase_step, square):
+    """(u just after the step's start, u just before its end, the fraction of the step at which a square wave
+    switches, 1 if it does not) over the phase interval [phase, phase + phase_step] (as _drive_means)."""
+    end = phase + phase_step
+    if square > 0.5:
+        start = 1.0 if phase < math.pi else -1.0
+        finish = -1.0 if (end > math.pi) and (end <= 2.0 * math.pi) else 1.0
+        if (phase < math.pi) and (end > math.pi):
+            return start, finish, (math.pi - phase) * inverse_phase_step
+        if end > 2.0 * math.pi:
+            return start, finish, (2.0 * math.pi - phase) * inverse_phase_step
+        return start, finish, 1.0
+    return math.sin(phase), math.sin(end), 1.0
+
+
 # exp on the robot axis without a libm call, so the loop over robots compiles to SIMD: ln 2 split in a part with
 # zero low bits (k * LN2_HI is exact) and the rest (Cody-Waite), a Taylor polynomial on |y| <= ln2/2, and 2^-k.
 _LN2_HI = 6.93147180369123816490e-01
@@ -424,23 +446,33 @@ def _pair(a, b):
 
 
 # Rows of the work array of _advance (robots along columns): the state rows STATE_*, then these.
+# The drive's voltage at the step's start and end and the fraction of the step at which a square wave switches (1
+# without a switch), for the event location; what _vertical_step leaves for _step_robot: the contact's share of
+# the step, whether it comes first (a lift-off) and whether the whole step is in contact.
 (_W_GROUND, _W_COS_YAW, _W_SIN_YAW, _W_PHASE, _W_SUM_X, _W_SUM_Y, _W_SUM_YAW, _W_CLEARANCE, _W_ARCH_MIN,
- _W_ARCH_MAX, _W_VOLTAGE_MEAN, _W_VOLTAGE_SQUARE_MEAN) = range(STATE_SIZE, STATE_SIZE + 12)
+ _W_ARCH_MAX, _W_VOLTAGE_MEAN, _W_VOLTAGE_SQUARE_MEAN, _W_DRIVE_START, _W_DRIVE_END, _W_SWITCH, _W_CONTACT_SHARE,
+ _W_CONTACT_FIRST, _W_STAYS) = range(STATE_SIZE, STATE_SIZE + 18)
 # Then, per contact point (1 left pad, 4 right pad, 2 left rear, 3 right rear: POINTS), the point at the step's
 # midpoint as _contact_points leaves it for _step_robot: its offset from the CG (world frame), velocity, normal
 # force, slip speed, and the exponentials of its friction law (_friction_exponentials).
 _POINTS = 4
 (_PT_RX, _PT_RY, _PT_UX, _PT_UY, _PT_NORMAL, _PT_SLIP, _PT_GAUSSIAN, _PT_TANH_EXPM1) = range(8)
 _POINT_ROWS = 8
-_W_POINTS = STATE_SIZE + 12
+_W_POINTS = STATE_SIZE + 18
 _WORK_SIZE = _W_POINTS + _POINTS * _POINT_ROWS
 # Rows of the constants array of _advance: the parameter rows P_*, then these: the drive, the aerial arch
 # relaxation over a step, the exact contact-phase vertical propagators over half a step (to the midpoint) and
-# over the step.
+# over the step; for the event location's partial steps kb/M_v, db/M_v, pe/M_v, the undriven contact
+# equilibrium's CG height, kb/db and pe/db.
 (_K_HALF_VPP, _K_BIAS, _K_PHASE_STEP, _K_SQUARE, _K_RELAX, _K_COS_BETA, _K_SIN_BETA, _K_MID00, _K_MID01,
  _K_MID10, _K_MID11, _K_STEP00, _K_STEP01, _K_STEP10, _K_STEP11, _K_CTF_PER_LENGTH, _K_INVERSE_STRIBECK_V,
- _K_MASS_RATE, _K_INERTIA_RATE, _K_INVERSE_PHASE_STEP, _K_INVERSE_KB) = range(PARAM_SIZE, PARAM_SIZE + 21)
-_CONSTANTS_SIZE = PARAM_SIZE + 21
+ _K_MASS_RATE, _K_INERTIA_RATE, _K_INVERSE_PHASE_STEP, _K_INVERSE_KB, _K_STIFFNESS_RATE, _K_DAMPING_RATE,
+ _K_ACTUATOR_RATE, _K_CONTACT_REST, _K_RELAX_RATE, _K_ACTUATOR_PER_DB, _K_LOCATE_EVENTS) = range(PARAM_SIZE,
+                                                                                                PARAM_SIZE + 28)
+_CONSTANTS_SIZE = PARAM_SIZE + 28
+# Terms of the Taylor series of the event location's partial steps (contact: the spring-damper's map over a
+# fraction of dt; flight: the arch's relaxation): at omega dt = 0.026 (412 Hz, 1e-5 s) the remainder is ~1e-14.
+_EVENT_SERIES_ORDER = 6
 # Robots per SIMD block: 8 doubles fill an AVX-512 register (two AVX2 ones).
 _LANES = 8
 # A robot of a block that is not full (the scalar friction law) costs about this many of a full block's robots
@@ -497,21 +529,164 @@ def _store_point(w, k, block, lane, point, bx, by, slide, normal, motion):
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
-def _contact_points(w, k, block, lane, dt):
-    """The first part of a step (then _friction_exponentials for a SIMD block, then _step_robot): the contact
-    points at the step's midpoint, where the implicit midpoint rule takes the friction: the geometry, vertical
-    velocity and normal forces are the exact ones and yaw is extrapolated with this step's yaw rate; the planar
-    velocity is the step's start (the Newton step's starting point). Written to the points' work rows; returns
-    which friction exponentials the points need (bits 2 p and 2 p + 1: point p's Gaussian and tanh)."""
+def _drive_integral(w, k, block, lane, fraction):
+    """The integral of the voltage U over the first `fraction` of the step, in units of the step (V): a square
+    wave holds its start value up to its switch (_W_SWITCH) and its end value after it; a sine is taken as linear
+    over the step (second order, as the event location that uses it)."""
+    start, finish, switch = w[block, _W_DRIVE_START, lane], w[block, _W_DRIVE_END, lane], w[block, _W_SWITCH, lane]
+    smooth = 0.0 if k[block, _K_SQUARE, lane] > 0.5 else 1.0
+    return (start * _smaller(fraction, switch) + finish * _larger(fraction - switch, 0.0)
+            + smooth * (finish - start) * (0.5 * fraction * fraction))
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _vertical_step(w, k, block, lane, dt):
+    """The step's vertical motion with its contact <-> flight switch located inside the step (docs/model.md
+    "Time step"): writes z, vz, arch, the contact flag at the step's end, the extremes, and for the friction the
+    contact share of the step (_W_CONTACT_SHARE), whether the contact comes first (_W_CONTACT_FIRST) and whether
+    the whole step is in contact (_W_STAYS). Returns (arch, vz, normal, left and right pad's adhesion) for the
+    contact points: at the contact interval's midpoint, the forces multiplied by the contact share (the step's
+    friction impulse is the contact part's). Branch-free: every case is computed and one selected.
+
+    Lift-off: the load on the ground (the sum of Eqs. 19-21) is linear over the step between its values at the
+    start and at the end of a whole step in contact, plus the drive's jump at a square wave's switch; its first
+    zero is the lift-off. Touch-down: the feet's clearance, linear between the step's start and the end of a
+    whole step of flight. The partial contact is a Taylor series of the spring-damper's exact map (the drive's
+    integral over the contact part as its forcing), the partial flight a free fall and the arch's relaxation (a
+    Taylor series too); both are steps of fractions of dt, where the series converge fast."""
     kb, db = k[block, P_KB, lane], k[block, P_DB, lane]
     h0, arch_l, leg = k[block, P_ARCH_REST, lane], k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
-    vz, wz = w[block, STATE_VZ, lane], w[block, STATE_YAW_RATE, lane]
+    arch_lo, arch_hi = ARCH_MIN_FRACTION * arch_l, ARCH_MAX_FRACTION * arch_l
+    gain, static, pe = k[block, P_LOAD_GAIN, lane], k[block, P_LOAD_STATIC, lane], k[block, P_PE, lane]
+    z, vz, arch = w[block, STATE_Z, lane], w[block, STATE_VZ, lane], w[block, STATE_ARCH, lane]
+    on_ground = w[block, _W_GROUND, lane] > 0.5
     f_act, adhesion_left, adhesion_right = _drive_forces(w, k, block, lane)
-    # The vertical motion in contact is linear: exact to the midpoint about this step's equilibrium.
+    # A whole step in contact: linear, exact to the midpoint and over the step about this step's equilibrium.
     equilibrium, offset = _contact_offset(w, k, block, lane, f_act)
     mid_arch = equilibrium + (k[block, _K_MID00, lane] * offset + k[block, _K_MID01, lane] * vz) - leg
     mid_vz = k[block, _K_MID10, lane] * offset + k[block, _K_MID11, lane] * vz
-    normal = k[block, P_LOAD_GAIN, lane] * (kb * (h0 - mid_arch) - f_act - db * mid_vz) + k[block, P_LOAD_STATIC, lane]
+    end_z = equilibrium + (k[block, _K_STEP00, lane] * offset + k[block, _K_STEP01, lane] * vz)
+    end_vz = k[block, _K_STEP10, lane] * offset + k[block, _K_STEP11, lane] * vz
+    # Lift-off: the load at the step's start and end (the drive's part at the instantaneous voltage), its slope
+    # without the square wave's jump, and the jump at the switch.
+    bias, adhesion = k[block, _K_BIAS, lane], k[block, P_ADHESION, lane]
+    u_start, u_end, switch = w[block, _W_DRIVE_START, lane], w[block, _W_DRIVE_END, lane], w[block, _W_SWITCH, lane]
+    drive_start = 2.0 * adhesion * (u_start * u_start + bias * bias) - gain * pe * u_start
+    drive_end = 2.0 * adhesion * (u_end * u_end + bias * bias) - gain * pe * u_end
+    start_load = gain * (kb * (h0 - (z - leg)) - db * vz) + static + drive_start
+    end_load = gain * (kb * (h0 - (end_z - leg)) - db * end_vz) + static + drive_end
+    jump = drive_end - drive_start if k[block, _K_SQUARE, lane] > 0.5 else 0.0
+    slope = end_load - jump - start_load
+    before_switch = start_load + switch * slope
+    # Touch-down: a whole step of flight (exact: free fall, the massless feet relax the arch towards h0 - f_act/kb).
+    aerial_vz = vz - dt * GRAVITY
+    aerial_z = z + dt * vz - 0.5 * dt * dt * GRAVITY
+    rest = h0 - f_act * k[block, _K_INVERSE_KB, lane]
+    aerial_arch = _smaller(_larger(rest + (arch - rest) * k[block, _K_RELAX, lane], arch_lo), arch_hi)
+    clearance = z - leg - arch
+    lands = aerial_z - leg - aerial_arch <= 0.0
+    # One division for either event: the zero of a line.
+    rate = -slope if on_ground else clearance - (aerial_z - leg - aerial_arch)
+    inverse = 1.0 / (rate if rate > 0.0 else 1.0)
+    located_lift = (_smaller(_larger(start_load * inverse, 0.0), switch) if before_switch < 0.0 else
+                    (switch if before_switch + jump < 0.0 else
+                     (_smaller(_larger((start_load + jump) * inverse, switch), 1.0)
+                      if start_load + slope + jump < 0.0 else 1.0)))
+    # Without event location (LOCATE_EVENTS off): lift-off decided by the load at the step's start with the
+    # step's mean drive, touch-down at the step's end with the feet put on the ground.
+    locate = k[block, _K_LOCATE_EVENTS, lane] > 0.5
+    held = gain * (kb * (h0 - (z - leg)) - f_act - db * vz) + static + adhesion_left + adhesion_right >= 0.0
+    lift_fraction = located_lift if locate else (1.0 if held else 0.0)
+    touch_fraction = _smaller(_larger(clearance * inverse, 0.0), 1.0) if lands & locate else 1.0
+    stays = on_ground & (lift_fraction >= 1.0)
+    # The event's time (a fraction of the step) and the contact's share of the step: before a lift-off, after a
+    # touch-down (0 for a whole step of flight).
+    fraction = lift_fraction if on_ground else touch_fraction
+    share = fraction if on_ground else 1.0 - fraction
+    fall = fraction * dt
+    start_z = z if on_ground else z + fall * vz - 0.5 * GRAVITY * fall * fall
+    start_vz = vz if on_ground else vz - GRAVITY * fall
+    # The drive's integral before and after the event (the latter exactly 0 for a whole step of flight, which
+    # then has no friction).
+    early_integral = _drive_integral(w, k, block, lane, fraction)
+    late_integral = _drive_integral(w, k, block, lane, 1.0) - early_integral
+    contact_integral = early_integral if on_ground else late_integral
+    # The contact part: M_v y'' = -kb y - db y' - pe U about the undriven equilibrium, the exact map's Taylor
+    # series over share * dt with the drive's integral as the forcing.
+    tau = share * dt
+    stiffness_rate, damping_rate = k[block, _K_STIFFNESS_RATE, lane], k[block, _K_DAMPING_RATE, lane]
+    contact_rest = k[block, _K_CONTACT_REST, lane]
+    y = start_z - contact_rest
+    term_y = tau * start_vz
+    term_v = (tau * (-stiffness_rate * y - damping_rate * start_vz)
+              - k[block, _K_ACTUATOR_RATE, lane] * contact_integral * dt)
+    part_y, part_vz = y + term_y, start_vz + term_v
+    for order in range(2, _EVENT_SERIES_ORDER + 1):
+        scale = tau * (1.0 / order)
+        term_y, term_v = scale * term_v, scale * (-stiffness_rate * term_y - damping_rate * term_v)
+        part_y += term_y
+        part_vz += term_v
+    part_z = contact_rest + part_y
+    # The flight after a lift-off: free fall, and db h' = kb (h0 - h) - pe U from h = z - leg (Taylor series).
+    flight = dt - tau
+    flight_z = part_z + flight * part_vz - 0.5 * GRAVITY * flight * flight
+    flight_vz = part_vz - GRAVITY * flight
+    relax_rate = k[block, _K_RELAX_RATE, lane]
+    term = -flight * relax_rate * (part_z - leg - h0) - k[block, _K_ACTUATOR_PER_DB, lane] * late_integral * dt
+    flight_arch = part_z - leg + term
+    for order in range(2, _EVENT_SERIES_ORDER + 1):
+        term *= -flight * relax_rate * (1.0 / order)
+        flight_arch += term
+    flight_arch = _smaller(_larger(flight_arch, arch_lo), arch_hi)
+    # The end state: a whole step in contact, a touch-down (in contact at the end), a lift-off, a whole flight.
+    ends_in_contact = stays | ((not on_ground) & lands)
+    contact_z = end_z if stays else (part_z if locate else leg + aerial_arch)
+    contact_vz = end_vz if stays else (part_vz if locate else aerial_vz)
+    contact_arch = contact_z - leg
+    # The body cannot fold flat through the ground (or over-extend): it stops at the bound.
+    folded, stretched = contact_arch < arch_lo, contact_arch > arch_hi
+    contact_arch = _smaller(_larger(contact_arch, arch_lo), arch_hi)
+    contact_z = leg + contact_arch if folded | stretched else contact_z
+    contact_vz = _smaller(_larger(contact_vz, 0.0 if folded else -_HUGE), 0.0 if stretched else _HUGE)
+    # A lift-off at the step's start flies the whole step: the exact flight.
+    lifted = on_ground & (fraction > 0.0)
+    new_z = contact_z if ends_in_contact else (flight_z if lifted else aerial_z)
+    new_vz = contact_vz if ends_in_contact else (flight_vz if lifted else aerial_vz)
+    new_arch = contact_arch if ends_in_contact else (flight_arch if lifted else aerial_arch)
+    airborne = not ends_in_contact
+    # Every row is read above and written once below, unconditionally (a conditional store would branch).
+    w[block, STATE_Z, lane], w[block, STATE_VZ, lane], w[block, STATE_ARCH, lane] = new_z, new_vz, new_arch
+    w[block, _W_CLEARANCE, lane] = _larger(w[block, _W_CLEARANCE, lane],
+                                           new_z - leg - new_arch if airborne else -_HUGE)
+    w[block, _W_GROUND, lane] = 0.0 if airborne else 1.0
+    w[block, _W_ARCH_MIN, lane] = _smaller(w[block, _W_ARCH_MIN, lane], new_arch)
+    w[block, _W_ARCH_MAX, lane] = _larger(w[block, _W_ARCH_MAX, lane], new_arch)
+    w[block, _W_CONTACT_SHARE, lane] = share
+    w[block, _W_CONTACT_FIRST, lane] = 1.0 if on_ground else 0.0
+    w[block, _W_STAYS, lane] = 1.0 if stays else 0.0
+    # The contact points' vertical state and forces: at the exact midpoint for a whole step in contact; else at
+    # the contact interval's midpoint (the mean of its ends), times the contact share.
+    event_arch = 0.5 * (start_z + part_z) - leg
+    event_vz = 0.5 * (start_vz + part_vz)
+    constant_adhesion = share * (w[block, _W_VOLTAGE_SQUARE_MEAN, lane] + bias * bias)
+    event_normal = gain * (share * (kb * (h0 - event_arch) - db * event_vz) - pe * contact_integral) + share * static
+    normal = gain * (kb * (h0 - mid_arch) - f_act - db * mid_vz) + static
+    return (mid_arch if stays else event_arch, mid_vz if stays else event_vz, normal if stays else event_normal,
+            adhesion_left if stays else adhesion * (constant_adhesion + 2.0 * bias * contact_integral),
+            adhesion_right if stays else adhesion * (constant_adhesion - 2.0 * bias * contact_integral))
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _contact_points(w, k, block, lane, dt):
+    """The first part of a step (then _friction_exponentials for a SIMD block, then _step_robot): the vertical
+    motion (_vertical_step), then the contact points at the midpoint of the step's contact, where the implicit
+    midpoint rule takes the friction: the geometry, vertical velocity and normal forces from _vertical_step, yaw
+    extrapolated with this step's yaw rate; the planar velocity is the step's start (the Newton step's starting
+    point). Written to the points' work rows; returns which friction exponentials the points need (bits 2 p and
+    2 p + 1: point p's Gaussian and tanh)."""
+    arch_l, leg = k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
+    wz = w[block, STATE_YAW_RATE, lane]
+    mid_arch, mid_vz, normal, adhesion_left, adhesion_right = _vertical_step(w, k, block, lane, dt)
     h = _smaller(_larger(mid_arch, ARCH_MIN_FRACTION * arch_l), ARCH_MAX_FRACTION * arch_l)
     span = math.sqrt(arch_l * arch_l - h * h)
     # Eqs. 9-10: foot velocities along the body from the arch's rise (contraction moves the front pads back and
@@ -612,65 +787,30 @@ def _stage(w, k, block, lane, velocity, friction_tangent):
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
 def _step_robot(w, k, block, lane, dt, friction_tangent):
     """The rest of the step of the robot in lane `lane` of block `block` of the work rows w and constant rows k,
-    after _contact_points (and _friction_exponentials). Both the contact and the aerial update are computed and
-    one is selected, with no branch, so the loop over robots compiles to SIMD. friction_tangent is
-    _friction_tangent (SIMD) or _friction_tangent_scalar."""
-    kb, db = k[block, P_KB, lane], k[block, P_DB, lane]
-    h0, arch_l, leg = k[block, P_ARCH_REST, lane], k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
-    arch_lo, arch_hi = ARCH_MIN_FRACTION * arch_l, ARCH_MAX_FRACTION * arch_l
-    z, vx, vy = w[block, STATE_Z, lane], w[block, STATE_VX, lane], w[block, STATE_VY, lane]
-    wz, vz = w[block, STATE_YAW_RATE, lane], w[block, STATE_VZ, lane]
+    after _contact_points (which moved it vertically) and _friction_exponentials: the planar motion. The implicit
+    midpoint stage over the step's contact part (the friction multiplied by the contact share), the planar
+    velocity constant in the flight part. Branch-free, so the loop over robots compiles to SIMD. friction_tangent
+    is _friction_tangent (SIMD) or _friction_tangent_scalar."""
+    vx, vy, wz = w[block, STATE_VX, lane], w[block, STATE_VY, lane], w[block, STATE_YAW_RATE, lane]
     c, sn = w[block, _W_COS_YAW, lane], w[block, _W_SIN_YAW, lane]
-    f_act, adhesion_left, adhesion_right = _drive_forces(w, k, block, lane)
-    # Contact: the feet stand, h = z - leg; the robot leaves the ground when the pads' total normal force < 0.
-    load = (k[block, P_LOAD_GAIN, lane] * (kb * (h0 - (z - leg)) - f_act - db * vz)
-            + k[block, P_LOAD_STATIC, lane])
-    # & and | rather than and/or: no short-circuit branch, so the loop stays branch-free.
-    ground = (w[block, _W_GROUND, lane] > 0.5) & (load + adhesion_left + adhesion_right >= 0.0)
-    # The vertical motion in contact is linear: exact over the step about this step's equilibrium.
-    equilibrium, offset = _contact_offset(w, k, block, lane, f_act)
-    end_offset = k[block, _K_STEP00, lane] * offset + k[block, _K_STEP01, lane] * vz
-    end_vz = k[block, _K_STEP10, lane] * offset + k[block, _K_STEP11, lane] * vz
-    # The implicit midpoint rule on the planar motion: the friction at the step's midpoint.
+    # The implicit midpoint rule on the planar motion: the friction at the contact's midpoint.
     mid = _stage(w, k, block, lane, (vx, vy, wz), friction_tangent)
-    contact_z = equilibrium + end_offset
-    contact_vz = end_vz
-    contact_arch = equilibrium + end_offset - leg
-    # The body cannot fold flat through the ground (or over-extend): it stops at the bound.
-    folded, stretched = contact_arch < arch_lo, contact_arch > arch_hi
-    contact_arch = _smaller(_larger(contact_arch, arch_lo), arch_hi)
-    contact_z = leg + contact_arch if folded | stretched else contact_z
-    contact_vz = _smaller(_larger(contact_vz, 0.0 if folded else -_HUGE), 0.0 if stretched else _HUGE)
-    # Aerial: free fall, exact; the massless feet relax the arch towards h0 - f_act/kb exactly over the step.
-    aerial_vz = vz - dt * GRAVITY
-    aerial_z = z + dt * vz - 0.5 * dt * dt * GRAVITY
-    rest = h0 - f_act * k[block, _K_INVERSE_KB, lane]
-    relaxed = rest + (w[block, STATE_ARCH, lane] - rest) * k[block, _K_RELAX, lane]
-    aerial_arch = _smaller(_larger(relaxed, arch_lo), arch_hi)
-    lands = aerial_z - leg - aerial_arch <= 0.0
-    aerial_z = leg + aerial_arch if lands else aerial_z
-    # In contact the step moves by dt times the midpoint velocity and ends at V1 = 2 W - V0.
-    dx = dt * mid[0] if ground else dt * vx
-    dy = dt * mid[1] if ground else dt * vy
-    turn = dt * mid[2] if ground else dt * wz
-    vx = 2.0 * mid[0] - vx if ground else vx
-    vy = 2.0 * mid[1] - vy if ground else vy
-    wz = 2.0 * mid[2] - wz if ground else wz
-    vz = contact_vz if ground else aerial_vz
-    z = contact_z if ground else aerial_z
-    arch = contact_arch if ground else aerial_arch
-    airborne = not (ground | lands)
-    # Every row is read above and written once below, unconditionally (a conditional store would branch).
-    w[block, _W_CLEARANCE, lane] = _larger(w[block, _W_CLEARANCE, lane], z - leg - arch if airborne else -_HUGE)
-    w[block, _W_GROUND, lane] = 0.0 if airborne else 1.0
-    w[block, _W_ARCH_MIN, lane] = _smaller(w[block, _W_ARCH_MIN, lane], arch)
-    w[block, _W_ARCH_MAX, lane] = _larger(w[block, _W_ARCH_MAX, lane], arch)
+    end_vx, end_vy, end_wz = 2.0 * mid[0] - vx, 2.0 * mid[1] - vy, 2.0 * mid[2] - wz
+    # A whole step in contact moves by dt times the midpoint velocity; a step with a switch by the contact share
+    # of it and, in its flight part, by the velocity the robot flies with (the end's after a lift-off, the
+    # start's before a touch-down; a whole flight: share 0 and mid = the start's velocity).
+    share = w[block, _W_CONTACT_SHARE, lane]
+    flies = (1.0 - share) * dt
+    first = w[block, _W_CONTACT_FIRST, lane] > 0.5
+    stays = w[block, _W_STAYS, lane] > 0.5
+    dx = dt * mid[0] if stays else share * dt * mid[0] + flies * (end_vx if first else vx)
+    dy = dt * mid[1] if stays else share * dt * mid[1] + flies * (end_vy if first else vy)
+    turn = dt * mid[2] if stays else share * dt * mid[2] + flies * (end_wz if first else wz)
     x = w[block, STATE_X, lane] + dx
     y = w[block, STATE_Y, lane] + dy
     yaw = w[block, STATE_YAW, lane] + turn
     w[block, STATE_X, lane], w[block, STATE_Y, lane], w[block, STATE_YAW, lane] = x, y, yaw
-    w[block, STATE_Z, lane], w[block, STATE_VX, lane], w[block, STATE_VY, lane] = z, vx, vy
-    w[block, STATE_YAW_RATE, lane], w[block, STATE_VZ, lane], w[block, STATE_ARCH, lane] = wz, vz, arch
+    w[block, STATE_VX, lane], w[block, STATE_VY, lane], w[block, STATE_YAW_RATE, lane] = end_vx, end_vy, end_wz
     # Turn (cos yaw, sin yaw) by this step's angle instead of calling cos and sin.
     w[block, _W_COS_YAW, lane], w[block, _W_SIN_YAW, lane] = _turned(c, sn, turn)
     w[block, _W_SUM_X, lane] += x
@@ -679,7 +819,8 @@ def _step_robot(w, k, block, lane, dt, friction_tangent):
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', nogil=True)
-def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps, samples, extremes, lanes):
+def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps, samples, extremes, lanes,
+             locate_events):
     """Advance every robot by n_steps of dt; write the mean (x, y, yaw) of each window of sample_steps; raise
     extremes (EXTREME_*) to the highest foot clearance and the widest arch range reached.
 
@@ -717,6 +858,13 @@ def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps,
         k[block, _K_CTF_PER_LENGTH, lane] = p[P_CTF] / p[P_ARCH_HALF_LENGTH]
         k[block, _K_INVERSE_STRIBECK_V, lane] = 1.0 / p[P_STRIBECK_V]
         k[block, _K_INVERSE_KB, lane] = 1.0 / p[P_KB]
+        k[block, _K_STIFFNESS_RATE, lane] = p[P_KB] / p[P_VERTICAL_MASS]
+        k[block, _K_DAMPING_RATE, lane] = p[P_DB] / p[P_VERTICAL_MASS]
+        k[block, _K_ACTUATOR_RATE, lane] = p[P_PE] / p[P_VERTICAL_MASS]
+        k[block, _K_CONTACT_REST, lane] = p[P_LEG_HEIGHT] + p[P_ARCH_REST] - p[P_VERTICAL_WEIGHT] / p[P_KB]
+        k[block, _K_RELAX_RATE, lane] = p[P_KB] / p[P_DB]
+        k[block, _K_ACTUATOR_PER_DB, lane] = p[P_PE] / p[P_DB]
+        k[block, _K_LOCATE_EVENTS, lane] = 1.0 if locate_events else 0.0
         k[block, _K_MASS_RATE, lane] = p[P_MASS] / (MIDPOINT_FRACTION * dt)
         k[block, _K_INERTIA_RATE, lane] = p[P_INERTIA] / (MIDPOINT_FRACTION * dt)
         phase_step = k[block, _K_PHASE_STEP, lane]
@@ -746,6 +894,10 @@ def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps,
                                                  k[block, _K_INVERSE_PHASE_STEP, lane], k[block, _K_SQUARE, lane])
                 w[block, _W_VOLTAGE_MEAN, lane] = half_vpp * mean
                 w[block, _W_VOLTAGE_SQUARE_MEAN, lane] = half_vpp * half_vpp * mean_square
+                start, finish, switch = _drive_ends(w[block, _W_PHASE, lane], phase_step,
+                                                    k[block, _K_INVERSE_PHASE_STEP, lane], k[block, _K_SQUARE, lane])
+                w[block, _W_DRIVE_START, lane], w[block, _W_DRIVE_END, lane] = half_vpp * start, half_vpp * finish
+                w[block, _W_SWITCH, lane] = switch
                 next_phase = w[block, _W_PHASE, lane] + phase_step
                 w[block, _W_PHASE, lane] = next_phase - 2.0 * math.pi if next_phase > 2.0 * math.pi else next_phase
             if vectorized:
@@ -785,9 +937,12 @@ class Fleet:
     The integrator is fixed-step (default 1e-5 s, the converged step at 160 Hz; see docs/model.md).
     """
 
-    def __init__(self, params: np.ndarray, dt: float = 1e-5, initial_state: np.ndarray = None, threads: int = 1):
+    def __init__(self, params: np.ndarray, dt: float = 1e-5, initial_state: np.ndarray = None, threads: int = 1,
+                 locate_events: bool = None):
         """threads > 1 splits the robots into that many groups of whole SIMD blocks, integrated at once on
-        threads (the compiled integrator releases the GIL)."""
+        threads (the compiled integrator releases the GIL). locate_events: the contact <-> flight switches
+        located inside the step (default: LOCATE_EVENTS, read when the fleet is made)."""
+        self.locate_events = bool(LOCATE_EVENTS if locate_events is None else locate_events)
         self.params = np.ascontiguousarray(np.atleast_2d(params), dtype=np.float64)
         self.dt = float(dt)
         self.threads = max(1, int(threads))
@@ -846,7 +1001,7 @@ class Fleet:
         def advance_rows(rows):
             _advance(self.state[rows], self.contact[rows], self.phase[rows], self.commands[rows],
                      self.params[rows], self.dt, n_steps, int(sample_steps), samples[rows], self.extremes[rows],
-                     _LANES)
+                     _LANES, self.locate_events)
 
         blocks = -(-self.size // _LANES)
         groups = min(self.threads, blocks)
