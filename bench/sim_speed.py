@@ -1,6 +1,7 @@
 """Benchmark of the robot_sim integrator: real-time factors for 1 and 100 robots at the shipped step.
 
     python bench/sim_speed.py [--seconds 2.0] [--baseline-commit 8aa2449] [--repeats 3]
+                              [--locate-events | --no-locate-events]
 
 Runs, in one process:
 
@@ -244,10 +245,15 @@ def main(argv=None) -> int:
     parser.add_argument('--baseline-commit', default=BASELINE_COMMIT,
                         help='commit whose robot_sim/dynamics.py is timed as the baseline')
     parser.add_argument('--repeats', type=int, default=3, help='each timing is the best of this many')
+    parser.add_argument('--locate-events', action=argparse.BooleanOptionalAction, default=None,
+                        help='the shipped integrator with or without its contact <-> flight switches located '
+                             f'inside the step (default: robot_sim.dynamics.LOCATE_EVENTS = {d.LOCATE_EVENTS})')
     args = parser.parse_args(argv)
+    if args.locate_events is not None:
+        d.LOCATE_EVENTS = args.locate_events  # the fleets made below read it
     seconds = args.seconds
     print(f'dt={DEFAULT_DT} s, simulated {seconds} s per run, 500 Vpp 160 Hz square, tethered on paper; '
-          f'load average {" ".join(f"{v:.2f}" for v in os.getloadavg())}')
+          f'locate_events={d.LOCATE_EVENTS}; load average {" ".join(f"{v:.2f}" for v in os.getloadavg())}')
     labels = ('1 robot:   ', '100 robots:', '100 robots:')
     notes = ('', ' (1 thread)', ' (2 threads)')
     (shipped, baseline), two = best_timings([d, baseline_module(args.baseline_commit)], seconds,

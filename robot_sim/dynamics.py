@@ -447,18 +447,20 @@ def _pair(a, b):
 
 # Rows of the work array of _advance (robots along columns): the state rows STATE_*, then these.
 # The drive's voltage at the step's start and end and the fraction of the step at which a square wave switches (1
-# without a switch), for the event location; what _vertical_step leaves for _step_robot: the contact's share of
-# the step, whether it comes first (a lift-off) and whether the whole step is in contact.
+# without a switch), for the event location; what _vertical_step (and _located_step) leave for _contact_points and
+# _step_robot: the contact's share of the step, z, vz, arch and the contact flag at the step's end, and the contact
+# points' arch height, vertical velocity, normal force and the pads' adhesion (_store_vertical).
 (_W_GROUND, _W_COS_YAW, _W_SIN_YAW, _W_PHASE, _W_SUM_X, _W_SUM_Y, _W_SUM_YAW, _W_CLEARANCE, _W_ARCH_MIN,
  _W_ARCH_MAX, _W_VOLTAGE_MEAN, _W_VOLTAGE_SQUARE_MEAN, _W_DRIVE_START, _W_DRIVE_END, _W_SWITCH, _W_CONTACT_SHARE,
- _W_CONTACT_FIRST, _W_STAYS) = range(STATE_SIZE, STATE_SIZE + 18)
+ _W_NEXT_Z, _W_NEXT_VZ, _W_NEXT_ARCH, _W_NEXT_GROUND, _W_MID_ARCH, _W_MID_VZ, _W_MID_NORMAL, _W_MID_ADHESION_LEFT,
+ _W_MID_ADHESION_RIGHT) = range(STATE_SIZE, STATE_SIZE + 25)
 # Then, per contact point (1 left pad, 4 right pad, 2 left rear, 3 right rear: POINTS), the point at the step's
 # midpoint as _contact_points leaves it for _step_robot: its offset from the CG (world frame), velocity, normal
 # force, slip speed, and the exponentials of its friction law (_friction_exponentials).
 _POINTS = 4
 (_PT_RX, _PT_RY, _PT_UX, _PT_UY, _PT_NORMAL, _PT_SLIP, _PT_GAUSSIAN, _PT_TANH_EXPM1) = range(8)
 _POINT_ROWS = 8
-_W_POINTS = STATE_SIZE + 18
+_W_POINTS = STATE_SIZE + 25
 _WORK_SIZE = _W_POINTS + _POINTS * _POINT_ROWS
 # Rows of the constants array of _advance: the parameter rows P_*, then these: the drive, the aerial arch
 # relaxation over a step, the exact contact-phase vertical propagators over half a step (to the midpoint) and
@@ -471,8 +473,9 @@ _WORK_SIZE = _W_POINTS + _POINTS * _POINT_ROWS
                                                                                                 PARAM_SIZE + 28)
 _CONSTANTS_SIZE = PARAM_SIZE + 28
 # Terms of the Taylor series of the event location's partial steps (contact: the spring-damper's map over a
-# fraction of dt; flight: the arch's relaxation): at omega dt = 0.026 (412 Hz, 1e-5 s) the remainder is ~1e-14.
-_EVENT_SERIES_ORDER = 6
+# fraction of dt; flight: the arch's relaxation): at omega dt = 0.026 (412 Hz, 1e-5 s) the remainder is ~1e-10
+# (relative), at dt kb/db = 0.028 ~2e-10, in the few steps a drive cycle has a switch in.
+_EVENT_SERIES_ORDER = 4
 # Robots per SIMD block: 8 doubles fill an AVX-512 register (two AVX2 ones).
 _LANES = 8
 # A robot of a block that is not full (the scalar friction law) costs about this many of a full block's robots
@@ -529,6 +532,108 @@ def _store_point(w, k, block, lane, point, bx, by, slide, normal, motion):
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _whole_step(w, k, block, lane, dt):
+    """The step's vertical motion without a switch inside it (a whole step in contact, a whole step of flight) and
+    what tells whether it has one. Returns (whole, detection): whole = (mid arch, mid vz, normal, left and right
+    pad's adhesion at the contact's exact midpoint; z, vz at the end in contact; z, vz, arch at the end in
+    flight); detection = (lift-off fraction without location, 1 or 0; the lift-off's load at the start, its slope
+    and its jump; the feet's clearance at the start and at the end of the flight; whether it lands).
+
+    Lift-off: the load on the ground (the sum of Eqs. 19-21) is taken as linear over the step between its values
+    at the start and at the end of a whole step in contact (the drive's part at the instantaneous voltage), plus
+    the drive's jump at a square wave's switch. Touch-down: the feet's clearance, linear between the step's
+    start and the end of a whole step of flight."""
+    kb, db = k[block, P_KB, lane], k[block, P_DB, lane]
+    h0, arch_l, leg = k[block, P_ARCH_REST, lane], k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
+    gain, static, pe = k[block, P_LOAD_GAIN, lane], k[block, P_LOAD_STATIC, lane], k[block, P_PE, lane]
+    z, vz, arch = w[block, STATE_Z, lane], w[block, STATE_VZ, lane], w[block, STATE_ARCH, lane]
+    f_act, adhesion_left, adhesion_right = _drive_forces(w, k, block, lane)
+    # A whole step in contact: linear, exact to the midpoint and over the step about this step's equilibrium.
+    equilibrium, offset = _contact_offset(w, k, block, lane, f_act)
+    mid_arch = equilibrium + (k[block, _K_MID00, lane] * offset + k[block, _K_MID01, lane] * vz) - leg
+    mid_vz = k[block, _K_MID10, lane] * offset + k[block, _K_MID11, lane] * vz
+    end_z = equilibrium + (k[block, _K_STEP00, lane] * offset + k[block, _K_STEP01, lane] * vz)
+    end_vz = k[block, _K_STEP10, lane] * offset + k[block, _K_STEP11, lane] * vz
+    normal = gain * (kb * (h0 - mid_arch) - f_act - db * mid_vz) + static
+    # Without event location: the robot stays on the ground if the load at the step's start, with the step's
+    # mean drive, is not negative.
+    held = gain * (kb * (h0 - (z - leg)) - f_act - db * vz) + static + adhesion_left + adhesion_right >= 0.0
+    bias, adhesion = k[block, _K_BIAS, lane], k[block, P_ADHESION, lane]
+    u_start, u_end = w[block, _W_DRIVE_START, lane], w[block, _W_DRIVE_END, lane]
+    drive_start = 2.0 * adhesion * (u_start * u_start + bias * bias) - gain * pe * u_start
+    drive_end = 2.0 * adhesion * (u_end * u_end + bias * bias) - gain * pe * u_end
+    start_load = gain * (kb * (h0 - (z - leg)) - db * vz) + static + drive_start
+    end_load = gain * (kb * (h0 - (end_z - leg)) - db * end_vz) + static + drive_end
+    jump = drive_end - drive_start if k[block, _K_SQUARE, lane] > 0.5 else 0.0
+    # A whole step of flight (exact: free fall, the massless feet relax the arch towards h0 - f_act/kb).
+    aerial_vz = vz - dt * GRAVITY
+    aerial_z = z + dt * vz - 0.5 * dt * dt * GRAVITY
+    rest = h0 - f_act * k[block, _K_INVERSE_KB, lane]
+    aerial_arch = _smaller(_larger(rest + (arch - rest) * k[block, _K_RELAX, lane], ARCH_MIN_FRACTION * arch_l),
+                           ARCH_MAX_FRACTION * arch_l)
+    aerial_clearance = aerial_z - leg - aerial_arch
+    return ((mid_arch, mid_vz, normal, adhesion_left, adhesion_right, end_z, end_vz, aerial_z, aerial_vz, aerial_arch),
+            (1.0 if held else 0.0, start_load, end_load - jump - start_load, jump, z - leg - arch, aerial_clearance,
+             aerial_clearance <= 0.0))
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _store_vertical(w, block, lane, motion, ground, share, point_forces):
+    """Leave the step's vertical result for _contact_points and _step_robot: motion = (z, vz, arch) at the step's
+    end, ground (the contact flag there, 1/0), the contact's share of the step, point_forces = (arch, vz, normal,
+    left and right pad's adhesion) for the contact points."""
+    w[block, _W_NEXT_Z, lane], w[block, _W_NEXT_VZ, lane], w[block, _W_NEXT_ARCH, lane] = motion
+    w[block, _W_NEXT_GROUND, lane], w[block, _W_CONTACT_SHARE, lane] = ground, share
+    (w[block, _W_MID_ARCH, lane], w[block, _W_MID_VZ, lane], w[block, _W_MID_NORMAL, lane],
+     w[block, _W_MID_ADHESION_LEFT, lane], w[block, _W_MID_ADHESION_RIGHT, lane]) = point_forces
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _contact_end(k, block, lane, z, vz):
+    """(z, vz, arch) at the end of a step that ends in contact: the body cannot fold flat through the ground (or
+    over-extend), it stops at the bound."""
+    arch_l, leg = k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
+    arch_lo, arch_hi = ARCH_MIN_FRACTION * arch_l, ARCH_MAX_FRACTION * arch_l
+    arch = z - leg
+    folded, stretched = arch < arch_lo, arch > arch_hi
+    arch = _smaller(_larger(arch, arch_lo), arch_hi)
+    z = leg + arch if folded | stretched else z
+    return z, _smaller(_larger(vz, 0.0 if folded else -_HUGE), 0.0 if stretched else _HUGE), arch
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _lift_crossing(start_load, slope, jump, switch):
+    """Whether the lift-off's load (_whole_step) reaches 0 inside the step: before the switch, at its jump, or
+    after it."""
+    before_switch = start_load + switch * slope
+    return (before_switch < 0.0) | (before_switch + jump < 0.0) | (start_load + slope + jump < 0.0)
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _vertical_step(w, k, block, lane, dt):
+    """The step's vertical motion if it has no contact <-> flight switch inside (_whole_step), left for
+    _contact_points and _step_robot (_store_vertical). Returns 1 if the step has a switch to locate
+    (_located_step then overwrites the result), else 0; an integer, which a bitwise-or over lanes vectorizes.
+    Without event location (LOCATE_EVENTS off) a lift-off is decided at the step's start, and a touch-down puts
+    the feet on the ground at the step's end."""
+    whole, detection = _whole_step(w, k, block, lane, dt)
+    mid_arch, mid_vz, normal, adhesion_left, adhesion_right, end_z, end_vz, aerial_z, aerial_vz, aerial_arch = whole
+    held, start_load, slope, jump, _, _, lands = detection
+    on_ground = w[block, _W_GROUND, lane] > 0.5
+    locate = k[block, _K_LOCATE_EVENTS, lane] > 0.5
+    crossing = _lift_crossing(start_load, slope, jump, w[block, _W_SWITCH, lane])
+    stays = on_ground & ((not crossing) if locate else (held > 0.5))
+    ends_in_contact = stays | ((not on_ground) & lands)
+    contact = _contact_end(k, block, lane, end_z if stays else k[block, P_LEG_HEIGHT, lane] + aerial_arch,
+                           end_vz if stays else aerial_vz)
+    _store_vertical(w, block, lane, contact if ends_in_contact else (aerial_z, aerial_vz, aerial_arch),
+                    1.0 if ends_in_contact else 0.0, 1.0 if stays else 0.0,
+                    (mid_arch, mid_vz, normal if stays else 0.0, adhesion_left if stays else 0.0,
+                     adhesion_right if stays else 0.0))
+    return np.int64(locate & ((on_ground & crossing) | ((not on_ground) & lands)))
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
 def _drive_integral(w, k, block, lane, fraction):
     """The integral of the voltage U over the first `fraction` of the step, in units of the step (V): a square
     wave holds its start value up to its switch (_W_SWITCH) and its end value after it; a sine is taken as linear
@@ -540,74 +645,40 @@ def _drive_integral(w, k, block, lane, fraction):
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
-def _vertical_step(w, k, block, lane, dt):
+def _located_step(w, k, block, lane, dt):
     """The step's vertical motion with its contact <-> flight switch located inside the step (docs/model.md
-    "Time step"): writes z, vz, arch, the contact flag at the step's end, the extremes, and for the friction the
-    contact share of the step (_W_CONTACT_SHARE), whether the contact comes first (_W_CONTACT_FIRST) and whether
-    the whole step is in contact (_W_STAYS). Returns (arch, vz, normal, left and right pad's adhesion) for the
-    contact points: at the contact interval's midpoint, the forces multiplied by the contact share (the step's
-    friction impulse is the contact part's). Branch-free: every case is computed and one selected.
-
-    Lift-off: the load on the ground (the sum of Eqs. 19-21) is linear over the step between its values at the
-    start and at the end of a whole step in contact, plus the drive's jump at a square wave's switch; its first
-    zero is the lift-off. Touch-down: the feet's clearance, linear between the step's start and the end of a
-    whole step of flight. The partial contact is a Taylor series of the spring-damper's exact map (the drive's
-    integral over the contact part as its forcing), the partial flight a free fall and the arch's relaxation (a
-    Taylor series too); both are steps of fractions of dt, where the series converge fast."""
+    "Time step"), over _vertical_step's result in the lanes that have one (the others keep it): the lift-off
+    where the load reaches 0, the touch-down where the feet's clearance does (_whole_step's lines); contact for
+    the part of the step before a lift-off or after a touch-down, flight for the rest. The partial contact is a
+    Taylor series of the spring-damper's exact map with the drive's integral over the part as its forcing, the
+    partial flight a free fall and the arch's relaxation (a Taylor series too); the contact points get the
+    contact's midpoint (the mean of its ends) and the forces times the contact's share of the step (the step's
+    friction impulse is the contact part's). Branch-free: every case is computed and one selected."""
+    whole, detection = _whole_step(w, k, block, lane, dt)
+    aerial_z, aerial_vz, aerial_arch = whole[7], whole[8], whole[9]
+    _, start_load, slope, jump, clearance, aerial_clearance, lands = detection
     kb, db = k[block, P_KB, lane], k[block, P_DB, lane]
     h0, arch_l, leg = k[block, P_ARCH_REST, lane], k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
-    arch_lo, arch_hi = ARCH_MIN_FRACTION * arch_l, ARCH_MAX_FRACTION * arch_l
     gain, static, pe = k[block, P_LOAD_GAIN, lane], k[block, P_LOAD_STATIC, lane], k[block, P_PE, lane]
-    z, vz, arch = w[block, STATE_Z, lane], w[block, STATE_VZ, lane], w[block, STATE_ARCH, lane]
+    z, vz = w[block, STATE_Z, lane], w[block, STATE_VZ, lane]
     on_ground = w[block, _W_GROUND, lane] > 0.5
-    f_act, adhesion_left, adhesion_right = _drive_forces(w, k, block, lane)
-    # A whole step in contact: linear, exact to the midpoint and over the step about this step's equilibrium.
-    equilibrium, offset = _contact_offset(w, k, block, lane, f_act)
-    mid_arch = equilibrium + (k[block, _K_MID00, lane] * offset + k[block, _K_MID01, lane] * vz) - leg
-    mid_vz = k[block, _K_MID10, lane] * offset + k[block, _K_MID11, lane] * vz
-    end_z = equilibrium + (k[block, _K_STEP00, lane] * offset + k[block, _K_STEP01, lane] * vz)
-    end_vz = k[block, _K_STEP10, lane] * offset + k[block, _K_STEP11, lane] * vz
-    # Lift-off: the load at the step's start and end (the drive's part at the instantaneous voltage), its slope
-    # without the square wave's jump, and the jump at the switch.
-    bias, adhesion = k[block, _K_BIAS, lane], k[block, P_ADHESION, lane]
-    u_start, u_end, switch = w[block, _W_DRIVE_START, lane], w[block, _W_DRIVE_END, lane], w[block, _W_SWITCH, lane]
-    drive_start = 2.0 * adhesion * (u_start * u_start + bias * bias) - gain * pe * u_start
-    drive_end = 2.0 * adhesion * (u_end * u_end + bias * bias) - gain * pe * u_end
-    start_load = gain * (kb * (h0 - (z - leg)) - db * vz) + static + drive_start
-    end_load = gain * (kb * (h0 - (end_z - leg)) - db * end_vz) + static + drive_end
-    jump = drive_end - drive_start if k[block, _K_SQUARE, lane] > 0.5 else 0.0
-    slope = end_load - jump - start_load
-    before_switch = start_load + switch * slope
-    # Touch-down: a whole step of flight (exact: free fall, the massless feet relax the arch towards h0 - f_act/kb).
-    aerial_vz = vz - dt * GRAVITY
-    aerial_z = z + dt * vz - 0.5 * dt * dt * GRAVITY
-    rest = h0 - f_act * k[block, _K_INVERSE_KB, lane]
-    aerial_arch = _smaller(_larger(rest + (arch - rest) * k[block, _K_RELAX, lane], arch_lo), arch_hi)
-    clearance = z - leg - arch
-    lands = aerial_z - leg - aerial_arch <= 0.0
+    switch = w[block, _W_SWITCH, lane]
+    crossing = _lift_crossing(start_load, slope, jump, switch)
+    event = (k[block, _K_LOCATE_EVENTS, lane] > 0.5) & ((on_ground & crossing) | ((not on_ground) & lands))
     # One division for either event: the zero of a line.
-    rate = -slope if on_ground else clearance - (aerial_z - leg - aerial_arch)
+    rate = -slope if on_ground else clearance - aerial_clearance
     inverse = 1.0 / (rate if rate > 0.0 else 1.0)
-    located_lift = (_smaller(_larger(start_load * inverse, 0.0), switch) if before_switch < 0.0 else
-                    (switch if before_switch + jump < 0.0 else
-                     (_smaller(_larger((start_load + jump) * inverse, switch), 1.0)
-                      if start_load + slope + jump < 0.0 else 1.0)))
-    # Without event location (LOCATE_EVENTS off): lift-off decided by the load at the step's start with the
-    # step's mean drive, touch-down at the step's end with the feet put on the ground.
-    locate = k[block, _K_LOCATE_EVENTS, lane] > 0.5
-    held = gain * (kb * (h0 - (z - leg)) - f_act - db * vz) + static + adhesion_left + adhesion_right >= 0.0
-    lift_fraction = located_lift if locate else (1.0 if held else 0.0)
-    touch_fraction = _smaller(_larger(clearance * inverse, 0.0), 1.0) if lands & locate else 1.0
-    stays = on_ground & (lift_fraction >= 1.0)
-    # The event's time (a fraction of the step) and the contact's share of the step: before a lift-off, after a
-    # touch-down (0 for a whole step of flight).
-    fraction = lift_fraction if on_ground else touch_fraction
+    before_switch = start_load + switch * slope
+    lift_fraction = (_smaller(_larger(start_load * inverse, 0.0), switch) if before_switch < 0.0 else
+                     (switch if before_switch + jump < 0.0 else
+                      _smaller(_larger((start_load + jump) * inverse, switch), 1.0)))
+    # The event's time (a fraction of the step) and the contact's share of the step.
+    fraction = lift_fraction if on_ground else _smaller(_larger(clearance * inverse, 0.0), 1.0)
     share = fraction if on_ground else 1.0 - fraction
     fall = fraction * dt
     start_z = z if on_ground else z + fall * vz - 0.5 * GRAVITY * fall * fall
     start_vz = vz if on_ground else vz - GRAVITY * fall
-    # The drive's integral before and after the event (the latter exactly 0 for a whole step of flight, which
-    # then has no friction).
+    # The drive's integral over the contact, and over the flight after a lift-off.
     early_integral = _drive_integral(w, k, block, lane, fraction)
     late_integral = _drive_integral(w, k, block, lane, 1.0) - early_integral
     contact_integral = early_integral if on_ground else late_integral
@@ -629,64 +700,48 @@ def _vertical_step(w, k, block, lane, dt):
     part_z = contact_rest + part_y
     # The flight after a lift-off: free fall, and db h' = kb (h0 - h) - pe U from h = z - leg (Taylor series).
     flight = dt - tau
-    flight_z = part_z + flight * part_vz - 0.5 * GRAVITY * flight * flight
-    flight_vz = part_vz - GRAVITY * flight
     relax_rate = k[block, _K_RELAX_RATE, lane]
     term = -flight * relax_rate * (part_z - leg - h0) - k[block, _K_ACTUATOR_PER_DB, lane] * late_integral * dt
     flight_arch = part_z - leg + term
     for order in range(2, _EVENT_SERIES_ORDER + 1):
         term *= -flight * relax_rate * (1.0 / order)
         flight_arch += term
-    flight_arch = _smaller(_larger(flight_arch, arch_lo), arch_hi)
-    # The end state: a whole step in contact, a touch-down (in contact at the end), a lift-off, a whole flight.
-    ends_in_contact = stays | ((not on_ground) & lands)
-    contact_z = end_z if stays else (part_z if locate else leg + aerial_arch)
-    contact_vz = end_vz if stays else (part_vz if locate else aerial_vz)
-    contact_arch = contact_z - leg
-    # The body cannot fold flat through the ground (or over-extend): it stops at the bound.
-    folded, stretched = contact_arch < arch_lo, contact_arch > arch_hi
-    contact_arch = _smaller(_larger(contact_arch, arch_lo), arch_hi)
-    contact_z = leg + contact_arch if folded | stretched else contact_z
-    contact_vz = _smaller(_larger(contact_vz, 0.0 if folded else -_HUGE), 0.0 if stretched else _HUGE)
     # A lift-off at the step's start flies the whole step: the exact flight.
-    lifted = on_ground & (fraction > 0.0)
-    new_z = contact_z if ends_in_contact else (flight_z if lifted else aerial_z)
-    new_vz = contact_vz if ends_in_contact else (flight_vz if lifted else aerial_vz)
-    new_arch = contact_arch if ends_in_contact else (flight_arch if lifted else aerial_arch)
-    airborne = not ends_in_contact
-    # Every row is read above and written once below, unconditionally (a conditional store would branch).
-    w[block, STATE_Z, lane], w[block, STATE_VZ, lane], w[block, STATE_ARCH, lane] = new_z, new_vz, new_arch
-    w[block, _W_CLEARANCE, lane] = _larger(w[block, _W_CLEARANCE, lane],
-                                           new_z - leg - new_arch if airborne else -_HUGE)
-    w[block, _W_GROUND, lane] = 0.0 if airborne else 1.0
-    w[block, _W_ARCH_MIN, lane] = _smaller(w[block, _W_ARCH_MIN, lane], new_arch)
-    w[block, _W_ARCH_MAX, lane] = _larger(w[block, _W_ARCH_MAX, lane], new_arch)
-    w[block, _W_CONTACT_SHARE, lane] = share
-    w[block, _W_CONTACT_FIRST, lane] = 1.0 if on_ground else 0.0
-    w[block, _W_STAYS, lane] = 1.0 if stays else 0.0
-    # The contact points' vertical state and forces: at the exact midpoint for a whole step in contact; else at
-    # the contact interval's midpoint (the mean of its ends), times the contact share.
+    lifted = fraction > 0.0
+    flight_motion = ((part_z + flight * part_vz - 0.5 * GRAVITY * flight * flight, part_vz - GRAVITY * flight,
+                      _smaller(_larger(flight_arch, ARCH_MIN_FRACTION * arch_l), ARCH_MAX_FRACTION * arch_l))
+                     if lifted else (aerial_z, aerial_vz, aerial_arch))
+    # The contact points: at the contact's midpoint, the forces times the contact's share.
     event_arch = 0.5 * (start_z + part_z) - leg
     event_vz = 0.5 * (start_vz + part_vz)
+    bias, adhesion = k[block, _K_BIAS, lane], k[block, P_ADHESION, lane]
     constant_adhesion = share * (w[block, _W_VOLTAGE_SQUARE_MEAN, lane] + bias * bias)
-    event_normal = gain * (share * (kb * (h0 - event_arch) - db * event_vz) - pe * contact_integral) + share * static
-    normal = gain * (kb * (h0 - mid_arch) - f_act - db * mid_vz) + static
-    return (mid_arch if stays else event_arch, mid_vz if stays else event_vz, normal if stays else event_normal,
-            adhesion_left if stays else adhesion * (constant_adhesion + 2.0 * bias * contact_integral),
-            adhesion_right if stays else adhesion * (constant_adhesion - 2.0 * bias * contact_integral))
+    point_forces = (event_arch, event_vz,
+                    gain * (share * (kb * (h0 - event_arch) - db * event_vz) - pe * contact_integral) + share * static,
+                    adhesion * (constant_adhesion + 2.0 * bias * contact_integral),
+                    adhesion * (constant_adhesion - 2.0 * bias * contact_integral))
+    # A lift-off ends in flight, a touch-down in contact.
+    motion = flight_motion if on_ground else _contact_end(k, block, lane, part_z, part_vz)
+    kept_motion = (w[block, _W_NEXT_Z, lane], w[block, _W_NEXT_VZ, lane], w[block, _W_NEXT_ARCH, lane])
+    kept_forces = (w[block, _W_MID_ARCH, lane], w[block, _W_MID_VZ, lane], w[block, _W_MID_NORMAL, lane],
+                   w[block, _W_MID_ADHESION_LEFT, lane], w[block, _W_MID_ADHESION_RIGHT, lane])
+    _store_vertical(w, block, lane, motion if event else kept_motion,
+                    (0.0 if on_ground else 1.0) if event else w[block, _W_NEXT_GROUND, lane],
+                    share if event else w[block, _W_CONTACT_SHARE, lane], point_forces if event else kept_forces)
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
 def _contact_points(w, k, block, lane, dt):
-    """The first part of a step (then _friction_exponentials for a SIMD block, then _step_robot): the vertical
-    motion (_vertical_step), then the contact points at the midpoint of the step's contact, where the implicit
-    midpoint rule takes the friction: the geometry, vertical velocity and normal forces from _vertical_step, yaw
-    extrapolated with this step's yaw rate; the planar velocity is the step's start (the Newton step's starting
-    point). Written to the points' work rows; returns which friction exponentials the points need (bits 2 p and
-    2 p + 1: point p's Gaussian and tanh)."""
+    """The contact points at the midpoint of the step's contact, where the implicit midpoint rule takes the
+    friction (after _vertical_step and _located_step; then _friction_exponentials for a SIMD block, then
+    _step_robot): the geometry, vertical velocity and normal forces they left, yaw extrapolated with this step's
+    yaw rate; the planar velocity is the step's start (the Newton step's starting point). Written to the points'
+    work rows; returns which friction exponentials the points need (bits 2 p and 2 p + 1: point p's Gaussian and
+    tanh)."""
     arch_l, leg = k[block, P_ARCH_HALF_LENGTH, lane], k[block, P_LEG_HEIGHT, lane]
     wz = w[block, STATE_YAW_RATE, lane]
-    mid_arch, mid_vz, normal, adhesion_left, adhesion_right = _vertical_step(w, k, block, lane, dt)
+    mid_arch, mid_vz, normal = w[block, _W_MID_ARCH, lane], w[block, _W_MID_VZ, lane], w[block, _W_MID_NORMAL, lane]
+    adhesion_left, adhesion_right = w[block, _W_MID_ADHESION_LEFT, lane], w[block, _W_MID_ADHESION_RIGHT, lane]
     h = _smaller(_larger(mid_arch, ARCH_MIN_FRACTION * arch_l), ARCH_MAX_FRACTION * arch_l)
     span = math.sqrt(arch_l * arch_l - h * h)
     # Eqs. 9-10: foot velocities along the body from the arch's rise (contraction moves the front pads back and
@@ -785,32 +840,50 @@ def _stage(w, k, block, lane, velocity, friction_tangent):
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
+def _commit_vertical(w, k, block, lane):
+    """The end of _step_robot: the vertical motion _vertical_step (and _located_step) left becomes the state, and
+    the extremes follow it."""
+    z, vz, arch = w[block, _W_NEXT_Z, lane], w[block, _W_NEXT_VZ, lane], w[block, _W_NEXT_ARCH, lane]
+    airborne = w[block, _W_NEXT_GROUND, lane] < 0.5
+    # In contact the candidate is -_HUGE, by a subtraction: a select of the constant made this loop 3x slower.
+    clearance = _larger(w[block, _W_CLEARANCE, lane],
+                        z - k[block, P_LEG_HEIGHT, lane] - arch - (0.0 if airborne else _HUGE))
+    arch_min, arch_max = _smaller(w[block, _W_ARCH_MIN, lane], arch), _larger(w[block, _W_ARCH_MAX, lane], arch)
+    # Every row is read above and written once below, unconditionally (a conditional store would branch).
+    w[block, STATE_Z, lane], w[block, STATE_VZ, lane], w[block, STATE_ARCH, lane] = z, vz, arch
+    w[block, _W_CLEARANCE, lane], w[block, _W_ARCH_MIN, lane] = clearance, arch_min
+    w[block, _W_ARCH_MAX, lane] = arch_max
+    w[block, _W_GROUND, lane] = 0.0 if airborne else 1.0
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH, error_model='numpy', inline='always')
 def _step_robot(w, k, block, lane, dt, friction_tangent):
     """The rest of the step of the robot in lane `lane` of block `block` of the work rows w and constant rows k,
-    after _contact_points (which moved it vertically) and _friction_exponentials: the planar motion. The implicit
-    midpoint stage over the step's contact part (the friction multiplied by the contact share), the planar
-    velocity constant in the flight part. Branch-free, so the loop over robots compiles to SIMD. friction_tangent
-    is _friction_tangent (SIMD) or _friction_tangent_scalar."""
+    after _contact_points and _friction_exponentials: the planar motion, the implicit
+    midpoint stage over the step's contact part (the friction multiplied by the contact share) and the planar
+    velocity constant in its flight part; then the vertical motion _vertical_step left (_commit_vertical).
+    Branch-free, so the loop over robots compiles to SIMD. friction_tangent is _friction_tangent (SIMD) or
+    _friction_tangent_scalar."""
     vx, vy, wz = w[block, STATE_VX, lane], w[block, STATE_VY, lane], w[block, STATE_YAW_RATE, lane]
     c, sn = w[block, _W_COS_YAW, lane], w[block, _W_SIN_YAW, lane]
     # The implicit midpoint rule on the planar motion: the friction at the contact's midpoint.
     mid = _stage(w, k, block, lane, (vx, vy, wz), friction_tangent)
     end_vx, end_vy, end_wz = 2.0 * mid[0] - vx, 2.0 * mid[1] - vy, 2.0 * mid[2] - wz
-    # A whole step in contact moves by dt times the midpoint velocity; a step with a switch by the contact share
-    # of it and, in its flight part, by the velocity the robot flies with (the end's after a lift-off, the
-    # start's before a touch-down; a whole flight: share 0 and mid = the start's velocity).
+    # The step moves by the contact share of dt times the midpoint velocity (a whole step in contact: share 1,
+    # exactly dt W) and, in its flight part, by the velocity the robot flies with: the end's after a lift-off,
+    # the start's before a touch-down (a whole flight: share 0, mid = the start's velocity).
     share = w[block, _W_CONTACT_SHARE, lane]
     flies = (1.0 - share) * dt
-    first = w[block, _W_CONTACT_FIRST, lane] > 0.5
-    stays = w[block, _W_STAYS, lane] > 0.5
-    dx = dt * mid[0] if stays else share * dt * mid[0] + flies * (end_vx if first else vx)
-    dy = dt * mid[1] if stays else share * dt * mid[1] + flies * (end_vy if first else vy)
-    turn = dt * mid[2] if stays else share * dt * mid[2] + flies * (end_wz if first else wz)
+    first = w[block, _W_GROUND, lane] > 0.5
+    dx = share * dt * mid[0] + flies * (end_vx if first else vx)
+    dy = share * dt * mid[1] + flies * (end_vy if first else vy)
+    turn = share * dt * mid[2] + flies * (end_wz if first else wz)
     x = w[block, STATE_X, lane] + dx
     y = w[block, STATE_Y, lane] + dy
     yaw = w[block, STATE_YAW, lane] + turn
     w[block, STATE_X, lane], w[block, STATE_Y, lane], w[block, STATE_YAW, lane] = x, y, yaw
     w[block, STATE_VX, lane], w[block, STATE_VY, lane], w[block, STATE_YAW_RATE, lane] = end_vx, end_vy, end_wz
+    _commit_vertical(w, k, block, lane)
     # Turn (cos yaw, sin yaw) by this step's angle instead of calling cos and sin.
     w[block, _W_COS_YAW, lane], w[block, _W_SIN_YAW, lane] = _turned(c, sn, turn)
     w[block, _W_SUM_X, lane] += x
@@ -901,6 +974,14 @@ def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps,
                 next_phase = w[block, _W_PHASE, lane] + phase_step
                 w[block, _W_PHASE, lane] = next_phase - 2.0 * math.pi if next_phase > 2.0 * math.pi else next_phase
             if vectorized:
+                # A switch inside the step (a lift-off or touch-down: a few steps per drive cycle) is located for
+                # the block only when one of its lanes has one (a branch per block, like the exponentials').
+                events = 0
+                for lane in range(lanes):
+                    events |= _vertical_step(w, k, block, lane, dt)
+                if events:
+                    for lane in range(lanes):
+                        _located_step(w, k, block, lane, dt)
                 needed = 0
                 for lane in range(lanes):
                     needed |= _contact_points(w, k, block, lane, dt)
@@ -909,8 +990,11 @@ def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps,
                     _step_robot(w, k, block, lane, dt, _friction_tangent)
             else:
                 for lane in range(block_lanes):
+                    if _vertical_step(w, k, block, lane, dt):
+                        _located_step(w, k, block, lane, dt)
                     _contact_points(w, k, block, lane, dt)  # the scalar law computes its own exponentials
                     _step_robot(w, k, block, lane, dt, _friction_tangent_scalar)
+
             if (step + 1) % sample_steps == 0 and sample < samples.shape[1]:
                 for lane in range(min(_LANES, n - block * _LANES)):
                     r = block * _LANES + lane
