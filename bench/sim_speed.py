@@ -34,10 +34,11 @@ sys.path.insert(0, ROOT)
 
 from robot_sim import dynamics as d  # noqa: E402
 from robot_sim.gait import DEFAULT_DT  # noqa: E402
-from robot_sim.presets import load_robot, load_substrate  # noqa: E402
+from robot_sim.presets import load_params_row, load_robot, load_substrate  # noqa: E402
 
 BASELINE_COMMIT = '8aa2449'  # the SIMD integrator with the lagged friction coefficient (docs/model.md)
 COMPARE_STEPS = 20
+EVENT_COMPARE_STEPS = 2000  # 8 drive cycles at 410 Hz
 
 
 def numpy_drive_means(phase, phase_step, square):
@@ -109,14 +110,29 @@ def turned(c, sn, turn):
     return c * norm, sn * norm
 
 
-def numpy_advance(state, contact, phase, commands, params, dt, n_steps):
-    """The same step as robot_sim.dynamics (implicit midpoint, friction at the step's midpoint), plain numpy over
-    the robots."""
+def numpy_drive_ends(phase, phase_step, square):
+    """robot_sim.dynamics._drive_ends over the robot axis: u after the step's start, u before its end, and the
+    fraction of the step at which a square wave switches (1 without a switch)."""
+    end = phase + phase_step
+    safe_step = np.where(phase_step > 0, phase_step, 1.0)
+    square_switch = np.where((phase < math.pi) & (end > math.pi), (math.pi - phase) / safe_step,
+                             np.where(end > 2 * math.pi, (2 * math.pi - phase) / safe_step, 1.0))
+    start = np.where(square, np.where(phase < math.pi, 1.0, -1.0), np.sin(phase))
+    finish = np.where(square, np.where((end > math.pi) & (end <= 2 * math.pi), -1.0, 1.0), np.sin(end))
+    return start, finish, np.where(square, square_switch, 1.0)
+
+
+def numpy_advance(state, contact, phase, commands, params, dt, n_steps, locate_events=None):
+    """The same step as robot_sim.dynamics (implicit midpoint, friction at the step's midpoint, the contact <->
+    flight switches located inside the step if locate_events, default robot_sim.dynamics.LOCATE_EVENTS), plain
+    numpy over the robots."""
+    locate = d.LOCATE_EVENTS if locate_events is None else locate_events
     p = params.T
     kb, db, pe, h0 = p[d.P_KB], p[d.P_DB], p[d.P_PE], p[d.P_ARCH_REST]
     arch_l, leg = p[d.P_ARCH_HALF_LENGTH], p[d.P_LEG_HEIGHT]
     lo, hi = d.ARCH_MIN_FRACTION * arch_l, d.ARCH_MAX_FRACTION * arch_l
-    gain, static = p[d.P_LOAD_GAIN], p[d.P_LOAD_STATIC]
+    gain, static, adhesion = p[d.P_LOAD_GAIN], p[d.P_LOAD_STATIC], p[d.P_ADHESION]
+    mass_v = p[d.P_VERTICAL_MASS]
     enabled = commands[:, d.CMD_ENABLE] > 0.5
     half_vpp = np.where(enabled, 0.5 * commands[:, d.CMD_VPP], 0.0)
     bias = np.where(enabled, commands[:, d.CMD_BIAS], 0.0)
@@ -132,44 +148,139 @@ def numpy_advance(state, contact, phase, commands, params, dt, n_steps):
     for _ in range(n_steps):
         mean, mean_square = numpy_drive_means(phase, phase_step, square)
         voltage, voltage_square = half_vpp * mean, half_vpp ** 2 * mean_square
+        u_start, u_end, switch = numpy_drive_ends(phase, phase_step, square)
+        u_start, u_end = half_vpp * u_start, half_vpp * u_end
         phase = phase + phase_step
         phase = np.where(phase > 2 * math.pi, phase - 2 * math.pi, phase)
         f_act = pe * voltage
-        adhesion_left = p[d.P_ADHESION] * (voltage_square + 2 * bias * voltage + bias ** 2)
-        adhesion_right = p[d.P_ADHESION] * (voltage_square - 2 * bias * voltage + bias ** 2)
-        load = gain * (kb * (h0 - (z - leg)) - f_act - db * vz) + static
-        ground = ground & (load + adhesion_left + adhesion_right >= 0.0)
+        adhesion_left = adhesion * (voltage_square + 2 * bias * voltage + bias ** 2)
+        adhesion_right = adhesion * (voltage_square - 2 * bias * voltage + bias ** 2)
+        # A whole step in contact (exact) and a whole step of flight.
         equilibrium = leg + h0 - (f_act + p[d.P_VERTICAL_WEIGHT]) / kb
         offset = z - equilibrium
         mid_arch = equilibrium + mid_map[0] * offset + mid_map[1] * vz - leg
         mid_vz = mid_map[2] * offset + mid_map[3] * vz
-        end_arch = equilibrium + step_map[0] * offset + step_map[1] * vz - leg
+        end_z = equilibrium + step_map[0] * offset + step_map[1] * vz
         end_vz = step_map[2] * offset + step_map[3] * vz
         mid_load = gain * (kb * (h0 - mid_arch) - f_act - db * mid_vz) + static
-        velocity = (vx, vy, wz)
-        mid = numpy_stage(p, *turned(c, sn, half * dt * wz), mid_arch, mid_vz, mid_load, adhesion_left,
-                          adhesion_right, velocity, velocity, half * dt)
-        contact_arch = np.clip(end_arch, lo, hi)
-        contact_z = np.where((end_arch < lo) | (end_arch > hi), leg + contact_arch, end_arch + leg)
-        contact_vz = np.where(end_arch < lo, np.maximum(end_vz, 0), np.where(end_arch > hi, np.minimum(end_vz, 0),
-                                                                             end_vz))
         aerial_vz = vz - dt * d.GRAVITY
         aerial_z = z + dt * vz - 0.5 * dt ** 2 * d.GRAVITY
         rest = h0 - f_act / kb
         aerial_arch = np.clip(rest + (arch - rest) * relax, lo, hi)
         lands = aerial_z - leg - aerial_arch <= 0
-        aerial_z = np.where(lands, leg + aerial_arch, aerial_z)
-        dx = np.where(ground, dt * mid[0], dt * vx)
-        dy = np.where(ground, dt * mid[1], dt * vy)
-        turn = np.where(ground, dt * mid[2], dt * wz)
-        vx, vy, wz = (np.where(ground, 2 * m - v, v) for m, v in zip(mid, (vx, vy, wz)))
-        vz = np.where(ground, contact_vz, aerial_vz)
-        z = np.where(ground, contact_z, aerial_z)
-        arch = np.where(ground, contact_arch, aerial_arch)
-        ground = ground | lands
+        # Lift-off: the load on the ground, linear over the step, with a square wave's jump at its switch.
+        def drive_load(u):
+            return 2 * adhesion * (u ** 2 + bias ** 2) - gain * pe * u
+
+        start_load = gain * (kb * (h0 - (z - leg)) - db * vz) + static + drive_load(u_start)
+        end_load = gain * (kb * (h0 - (end_z - leg)) - db * end_vz) + static + drive_load(u_end)
+        jump = np.where(square, drive_load(u_end) - drive_load(u_start), 0.0)
+        slope = end_load - jump - start_load
+        at_switch = start_load + switch * slope
+        crossing = (at_switch < 0) | (at_switch + jump < 0) | (start_load + slope + jump < 0)
+        held = gain * (kb * (h0 - (z - leg)) - f_act - db * vz) + static + adhesion_left + adhesion_right >= 0
+        stays = ground & (~crossing if locate else held)
+        event = locate & ((ground & crossing) | (~ground & lands))
+        # The event's fraction of the step: the zero of the load's line, or of the feet's clearance's.
+        clearance, aerial_clearance = z - leg - arch, aerial_z - leg - aerial_arch
+        rate = np.where(ground, -slope, clearance - aerial_clearance)
+        rate = np.where(rate > 0, rate, 1.0)
+        lift = np.where(at_switch < 0, np.clip(start_load / rate, 0, switch),
+                        np.where(at_switch + jump < 0, switch, np.clip((start_load + jump) / rate, switch, 1)))
+        fraction = np.where(ground, lift, np.clip(clearance / rate, 0, 1))
+        share = np.where(ground, fraction, 1 - fraction)
+        fall = fraction * dt
+        start_z = np.where(ground, z, z + fall * vz - 0.5 * d.GRAVITY * fall ** 2)
+        start_vz = np.where(ground, vz, vz - d.GRAVITY * fall)
+        # The drive's integral (in steps) before the event and after it.
+        def integral(s):
+            return (u_start * np.minimum(s, switch) + u_end * np.maximum(s - switch, 0)
+                    + np.where(square, 0.0, (u_end - u_start) * s ** 2 / 2))
+
+        early = integral(fraction)
+        late = integral(1.0) - early
+        contact_integral = np.where(ground, early, late)
+        # The partial contact: the exact map of M_v y'' = -kb y - db y' - pe U over share dt, a Taylor series.
+        tau = share * dt
+        rest_z = leg + h0 - p[d.P_VERTICAL_WEIGHT] / kb
+        term = np.stack([tau * start_vz, tau * (-(kb * (start_z - rest_z) + db * start_vz) / mass_v)
+                         - pe / mass_v * contact_integral * dt])
+        part = np.stack([start_z - rest_z, start_vz]) + term
+        for order in range(2, d._EVENT_SERIES_ORDER + 1):
+            term = tau / order * np.stack([term[1], -(kb * term[0] + db * term[1]) / mass_v])
+            part += term
+        part_z, part_vz = rest_z + part[0], part[1]
+        # The flight after a lift-off: free fall and the arch's relaxation over (1 - share) dt (Taylor series).
+        flight = dt - tau
+        arch_term = -flight * kb / db * (part_z - leg - h0) - pe / db * late * dt
+        flight_arch = part_z - leg + arch_term
+        for order in range(2, d._EVENT_SERIES_ORDER + 1):
+            arch_term = arch_term * (-flight * kb / db / order)
+            flight_arch = flight_arch + arch_term
+        lifted = fraction > 0
+        flight_z = np.where(lifted, part_z + flight * part_vz - 0.5 * d.GRAVITY * flight ** 2, aerial_z)
+        flight_vz = np.where(lifted, part_vz - d.GRAVITY * flight, aerial_vz)
+        flight_arch = np.where(lifted, np.clip(flight_arch, lo, hi), aerial_arch)
+        # The contact points: the exact midpoint for a whole step in contact, else the contact's midpoint with the
+        # forces times its share (a whole step of flight: share 0).
+        event_arch = (start_z + part_z) / 2 - leg
+        event_vz = (start_vz + part_vz) / 2
+        event_load = gain * (share * (kb * (h0 - event_arch) - db * event_vz) - pe * contact_integral) + share * static
+        constant = share * (voltage_square + bias ** 2)
+        points_load = np.where(stays, mid_load, np.where(event, event_load, 0.0))
+        points_left = np.where(stays, adhesion_left, np.where(event, adhesion * (constant + 2 * bias * contact_integral), 0))
+        points_right = np.where(stays, adhesion_right,
+                                np.where(event, adhesion * (constant - 2 * bias * contact_integral), 0))
+        velocity = (vx, vy, wz)
+        mid = numpy_stage(p, *turned(c, sn, half * dt * wz), np.where(event, event_arch, mid_arch),
+                          np.where(event, event_vz, mid_vz), points_load, points_left, points_right, velocity,
+                          velocity, half * dt)
+        share = np.where(event, share, np.where(stays, 1.0, 0.0))
+        ends = np.where(event, ~ground, stays | (~ground & lands))
+        contact_z = np.where(stays, end_z, np.where(event, part_z, leg + aerial_arch))
+        contact_vz = np.where(stays, end_vz, np.where(event, part_vz, aerial_vz))
+        contact_arch = np.clip(contact_z - leg, lo, hi)
+        folded, stretched = contact_z - leg < lo, contact_z - leg > hi
+        contact_vz = np.where(folded, np.maximum(contact_vz, 0), np.where(stretched, np.minimum(contact_vz, 0),
+                                                                          contact_vz))
+        contact_z = np.where(folded | stretched, leg + contact_arch, contact_z)
+        end_velocity = [2 * m - v for m, v in zip(mid, velocity)]
+        dx, dy, turn = (share * dt * m + (1 - share) * dt * np.where(ground, e, v)
+                        for m, e, v in zip(mid, end_velocity, velocity))
+        vx, vy, wz = end_velocity
+        airborne_z = np.where(event & ground, flight_z, aerial_z)
+        airborne_vz = np.where(event & ground, flight_vz, aerial_vz)
+        airborne_arch = np.where(event & ground, flight_arch, aerial_arch)
+        z = np.where(ends, contact_z, airborne_z)
+        vz = np.where(ends, contact_vz, airborne_vz)
+        arch = np.where(ends, contact_arch, airborne_arch)
+        ground = ends
         x, y, yaw = x + dx, y + dy, yaw + turn
         c, sn = turned(c, sn, turn)
-    return np.stack([x, y, yaw, z, vx, vy, wz, vz, arch], axis=1)
+    return np.stack([x, y, yaw, z, vx, vy, wz, vz, arch], axis=1), ground
+
+
+def compare_events():
+    """The event location against numpy: 16 untethered robots (410 Hz square, bias -150..150 V, paper), which hop
+    every drive cycle, over EVENT_COMPARE_STEPS from rest, one step of each from the compiled state: the vertical
+    motion and the contact flags, and the number of lift-offs the run had."""
+    f = d.Fleet(np.array([load_params_row('untethered', 'paper')] * 16), dt=DEFAULT_DT, locate_events=True)
+    f.set_commands(500.0, 410.0, np.linspace(-150.0, 150.0, 16), square=True)
+    vertical = [d.STATE_Z, d.STATE_VZ, d.STATE_ARCH]
+    lift_offs, flag_mismatches, mismatch = 0, 0, 0.0
+    for _ in range(EVENT_COMPARE_STEPS):
+        # One step of each from the same state (the compiled one's), so a difference shows where it arises.
+        was = f.contact.copy()
+        state, ground = numpy_advance(f.state, f.contact, f.phase.copy(), f.commands, f.params, f.dt, 1,
+                                      locate_events=True)
+        f.advance(1)
+        lift_offs += int(((was > 0) & (f.contact == 0)).sum())
+        mismatch = max(mismatch, (np.abs(state[:, vertical] - f.state[:, vertical])
+                                  / np.abs(f.state[:, vertical]).max(axis=0)).max())
+        flag_mismatches += int((ground != (f.contact > 0)).sum())
+    print(f'numpy, event location: 16 untethered robots (410 Hz, they hop), {EVENT_COMPARE_STEPS} steps, '
+          f'{lift_offs} lift-offs: largest relative vertical mismatch per step {mismatch:.1e}, contact flags '
+          f'decided differently {flag_mismatches} times')
 
 
 def baseline_module(commit):
@@ -282,12 +393,13 @@ def main(argv=None) -> int:
         start = time.perf_counter()
         numpy_advance(f.state, f.contact, f.phase, f.commands, f.params, f.dt, steps)
         wall = time.perf_counter() - start
-        numpy_state = numpy_advance(f.state, f.contact, f.phase, f.commands, f.params, f.dt, COMPARE_STEPS)
+        numpy_state, _ = numpy_advance(f.state, f.contact, f.phase, f.commands, f.params, f.dt, COMPARE_STEPS)
         f.advance(COMPARE_STEPS)
         mismatch = np.abs(numpy_state - f.state).max(axis=0) / np.maximum(np.abs(f.state).max(axis=0), 1e-300)
         print(f'numpy,    {n:3d} robot(s): {numpy_seconds / wall:.3f}x real time; compiled is '
               f'{wall / (compiled_wall * numpy_seconds / seconds):.0f}x faster (largest relative state mismatch '
               f'after {COMPARE_STEPS} steps: {mismatch.max():.1e})')
+    compare_events()
     print(f'load average at the end {" ".join(f"{v:.2f}" for v in os.getloadavg())}')
     print(f'real_time_factor={seconds / shipped[0]:.1f}')
     return 0
