@@ -270,19 +270,27 @@ def _drive_means(phase, phase_step, inverse_phase_step, square):
 
 
 @numba.njit(cache=True, fastmath=_FAST_MATH)
-def _drive_ends(phase, phase_step, inverse_phase_step, square):
-    """(u just after the step's start, u just before its end, the fraction of the step at which a square wave
-    switches, 1 if it does not) over the phase interval [phase, phase + phase_step] (as _drive_means)."""
+def _drive_start(phase, square):
+    """The unit drive just after the phase (a square wave's value on the half it starts)."""
+    if square > 0.5:
+        return 1.0 if phase < math.pi else -1.0
+    return math.sin(phase)
+
+
+@numba.njit(cache=True, fastmath=_FAST_MATH)
+def _drive_end(phase, phase_step, inverse_phase_step, square):
+    """(u just before the end of the phase interval [phase, phase + phase_step], the fraction of it at which a
+    square wave switches, 1 if it does not) (phase and step as _drive_means). The value just after the start is
+    the previous interval's end."""
     end = phase + phase_step
     if square > 0.5:
-        start = 1.0 if phase < math.pi else -1.0
         finish = -1.0 if (end > math.pi) and (end <= 2.0 * math.pi) else 1.0
         if (phase < math.pi) and (end > math.pi):
-            return start, finish, (math.pi - phase) * inverse_phase_step
+            return finish, (math.pi - phase) * inverse_phase_step
         if end > 2.0 * math.pi:
-            return start, finish, (2.0 * math.pi - phase) * inverse_phase_step
-        return start, finish, 1.0
-    return math.sin(phase), math.sin(end), 1.0
+            return finish, (2.0 * math.pi - phase) * inverse_phase_step
+        return finish, 1.0
+    return math.sin(end), 1.0
 
 
 # exp on the robot axis without a libm call, so the loop over robots compiles to SIMD: ln 2 split in a part with
@@ -947,6 +955,7 @@ def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps,
         w[block, _W_COS_YAW, lane] = math.cos(state[r, STATE_YAW])
         w[block, _W_SIN_YAW, lane] = math.sin(state[r, STATE_YAW])
         w[block, _W_PHASE, lane] = phase[r]
+        w[block, _W_DRIVE_END, lane] = k[block, _K_HALF_VPP, lane] * _drive_start(phase[r], cmd[CMD_SQUARE])
         w[block, _W_CLEARANCE, lane] = extremes[r, EXTREME_CLEARANCE]
         w[block, _W_ARCH_MIN, lane] = extremes[r, EXTREME_ARCH_MIN]
         w[block, _W_ARCH_MAX, lane] = extremes[r, EXTREME_ARCH_MAX]
@@ -967,10 +976,11 @@ def _advance(state, contact, phase, commands, params, dt, n_steps, sample_steps,
                                                  k[block, _K_INVERSE_PHASE_STEP, lane], k[block, _K_SQUARE, lane])
                 w[block, _W_VOLTAGE_MEAN, lane] = half_vpp * mean
                 w[block, _W_VOLTAGE_SQUARE_MEAN, lane] = half_vpp * half_vpp * mean_square
-                start, finish, switch = _drive_ends(w[block, _W_PHASE, lane], phase_step,
-                                                    k[block, _K_INVERSE_PHASE_STEP, lane], k[block, _K_SQUARE, lane])
-                w[block, _W_DRIVE_START, lane], w[block, _W_DRIVE_END, lane] = half_vpp * start, half_vpp * finish
-                w[block, _W_SWITCH, lane] = switch
+                finish, switch = _drive_end(w[block, _W_PHASE, lane], phase_step,
+                                            k[block, _K_INVERSE_PHASE_STEP, lane], k[block, _K_SQUARE, lane])
+                # The step starts where the last one ended (one sine call per step, not two).
+                w[block, _W_DRIVE_START, lane] = w[block, _W_DRIVE_END, lane]
+                w[block, _W_DRIVE_END, lane], w[block, _W_SWITCH, lane] = half_vpp * finish, switch
                 next_phase = w[block, _W_PHASE, lane] + phase_step
                 w[block, _W_PHASE, lane] = next_phase - 2.0 * math.pi if next_phase > 2.0 * math.pi else next_phase
             if vectorized:

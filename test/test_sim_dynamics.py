@@ -1,7 +1,8 @@
 """robot_sim.dynamics: rest without drift, forward motion with both waveforms, mirror symmetry of the bias,
 the hop and arch-stroke tracking, the payload's coupling to the arch and its one-mass limit, the exact vertical
-propagator, the friction exponentials' saturated values, preset inheritance, and a property test: random
-in-range command sequences keep every pose finite and bounded."""
+propagator, the located contact <-> flight switches (converged in the step, mirror-symmetric, thread-independent),
+the friction exponentials' saturated values, preset inheritance, and a property test: random in-range command
+sequences keep every pose finite and bounded."""
 import dataclasses
 import math
 
@@ -16,6 +17,7 @@ from robot_sim.dynamics import (COMMAND_RANGE, EXTREME_ARCH_MIN, EXTREME_CLEARAN
                                 STATE_VX, STATE_X, STATE_Y, STATE_YAW, STATE_Z, Fleet, oscillator_propagator,
                                 params_row, rest_state)
 from robot_sim import dynamics
+from robot_sim.gait import DEFAULT_DT, measure_grid
 from robot_sim.presets import load_params_row, load_robot, load_substrate
 
 DT = 1e-5
@@ -172,6 +174,37 @@ def test_two_threads_give_the_one_thread_result_to_the_bit():
         robots.advance(3000)
         states.append(robots.state.copy())
     assert np.array_equal(states[0], states[1])
+
+
+def test_located_events_keep_the_mirror_symmetry_and_the_thread_split_to_the_bit():
+    """Untethered robots at 410 Hz hop every drive cycle, so their steps have lift-offs and touch-downs located
+    inside them: two full SIMD blocks of opposite biases mirror each other to the last bit, and 2 threads give
+    the 1-thread result (the third block, one robot, runs the scalar law)."""
+    biases = np.concatenate([np.linspace(-120.0, -15.0, 8), np.linspace(120.0, 15.0, 8), [0.0]])
+    states = []
+    for threads in (1, 2):
+        robots = Fleet(np.array([load_params_row('untethered', 'paper')] * 17), dt=DT, threads=threads,
+                       locate_events=True)
+        robots.set_commands(vpp=500.0, freq=410.0, bias=biases)
+        robots.advance(2000)  # 5 drive cycles
+        assert (robots.extremes[:, EXTREME_CLEARANCE] > 1e-4).all()  # every robot hopped
+        states.append(robots.state.copy())
+    assert np.array_equal(states[0], states[1])
+    mirror = np.array([1, -1, -1, 1, 1, -1, -1, 1, 1.0])
+    assert np.array_equal(states[0][:8], mirror * states[0][8:16])
+
+
+def test_located_events_converge_the_hopping_robot_in_the_step(monkeypatch):
+    """The untethered robot hops every cycle at its 410 Hz: with the switches located, its straight and turning
+    gaits at the shipped step are within 1 % of those at a quarter of it (docs/model.md "Time step": 0.32 % from
+    the dt -> 0 limit; without the location -21 % and -66 %)."""
+    monkeypatch.setattr(dynamics, 'LOCATE_EVENTS', True)
+    shipped, fine = (measure_grid('untethered', 'paper', 500.0, 410.0, [0.0, -100.0], seconds=1.0, dt=dt)
+                     for dt in (DEFAULT_DT, DEFAULT_DT / 4))
+    for coarse, reference in zip(shipped, fine):
+        assert coarse['hop_height_mm'] > 0.1
+        assert coarse['speed_mm_s'] == pytest.approx(reference['speed_mm_s'], rel=0.01)
+    assert shipped[1]['turn_radius_mm'] == pytest.approx(fine[1]['turn_radius_mm'], rel=0.01)
 
 
 def test_friction_exponentials_saturate_to_the_constants_a_block_skips_them_for():
