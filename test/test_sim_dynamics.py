@@ -23,8 +23,8 @@ from robot_sim.presets import load_params_row, load_robot, load_substrate
 DT = 1e-5
 
 
-def fleet(n=1, robot='tethered', substrate='paper'):
-    return Fleet(np.array([load_params_row(robot, substrate)] * n), dt=DT)
+def fleet(n=1, robot='tethered', substrate='paper', threads=1):
+    return Fleet(np.array([load_params_row(robot, substrate)] * n), dt=DT, threads=threads)
 
 
 def test_rest_state_is_an_equilibrium_and_disabled_robot_does_not_drift():
@@ -98,9 +98,10 @@ SEGMENT_STEPS = 2000  # 20 ms per command
 @settings(max_examples=3, deadline=None)
 @given(st.integers(min_value=0, max_value=2 ** 32 - 1))
 def test_random_command_sequences_keep_poses_finite_and_bounded(seed):
-    """1000 random in-range command sequences at once (one integrator call per segment)."""
+    """1000 random in-range command sequences at once (one integrator call per segment), on the machine's two
+    cores (the thread split gives the 1-thread result to the bit: test_two_threads_give_the_one_thread_result...)."""
     rng = np.random.default_rng(seed)
-    f = fleet(N_SEQUENCES, substrate='polymer')
+    f = fleet(N_SEQUENCES, substrate='polymer', threads=2)
     for _ in range(SEGMENTS):
         # Mix the range's edges in: extremes are where an integrator breaks.
         def draw(low, high):
