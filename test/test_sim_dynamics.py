@@ -195,12 +195,22 @@ def test_located_events_keep_the_mirror_symmetry_and_the_thread_split_to_the_bit
     assert np.array_equal(states[0][:8], mirror * states[0][8:16])
 
 
+# A robot that hops every drive cycle on a single gait: the untethered preset as fitted before the presets' refit
+# on k_t = 1e3 (commit 7c3d52c; docs/model.md "The hopping robot": 0.32 % from its dt -> 0 limit with the
+# switches located, -21 % / -66 % without). The shipped untethered preset has gaits side by side at some
+# payloads, where the step and the transient pick one, so it cannot show the integrator's convergence.
+SINGLE_GAIT_HOPPER = {'damping_ratio': 0.4571948256640125, 'actuator_coefficient_n_per_v': -9.324164713322839e-05,
+                      'arch_rest_height_m': 0.008190065423205061, 'leg_height_m': 0.0034753689335561837,
+                      'payload_coupling': 0.0012551486111221366, 'resonance_hz': 412.4785375915856,
+                      'pad_forward_m': 0.005591809269230756}
+
+
 def test_located_events_converge_the_hopping_robot_in_the_step(monkeypatch):
-    """The untethered robot hops every cycle at its 410 Hz: with the switches located, its straight and turning
-    gaits at the shipped step are within 1 % of those at a quarter of it (docs/model.md "Time step": 0.32 % from
-    the dt -> 0 limit; without the location -21 % and -66 %)."""
+    """A robot that hops every cycle at 410 Hz: with the switches located, its straight and turning gaits at the
+    shipped step are within 1 % of those at a quarter of it (docs/model.md "Time step")."""
     monkeypatch.setattr(dynamics, 'LOCATE_EVENTS', True)
-    shipped, fine = (measure_grid('untethered', 'paper', 500.0, 410.0, [0.0, -100.0], seconds=1.0, dt=dt)
+    hopper = dataclasses.replace(load_robot('untethered'), **SINGLE_GAIT_HOPPER)
+    shipped, fine = (measure_grid(hopper, 'paper', 500.0, 410.0, [0.0, -100.0], seconds=1.0, dt=dt)
                      for dt in (DEFAULT_DT, DEFAULT_DT / 4))
     for coarse, reference in zip(shipped, fine):
         assert coarse['hop_height_mm'] > 0.1
