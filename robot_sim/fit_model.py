@@ -27,6 +27,10 @@ the speed at the resonance (TREND_COST per squared log ratio above it). `step_ch
 points' gaits not to depend on the time step: each is simulated again at dt_s (finer than the shipped
 gait.DEFAULT_DT) and the squared log ratio of the two speeds costs LIMIT_COST (a robot that hops every drive
 cycle can have gait attractors the step selects between; docs/model.md "Time step").
+`square_faster_than_sine` ({biases_v}) runs every substrate again under a sine of the same Vpp at those biases
+and asks the square wave to be the faster (Fig. S11, Section 6: the experiments' square drive against the
+simulations' sine) straight (bias 0) and at the best-a_r bias when it is among them (TREND_COST per squared log
+ratio by which the sine is faster).
 The search is scipy's differential evolution: bounded by the targets file, seeded, deterministic, started from
 the given presets (the population's first member), progress on stderr; a joint search over all fields, then,
 since a ground's own fields change only that ground's gaits, one search per ground over its fields alone
@@ -147,6 +151,10 @@ def load_targets(path) -> dict:
                                  '(finer than the shipped step)')
             if 'payloads' not in targets:
                 raise ValueError(f'{STEP_CHECK} checks the payload points: the targets have none')
+        if SINE_CHECK in targets:
+            sine_biases = [float(b) for b in targets[SINE_CHECK]['biases_v']]
+            if not set(sine_biases) <= {float(b) for b in targets.get('bias_grid_v') or []}:
+                raise ValueError(f'{SINE_CHECK}.biases_v must be biases of bias_grid_v')
         if not 0 < float(targets.get('seconds', 1.5)) <= MAX_SECONDS:
             raise ValueError(f'seconds must be in (0, {MAX_SECONDS:g}]')
     return targets
@@ -165,6 +173,7 @@ def _drive_problem(vpp, freq_hz, biases):
 PAYLOADS = 'payloads'
 FREQUENCY_PEAK = 'frequency_peak'
 STEP_CHECK = 'step_check'
+SINE_CHECK = 'square_faster_than_sine'
 
 
 class Objective:
@@ -250,38 +259,47 @@ class Objective:
         # Rows are dealt round-robin to the jobs (neighbouring rows cost alike), then put back in order.
         chunk_gaits = list(mapper(_measure, runs))
         gaits = [chunk_gaits[i % len(runs)][i // len(runs)] for i in range(len(rows))]
-        fine_gaits = self._simulate_payloads_at_fine_step(rows, frequencies, square, mapper)
         peak_rows = len(self.peak[1]) if self.peak else 0
         per_candidate = len(self.turn_substrates) * len(self.biases) + len(self.payload_masses) + peak_rows
+        turns = len(self.turn_substrates) * len(self.biases)
+        candidates_run = len(rows) // per_candidate
+        fine_gaits, sine_gaits = [], []
+        if STEP_CHECK in self.targets and self.payload_masses:
+            fine_gaits = self._rerun(rows, frequencies, biases, mapper, square, float(self.targets[STEP_CHECK]['dt_s']),
+                                     [c * per_candidate + turns + i for c in range(candidates_run)
+                                      for i in range(len(self.payload_masses))])
+        sine_biases = [float(b) for b in (self.targets.get(SINE_CHECK) or {}).get('biases_v') or []]
+        columns = [list(self.biases).index(b) for b in sine_biases]
+        if columns:
+            sine_gaits = self._rerun(rows, frequencies, biases, mapper, False, DEFAULT_DT,
+                                     [c * per_candidate + s * len(self.biases) + j for c in range(candidates_run)
+                                      for s in range(len(self.turn_substrates)) for j in columns])
         results = []
         for c in range(len(candidates)):
             block = gaits[c * per_candidate:(c + 1) * per_candidate]
             result = {name: block[i * len(self.biases):(i + 1) * len(self.biases)]
                       for i, name in enumerate(self.turn_substrates)}
-            turns = len(self.turn_substrates) * len(self.biases)
             if self.payload_masses:
                 result[PAYLOADS] = block[turns:turns + len(self.payload_masses)]
             if self.peak:
                 result[FREQUENCY_PEAK] = block[per_candidate - peak_rows:]
             if fine_gaits:
                 result[STEP_CHECK] = fine_gaits[c * len(self.payload_masses):(c + 1) * len(self.payload_masses)]
+            if sine_gaits:
+                per = len(columns) * len(self.turn_substrates)
+                mine = sine_gaits[c * per:(c + 1) * per]
+                result[SINE_CHECK] = {name: mine[s * len(columns):(s + 1) * len(columns)]
+                                      for s, name in enumerate(self.turn_substrates)}
             results.append(result)
         return results
 
-    def _simulate_payloads_at_fine_step(self, rows, frequencies, square, mapper):
-        """The payload rows of every candidate (in simulate's order) again at step_check's dt_s, or []."""
-        if STEP_CHECK not in self.targets or not self.payload_masses:
-            return []
-        peak_rows = len(self.peak[1]) if self.peak else 0
-        per_candidate = len(self.turn_substrates) * len(self.biases) + len(self.payload_masses) + peak_rows
-        first = len(self.turn_substrates) * len(self.biases)
-        picked = [c * per_candidate + first + i for c in range(len(rows) // per_candidate)
-                  for i in range(len(self.payload_masses))]
-        fine_rows, fine_frequencies = np.array([rows[i] for i in picked]), [frequencies[i] for i in picked]
-        dt = float(self.targets[STEP_CHECK]['dt_s'])
-        runs = [(fine_rows[j::self.jobs], self.robot.body_length_m, self.targets['drive']['vpp'],
-                 fine_frequencies[j::self.jobs], 0.0, square, self.seconds, None, dt)
-                for j in range(self.jobs) if len(fine_rows[j::self.jobs])]
+    def _rerun(self, rows, frequencies, biases, mapper, square, dt, picked):
+        """The gaits of simulate's rows `picked` run again with another waveform (square: bool) or step dt."""
+        picked_rows = np.array([rows[i] for i in picked])
+        picked_frequencies, picked_biases = [frequencies[i] for i in picked], [biases[i] for i in picked]
+        runs = [(picked_rows[j::self.jobs], self.robot.body_length_m, self.targets['drive']['vpp'],
+                 picked_frequencies[j::self.jobs], picked_biases[j::self.jobs], square, self.seconds, None, dt)
+                for j in range(self.jobs) if len(picked_rows[j::self.jobs])]
         chunk_gaits = list(mapper(_measure, runs))
         return [chunk_gaits[i % len(runs)][i // len(runs)] for i in range(len(picked))]
 
@@ -304,6 +322,19 @@ class Objective:
                 'speed_rises': _rises([g['speed_bl_s'] for g in gaits]),
                 'resonance_hz': [min(resonances), max(resonances)]}
 
+    def sine_residuals(self, by_substrate, sine_gaits) -> dict:
+        """Per substrate, square/sine speed ratios at square_faster_than_sine's biases, and which of them the
+        cost checks: bias 0 and the square drive's best-a_r bias (when it is among them)."""
+        entry = {}
+        for name, sines in sine_gaits.items():
+            squares = {g['bias_v']: g for g in by_substrate[name]}
+            turning = [g for g in by_substrate[name] if g['direction'] == _wanted_direction(g['bias_v']) != 'straight']
+            best = max(turning, key=lambda g: g['rel_centripetal_bl_s2'])['bias_v'] if turning else None
+            entry[name] = {'bias_v': [g['bias_v'] for g in sines],
+                           'ratio': [_ratio(squares[g['bias_v']]['speed_mm_s'], g['speed_mm_s']) for g in sines],
+                           'checked': [g['bias_v'] in (0.0, best) for g in sines]}
+        return entry
+
     def residuals(self, by_substrate, robot=None) -> dict:
         """Per substrate: the best-a_r gait and log ratios of speed and radius, the wrong-turn count, the
         highest hop and widest arch stroke over the bias grid, and the trend violations (log ratios by which
@@ -314,6 +345,9 @@ class Objective:
         for name, gaits in by_substrate.items():
             if name == PAYLOADS:
                 report[name] = self.payload_residuals(gaits, robot or self.robot)
+                continue
+            if name == SINE_CHECK:
+                report[name] = self.sine_residuals(by_substrate, gaits)
                 continue
             if name == STEP_CHECK:
                 shipped = by_substrate[PAYLOADS]
@@ -360,6 +394,11 @@ class Objective:
                 continue
             if name == FREQUENCY_PEAK:
                 cost += TREND_COST * entry['above_resonance']
+                continue
+            if name == SINE_CHECK:
+                cost += TREND_COST * sum(math.log(ratio) ** 2 for ground in entry.values()
+                                         for ratio, checked in zip(ground['ratio'], ground['checked'])
+                                         if checked and ratio < 1.0)
                 continue
             if name == STEP_CHECK:
                 cost += LIMIT_COST * sum(math.log1p(e) ** 2 for e in entry['step_error'])
@@ -451,6 +490,10 @@ def _describe(name, entry) -> str:
         at_resonance = entry['speed_mm_s'][0]
         return 'speed at ' + ', '.join(f'{r:g}' for r in entry['ratios'][1:]) + ' x resonance / at it: ' + ', '.join(
             f'{v / at_resonance:.2f}' for v in entry['speed_mm_s'][1:])
+    if name == SINE_CHECK:
+        return 'square/sine speed ' + ', '.join(
+            f'{ground} {bias:g} V {ratio:.3f}' for ground, e in entry.items()
+            for bias, ratio, checked in zip(e['bias_v'], e['ratio'], e['checked']) if checked)
     if name == STEP_CHECK:
         return f'speed at {entry["dt_s"]:g} s against the shipped step: ' + ', '.join(
             f'{e:+.3f}' for e in entry['step_error'])

@@ -336,6 +336,24 @@ def test_fit_model_fits_speeds_against_payload(tmp_path):
         fit_model.LIMIT_COST)
 
 
+def test_fit_cost_asks_the_square_drive_to_be_faster_than_the_sine_straight_and_at_the_best_bias(tmp_path):
+    """square_faster_than_sine: only bias 0 and the best-a_r bias count, and only where the sine is faster."""
+    targets = fit_model.load_targets('config/targets/table_s4.yaml')
+    objective = fit_model.Objective(load_robot('tethered'), targets)
+    entry = {'paper': {'bias_v': [0.0, -75.0, -150.0], 'ratio': [1.2, 1.0 / math.e, 1.0 / math.e],
+                       'checked': [True, True, False]}}
+    assert objective.cost_of({fit_model.SINE_CHECK: entry}) == pytest.approx(fit_model.TREND_COST)
+    squares = [{'bias_v': b, 'direction': 'ccw' if b else 'straight', 'speed_mm_s': 100.0,
+                'rel_centripetal_bl_s2': a} for b, a in ((0.0, 0.0), (-75.0, 20.0), (-150.0, 10.0))]
+    sines = [dict(g, speed_mm_s=s) for g, s in zip(squares, (80.0, 110.0, 150.0))]
+    report = objective.sine_residuals({'paper': squares}, {'paper': sines})['paper']
+    assert report['checked'] == [True, True, False] and report['ratio'][1] == pytest.approx(100.0 / 110.0)
+    path = tmp_path / 'targets.yaml'
+    path.write_text(yaml.safe_dump(dict(targets, square_faster_than_sine={'biases_v': [-60.0]})))
+    with pytest.raises(ValueError, match='biases of bias_grid_v'):
+        fit_model.load_targets(path)
+
+
 @pytest.mark.parametrize('step_check, words', [({'dt_s': 1e-5}, 'finer than the shipped step'),
                                                ({'dt_s': 1e-9}, 'step_check.dt_s must be in')])
 def test_a_step_check_not_finer_than_the_shipped_step_is_refused(tmp_path, step_check, words):
