@@ -78,11 +78,11 @@ MIDPOINT_FRACTION = 0.5
 # milliseconds. The other flags keep the integrator vectorized.
 _FAST_MATH = {'nnan', 'ninf', 'nsz', 'arcp', 'afn'}
 # Locate the contact <-> flight switches inside the step (lift-off where the load crosses 0, touch-down where the
-# feet's clearance does; docs/model.md "Time step"): the untethered robot, which hops every drive cycle, converges
-# in the step with it (0.3 % at 1e-5 s) and not without it (-23 %). Off until the presets fitted on the step
-# without it (config/robots/untethered.yaml, Fig. S15B) are refitted with it; gaits that never leave the ground
-# (the Table S4 points) are the same to the bit either way.
-LOCATE_EVENTS = False
+# feet's clearance does; docs/model.md "Time step"): a robot that hops every drive cycle (the untethered one)
+# converges in the step with it (0.3 % at 1e-5 s) and not without it (-23 %); gaits that never leave the ground
+# (the Table S4 points) are the same to the bit either way. The presets are fitted with it; off (Fleet's
+# locate_events=False) reproduces the kernel before it, for comparison (bench/sim_convergence.py, sim_speed.py).
+LOCATE_EVENTS = True
 
 
 

@@ -177,15 +177,26 @@ def test_two_threads_give_the_one_thread_result_to_the_bit():
     assert np.array_equal(states[0], states[1])
 
 
+# A robot that hops every drive cycle on a single gait: the untethered preset as fitted before the presets' refit
+# on k_t = 1e3 (commit 7c3d52c; docs/model.md "The hopping robot": 0.32 % from its dt -> 0 limit with the
+# switches located, -21 % / -66 % without). The shipped untethered preset is fitted to straight-line speeds and
+# has two gaits side by side turning at -100 V, where the step picks one, so it cannot show the convergence.
+SINGLE_GAIT_HOPPER = {'damping_ratio': 0.4571948256640125, 'actuator_coefficient_n_per_v': -9.324164713322839e-05,
+                      'arch_rest_height_m': 0.008190065423205061, 'leg_height_m': 0.0034753689335561837,
+                      'payload_coupling': 0.0012551486111221366, 'resonance_hz': 412.4785375915856,
+                      'pad_forward_m': 0.005591809269230756}
+
+
 def test_located_events_keep_the_mirror_symmetry_and_the_thread_split_to_the_bit():
-    """Untethered robots at 410 Hz hop every drive cycle, so their steps have lift-offs and touch-downs located
+    """Robots at 410 Hz that hop every drive cycle, so their steps have lift-offs and touch-downs located
     inside them: two full SIMD blocks of opposite biases mirror each other to the last bit, and 2 threads give
     the 1-thread result (the third block, one robot, runs the scalar law)."""
     biases = np.concatenate([np.linspace(-120.0, -15.0, 8), np.linspace(120.0, 15.0, 8), [0.0]])
     states = []
     for threads in (1, 2):
-        robots = Fleet(np.array([load_params_row('untethered', 'paper')] * 17), dt=DT, threads=threads,
-                       locate_events=True)
+        hopper = params_row(dataclasses.replace(load_robot('untethered'), **SINGLE_GAIT_HOPPER),
+                            load_substrate('paper'))
+        robots = Fleet(np.array([hopper] * 17), dt=DT, threads=threads, locate_events=True)
         robots.set_commands(vpp=500.0, freq=410.0, bias=biases)
         robots.advance(2000)  # 5 drive cycles
         assert (robots.extremes[:, EXTREME_CLEARANCE] > 1e-4).all()  # every robot hopped
@@ -193,16 +204,6 @@ def test_located_events_keep_the_mirror_symmetry_and_the_thread_split_to_the_bit
     assert np.array_equal(states[0], states[1])
     mirror = np.array([1, -1, -1, 1, 1, -1, -1, 1, 1.0])
     assert np.array_equal(states[0][:8], mirror * states[0][8:16])
-
-
-# A robot that hops every drive cycle on a single gait: the untethered preset as fitted before the presets' refit
-# on k_t = 1e3 (commit 7c3d52c; docs/model.md "The hopping robot": 0.32 % from its dt -> 0 limit with the
-# switches located, -21 % / -66 % without). The shipped untethered preset has gaits side by side at some
-# payloads, where the step and the transient pick one, so it cannot show the integrator's convergence.
-SINGLE_GAIT_HOPPER = {'damping_ratio': 0.4571948256640125, 'actuator_coefficient_n_per_v': -9.324164713322839e-05,
-                      'arch_rest_height_m': 0.008190065423205061, 'leg_height_m': 0.0034753689335561837,
-                      'payload_coupling': 0.0012551486111221366, 'resonance_hz': 412.4785375915856,
-                      'pad_forward_m': 0.005591809269230756}
 
 
 def test_located_events_converge_the_hopping_robot_in_the_step(monkeypatch):

@@ -15,879 +15,879 @@ provenance:
   seconds_per_point: 6.0
   transient_s: 1.5
   jobs: 1
-  run_time_s: 25.0
+  run_time_s: 25.3
   fit: grid resolution (robot_control.lookup_fit.grid_fit_options)
 points:
-- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.00208243, curvature_1_m: 44.7023, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -240.0, speed_m_s: 0.00266057, curvature_1_m: 37.2404, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -230.0, speed_m_s: 0.00298569, curvature_1_m: 34.6433, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -220.0, speed_m_s: 0.00341103, curvature_1_m: 32.7888, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -210.0, speed_m_s: 0.0042301, curvature_1_m: 35.8245, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.00567378, curvature_1_m: 42.7205, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -190.0, speed_m_s: 0.00797714, curvature_1_m: 49.0129, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -180.0, speed_m_s: 0.0106371, curvature_1_m: 52.1784, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -170.0, speed_m_s: 0.0118885, curvature_1_m: 58.8585, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -160.0, speed_m_s: 0.0124538, curvature_1_m: 64.0763, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0127231, curvature_1_m: 67.0624, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -140.0, speed_m_s: 0.012617, curvature_1_m: 69.4605, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -130.0, speed_m_s: 0.0121691, curvature_1_m: 72.0272, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -120.0, speed_m_s: 0.0114165, curvature_1_m: 75.3099, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -110.0, speed_m_s: 0.0103545, curvature_1_m: 80.7295, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0093175, curvature_1_m: 85.3617, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -90.0, speed_m_s: 0.0111605, curvature_1_m: 51.2739, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -80.0, speed_m_s: 0.0115603, curvature_1_m: 37.6432, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -70.0, speed_m_s: 0.0103738, curvature_1_m: 38.5942, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -60.0, speed_m_s: 0.00873539, curvature_1_m: 38.1588, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.00755486, curvature_1_m: 41.2148, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -40.0, speed_m_s: 0.0064615, curvature_1_m: 44.5909, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -30.0, speed_m_s: 0.00550562, curvature_1_m: 44.8993, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -20.0, speed_m_s: 0.00564022, curvature_1_m: 23.7235, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -10.0, speed_m_s: 0.00510362, curvature_1_m: 13.5426, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.00492322, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 100.0, bias_v: 10.0, speed_m_s: 0.00510362, curvature_1_m: -13.5426, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 20.0, speed_m_s: 0.00564022, curvature_1_m: -23.7235, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 30.0, speed_m_s: 0.00550562, curvature_1_m: -44.8993, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 40.0, speed_m_s: 0.0064615, curvature_1_m: -44.5909, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.00755486, curvature_1_m: -41.2148, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 60.0, speed_m_s: 0.00873539, curvature_1_m: -38.1588, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 70.0, speed_m_s: 0.0103738, curvature_1_m: -38.5942, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 80.0, speed_m_s: 0.0115603, curvature_1_m: -37.6432, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 90.0, speed_m_s: 0.0111605, curvature_1_m: -51.2739, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0093175, curvature_1_m: -85.3617, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 110.0, speed_m_s: 0.0103545, curvature_1_m: -80.7295, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 120.0, speed_m_s: 0.0114165, curvature_1_m: -75.3099, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 130.0, speed_m_s: 0.0121691, curvature_1_m: -72.0272, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 140.0, speed_m_s: 0.012617, curvature_1_m: -69.4605, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0127231, curvature_1_m: -67.0624, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 160.0, speed_m_s: 0.0124538, curvature_1_m: -64.0763, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 170.0, speed_m_s: 0.0118885, curvature_1_m: -58.8585, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 180.0, speed_m_s: 0.0106371, curvature_1_m: -52.1784, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 190.0, speed_m_s: 0.00797714, curvature_1_m: -49.0129, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.00567378, curvature_1_m: -42.7205, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 210.0, speed_m_s: 0.0042301, curvature_1_m: -35.8245, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 220.0, speed_m_s: 0.00341103, curvature_1_m: -32.7888, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 230.0, speed_m_s: 0.00298569, curvature_1_m: -34.6433, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 240.0, speed_m_s: 0.00266057, curvature_1_m: -37.2404, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.00208243, curvature_1_m: -44.7023, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.00432035, curvature_1_m: 34.213, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -240.0, speed_m_s: 0.00502806, curvature_1_m: 37.307, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -230.0, speed_m_s: 0.00644218, curvature_1_m: 44.326, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -220.0, speed_m_s: 0.00857727, curvature_1_m: 51.173, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -210.0, speed_m_s: 0.0118432, curvature_1_m: 54.742, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.0142646, curvature_1_m: 59.6952, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -190.0, speed_m_s: 0.0152012, curvature_1_m: 68.9985, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -180.0, speed_m_s: 0.016012, curvature_1_m: 73.2108, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -170.0, speed_m_s: 0.0164067, curvature_1_m: 75.9875, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -160.0, speed_m_s: 0.0163803, curvature_1_m: 78.4023, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0159637, curvature_1_m: 80.9774, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -140.0, speed_m_s: 0.0150708, curvature_1_m: 85.4082, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -130.0, speed_m_s: 0.0140286, curvature_1_m: 89.5203, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -120.0, speed_m_s: 0.0129061, curvature_1_m: 93.2747, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -110.0, speed_m_s: 0.0137163, curvature_1_m: 66.3717, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0132695, curvature_1_m: 58.5651, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -90.0, speed_m_s: 0.0135753, curvature_1_m: 42.8388, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -80.0, speed_m_s: 0.0124442, curvature_1_m: 42.4636, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -70.0, speed_m_s: 0.0113911, curvature_1_m: 42.2196, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -60.0, speed_m_s: 0.00952469, curvature_1_m: 41.155, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.00849551, curvature_1_m: 42.5142, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -40.0, speed_m_s: 0.00756268, curvature_1_m: 43.4608, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -30.0, speed_m_s: 0.00902648, curvature_1_m: 22.3841, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -20.0, speed_m_s: 0.00818847, curvature_1_m: 17.4401, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -10.0, speed_m_s: 0.00767568, curvature_1_m: 9.63206, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.0075024, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 125.0, bias_v: 10.0, speed_m_s: 0.00767568, curvature_1_m: -9.63206, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 20.0, speed_m_s: 0.00818847, curvature_1_m: -17.4401, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 30.0, speed_m_s: 0.00902648, curvature_1_m: -22.3841, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 40.0, speed_m_s: 0.00756268, curvature_1_m: -43.4608, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.00849551, curvature_1_m: -42.5142, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 60.0, speed_m_s: 0.00952469, curvature_1_m: -41.155, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 70.0, speed_m_s: 0.0113911, curvature_1_m: -42.2196, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 80.0, speed_m_s: 0.0124442, curvature_1_m: -42.4636, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 90.0, speed_m_s: 0.0135753, curvature_1_m: -42.8388, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0132695, curvature_1_m: -58.5651, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 110.0, speed_m_s: 0.0137163, curvature_1_m: -66.3717, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 120.0, speed_m_s: 0.0129061, curvature_1_m: -93.2747, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 130.0, speed_m_s: 0.0140286, curvature_1_m: -89.5203, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 140.0, speed_m_s: 0.0150708, curvature_1_m: -85.4082, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0159637, curvature_1_m: -80.9774, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 160.0, speed_m_s: 0.0163803, curvature_1_m: -78.4023, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 170.0, speed_m_s: 0.0164067, curvature_1_m: -75.9875, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 180.0, speed_m_s: 0.016012, curvature_1_m: -73.2108, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 190.0, speed_m_s: 0.0152012, curvature_1_m: -68.9985, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.0142646, curvature_1_m: -59.6952, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 210.0, speed_m_s: 0.0118432, curvature_1_m: -54.742, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 220.0, speed_m_s: 0.00857727, curvature_1_m: -51.173, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 230.0, speed_m_s: 0.00644218, curvature_1_m: -44.326, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 240.0, speed_m_s: 0.00502806, curvature_1_m: -37.307, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.00432035, curvature_1_m: -34.213, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00839575, curvature_1_m: 52.884, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -240.0, speed_m_s: 0.0113938, curvature_1_m: 57.5113, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -230.0, speed_m_s: 0.0149104, curvature_1_m: 59.6924, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -220.0, speed_m_s: 0.0169687, curvature_1_m: 67.588, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -210.0, speed_m_s: 0.0182987, curvature_1_m: 75.8466, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.0194513, curvature_1_m: 79.7748, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -190.0, speed_m_s: 0.0201315, curvature_1_m: 82.5737, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -180.0, speed_m_s: 0.0203406, curvature_1_m: 85.0298, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -170.0, speed_m_s: 0.0200024, curvature_1_m: 88.3794, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -160.0, speed_m_s: 0.019286, curvature_1_m: 92.0414, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0183422, curvature_1_m: 95.2641, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -140.0, speed_m_s: 0.0172314, curvature_1_m: 98.187, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -130.0, speed_m_s: 0.0160168, curvature_1_m: 100.849, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -120.0, speed_m_s: 0.0159782, curvature_1_m: 73.9688, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -110.0, speed_m_s: 0.0152626, curvature_1_m: 66.9091, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0152944, curvature_1_m: 50.6189, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -90.0, speed_m_s: 0.0140763, curvature_1_m: 49.4833, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -80.0, speed_m_s: 0.0129843, curvature_1_m: 48.3748, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -70.0, speed_m_s: 0.0120318, curvature_1_m: 47.2167, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -60.0, speed_m_s: 0.0105147, curvature_1_m: 42.6817, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.00955329, curvature_1_m: 42.971, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -40.0, speed_m_s: 0.00872803, curvature_1_m: 42.2286, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -30.0, speed_m_s: 0.0080298, curvature_1_m: 38.8963, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -20.0, speed_m_s: 0.010711, curvature_1_m: 13.7301, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -10.0, speed_m_s: 0.0102416, curvature_1_m: 7.44317, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.0100842, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 150.0, bias_v: 10.0, speed_m_s: 0.0102416, curvature_1_m: -7.44317, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 20.0, speed_m_s: 0.010711, curvature_1_m: -13.7301, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 30.0, speed_m_s: 0.0080298, curvature_1_m: -38.8963, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 40.0, speed_m_s: 0.00872803, curvature_1_m: -42.2286, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.00955329, curvature_1_m: -42.971, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 60.0, speed_m_s: 0.0105147, curvature_1_m: -42.6817, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 70.0, speed_m_s: 0.0120318, curvature_1_m: -47.2167, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 80.0, speed_m_s: 0.0129843, curvature_1_m: -48.3748, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 90.0, speed_m_s: 0.0140763, curvature_1_m: -49.4833, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0152944, curvature_1_m: -50.6189, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 110.0, speed_m_s: 0.0152626, curvature_1_m: -66.9091, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 120.0, speed_m_s: 0.0159782, curvature_1_m: -73.9688, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 130.0, speed_m_s: 0.0160168, curvature_1_m: -100.849, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 140.0, speed_m_s: 0.0172314, curvature_1_m: -98.187, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0183422, curvature_1_m: -95.2641, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 160.0, speed_m_s: 0.019286, curvature_1_m: -92.0414, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 170.0, speed_m_s: 0.0200024, curvature_1_m: -88.3794, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 180.0, speed_m_s: 0.0203406, curvature_1_m: -85.0298, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 190.0, speed_m_s: 0.0201315, curvature_1_m: -82.5737, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.0194513, curvature_1_m: -79.7748, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 210.0, speed_m_s: 0.0182987, curvature_1_m: -75.8466, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 220.0, speed_m_s: 0.0169687, curvature_1_m: -67.588, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 230.0, speed_m_s: 0.0149104, curvature_1_m: -59.6924, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 240.0, speed_m_s: 0.0113938, curvature_1_m: -57.5113, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00839575, curvature_1_m: -52.884, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.01723, curvature_1_m: 64.3222, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -240.0, speed_m_s: 0.0193562, curvature_1_m: 71.7602, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -230.0, speed_m_s: 0.0209314, curvature_1_m: 80.4262, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -220.0, speed_m_s: 0.0225485, curvature_1_m: 84.4614, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -210.0, speed_m_s: 0.0236898, curvature_1_m: 87.3388, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.024309, curvature_1_m: 89.8591, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -190.0, speed_m_s: 0.0242707, curvature_1_m: 93.4368, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -180.0, speed_m_s: 0.0238884, curvature_1_m: 96.4348, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -170.0, speed_m_s: 0.0231604, curvature_1_m: 99.0808, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -160.0, speed_m_s: 0.0221558, curvature_1_m: 101.487, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0209463, curvature_1_m: 103.717, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -140.0, speed_m_s: 0.019605, curvature_1_m: 105.773, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -130.0, speed_m_s: 0.0186582, curvature_1_m: 76.5772, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -120.0, speed_m_s: 0.0179281, curvature_1_m: 69.0474, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -110.0, speed_m_s: 0.0164838, curvature_1_m: 70.9783, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0163978, curvature_1_m: 54.1325, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -90.0, speed_m_s: 0.0147716, curvature_1_m: 54.8669, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -80.0, speed_m_s: 0.0136157, curvature_1_m: 53.5031, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -70.0, speed_m_s: 0.0127142, curvature_1_m: 51.534, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -60.0, speed_m_s: 0.011954, curvature_1_m: 49.9232, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0108647, curvature_1_m: 42.4815, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -40.0, speed_m_s: 0.0100069, curvature_1_m: 41.1094, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -30.0, speed_m_s: 0.00939533, curvature_1_m: 36.7308, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -20.0, speed_m_s: 0.00893633, curvature_1_m: 28.7926, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -10.0, speed_m_s: 0.00863332, curvature_1_m: 16.5746, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.00855106, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 175.0, bias_v: 10.0, speed_m_s: 0.00863332, curvature_1_m: -16.5746, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 20.0, speed_m_s: 0.00893633, curvature_1_m: -28.7926, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 30.0, speed_m_s: 0.00939533, curvature_1_m: -36.7308, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 40.0, speed_m_s: 0.0100069, curvature_1_m: -41.1094, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0108647, curvature_1_m: -42.4815, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 60.0, speed_m_s: 0.011954, curvature_1_m: -49.9232, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 70.0, speed_m_s: 0.0127142, curvature_1_m: -51.534, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 80.0, speed_m_s: 0.0136157, curvature_1_m: -53.5031, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 90.0, speed_m_s: 0.0147716, curvature_1_m: -54.8669, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0163978, curvature_1_m: -54.1325, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 110.0, speed_m_s: 0.0164838, curvature_1_m: -70.9783, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 120.0, speed_m_s: 0.0179281, curvature_1_m: -69.0474, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 130.0, speed_m_s: 0.0186582, curvature_1_m: -76.5772, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 140.0, speed_m_s: 0.019605, curvature_1_m: -105.773, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0209463, curvature_1_m: -103.717, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 160.0, speed_m_s: 0.0221558, curvature_1_m: -101.487, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 170.0, speed_m_s: 0.0231604, curvature_1_m: -99.0808, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 180.0, speed_m_s: 0.0238884, curvature_1_m: -96.4348, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 190.0, speed_m_s: 0.0242707, curvature_1_m: -93.4368, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.024309, curvature_1_m: -89.8591, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 210.0, speed_m_s: 0.0236898, curvature_1_m: -87.3388, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 220.0, speed_m_s: 0.0225485, curvature_1_m: -84.4614, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 230.0, speed_m_s: 0.0209314, curvature_1_m: -80.4262, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 240.0, speed_m_s: 0.0193562, curvature_1_m: -71.7602, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.01723, curvature_1_m: -64.3222, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.0229755, curvature_1_m: 83.186, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -240.0, speed_m_s: 0.0250196, curvature_1_m: 87.786, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -230.0, speed_m_s: 0.0267717, curvature_1_m: 90.7957, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -220.0, speed_m_s: 0.0279366, curvature_1_m: 93.6547, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -210.0, speed_m_s: 0.0284747, curvature_1_m: 96.8505, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0286127, curvature_1_m: 99.379, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -190.0, speed_m_s: 0.0282917, curvature_1_m: 101.588, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -180.0, speed_m_s: 0.0275709, curvature_1_m: 103.582, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -170.0, speed_m_s: 0.0265215, curvature_1_m: 105.428, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -160.0, speed_m_s: 0.0252178, curvature_1_m: 107.17, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0237379, curvature_1_m: 108.822, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -140.0, speed_m_s: 0.0214732, curvature_1_m: 86.6709, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -130.0, speed_m_s: 0.0205657, curvature_1_m: 68.6057, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -120.0, speed_m_s: 0.0195584, curvature_1_m: 70.4701, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -110.0, speed_m_s: 0.0191457, curvature_1_m: 53.0981, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0179746, curvature_1_m: 54.6231, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -90.0, speed_m_s: 0.016218, curvature_1_m: 55.5695, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -80.0, speed_m_s: 0.0146422, curvature_1_m: 56.2024, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -70.0, speed_m_s: 0.0134397, curvature_1_m: 55.318, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -60.0, speed_m_s: 0.0126914, curvature_1_m: 52.791, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0120991, curvature_1_m: 50.3189, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -40.0, speed_m_s: 0.011579, curvature_1_m: 47.0903, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -30.0, speed_m_s: 0.0113918, curvature_1_m: 33.291, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -20.0, speed_m_s: 0.0109888, curvature_1_m: 25.5183, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -10.0, speed_m_s: 0.0107504, curvature_1_m: 14.2539, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0106958, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 200.0, bias_v: 10.0, speed_m_s: 0.0107504, curvature_1_m: -14.2539, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 20.0, speed_m_s: 0.0109888, curvature_1_m: -25.5183, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 30.0, speed_m_s: 0.0113918, curvature_1_m: -33.291, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 40.0, speed_m_s: 0.011579, curvature_1_m: -47.0903, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0120991, curvature_1_m: -50.3189, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 60.0, speed_m_s: 0.0126914, curvature_1_m: -52.791, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 70.0, speed_m_s: 0.0134397, curvature_1_m: -55.318, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 80.0, speed_m_s: 0.0146422, curvature_1_m: -56.2024, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 90.0, speed_m_s: 0.016218, curvature_1_m: -55.5695, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0179746, curvature_1_m: -54.6231, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 110.0, speed_m_s: 0.0191457, curvature_1_m: -53.0981, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 120.0, speed_m_s: 0.0195584, curvature_1_m: -70.4701, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 130.0, speed_m_s: 0.0205657, curvature_1_m: -68.6057, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 140.0, speed_m_s: 0.0214732, curvature_1_m: -86.6709, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0237379, curvature_1_m: -108.822, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 160.0, speed_m_s: 0.0252178, curvature_1_m: -107.17, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 170.0, speed_m_s: 0.0265215, curvature_1_m: -105.428, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 180.0, speed_m_s: 0.0275709, curvature_1_m: -103.582, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 190.0, speed_m_s: 0.0282917, curvature_1_m: -101.588, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0286127, curvature_1_m: -99.379, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 210.0, speed_m_s: 0.0284747, curvature_1_m: -96.8505, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 220.0, speed_m_s: 0.0279366, curvature_1_m: -93.6547, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 230.0, speed_m_s: 0.0267717, curvature_1_m: -90.7957, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 240.0, speed_m_s: 0.0250196, curvature_1_m: -87.786, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.0229755, curvature_1_m: -83.186, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.0290213, curvature_1_m: 93.2794, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -240.0, speed_m_s: 0.0308795, curvature_1_m: 96.3744, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -230.0, speed_m_s: 0.0321874, curvature_1_m: 99.1979, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -220.0, speed_m_s: 0.0330448, curvature_1_m: 101.38, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -210.0, speed_m_s: 0.0333542, curvature_1_m: 103.258, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0331434, curvature_1_m: 104.941, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -190.0, speed_m_s: 0.0324743, curvature_1_m: 106.481, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -180.0, speed_m_s: 0.0314156, curvature_1_m: 107.923, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -170.0, speed_m_s: 0.0300441, curvature_1_m: 109.303, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -160.0, speed_m_s: 0.028442, curvature_1_m: 110.636, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0266995, curvature_1_m: 111.883, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -140.0, speed_m_s: 0.0231774, curvature_1_m: 78.6738, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -130.0, speed_m_s: 0.0222489, curvature_1_m: 68.9112, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -120.0, speed_m_s: 0.0212563, curvature_1_m: 70.0895, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -110.0, speed_m_s: 0.0207248, curvature_1_m: 51.9892, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0196838, curvature_1_m: 53.5067, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -90.0, speed_m_s: 0.0180996, curvature_1_m: 54.2906, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -80.0, speed_m_s: 0.0163833, curvature_1_m: 54.6595, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -70.0, speed_m_s: 0.0149219, curvature_1_m: 54.5563, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -60.0, speed_m_s: 0.0137105, curvature_1_m: 53.8976, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0128947, curvature_1_m: 51.699, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -40.0, speed_m_s: 0.0124453, curvature_1_m: 47.2171, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -30.0, speed_m_s: 0.012092, curvature_1_m: 40.676, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -20.0, speed_m_s: 0.0118329, curvature_1_m: 30.8627, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -10.0, speed_m_s: 0.0116917, curvature_1_m: 15.7069, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0116767, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 225.0, bias_v: 10.0, speed_m_s: 0.0116917, curvature_1_m: -15.7069, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 20.0, speed_m_s: 0.0118329, curvature_1_m: -30.8627, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 30.0, speed_m_s: 0.012092, curvature_1_m: -40.676, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 40.0, speed_m_s: 0.0124453, curvature_1_m: -47.2171, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0128947, curvature_1_m: -51.699, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 60.0, speed_m_s: 0.0137105, curvature_1_m: -53.8976, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 70.0, speed_m_s: 0.0149219, curvature_1_m: -54.5563, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 80.0, speed_m_s: 0.0163833, curvature_1_m: -54.6595, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 90.0, speed_m_s: 0.0180996, curvature_1_m: -54.2906, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0196838, curvature_1_m: -53.5067, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 110.0, speed_m_s: 0.0207248, curvature_1_m: -51.9892, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 120.0, speed_m_s: 0.0212563, curvature_1_m: -70.0895, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 130.0, speed_m_s: 0.0222489, curvature_1_m: -68.9112, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 140.0, speed_m_s: 0.0231774, curvature_1_m: -78.6738, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0266995, curvature_1_m: -111.883, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 160.0, speed_m_s: 0.028442, curvature_1_m: -110.636, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 170.0, speed_m_s: 0.0300441, curvature_1_m: -109.303, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 180.0, speed_m_s: 0.0314156, curvature_1_m: -107.923, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 190.0, speed_m_s: 0.0324743, curvature_1_m: -106.481, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0331434, curvature_1_m: -104.941, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 210.0, speed_m_s: 0.0333542, curvature_1_m: -103.258, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 220.0, speed_m_s: 0.0330448, curvature_1_m: -101.38, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 230.0, speed_m_s: 0.0321874, curvature_1_m: -99.1979, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 240.0, speed_m_s: 0.0308795, curvature_1_m: -96.3744, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.0290213, curvature_1_m: -93.2794, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0349319, curvature_1_m: 100.877, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -240.0, speed_m_s: 0.0366846, curvature_1_m: 102.785, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -230.0, speed_m_s: 0.0378524, curvature_1_m: 104.382, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -220.0, speed_m_s: 0.0383944, curvature_1_m: 105.822, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -210.0, speed_m_s: 0.0383604, curvature_1_m: 107.134, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.037804, curvature_1_m: 108.348, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -190.0, speed_m_s: 0.0367899, curvature_1_m: 109.496, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -180.0, speed_m_s: 0.0353954, curvature_1_m: 110.602, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -170.0, speed_m_s: 0.0337063, curvature_1_m: 111.679, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -160.0, speed_m_s: 0.0318138, curvature_1_m: 112.716, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0266066, curvature_1_m: 84.9327, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -140.0, speed_m_s: 0.0248332, curvature_1_m: 67.2714, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -130.0, speed_m_s: 0.0239978, curvature_1_m: 68.0104, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -120.0, speed_m_s: 0.0230293, curvature_1_m: 68.6, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -110.0, speed_m_s: 0.0223777, curvature_1_m: 49.9281, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0213575, curvature_1_m: 51.1842, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -90.0, speed_m_s: 0.0201993, curvature_1_m: 52.043, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -80.0, speed_m_s: 0.0184911, curvature_1_m: 52.0484, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -70.0, speed_m_s: 0.0169076, curvature_1_m: 51.5176, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -60.0, speed_m_s: 0.015575, curvature_1_m: 50.4037, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0144894, curvature_1_m: 48.6075, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -40.0, speed_m_s: 0.0136545, curvature_1_m: 45.336, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -30.0, speed_m_s: 0.0130856, curvature_1_m: 39.2441, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -20.0, speed_m_s: 0.0127888, curvature_1_m: 28.7346, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -10.0, speed_m_s: 0.0127032, curvature_1_m: 13.79, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0127096, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 250.0, bias_v: 10.0, speed_m_s: 0.0127032, curvature_1_m: -13.79, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 20.0, speed_m_s: 0.0127888, curvature_1_m: -28.7346, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 30.0, speed_m_s: 0.0130856, curvature_1_m: -39.2441, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 40.0, speed_m_s: 0.0136545, curvature_1_m: -45.336, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0144894, curvature_1_m: -48.6075, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 60.0, speed_m_s: 0.015575, curvature_1_m: -50.4037, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 70.0, speed_m_s: 0.0169076, curvature_1_m: -51.5176, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 80.0, speed_m_s: 0.0184911, curvature_1_m: -52.0484, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 90.0, speed_m_s: 0.0201993, curvature_1_m: -52.043, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0213575, curvature_1_m: -51.1842, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 110.0, speed_m_s: 0.0223777, curvature_1_m: -49.9281, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 120.0, speed_m_s: 0.0230293, curvature_1_m: -68.6, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 130.0, speed_m_s: 0.0239978, curvature_1_m: -68.0104, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 140.0, speed_m_s: 0.0248332, curvature_1_m: -67.2714, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0266066, curvature_1_m: -84.9327, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 160.0, speed_m_s: 0.0318138, curvature_1_m: -112.716, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 170.0, speed_m_s: 0.0337063, curvature_1_m: -111.679, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 180.0, speed_m_s: 0.0353954, curvature_1_m: -110.602, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 190.0, speed_m_s: 0.0367899, curvature_1_m: -109.496, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.037804, curvature_1_m: -108.348, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 210.0, speed_m_s: 0.0383604, curvature_1_m: -107.134, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 220.0, speed_m_s: 0.0383944, curvature_1_m: -105.822, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 230.0, speed_m_s: 0.0378524, curvature_1_m: -104.382, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 240.0, speed_m_s: 0.0366846, curvature_1_m: -102.785, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0349319, curvature_1_m: -100.877, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0412341, curvature_1_m: 105.196, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -240.0, speed_m_s: 0.0427598, curvature_1_m: 106.409, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -230.0, speed_m_s: 0.0436136, curvature_1_m: 107.53, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -220.0, speed_m_s: 0.0438342, curvature_1_m: 108.569, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -210.0, speed_m_s: 0.0434664, curvature_1_m: 109.545, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0425685, curvature_1_m: 110.475, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -190.0, speed_m_s: 0.0412149, curvature_1_m: 111.373, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -180.0, speed_m_s: 0.0394927, curvature_1_m: 112.247, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -170.0, speed_m_s: 0.0374966, curvature_1_m: 113.095, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -160.0, speed_m_s: 0.0353282, curvature_1_m: 113.884, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0282386, curvature_1_m: 76.7164, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -140.0, speed_m_s: 0.0267253, curvature_1_m: 65.8744, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -130.0, speed_m_s: 0.0258786, curvature_1_m: 66.2024, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -120.0, speed_m_s: 0.0249315, curvature_1_m: 66.2689, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -110.0, speed_m_s: 0.0241376, curvature_1_m: 47.2235, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0231179, curvature_1_m: 48.1716, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -90.0, speed_m_s: 0.0220117, curvature_1_m: 48.8544, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -80.0, speed_m_s: 0.0208066, curvature_1_m: 48.929, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -70.0, speed_m_s: 0.0192236, curvature_1_m: 47.9984, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -60.0, speed_m_s: 0.0177783, curvature_1_m: 46.3336, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0166073, curvature_1_m: 43.8522, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -40.0, speed_m_s: 0.015711, curvature_1_m: 39.9708, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -30.0, speed_m_s: 0.0150685, curvature_1_m: 33.686, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -20.0, speed_m_s: 0.014688, curvature_1_m: 23.3456, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -10.0, speed_m_s: 0.0145221, curvature_1_m: 11.5109, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0145022, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 275.0, bias_v: 10.0, speed_m_s: 0.0145221, curvature_1_m: -11.5109, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 20.0, speed_m_s: 0.014688, curvature_1_m: -23.3456, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 30.0, speed_m_s: 0.0150685, curvature_1_m: -33.686, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 40.0, speed_m_s: 0.015711, curvature_1_m: -39.9708, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0166073, curvature_1_m: -43.8522, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 60.0, speed_m_s: 0.0177783, curvature_1_m: -46.3336, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 70.0, speed_m_s: 0.0192236, curvature_1_m: -47.9984, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 80.0, speed_m_s: 0.0208066, curvature_1_m: -48.929, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 90.0, speed_m_s: 0.0220117, curvature_1_m: -48.8544, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0231179, curvature_1_m: -48.1716, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 110.0, speed_m_s: 0.0241376, curvature_1_m: -47.2235, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 120.0, speed_m_s: 0.0249315, curvature_1_m: -66.2689, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 130.0, speed_m_s: 0.0258786, curvature_1_m: -66.2024, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 140.0, speed_m_s: 0.0267253, curvature_1_m: -65.8744, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0282386, curvature_1_m: -76.7164, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 160.0, speed_m_s: 0.0353282, curvature_1_m: -113.884, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 170.0, speed_m_s: 0.0374966, curvature_1_m: -113.095, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 180.0, speed_m_s: 0.0394927, curvature_1_m: -112.247, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 190.0, speed_m_s: 0.0412149, curvature_1_m: -111.373, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0425685, curvature_1_m: -110.475, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 210.0, speed_m_s: 0.0434664, curvature_1_m: -109.545, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 220.0, speed_m_s: 0.0438342, curvature_1_m: -108.569, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 230.0, speed_m_s: 0.0436136, curvature_1_m: -107.53, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 240.0, speed_m_s: 0.0427598, curvature_1_m: -106.409, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0412341, curvature_1_m: -105.196, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0476232, curvature_1_m: 107.798, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -240.0, speed_m_s: 0.0488727, curvature_1_m: 108.674, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -230.0, speed_m_s: 0.0494335, curvature_1_m: 109.507, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -220.0, speed_m_s: 0.0493415, curvature_1_m: 110.302, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -210.0, speed_m_s: 0.0486463, curvature_1_m: 111.066, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0474155, curvature_1_m: 111.806, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -190.0, speed_m_s: 0.0457338, curvature_1_m: 112.524, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -180.0, speed_m_s: 0.0436979, curvature_1_m: 113.217, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -170.0, speed_m_s: 0.0414102, curvature_1_m: 113.869, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -160.0, speed_m_s: 0.0389839, curvature_1_m: 114.425, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0306717, curvature_1_m: 74.9814, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -140.0, speed_m_s: 0.0288066, curvature_1_m: 63.7456, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -130.0, speed_m_s: 0.0279681, curvature_1_m: 63.7309, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -120.0, speed_m_s: 0.0270448, curvature_1_m: 63.3777, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -110.0, speed_m_s: 0.0260418, curvature_1_m: 44.0884, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0250397, curvature_1_m: 44.6778, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -90.0, speed_m_s: 0.023902, curvature_1_m: 45.1771, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -80.0, speed_m_s: 0.0227592, curvature_1_m: 45.0951, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -70.0, speed_m_s: 0.0216215, curvature_1_m: 44.1846, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -60.0, speed_m_s: 0.0203349, curvature_1_m: 42.1355, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0191429, curvature_1_m: 38.936, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -40.0, speed_m_s: 0.0182633, curvature_1_m: 34.2828, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -30.0, speed_m_s: 0.017695, curvature_1_m: 27.3493, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -20.0, speed_m_s: 0.0173912, curvature_1_m: 18.598, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -10.0, speed_m_s: 0.0173013, curvature_1_m: 9.30513, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0173133, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 300.0, bias_v: 10.0, speed_m_s: 0.0173013, curvature_1_m: -9.30513, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 20.0, speed_m_s: 0.0173912, curvature_1_m: -18.598, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 30.0, speed_m_s: 0.017695, curvature_1_m: -27.3493, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 40.0, speed_m_s: 0.0182633, curvature_1_m: -34.2828, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0191429, curvature_1_m: -38.936, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 60.0, speed_m_s: 0.0203349, curvature_1_m: -42.1355, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 70.0, speed_m_s: 0.0216215, curvature_1_m: -44.1846, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 80.0, speed_m_s: 0.0227592, curvature_1_m: -45.0951, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 90.0, speed_m_s: 0.023902, curvature_1_m: -45.1771, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0250397, curvature_1_m: -44.6778, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 110.0, speed_m_s: 0.0260418, curvature_1_m: -44.0884, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 120.0, speed_m_s: 0.0270448, curvature_1_m: -63.3777, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 130.0, speed_m_s: 0.0279681, curvature_1_m: -63.7309, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 140.0, speed_m_s: 0.0288066, curvature_1_m: -63.7456, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0306717, curvature_1_m: -74.9814, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 160.0, speed_m_s: 0.0389839, curvature_1_m: -114.425, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 170.0, speed_m_s: 0.0414102, curvature_1_m: -113.869, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 180.0, speed_m_s: 0.0436979, curvature_1_m: -113.217, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 190.0, speed_m_s: 0.0457338, curvature_1_m: -112.524, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0474155, curvature_1_m: -111.806, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 210.0, speed_m_s: 0.0486463, curvature_1_m: -111.066, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 220.0, speed_m_s: 0.0493415, curvature_1_m: -110.302, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 230.0, speed_m_s: 0.0494335, curvature_1_m: -109.507, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 240.0, speed_m_s: 0.0488727, curvature_1_m: -108.674, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0476232, curvature_1_m: -107.798, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0540189, curvature_1_m: 109.449, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -240.0, speed_m_s: 0.0550093, curvature_1_m: 110.116, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -230.0, speed_m_s: 0.0552866, curvature_1_m: 110.768, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -220.0, speed_m_s: 0.0548907, curvature_1_m: 111.403, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -210.0, speed_m_s: 0.0538794, curvature_1_m: 112.02, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0523303, curvature_1_m: 112.618, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -190.0, speed_m_s: 0.0503375, curvature_1_m: 113.191, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -180.0, speed_m_s: 0.0480055, curvature_1_m: 113.724, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -170.0, speed_m_s: 0.0454445, curvature_1_m: 114.193, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -160.0, speed_m_s: 0.0378108, curvature_1_m: 90.41, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0334296, curvature_1_m: 73.0755, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -140.0, speed_m_s: 0.0311304, curvature_1_m: 61.1694, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -130.0, speed_m_s: 0.0303288, curvature_1_m: 60.8355, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -120.0, speed_m_s: 0.0294578, curvature_1_m: 60.1295, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -110.0, speed_m_s: 0.0281133, curvature_1_m: 40.7072, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0271681, curvature_1_m: 40.866, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -90.0, speed_m_s: 0.026022, curvature_1_m: 41.1155, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -80.0, speed_m_s: 0.024827, curvature_1_m: 40.9247, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -70.0, speed_m_s: 0.023723, curvature_1_m: 39.7993, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -60.0, speed_m_s: 0.0227829, curvature_1_m: 37.5356, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0219695, curvature_1_m: 33.9906, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -40.0, speed_m_s: 0.0212689, curvature_1_m: 28.7664, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -30.0, speed_m_s: 0.0207946, curvature_1_m: 22.396, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -20.0, speed_m_s: 0.0205925, curvature_1_m: 15.1739, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -10.0, speed_m_s: 0.0206154, curvature_1_m: 7.59444, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0206763, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 325.0, bias_v: 10.0, speed_m_s: 0.0206154, curvature_1_m: -7.59444, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 20.0, speed_m_s: 0.0205925, curvature_1_m: -15.1739, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 30.0, speed_m_s: 0.0207946, curvature_1_m: -22.396, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 40.0, speed_m_s: 0.0212689, curvature_1_m: -28.7664, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0219695, curvature_1_m: -33.9906, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 60.0, speed_m_s: 0.0227829, curvature_1_m: -37.5356, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 70.0, speed_m_s: 0.023723, curvature_1_m: -39.7993, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 80.0, speed_m_s: 0.024827, curvature_1_m: -40.9247, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 90.0, speed_m_s: 0.026022, curvature_1_m: -41.1155, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0271681, curvature_1_m: -40.866, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 110.0, speed_m_s: 0.0281133, curvature_1_m: -40.7072, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 120.0, speed_m_s: 0.0294578, curvature_1_m: -60.1295, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 130.0, speed_m_s: 0.0303288, curvature_1_m: -60.8355, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 140.0, speed_m_s: 0.0311304, curvature_1_m: -61.1694, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0334296, curvature_1_m: -73.0755, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 160.0, speed_m_s: 0.0378108, curvature_1_m: -90.41, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 170.0, speed_m_s: 0.0454445, curvature_1_m: -114.193, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 180.0, speed_m_s: 0.0480055, curvature_1_m: -113.724, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 190.0, speed_m_s: 0.0503375, curvature_1_m: -113.191, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0523303, curvature_1_m: -112.618, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 210.0, speed_m_s: 0.0538794, curvature_1_m: -112.02, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 220.0, speed_m_s: 0.0548907, curvature_1_m: -111.403, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 230.0, speed_m_s: 0.0552866, curvature_1_m: -110.768, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 240.0, speed_m_s: 0.0550093, curvature_1_m: -110.116, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0540189, curvature_1_m: -109.449, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0604012, curvature_1_m: 110.511, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -240.0, speed_m_s: 0.0611432, curvature_1_m: 111.043, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -230.0, speed_m_s: 0.0611479, curvature_1_m: 111.573, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -220.0, speed_m_s: 0.0604617, curvature_1_m: 112.093, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -210.0, speed_m_s: 0.0591511, curvature_1_m: 112.599, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0573031, curvature_1_m: 113.079, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -190.0, speed_m_s: 0.0550194, curvature_1_m: 113.52, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -180.0, speed_m_s: 0.052412, curvature_1_m: 113.903, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -170.0, speed_m_s: 0.0495969, curvature_1_m: 114.191, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -160.0, speed_m_s: 0.0418024, curvature_1_m: 85.371, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0368696, curvature_1_m: 70.8757, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -140.0, speed_m_s: 0.0337533, curvature_1_m: 58.4833, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -130.0, speed_m_s: 0.0330131, curvature_1_m: 57.8863, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -120.0, speed_m_s: 0.0322087, curvature_1_m: 56.9048, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -110.0, speed_m_s: 0.0313772, curvature_1_m: 55.5227, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.029521, curvature_1_m: 36.8893, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -90.0, speed_m_s: 0.0284479, curvature_1_m: 36.7426, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -80.0, speed_m_s: 0.0272591, curvature_1_m: 36.3293, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -70.0, speed_m_s: 0.026159, curvature_1_m: 35.0409, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -60.0, speed_m_s: 0.0252693, curvature_1_m: 32.5682, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0246244, curvature_1_m: 28.7241, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -40.0, speed_m_s: 0.0242251, curvature_1_m: 23.9848, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -30.0, speed_m_s: 0.0240322, curvature_1_m: 18.6771, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -20.0, speed_m_s: 0.0240623, curvature_1_m: 12.6681, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -10.0, speed_m_s: 0.0242368, curvature_1_m: 6.34494, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.0243383, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 350.0, bias_v: 10.0, speed_m_s: 0.0242368, curvature_1_m: -6.34494, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 20.0, speed_m_s: 0.0240623, curvature_1_m: -12.6681, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 30.0, speed_m_s: 0.0240322, curvature_1_m: -18.6771, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 40.0, speed_m_s: 0.0242251, curvature_1_m: -23.9848, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0246244, curvature_1_m: -28.7241, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 60.0, speed_m_s: 0.0252693, curvature_1_m: -32.5682, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 70.0, speed_m_s: 0.026159, curvature_1_m: -35.0409, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 80.0, speed_m_s: 0.0272591, curvature_1_m: -36.3293, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 90.0, speed_m_s: 0.0284479, curvature_1_m: -36.7426, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.029521, curvature_1_m: -36.8893, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 110.0, speed_m_s: 0.0313772, curvature_1_m: -55.5227, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 120.0, speed_m_s: 0.0322087, curvature_1_m: -56.9048, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 130.0, speed_m_s: 0.0330131, curvature_1_m: -57.8863, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 140.0, speed_m_s: 0.0337533, curvature_1_m: -58.4833, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0368696, curvature_1_m: -70.8757, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 160.0, speed_m_s: 0.0418024, curvature_1_m: -85.371, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 170.0, speed_m_s: 0.0495969, curvature_1_m: -114.191, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 180.0, speed_m_s: 0.052412, curvature_1_m: -113.903, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 190.0, speed_m_s: 0.0550194, curvature_1_m: -113.52, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0573031, curvature_1_m: -113.079, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 210.0, speed_m_s: 0.0591511, curvature_1_m: -112.599, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 220.0, speed_m_s: 0.0604617, curvature_1_m: -112.093, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 230.0, speed_m_s: 0.0611479, curvature_1_m: -111.573, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 240.0, speed_m_s: 0.0611432, curvature_1_m: -111.043, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0604012, curvature_1_m: -110.511, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0667442, curvature_1_m: 111.196, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -240.0, speed_m_s: 0.0672501, curvature_1_m: 111.635, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -230.0, speed_m_s: 0.0669971, curvature_1_m: 112.075, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -220.0, speed_m_s: 0.0660393, curvature_1_m: 112.506, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -210.0, speed_m_s: 0.0644509, curvature_1_m: 112.915, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0623261, curvature_1_m: 113.288, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -190.0, speed_m_s: 0.0597744, curvature_1_m: 113.605, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -180.0, speed_m_s: 0.0569127, curvature_1_m: 113.84, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -170.0, speed_m_s: 0.0538636, curvature_1_m: 113.948, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -160.0, speed_m_s: 0.0466362, curvature_1_m: 83.2525, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0416785, curvature_1_m: 68.1816, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -140.0, speed_m_s: 0.0366214, curvature_1_m: 56.0283, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -130.0, speed_m_s: 0.0359435, curvature_1_m: 55.1865, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -120.0, speed_m_s: 0.0352119, curvature_1_m: 53.937, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -110.0, speed_m_s: 0.0344669, curvature_1_m: 52.2711, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0321339, curvature_1_m: 32.853, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -90.0, speed_m_s: 0.0312548, curvature_1_m: 32.1623, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -80.0, speed_m_s: 0.0302059, curvature_1_m: 31.3331, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -70.0, speed_m_s: 0.029169, curvature_1_m: 29.8331, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -60.0, speed_m_s: 0.0283406, curvature_1_m: 27.2011, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.027812, curvature_1_m: 23.4952, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -40.0, speed_m_s: 0.0274819, curvature_1_m: 19.717, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -30.0, speed_m_s: 0.027445, curvature_1_m: 15.1997, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -20.0, speed_m_s: 0.0276452, curvature_1_m: 10.2172, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -10.0, speed_m_s: 0.0278948, curvature_1_m: 5.08923, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.0279725, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 375.0, bias_v: 10.0, speed_m_s: 0.0278948, curvature_1_m: -5.08923, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 20.0, speed_m_s: 0.0276452, curvature_1_m: -10.2172, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 30.0, speed_m_s: 0.027445, curvature_1_m: -15.1997, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 40.0, speed_m_s: 0.0274819, curvature_1_m: -19.717, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.027812, curvature_1_m: -23.4952, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 60.0, speed_m_s: 0.0283406, curvature_1_m: -27.2011, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 70.0, speed_m_s: 0.029169, curvature_1_m: -29.8331, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 80.0, speed_m_s: 0.0302059, curvature_1_m: -31.3331, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 90.0, speed_m_s: 0.0312548, curvature_1_m: -32.1623, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0321339, curvature_1_m: -32.853, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 110.0, speed_m_s: 0.0344669, curvature_1_m: -52.2711, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 120.0, speed_m_s: 0.0352119, curvature_1_m: -53.937, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 130.0, speed_m_s: 0.0359435, curvature_1_m: -55.1865, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 140.0, speed_m_s: 0.0366214, curvature_1_m: -56.0283, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0416785, curvature_1_m: -68.1816, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 160.0, speed_m_s: 0.0466362, curvature_1_m: -83.2525, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 170.0, speed_m_s: 0.0538636, curvature_1_m: -113.948, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 180.0, speed_m_s: 0.0569127, curvature_1_m: -113.84, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 190.0, speed_m_s: 0.0597744, curvature_1_m: -113.605, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0623261, curvature_1_m: -113.288, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 210.0, speed_m_s: 0.0644509, curvature_1_m: -112.915, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 220.0, speed_m_s: 0.0660393, curvature_1_m: -112.506, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 230.0, speed_m_s: 0.0669971, curvature_1_m: -112.075, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 240.0, speed_m_s: 0.0672501, curvature_1_m: -111.635, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0667442, curvature_1_m: -111.196, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0730247, curvature_1_m: 111.632, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -240.0, speed_m_s: 0.0733104, curvature_1_m: 112.001, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -230.0, speed_m_s: 0.0728193, curvature_1_m: 112.368, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -220.0, speed_m_s: 0.0716121, curvature_1_m: 112.72, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -210.0, speed_m_s: 0.0697698, curvature_1_m: 113.041, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0673928, curvature_1_m: 113.312, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -190.0, speed_m_s: 0.064596, curvature_1_m: 113.506, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -180.0, speed_m_s: 0.0615017, curvature_1_m: 113.593, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -170.0, speed_m_s: 0.0582385, curvature_1_m: 113.521, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -160.0, speed_m_s: 0.0549626, curvature_1_m: 113.175, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0468791, curvature_1_m: 65.4075, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -140.0, speed_m_s: 0.0426004, curvature_1_m: 57.6945, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -130.0, speed_m_s: 0.0392458, curvature_1_m: 52.4334, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -120.0, speed_m_s: 0.0386579, curvature_1_m: 50.9382, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -110.0, speed_m_s: 0.0381058, curvature_1_m: 48.983, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0375833, curvature_1_m: 46.6018, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -90.0, speed_m_s: 0.0344694, curvature_1_m: 27.6367, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -80.0, speed_m_s: 0.0337207, curvature_1_m: 26.2138, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -70.0, speed_m_s: 0.0328971, curvature_1_m: 24.3361, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -60.0, speed_m_s: 0.0322561, curvature_1_m: 21.5166, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.031741, curvature_1_m: 18.904, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -40.0, speed_m_s: 0.0315181, curvature_1_m: 15.7093, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -30.0, speed_m_s: 0.0315578, curvature_1_m: 11.9995, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -20.0, speed_m_s: 0.0316794, curvature_1_m: 8.03764, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -10.0, speed_m_s: 0.0317017, curvature_1_m: 4.01989, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.031683, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 400.0, bias_v: 10.0, speed_m_s: 0.0317017, curvature_1_m: -4.01989, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 20.0, speed_m_s: 0.0316794, curvature_1_m: -8.03764, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 30.0, speed_m_s: 0.0315578, curvature_1_m: -11.9995, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 40.0, speed_m_s: 0.0315181, curvature_1_m: -15.7093, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.031741, curvature_1_m: -18.904, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 60.0, speed_m_s: 0.0322561, curvature_1_m: -21.5166, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 70.0, speed_m_s: 0.0328971, curvature_1_m: -24.3361, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 80.0, speed_m_s: 0.0337207, curvature_1_m: -26.2138, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 90.0, speed_m_s: 0.0344694, curvature_1_m: -27.6367, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0375833, curvature_1_m: -46.6018, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 110.0, speed_m_s: 0.0381058, curvature_1_m: -48.983, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 120.0, speed_m_s: 0.0386579, curvature_1_m: -50.9382, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 130.0, speed_m_s: 0.0392458, curvature_1_m: -52.4334, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 140.0, speed_m_s: 0.0426004, curvature_1_m: -57.6945, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0468791, curvature_1_m: -65.4075, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 160.0, speed_m_s: 0.0549626, curvature_1_m: -113.175, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 170.0, speed_m_s: 0.0582385, curvature_1_m: -113.521, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 180.0, speed_m_s: 0.0615017, curvature_1_m: -113.593, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 190.0, speed_m_s: 0.064596, curvature_1_m: -113.506, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0673928, curvature_1_m: -113.312, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 210.0, speed_m_s: 0.0697698, curvature_1_m: -113.041, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 220.0, speed_m_s: 0.0716121, curvature_1_m: -112.72, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 230.0, speed_m_s: 0.0728193, curvature_1_m: -112.368, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 240.0, speed_m_s: 0.0733104, curvature_1_m: -112.001, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0730247, curvature_1_m: -111.632, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0792243, curvature_1_m: 111.896, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -240.0, speed_m_s: 0.0793095, curvature_1_m: 112.206, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -230.0, speed_m_s: 0.0786031, curvature_1_m: 112.508, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -220.0, speed_m_s: 0.0771712, curvature_1_m: 112.787, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -210.0, speed_m_s: 0.0751, curvature_1_m: 113.023, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0724952, curvature_1_m: 113.193, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -190.0, speed_m_s: 0.069477, curvature_1_m: 113.266, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -180.0, speed_m_s: 0.0661728, curvature_1_m: 113.204, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -170.0, speed_m_s: 0.0627156, curvature_1_m: 112.95, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -160.0, speed_m_s: 0.0592675, curvature_1_m: 112.389, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0524044, curvature_1_m: 62.8756, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -140.0, speed_m_s: 0.0517558, curvature_1_m: 61.0891, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -130.0, speed_m_s: 0.0435277, curvature_1_m: 49.3216, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -120.0, speed_m_s: 0.0432972, curvature_1_m: 47.6294, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -110.0, speed_m_s: 0.0430488, curvature_1_m: 45.4893, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.0428293, curvature_1_m: 42.9016, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -90.0, speed_m_s: 0.0426147, curvature_1_m: 39.9303, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -80.0, speed_m_s: 0.0374462, curvature_1_m: 21.618, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -70.0, speed_m_s: 0.0370881, curvature_1_m: 19.1314, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -60.0, speed_m_s: 0.0366308, curvature_1_m: 16.9944, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.0362059, curvature_1_m: 14.873, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -40.0, speed_m_s: 0.035923, curvature_1_m: 12.346, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -30.0, speed_m_s: 0.0357325, curvature_1_m: 9.48994, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -20.0, speed_m_s: 0.0355817, curvature_1_m: 6.41903, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -10.0, speed_m_s: 0.0354871, curvature_1_m: 3.22442, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.0354569, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 425.0, bias_v: 10.0, speed_m_s: 0.0354871, curvature_1_m: -3.22442, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 20.0, speed_m_s: 0.0355817, curvature_1_m: -6.41903, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 30.0, speed_m_s: 0.0357325, curvature_1_m: -9.48994, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 40.0, speed_m_s: 0.035923, curvature_1_m: -12.346, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.0362059, curvature_1_m: -14.873, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 60.0, speed_m_s: 0.0366308, curvature_1_m: -16.9944, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 70.0, speed_m_s: 0.0370881, curvature_1_m: -19.1314, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 80.0, speed_m_s: 0.0374462, curvature_1_m: -21.618, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 90.0, speed_m_s: 0.0426147, curvature_1_m: -39.9303, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.0428293, curvature_1_m: -42.9016, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 110.0, speed_m_s: 0.0430488, curvature_1_m: -45.4893, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 120.0, speed_m_s: 0.0432972, curvature_1_m: -47.6294, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 130.0, speed_m_s: 0.0435277, curvature_1_m: -49.3216, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 140.0, speed_m_s: 0.0517558, curvature_1_m: -61.0891, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0524044, curvature_1_m: -62.8756, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 160.0, speed_m_s: 0.0592675, curvature_1_m: -112.389, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 170.0, speed_m_s: 0.0627156, curvature_1_m: -112.95, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 180.0, speed_m_s: 0.0661728, curvature_1_m: -113.204, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 190.0, speed_m_s: 0.069477, curvature_1_m: -113.266, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0724952, curvature_1_m: -113.193, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 210.0, speed_m_s: 0.0751, curvature_1_m: -113.023, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 220.0, speed_m_s: 0.0771712, curvature_1_m: -112.787, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 230.0, speed_m_s: 0.0786031, curvature_1_m: -112.508, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 240.0, speed_m_s: 0.0793095, curvature_1_m: -112.206, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0792243, curvature_1_m: -111.896, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0853289, curvature_1_m: 112.034, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -240.0, speed_m_s: 0.0852358, curvature_1_m: 112.291, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -230.0, speed_m_s: 0.0843387, curvature_1_m: 112.533, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -220.0, speed_m_s: 0.0827072, curvature_1_m: 112.741, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -210.0, speed_m_s: 0.0804324, curvature_1_m: 112.893, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0776253, curvature_1_m: 112.961, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -190.0, speed_m_s: 0.0744092, curvature_1_m: 112.911, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -180.0, speed_m_s: 0.0709157, curvature_1_m: 112.701, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -170.0, speed_m_s: 0.0672855, curvature_1_m: 112.266, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -160.0, speed_m_s: 0.0636813, curvature_1_m: 111.494, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.0620249, curvature_1_m: 69.8298, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -140.0, speed_m_s: 0.0579091, curvature_1_m: 58.6723, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -130.0, speed_m_s: 0.0487721, curvature_1_m: 46.5072, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -120.0, speed_m_s: 0.0486295, curvature_1_m: 44.6345, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -110.0, speed_m_s: 0.0485517, curvature_1_m: 42.2723, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.0484816, curvature_1_m: 39.5028, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -90.0, speed_m_s: 0.0484793, curvature_1_m: 36.3609, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -80.0, speed_m_s: 0.0486323, curvature_1_m: 32.8505, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -70.0, speed_m_s: 0.0486938, curvature_1_m: 29.4311, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -60.0, speed_m_s: 0.0403727, curvature_1_m: 13.9943, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.0400417, curvature_1_m: 12.1444, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -40.0, speed_m_s: 0.0397664, curvature_1_m: 10.0458, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -30.0, speed_m_s: 0.0395585, curvature_1_m: 7.71695, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -20.0, speed_m_s: 0.0394228, curvature_1_m: 5.21219, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -10.0, speed_m_s: 0.0393477, curvature_1_m: 2.62153, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.0393196, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 450.0, bias_v: 10.0, speed_m_s: 0.0393477, curvature_1_m: -2.62153, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 20.0, speed_m_s: 0.0394228, curvature_1_m: -5.21219, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 30.0, speed_m_s: 0.0395585, curvature_1_m: -7.71695, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 40.0, speed_m_s: 0.0397664, curvature_1_m: -10.0458, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.0400417, curvature_1_m: -12.1444, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 60.0, speed_m_s: 0.0403727, curvature_1_m: -13.9943, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 70.0, speed_m_s: 0.0486938, curvature_1_m: -29.4311, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 80.0, speed_m_s: 0.0486323, curvature_1_m: -32.8505, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 90.0, speed_m_s: 0.0484793, curvature_1_m: -36.3609, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.0484816, curvature_1_m: -39.5028, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 110.0, speed_m_s: 0.0485517, curvature_1_m: -42.2723, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 120.0, speed_m_s: 0.0486295, curvature_1_m: -44.6345, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 130.0, speed_m_s: 0.0487721, curvature_1_m: -46.5072, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 140.0, speed_m_s: 0.0579091, curvature_1_m: -58.6723, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.0620249, curvature_1_m: -69.8298, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 160.0, speed_m_s: 0.0636813, curvature_1_m: -111.494, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 170.0, speed_m_s: 0.0672855, curvature_1_m: -112.266, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 180.0, speed_m_s: 0.0709157, curvature_1_m: -112.701, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 190.0, speed_m_s: 0.0744092, curvature_1_m: -112.911, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0776253, curvature_1_m: -112.961, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 210.0, speed_m_s: 0.0804324, curvature_1_m: -112.893, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 220.0, speed_m_s: 0.0827072, curvature_1_m: -112.741, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 230.0, speed_m_s: 0.0843387, curvature_1_m: -112.533, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 240.0, speed_m_s: 0.0852358, curvature_1_m: -112.291, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0853289, curvature_1_m: -112.034, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0913282, curvature_1_m: 112.078, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -240.0, speed_m_s: 0.0910796, curvature_1_m: 112.284, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -230.0, speed_m_s: 0.0900165, curvature_1_m: 112.466, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -220.0, speed_m_s: 0.0882103, curvature_1_m: 112.604, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -210.0, speed_m_s: 0.085758, curvature_1_m: 112.672, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0827715, curvature_1_m: 112.638, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -190.0, speed_m_s: 0.0793818, curvature_1_m: 112.465, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -180.0, speed_m_s: 0.075722, curvature_1_m: 112.105, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -170.0, speed_m_s: 0.0719389, curvature_1_m: 111.49, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -160.0, speed_m_s: 0.0681964, curvature_1_m: 110.509, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.0676936, curvature_1_m: 90.5582, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -140.0, speed_m_s: 0.0646251, curvature_1_m: 56.7428, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -130.0, speed_m_s: 0.0636024, curvature_1_m: 55.0635, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -120.0, speed_m_s: 0.0543086, curvature_1_m: 41.7816, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -110.0, speed_m_s: 0.0543418, curvature_1_m: 39.2936, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.0544588, curvature_1_m: 36.4125, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -90.0, speed_m_s: 0.0546829, curvature_1_m: 33.1716, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -80.0, speed_m_s: 0.0549708, curvature_1_m: 29.8082, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -70.0, speed_m_s: 0.0551118, curvature_1_m: 26.6008, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -60.0, speed_m_s: 0.0553398, curvature_1_m: 23.2089, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.0557094, curvature_1_m: 19.5368, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -40.0, speed_m_s: 0.0435962, curvature_1_m: 8.25192, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -30.0, speed_m_s: 0.0434565, curvature_1_m: 6.31236, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -20.0, speed_m_s: 0.0433787, curvature_1_m: 4.25906, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -10.0, speed_m_s: 0.0433035, curvature_1_m: 2.1459, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.043271, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 475.0, bias_v: 10.0, speed_m_s: 0.0433035, curvature_1_m: -2.1459, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 20.0, speed_m_s: 0.0433787, curvature_1_m: -4.25906, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 30.0, speed_m_s: 0.0434565, curvature_1_m: -6.31236, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 40.0, speed_m_s: 0.0435962, curvature_1_m: -8.25192, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.0557094, curvature_1_m: -19.5368, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 60.0, speed_m_s: 0.0553398, curvature_1_m: -23.2089, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 70.0, speed_m_s: 0.0551118, curvature_1_m: -26.6008, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 80.0, speed_m_s: 0.0549708, curvature_1_m: -29.8082, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 90.0, speed_m_s: 0.0546829, curvature_1_m: -33.1716, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.0544588, curvature_1_m: -36.4125, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 110.0, speed_m_s: 0.0543418, curvature_1_m: -39.2936, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 120.0, speed_m_s: 0.0543086, curvature_1_m: -41.7816, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 130.0, speed_m_s: 0.0636024, curvature_1_m: -55.0635, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 140.0, speed_m_s: 0.0646251, curvature_1_m: -56.7428, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.0676936, curvature_1_m: -90.5582, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 160.0, speed_m_s: 0.0681964, curvature_1_m: -110.509, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 170.0, speed_m_s: 0.0719389, curvature_1_m: -111.49, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 180.0, speed_m_s: 0.075722, curvature_1_m: -112.105, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 190.0, speed_m_s: 0.0793818, curvature_1_m: -112.465, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0827715, curvature_1_m: -112.638, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 210.0, speed_m_s: 0.085758, curvature_1_m: -112.672, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 220.0, speed_m_s: 0.0882103, curvature_1_m: -112.604, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 230.0, speed_m_s: 0.0900165, curvature_1_m: -112.466, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 240.0, speed_m_s: 0.0910796, curvature_1_m: -112.284, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0913282, curvature_1_m: -112.078, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0972119, curvature_1_m: 112.046, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -240.0, speed_m_s: 0.0968314, curvature_1_m: 112.202, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -230.0, speed_m_s: 0.0956262, curvature_1_m: 112.324, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -220.0, speed_m_s: 0.0936711, curvature_1_m: 112.392, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -210.0, speed_m_s: 0.0910643, curvature_1_m: 112.375, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0879253, curvature_1_m: 112.238, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -190.0, speed_m_s: 0.0843832, curvature_1_m: 111.941, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -180.0, speed_m_s: 0.0805804, curvature_1_m: 111.43, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -170.0, speed_m_s: 0.0766649, curvature_1_m: 110.636, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -160.0, speed_m_s: 0.0728032, curvature_1_m: 109.45, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0691951, curvature_1_m: 107.688, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -140.0, speed_m_s: 0.0733247, curvature_1_m: 69.3932, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -130.0, speed_m_s: 0.0696706, curvature_1_m: 55.9195, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -120.0, speed_m_s: 0.0640994, curvature_1_m: 49.1152, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -110.0, speed_m_s: 0.0604902, curvature_1_m: 36.5485, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.0608267, curvature_1_m: 33.5811, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -90.0, speed_m_s: 0.0612751, curvature_1_m: 30.3782, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -80.0, speed_m_s: 0.0615175, curvature_1_m: 27.3536, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -70.0, speed_m_s: 0.0617758, curvature_1_m: 24.2403, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -60.0, speed_m_s: 0.0621975, curvature_1_m: 20.9052, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.0627529, curvature_1_m: 17.3168, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -40.0, speed_m_s: 0.0632845, curvature_1_m: 13.835, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -30.0, speed_m_s: 0.0637381, curvature_1_m: 10.3322, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -20.0, speed_m_s: 0.0642002, curvature_1_m: 6.83367, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -10.0, speed_m_s: 0.0645297, curvature_1_m: 3.40737, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.0646555, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 500.0, bias_v: 10.0, speed_m_s: 0.0645297, curvature_1_m: -3.40737, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 20.0, speed_m_s: 0.0642002, curvature_1_m: -6.83367, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 30.0, speed_m_s: 0.0637381, curvature_1_m: -10.3322, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 40.0, speed_m_s: 0.0632845, curvature_1_m: -13.835, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.0627529, curvature_1_m: -17.3168, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 60.0, speed_m_s: 0.0621975, curvature_1_m: -20.9052, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 70.0, speed_m_s: 0.0617758, curvature_1_m: -24.2403, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 80.0, speed_m_s: 0.0615175, curvature_1_m: -27.3536, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 90.0, speed_m_s: 0.0612751, curvature_1_m: -30.3782, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.0608267, curvature_1_m: -33.5811, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 110.0, speed_m_s: 0.0604902, curvature_1_m: -36.5485, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 120.0, speed_m_s: 0.0640994, curvature_1_m: -49.1152, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 130.0, speed_m_s: 0.0696706, curvature_1_m: -55.9195, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 140.0, speed_m_s: 0.0733247, curvature_1_m: -69.3932, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0691951, curvature_1_m: -107.688, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 160.0, speed_m_s: 0.0728032, curvature_1_m: -109.45, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 170.0, speed_m_s: 0.0766649, curvature_1_m: -110.636, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 180.0, speed_m_s: 0.0805804, curvature_1_m: -111.43, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 190.0, speed_m_s: 0.0843832, curvature_1_m: -111.941, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0879253, curvature_1_m: -112.238, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 210.0, speed_m_s: 0.0910643, curvature_1_m: -112.375, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 220.0, speed_m_s: 0.0936711, curvature_1_m: -112.392, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 230.0, speed_m_s: 0.0956262, curvature_1_m: -112.324, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 240.0, speed_m_s: 0.0968314, curvature_1_m: -112.202, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0972119, curvature_1_m: -112.046, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.00199912, curvature_1_m: 47.1488, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -240.0, speed_m_s: 0.00261827, curvature_1_m: 37.9806, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -230.0, speed_m_s: 0.00297388, curvature_1_m: 35.2899, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -220.0, speed_m_s: 0.00337261, curvature_1_m: 33.0654, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -210.0, speed_m_s: 0.00412585, curvature_1_m: 35.4987, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.0055232, curvature_1_m: 42.3637, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -190.0, speed_m_s: 0.00776072, curvature_1_m: 49.0995, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -180.0, speed_m_s: 0.0105642, curvature_1_m: 52.5157, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -170.0, speed_m_s: 0.0119289, curvature_1_m: 59.7197, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -160.0, speed_m_s: 0.0125501, curvature_1_m: 65.4044, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0128899, curvature_1_m: 68.5241, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -140.0, speed_m_s: 0.0128293, curvature_1_m: 70.9786, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -130.0, speed_m_s: 0.0124049, curvature_1_m: 73.5777, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -120.0, speed_m_s: 0.011657, curvature_1_m: 76.8956, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -110.0, speed_m_s: 0.0105772, curvature_1_m: 82.4416, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.00951259, curvature_1_m: 87.248, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -90.0, speed_m_s: 0.0113501, curvature_1_m: 52.2095, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -80.0, speed_m_s: 0.0117603, curvature_1_m: 38.1005, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -70.0, speed_m_s: 0.0105775, curvature_1_m: 38.9189, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -60.0, speed_m_s: 0.00889309, curvature_1_m: 38.4282, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.00770923, curvature_1_m: 41.2933, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -40.0, speed_m_s: 0.00661398, curvature_1_m: 44.4994, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -30.0, speed_m_s: 0.00564828, curvature_1_m: 44.8693, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -20.0, speed_m_s: 0.00584295, curvature_1_m: 23.5476, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -10.0, speed_m_s: 0.00528947, curvature_1_m: 13.4553, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.0051031, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 100.0, bias_v: 10.0, speed_m_s: 0.00528947, curvature_1_m: -13.4553, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 20.0, speed_m_s: 0.00584295, curvature_1_m: -23.5476, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 30.0, speed_m_s: 0.00564828, curvature_1_m: -44.8693, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 40.0, speed_m_s: 0.00661398, curvature_1_m: -44.4994, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.00770923, curvature_1_m: -41.2933, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 60.0, speed_m_s: 0.00889309, curvature_1_m: -38.4282, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 70.0, speed_m_s: 0.0105775, curvature_1_m: -38.9189, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 80.0, speed_m_s: 0.0117603, curvature_1_m: -38.1005, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 90.0, speed_m_s: 0.0113501, curvature_1_m: -52.2095, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.00951259, curvature_1_m: -87.248, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 110.0, speed_m_s: 0.0105772, curvature_1_m: -82.4416, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 120.0, speed_m_s: 0.011657, curvature_1_m: -76.8956, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 130.0, speed_m_s: 0.0124049, curvature_1_m: -73.5777, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 140.0, speed_m_s: 0.0128293, curvature_1_m: -70.9786, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0128899, curvature_1_m: -68.5241, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 160.0, speed_m_s: 0.0125501, curvature_1_m: -65.4044, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 170.0, speed_m_s: 0.0119289, curvature_1_m: -59.7197, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 180.0, speed_m_s: 0.0105642, curvature_1_m: -52.5157, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 190.0, speed_m_s: 0.00776072, curvature_1_m: -49.0995, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.0055232, curvature_1_m: -42.3637, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 210.0, speed_m_s: 0.00412585, curvature_1_m: -35.4987, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 220.0, speed_m_s: 0.00337261, curvature_1_m: -33.0654, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 230.0, speed_m_s: 0.00297388, curvature_1_m: -35.2899, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 240.0, speed_m_s: 0.00261827, curvature_1_m: -37.9806, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.00199912, curvature_1_m: -47.1488, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.00427815, curvature_1_m: 34.6394, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -240.0, speed_m_s: 0.00490535, curvature_1_m: 37.118, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -230.0, speed_m_s: 0.00623206, curvature_1_m: 44.059, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -220.0, speed_m_s: 0.00827082, curvature_1_m: 51.2529, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -210.0, speed_m_s: 0.0115857, curvature_1_m: 55.1206, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.0142467, curvature_1_m: 59.6456, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -190.0, speed_m_s: 0.0152408, curvature_1_m: 70.0376, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -180.0, speed_m_s: 0.0161703, curvature_1_m: 74.54, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -170.0, speed_m_s: 0.0166548, curvature_1_m: 77.4427, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -160.0, speed_m_s: 0.0166919, curvature_1_m: 79.9217, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0163159, curvature_1_m: 82.5219, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -140.0, speed_m_s: 0.015447, curvature_1_m: 86.9023, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -130.0, speed_m_s: 0.0143976, curvature_1_m: 91.0626, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -120.0, speed_m_s: 0.0132515, curvature_1_m: 94.8698, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -110.0, speed_m_s: 0.0132883, curvature_1_m: 77.1872, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0134895, curvature_1_m: 59.9084, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -90.0, speed_m_s: 0.0137553, curvature_1_m: 43.8467, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -80.0, speed_m_s: 0.0126173, curvature_1_m: 43.3895, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -70.0, speed_m_s: 0.0115781, curvature_1_m: 42.9503, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -60.0, speed_m_s: 0.00968191, curvature_1_m: 41.496, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.00865322, curvature_1_m: 42.6683, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -40.0, speed_m_s: 0.00772057, curvature_1_m: 43.4519, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -30.0, speed_m_s: 0.00933567, curvature_1_m: 22.2288, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -20.0, speed_m_s: 0.00847328, curvature_1_m: 17.3501, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -10.0, speed_m_s: 0.00794699, curvature_1_m: 9.59362, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.00776997, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 125.0, bias_v: 10.0, speed_m_s: 0.00794699, curvature_1_m: -9.59362, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 20.0, speed_m_s: 0.00847328, curvature_1_m: -17.3501, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 30.0, speed_m_s: 0.00933567, curvature_1_m: -22.2288, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 40.0, speed_m_s: 0.00772057, curvature_1_m: -43.4519, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.00865322, curvature_1_m: -42.6683, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 60.0, speed_m_s: 0.00968191, curvature_1_m: -41.496, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 70.0, speed_m_s: 0.0115781, curvature_1_m: -42.9503, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 80.0, speed_m_s: 0.0126173, curvature_1_m: -43.3895, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 90.0, speed_m_s: 0.0137553, curvature_1_m: -43.8467, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0134895, curvature_1_m: -59.9084, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 110.0, speed_m_s: 0.0132883, curvature_1_m: -77.1872, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 120.0, speed_m_s: 0.0132515, curvature_1_m: -94.8698, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 130.0, speed_m_s: 0.0143976, curvature_1_m: -91.0626, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 140.0, speed_m_s: 0.015447, curvature_1_m: -86.9023, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0163159, curvature_1_m: -82.5219, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 160.0, speed_m_s: 0.0166919, curvature_1_m: -79.9217, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 170.0, speed_m_s: 0.0166548, curvature_1_m: -77.4427, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 180.0, speed_m_s: 0.0161703, curvature_1_m: -74.54, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 190.0, speed_m_s: 0.0152408, curvature_1_m: -70.0376, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.0142467, curvature_1_m: -59.6456, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 210.0, speed_m_s: 0.0115857, curvature_1_m: -55.1206, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 220.0, speed_m_s: 0.00827082, curvature_1_m: -51.2529, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 230.0, speed_m_s: 0.00623206, curvature_1_m: -44.059, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 240.0, speed_m_s: 0.00490535, curvature_1_m: -37.118, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.00427815, curvature_1_m: -34.6394, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00808916, curvature_1_m: 52.9419, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -240.0, speed_m_s: 0.0109093, curvature_1_m: 58.1092, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -230.0, speed_m_s: 0.0146239, curvature_1_m: 60.1996, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -220.0, speed_m_s: 0.0169388, curvature_1_m: 67.368, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -210.0, speed_m_s: 0.0183351, curvature_1_m: 76.7962, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.0196329, curvature_1_m: 80.9972, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -190.0, speed_m_s: 0.0204357, curvature_1_m: 83.9262, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -180.0, speed_m_s: 0.0207405, curvature_1_m: 86.4528, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -170.0, speed_m_s: 0.0204882, curvature_1_m: 89.7003, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -160.0, speed_m_s: 0.0198048, curvature_1_m: 93.4296, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0188689, curvature_1_m: 96.6937, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -140.0, speed_m_s: 0.0177424, curvature_1_m: 99.662, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -130.0, speed_m_s: 0.0164952, curvature_1_m: 102.381, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -120.0, speed_m_s: 0.0160573, curvature_1_m: 80.6172, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -110.0, speed_m_s: 0.0156033, curvature_1_m: 67.8639, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0155494, curvature_1_m: 51.7068, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -90.0, speed_m_s: 0.0142738, curvature_1_m: 50.7314, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -80.0, speed_m_s: 0.0131652, curvature_1_m: 49.4736, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -70.0, speed_m_s: 0.0122071, curvature_1_m: 48.1271, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -60.0, speed_m_s: 0.0107266, curvature_1_m: 42.9069, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.00970208, curvature_1_m: 43.3499, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -40.0, speed_m_s: 0.00888734, curvature_1_m: 42.4331, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -30.0, speed_m_s: 0.00819191, curvature_1_m: 39.0284, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -20.0, speed_m_s: 0.00764403, curvature_1_m: 31.427, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -10.0, speed_m_s: 0.0105955, curvature_1_m: 7.38692, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.0104335, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 150.0, bias_v: 10.0, speed_m_s: 0.0105955, curvature_1_m: -7.38692, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 20.0, speed_m_s: 0.00764403, curvature_1_m: -31.427, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 30.0, speed_m_s: 0.00819191, curvature_1_m: -39.0284, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 40.0, speed_m_s: 0.00888734, curvature_1_m: -42.4331, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.00970208, curvature_1_m: -43.3499, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 60.0, speed_m_s: 0.0107266, curvature_1_m: -42.9069, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 70.0, speed_m_s: 0.0122071, curvature_1_m: -48.1271, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 80.0, speed_m_s: 0.0131652, curvature_1_m: -49.4736, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 90.0, speed_m_s: 0.0142738, curvature_1_m: -50.7314, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0155494, curvature_1_m: -51.7068, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 110.0, speed_m_s: 0.0156033, curvature_1_m: -67.8639, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 120.0, speed_m_s: 0.0160573, curvature_1_m: -80.6172, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 130.0, speed_m_s: 0.0164952, curvature_1_m: -102.381, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 140.0, speed_m_s: 0.0177424, curvature_1_m: -99.662, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0188689, curvature_1_m: -96.6937, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 160.0, speed_m_s: 0.0198048, curvature_1_m: -93.4296, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 170.0, speed_m_s: 0.0204882, curvature_1_m: -89.7003, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 180.0, speed_m_s: 0.0207405, curvature_1_m: -86.4528, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 190.0, speed_m_s: 0.0204357, curvature_1_m: -83.9262, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.0196329, curvature_1_m: -80.9972, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 210.0, speed_m_s: 0.0183351, curvature_1_m: -76.7962, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 220.0, speed_m_s: 0.0169388, curvature_1_m: -67.368, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 230.0, speed_m_s: 0.0146239, curvature_1_m: -60.1996, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 240.0, speed_m_s: 0.0109093, curvature_1_m: -58.1092, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00808916, curvature_1_m: -52.9419, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.0168869, curvature_1_m: 64.9725, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -240.0, speed_m_s: 0.0193718, curvature_1_m: 70.974, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -230.0, speed_m_s: 0.0209116, curvature_1_m: 81.1941, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -220.0, speed_m_s: 0.0226944, curvature_1_m: 85.5493, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -210.0, speed_m_s: 0.0240037, curvature_1_m: 88.5677, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0247757, curvature_1_m: 91.1016, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -190.0, speed_m_s: 0.0248622, curvature_1_m: 94.6386, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -180.0, speed_m_s: 0.0245597, curvature_1_m: 97.6719, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -170.0, speed_m_s: 0.0238771, curvature_1_m: 100.329, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -160.0, speed_m_s: 0.0228817, curvature_1_m: 102.749, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0216508, curvature_1_m: 105.007, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -140.0, speed_m_s: 0.0202632, curvature_1_m: 107.121, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -130.0, speed_m_s: 0.0188811, curvature_1_m: 87.6362, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -120.0, speed_m_s: 0.0182943, curvature_1_m: 69.454, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -110.0, speed_m_s: 0.0169172, curvature_1_m: 71.5564, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0168121, curvature_1_m: 54.4787, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -90.0, speed_m_s: 0.0151138, curvature_1_m: 55.5424, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -80.0, speed_m_s: 0.0138218, curvature_1_m: 54.7689, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -70.0, speed_m_s: 0.0128843, curvature_1_m: 52.6019, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -60.0, speed_m_s: 0.0121114, curvature_1_m: 50.6623, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0114355, curvature_1_m: 49.2393, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -40.0, speed_m_s: 0.0101771, curvature_1_m: 41.289, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -30.0, speed_m_s: 0.00953528, curvature_1_m: 36.9967, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -20.0, speed_m_s: 0.00907544, curvature_1_m: 28.9695, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -10.0, speed_m_s: 0.00877377, curvature_1_m: 16.5351, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.00869817, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 175.0, bias_v: 10.0, speed_m_s: 0.00877377, curvature_1_m: -16.5351, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 20.0, speed_m_s: 0.00907544, curvature_1_m: -28.9695, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 30.0, speed_m_s: 0.00953528, curvature_1_m: -36.9967, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 40.0, speed_m_s: 0.0101771, curvature_1_m: -41.289, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0114355, curvature_1_m: -49.2393, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 60.0, speed_m_s: 0.0121114, curvature_1_m: -50.6623, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 70.0, speed_m_s: 0.0128843, curvature_1_m: -52.6019, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 80.0, speed_m_s: 0.0138218, curvature_1_m: -54.7689, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 90.0, speed_m_s: 0.0151138, curvature_1_m: -55.5424, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0168121, curvature_1_m: -54.4787, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 110.0, speed_m_s: 0.0169172, curvature_1_m: -71.5564, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 120.0, speed_m_s: 0.0182943, curvature_1_m: -69.454, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 130.0, speed_m_s: 0.0188811, curvature_1_m: -87.6362, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 140.0, speed_m_s: 0.0202632, curvature_1_m: -107.121, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0216508, curvature_1_m: -105.007, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 160.0, speed_m_s: 0.0228817, curvature_1_m: -102.749, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 170.0, speed_m_s: 0.0238771, curvature_1_m: -100.329, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 180.0, speed_m_s: 0.0245597, curvature_1_m: -97.6719, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 190.0, speed_m_s: 0.0248622, curvature_1_m: -94.6386, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0247757, curvature_1_m: -91.1016, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 210.0, speed_m_s: 0.0240037, curvature_1_m: -88.5677, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 220.0, speed_m_s: 0.0226944, curvature_1_m: -85.5493, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 230.0, speed_m_s: 0.0209116, curvature_1_m: -81.1941, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 240.0, speed_m_s: 0.0193718, curvature_1_m: -70.974, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.0168869, curvature_1_m: -64.9725, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.0229078, curvature_1_m: 83.6031, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -240.0, speed_m_s: 0.0250641, curvature_1_m: 88.7054, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -230.0, speed_m_s: 0.0270162, curvature_1_m: 91.8968, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -220.0, speed_m_s: 0.0284067, curvature_1_m: 94.6818, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -210.0, speed_m_s: 0.0291151, curvature_1_m: 97.9251, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0293947, curvature_1_m: 100.475, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -190.0, speed_m_s: 0.0291788, curvature_1_m: 102.679, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -180.0, speed_m_s: 0.0285172, curvature_1_m: 104.667, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -170.0, speed_m_s: 0.0274841, curvature_1_m: 106.511, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -160.0, speed_m_s: 0.0261593, curvature_1_m: 108.266, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0246271, curvature_1_m: 109.954, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -140.0, speed_m_s: 0.0229838, curvature_1_m: 111.509, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -130.0, speed_m_s: 0.0208058, curvature_1_m: 79.5178, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -120.0, speed_m_s: 0.0199708, curvature_1_m: 70.6829, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -110.0, speed_m_s: 0.0185338, curvature_1_m: 72.3283, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0184196, curvature_1_m: 54.7005, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -90.0, speed_m_s: 0.0166831, curvature_1_m: 55.7399, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -80.0, speed_m_s: 0.0150343, curvature_1_m: 56.4959, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -70.0, speed_m_s: 0.0136873, curvature_1_m: 56.2143, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -60.0, speed_m_s: 0.0128633, curvature_1_m: 53.6662, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0122576, curvature_1_m: 50.8649, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -40.0, speed_m_s: 0.0117505, curvature_1_m: 47.3624, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -30.0, speed_m_s: 0.0113192, curvature_1_m: 41.6968, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -20.0, speed_m_s: 0.0111529, curvature_1_m: 25.6605, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -10.0, speed_m_s: 0.0109235, curvature_1_m: 14.0476, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0108583, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 200.0, bias_v: 10.0, speed_m_s: 0.0109235, curvature_1_m: -14.0476, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 20.0, speed_m_s: 0.0111529, curvature_1_m: -25.6605, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 30.0, speed_m_s: 0.0113192, curvature_1_m: -41.6968, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 40.0, speed_m_s: 0.0117505, curvature_1_m: -47.3624, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0122576, curvature_1_m: -50.8649, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 60.0, speed_m_s: 0.0128633, curvature_1_m: -53.6662, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 70.0, speed_m_s: 0.0136873, curvature_1_m: -56.2143, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 80.0, speed_m_s: 0.0150343, curvature_1_m: -56.4959, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 90.0, speed_m_s: 0.0166831, curvature_1_m: -55.7399, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0184196, curvature_1_m: -54.7005, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 110.0, speed_m_s: 0.0185338, curvature_1_m: -72.3283, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 120.0, speed_m_s: 0.0199708, curvature_1_m: -70.6829, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 130.0, speed_m_s: 0.0208058, curvature_1_m: -79.5178, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 140.0, speed_m_s: 0.0229838, curvature_1_m: -111.509, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0246271, curvature_1_m: -109.954, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 160.0, speed_m_s: 0.0261593, curvature_1_m: -108.266, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 170.0, speed_m_s: 0.0274841, curvature_1_m: -106.511, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 180.0, speed_m_s: 0.0285172, curvature_1_m: -104.667, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 190.0, speed_m_s: 0.0291788, curvature_1_m: -102.679, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0293947, curvature_1_m: -100.475, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 210.0, speed_m_s: 0.0291151, curvature_1_m: -97.9251, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 220.0, speed_m_s: 0.0284067, curvature_1_m: -94.6818, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 230.0, speed_m_s: 0.0270162, curvature_1_m: -91.8968, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 240.0, speed_m_s: 0.0250641, curvature_1_m: -88.7054, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.0229078, curvature_1_m: -83.6031, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.0291164, curvature_1_m: 94.2207, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -240.0, speed_m_s: 0.0312366, curvature_1_m: 97.2756, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -230.0, speed_m_s: 0.0327761, curvature_1_m: 100.157, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -220.0, speed_m_s: 0.033845, curvature_1_m: 102.354, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -210.0, speed_m_s: 0.0343382, curvature_1_m: 104.214, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0342599, curvature_1_m: 105.88, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -190.0, speed_m_s: 0.0336716, curvature_1_m: 107.407, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -180.0, speed_m_s: 0.0326437, curvature_1_m: 108.843, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -170.0, speed_m_s: 0.0312577, curvature_1_m: 110.228, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -160.0, speed_m_s: 0.0296026, curvature_1_m: 111.582, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.027775, curvature_1_m: 112.887, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -140.0, speed_m_s: 0.0236526, curvature_1_m: 78.9554, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -130.0, speed_m_s: 0.0226344, curvature_1_m: 68.9607, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -120.0, speed_m_s: 0.0216917, curvature_1_m: 70.2121, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -110.0, speed_m_s: 0.0210828, curvature_1_m: 51.5207, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0200726, curvature_1_m: 53.2432, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -90.0, speed_m_s: 0.0186602, curvature_1_m: 54.2746, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -80.0, speed_m_s: 0.0168693, curvature_1_m: 54.6793, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -70.0, speed_m_s: 0.0153414, curvature_1_m: 54.5905, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -60.0, speed_m_s: 0.0140588, curvature_1_m: 53.9062, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0130958, curvature_1_m: 52.1426, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -40.0, speed_m_s: 0.0126039, curvature_1_m: 47.6224, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -30.0, speed_m_s: 0.0122751, curvature_1_m: 40.8054, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -20.0, speed_m_s: 0.0120314, curvature_1_m: 30.7579, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -10.0, speed_m_s: 0.0119067, curvature_1_m: 15.3537, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0118949, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 225.0, bias_v: 10.0, speed_m_s: 0.0119067, curvature_1_m: -15.3537, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 20.0, speed_m_s: 0.0120314, curvature_1_m: -30.7579, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 30.0, speed_m_s: 0.0122751, curvature_1_m: -40.8054, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 40.0, speed_m_s: 0.0126039, curvature_1_m: -47.6224, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0130958, curvature_1_m: -52.1426, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 60.0, speed_m_s: 0.0140588, curvature_1_m: -53.9062, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 70.0, speed_m_s: 0.0153414, curvature_1_m: -54.5905, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 80.0, speed_m_s: 0.0168693, curvature_1_m: -54.6793, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 90.0, speed_m_s: 0.0186602, curvature_1_m: -54.2746, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0200726, curvature_1_m: -53.2432, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 110.0, speed_m_s: 0.0210828, curvature_1_m: -51.5207, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 120.0, speed_m_s: 0.0216917, curvature_1_m: -70.2121, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 130.0, speed_m_s: 0.0226344, curvature_1_m: -68.9607, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 140.0, speed_m_s: 0.0236526, curvature_1_m: -78.9554, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.027775, curvature_1_m: -112.887, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 160.0, speed_m_s: 0.0296026, curvature_1_m: -111.582, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 170.0, speed_m_s: 0.0312577, curvature_1_m: -110.228, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 180.0, speed_m_s: 0.0326437, curvature_1_m: -108.843, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 190.0, speed_m_s: 0.0336716, curvature_1_m: -107.407, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0342599, curvature_1_m: -105.88, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 210.0, speed_m_s: 0.0343382, curvature_1_m: -104.214, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 220.0, speed_m_s: 0.033845, curvature_1_m: -102.354, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 230.0, speed_m_s: 0.0327761, curvature_1_m: -100.157, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 240.0, speed_m_s: 0.0312366, curvature_1_m: -97.2756, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.0291164, curvature_1_m: -94.2207, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.035335, curvature_1_m: 101.748, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -240.0, speed_m_s: 0.0373639, curvature_1_m: 103.671, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -230.0, speed_m_s: 0.0388047, curvature_1_m: 105.234, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -220.0, speed_m_s: 0.0395698, curvature_1_m: 106.645, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -210.0, speed_m_s: 0.0397046, curvature_1_m: 107.935, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0392602, curvature_1_m: 109.134, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -190.0, speed_m_s: 0.038301, curvature_1_m: 110.275, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -180.0, speed_m_s: 0.0369074, curvature_1_m: 111.383, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -170.0, speed_m_s: 0.035172, curvature_1_m: 112.474, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -160.0, speed_m_s: 0.0331944, curvature_1_m: 113.547, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0310877, curvature_1_m: 114.535, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -140.0, speed_m_s: 0.0256036, curvature_1_m: 78.5123, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -130.0, speed_m_s: 0.0244212, curvature_1_m: 67.9457, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -120.0, speed_m_s: 0.023488, curvature_1_m: 68.6056, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -110.0, speed_m_s: 0.0227632, curvature_1_m: 49.2693, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0217686, curvature_1_m: 50.6657, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -90.0, speed_m_s: 0.0206551, curvature_1_m: 51.7407, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -80.0, speed_m_s: 0.0190801, curvature_1_m: 51.9278, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -70.0, speed_m_s: 0.0174068, curvature_1_m: 51.3949, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -60.0, speed_m_s: 0.0160133, curvature_1_m: 50.2022, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.01487, curvature_1_m: 48.2674, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -40.0, speed_m_s: 0.0139856, curvature_1_m: 44.913, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -30.0, speed_m_s: 0.013361, curvature_1_m: 38.863, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -20.0, speed_m_s: 0.0129962, curvature_1_m: 28.176, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -10.0, speed_m_s: 0.0128855, curvature_1_m: 13.6332, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0128883, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 250.0, bias_v: 10.0, speed_m_s: 0.0128855, curvature_1_m: -13.6332, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 20.0, speed_m_s: 0.0129962, curvature_1_m: -28.176, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 30.0, speed_m_s: 0.013361, curvature_1_m: -38.863, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 40.0, speed_m_s: 0.0139856, curvature_1_m: -44.913, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.01487, curvature_1_m: -48.2674, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 60.0, speed_m_s: 0.0160133, curvature_1_m: -50.2022, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 70.0, speed_m_s: 0.0174068, curvature_1_m: -51.3949, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 80.0, speed_m_s: 0.0190801, curvature_1_m: -51.9278, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 90.0, speed_m_s: 0.0206551, curvature_1_m: -51.7407, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0217686, curvature_1_m: -50.6657, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 110.0, speed_m_s: 0.0227632, curvature_1_m: -49.2693, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 120.0, speed_m_s: 0.023488, curvature_1_m: -68.6056, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 130.0, speed_m_s: 0.0244212, curvature_1_m: -67.9457, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 140.0, speed_m_s: 0.0256036, curvature_1_m: -78.5123, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0310877, curvature_1_m: -114.535, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 160.0, speed_m_s: 0.0331944, curvature_1_m: -113.547, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 170.0, speed_m_s: 0.035172, curvature_1_m: -112.474, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 180.0, speed_m_s: 0.0369074, curvature_1_m: -111.383, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 190.0, speed_m_s: 0.038301, curvature_1_m: -110.275, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0392602, curvature_1_m: -109.134, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 210.0, speed_m_s: 0.0397046, curvature_1_m: -107.935, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 220.0, speed_m_s: 0.0395698, curvature_1_m: -106.645, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 230.0, speed_m_s: 0.0388047, curvature_1_m: -105.234, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 240.0, speed_m_s: 0.0373639, curvature_1_m: -103.671, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.035335, curvature_1_m: -101.748, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0419811, curvature_1_m: 105.989, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -240.0, speed_m_s: 0.0438282, curvature_1_m: 107.154, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -230.0, speed_m_s: 0.0449523, curvature_1_m: 108.239, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -220.0, speed_m_s: 0.0453868, curvature_1_m: 109.252, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -210.0, speed_m_s: 0.0451722, curvature_1_m: 110.212, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0443644, curvature_1_m: 111.134, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -190.0, speed_m_s: 0.0430386, curvature_1_m: 112.034, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -180.0, speed_m_s: 0.0412873, curvature_1_m: 112.921, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -170.0, speed_m_s: 0.0392138, curvature_1_m: 113.796, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -160.0, speed_m_s: 0.036928, curvature_1_m: 114.636, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0297049, curvature_1_m: 84.334, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -140.0, speed_m_s: 0.0278054, curvature_1_m: 76.9403, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -130.0, speed_m_s: 0.0263531, curvature_1_m: 65.9852, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -120.0, speed_m_s: 0.0254333, curvature_1_m: 66.1647, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -110.0, speed_m_s: 0.0245566, curvature_1_m: 46.4069, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0235738, curvature_1_m: 47.4223, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -90.0, speed_m_s: 0.0224645, curvature_1_m: 48.2794, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -80.0, speed_m_s: 0.021298, curvature_1_m: 48.5526, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -70.0, speed_m_s: 0.0198259, curvature_1_m: 47.7728, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -60.0, speed_m_s: 0.0183093, curvature_1_m: 46.0465, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0170723, curvature_1_m: 43.4262, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -40.0, speed_m_s: 0.0161353, curvature_1_m: 39.3756, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -30.0, speed_m_s: 0.0154796, curvature_1_m: 32.874, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -20.0, speed_m_s: 0.0151062, curvature_1_m: 22.6161, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -10.0, speed_m_s: 0.0149497, curvature_1_m: 11.2311, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.014935, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 275.0, bias_v: 10.0, speed_m_s: 0.0149497, curvature_1_m: -11.2311, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 20.0, speed_m_s: 0.0151062, curvature_1_m: -22.6161, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 30.0, speed_m_s: 0.0154796, curvature_1_m: -32.874, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 40.0, speed_m_s: 0.0161353, curvature_1_m: -39.3756, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0170723, curvature_1_m: -43.4262, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 60.0, speed_m_s: 0.0183093, curvature_1_m: -46.0465, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 70.0, speed_m_s: 0.0198259, curvature_1_m: -47.7728, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 80.0, speed_m_s: 0.021298, curvature_1_m: -48.5526, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 90.0, speed_m_s: 0.0224645, curvature_1_m: -48.2794, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0235738, curvature_1_m: -47.4223, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 110.0, speed_m_s: 0.0245566, curvature_1_m: -46.4069, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 120.0, speed_m_s: 0.0254333, curvature_1_m: -66.1647, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 130.0, speed_m_s: 0.0263531, curvature_1_m: -65.9852, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 140.0, speed_m_s: 0.0278054, curvature_1_m: -76.9403, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0297049, curvature_1_m: -84.334, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 160.0, speed_m_s: 0.036928, curvature_1_m: -114.636, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 170.0, speed_m_s: 0.0392138, curvature_1_m: -113.796, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 180.0, speed_m_s: 0.0412873, curvature_1_m: -112.921, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 190.0, speed_m_s: 0.0430386, curvature_1_m: -112.034, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0443644, curvature_1_m: -111.134, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 210.0, speed_m_s: 0.0451722, curvature_1_m: -110.212, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 220.0, speed_m_s: 0.0453868, curvature_1_m: -109.252, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 230.0, speed_m_s: 0.0449523, curvature_1_m: -108.239, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 240.0, speed_m_s: 0.0438282, curvature_1_m: -107.154, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0419811, curvature_1_m: -105.989, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0487552, curvature_1_m: 108.457, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -240.0, speed_m_s: 0.0503289, curvature_1_m: 109.291, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -230.0, speed_m_s: 0.0511564, curvature_1_m: 110.094, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -220.0, speed_m_s: 0.0512683, curvature_1_m: 110.87, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -210.0, speed_m_s: 0.0507095, curvature_1_m: 111.626, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0495462, curvature_1_m: 112.369, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -190.0, speed_m_s: 0.0478658, curvature_1_m: 113.099, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -180.0, speed_m_s: 0.0457717, curvature_1_m: 113.815, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -170.0, speed_m_s: 0.0433767, curvature_1_m: 114.505, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -160.0, speed_m_s: 0.0408014, curvature_1_m: 115.128, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0326142, curvature_1_m: 82.9389, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -140.0, speed_m_s: 0.0303607, curvature_1_m: 74.7781, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -130.0, speed_m_s: 0.0285109, curvature_1_m: 63.3394, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -120.0, speed_m_s: 0.027612, curvature_1_m: 63.1331, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -110.0, speed_m_s: 0.026642, curvature_1_m: 62.5061, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0255541, curvature_1_m: 43.7124, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -90.0, speed_m_s: 0.0244186, curvature_1_m: 44.342, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -80.0, speed_m_s: 0.0232483, curvature_1_m: 44.4358, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -70.0, speed_m_s: 0.0221044, curvature_1_m: 43.6678, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -60.0, speed_m_s: 0.0209152, curvature_1_m: 41.7341, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0197106, curvature_1_m: 38.4346, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -40.0, speed_m_s: 0.0187995, curvature_1_m: 33.5955, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -30.0, speed_m_s: 0.01822, curvature_1_m: 26.5861, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -20.0, speed_m_s: 0.0179213, curvature_1_m: 18.1283, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -10.0, speed_m_s: 0.017851, curvature_1_m: 9.10426, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0178724, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 300.0, bias_v: 10.0, speed_m_s: 0.017851, curvature_1_m: -9.10426, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 20.0, speed_m_s: 0.0179213, curvature_1_m: -18.1283, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 30.0, speed_m_s: 0.01822, curvature_1_m: -26.5861, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 40.0, speed_m_s: 0.0187995, curvature_1_m: -33.5955, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0197106, curvature_1_m: -38.4346, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 60.0, speed_m_s: 0.0209152, curvature_1_m: -41.7341, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 70.0, speed_m_s: 0.0221044, curvature_1_m: -43.6678, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 80.0, speed_m_s: 0.0232483, curvature_1_m: -44.4358, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 90.0, speed_m_s: 0.0244186, curvature_1_m: -44.342, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0255541, curvature_1_m: -43.7124, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 110.0, speed_m_s: 0.026642, curvature_1_m: -62.5061, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 120.0, speed_m_s: 0.027612, curvature_1_m: -63.1331, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 130.0, speed_m_s: 0.0285109, curvature_1_m: -63.3394, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 140.0, speed_m_s: 0.0303607, curvature_1_m: -74.7781, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0326142, curvature_1_m: -82.9389, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 160.0, speed_m_s: 0.0408014, curvature_1_m: -115.128, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 170.0, speed_m_s: 0.0433767, curvature_1_m: -114.505, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 180.0, speed_m_s: 0.0457717, curvature_1_m: -113.815, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 190.0, speed_m_s: 0.0478658, curvature_1_m: -113.099, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0495462, curvature_1_m: -112.369, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 210.0, speed_m_s: 0.0507095, curvature_1_m: -111.626, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 220.0, speed_m_s: 0.0512683, curvature_1_m: -110.87, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 230.0, speed_m_s: 0.0511564, curvature_1_m: -110.094, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 240.0, speed_m_s: 0.0503289, curvature_1_m: -109.291, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0487552, curvature_1_m: -108.457, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0555298, curvature_1_m: 109.995, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -240.0, speed_m_s: 0.0568464, curvature_1_m: 110.629, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -230.0, speed_m_s: 0.0573861, curvature_1_m: 111.258, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -220.0, speed_m_s: 0.0571833, curvature_1_m: 111.884, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -210.0, speed_m_s: 0.0562915, curvature_1_m: 112.503, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.054788, curvature_1_m: 113.113, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -190.0, speed_m_s: 0.052771, curvature_1_m: 113.707, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -180.0, speed_m_s: 0.0503538, curvature_1_m: 114.274, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -170.0, speed_m_s: 0.047657, curvature_1_m: 114.791, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -160.0, speed_m_s: 0.0448125, curvature_1_m: 115.2, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0344147, curvature_1_m: 72.8728, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -140.0, speed_m_s: 0.0333654, curvature_1_m: 72.6411, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -130.0, speed_m_s: 0.0309663, curvature_1_m: 60.337, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -120.0, speed_m_s: 0.030121, curvature_1_m: 59.7857, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -110.0, speed_m_s: 0.029234, curvature_1_m: 58.7781, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0277411, curvature_1_m: 39.7171, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -90.0, speed_m_s: 0.0266286, curvature_1_m: 40.001, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -80.0, speed_m_s: 0.0254076, curvature_1_m: 39.9674, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -70.0, speed_m_s: 0.0242589, curvature_1_m: 39.0151, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -60.0, speed_m_s: 0.0232939, curvature_1_m: 36.8213, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0225103, curvature_1_m: 33.2607, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -40.0, speed_m_s: 0.0218764, curvature_1_m: 28.0113, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -30.0, speed_m_s: 0.0214199, curvature_1_m: 21.895, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -20.0, speed_m_s: 0.0212461, curvature_1_m: 14.847, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -10.0, speed_m_s: 0.0213024, curvature_1_m: 7.42594, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0213802, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 325.0, bias_v: 10.0, speed_m_s: 0.0213024, curvature_1_m: -7.42594, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 20.0, speed_m_s: 0.0212461, curvature_1_m: -14.847, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 30.0, speed_m_s: 0.0214199, curvature_1_m: -21.895, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 40.0, speed_m_s: 0.0218764, curvature_1_m: -28.0113, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0225103, curvature_1_m: -33.2607, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 60.0, speed_m_s: 0.0232939, curvature_1_m: -36.8213, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 70.0, speed_m_s: 0.0242589, curvature_1_m: -39.0151, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 80.0, speed_m_s: 0.0254076, curvature_1_m: -39.9674, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 90.0, speed_m_s: 0.0266286, curvature_1_m: -40.001, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0277411, curvature_1_m: -39.7171, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 110.0, speed_m_s: 0.029234, curvature_1_m: -58.7781, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 120.0, speed_m_s: 0.030121, curvature_1_m: -59.7857, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 130.0, speed_m_s: 0.0309663, curvature_1_m: -60.337, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 140.0, speed_m_s: 0.0333654, curvature_1_m: -72.6411, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0344147, curvature_1_m: -72.8728, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 160.0, speed_m_s: 0.0448125, curvature_1_m: -115.2, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 170.0, speed_m_s: 0.047657, curvature_1_m: -114.791, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 180.0, speed_m_s: 0.0503538, curvature_1_m: -114.274, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 190.0, speed_m_s: 0.052771, curvature_1_m: -113.707, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.054788, curvature_1_m: -113.113, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 210.0, speed_m_s: 0.0562915, curvature_1_m: -112.503, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 220.0, speed_m_s: 0.0571833, curvature_1_m: -111.884, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 230.0, speed_m_s: 0.0573861, curvature_1_m: -111.258, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 240.0, speed_m_s: 0.0568464, curvature_1_m: -110.629, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0555298, curvature_1_m: -109.995, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0622798, curvature_1_m: 110.968, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -240.0, speed_m_s: 0.063349, curvature_1_m: 111.474, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -230.0, speed_m_s: 0.0636111, curvature_1_m: 111.991, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -220.0, speed_m_s: 0.063107, curvature_1_m: 112.511, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -210.0, speed_m_s: 0.0619, curvature_1_m: 113.026, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0600774, curvature_1_m: 113.527, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -190.0, speed_m_s: 0.0577463, curvature_1_m: 114.0, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -180.0, speed_m_s: 0.0550286, curvature_1_m: 114.426, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -170.0, speed_m_s: 0.0520513, curvature_1_m: 114.772, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -160.0, speed_m_s: 0.0489577, curvature_1_m: 114.967, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0385096, curvature_1_m: 70.3402, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -140.0, speed_m_s: 0.0376353, curvature_1_m: 69.6571, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -130.0, speed_m_s: 0.0337446, curvature_1_m: 57.4071, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -120.0, speed_m_s: 0.0329555, curvature_1_m: 56.569, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -110.0, speed_m_s: 0.0321331, curvature_1_m: 55.266, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0301556, curvature_1_m: 35.5856, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -90.0, speed_m_s: 0.0291611, curvature_1_m: 35.3725, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -80.0, speed_m_s: 0.0279894, curvature_1_m: 35.0274, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -70.0, speed_m_s: 0.0268508, curvature_1_m: 33.912, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -60.0, speed_m_s: 0.0259167, curvature_1_m: 31.5502, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0252481, curvature_1_m: 27.7188, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -40.0, speed_m_s: 0.0248331, curvature_1_m: 23.2787, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -30.0, speed_m_s: 0.0246638, curvature_1_m: 18.1457, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -20.0, speed_m_s: 0.0247457, curvature_1_m: 12.3177, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -10.0, speed_m_s: 0.0249707, curvature_1_m: 6.16588, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.0250891, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 350.0, bias_v: 10.0, speed_m_s: 0.0249707, curvature_1_m: -6.16588, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 20.0, speed_m_s: 0.0247457, curvature_1_m: -12.3177, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 30.0, speed_m_s: 0.0246638, curvature_1_m: -18.1457, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 40.0, speed_m_s: 0.0248331, curvature_1_m: -23.2787, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0252481, curvature_1_m: -27.7188, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 60.0, speed_m_s: 0.0259167, curvature_1_m: -31.5502, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 70.0, speed_m_s: 0.0268508, curvature_1_m: -33.912, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 80.0, speed_m_s: 0.0279894, curvature_1_m: -35.0274, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 90.0, speed_m_s: 0.0291611, curvature_1_m: -35.3725, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0301556, curvature_1_m: -35.5856, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 110.0, speed_m_s: 0.0321331, curvature_1_m: -55.266, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 120.0, speed_m_s: 0.0329555, curvature_1_m: -56.569, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 130.0, speed_m_s: 0.0337446, curvature_1_m: -57.4071, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 140.0, speed_m_s: 0.0376353, curvature_1_m: -69.6571, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0385096, curvature_1_m: -70.3402, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 160.0, speed_m_s: 0.0489577, curvature_1_m: -114.967, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 170.0, speed_m_s: 0.0520513, curvature_1_m: -114.772, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 180.0, speed_m_s: 0.0550286, curvature_1_m: -114.426, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 190.0, speed_m_s: 0.0577463, curvature_1_m: -114.0, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0600774, curvature_1_m: -113.527, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 210.0, speed_m_s: 0.0619, curvature_1_m: -113.026, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 220.0, speed_m_s: 0.063107, curvature_1_m: -112.511, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 230.0, speed_m_s: 0.0636111, curvature_1_m: -111.991, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 240.0, speed_m_s: 0.063349, curvature_1_m: -111.474, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0622798, curvature_1_m: -110.968, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0689743, curvature_1_m: 111.585, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -240.0, speed_m_s: 0.0698077, curvature_1_m: 112.006, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -230.0, speed_m_s: 0.0698072, curvature_1_m: 112.441, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -220.0, speed_m_s: 0.0690215, curvature_1_m: 112.879, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -210.0, speed_m_s: 0.0675225, curvature_1_m: 113.306, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0654051, curvature_1_m: 113.709, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -190.0, speed_m_s: 0.0627851, curvature_1_m: 114.066, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -180.0, speed_m_s: 0.0597905, curvature_1_m: 114.352, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -170.0, speed_m_s: 0.056555, curvature_1_m: 114.528, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -160.0, speed_m_s: 0.0532311, curvature_1_m: 114.509, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0463346, curvature_1_m: 75.6751, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -140.0, speed_m_s: 0.0426774, curvature_1_m: 66.5546, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -130.0, speed_m_s: 0.0368172, curvature_1_m: 54.7529, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -120.0, speed_m_s: 0.0361008, curvature_1_m: 53.6293, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -110.0, speed_m_s: 0.0353659, curvature_1_m: 52.0235, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0346372, curvature_1_m: 49.9539, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -90.0, speed_m_s: 0.0320933, curvature_1_m: 30.6251, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -80.0, speed_m_s: 0.0311318, curvature_1_m: 29.7297, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -70.0, speed_m_s: 0.0300957, curvature_1_m: 28.3208, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -60.0, speed_m_s: 0.0292395, curvature_1_m: 25.7832, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0286755, curvature_1_m: 22.4537, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -40.0, speed_m_s: 0.0283348, curvature_1_m: 18.8687, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -30.0, speed_m_s: 0.0283086, curvature_1_m: 14.5454, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -20.0, speed_m_s: 0.0285257, curvature_1_m: 9.76337, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -10.0, speed_m_s: 0.028752, curvature_1_m: 4.85809, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.0288014, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 375.0, bias_v: 10.0, speed_m_s: 0.028752, curvature_1_m: -4.85809, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 20.0, speed_m_s: 0.0285257, curvature_1_m: -9.76337, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 30.0, speed_m_s: 0.0283086, curvature_1_m: -14.5454, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 40.0, speed_m_s: 0.0283348, curvature_1_m: -18.8687, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0286755, curvature_1_m: -22.4537, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 60.0, speed_m_s: 0.0292395, curvature_1_m: -25.7832, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 70.0, speed_m_s: 0.0300957, curvature_1_m: -28.3208, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 80.0, speed_m_s: 0.0311318, curvature_1_m: -29.7297, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 90.0, speed_m_s: 0.0320933, curvature_1_m: -30.6251, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0346372, curvature_1_m: -49.9539, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 110.0, speed_m_s: 0.0353659, curvature_1_m: -52.0235, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 120.0, speed_m_s: 0.0361008, curvature_1_m: -53.6293, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 130.0, speed_m_s: 0.0368172, curvature_1_m: -54.7529, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 140.0, speed_m_s: 0.0426774, curvature_1_m: -66.5546, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0463346, curvature_1_m: -75.6751, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 160.0, speed_m_s: 0.0532311, curvature_1_m: -114.509, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 170.0, speed_m_s: 0.056555, curvature_1_m: -114.528, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 180.0, speed_m_s: 0.0597905, curvature_1_m: -114.352, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 190.0, speed_m_s: 0.0627851, curvature_1_m: -114.066, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0654051, curvature_1_m: -113.709, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 210.0, speed_m_s: 0.0675225, curvature_1_m: -113.306, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 220.0, speed_m_s: 0.0690215, curvature_1_m: -112.879, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 230.0, speed_m_s: 0.0698072, curvature_1_m: -112.441, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 240.0, speed_m_s: 0.0698077, curvature_1_m: -112.006, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0689743, curvature_1_m: -111.585, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.075586, curvature_1_m: 111.971, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -240.0, speed_m_s: 0.0761997, curvature_1_m: 112.329, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -230.0, speed_m_s: 0.075957, curvature_1_m: 112.698, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -220.0, speed_m_s: 0.0749136, curvature_1_m: 113.064, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -210.0, speed_m_s: 0.0731482, curvature_1_m: 113.411, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0707629, curvature_1_m: 113.719, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -190.0, speed_m_s: 0.0678797, curvature_1_m: 113.962, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -180.0, speed_m_s: 0.0646321, curvature_1_m: 114.109, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -170.0, speed_m_s: 0.0611608, curvature_1_m: 114.113, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -160.0, speed_m_s: 0.0576258, curvature_1_m: 113.881, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0520819, curvature_1_m: 73.3128, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -140.0, speed_m_s: 0.0481149, curvature_1_m: 63.5458, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -130.0, speed_m_s: 0.0403044, curvature_1_m: 51.5614, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -120.0, speed_m_s: 0.0397914, curvature_1_m: 50.2299, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -110.0, speed_m_s: 0.0393741, curvature_1_m: 48.4124, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0389635, curvature_1_m: 46.1086, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -90.0, speed_m_s: 0.038573, curvature_1_m: 43.3413, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -80.0, speed_m_s: 0.0348257, curvature_1_m: 24.4786, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -70.0, speed_m_s: 0.0341226, curvature_1_m: 22.5028, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -60.0, speed_m_s: 0.0335008, curvature_1_m: 19.9378, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.0329421, curvature_1_m: 17.6691, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -40.0, speed_m_s: 0.0326918, curvature_1_m: 14.7267, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -30.0, speed_m_s: 0.0326662, curvature_1_m: 11.2898, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -20.0, speed_m_s: 0.0326743, curvature_1_m: 7.59857, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -10.0, speed_m_s: 0.0326206, curvature_1_m: 3.81093, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.0325893, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 400.0, bias_v: 10.0, speed_m_s: 0.0326206, curvature_1_m: -3.81093, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 20.0, speed_m_s: 0.0326743, curvature_1_m: -7.59857, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 30.0, speed_m_s: 0.0326662, curvature_1_m: -11.2898, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 40.0, speed_m_s: 0.0326918, curvature_1_m: -14.7267, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.0329421, curvature_1_m: -17.6691, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 60.0, speed_m_s: 0.0335008, curvature_1_m: -19.9378, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 70.0, speed_m_s: 0.0341226, curvature_1_m: -22.5028, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 80.0, speed_m_s: 0.0348257, curvature_1_m: -24.4786, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 90.0, speed_m_s: 0.038573, curvature_1_m: -43.3413, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0389635, curvature_1_m: -46.1086, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 110.0, speed_m_s: 0.0393741, curvature_1_m: -48.4124, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 120.0, speed_m_s: 0.0397914, curvature_1_m: -50.2299, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 130.0, speed_m_s: 0.0403044, curvature_1_m: -51.5614, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 140.0, speed_m_s: 0.0481149, curvature_1_m: -63.5458, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0520819, curvature_1_m: -73.3128, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 160.0, speed_m_s: 0.0576258, curvature_1_m: -113.881, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 170.0, speed_m_s: 0.0611608, curvature_1_m: -114.113, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 180.0, speed_m_s: 0.0646321, curvature_1_m: -114.109, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 190.0, speed_m_s: 0.0678797, curvature_1_m: -113.962, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0707629, curvature_1_m: -113.719, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 210.0, speed_m_s: 0.0731482, curvature_1_m: -113.411, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 220.0, speed_m_s: 0.0749136, curvature_1_m: -113.064, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 230.0, speed_m_s: 0.075957, curvature_1_m: -112.698, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 240.0, speed_m_s: 0.0761997, curvature_1_m: -112.329, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.075586, curvature_1_m: -111.971, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0820942, curvature_1_m: 112.199, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -240.0, speed_m_s: 0.0825079, curvature_1_m: 112.505, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -230.0, speed_m_s: 0.0820469, curvature_1_m: 112.816, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -220.0, speed_m_s: 0.0807722, curvature_1_m: 113.116, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -210.0, speed_m_s: 0.078768, curvature_1_m: 113.384, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0761421, curvature_1_m: 113.599, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -190.0, speed_m_s: 0.0730217, curvature_1_m: 113.727, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -180.0, speed_m_s: 0.0695462, curvature_1_m: 113.733, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -170.0, speed_m_s: 0.0658613, curvature_1_m: 113.564, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -160.0, speed_m_s: 0.062133, curvature_1_m: 113.122, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0594319, curvature_1_m: 78.1734, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -140.0, speed_m_s: 0.0541492, curvature_1_m: 60.8399, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -130.0, speed_m_s: 0.0533446, curvature_1_m: 58.7019, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -120.0, speed_m_s: 0.0451461, curvature_1_m: 46.9609, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -110.0, speed_m_s: 0.044834, curvature_1_m: 44.8968, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.0445407, curvature_1_m: 42.3606, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -90.0, speed_m_s: 0.044305, curvature_1_m: 39.3765, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -80.0, speed_m_s: 0.0442036, curvature_1_m: 35.9576, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -70.0, speed_m_s: 0.0381747, curvature_1_m: 17.6252, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -60.0, speed_m_s: 0.0377532, curvature_1_m: 15.8016, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.0373356, curvature_1_m: 13.8496, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -40.0, speed_m_s: 0.0369993, curvature_1_m: 11.5479, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -30.0, speed_m_s: 0.036746, curvature_1_m: 8.91973, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -20.0, speed_m_s: 0.0365709, curvature_1_m: 6.04451, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -10.0, speed_m_s: 0.0364746, curvature_1_m: 3.04019, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.0364442, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 425.0, bias_v: 10.0, speed_m_s: 0.0364746, curvature_1_m: -3.04019, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 20.0, speed_m_s: 0.0365709, curvature_1_m: -6.04451, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 30.0, speed_m_s: 0.036746, curvature_1_m: -8.91973, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 40.0, speed_m_s: 0.0369993, curvature_1_m: -11.5479, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.0373356, curvature_1_m: -13.8496, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 60.0, speed_m_s: 0.0377532, curvature_1_m: -15.8016, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 70.0, speed_m_s: 0.0381747, curvature_1_m: -17.6252, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 80.0, speed_m_s: 0.0442036, curvature_1_m: -35.9576, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 90.0, speed_m_s: 0.044305, curvature_1_m: -39.3765, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.0445407, curvature_1_m: -42.3606, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 110.0, speed_m_s: 0.044834, curvature_1_m: -44.8968, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 120.0, speed_m_s: 0.0451461, curvature_1_m: -46.9609, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 130.0, speed_m_s: 0.0533446, curvature_1_m: -58.7019, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 140.0, speed_m_s: 0.0541492, curvature_1_m: -60.8399, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0594319, curvature_1_m: -78.1734, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 160.0, speed_m_s: 0.062133, curvature_1_m: -113.122, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 170.0, speed_m_s: 0.0658613, curvature_1_m: -113.564, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 180.0, speed_m_s: 0.0695462, curvature_1_m: -113.733, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 190.0, speed_m_s: 0.0730217, curvature_1_m: -113.727, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0761421, curvature_1_m: -113.599, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 210.0, speed_m_s: 0.078768, curvature_1_m: -113.384, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 220.0, speed_m_s: 0.0807722, curvature_1_m: -113.116, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 230.0, speed_m_s: 0.0820469, curvature_1_m: -112.816, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 240.0, speed_m_s: 0.0825079, curvature_1_m: -112.505, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0820942, curvature_1_m: -112.199, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0884835, curvature_1_m: 112.313, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -240.0, speed_m_s: 0.0887204, curvature_1_m: 112.572, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -230.0, speed_m_s: 0.0880664, curvature_1_m: 112.828, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -220.0, speed_m_s: 0.0865874, curvature_1_m: 113.064, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -210.0, speed_m_s: 0.0843721, curvature_1_m: 113.255, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.081533, curvature_1_m: 113.374, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -190.0, speed_m_s: 0.0782008, curvature_1_m: 113.388, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -180.0, speed_m_s: 0.0745207, curvature_1_m: 113.253, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -170.0, speed_m_s: 0.0706456, curvature_1_m: 112.909, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -160.0, speed_m_s: 0.066743, curvature_1_m: 112.26, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.0630291, curvature_1_m: 111.112, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -140.0, speed_m_s: 0.0607787, curvature_1_m: 58.5871, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -130.0, speed_m_s: 0.059982, curvature_1_m: 56.188, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -120.0, speed_m_s: 0.050737, curvature_1_m: 43.9148, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -110.0, speed_m_s: 0.0505748, curvature_1_m: 41.6428, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.0504538, curvature_1_m: 38.9212, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -90.0, speed_m_s: 0.0504339, curvature_1_m: 35.7845, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -80.0, speed_m_s: 0.0505596, curvature_1_m: 32.2893, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -70.0, speed_m_s: 0.0505786, curvature_1_m: 28.9359, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -60.0, speed_m_s: 0.0506625, curvature_1_m: 25.4404, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.0410698, curvature_1_m: 11.3038, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -40.0, speed_m_s: 0.0408182, curvature_1_m: 9.35857, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -30.0, speed_m_s: 0.0406291, curvature_1_m: 7.19485, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -20.0, speed_m_s: 0.0405066, curvature_1_m: 4.86659, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -10.0, speed_m_s: 0.0404347, curvature_1_m: 2.45153, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.0404043, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 450.0, bias_v: 10.0, speed_m_s: 0.0404347, curvature_1_m: -2.45153, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 20.0, speed_m_s: 0.0405066, curvature_1_m: -4.86659, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 30.0, speed_m_s: 0.0406291, curvature_1_m: -7.19485, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 40.0, speed_m_s: 0.0408182, curvature_1_m: -9.35857, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.0410698, curvature_1_m: -11.3038, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 60.0, speed_m_s: 0.0506625, curvature_1_m: -25.4404, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 70.0, speed_m_s: 0.0505786, curvature_1_m: -28.9359, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 80.0, speed_m_s: 0.0505596, curvature_1_m: -32.2893, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 90.0, speed_m_s: 0.0504339, curvature_1_m: -35.7845, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.0504538, curvature_1_m: -38.9212, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 110.0, speed_m_s: 0.0505748, curvature_1_m: -41.6428, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 120.0, speed_m_s: 0.050737, curvature_1_m: -43.9148, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 130.0, speed_m_s: 0.059982, curvature_1_m: -56.188, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 140.0, speed_m_s: 0.0607787, curvature_1_m: -58.5871, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.0630291, curvature_1_m: -111.112, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 160.0, speed_m_s: 0.066743, curvature_1_m: -112.26, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 170.0, speed_m_s: 0.0706456, curvature_1_m: -112.909, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 180.0, speed_m_s: 0.0745207, curvature_1_m: -113.253, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 190.0, speed_m_s: 0.0782008, curvature_1_m: -113.388, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.081533, curvature_1_m: -113.374, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 210.0, speed_m_s: 0.0843721, curvature_1_m: -113.255, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 220.0, speed_m_s: 0.0865874, curvature_1_m: -113.064, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 230.0, speed_m_s: 0.0880664, curvature_1_m: -112.828, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 240.0, speed_m_s: 0.0887204, curvature_1_m: -112.572, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0884835, curvature_1_m: -112.313, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0947407, curvature_1_m: 112.342, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -240.0, speed_m_s: 0.0948256, curvature_1_m: 112.556, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -230.0, speed_m_s: 0.094005, curvature_1_m: 112.758, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -220.0, speed_m_s: 0.0923485, curvature_1_m: 112.928, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -210.0, speed_m_s: 0.0899497, curvature_1_m: 113.04, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0869221, curvature_1_m: 113.066, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -190.0, speed_m_s: 0.0834059, curvature_1_m: 112.963, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -180.0, speed_m_s: 0.0795456, curvature_1_m: 112.685, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -170.0, speed_m_s: 0.0755028, curvature_1_m: 112.167, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -160.0, speed_m_s: 0.0714468, curvature_1_m: 111.313, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.0675942, curvature_1_m: 109.937, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -140.0, speed_m_s: 0.0699017, curvature_1_m: 71.0144, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -130.0, speed_m_s: 0.0660116, curvature_1_m: 57.1226, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -120.0, speed_m_s: 0.0646618, curvature_1_m: 54.9737, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -110.0, speed_m_s: 0.0566771, curvature_1_m: 38.6357, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.0567618, curvature_1_m: 35.7899, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -90.0, speed_m_s: 0.0569829, curvature_1_m: 32.5711, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -80.0, speed_m_s: 0.0571594, curvature_1_m: 29.332, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -70.0, speed_m_s: 0.0572657, curvature_1_m: 26.1456, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -60.0, speed_m_s: 0.0574851, curvature_1_m: 22.7396, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.0578689, curvature_1_m: 19.0389, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -40.0, speed_m_s: 0.0583544, curvature_1_m: 15.1672, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -30.0, speed_m_s: 0.0588004, curvature_1_m: 11.3163, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -20.0, speed_m_s: 0.0592154, curvature_1_m: 7.45902, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -10.0, speed_m_s: 0.0455899, curvature_1_m: 1.99793, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.0455585, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 475.0, bias_v: 10.0, speed_m_s: 0.0455899, curvature_1_m: -1.99793, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 20.0, speed_m_s: 0.0592154, curvature_1_m: -7.45902, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 30.0, speed_m_s: 0.0588004, curvature_1_m: -11.3163, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 40.0, speed_m_s: 0.0583544, curvature_1_m: -15.1672, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.0578689, curvature_1_m: -19.0389, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 60.0, speed_m_s: 0.0574851, curvature_1_m: -22.7396, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 70.0, speed_m_s: 0.0572657, curvature_1_m: -26.1456, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 80.0, speed_m_s: 0.0571594, curvature_1_m: -29.332, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 90.0, speed_m_s: 0.0569829, curvature_1_m: -32.5711, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.0567618, curvature_1_m: -35.7899, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 110.0, speed_m_s: 0.0566771, curvature_1_m: -38.6357, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 120.0, speed_m_s: 0.0646618, curvature_1_m: -54.9737, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 130.0, speed_m_s: 0.0660116, curvature_1_m: -57.1226, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 140.0, speed_m_s: 0.0699017, curvature_1_m: -71.0144, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.0675942, curvature_1_m: -109.937, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 160.0, speed_m_s: 0.0714468, curvature_1_m: -111.313, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 170.0, speed_m_s: 0.0755028, curvature_1_m: -112.167, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 180.0, speed_m_s: 0.0795456, curvature_1_m: -112.685, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 190.0, speed_m_s: 0.0834059, curvature_1_m: -112.963, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0869221, curvature_1_m: -113.066, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 210.0, speed_m_s: 0.0899497, curvature_1_m: -113.04, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 220.0, speed_m_s: 0.0923485, curvature_1_m: -112.928, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 230.0, speed_m_s: 0.094005, curvature_1_m: -112.758, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 240.0, speed_m_s: 0.0948256, curvature_1_m: -112.556, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0947407, curvature_1_m: -112.342, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.100856, curvature_1_m: 112.303, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -240.0, speed_m_s: 0.100813, curvature_1_m: 112.471, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -230.0, speed_m_s: 0.0998512, curvature_1_m: 112.619, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -220.0, speed_m_s: 0.0980454, curvature_1_m: 112.723, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -210.0, speed_m_s: 0.0954871, curvature_1_m: 112.758, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0922998, curvature_1_m: 112.686, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -190.0, speed_m_s: 0.0886226, curvature_1_m: 112.465, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -180.0, speed_m_s: 0.0846081, curvature_1_m: 112.044, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -170.0, speed_m_s: 0.0804203, curvature_1_m: 111.352, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -160.0, speed_m_s: 0.0762343, curvature_1_m: 110.291, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0722607, curvature_1_m: 108.694, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -140.0, speed_m_s: 0.0686797, curvature_1_m: 106.362, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -130.0, speed_m_s: 0.0791344, curvature_1_m: 67.2448, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -120.0, speed_m_s: 0.0716724, curvature_1_m: 54.9312, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -110.0, speed_m_s: 0.0663922, curvature_1_m: 46.5206, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.0635029, curvature_1_m: 32.9631, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -90.0, speed_m_s: 0.063878, curvature_1_m: 29.8638, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -80.0, speed_m_s: 0.0640693, curvature_1_m: 26.9307, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -70.0, speed_m_s: 0.0643251, curvature_1_m: 23.8264, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -60.0, speed_m_s: 0.0647109, curvature_1_m: 20.4938, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.065259, curvature_1_m: 16.9507, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -40.0, speed_m_s: 0.0657042, curvature_1_m: 13.6104, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -30.0, speed_m_s: 0.0661663, curvature_1_m: 10.1931, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -20.0, speed_m_s: 0.066583, curvature_1_m: 6.77173, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -10.0, speed_m_s: 0.0668931, curvature_1_m: 3.38745, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.0670046, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 500.0, bias_v: 10.0, speed_m_s: 0.0668931, curvature_1_m: -3.38745, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 20.0, speed_m_s: 0.066583, curvature_1_m: -6.77173, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 30.0, speed_m_s: 0.0661663, curvature_1_m: -10.1931, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 40.0, speed_m_s: 0.0657042, curvature_1_m: -13.6104, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.065259, curvature_1_m: -16.9507, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 60.0, speed_m_s: 0.0647109, curvature_1_m: -20.4938, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 70.0, speed_m_s: 0.0643251, curvature_1_m: -23.8264, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 80.0, speed_m_s: 0.0640693, curvature_1_m: -26.9307, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 90.0, speed_m_s: 0.063878, curvature_1_m: -29.8638, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.0635029, curvature_1_m: -32.9631, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 110.0, speed_m_s: 0.0663922, curvature_1_m: -46.5206, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 120.0, speed_m_s: 0.0716724, curvature_1_m: -54.9312, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 130.0, speed_m_s: 0.0791344, curvature_1_m: -67.2448, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 140.0, speed_m_s: 0.0686797, curvature_1_m: -106.362, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0722607, curvature_1_m: -108.694, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 160.0, speed_m_s: 0.0762343, curvature_1_m: -110.291, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 170.0, speed_m_s: 0.0804203, curvature_1_m: -111.352, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 180.0, speed_m_s: 0.0846081, curvature_1_m: -112.044, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 190.0, speed_m_s: 0.0886226, curvature_1_m: -112.465, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0922998, curvature_1_m: -112.686, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 210.0, speed_m_s: 0.0954871, curvature_1_m: -112.758, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 220.0, speed_m_s: 0.0980454, curvature_1_m: -112.723, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 230.0, speed_m_s: 0.0998512, curvature_1_m: -112.619, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 240.0, speed_m_s: 0.100813, curvature_1_m: -112.471, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.100856, curvature_1_m: -112.303, direction: cw, source: sim}
 fit:
   method: robust P-spline (robot_control/lookup_fit.py); curvature non-increasing in bias
-  rms_residual: {curvature_1_m: 6.6768, speed_m_s: 0.000687002}
+  rms_residual: {curvature_1_m: 7.10077, speed_m_s: 0.000993217}
   curvature_1_m:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 128.57142857142858, 157.14285714285714, 185.71428571428572, 214.28571428571428,
       242.85714285714286, 271.42857142857144, 300.0, 328.57142857142856, 357.14285714285717, 385.7142857142857, 414.2857142857143,
@@ -902,156 +902,153 @@ fit:
       218.75, 229.16666666666663, 239.58333333333331, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [57.511309943607145, 57.511309943607145, 57.511309943607145, 57.511309943607145, 57.511309943607145, 57.511309943607145,
-      57.511309943607145, 57.511309943607145, 57.511309943607145, 57.511309943607145, 57.511309943607145, 57.511309943607145,
-      57.511309943607145, 57.511309943607145, 57.511309943607145, 57.511309943607145, 57.511309943607145, 39.84832006690453,
-      39.84832006690453, 39.84832006690453, 39.84832006690453, 39.84832006690453, 39.84832006690453, 24.586918770048285, 14.551861773527868,
-      1.3656631381309126e-11, -14.55186177365048, -24.586918769900343, -39.84832006689423, -39.84832006689423, -39.84832006689423,
-      -39.84832006689423, -39.84832006689423, -39.84832006689423, -57.51130994361298, -57.51130994361298, -57.51130994361298,
-      -57.51130994361298, -57.51130994361298, -57.51130994361298, -57.51130994361298, -57.51130994361298, -57.51130994361298,
-      -57.51130994361298, -57.51130994361298, -57.51130994361298, -57.51130994361298, -57.51130994361298, -57.51130994361298,
-      -57.51130994361298, -57.51130994361298]
-    - [65.01387228977306, 65.01387228977306, 65.01387228977306, 65.01387228977306, 65.01387228977306, 65.01387228977306, 65.01387228977306,
-      65.01387228977306, 65.01387228977306, 65.01387228977306, 65.01387228977306, 65.01387228977306, 65.01387228977306, 65.01387228977306,
-      65.01387228977306, 65.01387228977306, 47.00530569131125, 40.141436066958676, 40.141436066958676, 40.141436066958676,
-      40.141436066958676, 40.141436066958676, 24.88757227512916, 19.48485991988911, 16.401363944080877, -2.797630571649279e-09,
-      -16.401363946322736, -19.484859912307673, -24.887572273343256, -40.14143606690454, -40.14143606690454, -40.14143606690454,
-      -40.14143606690454, -40.14143606690454, -47.005305691215455, -65.0138722897875, -65.0138722897875, -65.0138722897875,
-      -65.0138722897875, -65.0138722897875, -65.0138722897875, -65.0138722897875, -65.0138722897875, -65.0138722897875, -65.0138722897875,
-      -65.0138722897875, -65.0138722897875, -65.0138722897875, -65.0138722897875, -65.0138722897875, -65.0138722897875]
-    - [73.72305357181293, 73.72305357181293, 73.72305357181293, 73.72305357181293, 73.72305357181293, 73.72305357181293, 73.72305357181293,
-      73.72305357181293, 73.72305357181293, 73.72305357181293, 73.72305357181293, 73.72305357181293, 73.72305357181293, 73.72305357181293,
-      73.72305357181293, 63.589409485323344, 42.63109358527714, 42.63109358527714, 42.63109358527714, 42.63109358527714, 42.63109358527714,
-      42.63109358527714, 31.078857097109562, 12.857119849413877, 6.01638376544598, 2.1034196606706246e-10, -6.016383759500506,
-      -12.857119850223889, -31.078857101433712, -42.631093585366706, -42.631093585366706, -42.631093585366706, -42.631093585366706,
-      -42.631093585366706, -42.631093585366706, -63.58940948512738, -73.72305357170667, -73.72305357170667, -73.72305357170667,
-      -73.72305357170667, -73.72305357170667, -73.72305357170667, -73.72305357170667, -73.72305357170667, -73.72305357170667,
-      -73.72305357170667, -73.72305357170667, -73.72305357170667, -73.72305357170667, -73.72305357170667, -73.72305357170667]
-    - [84.0203336684243, 84.0203336684243, 84.0203336684243, 84.0203336684243, 84.0203336684243, 84.0203336684243, 84.0203336684243,
-      84.0203336684243, 84.0203336684243, 84.0203336684243, 84.0203336684243, 84.0203336684243, 84.0203336684243, 80.02297802352777,
-      74.16986371369191, 54.56318943653068, 50.79009971475705, 50.79009971475705, 49.86589898503222, 42.99579197731258, 42.94169056643878,
-      42.94169056643878, 42.94169056643878, 23.80360987862808, 8.208615492878565, 1.0469562994330772e-09, -8.20861549362261,
-      -23.80360991338255, -42.94169056631497, -42.94169056631497, -42.94169056631497, -42.99579197716837, -49.86589898506247,
-      -50.7900997146661, -50.7900997146661, -54.563189436282485, -74.16986371426131, -80.02297802431312, -84.02033366850812,
-      -84.02033366850812, -84.02033366850812, -84.02033366850812, -84.02033366850812, -84.02033366850812, -84.02033366850812,
-      -84.02033366850812, -84.02033366850812, -84.02033366850812, -84.02033366850812, -84.02033366850812, -84.02033366850812]
-    - [95.09757968575036, 95.09757968575036, 95.09757968575036, 95.09757968575036, 95.09757968575036, 95.09757968575036, 95.09757968575036,
-      95.09757968575036, 95.09757968575036, 95.09757968575036, 95.09757968575036, 95.09757968575036, 84.32790005172284, 64.98235142594359,
-      64.98235142594359, 55.882464086126106, 55.882464086126106, 55.882464086126106, 55.882464086126106, 55.06186967093463,
-      44.65459626706212, 42.72687920393112, 35.25351383973445, 28.423011708634235, 19.19457100282049, 1.7264198959310306e-09,
-      -19.19457101090996, -28.42301176123921, -35.25351382510607, -42.7268792040079, -44.65459626867552, -55.061869670487354,
-      -55.882464086238286, -55.882464086238286, -55.882464086238286, -55.882464086238286, -64.98235142529211, -64.98235142529211,
-      -84.3279000514597, -95.09757968567374, -95.09757968567374, -95.09757968567374, -95.09757968567374, -95.09757968567374,
-      -95.09757968567374, -95.09757968567374, -95.09757968567374, -95.09757968567374, -95.09757968567374, -95.09757968567374,
-      -95.09757968567374]
-    - [103.14884024687916, 103.14884024687916, 103.14884024687916, 103.14884024687916, 103.14884024687916, 103.14884024687916,
-      103.14884024687916, 103.14884024687916, 103.14884024687916, 103.14884024687916, 103.14884024687916, 103.14884024687916,
-      69.65742872594214, 69.0827193352643, 56.24387336854841, 55.078406352453754, 55.078406352453754, 55.078406352453754,
-      55.078406352453754, 55.078406352453754, 55.0661185152712, 52.97565218030922, 38.963835024930866, 29.268550044482645,
-      14.90325051975027, 1.3956480415799888e-10, -14.903250511386648, -29.268550054082596, -38.963835022610056, -52.97565217985391,
-      -55.066118514785884, -55.07840635248397, -55.07840635248397, -55.07840635248397, -55.07840635248397, -55.07840635248397,
-      -56.24387335175985, -69.08271933219021, -69.65742872746284, -103.14884024672472, -103.14884024672472, -103.14884024672472,
-      -103.14884024672472, -103.14884024672472, -103.14884024672472, -103.14884024672472, -103.14884024672472, -103.14884024672472,
-      -103.14884024672472, -103.14884024672472, -103.14884024672472]
-    - [106.81186028500099, 106.81186028500099, 106.81186028500099, 106.81186028500099, 106.81186028500099, 106.81186028500099,
-      106.81186028500099, 106.81186028500099, 106.81186028500099, 106.81186028500099, 106.81186028500099, 69.75057383401989,
-      69.16804343762374, 69.16804343762374, 53.42120918989921, 52.53042205372481, 52.53042205372481, 52.53042205372481, 52.53042205372481,
-      52.53042205372481, 50.53455910703334, 47.05360653838283, 44.25488357661448, 35.391851360758665, 16.142147664875296,
-      -1.3320544667294598e-09, -16.142147666240845, -35.39185135608494, -44.25488357684793, -47.05360653921238, -50.534559107051194,
-      -52.53042205378662, -52.53042205378662, -52.53042205378662, -52.53042205378662, -52.53042205378662, -53.42120916812462,
-      -69.168043438064, -69.168043438064, -69.75057383338711, -106.81186028507463, -106.81186028507463, -106.81186028507463,
-      -106.81186028507463, -106.81186028507463, -106.81186028507463, -106.81186028507463, -106.81186028507463, -106.81186028507463,
-      -106.81186028507463, -106.81186028507463]
-    - [109.57947452216001, 109.57947452216001, 109.57947452216001, 109.57947452216001, 109.57947452216001, 109.57947452216001,
-      109.57947452216001, 109.57947452216001, 109.57947452216001, 109.57947452216001, 109.03446694082368, 65.64370565979286,
-      65.64370565979286, 65.64370565979286, 51.61546495927397, 48.97944981442136, 48.97944981442136, 48.97944981442136, 48.97944981442136,
-      47.55397344806682, 45.357608024657274, 42.36803015499636, 36.35812853882227, 24.681163445992134, 11.426368920486844,
-      7.344311825363548e-10, -11.426368920646865, -24.681163447202408, -36.35812853925047, -42.3680301545585, -45.35760802462906,
-      -47.553973447998814, -48.97944981449713, -48.97944981449713, -48.97944981449713, -48.97944981449713, -51.61546494591394,
-      -65.64370565985075, -65.64370565985075, -65.64370565985075, -109.03446694151054, -109.57947452215592, -109.57947452215592,
-      -109.57947452215592, -109.57947452215592, -109.57947452215592, -109.57947452215592, -109.57947452215592, -109.57947452215592,
-      -109.57947452215592, -109.57947452215592]
-    - [111.34865550584365, 111.34865550584365, 111.34865550584365, 111.34865550584365, 111.34865550584365, 111.34865550584365,
-      111.34865550584365, 111.34865550584365, 111.34865550584365, 111.34865550584365, 98.10616804324559, 63.95224741047018,
-      63.95224741047018, 63.95224741047018, 51.611828465355856, 44.76488595683104, 44.76488595683104, 44.76488595683104, 44.76488595683104,
-      43.130082906824136, 39.8894954262171, 35.49924417284659, 28.520617626875875, 19.22013484300755, 9.809419533689343, -2.042384039668832e-10,
-      -9.80941953359551, -19.220134842711794, -28.520617626648864, -35.49924417293878, -39.889495426300506, -43.13008290679199,
-      -44.76488595687125, -44.76488595687125, -44.76488595687125, -44.76488595687125, -51.611828462958705, -63.95224741051167,
-      -63.95224741051167, -63.95224741051167, -98.10616804360694, -111.34865550584395, -111.34865550584395, -111.34865550584395,
-      -111.34865550584395, -111.34865550584395, -111.34865550584395, -111.34865550584395, -111.34865550584395, -111.34865550584395,
-      -111.34865550584395]
-    - [111.95443404047178, 111.95443404047178, 111.95443404047178, 111.95443404047178, 111.95443404047178, 111.95443404047178,
-      111.95443404047178, 111.95443404047178, 111.95443404047178, 111.95443404047178, 79.10044546863666, 63.20771806066743,
-      60.62247223024126, 60.62247223024126, 57.42363952203618, 40.00914445641571, 40.00914445641571, 40.00914445641571, 40.00914445641571,
-      37.89811037097976, 34.62165004302471, 29.01848168904197, 22.425895596816993, 15.201906410228041, 7.5525386743696075,
-      3.0823343877273146e-11, -7.5525386743783045, -15.201906410307515, -22.425895596894392, -29.01848168903897, -34.62165004298912,
-      -37.89811037097634, -40.00914445641867, -40.00914445641867, -40.00914445641867, -40.00914445641867, -57.423639523450774,
-      -60.622472230342154, -60.622472230342154, -63.207718060548544, -79.10044546864708, -111.95443404047191, -111.95443404047191,
-      -111.95443404047191, -111.95443404047191, -111.95443404047191, -111.95443404047191, -111.95443404047191, -111.95443404047191,
-      -111.95443404047191, -111.95443404047191]
-    - [112.54573139230267, 112.54573139230267, 112.54573139230267, 112.54573139230267, 112.54573139230267, 112.54573139230267,
-      112.54573139230267, 112.54573139230267, 112.54573139230267, 112.54573139230267, 71.71870963350213, 61.87900043576629,
-      56.78789584833548, 56.78789584833548, 56.78789584833548, 37.696349575142605, 34.708173889776866, 34.708173889776866,
-      34.708173889776866, 31.832101876960692, 28.232157155937102, 23.650388073319156, 18.53002579256109, 12.58699577409736,
-      6.278428935525042, -1.4210854715202004e-13, -6.2784289355257386, -12.586995774075135, -18.530025792535554, -23.650388073311774,
-      -28.232157155947874, -31.8321018769674, -34.70817388977096, -34.70817388977096, -34.70817388977096, -37.69634957492681,
-      -56.78789584820831, -56.78789584820831, -56.78789584820831, -61.879000435849534, -71.71870963351138, -112.54573139230267,
-      -112.54573139230267, -112.54573139230267, -112.54573139230267, -112.54573139230267, -112.54573139230267, -112.54573139230267,
-      -112.54573139230267, -112.54573139230267, -112.54573139230267]
-    - [112.91172496356069, 112.91172496356069, 112.91172496356069, 112.91172496356069, 112.91172496356069, 112.91172496356069,
-      112.91172496356069, 112.91172496356069, 112.91172496356069, 112.91172496356069, 81.6209754931862, 56.1416326240383,
-      53.56622875442299, 53.56622875442299, 53.56622875442299, 48.367652923161245, 28.922086442938934, 28.922086442938934,
-      28.922086442938934, 26.612797431703235, 21.54612453354138, 18.298321611932025, 14.341186406694014, 9.550035265277373,
-      4.673117117958796, -8.881784197001252e-13, -4.673117117959443, -9.550035265283235, -14.341186406702526, -18.29832161193618,
-      -21.54612453353881, -26.612797431699242, -28.92208644294302, -28.92208644294302, -28.92208644294302, -48.36765292305629,
-      -53.56622875446143, -53.56622875446143, -53.56622875446143, -56.141632624067746, -81.6209754930943, -112.91172496356003,
-      -112.91172496356003, -112.91172496356003, -112.91172496356003, -112.91172496356003, -112.91172496356003, -112.91172496356003,
-      -112.91172496356003, -112.91172496356003, -112.91172496356003]
-    - [113.09349203411769, 113.09349203411769, 113.09349203411769, 113.09349203411769, 113.09349203411769, 113.09349203411769,
-      113.09349203411769, 113.09349203411769, 113.09349203411769, 113.09349203411769, 101.31229317429684, 59.692475829021674,
-      56.52796146430303, 48.1489954644066, 48.1489954644066, 48.1489954644066, 42.01203572596226, 22.066322186486147, 18.126308519212714,
-      18.126308519212714, 18.126308519212714, 14.794255374741624, 10.44050600888761, 7.105105869907874, 3.6706555768807334,
-      7.389644451905042e-13, -3.670655576878744, -7.105105869905302, -10.440506008883816, -14.794255374739095, -18.126308519213126,
-      -18.126308519213126, -18.126308519213126, -22.066322186483603, -42.01203572596225, -48.148995464407136, -48.148995464407136,
-      -48.148995464407136, -56.52796146429279, -59.692475828923705, -101.3122931740879, -113.0934920341173, -113.0934920341173,
-      -113.0934920341173, -113.0934920341173, -113.0934920341173, -113.0934920341173, -113.0934920341173, -113.0934920341173,
-      -113.0934920341173, -113.0934920341173]
-    - [112.73164991024728, 112.73164991024728, 112.73164991024728, 112.73164991024728, 112.73164991024728, 112.73164991024728,
-      112.73164991024728, 112.73164991024728, 112.73164991024728, 112.73164991024728, 109.88126275849596, 62.97129431069975,
-      50.053623983663414, 44.375069534889334, 44.375069534889334, 40.729704846496745, 40.729704846496745, 35.627261333526235,
-      27.78736246647513, 11.218032486314328, 9.727919141231723, 9.727919141231723, 9.279027920513144, 5.737323864079386, 2.896462965304707,
-      2.4158453015843406e-13, -2.8964629653048064, -5.737323864079741, -9.279027920514352, -9.727919141232036, -9.727919141232036,
-      -11.218032486312438, -27.7873624664752, -35.627261333525695, -40.72970484650038, -40.72970484650038, -44.375069534885355,
-      -44.375069534885355, -50.05362398367434, -62.971294310636054, -109.88126275831601, -112.73164991024909, -112.73164991024909,
-      -112.73164991024909, -112.73164991024909, -112.73164991024909, -112.73164991024909, -112.73164991024909, -112.73164991024909,
-      -112.73164991024909, -112.73164991024909]
-    - [112.45704198444241, 112.45704198444241, 112.45704198444241, 112.45704198444241, 112.45704198444241, 112.45704198444241,
-      112.45704198444241, 112.45704198444241, 112.45704198444241, 112.45704198444241, 112.45704198444241, 71.51123179397455,
-      49.90694789429132, 44.26631475529279, 39.79347791644813, 38.65748755003095, 34.051809213445594, 32.62890175375212, 31.234145482396443,
-      22.03256595593998, 21.394173239155613, 7.602226361191839, 5.636303331146635, 4.568745667678698, 2.054365709616178, 7.105427357601002e-13,
-      -2.0543657096149843, -4.568745667676694, -5.636303331145541, -7.602226361191015, -21.394173239154725, -22.032565955938338,
-      -31.234145482396272, -32.62890175375155, -34.05180921344261, -38.65748755002976, -39.79347791644855, -44.266314755288334,
-      -49.90694789433635, -71.5112317939977, -112.45704198443995, -112.45704198443995, -112.45704198443995, -112.45704198443995,
-      -112.45704198443995, -112.45704198443995, -112.45704198443995, -112.45704198443995, -112.45704198443995, -112.45704198443995,
-      -112.45704198443995]
-    - [112.36789288392485, 112.36789288392485, 112.36789288392485, 112.36789288392485, 112.36789288392485, 112.36789288392485,
-      112.36789288392485, 112.29880633013877, 111.18059175726916, 111.18059175726916, 111.18059175726916, 82.50584436098642,
-      56.94684777482642, 48.28096848850137, 37.39432394246954, 36.34907211657632, 32.26579151624189, 26.787588001912255, 26.787588001912255,
-      26.787588001912255, 26.787588001912255, 10.060405560923542, 5.28231062243232, 4.5645476471001984, 2.2066999172475192,
-      -7.034373084024992e-13, -2.206699917248862, -4.564547647101847, -5.282310622433627, -10.060405560924238, -26.787588001913818,
-      -26.787588001913818, -26.787588001913818, -26.787588001913818, -32.26579151624384, -36.3490721165779, -37.394323942468574,
-      -48.280968488509856, -56.94684777486013, -82.5058443610112, -111.18059175728438, -111.18059175728438, -111.18059175728438,
-      -112.298806330138, -112.36789288392725, -112.36789288392725, -112.36789288392725, -112.36789288392725, -112.36789288392725,
-      -112.36789288392725, -112.36789288392725]
-    - [112.26668455859541, 112.26668455859541, 112.26668455859541, 112.26668455859541, 112.26668455859541, 112.26668455859541,
-      112.23758494762465, 112.01926456582382, 110.92482187328447, 110.80796630846937, 110.80796630846937, 91.86464583870378,
-      55.35212324269069, 55.35212324269069, 40.83133911363504, 32.66482104171467, 32.66482104171467, 27.78398589850648, 25.41997132572709,
-      21.771388013194525, 18.156678382815485, 14.35688424871536, 10.767743942313274, 7.1005491951474795, 3.5427637338158178,
-      1.8474111129762605e-13, -3.5427637338153914, -7.100549195147096, -10.76774394231279, -14.356884248714607, -18.15667838281498,
-      -21.771388013193942, -25.419971325726443, -27.78398589850616, -32.66482104171425, -32.66482104171425, -40.83133911363422,
-      -55.35212324269033, -55.35212324269033, -91.8646458387098, -110.80796630846908, -110.80796630846908, -110.92482187328443,
-      -112.01926456582348, -112.2375849476245, -112.26668455859507, -112.26668455859507, -112.26668455859507, -112.26668455859507,
-      -112.26668455859507, -112.26668455859507]
+    - [58.46999152016482, 58.46999152016482, 58.46999152016482, 58.46999152016482, 58.46999152016482, 58.46999152016482, 58.46999152016482,
+      58.46999152016482, 58.46999152016482, 58.46999152016482, 58.46999152016482, 58.46999152016482, 58.46999152016482, 58.46999152016482,
+      58.46999152016482, 58.46999152016482, 58.46999152016482, 40.1005528980824, 40.1005528980824, 40.1005528980824, 40.1005528980824,
+      40.1005528980824, 40.1005528980824, 24.244688007114796, 14.404958936010765, -1.2079226507921703e-13, -14.404958936010253,
+      -24.244688007115435, -40.10055289808278, -40.10055289808278, -40.10055289808278, -40.10055289808278, -40.10055289808278,
+      -40.10055289808278, -58.469991520164555, -58.469991520164555, -58.469991520164555, -58.469991520164555, -58.469991520164555,
+      -58.469991520164555, -58.469991520164555, -58.469991520164555, -58.469991520164555, -58.469991520164555, -58.469991520164555,
+      -58.469991520164555, -58.469991520164555, -58.469991520164555, -58.469991520164555, -58.469991520164555, -58.469991520164555]
+    - [68.06061551152685, 68.06061551152685, 68.06061551152685, 68.06061551152685, 68.06061551152685, 68.06061551152685, 68.06061551152685,
+      68.06061551152685, 68.06061551152685, 68.06061551152685, 68.06061551152685, 68.06061551152685, 68.06061551152685, 68.06061551152685,
+      68.06061551152685, 68.06061551152685, 46.8211687292645, 40.73505464962486, 40.73505464962486, 40.73505464962486, 40.73505464962486,
+      40.73505464962486, 18.869404465305188, 8.683555125883622, 8.683555125883622, -4.227729277772596e-13, -8.683555125883487,
+      -8.683555125883487, -18.869404465306467, -40.73505464962551, -40.73505464962551, -40.73505464962551, -40.73505464962551,
+      -40.73505464962551, -46.82116872926711, -68.0606155115282, -68.0606155115282, -68.0606155115282, -68.0606155115282,
+      -68.0606155115282, -68.0606155115282, -68.0606155115282, -68.0606155115282, -68.0606155115282, -68.0606155115282, -68.0606155115282,
+      -68.0606155115282, -68.0606155115282, -68.0606155115282, -68.0606155115282, -68.0606155115282]
+    - [76.1169219507207, 76.1169219507207, 76.1169219507207, 76.1169219507207, 76.1169219507207, 76.1169219507207, 76.1169219507207,
+      76.1169219507207, 76.1169219507207, 76.1169219507207, 76.1169219507207, 76.1169219507207, 76.1169219507207, 76.1169219507207,
+      76.1169219507207, 71.29112857646967, 43.30171355821531, 43.02720419197519, 43.02720419197519, 43.02720419197519, 43.02720419197519,
+      43.02720419197519, 29.537039481969188, 20.815190617816434, 8.395146709370664, 3.055333763768431e-13, -8.39514670937097,
+      -20.815190617817102, -29.537039481970044, -43.02720419197476, -43.02720419197476, -43.02720419197476, -43.02720419197476,
+      -43.02720419197476, -43.301713558216704, -71.29112857646834, -76.11692195072041, -76.11692195072041, -76.11692195072041,
+      -76.11692195072041, -76.11692195072041, -76.11692195072041, -76.11692195072041, -76.11692195072041, -76.11692195072041,
+      -76.11692195072041, -76.11692195072041, -76.11692195072041, -76.11692195072041, -76.11692195072041, -76.11692195072041]
+    - [86.58393814653977, 86.58393814653977, 86.58393814653977, 86.58393814653977, 86.58393814653977, 86.58393814653977, 86.58393814653977,
+      86.58393814653977, 86.58393814653977, 86.58393814653977, 86.58393814653977, 86.58393814653977, 86.58393814653977, 86.58393814653977,
+      78.51894661416654, 51.7726026702569, 51.7726026702569, 51.7726026702569, 51.7726026702569, 43.08852397619175, 43.08852397619175,
+      43.08852397619175, 43.08852397619175, 41.59268052464668, 14.258648096868576, -3.268496584496461e-13, -14.258648096869187,
+      -41.59268052464583, -43.08852397619154, -43.08852397619154, -43.08852397619154, -43.08852397619154, -51.77260267025693,
+      -51.77260267025693, -51.77260267025693, -51.77260267025693, -78.51894661416654, -86.58393814653988, -86.58393814653988,
+      -86.58393814653988, -86.58393814653988, -86.58393814653988, -86.58393814653988, -86.58393814653988, -86.58393814653988,
+      -86.58393814653988, -86.58393814653988, -86.58393814653988, -86.58393814653988, -86.58393814653988, -86.58393814653988]
+    - [97.68768973705554, 97.68768973705554, 97.68768973705554, 97.68768973705554, 97.68768973705554, 97.68768973705554, 97.68768973705554,
+      97.68768973705554, 97.68768973705554, 97.68768973705554, 97.68768973705554, 97.68768973705554, 97.68768973705554, 78.54466699003622,
+      75.44133169528224, 56.93682148475912, 56.93682148475912, 56.93682148475912, 56.93682148475912, 54.52817272672724, 54.13056990489142,
+      42.87710873902006, 37.356330385816904, 24.092154027093613, 17.141412567488146, 3.126388037344441e-13, -17.141412567487734,
+      -24.092154027094395, -37.356330385816946, -42.87710873901956, -54.13056990489177, -54.52817272672648, -56.93682148475909,
+      -56.93682148475909, -56.93682148475909, -56.93682148475909, -75.44133169528348, -78.544666990036, -97.68768973705562,
+      -97.68768973705562, -97.68768973705562, -97.68768973705562, -97.68768973705562, -97.68768973705562, -97.68768973705562,
+      -97.68768973705562, -97.68768973705562, -97.68768973705562, -97.68768973705562, -97.68768973705562, -97.68768973705562]
+    - [104.12163859054513, 104.12163859054513, 104.12163859054513, 104.12163859054513, 104.12163859054513, 104.12163859054513,
+      104.12163859054513, 104.12163859054513, 104.12163859054513, 104.12163859054513, 104.12163859054513, 104.12163859054513,
+      75.46162036586728, 67.19339576198942, 64.93942052139715, 55.25945860866698, 55.25945860866698, 55.25945860866698, 55.25945860866698,
+      55.25945860866698, 53.198873860730934, 51.28282947257786, 46.80209693953354, 30.176155151051226, 14.998187352849158,
+      -4.334310688136611e-13, -14.998187352849769, -30.176155151052313, -46.80209693953507, -51.28282947257855, -53.19887386073169,
+      -55.25945860866778, -55.25945860866778, -55.25945860866778, -55.25945860866778, -55.25945860866778, -64.9394205213961,
+      -67.19339576198817, -75.46162036586844, -104.12163859054593, -104.12163859054593, -104.12163859054593, -104.12163859054593,
+      -104.12163859054593, -104.12163859054593, -104.12163859054593, -104.12163859054593, -104.12163859054593, -104.12163859054593,
+      -104.12163859054593, -104.12163859054593]
+    - [108.26706123712191, 108.26706123712191, 108.26706123712191, 108.26706123712191, 108.26706123712191, 108.26706123712191,
+      108.26706123712191, 108.26706123712191, 108.26706123712191, 108.26706123712191, 108.26706123712191, 99.5982514996862,
+      66.0389875443656, 66.0389875443656, 55.377815780689225, 52.20152690230181, 52.20152690230181, 52.20152690230181, 52.20152690230181,
+      52.20152690230181, 51.41943661350996, 47.17747659141209, 41.455782905208004, 33.86657292851663, 15.939260276234787,
+      4.618527782440651e-13, -15.939260276234194, -33.86657292851588, -41.455782905207215, -47.17747659141187, -51.41943661350919,
+      -52.2015269023013, -52.2015269023013, -52.2015269023013, -52.2015269023013, -52.2015269023013, -55.37781578068604, -66.03898754436582,
+      -66.03898754436582, -99.59825149968648, -108.26706123712245, -108.26706123712245, -108.26706123712245, -108.26706123712245,
+      -108.26706123712245, -108.26706123712245, -108.26706123712245, -108.26706123712245, -108.26706123712245, -108.26706123712245,
+      -108.26706123712245]
+    - [110.37740398766972, 110.37740398766972, 110.37740398766972, 110.37740398766972, 110.37740398766972, 110.37740398766972,
+      110.37740398766972, 110.37740398766972, 110.37740398766972, 110.37740398766972, 110.37740398766972, 84.42025422286841,
+      68.29639106463824, 68.29639106463824, 59.22408108041662, 48.275030443666516, 48.275030443666516, 48.275030443666516,
+      48.275030443666516, 47.644721982715, 44.427551736313205, 41.833747068941214, 36.13336948993183, 24.2398950421884, 11.21104732204818,
+      -5.258016244624741e-13, -11.211047322049126, -24.239895042189133, -36.13336948993232, -41.83374706894169, -44.4275517363138,
+      -47.6447219827152, -48.27503044366665, -48.27503044366665, -48.27503044366665, -48.27503044366665, -59.22408108041424,
+      -68.29639106463752, -68.29639106463752, -84.42025422286723, -110.37740398766925, -110.37740398766925, -110.37740398766925,
+      -110.37740398766925, -110.37740398766925, -110.37740398766925, -110.37740398766925, -110.37740398766925, -110.37740398766925,
+      -110.37740398766925, -110.37740398766925]
+    - [111.83702926693906, 111.83702926693906, 111.83702926693906, 111.83702926693906, 111.83702926693906, 111.83702926693906,
+      111.83702926693906, 111.83702926693906, 111.83702926693906, 111.83702926693906, 111.83702926693906, 78.24752331900126,
+      66.1992617196859, 63.92058438619779, 63.92058438619779, 44.37645462748107, 44.37645462748107, 44.37645462748107, 44.37645462748107,
+      42.800746141599745, 39.59005598889428, 34.79246465312687, 27.45269839690809, 18.534780097351046, 9.590644523234616,
+      -1.9895196601282805e-13, -9.59064452323507, -18.5347800973516, -27.452698396908502, -34.792464653127766, -39.5900559888954,
+      -42.80074614160084, -44.37645462748236, -44.37645462748236, -44.37645462748236, -44.37645462748236, -63.92058438619935,
+      -63.92058438619935, -66.19926171968788, -78.24752331900132, -111.83702926693928, -111.83702926693928, -111.83702926693928,
+      -111.83702926693928, -111.83702926693928, -111.83702926693928, -111.83702926693928, -111.83702926693928, -111.83702926693928,
+      -111.83702926693928, -111.83702926693928]
+    - [112.8286328594345, 112.8286328594345, 112.8286328594345, 112.8286328594345, 112.8286328594345, 112.8286328594345, 112.8286328594345,
+      112.8286328594345, 112.8286328594345, 112.8286328594345, 112.8286328594345, 77.64939225967014, 63.32545555379839, 59.44728816686036,
+      59.44728816686036, 43.70305729311424, 38.81842420463205, 38.81842420463205, 38.81842420463205, 37.31271220432224, 33.81377602238386,
+      28.29102574692142, 21.954611789054283, 14.979940609285364, 7.402154580352473, 4.121147867408581e-13, -7.402154580351578,
+      -14.97994060928481, -21.95461178905333, -28.29102574692081, -33.813776022383806, -37.31271220432173, -38.81842420463181,
+      -38.81842420463181, -38.81842420463181, -43.70305729311329, -59.447288166859366, -59.447288166859366, -63.32545555379789,
+      -77.64939225966774, -112.8286328594338, -112.8286328594338, -112.8286328594338, -112.8286328594338, -112.8286328594338,
+      -112.8286328594338, -112.8286328594338, -112.8286328594338, -112.8286328594338, -112.8286328594338, -112.8286328594338]
+    - [113.2153804884096, 113.2153804884096, 113.2153804884096, 113.2153804884096, 113.2153804884096, 113.2153804884096, 113.2153804884096,
+      113.2153804884096, 113.2153804884096, 113.2153804884096, 113.2153804884096, 75.07606716554253, 60.36214686022603, 55.56021318331452,
+      55.56021318331452, 52.34611929599362, 32.850861303415726, 32.850861303415726, 32.850861303415726, 31.24030711978697,
+      26.508529405638306, 22.87893122185718, 18.16247867129554, 12.286637453036732, 6.081410772236609, -2.2026824808563106e-13,
+      -6.081410772237049, -12.286637453037692, -18.162478671296277, -22.87893122185779, -26.50852940563871, -31.2403071197881,
+      -32.8508613034164, -32.8508613034164, -32.8508613034164, -52.346119295994306, -55.56021318331609, -55.56021318331609,
+      -60.3621468602272, -75.07606716554324, -113.2153804884098, -113.2153804884098, -113.2153804884098, -113.2153804884098,
+      -113.2153804884098, -113.2153804884098, -113.2153804884098, -113.2153804884098, -113.2153804884098, -113.2153804884098,
+      -113.2153804884098]
+    - [113.36750832634348, 113.36750832634348, 113.36750832634348, 113.36750832634348, 113.36750832634348, 113.36750832634348,
+      113.36750832634348, 113.36750832634348, 113.36750832634348, 113.36750832634348, 113.36750832634348, 68.99961217491149,
+      58.2223513090844, 51.459818541108056, 51.459818541108056, 51.459818541108056, 43.48890315612015, 25.548912289162672,
+      25.548912289162672, 25.46573854674078, 21.468650428747495, 17.43107024938034, 12.97629148609515, 8.794966573618822,
+      4.366177527015196, 1.0089706847793423e-12, -4.366177527013022, -8.79496657361743, -12.976291486093757, -17.43107024937953,
+      -21.468650428747026, -25.4657385467399, -25.548912289162217, -25.548912289162217, -43.48890315611843, -51.45981854110746,
+      -51.45981854110746, -51.45981854110746, -58.22235130908238, -68.9996121749108, -113.3675083263428, -113.3675083263428,
+      -113.3675083263428, -113.3675083263428, -113.3675083263428, -113.3675083263428, -113.3675083263428, -113.3675083263428,
+      -113.3675083263428, -113.3675083263428, -113.3675083263428]
+    - [113.31224507335348, 113.31224507335348, 113.31224507335348, 113.31224507335348, 113.31224507335348, 113.31224507335348,
+      113.31224507335348, 113.31224507335348, 113.31224507335348, 113.31224507335348, 111.57798393565075, 58.840848375302045,
+      58.840848375302045, 49.44978215030795, 45.791096050858016, 45.57027886802189, 45.57027886802189, 37.77315207753496,
+      16.753142545337198, 14.233382684086678, 14.233382684086678, 14.233382684086678, 11.025937388496672, 7.1565928492158974,
+      3.5807216432195332, 1.9895196601282805e-13, -3.580721643219647, -7.156592849216196, -11.025937388496885, -14.233382684086664,
+      -14.233382684086664, -14.233382684086664, -16.75314254533761, -37.77315207753577, -45.57027886802225, -45.57027886802225,
+      -45.79109605085828, -49.4497821503084, -58.84084837530246, -58.84084837530246, -111.57798393565156, -113.31224507335381,
+      -113.31224507335381, -113.31224507335381, -113.31224507335381, -113.31224507335381, -113.31224507335381, -113.31224507335381,
+      -113.31224507335381, -113.31224507335381, -113.31224507335381]
+    - [113.22449433109884, 113.22449433109884, 113.22449433109884, 113.22449433109884, 113.22449433109884, 113.22449433109884,
+      113.22449433109884, 113.22449433109884, 113.22449433109884, 113.22449433109884, 113.22449433109884, 70.90051687485743,
+      56.50061384176257, 53.10452022962841, 41.076645953947285, 41.076645953947285, 36.77315784342755, 36.77315784342755,
+      30.383943502875276, 24.64253282123181, 9.466482910218495, 6.987401986647491, 6.209988270572765, 4.254301979466533, 2.718265971728499,
+      7.602807272633072e-13, -2.718265971727355, -4.25430197946492, -6.209988270572559, -6.9874019866472565, -9.46648291021819,
+      -24.64253282123191, -30.3839435028746, -36.77315784342633, -36.77315784342633, -41.07664595394607, -41.07664595394607,
+      -53.10452022962737, -56.50061384176221, -70.90051687485607, -113.22449433109787, -113.22449433109787, -113.22449433109787,
+      -113.22449433109787, -113.22449433109787, -113.22449433109787, -113.22449433109787, -113.22449433109787, -113.22449433109787,
+      -113.22449433109787, -113.22449433109787]
+    - [112.91325078127902, 112.91325078127902, 112.91325078127902, 112.91325078127902, 112.91325078127902, 112.91325078127902,
+      112.91325078127902, 112.91325078127902, 112.91325078127902, 112.91325078127902, 112.91325078127902, 89.04711315999182,
+      54.27591982184069, 54.27591982184069, 41.05412477970444, 35.78321338705238, 35.1409529548197, 29.979035002744126, 29.43008855222334,
+      28.234490985707026, 18.536715046798463, 13.866043147180115, 10.225919508162164, 7.322336106706807, 1.1837131893741528,
+      -4.760636329592671e-13, -1.183713189375169, -7.322336106707823, -10.225919508162931, -13.866043147180775, -18.5367150467995,
+      -28.23449098570819, -29.430088552224262, -29.979035002744922, -35.140952954820705, -35.783213387053195, -41.05412477970437,
+      -54.27591982184113, -54.27591982184113, -89.0471131599922, -112.9132507812798, -112.9132507812798, -112.9132507812798,
+      -112.9132507812798, -112.9132507812798, -112.9132507812798, -112.9132507812798, -112.9132507812798, -112.9132507812798,
+      -112.9132507812798, -112.9132507812798]
+    - [112.52948292166262, 112.52948292166262, 112.52948292166262, 112.52948292166262, 112.52948292166262, 112.52948292166262,
+      112.52948292166262, 112.52948292166262, 112.02145126276871, 112.02145126276871, 112.02145126276871, 96.5784668648362,
+      63.236114264308775, 60.74042233232245, 47.24979675223108, 33.16908596574828, 32.481242317506286, 28.071851795980947,
+      22.284709470558823, 21.32426982270251, 21.32426982270251, 21.32426982270251, 15.70756531927087, 10.163516185984001,
+      1.9746565470411994, 4.547473508864641e-13, -1.9746565470403183, -10.163516185983042, -15.707565319269861, -21.324269822701552,
+      -21.324269822701552, -21.324269822701552, -22.2847094705577, -28.07185179598011, -32.481242317505064, -33.16908596574724,
+      -47.24979675223002, -60.74042233232124, -63.23611426430811, -96.57846686483498, -112.0214512627676, -112.0214512627676,
+      -112.0214512627676, -112.52948292166134, -112.52948292166134, -112.52948292166134, -112.52948292166134, -112.52948292166134,
+      -112.52948292166134, -112.52948292166134, -112.52948292166134]
+    - [112.5934582977221, 112.5934582977221, 112.5934582977221, 112.5934582977221, 112.5934582977221, 112.5934582977221, 112.5934582977221,
+      112.42746770370678, 112.05128169979427, 110.80124572769253, 110.21695344864256, 110.21695344864256, 84.8708039071798,
+      54.12028225497207, 54.12028225497207, 36.04933008973875, 29.130888332493292, 28.898388443566184, 24.31637950994473,
+      21.57437136021538, 17.576091082578685, 14.26341696670191, 10.640383924995078, 7.0731117749970025, 3.512314992400846,
+      -3.836930773104541e-13, -3.5123149924015706, -7.073111774997841, -10.640383924995533, -14.263416966702465, -17.576091082579183,
+      -21.57437136021585, -24.316379509945108, -28.89838844356646, -29.130888332493612, -36.0493300897389, -54.12028225497231,
+      -54.12028225497231, -84.87080390718094, -110.21695344864276, -110.21695344864276, -110.80124572769253, -112.05128169979449,
+      -112.42746770370684, -112.593458297722, -112.593458297722, -112.593458297722, -112.593458297722, -112.593458297722,
+      -112.593458297722, -112.593458297722]
   speed_m_s:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 128.57142857142858, 157.14285714285714, 185.71428571428572, 214.28571428571428,
       242.85714285714286, 271.42857142857144, 300.0, 328.57142857142856, 357.14285714285717, 385.7142857142857, 414.2857142857143,
@@ -1066,297 +1063,296 @@ fit:
       218.75, 229.16666666666663, 239.58333333333331, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [0.002076583686156199, 0.002268287223120023, 0.0027401372040163595, 0.0029693552595087985, 0.003399279982889427, 0.004300565623112552,
-      0.0058867089401379614, 0.008656232022202504, 0.011439630131996226, 0.012147676357510628, 0.012647890313617252, 0.01280802727770295,
-      0.012485723611207387, 0.01191353732437802, 0.010885519824177304, 0.00960219292168387, 0.010663476297278505, 0.01200498950926878,
-      0.010997939623249997, 0.008982208636831964, 0.007758763041594709, 0.0066523626536370145, 0.005444912918945888, 0.0058151539263816,
-      0.005051240695369441, 0.004835791999740241, 0.00505124069536933, 0.005815153926381322, 0.00544491291894654, 0.00665236265363707,
-      0.007758763041595118, 0.008982208636832245, 0.010997939623250186, 0.012004989509268753, 0.010663476297278433, 0.00960219292168357,
-      0.010885519824177613, 0.011913537324377908, 0.012485723611207693, 0.012808027277702838, 0.012647890313617152, 0.012147676357510767,
-      0.011439630131995785, 0.00865623202220249, 0.005886708940138063, 0.004300565623112238, 0.0033992799828896367, 0.0029693552595088366,
-      0.0027401372040157545, 0.0022682872231204534, 0.002076583686155999]
-    - [0.0022851259013786374, 0.0021169828301447016, 0.0023219117712182987, 0.003458650063762128, 0.0054899161073044805, 0.008104508052229209,
-      0.010552619377658407, 0.012062729065999856, 0.01341048846722722, 0.014207939950609113, 0.014564688055935101, 0.014331822033808294,
-      0.013333965791581793, 0.012241702533587357, 0.011994617498314382, 0.012004667443391504, 0.012442698149302562, 0.012418383516034586,
-      0.011414810665380434, 0.009447272068761163, 0.008018519258310026, 0.007201337651402866, 0.007418858338145478, 0.007454407945600552,
-      0.0064287358415021055, 0.00595965051616128, 0.0064287358415010985, 0.007454407945601045, 0.007418858338145869, 0.007201337651403754,
-      0.00801851925831002, 0.009447272068761671, 0.011414810665380947, 0.012418383516034186, 0.012442698149303585, 0.012004667443392297,
-      0.011994617498314942, 0.012241702533587575, 0.013333965791581701, 0.014331822033808145, 0.014564688055935136, 0.014207939950608772,
-      0.013410488467226684, 0.012062729065999537, 0.010552619377658709, 0.008104508052228693, 0.005489916107304256, 0.0034586500637618046,
-      0.002321911771217183, 0.0021169828301443893, 0.002285125901378665]
-    - [0.004372854319287991, 0.004762863625047814, 0.005655482255239313, 0.008091486434909577, 0.010920835809974497, 0.013621620205225523,
-      0.015643992121440676, 0.016528678990845643, 0.017101807229473517, 0.01718085193551614, 0.01683762359771591, 0.016109378637430578,
-      0.01475762762791685, 0.013727612676752488, 0.013742053100878589, 0.01395856233126714, 0.013876319690730898, 0.01292299158869279,
-      0.011970881520342529, 0.010051296671570155, 0.008681063416891387, 0.007845275602982541, 0.00819032112774797, 0.00879696614694487,
-      0.008247151925719273, 0.007924688057985935, 0.008247151925718855, 0.008796966146945117, 0.008190321127747695, 0.007845275602982392,
-      0.008681063416891233, 0.01005129667157032, 0.011970881520342544, 0.012922991588692796, 0.013876319690730736, 0.013958562331267311,
-      0.013742053100878747, 0.013727612676752451, 0.014757627627916674, 0.01610937863743025, 0.016837623597715772, 0.017180851935516196,
-      0.01710180722947373, 0.01652867899084552, 0.015643992121441058, 0.013621620205225355, 0.010920835809974399, 0.0080914864349093,
-      0.0056554822552384995, 0.004762863625047415, 0.004372854319288152]
-    - [0.01047840319382347, 0.011513596692257367, 0.013508066577272599, 0.016640379356658883, 0.018874000592053443, 0.020447615324834,
-      0.021196127041046786, 0.021586340599294818, 0.021484913230237143, 0.020752665946329588, 0.01965706559038589, 0.018491765138408597,
-      0.017249603729071566, 0.01668088978524971, 0.01604773677904751, 0.01576359544128393, 0.014819851052194207, 0.013303342391911057,
-      0.012623953588327018, 0.011354501600770986, 0.010042886444621509, 0.008886194016950141, 0.008283378190699839, 0.00910799240359735,
-      0.009507688938656876, 0.009510399167114042, 0.009507688938656396, 0.009107992403597262, 0.00828337819069987, 0.008886194016950195,
-      0.010042886444621793, 0.011354501600771085, 0.012623953588327063, 0.01330334239191099, 0.0148198510521938, 0.015763595441283872,
-      0.016047736779047382, 0.016680889785249658, 0.017249603729071843, 0.018491765138408795, 0.019657065590385804, 0.020752665946329893,
-      0.021484913230236928, 0.0215863405992946, 0.021196127041046623, 0.020447615324834148, 0.01887400059205374, 0.016640379356658793,
-      0.0135080665772722, 0.011513596692256938, 0.010478403193823118]
-    - [0.01942450219016359, 0.020018772810906624, 0.02191133974987056, 0.02408966540344837, 0.02527335123309682, 0.026016348414540272,
-      0.026270585033788617, 0.02589629164640559, 0.02519177986378523, 0.024119961102408122, 0.02302150150883685, 0.02153392492385982,
-      0.020069880072218972, 0.01932649695629647, 0.018386171441615598, 0.017754360161477425, 0.015858997015477137, 0.014061695130215612,
-      0.013113077861897625, 0.012529829136449103, 0.011762306563716171, 0.010845108788518843, 0.010137190460741068, 0.010091388095364414,
-      0.01003882234341692, 0.009968944486509444, 0.01003882234341675, 0.010091388095364293, 0.010137190460741121, 0.010845108788518893,
-      0.011762306563716038, 0.012529829136449353, 0.013113077861897754, 0.014061695130215403, 0.01585899701547693, 0.017754360161477502,
-      0.01838617144161564, 0.019326496956296284, 0.020069880072218833, 0.021533924923860116, 0.02302150150883706, 0.024119961102408095,
-      0.025191779863785284, 0.02589629164640579, 0.026270585033789113, 0.02601634841454037, 0.02527335123309693, 0.02408966540344858,
-      0.021911339749870418, 0.020018772810906967, 0.01942450219016362]
-    - [0.0266201573542103, 0.027348451548028695, 0.02857354105440428, 0.029977604327042846, 0.030973479222712073, 0.03125290461154902,
-      0.03110932978736784, 0.030514932929087125, 0.02944999627437723, 0.02808511324701767, 0.02679687619507283, 0.02405638453830399,
-      0.021917051257818895, 0.02092957748549453, 0.020301747595364135, 0.019754867148456794, 0.017910615741094323, 0.01591564997015415,
-      0.014319100567666788, 0.013138001365470902, 0.012479640716178471, 0.012186794387578312, 0.011964876454534035, 0.011678070858989888,
-      0.011396480857868693, 0.011340387808636013, 0.011396480857868993, 0.011678070858989675, 0.011964876454534047, 0.012186794387578173,
-      0.012479640716177857, 0.013138001365470567, 0.014319100567666793, 0.01591564997015422, 0.017910615741094066, 0.019754867148457006,
-      0.020301747595363948, 0.020929577485494257, 0.021917051257818777, 0.024056384538303895, 0.026796876195072702, 0.028085113247017547,
-      0.0294499962743779, 0.030514932929087444, 0.031109329787367777, 0.03125290461154927, 0.030973479222711903, 0.02997760432704273,
-      0.02857354105440444, 0.02734845154802878, 0.026620157354210052]
-    - [0.03308705964252358, 0.034008129116737375, 0.035057309433805806, 0.03633784903914078, 0.03696865102241497, 0.03697191208579205,
-      0.036380115535843534, 0.03531851412214823, 0.033748129338125786, 0.03218690815711543, 0.02967669328593179, 0.025362490416911354,
-      0.02357007082260551, 0.0228039065366264, 0.022168481149794278, 0.021427752511027555, 0.020178165150520063, 0.0184781104435706,
-      0.01659718180514097, 0.015139401609804853, 0.013958359786666688, 0.013057044432878315, 0.012461874729986335, 0.012180024313500667,
-      0.012167583345298081, 0.012245908821761405, 0.01216758334529804, 0.012180024313500567, 0.012461874729986581, 0.013057044432878442,
-      0.01395835978666651, 0.015139401609804776, 0.016597181805140845, 0.01847811044357065, 0.020178165150520292, 0.021427752511027763,
-      0.02216848114979417, 0.022803906536626343, 0.023570070822605316, 0.025362490416911354, 0.02967669328593186, 0.03218690815711537,
-      0.03374812933812596, 0.03531851412214838, 0.03638011553584352, 0.03697191208579166, 0.03696865102241496, 0.03633784903914111,
-      0.03505730943380542, 0.034008129116737486, 0.03308705964252354]
-    - [0.040295394231928267, 0.04103761195517376, 0.04199262612450422, 0.04296544208263889, 0.04313846728044595, 0.04268885569535251,
-      0.0417123258757634, 0.040198318788165585, 0.038404268605892744, 0.03657703139082166, 0.03198203421099519, 0.026948530436541048,
-      0.02581872437035051, 0.02505798401178781, 0.024220546113696666, 0.023323737423017746, 0.022157329417161937, 0.02107260368515048,
-      0.019346573650923314, 0.017647062049786985, 0.016356621841314107, 0.01536391038452986, 0.014602408772066162, 0.01414468142371548,
-      0.013939876047356265, 0.013922924122149991, 0.013939876047356338, 0.014144681423715501, 0.014602408772066209, 0.015363910384529835,
-      0.01635662184131437, 0.017647062049787037, 0.01934657365092324, 0.021072603685150307, 0.022157329417162107, 0.02332373742301781,
-      0.024220546113696586, 0.025057984011787406, 0.025818724370350498, 0.026948530436540923, 0.03198203421099505, 0.03657703139082146,
-      0.038404268605892744, 0.04019831878816568, 0.04171232587576349, 0.04268885569535255, 0.04313846728044594, 0.04296544208263894,
-      0.04199262612450427, 0.041037611955173775, 0.04029539423192839]
-    - [0.04762962036916238, 0.04826159115063024, 0.04900074624652224, 0.04956074596506144, 0.049381055120327734, 0.04855806027382907,
-      0.047181774945909784, 0.04524064137110655, 0.043199793503769984, 0.04030733773326891, 0.03395331247635406, 0.02915527482253736,
-      0.028347425426035005, 0.027549791101848135, 0.026373886558450247, 0.025463609118740627, 0.024286055038048367, 0.023090849850911414,
-      0.022078628646981922, 0.020725560264020844, 0.01926864759646867, 0.018220246032169148, 0.017592946975235255, 0.01725840997025617,
-      0.01716081102898312, 0.017201482582296666, 0.017160811028982953, 0.017258409970256197, 0.01759294697523536, 0.018220246032169176,
-      0.01926864759646883, 0.020725560264020726, 0.022078628646981523, 0.023090849850911293, 0.024286055038048374, 0.025463609118740665,
-      0.02637388655845016, 0.027549791101848013, 0.028347425426035137, 0.029155274822537363, 0.03395331247635399, 0.040307337733268736,
-      0.043199793503769894, 0.045240641371106165, 0.04718177494590988, 0.048558060273829015, 0.049381055120327595, 0.04956074596506162,
-      0.04900074624652224, 0.04826159115063017, 0.047629620369162136]
-    - [0.054933586101194046, 0.05547560406223005, 0.05600213328025973, 0.0562432921817974, 0.055693407554850395, 0.05448974666608726,
-      0.05270237287371275, 0.05047300823819761, 0.04808667736679409, 0.04341168618884495, 0.036033491917659095, 0.031763013662788074,
-      0.03095095144124776, 0.03038866628154671, 0.02903207199581434, 0.027807440818734618, 0.026798698033081166, 0.025455424410086337,
-      0.024169840203749716, 0.023281286573300905, 0.022549016252031217, 0.0218231016160916, 0.021261383620537366, 0.021004355690000365,
-      0.021062834213901135, 0.021179954627903095, 0.021062834213900837, 0.02100435569000035, 0.021261383620537515, 0.021823101616091484,
-      0.02254901625203142, 0.023281286573300957, 0.0241698402037497, 0.025455424410086483, 0.02679869803308155, 0.027807440818734704,
-      0.02903207199581448, 0.030388666281546697, 0.03095095144124757, 0.03176301366278796, 0.03603349191765892, 0.04341168618884504,
-      0.04808667736679405, 0.05047300823819726, 0.052702372873712655, 0.05448974666608726, 0.055693407554850125, 0.05624329218179693,
-      0.0560021332802599, 0.05547560406222972, 0.054933586101194254]
-    - [0.06222698405830377, 0.06267480887659646, 0.06300312712178788, 0.0629177718656567, 0.06201878675060617, 0.06046499106344354,
-      0.05832622757988346, 0.05575707596430596, 0.05304745415351356, 0.04808122938667887, 0.0407256401846456, 0.035542099454551744,
-      0.0336158194375674, 0.03351282698724474, 0.03267674122099205, 0.030802342207255324, 0.029237737013203313, 0.028363944268801948,
-      0.027172276642044895, 0.026025183925046574, 0.025321971104277044, 0.024973743834562384, 0.024844384463121497, 0.0249646985812001,
-      0.025291263270147225, 0.025452590556307997, 0.025291263270147604, 0.02496469858119999, 0.02484438446312126, 0.024973743834562155,
-      0.02532197110427727, 0.026025183925046227, 0.02717227664204509, 0.02836394426880204, 0.02923773701320362, 0.03080234220725554,
-      0.03267674122099201, 0.03351282698724464, 0.03361581943756719, 0.035542099454551335, 0.04072564018464586, 0.04808122938667888,
-      0.053047454153513654, 0.05575707596430593, 0.05832622757988342, 0.06046499106344331, 0.06201878675060613, 0.06291777186565643,
-      0.06300312712178792, 0.06267480887659628, 0.06222698405830348]
-    - [0.06946839398984972, 0.06982567176900877, 0.06997113606693106, 0.06958738831879228, 0.06836686429146902, 0.06648447417706445,
-      0.06405107013037996, 0.06110734096141454, 0.058118323819858514, 0.05425650211212972, 0.04753107335371142, 0.040942936238265594,
-      0.03723601549879293, 0.036556354763890075, 0.036274689620722875, 0.03498765884482075, 0.03298687886035416, 0.031471530762475566,
-      0.030603188972887514, 0.029897818788127566, 0.02933079805447923, 0.0288740415814879, 0.028847827403701135, 0.029218801043803862,
-      0.029508295675386955, 0.029526582724100747, 0.02950829567538708, 0.0292188010438038, 0.02884782740370125, 0.02887404158148801,
-      0.029330798054479346, 0.02989781878812767, 0.03060318897288774, 0.031471530762475, 0.03298687886035401, 0.034987658844821176,
-      0.036274689620723, 0.036556354763889916, 0.03723601549879273, 0.040942936238265365, 0.047531073353711505, 0.05425650211212981,
-      0.05811832381985848, 0.06110734096141433, 0.06405107013037975, 0.06648447417706439, 0.06836686429146888, 0.06958738831879284,
-      0.06997113606693156, 0.06982567176900892, 0.06946839398984979]
-    - [0.07658134327841556, 0.07688417485810424, 0.0768163012695196, 0.07618475302963373, 0.07467859618005075, 0.0725041366766446,
-      0.06978719194491621, 0.06659547842768607, 0.06318039977573409, 0.059908669382170716, 0.05498000209964858, 0.04887855892991791,
-      0.043647743159545435, 0.04077327314968587, 0.040620535149944265, 0.04073028008832985, 0.03961923855705003, 0.037240785908726,
-      0.03538295166244748, 0.03444263325423327, 0.034179689517964205, 0.03409571724064122, 0.03422275311410735, 0.0340589087310958,
-      0.03388924420058246, 0.03381934863651314, 0.03388924420058253, 0.03405890873109542, 0.034222753114107586, 0.03409571724064116,
-      0.03417968951796391, 0.03444263325423328, 0.035382951662447565, 0.037240785908725975, 0.03961923855704978, 0.040730280088329913,
-      0.04062053514994406, 0.04077327314968544, 0.04364774315954541, 0.048878558929918006, 0.05498000209964842, 0.05990866938217088,
-      0.06318039977573471, 0.06659547842768601, 0.06978719194491587, 0.07250413667664418, 0.07467859618005075, 0.0761847530296337,
-      0.07681630126951984, 0.07688417485810406, 0.07658134327841563]
-    - [0.0836519896568604, 0.08392506015092842, 0.0836764811156038, 0.08277628809005382, 0.08102772132156247, 0.0786050254124227,
-      0.07560599044287547, 0.07223555469168308, 0.06848384101162922, 0.06471469221782442, 0.062038134917297705, 0.05874538772639665,
-      0.05284133002615546, 0.047515913795527914, 0.04664531740675072, 0.04712504174844469, 0.0470528300347526, 0.046411818410883425,
-      0.04478710372355518, 0.041919589691027596, 0.03957370990749694, 0.038323721640008516, 0.03841969817080937, 0.03830132512041164,
-      0.03816531662011345, 0.03813529521239005, 0.03816531662011354, 0.038301325120411685, 0.03841969817080969, 0.03832372164000855,
-      0.039573709907496826, 0.04191958969102804, 0.04478710372355556, 0.04641181841088363, 0.047052830034752614, 0.0471250417484451,
-      0.04664531740675087, 0.0475159137955281, 0.05284133002615595, 0.05874538772639717, 0.06203813491729814, 0.06471469221782454,
-      0.06848384101162901, 0.07223555469168338, 0.07560599044287598, 0.07860502541242259, 0.08102772132156255, 0.08277628809005409,
-      0.08367648111560413, 0.08392506015092797, 0.08365198965686037]
-    - [0.09047235737639805, 0.09051982857585555, 0.09035559031026656, 0.08923239815558101, 0.08725432904243269, 0.08462285461399902,
-      0.0814011920107024, 0.07783672217588966, 0.07392896420240841, 0.06979267654462243, 0.06786887282149841, 0.0664771686768657,
-      0.06161151745225342, 0.055594735225866214, 0.053151432058222904, 0.05334000670086716, 0.05361139561709907, 0.054250553904324504,
-      0.05417006933650743, 0.05162042764043904, 0.04765986639039768, 0.043935943161982884, 0.04254019255795918, 0.042464463751036526,
-      0.04259084768592112, 0.04262552068734187, 0.04259084768592135, 0.04246446375103639, 0.04254019255795936, 0.04393594316198331,
-      0.04765986639039811, 0.05162042764043949, 0.05417006933650764, 0.05425055390432457, 0.05361139561709919, 0.05334000670086731,
-      0.05315143205822278, 0.055594735225866145, 0.06161151745225383, 0.06647716867686605, 0.0678688728214984, 0.06979267654462257,
-      0.07392896420240819, 0.07783672217588973, 0.0814011920107024, 0.08462285461399882, 0.08725432904243288, 0.08923239815558053,
-      0.09035559031026646, 0.09051982857585535, 0.09047235737639757]
-    - [0.0949842143562805, 0.0949511751076956, 0.09470572840537822, 0.09349812648245545, 0.09140341741230992, 0.08863868737807255,
-      0.08530100792013329, 0.08157221207479408, 0.07753171540434702, 0.07340989157689705, 0.07119837377472275, 0.07058686217031147,
-      0.06772152759161947, 0.06225346678708937, 0.05832107072541899, 0.057744147396915385, 0.05816876802343079, 0.05888297105307859,
-      0.059415700968995566, 0.05841819234730551, 0.05582955477303661, 0.05273446075512208, 0.051107104506523726, 0.05096605740548486,
-      0.05125003955825078, 0.05138456078682204, 0.05125003955825086, 0.05096605740548445, 0.05110710450652367, 0.05273446075512226,
-      0.055829554773036506, 0.05841819234730487, 0.05941570096899486, 0.0588829710530783, 0.058168768023430836, 0.05774414739691541,
-      0.05832107072541902, 0.06225346678708937, 0.06772152759161984, 0.07058686217031049, 0.07119837377472152, 0.07340989157689669,
-      0.07753171540434678, 0.08157221207479386, 0.08530100792013301, 0.0886386873780726, 0.09140341741230977, 0.0934981264824552,
-      0.09470572840537823, 0.09495117510769585, 0.09498421435628072]
-    - [0.09722010625550481, 0.09741206541746238, 0.09687016556410906, 0.09565184042503597, 0.09349603690284097, 0.0906711127842345,
-      0.08729588695695739, 0.08347824890122806, 0.07950755028691148, 0.07522447590991913, 0.07175058811432192, 0.07270124869150976,
-      0.07277149288856445, 0.06697948367390151, 0.06103068885424671, 0.06041874560434391, 0.06124877618983894, 0.061441952582096566,
-      0.061672808513226485, 0.062047928121290584, 0.06264103342015204, 0.06321990321684401, 0.06365860905795973, 0.06417501103166065,
-      0.06454581584795471, 0.06469118344080074, 0.06454581584795471, 0.06417501103166062, 0.06365860905795988, 0.06321990321684424,
-      0.06264103342015219, 0.06204792812129068, 0.061672808513226235, 0.061441952582096754, 0.06124877618983892, 0.06041874560434394,
-      0.06103068885424742, 0.06697948367390229, 0.07277149288856379, 0.0727012486915075, 0.07175058811431997, 0.07522447590991899,
-      0.07950755028691134, 0.08347824890122799, 0.0872958869569569, 0.09067111278423447, 0.09349603690284068, 0.09565184042503559,
-      0.09687016556410907, 0.09741206541746184, 0.09722010625550455]
+    - [0.0019933879169980583, 0.0021970512425812105, 0.0027012789441689658, 0.002971011502652915, 0.003357979492260652, 0.004183623111310365,
+      0.005727464931858682, 0.008397006620993859, 0.011397388636803785, 0.01222940711018114, 0.01275489304993857, 0.013012716120493123,
+      0.012708130607481168, 0.012162437957354232, 0.011119309068510913, 0.009802761102262844, 0.010851827550810142, 0.012192693048690587,
+      0.011224715817630918, 0.009138218685885546, 0.007914439178517668, 0.006797021860745878, 0.005618387433810934, 0.006032618942063389,
+      0.005237984648058691, 0.00501330876462968, 0.005237984648058788, 0.006032618942063736, 0.005618387433810629, 0.0067970218607456626,
+      0.007914439178518137, 0.009138218685885657, 0.011224715817630758, 0.012192693048690514, 0.010851827550810156, 0.00980276110226262,
+      0.011119309068511276, 0.012162437957353892, 0.012708130607481306, 0.01301271612049328, 0.012754893049938407, 0.012229407110181445,
+      0.011397388636803415, 0.00839700662099353, 0.00572746493185864, 0.0041836231113106135, 0.0033579794922607153, 0.002971011502652552,
+      0.0027012789441692065, 0.0021970512425812396, 0.0019933879169981004]
+    - [0.002254743818084791, 0.0020061458639181783, 0.0021619306453625614, 0.0032798187983724917, 0.005306138447983874, 0.007929245563182316,
+      0.010395125928059662, 0.011962765383163081, 0.01345533864932665, 0.014341184057265319, 0.014775241197992941, 0.01456363181815552,
+      0.013707291811159289, 0.012503989028765665, 0.011638725939924564, 0.011786168891443084, 0.012623362727932356, 0.012605642039076015,
+      0.01158859183404044, 0.009604890599396511, 0.008163567678192906, 0.007280771101306503, 0.007464295121837701, 0.00777937272084099,
+      0.007113547085230539, 0.006549589299015083, 0.00711354708523065, 0.0077793727208406785, 0.007464295121836955, 0.007280771101306269,
+      0.008163567678192866, 0.00960489059939621, 0.011588591834040742, 0.01260564203907604, 0.012623362727932666, 0.011786168891442725,
+      0.011638725939924733, 0.012503989028766966, 0.013707291811159455, 0.014563631818155296, 0.014775241197993368, 0.014341184057265168,
+      0.013455338649326385, 0.011962765383163562, 0.010395125928060037, 0.007929245563183, 0.005306138447983847, 0.0032798187983723156,
+      0.002161930645362899, 0.0020061458639180855, 0.002254743818084601]
+    - [0.004332999764620546, 0.004612636915328461, 0.005435131827522434, 0.00784716880234586, 0.010709658285756197, 0.013496818530713522,
+      0.015622564670474563, 0.016629281818608507, 0.01733688496828987, 0.01749127023977147, 0.01721346378697476, 0.01647996551810895,
+      0.01525432776452149, 0.014047833866454388, 0.013497469013446046, 0.013903621066967957, 0.014075147368594984, 0.013090479035409767,
+      0.012175927289603313, 0.010171340248998786, 0.008693374591367492, 0.007930268599422734, 0.00791349925842216, 0.008199878829739467,
+      0.008396501821819816, 0.008233617431161234, 0.008396501821820114, 0.008199878829739198, 0.00791349925842162, 0.0079302685994225,
+      0.008693374591367332, 0.010171340248998748, 0.012175927289603218, 0.01309047903540954, 0.014075147368594975, 0.013903621066967969,
+      0.013497469013446292, 0.014047833866453883, 0.015254327764521057, 0.01647996551810918, 0.01721346378697519, 0.017491270239771397,
+      0.017336884968289917, 0.016629281818608593, 0.01562256467047446, 0.013496818530713012, 0.010709658285756386, 0.007847168802345766,
+      0.005435131827522493, 0.004612636915328051, 0.004332999764620718]
+    - [0.010381026265427315, 0.011329853555834919, 0.013296246088223402, 0.016475327086050078, 0.018819165582486006, 0.020553352888821073,
+      0.02147293474247564, 0.022005491124907427, 0.021970617083868417, 0.021335916863699872, 0.020219244832566527, 0.019086031828728922,
+      0.01770825808696352, 0.016795039409819103, 0.01638840853805577, 0.016220817640224042, 0.015073828435291864, 0.013413262568737977,
+      0.012820932576369567, 0.01149467453870331, 0.010256394025117278, 0.009240623839389369, 0.008089113429111013, 0.0077652067173434435,
+      0.008835282193532927, 0.009338237615279518, 0.008835282193533262, 0.0077652067173434825, 0.008089113429110928, 0.00924062383938956,
+      0.010256394025117419, 0.011494674538702905, 0.012820932576369548, 0.013413262568738309, 0.015073828435291719, 0.01622081764022445,
+      0.016388408538055652, 0.01679503940981932, 0.01770825808696339, 0.019086031828729103, 0.020219244832566586, 0.02133591686369978,
+      0.0219706170838682, 0.02200549112490769, 0.02147293474247532, 0.02055335288882093, 0.018819165582485812, 0.01647532708604955,
+      0.013296246088223529, 0.01132985355583461, 0.010381026265427295]
+    - [0.019312252595213825, 0.01985041795968911, 0.021775440360761483, 0.024150179013598283, 0.02558224755421664, 0.02649439306511997,
+      0.02690150871152549, 0.02664627259312912, 0.025984494005092965, 0.02502196741148647, 0.023733223640475736, 0.022471704528153315,
+      0.020583471154776583, 0.019273299029019118, 0.01861614959141999, 0.018062406807547712, 0.016354539714505522, 0.014352085403049813,
+      0.013296768691009951, 0.012593764183984656, 0.012164712766492492, 0.011242314805788961, 0.010415090227129845, 0.009868727740689896,
+      0.009981934080371235, 0.010038545652600298, 0.009981934080371029, 0.009868727740689743, 0.010415090227129898, 0.011242314805789137,
+      0.012164712766492412, 0.012593764183984384, 0.013296768691010302, 0.014352085403050012, 0.016354539714505966, 0.018062406807548097,
+      0.018616149591420106, 0.019273299029018864, 0.02058347115477642, 0.022471704528153405, 0.02373322364047593, 0.025021967411486455,
+      0.02598449400509297, 0.026646272593129624, 0.0269015087115253, 0.02649439306511984, 0.025582247554217008, 0.024150179013598155,
+      0.021775440360761636, 0.01985041795968916, 0.01931225259521384]
+    - [0.026580145477785696, 0.02741132771635177, 0.028790352828581535, 0.030429504455701556, 0.03166024504702262, 0.03211393671504466,
+      0.032113726556722524, 0.03158542274408605, 0.030601896182795855, 0.02910798713133917, 0.027605025525187513, 0.025517534437843832,
+      0.022622680637675748, 0.021148577397187354, 0.020669984170769762, 0.019974864059419933, 0.01850476048470063, 0.01645567448022779,
+      0.014687154098636888, 0.01337713648885098, 0.012599678956356853, 0.012209362823792841, 0.012117037840465849, 0.011936426988912277,
+      0.011755566319867388, 0.011663022307237205, 0.011755566319867586, 0.011936426988912376, 0.01211703784046568, 0.01220936282379289,
+      0.01259967895635683, 0.013377136488851108, 0.014687154098637382, 0.016455674480227785, 0.01850476048470069, 0.01997486405941965,
+      0.020669984170769772, 0.02114857739718735, 0.022622680637675908, 0.025517534437844023, 0.027605025525187593, 0.029107987131338924,
+      0.030601896182796073, 0.03158542274408603, 0.03211372655672229, 0.03211393671504476, 0.03166024504702228, 0.03042950445570131,
+      0.028790352828581247, 0.027411327716351803, 0.026580145477785727]
+    - [0.033385649812035956, 0.03440234387161414, 0.0356458434277834, 0.03720624299873519, 0.038059517594931834, 0.038246889641510906,
+      0.03776888896758446, 0.03674740014988698, 0.03521742169650993, 0.03349984871966678, 0.03154163370906103, 0.02760171677969132,
+      0.024375940154238482, 0.02324446351972914, 0.02264651054808297, 0.021749617634739864, 0.02070691023107921, 0.019104916604615097,
+      0.01709269573106527, 0.015574973663180744, 0.014344332161019657, 0.013364023106196433, 0.012698052629559827, 0.012299589238788489,
+      0.012223938639691291, 0.012297849137182487, 0.012223938639691399, 0.01229958923878849, 0.012698052629559859, 0.013364023106196301,
+      0.014344332161019845, 0.01557497366318083, 0.01709269573106522, 0.019104916604615083, 0.02070691023107955, 0.021749617634740037,
+      0.022646510548083018, 0.023244463519729204, 0.0243759401542387, 0.027601716779691456, 0.031541633709060976, 0.03349984871966706,
+      0.03521742169650982, 0.03674740014988686, 0.037768888967584346, 0.03824688964151072, 0.03805951759493196, 0.03720624299873488,
+      0.03564584342778314, 0.03440234387161397, 0.03338564981203582]
+    - [0.040982414305201005, 0.041848290970768906, 0.043015757379341435, 0.04428031208854472, 0.044673976230316235, 0.044380887368568336,
+      0.04346736350310064, 0.042025072500459115, 0.0400943229034737, 0.038059479322395444, 0.03449919120335163, 0.028992021017587626,
+      0.02636746002669745, 0.02557133200296436, 0.02462200868070958, 0.023701765946442358, 0.022600551832220803, 0.021552280435547033,
+      0.020025180908585894, 0.018224408240972847, 0.016797425817119033, 0.015771442576389044, 0.015000822870777168, 0.014547504373832726,
+      0.014360817736805087, 0.014355005440242598, 0.01436081773680501, 0.014547504373832761, 0.01500082287077719, 0.015771442576388992,
+      0.016797425817119304, 0.018224408240973104, 0.02002518090858599, 0.02155228043554682, 0.02260055183222061, 0.02370176594644228,
+      0.024622008680709868, 0.02557133200296445, 0.026367460026697216, 0.028992021017587775, 0.0344991912033513, 0.03805947932239525,
+      0.04009432290347376, 0.04202507250045886, 0.043467363503100605, 0.04438088736856804, 0.04467397623031582, 0.04428031208854461,
+      0.043015757379341484, 0.04184829097076867, 0.04098241430520091]
+    - [0.04876207770280361, 0.049527045601363236, 0.050482053460649955, 0.051316224854809994, 0.05134198973015082, 0.050653071107740866,
+      0.049321178684915666, 0.0474159417926267, 0.04513331063335223, 0.042705498557919774, 0.03773376429083359, 0.03161306752882217,
+      0.028917618073207318, 0.027948878891148006, 0.02707016902911781, 0.02592454846614045, 0.02480946016349402, 0.0235759962860124,
+      0.022461429972758858, 0.021317073051908334, 0.019899867504519626, 0.018777125258128326, 0.018118484915548485, 0.017793062185412278,
+      0.017718947578077526, 0.017770157951818664, 0.017718947578077612, 0.017793062185412295, 0.018118484915548592, 0.018777125258128528,
+      0.01989986750451989, 0.021317073051908487, 0.022461429972758584, 0.023575996286012476, 0.024809460163493828, 0.025924548466140687,
+      0.02707016902911775, 0.027948878891148287, 0.02891761807320723, 0.031613067528822016, 0.03773376429083376, 0.04270549855791944,
+      0.045133310633352394, 0.04741594179262614, 0.04932117868491531, 0.05065307110774067, 0.05134198973015054, 0.051316224854809966,
+      0.0504820534606501, 0.049527045601363014, 0.048762077702803316]
+    - [0.0565010569917237, 0.0571765972762925, 0.057915046407472415, 0.05842956141935274, 0.058074854388998134, 0.0569737077058598,
+      0.05523621107227291, 0.05292856390489767, 0.05027465051026494, 0.047511039277329005, 0.042119842545500566, 0.03564369307156375,
+      0.031865513299958084, 0.030506646422395707, 0.03034573391528843, 0.028585913918495156, 0.027225783390937928, 0.026135522911433895,
+      0.0247562188416241, 0.023722684205483135, 0.02301172667659004, 0.022434578304336674, 0.0219136914642392, 0.021674892949743015,
+      0.02177337698502436, 0.021913612172079027, 0.021773376985024517, 0.021674892949742973, 0.02191369146423913, 0.022434578304336553,
+      0.023011726676590356, 0.023722684205483256, 0.024756218841624003, 0.026135522911433708, 0.02722578339093815, 0.02858591391849547,
+      0.030345733915288393, 0.030506646422395846, 0.03186551329995772, 0.03564369307156396, 0.04211984254550126, 0.04751103927732885,
+      0.05027465051026474, 0.05292856390489762, 0.05523621107227267, 0.0569737077058597, 0.05807485438899822, 0.05842956141935266,
+      0.05791504640747255, 0.05717659727629252, 0.05650105699172373]
+    - [0.06421103603179233, 0.06479610055081911, 0.06533635536569848, 0.06551765624459611, 0.06479827336508898, 0.06332921384008477,
+      0.0612090996506983, 0.05855357539150603, 0.05551695174490812, 0.052424505170612326, 0.04737959273296882, 0.04105319082780687,
+      0.03621128785512869, 0.033747138943055116, 0.03366487332089917, 0.0321430070020519, 0.03022842372765526, 0.028877730134098417,
+      0.02786951749371868, 0.026804298752396136, 0.025985949575600267, 0.02554369519325875, 0.02540521290174043, 0.025623085741478552,
+      0.02605516692479745, 0.026239779651633672, 0.02605516692479742, 0.025623085741478698, 0.025405212901740443, 0.02554369519325873,
+      0.025985949575600478, 0.02680429875239621, 0.027869517493718486, 0.028877730134098323, 0.030228423727655062, 0.032143007002051784,
+      0.03366487332089915, 0.03374713894305541, 0.03621128785512857, 0.04105319082780661, 0.047379592732968843, 0.05242450517061233,
+      0.055516951744907936, 0.058553575391505804, 0.06120909965069814, 0.06332921384008502, 0.06479827336508874, 0.06551765624459613,
+      0.06533635536569861, 0.06479610055081933, 0.06421103603179226]
+    - [0.07184831653572767, 0.07234345994872295, 0.07270029103301619, 0.0725778129271065, 0.07152274442823131, 0.0697182378167746,
+      0.06724697852426964, 0.06427980735211124, 0.060888263974718554, 0.05749053272813069, 0.053110282310463226, 0.04728834980479311,
+      0.04174584226889531, 0.03761732827937929, 0.03685382671155084, 0.03650973582729248, 0.0351466658161778, 0.03292796992579534,
+      0.03140551817140956, 0.030758008559884618, 0.030349206450423265, 0.02996918475681167, 0.02996538563701462, 0.030270764275663786,
+      0.030376944179982105, 0.03030929557528519, 0.030376944179982067, 0.030270764275663678, 0.029965385637014553, 0.029969184756811585,
+      0.030349206450423133, 0.030758008559884788, 0.031405518171409255, 0.032927969925795296, 0.03514666581617761, 0.03650973582729259,
+      0.0368538267115509, 0.03761732827937943, 0.041745842268894995, 0.04728834980479309, 0.05311028231046331, 0.05749053272813062,
+      0.060888263974718256, 0.06427980735211099, 0.06724697852426927, 0.06971823781677464, 0.07152274442823144, 0.07257781292710667,
+      0.07270029103301638, 0.0723434599487229, 0.07184831653572765]
+    - [0.07932578033280145, 0.07976970335127284, 0.07991079903386412, 0.07953714357168008, 0.07818612735526174, 0.07607729850662562,
+      0.07330338500247136, 0.07004502902962578, 0.06637018325180047, 0.0626350929503381, 0.058852345233241926, 0.05406809571641442,
+      0.048999552011334026, 0.0439884456604008, 0.04176381715388187, 0.04199310773915607, 0.042013081043392846, 0.04063264195387921,
+      0.03815477951682027, 0.036340152574710655, 0.035122507556061895, 0.034451224962092054, 0.03476918114225936, 0.035016804065674714,
+      0.03495135655055106, 0.03489767132839149, 0.03495135655055111, 0.03501680406567433, 0.03476918114225932, 0.034451224962091964,
+      0.035122507556061854, 0.036340152574710696, 0.038154779516820204, 0.04063264195387947, 0.04201308104339288, 0.04199310773915608,
+      0.04176381715388186, 0.04398844566040123, 0.04899955201133407, 0.054068095716414445, 0.05885234523324194, 0.06263509295033827,
+      0.06637018325180036, 0.07004502902962574, 0.0733033850024711, 0.0760772985066256, 0.0781861273552614, 0.0795371435716806,
+      0.0799107990338638, 0.07976970335127312, 0.0793257803328016]
+    - [0.08673506542372977, 0.08715145392657477, 0.08711083177069188, 0.08646478012977357, 0.08486601594214846, 0.08249012518682537,
+      0.07945312023862668, 0.07590986226944184, 0.0720305579092877, 0.06795741312670939, 0.06397029220286625, 0.060712692932647555,
+      0.05782324039473872, 0.053034718997611204, 0.04887484266440383, 0.04844819489891463, 0.049000387366761995, 0.049102105833883934,
+      0.04826678282744322, 0.046347350017298755, 0.04322017961326038, 0.04081230387898031, 0.03991361102414967, 0.0391983774579252,
+      0.03882434440835708, 0.03903038085287372, 0.038824344408357504, 0.03919837745792525, 0.039913611024149705, 0.04081230387898052,
+      0.04322017961326036, 0.04634735001729863, 0.048266782827442956, 0.04910210583388403, 0.04900038736676178, 0.048448194898914686,
+      0.048874842664403784, 0.053034718997611446, 0.05782324039473869, 0.06071269293264765, 0.06397029220286625, 0.06795741312670917,
+      0.07203055790928826, 0.07590986226944162, 0.07945312023862633, 0.08249012518682532, 0.0848660159421484, 0.0864647801297735,
+      0.08711083177069195, 0.08715145392657492, 0.0867350654237297]
+    - [0.09385380444879379, 0.09404136842278753, 0.0940931166691498, 0.09322154462583157, 0.09139194404497786, 0.08879439642843137,
+      0.08553235009760306, 0.08175497906703533, 0.07769941630065842, 0.07341175068505562, 0.06903946081073334, 0.06678901406539192,
+      0.06577252268485147, 0.06204659647166339, 0.05710163055630481, 0.05536119741577339, 0.05582567676960935, 0.056188241186009534,
+      0.056550832873685425, 0.05626352656691331, 0.054112330162396687, 0.0514999617882052, 0.049311360690116955, 0.04685282999397421,
+      0.044296940567033205, 0.04349208913829498, 0.044296940567032914, 0.04685282999397383, 0.04931136069011676, 0.051499961788205685,
+      0.05411233016239748, 0.0562635265669134, 0.05655083287368528, 0.05618824118600962, 0.05582567676960941, 0.055361197415773535,
+      0.05710163055630467, 0.062046596471663516, 0.0657725226848511, 0.06678901406539171, 0.06903946081073292, 0.07341175068505545,
+      0.07769941630065846, 0.08175497906703535, 0.08553235009760288, 0.08879439642843129, 0.091391944044978, 0.09322154462583164,
+      0.0940931166691497, 0.0940413684227875, 0.0938538044487941]
+    - [0.09854405663452682, 0.09866125458700217, 0.09863216867248498, 0.09766766084565728, 0.09572255292268972, 0.09299101384169861,
+      0.08959543320100362, 0.0856926760619646, 0.08147897380698775, 0.07705142082567917, 0.07272836870318417, 0.07068241505389429,
+      0.07069301913462608, 0.06869718186783906, 0.06405944950117697, 0.06091008325658703, 0.06065331140858386, 0.060943349483220645,
+      0.06140947118198689, 0.06195287758948724, 0.0615722235698405, 0.060350746288718365, 0.05875960534595888, 0.056611986361022784,
+      0.05412082391680995, 0.05309873685816595, 0.05412082391680984, 0.05661198636102228, 0.05875960534595881, 0.06035074628871877,
+      0.061572223569841274, 0.06195287758948788, 0.06140947118198673, 0.0609433494832207, 0.060653311408583835, 0.06091008325658679,
+      0.06405944950117719, 0.06869718186783891, 0.07069301913462561, 0.07068241505389439, 0.07272836870318405, 0.077051420825679,
+      0.08147897380698772, 0.08569267606196455, 0.08959543320100326, 0.09299101384169842, 0.09572255292268955, 0.09766766084565721,
+      0.09863216867248496, 0.09866125458700188, 0.09854405663452696]
+    - [0.10086464307059097, 0.10120921940505559, 0.10087358429226735, 0.09991100195893801, 0.09790012466704846, 0.09511264026648135,
+      0.09165641197053034, 0.08770761607429668, 0.08341296304218712, 0.07904609643285092, 0.0744993480236037, 0.07168582590914098,
+      0.07362046235539854, 0.07434047697075066, 0.06902874524293744, 0.06368609271428745, 0.063450476904518, 0.06406541714348943,
+      0.06421475235692016, 0.0645547761217027, 0.06518747377723234, 0.06563885993033008, 0.0661184402728657, 0.06657048012376683,
+      0.06691112275426951, 0.06703241472963595, 0.0669111227542692, 0.0665704801237669, 0.06611844027286569, 0.06563885993032985,
+      0.06518747377723261, 0.0645547761217026, 0.06421475235692002, 0.06406541714348933, 0.06345047690451722, 0.06368609271428619,
+      0.06902874524293708, 0.07434047697075111, 0.07362046235539846, 0.07168582590914098, 0.07449934802360397, 0.07904609643285089,
+      0.08341296304218697, 0.08770761607429664, 0.09165641197053004, 0.0951126402664812, 0.0979001246670484, 0.0999110019589378,
+      0.10087358429226745, 0.1012092194050555, 0.1008646430705908]
   residuals:
-    curvature_1_m: [-12.81, -20.27, -22.87, -24.72, -21.69, -14.79, -8.498, -5.333, 1.347, 6.565, 9.551, 11.95, 14.52, 17.8,
-      23.22, 28.04, 0.7556, -3.131, -1.254, -1.689, 1.366, 4.753, 8.614, -0.7385, 0.2388, 1.135e-11, -0.2388, 0.7385, -8.614,
-      -4.753, -1.366, 1.689, 1.254, 3.131, -0.7556, -28.04, -23.22, -17.8, -14.52, -11.95, -9.551, -6.565, -1.347, 5.333,
-      8.498, 14.79, 21.69, 24.72, 22.87, 20.27, 12.81, -37.56, -34.47, -27.45, -20.6, -17.03, -12.08, -2.777, 1.436, 4.212,
-      6.627, 9.202, 13.65, 17.99, 22.39, -0.6073, 2.885, -2.086, -0.283, -0.08405, -0.6891, 0.7452, 4.666, -5.945, 0.5771,
-      0.6016, 1.197e-10, -0.6016, -0.5771, 5.945, -4.666, -0.7452, 0.6891, 0.08405, 0.283, 2.086, -2.885, 0.6073, -22.39,
-      -17.99, -13.65, -9.202, -6.627, -4.212, -1.436, 2.777, 12.08, 17.03, 20.6, 27.45, 34.47, 37.56, -28.61, -23.98, -21.8,
-      -13.91, -5.647, -1.719, 1.08, 3.536, 6.886, 10.55, 13.8, 17.22, 22.14, -1.021, 0.7822, -3.67, 0.5339, 0.05797, 0.6465,
-      -1.111, -0.003867, 0.4959, 3.997, -6.683, -1.143, -6.836e-10, 1.143, 6.683, -3.997, -0.4959, 0.003867, 1.111, -0.6465,
-      -0.05797, -0.5339, 3.67, -0.7822, 1.021, -22.14, -17.22, -13.8, -10.55, -6.886, -3.536, -1.08, 1.719, 5.647, 13.91,
-      21.8, 23.98, 28.61, -26.51, -19.07, -10.4, -6.366, -3.489, -0.9683, 2.609, 5.607, 8.253, 10.66, 13.15, 19.29, -0.6708,
-      -0.8322, 8.459, -1.009, 1.09, -0.05043, -0.7264, 1.337, -2.056, -0.9858, 0.5477, 3.268, 3.006, -1.899e-10, -3.006, -3.268,
-      -0.5477, 0.9858, 2.056, -1.337, 0.7264, 0.05043, -1.09, 1.009, -8.459, 0.8322, 0.6708, -19.29, -13.15, -10.66, -8.253,
-      -5.607, -2.609, 0.9683, 3.489, 6.366, 10.4, 19.07, 26.51, -15.78, -11.18, -8.173, -5.314, -2.118, 0.4103, 2.619, 4.614,
-      6.459, 8.235, 11.06, 0.3088, -3.648, 6.197, -5.407, -0.9358, 0.2449, 0.8912, 0.2148, -0.444, 0.7402, 1.839, -3.277,
-      -1.938, -1.208, -6.067e-10, 1.208, 1.938, 3.277, -1.839, -0.7402, 0.444, -0.2148, -0.8912, -0.2449, 0.9358, 5.407, -6.197,
-      3.648, -0.3088, -11.06, -8.235, -6.459, -4.614, -2.619, -0.4103, 2.118, 5.314, 8.173, 11.18, 15.78, -11.06, -7.962,
-      -5.138, -2.956, -1.078, 0.6049, 2.145, 3.587, 4.968, 6.964, 16.94, -0.2573, -0.5815, 7.71, -3.207, -0.5866, 0.2475,
-      0.6167, 0.5332, 0.2899, -0.3967, -0.7681, 0.8994, 1.404, 0.7068, -3.733e-10, -0.7068, -1.404, -0.8994, 0.7681, 0.3967,
-      -0.2899, -0.5332, -0.6167, -0.2475, 0.5866, 3.207, -7.71, 0.5815, 0.2573, -16.94, -6.964, -4.968, -3.587, -2.145, -0.6049,
-      1.078, 2.956, 5.138, 7.962, 11.06, -6.562, -4.653, -3.056, -1.616, -0.3047, 0.91, 2.058, 3.164, 4.251, 6.994, -1.262,
-      -2.557, 0.2543, 7.859, -2.885, -0.4394, 0.4725, 0.4804, 0.1077, -0.1413, 0.1729, 0.2499, -0.3398, -0.5184, -0.5401,
-      4.326e-10, 0.5401, 0.5184, 0.3398, -0.2499, -0.1729, 0.1413, -0.1077, -0.4804, -0.4725, 0.4394, 2.885, -7.859, -0.2543,
-      2.557, 1.262, -6.994, -4.251, -3.164, -2.058, -0.91, 0.3047, 1.616, 3.056, 4.653, 6.562, -4.493, -3.28, -2.159, -1.119,
-      -0.1437, 0.786, 1.684, 2.558, 3.59, 8.074, -6.245, -0.3669, 0.8887, 7.398, -3.434, -0.3306, 0.476, 0.5579, 0.07445,
-      -0.06485, -0.0294, -0.1034, 0.1559, 0.08893, 0.1906, -1.488e-10, -0.1906, -0.08893, -0.1559, 0.1034, 0.0294, 0.06485,
-      -0.07445, -0.5579, -0.476, 0.3306, 3.434, -7.398, -0.8887, 0.3669, 6.245, -8.074, -3.59, -2.558, -1.684, -0.786, 0.1437,
-      1.119, 2.159, 3.28, 4.493, -3.357, -2.48, -1.648, -0.8531, -0.08899, 0.6508, 1.369, 2.062, 3.469, 13.39, -3.154, -0.5932,
-      0.3039, 5.227, -5.219, -0.2815, 0.5024, 0.4296, 0.08966, -0.01764, -0.002147, 0.03762, -0.04455, -0.02907, -0.01765,
-      2.098e-14, 0.01765, 0.02907, 0.04455, -0.03762, 0.002147, 0.01764, -0.08966, -0.4296, -0.5024, 0.2815, 5.219, -5.227,
-      -0.3039, 0.5932, 3.154, -13.39, -3.469, -2.062, -1.369, -0.6508, 0.08899, 0.8531, 1.648, 2.48, 3.357, -2.428, -1.76,
-      -1.109, -0.4741, 0.1437, 0.7416, 1.314, 1.848, 3.841, -3.031, 1.301, -1.115, -0.07059, 1.852, -8.541, -0.412, 0.5583,
-      0.3935, -0.02567, -0.03662, 0.03982, -0.01264, -0.009388, -0.009335, -0.02799, 1.588e-11, 0.02799, 0.009335, 0.009388,
-      0.01264, -0.03982, 0.03662, 0.02567, -0.3935, -0.5583, 0.412, 8.541, -1.852, 0.07059, 1.115, -1.301, 3.031, -3.841,
-      -1.848, -1.314, -0.7416, -0.1437, 0.4741, 1.109, 1.76, 2.428, -1.871, -1.339, -0.8094, -0.2887, 0.2167, 0.6969, 1.138,
-      1.521, 3.778, -3.75, 3.232, -1.359, 0.04657, -0.05547, 6.778, -1.577, 0.6051, 0.3455, -0.06629, 0.1029, -0.01572, -0.06095,
-      0.02815, 0.03172, 0.02258, -5.515e-12, -0.02258, -0.03172, -0.02815, 0.06095, 0.01572, -0.1029, 0.06629, -0.3455, -0.6051,
-      1.577, -6.778, 0.05547, -0.04657, 1.359, -3.232, 3.75, -3.778, -1.521, -1.138, -0.6969, -0.2167, 0.2887, 0.8094, 1.339,
-      1.871, -1.569, -1.13, -0.6896, -0.2593, 0.15, 0.5232, 0.84, 1.075, 2.981, -7.922, 0.8805, -0.9132, 0.265, -0.5519, 2.616,
-      -6.377, 0.09698, 0.3186, -0.2192, -0.08866, 0.03393, 0.1152, -0.0105, -0.03299, -0.01271, 2.78e-13, 0.01271, 0.03299,
-      0.0105, -0.1152, -0.03393, 0.08866, 0.2192, -0.3186, -0.09698, 6.377, -2.616, 0.5519, -0.265, 0.9132, -0.8805, 7.922,
-      -2.981, -1.075, -0.84, -0.5232, -0.15, 0.2593, 0.6896, 1.13, 1.569, -1.355, -0.9865, -0.6195, -0.2673, 0.05374, 0.3243,
-      0.5191, 0.6057, 1.662, 14.66, -6.993, 0.9405, -0.4749, 0.04992, -0.339, 3.957, -4.621, 0.5711, 0.8836, -0.1332, -0.1847,
-      -0.1033, 0.03583, 0.01974, 0.0006212, -5.115e-14, -0.0006212, -0.01974, -0.03583, 0.1033, 0.1847, 0.1332, -0.8836, -0.5711,
-      4.621, -3.957, 0.339, -0.04992, 0.4749, -0.9405, 6.993, -14.66, -1.662, -0.6057, -0.5191, -0.3243, -0.05374, 0.2673,
-      0.6195, 0.9865, 1.355, -1.041, -0.7307, -0.4282, -0.1491, 0.08696, 0.2562, 0.3294, 0.2672, 0.4808, 6.72, -16.23, 3.639,
-      -1.008, 0.6838, -0.4843, -0.3444, 4.06, -4.918, -1.43, 0.9984, 0.452, -0.002243, -0.111, 0.01417, -0.008363, -4.845e-13,
-      0.008363, -0.01417, 0.111, 0.002243, -0.452, -0.9984, 1.43, 4.918, -4.06, 0.3444, 0.4843, -0.6838, 1.008, -3.639, 16.23,
-      -6.72, -0.4808, -0.2672, -0.3294, -0.2562, -0.08696, 0.1491, 0.4282, 0.7307, 1.041, -0.6351, -0.3783, -0.1367, 0.07137,
-      0.2239, 0.2919, 0.2424, 0.03441, -0.2638, 2.331, -14.12, 0.8918, -1.203, 0.6246, 0.2607, -0.3162, -0.3934, 0.9845, 5.317,
-      -1.761, -0.6806, 0.4861, 0.01677, -0.02278, 0.03103, -3.502e-13, -0.03103, 0.02278, -0.01677, -0.4861, 0.6806, 1.761,
-      -5.317, -0.9845, 0.3934, 0.3162, -0.2607, -0.6246, 1.203, -0.8918, 14.12, -2.331, 0.2638, -0.03441, -0.2424, -0.2919,
-      -0.2239, -0.07137, 0.1367, 0.3783, 0.6351, -0.3781, -0.1719, 0.01026, 0.1483, 0.2157, 0.1846, 0.05497, -0.0649, -0.5311,
-      0.2936, 1.038, -6.039, 5.841, -1.031, 0.3397, -0.009258, 0.1419, -0.6274, -0.4776, 0.4052, 1.28, -1.056, 0.3538, -0.07875,
-      -0.01401, -1.284e-13, 0.01401, 0.07875, -0.3538, 1.056, -1.28, -0.4052, 0.4776, 0.6274, -0.1419, 0.009258, -0.3397,
-      1.031, -5.841, 6.039, -1.038, -0.2936, 0.5311, 0.0649, -0.05497, -0.1846, -0.2157, -0.1483, -0.01026, 0.1719, 0.3781,
-      -0.2209, -0.06501, 0.05775, 0.1249, 0.1108, 0.01111, -0.06583, 0.1413, -0.221, -0.5315, 9.08, -2.844, 0.2347, 0.9563,
-      -0.9915, 0.6744, -0.3358, 0.2012, -0.07826, -0.000743, -0.06438, 0.03165, 0.01333, 0.003541, 0.004106, -1.883e-13, -0.004106,
-      -0.003541, -0.01333, -0.03165, 0.06438, 0.000743, 0.07826, -0.2012, 0.3358, -0.6744, 0.9915, -0.9563, -0.2347, 2.844,
-      -9.08, 0.5315, 0.221, -0.1413, 0.06583, -0.01111, -0.1108, -0.1249, -0.05775, 0.06501, 0.2209]
-    speed_m_s: [5.846e-06, 1.931e-05, 8.66e-06, 9.745e-06, 5.766e-06, 2.406e-06, -1.815e-05, 0.0001059, -1.037e-05, 2.484e-06,
-      9.883e-08, 3.629e-06, -3.824e-06, 1.185e-05, 7.82e-06, -0.0007966, 2.01e-05, 6.144e-06, 1.128e-07, -1.143e-05, 7.523e-06,
-      1.124e-05, -0.0001626, 3.333e-05, -1.988e-05, 1.562e-05, -1.988e-05, 3.333e-05, -0.0001626, 1.124e-05, 7.523e-06, -1.143e-05,
-      1.128e-07, 6.144e-06, 2.01e-05, -0.0007966, 7.82e-06, 1.185e-05, -3.824e-06, 3.629e-06, 9.883e-08, 2.484e-06, -1.037e-05,
-      0.0001059, -1.815e-05, 2.406e-06, 5.766e-06, 9.745e-06, 8.66e-06, 1.931e-05, 5.846e-06, 5.256e-06, -0.0004102, -0.0008539,
-      -0.001015, -0.000123, 0.000302, -2.912e-05, -1.748e-05, -1.391e-05, -6.502e-06, 6.695e-06, 9.308e-06, -5.637e-06, -0.0005759,
-      0.0002944, -0.0001868, 0.0003833, -2.264e-05, 0.0001226, -0.0001615, 2.492e-05, -0.000305, 0.001024, 1.93e-05, -9.274e-05,
-      -1.403e-05, -9.274e-05, 1.93e-05, 0.001024, -0.000305, 2.492e-05, -0.0001615, 0.0001226, -2.264e-05, 0.0003833, -0.0001868,
-      0.0002944, -0.0005759, -5.637e-06, 9.308e-06, 6.695e-06, -6.502e-06, -1.391e-05, -1.748e-05, -2.912e-05, 0.000302, -0.000123,
-      -0.001015, -0.0008539, -0.0004102, 5.256e-06, -0.0007637, -0.0001563, 0.0007715, 0.0005282, 2.409e-05, -3.951e-05, 1.782e-05,
-      5.95e-05, 2.269e-05, 7.499e-07, -7.611e-06, -3.523e-07, -0.0002723, 0.0002594, -0.0001445, 0.0002936, -1.263e-06, -2.454e-05,
-      2.238e-05, -0.0002064, 9.646e-06, 1.423e-05, -0.0005479, 0.001714, 0.001134, 0.001018, 0.001134, 0.001714, -0.0005479,
-      1.423e-05, 9.646e-06, -0.0002064, 2.238e-05, -2.454e-05, -1.263e-06, 0.0002936, -0.0001445, 0.0002594, -0.0002723, -3.523e-07,
-      -7.611e-06, 7.499e-07, 2.269e-05, 5.95e-05, 1.782e-05, -3.951e-05, 2.409e-05, 0.0005282, 0.0007715, -0.0001563, -0.0007637,
-      0.001207, 0.0008227, 3.017e-05, -2.874e-05, 1.957e-05, 9.024e-05, -1.121e-06, -3.009e-05, -8.745e-06, -6.42e-06, 1.028e-05,
-      -8.506e-06, 2.891e-05, 1.819e-05, -0.000791, 2.588e-05, -0.0001309, 2.548e-05, 8.54e-06, 0.0001323, -1.825e-05, -1.978e-05,
-      -0.0002027, -0.0008021, -0.001209, -0.001287, -0.001209, -0.0008021, -0.0002027, -1.978e-05, -1.825e-05, 0.0001323,
-      8.54e-06, 2.548e-05, -0.0001309, 2.588e-05, -0.000791, 1.819e-05, 2.891e-05, -8.506e-06, 1.028e-05, -6.42e-06, -8.745e-06,
-      -3.009e-05, -1.121e-06, 9.024e-05, 1.957e-05, -2.874e-05, 3.017e-05, 0.0008227, 0.001207, 4.842e-06, -1.166e-05, -3.107e-06,
-      2.031e-05, -3.292e-05, -2.389e-05, -8.114e-06, 1.272e-05, 1.669e-05, -7.973e-05, 0.00012, -0.0003158, 2.32e-05, -0.0001856,
-      8.158e-05, 7.199e-06, -1.679e-05, -1.081e-05, -8.472e-05, 4.273e-06, 9.786e-05, 0.0001457, 0.0003502, 0.0001268, 1.629e-05,
-      1.23e-05, 1.629e-05, 0.0001268, 0.0003502, 0.0001457, 9.786e-05, 4.273e-06, -8.472e-05, -1.081e-05, -1.679e-05, 7.199e-06,
-      8.158e-05, -0.0001856, 2.32e-05, -0.0003158, 0.00012, -7.973e-05, 1.669e-05, 1.272e-05, -8.114e-06, -2.389e-05, -3.292e-05,
-      2.031e-05, -3.107e-06, -1.166e-05, 4.842e-06, -8.344e-07, 5.779e-06, -1.723e-05, -1.212e-05, 1.554e-05, 1.725e-05, -1.198e-06,
-      9.589e-06, -2.663e-05, 3.023e-05, 0.0008329, -0.0002724, 0.0001505, -8.668e-05, 1.426e-05, -7.789e-06, 1.248e-05, 5.159e-06,
-      2.964e-05, -5.845e-05, -9.189e-05, -1.508e-05, 1.876e-07, -3.538e-06, -2.553e-06, 7.994e-06, -2.553e-06, -3.538e-06,
-      1.876e-07, -1.508e-05, -9.189e-05, -5.845e-05, 2.964e-05, 5.159e-06, 1.248e-05, -7.789e-06, 1.426e-05, -8.668e-05, 0.0001505,
-      -0.0002724, 0.0008329, 3.023e-05, -2.663e-05, 9.589e-06, -1.198e-06, 1.725e-05, 1.554e-05, -1.212e-05, -1.723e-05, 5.779e-06,
-      -8.344e-07, -9.735e-06, -2.402e-05, 2.251e-05, 4.037e-06, -4.644e-06, -8.007e-06, -3.174e-06, 1.122e-05, -4.336e-05,
-      0.0005591, -0.001034, -0.0001123, 0.0002115, -2.992e-05, 3.383e-05, -3.422e-05, 0.000109, -4.394e-05, -5.649e-06, 2.955e-05,
-      1.774e-05, -8.807e-06, -2.093e-05, -1.273e-05, -2.437e-06, -1.014e-06, -2.437e-06, -1.273e-05, -2.093e-05, -8.807e-06,
-      1.774e-05, 2.955e-05, -5.649e-06, -4.394e-05, 0.000109, -3.422e-05, 3.383e-05, -2.992e-05, 0.0002115, -0.0001123, -0.001034,
-      0.0005591, -4.336e-05, 1.122e-05, -3.174e-06, -8.007e-06, -4.644e-06, 4.037e-06, 2.251e-05, -2.402e-05, -9.735e-06,
-      7.876e-06, 6.034e-06, -1.17e-07, -4.287e-06, 2.748e-06, -1.955e-06, 1.308e-05, -2.35e-05, 1.538e-05, 0.001443, -0.001149,
-      -9.752e-07, 0.0001093, -3.239e-05, 2.86e-05, -1.868e-05, -7.44e-07, 7.068e-05, -1.703e-05, -2.169e-05, 5.0e-07, 1.398e-05,
-      1.185e-05, 5.609e-06, -7.057e-06, -7.148e-06, -7.057e-06, 5.609e-06, 1.185e-05, 1.398e-05, 5.0e-07, -2.169e-05, -1.703e-05,
-      7.068e-05, -7.44e-07, -1.868e-05, 2.86e-05, -3.239e-05, 0.0001093, -9.752e-07, -0.001149, 0.001443, 1.538e-05, -2.35e-05,
-      1.308e-05, -1.955e-06, 2.748e-06, -4.287e-06, -1.17e-07, 6.034e-06, 7.876e-06, -1.417e-06, -3.809e-06, 2.73e-06, 1.285e-08,
-      1.083e-06, -3.652e-06, 1.264e-05, -3.331e-05, 0.0004173, 0.002729, -0.0006059, 8.922e-06, 6.693e-06, -5.164e-06, 3.432e-06,
-      8.45e-06, -1.337e-05, -1.321e-05, 3.265e-05, 7.9e-06, -1.814e-05, -1.363e-05, -3.617e-06, 1.809e-06, 5.55e-06, 9.786e-06,
-      5.55e-06, 1.809e-06, -3.617e-06, -1.363e-05, -1.814e-05, 7.9e-06, 3.265e-05, -1.321e-05, -1.337e-05, 8.45e-06, 3.432e-06,
-      -5.164e-06, 6.693e-06, 8.922e-06, -0.0006059, 0.002729, 0.0004173, -3.331e-05, 1.264e-05, -3.652e-06, 1.083e-06, 1.285e-08,
-      2.73e-06, -3.809e-06, -1.417e-06, -5.258e-07, -2.939e-06, 3.425e-06, -1.045e-06, -7.66e-07, 1.445e-06, -3.619e-06, -1.245e-05,
-      0.001035, -0.0009153, -9.355e-05, 2.5e-05, 4.012e-07, 1.034e-05, -0.0001613, 2.271e-05, 3.594e-06, -9.618e-06, -1.115e-05,
-      6.66e-06, 2.678e-05, 8.071e-06, -4.61e-06, -8.841e-06, -8.268e-06, -4.761e-06, -8.268e-06, -8.841e-06, -4.61e-06, 8.071e-06,
-      2.678e-05, 6.66e-06, -1.115e-05, -9.618e-06, 3.594e-06, 2.271e-05, -0.0001613, 1.034e-05, 4.012e-07, 2.5e-05, -9.355e-05,
-      -0.0009153, 0.001035, -1.245e-05, -3.619e-06, 1.445e-06, -7.66e-07, -1.045e-06, 3.425e-06, -2.939e-06, -5.258e-07, 1.254e-06,
-      -4.982e-07, 3.847e-06, 4.26e-08, 3.072e-07, 4.435e-06, -7.109e-06, -3.108e-06, 0.001184, -0.0006211, 1.43e-05, -9.856e-05,
-      0.0001368, -2.841e-05, 0.0003442, -6.151e-05, 9.8e-05, -3.786e-06, -1.668e-05, -5.367e-06, -1.429e-05, 7.357e-06, 2.049e-05,
-      1.881e-05, 1.209e-05, 1.272e-05, 1.209e-05, 1.881e-05, 2.049e-05, 7.357e-06, -1.429e-05, -5.367e-06, -1.668e-05, -3.786e-06,
-      9.8e-05, -6.151e-05, 0.0003442, -2.841e-05, 0.0001368, -9.856e-05, 1.43e-05, -0.0006211, 0.001184, -3.108e-06, -7.109e-06,
-      4.435e-06, 3.072e-07, 4.26e-08, 3.847e-06, -4.982e-07, 1.254e-06, -3.012e-06, -3.141e-06, -2.009e-07, -2.437e-06, -1.646e-06,
-      -2.449e-06, 3.372e-06, -2.67e-05, 0.000705, -0.0008947, 0.0001318, -0.0008293, 0.0001763, 9.851e-06, 0.0001879, -0.000639,
-      -1.259e-05, 0.0001087, 3.332e-05, -1.69e-05, 1.277e-06, -1.268e-05, -2.553e-05, -3.257e-05, -1.045e-05, -9.287e-06,
-      -1.045e-05, -3.257e-05, -2.553e-05, -1.268e-05, 1.277e-06, -1.69e-05, 3.332e-05, 0.0001087, -1.259e-05, -0.000639, 0.0001879,
-      9.851e-06, 0.0001763, -0.0008293, 0.0001318, -0.0008947, 0.000705, -2.67e-05, 3.372e-06, -2.449e-06, -1.646e-06, -2.437e-06,
-      -2.009e-07, -3.141e-06, -3.012e-06, 3.406e-06, 4.589e-06, 5.257e-06, 1.76e-06, 4.102e-06, -8.083e-07, 1.458e-05, -2.425e-05,
-      0.0001495, 0.001653, -0.0006877, -1.647e-05, -0.0004531, 2.597e-06, -0.0001079, 0.0003259, -0.001215, -0.0003556, -8.322e-06,
-      9.099e-05, 5.452e-07, -1.48e-05, 7.193e-07, 4.082e-05, 1.484e-05, -2.29e-06, 1.484e-05, 4.082e-05, 7.193e-07, -1.48e-05,
-      5.452e-07, 9.099e-05, -8.322e-06, -0.0003556, -0.001215, 0.0003259, -0.0001079, 2.597e-06, -0.0004531, -1.647e-05, -0.0006877,
-      0.001653, 0.0001495, -2.425e-05, 1.458e-05, -8.083e-07, 4.102e-06, 1.76e-06, 5.257e-06, 4.589e-06, 3.406e-06, -4.664e-06,
-      -7.441e-06, 1.337e-06, -3.779e-06, -1.579e-06, -3.859e-06, 6.498e-07, 1.257e-06, -5.361e-05, 0.000242, -0.002192, 0.002119,
-      -0.001815, 1.339e-05, 1.712e-06, 7.484e-06, 0.0008081, -0.002809, -0.001532, -0.0005249, 2.956e-05, 0.0001868, 2.405e-05,
-      -3.074e-05, -1.33e-05, 6.563e-08, -1.33e-05, -3.074e-05, 2.405e-05, 0.0001868, 2.956e-05, -0.0005249, -0.001532, -0.002809,
-      0.0008081, 7.484e-06, 1.712e-06, 1.339e-05, -0.001815, 0.002119, -0.002192, 0.000242, -5.361e-05, 1.257e-06, 6.498e-07,
-      -3.859e-06, -1.579e-06, -3.779e-06, 1.337e-06, -7.441e-06, -4.664e-06, -1.047e-05, -1.569e-05, -7.503e-06, -9.159e-06,
-      -9.254e-06, -5.7e-06, -1.771e-05, 8.672e-06, -1.624e-05, -0.0006581, 0.0004454, 0.0005087, -0.003538, -0.0004946, 4.141e-05,
-      -0.0001538, -3.967e-06, 0.0007737, 0.002394, -0.003476, -0.00143, -0.000173, 7.381e-05, 6.129e-05, 3.738e-05, 2.3e-05,
-      3.738e-05, 6.129e-05, 7.381e-05, -0.000173, -0.00143, -0.003476, 0.002394, 0.0007737, -3.967e-06, -0.0001538, 4.141e-05,
-      -0.0004946, -0.003538, 0.0005087, 0.0004454, -0.0006581, -1.624e-05, 8.672e-06, -1.771e-05, -5.7e-06, -9.254e-06, -9.159e-06,
-      -7.503e-06, -1.569e-05, -1.047e-05, 1.576e-05, 3.484e-05, 1.281e-05, 1.442e-05, 1.461e-05, 1.713e-05, 5.553e-06, 3.016e-05,
-      1.732e-05, -0.001011, 0.0001884, 2.719e-05, 0.003743, -0.001527, 1.817e-05, 0.0001185, -9.287e-06, 2.369e-06, 0.000826,
-      0.00327, 0.006682, -0.002829, -0.001806, -0.001702, -0.001874, -0.001959, -0.001874, -0.001702, -0.001806, -0.002829,
-      0.006682, 0.00327, 0.000826, 2.369e-06, -9.287e-06, 0.0001185, 1.817e-05, -0.001527, 0.003743, 2.719e-05, 0.0001884,
-      -0.001011, 1.732e-05, 3.016e-05, 5.553e-06, 1.713e-05, 1.461e-05, 1.442e-05, 1.281e-05, 3.484e-05, 1.576e-05, -8.195e-06,
-      -1.145e-05, -1.404e-06, -7.331e-06, -4.016e-06, -7.174e-06, 9.325e-07, -1.89e-05, 2.917e-05, -0.0003976, -0.003141,
-      0.0007682, 2.267e-05, -0.0001193, -0.0004479, 3.086e-05, -1.572e-05, -1.137e-06, -1.181e-05, -8.639e-06, -2.461e-06,
-      8.184e-06, 8.741e-06, 1.441e-05, 1.133e-05, 1.276e-05, 1.133e-05, 1.441e-05, 8.741e-06, 8.184e-06, -2.461e-06, -8.639e-06,
-      -1.181e-05, -1.137e-06, -1.572e-05, 3.086e-05, -0.0004479, -0.0001193, 2.267e-05, 0.0007682, -0.003141, -0.0003976,
-      2.917e-05, -1.89e-05, 9.325e-07, -7.174e-06, -4.016e-06, -7.331e-06, -1.404e-06, -1.145e-05, -8.195e-06]
+    curvature_1_m: [-11.32, -20.49, -23.18, -25.4, -22.97, -16.11, -9.371, -5.954, 1.25, 6.934, 10.05, 12.51, 15.11, 18.43,
+      23.97, 28.97, 1.012, -2.963, -1.182, -1.672, 1.193, 4.41, 8.471, -0.6903, 0.2997, 1.91e-14, -0.2997, 0.6903, -8.471,
+      -4.41, -1.193, 1.672, 1.182, 2.963, -1.012, -28.97, -23.97, -18.43, -15.11, -12.51, -10.05, -6.934, -1.25, 5.954, 9.371,
+      16.11, 22.97, 25.4, 23.18, 20.49, 11.32, -39.78, -37.3, -30.36, -23.16, -19.29, -14.77, -4.377, 0.1251, 3.028, 5.507,
+      8.107, 12.49, 16.67, 20.99, 6.497, 1.325, -1.729, 0.08199, 0.08756, -0.7963, 0.4668, 5.084, -4.807, -0.5802, 0.7167,
+      6.056e-14, -0.7167, 0.5802, 4.807, -5.084, -0.4668, 0.7963, -0.08756, -0.08199, 1.729, -1.325, -6.497, -20.99, -16.67,
+      -12.49, -8.107, -5.507, -3.028, -0.1251, 4.377, 14.77, 19.29, 23.16, 30.36, 37.3, 39.78, -31.07, -25.9, -23.81, -16.64,
+      -7.211, -3.011, -0.08154, 2.445, 5.693, 9.422, 12.69, 15.69, 19.19, 0.7771, -0.9391, -3.536, 0.9294, 0.1495, 0.6355,
+      -1.348, -0.258, 0.5277, 1.24, 1.542, -5.964, 1.506e-13, 5.964, -1.542, -1.24, -0.5277, 0.258, 1.348, -0.6355, -0.1495,
+      -0.9294, 3.536, 0.9391, -0.7771, -19.19, -15.69, -12.69, -9.422, -5.693, -2.445, 0.08154, 3.011, 7.211, 16.64, 23.81,
+      25.9, 31.07, -28.37, -22.37, -12.15, -7.79, -4.772, -2.238, 1.299, 4.333, 6.99, 9.41, 11.71, 14.74, 1.178, -9.238, 4.864,
+      -1.122, 0.8398, 0.1045, -0.4665, 0.5183, 1.406, -1.767, -1.309, -0.1938, 1.395, 1.492e-14, -1.395, 0.1938, 1.309, 1.767,
+      -1.406, -0.5183, 0.4665, -0.1045, -0.8398, 1.122, -4.864, 9.238, -1.178, -14.74, -11.71, -9.41, -6.99, -4.333, -1.299,
+      2.238, 4.772, 7.79, 12.15, 22.37, 28.37, -17.16, -12.05, -8.863, -6.078, -2.835, -0.2845, 1.92, 3.908, 5.752, 7.514,
+      9.818, 19.18, -0.06164, -0.9427, 8.616, -1.735, -0.1869, 0.5764, 0.7438, -0.6373, -0.8108, 1.009, 2.44, -1.376, -0.6795,
+      7.935e-14, 0.6795, 1.376, -2.44, -1.009, 0.8108, 0.6373, -0.7438, -0.5764, 0.1869, 1.735, -8.616, 0.9427, 0.06164, -19.18,
+      -9.818, -7.514, -5.752, -3.908, -1.92, 0.2845, 2.835, 6.078, 8.863, 12.05, 17.16, -11.34, -8.29, -5.408, -3.212, -1.351,
+      0.3153, 1.842, 3.278, 4.663, 6.178, 10.49, -6.841, -1.245, 5.781, -6.761, -1.074, 0.2257, 0.6309, 0.5821, 0.4251, 0.4873,
+      -0.6133, -0.9588, 1.084, 0.4714, 7.257e-14, -0.4714, -1.084, 0.9588, 0.6133, -0.4873, -0.4251, -0.5821, -0.6309, -0.2257,
+      1.074, 6.761, -5.781, 1.245, 6.841, -10.49, -6.178, -4.663, -3.278, -1.842, -0.3153, 1.351, 3.212, 5.408, 8.29, 11.34,
+      -6.902, -4.979, -3.416, -2.005, -0.7152, 0.4842, 1.625, 2.733, 3.824, 5.49, 14.68, -1.666, 0.5486, 6.506, -5.507, -0.7137,
+      0.5818, 0.77, 0.3106, -0.2491, -0.1649, 0.2714, 0.3459, -0.2102, -0.4243, -3.694e-14, 0.4243, 0.2102, -0.3459, -0.2714,
+      0.1649, 0.2491, -0.3106, -0.77, -0.5818, 0.7137, 5.507, -6.506, -0.5486, 1.666, -14.68, -5.49, -3.824, -2.733, -1.625,
+      -0.4842, 0.7152, 2.005, 3.416, 4.979, 6.902, -4.498, -3.333, -2.248, -1.235, -0.2753, 0.6469, 1.547, 2.434, 3.309, 5.277,
+      -10.69, 1.256, -1.434, 2.813, -8.193, -0.8049, 0.489, 0.7666, 0.2585, -0.09501, 0.05685, -0.1354, 0.009946, -0.09379,
+      0.145, 3.537e-13, -0.145, 0.09379, -0.009946, 0.1354, -0.05685, 0.09501, -0.2585, -0.7666, -0.489, 0.8049, 8.193, -2.813,
+      1.434, -1.256, 10.69, -5.277, -3.309, -2.434, -1.547, -0.6469, 0.2753, 1.235, 2.248, 3.333, 4.498, -3.302, -2.468, -1.665,
+      -0.8887, -0.1326, 0.6095, 1.34, 2.056, 2.746, 4.793, -9.624, 2.345, -1.821, 0.2335, 8.035, -1.485, 0.2066, 0.3436, 0.05604,
+      -0.03837, 0.02454, 0.05039, -0.05734, 0.02679, 0.002696, 1.685e-13, -0.002696, -0.02679, 0.05734, -0.05039, -0.02454,
+      0.03837, -0.05604, -0.3436, -0.2066, 1.485, -8.035, -0.2335, 1.821, -2.345, 9.624, -4.793, -2.746, -2.056, -1.34, -0.6095,
+      0.1326, 0.8887, 1.665, 2.468, 3.302, -2.642, -2.008, -1.379, -0.7535, -0.1343, 0.4755, 1.07, 1.637, 2.154, 4.097, -19.08,
+      2.279, -1.737, -0.0883, 5.721, -3.38, 0.2998, 0.5089, 0.08046, -0.1031, 0.05943, -0.0671, 0.04373, 0.002347, -0.03209,
+      -1.897e-13, 0.03209, -0.002347, -0.04373, 0.0671, -0.05943, 0.1031, -0.08046, -0.5089, -0.2998, 3.38, -5.721, 0.0883,
+      1.737, -2.279, 19.08, -4.097, -2.154, -1.637, -1.07, -0.4755, 0.1343, 0.7535, 1.379, 2.008, 2.642, -2.133, -1.626, -1.11,
+      -0.5901, -0.07475, 0.4262, 0.8997, 1.325, 1.672, 3.51, -20.62, 1.587, -1.627, 0.07038, 2.123, -8.224, -0.2504, 0.7214,
+      0.1775, 0.007453, 0.07898, -0.02392, -0.03614, -0.01365, 0.01548, -6.028e-14, -0.01548, 0.01365, 0.03614, 0.02392, -0.07898,
+      -0.007453, -0.1775, -0.7214, 0.2504, 8.224, -2.123, -0.07038, 1.627, -1.587, 20.62, -3.51, -1.672, -1.325, -0.8997,
+      -0.4262, 0.07475, 0.5901, 1.11, 1.626, 2.133, -1.715, -1.294, -0.8589, -0.4213, 0.006133, 0.4086, 0.7662, 1.052, 1.232,
+      3.093, -12.9, 1.557, -1.485, 0.5051, -0.08992, 3.699, -5.15, 0.442, 0.3399, -0.3971, -0.1236, 0.1068, 0.128, 0.03484,
+      0.003515, -4.841e-13, -0.003515, -0.03484, -0.128, -0.1068, 0.1236, 0.3971, -0.3399, -0.442, 5.15, -3.699, 0.08992,
+      -0.5051, 1.485, -1.557, 12.9, -3.093, -1.232, -1.052, -0.7662, -0.4086, -0.006133, 0.4213, 0.8589, 1.294, 1.715, -1.364,
+      -1.006, -0.6368, -0.2705, 0.07643, 0.3841, 0.6275, 0.7739, 0.8212, 3.154, -11.29, 1.94, -2.951, 0.4032, -0.119, -0.3706,
+      3.99, -4.208, 0.7635, 0.3776, 0.2043, -0.2918, -0.2098, -0.07285, -0.02147, -5.537e-13, 0.02147, 0.07285, 0.2098, 0.2918,
+      -0.2043, -0.3776, -0.7635, 4.208, -3.99, 0.3706, 0.119, -0.4032, 2.951, -1.94, 11.29, -3.154, -0.8212, -0.7739, -0.6275,
+      -0.3841, -0.07643, 0.2705, 0.6368, 1.006, 1.364, -1.077, -0.7714, -0.4602, -0.1603, 0.1083, 0.3225, 0.451, 0.4571, 0.338,
+      2.522, -6.339, -0.4334, 4.411, -0.8656, 0.6964, -0.6571, -0.4821, 4.098, -4.632, -1.468, 0.9867, 0.549, 0.2049, 0.1632,
+      -0.01514, -3.729e-13, 0.01514, -0.1632, -0.2049, -0.549, -0.9867, 1.468, 4.632, -4.098, 0.4821, 0.6571, -0.6964, 0.8656,
+      -4.411, 0.4334, 6.339, -2.522, -0.338, -0.4571, -0.451, -0.3225, -0.1083, 0.1603, 0.4602, 0.7714, 1.077, -0.8171, -0.5584,
+      -0.3022, -0.06677, 0.1242, 0.2434, 0.2578, 0.1239, -0.2129, 0.8292, 20.17, -6.888, 1.521, -3.63, 0.6968, 0.3888, -0.2937,
+      -0.4319, 0.9169, 3.958, -1.593, -0.1644, -0.3017, -0.2286, 0.1227, -2.8e-13, -0.1227, 0.2286, 0.3017, 0.1644, 1.593,
+      -3.958, -0.9169, 0.4319, 0.2937, -0.3888, -0.6968, 3.63, -1.521, 6.888, -20.17, -0.8292, 0.2129, -0.1239, -0.2578, -0.2434,
+      -0.1242, 0.06677, 0.3022, 0.5584, 0.8171, -0.47, -0.2567, -0.05459, 0.1155, 0.2282, 0.2538, 0.1638, -0.007841, -0.4644,
+      -0.3156, 11.63, -1.562, -0.2183, 5.047, -1.444, 0.5594, -0.1206, 0.1712, -0.4806, -0.6205, 0.7425, 0.2074, 0.0237, 0.3255,
+      -0.2682, 2.721e-14, 0.2682, -0.3255, -0.0237, -0.2074, -0.7425, 0.6205, 0.4806, -0.1712, 0.1206, -0.5594, 1.444, -5.047,
+      0.2183, 1.562, -11.63, 0.3156, 0.4644, 0.007841, -0.1638, -0.2538, -0.2282, -0.1155, 0.05459, 0.2567, 0.47, -0.2903,
+      -0.1225, 0.02535, 0.13, 0.1646, 0.1067, 0.01374, -0.05787, 0.1211, -0.1666, -0.6169, 10.86, -2.257, 0.4234, 0.7221,
+      -0.7916, 0.5583, -0.2835, 0.1679, -0.03063, -0.02096, -0.04271, -0.02555, -0.01736, 0.008482, 3.825e-13, -0.008482,
+      0.01736, 0.02555, 0.04271, 0.02096, 0.03063, -0.1679, 0.2835, -0.5583, 0.7916, -0.7221, -0.4234, 2.257, -10.86, 0.6169,
+      0.1666, -0.1211, 0.05787, -0.01374, -0.1067, -0.1646, -0.13, -0.02535, 0.1225, 0.2903]
+    speed_m_s: [5.731e-06, 1.9e-05, 9.274e-06, 1.121e-05, 3.087e-06, 7.483e-06, -2.24e-05, 0.0001406, -6.334e-06, -1.585e-06,
+      3.423e-06, 2.148e-06, -3.416e-06, 1.192e-05, 1.162e-05, -0.0007981, 2.077e-05, 4.436e-06, 3.424e-06, -1.478e-05, 9.284e-06,
+      1.05e-05, -0.0002004, 3.074e-05, -2.358e-05, 1.49e-05, -2.358e-05, 3.074e-05, -0.0002004, 1.05e-05, 9.284e-06, -1.478e-05,
+      3.424e-06, 4.436e-06, 2.077e-05, -0.0007981, 1.162e-05, 1.192e-05, -3.416e-06, 2.148e-06, 3.423e-06, -1.585e-06, -6.334e-06,
+      0.0001406, -2.24e-05, 7.483e-06, 3.087e-06, 1.121e-05, 9.274e-06, 1.9e-05, 5.731e-06, 6.092e-06, -0.0003493, -0.0008587,
+      -0.001139, -0.0002544, 0.0003347, -3.23e-05, -1.529e-05, -1.594e-05, -8.931e-06, 1.313e-05, -1.138e-05, 1.679e-05, -0.0002745,
+      -8.214e-06, -1.362e-05, 0.0003876, -2.811e-05, 0.0001377, -0.0001275, 8.767e-05, -0.0001883, 0.001503, 0.0005063, 7.279e-07,
+      -6.445e-05, 7.279e-07, 0.0005063, 0.001503, -0.0001883, 8.767e-05, -0.0001275, 0.0001377, -2.811e-05, 0.0003876, -1.362e-05,
+      -8.214e-06, -0.0002745, 1.679e-05, -1.138e-05, 1.313e-05, -8.931e-06, -1.594e-05, -1.529e-05, -3.23e-05, 0.0003347,
+      -0.0002544, -0.001139, -0.0008587, -0.0003493, 6.092e-06, -0.0009902, -0.0004474, 0.000654, 0.0005837, 2.292e-05, -3.357e-05,
+      1.723e-05, 5.662e-05, 2.448e-05, 3.797e-06, -1.076e-05, 1.287e-05, -0.000111, 0.0001714, -1.276e-05, 0.0002841, -1.44e-05,
+      -1.131e-05, 2.636e-05, -0.0001393, -3.216e-05, 3.118e-05, -5.662e-05, -0.0005758, 0.001882, 0.00149, 0.001882, -0.0005758,
+      -5.662e-05, 3.118e-05, -3.216e-05, -0.0001393, 2.636e-05, -1.131e-05, -1.44e-05, 0.0002841, -1.276e-05, 0.0001714, -0.000111,
+      1.287e-05, -1.076e-05, 3.797e-06, 2.448e-05, 5.662e-05, 1.723e-05, -3.357e-05, 2.292e-05, 0.0005837, 0.000654, -0.0004474,
+      -0.0009902, 0.0009662, 0.0009741, 3.032e-05, -3.196e-05, 2.043e-05, 9.223e-05, 3.498e-07, -2.588e-05, -2.543e-05, 1.179e-05,
+      -2.255e-05, 2.178e-05, -1.637e-05, 0.0002238, -0.0006652, 6.746e-05, -0.0001189, 6.708e-06, 1.141e-05, 0.0001154, 0.0002445,
+      -0.0001335, -4.012e-06, -0.0001831, -0.0007811, -0.001036, -0.0007811, -0.0001831, -4.012e-06, -0.0001335, 0.0002445,
+      0.0001154, 1.141e-05, 6.708e-06, -0.0001189, 6.746e-05, -0.0006652, 0.0002238, -1.637e-05, 2.178e-05, -2.255e-05, 1.179e-05,
+      -2.543e-05, -2.588e-05, 3.498e-07, 9.223e-05, 2.043e-05, -3.196e-05, 3.032e-05, 0.0009741, 0.0009662, 5.922e-06, -1.916e-05,
+      -4.974e-06, 2.796e-05, -3.305e-05, -2.585e-05, -7.234e-06, 8.35e-06, 2.349e-05, -8.369e-06, 3.123e-06, 0.0003335, -9.567e-05,
+      2.114e-05, -0.0008159, 6.859e-05, -2.776e-05, 1.153e-05, -8.351e-05, -2.266e-05, 1.617e-05, 9.979e-05, 0.0001199, 0.0002418,
+      6.813e-05, 7.157e-06, 6.813e-05, 0.0002418, 0.0001199, 9.979e-05, 1.617e-05, -2.266e-05, -8.351e-05, 1.153e-05, -2.776e-05,
+      6.859e-05, -0.0008159, 2.114e-05, -9.567e-05, 0.0003335, 3.123e-06, -8.369e-06, 2.349e-05, 8.35e-06, -7.234e-06, -2.585e-05,
+      -3.305e-05, 2.796e-05, -4.974e-06, -1.916e-05, 5.922e-06, -3.983e-06, 1.469e-05, -1.497e-05, -1.81e-05, 1.504e-05, 1.747e-05,
+      3.146e-06, -1.468e-06, -3.635e-06, -3.209e-05, 0.0004104, -0.0009768, 3.825e-06, -9.952e-06, 2.878e-05, -1.606e-05,
+      2.393e-05, -1.715e-05, 6.015e-05, -7.78e-06, -0.0001129, -2.934e-05, -3.369e-06, 1.246e-06, -1.153e-06, 1.514e-05, -1.153e-06,
+      1.246e-06, -3.369e-06, -2.934e-05, -0.0001129, -7.78e-06, 6.015e-05, -1.715e-05, 2.393e-05, -1.606e-05, 2.878e-05, -9.952e-06,
+      3.825e-06, -0.0009768, 0.0004104, -3.209e-05, -3.635e-06, -1.468e-06, 3.146e-06, 1.747e-05, 1.504e-05, -1.81e-05, -1.497e-05,
+      1.469e-05, -3.983e-06, -5.914e-06, -3.23e-05, 2.256e-05, 6.785e-06, -4.496e-06, -6.792e-06, -5.787e-06, 1.169e-05, -2.263e-05,
+      0.0001901, 0.001434, -0.0006895, 3.055e-05, -2.278e-05, 2.193e-05, -3.459e-05, 3.954e-05, -1.399e-05, -2.591e-05, 2.088e-05,
+      2.494e-05, 6.095e-06, -1.736e-05, -2.769e-05, -1.747e-05, -1.503e-05, -1.747e-05, -2.769e-05, -1.736e-05, 6.095e-06,
+      2.494e-05, 2.088e-05, -2.591e-05, -1.399e-05, 3.954e-05, -3.459e-05, 2.193e-05, -2.278e-05, 3.055e-05, -0.0006895, 0.001434,
+      0.0001901, -2.263e-05, 1.169e-05, -5.787e-06, -6.792e-06, -4.496e-06, 6.785e-06, 2.256e-05, -3.23e-05, -5.914e-06, 5.789e-06,
+      8.604e-06, 1.127e-06, -5.018e-06, 1.336e-06, 2.131e-06, 1.056e-06, 2.941e-06, -2.002e-05, 0.0007454, -0.002024, -0.0002282,
+      2.578e-05, -1.038e-05, 6.857e-06, 8.199e-06, -2.706e-05, 3.273e-05, 1.09e-05, -3.063e-05, -7.746e-06, 7.342e-06, 1.197e-05,
+      1.828e-05, 7.637e-06, 6.76e-06, 7.637e-06, 1.828e-05, 1.197e-05, 7.342e-06, -7.746e-06, -3.063e-05, 1.09e-05, 3.273e-05,
+      -2.706e-05, 8.199e-06, 6.857e-06, -1.038e-05, 2.578e-05, -0.0002282, -0.002024, 0.0007454, -2.002e-05, 2.941e-06, 1.056e-06,
+      2.131e-06, 1.336e-06, -5.018e-06, 1.127e-06, 8.604e-06, 5.789e-06, -8.159e-08, -4.995e-06, 3.09e-06, -1.789e-07, 1.248e-06,
+      -2.003e-06, 4.583e-06, -9.028e-06, -3.408e-06, 0.001219, -0.001767, 1.655e-05, 9.819e-06, 5.753e-06, -2.14e-05, 1.608e-05,
+      4.1e-07, -2.164e-05, 1.312e-05, 2.903e-05, -1.258e-05, -1.748e-05, -8.2e-06, -7.533e-06, -4.064e-06, -2.907e-07, -4.064e-06,
+      -7.533e-06, -8.2e-06, -1.748e-05, -1.258e-05, 2.903e-05, 1.312e-05, -2.164e-05, 4.1e-07, 1.608e-05, -2.14e-05, 5.753e-06,
+      9.819e-06, 1.655e-05, -0.001767, 0.001219, -3.408e-06, -9.028e-06, 4.583e-06, -2.003e-06, 1.248e-06, -1.789e-07, 3.09e-06,
+      -4.995e-06, -8.159e-08, -6.2e-07, -3.937e-06, 4.238e-06, -1.389e-06, 4.978e-07, -2.922e-06, 6.142e-06, -1.172e-05, -2.813e-06,
+      0.001321, -0.003516, 5.396e-06, -3.062e-05, 1.053e-05, 2.522e-05, -7.693e-05, 4.617e-05, -1.513e-05, -1.786e-05, -2.934e-06,
+      2.394e-05, 2.371e-05, 4.828e-06, 1.821e-06, 9.367e-07, 5.29e-06, 9.367e-07, 1.821e-06, 4.828e-06, 2.371e-05, 2.394e-05,
+      -2.934e-06, -1.786e-05, -1.513e-05, 4.617e-05, -7.693e-05, 2.522e-05, 1.053e-05, -3.062e-05, 5.396e-06, -0.003516, 0.001321,
+      -2.813e-06, -1.172e-05, 6.142e-06, -2.922e-06, 4.978e-07, -1.389e-06, 4.238e-06, -3.937e-06, -6.2e-07, 1.466e-06, -1.088e-06,
+      4.769e-06, -3.457e-07, 1.775e-06, -3.899e-07, 4.356e-06, -4.299e-06, -8.208e-06, 0.001089, -0.003839, 0.0003277, -0.0003998,
+      2.423e-05, 1.508e-05, -0.0004751, 8.238e-06, 6.698e-05, 5.603e-06, -1.883e-05, -1.894e-05, -7.373e-06, 1.018e-05, 7.013e-06,
+      -1.365e-06, -7.235e-07, -1.365e-06, 7.013e-06, 1.018e-05, -7.373e-06, -1.894e-05, -1.883e-05, 5.603e-06, 6.698e-05,
+      8.238e-06, -0.0004751, 1.508e-05, 2.423e-05, -0.0003998, 0.0003277, -0.003839, 0.001089, -8.208e-06, -4.299e-06, 4.356e-06,
+      -3.899e-07, 1.775e-06, -3.457e-07, 4.769e-06, -1.088e-06, 1.466e-06, -2.875e-06, -4.139e-06, 3.827e-07, -2.918e-06,
+      -1.505e-06, -1.926e-06, -2.721e-06, 2.661e-06, -2.063e-05, 0.0006683, -0.001052, 0.000564, -0.001226, 2.578e-05, 9.746e-06,
+      0.0003523, -0.0006371, -3.133e-05, 9.233e-05, 1.669e-05, 6.303e-07, -1.758e-05, -3.308e-05, -2.615e-05, 1.224e-05, 1.101e-05,
+      1.224e-05, -2.615e-05, -3.308e-05, -1.758e-05, 6.303e-07, 1.669e-05, 9.233e-05, -3.133e-05, -0.0006371, 0.0003523, 9.746e-06,
+      2.578e-05, -0.001226, 0.000564, -0.001052, 0.0006683, -2.063e-05, 2.661e-06, -2.721e-06, -1.926e-06, -1.505e-06, -2.918e-06,
+      3.827e-07, -4.139e-06, -2.875e-06, 3.727e-06, 4.113e-06, 6.366e-06, 1.911e-06, 3.351e-06, 4.107e-06, -8.535e-07, 1.232e-05,
+      -2.067e-05, 0.0002372, -0.0007063, 0.0003442, -0.002865, -0.0004864, -7.91e-06, -3.037e-05, 0.000629, -0.001414, -0.0004926,
+      3.881e-06, 0.0002147, 0.0003522, 0.0002419, 6.89e-05, -2.177e-05, -3.219e-05, -2.177e-05, 6.89e-05, 0.0002419, 0.0003522,
+      0.0002147, 3.881e-06, -0.0004926, -0.001414, 0.000629, -3.037e-05, -7.91e-06, -0.0004864, -0.002865, 0.0003442, -0.0007063,
+      0.0002372, -2.067e-05, 1.232e-05, -8.535e-07, 4.107e-06, 3.351e-06, 1.911e-06, 6.366e-06, 4.113e-06, 3.727e-06, -4.694e-06,
+      -8.694e-06, 1.908e-06, -4.023e-06, -2.43e-06, -1.685e-06, -4.794e-06, 5.014e-06, -1.114e-05, -9.649e-07, 0.001207, -3.664e-05,
+      0.003483, -0.001021, 0.000248, 1.302e-05, 1.011e-05, 0.0009892, -0.003387, -0.00204, -0.0007613, -3.486e-05, 1.024e-05,
+      6.448e-07, 4.741e-05, 2.655e-05, 4.741e-05, 6.448e-07, 1.024e-05, -3.486e-05, -0.0007613, -0.00204, -0.003387, 0.0009892,
+      1.011e-05, 1.302e-05, 0.000248, -0.001021, 0.003483, -3.664e-05, 0.001207, -9.649e-07, -1.114e-05, 5.014e-06, -4.794e-06,
+      -1.685e-06, -2.43e-06, -4.023e-06, 1.908e-06, -8.694e-06, -4.694e-06, -1.065e-05, -1.679e-05, -7.044e-06, -9.741e-06,
+      -8.929e-06, -8.954e-06, -7.84e-06, -1.233e-05, -2.644e-06, -1.26e-05, -0.0004126, 6.382e-06, 0.002586, -0.002569, -0.0002073,
+      5.779e-06, -0.0002686, 4.001e-06, 0.000817, 0.002582, -0.004631, -0.002893, -0.001804, -0.0008044, -2.341e-05, 0.0001647,
+      -2.341e-05, -0.0008044, -0.001804, -0.002893, -0.004631, 0.002582, 0.000817, 4.001e-06, -0.0002686, 5.779e-06, -0.0002073,
+      -0.002569, 0.002586, 6.382e-06, -0.0004126, -1.26e-05, -2.644e-06, -1.233e-05, -7.84e-06, -8.954e-06, -8.929e-06, -9.741e-06,
+      -7.044e-06, -1.679e-05, -1.065e-05, 1.68e-05, 3.392e-05, 1.455e-05, 1.487e-05, 1.63e-05, 1.377e-05, 1.752e-05, 6.441e-06,
+      2.868e-05, 2.333e-05, -0.0008865, 0.002941, 0.001136, 0.003523, -0.001167, 3.081e-05, 9.025e-05, -7.124e-06, -3.681e-06,
+      0.0008087, 0.002783, 0.005171, 0.007473, 0.009943, -0.001792, -0.001119, -0.001792, 0.009943, 0.007473, 0.005171, 0.002783,
+      0.0008087, -3.681e-06, -7.124e-06, 9.025e-05, 3.081e-05, -0.001167, 0.003523, 0.001136, 0.002941, -0.0008865, 2.333e-05,
+      2.868e-05, 6.441e-06, 1.752e-05, 1.377e-05, 1.63e-05, 1.487e-05, 1.455e-05, 3.392e-05, 1.68e-05, -8.306e-06, -1.298e-05,
+      -6.852e-07, -7.555e-06, -4.995e-06, -4.918e-06, -6.291e-06, -1.588e-06, -1.34e-05, 2.375e-05, -0.00074, -0.004121, 0.005303,
+      2.352e-05, -0.0003574, -0.0002819, 0.0001726, -2.053e-05, 2.192e-06, -1.676e-05, -3.302e-06, -1.417e-05, -3.25e-06,
+      -3.054e-07, 9.451e-06, 1.259e-05, 9.451e-06, -3.054e-07, -3.25e-06, -1.417e-05, -3.302e-06, -1.676e-05, 2.192e-06, -2.053e-05,
+      0.0001726, -0.0002819, -0.0003574, 2.352e-05, 0.005303, -0.004121, -0.00074, 2.375e-05, -1.34e-05, -1.588e-06, -6.291e-06,
+      -4.918e-06, -4.995e-06, -7.555e-06, -6.852e-07, -1.298e-05, -8.306e-06]

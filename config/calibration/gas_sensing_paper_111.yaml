@@ -15,879 +15,879 @@ provenance:
   seconds_per_point: 6.0
   transient_s: 1.5
   jobs: 1
-  run_time_s: 25.8
+  run_time_s: 31.2
   fit: grid resolution (robot_control.lookup_fit.grid_fit_options)
 points:
-- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.000640213, curvature_1_m: 95.5425, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -240.0, speed_m_s: 0.000930465, curvature_1_m: 90.4479, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -230.0, speed_m_s: 0.00146972, curvature_1_m: 65.7678, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -220.0, speed_m_s: 0.00213211, curvature_1_m: 46.9788, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -210.0, speed_m_s: 0.00279401, curvature_1_m: 38.8394, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.00314849, curvature_1_m: 38.3775, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -190.0, speed_m_s: 0.00361807, curvature_1_m: 40.8025, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -180.0, speed_m_s: 0.00468456, curvature_1_m: 48.2718, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -170.0, speed_m_s: 0.00680812, curvature_1_m: 55.5262, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -160.0, speed_m_s: 0.00989015, curvature_1_m: 58.327, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.011667, curvature_1_m: 65.0293, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -140.0, speed_m_s: 0.0123619, curvature_1_m: 71.7629, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -130.0, speed_m_s: 0.0126229, curvature_1_m: 75.4723, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -120.0, speed_m_s: 0.0124184, curvature_1_m: 78.5992, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -110.0, speed_m_s: 0.0117694, curvature_1_m: 82.4465, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.010729, curvature_1_m: 88.2363, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -90.0, speed_m_s: 0.00963855, curvature_1_m: 93.1796, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -80.0, speed_m_s: 0.0107564, curvature_1_m: 64.5263, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -70.0, speed_m_s: 0.0118635, curvature_1_m: 40.7186, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -60.0, speed_m_s: 0.0106678, curvature_1_m: 40.5276, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.00907071, curvature_1_m: 38.3319, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -40.0, speed_m_s: 0.00788279, curvature_1_m: 39.5194, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -30.0, speed_m_s: 0.00684476, curvature_1_m: 39.5916, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -20.0, speed_m_s: 0.00600518, curvature_1_m: 34.8313, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -10.0, speed_m_s: 0.0054857, curvature_1_m: 21.1229, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.0062218, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 100.0, bias_v: 10.0, speed_m_s: 0.0054857, curvature_1_m: -21.1229, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 20.0, speed_m_s: 0.00600518, curvature_1_m: -34.8313, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 30.0, speed_m_s: 0.00684476, curvature_1_m: -39.5916, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 40.0, speed_m_s: 0.00788279, curvature_1_m: -39.5194, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.00907071, curvature_1_m: -38.3319, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 60.0, speed_m_s: 0.0106678, curvature_1_m: -40.5276, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 70.0, speed_m_s: 0.0118635, curvature_1_m: -40.7186, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 80.0, speed_m_s: 0.0107564, curvature_1_m: -64.5263, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 90.0, speed_m_s: 0.00963855, curvature_1_m: -93.1796, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.010729, curvature_1_m: -88.2363, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 110.0, speed_m_s: 0.0117694, curvature_1_m: -82.4465, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 120.0, speed_m_s: 0.0124184, curvature_1_m: -78.5992, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 130.0, speed_m_s: 0.0126229, curvature_1_m: -75.4723, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 140.0, speed_m_s: 0.0123619, curvature_1_m: -71.7629, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.011667, curvature_1_m: -65.0293, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 160.0, speed_m_s: 0.00989015, curvature_1_m: -58.327, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 170.0, speed_m_s: 0.00680812, curvature_1_m: -55.5262, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 180.0, speed_m_s: 0.00468456, curvature_1_m: -48.2718, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 190.0, speed_m_s: 0.00361807, curvature_1_m: -40.8025, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.00314849, curvature_1_m: -38.3775, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 210.0, speed_m_s: 0.00279401, curvature_1_m: -38.8394, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 220.0, speed_m_s: 0.00213211, curvature_1_m: -46.9788, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 230.0, speed_m_s: 0.00146972, curvature_1_m: -65.7678, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 240.0, speed_m_s: 0.000930465, curvature_1_m: -90.4479, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.000640213, curvature_1_m: -95.5425, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.00267437, curvature_1_m: 51.0865, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -240.0, speed_m_s: 0.0034397, curvature_1_m: 41.419, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -230.0, speed_m_s: 0.00395194, curvature_1_m: 40.1615, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -220.0, speed_m_s: 0.00430456, curvature_1_m: 42.3735, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -210.0, speed_m_s: 0.00489392, curvature_1_m: 49.11, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00643295, curvature_1_m: 57.8459, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -190.0, speed_m_s: 0.00942583, curvature_1_m: 62.2345, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -180.0, speed_m_s: 0.0128168, curvature_1_m: 63.9033, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -170.0, speed_m_s: 0.0145316, curvature_1_m: 73.5483, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -160.0, speed_m_s: 0.0156347, curvature_1_m: 80.171, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0162783, curvature_1_m: 83.8247, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -140.0, speed_m_s: 0.0163686, curvature_1_m: 86.8391, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -130.0, speed_m_s: 0.0158142, curvature_1_m: 91.3798, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -120.0, speed_m_s: 0.01494, curvature_1_m: 95.5049, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -110.0, speed_m_s: 0.0138519, curvature_1_m: 99.1747, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0126404, curvature_1_m: 102.487, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -90.0, speed_m_s: 0.013394, curvature_1_m: 72.1522, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -80.0, speed_m_s: 0.012771, curvature_1_m: 62.9457, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -70.0, speed_m_s: 0.0130578, curvature_1_m: 44.8881, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -60.0, speed_m_s: 0.0119795, curvature_1_m: 43.1815, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.0102061, curvature_1_m: 39.4699, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -40.0, speed_m_s: 0.00919353, curvature_1_m: 38.4911, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -30.0, speed_m_s: 0.00833322, curvature_1_m: 35.9586, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -20.0, speed_m_s: 0.00765243, curvature_1_m: 29.815, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -10.0, speed_m_s: 0.00961753, curvature_1_m: 8.89561, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.00940564, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 125.0, bias_v: 10.0, speed_m_s: 0.00961753, curvature_1_m: -8.89561, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 20.0, speed_m_s: 0.00765243, curvature_1_m: -29.815, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 30.0, speed_m_s: 0.00833322, curvature_1_m: -35.9586, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 40.0, speed_m_s: 0.00919353, curvature_1_m: -38.4911, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.0102061, curvature_1_m: -39.4699, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 60.0, speed_m_s: 0.0119795, curvature_1_m: -43.1815, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 70.0, speed_m_s: 0.0130578, curvature_1_m: -44.8881, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 80.0, speed_m_s: 0.012771, curvature_1_m: -62.9457, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 90.0, speed_m_s: 0.013394, curvature_1_m: -72.1522, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0126404, curvature_1_m: -102.487, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 110.0, speed_m_s: 0.0138519, curvature_1_m: -99.1747, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 120.0, speed_m_s: 0.01494, curvature_1_m: -95.5049, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 130.0, speed_m_s: 0.0158142, curvature_1_m: -91.3798, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 140.0, speed_m_s: 0.0163686, curvature_1_m: -86.8391, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0162783, curvature_1_m: -83.8247, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 160.0, speed_m_s: 0.0156347, curvature_1_m: -80.171, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 170.0, speed_m_s: 0.0145316, curvature_1_m: -73.5483, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 180.0, speed_m_s: 0.0128168, curvature_1_m: -63.9033, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 190.0, speed_m_s: 0.00942583, curvature_1_m: -62.2345, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00643295, curvature_1_m: -57.8459, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 210.0, speed_m_s: 0.00489392, curvature_1_m: -49.11, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 220.0, speed_m_s: 0.00430456, curvature_1_m: -42.3735, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 230.0, speed_m_s: 0.00395194, curvature_1_m: -40.1615, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 240.0, speed_m_s: 0.0034397, curvature_1_m: -41.419, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.00267437, curvature_1_m: -51.0865, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00497411, curvature_1_m: 44.2831, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -240.0, speed_m_s: 0.00528848, curvature_1_m: 49.8692, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -230.0, speed_m_s: 0.00585804, curvature_1_m: 59.179, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -220.0, speed_m_s: 0.0076864, curvature_1_m: 66.9912, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -210.0, speed_m_s: 0.0112424, curvature_1_m: 68.7174, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.0148403, curvature_1_m: 69.3954, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -190.0, speed_m_s: 0.0168266, curvature_1_m: 78.0094, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -180.0, speed_m_s: 0.0184169, curvature_1_m: 85.7019, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -170.0, speed_m_s: 0.0196886, curvature_1_m: 89.4738, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -160.0, speed_m_s: 0.020279, curvature_1_m: 92.8871, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0201962, curvature_1_m: 96.8307, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -140.0, speed_m_s: 0.0196749, curvature_1_m: 100.047, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -130.0, speed_m_s: 0.0187716, curvature_1_m: 102.898, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -120.0, speed_m_s: 0.0175997, curvature_1_m: 105.466, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -110.0, speed_m_s: 0.0162656, curvature_1_m: 107.74, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0161149, curvature_1_m: 78.3921, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -90.0, speed_m_s: 0.0152972, curvature_1_m: 70.3068, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -80.0, speed_m_s: 0.0151865, curvature_1_m: 52.653, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -70.0, speed_m_s: 0.0139589, curvature_1_m: 50.119, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -60.0, speed_m_s: 0.0129299, curvature_1_m: 47.278, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0121046, curvature_1_m: 44.0243, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -40.0, speed_m_s: 0.0106655, curvature_1_m: 37.1226, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -30.0, speed_m_s: 0.00993008, curvature_1_m: 33.1925, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -20.0, speed_m_s: 0.00936159, curvature_1_m: 26.2621, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -10.0, speed_m_s: 0.00902914, curvature_1_m: 14.0787, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.00894, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 150.0, bias_v: 10.0, speed_m_s: 0.00902914, curvature_1_m: -14.0787, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 20.0, speed_m_s: 0.00936159, curvature_1_m: -26.2621, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 30.0, speed_m_s: 0.00993008, curvature_1_m: -33.1925, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 40.0, speed_m_s: 0.0106655, curvature_1_m: -37.1226, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0121046, curvature_1_m: -44.0243, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 60.0, speed_m_s: 0.0129299, curvature_1_m: -47.278, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 70.0, speed_m_s: 0.0139589, curvature_1_m: -50.119, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 80.0, speed_m_s: 0.0151865, curvature_1_m: -52.653, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 90.0, speed_m_s: 0.0152972, curvature_1_m: -70.3068, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0161149, curvature_1_m: -78.3921, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 110.0, speed_m_s: 0.0162656, curvature_1_m: -107.74, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 120.0, speed_m_s: 0.0175997, curvature_1_m: -105.466, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 130.0, speed_m_s: 0.0187716, curvature_1_m: -102.898, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 140.0, speed_m_s: 0.0196749, curvature_1_m: -100.047, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0201962, curvature_1_m: -96.8307, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 160.0, speed_m_s: 0.020279, curvature_1_m: -92.8871, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 170.0, speed_m_s: 0.0196886, curvature_1_m: -89.4738, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 180.0, speed_m_s: 0.0184169, curvature_1_m: -85.7019, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 190.0, speed_m_s: 0.0168266, curvature_1_m: -78.0094, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.0148403, curvature_1_m: -69.3954, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 210.0, speed_m_s: 0.0112424, curvature_1_m: -68.7174, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 220.0, speed_m_s: 0.0076864, curvature_1_m: -66.9912, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 230.0, speed_m_s: 0.00585804, curvature_1_m: -59.179, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 240.0, speed_m_s: 0.00528848, curvature_1_m: -49.8692, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00497411, curvature_1_m: -44.2831, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00657874, curvature_1_m: 69.0228, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -240.0, speed_m_s: 0.00838658, curvature_1_m: 75.9097, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -230.0, speed_m_s: 0.0121874, curvature_1_m: 75.7403, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -220.0, speed_m_s: 0.0160236, curvature_1_m: 75.1763, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -210.0, speed_m_s: 0.0189034, curvature_1_m: 77.0615, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0203503, curvature_1_m: 88.8056, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -190.0, speed_m_s: 0.0223429, curvature_1_m: 93.2156, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -180.0, speed_m_s: 0.0237129, curvature_1_m: 96.9271, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -170.0, speed_m_s: 0.0244357, curvature_1_m: 100.181, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -160.0, speed_m_s: 0.0245793, curvature_1_m: 102.758, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0241447, curvature_1_m: 105.034, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -140.0, speed_m_s: 0.0232435, curvature_1_m: 107.099, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -130.0, speed_m_s: 0.0219917, curvature_1_m: 109.003, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -120.0, speed_m_s: 0.0205084, curvature_1_m: 110.737, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -110.0, speed_m_s: 0.0189179, curvature_1_m: 112.154, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0183471, curvature_1_m: 71.0783, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -90.0, speed_m_s: 0.0169672, curvature_1_m: 72.3072, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -80.0, speed_m_s: 0.0167886, curvature_1_m: 54.3444, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -70.0, speed_m_s: 0.0151061, curvature_1_m: 53.8685, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -60.0, speed_m_s: 0.0139521, curvature_1_m: 50.717, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.013185, curvature_1_m: 46.2253, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -40.0, speed_m_s: 0.012638, curvature_1_m: 41.3784, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -30.0, speed_m_s: 0.0121973, curvature_1_m: 35.8274, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -20.0, speed_m_s: 0.0112447, curvature_1_m: 23.504, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -10.0, speed_m_s: 0.0109656, curvature_1_m: 12.1254, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0108919, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 175.0, bias_v: 10.0, speed_m_s: 0.0109656, curvature_1_m: -12.1254, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 20.0, speed_m_s: 0.0112447, curvature_1_m: -23.504, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 30.0, speed_m_s: 0.0121973, curvature_1_m: -35.8274, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 40.0, speed_m_s: 0.012638, curvature_1_m: -41.3784, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.013185, curvature_1_m: -46.2253, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 60.0, speed_m_s: 0.0139521, curvature_1_m: -50.717, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 70.0, speed_m_s: 0.0151061, curvature_1_m: -53.8685, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 80.0, speed_m_s: 0.0167886, curvature_1_m: -54.3444, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 90.0, speed_m_s: 0.0169672, curvature_1_m: -72.3072, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0183471, curvature_1_m: -71.0783, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 110.0, speed_m_s: 0.0189179, curvature_1_m: -112.154, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 120.0, speed_m_s: 0.0205084, curvature_1_m: -110.737, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 130.0, speed_m_s: 0.0219917, curvature_1_m: -109.003, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 140.0, speed_m_s: 0.0232435, curvature_1_m: -107.099, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0241447, curvature_1_m: -105.034, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 160.0, speed_m_s: 0.0245793, curvature_1_m: -102.758, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 170.0, speed_m_s: 0.0244357, curvature_1_m: -100.181, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 180.0, speed_m_s: 0.0237129, curvature_1_m: -96.9271, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 190.0, speed_m_s: 0.0223429, curvature_1_m: -93.2156, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0203503, curvature_1_m: -88.8056, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 210.0, speed_m_s: 0.0189034, curvature_1_m: -77.0615, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 220.0, speed_m_s: 0.0160236, curvature_1_m: -75.1763, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 230.0, speed_m_s: 0.0121874, curvature_1_m: -75.7403, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 240.0, speed_m_s: 0.00838658, curvature_1_m: -75.9097, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00657874, curvature_1_m: -69.0228, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.0122469, curvature_1_m: 83.9842, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -240.0, speed_m_s: 0.0164881, curvature_1_m: 81.5305, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -230.0, speed_m_s: 0.0197195, curvature_1_m: 81.3777, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -220.0, speed_m_s: 0.0218364, curvature_1_m: 87.6644, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -210.0, speed_m_s: 0.0238606, curvature_1_m: 95.2724, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0260306, curvature_1_m: 99.5437, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -190.0, speed_m_s: 0.0278157, curvature_1_m: 102.354, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -180.0, speed_m_s: 0.028974, curvature_1_m: 104.437, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -170.0, speed_m_s: 0.0293847, curvature_1_m: 106.274, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -160.0, speed_m_s: 0.0291285, curvature_1_m: 107.934, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.028305, curvature_1_m: 109.465, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -140.0, speed_m_s: 0.0270299, curvature_1_m: 110.902, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -130.0, speed_m_s: 0.0254309, curvature_1_m: 112.24, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -120.0, speed_m_s: 0.02364, curvature_1_m: 113.412, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -110.0, speed_m_s: 0.0211678, curvature_1_m: 80.7209, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0202324, curvature_1_m: 70.8887, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -90.0, speed_m_s: 0.0189594, curvature_1_m: 71.5968, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -80.0, speed_m_s: 0.0186501, curvature_1_m: 53.0917, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -70.0, speed_m_s: 0.017131, curvature_1_m: 52.6937, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -60.0, speed_m_s: 0.0155173, curvature_1_m: 51.2881, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0143297, curvature_1_m: 48.0037, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -40.0, speed_m_s: 0.013775, curvature_1_m: 41.9609, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -30.0, speed_m_s: 0.0134726, curvature_1_m: 34.788, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -20.0, speed_m_s: 0.0133118, curvature_1_m: 25.1647, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -10.0, speed_m_s: 0.0132049, curvature_1_m: 12.5394, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0131896, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 200.0, bias_v: 10.0, speed_m_s: 0.0132049, curvature_1_m: -12.5394, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 20.0, speed_m_s: 0.0133118, curvature_1_m: -25.1647, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 30.0, speed_m_s: 0.0134726, curvature_1_m: -34.788, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 40.0, speed_m_s: 0.013775, curvature_1_m: -41.9609, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0143297, curvature_1_m: -48.0037, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 60.0, speed_m_s: 0.0155173, curvature_1_m: -51.2881, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 70.0, speed_m_s: 0.017131, curvature_1_m: -52.6937, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 80.0, speed_m_s: 0.0186501, curvature_1_m: -53.0917, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 90.0, speed_m_s: 0.0189594, curvature_1_m: -71.5968, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0202324, curvature_1_m: -70.8887, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 110.0, speed_m_s: 0.0211678, curvature_1_m: -80.7209, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 120.0, speed_m_s: 0.02364, curvature_1_m: -113.412, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 130.0, speed_m_s: 0.0254309, curvature_1_m: -112.24, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 140.0, speed_m_s: 0.0270299, curvature_1_m: -110.902, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.028305, curvature_1_m: -109.465, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 160.0, speed_m_s: 0.0291285, curvature_1_m: -107.934, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 170.0, speed_m_s: 0.0293847, curvature_1_m: -106.274, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 180.0, speed_m_s: 0.028974, curvature_1_m: -104.437, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 190.0, speed_m_s: 0.0278157, curvature_1_m: -102.354, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0260306, curvature_1_m: -99.5437, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 210.0, speed_m_s: 0.0238606, curvature_1_m: -95.2724, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 220.0, speed_m_s: 0.0218364, curvature_1_m: -87.6644, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 230.0, speed_m_s: 0.0197195, curvature_1_m: -81.3777, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 240.0, speed_m_s: 0.0164881, curvature_1_m: -81.5305, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.0122469, curvature_1_m: -83.9842, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.0197914, curvature_1_m: 87.4629, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -240.0, speed_m_s: 0.022849, curvature_1_m: 87.0235, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -230.0, speed_m_s: 0.0248726, curvature_1_m: 93.7799, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -220.0, speed_m_s: 0.0270138, curvature_1_m: 100.57, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -210.0, speed_m_s: 0.0296148, curvature_1_m: 103.825, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.032006, curvature_1_m: 105.607, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -190.0, speed_m_s: 0.0336365, curvature_1_m: 107.053, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -180.0, speed_m_s: 0.0344388, curvature_1_m: 108.383, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -170.0, speed_m_s: 0.0344789, curvature_1_m: 109.618, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -160.0, speed_m_s: 0.0338422, curvature_1_m: 110.778, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0326379, curvature_1_m: 111.878, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -140.0, speed_m_s: 0.0309971, curvature_1_m: 112.913, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -130.0, speed_m_s: 0.0290615, curvature_1_m: 113.845, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -120.0, speed_m_s: 0.0269778, curvature_1_m: 114.554, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -110.0, speed_m_s: 0.0231587, curvature_1_m: 80.2132, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0221314, curvature_1_m: 69.3242, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -90.0, speed_m_s: 0.0210433, curvature_1_m: 69.2433, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -80.0, speed_m_s: 0.0204934, curvature_1_m: 50.1876, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -70.0, speed_m_s: 0.0194268, curvature_1_m: 49.9241, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -60.0, speed_m_s: 0.0179193, curvature_1_m: 48.2191, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.016464, curvature_1_m: 45.1613, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -40.0, speed_m_s: 0.0154115, curvature_1_m: 40.4688, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -30.0, speed_m_s: 0.0148002, curvature_1_m: 33.4894, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -20.0, speed_m_s: 0.0145787, curvature_1_m: 23.1758, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -10.0, speed_m_s: 0.0145194, curvature_1_m: 11.6646, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0145263, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 225.0, bias_v: 10.0, speed_m_s: 0.0145194, curvature_1_m: -11.6646, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 20.0, speed_m_s: 0.0145787, curvature_1_m: -23.1758, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 30.0, speed_m_s: 0.0148002, curvature_1_m: -33.4894, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 40.0, speed_m_s: 0.0154115, curvature_1_m: -40.4688, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.016464, curvature_1_m: -45.1613, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 60.0, speed_m_s: 0.0179193, curvature_1_m: -48.2191, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 70.0, speed_m_s: 0.0194268, curvature_1_m: -49.9241, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 80.0, speed_m_s: 0.0204934, curvature_1_m: -50.1876, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 90.0, speed_m_s: 0.0210433, curvature_1_m: -69.2433, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0221314, curvature_1_m: -69.3242, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 110.0, speed_m_s: 0.0231587, curvature_1_m: -80.2132, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 120.0, speed_m_s: 0.0269778, curvature_1_m: -114.554, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 130.0, speed_m_s: 0.0290615, curvature_1_m: -113.845, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 140.0, speed_m_s: 0.0309971, curvature_1_m: -112.913, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0326379, curvature_1_m: -111.878, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 160.0, speed_m_s: 0.0338422, curvature_1_m: -110.778, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 170.0, speed_m_s: 0.0344789, curvature_1_m: -109.618, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 180.0, speed_m_s: 0.0344388, curvature_1_m: -108.383, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 190.0, speed_m_s: 0.0336365, curvature_1_m: -107.053, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.032006, curvature_1_m: -105.607, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 210.0, speed_m_s: 0.0296148, curvature_1_m: -103.825, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 220.0, speed_m_s: 0.0270138, curvature_1_m: -100.57, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 230.0, speed_m_s: 0.0248726, curvature_1_m: -93.7799, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 240.0, speed_m_s: 0.022849, curvature_1_m: -87.0235, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.0197914, curvature_1_m: -87.4629, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0255849, curvature_1_m: 92.2437, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -240.0, speed_m_s: 0.0276678, curvature_1_m: 98.049, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -230.0, speed_m_s: 0.0300933, curvature_1_m: 103.593, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -220.0, speed_m_s: 0.0330523, curvature_1_m: 106.333, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -210.0, speed_m_s: 0.0359806, curvature_1_m: 107.685, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.038197, curvature_1_m: 108.698, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -190.0, speed_m_s: 0.0395253, curvature_1_m: 109.66, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -180.0, speed_m_s: 0.0399989, curvature_1_m: 110.586, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -170.0, speed_m_s: 0.0396857, curvature_1_m: 111.477, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -160.0, speed_m_s: 0.0386813, curvature_1_m: 112.332, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.037111, curvature_1_m: 113.14, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -140.0, speed_m_s: 0.0351216, curvature_1_m: 113.871, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -130.0, speed_m_s: 0.032868, curvature_1_m: 114.458, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -120.0, speed_m_s: 0.0285203, curvature_1_m: 101.23, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -110.0, speed_m_s: 0.0252843, curvature_1_m: 78.4635, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0240982, curvature_1_m: 66.8384, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -90.0, speed_m_s: 0.0231066, curvature_1_m: 65.9497, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -80.0, speed_m_s: 0.0224009, curvature_1_m: 46.4187, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -70.0, speed_m_s: 0.021389, curvature_1_m: 45.8896, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -60.0, speed_m_s: 0.0203779, curvature_1_m: 44.3063, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0192134, curvature_1_m: 41.104, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -40.0, speed_m_s: 0.0180076, curvature_1_m: 36.0159, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -30.0, speed_m_s: 0.0172328, curvature_1_m: 28.908, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -20.0, speed_m_s: 0.0167677, curvature_1_m: 20.2195, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -10.0, speed_m_s: 0.0165775, curvature_1_m: 10.3726, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0165474, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 250.0, bias_v: 10.0, speed_m_s: 0.0165775, curvature_1_m: -10.3726, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 20.0, speed_m_s: 0.0167677, curvature_1_m: -20.2195, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 30.0, speed_m_s: 0.0172328, curvature_1_m: -28.908, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 40.0, speed_m_s: 0.0180076, curvature_1_m: -36.0159, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0192134, curvature_1_m: -41.104, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 60.0, speed_m_s: 0.0203779, curvature_1_m: -44.3063, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 70.0, speed_m_s: 0.021389, curvature_1_m: -45.8896, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 80.0, speed_m_s: 0.0224009, curvature_1_m: -46.4187, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 90.0, speed_m_s: 0.0231066, curvature_1_m: -65.9497, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0240982, curvature_1_m: -66.8384, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 110.0, speed_m_s: 0.0252843, curvature_1_m: -78.4635, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 120.0, speed_m_s: 0.0285203, curvature_1_m: -101.23, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 130.0, speed_m_s: 0.032868, curvature_1_m: -114.458, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 140.0, speed_m_s: 0.0351216, curvature_1_m: -113.871, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.037111, curvature_1_m: -113.14, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 160.0, speed_m_s: 0.0386813, curvature_1_m: -112.332, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 170.0, speed_m_s: 0.0396857, curvature_1_m: -111.477, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 180.0, speed_m_s: 0.0399989, curvature_1_m: -110.586, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 190.0, speed_m_s: 0.0395253, curvature_1_m: -109.66, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.038197, curvature_1_m: -108.698, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 210.0, speed_m_s: 0.0359806, curvature_1_m: -107.685, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 220.0, speed_m_s: 0.0330523, curvature_1_m: -106.333, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 230.0, speed_m_s: 0.0300933, curvature_1_m: -103.593, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 240.0, speed_m_s: 0.0276678, curvature_1_m: -98.049, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0255849, curvature_1_m: -92.2437, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0305308, curvature_1_m: 99.8268, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -240.0, speed_m_s: 0.0330711, curvature_1_m: 104.985, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -230.0, speed_m_s: 0.0361827, curvature_1_m: 107.671, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -220.0, speed_m_s: 0.039518, curvature_1_m: 109.028, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -210.0, speed_m_s: 0.0424064, curvature_1_m: 109.769, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0443977, curvature_1_m: 110.447, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -190.0, speed_m_s: 0.0454513, curvature_1_m: 111.133, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -180.0, speed_m_s: 0.0456152, curvature_1_m: 111.819, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -170.0, speed_m_s: 0.0449662, curvature_1_m: 112.49, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -160.0, speed_m_s: 0.0436145, curvature_1_m: 113.129, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0417013, curvature_1_m: 113.706, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -140.0, speed_m_s: 0.0393875, curvature_1_m: 114.171, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -130.0, speed_m_s: 0.0368395, curvature_1_m: 114.435, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -120.0, speed_m_s: 0.0303161, curvature_1_m: 90.2699, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -110.0, speed_m_s: 0.0276304, curvature_1_m: 75.731, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0262218, curvature_1_m: 63.6305, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -90.0, speed_m_s: 0.0253172, curvature_1_m: 62.0823, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -80.0, speed_m_s: 0.0243856, curvature_1_m: 59.8754, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -70.0, speed_m_s: 0.0234486, curvature_1_m: 41.3126, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -60.0, speed_m_s: 0.0224652, curvature_1_m: 39.4535, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0216089, curvature_1_m: 36.1417, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -40.0, speed_m_s: 0.0209734, curvature_1_m: 30.9967, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -30.0, speed_m_s: 0.0203762, curvature_1_m: 24.7475, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -20.0, speed_m_s: 0.0199899, curvature_1_m: 17.0563, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -10.0, speed_m_s: 0.0198837, curvature_1_m: 8.64256, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0198953, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 275.0, bias_v: 10.0, speed_m_s: 0.0198837, curvature_1_m: -8.64256, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 20.0, speed_m_s: 0.0199899, curvature_1_m: -17.0563, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 30.0, speed_m_s: 0.0203762, curvature_1_m: -24.7475, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 40.0, speed_m_s: 0.0209734, curvature_1_m: -30.9967, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0216089, curvature_1_m: -36.1417, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 60.0, speed_m_s: 0.0224652, curvature_1_m: -39.4535, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 70.0, speed_m_s: 0.0234486, curvature_1_m: -41.3126, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 80.0, speed_m_s: 0.0243856, curvature_1_m: -59.8754, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 90.0, speed_m_s: 0.0253172, curvature_1_m: -62.0823, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0262218, curvature_1_m: -63.6305, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 110.0, speed_m_s: 0.0276304, curvature_1_m: -75.731, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 120.0, speed_m_s: 0.0303161, curvature_1_m: -90.2699, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 130.0, speed_m_s: 0.0368395, curvature_1_m: -114.435, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 140.0, speed_m_s: 0.0393875, curvature_1_m: -114.171, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0417013, curvature_1_m: -113.706, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 160.0, speed_m_s: 0.0436145, curvature_1_m: -113.129, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 170.0, speed_m_s: 0.0449662, curvature_1_m: -112.49, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 180.0, speed_m_s: 0.0456152, curvature_1_m: -111.819, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 190.0, speed_m_s: 0.0454513, curvature_1_m: -111.133, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0443977, curvature_1_m: -110.447, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 210.0, speed_m_s: 0.0424064, curvature_1_m: -109.769, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 220.0, speed_m_s: 0.039518, curvature_1_m: -109.028, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 230.0, speed_m_s: 0.0361827, curvature_1_m: -107.671, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 240.0, speed_m_s: 0.0330711, curvature_1_m: -104.985, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0305308, curvature_1_m: -99.8268, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0358365, curvature_1_m: 105.309, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -240.0, speed_m_s: 0.0389749, curvature_1_m: 108.12, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -230.0, speed_m_s: 0.0425068, curvature_1_m: 109.76, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -220.0, speed_m_s: 0.0460191, curvature_1_m: 110.484, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -210.0, speed_m_s: 0.0487932, curvature_1_m: 110.953, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0505744, curvature_1_m: 111.441, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -190.0, speed_m_s: 0.0513735, curvature_1_m: 111.958, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -180.0, speed_m_s: 0.0512486, curvature_1_m: 112.483, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -170.0, speed_m_s: 0.0502886, curvature_1_m: 112.992, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -160.0, speed_m_s: 0.0486176, curvature_1_m: 113.454, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0463909, curvature_1_m: 113.825, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -140.0, speed_m_s: 0.0437812, curvature_1_m: 114.037, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -130.0, speed_m_s: 0.0409655, curvature_1_m: 113.986, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -120.0, speed_m_s: 0.0351737, curvature_1_m: 98.6565, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -110.0, speed_m_s: 0.0303185, curvature_1_m: 72.4638, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0285921, curvature_1_m: 59.8527, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -90.0, speed_m_s: 0.0277889, curvature_1_m: 57.8108, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -80.0, speed_m_s: 0.027005, curvature_1_m: 54.9883, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -70.0, speed_m_s: 0.0257746, curvature_1_m: 36.226, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -60.0, speed_m_s: 0.0248397, curvature_1_m: 34.132, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0240955, curvature_1_m: 30.4758, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -40.0, speed_m_s: 0.0235506, curvature_1_m: 25.8122, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -30.0, speed_m_s: 0.0232869, curvature_1_m: 20.303, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -20.0, speed_m_s: 0.0232969, curvature_1_m: 13.9139, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -10.0, speed_m_s: 0.0234486, curvature_1_m: 7.03199, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.023531, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 300.0, bias_v: 10.0, speed_m_s: 0.0234486, curvature_1_m: -7.03199, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 20.0, speed_m_s: 0.0232969, curvature_1_m: -13.9139, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 30.0, speed_m_s: 0.0232869, curvature_1_m: -20.303, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 40.0, speed_m_s: 0.0235506, curvature_1_m: -25.8122, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0240955, curvature_1_m: -30.4758, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 60.0, speed_m_s: 0.0248397, curvature_1_m: -34.132, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 70.0, speed_m_s: 0.0257746, curvature_1_m: -36.226, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 80.0, speed_m_s: 0.027005, curvature_1_m: -54.9883, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 90.0, speed_m_s: 0.0277889, curvature_1_m: -57.8108, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0285921, curvature_1_m: -59.8527, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 110.0, speed_m_s: 0.0303185, curvature_1_m: -72.4638, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 120.0, speed_m_s: 0.0351737, curvature_1_m: -98.6565, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 130.0, speed_m_s: 0.0409655, curvature_1_m: -113.986, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 140.0, speed_m_s: 0.0437812, curvature_1_m: -114.037, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0463909, curvature_1_m: -113.825, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 160.0, speed_m_s: 0.0486176, curvature_1_m: -113.454, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 170.0, speed_m_s: 0.0502886, curvature_1_m: -112.992, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 180.0, speed_m_s: 0.0512486, curvature_1_m: -112.483, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 190.0, speed_m_s: 0.0513735, curvature_1_m: -111.958, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0505744, curvature_1_m: -111.441, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 210.0, speed_m_s: 0.0487932, curvature_1_m: -110.953, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 220.0, speed_m_s: 0.0460191, curvature_1_m: -110.484, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 230.0, speed_m_s: 0.0425068, curvature_1_m: -109.76, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 240.0, speed_m_s: 0.0389749, curvature_1_m: -108.12, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0358365, curvature_1_m: -105.309, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0414829, curvature_1_m: 107.851, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -240.0, speed_m_s: 0.0450225, curvature_1_m: 109.825, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -230.0, speed_m_s: 0.0488765, curvature_1_m: 110.878, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -220.0, speed_m_s: 0.0524498, curvature_1_m: 111.298, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -210.0, speed_m_s: 0.0550973, curvature_1_m: 111.623, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0566869, curvature_1_m: 111.992, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -190.0, speed_m_s: 0.0572542, curvature_1_m: 112.391, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -180.0, speed_m_s: 0.0568676, curvature_1_m: 112.793, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -170.0, speed_m_s: 0.0556276, curvature_1_m: 113.166, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -160.0, speed_m_s: 0.0536704, curvature_1_m: 113.467, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0511628, curvature_1_m: 113.64, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -140.0, speed_m_s: 0.0482886, curvature_1_m: 113.604, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -130.0, speed_m_s: 0.0452336, curvature_1_m: 113.24, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -120.0, speed_m_s: 0.0421967, curvature_1_m: 112.329, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -110.0, speed_m_s: 0.0334643, curvature_1_m: 69.1658, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0312786, curvature_1_m: 55.7554, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -90.0, speed_m_s: 0.030631, curvature_1_m: 53.3444, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -80.0, speed_m_s: 0.0300114, curvature_1_m: 50.1527, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -70.0, speed_m_s: 0.0294485, curvature_1_m: 46.078, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -60.0, speed_m_s: 0.027786, curvature_1_m: 28.136, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0271749, curvature_1_m: 24.6647, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -40.0, speed_m_s: 0.0267273, curvature_1_m: 20.8772, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -30.0, speed_m_s: 0.0265819, curvature_1_m: 16.1828, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -20.0, speed_m_s: 0.0266496, curvature_1_m: 10.9192, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -10.0, speed_m_s: 0.0267382, curvature_1_m: 5.46015, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0267429, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 325.0, bias_v: 10.0, speed_m_s: 0.0267382, curvature_1_m: -5.46015, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 20.0, speed_m_s: 0.0266496, curvature_1_m: -10.9192, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 30.0, speed_m_s: 0.0265819, curvature_1_m: -16.1828, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 40.0, speed_m_s: 0.0267273, curvature_1_m: -20.8772, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0271749, curvature_1_m: -24.6647, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 60.0, speed_m_s: 0.027786, curvature_1_m: -28.136, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 70.0, speed_m_s: 0.0294485, curvature_1_m: -46.078, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 80.0, speed_m_s: 0.0300114, curvature_1_m: -50.1527, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 90.0, speed_m_s: 0.030631, curvature_1_m: -53.3444, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0312786, curvature_1_m: -55.7554, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 110.0, speed_m_s: 0.0334643, curvature_1_m: -69.1658, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 120.0, speed_m_s: 0.0421967, curvature_1_m: -112.329, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 130.0, speed_m_s: 0.0452336, curvature_1_m: -113.24, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 140.0, speed_m_s: 0.0482886, curvature_1_m: -113.604, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0511628, curvature_1_m: -113.64, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 160.0, speed_m_s: 0.0536704, curvature_1_m: -113.467, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 170.0, speed_m_s: 0.0556276, curvature_1_m: -113.166, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 180.0, speed_m_s: 0.0568676, curvature_1_m: -112.793, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 190.0, speed_m_s: 0.0572542, curvature_1_m: -112.391, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0566869, curvature_1_m: -111.992, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 210.0, speed_m_s: 0.0550973, curvature_1_m: -111.623, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 220.0, speed_m_s: 0.0524498, curvature_1_m: -111.298, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 230.0, speed_m_s: 0.0488765, curvature_1_m: -110.878, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 240.0, speed_m_s: 0.0450225, curvature_1_m: -109.825, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0414829, curvature_1_m: -107.851, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0472148, curvature_1_m: 109.264, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -240.0, speed_m_s: 0.0510851, curvature_1_m: 110.766, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -230.0, speed_m_s: 0.0551713, curvature_1_m: 111.481, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -220.0, speed_m_s: 0.0587497, curvature_1_m: 111.747, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -210.0, speed_m_s: 0.0612789, curvature_1_m: 111.985, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0626992, curvature_1_m: 112.267, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -190.0, speed_m_s: 0.0630621, curvature_1_m: 112.573, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -180.0, speed_m_s: 0.0624462, curvature_1_m: 112.869, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -170.0, speed_m_s: 0.0609611, curvature_1_m: 113.116, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -160.0, speed_m_s: 0.0587533, curvature_1_m: 113.262, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0559998, curvature_1_m: 113.239, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -140.0, speed_m_s: 0.0528935, curvature_1_m: 112.955, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -130.0, speed_m_s: 0.0496297, curvature_1_m: 112.279, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -120.0, speed_m_s: 0.0464144, curvature_1_m: 110.991, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -110.0, speed_m_s: 0.0396067, curvature_1_m: 73.0845, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0364319, curvature_1_m: 62.8063, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -90.0, speed_m_s: 0.0337605, curvature_1_m: 49.148, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -80.0, speed_m_s: 0.0332864, curvature_1_m: 45.6088, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -70.0, speed_m_s: 0.0329589, curvature_1_m: 41.2027, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -60.0, speed_m_s: 0.0326922, curvature_1_m: 36.4167, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0325091, curvature_1_m: 31.3442, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -40.0, speed_m_s: 0.0304862, curvature_1_m: 16.286, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -30.0, speed_m_s: 0.0303236, curvature_1_m: 12.5665, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -20.0, speed_m_s: 0.0302248, curvature_1_m: 8.50702, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -10.0, speed_m_s: 0.0301291, curvature_1_m: 4.2794, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.030086, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 350.0, bias_v: 10.0, speed_m_s: 0.0301291, curvature_1_m: -4.2794, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 20.0, speed_m_s: 0.0302248, curvature_1_m: -8.50702, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 30.0, speed_m_s: 0.0303236, curvature_1_m: -12.5665, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 40.0, speed_m_s: 0.0304862, curvature_1_m: -16.286, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0325091, curvature_1_m: -31.3442, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 60.0, speed_m_s: 0.0326922, curvature_1_m: -36.4167, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 70.0, speed_m_s: 0.0329589, curvature_1_m: -41.2027, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 80.0, speed_m_s: 0.0332864, curvature_1_m: -45.6088, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 90.0, speed_m_s: 0.0337605, curvature_1_m: -49.148, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0364319, curvature_1_m: -62.8063, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 110.0, speed_m_s: 0.0396067, curvature_1_m: -73.0845, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 120.0, speed_m_s: 0.0464144, curvature_1_m: -110.991, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 130.0, speed_m_s: 0.0496297, curvature_1_m: -112.279, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 140.0, speed_m_s: 0.0528935, curvature_1_m: -112.955, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0559998, curvature_1_m: -113.239, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 160.0, speed_m_s: 0.0587533, curvature_1_m: -113.262, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 170.0, speed_m_s: 0.0609611, curvature_1_m: -113.116, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 180.0, speed_m_s: 0.0624462, curvature_1_m: -112.869, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 190.0, speed_m_s: 0.0630621, curvature_1_m: -112.573, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0626992, curvature_1_m: -112.267, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 210.0, speed_m_s: 0.0612789, curvature_1_m: -111.985, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 220.0, speed_m_s: 0.0587497, curvature_1_m: -111.747, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 230.0, speed_m_s: 0.0551713, curvature_1_m: -111.481, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 240.0, speed_m_s: 0.0510851, curvature_1_m: -110.766, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0472148, curvature_1_m: -109.264, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.052901, curvature_1_m: 110.103, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -240.0, speed_m_s: 0.0570574, curvature_1_m: 111.282, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -230.0, speed_m_s: 0.0613106, curvature_1_m: 111.796, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -220.0, speed_m_s: 0.0648762, curvature_1_m: 111.975, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -210.0, speed_m_s: 0.067305, curvature_1_m: 112.149, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0685822, curvature_1_m: 112.361, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -190.0, speed_m_s: 0.0687721, curvature_1_m: 112.584, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -180.0, speed_m_s: 0.0679614, curvature_1_m: 112.78, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -170.0, speed_m_s: 0.0662679, curvature_1_m: 112.902, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -160.0, speed_m_s: 0.0638464, curvature_1_m: 112.894, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0608824, curvature_1_m: 112.675, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -140.0, speed_m_s: 0.057578, curvature_1_m: 112.144, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -130.0, speed_m_s: 0.0541375, curvature_1_m: 111.158, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -120.0, speed_m_s: 0.050772, curvature_1_m: 109.5, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -110.0, speed_m_s: 0.0468417, curvature_1_m: 87.9477, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0417204, curvature_1_m: 58.5828, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -90.0, speed_m_s: 0.0413332, curvature_1_m: 54.5812, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -80.0, speed_m_s: 0.0369898, curvature_1_m: 41.1795, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -70.0, speed_m_s: 0.0368675, curvature_1_m: 36.8106, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -60.0, speed_m_s: 0.0367359, curvature_1_m: 32.2876, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0367591, curvature_1_m: 27.3383, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -40.0, speed_m_s: 0.0369949, curvature_1_m: 21.8826, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -30.0, speed_m_s: 0.0372871, curvature_1_m: 16.448, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -20.0, speed_m_s: 0.0376105, curvature_1_m: 10.9547, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -10.0, speed_m_s: 0.033539, curvature_1_m: 3.39392, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.033496, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 375.0, bias_v: 10.0, speed_m_s: 0.033539, curvature_1_m: -3.39392, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 20.0, speed_m_s: 0.0376105, curvature_1_m: -10.9547, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 30.0, speed_m_s: 0.0372871, curvature_1_m: -16.448, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 40.0, speed_m_s: 0.0369949, curvature_1_m: -21.8826, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0367591, curvature_1_m: -27.3383, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 60.0, speed_m_s: 0.0367359, curvature_1_m: -32.2876, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 70.0, speed_m_s: 0.0368675, curvature_1_m: -36.8106, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 80.0, speed_m_s: 0.0369898, curvature_1_m: -41.1795, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 90.0, speed_m_s: 0.0413332, curvature_1_m: -54.5812, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0417204, curvature_1_m: -58.5828, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 110.0, speed_m_s: 0.0468417, curvature_1_m: -87.9477, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 120.0, speed_m_s: 0.050772, curvature_1_m: -109.5, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 130.0, speed_m_s: 0.0541375, curvature_1_m: -111.158, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 140.0, speed_m_s: 0.057578, curvature_1_m: -112.144, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0608824, curvature_1_m: -112.675, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 160.0, speed_m_s: 0.0638464, curvature_1_m: -112.894, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 170.0, speed_m_s: 0.0662679, curvature_1_m: -112.902, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 180.0, speed_m_s: 0.0679614, curvature_1_m: -112.78, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 190.0, speed_m_s: 0.0687721, curvature_1_m: -112.584, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0685822, curvature_1_m: -112.361, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 210.0, speed_m_s: 0.067305, curvature_1_m: -112.149, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 220.0, speed_m_s: 0.0648762, curvature_1_m: -111.975, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 230.0, speed_m_s: 0.0613106, curvature_1_m: -111.796, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 240.0, speed_m_s: 0.0570574, curvature_1_m: -111.282, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.052901, curvature_1_m: -110.103, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.05844, curvature_1_m: 110.632, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -240.0, speed_m_s: 0.0628587, curvature_1_m: 111.552, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -230.0, speed_m_s: 0.0672408, curvature_1_m: 111.941, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -220.0, speed_m_s: 0.0707966, curvature_1_m: 112.06, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -210.0, speed_m_s: 0.0731485, curvature_1_m: 112.181, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0743117, curvature_1_m: 112.327, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -190.0, speed_m_s: 0.0743616, curvature_1_m: 112.469, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -180.0, speed_m_s: 0.0733916, curvature_1_m: 112.565, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -170.0, speed_m_s: 0.0715267, curvature_1_m: 112.565, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -160.0, speed_m_s: 0.0689284, curvature_1_m: 112.4, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0657899, curvature_1_m: 111.984, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -140.0, speed_m_s: 0.0623232, curvature_1_m: 111.204, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -130.0, speed_m_s: 0.0587395, curvature_1_m: 109.91, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -120.0, speed_m_s: 0.0552553, curvature_1_m: 107.89, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -110.0, speed_m_s: 0.0521236, curvature_1_m: 104.796, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0499173, curvature_1_m: 61.749, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -90.0, speed_m_s: 0.0472612, curvature_1_m: 50.3991, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -80.0, speed_m_s: 0.0472866, curvature_1_m: 45.5168, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -70.0, speed_m_s: 0.0411471, curvature_1_m: 33.0374, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -60.0, speed_m_s: 0.0412474, curvature_1_m: 28.6597, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.0415262, curvature_1_m: 23.8771, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -40.0, speed_m_s: 0.0418733, curvature_1_m: 19.1095, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -30.0, speed_m_s: 0.0422255, curvature_1_m: 14.457, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -20.0, speed_m_s: 0.0426242, curvature_1_m: 9.70564, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -10.0, speed_m_s: 0.0429227, curvature_1_m: 4.90535, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.0430307, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 400.0, bias_v: 10.0, speed_m_s: 0.0429227, curvature_1_m: -4.90535, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 20.0, speed_m_s: 0.0426242, curvature_1_m: -9.70564, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 30.0, speed_m_s: 0.0422255, curvature_1_m: -14.457, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 40.0, speed_m_s: 0.0418733, curvature_1_m: -19.1095, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.0415262, curvature_1_m: -23.8771, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 60.0, speed_m_s: 0.0412474, curvature_1_m: -28.6597, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 70.0, speed_m_s: 0.0411471, curvature_1_m: -33.0374, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 80.0, speed_m_s: 0.0472866, curvature_1_m: -45.5168, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 90.0, speed_m_s: 0.0472612, curvature_1_m: -50.3991, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0499173, curvature_1_m: -61.749, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 110.0, speed_m_s: 0.0521236, curvature_1_m: -104.796, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 120.0, speed_m_s: 0.0552553, curvature_1_m: -107.89, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 130.0, speed_m_s: 0.0587395, curvature_1_m: -109.91, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 140.0, speed_m_s: 0.0623232, curvature_1_m: -111.204, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0657899, curvature_1_m: -111.984, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 160.0, speed_m_s: 0.0689284, curvature_1_m: -112.4, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 170.0, speed_m_s: 0.0715267, curvature_1_m: -112.565, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 180.0, speed_m_s: 0.0733916, curvature_1_m: -112.565, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 190.0, speed_m_s: 0.0743616, curvature_1_m: -112.469, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0743117, curvature_1_m: -112.327, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 210.0, speed_m_s: 0.0731485, curvature_1_m: -112.181, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 220.0, speed_m_s: 0.0707966, curvature_1_m: -112.06, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 230.0, speed_m_s: 0.0672408, curvature_1_m: -111.941, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 240.0, speed_m_s: 0.0628587, curvature_1_m: -111.552, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.05844, curvature_1_m: -110.632, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0637629, curvature_1_m: 110.98, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -240.0, speed_m_s: 0.0684324, curvature_1_m: 111.674, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -230.0, speed_m_s: 0.072925, curvature_1_m: 111.976, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -220.0, speed_m_s: 0.0764855, curvature_1_m: 112.046, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -210.0, speed_m_s: 0.0787868, curvature_1_m: 112.114, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0798667, curvature_1_m: 112.195, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -190.0, speed_m_s: 0.0798099, curvature_1_m: 112.256, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -180.0, speed_m_s: 0.078716, curvature_1_m: 112.252, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -170.0, speed_m_s: 0.0767155, curvature_1_m: 112.125, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -160.0, speed_m_s: 0.0739771, curvature_1_m: 111.802, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0707013, curvature_1_m: 111.187, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -140.0, speed_m_s: 0.0671078, curvature_1_m: 110.158, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -130.0, speed_m_s: 0.0634178, curvature_1_m: 108.557, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -120.0, speed_m_s: 0.05985, curvature_1_m: 106.178, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -110.0, speed_m_s: 0.0566526, curvature_1_m: 102.715, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.0540506, curvature_1_m: 97.8176, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -90.0, speed_m_s: 0.0560803, curvature_1_m: 53.4151, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -80.0, speed_m_s: 0.0537809, curvature_1_m: 41.9479, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -70.0, speed_m_s: 0.0540271, curvature_1_m: 37.0637, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -60.0, speed_m_s: 0.0468156, curvature_1_m: 25.3239, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.0473661, curvature_1_m: 20.9826, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -40.0, speed_m_s: 0.0477441, curvature_1_m: 17.0391, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -30.0, speed_m_s: 0.0481671, curvature_1_m: 12.9235, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -20.0, speed_m_s: 0.0485807, curvature_1_m: 8.69595, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -10.0, speed_m_s: 0.0488347, curvature_1_m: 4.38058, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.0489368, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 425.0, bias_v: 10.0, speed_m_s: 0.0488347, curvature_1_m: -4.38058, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 20.0, speed_m_s: 0.0485807, curvature_1_m: -8.69595, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 30.0, speed_m_s: 0.0481671, curvature_1_m: -12.9235, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 40.0, speed_m_s: 0.0477441, curvature_1_m: -17.0391, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.0473661, curvature_1_m: -20.9826, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 60.0, speed_m_s: 0.0468156, curvature_1_m: -25.3239, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 70.0, speed_m_s: 0.0540271, curvature_1_m: -37.0637, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 80.0, speed_m_s: 0.0537809, curvature_1_m: -41.9479, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 90.0, speed_m_s: 0.0560803, curvature_1_m: -53.4151, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.0540506, curvature_1_m: -97.8176, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 110.0, speed_m_s: 0.0566526, curvature_1_m: -102.715, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 120.0, speed_m_s: 0.05985, curvature_1_m: -106.178, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 130.0, speed_m_s: 0.0634178, curvature_1_m: -108.557, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 140.0, speed_m_s: 0.0671078, curvature_1_m: -110.158, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0707013, curvature_1_m: -111.187, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 160.0, speed_m_s: 0.0739771, curvature_1_m: -111.802, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 170.0, speed_m_s: 0.0767155, curvature_1_m: -112.125, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 180.0, speed_m_s: 0.078716, curvature_1_m: -112.252, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 190.0, speed_m_s: 0.0798099, curvature_1_m: -112.256, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0798667, curvature_1_m: -112.195, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 210.0, speed_m_s: 0.0787868, curvature_1_m: -112.114, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 220.0, speed_m_s: 0.0764855, curvature_1_m: -112.046, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 230.0, speed_m_s: 0.072925, curvature_1_m: -111.976, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 240.0, speed_m_s: 0.0684324, curvature_1_m: -111.674, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0637629, curvature_1_m: -110.98, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0688431, curvature_1_m: 111.188, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -240.0, speed_m_s: 0.0737428, curvature_1_m: 111.694, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -230.0, speed_m_s: 0.0783366, curvature_1_m: 111.932, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -220.0, speed_m_s: 0.081922, curvature_1_m: 111.957, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -210.0, speed_m_s: 0.0842006, curvature_1_m: 111.971, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.085228, curvature_1_m: 111.985, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -190.0, speed_m_s: 0.0850966, curvature_1_m: 111.962, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -180.0, speed_m_s: 0.0839131, curvature_1_m: 111.854, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -170.0, speed_m_s: 0.0818126, curvature_1_m: 111.598, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -160.0, speed_m_s: 0.0789699, curvature_1_m: 111.114, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.0755943, curvature_1_m: 110.297, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -140.0, speed_m_s: 0.0719129, curvature_1_m: 109.016, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -130.0, speed_m_s: 0.0681545, curvature_1_m: 107.109, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -120.0, speed_m_s: 0.0645425, curvature_1_m: 104.377, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -110.0, speed_m_s: 0.0613165, curvature_1_m: 100.548, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.0587161, curvature_1_m: 95.3119, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -90.0, speed_m_s: 0.0568461, curvature_1_m: 88.5223, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -80.0, speed_m_s: 0.0622768, curvature_1_m: 46.8097, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -70.0, speed_m_s: 0.0612607, curvature_1_m: 34.1272, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -60.0, speed_m_s: 0.0619979, curvature_1_m: 28.9649, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.0629073, curvature_1_m: 23.7663, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -40.0, speed_m_s: 0.0539669, curvature_1_m: 15.3394, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -30.0, speed_m_s: 0.0544118, curvature_1_m: 11.6336, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -20.0, speed_m_s: 0.0547408, curvature_1_m: 7.82666, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -10.0, speed_m_s: 0.0550204, curvature_1_m: 3.92752, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.055115, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 450.0, bias_v: 10.0, speed_m_s: 0.0550204, curvature_1_m: -3.92752, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 20.0, speed_m_s: 0.0547408, curvature_1_m: -7.82666, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 30.0, speed_m_s: 0.0544118, curvature_1_m: -11.6336, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 40.0, speed_m_s: 0.0539669, curvature_1_m: -15.3394, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.0629073, curvature_1_m: -23.7663, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 60.0, speed_m_s: 0.0619979, curvature_1_m: -28.9649, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 70.0, speed_m_s: 0.0612607, curvature_1_m: -34.1272, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 80.0, speed_m_s: 0.0622768, curvature_1_m: -46.8097, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 90.0, speed_m_s: 0.0568461, curvature_1_m: -88.5223, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.0587161, curvature_1_m: -95.3119, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 110.0, speed_m_s: 0.0613165, curvature_1_m: -100.548, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 120.0, speed_m_s: 0.0645425, curvature_1_m: -104.377, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 130.0, speed_m_s: 0.0681545, curvature_1_m: -107.109, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 140.0, speed_m_s: 0.0719129, curvature_1_m: -109.016, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.0755943, curvature_1_m: -110.297, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 160.0, speed_m_s: 0.0789699, curvature_1_m: -111.114, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 170.0, speed_m_s: 0.0818126, curvature_1_m: -111.598, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 180.0, speed_m_s: 0.0839131, curvature_1_m: -111.854, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 190.0, speed_m_s: 0.0850966, curvature_1_m: -111.962, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.085228, curvature_1_m: -111.985, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 210.0, speed_m_s: 0.0842006, curvature_1_m: -111.971, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 220.0, speed_m_s: 0.081922, curvature_1_m: -111.957, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 230.0, speed_m_s: 0.0783366, curvature_1_m: -111.932, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 240.0, speed_m_s: 0.0737428, curvature_1_m: -111.694, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0688431, curvature_1_m: -111.188, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0736809, curvature_1_m: 111.26, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -240.0, speed_m_s: 0.0787681, curvature_1_m: 111.634, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -230.0, speed_m_s: 0.0834558, curvature_1_m: 111.828, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -220.0, speed_m_s: 0.0870878, curvature_1_m: 111.808, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -210.0, speed_m_s: 0.0893726, curvature_1_m: 111.764, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0903767, curvature_1_m: 111.707, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -190.0, speed_m_s: 0.0902023, curvature_1_m: 111.597, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -180.0, speed_m_s: 0.0889614, curvature_1_m: 111.381, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -170.0, speed_m_s: 0.0867957, curvature_1_m: 110.993, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -160.0, speed_m_s: 0.0838863, curvature_1_m: 110.343, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.0804489, curvature_1_m: 109.319, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -140.0, speed_m_s: 0.0767187, curvature_1_m: 107.784, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -130.0, speed_m_s: 0.0729325, curvature_1_m: 105.573, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -120.0, speed_m_s: 0.0693184, curvature_1_m: 102.489, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -110.0, speed_m_s: 0.0661078, curvature_1_m: 98.3002, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.0635444, curvature_1_m: 92.7355, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -90.0, speed_m_s: 0.0617711, curvature_1_m: 85.6565, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -80.0, speed_m_s: 0.0608286, curvature_1_m: 77.132, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -70.0, speed_m_s: 0.0607434, curvature_1_m: 67.3729, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -60.0, speed_m_s: 0.0701818, curvature_1_m: 33.2924, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.0707041, curvature_1_m: 22.0158, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -40.0, speed_m_s: 0.071701, curvature_1_m: 17.5052, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -30.0, speed_m_s: 0.0726456, curvature_1_m: 13.0468, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -20.0, speed_m_s: 0.0734904, curvature_1_m: 8.64392, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -10.0, speed_m_s: 0.0741724, curvature_1_m: 4.30861, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.0744411, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 475.0, bias_v: 10.0, speed_m_s: 0.0741724, curvature_1_m: -4.30861, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 20.0, speed_m_s: 0.0734904, curvature_1_m: -8.64392, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 30.0, speed_m_s: 0.0726456, curvature_1_m: -13.0468, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 40.0, speed_m_s: 0.071701, curvature_1_m: -17.5052, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.0707041, curvature_1_m: -22.0158, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 60.0, speed_m_s: 0.0701818, curvature_1_m: -33.2924, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 70.0, speed_m_s: 0.0607434, curvature_1_m: -67.3729, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 80.0, speed_m_s: 0.0608286, curvature_1_m: -77.132, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 90.0, speed_m_s: 0.0617711, curvature_1_m: -85.6565, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.0635444, curvature_1_m: -92.7355, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 110.0, speed_m_s: 0.0661078, curvature_1_m: -98.3002, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 120.0, speed_m_s: 0.0693184, curvature_1_m: -102.489, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 130.0, speed_m_s: 0.0729325, curvature_1_m: -105.573, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 140.0, speed_m_s: 0.0767187, curvature_1_m: -107.784, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.0804489, curvature_1_m: -109.319, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 160.0, speed_m_s: 0.0838863, curvature_1_m: -110.343, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 170.0, speed_m_s: 0.0867957, curvature_1_m: -110.993, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 180.0, speed_m_s: 0.0889614, curvature_1_m: -111.381, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 190.0, speed_m_s: 0.0902023, curvature_1_m: -111.597, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0903767, curvature_1_m: -111.707, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 210.0, speed_m_s: 0.0893726, curvature_1_m: -111.764, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 220.0, speed_m_s: 0.0870878, curvature_1_m: -111.808, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 230.0, speed_m_s: 0.0834558, curvature_1_m: -111.828, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 240.0, speed_m_s: 0.0787681, curvature_1_m: -111.634, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0736809, curvature_1_m: -111.26, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0782686, curvature_1_m: 111.211, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -240.0, speed_m_s: 0.0834945, curvature_1_m: 111.506, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -230.0, speed_m_s: 0.0882656, curvature_1_m: 111.672, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -220.0, speed_m_s: 0.0919659, curvature_1_m: 111.605, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -210.0, speed_m_s: 0.094285, curvature_1_m: 111.5, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0952952, curvature_1_m: 111.367, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -190.0, speed_m_s: 0.095107, curvature_1_m: 111.165, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -180.0, speed_m_s: 0.0938398, curvature_1_m: 110.838, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -170.0, speed_m_s: 0.0916425, curvature_1_m: 110.312, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -160.0, speed_m_s: 0.0887029, curvature_1_m: 109.49, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0852439, curvature_1_m: 108.255, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -140.0, speed_m_s: 0.0815064, curvature_1_m: 106.464, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -130.0, speed_m_s: 0.0777368, curvature_1_m: 103.945, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -120.0, speed_m_s: 0.0741649, curvature_1_m: 100.516, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -110.0, speed_m_s: 0.0710191, curvature_1_m: 95.9673, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.0685365, curvature_1_m: 90.0818, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -90.0, speed_m_s: 0.0668958, curvature_1_m: 82.7355, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -80.0, speed_m_s: 0.0661629, curvature_1_m: 74.0057, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -70.0, speed_m_s: 0.0663701, curvature_1_m: 64.1225, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -60.0, speed_m_s: 0.0675631, curvature_1_m: 53.3759, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.068993, curvature_1_m: 43.3785, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -40.0, speed_m_s: 0.080278, curvature_1_m: 22.0359, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -30.0, speed_m_s: 0.0812728, curvature_1_m: 15.1515, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -20.0, speed_m_s: 0.0818923, curvature_1_m: 9.05907, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -10.0, speed_m_s: 0.0822669, curvature_1_m: 4.07264, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.0824956, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 500.0, bias_v: 10.0, speed_m_s: 0.0822669, curvature_1_m: -4.07264, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 20.0, speed_m_s: 0.0818923, curvature_1_m: -9.05907, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 30.0, speed_m_s: 0.0812728, curvature_1_m: -15.1515, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 40.0, speed_m_s: 0.080278, curvature_1_m: -22.0359, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.068993, curvature_1_m: -43.3785, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 60.0, speed_m_s: 0.0675631, curvature_1_m: -53.3759, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 70.0, speed_m_s: 0.0663701, curvature_1_m: -64.1225, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 80.0, speed_m_s: 0.0661629, curvature_1_m: -74.0057, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 90.0, speed_m_s: 0.0668958, curvature_1_m: -82.7355, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.0685365, curvature_1_m: -90.0818, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 110.0, speed_m_s: 0.0710191, curvature_1_m: -95.9673, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 120.0, speed_m_s: 0.0741649, curvature_1_m: -100.516, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 130.0, speed_m_s: 0.0777368, curvature_1_m: -103.945, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 140.0, speed_m_s: 0.0815064, curvature_1_m: -106.464, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0852439, curvature_1_m: -108.255, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 160.0, speed_m_s: 0.0887029, curvature_1_m: -109.49, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 170.0, speed_m_s: 0.0916425, curvature_1_m: -110.312, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 180.0, speed_m_s: 0.0938398, curvature_1_m: -110.838, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 190.0, speed_m_s: 0.095107, curvature_1_m: -111.165, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0952952, curvature_1_m: -111.367, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 210.0, speed_m_s: 0.094285, curvature_1_m: -111.5, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 220.0, speed_m_s: 0.0919659, curvature_1_m: -111.605, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 230.0, speed_m_s: 0.0882656, curvature_1_m: -111.672, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 240.0, speed_m_s: 0.0834945, curvature_1_m: -111.506, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0782686, curvature_1_m: -111.211, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.000655741, curvature_1_m: 95.4984, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -240.0, speed_m_s: 0.000955971, curvature_1_m: 90.0982, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -230.0, speed_m_s: 0.0015084, curvature_1_m: 64.9606, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -220.0, speed_m_s: 0.0021834, curvature_1_m: 46.3621, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -210.0, speed_m_s: 0.00285681, curvature_1_m: 38.3778, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.00321584, curvature_1_m: 37.8703, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -190.0, speed_m_s: 0.00370739, curvature_1_m: 40.3615, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -180.0, speed_m_s: 0.00483528, curvature_1_m: 48.0247, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -170.0, speed_m_s: 0.00704491, curvature_1_m: 55.3241, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -160.0, speed_m_s: 0.010193, curvature_1_m: 58.1953, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0119143, curvature_1_m: 65.5984, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -140.0, speed_m_s: 0.0126309, curvature_1_m: 72.1948, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -130.0, speed_m_s: 0.0129001, curvature_1_m: 75.837, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -120.0, speed_m_s: 0.0126879, curvature_1_m: 78.9496, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -110.0, speed_m_s: 0.0120042, curvature_1_m: 82.9775, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0109443, curvature_1_m: 88.6949, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -90.0, speed_m_s: 0.00982789, curvature_1_m: 93.6172, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -80.0, speed_m_s: 0.0109041, curvature_1_m: 64.8034, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -70.0, speed_m_s: 0.0119789, curvature_1_m: 40.7527, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -60.0, speed_m_s: 0.0107833, curvature_1_m: 40.5719, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.00912522, curvature_1_m: 38.5759, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -40.0, speed_m_s: 0.00794076, curvature_1_m: 39.7123, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -30.0, speed_m_s: 0.00690112, curvature_1_m: 39.7341, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -20.0, speed_m_s: 0.00605922, curvature_1_m: 34.9926, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -10.0, speed_m_s: 0.00553448, curvature_1_m: 21.2761, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.00531108, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 100.0, bias_v: 10.0, speed_m_s: 0.00553448, curvature_1_m: -21.2761, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 20.0, speed_m_s: 0.00605922, curvature_1_m: -34.9926, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 30.0, speed_m_s: 0.00690112, curvature_1_m: -39.7341, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 40.0, speed_m_s: 0.00794076, curvature_1_m: -39.7123, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.00912522, curvature_1_m: -38.5759, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 60.0, speed_m_s: 0.0107833, curvature_1_m: -40.5719, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 70.0, speed_m_s: 0.0119789, curvature_1_m: -40.7527, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 80.0, speed_m_s: 0.0109041, curvature_1_m: -64.8034, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 90.0, speed_m_s: 0.00982789, curvature_1_m: -93.6172, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0109443, curvature_1_m: -88.6949, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 110.0, speed_m_s: 0.0120042, curvature_1_m: -82.9775, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 120.0, speed_m_s: 0.0126879, curvature_1_m: -78.9496, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 130.0, speed_m_s: 0.0129001, curvature_1_m: -75.837, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 140.0, speed_m_s: 0.0126309, curvature_1_m: -72.1948, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0119143, curvature_1_m: -65.5984, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 160.0, speed_m_s: 0.010193, curvature_1_m: -58.1953, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 170.0, speed_m_s: 0.00704491, curvature_1_m: -55.3241, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 180.0, speed_m_s: 0.00483528, curvature_1_m: -48.0247, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 190.0, speed_m_s: 0.00370739, curvature_1_m: -40.3615, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.00321584, curvature_1_m: -37.8703, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 210.0, speed_m_s: 0.00285681, curvature_1_m: -38.3778, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 220.0, speed_m_s: 0.0021834, curvature_1_m: -46.3621, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 230.0, speed_m_s: 0.0015084, curvature_1_m: -64.9606, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 240.0, speed_m_s: 0.000955971, curvature_1_m: -90.0982, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.000655741, curvature_1_m: -95.4984, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.00272994, curvature_1_m: 50.6366, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -240.0, speed_m_s: 0.00351112, curvature_1_m: 41.0341, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -230.0, speed_m_s: 0.00402853, curvature_1_m: 39.7924, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -220.0, speed_m_s: 0.00439055, curvature_1_m: 42.0194, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -210.0, speed_m_s: 0.00501263, curvature_1_m: 48.9282, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00663387, curvature_1_m: 57.7183, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -190.0, speed_m_s: 0.00973885, curvature_1_m: 62.0404, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -180.0, speed_m_s: 0.0131732, curvature_1_m: 63.8218, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -170.0, speed_m_s: 0.0148319, curvature_1_m: 74.1956, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -160.0, speed_m_s: 0.0159852, curvature_1_m: 80.5631, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0166458, curvature_1_m: 84.1569, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -140.0, speed_m_s: 0.0167349, curvature_1_m: 87.1631, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -130.0, speed_m_s: 0.0161576, curvature_1_m: 91.7772, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -120.0, speed_m_s: 0.0152625, curvature_1_m: 95.864, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -110.0, speed_m_s: 0.0141478, curvature_1_m: 99.501, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0129065, curvature_1_m: 102.782, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -90.0, speed_m_s: 0.0135409, curvature_1_m: 72.779, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -80.0, speed_m_s: 0.0128933, curvature_1_m: 63.5263, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -70.0, speed_m_s: 0.0131345, curvature_1_m: 45.3429, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -60.0, speed_m_s: 0.012068, curvature_1_m: 43.6019, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.0102557, curvature_1_m: 39.7602, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -40.0, speed_m_s: 0.00924819, curvature_1_m: 38.7316, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -30.0, speed_m_s: 0.00839083, curvature_1_m: 36.1675, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -20.0, speed_m_s: 0.00770857, curvature_1_m: 30.0007, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -10.0, speed_m_s: 0.00976942, curvature_1_m: 8.88489, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.00955485, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 125.0, bias_v: 10.0, speed_m_s: 0.00976942, curvature_1_m: -8.88489, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 20.0, speed_m_s: 0.00770857, curvature_1_m: -30.0007, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 30.0, speed_m_s: 0.00839083, curvature_1_m: -36.1675, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 40.0, speed_m_s: 0.00924819, curvature_1_m: -38.7316, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.0102557, curvature_1_m: -39.7602, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 60.0, speed_m_s: 0.012068, curvature_1_m: -43.6019, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 70.0, speed_m_s: 0.0131345, curvature_1_m: -45.3429, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 80.0, speed_m_s: 0.0128933, curvature_1_m: -63.5263, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 90.0, speed_m_s: 0.0135409, curvature_1_m: -72.779, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0129065, curvature_1_m: -102.782, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 110.0, speed_m_s: 0.0141478, curvature_1_m: -99.501, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 120.0, speed_m_s: 0.0152625, curvature_1_m: -95.864, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 130.0, speed_m_s: 0.0161576, curvature_1_m: -91.7772, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 140.0, speed_m_s: 0.0167349, curvature_1_m: -87.1631, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0166458, curvature_1_m: -84.1569, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 160.0, speed_m_s: 0.0159852, curvature_1_m: -80.5631, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 170.0, speed_m_s: 0.0148319, curvature_1_m: -74.1956, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 180.0, speed_m_s: 0.0131732, curvature_1_m: -63.8218, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 190.0, speed_m_s: 0.00973885, curvature_1_m: -62.0404, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00663387, curvature_1_m: -57.7183, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 210.0, speed_m_s: 0.00501263, curvature_1_m: -48.9282, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 220.0, speed_m_s: 0.00439055, curvature_1_m: -42.0194, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 230.0, speed_m_s: 0.00402853, curvature_1_m: -39.7924, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 240.0, speed_m_s: 0.00351112, curvature_1_m: -41.0341, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.00272994, curvature_1_m: -50.6366, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00506514, curvature_1_m: 43.9854, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -240.0, speed_m_s: 0.0053813, curvature_1_m: 49.7049, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -230.0, speed_m_s: 0.00598951, curvature_1_m: 59.127, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -220.0, speed_m_s: 0.0079218, curvature_1_m: 66.853, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -210.0, speed_m_s: 0.0116011, curvature_1_m: 68.4986, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.0152398, curvature_1_m: 69.2874, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -190.0, speed_m_s: 0.017163, curvature_1_m: 78.7476, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -180.0, speed_m_s: 0.0188362, curvature_1_m: 86.0531, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -170.0, speed_m_s: 0.0201432, curvature_1_m: 89.7565, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -160.0, speed_m_s: 0.0207381, curvature_1_m: 93.2362, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0206595, curvature_1_m: 97.1305, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -140.0, speed_m_s: 0.0201242, curvature_1_m: 100.32, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -130.0, speed_m_s: 0.0191951, curvature_1_m: 103.152, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -120.0, speed_m_s: 0.0179885, curvature_1_m: 105.712, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -110.0, speed_m_s: 0.0166154, curvature_1_m: 107.988, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0163286, curvature_1_m: 78.5773, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -90.0, speed_m_s: 0.0154702, curvature_1_m: 70.5862, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -80.0, speed_m_s: 0.0152952, curvature_1_m: 53.0764, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -70.0, speed_m_s: 0.0140292, curvature_1_m: 50.7045, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -60.0, speed_m_s: 0.0130013, curvature_1_m: 47.8115, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0121898, curvature_1_m: 44.4776, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -40.0, speed_m_s: 0.0107226, curvature_1_m: 37.456, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -30.0, speed_m_s: 0.00996225, curvature_1_m: 33.5799, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -20.0, speed_m_s: 0.00940558, curvature_1_m: 26.559, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -10.0, speed_m_s: 0.00907393, curvature_1_m: 14.2515, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.00898462, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 150.0, bias_v: 10.0, speed_m_s: 0.00907393, curvature_1_m: -14.2515, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 20.0, speed_m_s: 0.00940558, curvature_1_m: -26.559, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 30.0, speed_m_s: 0.00996225, curvature_1_m: -33.5799, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 40.0, speed_m_s: 0.0107226, curvature_1_m: -37.456, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0121898, curvature_1_m: -44.4776, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 60.0, speed_m_s: 0.0130013, curvature_1_m: -47.8115, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 70.0, speed_m_s: 0.0140292, curvature_1_m: -50.7045, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 80.0, speed_m_s: 0.0152952, curvature_1_m: -53.0764, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 90.0, speed_m_s: 0.0154702, curvature_1_m: -70.5862, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0163286, curvature_1_m: -78.5773, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 110.0, speed_m_s: 0.0166154, curvature_1_m: -107.988, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 120.0, speed_m_s: 0.0179885, curvature_1_m: -105.712, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 130.0, speed_m_s: 0.0191951, curvature_1_m: -103.152, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 140.0, speed_m_s: 0.0201242, curvature_1_m: -100.32, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0206595, curvature_1_m: -97.1305, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 160.0, speed_m_s: 0.0207381, curvature_1_m: -93.2362, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 170.0, speed_m_s: 0.0201432, curvature_1_m: -89.7565, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 180.0, speed_m_s: 0.0188362, curvature_1_m: -86.0531, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 190.0, speed_m_s: 0.017163, curvature_1_m: -78.7476, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.0152398, curvature_1_m: -69.2874, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 210.0, speed_m_s: 0.0116011, curvature_1_m: -68.4986, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 220.0, speed_m_s: 0.0079218, curvature_1_m: -66.853, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 230.0, speed_m_s: 0.00598951, curvature_1_m: -59.127, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 240.0, speed_m_s: 0.0053813, curvature_1_m: -49.7049, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00506514, curvature_1_m: -43.9854, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00670369, curvature_1_m: 69.0354, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -240.0, speed_m_s: 0.00864023, curvature_1_m: 75.7122, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -230.0, speed_m_s: 0.0125774, curvature_1_m: 75.4595, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -220.0, speed_m_s: 0.0164511, curvature_1_m: 75.033, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -210.0, speed_m_s: 0.0192897, curvature_1_m: 77.5972, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0208078, curvature_1_m: 89.1817, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -190.0, speed_m_s: 0.0228643, curvature_1_m: 93.4691, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -180.0, speed_m_s: 0.0242661, curvature_1_m: 97.2062, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -170.0, speed_m_s: 0.0250167, curvature_1_m: 100.415, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -160.0, speed_m_s: 0.0251654, curvature_1_m: 102.967, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0247185, curvature_1_m: 105.224, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -140.0, speed_m_s: 0.0237898, curvature_1_m: 107.275, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -130.0, speed_m_s: 0.0224985, curvature_1_m: 109.174, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -120.0, speed_m_s: 0.020968, curvature_1_m: 110.915, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -110.0, speed_m_s: 0.0193282, curvature_1_m: 112.346, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0185561, curvature_1_m: 70.9472, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -90.0, speed_m_s: 0.0171772, curvature_1_m: 72.3414, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -80.0, speed_m_s: 0.0169674, curvature_1_m: 54.3016, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -70.0, speed_m_s: 0.0152518, curvature_1_m: 54.094, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -60.0, speed_m_s: 0.0140268, curvature_1_m: 51.3451, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.013248, curvature_1_m: 46.7886, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -40.0, speed_m_s: 0.012697, curvature_1_m: 41.8638, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -30.0, speed_m_s: 0.0122652, curvature_1_m: 36.2195, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -20.0, speed_m_s: 0.0119476, curvature_1_m: 27.9974, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -10.0, speed_m_s: 0.0109914, curvature_1_m: 12.2834, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0109143, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 175.0, bias_v: 10.0, speed_m_s: 0.0109914, curvature_1_m: -12.2834, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 20.0, speed_m_s: 0.0119476, curvature_1_m: -27.9974, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 30.0, speed_m_s: 0.0122652, curvature_1_m: -36.2195, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 40.0, speed_m_s: 0.012697, curvature_1_m: -41.8638, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.013248, curvature_1_m: -46.7886, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 60.0, speed_m_s: 0.0140268, curvature_1_m: -51.3451, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 70.0, speed_m_s: 0.0152518, curvature_1_m: -54.094, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 80.0, speed_m_s: 0.0169674, curvature_1_m: -54.3016, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 90.0, speed_m_s: 0.0171772, curvature_1_m: -72.3414, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0185561, curvature_1_m: -70.9472, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 110.0, speed_m_s: 0.0193282, curvature_1_m: -112.346, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 120.0, speed_m_s: 0.020968, curvature_1_m: -110.915, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 130.0, speed_m_s: 0.0224985, curvature_1_m: -109.174, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 140.0, speed_m_s: 0.0237898, curvature_1_m: -107.275, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0247185, curvature_1_m: -105.224, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 160.0, speed_m_s: 0.0251654, curvature_1_m: -102.967, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 170.0, speed_m_s: 0.0250167, curvature_1_m: -100.415, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 180.0, speed_m_s: 0.0242661, curvature_1_m: -97.2062, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 190.0, speed_m_s: 0.0228643, curvature_1_m: -93.4691, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0208078, curvature_1_m: -89.1817, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 210.0, speed_m_s: 0.0192897, curvature_1_m: -77.5972, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 220.0, speed_m_s: 0.0164511, curvature_1_m: -75.033, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 230.0, speed_m_s: 0.0125774, curvature_1_m: -75.4595, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 240.0, speed_m_s: 0.00864023, curvature_1_m: -75.7122, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00670369, curvature_1_m: -69.0354, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.012654, curvature_1_m: 83.5903, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -240.0, speed_m_s: 0.0169335, curvature_1_m: 81.3445, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -230.0, speed_m_s: 0.0202129, curvature_1_m: 81.2461, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -220.0, speed_m_s: 0.022275, curvature_1_m: 88.3426, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -210.0, speed_m_s: 0.0244103, curvature_1_m: 95.5355, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0266434, curvature_1_m: 99.7774, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -190.0, speed_m_s: 0.0284869, curvature_1_m: 102.542, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -180.0, speed_m_s: 0.0296807, curvature_1_m: 104.602, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -170.0, speed_m_s: 0.0301044, curvature_1_m: 106.421, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -160.0, speed_m_s: 0.0298409, curvature_1_m: 108.067, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0289913, curvature_1_m: 109.588, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -140.0, speed_m_s: 0.0276747, curvature_1_m: 111.02, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -130.0, speed_m_s: 0.0260231, curvature_1_m: 112.362, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -120.0, speed_m_s: 0.0241734, curvature_1_m: 113.548, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -110.0, speed_m_s: 0.0214021, curvature_1_m: 80.5455, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0204488, curvature_1_m: 70.6292, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -90.0, speed_m_s: 0.0192081, curvature_1_m: 71.4537, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -80.0, speed_m_s: 0.0188308, curvature_1_m: 52.8203, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -70.0, speed_m_s: 0.0173498, curvature_1_m: 52.632, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -60.0, speed_m_s: 0.015691, curvature_1_m: 51.3573, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0144317, curvature_1_m: 48.4159, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -40.0, speed_m_s: 0.0138322, curvature_1_m: 42.513, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -30.0, speed_m_s: 0.0135329, curvature_1_m: 35.2245, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -20.0, speed_m_s: 0.0133752, curvature_1_m: 25.4883, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -10.0, speed_m_s: 0.0132674, curvature_1_m: 12.6866, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0132534, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 200.0, bias_v: 10.0, speed_m_s: 0.0132674, curvature_1_m: -12.6866, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 20.0, speed_m_s: 0.0133752, curvature_1_m: -25.4883, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 30.0, speed_m_s: 0.0135329, curvature_1_m: -35.2245, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 40.0, speed_m_s: 0.0138322, curvature_1_m: -42.513, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0144317, curvature_1_m: -48.4159, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 60.0, speed_m_s: 0.015691, curvature_1_m: -51.3573, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 70.0, speed_m_s: 0.0173498, curvature_1_m: -52.632, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 80.0, speed_m_s: 0.0188308, curvature_1_m: -52.8203, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 90.0, speed_m_s: 0.0192081, curvature_1_m: -71.4537, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0204488, curvature_1_m: -70.6292, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 110.0, speed_m_s: 0.0214021, curvature_1_m: -80.5455, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 120.0, speed_m_s: 0.0241734, curvature_1_m: -113.548, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 130.0, speed_m_s: 0.0260231, curvature_1_m: -112.362, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 140.0, speed_m_s: 0.0276747, curvature_1_m: -111.02, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0289913, curvature_1_m: -109.588, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 160.0, speed_m_s: 0.0298409, curvature_1_m: -108.067, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 170.0, speed_m_s: 0.0301044, curvature_1_m: -106.421, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 180.0, speed_m_s: 0.0296807, curvature_1_m: -104.602, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 190.0, speed_m_s: 0.0284869, curvature_1_m: -102.542, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0266434, curvature_1_m: -99.7774, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 210.0, speed_m_s: 0.0244103, curvature_1_m: -95.5355, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 220.0, speed_m_s: 0.022275, curvature_1_m: -88.3426, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 230.0, speed_m_s: 0.0202129, curvature_1_m: -81.2461, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 240.0, speed_m_s: 0.0169335, curvature_1_m: -81.3445, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.012654, curvature_1_m: -83.5903, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.0202918, curvature_1_m: 87.2972, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -240.0, speed_m_s: 0.0234065, curvature_1_m: 86.8823, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -230.0, speed_m_s: 0.0254008, curvature_1_m: 94.2696, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -220.0, speed_m_s: 0.0276395, curvature_1_m: 100.797, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -210.0, speed_m_s: 0.0303264, curvature_1_m: 103.988, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0327914, curvature_1_m: 105.738, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -190.0, speed_m_s: 0.0344701, curvature_1_m: 107.168, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -180.0, speed_m_s: 0.0352972, curvature_1_m: 108.486, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -170.0, speed_m_s: 0.0353391, curvature_1_m: 109.71, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -160.0, speed_m_s: 0.0346819, curvature_1_m: 110.863, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0334378, curvature_1_m: 111.96, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -140.0, speed_m_s: 0.031742, curvature_1_m: 112.997, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -130.0, speed_m_s: 0.0297414, curvature_1_m: 113.939, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -120.0, speed_m_s: 0.0275886, curvature_1_m: 114.666, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -110.0, speed_m_s: 0.0234093, curvature_1_m: 79.8875, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0223554, curvature_1_m: 68.9606, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -90.0, speed_m_s: 0.0212927, curvature_1_m: 68.964, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -80.0, speed_m_s: 0.0206853, curvature_1_m: 49.6954, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -70.0, speed_m_s: 0.0196233, curvature_1_m: 49.6451, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -60.0, speed_m_s: 0.0181465, curvature_1_m: 48.1145, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0166555, curvature_1_m: 45.1509, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -40.0, speed_m_s: 0.0155694, curvature_1_m: 40.5451, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -30.0, speed_m_s: 0.0149092, curvature_1_m: 33.6852, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -20.0, speed_m_s: 0.0146196, curvature_1_m: 23.4646, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -10.0, speed_m_s: 0.0145516, curvature_1_m: 11.8215, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0145626, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 225.0, bias_v: 10.0, speed_m_s: 0.0145516, curvature_1_m: -11.8215, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 20.0, speed_m_s: 0.0146196, curvature_1_m: -23.4646, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 30.0, speed_m_s: 0.0149092, curvature_1_m: -33.6852, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 40.0, speed_m_s: 0.0155694, curvature_1_m: -40.5451, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0166555, curvature_1_m: -45.1509, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 60.0, speed_m_s: 0.0181465, curvature_1_m: -48.1145, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 70.0, speed_m_s: 0.0196233, curvature_1_m: -49.6451, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 80.0, speed_m_s: 0.0206853, curvature_1_m: -49.6954, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 90.0, speed_m_s: 0.0212927, curvature_1_m: -68.964, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0223554, curvature_1_m: -68.9606, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 110.0, speed_m_s: 0.0234093, curvature_1_m: -79.8875, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 120.0, speed_m_s: 0.0275886, curvature_1_m: -114.666, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 130.0, speed_m_s: 0.0297414, curvature_1_m: -113.939, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 140.0, speed_m_s: 0.031742, curvature_1_m: -112.997, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0334378, curvature_1_m: -111.96, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 160.0, speed_m_s: 0.0346819, curvature_1_m: -110.863, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 170.0, speed_m_s: 0.0353391, curvature_1_m: -109.71, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 180.0, speed_m_s: 0.0352972, curvature_1_m: -108.486, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 190.0, speed_m_s: 0.0344701, curvature_1_m: -107.168, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0327914, curvature_1_m: -105.738, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 210.0, speed_m_s: 0.0303264, curvature_1_m: -103.988, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 220.0, speed_m_s: 0.0276395, curvature_1_m: -100.797, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 230.0, speed_m_s: 0.0254008, curvature_1_m: -94.2696, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 240.0, speed_m_s: 0.0234065, curvature_1_m: -86.8823, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.0202918, curvature_1_m: -87.2972, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0261956, curvature_1_m: 92.1113, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -240.0, speed_m_s: 0.0282656, curvature_1_m: 98.4627, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -230.0, speed_m_s: 0.0307981, curvature_1_m: 103.762, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -220.0, speed_m_s: 0.0338519, curvature_1_m: 106.454, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -210.0, speed_m_s: 0.0368689, curvature_1_m: 107.781, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0391514, curvature_1_m: 108.779, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -190.0, speed_m_s: 0.0405203, curvature_1_m: 109.731, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -180.0, speed_m_s: 0.0410091, curvature_1_m: 110.65, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -170.0, speed_m_s: 0.040686, curvature_1_m: 111.536, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -160.0, speed_m_s: 0.0396483, curvature_1_m: 112.389, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0380251, curvature_1_m: 113.198, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -140.0, speed_m_s: 0.0359683, curvature_1_m: 113.936, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -130.0, speed_m_s: 0.0336382, curvature_1_m: 114.536, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -120.0, speed_m_s: 0.031204, curvature_1_m: 114.839, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -110.0, speed_m_s: 0.0255728, curvature_1_m: 77.9389, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0243424, curvature_1_m: 66.3299, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -90.0, speed_m_s: 0.023375, curvature_1_m: 65.539, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -80.0, speed_m_s: 0.022614, curvature_1_m: 45.7242, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -70.0, speed_m_s: 0.0215965, curvature_1_m: 45.3892, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -60.0, speed_m_s: 0.0205722, curvature_1_m: 43.9866, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0194465, curvature_1_m: 40.9548, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -40.0, speed_m_s: 0.0182177, curvature_1_m: 35.9268, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -30.0, speed_m_s: 0.0174124, curvature_1_m: 28.8379, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -20.0, speed_m_s: 0.016942, curvature_1_m: 20.1725, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -10.0, speed_m_s: 0.0167601, curvature_1_m: 10.345, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.016734, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 250.0, bias_v: 10.0, speed_m_s: 0.0167601, curvature_1_m: -10.345, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 20.0, speed_m_s: 0.016942, curvature_1_m: -20.1725, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 30.0, speed_m_s: 0.0174124, curvature_1_m: -28.8379, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 40.0, speed_m_s: 0.0182177, curvature_1_m: -35.9268, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0194465, curvature_1_m: -40.9548, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 60.0, speed_m_s: 0.0205722, curvature_1_m: -43.9866, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 70.0, speed_m_s: 0.0215965, curvature_1_m: -45.3892, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 80.0, speed_m_s: 0.022614, curvature_1_m: -45.7242, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 90.0, speed_m_s: 0.023375, curvature_1_m: -65.539, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0243424, curvature_1_m: -66.3299, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 110.0, speed_m_s: 0.0255728, curvature_1_m: -77.9389, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 120.0, speed_m_s: 0.031204, curvature_1_m: -114.839, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 130.0, speed_m_s: 0.0336382, curvature_1_m: -114.536, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 140.0, speed_m_s: 0.0359683, curvature_1_m: -113.936, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0380251, curvature_1_m: -113.198, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 160.0, speed_m_s: 0.0396483, curvature_1_m: -112.389, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 170.0, speed_m_s: 0.040686, curvature_1_m: -111.536, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 180.0, speed_m_s: 0.0410091, curvature_1_m: -110.65, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 190.0, speed_m_s: 0.0405203, curvature_1_m: -109.731, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0391514, curvature_1_m: -108.779, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 210.0, speed_m_s: 0.0368689, curvature_1_m: -107.781, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 220.0, speed_m_s: 0.0338519, curvature_1_m: -106.454, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 230.0, speed_m_s: 0.0307981, curvature_1_m: -103.762, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 240.0, speed_m_s: 0.0282656, curvature_1_m: -98.4627, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0261956, curvature_1_m: -92.1113, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0311978, curvature_1_m: 100.179, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -240.0, speed_m_s: 0.0338437, curvature_1_m: 105.129, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -230.0, speed_m_s: 0.0370548, curvature_1_m: 107.769, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -220.0, speed_m_s: 0.0404927, curvature_1_m: 109.1, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -210.0, speed_m_s: 0.043468, curvature_1_m: 109.826, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0455195, curvature_1_m: 110.495, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -190.0, speed_m_s: 0.046606, curvature_1_m: 111.176, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -180.0, speed_m_s: 0.0467754, curvature_1_m: 111.858, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -170.0, speed_m_s: 0.0461053, curvature_1_m: 112.529, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -160.0, speed_m_s: 0.0447084, curvature_1_m: 113.169, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0427304, curvature_1_m: 113.752, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -140.0, speed_m_s: 0.0403376, curvature_1_m: 114.226, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -130.0, speed_m_s: 0.0377028, curvature_1_m: 114.505, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -120.0, speed_m_s: 0.0308391, curvature_1_m: 90.0515, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -110.0, speed_m_s: 0.0279948, curvature_1_m: 75.0062, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0265088, curvature_1_m: 62.9176, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -90.0, speed_m_s: 0.0256281, curvature_1_m: 61.5255, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -80.0, speed_m_s: 0.0247081, curvature_1_m: 59.3838, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -70.0, speed_m_s: 0.0236966, curvature_1_m: 40.5827, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -60.0, speed_m_s: 0.0226925, curvature_1_m: 38.9225, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.02182, curvature_1_m: 35.7412, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -40.0, speed_m_s: 0.0211783, curvature_1_m: 30.6476, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -30.0, speed_m_s: 0.0206272, curvature_1_m: 24.5332, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -20.0, speed_m_s: 0.0202661, curvature_1_m: 16.9212, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -10.0, speed_m_s: 0.020176, curvature_1_m: 8.56683, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0201958, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 275.0, bias_v: 10.0, speed_m_s: 0.020176, curvature_1_m: -8.56683, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 20.0, speed_m_s: 0.0202661, curvature_1_m: -16.9212, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 30.0, speed_m_s: 0.0206272, curvature_1_m: -24.5332, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 40.0, speed_m_s: 0.0211783, curvature_1_m: -30.6476, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.02182, curvature_1_m: -35.7412, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 60.0, speed_m_s: 0.0226925, curvature_1_m: -38.9225, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 70.0, speed_m_s: 0.0236966, curvature_1_m: -40.5827, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 80.0, speed_m_s: 0.0247081, curvature_1_m: -59.3838, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 90.0, speed_m_s: 0.0256281, curvature_1_m: -61.5255, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0265088, curvature_1_m: -62.9176, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 110.0, speed_m_s: 0.0279948, curvature_1_m: -75.0062, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 120.0, speed_m_s: 0.0308391, curvature_1_m: -90.0515, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 130.0, speed_m_s: 0.0377028, curvature_1_m: -114.505, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 140.0, speed_m_s: 0.0403376, curvature_1_m: -114.226, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0427304, curvature_1_m: -113.752, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 160.0, speed_m_s: 0.0447084, curvature_1_m: -113.169, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 170.0, speed_m_s: 0.0461053, curvature_1_m: -112.529, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 180.0, speed_m_s: 0.0467754, curvature_1_m: -111.858, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 190.0, speed_m_s: 0.046606, curvature_1_m: -111.176, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0455195, curvature_1_m: -110.495, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 210.0, speed_m_s: 0.043468, curvature_1_m: -109.826, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 220.0, speed_m_s: 0.0404927, curvature_1_m: -109.1, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 230.0, speed_m_s: 0.0370548, curvature_1_m: -107.769, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 240.0, speed_m_s: 0.0338437, curvature_1_m: -105.129, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0311978, curvature_1_m: -100.179, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0366647, curvature_1_m: 105.464, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -240.0, speed_m_s: 0.039905, curvature_1_m: 108.208, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -230.0, speed_m_s: 0.0435472, curvature_1_m: 109.822, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -220.0, speed_m_s: 0.0471668, curvature_1_m: 110.526, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -210.0, speed_m_s: 0.0500245, curvature_1_m: 110.986, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0518603, curvature_1_m: 111.469, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -190.0, speed_m_s: 0.0526848, curvature_1_m: 111.983, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -180.0, speed_m_s: 0.0525563, curvature_1_m: 112.508, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -170.0, speed_m_s: 0.0515649, curvature_1_m: 113.019, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -160.0, speed_m_s: 0.0498379, curvature_1_m: 113.486, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0475355, curvature_1_m: 113.864, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -140.0, speed_m_s: 0.0448366, curvature_1_m: 114.088, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -130.0, speed_m_s: 0.0419247, curvature_1_m: 114.053, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -120.0, speed_m_s: 0.0389978, curvature_1_m: 113.549, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -110.0, speed_m_s: 0.0308159, curvature_1_m: 71.6408, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0289518, curvature_1_m: 58.9189, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -90.0, speed_m_s: 0.0281758, curvature_1_m: 57.0664, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -80.0, speed_m_s: 0.0274136, curvature_1_m: 54.3584, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -70.0, speed_m_s: 0.0260957, curvature_1_m: 35.2501, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -60.0, speed_m_s: 0.0251531, curvature_1_m: 33.3286, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0243947, curvature_1_m: 29.8142, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -40.0, speed_m_s: 0.0238384, curvature_1_m: 25.3147, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -30.0, speed_m_s: 0.0235723, curvature_1_m: 19.9429, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -20.0, speed_m_s: 0.02359, curvature_1_m: 13.6658, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -10.0, speed_m_s: 0.023751, curvature_1_m: 6.89697, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0238342, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 300.0, bias_v: 10.0, speed_m_s: 0.023751, curvature_1_m: -6.89697, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 20.0, speed_m_s: 0.02359, curvature_1_m: -13.6658, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 30.0, speed_m_s: 0.0235723, curvature_1_m: -19.9429, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 40.0, speed_m_s: 0.0238384, curvature_1_m: -25.3147, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0243947, curvature_1_m: -29.8142, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 60.0, speed_m_s: 0.0251531, curvature_1_m: -33.3286, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 70.0, speed_m_s: 0.0260957, curvature_1_m: -35.2501, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 80.0, speed_m_s: 0.0274136, curvature_1_m: -54.3584, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 90.0, speed_m_s: 0.0281758, curvature_1_m: -57.0664, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0289518, curvature_1_m: -58.9189, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 110.0, speed_m_s: 0.0308159, curvature_1_m: -71.6408, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 120.0, speed_m_s: 0.0389978, curvature_1_m: -113.549, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 130.0, speed_m_s: 0.0419247, curvature_1_m: -114.053, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 140.0, speed_m_s: 0.0448366, curvature_1_m: -114.088, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0475355, curvature_1_m: -113.864, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 160.0, speed_m_s: 0.0498379, curvature_1_m: -113.486, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 170.0, speed_m_s: 0.0515649, curvature_1_m: -113.019, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 180.0, speed_m_s: 0.0525563, curvature_1_m: -112.508, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 190.0, speed_m_s: 0.0526848, curvature_1_m: -111.983, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0518603, curvature_1_m: -111.469, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 210.0, speed_m_s: 0.0500245, curvature_1_m: -110.986, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 220.0, speed_m_s: 0.0471668, curvature_1_m: -110.526, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 230.0, speed_m_s: 0.0435472, curvature_1_m: -109.822, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 240.0, speed_m_s: 0.039905, curvature_1_m: -108.208, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0366647, curvature_1_m: -105.464, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0424609, curvature_1_m: 107.945, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -240.0, speed_m_s: 0.0461103, curvature_1_m: 109.885, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -230.0, speed_m_s: 0.0500837, curvature_1_m: 110.916, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -220.0, speed_m_s: 0.0537658, curvature_1_m: 111.321, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -210.0, speed_m_s: 0.0564933, curvature_1_m: 111.641, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0581322, curvature_1_m: 112.007, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -190.0, speed_m_s: 0.0587179, curvature_1_m: 112.406, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -180.0, speed_m_s: 0.0583194, curvature_1_m: 112.81, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -170.0, speed_m_s: 0.0570389, curvature_1_m: 113.187, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -160.0, speed_m_s: 0.0550163, curvature_1_m: 113.495, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0524234, curvature_1_m: 113.677, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -140.0, speed_m_s: 0.0494507, curvature_1_m: 113.654, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -130.0, speed_m_s: 0.0462913, curvature_1_m: 113.307, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -120.0, speed_m_s: 0.0431538, curvature_1_m: 112.416, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -110.0, speed_m_s: 0.034176, curvature_1_m: 68.3547, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0317547, curvature_1_m: 54.7358, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -90.0, speed_m_s: 0.0311217, curvature_1_m: 52.5192, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -80.0, speed_m_s: 0.0305042, curvature_1_m: 49.4445, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -70.0, speed_m_s: 0.0299444, curvature_1_m: 45.4835, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -60.0, speed_m_s: 0.0282471, curvature_1_m: 27.0053, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0276355, curvature_1_m: 23.7525, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -40.0, speed_m_s: 0.0271795, curvature_1_m: 20.1771, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -30.0, speed_m_s: 0.0270263, curvature_1_m: 15.681, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -20.0, speed_m_s: 0.0270792, curvature_1_m: 10.6005, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -10.0, speed_m_s: 0.0271381, curvature_1_m: 5.30941, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0271286, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 325.0, bias_v: 10.0, speed_m_s: 0.0271381, curvature_1_m: -5.30941, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 20.0, speed_m_s: 0.0270792, curvature_1_m: -10.6005, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 30.0, speed_m_s: 0.0270263, curvature_1_m: -15.681, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 40.0, speed_m_s: 0.0271795, curvature_1_m: -20.1771, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0276355, curvature_1_m: -23.7525, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 60.0, speed_m_s: 0.0282471, curvature_1_m: -27.0053, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 70.0, speed_m_s: 0.0299444, curvature_1_m: -45.4835, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 80.0, speed_m_s: 0.0305042, curvature_1_m: -49.4445, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 90.0, speed_m_s: 0.0311217, curvature_1_m: -52.5192, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0317547, curvature_1_m: -54.7358, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 110.0, speed_m_s: 0.034176, curvature_1_m: -68.3547, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 120.0, speed_m_s: 0.0431538, curvature_1_m: -112.416, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 130.0, speed_m_s: 0.0462913, curvature_1_m: -113.307, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 140.0, speed_m_s: 0.0494507, curvature_1_m: -113.654, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0524234, curvature_1_m: -113.677, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 160.0, speed_m_s: 0.0550163, curvature_1_m: -113.495, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 170.0, speed_m_s: 0.0570389, curvature_1_m: -113.187, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 180.0, speed_m_s: 0.0583194, curvature_1_m: -112.81, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 190.0, speed_m_s: 0.0587179, curvature_1_m: -112.406, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0581322, curvature_1_m: -112.007, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 210.0, speed_m_s: 0.0564933, curvature_1_m: -111.641, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 220.0, speed_m_s: 0.0537658, curvature_1_m: -111.321, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 230.0, speed_m_s: 0.0500837, curvature_1_m: -110.916, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 240.0, speed_m_s: 0.0461103, curvature_1_m: -109.885, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0424609, curvature_1_m: -107.945, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0483409, curvature_1_m: 109.328, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -240.0, speed_m_s: 0.0523284, curvature_1_m: 110.808, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -230.0, speed_m_s: 0.0565405, curvature_1_m: 111.504, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -220.0, speed_m_s: 0.0602277, curvature_1_m: 111.759, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -210.0, speed_m_s: 0.0628338, curvature_1_m: 111.993, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0642984, curvature_1_m: 112.275, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -190.0, speed_m_s: 0.0646736, curvature_1_m: 112.582, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -180.0, speed_m_s: 0.0640386, curvature_1_m: 112.882, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -170.0, speed_m_s: 0.0625052, curvature_1_m: 113.135, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -160.0, speed_m_s: 0.0602236, curvature_1_m: 113.289, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0573765, curvature_1_m: 113.277, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -140.0, speed_m_s: 0.0541637, curvature_1_m: 113.008, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -130.0, speed_m_s: 0.0507879, curvature_1_m: 112.35, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -120.0, speed_m_s: 0.0474655, curvature_1_m: 111.081, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -110.0, speed_m_s: 0.0410776, curvature_1_m: 72.1418, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0378466, curvature_1_m: 61.7175, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -90.0, speed_m_s: 0.0343566, curvature_1_m: 48.2304, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -80.0, speed_m_s: 0.0339004, curvature_1_m: 44.8121, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -70.0, speed_m_s: 0.0335983, curvature_1_m: 40.5063, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -60.0, speed_m_s: 0.0333425, curvature_1_m: 35.8529, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0331692, curvature_1_m: 30.8847, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -40.0, speed_m_s: 0.0310697, curvature_1_m: 15.4944, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -30.0, speed_m_s: 0.0308529, curvature_1_m: 12.0264, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -20.0, speed_m_s: 0.0306998, curvature_1_m: 8.179, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -10.0, speed_m_s: 0.0305844, curvature_1_m: 4.12391, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.0305403, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 350.0, bias_v: 10.0, speed_m_s: 0.0305844, curvature_1_m: -4.12391, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 20.0, speed_m_s: 0.0306998, curvature_1_m: -8.179, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 30.0, speed_m_s: 0.0308529, curvature_1_m: -12.0264, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 40.0, speed_m_s: 0.0310697, curvature_1_m: -15.4944, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0331692, curvature_1_m: -30.8847, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 60.0, speed_m_s: 0.0333425, curvature_1_m: -35.8529, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 70.0, speed_m_s: 0.0335983, curvature_1_m: -40.5063, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 80.0, speed_m_s: 0.0339004, curvature_1_m: -44.8121, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 90.0, speed_m_s: 0.0343566, curvature_1_m: -48.2304, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0378466, curvature_1_m: -61.7175, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 110.0, speed_m_s: 0.0410776, curvature_1_m: -72.1418, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 120.0, speed_m_s: 0.0474655, curvature_1_m: -111.081, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 130.0, speed_m_s: 0.0507879, curvature_1_m: -112.35, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 140.0, speed_m_s: 0.0541637, curvature_1_m: -113.008, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0573765, curvature_1_m: -113.277, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 160.0, speed_m_s: 0.0602236, curvature_1_m: -113.289, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 170.0, speed_m_s: 0.0625052, curvature_1_m: -113.135, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 180.0, speed_m_s: 0.0640386, curvature_1_m: -112.882, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 190.0, speed_m_s: 0.0646736, curvature_1_m: -112.582, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0642984, curvature_1_m: -112.275, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 210.0, speed_m_s: 0.0628338, curvature_1_m: -111.993, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 220.0, speed_m_s: 0.0602277, curvature_1_m: -111.759, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 230.0, speed_m_s: 0.0565405, curvature_1_m: -111.504, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 240.0, speed_m_s: 0.0523284, curvature_1_m: -110.808, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0483409, curvature_1_m: -109.328, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0541747, curvature_1_m: 110.142, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -240.0, speed_m_s: 0.0584519, curvature_1_m: 111.31, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -230.0, speed_m_s: 0.0628354, curvature_1_m: 111.809, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -220.0, speed_m_s: 0.0665094, curvature_1_m: 111.98, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -210.0, speed_m_s: 0.0690122, curvature_1_m: 112.152, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0703294, curvature_1_m: 112.365, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -190.0, speed_m_s: 0.0705264, curvature_1_m: 112.591, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -180.0, speed_m_s: 0.0696906, curvature_1_m: 112.792, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -170.0, speed_m_s: 0.0679421, curvature_1_m: 112.922, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -160.0, speed_m_s: 0.0654398, curvature_1_m: 112.923, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0623749, curvature_1_m: 112.717, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -140.0, speed_m_s: 0.0589569, curvature_1_m: 112.201, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -130.0, speed_m_s: 0.0553978, curvature_1_m: 111.234, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -120.0, speed_m_s: 0.0519191, curvature_1_m: 109.595, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -110.0, speed_m_s: 0.0487881, curvature_1_m: 106.893, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0434217, curvature_1_m: 57.4848, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -90.0, speed_m_s: 0.0429555, curvature_1_m: 53.6069, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -80.0, speed_m_s: 0.0378124, curvature_1_m: 40.3682, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -70.0, speed_m_s: 0.0377103, curvature_1_m: 36.1093, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -60.0, speed_m_s: 0.037584, curvature_1_m: 31.7218, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.03761, curvature_1_m: 26.8813, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -40.0, speed_m_s: 0.0378542, curvature_1_m: 21.5166, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -30.0, speed_m_s: 0.0381502, curvature_1_m: 16.1813, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -20.0, speed_m_s: 0.0384711, curvature_1_m: 10.7856, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -10.0, speed_m_s: 0.0387501, curvature_1_m: 5.41643, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.038864, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 375.0, bias_v: 10.0, speed_m_s: 0.0387501, curvature_1_m: -5.41643, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 20.0, speed_m_s: 0.0384711, curvature_1_m: -10.7856, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 30.0, speed_m_s: 0.0381502, curvature_1_m: -16.1813, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 40.0, speed_m_s: 0.0378542, curvature_1_m: -21.5166, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.03761, curvature_1_m: -26.8813, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 60.0, speed_m_s: 0.037584, curvature_1_m: -31.7218, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 70.0, speed_m_s: 0.0377103, curvature_1_m: -36.1093, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 80.0, speed_m_s: 0.0378124, curvature_1_m: -40.3682, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 90.0, speed_m_s: 0.0429555, curvature_1_m: -53.6069, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0434217, curvature_1_m: -57.4848, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 110.0, speed_m_s: 0.0487881, curvature_1_m: -106.893, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 120.0, speed_m_s: 0.0519191, curvature_1_m: -109.595, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 130.0, speed_m_s: 0.0553978, curvature_1_m: -111.234, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 140.0, speed_m_s: 0.0589569, curvature_1_m: -112.201, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0623749, curvature_1_m: -112.717, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 160.0, speed_m_s: 0.0654398, curvature_1_m: -112.923, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 170.0, speed_m_s: 0.0679421, curvature_1_m: -112.922, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 180.0, speed_m_s: 0.0696906, curvature_1_m: -112.792, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 190.0, speed_m_s: 0.0705264, curvature_1_m: -112.591, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0703294, curvature_1_m: -112.365, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 210.0, speed_m_s: 0.0690122, curvature_1_m: -112.152, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 220.0, speed_m_s: 0.0665094, curvature_1_m: -111.98, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 230.0, speed_m_s: 0.0628354, curvature_1_m: -111.809, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 240.0, speed_m_s: 0.0584519, curvature_1_m: -111.31, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0541747, curvature_1_m: -110.142, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0598586, curvature_1_m: 110.648, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -240.0, speed_m_s: 0.0643987, curvature_1_m: 111.57, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -230.0, speed_m_s: 0.0689137, curvature_1_m: 111.948, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -220.0, speed_m_s: 0.0725774, curvature_1_m: 112.06, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -210.0, speed_m_s: 0.0750009, curvature_1_m: 112.18, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0762009, curvature_1_m: 112.329, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -190.0, speed_m_s: 0.0762535, curvature_1_m: 112.475, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -180.0, speed_m_s: 0.0752534, curvature_1_m: 112.578, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -170.0, speed_m_s: 0.0733279, curvature_1_m: 112.586, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -160.0, speed_m_s: 0.0706429, curvature_1_m: 112.433, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0673974, curvature_1_m: 112.031, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -140.0, speed_m_s: 0.0638111, curvature_1_m: 111.267, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -130.0, speed_m_s: 0.0601031, curvature_1_m: 109.992, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -120.0, speed_m_s: 0.0565003, curvature_1_m: 107.991, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -110.0, speed_m_s: 0.0532677, curvature_1_m: 104.91, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0520092, curvature_1_m: 60.9036, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -90.0, speed_m_s: 0.0492481, curvature_1_m: 49.4073, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -80.0, speed_m_s: 0.0491986, curvature_1_m: 44.6526, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -70.0, speed_m_s: 0.0423301, curvature_1_m: 32.1025, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -60.0, speed_m_s: 0.0425534, curvature_1_m: 27.9579, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.0429227, curvature_1_m: 23.371, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -40.0, speed_m_s: 0.0433313, curvature_1_m: 18.7567, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -30.0, speed_m_s: 0.0437154, curvature_1_m: 14.2187, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -20.0, speed_m_s: 0.0441117, curvature_1_m: 9.55762, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -10.0, speed_m_s: 0.0444202, curvature_1_m: 4.82834, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.0445269, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 400.0, bias_v: 10.0, speed_m_s: 0.0444202, curvature_1_m: -4.82834, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 20.0, speed_m_s: 0.0441117, curvature_1_m: -9.55762, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 30.0, speed_m_s: 0.0437154, curvature_1_m: -14.2187, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 40.0, speed_m_s: 0.0433313, curvature_1_m: -18.7567, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.0429227, curvature_1_m: -23.371, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 60.0, speed_m_s: 0.0425534, curvature_1_m: -27.9579, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 70.0, speed_m_s: 0.0423301, curvature_1_m: -32.1025, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 80.0, speed_m_s: 0.0491986, curvature_1_m: -44.6526, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 90.0, speed_m_s: 0.0492481, curvature_1_m: -49.4073, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0520092, curvature_1_m: -60.9036, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 110.0, speed_m_s: 0.0532677, curvature_1_m: -104.91, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 120.0, speed_m_s: 0.0565003, curvature_1_m: -107.991, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 130.0, speed_m_s: 0.0601031, curvature_1_m: -109.992, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 140.0, speed_m_s: 0.0638111, curvature_1_m: -111.267, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0673974, curvature_1_m: -112.031, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 160.0, speed_m_s: 0.0706429, curvature_1_m: -112.433, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 170.0, speed_m_s: 0.0733279, curvature_1_m: -112.586, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 180.0, speed_m_s: 0.0752534, curvature_1_m: -112.578, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 190.0, speed_m_s: 0.0762535, curvature_1_m: -112.475, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0762009, curvature_1_m: -112.329, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 210.0, speed_m_s: 0.0750009, curvature_1_m: -112.18, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 220.0, speed_m_s: 0.0725774, curvature_1_m: -112.06, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 230.0, speed_m_s: 0.0689137, curvature_1_m: -111.948, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 240.0, speed_m_s: 0.0643987, curvature_1_m: -111.57, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0598586, curvature_1_m: -110.648, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0653203, curvature_1_m: 110.977, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -240.0, speed_m_s: 0.0701108, curvature_1_m: 111.684, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -230.0, speed_m_s: 0.0747379, curvature_1_m: 111.978, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -220.0, speed_m_s: 0.0784061, curvature_1_m: 112.044, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -210.0, speed_m_s: 0.0807774, curvature_1_m: 112.112, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0818915, curvature_1_m: 112.197, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -190.0, speed_m_s: 0.0818341, curvature_1_m: 112.263, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -180.0, speed_m_s: 0.080706, curvature_1_m: 112.267, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -170.0, speed_m_s: 0.0786404, curvature_1_m: 112.15, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -160.0, speed_m_s: 0.0758102, curvature_1_m: 111.84, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0724224, curvature_1_m: 111.24, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -140.0, speed_m_s: 0.0687044, curvature_1_m: 110.227, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -130.0, speed_m_s: 0.0648856, curvature_1_m: 108.646, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -120.0, speed_m_s: 0.0611945, curvature_1_m: 106.287, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -110.0, speed_m_s: 0.0578917, curvature_1_m: 102.836, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.0552036, curvature_1_m: 97.949, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -90.0, speed_m_s: 0.0583529, curvature_1_m: 52.9692, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -80.0, speed_m_s: 0.056179, curvature_1_m: 41.1139, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -70.0, speed_m_s: 0.0563266, curvature_1_m: 36.3657, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -60.0, speed_m_s: 0.0488799, curvature_1_m: 24.6638, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.0493663, curvature_1_m: 20.4483, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -40.0, speed_m_s: 0.0497217, curvature_1_m: 16.6185, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -30.0, speed_m_s: 0.0501142, curvature_1_m: 12.6134, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -20.0, speed_m_s: 0.0504877, curvature_1_m: 8.49431, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -10.0, speed_m_s: 0.0507404, curvature_1_m: 4.27553, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.0508383, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 425.0, bias_v: 10.0, speed_m_s: 0.0507404, curvature_1_m: -4.27553, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 20.0, speed_m_s: 0.0504877, curvature_1_m: -8.49431, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 30.0, speed_m_s: 0.0501142, curvature_1_m: -12.6134, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 40.0, speed_m_s: 0.0497217, curvature_1_m: -16.6185, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.0493663, curvature_1_m: -20.4483, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 60.0, speed_m_s: 0.0488799, curvature_1_m: -24.6638, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 70.0, speed_m_s: 0.0563266, curvature_1_m: -36.3657, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 80.0, speed_m_s: 0.056179, curvature_1_m: -41.1139, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 90.0, speed_m_s: 0.0583529, curvature_1_m: -52.9692, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.0552036, curvature_1_m: -97.949, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 110.0, speed_m_s: 0.0578917, curvature_1_m: -102.836, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 120.0, speed_m_s: 0.0611945, curvature_1_m: -106.287, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 130.0, speed_m_s: 0.0648856, curvature_1_m: -108.646, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 140.0, speed_m_s: 0.0687044, curvature_1_m: -110.227, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0724224, curvature_1_m: -111.24, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 160.0, speed_m_s: 0.0758102, curvature_1_m: -111.84, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 170.0, speed_m_s: 0.0786404, curvature_1_m: -112.15, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 180.0, speed_m_s: 0.080706, curvature_1_m: -112.267, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 190.0, speed_m_s: 0.0818341, curvature_1_m: -112.263, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0818915, curvature_1_m: -112.197, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 210.0, speed_m_s: 0.0807774, curvature_1_m: -112.112, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 220.0, speed_m_s: 0.0784061, curvature_1_m: -112.044, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 230.0, speed_m_s: 0.0747379, curvature_1_m: -111.978, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 240.0, speed_m_s: 0.0701108, curvature_1_m: -111.684, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0653203, curvature_1_m: -110.977, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0705274, curvature_1_m: 111.176, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -240.0, speed_m_s: 0.0755513, curvature_1_m: 111.699, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -230.0, speed_m_s: 0.0802809, curvature_1_m: 111.932, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -220.0, speed_m_s: 0.0839743, curvature_1_m: 111.954, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -210.0, speed_m_s: 0.086322, curvature_1_m: 111.969, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0873817, curvature_1_m: 111.987, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -190.0, speed_m_s: 0.087247, curvature_1_m: 111.971, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -180.0, speed_m_s: 0.0860262, curvature_1_m: 111.872, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -170.0, speed_m_s: 0.083857, curvature_1_m: 111.628, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -160.0, speed_m_s: 0.0809187, curvature_1_m: 111.158, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.0774272, curvature_1_m: 110.356, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -140.0, speed_m_s: 0.0736176, curvature_1_m: 109.093, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -130.0, speed_m_s: 0.0697268, curvature_1_m: 107.205, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -120.0, speed_m_s: 0.0659879, curvature_1_m: 104.493, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -110.0, speed_m_s: 0.0626527, curvature_1_m: 100.678, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.059965, curvature_1_m: 95.4483, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -90.0, speed_m_s: 0.058024, curvature_1_m: 88.6677, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -80.0, speed_m_s: 0.0638897, curvature_1_m: 52.0452, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -70.0, speed_m_s: 0.0640826, curvature_1_m: 33.4439, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -60.0, speed_m_s: 0.0647391, curvature_1_m: 28.3892, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.0656074, curvature_1_m: 23.2833, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -40.0, speed_m_s: 0.0563283, curvature_1_m: 14.9135, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -30.0, speed_m_s: 0.0567295, curvature_1_m: 11.3212, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -20.0, speed_m_s: 0.0570693, curvature_1_m: 7.61264, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -10.0, speed_m_s: 0.0573019, curvature_1_m: 3.82289, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.0573948, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 450.0, bias_v: 10.0, speed_m_s: 0.0573019, curvature_1_m: -3.82289, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 20.0, speed_m_s: 0.0570693, curvature_1_m: -7.61264, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 30.0, speed_m_s: 0.0567295, curvature_1_m: -11.3212, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 40.0, speed_m_s: 0.0563283, curvature_1_m: -14.9135, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.0656074, curvature_1_m: -23.2833, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 60.0, speed_m_s: 0.0647391, curvature_1_m: -28.3892, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 70.0, speed_m_s: 0.0640826, curvature_1_m: -33.4439, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 80.0, speed_m_s: 0.0638897, curvature_1_m: -52.0452, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 90.0, speed_m_s: 0.058024, curvature_1_m: -88.6677, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.059965, curvature_1_m: -95.4483, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 110.0, speed_m_s: 0.0626527, curvature_1_m: -100.678, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 120.0, speed_m_s: 0.0659879, curvature_1_m: -104.493, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 130.0, speed_m_s: 0.0697268, curvature_1_m: -107.205, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 140.0, speed_m_s: 0.0736176, curvature_1_m: -109.093, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.0774272, curvature_1_m: -110.356, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 160.0, speed_m_s: 0.0809187, curvature_1_m: -111.158, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 170.0, speed_m_s: 0.083857, curvature_1_m: -111.628, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 180.0, speed_m_s: 0.0860262, curvature_1_m: -111.872, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 190.0, speed_m_s: 0.087247, curvature_1_m: -111.971, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0873817, curvature_1_m: -111.987, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 210.0, speed_m_s: 0.086322, curvature_1_m: -111.969, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 220.0, speed_m_s: 0.0839743, curvature_1_m: -111.954, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 230.0, speed_m_s: 0.0802809, curvature_1_m: -111.932, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 240.0, speed_m_s: 0.0755513, curvature_1_m: -111.699, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0705274, curvature_1_m: -111.176, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0754817, curvature_1_m: 111.243, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -240.0, speed_m_s: 0.0806976, curvature_1_m: 111.635, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -230.0, speed_m_s: 0.0855223, curvature_1_m: 111.826, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -220.0, speed_m_s: 0.0892634, curvature_1_m: 111.804, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -210.0, speed_m_s: 0.0916171, curvature_1_m: 111.763, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0926522, curvature_1_m: 111.711, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -190.0, speed_m_s: 0.0924728, curvature_1_m: 111.609, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -180.0, speed_m_s: 0.0911923, curvature_1_m: 111.404, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -170.0, speed_m_s: 0.0889551, curvature_1_m: 111.027, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -160.0, speed_m_s: 0.0859472, curvature_1_m: 110.392, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.0823911, curvature_1_m: 109.385, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -140.0, speed_m_s: 0.0785299, curvature_1_m: 107.868, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -130.0, speed_m_s: 0.074609, curvature_1_m: 105.677, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -120.0, speed_m_s: 0.0708661, curvature_1_m: 102.611, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -110.0, speed_m_s: 0.0675431, curvature_1_m: 98.436, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.0648911, curvature_1_m: 92.8779, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -90.0, speed_m_s: 0.0630488, curvature_1_m: 85.8035, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -80.0, speed_m_s: 0.0620564, curvature_1_m: 77.2818, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -70.0, speed_m_s: 0.0619439, curvature_1_m: 67.519, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -60.0, speed_m_s: 0.0726523, curvature_1_m: 33.5828, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.0726689, curvature_1_m: 22.5476, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -40.0, speed_m_s: 0.0737322, curvature_1_m: 17.843, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -30.0, speed_m_s: 0.0753679, curvature_1_m: 12.9763, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -20.0, speed_m_s: 0.076594, curvature_1_m: 8.49089, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -10.0, speed_m_s: 0.0772261, curvature_1_m: 4.23495, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.0774807, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 475.0, bias_v: 10.0, speed_m_s: 0.0772261, curvature_1_m: -4.23495, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 20.0, speed_m_s: 0.076594, curvature_1_m: -8.49089, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 30.0, speed_m_s: 0.0753679, curvature_1_m: -12.9763, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 40.0, speed_m_s: 0.0737322, curvature_1_m: -17.843, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.0726689, curvature_1_m: -22.5476, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 60.0, speed_m_s: 0.0726523, curvature_1_m: -33.5828, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 70.0, speed_m_s: 0.0619439, curvature_1_m: -67.519, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 80.0, speed_m_s: 0.0620564, curvature_1_m: -77.2818, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 90.0, speed_m_s: 0.0630488, curvature_1_m: -85.8035, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.0648911, curvature_1_m: -92.8779, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 110.0, speed_m_s: 0.0675431, curvature_1_m: -98.436, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 120.0, speed_m_s: 0.0708661, curvature_1_m: -102.611, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 130.0, speed_m_s: 0.074609, curvature_1_m: -105.677, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 140.0, speed_m_s: 0.0785299, curvature_1_m: -107.868, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.0823911, curvature_1_m: -109.385, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 160.0, speed_m_s: 0.0859472, curvature_1_m: -110.392, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 170.0, speed_m_s: 0.0889551, curvature_1_m: -111.027, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 180.0, speed_m_s: 0.0911923, curvature_1_m: -111.404, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 190.0, speed_m_s: 0.0924728, curvature_1_m: -111.609, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0926522, curvature_1_m: -111.711, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 210.0, speed_m_s: 0.0916171, curvature_1_m: -111.763, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 220.0, speed_m_s: 0.0892634, curvature_1_m: -111.804, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 230.0, speed_m_s: 0.0855223, curvature_1_m: -111.826, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 240.0, speed_m_s: 0.0806976, curvature_1_m: -111.635, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0754817, curvature_1_m: -111.243, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0801773, curvature_1_m: 111.193, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -240.0, speed_m_s: 0.0855358, curvature_1_m: 111.505, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -230.0, speed_m_s: 0.0904452, curvature_1_m: 111.67, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -220.0, speed_m_s: 0.0942564, curvature_1_m: 111.602, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -210.0, speed_m_s: 0.0966451, curvature_1_m: 111.5, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0976857, curvature_1_m: 111.373, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -190.0, speed_m_s: 0.097491, curvature_1_m: 111.181, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -180.0, speed_m_s: 0.0961825, curvature_1_m: 110.865, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -170.0, speed_m_s: 0.093912, curvature_1_m: 110.352, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -160.0, speed_m_s: 0.090872, curvature_1_m: 109.546, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0872926, curvature_1_m: 108.329, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -140.0, speed_m_s: 0.0834226, curvature_1_m: 106.556, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -130.0, speed_m_s: 0.0795172, curvature_1_m: 104.056, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -120.0, speed_m_s: 0.0758153, curvature_1_m: 100.645, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -110.0, speed_m_s: 0.0725554, curvature_1_m: 96.1097, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.0699834, curvature_1_m: 90.2299, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -90.0, speed_m_s: 0.0682764, curvature_1_m: 82.8844, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -80.0, speed_m_s: 0.0674979, curvature_1_m: 74.1532, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -70.0, speed_m_s: 0.0676835, curvature_1_m: 64.2634, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -60.0, speed_m_s: 0.0688816, curvature_1_m: 53.5028, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.0703476, curvature_1_m: 43.4589, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -40.0, speed_m_s: 0.0838548, curvature_1_m: 21.2199, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -30.0, speed_m_s: 0.0867957, curvature_1_m: 14.1048, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -20.0, speed_m_s: 0.0878615, curvature_1_m: 9.32839, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -10.0, speed_m_s: 0.0854367, curvature_1_m: 4.08218, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.085677, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 500.0, bias_v: 10.0, speed_m_s: 0.0854367, curvature_1_m: -4.08218, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 20.0, speed_m_s: 0.0878615, curvature_1_m: -9.32839, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 30.0, speed_m_s: 0.0867957, curvature_1_m: -14.1048, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 40.0, speed_m_s: 0.0838548, curvature_1_m: -21.2199, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.0703476, curvature_1_m: -43.4589, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 60.0, speed_m_s: 0.0688816, curvature_1_m: -53.5028, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 70.0, speed_m_s: 0.0676835, curvature_1_m: -64.2634, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 80.0, speed_m_s: 0.0674979, curvature_1_m: -74.1532, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 90.0, speed_m_s: 0.0682764, curvature_1_m: -82.8844, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.0699834, curvature_1_m: -90.2299, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 110.0, speed_m_s: 0.0725554, curvature_1_m: -96.1097, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 120.0, speed_m_s: 0.0758153, curvature_1_m: -100.645, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 130.0, speed_m_s: 0.0795172, curvature_1_m: -104.056, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 140.0, speed_m_s: 0.0834226, curvature_1_m: -106.556, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0872926, curvature_1_m: -108.329, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 160.0, speed_m_s: 0.090872, curvature_1_m: -109.546, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 170.0, speed_m_s: 0.093912, curvature_1_m: -110.352, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 180.0, speed_m_s: 0.0961825, curvature_1_m: -110.865, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 190.0, speed_m_s: 0.097491, curvature_1_m: -111.181, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0976857, curvature_1_m: -111.373, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 210.0, speed_m_s: 0.0966451, curvature_1_m: -111.5, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 220.0, speed_m_s: 0.0942564, curvature_1_m: -111.602, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 230.0, speed_m_s: 0.0904452, curvature_1_m: -111.67, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 240.0, speed_m_s: 0.0855358, curvature_1_m: -111.505, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0801773, curvature_1_m: -111.193, direction: cw, source: sim}
 fit:
   method: robust P-spline (robot_control/lookup_fit.py); curvature non-increasing in bias
-  rms_residual: {curvature_1_m: 7.99549, speed_m_s: 0.000925828}
+  rms_residual: {curvature_1_m: 8.20952, speed_m_s: 0.000961988}
   curvature_1_m:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 128.57142857142858, 157.14285714285714, 185.71428571428572, 214.28571428571428,
       242.85714285714286, 271.42857142857144, 300.0, 328.57142857142856, 357.14285714285717, 385.7142857142857, 414.2857142857143,
@@ -902,154 +902,155 @@ fit:
       218.75, 229.16666666666663, 239.58333333333331, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [95.7417436061311, 95.7417436061311, 93.20116279479342, 62.18074081068235, 62.18074081068235, 62.18074081068235, 62.18074081068235,
-      62.18074081068235, 62.18074081068235, 62.18074081068235, 62.18074081068235, 62.18074081068235, 62.18074081068235, 62.18074081068235,
-      62.18074081068235, 62.18074081068235, 62.18074081068235, 62.18074081068235, 41.388078003162946, 39.50811878295352, 39.34158381729311,
-      39.34158381729311, 39.34158381729311, 37.90732482020105, 23.140157036856003, -3.873878995364066e-10, -23.140157035461414,
-      -37.90732482371649, -39.34158381118537, -39.34158381118537, -39.34158381118537, -39.508118826090765, -41.38807815255953,
-      -62.18073844166403, -62.18073844166403, -62.18073844166403, -62.18073844166403, -62.18073844166403, -62.18073844166403,
-      -62.18073844166403, -62.18073844166403, -62.18073844166403, -62.18073844166403, -62.18073844166403, -62.18073844166403,
-      -62.18073844166403, -62.18073844166403, -62.18073844166403, -93.20116329476616, -95.7417436268295, -95.7417436268295]
-    - [68.72616946584307, 68.72616946584307, 68.72616946584307, 68.72616946584307, 68.72616946584307, 68.72616946584307, 68.72616946584307,
-      68.72616946584307, 68.72616946584307, 68.72616946584307, 68.72616946584307, 68.72616946584307, 68.72616946584307, 68.72616946584307,
-      68.72616946584307, 68.72616946584307, 68.72616946584307, 68.72616946584307, 45.64273825002135, 39.421739905607126, 39.421739905607126,
-      39.421739905607126, 39.421739905607126, 35.13429176592828, 6.1792401558617875, 8.307310395139211e-11, -6.179240155539574,
-      -35.1342917668096, -39.42173991422655, -39.42173991422655, -39.42173991422655, -39.42173991422655, -45.64273822869603,
-      -68.72616899960343, -68.72616899960343, -68.72616899960343, -68.72616899960343, -68.72616899960343, -68.72616899960343,
-      -68.72616899960343, -68.72616899960343, -68.72616899960343, -68.72616899960343, -68.72616899960343, -68.72616899960343,
-      -68.72616899960343, -68.72616899960343, -68.72616899960343, -68.72616899960343, -68.72616899960343, -68.72616899960343]
-    - [74.56790031202202, 74.56790031202202, 74.56790031202202, 74.56790031202202, 74.56790031202202, 74.56790031202202, 74.56790031202202,
-      74.56790031202202, 74.56790031202202, 74.56790031202202, 74.56790031202202, 74.56790031202202, 74.56790031202202, 74.56790031202202,
-      74.56790031202202, 74.56790031202202, 74.56790031202202, 73.38747694681467, 45.887702463190664, 42.84365809853659, 40.97880251373481,
-      36.85828983595177, 35.561498239160315, 34.37019923382508, 7.722443639154786, -6.826539333815163e-11, -7.722443639437863,
-      -34.37019923249348, -35.56149823544819, -36.85828983033634, -40.9788025087801, -42.84365809066503, -45.88770254605304,
-      -73.38747732320329, -74.56790045403721, -74.56790045403721, -74.56790045403721, -74.56790045403721, -74.56790045403721,
-      -74.56790045403721, -74.56790045403721, -74.56790045403721, -74.56790045403721, -74.56790045403721, -74.56790045403721,
-      -74.56790045403721, -74.56790045403721, -74.56790045403721, -74.56790045403721, -74.56790045403721, -74.56790045403721]
-    - [87.86887802718415, 87.86887802718415, 87.86887802718415, 87.86887802718415, 87.86887802718415, 87.86887802718415, 87.86887802718415,
-      87.86887802718415, 87.86887802718415, 87.86887802718415, 87.86887802718415, 87.86887802718415, 87.86887802718415, 87.86887802718415,
-      87.86887802718415, 87.77408019622436, 76.13908040205324, 54.97083461178849, 50.42162617974512, 50.42162617974512, 46.84983728880502,
-      37.8535899230014, 33.75982687448778, 26.14652333117118, 16.266560040882908, 6.939870900168899e-11, -16.266560040878893,
-      -26.14652333171388, -33.75982687599699, -37.85358992337916, -46.84983729788061, -50.42162616125002, -50.42162616125002,
-      -54.970834626554094, -76.13908026389271, -87.77408018533677, -87.86887811496251, -87.86887811496251, -87.86887811496251,
-      -87.86887811496251, -87.86887811496251, -87.86887811496251, -87.86887811496251, -87.86887811496251, -87.86887811496251,
-      -87.86887811496251, -87.86887811496251, -87.86887811496251, -87.86887811496251, -87.86887811496251, -87.86887811496251]
-    - [99.79507527501725, 99.79507527501725, 99.79507527501725, 99.79507527501725, 99.79507527501725, 99.79507527501725, 99.79507527501725,
-      99.79507527501725, 99.79507527501725, 99.79507527501725, 99.79507527501725, 99.79507527501725, 99.79507527501725, 99.79507527501725,
-      99.79507527501725, 73.00209969779979, 73.00209969779979, 55.844427243084866, 54.416156859608165, 54.416156859608165,
-      48.923389100830775, 44.12804657888516, 39.42036475865315, 24.509077980250616, 11.548144168972193, -3.3580249692022335e-11,
-      -11.548144168953407, -24.509077979900205, -39.420364758560844, -44.12804657721009, -48.92338909973219, -54.416156866834825,
-      -54.416156866834825, -55.84442723155992, -73.0020996742334, -73.0020996742334, -99.79507534832294, -99.79507534832294,
-      -99.79507534832294, -99.79507534832294, -99.79507534832294, -99.79507534832294, -99.79507534832294, -99.79507534832294,
-      -99.79507534832294, -99.79507534832294, -99.79507534832294, -99.79507534832294, -99.79507534832294, -99.79507534832294,
-      -99.79507534832294]
-    - [106.3235894124561, 106.3235894124561, 106.3235894124561, 106.3235894124561, 106.3235894124561, 106.3235894124561, 106.3235894124561,
-      106.3235894124561, 106.3235894124561, 106.3235894124561, 106.3235894124561, 106.3235894124561, 106.3235894124561, 106.3235894124561,
-      94.10626393303762, 68.44388940311106, 68.44388940311106, 51.437190636241, 50.822264650094795, 50.822264650094795, 48.8991843518253,
-      43.138724421618036, 36.02493278415882, 27.01154901701267, 13.601482100009434, 1.6825651982799172e-11, -13.601482100054035,
-      -27.01154901709095, -36.024932784287664, -43.13872442258772, -48.89918435118135, -50.82226464793787, -50.82226464793787,
-      -51.43719064072302, -68.44388941620036, -68.44388941620036, -94.10626400265087, -106.3235894156793, -106.3235894156793,
-      -106.3235894156793, -106.3235894156793, -106.3235894156793, -106.3235894156793, -106.3235894156793, -106.3235894156793,
-      -106.3235894156793, -106.3235894156793, -106.3235894156793, -106.3235894156793, -106.3235894156793, -106.3235894156793]
-    - [109.63160009783643, 109.63160009783643, 109.63160009783643, 109.63160009783643, 109.63160009783643, 109.63160009783643,
-      109.63160009783643, 109.63160009783643, 109.63160009783643, 109.63160009783643, 109.63160009783643, 109.63160009783643,
-      109.63160009783643, 109.63160009783643, 91.34308079607801, 67.99996451160558, 67.99996451160558, 51.7727708689245, 46.14509550494278,
-      46.14509550494278, 43.46971176040477, 39.051323439086445, 32.32444585838725, 21.876567710637794, 10.992652188543836,
-      -1.8189894035458565e-12, -10.992652188524893, -21.876567710635904, -32.324445858223804, -39.05132343879129, -43.46971176086194,
-      -46.14509550552958, -46.14509550552958, -51.772770866462864, -67.99996450499643, -67.99996450499643, -91.34308080322802,
-      -109.6316000933765, -109.6316000933765, -109.6316000933765, -109.6316000933765, -109.6316000933765, -109.6316000933765,
-      -109.6316000933765, -109.6316000933765, -109.6316000933765, -109.6316000933765, -109.6316000933765, -109.6316000933765,
-      -109.6316000933765, -109.6316000933765]
-    - [110.84838795975354, 110.84838795975354, 110.84838795975354, 110.84838795975354, 110.84838795975354, 110.84838795975354,
-      110.84838795975354, 110.84838795975354, 110.84838795975354, 110.84838795975354, 110.84838795975354, 110.84838795975354,
-      110.84838795975354, 110.84838795975354, 82.4484905628533, 64.02779718154426, 64.02779718154426, 64.02779718154426, 41.45720134303751,
-      40.29154015542367, 39.704974749573005, 32.37782121373911, 26.092930287153244, 18.34677430616236, 9.47609590625622, -2.2453150450019166e-12,
-      -9.476095906256134, -18.34677430616761, -26.092930287248414, -32.377821213774055, -39.70497474943686, -40.2915401551642,
-      -41.457201342969284, -64.02779718281505, -64.02779718281505, -64.02779718281505, -82.44849055821632, -110.8483879607146,
-      -110.8483879607146, -110.8483879607146, -110.8483879607146, -110.8483879607146, -110.8483879607146, -110.8483879607146,
-      -110.8483879607146, -110.8483879607146, -110.8483879607146, -110.8483879607146, -110.8483879607146, -110.8483879607146,
-      -110.8483879607146]
-    - [112.14762604488716, 112.14762604488716, 112.14762604488716, 112.14762604488716, 112.14762604488716, 112.14762604488716,
-      112.14762604488716, 112.14762604488716, 112.14762604488716, 112.14762604488716, 112.14762604488716, 112.14762604488716,
-      112.14762604488716, 112.14762604488716, 83.16229708248447, 58.971446066907674, 58.971446066907674, 58.971446066907674,
-      43.58722329094476, 31.469498465138543, 31.167937171706456, 27.53250576810683, 21.856618651873816, 14.652656315849669,
-      7.232322783862934, 1.2008172234345693e-12, -7.232322783864859, -14.6526563158395, -21.856618651841934, -27.53250576810685,
-      -31.167937171756563, -31.46949846520728, -43.58722329091749, -58.97144606679112, -58.97144606679112, -58.97144606679112,
-      -83.16229708340559, -112.14762604475976, -112.14762604475976, -112.14762604475976, -112.14762604475976, -112.14762604475976,
-      -112.14762604475976, -112.14762604475976, -112.14762604475976, -112.14762604475976, -112.14762604475976, -112.14762604475976,
-      -112.14762604475976, -112.14762604475976, -112.14762604475976]
-    - [112.48116758504848, 112.48116758504848, 112.48116758504848, 112.48116758504848, 112.48116758504848, 112.48116758504848,
-      112.48116758504848, 112.48116758504848, 112.48116758504848, 112.48116758504848, 112.48116758504848, 112.48116758504848,
-      112.48116758504848, 112.48116758504848, 86.2049657620621, 52.41827818304973, 52.41827818304973, 51.26552017030378, 51.26552017030378,
-      32.163078657756586, 23.075228991627085, 18.810527052244666, 15.38665854269074, 10.369392360961015, 5.699182945562157,
-      4.973799150320701e-13, -5.699182945561745, -10.369392360965946, -15.386658542699294, -18.810527052239024, -23.075228991608512,
-      -32.16307865777817, -51.26552017032313, -51.26552017032313, -52.418278182998385, -52.418278182998385, -86.20496576277438,
-      -112.48116758505958, -112.48116758505958, -112.48116758505958, -112.48116758505958, -112.48116758505958, -112.48116758505958,
-      -112.48116758505958, -112.48116758505958, -112.48116758505958, -112.48116758505958, -112.48116758505958, -112.48116758505958,
-      -112.48116758505958, -112.48116758505958]
-    - [112.35185330914567, 112.35185330914567, 112.35185330914567, 112.35185330914567, 112.35185330914567, 112.35185330914567,
-      112.35185330914567, 112.35185330914567, 112.35185330914567, 112.35185330914567, 112.35185330914567, 112.35185330914567,
-      112.35185330914567, 112.35185330914567, 99.81469821042667, 58.852069774310586, 52.44548420155078, 43.145297657021594,
-      40.702115466935034, 39.97613488922897, 36.6427652692567, 18.091124886484593, 11.610805854218256, 9.049125863940219,
-      3.007334265089341, -6.110667527536862e-13, -3.00733426509008, -9.049125863938542, -11.61080585421773, -18.091124886487876,
-      -36.64276526925172, -39.97613488922527, -40.70211546692321, -43.145297657023185, -52.44548420158941, -58.852069774344415,
-      -99.81469821051138, -112.35185330914902, -112.35185330914902, -112.35185330914902, -112.35185330914902, -112.35185330914902,
-      -112.35185330914902, -112.35185330914902, -112.35185330914902, -112.35185330914902, -112.35185330914902, -112.35185330914902,
-      -112.35185330914902, -112.35185330914902, -112.35185330914902]
-    - [112.08244681725485, 112.08244681725485, 112.08244681725485, 112.08244681725485, 112.08244681725485, 112.08244681725485,
-      112.08244681725485, 112.08244681725485, 112.08244681725485, 112.08244681725485, 112.08244681725485, 112.08244681725485,
-      111.59154211674924, 111.59154211674924, 111.59154211674924, 67.95373237015751, 46.28800574229517, 46.28800574229517,
-      34.46935308240249, 29.728251520081983, 26.926308717406997, 24.008931479063975, 19.474804733030254, 13.04727394240981,
-      3.520226855085461, 2.2737367544323206e-13, -3.5202268550856814, -13.04727394241057, -19.47480473303, -24.008931479063293,
-      -26.926308717408773, -29.728251520085166, -34.469353082404126, -46.28800574229447, -46.28800574229447, -67.95373237010551,
-      -111.59154211673113, -111.59154211673113, -111.59154211673113, -112.08244681725178, -112.08244681725178, -112.08244681725178,
-      -112.08244681725178, -112.08244681725178, -112.08244681725178, -112.08244681725178, -112.08244681725178, -112.08244681725178,
-      -112.08244681725178, -112.08244681725178, -112.08244681725178]
-    - [112.03942610900572, 112.03942610900572, 112.03942610900572, 112.03942610900572, 112.03942610900572, 112.03942610900572,
-      112.03942610900572, 112.03942610900572, 112.03942610900572, 112.03942610900572, 112.03942610900572, 111.71482259077388,
-      109.80828352847355, 107.48841964049633, 107.48841964049633, 97.82332094464216, 57.04058008538277, 42.914372584346, 38.12099017526255,
-      27.239832733106837, 20.391508157842694, 17.146389856644248, 13.026752095216075, 8.774702782213552, 5.515664468395322,
-      -1.4210854715202004e-14, -5.515664468395016, -8.774702782213268, -13.026752095215521, -17.14638985664326, -20.39150815784076,
-      -27.239832733103512, -38.120990175258946, -42.91437258434441, -57.04058008538193, -97.82332094463106, -107.48841964050283,
-      -107.48841964050283, -109.8082835284825, -111.71482259077584, -112.03942610900623, -112.03942610900623, -112.03942610900623,
-      -112.03942610900623, -112.03942610900623, -112.03942610900623, -112.03942610900623, -112.03942610900623, -112.03942610900623,
-      -112.03942610900623, -112.03942610900623]
-    - [111.85423330227377, 111.85423330227377, 111.85423330227377, 111.85423330227377, 111.85423330227377, 111.85423330227377,
-      111.85423330227377, 111.85423330227377, 111.85423330227377, 111.85423330227377, 111.21406503048712, 109.98723881799364,
-      109.20488537151128, 106.0566737274886, 103.6858369664526, 103.6858369664526, 89.69714022141801, 46.432309539201995,
-      26.759125011724706, 26.520843384851396, 26.520843384851396, 16.22725847264526, 11.81732960316883, 8.402614755414724,
-      3.8516719224653073, 4.263256414560601e-13, -3.8516719224655063, -8.402614755414056, -11.817329603168254, -16.227258472644785,
-      -26.52084338485124, -26.52084338485124, -26.759125011725963, -46.43230953920244, -89.6971402214174, -103.68583696645369,
-      -103.68583696645369, -106.05667372748327, -109.20488537150787, -109.98723881799177, -111.214065030487, -111.85423330227381,
-      -111.85423330227381, -111.85423330227381, -111.85423330227381, -111.85423330227381, -111.85423330227381, -111.85423330227381,
-      -111.85423330227381, -111.85423330227381, -111.85423330227381]
-    - [111.68787508472671, 111.68787508472671, 111.68787508472671, 111.68787508472671, 111.68787508472671, 111.68787508472671,
-      111.68787508472671, 111.68787508472671, 111.61298611489858, 110.92373905371625, 110.21995149955566, 109.01983814886293,
-      107.15155893316721, 104.68990114350373, 99.61993851098121, 94.75858084121703, 91.75602482515437, 80.40146762152507,
-      64.55656933993146, 33.19950372293806, 21.095431406304556, 17.04843832489722, 12.432218430273267, 8.246759373700257,
-      4.219852582867716, 4.973799150320701e-13, -4.21985258286675, -8.24675937369993, -12.432218430272215, -17.048438324896594,
-      -21.095431406303177, -33.19950372293788, -64.55656933993392, -80.4014676215241, -91.75602482515467, -94.75858084121663,
-      -99.61993851098083, -104.68990114350629, -107.15155893316935, -109.01983814886412, -110.21995149955586, -110.9237390537161,
-      -111.61298611489799, -111.68787508472627, -111.68787508472627, -111.68787508472627, -111.68787508472627, -111.68787508472627,
-      -111.68787508472627, -111.68787508472627, -111.68787508472627]
-    - [111.57722208441353, 111.57722208441353, 111.57722208441353, 111.57722208441353, 111.57722208441353, 111.57722208441353,
-      111.57722208441353, 111.33554353215938, 110.86378436229022, 110.36837157925562, 109.58917453801378, 108.21730875972762,
-      105.96942192141539, 103.7997207073775, 100.44432706128848, 92.17965833682094, 89.51842479566368, 89.51842479566368,
-      86.81872474842987, 45.57850854597057, 22.67101141110148, 19.405027655327743, 15.946642423122412, 10.224081806216034,
-      4.958397779567193, -6.963318810448982e-13, -4.958397779567754, -10.224081806216482, -15.946642423123457, -19.40502765532907,
-      -22.671011411101716, -45.57850854597122, -86.81872474843033, -89.5184247956634, -89.5184247956634, -92.17965833682149,
-      -100.44432706128823, -103.79972070737583, -105.96942192141316, -108.2173087597257, -109.58917453801251, -110.36837157925467,
-      -110.86378436228999, -111.33554353215835, -111.57722208441245, -111.57722208441245, -111.57722208441245, -111.57722208441245,
-      -111.57722208441245, -111.57722208441245, -111.57722208441245]
-    - [111.50125163016625, 111.50125163016625, 111.50125163016625, 111.50125163016625, 111.50125163016625, 111.50125163016625,
-      111.34461105189769, 111.12365986856115, 110.74618828838545, 110.13368117768138, 109.16955304574486, 107.68812116891044,
-      105.57569244470594, 102.49106658534177, 98.52806733714466, 92.82965778727649, 86.13693889342744, 76.8588343301086, 68.50453890885059,
-      53.78326302065115, 50.5822336088757, 21.441696007259466, 15.425381298524258, 9.652176618526937, 3.9467527695639006,
-      2.1316282072803006e-13, -3.946752769563915, -9.65217661852698, -15.42538129852393, -21.441696007259594, -50.58223360887584,
-      -53.78326302065088, -68.50453890885063, -76.8588343301083, -86.13693889342748, -92.82965778727596, -98.52806733714448,
-      -102.49106658534104, -105.57569244470571, -107.68812116890994, -109.16955304574428, -110.13368117768076, -110.74618828838476,
-      -111.1236598685607, -111.34461105189703, -111.50125163016591, -111.50125163016591, -111.50125163016591, -111.50125163016591,
-      -111.50125163016591, -111.50125163016591]
+    - [95.69464343718158, 95.69464343718158, 92.61722942964307, 62.20020912915187, 62.20020912915187, 62.20020912915187, 62.20020912915187,
+      62.20020912915187, 62.20020912915187, 62.20020912915187, 62.20020912915187, 62.20020912915187, 62.20020912915187, 62.20020912915187,
+      62.20020912915187, 62.20020912915187, 62.20020912915187, 62.20020912915187, 41.45796081745041, 39.53404903995737, 39.53404903995737,
+      39.53404903995737, 39.53404903995737, 38.05424429040285, 23.34596623774489, -1.1723955140041653e-12, -23.345966237745316,
+      -38.05424429040102, -39.53404903995739, -39.53404903995739, -39.53404903995739, -39.53404903995739, -41.45796081744896,
+      -62.20020912915941, -62.20020912915941, -62.20020912915941, -62.20020912915941, -62.20020912915941, -62.20020912915941,
+      -62.20020912915941, -62.20020912915941, -62.20020912915941, -62.20020912915941, -62.20020912915941, -62.20020912915941,
+      -62.20020912915941, -62.20020912915941, -62.20020912915941, -92.61722942964249, -95.69464343718136, -95.69464343718136]
+    - [69.29806566412122, 69.29806566412122, 69.29806566412122, 69.29806566412122, 69.29806566412122, 69.29806566412122, 69.29806566412122,
+      69.29806566412122, 69.29806566412122, 69.29806566412122, 69.29806566412122, 69.29806566412122, 69.29806566412122, 69.29806566412122,
+      69.29806566412122, 69.29806566412122, 69.29806566412122, 69.29806566412122, 45.967658661595785, 39.80753099888871, 39.80753099888871,
+      39.80753099888871, 39.80753099888871, 36.4097807753287, 7.078366495402381, -7.460698725481052e-13, -7.078366495403827,
+      -36.40978077532654, -39.80753099888874, -39.80753099888874, -39.80753099888874, -39.80753099888874, -45.96765866159442,
+      -69.29806566412284, -69.29806566412284, -69.29806566412284, -69.29806566412284, -69.29806566412284, -69.29806566412284,
+      -69.29806566412284, -69.29806566412284, -69.29806566412284, -69.29806566412284, -69.29806566412284, -69.29806566412284,
+      -69.29806566412284, -69.29806566412284, -69.29806566412284, -69.29806566412284, -69.29806566412284, -69.29806566412284]
+    - [75.16505408825276, 75.16505408825276, 75.16505408825276, 75.16505408825276, 75.16505408825276, 75.16505408825276, 75.16505408825276,
+      75.16505408825276, 75.16505408825276, 75.16505408825276, 75.16505408825276, 75.16505408825276, 75.16505408825276, 75.16505408825276,
+      75.16505408825276, 75.16505408825276, 75.16505408825276, 74.32955642858701, 46.45583244901858, 43.30336971491998, 41.12068105779228,
+      37.14067105456351, 35.68203177608244, 32.80362800949359, 7.1099074043381485, 8.526512829121202e-13, -7.109907404337942,
+      -32.80362800949472, -35.68203177608277, -37.140671054563306, -41.12068105779136, -43.30336971491933, -46.45583244901684,
+      -74.32955642858353, -75.16505408825265, -75.16505408825265, -75.16505408825265, -75.16505408825265, -75.16505408825265,
+      -75.16505408825265, -75.16505408825265, -75.16505408825265, -75.16505408825265, -75.16505408825265, -75.16505408825265,
+      -75.16505408825265, -75.16505408825265, -75.16505408825265, -75.16505408825265, -75.16505408825265, -75.16505408825265]
+    - [88.17599691302695, 88.17599691302695, 88.17599691302695, 88.17599691302695, 88.17599691302695, 88.17599691302695, 88.17599691302695,
+      88.17599691302695, 88.17599691302695, 88.17599691302695, 88.17599691302695, 88.17599691302695, 88.17599691302695, 88.17599691302695,
+      88.17599691302695, 87.89251255086424, 76.21294216201193, 55.00372144673872, 51.07595020668744, 51.07595020668744, 47.468237037216994,
+      38.3430455818418, 33.36045127979063, 29.30854590439629, 16.11994945073213, -4.973799150320701e-13, -16.11994945073308,
+      -29.308545904396517, -33.3604512797909, -38.34304558184194, -47.468237037216134, -51.07595020668679, -51.07595020668679,
+      -55.00372144673573, -76.21294216201314, -87.8925125508614, -88.1759969130249, -88.1759969130249, -88.1759969130249,
+      -88.1759969130249, -88.1759969130249, -88.1759969130249, -88.1759969130249, -88.1759969130249, -88.1759969130249, -88.1759969130249,
+      -88.1759969130249, -88.1759969130249, -88.1759969130249, -88.1759969130249, -88.1759969130249]
+    - [100.02238855799297, 100.02238855799297, 100.02238855799297, 100.02238855799297, 100.02238855799297, 100.02238855799297,
+      100.02238855799297, 100.02238855799297, 100.02238855799297, 100.02238855799297, 100.02238855799297, 100.02238855799297,
+      100.02238855799297, 100.02238855799297, 100.02238855799297, 72.78963869204024, 72.78963869204024, 55.488187508321715,
+      54.57214682076315, 54.57214682076315, 49.67804518213771, 44.96627305323467, 38.970769982322494, 30.241978590181994,
+      11.41412878404956, 3.126388037344441e-13, -11.414128784049709, -30.24197859018254, -38.97076998232225, -44.96627305323574,
+      -49.678045182138746, -54.57214682076405, -54.57214682076405, -55.488187508323094, -72.78963869204121, -72.78963869204121,
+      -100.02238855799322, -100.02238855799322, -100.02238855799322, -100.02238855799322, -100.02238855799322, -100.02238855799322,
+      -100.02238855799322, -100.02238855799322, -100.02238855799322, -100.02238855799322, -100.02238855799322, -100.02238855799322,
+      -100.02238855799322, -100.02238855799322, -100.02238855799322]
+    - [106.45239029033395, 106.45239029033395, 106.45239029033395, 106.45239029033395, 106.45239029033395, 106.45239029033395,
+      106.45239029033395, 106.45239029033395, 106.45239029033395, 106.45239029033395, 106.45239029033395, 106.45239029033395,
+      106.45239029033395, 106.45239029033395, 94.11744897615498, 68.13101799687598, 68.13101799687598, 50.92236405652476,
+      50.609665121795665, 50.609665121795665, 48.906484488390454, 43.660543423190944, 36.11401627700019, 25.64674721368076,
+      13.325999571236558, -3.126388037344441e-13, -13.32599957123675, -25.646747213680655, -36.11401627700036, -43.66054342319046,
+      -48.90648448838902, -50.60966512179487, -50.60966512179487, -50.922364056523286, -68.13101799687527, -68.13101799687527,
+      -94.11744897615282, -106.45239029033304, -106.45239029033304, -106.45239029033304, -106.45239029033304, -106.45239029033304,
+      -106.45239029033304, -106.45239029033304, -106.45239029033304, -106.45239029033304, -106.45239029033304, -106.45239029033304,
+      -106.45239029033304, -106.45239029033304, -106.45239029033304]
+    - [109.70845031211482, 109.70845031211482, 109.70845031211482, 109.70845031211482, 109.70845031211482, 109.70845031211482,
+      109.70845031211482, 109.70845031211482, 109.70845031211482, 109.70845031211482, 109.70845031211482, 109.70845031211482,
+      109.70845031211482, 109.70845031211482, 90.94217874893519, 67.52833471771233, 67.52833471771233, 51.156908108490455,
+      45.76569295104923, 45.76569295104923, 43.39700626169321, 38.81889513267338, 32.56542370226999, 22.43775976177615, 11.406403220032715,
+      -1.2789769243681803e-13, -11.406403220033056, -22.437759761776633, -32.56542370227032, -38.81889513267349, -43.397006261693605,
+      -45.76569295104976, -45.76569295104976, -51.15690810849078, -67.52833471771278, -67.52833471771278, -90.94217874893457,
+      -109.70845031211525, -109.70845031211525, -109.70845031211525, -109.70845031211525, -109.70845031211525, -109.70845031211525,
+      -109.70845031211525, -109.70845031211525, -109.70845031211525, -109.70845031211525, -109.70845031211525, -109.70845031211525,
+      -109.70845031211525, -109.70845031211525]
+    - [110.88069734770855, 110.88069734770855, 110.88069734770855, 110.88069734770855, 110.88069734770855, 110.88069734770855,
+      110.88069734770855, 110.88069734770855, 110.88069734770855, 110.88069734770855, 110.88069734770855, 110.88069734770855,
+      110.88069734770855, 110.88069734770855, 81.3790177001049, 63.48440606738153, 63.48440606738153, 63.48440606738153, 40.63341800889984,
+      39.74905543395138, 39.442833714016885, 32.05464512096279, 25.767338178810185, 17.989073365600966, 9.16573061980359,
+      2.984279490192421e-13, -9.165730619803824, -17.989073365601143, -25.767338178810235, -32.0546451209628, -39.44283371401751,
+      -39.749055433950915, -40.63341800889914, -63.48440606738103, -63.48440606738103, -63.48440606738103, -81.3790177001046,
+      -110.88069734770828, -110.88069734770828, -110.88069734770828, -110.88069734770828, -110.88069734770828, -110.88069734770828,
+      -110.88069734770828, -110.88069734770828, -110.88069734770828, -110.88069734770828, -110.88069734770828, -110.88069734770828,
+      -110.88069734770828, -110.88069734770828]
+    - [112.22774298326804, 112.22774298326804, 112.22774298326804, 112.22774298326804, 112.22774298326804, 112.22774298326804,
+      112.22774298326804, 112.22774298326804, 112.22774298326804, 112.22774298326804, 112.22774298326804, 112.22774298326804,
+      112.22774298326804, 112.22774298326804, 83.34508514202562, 57.985460391653255, 57.985460391653255, 57.985460391653255,
+      42.796937599580936, 30.53523340759387, 30.421417903513152, 27.041218659120688, 21.522697754472745, 14.52448063847477,
+      7.320260311206063, -4.263256414560601e-14, -7.320260311204919, -14.524480638474301, -21.52269775447202, -27.04121865911999,
+      -30.42141790351269, -30.535233407593893, -42.79693759958383, -57.9854603916537, -57.9854603916537, -57.9854603916537,
+      -83.34508514202585, -112.22774298326809, -112.22774298326809, -112.22774298326809, -112.22774298326809, -112.22774298326809,
+      -112.22774298326809, -112.22774298326809, -112.22774298326809, -112.22774298326809, -112.22774298326809, -112.22774298326809,
+      -112.22774298326809, -112.22774298326809, -112.22774298326809]
+    - [112.51283168845357, 112.51283168845357, 112.51283168845357, 112.51283168845357, 112.51283168845357, 112.51283168845357,
+      112.51283168845357, 112.51283168845357, 112.51283168845357, 112.51283168845357, 112.51283168845357, 112.51283168845357,
+      112.51283168845357, 112.51283168845357, 87.85494837652067, 50.7366487169758, 50.7366487169758, 50.7366487169758, 50.7366487169758,
+      31.153206873200872, 21.979742114656148, 17.907315614329328, 14.817936223385907, 10.024421093395844, 4.907879163324765,
+      5.826450433232822e-13, -4.907879163324608, -10.024421093395205, -14.817936223385402, -17.907315614329832, -21.979742114656602,
+      -31.153206873202663, -50.73664871697571, -50.73664871697571, -50.73664871697571, -50.73664871697571, -87.85494837652088,
+      -112.51283168845266, -112.51283168845266, -112.51283168845266, -112.51283168845266, -112.51283168845266, -112.51283168845266,
+      -112.51283168845266, -112.51283168845266, -112.51283168845266, -112.51283168845266, -112.51283168845266, -112.51283168845266,
+      -112.51283168845266, -112.51283168845266]
+    - [112.31321319049499, 112.31321319049499, 112.31321319049499, 112.31321319049499, 112.31321319049499, 112.31321319049499,
+      112.31321319049499, 112.31321319049499, 112.31321319049499, 112.31321319049499, 112.31321319049499, 112.31321319049499,
+      112.31321319049499, 112.31321319049499, 105.52148688662307, 68.91992575514065, 51.77560793247018, 41.806652907374556,
+      40.119897962371155, 39.51721183524542, 36.448494546219834, 17.556753676669416, 11.125083119746549, 8.283047756738526,
+      4.096048724096008, -4.263256414560601e-14, -4.0960487240956525, -8.2830477567379, -11.125083119746606, -17.556753676670823,
+      -36.44849454622028, -39.517211835245426, -40.11989796237177, -41.80665290737499, -51.77560793247113, -68.91992575514308,
+      -105.52148688662504, -112.31321319049496, -112.31321319049496, -112.31321319049496, -112.31321319049496, -112.31321319049496,
+      -112.31321319049496, -112.31321319049496, -112.31321319049496, -112.31321319049496, -112.31321319049496, -112.31321319049496,
+      -112.31321319049496, -112.31321319049496, -112.31321319049496]
+    - [112.12665860615772, 112.12665860615772, 112.12665860615772, 112.12665860615772, 112.12665860615772, 112.12665860615772,
+      112.12665860615772, 112.12665860615772, 112.12665860615772, 112.12665860615772, 112.12665860615772, 112.12665860615772,
+      111.58599276466549, 111.58599276466549, 111.58599276466549, 79.7346158942154, 46.10515204632786, 45.483423937656895,
+      33.78311104056267, 28.961179116360853, 26.326118414699636, 23.657426098043814, 19.362564073072292, 12.619569127961135,
+      6.340123132164017, 1.4210854715202004e-13, -6.340123132163377, -12.619569127960993, -19.362564073071262, -23.657426098043366,
+      -26.326118414698996, -28.961179116360768, -33.783111040562076, -45.4834239376564, -46.10515204632597, -79.73461589421316,
+      -111.58599276466468, -111.58599276466468, -111.58599276466468, -112.1266586061573, -112.1266586061573, -112.1266586061573,
+      -112.1266586061573, -112.1266586061573, -112.1266586061573, -112.1266586061573, -112.1266586061573, -112.1266586061573,
+      -112.1266586061573, -112.1266586061573, -112.1266586061573]
+    - [112.03430420219809, 112.03430420219809, 112.03430420219809, 112.03430420219809, 112.03430420219809, 112.03430420219809,
+      112.03430420219809, 112.03430420219809, 112.03430420219809, 112.03430420219809, 112.03430420219809, 111.78109199383175,
+      110.01991456668063, 107.35489259013681, 107.35489259013681, 99.23885290044583, 55.364451323457686, 40.16246279689753,
+      36.767155709831755, 26.563225785771607, 19.99336864414507, 16.81105947009825, 12.859213968821038, 8.386955356783922,
+      4.308448057130029, 2.1316282072803006e-13, -4.308448057129226, -8.386955356783076, -12.859213968820256, -16.81105947009719,
+      -19.99336864414471, -26.563225785770904, -36.767155709832075, -40.16246279689733, -55.364451323457516, -99.23885290044483,
+      -107.35489259013697, -107.35489259013697, -110.01991456668166, -111.78109199383215, -112.03430420219814, -112.03430420219814,
+      -112.03430420219814, -112.03430420219814, -112.03430420219814, -112.03430420219814, -112.03430420219814, -112.03430420219814,
+      -112.03430420219814, -112.03430420219814, -112.03430420219814]
+    - [111.8644363731954, 111.8644363731954, 111.8644363731954, 111.8644363731954, 111.8644363731954, 111.8644363731954, 111.8644363731954,
+      111.8644363731954, 111.8644363731954, 111.8644363731954, 111.29712383291178, 110.04459662218294, 109.20093678271611,
+      106.4488154445333, 103.40031071729602, 103.40031071729602, 90.11525587888195, 48.32639362303206, 27.864212329516064,
+      25.578142297788304, 25.578142297788304, 15.490878766871717, 11.315946542323317, 8.387724644613108, 4.084825707285596,
+      1.8474111129762605e-13, -4.08482570728566, -8.387724644612533, -11.315946542324056, -15.490878766872001, -25.578142297788574,
+      -25.578142297788574, -27.86421232951473, -48.326393623032146, -90.11525587888018, -103.40031071729571, -103.40031071729571,
+      -106.44881544453115, -109.2009367827152, -110.04459662218113, -111.2971238329109, -111.86443637319435, -111.86443637319435,
+      -111.86443637319435, -111.86443637319435, -111.86443637319435, -111.86443637319435, -111.86443637319435, -111.86443637319435,
+      -111.86443637319435, -111.86443637319435]
+    - [111.6774072989387, 111.6774072989387, 111.6774072989387, 111.6774072989387, 111.6774072989387, 111.6774072989387, 111.6774072989387,
+      111.6774072989387, 111.65607792531124, 110.97582746492456, 110.2597592383949, 109.11397805012922, 107.19832565784588,
+      104.79547385984868, 99.97703977897365, 95.17362048345018, 92.28257177912113, 81.34941226954192, 65.21197692414121, 33.16544550619369,
+      21.45444531723976, 17.42477037179207, 12.32038792086933, 7.838107347874953, 3.97892948652769, 1.1368683772161603e-13,
+      -3.978929486527612, -7.838107347875784, -12.320387920869173, -17.424770371792114, -21.454445317239674, -33.165445506193706,
+      -65.21197692413978, -81.34941226954227, -92.28257177912026, -95.17362048345024, -99.97703977897272, -104.79547385984822,
+      -107.19832565784507, -109.11397805012909, -110.25975923839462, -110.97582746492517, -111.65607792531227, -111.67740729893973,
+      -111.67740729893973, -111.67740729893973, -111.67740729893973, -111.67740729893973, -111.67740729893973, -111.67740729893973,
+      -111.67740729893973]
+    - [111.5793072828978, 111.5793072828978, 111.5793072828978, 111.5793072828978, 111.5793072828978, 111.5793072828978, 111.5793072828978,
+      111.37453476588546, 110.8841990320898, 110.40103770581534, 109.63490339298787, 108.31084509531176, 106.10764847399759,
+      103.83234661601296, 100.45373277384448, 92.16413664428842, 88.58515086895689, 88.58515086895689, 86.36612247052061,
+      46.28656594261555, 24.012894312340705, 20.30201103112197, 15.97706200978768, 10.265496089081878, 5.00021562437054, -6.821210263296962e-13,
+      -5.00021562437184, -10.26549608908227, -15.977062009788831, -20.30201103112305, -24.012894312341437, -46.28656594261637,
+      -86.36612247052153, -88.58515086895761, -88.58515086895761, -92.16413664428865, -100.45373277384508, -103.83234661601234,
+      -106.10764847399776, -108.3108450953113, -109.63490339298798, -110.40103770581524, -110.88419903209025, -111.37453476588571,
+      -111.57930728289796, -111.57930728289796, -111.57930728289796, -111.57930728289796, -111.57930728289796, -111.57930728289796,
+      -111.57930728289796]
+    - [111.49573912350561, 111.49573912350561, 111.49573912350561, 111.49573912350561, 111.49573912350561, 111.49573912350561,
+      111.35565752019505, 111.14029641741558, 110.77642937380844, 110.17829645160673, 109.23204121896204, 107.76880319196525,
+      105.677338959735, 102.61192606724443, 98.66341520446653, 92.97917664669497, 86.28189087432436, 76.98317340270428, 68.68212692050265,
+      53.81754591631845, 50.98031615023042, 20.761560496924204, 13.804865583176849, 10.28990406145192, 3.8835681422590085,
+      5.826450433232822e-13, -3.8835681422579427, -10.289904061450727, -13.804865583176138, -20.76156049692335, -50.9803161502293,
+      -53.817545916317414, -68.68212692050227, -76.98317340270316, -86.28189087432366, -92.97917664669416, -98.66341520446595,
+      -102.61192606724333, -105.67733895973501, -107.76880319196417, -109.23204121896178, -110.1782964516061, -110.7764293738075,
+      -111.1402964174152, -111.35565752019409, -111.4957391235049, -111.4957391235049, -111.4957391235049, -111.4957391235049,
+      -111.4957391235049, -111.4957391235049]
   speed_m_s:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 128.57142857142858, 157.14285714285714, 185.71428571428572, 214.28571428571428,
       242.85714285714286, 271.42857142857144, 300.0, 328.57142857142856, 357.14285714285717, 385.7142857142857, 414.2857142857143,
@@ -1064,297 +1065,298 @@ fit:
       218.75, 229.16666666666663, 239.58333333333331, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [0.0006379396322199836, 0.0006617137489082655, 0.0009265124522497385, 0.0014931719261798155, 0.002220354834780885, 0.002942811137530813,
-      0.0031560384403334658, 0.003690730432001593, 0.004921504555238423, 0.007676964514397096, 0.01106319797351598, 0.012149124350894172,
-      0.01257396652251365, 0.012695177592290594, 0.012155713999017145, 0.011329351376222, 0.009777939884586258, 0.010058291900431338,
-      0.012021746864132155, 0.011251018772545807, 0.009248846879731598, 0.008037864502290631, 0.006944136238998498, 0.006001082217470401,
-      0.005381259854473963, 0.0060201117463791875, 0.005381259854474234, 0.006001082217470546, 0.006944136238998554, 0.00803786450229085,
-      0.009248846879731772, 0.011251018772545689, 0.012021746864132599, 0.010058291900430944, 0.009777939884587675, 0.011329351376221578,
-      0.012155713999017659, 0.012695177592290868, 0.01257396652251368, 0.012149124350894287, 0.011063197973515668, 0.007676964514397004,
-      0.004921504555238717, 0.0036907304320012314, 0.003156038440333519, 0.0029428111375308158, 0.002220354834780788, 0.0014931719261798751,
-      0.0009265124522494896, 0.0006617137489085512, 0.0006379396322201856]
-    - [0.0015340578278618192, 0.002065507558027138, 0.0025977280201467993, 0.002674417575422229, 0.002313566628956024, 0.0026936844649347574,
-      0.004406572886722365, 0.0070064362464000345, 0.009601835274034203, 0.011512200990153772, 0.013128989569731282, 0.014208318078827517,
-      0.014327559045771383, 0.013809159194545506, 0.012895602275456752, 0.011835284084017005, 0.011699849151606859, 0.012068281310220174,
-      0.012641761340193632, 0.011881289913771189, 0.009845981536335738, 0.008375109640262491, 0.007502850038452397, 0.006912606453057494,
-      0.007453452124931749, 0.007964166730137367, 0.007453452124931279, 0.00691260645305737, 0.007502850038452611, 0.008375109640263329,
-      0.009845981536335658, 0.01188128991377142, 0.012641761340193399, 0.012068281310219909, 0.0116998491516074, 0.011835284084017187,
-      0.012895602275456958, 0.01380915919454561, 0.014327559045771638, 0.014208318078827489, 0.013128989569731457, 0.011512200990154646,
-      0.009601835274034446, 0.007006436246399876, 0.00440657288672222, 0.0026936844649343796, 0.0023135666289561983, 0.0026744175754225717,
-      0.0025977280201482907, 0.0020655075580285932, 0.0015340578278615396]
-    - [0.0030213734142929445, 0.003122134376156121, 0.0034840021429535005, 0.003832923413629405, 0.004300663523399265, 0.005993521497386307,
-      0.009120468912691165, 0.01223952180388802, 0.014686323920516721, 0.016134814292948416, 0.01677904544133186, 0.01711499346044481,
-      0.016720000894860716, 0.01587325041191244, 0.0146186725978347, 0.013502315193907974, 0.01366213883179343, 0.013824981561012788,
-      0.013561247950208744, 0.012600169229026709, 0.010987424321755927, 0.009421493778061745, 0.008444055156569742, 0.00790489536951804,
-      0.008308569938352127, 0.008617047645862689, 0.008308569938352385, 0.00790489536951843, 0.008444055156569522, 0.009421493778061675,
-      0.010987424321755701, 0.012600169229027021, 0.013561247950208691, 0.013824981561012754, 0.013662138831793466, 0.013502315193907755,
-      0.014618672597834585, 0.015873250411912475, 0.0167200008948606, 0.017114993460444983, 0.016779045441332067, 0.016134814292948243,
-      0.014686323920516883, 0.012239521803887743, 0.009120468912691127, 0.005993521497386792, 0.004300663523399467, 0.003832923413630641,
-      0.003484002142954901, 0.003122134376157973, 0.0030213734142929445]
-    - [0.004715288379168469, 0.005130254120235605, 0.00562111213562563, 0.007186264069401472, 0.010137132848789587, 0.0135370685904306,
-      0.01690907649706874, 0.019065542731504934, 0.02035871861129311, 0.021409581612710265, 0.021566022121150982, 0.02109849507460759,
-      0.020157408022766603, 0.01906509491294756, 0.017456855824976858, 0.016386275873082376, 0.015929008149765986, 0.015712287198691836,
-      0.014508422880953664, 0.013260530281592397, 0.012739331050400699, 0.011570882913214642, 0.0104961171571128, 0.009668142527015314,
-      0.009145664265851467, 0.009028012501704498, 0.009145664265851523, 0.009668142527015271, 0.010496117157111748, 0.011570882913214202,
-      0.012739331050400659, 0.013260530281592358, 0.014508422880953617, 0.015712287198692193, 0.015929008149765604, 0.016386275873081765,
-      0.017456855824976473, 0.01906509491294764, 0.020157408022766984, 0.02109849507460755, 0.021566022121150923, 0.02140958161271046,
-      0.020358718611293018, 0.0190655427315048, 0.016909076497068836, 0.013537068590431026, 0.01013713284878945, 0.007186264069401394,
-      0.005621112135626262, 0.005130254120236676, 0.004715288379169189]
-    - [0.008028337049577942, 0.010654818007708282, 0.012672096669400659, 0.015270435372607563, 0.01859805211827533, 0.021208330036207475,
-      0.023351150112729695, 0.02511390976716625, 0.02628914191967956, 0.026627668038301352, 0.026366629749515685, 0.025583225875109746,
-      0.02417646933531097, 0.022784333052591133, 0.02074605898905069, 0.01929957450688279, 0.018246979779882072, 0.01780094767238623,
-      0.01631877316460424, 0.014430205489467397, 0.01358791678934328, 0.013270585767025419, 0.013074791316298543, 0.012343633486716772,
-      0.012018847273709355, 0.012014653785254683, 0.012018847273709353, 0.012343633486716792, 0.013074791316298295, 0.013270585767025053,
-      0.01358791678934345, 0.014430205489467218, 0.016318773164604256, 0.017800947672386595, 0.018246979779882832, 0.01929957450688315,
-      0.020746058989050624, 0.02278433305259114, 0.024176469335311254, 0.025583225875110062, 0.026366629749515817, 0.02662766803830183,
-      0.026289141919679914, 0.0251139097671661, 0.02335115011272953, 0.02120833003620755, 0.018598052118275362, 0.015270435372607416,
-      0.012672096669400364, 0.010654818007708058, 0.008028337049578034]
-    - [0.016307039492598027, 0.018381519103237376, 0.020834326813438386, 0.023037147807721217, 0.025064630945340796, 0.027376138309571717,
-      0.029801324635387674, 0.031496285437715696, 0.032330313251774025, 0.03228021335431668, 0.031569314816132496, 0.030176837501346924,
-      0.02854121473897059, 0.026822459799025526, 0.02368133412580236, 0.02170898321519659, 0.02042991190367396, 0.019999876064548776,
-      0.01910678374423363, 0.01711713484522222, 0.01529761733196694, 0.014272739221692088, 0.013968924335984853, 0.013893592746234478,
-      0.013959626967403698, 0.014022894207658933, 0.01395962696740374, 0.01389359274623462, 0.013968924335985327, 0.0142727392216921,
-      0.01529761733196701, 0.01711713484522211, 0.019106783744233812, 0.01999987606454902, 0.02042991190367504, 0.021708983215197868,
-      0.023681334125803033, 0.02682245979902569, 0.028541214738971022, 0.030176837501346893, 0.031569314816133086, 0.03228021335431699,
-      0.03233031325177457, 0.031496285437715585, 0.029801324635387823, 0.0273761383095718, 0.025064630945340997, 0.023037147807721026,
-      0.0208343268134387, 0.01838151910323717, 0.016307039492597902]
-    - [0.024451011976966305, 0.024802847125929825, 0.02627889820502255, 0.02852671463293337, 0.03141996173472626, 0.03464979224354228,
-      0.037008983451830964, 0.038231276654096924, 0.03854202567487512, 0.03804610570807131, 0.036883681060917675, 0.035056731383925566,
-      0.03311992017218445, 0.029974116234023476, 0.02551482758987545, 0.023812446234979842, 0.022739138348467598, 0.022066792904709392,
-      0.021328735350721665, 0.020199921735091164, 0.01883322284118414, 0.01717601286010488, 0.016129096565655525, 0.01564291235631241,
-      0.015449183625982275, 0.01542629976583702, 0.015449183625982361, 0.01564291235631235, 0.01612909656565574, 0.017176012860105005,
-      0.018833222841184202, 0.020199921735091338, 0.021328735350721814, 0.022066792904709455, 0.022739138348467594, 0.023812446234980432,
-      0.02551482758987554, 0.029974116234023396, 0.0331199201721846, 0.03505673138392585, 0.03688368106091832, 0.038046105708072105,
-      0.03854202567487549, 0.0382312766540972, 0.03700898345183117, 0.03464979224354261, 0.031419961734726484, 0.02852671463293348,
-      0.026278898205022393, 0.024802847125929964, 0.02445101197696598]
-    - [0.029718623037022947, 0.030470166721636004, 0.03211315751656635, 0.0353845371404797, 0.03909199407176367, 0.04212433662164024,
-      0.04397245643991955, 0.044873052613592486, 0.04485143644593774, 0.04395508947976356, 0.042335601265888964, 0.04017696110255543,
-      0.03773467782085735, 0.033089255775280345, 0.02768374798156714, 0.026135820907392616, 0.025352217655950617, 0.024218584268322817,
-      0.023278202269683003, 0.022342648421518757, 0.02148673130773334, 0.020793301889720166, 0.02009671793845091, 0.019471481785010635,
-      0.019254988416218425, 0.019274684544528818, 0.019254988416218508, 0.019471481785010767, 0.0200967179384508, 0.020793301889720225,
-      0.021486731307733414, 0.02234264842151886, 0.02327820226968287, 0.024218584268322792, 0.025352217655950457, 0.02613582090739254,
-      0.027683747981567072, 0.03308925577528029, 0.03773467782085744, 0.04017696110255549, 0.04233560126588962, 0.04395508947976433,
-      0.04485143644593828, 0.04487305261359267, 0.04397245643991993, 0.04212433662164069, 0.03909199407176369, 0.03538453714047998,
-      0.03211315751656639, 0.030470166721635997, 0.02971862303702319]
-    - [0.035734590120064295, 0.036789835486526756, 0.03902225087462605, 0.042822600943289754, 0.046615048550298625, 0.04935209947473998,
-      0.051007317298501276, 0.05160556005307379, 0.05120114587869426, 0.0499127253660775, 0.047922455652576246, 0.045349127406717635,
-      0.04264331827514075, 0.03799332183354156, 0.03155721936310568, 0.028541399170549087, 0.02802860972429114, 0.0273442696755996,
-      0.026116919020117785, 0.02471043013662247, 0.02393304343234289, 0.023460200842452598, 0.023195590490443865, 0.023277989017846633,
-      0.02359269962411019, 0.023723289447503418, 0.023592699624110425, 0.023277989017846615, 0.023195590490443747, 0.02346020084245254,
-      0.02393304343234296, 0.0247104301366225, 0.02611691902011745, 0.027344269675599584, 0.02802860972429128, 0.02854139917054924,
-      0.03155721936310559, 0.0379933218335413, 0.04264331827514078, 0.04534912740671797, 0.04792245565257664, 0.04991272536607808,
-      0.05120114587869474, 0.051605560053074116, 0.05100731729850191, 0.04935209947474049, 0.0466150485502987, 0.04282260094328938,
-      0.03902225087462606, 0.036789835486526576, 0.03573459012006419]
-    - [0.04230092845155466, 0.043437145539883704, 0.046017047875773265, 0.05017057168288141, 0.05398286638760451, 0.056543066969793845,
-      0.057958022722500585, 0.058253614388372565, 0.05753774286312565, 0.0559104158243781, 0.053599762109477936, 0.050639843704453714,
-      0.04769213610441333, 0.04406221204624924, 0.037579851709349424, 0.0321847393471297, 0.030682639365939814, 0.03052968885289404,
-      0.030196585934378913, 0.028964475355932648, 0.027760374730453372, 0.02684184848127295, 0.026717965391849004, 0.026945568135648693,
-      0.02713184631678452, 0.027191901896561406, 0.027131846316784416, 0.0269455681356485, 0.026717965391849036, 0.026841848481272846,
-      0.027760374730453216, 0.028964475355932426, 0.03019658593437868, 0.030529688852894227, 0.030682639365940092, 0.03218473934712991,
-      0.037579851709349466, 0.044062212046249064, 0.04769213610441325, 0.05063984370445363, 0.05359976210947823, 0.05591041582437835,
-      0.057537742863126344, 0.05825361438837304, 0.057958022722500877, 0.056543066969793866, 0.05398286638760493, 0.05017057168288126,
-      0.046017047875773286, 0.04343714553988351, 0.04230092845155467]
-    - [0.04885478156291077, 0.0501463753708823, 0.05298677303820446, 0.057415116699718764, 0.06115970794890438, 0.06355312757074828,
-      0.064762578938782, 0.06481631667924291, 0.06382633477678709, 0.06191503688783589, 0.059289838151741596, 0.05613674556417333,
-      0.05265025444020874, 0.04946880394915013, 0.04480181406853205, 0.039070589785971825, 0.03565511526473597, 0.034010539194445896,
-      0.03361678307358646, 0.03367580836703051, 0.0335878464271891, 0.032853336142211406, 0.032400153591237664, 0.03191295212215846,
-      0.03089668810725814, 0.03062643868599348, 0.030896688107258187, 0.031912952122158444, 0.03240015359123763, 0.032853336142211274,
-      0.033587846427189004, 0.033675808367030234, 0.03361678307358618, 0.03401053919444562, 0.035655115264735984, 0.039070589785971735,
-      0.044801814068531697, 0.049468803949150125, 0.052650254440208516, 0.056136745564173474, 0.05928983815174186, 0.06191503688783636,
-      0.06382633477678809, 0.06481631667924287, 0.06476257893878233, 0.06355312757074857, 0.06115970794890462, 0.05741511669971872,
-      0.05298677303820471, 0.05014637537088225, 0.04885478156291089]
-    - [0.05534316342079566, 0.0567648904206071, 0.059809298950447516, 0.0644167359156784, 0.06809480891938505, 0.07036874461464464,
-      0.07141133171056865, 0.07126471118834082, 0.07004685852460096, 0.06790929426818482, 0.06501770176537901, 0.061683769489610754,
-      0.05792310598729278, 0.05441066556849704, 0.05130742149182517, 0.04725710786452507, 0.043845884646853246, 0.04172747451789531,
-      0.03965771163201526, 0.03826495893709054, 0.038243298407809434, 0.0388946666549737, 0.03942418758093414, 0.039406960010912484,
-      0.038129722481240726, 0.03751031488436674, 0.03812972248124072, 0.03940696001091254, 0.03942418758093382, 0.038894666654973584,
-      0.03824329840780948, 0.0382649589370906, 0.0396577116320154, 0.04172747451789523, 0.04384588464685321, 0.04725710786452474,
-      0.05130742149182453, 0.05441066556849687, 0.057923105987292535, 0.06168376948961095, 0.06501770176537933, 0.06790929426818516,
-      0.07004685852460117, 0.07126471118834092, 0.07141133171056906, 0.07036874461464478, 0.06809480891938526, 0.06441673591567823,
-      0.059809298950447114, 0.056764890420606916, 0.055343163420795365]
-    - [0.061547166218630385, 0.06314074268391959, 0.06632059166193233, 0.07107398800634748, 0.07472031718622094, 0.07690729555876862,
-      0.07782260734947975, 0.0775231249383279, 0.0761322935045462, 0.07380674053261338, 0.07073711889541266, 0.06717293769988372,
-      0.06338939427368667, 0.059440326921765, 0.056015286895735115, 0.053080012355650595, 0.051456626652894015, 0.05149613384143134,
-      0.05024063626396288, 0.04725863953933453, 0.04504042416760894, 0.04443991028545493, 0.04490985662932749, 0.04577302987582369,
-      0.0459085556606276, 0.045903012147917685, 0.04590855566062747, 0.045773029875823844, 0.04490985662932753, 0.04443991028545492,
-      0.0450404241676088, 0.04725863953933439, 0.05024063626396279, 0.05149613384143132, 0.05145662665289405, 0.053080012355650866,
-      0.05601528689573538, 0.0594403269217651, 0.06338939427368698, 0.06717293769988351, 0.07073711889541277, 0.0738067405326139,
-      0.07613229350454638, 0.07752312493832832, 0.07782260734948007, 0.07690729555876924, 0.0747203171862209, 0.07107398800634755,
-      0.06632059166193228, 0.06314074268391971, 0.06154716621863054]
-    - [0.06748743263364337, 0.06927080475285505, 0.07258847519814969, 0.0774435285815496, 0.08108819648085562, 0.08322803448318666,
-      0.08406515355510659, 0.08365460238147948, 0.08213882140898995, 0.07966652809530834, 0.0764705346787096, 0.0727471200029197,
-      0.06885762728247088, 0.06491762411486425, 0.06129237384067105, 0.0580078705408088, 0.056601925422410916, 0.0581877270850313,
-      0.05974046458331356, 0.05917257072402658, 0.05698195157850688, 0.054124517712552805, 0.05282740560799942, 0.0531331210181803,
-      0.053717602101141, 0.05402744214405961, 0.05371760210114108, 0.05313312101818037, 0.052827405607999395, 0.05412451771255225,
-      0.056981951578506156, 0.05917257072402579, 0.0597404645833134, 0.05818772708503155, 0.056601925422410986, 0.05800787054080901,
-      0.06129237384067116, 0.06491762411486392, 0.06885762728247084, 0.07274712000291983, 0.07647053467870976, 0.07966652809530844,
-      0.08213882140898997, 0.08365460238147984, 0.08406515355510671, 0.08322803448318702, 0.08108819648085554, 0.07744352858154971,
-      0.07258847519814984, 0.06927080475285523, 0.06748743263364332]
-    - [0.07304596198892364, 0.07479021095346666, 0.07836704720167076, 0.08333237301609786, 0.08703698370498741, 0.08915099362423236,
-      0.08994326438619105, 0.08947401054860296, 0.08788067939126909, 0.08532316887576194, 0.08203540018212256, 0.07824914827834531,
-      0.07427633096005098, 0.07029687404570499, 0.0668034512935462, 0.06355999180721966, 0.060942037636040995, 0.06103965353643745,
-      0.06359448813846123, 0.0667210804977734, 0.06766943522178066, 0.0660808887114307, 0.06465272232325064, 0.06439874813122587,
-      0.06471044810874883, 0.0649123821410704, 0.06471044810874896, 0.06439874813122584, 0.0646527223232502, 0.06608088871142972,
-      0.0676694352217796, 0.06672108049777237, 0.0635944881384608, 0.061039653536437484, 0.060942037636041044, 0.06355999180721973,
-      0.06680345129354627, 0.07029687404570492, 0.0742763309600508, 0.07824914827834555, 0.0820354001821225, 0.08532316887576179,
-      0.0878806793912689, 0.08947401054860334, 0.08994326438619121, 0.08915099362423258, 0.08703698370498768, 0.08333237301609765,
-      0.07836704720167087, 0.07479021095346641, 0.07304596198892364]
-    - [0.07651697999725682, 0.07847676490267054, 0.08211914304932752, 0.08698528327634943, 0.09077328547653318, 0.09294730742455286,
-      0.09373081222838624, 0.09324007465109545, 0.09161483952098531, 0.08902719013575396, 0.08570424215041762, 0.08190625738762242,
-      0.07792102172253262, 0.0739522961892429, 0.07042455342782852, 0.06733522672485437, 0.06451573976589846, 0.06335224762913064,
-      0.06489737161690687, 0.0684878185842165, 0.07198952015277282, 0.07409440197465042, 0.07468474475458733, 0.07467764585874766,
-      0.07481093231995738, 0.07493448052374548, 0.07481093231995738, 0.0746776458587477, 0.07468474475458714, 0.07409440197464977,
-      0.0719895201527718, 0.0684878185842157, 0.06489737161690667, 0.06335224762913072, 0.06451573976589843, 0.0673352267248543,
-      0.07042455342782841, 0.07395229618924277, 0.07792102172253257, 0.08190625738762264, 0.08570424215041765, 0.08902719013575373,
-      0.09161483952098527, 0.09324007465109532, 0.09373081222838629, 0.09294730742455298, 0.09077328547653311, 0.0869852832763495,
-      0.08211914304932758, 0.07847676490267073, 0.0765169799972566]
-    - [0.07826949101970258, 0.08029649126190723, 0.08374302644513769, 0.08883064636130017, 0.09260853797535283, 0.09477356290750229,
-      0.09557100146539109, 0.09508060574038547, 0.0934529822742179, 0.09086182781748095, 0.08753698702233105, 0.08374278391829407,
-      0.07975798677335795, 0.07586271214415705, 0.07229397735387191, 0.06934056764522079, 0.06723824913509703, 0.06614946225181015,
-      0.06600608205369562, 0.06697256215351349, 0.07151135379791046, 0.07846969869448416, 0.08157055585641128, 0.08186464634949958,
-      0.08226903569774055, 0.08261035345495989, 0.08226903569774056, 0.08186464634949951, 0.0815705558564113, 0.07846969869448406,
-      0.07151135379791, 0.066972562153513, 0.06600608205369557, 0.06614946225180997, 0.06723824913509711, 0.069340567645221,
-      0.07229397735387214, 0.07586271214415737, 0.07975798677335799, 0.08374278391829398, 0.08753698702233108, 0.09086182781748106,
-      0.09345298227421828, 0.09508060574038571, 0.09557100146539106, 0.09477356290750255, 0.09260853797535276, 0.08883064636130059,
-      0.0837430264451376, 0.08029649126190722, 0.07826949101970253]
+    - [0.0006533187070174997, 0.0006776853268885807, 0.0009528017740750312, 0.0015323884091916987, 0.002272957231272803, 0.0030080414748221438,
+      0.0032217492298561978, 0.003781538556511566, 0.005096296475005913, 0.007949576227795518, 0.011305222174035887, 0.012401517664251606,
+      0.01285239747711353, 0.01297849086462656, 0.012405566068611526, 0.011550985136807933, 0.009978866530589894, 0.010196921349122923,
+      0.012178779050016797, 0.011395764327303298, 0.009292695307784787, 0.008097174954370553, 0.006998925711577323, 0.0060516221561372485,
+      0.005505807463671429, 0.005227612375833749, 0.0055058074636711585, 0.006051622156137415, 0.006998925711577411, 0.008097174954370491,
+      0.009292695307784805, 0.01139576432730352, 0.01217877905001663, 0.010196921349123008, 0.009978866530590397, 0.011550985136807721,
+      0.012405566068611222, 0.012978490864626593, 0.012852397477114148, 0.012401517664251769, 0.011305222174035554, 0.007949576227795704,
+      0.005096296475005766, 0.0037815385565116147, 0.003221749229856095, 0.0030080414748221425, 0.002272957231272813, 0.0015323884091916424,
+      0.0009528017740747972, 0.0006776853268889814, 0.0006533187070175396]
+    - [0.001549418084639174, 0.002098471439967933, 0.0026185077659660796, 0.002650315570003007, 0.002288741938640322, 0.002798395922634223,
+      0.004630883026136523, 0.0073059571329129325, 0.009858583725492429, 0.011721845210064181, 0.01343254797789432, 0.01452345125366465,
+      0.014643300876075849, 0.014103279057129946, 0.013178032295583975, 0.012079507676512127, 0.011878820938196689, 0.012180599285575166,
+      0.012734154274513602, 0.011989176383950051, 0.009921137048665358, 0.008427914934860179, 0.007571599562133963, 0.006835781604386893,
+      0.007305205554414285, 0.0077092542807654695, 0.007305205554414847, 0.006835781604386956, 0.007571599562133872, 0.008427914934859866,
+      0.009921137048664713, 0.01198917638394963, 0.012734154274513389, 0.012180599285575182, 0.011878820938196442, 0.012079507676512233,
+      0.013178032295583954, 0.014103279057129652, 0.014643300876075929, 0.014523451253664664, 0.01343254797789482, 0.011721845210063914,
+      0.00985858372549256, 0.00730595713291289, 0.004630883026135772, 0.0027983959226337667, 0.0022887419386403876, 0.0026503155700034722,
+      0.0026185077659659816, 0.002098471439967653, 0.0015494180846388713]
+    - [0.0030816098789513448, 0.003210839048527674, 0.0035721999397365476, 0.003893038323241562, 0.00439293254256655, 0.006256107122112902,
+      0.009469066810763638, 0.0126572192423088, 0.01505039450691413, 0.016436607199309117, 0.017177449152276876, 0.01749779713851162,
+      0.017090643153615793, 0.016203460999320816, 0.014937424224659065, 0.01378231814550103, 0.01384558515730315, 0.01391694774253267,
+      0.013608603167869134, 0.012693315702500691, 0.011079843890594002, 0.0094761687819637, 0.008490000141723483, 0.007687184787601223,
+      0.008141187041299852, 0.008562102387911217, 0.008141187041300011, 0.007687184787601719, 0.008490000141723639, 0.009476168781963838,
+      0.011079843890593908, 0.012693315702500537, 0.013608603167869344, 0.013916947742532843, 0.013845585157303287, 0.013782318145501016,
+      0.014937424224659145, 0.016203460999320924, 0.017090643153615883, 0.0174977971385116, 0.017177449152276977, 0.016436607199309353,
+      0.0150503945069144, 0.012657219242308847, 0.009469066810762905, 0.006256107122112441, 0.004392932542566429, 0.003893038323241654,
+      0.0035721999397365554, 0.003210839048527299, 0.0030816098789514003]
+    - [0.004880192667759271, 0.005332487381382692, 0.005865742380071879, 0.007483103588166887, 0.010494368629619156, 0.013962084855062272,
+      0.017304876082271242, 0.019519783900017976, 0.020828804749644395, 0.021913088232843984, 0.022077613090865637, 0.021566575639951263,
+      0.020625180546066234, 0.01950067660423235, 0.01785212620368057, 0.016726682085260198, 0.01614028996536315, 0.015837539660123537,
+      0.014579874476455035, 0.01329709277054042, 0.012808449073029369, 0.01162133925376494, 0.010632499735548905, 0.009898201075546268,
+      0.009140300023811493, 0.00903657361067603, 0.00914030002381142, 0.009898201075546169, 0.010632499735548709, 0.011621339253765505,
+      0.012808449073029183, 0.013297092770540152, 0.014579874476454627, 0.01583753966012385, 0.016140289965362844, 0.01672668208526021,
+      0.017852126203680613, 0.019500676604232547, 0.020625180546066147, 0.02156657563995136, 0.022077613090865433, 0.021913088232843658,
+      0.020828804749644086, 0.01951978390001808, 0.017304876082270843, 0.013962084855062791, 0.010494368629619196, 0.007483103588166936,
+      0.005865742380072241, 0.005332487381382967, 0.004880192667760016]
+    - [0.008344010942357, 0.011005304513162216, 0.01307458485641873, 0.01573342169409405, 0.019082653180204752, 0.021670880662525035,
+      0.023834090026231734, 0.02570952485775949, 0.02690093740869067, 0.027279734625660437, 0.02699046056759292, 0.026200759077044243,
+      0.024786482379664593, 0.02326846492018415, 0.021223775012455703, 0.019671458716015465, 0.018455923988412015, 0.017984570490870988,
+      0.01654780100156214, 0.014535787450095157, 0.013652751571658626, 0.013254475394584297, 0.013128405050887679, 0.012981337771995142,
+      0.012132063689946689, 0.011977503955272525, 0.012132063689946715, 0.012981337771995055, 0.013128405050887812, 0.013254475394584303,
+      0.013652751571658486, 0.014535787450095051, 0.01654780100156209, 0.017984570490871, 0.018455923988411903, 0.01967145871601554,
+      0.021223775012455637, 0.023268464920183966, 0.024786482379664822, 0.026200759077044368, 0.026990460567592932, 0.027279734625660603,
+      0.026900937408690793, 0.025709524857759413, 0.0238340900262317, 0.021670880662525375, 0.01908265318020509, 0.01573342169409394,
+      0.013074584856418605, 0.011005304513162579, 0.008344010942357276]
+    - [0.016807752745979548, 0.018842260592358485, 0.021280640421664325, 0.023508958697535266, 0.0256331051538311, 0.02800942638199066,
+      0.030528228132806083, 0.032284266760506185, 0.033131944158525925, 0.03309293974429833, 0.03232078121506257, 0.03098292391847302,
+      0.029082263724149324, 0.027226291787706636, 0.024388409875836438, 0.02204809344310067, 0.020572012373801605, 0.02016385157551212,
+      0.01933829254897907, 0.017394249731183687, 0.01549859440060877, 0.014410391249860311, 0.013931296926609986, 0.01390714091986287,
+      0.01391295176659134, 0.013985429355178828, 0.01391295176659163, 0.01390714091986305, 0.013931296926609818, 0.014410391249860273,
+      0.01549859440060886, 0.017394249731183895, 0.019338292548979258, 0.020163851575512155, 0.020572012373801588, 0.02204809344310064,
+      0.024388409875836282, 0.027226291787706417, 0.02908226372414943, 0.030982923918473366, 0.032320781215062905, 0.03309293974429846,
+      0.03313194415852559, 0.032284266760506226, 0.03052822813280592, 0.028009426381990433, 0.0256331051538313, 0.02350895869753523,
+      0.021280640421664644, 0.0188422605923582, 0.01680775274597927]
+    - [0.025063766785406286, 0.025344627334045116, 0.02679973388669915, 0.029128954950413635, 0.032189833456976555, 0.03550889850515088,
+      0.03793695053512024, 0.039186956991126176, 0.039513786826957775, 0.03900022536051995, 0.03780302582866989, 0.0359198224077376,
+      0.03382582466961557, 0.03140398962965885, 0.027037949511440455, 0.024121372755078637, 0.022943502813242863, 0.02231870447478624,
+      0.021441351424363028, 0.020388801246961626, 0.01904262936467451, 0.017426941908222346, 0.01631662998946634, 0.015742865603773394,
+      0.015570126605263556, 0.015568678793462071, 0.015570126605263619, 0.0157428656037732, 0.016316629989466556, 0.017426941908222197,
+      0.01904262936467466, 0.020388801246961706, 0.021441351424363077, 0.022318704474786434, 0.022943502813242887, 0.02412137275507857,
+      0.027037949511440465, 0.03140398962965905, 0.03382582466961542, 0.03591982240773779, 0.037803025828669685, 0.039000225360519794,
+      0.03951378682695772, 0.039186956991126336, 0.03793695053512048, 0.035508898505150654, 0.03218983345697636, 0.02912895495041383,
+      0.026799733886699487, 0.025344627334044908, 0.025063766785406318]
+    - [0.03034130195423066, 0.031158169699679793, 0.032867207120712706, 0.03624512799130426, 0.04006324579863582, 0.04317725190913005,
+      0.04508438377685928, 0.04601342686851372, 0.045999819463129796, 0.04505163435668689, 0.043432387636138214, 0.041075231075376153,
+      0.03873257866251247, 0.03536351886056332, 0.0294911695595826, 0.02629874517909138, 0.025603437486459886, 0.02462254150080681,
+      0.023488971023174692, 0.022549555252849268, 0.02166715069193586, 0.02097205702662626, 0.020341921675740275, 0.019779031054344875,
+      0.019588784704671066, 0.019610793004417214, 0.019588784704671226, 0.019779031054344916, 0.02034192167574028, 0.02097205702662614,
+      0.021667150691935776, 0.022549555252849185, 0.02348897102317487, 0.024622541500806585, 0.025603437486459983, 0.02629874517909164,
+      0.02949116955958284, 0.03536351886056357, 0.03873257866251261, 0.04107523107537604, 0.043432387636137645, 0.04505163435668655,
+      0.04599981946312974, 0.04601342686851372, 0.0450843837768592, 0.043177251909129986, 0.040063245798635724, 0.03624512799130419,
+      0.03286720712071255, 0.031158169699679748, 0.03034130195423058]
+    - [0.036566668653284604, 0.0376501924836668, 0.03995817389791135, 0.043873599779941284, 0.047778563015156296, 0.050600832607103526,
+      0.05230845792913514, 0.05292272438129571, 0.052512762109617854, 0.05116509801839378, 0.04914549423355506, 0.04640685632018171,
+      0.04375646008656055, 0.040311040238768185, 0.033610548872898875, 0.02884442242218749, 0.028206326604093005, 0.027824445586516186,
+      0.02647508635476641, 0.025040635882470446, 0.024237020637883213, 0.02372731934382311, 0.023453051285600643, 0.023551047283428404,
+      0.023883904340796853, 0.024046558152348668, 0.023883904340797076, 0.02355104728342835, 0.0234530512856007, 0.023727319343822988,
+      0.024237020637882935, 0.025040635882470373, 0.026475086354766406, 0.02782444558651604, 0.028206326604093255, 0.028844422422187606,
+      0.03361054887289891, 0.04031104023876887, 0.043756460086560804, 0.046406856320181496, 0.049145494233554916, 0.051165098018393626,
+      0.052512762109617576, 0.05292272438129548, 0.05230845792913505, 0.05060083260710331, 0.047778563015156504, 0.043873599779941264,
+      0.039958173897911176, 0.03765019248366654, 0.03656666865328456]
+    - [0.04330067487179456, 0.04447082576138468, 0.04713087498599776, 0.05141356945613551, 0.055342613303803696, 0.05797941281937462,
+      0.05943870063016999, 0.0597443012591039, 0.05900706944251732, 0.057326217223558615, 0.05493233017382414, 0.05190180635056674,
+      0.048696482499731034, 0.04536987026884514, 0.03925344542334088, 0.033338333191000415, 0.03133381250381582, 0.030984276266341624,
+      0.030579029364814887, 0.02931458665803222, 0.028162467909930846, 0.027327536730732186, 0.027168823031904387, 0.02729436814803896,
+      0.027307952681737475, 0.027224803365206707, 0.02730795268173787, 0.027294368148039178, 0.02716882303190453, 0.027327536730732096,
+      0.028162467909930666, 0.029314586658032504, 0.03057902936481487, 0.030984276266341267, 0.03133381250381582, 0.03333833319100027,
+      0.039253445423340874, 0.04536987026884512, 0.04869648249973071, 0.051901806350566786, 0.05493233017382404, 0.05732621722355849,
+      0.05900706944251727, 0.05974430125910367, 0.05943870063017009, 0.05797941281937455, 0.05534261330380322, 0.05141356945613538,
+      0.047130874985998036, 0.04447082576138433, 0.043300674871794155]
+    - [0.05002268637081069, 0.051352421374407556, 0.05427977896696573, 0.058844963187551315, 0.06270234507406211, 0.06516853018141075,
+      0.06641652028001294, 0.06647412995714114, 0.0654505033256493, 0.06348390272298692, 0.06075082342021212, 0.0575345207986377,
+      0.05387610088889021, 0.05051947818528171, 0.04610621078382661, 0.04074628905139485, 0.0372074670147037, 0.03510129135877557,
+      0.03434067980598592, 0.0341356317115348, 0.034105766222123066, 0.03354576230036604, 0.033212542491049726, 0.033201685471270115,
+      0.033228309206972395, 0.03321117759748796, 0.03322830920697235, 0.03320168547127004, 0.033212542491049636, 0.033545762300365975,
+      0.034105766222122844, 0.034135631711535074, 0.03434067980598595, 0.03510129135877554, 0.03720746701470349, 0.040746289051394484,
+      0.046106210783826644, 0.0505194781852817, 0.053876100888890235, 0.05753452079863774, 0.06075082342021186, 0.06348390272298671,
+      0.06545050332564915, 0.0664741299571413, 0.06641652028001326, 0.06516853018141094, 0.06270234507406196, 0.05884496318755113,
+      0.05427977896696592, 0.05135242137440757, 0.05002268637081071]
+    - [0.05668028445790485, 0.058138784673465296, 0.06127326724753751, 0.06602282924667069, 0.06981219934354467, 0.07215558260555224,
+      0.07323136289688623, 0.0730823415138014, 0.07182488451392936, 0.06962019243588335, 0.06662966113993947, 0.06317073270592716,
+      0.05931888998219284, 0.055611821448419904, 0.0522803743827425, 0.04858273823488833, 0.045737112748546124, 0.043671993033374476,
+      0.041188634023444574, 0.03929286703678968, 0.03921217355481017, 0.040042727732335325, 0.040626068378771446, 0.040884911789784914,
+      0.04117617486111815, 0.041312507965387255, 0.04117617486111812, 0.04088491178978478, 0.04062606837877129, 0.040042727732335345,
+      0.03921217355480998, 0.039292867036789685, 0.04118863402344447, 0.04367199303337457, 0.04573711274854607, 0.04858273823488831,
+      0.05228037438274233, 0.05561182144841995, 0.0593188899821928, 0.06317073270592705, 0.06662966113993929, 0.06962019243588344,
+      0.07182488451392958, 0.07308234151380144, 0.07323136289688638, 0.07215558260555242, 0.06981219934354481, 0.0660228292466706,
+      0.06127326724753766, 0.05813878467346514, 0.05668028445790477]
+    - [0.06304812308331953, 0.06467611932887816, 0.06794649421677873, 0.07284517276090599, 0.07660148601756513, 0.0788551195959349,
+      0.07980021234414698, 0.07949306653457944, 0.07805876238486134, 0.0756557736724916, 0.07248604942014011, 0.06879704932742782,
+      0.06487244987836456, 0.06083721350324624, 0.05713425958632286, 0.05427301383653001, 0.0533735297518528, 0.05399826109035698,
+      0.05263267095422086, 0.04921685251483382, 0.0468028527588065, 0.046213448246144456, 0.046614221650877065, 0.047330800950627264,
+      0.04770112264378059, 0.04782008653068843, 0.04770112264378063, 0.04733080095062719, 0.04661422165087732, 0.04621344824614457,
+      0.04680285275880623, 0.04921685251483353, 0.052632670954220556, 0.053998261090356686, 0.053373529751852736, 0.05427301383652969,
+      0.0571342595863224, 0.06083721350324609, 0.06487244987836452, 0.0687970493274276, 0.07248604942014023, 0.07565577367249164,
+      0.07805876238486126, 0.07949306653457916, 0.07980021234414687, 0.07885511959593544, 0.0766014860175654, 0.07284517276090563,
+      0.0679464942167789, 0.06467611932887839, 0.06304812308331958]
+    - [0.0691398423877359, 0.07095903206047405, 0.07436833438978893, 0.07937015287004995, 0.08312451846230141, 0.08532933289157851,
+      0.08619374172810351, 0.08577151503590366, 0.08420783395677843, 0.08165486652530714, 0.07834762128922368, 0.07450433378604213,
+      0.07046019318091988, 0.06641486511098525, 0.06264644249085544, 0.059285735521301335, 0.05820110021354711, 0.06040349701829214,
+      0.062299075644050184, 0.061739813129154456, 0.05950566824444096, 0.05659994234525521, 0.05522011980276532, 0.0554247349839533,
+      0.05565971976154891, 0.055731139899535403, 0.055659719761549, 0.05542473498395315, 0.05522011980276513, 0.056599942345254936,
+      0.05950566824444007, 0.061739813129153574, 0.06229907564404934, 0.060403497018291695, 0.058201100213547186, 0.059285735521301244,
+      0.0626464424908556, 0.06641486511098539, 0.07046019318091969, 0.07450433378604214, 0.07834762128922329, 0.08165486652530703,
+      0.08420783395677821, 0.0857715150359038, 0.08619374172810333, 0.08532933289157836, 0.08312451846230173, 0.07937015287004978,
+      0.07436833438978846, 0.07095903206047367, 0.06913984238773621]
+    - [0.07483195704591371, 0.07661315715861768, 0.08028611915908038, 0.08539833619068699, 0.08921613349095653, 0.09139347248052254,
+      0.09221097262103267, 0.09172797746215193, 0.09008334487635525, 0.08744209605558212, 0.08404097959151609, 0.0801247002995419,
+      0.07601378901899034, 0.07186869454244135, 0.06828224648333503, 0.06487746626317899, 0.06207558217052902, 0.06251801459858465,
+      0.06571258858820392, 0.06934678322467824, 0.07065351373056317, 0.0692958971362151, 0.06791459528075401, 0.06744319494920287,
+      0.06737094499966677, 0.06735588142748183, 0.06737094499966671, 0.06744319494920295, 0.06791459528075376, 0.06929589713621445,
+      0.07065351373056221, 0.06934678322467736, 0.06571258858820322, 0.06251801459858436, 0.06207558217052908, 0.0648774662631786,
+      0.06828224648333471, 0.07186869454244181, 0.0760137890189903, 0.0801247002995419, 0.08404097959151584, 0.08744209605558205,
+      0.0900833448763552, 0.09172797746215187, 0.09221097262103248, 0.09139347248052265, 0.08921613349095645, 0.08539833619068712,
+      0.08028611915908028, 0.07661315715861794, 0.07483195704591389]
+    - [0.0783847155768521, 0.0803884570160343, 0.08412815469979042, 0.08913638407734194, 0.09304000032301868, 0.09527922083187625,
+      0.09608705939901002, 0.09558139767160462, 0.09390340244916555, 0.09122971524807019, 0.08779273861535514, 0.08385999773875677,
+      0.0797403868159463, 0.07562623490651668, 0.07200493413947452, 0.06871629247227849, 0.06558765399726449, 0.064530564007829,
+      0.06651768652755329, 0.07071601912248807, 0.07498681945524409, 0.07788628894427801, 0.07905628347052232, 0.07901346388489731,
+      0.07829560497013306, 0.0779138452510299, 0.078295604970133, 0.07901346388489716, 0.07905628347052182, 0.07788628894427706,
+      0.07498681945524306, 0.07071601912248744, 0.06651768652755306, 0.06453056400782885, 0.06558765399726461, 0.06871629247227848,
+      0.0720049341394746, 0.07562623490651675, 0.07974038681594635, 0.08385999773875681, 0.08779273861535491, 0.09122971524807012,
+      0.09390340244916563, 0.09558139767160448, 0.09608705939900995, 0.09527922083187619, 0.09304000032301876, 0.08913638407734213,
+      0.0841281546997903, 0.08038845701603468, 0.07838471557685224]
+    - [0.08017818079515666, 0.08224951704584485, 0.08578928930378953, 0.09102639338582624, 0.09491840086938574, 0.09714825404460437,
+      0.09796999046533954, 0.09746374877556861, 0.09578311608666311, 0.0931054417982343, 0.08966572925238024, 0.08573968015725134,
+      0.08161015817293642, 0.07757841084639307, 0.07386946682735743, 0.07083023235418708, 0.06861024499330533, 0.0675461232271776,
+      0.06720143407636411, 0.0684923296796401, 0.07419390932636596, 0.08263124780602367, 0.08724378681387075, 0.08841978606248257,
+      0.0863620866323689, 0.08533872555686728, 0.08636208663236913, 0.08841978606248263, 0.08724378681387027, 0.08263124780602277,
+      0.07419390932636477, 0.06849232967963954, 0.06720143407636432, 0.06754612322717742, 0.0686102449933052, 0.07083023235418684,
+      0.07386946682735718, 0.07757841084639311, 0.08161015817293635, 0.08573968015725159, 0.08966572925238048, 0.09310544179823459,
+      0.09578311608666325, 0.09746374877556872, 0.09796999046533962, 0.09714825404460446, 0.09491840086938558, 0.09102639338582609,
+      0.08578928930378919, 0.0822495170458453, 0.08017818079515637]
   residuals:
-    curvature_1_m: [-0.1992, 1.107, -2.918, -15.21, -23.34, -23.8, -21.38, -13.91, -6.655, -3.854, 2.849, 9.582, 13.29, 16.42,
-      20.27, 26.06, 31.16, 9.986, -1.326, 0.9337, -1.024, 0.1788, 0.5888, -0.1636, 0.143, 2.587e-11, -0.143, 0.1636, -0.5888,
-      -0.1788, 1.024, -0.9337, 1.326, -9.986, -31.16, -26.06, -20.27, -16.42, -13.29, -9.582, -2.849, 3.854, 6.655, 13.91,
-      21.38, 23.8, 23.34, 15.21, 2.918, -1.107, 0.1992, -22.95, -32.61, -33.82, -31.6, -24.86, -16.13, -11.74, -10.07, -0.4239,
-      6.199, 9.853, 12.87, 17.41, 21.53, 25.23, 29.11, 0.8001, 1.717, -1.566, 0.8647, -0.8201, 0.5965, -0.1918, 1.059, -1.507,
-      5.948e-12, 1.507, -1.059, 0.1918, -0.5965, 0.8201, -0.8647, 1.566, -1.717, -0.8001, -29.11, -25.23, -21.53, -17.41,
-      -12.87, -9.853, -6.199, 0.4239, 10.07, 11.74, 16.13, 24.86, 31.6, 33.82, 32.61, 22.95, -40.18, -34.59, -25.28, -17.47,
-      -15.74, -15.06, -6.449, 1.243, 5.015, 8.428, 12.37, 15.59, 18.44, 21.04, 24.27, -1.011, 0.4426, -4.71, 0.4792, -0.07725,
-      0.6614, -0.7296, -0.4941, 0.06089, 1.066, 1.313e-12, -1.066, -0.06089, 0.4941, 0.7296, -0.6614, 0.07725, -0.4792, 4.71,
-      -0.4426, 1.011, -24.27, -21.04, -18.44, -15.59, -12.37, -8.428, -5.015, -1.243, 6.449, 15.06, 15.74, 17.47, 25.28, 34.59,
-      40.18, -26.07, -19.18, -19.35, -19.91, -18.03, -6.285, -1.875, 1.836, 5.09, 7.666, 9.943, 12.01, 13.92, 16.18, 24.84,
-      -6.036, 5.415, -1.05, 1.111, -0.4332, -0.3377, 0.3877, 1.038, -0.8659, -0.5756, -7.365e-12, 0.5756, 0.8659, -1.038,
-      -0.3877, 0.3377, 0.4332, -1.111, 1.05, -5.415, 6.036, -24.84, -16.18, -13.92, -12.01, -9.943, -7.666, -5.09, -1.836,
-      1.875, 6.285, 18.03, 19.91, 19.35, 19.18, 26.07, -18.9, -21.35, -21.5, -15.22, -7.607, -3.336, -0.5256, 1.558, 3.394,
-      5.054, 6.586, 8.022, 9.507, 14.03, -4.442, -0.7692, 7.606, -0.9995, 0.1945, 0.006879, 0.458, -0.4556, -0.6427, 0.6821,
-      0.3591, 6.416e-12, -0.3591, -0.6821, 0.6427, 0.4556, -0.458, -0.006879, -0.1945, 0.9995, -7.606, 0.7692, 4.442, -14.03,
-      -9.507, -8.022, -6.586, -5.054, -3.394, -1.558, 0.5256, 3.336, 7.607, 15.22, 21.5, 21.35, 18.9, -19.95, -20.39, -13.63,
-      -6.844, -3.59, -1.808, -0.3621, 0.9686, 2.203, 3.363, 4.463, 5.498, 6.764, 14.52, -2.09, 0.1969, 7.405, -1.5, 0.7355,
-      -0.05112, -0.2114, 0.2738, 0.4012, -0.2971, -0.2665, -2.047e-12, 0.2665, 0.2971, -0.4012, -0.2738, 0.2114, 0.05112,
-      -0.7355, 1.5, -7.405, -0.1969, 2.09, -14.52, -6.764, -5.498, -4.463, -3.363, -2.203, -0.9686, 0.3621, 1.808, 3.59, 6.844,
-      13.63, 20.39, 19.95, -17.55, -11.74, -6.196, -3.456, -2.104, -1.091, -0.129, 0.7971, 1.688, 2.543, 3.351, 4.082, 5.162,
-      2.067, -0.8745, -0.5894, 3.682, -5.888, 0.3798, 0.3071, -0.146, -0.01305, -0.2205, 0.06722, 0.1515, -9.723e-13, -0.1515,
-      -0.06722, 0.2205, 0.01305, 0.146, -0.3071, -0.3798, 5.888, -3.682, 0.5894, 0.8745, -2.067, -5.162, -4.082, -3.351, -2.543,
-      -1.688, -0.7971, 0.129, 1.091, 2.104, 3.456, 6.196, 11.74, 17.55, -11.19, -6.035, -3.349, -1.992, -1.251, -0.5726, 0.1138,
-      0.7991, 1.47, 2.109, 2.686, 3.151, 4.058, -7.082, 0.5724, -0.3565, -0.3269, 5.301, -1.124, 0.5767, -0.2787, 0.01904,
-      0.109, -0.001865, -0.05401, 6.514e-13, 0.05401, 0.001865, -0.109, -0.01904, 0.2787, -0.5767, 1.124, -5.301, 0.3269,
-      0.3565, -0.5724, 7.082, -4.058, -3.151, -2.686, -2.109, -1.47, -0.7991, -0.1138, 0.5726, 1.251, 1.992, 3.349, 6.035,
-      11.19, -6.677, -3.867, -2.227, -1.503, -1.033, -0.5453, -0.0288, 0.4961, 1.005, 1.468, 1.838, 2.05, 2.665, 0.9191, -0.6202,
-      0.239, -0.7261, 1.655, -5.273, 0.8121, 0.3232, -0.1054, -0.1762, -0.02871, -0.003054, -1.271e-13, 0.003054, 0.02871,
-      0.1762, 0.1054, -0.3232, -0.8121, 5.273, -1.655, 0.7261, -0.239, 0.6202, -0.9191, -2.665, -2.05, -1.838, -1.468, -1.005,
-      -0.4961, 0.0288, 0.5453, 1.033, 1.503, 2.227, 3.867, 6.677, -4.536, -2.563, -1.51, -1.09, -0.7641, -0.3956, 0.003299,
-      0.4056, 0.7784, 1.08, 1.253, 1.216, 1.447, 12.85, -3.865, 0.2283, 0.08064, -0.6036, 2.8, -3.872, -0.7562, 0.6326, 0.4279,
-      0.1494, -0.0286, -3.048e-13, 0.0286, -0.1494, -0.4279, -0.6326, 0.7562, 3.872, -2.8, 0.6036, -0.08064, -0.2283, 3.865,
-      -12.85, -1.447, -1.216, -1.253, -1.08, -0.7784, -0.4056, -0.003299, 0.3956, 0.7641, 1.09, 1.51, 2.563, 4.536, -3.109,
-      -1.607, -0.8926, -0.6263, -0.3883, -0.106, 0.1998, 0.4958, 0.7425, 0.8884, 0.8669, 0.6004, 0.3153, 7.142, -5.941, 6.323,
-      -0.6952, 0.2308, -0.2141, 0.7611, 2.913, -2.357, -0.5786, -0.4948, 0.2445, 1.957e-13, -0.2445, 0.4948, 0.5786, 2.357,
-      -2.913, -0.7611, 0.2141, -0.2308, 0.6952, -6.323, 5.941, -7.142, -0.3153, -0.6004, -0.8669, -0.8884, -0.7425, -0.4958,
-      -0.1998, 0.106, 0.3883, 0.6263, 0.8926, 1.607, 3.109, -2.088, -0.9099, -0.3951, -0.2164, -0.04201, 0.1697, 0.3922, 0.5881,
-      0.7109, 0.703, 0.5039, 0.158, -0.5072, 1.053, 0.2168, -1.379, 6.401, -1.145, 0.288, -0.6718, -0.822, 1.016, 0.9215,
-      0.7198, -0.5384, 1.482e-13, 0.5384, -0.7198, -0.9215, -1.016, 0.822, 0.6718, -0.288, 1.145, -6.401, 1.379, -0.2168,
-      -1.053, 0.5072, -0.158, -0.5039, -0.703, -0.7109, -0.5881, -0.3922, -0.1697, 0.04201, 0.2164, 0.3951, 0.9099, 2.088,
-      -1.431, -0.5107, -0.1217, -0.002365, 0.1179, 0.2641, 0.4063, 0.5025, 0.5025, 0.3531, 0.08095, 0.002272, -0.2011, -1.027,
-      8.014, -9.03, -0.2209, 3.627, -1.117, 0.8952, 0.5027, -0.5444, -0.8768, -0.4632, 0.3352, -6.161e-14, -0.3352, 0.4632,
-      0.8768, 0.5444, -0.5027, -0.8952, 1.117, -3.627, 0.2209, 9.03, -8.014, 1.027, 0.2011, -0.002272, -0.08095, -0.3531,
-      -0.5025, -0.5025, -0.4063, -0.2641, -0.1179, 0.002365, 0.1217, 0.5107, 1.431, -0.9843, -0.2905, 0.01122, 0.08187, 0.1499,
-      0.231, 0.2916, 0.288, 0.179, 0.03178, -0.07188, -0.03211, 0.2534, -0.3309, 0.2825, 11.25, -7.727, -0.04149, 4.932, -1.006,
-      -0.7404, 0.4844, 0.5735, 0.2267, -0.08265, -1.24e-13, 0.08265, -0.2267, -0.5735, -0.4844, 0.7404, 1.006, -4.932, 0.04149,
-      7.727, -11.25, -0.2825, 0.3309, -0.2534, 0.03211, 0.07188, -0.03178, -0.179, -0.288, -0.2916, -0.231, -0.1499, -0.08187,
-      -0.01122, 0.2905, 0.9843, -0.6255, -0.1202, 0.1184, 0.1435, 0.1574, 0.1708, 0.1505, 0.07128, -0.01896, -0.03446, 0.04424,
-      -0.05652, 0.04673, 0.113, -1.012, 0.4011, 12.36, -5.4, -2.896, 0.8012, 1.245, -0.8428, -0.1132, -0.142, -0.02842, -3.021e-13,
-      0.02842, 0.142, 0.1132, 0.8428, -1.245, -0.8012, 2.896, 5.4, -12.36, -0.4011, 1.012, -0.113, -0.04673, 0.05652, -0.04424,
-      0.03446, 0.01896, -0.07128, -0.1505, -0.1708, -0.1574, -0.1435, -0.1184, 0.1202, 0.6255, -0.4071, -0.03269, 0.1609,
-      0.1408, 0.09721, 0.047, 0.003864, -0.02967, -0.0007292, 0.0001881, -0.001382, 0.01965, -0.07123, 0.02804, 0.386, -0.4396,
-      -0.8385, 1.187, 9.128, -1.322, -0.2495, 0.3481, 0.04907, 0.02745, 0.03516, -8.78e-14, -0.03516, -0.02745, -0.04907,
-      -0.3481, 0.2495, 1.322, -9.128, -1.187, 0.8385, 0.4396, -0.386, -0.02804, 0.07123, -0.01965, 0.001382, -0.0001881, 0.0007292,
-      0.02967, -0.003864, -0.047, -0.09721, -0.1408, -0.1609, 0.03269, 0.4071, -0.2899, 0.004736, 0.1707, 0.104, 0.01373,
-      -0.003734, 0.000265, 0.001706, 0.00169, -0.0009729, 0.002953, -0.003767, 0.01215, -0.02013, 0.01143, -0.007381, 0.04444,
-      -0.1934, 0.09388, -0.4222, 0.8071, -0.7276, 0.3912, -0.1456, 0.02443, -1.331e-13, -0.02443, 0.1456, -0.3912, 0.7276,
-      -0.8071, 0.4222, -0.09388, 0.1934, -0.04444, 0.007381, -0.01143, 0.02013, -0.01215, 0.003767, -0.002953, 0.0009729,
-      -0.00169, -0.001706, -0.000265, 0.003734, -0.01373, -0.104, -0.1707, -0.004736, 0.2899]
-    speed_m_s: [2.273e-06, -5.154e-06, 1.037e-06, -4.938e-07, 1.71e-05, 8.344e-06, 4.0e-06, 1.028e-05, -2.848e-05, 0.0001416,
-      5.719e-07, -6.864e-06, 6.962e-06, 2.984e-06, -3.984e-06, 2.678e-05, -0.0003334, -3.483e-06, 0.0002322, -1.445e-05, -3.611e-06,
-      8.232e-06, -3.416e-06, 1.163e-05, -0.0001067, 0.0004146, -0.0001067, 1.163e-05, -3.416e-06, 8.232e-06, -3.611e-06, -1.445e-05,
-      0.0002322, -3.483e-06, -0.0003334, 2.678e-05, -3.984e-06, 2.984e-06, 6.962e-06, -6.864e-06, 5.719e-07, 0.0001416, -2.848e-05,
-      1.028e-05, 4.0e-06, 8.344e-06, 1.71e-05, -4.938e-07, 1.037e-06, -5.154e-06, 2.273e-06, -7.871e-06, 9.93e-05, 0.0001798,
-      6.217e-07, -0.0006694, -0.001372, -0.001006, 2.057e-05, -8.605e-06, -2.156e-05, -1.196e-05, 2.017e-05, -2.712e-05, 1.431e-05,
-      -9.861e-06, -0.0006271, 0.0001006, -0.0005982, 3.137e-05, 7.165e-06, -0.0002879, 2.192e-06, 2.384e-05, -0.0002456, 0.001511,
-      0.001089, 0.001511, -0.0002456, 2.384e-05, 2.192e-06, -0.0002879, 7.165e-06, 3.137e-05, -0.0005982, 0.0001006, -0.0006271,
-      -9.861e-06, 1.431e-05, -2.712e-05, 2.017e-05, -1.196e-05, -2.156e-05, -8.605e-06, 2.057e-05, -0.001006, -0.001372, -0.0006694,
-      6.217e-07, 0.0001798, 9.93e-05, -7.871e-06, 0.0005699, -0.0001735, -0.0008481, -0.0009911, -1.748e-05, 0.0006768, 0.0001676,
-      -3.878e-05, 1.432e-05, 4.26e-05, -7.352e-06, 1.484e-08, -1.334e-05, 3.105e-05, -4.87e-05, 0.0005372, -2.897e-05, 0.0002727,
-      -1.974e-05, -7.962e-06, 0.0001424, -0.000206, -3.293e-05, 1.954e-05, -8.575e-05, -0.0001561, -8.575e-05, 1.954e-05,
-      -3.293e-05, -0.000206, 0.0001424, -7.962e-06, -1.974e-05, 0.0002727, -2.897e-05, 0.0005372, -4.87e-05, 3.105e-05, -1.334e-05,
-      1.484e-08, -7.352e-06, 4.26e-05, 1.432e-05, -3.878e-05, 0.0001676, 0.0006768, -1.748e-05, -0.0009911, -0.0008481, -0.0001735,
-      0.0005699, -0.0004235, -0.00165, -3.111e-05, 0.00105, 0.001122, 1.899e-05, 6.827e-06, 2.244e-05, -1.414e-05, -1.108e-05,
-      -8.817e-06, 2.698e-05, -1.482e-05, 1.935e-05, -2.986e-05, 0.0004629, -0.0002926, 0.0002458, -0.0001099, 1.322e-05, 2.163e-05,
-      0.0001126, 0.0002632, -7.411e-05, -3.765e-06, -2.559e-07, -3.765e-06, -7.411e-05, 0.0002632, 0.0001126, 2.163e-05, 1.322e-05,
-      -0.0001099, 0.0002458, -0.0002926, 0.0004629, -2.986e-05, 1.935e-05, -1.482e-05, 2.698e-05, -8.817e-06, -1.108e-05,
-      -1.414e-05, 2.244e-05, 6.827e-06, 1.899e-05, 0.001122, 0.00105, -3.111e-05, -0.00165, -0.0004235, -2.147e-05, 3.131e-05,
-      0.0007703, 0.0003931, -5.163e-06, -5.012e-05, -3.434e-05, -7.363e-06, 5.242e-06, 5.948e-06, 2.384e-06, -5.749e-07, -9.334e-05,
-      0.0001077, -0.0003038, 0.0001774, -0.0002464, 0.0001701, -1.292e-05, -2.547e-05, -8.15e-05, -1.756e-05, 2.385e-05, 0.0001879,
-      0.0002193, 0.0002122, 0.0002193, 0.0001879, 2.385e-05, -1.756e-05, -8.15e-05, -2.547e-05, -1.292e-05, 0.0001701, -0.0002464,
-      0.0001774, -0.0003038, 0.0001077, -9.334e-05, -5.749e-07, 2.384e-06, 5.948e-06, 5.242e-06, -7.363e-06, -3.434e-05, -5.012e-05,
-      -5.163e-06, 0.0003931, 0.0007703, 3.131e-05, -2.147e-05, 0.0004612, 0.0003223, 1.213e-05, -0.0001775, -7.363e-05, 2.512e-05,
-      2.741e-05, 4.377e-06, -2.294e-07, -8.414e-06, 1.291e-05, -2.272e-05, 3.142e-05, 0.0007557, -0.0004209, 8.697e-05, -9.425e-05,
-      1.807e-05, 1.788e-05, 1.624e-05, -7.414e-06, -1.885e-06, -5.11e-05, -2.07e-05, -1.392e-05, -1.113e-05, -1.392e-05, -2.07e-05,
-      -5.11e-05, -1.885e-06, -7.414e-06, 1.624e-05, 1.788e-05, 1.807e-05, -9.425e-05, 8.697e-05, -0.0004209, 0.0007557, 3.142e-05,
-      -2.272e-05, 1.291e-05, -8.414e-06, -2.294e-07, 4.377e-06, 2.741e-05, 2.512e-05, -7.363e-05, -0.0001775, 1.213e-05, 0.0003223,
-      0.0004612, 1.726e-05, -2.932e-05, -0.0001074, -8.254e-06, 3.394e-05, -4.985e-06, -1.44e-05, -4.745e-06, 2.91e-06, -2.394e-06,
-      8.954e-06, -2.434e-05, 0.0004761, -2.138e-05, -0.0001606, 6.063e-05, -2.748e-05, 5.055e-05, -7.414e-05, 1.241e-05, 4.593e-05,
-      -2.146e-05, 3.364e-06, -5.294e-06, -1.352e-05, -1.544e-05, -1.352e-05, -5.294e-06, 3.364e-06, -2.146e-05, 4.593e-05,
-      1.241e-05, -7.414e-05, 5.055e-05, -2.748e-05, 6.063e-05, -0.0001606, -2.138e-05, 0.0004761, -2.434e-05, 8.954e-06, -2.394e-06,
-      2.91e-06, -4.745e-06, -1.44e-05, -4.985e-06, 3.394e-05, -8.254e-06, -0.0001074, -2.932e-05, 1.726e-05, -2.357e-05, -1.382e-05,
-      2.017e-05, 1.267e-05, -4.705e-06, -3.817e-06, 5.241e-06, 2.011e-06, 7.625e-07, -6.671e-07, -1.674e-06, -8.103e-06, 0.0008497,
-      -0.0009674, -9.631e-06, 3.724e-05, -1.556e-05, -1.623e-05, 1.951e-05, 2.424e-06, -2.364e-05, 4.241e-05, 2.023e-05, 6.248e-06,
-      6.647e-06, 1.153e-05, 6.647e-06, 6.248e-06, 2.023e-05, 4.241e-05, -2.364e-05, 2.424e-06, 1.951e-05, -1.623e-05, -1.556e-05,
-      3.724e-05, -9.631e-06, -0.0009674, 0.0008497, -8.103e-06, -1.674e-06, -6.671e-07, 7.625e-07, 2.011e-06, 5.241e-06, -3.817e-06,
-      -4.705e-06, 1.267e-05, 2.017e-05, -1.382e-05, -2.357e-05, 1.016e-05, -1.357e-06, -5.373e-07, 1.498e-07, -1.374e-06,
-      1.625e-06, 5.046e-07, -1.422e-06, 1.378e-06, -2.282e-06, 5.582e-06, -2.052e-05, 0.0007028, -1.843e-05, -0.0003287, 4.497e-05,
-      5.968e-06, 8.246e-07, -0.0001704, -1.1e-05, 2.501e-05, -5.619e-06, -1.225e-05, -2.394e-06, 3.587e-07, 4.515e-06, 3.587e-07,
-      -2.394e-06, -1.225e-05, -5.619e-06, 2.501e-05, -1.1e-05, -0.0001704, 8.246e-07, 5.968e-06, 4.497e-05, -0.0003287, -1.843e-05,
-      0.0007028, -2.052e-05, 5.582e-06, -2.282e-06, 1.378e-06, -1.422e-06, 5.046e-07, 1.625e-06, -1.374e-06, 1.498e-07, -5.373e-07,
-      -1.357e-06, 1.016e-05, 3.987e-06, -1.165e-05, 3.02e-06, 3.572e-06, -4.402e-07, -2.794e-08, -5.65e-07, -1.007e-06, 2.036e-06,
-      -5.824e-06, 1.408e-05, -3.433e-05, 0.000243, 0.002007, -0.001444, -0.0003534, 0.0001371, 3.192e-05, 0.0001866, -0.0004749,
-      -0.000189, -1.399e-05, 1.447e-05, 1.488e-05, 2.845e-05, 1.94e-06, 2.845e-05, 1.488e-05, 1.447e-05, -1.399e-05, -0.000189,
-      -0.0004749, 0.0001866, 3.192e-05, 0.0001371, -0.0003534, -0.001444, 0.002007, 0.000243, -3.433e-05, 1.408e-05, -5.824e-06,
-      2.036e-06, -1.007e-06, -5.65e-07, -2.794e-08, -4.402e-07, 3.572e-06, 3.02e-06, -1.165e-05, 3.987e-06, 3.133e-06, -1.152e-05,
-      9.626e-06, 3.472e-06, -4.326e-07, 1.259e-06, 1.294e-06, 7.003e-07, 2.406e-06, -2.291e-06, 6.081e-06, -2.294e-06, -1.89e-05,
-      0.0008444, -0.0009499, -9.314e-06, -0.0005253, -3.168e-05, 0.000139, 0.0003058, 0.0006157, -0.0008694, -0.0007346, -0.0005201,
-      -0.0001314, 1.252e-05, -0.0001314, -0.0005201, -0.0007346, -0.0008694, 0.0006157, 0.0003058, 0.000139, -3.168e-05, -0.0005253,
-      -9.314e-06, -0.0009499, 0.0008444, -1.89e-05, -2.294e-06, 6.081e-06, -2.291e-06, 2.406e-06, 7.003e-07, 1.294e-06, 1.259e-06,
-      -4.326e-07, 3.472e-06, 9.626e-06, -1.152e-05, 3.133e-06, 3.164e-06, -1.51e-05, 6.849e-06, -1.254e-06, -2.774e-06, -1.427e-06,
-      -2.026e-06, -1.862e-06, -2.081e-06, -1.58e-07, -7.84e-06, 1.58e-05, -4.71e-05, 4.957e-05, 0.0001226, -0.001118, 0.001142,
-      -0.001558, -0.0005191, -4.653e-06, 0.0001621, 0.0003556, 0.0006016, 0.001247, -0.002009, -0.001674, -0.002009, 0.001247,
-      0.0006016, 0.0003556, 0.0001621, -4.653e-06, -0.0005191, -0.001558, 0.001142, -0.001118, 0.0001226, 4.957e-05, -4.71e-05,
-      1.58e-05, -7.84e-06, -1.58e-07, -2.081e-06, -1.862e-06, -2.026e-06, -1.427e-06, -2.774e-06, -1.254e-06, 6.849e-06, -1.51e-05,
-      3.164e-06, 6.247e-06, -9.962e-06, 1.465e-05, 3.344e-06, 2.428e-06, 3.567e-06, 3.041e-06, 3.491e-06, 2.131e-06, 5.278e-06,
-      -1.929e-06, 7.914e-06, 4.716e-06, -0.0001025, 3.557e-05, 0.0007688, -2.935e-05, 0.001231, -0.003254, -0.001473, -0.0003494,
-      1.067e-05, -3.372e-06, 0.0002057, 0.0008655, 0.001199, 0.0008655, 0.0002057, -3.372e-06, 1.067e-05, -0.0003494, -0.001473,
-      -0.003254, 0.001231, -2.935e-05, 0.0007688, 3.557e-05, -0.0001025, 4.716e-06, 7.914e-06, -1.929e-06, 5.278e-06, 2.131e-06,
-      3.491e-06, 3.041e-06, 3.567e-06, 2.428e-06, 3.344e-06, 1.465e-05, -9.962e-06, 6.247e-06, 2.247e-06, -2.171e-05, 9.779e-06,
-      -2.907e-06, -3.281e-06, -2.656e-06, -2.909e-06, -2.403e-06, -2.636e-06, -2.61e-06, -1.006e-08, -9.517e-06, 1.24e-05,
-      -2.435e-06, -2.519e-05, -0.0002765, 0.002507, 2.488e-05, 0.0009609, -0.004477, -0.002115, -0.0005963, -1.226e-05, -4.03e-06,
-      -1.153e-05, 6.093e-06, -1.153e-05, -4.03e-06, -1.226e-05, -0.0005963, -0.002115, -0.004477, 0.0009609, 2.488e-05, 0.002507,
-      -0.0002765, -2.519e-05, -2.435e-06, 1.24e-05, -9.517e-06, -1.006e-08, -2.61e-06, -2.636e-06, -2.403e-06, -2.909e-06,
-      -2.656e-06, -3.281e-06, -2.907e-06, 9.779e-06, -2.171e-05, 2.247e-06, -6.184e-06, -2.205e-05, 4.505e-06, -9.349e-06,
-      -7.846e-06, -6.467e-06, -7.54e-06, -7.445e-06, -6.757e-06, -9.513e-06, -4.249e-06, -1.197e-05, -7.017e-06, -1.493e-05,
-      2.859e-05, -8.288e-05, -0.001274, 0.003082, 0.0009185, 0.001664, 0.003901, -0.003221, -0.001832, -0.00157, -0.001659,
-      -0.001754, -0.001659, -0.00157, -0.001832, -0.003221, 0.003901, 0.001664, 0.0009185, 0.003082, -0.001274, -8.288e-05,
-      2.859e-05, -1.493e-05, -7.017e-06, -1.197e-05, -4.249e-06, -9.513e-06, -6.757e-06, -7.445e-06, -7.54e-06, -6.467e-06,
-      -7.846e-06, -9.349e-06, 4.505e-06, -2.205e-05, -6.184e-06, 2.343e-05, -6.366e-06, 3.222e-05, 1.691e-05, 1.144e-05, 1.39e-05,
-      1.367e-05, 1.345e-05, 1.41e-05, 1.271e-05, 1.441e-05, 1.035e-05, 2.187e-05, -2.479e-06, 2.051e-05, 0.0002366, -1.226e-05,
-      -0.001506, -0.003733, 0.003425, 0.002946, 0.004248, 0.005694, 0.006625, 0.007105, 0.007243, 0.007105, 0.006625, 0.005694,
-      0.004248, 0.002946, 0.003425, -0.003733, -0.001506, -1.226e-05, 0.0002366, 2.051e-05, -2.479e-06, 2.187e-05, 1.035e-05,
-      1.441e-05, 1.271e-05, 1.41e-05, 1.345e-05, 1.367e-05, 1.39e-05, 1.144e-05, 1.691e-05, 3.222e-05, -6.366e-06, 2.343e-05,
-      -8.549e-07, -2.957e-05, 1.199e-05, -5.686e-06, -5.987e-06, -4.639e-06, -5.132e-06, -4.794e-06, -4.795e-06, -4.825e-06,
-      -4.69e-06, -4.838e-06, -4.926e-06, -3.843e-06, -5.517e-06, -4.56e-06, -2.086e-06, 3.698e-06, 1.134e-05, -0.0007657,
-      -0.004111, 0.001695, -1.427e-05, -1.905e-05, -6.441e-06, -9.767e-07, -6.441e-06, -1.905e-05, -1.427e-05, 0.001695, -0.004111,
-      -0.0007657, 1.134e-05, 3.698e-06, -2.086e-06, -4.56e-06, -5.517e-06, -3.843e-06, -4.926e-06, -4.838e-06, -4.69e-06,
-      -4.825e-06, -4.795e-06, -4.794e-06, -5.132e-06, -4.639e-06, -5.987e-06, -5.686e-06, 1.199e-05, -2.957e-05, -8.549e-07]
+    curvature_1_m: [-0.1962, 1.101, -3.618, -15.85, -23.82, -24.33, -21.84, -14.18, -6.876, -4.005, 3.398, 9.995, 13.64, 16.75,
+      20.78, 26.49, 31.58, 10.22, -1.344, 0.8971, -0.9581, 0.1793, 0.5495, -0.1674, 0.1377, 8.917e-13, -0.1377, 0.1674, -0.5495,
+      -0.1793, 0.9581, -0.8971, 1.344, -10.22, -31.58, -26.49, -20.78, -16.75, -13.64, -9.995, -3.398, 4.005, 6.876, 14.18,
+      21.84, 24.33, 23.82, 15.85, 3.618, -1.101, 0.1962, -23.96, -33.55, -34.75, -32.51, -25.6, -16.81, -12.49, -10.71, -0.3314,
+      6.036, 9.63, 12.64, 17.25, 21.34, 25.01, 28.87, 0.8285, 1.678, -1.603, 0.8816, -0.8426, 0.5494, -0.1155, 1.253, -1.495,
+      7.661e-15, 1.495, -1.253, 0.1155, -0.5494, 0.8426, -0.8816, 1.603, -1.678, -0.8285, -28.87, -25.01, -21.34, -17.25,
+      -12.64, -9.63, -6.036, 0.3314, 10.71, 12.49, 16.81, 25.6, 32.51, 34.75, 33.55, 23.96, -40.87, -35.15, -25.73, -18.0,
+      -16.35, -15.56, -6.105, 1.201, 4.904, 8.384, 12.28, 15.47, 18.3, 20.9, 24.19, -1.068, 0.4697, -4.685, 0.5041, -0.0786,
+      0.6396, -0.6723, -0.4344, -0.7741, 1.157, 1.223e-13, -1.157, 0.7741, 0.4344, 0.6723, -0.6396, 0.0786, -0.5041, 4.685,
+      -0.4697, 1.068, -24.19, -20.9, -18.3, -15.47, -12.28, -8.384, -4.904, -1.201, 6.105, 15.56, 16.35, 18.0, 25.73, 35.15,
+      40.87, -26.31, -19.64, -19.89, -20.32, -17.75, -6.168, -1.88, 1.857, 5.065, 7.618, 9.875, 11.93, 13.84, 16.11, 24.93,
+      -6.093, 5.58, -1.1, 1.026, -0.2476, -0.4149, 0.4698, 0.6008, 0.8334, -0.9609, 1.206e-13, 0.9609, -0.8334, -0.6008, -0.4698,
+      0.4149, 0.2476, -1.026, 1.1, -5.58, 6.093, -24.93, -16.11, -13.84, -11.93, -9.875, -7.618, -5.065, -1.857, 1.88, 6.168,
+      17.75, 20.32, 19.89, 19.64, 26.31, -19.47, -21.71, -21.81, -14.72, -7.523, -3.281, -0.5162, 1.543, 3.363, 5.008, 6.529,
+      7.961, 9.452, 14.02, -4.563, -0.7808, 7.787, -1.0, 0.1781, -0.02686, 0.4492, -0.3194, -0.6714, -0.3652, 0.313, 6.086e-14,
+      -0.313, 0.3652, 0.6714, 0.3194, -0.4492, 0.02686, -0.1781, 1.0, -7.787, 0.7808, 4.563, -14.02, -9.452, -7.961, -6.529,
+      -5.008, -3.363, -1.543, 0.5162, 3.281, 7.523, 14.72, 21.81, 21.71, 19.47, -20.23, -20.64, -13.26, -6.729, -3.538, -1.788,
+      -0.3579, 0.9599, 2.184, 3.337, 4.434, 5.471, 6.753, 14.65, -2.17, 0.2013, 7.567, -1.555, 0.7415, 0.02675, -0.2656, 0.172,
+      0.5603, 0.1732, -0.06812, 2.015e-13, 0.06812, -0.1732, -0.5603, -0.172, 0.2656, -0.02675, -0.7415, 1.555, -7.567, -0.2013,
+      2.17, -14.65, -6.753, -5.471, -4.434, -3.337, -2.184, -0.9599, 0.3579, 1.788, 3.538, 6.729, 13.26, 20.64, 20.23, -17.74,
+      -11.39, -6.094, -3.401, -2.075, -1.077, -0.1247, 0.7941, 1.68, 2.533, 3.343, 4.08, 5.19, 15.92, -0.8811, -0.6089, 3.795,
+      -6.03, 0.3621, 0.3238, -0.1194, 0.03175, -0.3311, -0.1036, 0.01351, 7.116e-14, -0.01351, 0.1036, 0.3311, -0.03175, 0.1194,
+      -0.3238, -0.3621, 6.03, -3.795, 0.6089, 0.8811, -15.92, -5.19, -4.08, -3.343, -2.533, -1.68, -0.7941, 0.1247, 1.077,
+      2.075, 3.401, 6.094, 11.39, 17.74, -10.89, -5.939, -3.299, -1.968, -1.242, -0.573, 0.1079, 0.79, 1.46, 2.101, 2.683,
+      3.157, 4.097, -6.988, 0.4975, -0.4269, -0.2364, 5.504, -1.146, 0.5922, -0.3022, 0.0002932, 0.1543, 0.05847, -0.009878,
+      -1.118e-13, 0.009878, -0.05847, -0.1543, -0.0002932, 0.3022, -0.5922, 1.146, -5.504, 0.2364, 0.4269, -0.4975, 6.988,
+      -4.097, -3.157, -2.683, -2.101, -1.46, -0.79, -0.1079, 0.573, 1.242, 1.968, 3.299, 5.939, 10.89, -6.587, -3.842, -2.229,
+      -1.524, -1.065, -0.5817, -0.06757, 0.4572, 0.9685, 1.435, 1.813, 2.037, 2.665, 15.7, -1.09, 0.2864, -0.519, 1.841, -5.448,
+      0.8314, 0.3443, -0.09354, -0.1858, -0.06863, -0.02508, -1.918e-13, 0.02508, 0.06863, 0.1858, 0.09354, -0.3443, -0.8314,
+      5.448, -1.841, 0.519, -0.2864, 1.09, -15.7, -2.665, -2.037, -1.813, -1.435, -0.9685, -0.4572, 0.06757, 0.5817, 1.065,
+      1.524, 2.229, 3.842, 6.587, -4.478, -2.538, -1.507, -1.101, -0.7815, -0.4157, -0.0168, 0.3876, 0.7647, 1.072, 1.255,
+      1.232, 1.439, 12.1, -5.472, -0.154, 0.3381, -0.5952, 2.923, -4.103, -0.7968, 0.6444, 0.4216, 0.1996, 0.1195, -3.03e-13,
+      -0.1195, -0.1996, -0.4216, -0.6444, 0.7968, 4.103, -2.923, 0.5952, -0.3381, 0.154, 5.472, -12.1, -1.439, -1.232, -1.255,
+      -1.072, -0.7647, -0.3876, 0.0168, 0.4157, 0.7815, 1.101, 1.507, 2.538, 4.478, -3.035, -1.555, -0.8591, -0.6038, -0.3699,
+      -0.08795, 0.2197, 0.5196, 0.7721, 0.9262, 0.916, 0.6655, 0.3058, 5.248, -11.79, 2.019, -0.9496, 0.3018, -0.2805, 0.8013,
+      3.011, -2.563, -0.5878, -0.4873, -0.2306, -1.565e-13, 0.2306, 0.4873, 0.5878, 2.563, -3.011, -0.8013, 0.2805, -0.3018,
+      0.9496, -2.019, 11.79, -5.248, -0.3058, -0.6655, -0.916, -0.9262, -0.7721, -0.5196, -0.2197, 0.08795, 0.3699, 0.6038,
+      0.8591, 1.555, 3.035, -2.059, -0.8906, -0.3911, -0.2208, -0.04855, 0.1641, 0.39, 0.5912, 0.7215, 0.7232, 0.5358, 0.2154,
+      -0.4689, -0.09749, 13.34, -8.048, 5.648, -1.052, 0.2735, -0.6574, -0.8285, 1.037, 1.008, 0.5498, 0.2797, -1.293e-13,
+      -0.2797, -0.5498, -1.008, -1.037, 0.8285, 0.6574, -0.2735, 1.052, -5.648, 8.048, -13.34, 0.09749, 0.4689, -0.2154, -0.5358,
+      -0.7232, -0.7215, -0.5912, -0.39, -0.1641, 0.04855, 0.2208, 0.3911, 0.8906, 2.059, -1.433, -0.5104, -0.1332, -0.02034,
+      0.09919, 0.2477, 0.3945, 0.4976, 0.5062, 0.3657, 0.08704, -0.00716, -0.1376, -1.041, 5.24, -13.0, -0.3312, 4.146, -1.124,
+      0.8639, 0.4755, -0.5789, -0.8791, -0.4901, -0.214, -2.23e-13, 0.214, 0.4901, 0.8791, 0.5789, -0.4755, -0.8639, 1.124,
+      -4.146, 0.3312, 13.0, -5.24, 1.041, 0.1376, 0.00716, -0.08704, -0.3657, -0.5062, -0.4976, -0.3945, -0.2477, -0.09919,
+      0.02034, 0.1332, 0.5104, 1.433, -0.9904, -0.283, 0.01055, 0.0765, 0.1449, 0.2296, 0.2961, 0.3, 0.1993, 0.04737, -0.07022,
+      -0.05217, 0.2508, -0.2014, -0.0002605, 11.09, -7.486, -0.253, 4.745, -0.9697, -0.6805, 0.5163, 0.5697, 0.3197, 0.1547,
+      -1.991e-13, -0.1547, -0.3197, -0.5697, -0.5163, 0.6805, 0.9697, -4.745, 0.253, 7.486, -11.09, 0.0002605, 0.2014, -0.2508,
+      0.05217, 0.07022, -0.04737, -0.1993, -0.3, -0.2961, -0.2296, -0.1449, -0.0765, -0.01055, 0.283, 0.9904, -0.641, -0.118,
+      0.1154, 0.1372, 0.1528, 0.1707, 0.1559, 0.07553, -0.01255, -0.03831, 0.03846, -0.03329, 0.0005116, 0.1308, -0.8817,
+      0.3728, 11.84, -1.192, -3.915, 0.7087, 1.223, -0.9028, -0.1163, -0.1978, -0.09708, -1.068e-13, 0.09708, 0.1978, 0.1163,
+      0.9028, -1.223, -0.7087, 3.915, 1.192, -11.84, -0.3728, 0.8817, -0.1308, -0.0005116, 0.03329, -0.03846, 0.03831, 0.01255,
+      -0.07553, -0.1559, -0.1707, -0.1528, -0.1372, -0.1154, 0.118, 0.641, -0.4199, -0.02819, 0.1628, 0.1406, 0.09935, 0.05375,
+      0.008968, -0.03186, -0.003408, 0.003417, -0.006227, 0.02257, -0.06199, 0.01412, 0.3533, -0.4067, -0.8532, 0.9963, 9.017,
+      -1.306, -0.2038, 0.3798, 0.04762, 0.0418, 0.0502, 1.824e-13, -0.0502, -0.0418, -0.04762, -0.3798, 0.2038, 1.306, -9.017,
+      -0.9963, 0.8532, 0.4067, -0.3533, -0.01412, 0.06199, -0.02257, 0.006227, -0.003417, 0.003408, 0.03186, -0.008968, -0.05375,
+      -0.09935, -0.1406, -0.1628, 0.02819, 0.4199, -0.3031, 0.00891, 0.1738, 0.1061, 0.01771, -0.003941, -0.0002461, 0.001885,
+      0.001826, -0.00103, 0.003133, -0.004074, 0.01165, -0.01873, 0.01256, -0.006192, 0.05596, -0.1901, 0.1077, -0.4507, 0.8279,
+      -0.7288, 0.3317, -0.07398, -0.01805, -5.597e-13, 0.01805, 0.07398, -0.3317, 0.7288, -0.8279, 0.4507, -0.1077, 0.1901,
+      -0.05596, 0.006192, -0.01256, 0.01873, -0.01165, 0.004074, -0.003133, 0.00103, -0.001826, -0.001885, 0.0002461, 0.003941,
+      -0.01771, -0.1061, -0.1738, -0.00891, 0.3031]
+    speed_m_s: [2.422e-06, -4.943e-06, 1.468e-06, -1.149e-07, 1.789e-05, 7.992e-06, 4.165e-06, 8.645e-06, -2.634e-05, 0.0001907,
+      -1.396e-06, -4.435e-06, 4.495e-06, 5.957e-06, -6.912e-06, 2.892e-05, -0.0003214, -4.348e-06, 0.0001962, -1.325e-05,
+      -5.941e-06, 9.597e-06, -1.394e-06, -8.694e-07, 3.3e-07, -9.263e-06, 3.3e-07, -8.694e-07, -1.394e-06, 9.597e-06, -5.941e-06,
+      -1.325e-05, 0.0001962, -4.348e-06, -0.0003214, 2.892e-05, -6.912e-06, 5.957e-06, 4.495e-06, -4.435e-06, -1.396e-06,
+      0.0001907, -2.634e-05, 8.645e-06, 4.165e-06, 7.992e-06, 1.789e-05, -1.149e-07, 1.468e-06, -4.943e-06, 2.422e-06, -8.335e-06,
+      9.264e-05, 0.0001912, -4.801e-06, -0.0007466, -0.001463, -0.001048, 2.815e-05, -2.172e-05, -1.444e-05, -1.543e-05, 2.245e-05,
+      -2.856e-05, 1.484e-05, -9.205e-06, -0.0005979, 9.138e-05, -0.0005698, 3.085e-05, 8.149e-06, -0.0003142, -2.275e-06,
+      6.095e-05, -9.031e-05, 0.001797, 0.001365, 0.001797, -9.031e-05, 6.095e-05, -2.275e-06, -0.0003142, 8.149e-06, 3.085e-05,
+      -0.0005698, 9.138e-05, -0.0005979, -9.205e-06, 1.484e-05, -2.856e-05, 2.245e-05, -1.543e-05, -1.444e-05, -2.172e-05,
+      2.815e-05, -0.001048, -0.001463, -0.0007466, -4.801e-06, 0.0001912, 9.264e-05, -8.335e-06, 0.0005188, -0.0002821, -0.0009502,
+      -0.001037, -1.105e-05, 0.0006875, 7.281e-05, -6.757e-05, 1.886e-05, 3.332e-05, -8.356e-06, 1.364e-06, -1.471e-05, 2.845e-05,
+      -5.032e-05, 0.000478, -3.011e-05, 0.0002743, -2.204e-05, -2.231e-06, 0.0001611, -0.0002131, -9.993e-05, -1.683e-05,
+      -2.308e-05, -8.489e-05, -2.308e-05, -1.683e-05, -9.993e-05, -0.0002131, 0.0001611, -2.231e-06, -2.204e-05, 0.0002743,
+      -3.011e-05, 0.000478, -5.032e-05, 2.845e-05, -1.471e-05, 1.364e-06, -8.356e-06, 3.332e-05, 1.886e-05, -6.757e-05, 7.281e-05,
+      0.0006875, -1.105e-05, -0.001037, -0.0009502, -0.0002821, 0.0005188, -0.0005595, -0.00173, -2.851e-05, 0.001051, 0.00106,
+      1.316e-05, 9.073e-06, 1.801e-05, -1.568e-05, -1.18e-05, -6.223e-06, 2.02e-05, -1.11e-05, 2.199e-05, -2.699e-05, 0.0003757,
+      -0.0002771, 0.0002615, -0.0001015, 1.245e-06, 2.677e-05, 0.0001318, 0.000172, 0.0003138, -7.756e-05, 1.59e-05, -7.756e-05,
+      0.0003138, 0.000172, 0.0001318, 2.677e-05, 1.245e-06, -0.0001015, 0.0002615, -0.0002771, 0.0003757, -2.699e-05, 2.199e-05,
+      -1.11e-05, 2.02e-05, -6.223e-06, -1.18e-05, -1.568e-05, 1.801e-05, 9.073e-06, 1.316e-05, 0.00106, 0.001051, -2.851e-05,
+      -0.00173, -0.0005595, -2.167e-05, 5.276e-05, 0.0007983, 0.0003153, -6.621e-06, -3.606e-05, -3.0e-05, -4.154e-06, 4.25e-06,
+      1.161e-05, -7.823e-06, 1.092e-05, -2.548e-05, 0.0001093, -0.0005551, 0.0001059, -0.0001817, 0.0001581, -3.049e-06, -2.526e-05,
+      -9.783e-05, -1.893e-05, -6.883e-06, 3.155e-05, 0.0002181, 0.0002864, 0.0002181, 3.155e-05, -6.883e-06, -1.893e-05, -9.783e-05,
+      -2.526e-05, -3.049e-06, 0.0001581, -0.0001817, 0.0001059, -0.0005551, 0.0001093, -2.548e-05, 1.092e-05, -7.823e-06,
+      1.161e-05, 4.25e-06, -4.154e-06, -3.0e-05, -3.606e-05, -6.621e-06, 0.0003153, 0.0007983, 5.276e-05, -2.167e-05, 0.0004227,
+      0.0003917, 8.219e-06, -0.0001801, -7.145e-05, 2.879e-05, 2.547e-05, 3.257e-06, -2.31e-06, -4.41e-06, 3.362e-07, 7.529e-06,
+      -2.332e-05, 0.0004555, -0.0008734, 2.491e-05, -3.458e-05, 1.599e-05, 1.241e-05, 2.39e-05, -1.129e-05, 7.682e-06, -1.794e-05,
+      -4.375e-05, -1.978e-05, -9.718e-06, -1.978e-05, -4.375e-05, -1.794e-05, 7.682e-06, -1.129e-05, 2.39e-05, 1.241e-05,
+      1.599e-05, -3.458e-05, 2.491e-05, -0.0008734, 0.0004555, -2.332e-05, 7.529e-06, 3.362e-07, -4.41e-06, -2.31e-06, 3.257e-06,
+      2.547e-05, 2.879e-05, -7.145e-05, -0.0001801, 8.219e-06, 0.0003917, 0.0004227, 1.942e-05, -3.225e-05, -7.908e-05, -4.723e-06,
+      3.237e-05, -6.714e-06, -1.385e-05, -4.624e-06, 5.043e-06, -5.83e-06, 1.537e-05, -2.89e-05, 2.698e-05, 0.001113, -0.0008423,
+      1.386e-05, -6.311e-06, 2.535e-05, -4.437e-05, 9.506e-06, 7.334e-05, -2.176e-05, -3.41e-06, 1.748e-06, -7.846e-06, -1.529e-05,
+      -7.846e-06, 1.748e-06, -3.41e-06, -2.176e-05, 7.334e-05, 9.506e-06, -4.437e-05, 2.535e-05, -6.311e-06, 1.386e-05, -0.0008423,
+      0.001113, 2.698e-05, -2.89e-05, 1.537e-05, -5.83e-06, 5.043e-06, -4.624e-06, -1.385e-05, -6.714e-06, 3.237e-05, -4.723e-06,
+      -7.908e-05, -3.225e-05, 1.942e-05, -2.766e-05, -1.137e-05, 2.238e-05, 1.102e-05, -4.964e-06, -3.62e-06, 5.998e-06, 9.081e-08,
+      4.724e-06, -1.051e-05, 1.87e-05, -6.055e-05, 0.0001133, -0.002404, -0.0007518, 4.446e-05, -1.162e-06, -2.696e-05, 2.257e-05,
+      2.28e-06, -2.584e-05, 3.024e-05, 2.532e-05, 5.733e-06, 3.356e-07, 4.545e-06, 3.356e-07, 5.733e-06, 2.532e-05, 3.024e-05,
+      -2.584e-05, 2.28e-06, 2.257e-05, -2.696e-05, -1.162e-06, 4.446e-05, -0.0007518, -0.002404, 0.0001133, -6.055e-05, 1.87e-05,
+      -1.051e-05, 4.724e-06, 9.081e-08, 5.998e-06, -3.62e-06, -4.964e-06, 1.102e-05, 2.238e-05, -1.137e-05, -2.766e-05, 1.325e-05,
+      -2.608e-06, -1.678e-06, 5.383e-07, -1.067e-06, 1.414e-06, 1.007e-06, -2.868e-06, 4.808e-06, -9.108e-06, 1.833e-05, -6.957e-05,
+      4.178e-05, 0.00181, -0.001089, -8.977e-06, 4.134e-05, 2.639e-06, -0.0001863, -8.207e-06, 2.648e-05, -7.405e-06, -1.548e-05,
+      2.403e-06, 2.223e-05, 2.998e-05, 2.223e-05, 2.403e-06, -1.548e-05, -7.405e-06, 2.648e-05, -8.207e-06, -0.0001863, 2.639e-06,
+      4.134e-05, -8.977e-06, -0.001089, 0.00181, 4.178e-05, -6.957e-05, 1.833e-05, -9.108e-06, 4.808e-06, -2.868e-06, 1.007e-06,
+      1.414e-06, -1.067e-06, 5.383e-07, -1.678e-06, -2.608e-06, 1.325e-05, 3.124e-06, -1.184e-05, 3.393e-06, 3.822e-06, -5.547e-07,
+      -1.689e-07, -3.159e-07, -1.444e-06, 2.705e-06, -6.349e-06, 1.216e-05, -2.1e-05, -5.176e-07, 0.001371, -0.002119, -0.0007548,
+      1.539e-05, 3.065e-05, 0.0002797, -0.0003864, -0.0001357, -9.471e-06, 1.43e-05, 5.64e-06, -3.667e-06, -1.799e-05, -3.667e-06,
+      5.64e-06, 1.43e-05, -9.471e-06, -0.0001357, -0.0003864, 0.0002797, 3.065e-05, 1.539e-05, -0.0007548, -0.002119, 0.001371,
+      -5.176e-07, -2.1e-05, 1.216e-05, -6.349e-06, 2.705e-06, -1.444e-06, -3.159e-07, -1.689e-07, -5.547e-07, 3.822e-06, 3.393e-06,
+      -1.184e-05, 3.124e-06, 3.322e-06, -1.183e-05, 9.963e-06, 3.457e-06, -4.593e-07, 1.346e-06, 1.233e-06, 1.053e-06, 1.351e-06,
+      8.139e-07, -1.542e-06, 1.213e-05, -2.649e-05, 0.0006248, -0.0009062, 1.165e-05, -0.00109, -0.0002816, 0.0001591, 0.000461,
+      0.0007258, -0.000947, -0.0009873, -0.001158, -0.001302, -0.001339, -0.001302, -0.001158, -0.0009873, -0.000947, 0.0007258,
+      0.000461, 0.0001591, -0.0002816, -0.00109, 1.165e-05, -0.0009062, 0.0006248, -2.649e-05, 1.213e-05, -1.542e-06, 8.139e-07,
+      1.351e-06, 1.053e-06, 1.233e-06, 1.346e-06, -4.593e-07, 3.457e-06, 9.963e-06, -1.183e-05, 3.322e-06, 3.403e-06, -1.566e-05,
+      7.087e-06, -1.279e-06, -2.856e-06, -1.43e-06, -2.225e-06, -1.469e-06, -3.102e-06, 1.544e-06, -9.419e-06, 1.252e-05,
+      -2.489e-05, 5.214e-05, 0.0007918, -0.0009834, 0.001086, -0.002215, -0.0007987, -1.462e-05, 0.0001466, 0.000226, 0.0003339,
+      0.000485, 0.0006084, 0.0006599, 0.0006084, 0.000485, 0.0003339, 0.000226, 0.0001466, -1.462e-05, -0.0007987, -0.002215,
+      0.001086, -0.0009834, 0.0007918, 5.214e-05, -2.489e-05, 1.252e-05, -9.419e-06, 1.544e-06, -3.102e-06, -1.469e-06, -2.225e-06,
+      -1.43e-06, -2.856e-06, -1.279e-06, 7.087e-06, -1.566e-05, 3.403e-06, 6.215e-06, -1.031e-05, 1.516e-05, 3.428e-06, 2.465e-06,
+      3.732e-06, 2.974e-06, 3.776e-06, 2.021e-06, 5.05e-06, -2.604e-07, 6.029e-06, 5.759e-06, -4.614e-05, 1.026e-05, 0.001332,
+      -2.611e-05, 0.001055, -0.003881, -0.001656, -0.000362, 1.363e-05, 9.814e-06, -1.114e-05, 5.762e-06, 5.687e-06, 5.762e-06,
+      -1.114e-05, 9.814e-06, 1.363e-05, -0.000362, -0.001656, -0.003881, 0.001055, -2.611e-05, 0.001332, 1.026e-05, -4.614e-05,
+      5.759e-06, 6.029e-06, -2.604e-07, 5.05e-06, 2.021e-06, 3.776e-06, 2.974e-06, 3.732e-06, 2.465e-06, 3.428e-06, 1.516e-05,
+      -1.031e-05, 6.215e-06, 2.565e-06, -2.241e-05, 1.009e-05, -2.993e-06, -3.413e-06, -2.732e-06, -2.963e-06, -2.49e-06,
+      -2.581e-06, -2.744e-06, -8.056e-07, -6.851e-06, 4.347e-06, 1.596e-05, -2.076e-05, -0.0005957, 0.002794, 7.428e-05, 0.0009294,
+      -0.004561, -0.002168, -0.0006415, -1.859e-05, 1.803e-05, -9.513e-06, -4.983e-06, -9.513e-06, 1.803e-05, -1.859e-05,
+      -0.0006415, -0.002168, -0.004561, 0.0009294, 7.428e-05, 0.002794, -0.0005957, -2.076e-05, 1.596e-05, 4.347e-06, -6.851e-06,
+      -8.056e-07, -2.744e-06, -2.581e-06, -2.49e-06, -2.963e-06, -2.732e-06, -3.413e-06, -2.993e-06, 1.009e-05, -2.241e-05,
+      2.565e-06, -6.386e-06, -2.27e-05, 4.844e-06, -9.621e-06, -8.009e-06, -6.571e-06, -7.728e-06, -7.586e-06, -7.055e-06,
+      -9.188e-06, -5.464e-06, -1.038e-05, -8.173e-06, -1.872e-05, 2.279e-05, -0.000208, -0.001773, 0.002573, 0.001314, 0.00185,
+      0.003978, -0.003508, -0.00211, -0.001677, -0.001549, -0.001499, -0.001549, -0.001677, -0.00211, -0.003508, 0.003978,
+      0.00185, 0.001314, 0.002573, -0.001773, -0.000208, 2.279e-05, -1.872e-05, -8.173e-06, -1.038e-05, -5.464e-06, -9.188e-06,
+      -7.055e-06, -7.586e-06, -7.728e-06, -6.571e-06, -8.009e-06, -9.621e-06, 4.844e-06, -2.27e-05, -6.386e-06, 2.408e-05,
+      -6.719e-06, 3.38e-05, 1.75e-05, 1.159e-05, 1.423e-05, 1.396e-05, 1.385e-05, 1.427e-05, 1.318e-05, 1.478e-05, 9.683e-06,
+      2.477e-05, -6.965e-06, 2.964e-05, 0.0003115, -2.55e-05, -0.001917, -0.004656, 0.00331, 0.001899, 0.002924, 0.004913,
+      0.006403, 0.007266, 0.007625, 0.007266, 0.006403, 0.004913, 0.002924, 0.001899, 0.00331, -0.004656, -0.001917, -2.55e-05,
+      0.0003115, 2.964e-05, -6.965e-06, 2.477e-05, 9.683e-06, 1.478e-05, 1.318e-05, 1.427e-05, 1.385e-05, 1.396e-05, 1.423e-05,
+      1.159e-05, 1.75e-05, 3.38e-05, -6.719e-06, 2.408e-05, -8.341e-07, -3.043e-05, 1.237e-05, -5.784e-06, -6.163e-06, -4.729e-06,
+      -5.274e-06, -4.873e-06, -4.959e-06, -4.813e-06, -5.026e-06, -4.503e-06, -5.806e-06, -2.776e-06, -8.047e-06, -6.102e-07,
+      -6.892e-06, 1.543e-05, 2.717e-06, -0.001308, -0.005762, 0.0008657, -0.0001979, 2.592e-05, -0.001037, -2.829e-06, -0.001037,
+      2.592e-05, -0.0001979, 0.0008657, -0.005762, -0.001308, 2.717e-06, 1.543e-05, -6.892e-06, -6.102e-07, -8.047e-06, -2.776e-06,
+      -5.806e-06, -4.503e-06, -5.026e-06, -4.813e-06, -4.959e-06, -4.873e-06, -5.274e-06, -4.729e-06, -6.163e-06, -5.784e-06,
+      1.237e-05, -3.043e-05, -8.341e-07]

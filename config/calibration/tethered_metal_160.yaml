@@ -15,879 +15,879 @@ provenance:
   seconds_per_point: 6.0
   transient_s: 1.5
   jobs: 1
-  run_time_s: 27.2
+  run_time_s: 28.5
   fit: grid resolution (robot_control.lookup_fit.grid_fit_options)
 points:
-- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.000198116, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -240.0, speed_m_s: 0.000318671, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -230.0, speed_m_s: 0.000492378, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -220.0, speed_m_s: 0.00066069, curvature_1_m: 91.41, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -210.0, speed_m_s: 0.00105198, curvature_1_m: 70.6786, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.00202125, curvature_1_m: 33.1521, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -190.0, speed_m_s: 0.00324379, curvature_1_m: 16.7049, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -180.0, speed_m_s: 0.00472652, curvature_1_m: 10.0203, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -170.0, speed_m_s: 0.00601681, curvature_1_m: 12.7649, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -160.0, speed_m_s: 0.00762374, curvature_1_m: 20.4013, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0113205, curvature_1_m: 29.1554, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -140.0, speed_m_s: 0.0160101, curvature_1_m: 34.3783, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -130.0, speed_m_s: 0.0196915, curvature_1_m: 39.6112, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -120.0, speed_m_s: 0.0215089, curvature_1_m: 49.0065, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -110.0, speed_m_s: 0.0224653, curvature_1_m: 53.1252, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0223501, curvature_1_m: 54.4506, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -90.0, speed_m_s: 0.0170046, curvature_1_m: 38.3568, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -80.0, speed_m_s: 0.0158021, curvature_1_m: 31.937, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -70.0, speed_m_s: 0.0154507, curvature_1_m: 34.333, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -60.0, speed_m_s: 0.0143735, curvature_1_m: 36.312, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.0128172, curvature_1_m: 37.3638, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -40.0, speed_m_s: 0.011331, curvature_1_m: 28.3669, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -30.0, speed_m_s: 0.0137424, curvature_1_m: 12.362, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -20.0, speed_m_s: 0.011945, curvature_1_m: 11.1339, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -10.0, speed_m_s: 0.00510709, curvature_1_m: 22.8029, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.00461346, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 100.0, bias_v: 10.0, speed_m_s: 0.00510709, curvature_1_m: -22.8029, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 20.0, speed_m_s: 0.011945, curvature_1_m: -11.1339, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 30.0, speed_m_s: 0.0137424, curvature_1_m: -12.362, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 40.0, speed_m_s: 0.011331, curvature_1_m: -28.3669, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.0128172, curvature_1_m: -37.3638, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 60.0, speed_m_s: 0.0143735, curvature_1_m: -36.312, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 70.0, speed_m_s: 0.0154507, curvature_1_m: -34.333, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 80.0, speed_m_s: 0.0158021, curvature_1_m: -31.937, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 90.0, speed_m_s: 0.0170046, curvature_1_m: -38.3568, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0223501, curvature_1_m: -54.4506, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 110.0, speed_m_s: 0.0224653, curvature_1_m: -53.1252, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 120.0, speed_m_s: 0.0215089, curvature_1_m: -49.0065, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 130.0, speed_m_s: 0.0196915, curvature_1_m: -39.6112, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 140.0, speed_m_s: 0.0160101, curvature_1_m: -34.3783, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0113205, curvature_1_m: -29.1554, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 160.0, speed_m_s: 0.00762374, curvature_1_m: -20.4013, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 170.0, speed_m_s: 0.00601681, curvature_1_m: -12.7649, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 180.0, speed_m_s: 0.00472652, curvature_1_m: -10.0203, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 190.0, speed_m_s: 0.00324379, curvature_1_m: -16.7049, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.00202125, curvature_1_m: -33.1521, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 210.0, speed_m_s: 0.00105198, curvature_1_m: -70.6786, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 220.0, speed_m_s: 0.00066069, curvature_1_m: -91.41, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 230.0, speed_m_s: 0.000492378, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: 240.0, speed_m_s: 0.000318671, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.000198116, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.00100417, curvature_1_m: 92.8885, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -240.0, speed_m_s: 0.00125461, curvature_1_m: 82.282, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -230.0, speed_m_s: 0.00204947, curvature_1_m: 47.0226, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -220.0, speed_m_s: 0.003101, curvature_1_m: 27.3339, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -210.0, speed_m_s: 0.00445842, curvature_1_m: 17.2822, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.0060511, curvature_1_m: 14.1273, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -190.0, speed_m_s: 0.00740958, curvature_1_m: 19.0726, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -180.0, speed_m_s: 0.00866816, curvature_1_m: 27.3434, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -170.0, speed_m_s: 0.0124981, curvature_1_m: 35.6745, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -160.0, speed_m_s: 0.0173921, curvature_1_m: 39.976, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0212153, curvature_1_m: 43.4408, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -140.0, speed_m_s: 0.0237439, curvature_1_m: 52.9505, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -130.0, speed_m_s: 0.0262734, curvature_1_m: 58.889, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -120.0, speed_m_s: 0.0277584, curvature_1_m: 61.1576, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -110.0, speed_m_s: 0.0279772, curvature_1_m: 61.5478, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.021352, curvature_1_m: 43.4916, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -90.0, speed_m_s: 0.019754, curvature_1_m: 41.1741, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -80.0, speed_m_s: 0.0179232, curvature_1_m: 33.5442, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -70.0, speed_m_s: 0.0175875, curvature_1_m: 34.6214, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -60.0, speed_m_s: 0.0165371, curvature_1_m: 35.3242, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.01523, curvature_1_m: 36.2493, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -40.0, speed_m_s: 0.0132398, curvature_1_m: 35.9393, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -30.0, speed_m_s: 0.0154984, curvature_1_m: 9.03059, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -20.0, speed_m_s: 0.0153563, curvature_1_m: 6.94288, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -10.0, speed_m_s: 0.0201631, curvature_1_m: 8.45499, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.0191271, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 125.0, bias_v: 10.0, speed_m_s: 0.0201631, curvature_1_m: -8.45499, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 20.0, speed_m_s: 0.0153563, curvature_1_m: -6.94288, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 30.0, speed_m_s: 0.0154984, curvature_1_m: -9.03059, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 40.0, speed_m_s: 0.0132398, curvature_1_m: -35.9393, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.01523, curvature_1_m: -36.2493, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 60.0, speed_m_s: 0.0165371, curvature_1_m: -35.3242, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 70.0, speed_m_s: 0.0175875, curvature_1_m: -34.6214, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 80.0, speed_m_s: 0.0179232, curvature_1_m: -33.5442, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 90.0, speed_m_s: 0.019754, curvature_1_m: -41.1741, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.021352, curvature_1_m: -43.4916, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 110.0, speed_m_s: 0.0279772, curvature_1_m: -61.5478, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 120.0, speed_m_s: 0.0277584, curvature_1_m: -61.1576, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 130.0, speed_m_s: 0.0262734, curvature_1_m: -58.889, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 140.0, speed_m_s: 0.0237439, curvature_1_m: -52.9505, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0212153, curvature_1_m: -43.4408, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 160.0, speed_m_s: 0.0173921, curvature_1_m: -39.976, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 170.0, speed_m_s: 0.0124981, curvature_1_m: -35.6745, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 180.0, speed_m_s: 0.00866816, curvature_1_m: -27.3434, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 190.0, speed_m_s: 0.00740958, curvature_1_m: -19.0726, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.0060511, curvature_1_m: -14.1273, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 210.0, speed_m_s: 0.00445842, curvature_1_m: -17.2822, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 220.0, speed_m_s: 0.003101, curvature_1_m: -27.3339, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 230.0, speed_m_s: 0.00204947, curvature_1_m: -47.0226, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 240.0, speed_m_s: 0.00125461, curvature_1_m: -82.282, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.00100417, curvature_1_m: -92.8885, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00274163, curvature_1_m: 44.1873, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -240.0, speed_m_s: 0.00385265, curvature_1_m: 29.7849, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -230.0, speed_m_s: 0.00526539, curvature_1_m: 22.2546, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -220.0, speed_m_s: 0.0068964, curvature_1_m: 20.8789, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -210.0, speed_m_s: 0.00860331, curvature_1_m: 24.79, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.0092648, curvature_1_m: 34.1431, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -190.0, speed_m_s: 0.0122809, curvature_1_m: 42.6312, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -180.0, speed_m_s: 0.0172557, curvature_1_m: 46.6099, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -170.0, speed_m_s: 0.0211403, curvature_1_m: 49.8586, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -160.0, speed_m_s: 0.0246542, curvature_1_m: 52.717, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0276659, curvature_1_m: 60.6252, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -140.0, speed_m_s: 0.0308484, curvature_1_m: 65.1806, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -130.0, speed_m_s: 0.0330217, curvature_1_m: 66.8515, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -120.0, speed_m_s: 0.0337846, curvature_1_m: 66.9506, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -110.0, speed_m_s: 0.0257277, curvature_1_m: 41.1382, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0229615, curvature_1_m: 38.5223, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -90.0, speed_m_s: 0.0198273, curvature_1_m: 32.3018, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -80.0, speed_m_s: 0.0204202, curvature_1_m: 32.348, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -70.0, speed_m_s: 0.0201705, curvature_1_m: 32.5573, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -60.0, speed_m_s: 0.0192407, curvature_1_m: 32.1178, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0179982, curvature_1_m: 32.2738, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -40.0, speed_m_s: 0.0164772, curvature_1_m: 31.9197, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -30.0, speed_m_s: 0.0147605, curvature_1_m: 29.4006, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -20.0, speed_m_s: 0.0165479, curvature_1_m: 3.52016, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -10.0, speed_m_s: 0.029431, curvature_1_m: 7.36098, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.0281908, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 150.0, bias_v: 10.0, speed_m_s: 0.029431, curvature_1_m: -7.36098, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 20.0, speed_m_s: 0.0165479, curvature_1_m: -3.52016, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 30.0, speed_m_s: 0.0147605, curvature_1_m: -29.4006, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 40.0, speed_m_s: 0.0164772, curvature_1_m: -31.9197, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0179982, curvature_1_m: -32.2738, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 60.0, speed_m_s: 0.0192407, curvature_1_m: -32.1178, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 70.0, speed_m_s: 0.0201705, curvature_1_m: -32.5573, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 80.0, speed_m_s: 0.0204202, curvature_1_m: -32.348, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 90.0, speed_m_s: 0.0198273, curvature_1_m: -32.3018, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0229615, curvature_1_m: -38.5223, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 110.0, speed_m_s: 0.0257277, curvature_1_m: -41.1382, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 120.0, speed_m_s: 0.0337846, curvature_1_m: -66.9506, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 130.0, speed_m_s: 0.0330217, curvature_1_m: -66.8515, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 140.0, speed_m_s: 0.0308484, curvature_1_m: -65.1806, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0276659, curvature_1_m: -60.6252, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 160.0, speed_m_s: 0.0246542, curvature_1_m: -52.717, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 170.0, speed_m_s: 0.0211403, curvature_1_m: -49.8586, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 180.0, speed_m_s: 0.0172557, curvature_1_m: -46.6099, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 190.0, speed_m_s: 0.0122809, curvature_1_m: -42.6312, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.0092648, curvature_1_m: -34.1431, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 210.0, speed_m_s: 0.00860331, curvature_1_m: -24.79, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 220.0, speed_m_s: 0.0068964, curvature_1_m: -20.8789, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 230.0, speed_m_s: 0.00526539, curvature_1_m: -22.2546, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 240.0, speed_m_s: 0.00385265, curvature_1_m: -29.7849, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00274163, curvature_1_m: -44.1873, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00574082, curvature_1_m: 29.5835, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -240.0, speed_m_s: 0.00736802, curvature_1_m: 29.0438, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -230.0, speed_m_s: 0.00913, curvature_1_m: 31.9183, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -220.0, speed_m_s: 0.0101449, curvature_1_m: 40.083, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -210.0, speed_m_s: 0.0110382, curvature_1_m: 50.3601, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0158679, curvature_1_m: 54.6168, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -190.0, speed_m_s: 0.0199711, curvature_1_m: 57.8051, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -180.0, speed_m_s: 0.0239421, curvature_1_m: 58.7104, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -170.0, speed_m_s: 0.0277855, curvature_1_m: 59.4712, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -160.0, speed_m_s: 0.0313043, curvature_1_m: 64.4683, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0348616, curvature_1_m: 69.1764, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -140.0, speed_m_s: 0.0379317, curvature_1_m: 70.9131, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -130.0, speed_m_s: 0.039492, curvature_1_m: 71.0787, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -120.0, speed_m_s: 0.0398082, curvature_1_m: 70.0159, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -110.0, speed_m_s: 0.0306424, curvature_1_m: 40.9399, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.027069, curvature_1_m: 36.7448, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -90.0, speed_m_s: 0.0225318, curvature_1_m: 30.3222, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -80.0, speed_m_s: 0.0232925, curvature_1_m: 29.8251, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -70.0, speed_m_s: 0.0232217, curvature_1_m: 29.4254, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -60.0, speed_m_s: 0.0225188, curvature_1_m: 28.2191, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0214892, curvature_1_m: 27.5437, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -40.0, speed_m_s: 0.0201453, curvature_1_m: 26.643, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -30.0, speed_m_s: 0.0188997, curvature_1_m: 24.0428, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -20.0, speed_m_s: 0.0180071, curvature_1_m: 18.7614, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -10.0, speed_m_s: 0.0175626, curvature_1_m: 10.5655, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0175032, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 175.0, bias_v: 10.0, speed_m_s: 0.0175626, curvature_1_m: -10.5655, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 20.0, speed_m_s: 0.0180071, curvature_1_m: -18.7614, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 30.0, speed_m_s: 0.0188997, curvature_1_m: -24.0428, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 40.0, speed_m_s: 0.0201453, curvature_1_m: -26.643, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0214892, curvature_1_m: -27.5437, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 60.0, speed_m_s: 0.0225188, curvature_1_m: -28.2191, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 70.0, speed_m_s: 0.0232217, curvature_1_m: -29.4254, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 80.0, speed_m_s: 0.0232925, curvature_1_m: -29.8251, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 90.0, speed_m_s: 0.0225318, curvature_1_m: -30.3222, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.027069, curvature_1_m: -36.7448, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 110.0, speed_m_s: 0.0306424, curvature_1_m: -40.9399, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 120.0, speed_m_s: 0.0398082, curvature_1_m: -70.0159, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 130.0, speed_m_s: 0.039492, curvature_1_m: -71.0787, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 140.0, speed_m_s: 0.0379317, curvature_1_m: -70.9131, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0348616, curvature_1_m: -69.1764, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 160.0, speed_m_s: 0.0313043, curvature_1_m: -64.4683, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 170.0, speed_m_s: 0.0277855, curvature_1_m: -59.4712, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 180.0, speed_m_s: 0.0239421, curvature_1_m: -58.7104, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 190.0, speed_m_s: 0.0199711, curvature_1_m: -57.8051, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0158679, curvature_1_m: -54.6168, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 210.0, speed_m_s: 0.0110382, curvature_1_m: -50.3601, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 220.0, speed_m_s: 0.0101449, curvature_1_m: -40.083, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 230.0, speed_m_s: 0.00913, curvature_1_m: -31.9183, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 240.0, speed_m_s: 0.00736802, curvature_1_m: -29.0438, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00574082, curvature_1_m: -29.5835, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.00927098, curvature_1_m: 40.7526, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -240.0, speed_m_s: 0.0109685, curvature_1_m: 44.439, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -230.0, speed_m_s: 0.0115331, curvature_1_m: 55.7512, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -220.0, speed_m_s: 0.0131849, curvature_1_m: 64.9915, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -210.0, speed_m_s: 0.0179625, curvature_1_m: 67.084, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0221949, curvature_1_m: 66.9936, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -190.0, speed_m_s: 0.0263398, curvature_1_m: 65.915, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -180.0, speed_m_s: 0.0303258, curvature_1_m: 65.5871, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -170.0, speed_m_s: 0.0342921, curvature_1_m: 66.5148, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -160.0, speed_m_s: 0.0382605, curvature_1_m: 70.861, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0421084, curvature_1_m: 73.5584, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -140.0, speed_m_s: 0.0447439, curvature_1_m: 74.1031, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -130.0, speed_m_s: 0.0458767, curvature_1_m: 73.3985, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -120.0, speed_m_s: 0.0411834, curvature_1_m: 46.1939, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -110.0, speed_m_s: 0.031406, curvature_1_m: 33.0925, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0316819, curvature_1_m: 34.6124, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -90.0, speed_m_s: 0.0254603, curvature_1_m: 27.6122, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -80.0, speed_m_s: 0.0265184, curvature_1_m: 26.7763, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -70.0, speed_m_s: 0.0267495, curvature_1_m: 25.962, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -60.0, speed_m_s: 0.0271584, curvature_1_m: 24.5609, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0258212, curvature_1_m: 22.9617, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -40.0, speed_m_s: 0.0249424, curvature_1_m: 21.2864, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -30.0, speed_m_s: 0.0240477, curvature_1_m: 18.5729, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -20.0, speed_m_s: 0.023438, curvature_1_m: 14.0057, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -10.0, speed_m_s: 0.0232446, curvature_1_m: 7.2647, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0231095, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 200.0, bias_v: 10.0, speed_m_s: 0.0232446, curvature_1_m: -7.2647, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 20.0, speed_m_s: 0.023438, curvature_1_m: -14.0057, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 30.0, speed_m_s: 0.0240477, curvature_1_m: -18.5729, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 40.0, speed_m_s: 0.0249424, curvature_1_m: -21.2864, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0258212, curvature_1_m: -22.9617, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 60.0, speed_m_s: 0.0271584, curvature_1_m: -24.5609, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 70.0, speed_m_s: 0.0267495, curvature_1_m: -25.962, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 80.0, speed_m_s: 0.0265184, curvature_1_m: -26.7763, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 90.0, speed_m_s: 0.0254603, curvature_1_m: -27.6122, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0316819, curvature_1_m: -34.6124, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 110.0, speed_m_s: 0.031406, curvature_1_m: -33.0925, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 120.0, speed_m_s: 0.0411834, curvature_1_m: -46.1939, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 130.0, speed_m_s: 0.0458767, curvature_1_m: -73.3985, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 140.0, speed_m_s: 0.0447439, curvature_1_m: -74.1031, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0421084, curvature_1_m: -73.5584, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 160.0, speed_m_s: 0.0382605, curvature_1_m: -70.861, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 170.0, speed_m_s: 0.0342921, curvature_1_m: -66.5148, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 180.0, speed_m_s: 0.0303258, curvature_1_m: -65.5871, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 190.0, speed_m_s: 0.0263398, curvature_1_m: -65.915, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0221949, curvature_1_m: -66.9936, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 210.0, speed_m_s: 0.0179625, curvature_1_m: -67.084, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 220.0, speed_m_s: 0.0131849, curvature_1_m: -64.9915, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 230.0, speed_m_s: 0.0115331, curvature_1_m: -55.7512, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 240.0, speed_m_s: 0.0109685, curvature_1_m: -44.439, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.00927098, curvature_1_m: -40.7526, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.0126752, curvature_1_m: 57.1472, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -240.0, speed_m_s: 0.0130748, curvature_1_m: 70.5726, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -230.0, speed_m_s: 0.0145354, curvature_1_m: 79.9418, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -220.0, speed_m_s: 0.0195532, curvature_1_m: 77.2059, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -210.0, speed_m_s: 0.024036, curvature_1_m: 74.5702, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0282601, curvature_1_m: 72.3553, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -190.0, speed_m_s: 0.0323233, curvature_1_m: 71.4258, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -180.0, speed_m_s: 0.0365539, curvature_1_m: 70.586, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -170.0, speed_m_s: 0.0408826, curvature_1_m: 70.6053, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -160.0, speed_m_s: 0.0452767, curvature_1_m: 74.4626, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0491035, curvature_1_m: 76.0418, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -140.0, speed_m_s: 0.0513768, curvature_1_m: 75.9005, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -130.0, speed_m_s: 0.0522132, curvature_1_m: 74.6469, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -120.0, speed_m_s: 0.0465633, curvature_1_m: 40.3056, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -110.0, speed_m_s: 0.0373504, curvature_1_m: 31.2936, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0382898, curvature_1_m: 32.4035, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -90.0, speed_m_s: 0.0288066, curvature_1_m: 24.9919, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -80.0, speed_m_s: 0.0302604, curvature_1_m: 23.9314, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -70.0, speed_m_s: 0.0308795, curvature_1_m: 22.8323, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -60.0, speed_m_s: 0.0309569, curvature_1_m: 21.4594, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0359732, curvature_1_m: 18.8948, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -40.0, speed_m_s: 0.0319843, curvature_1_m: 17.0779, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -30.0, speed_m_s: 0.0316136, curvature_1_m: 14.0594, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -20.0, speed_m_s: 0.031619, curvature_1_m: 9.79803, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -10.0, speed_m_s: 0.0317081, curvature_1_m: 4.83209, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0316846, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 225.0, bias_v: 10.0, speed_m_s: 0.0317081, curvature_1_m: -4.83209, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 20.0, speed_m_s: 0.031619, curvature_1_m: -9.79803, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 30.0, speed_m_s: 0.0316136, curvature_1_m: -14.0594, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 40.0, speed_m_s: 0.0319843, curvature_1_m: -17.0779, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0359732, curvature_1_m: -18.8948, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 60.0, speed_m_s: 0.0309569, curvature_1_m: -21.4594, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 70.0, speed_m_s: 0.0308795, curvature_1_m: -22.8323, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 80.0, speed_m_s: 0.0302604, curvature_1_m: -23.9314, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 90.0, speed_m_s: 0.0288066, curvature_1_m: -24.9919, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0382898, curvature_1_m: -32.4035, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 110.0, speed_m_s: 0.0373504, curvature_1_m: -31.2936, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 120.0, speed_m_s: 0.0465633, curvature_1_m: -40.3056, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 130.0, speed_m_s: 0.0522132, curvature_1_m: -74.6469, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 140.0, speed_m_s: 0.0513768, curvature_1_m: -75.9005, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0491035, curvature_1_m: -76.0418, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 160.0, speed_m_s: 0.0452767, curvature_1_m: -74.4626, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 170.0, speed_m_s: 0.0408826, curvature_1_m: -70.6053, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 180.0, speed_m_s: 0.0365539, curvature_1_m: -70.586, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 190.0, speed_m_s: 0.0323233, curvature_1_m: -71.4258, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0282601, curvature_1_m: -72.3553, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 210.0, speed_m_s: 0.024036, curvature_1_m: -74.5702, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 220.0, speed_m_s: 0.0195532, curvature_1_m: -77.2059, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 230.0, speed_m_s: 0.0145354, curvature_1_m: -79.9418, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 240.0, speed_m_s: 0.0130748, curvature_1_m: -70.5726, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.0126752, curvature_1_m: -57.1472, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0151426, curvature_1_m: 82.8175, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -240.0, speed_m_s: 0.0164125, curvature_1_m: 89.4297, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -230.0, speed_m_s: 0.0206945, curvature_1_m: 85.9359, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -220.0, speed_m_s: 0.0254888, curvature_1_m: 81.2774, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -210.0, speed_m_s: 0.0297673, curvature_1_m: 78.2992, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0338771, curvature_1_m: 76.8472, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -190.0, speed_m_s: 0.0382135, curvature_1_m: 75.288, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -180.0, speed_m_s: 0.0425893, curvature_1_m: 73.608, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -170.0, speed_m_s: 0.0472203, curvature_1_m: 73.5189, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -160.0, speed_m_s: 0.0520601, curvature_1_m: 76.6107, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0558203, curvature_1_m: 77.4852, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -140.0, speed_m_s: 0.057855, curvature_1_m: 76.8644, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -130.0, speed_m_s: 0.0585197, curvature_1_m: 75.2008, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -120.0, speed_m_s: 0.05709, curvature_1_m: 42.0345, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -110.0, speed_m_s: 0.0451427, curvature_1_m: 30.3463, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.046346, curvature_1_m: 30.6306, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -90.0, speed_m_s: 0.0364084, curvature_1_m: 21.8641, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -80.0, speed_m_s: 0.0374841, curvature_1_m: 20.6421, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -70.0, speed_m_s: 0.038902, curvature_1_m: 19.3908, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -60.0, speed_m_s: 0.0396524, curvature_1_m: 17.8097, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0399548, curvature_1_m: 15.9857, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -40.0, speed_m_s: 0.0445416, curvature_1_m: 13.8248, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -30.0, speed_m_s: 0.0428434, curvature_1_m: 10.3441, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -20.0, speed_m_s: 0.0435129, curvature_1_m: 6.69786, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -10.0, speed_m_s: 0.0434542, curvature_1_m: 3.35232, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0434273, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 250.0, bias_v: 10.0, speed_m_s: 0.0434542, curvature_1_m: -3.35232, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 20.0, speed_m_s: 0.0435129, curvature_1_m: -6.69786, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 30.0, speed_m_s: 0.0428434, curvature_1_m: -10.3441, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 40.0, speed_m_s: 0.0445416, curvature_1_m: -13.8248, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0399548, curvature_1_m: -15.9857, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 60.0, speed_m_s: 0.0396524, curvature_1_m: -17.8097, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 70.0, speed_m_s: 0.038902, curvature_1_m: -19.3908, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 80.0, speed_m_s: 0.0374841, curvature_1_m: -20.6421, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 90.0, speed_m_s: 0.0364084, curvature_1_m: -21.8641, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.046346, curvature_1_m: -30.6306, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 110.0, speed_m_s: 0.0451427, curvature_1_m: -30.3463, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 120.0, speed_m_s: 0.05709, curvature_1_m: -42.0345, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 130.0, speed_m_s: 0.0585197, curvature_1_m: -75.2008, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 140.0, speed_m_s: 0.057855, curvature_1_m: -76.8644, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0558203, curvature_1_m: -77.4852, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 160.0, speed_m_s: 0.0520601, curvature_1_m: -76.6107, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 170.0, speed_m_s: 0.0472203, curvature_1_m: -73.5189, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 180.0, speed_m_s: 0.0425893, curvature_1_m: -73.608, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 190.0, speed_m_s: 0.0382135, curvature_1_m: -75.288, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0338771, curvature_1_m: -76.8472, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 210.0, speed_m_s: 0.0297673, curvature_1_m: -78.2992, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 220.0, speed_m_s: 0.0254888, curvature_1_m: -81.2774, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 230.0, speed_m_s: 0.0206945, curvature_1_m: -85.9359, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 240.0, speed_m_s: 0.0164125, curvature_1_m: -89.4297, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0151426, curvature_1_m: -82.8175, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0187437, curvature_1_m: 94.7547, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -240.0, speed_m_s: 0.02104, curvature_1_m: 94.9187, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -230.0, speed_m_s: 0.0265497, curvature_1_m: 87.4967, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -220.0, speed_m_s: 0.0309133, curvature_1_m: 83.877, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -210.0, speed_m_s: 0.035079, curvature_1_m: 81.8221, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0394202, curvature_1_m: 79.8847, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -190.0, speed_m_s: 0.0437848, curvature_1_m: 77.8541, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -180.0, speed_m_s: 0.0486589, curvature_1_m: 75.1074, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -170.0, speed_m_s: 0.0534621, curvature_1_m: 75.2254, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -160.0, speed_m_s: 0.0585639, curvature_1_m: 77.8299, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0622894, curvature_1_m: 78.2119, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -140.0, speed_m_s: 0.0642033, curvature_1_m: 77.2362, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -130.0, speed_m_s: 0.064798, curvature_1_m: 75.2733, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -120.0, speed_m_s: 0.0731774, curvature_1_m: 43.4159, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -110.0, speed_m_s: 0.0541196, curvature_1_m: 29.4668, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0557468, curvature_1_m: 29.4181, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -90.0, speed_m_s: 0.0571801, curvature_1_m: 28.5974, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -80.0, speed_m_s: 0.0459154, curvature_1_m: 18.4999, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -70.0, speed_m_s: 0.0478864, curvature_1_m: 16.8876, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -60.0, speed_m_s: 0.049228, curvature_1_m: 15.0472, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.050191, curvature_1_m: 13.1239, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -40.0, speed_m_s: 0.0509711, curvature_1_m: 10.8507, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -30.0, speed_m_s: 0.0518794, curvature_1_m: 7.95054, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -20.0, speed_m_s: 0.0543991, curvature_1_m: 5.54678, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -10.0, speed_m_s: 0.0535014, curvature_1_m: 2.67584, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0534402, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 275.0, bias_v: 10.0, speed_m_s: 0.0535014, curvature_1_m: -2.67584, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 20.0, speed_m_s: 0.0543991, curvature_1_m: -5.54678, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 30.0, speed_m_s: 0.0518794, curvature_1_m: -7.95054, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 40.0, speed_m_s: 0.0509711, curvature_1_m: -10.8507, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.050191, curvature_1_m: -13.1239, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 60.0, speed_m_s: 0.049228, curvature_1_m: -15.0472, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 70.0, speed_m_s: 0.0478864, curvature_1_m: -16.8876, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 80.0, speed_m_s: 0.0459154, curvature_1_m: -18.4999, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 90.0, speed_m_s: 0.0571801, curvature_1_m: -28.5974, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0557468, curvature_1_m: -29.4181, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 110.0, speed_m_s: 0.0541196, curvature_1_m: -29.4668, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 120.0, speed_m_s: 0.0731774, curvature_1_m: -43.4159, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 130.0, speed_m_s: 0.064798, curvature_1_m: -75.2733, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 140.0, speed_m_s: 0.0642033, curvature_1_m: -77.2362, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0622894, curvature_1_m: -78.2119, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 160.0, speed_m_s: 0.0585639, curvature_1_m: -77.8299, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 170.0, speed_m_s: 0.0534621, curvature_1_m: -75.2254, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 180.0, speed_m_s: 0.0486589, curvature_1_m: -75.1074, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 190.0, speed_m_s: 0.0437848, curvature_1_m: -77.8541, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0394202, curvature_1_m: -79.8847, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 210.0, speed_m_s: 0.035079, curvature_1_m: -81.8221, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 220.0, speed_m_s: 0.0309133, curvature_1_m: -83.877, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 230.0, speed_m_s: 0.0265497, curvature_1_m: -87.4967, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 240.0, speed_m_s: 0.02104, curvature_1_m: -94.9187, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0187437, curvature_1_m: -94.7547, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0223382, curvature_1_m: 100.0, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -240.0, speed_m_s: 0.0271191, curvature_1_m: 93.6034, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -230.0, speed_m_s: 0.0317227, curvature_1_m: 89.1818, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -220.0, speed_m_s: 0.0360041, curvature_1_m: 86.2989, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -210.0, speed_m_s: 0.0401901, curvature_1_m: 84.5017, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0446366, curvature_1_m: 81.955, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -190.0, speed_m_s: 0.0494707, curvature_1_m: 78.9192, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -180.0, speed_m_s: 0.0542264, curvature_1_m: 76.3027, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -170.0, speed_m_s: 0.0595577, curvature_1_m: 75.9922, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -160.0, speed_m_s: 0.0647952, curvature_1_m: 78.3409, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0685046, curvature_1_m: 78.4945, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -140.0, speed_m_s: 0.0704212, curvature_1_m: 77.2394, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -130.0, speed_m_s: 0.0710322, curvature_1_m: 75.0396, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -120.0, speed_m_s: 0.0790608, curvature_1_m: 38.221, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -110.0, speed_m_s: 0.0795911, curvature_1_m: 38.0419, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0778268, curvature_1_m: 25.2612, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -90.0, speed_m_s: 0.0682668, curvature_1_m: 27.6744, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -80.0, speed_m_s: 0.0529225, curvature_1_m: 16.4634, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -70.0, speed_m_s: 0.0556572, curvature_1_m: 14.7534, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -60.0, speed_m_s: 0.0577643, curvature_1_m: 12.9239, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0595056, curvature_1_m: 10.9491, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -40.0, speed_m_s: 0.0610697, curvature_1_m: 8.57575, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -30.0, speed_m_s: 0.0618691, curvature_1_m: 6.30471, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -20.0, speed_m_s: 0.0618671, curvature_1_m: 4.31304, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -10.0, speed_m_s: 0.061807, curvature_1_m: 2.18209, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0617661, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 300.0, bias_v: 10.0, speed_m_s: 0.061807, curvature_1_m: -2.18209, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 20.0, speed_m_s: 0.0618671, curvature_1_m: -4.31304, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 30.0, speed_m_s: 0.0618691, curvature_1_m: -6.30471, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 40.0, speed_m_s: 0.0610697, curvature_1_m: -8.57575, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0595056, curvature_1_m: -10.9491, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 60.0, speed_m_s: 0.0577643, curvature_1_m: -12.9239, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 70.0, speed_m_s: 0.0556572, curvature_1_m: -14.7534, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 80.0, speed_m_s: 0.0529225, curvature_1_m: -16.4634, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 90.0, speed_m_s: 0.0682668, curvature_1_m: -27.6744, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0778268, curvature_1_m: -25.2612, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 110.0, speed_m_s: 0.0795911, curvature_1_m: -38.0419, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 120.0, speed_m_s: 0.0790608, curvature_1_m: -38.221, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 130.0, speed_m_s: 0.0710322, curvature_1_m: -75.0396, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 140.0, speed_m_s: 0.0704212, curvature_1_m: -77.2394, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0685046, curvature_1_m: -78.4945, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 160.0, speed_m_s: 0.0647952, curvature_1_m: -78.3409, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 170.0, speed_m_s: 0.0595577, curvature_1_m: -75.9922, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 180.0, speed_m_s: 0.0542264, curvature_1_m: -76.3027, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 190.0, speed_m_s: 0.0494707, curvature_1_m: -78.9192, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0446366, curvature_1_m: -81.955, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 210.0, speed_m_s: 0.0401901, curvature_1_m: -84.5017, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 220.0, speed_m_s: 0.0360041, curvature_1_m: -86.2989, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 230.0, speed_m_s: 0.0317227, curvature_1_m: -89.1818, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 240.0, speed_m_s: 0.0271191, curvature_1_m: -93.6034, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0223382, curvature_1_m: -100.0, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0262142, curvature_1_m: 102.943, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -240.0, speed_m_s: 0.0321226, curvature_1_m: 94.5788, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -230.0, speed_m_s: 0.0365963, curvature_1_m: 90.599, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -220.0, speed_m_s: 0.040629, curvature_1_m: 89.0328, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -210.0, speed_m_s: 0.0453197, curvature_1_m: 85.6234, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0497069, curvature_1_m: 83.1073, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -190.0, speed_m_s: 0.0548064, curvature_1_m: 79.6267, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -180.0, speed_m_s: 0.0597089, curvature_1_m: 76.7578, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -170.0, speed_m_s: 0.0653447, curvature_1_m: 76.1525, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -160.0, speed_m_s: 0.0707282, curvature_1_m: 78.4108, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0745204, curvature_1_m: 78.3801, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -140.0, speed_m_s: 0.0765285, curvature_1_m: 76.8202, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -130.0, speed_m_s: 0.0772313, curvature_1_m: 74.4784, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -120.0, speed_m_s: 0.0834942, curvature_1_m: 43.0018, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -110.0, speed_m_s: 0.0847767, curvature_1_m: 34.8793, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0837277, curvature_1_m: 29.148, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -90.0, speed_m_s: 0.0806955, curvature_1_m: 27.1206, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -80.0, speed_m_s: 0.0824602, curvature_1_m: 25.1694, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -70.0, speed_m_s: 0.0620183, curvature_1_m: 12.5299, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -60.0, speed_m_s: 0.0649326, curvature_1_m: 10.7987, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.067559, curvature_1_m: 8.76611, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -40.0, speed_m_s: 0.0693798, curvature_1_m: 6.7162, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -30.0, speed_m_s: 0.0698949, curvature_1_m: 5.15065, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -20.0, speed_m_s: 0.0701033, curvature_1_m: 3.49771, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -10.0, speed_m_s: 0.0701481, curvature_1_m: 1.76547, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0701155, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 325.0, bias_v: 10.0, speed_m_s: 0.0701481, curvature_1_m: -1.76547, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 20.0, speed_m_s: 0.0701033, curvature_1_m: -3.49771, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 30.0, speed_m_s: 0.0698949, curvature_1_m: -5.15065, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 40.0, speed_m_s: 0.0693798, curvature_1_m: -6.7162, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.067559, curvature_1_m: -8.76611, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 60.0, speed_m_s: 0.0649326, curvature_1_m: -10.7987, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 70.0, speed_m_s: 0.0620183, curvature_1_m: -12.5299, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 80.0, speed_m_s: 0.0824602, curvature_1_m: -25.1694, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 90.0, speed_m_s: 0.0806955, curvature_1_m: -27.1206, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0837277, curvature_1_m: -29.148, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 110.0, speed_m_s: 0.0847767, curvature_1_m: -34.8793, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 120.0, speed_m_s: 0.0834942, curvature_1_m: -43.0018, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 130.0, speed_m_s: 0.0772313, curvature_1_m: -74.4784, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 140.0, speed_m_s: 0.0765285, curvature_1_m: -76.8202, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0745204, curvature_1_m: -78.3801, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 160.0, speed_m_s: 0.0707282, curvature_1_m: -78.4108, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 170.0, speed_m_s: 0.0653447, curvature_1_m: -76.1525, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 180.0, speed_m_s: 0.0597089, curvature_1_m: -76.7578, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 190.0, speed_m_s: 0.0548064, curvature_1_m: -79.6267, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0497069, curvature_1_m: -83.1073, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 210.0, speed_m_s: 0.0453197, curvature_1_m: -85.6234, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 220.0, speed_m_s: 0.040629, curvature_1_m: -89.0328, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 230.0, speed_m_s: 0.0365963, curvature_1_m: -90.599, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 240.0, speed_m_s: 0.0321226, curvature_1_m: -94.5788, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0262142, curvature_1_m: -102.943, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0317379, curvature_1_m: 100.762, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -240.0, speed_m_s: 0.0367347, curvature_1_m: 95.5955, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -230.0, speed_m_s: 0.0407831, curvature_1_m: 93.4411, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -220.0, speed_m_s: 0.0456256, curvature_1_m: 89.2765, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -210.0, speed_m_s: 0.0498401, curvature_1_m: 86.9412, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0548339, curvature_1_m: 83.3021, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -190.0, speed_m_s: 0.0597148, curvature_1_m: 80.1498, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -180.0, speed_m_s: 0.0650385, curvature_1_m: 76.7247, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -170.0, speed_m_s: 0.0707359, curvature_1_m: 75.8709, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -160.0, speed_m_s: 0.0763525, curvature_1_m: 78.0324, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0803769, curvature_1_m: 77.7468, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -140.0, speed_m_s: 0.0824286, curvature_1_m: 76.3527, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -130.0, speed_m_s: 0.0833778, curvature_1_m: 73.6602, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -120.0, speed_m_s: 0.0835199, curvature_1_m: 70.1557, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -110.0, speed_m_s: 0.0890504, curvature_1_m: 40.2193, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0898978, curvature_1_m: 31.7995, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -90.0, speed_m_s: 0.0885785, curvature_1_m: 25.4843, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -80.0, speed_m_s: 0.0869466, curvature_1_m: 17.9109, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -70.0, speed_m_s: 0.0877052, curvature_1_m: 16.2425, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -60.0, speed_m_s: 0.0709805, curvature_1_m: 8.30066, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0740812, curvature_1_m: 6.52467, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -40.0, speed_m_s: 0.0755314, curvature_1_m: 5.2962, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -30.0, speed_m_s: 0.0762993, curvature_1_m: 4.08873, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -20.0, speed_m_s: 0.0767275, curvature_1_m: 2.78194, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -10.0, speed_m_s: 0.0768606, curvature_1_m: 1.40238, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.07682, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 350.0, bias_v: 10.0, speed_m_s: 0.0768606, curvature_1_m: -1.40238, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 20.0, speed_m_s: 0.0767275, curvature_1_m: -2.78194, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 30.0, speed_m_s: 0.0762993, curvature_1_m: -4.08873, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 40.0, speed_m_s: 0.0755314, curvature_1_m: -5.2962, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0740812, curvature_1_m: -6.52467, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 60.0, speed_m_s: 0.0709805, curvature_1_m: -8.30066, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 70.0, speed_m_s: 0.0877052, curvature_1_m: -16.2425, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 80.0, speed_m_s: 0.0869466, curvature_1_m: -17.9109, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 90.0, speed_m_s: 0.0885785, curvature_1_m: -25.4843, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0898978, curvature_1_m: -31.7995, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 110.0, speed_m_s: 0.0890504, curvature_1_m: -40.2193, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 120.0, speed_m_s: 0.0835199, curvature_1_m: -70.1557, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 130.0, speed_m_s: 0.0833778, curvature_1_m: -73.6602, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 140.0, speed_m_s: 0.0824286, curvature_1_m: -76.3527, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0803769, curvature_1_m: -77.7468, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 160.0, speed_m_s: 0.0763525, curvature_1_m: -78.0324, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 170.0, speed_m_s: 0.0707359, curvature_1_m: -75.8709, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 180.0, speed_m_s: 0.0650385, curvature_1_m: -76.7247, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 190.0, speed_m_s: 0.0597148, curvature_1_m: -80.1498, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0548339, curvature_1_m: -83.3021, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 210.0, speed_m_s: 0.0498401, curvature_1_m: -86.9412, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 220.0, speed_m_s: 0.0456256, curvature_1_m: -89.2765, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 230.0, speed_m_s: 0.0407831, curvature_1_m: -93.4411, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 240.0, speed_m_s: 0.0367347, curvature_1_m: -95.5955, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0317379, curvature_1_m: -100.762, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0364627, curvature_1_m: 100.087, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -240.0, speed_m_s: 0.0409541, curvature_1_m: 96.8915, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -230.0, speed_m_s: 0.0449921, curvature_1_m: 94.7148, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -220.0, speed_m_s: 0.0500812, curvature_1_m: 90.1024, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -210.0, speed_m_s: 0.0542987, curvature_1_m: 87.5461, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0596657, curvature_1_m: 83.2778, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -190.0, speed_m_s: 0.0644386, curvature_1_m: 80.2369, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -180.0, speed_m_s: 0.0700692, curvature_1_m: 76.4495, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -170.0, speed_m_s: 0.0757025, curvature_1_m: 75.1992, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -160.0, speed_m_s: 0.0816168, curvature_1_m: 77.5631, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.085943, curvature_1_m: 77.0844, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -140.0, speed_m_s: 0.0882081, curvature_1_m: 75.5622, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -130.0, speed_m_s: 0.0893746, curvature_1_m: 72.7761, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -120.0, speed_m_s: 0.0898281, curvature_1_m: 69.059, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -110.0, speed_m_s: 0.0934608, curvature_1_m: 38.645, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0947209, curvature_1_m: 29.7327, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -90.0, speed_m_s: 0.0958771, curvature_1_m: 27.494, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -80.0, speed_m_s: 0.0965376, curvature_1_m: 25.1748, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -70.0, speed_m_s: 0.0937208, curvature_1_m: 13.4499, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -60.0, speed_m_s: 0.0954835, curvature_1_m: 11.726, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0973953, curvature_1_m: 9.67153, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -40.0, speed_m_s: 0.0804788, curvature_1_m: 4.04296, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -30.0, speed_m_s: 0.081482, curvature_1_m: 3.14823, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -20.0, speed_m_s: 0.0820297, curvature_1_m: 2.15408, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -10.0, speed_m_s: 0.0821594, curvature_1_m: 1.08914, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.0820538, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 375.0, bias_v: 10.0, speed_m_s: 0.0821594, curvature_1_m: -1.08914, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 20.0, speed_m_s: 0.0820297, curvature_1_m: -2.15408, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 30.0, speed_m_s: 0.081482, curvature_1_m: -3.14823, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 40.0, speed_m_s: 0.0804788, curvature_1_m: -4.04296, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0973953, curvature_1_m: -9.67153, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 60.0, speed_m_s: 0.0954835, curvature_1_m: -11.726, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 70.0, speed_m_s: 0.0937208, curvature_1_m: -13.4499, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 80.0, speed_m_s: 0.0965376, curvature_1_m: -25.1748, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 90.0, speed_m_s: 0.0958771, curvature_1_m: -27.494, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0947209, curvature_1_m: -29.7327, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 110.0, speed_m_s: 0.0934608, curvature_1_m: -38.645, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 120.0, speed_m_s: 0.0898281, curvature_1_m: -69.059, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 130.0, speed_m_s: 0.0893746, curvature_1_m: -72.7761, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 140.0, speed_m_s: 0.0882081, curvature_1_m: -75.5622, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.085943, curvature_1_m: -77.0844, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 160.0, speed_m_s: 0.0816168, curvature_1_m: -77.5631, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 170.0, speed_m_s: 0.0757025, curvature_1_m: -75.1992, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 180.0, speed_m_s: 0.0700692, curvature_1_m: -76.4495, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 190.0, speed_m_s: 0.0644386, curvature_1_m: -80.2369, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0596657, curvature_1_m: -83.2778, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 210.0, speed_m_s: 0.0542987, curvature_1_m: -87.5461, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 220.0, speed_m_s: 0.0500812, curvature_1_m: -90.1024, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 230.0, speed_m_s: 0.0449921, curvature_1_m: -94.7148, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 240.0, speed_m_s: 0.0409541, curvature_1_m: -96.8915, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0364627, curvature_1_m: -100.087, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0406627, curvature_1_m: 100.493, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -240.0, speed_m_s: 0.0447603, curvature_1_m: 98.1559, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -230.0, speed_m_s: 0.0498084, curvature_1_m: 93.4588, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -220.0, speed_m_s: 0.0539937, curvature_1_m: 90.8344, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -210.0, speed_m_s: 0.0587302, curvature_1_m: 87.3155, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0641419, curvature_1_m: 83.1113, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -190.0, speed_m_s: 0.0689688, curvature_1_m: 79.983, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -180.0, speed_m_s: 0.0747656, curvature_1_m: 76.0051, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -170.0, speed_m_s: 0.0803613, curvature_1_m: 74.0235, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -160.0, speed_m_s: 0.0865744, curvature_1_m: 76.4398, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.091208, curvature_1_m: 76.1673, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -140.0, speed_m_s: 0.0939477, curvature_1_m: 74.4121, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -130.0, speed_m_s: 0.0954438, curvature_1_m: 71.3756, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -120.0, speed_m_s: 0.0962591, curvature_1_m: 67.4955, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -110.0, speed_m_s: 0.0965123, curvature_1_m: 63.1532, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0999008, curvature_1_m: 33.9793, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -90.0, speed_m_s: 0.101158, curvature_1_m: 24.976, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -80.0, speed_m_s: 0.102913, curvature_1_m: 22.4818, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -70.0, speed_m_s: 0.104383, curvature_1_m: 19.9925, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -60.0, speed_m_s: 0.105948, curvature_1_m: 17.2525, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.103469, curvature_1_m: 7.95299, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -40.0, speed_m_s: 0.104374, curvature_1_m: 6.56132, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -30.0, speed_m_s: 0.105034, curvature_1_m: 4.91459, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -20.0, speed_m_s: 0.105672, curvature_1_m: 3.18752, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -10.0, speed_m_s: 0.105902, curvature_1_m: 1.57375, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.105805, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 400.0, bias_v: 10.0, speed_m_s: 0.105902, curvature_1_m: -1.57375, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 20.0, speed_m_s: 0.105672, curvature_1_m: -3.18752, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 30.0, speed_m_s: 0.105034, curvature_1_m: -4.91459, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 40.0, speed_m_s: 0.104374, curvature_1_m: -6.56132, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.103469, curvature_1_m: -7.95299, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 60.0, speed_m_s: 0.105948, curvature_1_m: -17.2525, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 70.0, speed_m_s: 0.104383, curvature_1_m: -19.9925, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 80.0, speed_m_s: 0.102913, curvature_1_m: -22.4818, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 90.0, speed_m_s: 0.101158, curvature_1_m: -24.976, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0999008, curvature_1_m: -33.9793, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 110.0, speed_m_s: 0.0965123, curvature_1_m: -63.1532, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 120.0, speed_m_s: 0.0962591, curvature_1_m: -67.4955, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 130.0, speed_m_s: 0.0954438, curvature_1_m: -71.3756, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 140.0, speed_m_s: 0.0939477, curvature_1_m: -74.4121, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.091208, curvature_1_m: -76.1673, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 160.0, speed_m_s: 0.0865744, curvature_1_m: -76.4398, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 170.0, speed_m_s: 0.0803613, curvature_1_m: -74.0235, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 180.0, speed_m_s: 0.0747656, curvature_1_m: -76.0051, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 190.0, speed_m_s: 0.0689688, curvature_1_m: -79.983, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0641419, curvature_1_m: -83.1113, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 210.0, speed_m_s: 0.0587302, curvature_1_m: -87.3155, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 220.0, speed_m_s: 0.0539937, curvature_1_m: -90.8344, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 230.0, speed_m_s: 0.0498084, curvature_1_m: -93.4588, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 240.0, speed_m_s: 0.0447603, curvature_1_m: -98.1559, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0406627, curvature_1_m: -100.493, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0444182, curvature_1_m: 101.187, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -240.0, speed_m_s: 0.0484184, curvature_1_m: 99.1137, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -230.0, speed_m_s: 0.0535947, curvature_1_m: 94.0865, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -220.0, speed_m_s: 0.0578378, curvature_1_m: 91.0743, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -210.0, speed_m_s: 0.0628722, curvature_1_m: 87.0682, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0683908, curvature_1_m: 82.8776, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -190.0, speed_m_s: 0.0733214, curvature_1_m: 79.4702, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -180.0, speed_m_s: 0.0791243, curvature_1_m: 75.4221, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -170.0, speed_m_s: 0.0851287, curvature_1_m: 72.1164, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -160.0, speed_m_s: 0.0911892, curvature_1_m: 75.1922, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0961049, curvature_1_m: 74.9, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -140.0, speed_m_s: 0.0994126, curvature_1_m: 72.8444, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -130.0, speed_m_s: 0.101379, curvature_1_m: 69.8941, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -120.0, speed_m_s: 0.102476, curvature_1_m: 66.1868, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -110.0, speed_m_s: 0.103291, curvature_1_m: 61.523, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.104053, curvature_1_m: 56.0644, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -90.0, speed_m_s: 0.107302, curvature_1_m: 28.4404, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -80.0, speed_m_s: 0.109628, curvature_1_m: 25.2126, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -70.0, speed_m_s: 0.111836, curvature_1_m: 17.466, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -60.0, speed_m_s: 0.113796, curvature_1_m: 14.9816, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.115619, curvature_1_m: 12.3114, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -40.0, speed_m_s: 0.117037, curvature_1_m: 9.62334, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -30.0, speed_m_s: 0.117916, curvature_1_m: 7.14094, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -20.0, speed_m_s: 0.118644, curvature_1_m: 4.68327, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -10.0, speed_m_s: 0.119407, curvature_1_m: 2.27741, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.120318, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 425.0, bias_v: 10.0, speed_m_s: 0.119407, curvature_1_m: -2.27741, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 20.0, speed_m_s: 0.118644, curvature_1_m: -4.68327, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 30.0, speed_m_s: 0.117916, curvature_1_m: -7.14094, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 40.0, speed_m_s: 0.117037, curvature_1_m: -9.62334, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.115619, curvature_1_m: -12.3114, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 60.0, speed_m_s: 0.113796, curvature_1_m: -14.9816, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 70.0, speed_m_s: 0.111836, curvature_1_m: -17.466, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 80.0, speed_m_s: 0.109628, curvature_1_m: -25.2126, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 90.0, speed_m_s: 0.107302, curvature_1_m: -28.4404, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.104053, curvature_1_m: -56.0644, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 110.0, speed_m_s: 0.103291, curvature_1_m: -61.523, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 120.0, speed_m_s: 0.102476, curvature_1_m: -66.1868, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 130.0, speed_m_s: 0.101379, curvature_1_m: -69.8941, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 140.0, speed_m_s: 0.0994126, curvature_1_m: -72.8444, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0961049, curvature_1_m: -74.9, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 160.0, speed_m_s: 0.0911892, curvature_1_m: -75.1922, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 170.0, speed_m_s: 0.0851287, curvature_1_m: -72.1164, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 180.0, speed_m_s: 0.0791243, curvature_1_m: -75.4221, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 190.0, speed_m_s: 0.0733214, curvature_1_m: -79.4702, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0683908, curvature_1_m: -82.8776, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 210.0, speed_m_s: 0.0628722, curvature_1_m: -87.0682, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 220.0, speed_m_s: 0.0578378, curvature_1_m: -91.0743, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 230.0, speed_m_s: 0.0535947, curvature_1_m: -94.0865, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 240.0, speed_m_s: 0.0484184, curvature_1_m: -99.1137, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0444182, curvature_1_m: -101.187, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0477035, curvature_1_m: 102.051, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -240.0, speed_m_s: 0.0521157, curvature_1_m: 98.9132, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -230.0, speed_m_s: 0.057383, curvature_1_m: 93.837, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -220.0, speed_m_s: 0.0615363, curvature_1_m: 90.926, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -210.0, speed_m_s: 0.0667044, curvature_1_m: 86.7218, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.072321, curvature_1_m: 82.4172, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -190.0, speed_m_s: 0.0774187, curvature_1_m: 78.7135, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -180.0, speed_m_s: 0.083179, curvature_1_m: 74.6976, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -170.0, speed_m_s: 0.0895664, curvature_1_m: 70.5487, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -160.0, speed_m_s: 0.0954827, curvature_1_m: 74.0535, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.1006, curvature_1_m: 74.3755, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -140.0, speed_m_s: 0.104374, curvature_1_m: 72.0419, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -130.0, speed_m_s: 0.107082, curvature_1_m: 68.3975, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -120.0, speed_m_s: 0.10872, curvature_1_m: 64.5477, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -110.0, speed_m_s: 0.11024, curvature_1_m: 59.5037, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.111526, curvature_1_m: 54.1306, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -90.0, speed_m_s: 0.112818, curvature_1_m: 48.3671, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -80.0, speed_m_s: 0.116409, curvature_1_m: 26.115, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -70.0, speed_m_s: 0.119089, curvature_1_m: 19.809, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -60.0, speed_m_s: 0.12111, curvature_1_m: 12.8462, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.123157, curvature_1_m: 10.4959, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -40.0, speed_m_s: 0.124167, curvature_1_m: 8.43482, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -30.0, speed_m_s: 0.124967, curvature_1_m: 6.32608, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -20.0, speed_m_s: 0.125705, curvature_1_m: 4.17308, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -10.0, speed_m_s: 0.126569, curvature_1_m: 2.04084, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.127692, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 450.0, bias_v: 10.0, speed_m_s: 0.126569, curvature_1_m: -2.04084, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 20.0, speed_m_s: 0.125705, curvature_1_m: -4.17308, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 30.0, speed_m_s: 0.124967, curvature_1_m: -6.32608, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 40.0, speed_m_s: 0.124167, curvature_1_m: -8.43482, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.123157, curvature_1_m: -10.4959, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 60.0, speed_m_s: 0.12111, curvature_1_m: -12.8462, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 70.0, speed_m_s: 0.119089, curvature_1_m: -19.809, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 80.0, speed_m_s: 0.116409, curvature_1_m: -26.115, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 90.0, speed_m_s: 0.112818, curvature_1_m: -48.3671, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.111526, curvature_1_m: -54.1306, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 110.0, speed_m_s: 0.11024, curvature_1_m: -59.5037, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 120.0, speed_m_s: 0.10872, curvature_1_m: -64.5477, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 130.0, speed_m_s: 0.107082, curvature_1_m: -68.3975, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 140.0, speed_m_s: 0.104374, curvature_1_m: -72.0419, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.1006, curvature_1_m: -74.3755, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 160.0, speed_m_s: 0.0954827, curvature_1_m: -74.0535, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 170.0, speed_m_s: 0.0895664, curvature_1_m: -70.5487, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 180.0, speed_m_s: 0.083179, curvature_1_m: -74.6976, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 190.0, speed_m_s: 0.0774187, curvature_1_m: -78.7135, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.072321, curvature_1_m: -82.4172, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 210.0, speed_m_s: 0.0667044, curvature_1_m: -86.7218, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 220.0, speed_m_s: 0.0615363, curvature_1_m: -90.926, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 230.0, speed_m_s: 0.057383, curvature_1_m: -93.837, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 240.0, speed_m_s: 0.0521157, curvature_1_m: -98.9132, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0477035, curvature_1_m: -102.051, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0510071, curvature_1_m: 102.256, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -240.0, speed_m_s: 0.0560437, curvature_1_m: 97.4157, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -230.0, speed_m_s: 0.0608703, curvature_1_m: 93.5281, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -220.0, speed_m_s: 0.0650628, curvature_1_m: 90.4918, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -210.0, speed_m_s: 0.0700411, curvature_1_m: 86.6614, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.075892, curvature_1_m: 81.901, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -190.0, speed_m_s: 0.0815155, curvature_1_m: 77.629, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -180.0, speed_m_s: 0.0870669, curvature_1_m: 73.7344, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -170.0, speed_m_s: 0.0934425, curvature_1_m: 69.4637, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -160.0, speed_m_s: 0.0995945, curvature_1_m: 71.8819, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.10497, curvature_1_m: 72.1394, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -140.0, speed_m_s: 0.109528, curvature_1_m: 69.6883, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -130.0, speed_m_s: 0.11245, curvature_1_m: 67.0213, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -120.0, speed_m_s: 0.115186, curvature_1_m: 62.2932, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -110.0, speed_m_s: 0.11707, curvature_1_m: 57.5556, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.119015, curvature_1_m: 52.1471, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -90.0, speed_m_s: 0.121046, curvature_1_m: 46.3426, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -80.0, speed_m_s: 0.123262, curvature_1_m: 40.3457, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -70.0, speed_m_s: 0.126781, curvature_1_m: 24.738, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -60.0, speed_m_s: 0.130111, curvature_1_m: 16.712, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.132044, curvature_1_m: 11.8113, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -40.0, speed_m_s: 0.133519, curvature_1_m: 9.38629, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -30.0, speed_m_s: 0.134578, curvature_1_m: 6.95607, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -20.0, speed_m_s: 0.132312, curvature_1_m: 3.68365, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -10.0, speed_m_s: 0.133079, curvature_1_m: 1.79529, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.135916, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 475.0, bias_v: 10.0, speed_m_s: 0.133079, curvature_1_m: -1.79529, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 20.0, speed_m_s: 0.132312, curvature_1_m: -3.68365, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 30.0, speed_m_s: 0.134578, curvature_1_m: -6.95607, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 40.0, speed_m_s: 0.133519, curvature_1_m: -9.38629, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.132044, curvature_1_m: -11.8113, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 60.0, speed_m_s: 0.130111, curvature_1_m: -16.712, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 70.0, speed_m_s: 0.126781, curvature_1_m: -24.738, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 80.0, speed_m_s: 0.123262, curvature_1_m: -40.3457, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 90.0, speed_m_s: 0.121046, curvature_1_m: -46.3426, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.119015, curvature_1_m: -52.1471, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 110.0, speed_m_s: 0.11707, curvature_1_m: -57.5556, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 120.0, speed_m_s: 0.115186, curvature_1_m: -62.2932, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 130.0, speed_m_s: 0.11245, curvature_1_m: -67.0213, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 140.0, speed_m_s: 0.109528, curvature_1_m: -69.6883, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.10497, curvature_1_m: -72.1394, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 160.0, speed_m_s: 0.0995945, curvature_1_m: -71.8819, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 170.0, speed_m_s: 0.0934425, curvature_1_m: -69.4637, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 180.0, speed_m_s: 0.0870669, curvature_1_m: -73.7344, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 190.0, speed_m_s: 0.0815155, curvature_1_m: -77.629, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.075892, curvature_1_m: -81.901, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 210.0, speed_m_s: 0.0700411, curvature_1_m: -86.6614, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 220.0, speed_m_s: 0.0650628, curvature_1_m: -90.4918, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 230.0, speed_m_s: 0.0608703, curvature_1_m: -93.5281, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 240.0, speed_m_s: 0.0560437, curvature_1_m: -97.4157, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0510071, curvature_1_m: -102.256, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0541782, curvature_1_m: 101.916, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -240.0, speed_m_s: 0.0593224, curvature_1_m: 96.9869, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -230.0, speed_m_s: 0.0641114, curvature_1_m: 93.0904, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -220.0, speed_m_s: 0.0684514, curvature_1_m: 89.7645, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -210.0, speed_m_s: 0.0734486, curvature_1_m: 85.9009, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0794153, curvature_1_m: 80.9051, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -190.0, speed_m_s: 0.0854241, curvature_1_m: 76.4719, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -180.0, speed_m_s: 0.0912181, curvature_1_m: 72.3428, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -170.0, speed_m_s: 0.0971518, curvature_1_m: 68.2531, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -160.0, speed_m_s: 0.103506, curvature_1_m: 69.7194, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.108456, curvature_1_m: 71.4414, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -140.0, speed_m_s: 0.114047, curvature_1_m: 68.3701, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -130.0, speed_m_s: 0.118273, curvature_1_m: 64.4586, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -120.0, speed_m_s: 0.121244, curvature_1_m: 60.3092, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -110.0, speed_m_s: 0.123831, curvature_1_m: 55.5398, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.12655, curvature_1_m: 50.0419, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -90.0, speed_m_s: 0.129354, curvature_1_m: 44.2378, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -80.0, speed_m_s: 0.13235, curvature_1_m: 38.3013, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -70.0, speed_m_s: 0.136336, curvature_1_m: 31.8932, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -60.0, speed_m_s: 0.140721, curvature_1_m: 25.8025, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.144088, curvature_1_m: 20.6124, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -40.0, speed_m_s: 0.142871, curvature_1_m: 9.47597, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -30.0, speed_m_s: 0.144323, curvature_1_m: 7.00747, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -20.0, speed_m_s: 0.143149, curvature_1_m: 4.02956, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -10.0, speed_m_s: 0.145306, curvature_1_m: 1.85862, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.146595, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 500.0, bias_v: 10.0, speed_m_s: 0.145306, curvature_1_m: -1.85862, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 20.0, speed_m_s: 0.143149, curvature_1_m: -4.02956, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 30.0, speed_m_s: 0.144323, curvature_1_m: -7.00747, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 40.0, speed_m_s: 0.142871, curvature_1_m: -9.47597, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.144088, curvature_1_m: -20.6124, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 60.0, speed_m_s: 0.140721, curvature_1_m: -25.8025, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 70.0, speed_m_s: 0.136336, curvature_1_m: -31.8932, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 80.0, speed_m_s: 0.13235, curvature_1_m: -38.3013, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 90.0, speed_m_s: 0.129354, curvature_1_m: -44.2378, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.12655, curvature_1_m: -50.0419, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 110.0, speed_m_s: 0.123831, curvature_1_m: -55.5398, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 120.0, speed_m_s: 0.121244, curvature_1_m: -60.3092, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 130.0, speed_m_s: 0.118273, curvature_1_m: -64.4586, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 140.0, speed_m_s: 0.114047, curvature_1_m: -68.3701, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.108456, curvature_1_m: -71.4414, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 160.0, speed_m_s: 0.103506, curvature_1_m: -69.7194, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 170.0, speed_m_s: 0.0971518, curvature_1_m: -68.2531, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 180.0, speed_m_s: 0.0912181, curvature_1_m: -72.3428, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 190.0, speed_m_s: 0.0854241, curvature_1_m: -76.4719, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0794153, curvature_1_m: -80.9051, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 210.0, speed_m_s: 0.0734486, curvature_1_m: -85.9009, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 220.0, speed_m_s: 0.0684514, curvature_1_m: -89.7645, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 230.0, speed_m_s: 0.0641114, curvature_1_m: -93.0904, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 240.0, speed_m_s: 0.0593224, curvature_1_m: -96.9869, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0541771, curvature_1_m: -101.916, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: -250.0, speed_m_s: 0.000183718, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -240.0, speed_m_s: 0.000297474, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -230.0, speed_m_s: 0.000470484, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -220.0, speed_m_s: 0.000649146, curvature_1_m: 92.012, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -210.0, speed_m_s: 0.000914738, curvature_1_m: 80.0737, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.00186296, curvature_1_m: 37.5251, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -190.0, speed_m_s: 0.00305573, curvature_1_m: 18.7309, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -180.0, speed_m_s: 0.00452779, curvature_1_m: 10.8621, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -170.0, speed_m_s: 0.00595083, curvature_1_m: 12.401, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -160.0, speed_m_s: 0.00728331, curvature_1_m: 19.9024, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.0109019, curvature_1_m: 29.1572, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -140.0, speed_m_s: 0.0156959, curvature_1_m: 34.7231, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -130.0, speed_m_s: 0.0195577, curvature_1_m: 39.8358, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -120.0, speed_m_s: 0.0215507, curvature_1_m: 49.9517, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -110.0, speed_m_s: 0.0226899, curvature_1_m: 54.4987, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0226974, curvature_1_m: 56.0031, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -90.0, speed_m_s: 0.0179437, curvature_1_m: 43.2513, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -80.0, speed_m_s: 0.0168419, curvature_1_m: 41.5389, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -70.0, speed_m_s: 0.0155096, curvature_1_m: 34.4878, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -60.0, speed_m_s: 0.0145932, curvature_1_m: 36.6633, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.0131494, curvature_1_m: 37.8628, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -40.0, speed_m_s: 0.0115565, curvature_1_m: 28.3252, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -30.0, speed_m_s: 0.0139823, curvature_1_m: 12.1085, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -20.0, speed_m_s: 0.0124091, curvature_1_m: 10.8861, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -10.0, speed_m_s: 0.00565396, curvature_1_m: 21.4102, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.00479463, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 100.0, bias_v: 10.0, speed_m_s: 0.00565396, curvature_1_m: -21.4102, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 20.0, speed_m_s: 0.0124091, curvature_1_m: -10.8861, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 30.0, speed_m_s: 0.0139823, curvature_1_m: -12.1085, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 40.0, speed_m_s: 0.0115565, curvature_1_m: -28.3252, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.0131494, curvature_1_m: -37.8628, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 60.0, speed_m_s: 0.0145932, curvature_1_m: -36.6633, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 70.0, speed_m_s: 0.0155096, curvature_1_m: -34.4878, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 80.0, speed_m_s: 0.0168419, curvature_1_m: -41.5389, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 90.0, speed_m_s: 0.0179437, curvature_1_m: -43.2513, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0226974, curvature_1_m: -56.0031, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 110.0, speed_m_s: 0.0226899, curvature_1_m: -54.4987, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 120.0, speed_m_s: 0.0215507, curvature_1_m: -49.9517, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 130.0, speed_m_s: 0.0195577, curvature_1_m: -39.8358, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 140.0, speed_m_s: 0.0156959, curvature_1_m: -34.7231, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.0109019, curvature_1_m: -29.1572, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 160.0, speed_m_s: 0.00728331, curvature_1_m: -19.9024, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 170.0, speed_m_s: 0.00595083, curvature_1_m: -12.401, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 180.0, speed_m_s: 0.00452779, curvature_1_m: -10.8621, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 190.0, speed_m_s: 0.00305573, curvature_1_m: -18.7309, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.00186296, curvature_1_m: -37.5251, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 210.0, speed_m_s: 0.000914738, curvature_1_m: -80.0737, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 220.0, speed_m_s: 0.000649146, curvature_1_m: -92.012, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 230.0, speed_m_s: 0.000470484, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: 240.0, speed_m_s: 0.000297474, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: 250.0, speed_m_s: 0.000183718, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.00100558, curvature_1_m: 93.2865, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -240.0, speed_m_s: 0.00113496, curvature_1_m: 88.2172, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -230.0, speed_m_s: 0.00189957, curvature_1_m: 52.6444, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -220.0, speed_m_s: 0.00289923, curvature_1_m: 30.6151, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -210.0, speed_m_s: 0.00422213, curvature_1_m: 19.0894, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00580519, curvature_1_m: 14.9427, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -190.0, speed_m_s: 0.00735053, curvature_1_m: 18.5892, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -180.0, speed_m_s: 0.00834566, curvature_1_m: 27.1056, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -170.0, speed_m_s: 0.0119511, curvature_1_m: 35.9717, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -160.0, speed_m_s: 0.0169594, curvature_1_m: 40.5857, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0210095, curvature_1_m: 43.8205, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -140.0, speed_m_s: 0.0236514, curvature_1_m: 53.3929, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -130.0, speed_m_s: 0.0263089, curvature_1_m: 60.1407, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -120.0, speed_m_s: 0.0280601, curvature_1_m: 62.6938, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -110.0, speed_m_s: 0.0284382, curvature_1_m: 63.2467, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0215478, curvature_1_m: 43.0208, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -90.0, speed_m_s: 0.0197868, curvature_1_m: 41.0592, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -80.0, speed_m_s: 0.0179032, curvature_1_m: 33.5391, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -70.0, speed_m_s: 0.0176918, curvature_1_m: 34.5613, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -60.0, speed_m_s: 0.0168245, curvature_1_m: 35.5281, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.0155453, curvature_1_m: 36.4223, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -40.0, speed_m_s: 0.0136506, curvature_1_m: 36.103, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -30.0, speed_m_s: 0.0155254, curvature_1_m: 8.80275, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -20.0, speed_m_s: 0.0241147, curvature_1_m: 15.0286, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -10.0, speed_m_s: 0.0213139, curvature_1_m: 8.3869, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.0202337, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 125.0, bias_v: 10.0, speed_m_s: 0.0213139, curvature_1_m: -8.3869, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 20.0, speed_m_s: 0.0241147, curvature_1_m: -15.0286, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 30.0, speed_m_s: 0.0155254, curvature_1_m: -8.80275, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 40.0, speed_m_s: 0.0136506, curvature_1_m: -36.103, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.0155453, curvature_1_m: -36.4223, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 60.0, speed_m_s: 0.0168245, curvature_1_m: -35.5281, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 70.0, speed_m_s: 0.0176918, curvature_1_m: -34.5613, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 80.0, speed_m_s: 0.0179032, curvature_1_m: -33.5391, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 90.0, speed_m_s: 0.0197868, curvature_1_m: -41.0592, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0215478, curvature_1_m: -43.0208, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 110.0, speed_m_s: 0.0284382, curvature_1_m: -63.2467, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 120.0, speed_m_s: 0.0280601, curvature_1_m: -62.6938, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 130.0, speed_m_s: 0.0263089, curvature_1_m: -60.1407, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 140.0, speed_m_s: 0.0236514, curvature_1_m: -53.3929, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0210095, curvature_1_m: -43.8205, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 160.0, speed_m_s: 0.0169594, curvature_1_m: -40.5857, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 170.0, speed_m_s: 0.0119511, curvature_1_m: -35.9717, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 180.0, speed_m_s: 0.00834566, curvature_1_m: -27.1056, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 190.0, speed_m_s: 0.00735053, curvature_1_m: -18.5892, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00580519, curvature_1_m: -14.9427, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 210.0, speed_m_s: 0.00422213, curvature_1_m: -19.0894, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 220.0, speed_m_s: 0.00289923, curvature_1_m: -30.6151, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 230.0, speed_m_s: 0.00189957, curvature_1_m: -52.6444, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 240.0, speed_m_s: 0.00113496, curvature_1_m: -88.2172, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.00100558, curvature_1_m: -93.2865, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00256318, curvature_1_m: 49.0032, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -240.0, speed_m_s: 0.00361429, curvature_1_m: 33.0332, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -230.0, speed_m_s: 0.00498962, curvature_1_m: 24.1597, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -220.0, speed_m_s: 0.00660745, curvature_1_m: 21.8876, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -210.0, speed_m_s: 0.00836832, curvature_1_m: 24.7586, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.00916095, curvature_1_m: 34.098, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -190.0, speed_m_s: 0.0115902, curvature_1_m: 43.2037, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -180.0, speed_m_s: 0.0166625, curvature_1_m: 47.5407, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -170.0, speed_m_s: 0.0207907, curvature_1_m: 50.6368, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -160.0, speed_m_s: 0.0244148, curvature_1_m: 53.3086, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.027545, curvature_1_m: 61.1966, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -140.0, speed_m_s: 0.030857, curvature_1_m: 66.4636, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -130.0, speed_m_s: 0.0333537, curvature_1_m: 68.4163, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -120.0, speed_m_s: 0.0343397, curvature_1_m: 68.6824, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -110.0, speed_m_s: 0.0290455, curvature_1_m: 49.6211, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0231727, curvature_1_m: 37.5528, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -90.0, speed_m_s: 0.0232165, curvature_1_m: 39.6426, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -80.0, speed_m_s: 0.0204365, curvature_1_m: 32.0825, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -70.0, speed_m_s: 0.020323, curvature_1_m: 32.2235, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -60.0, speed_m_s: 0.0195917, curvature_1_m: 32.2406, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0183893, curvature_1_m: 32.2788, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -40.0, speed_m_s: 0.0168728, curvature_1_m: 31.9209, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -30.0, speed_m_s: 0.0152366, curvature_1_m: 29.3678, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -20.0, speed_m_s: 0.0164909, curvature_1_m: 3.44835, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -10.0, speed_m_s: 0.029311, curvature_1_m: 7.44999, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.0289842, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 150.0, bias_v: 10.0, speed_m_s: 0.029311, curvature_1_m: -7.44999, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 20.0, speed_m_s: 0.0164909, curvature_1_m: -3.44835, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 30.0, speed_m_s: 0.0152366, curvature_1_m: -29.3678, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 40.0, speed_m_s: 0.0168728, curvature_1_m: -31.9209, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0183893, curvature_1_m: -32.2788, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 60.0, speed_m_s: 0.0195917, curvature_1_m: -32.2406, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 70.0, speed_m_s: 0.020323, curvature_1_m: -32.2235, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 80.0, speed_m_s: 0.0204365, curvature_1_m: -32.0825, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 90.0, speed_m_s: 0.0232165, curvature_1_m: -39.6426, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0231727, curvature_1_m: -37.5528, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 110.0, speed_m_s: 0.0290455, curvature_1_m: -49.6211, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 120.0, speed_m_s: 0.0343397, curvature_1_m: -68.6824, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 130.0, speed_m_s: 0.0333537, curvature_1_m: -68.4163, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 140.0, speed_m_s: 0.030857, curvature_1_m: -66.4636, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.027545, curvature_1_m: -61.1966, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 160.0, speed_m_s: 0.0244148, curvature_1_m: -53.3086, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 170.0, speed_m_s: 0.0207907, curvature_1_m: -50.6368, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 180.0, speed_m_s: 0.0166625, curvature_1_m: -47.5407, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 190.0, speed_m_s: 0.0115902, curvature_1_m: -43.2037, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.00916095, curvature_1_m: -34.098, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 210.0, speed_m_s: 0.00836832, curvature_1_m: -24.7586, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 220.0, speed_m_s: 0.00660745, curvature_1_m: -21.8876, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 230.0, speed_m_s: 0.00498962, curvature_1_m: -24.1597, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 240.0, speed_m_s: 0.00361429, curvature_1_m: -33.0332, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00256318, curvature_1_m: -49.0032, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00543636, curvature_1_m: 31.7164, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -240.0, speed_m_s: 0.00704399, curvature_1_m: 30.3585, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -230.0, speed_m_s: 0.00883072, curvature_1_m: 32.8144, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -220.0, speed_m_s: 0.010181, curvature_1_m: 39.5378, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -210.0, speed_m_s: 0.0107363, curvature_1_m: 50.7492, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.0150457, curvature_1_m: 56.0649, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -190.0, speed_m_s: 0.0194621, curvature_1_m: 58.9855, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -180.0, speed_m_s: 0.0235273, curvature_1_m: 59.946, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -170.0, speed_m_s: 0.0274971, curvature_1_m: 60.3866, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -160.0, speed_m_s: 0.0311574, curvature_1_m: 64.9627, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0348069, curvature_1_m: 70.2795, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -140.0, speed_m_s: 0.0382162, curvature_1_m: 72.4028, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -130.0, speed_m_s: 0.040089, curvature_1_m: 72.7564, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -120.0, speed_m_s: 0.0405852, curvature_1_m: 71.8341, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -110.0, speed_m_s: 0.0316164, curvature_1_m: 40.6427, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0273903, curvature_1_m: 35.9411, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -90.0, speed_m_s: 0.0223403, curvature_1_m: 29.9165, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -80.0, speed_m_s: 0.0233456, curvature_1_m: 29.2907, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -70.0, speed_m_s: 0.0234367, curvature_1_m: 28.8417, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -60.0, speed_m_s: 0.0229223, curvature_1_m: 28.1878, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0219615, curvature_1_m: 27.375, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -40.0, speed_m_s: 0.0206499, curvature_1_m: 26.3994, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -30.0, speed_m_s: 0.0194155, curvature_1_m: 23.8058, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -20.0, speed_m_s: 0.0185375, curvature_1_m: 18.5192, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -10.0, speed_m_s: 0.0181623, curvature_1_m: 10.3039, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0181174, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 175.0, bias_v: 10.0, speed_m_s: 0.0181623, curvature_1_m: -10.3039, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 20.0, speed_m_s: 0.0185375, curvature_1_m: -18.5192, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 30.0, speed_m_s: 0.0194155, curvature_1_m: -23.8058, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 40.0, speed_m_s: 0.0206499, curvature_1_m: -26.3994, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0219615, curvature_1_m: -27.375, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 60.0, speed_m_s: 0.0229223, curvature_1_m: -28.1878, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 70.0, speed_m_s: 0.0234367, curvature_1_m: -28.8417, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 80.0, speed_m_s: 0.0233456, curvature_1_m: -29.2907, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 90.0, speed_m_s: 0.0223403, curvature_1_m: -29.9165, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0273903, curvature_1_m: -35.9411, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 110.0, speed_m_s: 0.0316164, curvature_1_m: -40.6427, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 120.0, speed_m_s: 0.0405852, curvature_1_m: -71.8341, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 130.0, speed_m_s: 0.040089, curvature_1_m: -72.7564, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 140.0, speed_m_s: 0.0382162, curvature_1_m: -72.4028, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0348069, curvature_1_m: -70.2795, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 160.0, speed_m_s: 0.0311574, curvature_1_m: -64.9627, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 170.0, speed_m_s: 0.0274971, curvature_1_m: -60.3866, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 180.0, speed_m_s: 0.0235273, curvature_1_m: -59.946, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 190.0, speed_m_s: 0.0194621, curvature_1_m: -58.9855, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.0150457, curvature_1_m: -56.0649, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 210.0, speed_m_s: 0.0107363, curvature_1_m: -50.7492, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 220.0, speed_m_s: 0.010181, curvature_1_m: -39.5378, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 230.0, speed_m_s: 0.00883072, curvature_1_m: -32.8144, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 240.0, speed_m_s: 0.00704399, curvature_1_m: -30.3585, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00543636, curvature_1_m: -31.7164, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.0089549, curvature_1_m: 42.1433, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -240.0, speed_m_s: 0.0106927, curvature_1_m: 45.3489, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -230.0, speed_m_s: 0.0114888, curvature_1_m: 55.645, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -220.0, speed_m_s: 0.0124232, curvature_1_m: 66.7801, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -210.0, speed_m_s: 0.0172485, curvature_1_m: 68.9007, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0216385, curvature_1_m: 68.6456, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -190.0, speed_m_s: 0.0258943, curvature_1_m: 67.4064, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -180.0, speed_m_s: 0.0299905, curvature_1_m: 66.7704, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -170.0, speed_m_s: 0.0340526, curvature_1_m: 67.4023, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -160.0, speed_m_s: 0.038175, curvature_1_m: 71.5718, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0422428, curvature_1_m: 74.8503, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -140.0, speed_m_s: 0.0452853, curvature_1_m: 75.6658, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -130.0, speed_m_s: 0.0467095, curvature_1_m: 75.1186, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -120.0, speed_m_s: 0.0468785, curvature_1_m: 73.4712, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -110.0, speed_m_s: 0.0319547, curvature_1_m: 31.5499, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0322815, curvature_1_m: 33.3227, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -90.0, speed_m_s: 0.0328472, curvature_1_m: 34.2335, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -80.0, speed_m_s: 0.026617, curvature_1_m: 26.0862, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -70.0, speed_m_s: 0.0270451, curvature_1_m: 25.2607, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -60.0, speed_m_s: 0.0268812, curvature_1_m: 24.1891, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.0263554, curvature_1_m: 22.7746, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -40.0, speed_m_s: 0.0255645, curvature_1_m: 20.9754, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -30.0, speed_m_s: 0.0247163, curvature_1_m: 18.2301, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -20.0, speed_m_s: 0.0241463, curvature_1_m: 13.651, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -10.0, speed_m_s: 0.0239519, curvature_1_m: 6.99124, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0238109, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 200.0, bias_v: 10.0, speed_m_s: 0.0239519, curvature_1_m: -6.99124, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 20.0, speed_m_s: 0.0241463, curvature_1_m: -13.651, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 30.0, speed_m_s: 0.0247163, curvature_1_m: -18.2301, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 40.0, speed_m_s: 0.0255645, curvature_1_m: -20.9754, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.0263554, curvature_1_m: -22.7746, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 60.0, speed_m_s: 0.0268812, curvature_1_m: -24.1891, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 70.0, speed_m_s: 0.0270451, curvature_1_m: -25.2607, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 80.0, speed_m_s: 0.026617, curvature_1_m: -26.0862, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 90.0, speed_m_s: 0.0328472, curvature_1_m: -34.2335, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0322815, curvature_1_m: -33.3227, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 110.0, speed_m_s: 0.0319547, curvature_1_m: -31.5499, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 120.0, speed_m_s: 0.0468785, curvature_1_m: -73.4712, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 130.0, speed_m_s: 0.0467095, curvature_1_m: -75.1186, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 140.0, speed_m_s: 0.0452853, curvature_1_m: -75.6658, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0422428, curvature_1_m: -74.8503, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 160.0, speed_m_s: 0.038175, curvature_1_m: -71.5718, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 170.0, speed_m_s: 0.0340526, curvature_1_m: -67.4023, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 180.0, speed_m_s: 0.0299905, curvature_1_m: -66.7704, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 190.0, speed_m_s: 0.0258943, curvature_1_m: -67.4064, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0216385, curvature_1_m: -68.6456, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 210.0, speed_m_s: 0.0172485, curvature_1_m: -68.9007, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 220.0, speed_m_s: 0.0124232, curvature_1_m: -66.7801, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 230.0, speed_m_s: 0.0114888, curvature_1_m: -55.645, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 240.0, speed_m_s: 0.0106927, curvature_1_m: -45.3489, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.0089549, curvature_1_m: -42.1433, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.0124126, curvature_1_m: 57.9772, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -240.0, speed_m_s: 0.0130041, curvature_1_m: 70.8422, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -230.0, speed_m_s: 0.014201, curvature_1_m: 81.2392, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -220.0, speed_m_s: 0.0187438, curvature_1_m: 79.798, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -210.0, speed_m_s: 0.023447, curvature_1_m: 76.5072, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0277882, curvature_1_m: 74.0287, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -190.0, speed_m_s: 0.0319576, curvature_1_m: 72.7435, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -180.0, speed_m_s: 0.0362335, curvature_1_m: 71.9961, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -170.0, speed_m_s: 0.0406299, curvature_1_m: 71.4258, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -160.0, speed_m_s: 0.0452426, curvature_1_m: 75.3376, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0494536, curvature_1_m: 77.4013, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -140.0, speed_m_s: 0.0521433, curvature_1_m: 77.4893, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -130.0, speed_m_s: 0.0532415, curvature_1_m: 76.4017, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -120.0, speed_m_s: 0.0531023, curvature_1_m: 49.1484, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -110.0, speed_m_s: 0.0387571, curvature_1_m: 30.6456, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0397673, curvature_1_m: 31.7856, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -90.0, speed_m_s: 0.0406363, curvature_1_m: 31.8094, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -80.0, speed_m_s: 0.0316206, curvature_1_m: 22.4787, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -70.0, speed_m_s: 0.0327718, curvature_1_m: 21.626, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -60.0, speed_m_s: 0.0332211, curvature_1_m: 20.3997, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0331255, curvature_1_m: 18.8608, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -40.0, speed_m_s: 0.0327914, curvature_1_m: 16.8002, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -30.0, speed_m_s: 0.0325746, curvature_1_m: 13.7197, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -20.0, speed_m_s: 0.0326468, curvature_1_m: 9.40702, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -10.0, speed_m_s: 0.0326867, curvature_1_m: 4.65789, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0326721, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 225.0, bias_v: 10.0, speed_m_s: 0.0326867, curvature_1_m: -4.65789, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 20.0, speed_m_s: 0.0326468, curvature_1_m: -9.40702, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 30.0, speed_m_s: 0.0325746, curvature_1_m: -13.7197, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 40.0, speed_m_s: 0.0327914, curvature_1_m: -16.8002, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0331255, curvature_1_m: -18.8608, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 60.0, speed_m_s: 0.0332211, curvature_1_m: -20.3997, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 70.0, speed_m_s: 0.0327718, curvature_1_m: -21.626, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 80.0, speed_m_s: 0.0316206, curvature_1_m: -22.4787, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 90.0, speed_m_s: 0.0406363, curvature_1_m: -31.8094, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0397673, curvature_1_m: -31.7856, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 110.0, speed_m_s: 0.0387571, curvature_1_m: -30.6456, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 120.0, speed_m_s: 0.0531023, curvature_1_m: -49.1484, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 130.0, speed_m_s: 0.0532415, curvature_1_m: -76.4017, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 140.0, speed_m_s: 0.0521433, curvature_1_m: -77.4893, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0494536, curvature_1_m: -77.4013, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 160.0, speed_m_s: 0.0452426, curvature_1_m: -75.3376, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 170.0, speed_m_s: 0.0406299, curvature_1_m: -71.4258, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 180.0, speed_m_s: 0.0362335, curvature_1_m: -71.9961, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 190.0, speed_m_s: 0.0319576, curvature_1_m: -72.7435, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0277882, curvature_1_m: -74.0287, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 210.0, speed_m_s: 0.023447, curvature_1_m: -76.5072, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 220.0, speed_m_s: 0.0187438, curvature_1_m: -79.798, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 230.0, speed_m_s: 0.014201, curvature_1_m: -81.2392, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 240.0, speed_m_s: 0.0130041, curvature_1_m: -70.8422, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.0124126, curvature_1_m: -57.9772, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0150974, curvature_1_m: 83.1883, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -240.0, speed_m_s: 0.0164033, curvature_1_m: 90.1848, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -230.0, speed_m_s: 0.0196574, curvature_1_m: 89.474, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -220.0, speed_m_s: 0.0248589, curvature_1_m: 83.4337, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -210.0, speed_m_s: 0.0292709, curvature_1_m: 80.1123, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0334922, curvature_1_m: 78.2473, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -190.0, speed_m_s: 0.0378447, curvature_1_m: 76.8464, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -180.0, speed_m_s: 0.0422914, curvature_1_m: 75.1293, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -170.0, speed_m_s: 0.0470938, curvature_1_m: 73.9782, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -160.0, speed_m_s: 0.0520745, curvature_1_m: 77.5954, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0563528, curvature_1_m: 78.8603, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -140.0, speed_m_s: 0.0587981, curvature_1_m: 78.4667, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -130.0, speed_m_s: 0.0597174, curvature_1_m: 76.9321, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -120.0, speed_m_s: 0.0660501, curvature_1_m: 52.027, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -110.0, speed_m_s: 0.0470555, curvature_1_m: 29.8, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.048395, curvature_1_m: 30.2119, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -90.0, speed_m_s: 0.0496119, curvature_1_m: 29.7681, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -80.0, speed_m_s: 0.0413917, curvature_1_m: 20.3773, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -70.0, speed_m_s: 0.0429512, curvature_1_m: 18.8886, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -60.0, speed_m_s: 0.0438208, curvature_1_m: 17.1746, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0441409, curvature_1_m: 15.3674, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -40.0, speed_m_s: 0.0443125, curvature_1_m: 13.094, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -30.0, speed_m_s: 0.0446041, curvature_1_m: 10.07, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -20.0, speed_m_s: 0.0450325, curvature_1_m: 6.54045, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -10.0, speed_m_s: 0.045031, curvature_1_m: 3.27576, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0450187, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 250.0, bias_v: 10.0, speed_m_s: 0.045031, curvature_1_m: -3.27576, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 20.0, speed_m_s: 0.0450325, curvature_1_m: -6.54045, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 30.0, speed_m_s: 0.0446041, curvature_1_m: -10.07, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 40.0, speed_m_s: 0.0443125, curvature_1_m: -13.094, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0441409, curvature_1_m: -15.3674, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 60.0, speed_m_s: 0.0438208, curvature_1_m: -17.1746, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 70.0, speed_m_s: 0.0429512, curvature_1_m: -18.8886, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 80.0, speed_m_s: 0.0413917, curvature_1_m: -20.3773, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 90.0, speed_m_s: 0.0496119, curvature_1_m: -29.7681, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.048395, curvature_1_m: -30.2119, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 110.0, speed_m_s: 0.0470555, curvature_1_m: -29.8, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 120.0, speed_m_s: 0.0660501, curvature_1_m: -52.027, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 130.0, speed_m_s: 0.0597174, curvature_1_m: -76.9321, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 140.0, speed_m_s: 0.0587981, curvature_1_m: -78.4667, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0563528, curvature_1_m: -78.8603, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 160.0, speed_m_s: 0.0520745, curvature_1_m: -77.5954, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 170.0, speed_m_s: 0.0470938, curvature_1_m: -73.9782, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 180.0, speed_m_s: 0.0422914, curvature_1_m: -75.1293, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 190.0, speed_m_s: 0.0378447, curvature_1_m: -76.8464, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0334922, curvature_1_m: -78.2473, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 210.0, speed_m_s: 0.0292709, curvature_1_m: -80.1123, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 220.0, speed_m_s: 0.0248589, curvature_1_m: -83.4337, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 230.0, speed_m_s: 0.0196574, curvature_1_m: -89.474, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 240.0, speed_m_s: 0.0164033, curvature_1_m: -90.1848, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0150974, curvature_1_m: -83.1883, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0188671, curvature_1_m: 95.2412, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -240.0, speed_m_s: 0.0202561, curvature_1_m: 98.062, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -230.0, speed_m_s: 0.0258377, curvature_1_m: 89.904, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -220.0, speed_m_s: 0.0303898, curvature_1_m: 85.7957, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -210.0, speed_m_s: 0.0346806, curvature_1_m: 83.2554, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0389873, curvature_1_m: 81.6084, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -190.0, speed_m_s: 0.0434609, curvature_1_m: 79.4432, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -180.0, speed_m_s: 0.0484158, curvature_1_m: 76.6174, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -170.0, speed_m_s: 0.0534259, curvature_1_m: 75.4585, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -160.0, speed_m_s: 0.05867, curvature_1_m: 78.8062, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0629552, curvature_1_m: 79.5846, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -140.0, speed_m_s: 0.0653021, curvature_1_m: 78.8189, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -130.0, speed_m_s: 0.0661354, curvature_1_m: 76.9906, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -120.0, speed_m_s: 0.072819, curvature_1_m: 48.2354, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -110.0, speed_m_s: 0.0744118, curvature_1_m: 41.5107, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0737087, curvature_1_m: 28.7324, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -90.0, speed_m_s: 0.0601702, curvature_1_m: 28.7513, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -80.0, speed_m_s: 0.0485414, curvature_1_m: 18.342, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -70.0, speed_m_s: 0.0508042, curvature_1_m: 16.6894, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -60.0, speed_m_s: 0.052352, curvature_1_m: 14.8788, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0534414, curvature_1_m: 13.04, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -40.0, speed_m_s: 0.0540713, curvature_1_m: 10.8935, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -30.0, speed_m_s: 0.0550469, curvature_1_m: 7.89365, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -20.0, speed_m_s: 0.0552373, curvature_1_m: 5.24675, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -10.0, speed_m_s: 0.0551936, curvature_1_m: 2.63861, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0551391, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 275.0, bias_v: 10.0, speed_m_s: 0.0551936, curvature_1_m: -2.63861, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 20.0, speed_m_s: 0.0552373, curvature_1_m: -5.24675, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 30.0, speed_m_s: 0.0550469, curvature_1_m: -7.89365, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 40.0, speed_m_s: 0.0540713, curvature_1_m: -10.8935, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0534414, curvature_1_m: -13.04, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 60.0, speed_m_s: 0.052352, curvature_1_m: -14.8788, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 70.0, speed_m_s: 0.0508042, curvature_1_m: -16.6894, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 80.0, speed_m_s: 0.0485414, curvature_1_m: -18.342, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 90.0, speed_m_s: 0.0601702, curvature_1_m: -28.7513, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0737087, curvature_1_m: -28.7324, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 110.0, speed_m_s: 0.0744118, curvature_1_m: -41.5107, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 120.0, speed_m_s: 0.072819, curvature_1_m: -48.2354, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 130.0, speed_m_s: 0.0661354, curvature_1_m: -76.9906, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 140.0, speed_m_s: 0.0653021, curvature_1_m: -78.8189, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0629552, curvature_1_m: -79.5846, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 160.0, speed_m_s: 0.05867, curvature_1_m: -78.8062, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 170.0, speed_m_s: 0.0534259, curvature_1_m: -75.4585, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 180.0, speed_m_s: 0.0484158, curvature_1_m: -76.6174, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 190.0, speed_m_s: 0.0434609, curvature_1_m: -79.4432, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0389873, curvature_1_m: -81.6084, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 210.0, speed_m_s: 0.0346806, curvature_1_m: -83.2554, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 220.0, speed_m_s: 0.0303898, curvature_1_m: -85.7957, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 230.0, speed_m_s: 0.0258377, curvature_1_m: -89.904, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 240.0, speed_m_s: 0.0202561, curvature_1_m: -98.062, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0188671, curvature_1_m: -95.2412, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0225594, curvature_1_m: 100.854, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -240.0, speed_m_s: 0.0260965, curvature_1_m: 96.707, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -230.0, speed_m_s: 0.0311539, curvature_1_m: 91.1838, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -220.0, speed_m_s: 0.0355528, curvature_1_m: 87.8683, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -210.0, speed_m_s: 0.0397122, curvature_1_m: 86.3409, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0443245, curvature_1_m: 83.5093, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -190.0, speed_m_s: 0.0491119, curvature_1_m: 80.6179, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -180.0, speed_m_s: 0.0539985, curvature_1_m: 77.8431, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -170.0, speed_m_s: 0.0593082, curvature_1_m: 76.3792, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -160.0, speed_m_s: 0.0649672, curvature_1_m: 79.3032, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0692918, curvature_1_m: 79.8785, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -140.0, speed_m_s: 0.0716271, curvature_1_m: 78.8146, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -130.0, speed_m_s: 0.0724521, curvature_1_m: 76.8009, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -120.0, speed_m_s: 0.0777737, curvature_1_m: 49.6045, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -110.0, speed_m_s: 0.0799869, curvature_1_m: 36.9108, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0789177, curvature_1_m: 31.5784, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -90.0, speed_m_s: 0.0721497, curvature_1_m: 28.1526, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -80.0, speed_m_s: 0.0766228, curvature_1_m: 23.7693, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -70.0, speed_m_s: 0.0573695, curvature_1_m: 14.3222, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -60.0, speed_m_s: 0.059792, curvature_1_m: 12.6473, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0615673, curvature_1_m: 10.7908, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -40.0, speed_m_s: 0.0631266, curvature_1_m: 8.44406, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -30.0, speed_m_s: 0.0639317, curvature_1_m: 6.23546, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -20.0, speed_m_s: 0.0640775, curvature_1_m: 4.20581, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -10.0, speed_m_s: 0.0640642, curvature_1_m: 2.11648, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0640227, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 300.0, bias_v: 10.0, speed_m_s: 0.0640642, curvature_1_m: -2.11648, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 20.0, speed_m_s: 0.0640775, curvature_1_m: -4.20581, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 30.0, speed_m_s: 0.0639317, curvature_1_m: -6.23546, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 40.0, speed_m_s: 0.0631266, curvature_1_m: -8.44406, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0615673, curvature_1_m: -10.7908, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 60.0, speed_m_s: 0.059792, curvature_1_m: -12.6473, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 70.0, speed_m_s: 0.0573695, curvature_1_m: -14.3222, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 80.0, speed_m_s: 0.0766228, curvature_1_m: -23.7693, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 90.0, speed_m_s: 0.0721497, curvature_1_m: -28.1526, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0789177, curvature_1_m: -31.5784, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 110.0, speed_m_s: 0.0799869, curvature_1_m: -36.9108, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 120.0, speed_m_s: 0.0777737, curvature_1_m: -49.6045, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 130.0, speed_m_s: 0.0724521, curvature_1_m: -76.8009, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 140.0, speed_m_s: 0.0716271, curvature_1_m: -78.8146, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0692918, curvature_1_m: -79.8785, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 160.0, speed_m_s: 0.0649672, curvature_1_m: -79.3032, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 170.0, speed_m_s: 0.0593082, curvature_1_m: -76.3792, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 180.0, speed_m_s: 0.0539985, curvature_1_m: -77.8431, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 190.0, speed_m_s: 0.0491119, curvature_1_m: -80.6179, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0443245, curvature_1_m: -83.5093, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 210.0, speed_m_s: 0.0397122, curvature_1_m: -86.3409, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 220.0, speed_m_s: 0.0355528, curvature_1_m: -87.8683, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 230.0, speed_m_s: 0.0311539, curvature_1_m: -91.1838, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 240.0, speed_m_s: 0.0260965, curvature_1_m: -96.707, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0225594, curvature_1_m: -100.854, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.026146, curvature_1_m: 103.642, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -240.0, speed_m_s: 0.0313311, curvature_1_m: 97.2981, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -230.0, speed_m_s: 0.0360674, curvature_1_m: 92.4251, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -220.0, speed_m_s: 0.0402095, curvature_1_m: 90.6858, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -210.0, speed_m_s: 0.0449674, curvature_1_m: 87.2227, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0493205, curvature_1_m: 84.8516, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -190.0, speed_m_s: 0.0545588, curvature_1_m: 81.1801, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -180.0, speed_m_s: 0.0594353, curvature_1_m: 78.3708, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -170.0, speed_m_s: 0.0648932, curvature_1_m: 76.6091, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -160.0, speed_m_s: 0.0709145, curvature_1_m: 79.3142, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.075364, curvature_1_m: 79.6933, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -140.0, speed_m_s: 0.0777998, curvature_1_m: 78.3874, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -130.0, speed_m_s: 0.0787471, curvature_1_m: 76.1279, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -120.0, speed_m_s: 0.0788165, curvature_1_m: 72.8539, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -110.0, speed_m_s: 0.0843203, curvature_1_m: 42.2644, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0850937, curvature_1_m: 33.9302, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -90.0, speed_m_s: 0.0834918, curvature_1_m: 27.9392, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -80.0, speed_m_s: 0.0818143, curvature_1_m: 20.6317, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -70.0, speed_m_s: 0.0818266, curvature_1_m: 18.8491, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -60.0, speed_m_s: 0.0662052, curvature_1_m: 10.2275, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0691613, curvature_1_m: 8.22419, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -40.0, speed_m_s: 0.0709461, curvature_1_m: 6.36731, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -30.0, speed_m_s: 0.0715135, curvature_1_m: 4.89867, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -20.0, speed_m_s: 0.0717796, curvature_1_m: 3.31225, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -10.0, speed_m_s: 0.0718341, curvature_1_m: 1.67125, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.071791, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 325.0, bias_v: 10.0, speed_m_s: 0.0718341, curvature_1_m: -1.67125, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 20.0, speed_m_s: 0.0717796, curvature_1_m: -3.31225, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 30.0, speed_m_s: 0.0715135, curvature_1_m: -4.89867, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 40.0, speed_m_s: 0.0709461, curvature_1_m: -6.36731, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0691613, curvature_1_m: -8.22419, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 60.0, speed_m_s: 0.0662052, curvature_1_m: -10.2275, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 70.0, speed_m_s: 0.0818266, curvature_1_m: -18.8491, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 80.0, speed_m_s: 0.0818143, curvature_1_m: -20.6317, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 90.0, speed_m_s: 0.0834918, curvature_1_m: -27.9392, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0850937, curvature_1_m: -33.9302, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 110.0, speed_m_s: 0.0843203, curvature_1_m: -42.2644, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 120.0, speed_m_s: 0.0788165, curvature_1_m: -72.8539, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 130.0, speed_m_s: 0.0787471, curvature_1_m: -76.1279, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 140.0, speed_m_s: 0.0777998, curvature_1_m: -78.3874, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.075364, curvature_1_m: -79.6933, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 160.0, speed_m_s: 0.0709145, curvature_1_m: -79.3142, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 170.0, speed_m_s: 0.0648932, curvature_1_m: -76.6091, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 180.0, speed_m_s: 0.0594353, curvature_1_m: -78.3708, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 190.0, speed_m_s: 0.0545588, curvature_1_m: -81.1801, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0493205, curvature_1_m: -84.8516, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 210.0, speed_m_s: 0.0449674, curvature_1_m: -87.2227, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 220.0, speed_m_s: 0.0402095, curvature_1_m: -90.6858, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 230.0, speed_m_s: 0.0360674, curvature_1_m: -92.4251, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 240.0, speed_m_s: 0.0313311, curvature_1_m: -97.2981, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.026146, curvature_1_m: -103.642, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0301467, curvature_1_m: 104.918, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -240.0, speed_m_s: 0.0361031, curvature_1_m: 97.5559, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -230.0, speed_m_s: 0.0404018, curvature_1_m: 94.8884, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -220.0, speed_m_s: 0.0448872, curvature_1_m: 91.8707, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -210.0, speed_m_s: 0.0494907, curvature_1_m: 88.5373, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0544014, curvature_1_m: 85.1111, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -190.0, speed_m_s: 0.0594955, curvature_1_m: 81.6779, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -180.0, speed_m_s: 0.0647345, curvature_1_m: 78.3589, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -170.0, speed_m_s: 0.0703458, curvature_1_m: 76.0828, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -160.0, speed_m_s: 0.0765216, curvature_1_m: 78.902, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0811994, curvature_1_m: 79.1064, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -140.0, speed_m_s: 0.0837845, curvature_1_m: 77.8968, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -130.0, speed_m_s: 0.0849424, curvature_1_m: 75.2628, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -120.0, speed_m_s: 0.0852175, curvature_1_m: 71.82, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -110.0, speed_m_s: 0.0887365, curvature_1_m: 41.0113, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0896164, curvature_1_m: 32.1087, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -90.0, speed_m_s: 0.0903547, curvature_1_m: 29.9586, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -80.0, speed_m_s: 0.0888049, curvature_1_m: 23.323, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -70.0, speed_m_s: 0.0877886, curvature_1_m: 15.6578, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -60.0, speed_m_s: 0.0889324, curvature_1_m: 13.7382, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.0751453, curvature_1_m: 5.93008, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -40.0, speed_m_s: 0.0767066, curvature_1_m: 4.87111, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -30.0, speed_m_s: 0.0775986, curvature_1_m: 3.7676, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -20.0, speed_m_s: 0.0780936, curvature_1_m: 2.56695, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -10.0, speed_m_s: 0.0782384, curvature_1_m: 1.29426, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.0781817, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 350.0, bias_v: 10.0, speed_m_s: 0.0782384, curvature_1_m: -1.29426, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 20.0, speed_m_s: 0.0780936, curvature_1_m: -2.56695, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 30.0, speed_m_s: 0.0775986, curvature_1_m: -3.7676, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 40.0, speed_m_s: 0.0767066, curvature_1_m: -4.87111, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.0751453, curvature_1_m: -5.93008, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 60.0, speed_m_s: 0.0889324, curvature_1_m: -13.7382, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 70.0, speed_m_s: 0.0877886, curvature_1_m: -15.6578, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 80.0, speed_m_s: 0.0888049, curvature_1_m: -23.323, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 90.0, speed_m_s: 0.0903547, curvature_1_m: -29.9586, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0896164, curvature_1_m: -32.1087, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 110.0, speed_m_s: 0.0887365, curvature_1_m: -41.0113, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 120.0, speed_m_s: 0.0852175, curvature_1_m: -71.82, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 130.0, speed_m_s: 0.0849424, curvature_1_m: -75.2628, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 140.0, speed_m_s: 0.0837845, curvature_1_m: -77.8968, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0811994, curvature_1_m: -79.1064, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 160.0, speed_m_s: 0.0765216, curvature_1_m: -78.902, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 170.0, speed_m_s: 0.0703458, curvature_1_m: -76.0828, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 180.0, speed_m_s: 0.0647345, curvature_1_m: -78.3589, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 190.0, speed_m_s: 0.0594955, curvature_1_m: -81.6779, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0544014, curvature_1_m: -85.1111, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 210.0, speed_m_s: 0.0494907, curvature_1_m: -88.5373, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 220.0, speed_m_s: 0.0448872, curvature_1_m: -91.8707, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 230.0, speed_m_s: 0.0404018, curvature_1_m: -94.8884, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 240.0, speed_m_s: 0.0361031, curvature_1_m: -97.5559, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0301467, curvature_1_m: -104.918, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0354836, curvature_1_m: 102.375, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -240.0, speed_m_s: 0.0403144, curvature_1_m: 98.8666, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -230.0, speed_m_s: 0.0447472, curvature_1_m: 95.7337, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -220.0, speed_m_s: 0.0496865, curvature_1_m: 91.6222, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -210.0, speed_m_s: 0.0539745, curvature_1_m: 89.1808, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0592297, curvature_1_m: 85.1034, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -190.0, speed_m_s: 0.064193, curvature_1_m: 81.788, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -180.0, speed_m_s: 0.0697386, curvature_1_m: 78.0803, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -170.0, speed_m_s: 0.075643, curvature_1_m: 74.9865, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -160.0, speed_m_s: 0.0817744, curvature_1_m: 78.2057, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0866858, curvature_1_m: 78.3259, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -140.0, speed_m_s: 0.0895486, curvature_1_m: 77.0814, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -130.0, speed_m_s: 0.0909958, curvature_1_m: 74.3699, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -120.0, speed_m_s: 0.09149, curvature_1_m: 70.8449, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -110.0, speed_m_s: 0.0915634, curvature_1_m: 66.2849, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0945718, curvature_1_m: 36.5895, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -90.0, speed_m_s: 0.0955443, curvature_1_m: 27.4734, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -80.0, speed_m_s: 0.0966651, curvature_1_m: 24.9054, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -70.0, speed_m_s: 0.0976214, curvature_1_m: 22.2778, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -60.0, speed_m_s: 0.0970619, curvature_1_m: 15.8529, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.0976143, curvature_1_m: 9.20685, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -40.0, speed_m_s: 0.0983773, curvature_1_m: 7.62538, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -30.0, speed_m_s: 0.0989465, curvature_1_m: 5.77689, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -20.0, speed_m_s: 0.0995131, curvature_1_m: 3.75281, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -10.0, speed_m_s: 0.100095, curvature_1_m: 1.81249, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.100066, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 375.0, bias_v: 10.0, speed_m_s: 0.100095, curvature_1_m: -1.81249, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 20.0, speed_m_s: 0.0995131, curvature_1_m: -3.75281, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 30.0, speed_m_s: 0.0989465, curvature_1_m: -5.77689, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 40.0, speed_m_s: 0.0983773, curvature_1_m: -7.62538, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.0976143, curvature_1_m: -9.20685, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 60.0, speed_m_s: 0.0970619, curvature_1_m: -15.8529, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 70.0, speed_m_s: 0.0976214, curvature_1_m: -22.2778, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 80.0, speed_m_s: 0.0966651, curvature_1_m: -24.9054, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 90.0, speed_m_s: 0.0955443, curvature_1_m: -27.4734, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0945718, curvature_1_m: -36.5895, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 110.0, speed_m_s: 0.0915634, curvature_1_m: -66.2849, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 120.0, speed_m_s: 0.09149, curvature_1_m: -70.8449, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 130.0, speed_m_s: 0.0909958, curvature_1_m: -74.3699, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 140.0, speed_m_s: 0.0895486, curvature_1_m: -77.0814, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0866858, curvature_1_m: -78.3259, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 160.0, speed_m_s: 0.0817744, curvature_1_m: -78.2057, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 170.0, speed_m_s: 0.075643, curvature_1_m: -74.9865, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 180.0, speed_m_s: 0.0697386, curvature_1_m: -78.0803, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 190.0, speed_m_s: 0.064193, curvature_1_m: -81.788, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0592297, curvature_1_m: -85.1034, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 210.0, speed_m_s: 0.0539745, curvature_1_m: -89.1808, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 220.0, speed_m_s: 0.0496865, curvature_1_m: -91.6222, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 230.0, speed_m_s: 0.0447472, curvature_1_m: -95.7337, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 240.0, speed_m_s: 0.0403144, curvature_1_m: -98.8666, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0354836, curvature_1_m: -102.375, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0398196, curvature_1_m: 102.484, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -240.0, speed_m_s: 0.0443219, curvature_1_m: 99.8398, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -230.0, speed_m_s: 0.048791, curvature_1_m: 96.5984, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -220.0, speed_m_s: 0.0539342, curvature_1_m: 92.0508, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -210.0, speed_m_s: 0.0581799, curvature_1_m: 89.4259, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0637176, curvature_1_m: 84.9822, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -190.0, speed_m_s: 0.0687125, curvature_1_m: 81.5276, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -180.0, speed_m_s: 0.0743982, curvature_1_m: 77.6269, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -170.0, speed_m_s: 0.0805832, curvature_1_m: 73.8197, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -160.0, speed_m_s: 0.0866721, curvature_1_m: 77.196, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0918946, curvature_1_m: 77.3105, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -140.0, speed_m_s: 0.0950917, curvature_1_m: 75.8612, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -130.0, speed_m_s: 0.0969633, curvature_1_m: 73.0487, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -120.0, speed_m_s: 0.0979347, curvature_1_m: 69.1635, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -110.0, speed_m_s: 0.0982515, curvature_1_m: 64.8527, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0985706, curvature_1_m: 59.3241, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -90.0, speed_m_s: 0.101324, curvature_1_m: 31.1239, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -80.0, speed_m_s: 0.102834, curvature_1_m: 22.1712, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -70.0, speed_m_s: 0.104829, curvature_1_m: 19.5669, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -60.0, speed_m_s: 0.106551, curvature_1_m: 16.8633, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.10797, curvature_1_m: 14.0437, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -40.0, speed_m_s: 0.109643, curvature_1_m: 10.8772, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -30.0, speed_m_s: 0.1077, curvature_1_m: 6.56244, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -20.0, speed_m_s: 0.105314, curvature_1_m: 2.97495, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -10.0, speed_m_s: 0.105368, curvature_1_m: 1.47932, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.105243, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 400.0, bias_v: 10.0, speed_m_s: 0.105368, curvature_1_m: -1.47932, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 20.0, speed_m_s: 0.105314, curvature_1_m: -2.97495, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 30.0, speed_m_s: 0.1077, curvature_1_m: -6.56244, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 40.0, speed_m_s: 0.109643, curvature_1_m: -10.8772, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.10797, curvature_1_m: -14.0437, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 60.0, speed_m_s: 0.106551, curvature_1_m: -16.8633, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 70.0, speed_m_s: 0.104829, curvature_1_m: -19.5669, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 80.0, speed_m_s: 0.102834, curvature_1_m: -22.1712, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 90.0, speed_m_s: 0.101324, curvature_1_m: -31.1239, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0985706, curvature_1_m: -59.3241, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 110.0, speed_m_s: 0.0982515, curvature_1_m: -64.8527, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 120.0, speed_m_s: 0.0979347, curvature_1_m: -69.1635, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 130.0, speed_m_s: 0.0969633, curvature_1_m: -73.0487, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 140.0, speed_m_s: 0.0950917, curvature_1_m: -75.8612, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0918946, curvature_1_m: -77.3105, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 160.0, speed_m_s: 0.0866721, curvature_1_m: -77.196, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 170.0, speed_m_s: 0.0805832, curvature_1_m: -73.8197, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 180.0, speed_m_s: 0.0743982, curvature_1_m: -77.6269, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 190.0, speed_m_s: 0.0687125, curvature_1_m: -81.5276, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0637176, curvature_1_m: -84.9822, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 210.0, speed_m_s: 0.0581799, curvature_1_m: -89.4259, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 220.0, speed_m_s: 0.0539342, curvature_1_m: -92.0508, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 230.0, speed_m_s: 0.048791, curvature_1_m: -96.5984, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 240.0, speed_m_s: 0.0443219, curvature_1_m: -99.8398, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0398196, curvature_1_m: -102.484, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0437752, curvature_1_m: 102.752, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -240.0, speed_m_s: 0.0480891, curvature_1_m: 100.178, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -230.0, speed_m_s: 0.0533764, curvature_1_m: 95.1519, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -220.0, speed_m_s: 0.057559, curvature_1_m: 92.5333, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -210.0, speed_m_s: 0.0622036, curvature_1_m: 89.2962, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0679045, curvature_1_m: 84.6614, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -190.0, speed_m_s: 0.0729824, curvature_1_m: 80.9987, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -180.0, speed_m_s: 0.0787175, curvature_1_m: 77.0244, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -170.0, speed_m_s: 0.0851183, curvature_1_m: 72.8247, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -160.0, speed_m_s: 0.0912297, curvature_1_m: 75.8133, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0966657, curvature_1_m: 76.1142, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -140.0, speed_m_s: 0.100499, curvature_1_m: 74.2446, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -130.0, speed_m_s: 0.102869, curvature_1_m: 71.3525, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -120.0, speed_m_s: 0.104054, curvature_1_m: 67.9182, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -110.0, speed_m_s: 0.105153, curvature_1_m: 62.8927, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.105861, curvature_1_m: 57.5761, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -90.0, speed_m_s: 0.106638, curvature_1_m: 51.6087, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -80.0, speed_m_s: 0.109877, curvature_1_m: 25.0505, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -70.0, speed_m_s: 0.112253, curvature_1_m: 21.7828, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -60.0, speed_m_s: 0.11417, curvature_1_m: 14.5013, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.116221, curvature_1_m: 11.8079, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -40.0, speed_m_s: 0.117378, curvature_1_m: 9.38209, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -30.0, speed_m_s: 0.118102, curvature_1_m: 7.01839, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -20.0, speed_m_s: 0.118762, curvature_1_m: 4.6266, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -10.0, speed_m_s: 0.119524, curvature_1_m: 2.25941, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.12035, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 425.0, bias_v: 10.0, speed_m_s: 0.119524, curvature_1_m: -2.25941, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 20.0, speed_m_s: 0.118762, curvature_1_m: -4.6266, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 30.0, speed_m_s: 0.118102, curvature_1_m: -7.01839, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 40.0, speed_m_s: 0.117378, curvature_1_m: -9.38209, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.116221, curvature_1_m: -11.8079, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 60.0, speed_m_s: 0.11417, curvature_1_m: -14.5013, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 70.0, speed_m_s: 0.112253, curvature_1_m: -21.7828, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 80.0, speed_m_s: 0.109877, curvature_1_m: -25.0505, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 90.0, speed_m_s: 0.106638, curvature_1_m: -51.6087, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.105861, curvature_1_m: -57.5761, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 110.0, speed_m_s: 0.105153, curvature_1_m: -62.8927, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 120.0, speed_m_s: 0.104054, curvature_1_m: -67.9182, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 130.0, speed_m_s: 0.102869, curvature_1_m: -71.3525, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 140.0, speed_m_s: 0.100499, curvature_1_m: -74.2446, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0966657, curvature_1_m: -76.1142, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 160.0, speed_m_s: 0.0912297, curvature_1_m: -75.8133, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 170.0, speed_m_s: 0.0851183, curvature_1_m: -72.8247, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 180.0, speed_m_s: 0.0787175, curvature_1_m: -77.0244, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 190.0, speed_m_s: 0.0729824, curvature_1_m: -80.9987, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0679045, curvature_1_m: -84.6614, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 210.0, speed_m_s: 0.0622036, curvature_1_m: -89.2962, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 220.0, speed_m_s: 0.057559, curvature_1_m: -92.5333, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 230.0, speed_m_s: 0.0533764, curvature_1_m: -95.1519, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 240.0, speed_m_s: 0.0480891, curvature_1_m: -100.178, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0437752, curvature_1_m: -102.752, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0470594, curvature_1_m: 103.65, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -240.0, speed_m_s: 0.0518065, curvature_1_m: 99.944, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -230.0, speed_m_s: 0.0571315, curvature_1_m: 94.9619, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -220.0, speed_m_s: 0.0612249, curvature_1_m: 92.4077, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -210.0, speed_m_s: 0.0659994, curvature_1_m: 88.9255, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0717496, curvature_1_m: 84.2346, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -190.0, speed_m_s: 0.0771704, curvature_1_m: 80.1547, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -180.0, speed_m_s: 0.082742, curvature_1_m: 76.2889, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -170.0, speed_m_s: 0.0892234, curvature_1_m: 71.8864, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -160.0, speed_m_s: 0.0954757, curvature_1_m: 74.1406, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.100847, curvature_1_m: 75.4835, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -140.0, speed_m_s: 0.105518, curvature_1_m: 73.4348, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -130.0, speed_m_s: 0.10848, curvature_1_m: 69.9351, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -120.0, speed_m_s: 0.110446, curvature_1_m: 65.8242, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -110.0, speed_m_s: 0.111919, curvature_1_m: 61.0537, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.113191, curvature_1_m: 55.7325, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -90.0, speed_m_s: 0.114688, curvature_1_m: 49.6649, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -80.0, speed_m_s: 0.116531, curvature_1_m: 43.1967, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -70.0, speed_m_s: 0.119632, curvature_1_m: 22.3038, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -60.0, speed_m_s: 0.122371, curvature_1_m: 16.2403, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.125006, curvature_1_m: 13.0826, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -40.0, speed_m_s: 0.124345, curvature_1_m: 8.20654, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -30.0, speed_m_s: 0.12521, curvature_1_m: 6.156, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -20.0, speed_m_s: 0.125867, curvature_1_m: 4.07414, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -10.0, speed_m_s: 0.126575, curvature_1_m: 1.98822, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.12811, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 450.0, bias_v: 10.0, speed_m_s: 0.126575, curvature_1_m: -1.98822, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 20.0, speed_m_s: 0.125867, curvature_1_m: -4.07414, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 30.0, speed_m_s: 0.12521, curvature_1_m: -6.156, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 40.0, speed_m_s: 0.124345, curvature_1_m: -8.20654, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.125006, curvature_1_m: -13.0826, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 60.0, speed_m_s: 0.122371, curvature_1_m: -16.2403, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 70.0, speed_m_s: 0.119632, curvature_1_m: -22.3038, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 80.0, speed_m_s: 0.116531, curvature_1_m: -43.1967, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 90.0, speed_m_s: 0.114688, curvature_1_m: -49.6649, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.113191, curvature_1_m: -55.7325, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 110.0, speed_m_s: 0.111919, curvature_1_m: -61.0537, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 120.0, speed_m_s: 0.110446, curvature_1_m: -65.8242, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 130.0, speed_m_s: 0.10848, curvature_1_m: -69.9351, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 140.0, speed_m_s: 0.105518, curvature_1_m: -73.4348, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.100847, curvature_1_m: -75.4835, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 160.0, speed_m_s: 0.0954757, curvature_1_m: -74.1406, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 170.0, speed_m_s: 0.0892234, curvature_1_m: -71.8864, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 180.0, speed_m_s: 0.082742, curvature_1_m: -76.2889, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 190.0, speed_m_s: 0.0771704, curvature_1_m: -80.1547, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0717496, curvature_1_m: -84.2346, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 210.0, speed_m_s: 0.0659994, curvature_1_m: -88.9255, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 220.0, speed_m_s: 0.0612249, curvature_1_m: -92.4077, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 230.0, speed_m_s: 0.0571315, curvature_1_m: -94.9619, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 240.0, speed_m_s: 0.0518065, curvature_1_m: -99.944, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0470594, curvature_1_m: -103.65, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.050512, curvature_1_m: 103.659, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -240.0, speed_m_s: 0.0549454, curvature_1_m: 100.54, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -230.0, speed_m_s: 0.060595, curvature_1_m: 94.6693, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -220.0, speed_m_s: 0.0647499, curvature_1_m: 91.9246, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -210.0, speed_m_s: 0.0695947, curvature_1_m: 88.3111, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0755209, curvature_1_m: 83.3027, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -190.0, speed_m_s: 0.0813795, curvature_1_m: 78.9995, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -180.0, speed_m_s: 0.0866867, curvature_1_m: 75.1923, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -170.0, speed_m_s: 0.0929989, curvature_1_m: 70.8628, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -160.0, speed_m_s: 0.0994688, curvature_1_m: 72.1353, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.105059, curvature_1_m: 72.9035, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -140.0, speed_m_s: 0.110256, curvature_1_m: 70.9738, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -130.0, speed_m_s: 0.113871, curvature_1_m: 68.3862, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -120.0, speed_m_s: 0.116549, curvature_1_m: 63.7309, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -110.0, speed_m_s: 0.118618, curvature_1_m: 59.1617, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.120592, curvature_1_m: 53.7155, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -90.0, speed_m_s: 0.122877, curvature_1_m: 47.5765, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -80.0, speed_m_s: 0.12553, curvature_1_m: 41.1178, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -70.0, speed_m_s: 0.128353, curvature_1_m: 34.7982, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -60.0, speed_m_s: 0.13238, curvature_1_m: 28.1281, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.134335, curvature_1_m: 13.1024, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -40.0, speed_m_s: 0.134437, curvature_1_m: 9.1181, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -30.0, speed_m_s: 0.135427, curvature_1_m: 6.79778, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -20.0, speed_m_s: 0.136267, curvature_1_m: 4.45251, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -10.0, speed_m_s: 0.137412, curvature_1_m: 2.11833, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.139519, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 475.0, bias_v: 10.0, speed_m_s: 0.137412, curvature_1_m: -2.11833, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 20.0, speed_m_s: 0.136267, curvature_1_m: -4.45251, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 30.0, speed_m_s: 0.135427, curvature_1_m: -6.79778, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 40.0, speed_m_s: 0.134437, curvature_1_m: -9.1181, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.134335, curvature_1_m: -13.1024, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 60.0, speed_m_s: 0.13238, curvature_1_m: -28.1281, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 70.0, speed_m_s: 0.128353, curvature_1_m: -34.7982, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 80.0, speed_m_s: 0.12553, curvature_1_m: -41.1178, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 90.0, speed_m_s: 0.122877, curvature_1_m: -47.5765, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.120592, curvature_1_m: -53.7155, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 110.0, speed_m_s: 0.118618, curvature_1_m: -59.1617, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 120.0, speed_m_s: 0.116549, curvature_1_m: -63.7309, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 130.0, speed_m_s: 0.113871, curvature_1_m: -68.3862, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 140.0, speed_m_s: 0.110256, curvature_1_m: -70.9738, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.105059, curvature_1_m: -72.9035, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 160.0, speed_m_s: 0.0994688, curvature_1_m: -72.1353, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 170.0, speed_m_s: 0.0929989, curvature_1_m: -70.8628, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 180.0, speed_m_s: 0.0866867, curvature_1_m: -75.1923, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 190.0, speed_m_s: 0.0813795, curvature_1_m: -78.9995, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0755209, curvature_1_m: -83.3027, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 210.0, speed_m_s: 0.0695947, curvature_1_m: -88.3111, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 220.0, speed_m_s: 0.0647499, curvature_1_m: -91.9246, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 230.0, speed_m_s: 0.060595, curvature_1_m: -94.6693, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 240.0, speed_m_s: 0.0549454, curvature_1_m: -100.54, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.050512, curvature_1_m: -103.659, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0536723, curvature_1_m: 103.3, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -240.0, speed_m_s: 0.0581713, curvature_1_m: 100.106, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -230.0, speed_m_s: 0.0639709, curvature_1_m: 94.0571, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -220.0, speed_m_s: 0.0685094, curvature_1_m: 90.7425, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -210.0, speed_m_s: 0.0728926, curvature_1_m: 87.4896, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0784255, curvature_1_m: 83.1346, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -190.0, speed_m_s: 0.0849563, curvature_1_m: 77.8625, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -180.0, speed_m_s: 0.0909713, curvature_1_m: 73.6075, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -170.0, speed_m_s: 0.096779, curvature_1_m: 69.5332, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -160.0, speed_m_s: 0.103223, curvature_1_m: 69.9318, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.10863, curvature_1_m: 71.5855, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -140.0, speed_m_s: 0.114419, curvature_1_m: 69.2362, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -130.0, speed_m_s: 0.1192, curvature_1_m: 65.837, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -120.0, speed_m_s: 0.122517, curvature_1_m: 61.7269, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -110.0, speed_m_s: 0.125322, curvature_1_m: 57.0645, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.128063, curvature_1_m: 51.5045, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -90.0, speed_m_s: 0.131193, curvature_1_m: 45.3262, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -80.0, speed_m_s: 0.134656, curvature_1_m: 38.9558, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -70.0, speed_m_s: 0.138408, curvature_1_m: 32.6969, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -60.0, speed_m_s: 0.143068, curvature_1_m: 26.3508, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.146228, curvature_1_m: 21.1414, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -40.0, speed_m_s: 0.149185, curvature_1_m: 16.3359, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -30.0, speed_m_s: 0.151867, curvature_1_m: 11.8902, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -20.0, speed_m_s: 0.154649, curvature_1_m: 7.67539, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -10.0, speed_m_s: 0.152851, curvature_1_m: 2.41487, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.153374, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 500.0, bias_v: 10.0, speed_m_s: 0.152851, curvature_1_m: -2.41487, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 20.0, speed_m_s: 0.154649, curvature_1_m: -7.67539, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 30.0, speed_m_s: 0.151867, curvature_1_m: -11.8902, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 40.0, speed_m_s: 0.149185, curvature_1_m: -16.3359, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.146228, curvature_1_m: -21.1414, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 60.0, speed_m_s: 0.143068, curvature_1_m: -26.3508, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 70.0, speed_m_s: 0.138408, curvature_1_m: -32.6969, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 80.0, speed_m_s: 0.134656, curvature_1_m: -38.9558, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 90.0, speed_m_s: 0.131193, curvature_1_m: -45.3262, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.128063, curvature_1_m: -51.5045, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 110.0, speed_m_s: 0.125322, curvature_1_m: -57.0645, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 120.0, speed_m_s: 0.122517, curvature_1_m: -61.7269, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 130.0, speed_m_s: 0.1192, curvature_1_m: -65.837, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 140.0, speed_m_s: 0.114419, curvature_1_m: -69.2362, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.10863, curvature_1_m: -71.5855, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 160.0, speed_m_s: 0.103223, curvature_1_m: -69.9318, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 170.0, speed_m_s: 0.096779, curvature_1_m: -69.5332, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 180.0, speed_m_s: 0.0909713, curvature_1_m: -73.6075, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 190.0, speed_m_s: 0.0849563, curvature_1_m: -77.8625, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0784255, curvature_1_m: -83.1346, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 210.0, speed_m_s: 0.0728926, curvature_1_m: -87.4896, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 220.0, speed_m_s: 0.0685094, curvature_1_m: -90.7425, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 230.0, speed_m_s: 0.0639709, curvature_1_m: -94.0571, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 240.0, speed_m_s: 0.0581713, curvature_1_m: -100.106, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0536669, curvature_1_m: -103.31, direction: cw, source: sim}
 fit:
   method: robust P-spline (robot_control/lookup_fit.py); curvature non-increasing in bias
-  rms_residual: {curvature_1_m: 6.43173, speed_m_s: 0.00152165}
+  rms_residual: {curvature_1_m: 6.56291, speed_m_s: 0.0015134}
   curvature_1_m:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 128.57142857142858, 157.14285714285714, 185.71428571428572, 214.28571428571428,
       242.85714285714286, 271.42857142857144, 300.0, 328.57142857142856, 357.14285714285717, 385.7142857142857, 414.2857142857143,
@@ -902,156 +902,155 @@ fit:
       218.75, 229.16666666666663, 239.58333333333331, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [188.34858958840658, 153.3842376129361, 122.62404587426968, 101.9831729898579, 91.7040749512276, 66.86150382449392,
-      34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276,
-      34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276, 34.5401314268276,
-      34.5401314268276, 34.23610928480319, 11.141189700246443, 11.141189700246443, 11.141189700246443, -1.5063505998114124e-12,
-      -11.141189700238812, -11.141189700238812, -11.141189700238812, -34.23610928487642, -34.540131427083836, -34.540131427083836,
-      -34.540131427083836, -34.540131427083836, -34.540131427083836, -34.540131427083836, -34.540131427083836, -34.540131427083836,
-      -34.540131427083836, -34.540131427083836, -34.540131427083836, -34.540131427083836, -34.540131427083836, -34.540131427083836,
-      -34.540131427083836, -66.86150382570112, -91.70407494755815, -101.98317300052287, -122.62404591327879, -153.38423768154382,
-      -188.34858968621788]
-    - [133.48071430425216, 112.8500043067587, 86.02470052375287, 53.083470055135145, 39.02271198785861, 39.02271198785861,
-      39.02271198785861, 39.02271198785861, 39.02271198785861, 39.02271198785861, 39.02271198785861, 39.02271198785861, 39.02271198785861,
-      39.02271198785861, 39.02271198785861, 39.02271198785861, 39.02271198785861, 36.09050612127561, 36.09050612127561, 36.09050612127561,
-      36.09050612127561, 36.09050612127561, 13.924011324296742, 4.74810950546923, 4.74810950546923, 5.242384304438019e-11,
-      -4.748109506131911, -4.748109506131911, -13.924011322898224, -36.09050612576996, -36.09050612576996, -36.09050612576996,
-      -36.09050612576996, -36.09050612576996, -39.02271199725305, -39.02271199725305, -39.02271199725305, -39.02271199725305,
-      -39.02271199725305, -39.02271199725305, -39.02271199725305, -39.02271199725305, -39.02271199725305, -39.02271199725305,
-      -39.02271199725305, -39.02271199725305, -39.02271199725305, -53.083470070963635, -86.02470054051943, -112.85000433022935,
-      -133.48071434474235]
-    - [74.60582443959025, 70.76732848872061, 55.320443133415566, 39.75064963852914, 39.75064963852914, 39.75064963852914,
-      39.75064963852914, 39.75064963852914, 39.75064963852914, 39.75064963852914, 39.75064963852914, 39.75064963852914, 39.75064963852914,
-      39.75064963852914, 39.75064963852914, 39.75064963852914, 39.75064963852914, 35.523051260680205, 35.523051260680205,
-      35.523051260680205, 35.523051260680205, 35.523051260680205, 22.00613227794523, 3.9851118040687936, 3.9851118040687936,
-      1.5403855968543212e-10, -3.985111804626989, -3.985111804626989, -22.006132273090437, -35.52305125310763, -35.52305125310763,
-      -35.52305125310763, -35.52305125310763, -35.52305125310763, -39.75064964654002, -39.75064964654002, -39.75064964654002,
-      -39.75064964654002, -39.75064964654002, -39.75064964654002, -39.75064964654002, -39.75064964654002, -39.75064964654002,
-      -39.75064964654002, -39.75064964654002, -39.75064964654002, -39.75064964654002, -39.75064964654002, -55.32044311690232,
-      -70.76732846501226, -74.60582442332078]
-    - [48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493,
-      48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493, 48.28979615938493,
-      48.28979615938493, 41.87944506872135, 31.913304099712672, 31.526584582223386, 31.526584582223386, 31.526584582223386,
-      31.526584582223386, 31.526584582223386, 31.526584582223386, 16.4834849884415, 10.464059048547181, -1.2001066806988092e-11,
-      -10.464059048789565, -16.483484984740947, -31.52658458951494, -31.52658458951494, -31.52658458951494, -31.52658458951494,
-      -31.52658458951494, -31.52658458951494, -31.913304169867573, -41.879445054296845, -48.28979610589572, -48.28979610589572,
-      -48.28979610589572, -48.28979610589572, -48.28979610589572, -48.28979610589572, -48.28979610589572, -48.28979610589572,
-      -48.28979610589572, -48.28979610589572, -48.28979610589572, -48.28979610589572, -48.28979610589572, -48.28979610589572,
-      -48.28979610589572]
-    - [61.076592249040665, 61.076592249040665, 61.076592249040665, 61.076592249040665, 61.076592249040665, 61.076592249040665,
-      61.076592249040665, 61.076592249040665, 61.076592249040665, 61.076592249040665, 61.076592249040665, 61.076592249040665,
-      61.076592249040665, 61.076592249040665, 38.794250021990266, 38.542236240907904, 30.613430606816102, 28.223896039204206,
-      28.223896039204206, 26.612891421704056, 25.303928275674714, 24.247387465479136, 22.6203534906582, 20.176628026438436,
-      12.026677903588798, -5.630340638163034e-11, -12.026677904083744, -20.176628023548428, -22.620353491312894, -24.247387456954492,
-      -25.303928266818552, -26.612891451337696, -28.223895991682895, -28.223895991682895, -30.613430558864835, -38.54223605553991,
-      -38.79425035904415, -61.076592225358205, -61.076592225358205, -61.076592225358205, -61.076592225358205, -61.076592225358205,
-      -61.076592225358205, -61.076592225358205, -61.076592225358205, -61.076592225358205, -61.076592225358205, -61.076592225358205,
-      -61.076592225358205, -61.076592225358205, -61.076592225358205]
-    - [71.90869868940995, 71.90869868940995, 71.90869868940995, 71.90869868940995, 71.90869868940995, 71.90869868940995, 71.90869868940995,
-      71.90869868940995, 71.90869868940995, 71.90869868940995, 71.90869868940995, 71.90869868940995, 71.90869868940995, 57.17327070128095,
-      30.131884689889127, 30.131884689889127, 27.180392043068217, 24.91047332526426, 24.91047332526426, 23.66546667951572,
-      20.73383583236036, 18.978449551487397, 16.052416874524216, 11.167180141785536, 4.661924617756583, -7.608136343151273e-11,
-      -4.661924617112742, -11.167180144222343, -16.05241687393609, -18.978449549052804, -20.73383586709074, -23.665466606024196,
-      -24.910473359660976, -24.910473359660976, -27.18039247962009, -30.13188464923318, -30.13188464923318, -57.17327637404434,
-      -71.90869879082787, -71.90869879082787, -71.90869879082787, -71.90869879082787, -71.90869879082787, -71.90869879082787,
-      -71.90869879082787, -71.90869879082787, -71.90869879082787, -71.90869879082787, -71.90869879082787, -71.90869879082787,
-      -71.90869879082787]
-    - [84.39526245349586, 84.39526245349586, 84.39526245349586, 84.39526245349586, 82.39790781178503, 76.73666500519948, 75.86325669470072,
-      75.86325669470072, 75.86325669470072, 75.86325669470072, 75.86325669470072, 75.86325669470072, 75.86325669470072, 55.53220730428404,
-      30.029357453281314, 30.029357453281314, 26.14952266520492, 20.64557664544566, 20.64557664544566, 19.4019812020424, 16.90842342002812,
-      15.474192599538355, 11.782055942927435, 7.507718695665623, 3.896581549996945, 1.6562751170567935e-10, -3.8965815499340977,
-      -7.507718697672765, -11.782055932633206, -15.47419262524484, -16.908423364587442, -19.401981223648754, -20.645576856255268,
-      -20.645576856255268, -26.14952102557897, -30.02935776896581, -30.02935776896581, -55.53221528186935, -75.86325700396175,
-      -75.86325700396175, -75.86325700396175, -75.86325700396175, -75.86325700396175, -75.86325700396175, -75.86325700396175,
-      -76.73666485494505, -82.39790780645338, -84.39526251806893, -84.39526251806893, -84.39526251806893, -84.39526251806893]
-    - [94.97304953340917, 94.97304953340917, 94.97304953340917, 87.91889926753073, 81.72624169562194, 81.24213867641168, 78.59641297782612,
-      77.7071529809892, 77.7071529809892, 77.7071529809892, 77.7071529809892, 77.7071529809892, 77.7071529809892, 56.58808122208745,
-      28.903199721326214, 28.903199721326214, 28.903199721326214, 18.842912563062868, 16.76342353126912, 16.156056415577225,
-      13.512119672516803, 11.833571914154632, 8.193106807693283, 5.74656572147569, 2.7352774894485066, 2.8747848546117893e-10,
-      -2.7352774910440445, -5.746565717418719, -8.193106811442433, -11.833571932804766, -13.51211957369837, -16.156056801235046,
-      -16.763422588341903, -18.842911720273854, -28.903198308230998, -28.903198308230998, -28.903198308230998, -56.58808294321615,
-      -77.70715294687412, -77.70715294687412, -77.70715294687412, -77.70715294687412, -77.70715294687412, -77.70715294687412,
-      -78.59641286893024, -81.24213868669662, -81.72624171220184, -87.91889924832695, -94.9730495610408, -94.9730495610408,
-      -94.9730495610408]
-    - [100.23138370819314, 97.96279913617606, 93.43500461920219, 87.57008111290436, 86.39354018116431, 84.77604152694983,
-      81.86801389106938, 77.83106571649574, 77.83106571649574, 77.83106571649574, 77.83106571649574, 77.83106571649574, 77.83106571649574,
-      58.35086695780022, 30.066129918834605, 30.042828214639535, 30.042828214639535, 22.28446866801945, 13.711751767384904,
-      13.711751767384904, 11.77408547851278, 8.808690552520652, 6.329051318032775, 4.574049495408097, 2.279586018108297, -4.488143190428673e-10,
-      -2.2795860174344753, -4.5740494916599985, -6.329051343318646, -8.808690471728944, -11.774085620537171, -13.71175156821176,
-      -13.71175156821176, -22.284477111458237, -30.042835796763022, -30.042835796763022, -30.066129533845107, -58.350862977892724,
-      -77.83106570961564, -77.83106570961564, -77.83106570961564, -77.83106570961564, -77.83106570961564, -77.83106570961564,
-      -81.86801391890921, -84.77604154363739, -86.3935401737507, -87.57008110645216, -93.4350045954185, -97.96279915051585,
-      -100.23138359585727]
-    - [104.24142056228504, 98.10499085755563, 93.44382147933516, 90.5690323006994, 89.4460223940919, 85.08888572689004, 83.12861043479866,
-      77.71244272431241, 77.71244272431241, 77.71244272431241, 77.71244272431241, 77.71244272431241, 77.71244272431241, 66.87283388901841,
-      38.26519669694202, 28.917524300130964, 28.917524300130964, 25.002245768758613, 13.414827670794182, 10.007138169072334,
-      8.784206250622532, 6.6706329320977815, 5.283805691238214, 3.507397877598301, 1.7743485613527454, -9.178080517813214e-11,
-      -1.7743485598395097, -3.5073978850854246, -5.283805675936307, -6.6706329073444195, -8.78420654631131, -10.00713740044521,
-      -13.414827659070873, -25.002246429366018, -28.91752178508883, -28.91752178508883, -38.26519655036682, -66.87283135033962,
-      -77.71244272229733, -77.71244272229733, -77.71244272229733, -77.71244272229733, -77.71244272229733, -77.71244272229733,
-      -83.12861043854204, -85.08888570912927, -89.44602237880102, -90.56903234510206, -93.44382147645837, -98.10499095215195,
-      -104.24142087566793]
-    - [99.34647208316335, 97.15978054480844, 96.05647448352227, 95.06101499425108, 88.3622558582617, 87.03935066338248, 82.98444922449033,
-      78.50373510898777, 77.05999087010711, 77.05999087010711, 77.05999087010711, 77.05999087010711, 75.5523630275863, 75.5523630275863,
-      53.00844840139271, 29.12868797280416, 27.44289412191705, 22.68931785524004, 15.832720982783151, 6.837387286359764, 6.1533480715174065,
-      4.663123888469727, 3.926342648768127, 2.699791412358735, 1.3329038976573457, 3.8895819898243644e-10, -1.332903898878591,
-      -2.699791412524995, -3.9263426238707737, -4.663124035296114, -6.15334761856289, -6.837387646785885, -15.832727796946486,
-      -22.68932236689421, -27.44289179794722, -29.12868668370438, -53.008450161676365, -75.55236342719168, -75.55236342719168,
-      -77.05999082898694, -77.05999082898694, -77.05999082898694, -77.05999082898694, -78.50373509837803, -82.98444923047165,
-      -87.03935064954365, -88.36225594911718, -95.0610148833666, -96.05647445924262, -97.15978024685514, -99.34647128334558]
-    - [100.29776903491704, 98.93551721766465, 97.58362626452724, 94.02036839517022, 89.98998696957955, 87.25689859718038,
-      82.42151061435317, 78.73322021108298, 76.65662018097171, 76.65662018097171, 76.65662018097171, 76.65662018097171, 73.23039770224798,
-      72.48757377437842, 62.94791295050895, 32.21631713707921, 24.01391465658819, 24.01391465658819, 21.007897445871286, 16.339301022894062,
-      11.467963710272315, 3.0104092321395797, 2.311119211849743, 1.7954201752410057, 0.8860624288456904, 4.767031214214512e-10,
-      -0.886062430376569, -1.7954201705806199, -2.311119224347628, -3.0104092668768914, -11.467962996493569, -16.339300650781155,
-      -21.007899479561388, -24.01391547336894, -24.01391547336894, -32.21631834633699, -62.947913746435916, -72.48757364762386,
-      -73.23039751035051, -76.6566201649841, -76.6566201649841, -76.6566201649841, -76.6566201649841, -78.73322021294638,
-      -82.42151061198206, -87.25689861812637, -89.98998691371841, -94.02036809427679, -97.58362763127911, -98.93551608060397,
-      -100.29777097924581]
-    - [100.7852821358168, 100.7852821358168, 99.31935743722863, 92.32706483187282, 91.2264925416636, 86.27917711346718, 82.43696731425915,
-      78.44183481249956, 74.82649436670735, 74.82649436670735, 74.82649436670735, 74.82649436670735, 72.37475836828854, 68.31318362284023,
-      68.31318362284023, 54.91239460885778, 26.58489065909521, 22.21512731148458, 20.44095751506579, 18.9542273941288, 13.815773790462892,
-      9.851950946072222, 8.115777537189892, 5.046248350689204, 2.3484597149826314, 3.3870861670948216e-10, -2.348459716286122,
-      -5.046248348814835, -8.115777532728394, -9.851950963194646, -13.815773909880157, -18.954227052150095, -20.440956052816986,
-      -22.215126460652968, -26.584890109930818, -54.912394826268844, -68.31318346732284, -68.31318346732284, -72.37475850367616,
-      -74.82649437688517, -74.82649437688517, -74.82649437688517, -74.82649437688517, -78.44183481607462, -82.43696730149176,
-      -86.27917712908402, -91.22649251158532, -92.3270653144209, -99.31935728178595, -100.7852771658061, -100.7852771658061]
-    - [101.98832743634642, 101.98832743634642, 99.86016656966663, 93.32398671777105, 91.19435088096267, 85.78564591001589,
-      81.87412810725233, 77.78556088915843, 74.23664621143925, 74.23664621143925, 74.23664621143925, 74.23664621143925, 71.30727910821939,
-      66.63122604185804, 62.14067448078413, 60.808330596597045, 49.689814116466266, 32.326605800141785, 18.20131302294393,
-      11.485357258631751, 10.854233087932698, 9.539852516483215, 6.772220298892712, 4.702252485083889, 2.4102899725356792,
-      -3.802114179052296e-11, -2.4102899722410243, -4.702252484846412, -6.772220306554971, -9.539852472776502, -10.854233163801986,
-      -11.485357372959157, -18.20131313389777, -32.32660706978485, -49.68981422088116, -60.80833049371037, -62.140674485010265,
-      -66.63122612257645, -71.30727907638818, -74.23664619991852, -74.23664619991852, -74.23664619991852, -74.23664619991852,
-      -77.785560888253, -81.87412811865161, -85.78564592807568, -91.19435075510093, -93.3239866687082, -99.86016336441386,
-      -101.98834227557174, -101.98834227557174]
-    - [102.41502474275983, 100.66852588798793, 97.25510144813961, 92.7910888130585, 90.41430244743597, 85.97894077072297,
-      80.89480619784086, 77.05731407119725, 72.26344971991743, 72.26344971991743, 72.26344971991743, 72.26344971991743, 69.16675513138678,
-      65.90588252620165, 59.23578392212257, 54.46246961940129, 50.835752939713714, 43.68115656637573, 26.807544047320807,
-      15.286389757185795, 10.103505253370678, 8.386619059322136, 6.771053074551119, 3.3109204626653934, 1.699792913972189,
-      1.1188205917278538e-10, -1.6997929142505441, -3.3109204616195385, -6.771053082538991, -8.386619057732212, -10.103505194195186,
-      -15.286389664691384, -26.807544069626616, -43.68115688433381, -50.835752904571955, -54.46246968271027, -59.23578392229829,
-      -65.90588250403633, -69.16675512201545, -72.26344972650449, -72.26344972650449, -72.26344972650449, -72.26344972650449,
-      -77.05731406673033, -80.89480619993614, -85.9789407005654, -90.41430254013524, -92.79109038975746, -97.25509994979052,
-      -100.66851996861286, -102.41497956482293]
-    - [102.13462335717038, 99.47519150113732, 96.19322750544684, 93.08473965640532, 90.13331956200827, 85.97912286351516,
-      80.38983138125957, 75.99276315577384, 70.20718383614448, 70.20718383614448, 70.20718383614448, 70.20718383614448, 67.15647353258291,
-      63.92314954075452, 59.079152270601966, 52.37573578986803, 46.36019044563467, 45.31284591820271, 32.95422911518694, 21.783719044316513,
-      15.896948144462812, 11.266324801762174, 8.607027081982842, 4.00038013447768, 1.735420531852995, -5.773159728050814e-11,
-      -1.7354205327714922, -4.000380131658254, -8.60702707361046, -11.266324820130826, -15.89694820760387, -21.783719090396872,
-      -32.95422903876394, -45.31284566101159, -46.360190205787326, -52.3757358109007, -59.079152258810424, -63.92314954437012,
-      -67.15647354968067, -70.20718383347575, -70.20718383347575, -70.20718383347575, -70.20718383347575, -75.99276315138849,
-      -80.38983140911155, -85.97912291666073, -90.13331929475007, -93.08473918956943, -96.19322024451704, -99.4752190671867,
-      -102.13469481197872]
-    - [101.91819481175305, 99.76522349843349, 96.68725190901742, 92.6918074510657, 89.47026378403142, 85.4305707478851, 79.50203946903969,
-      75.90781614248075, 69.95206645959246, 69.95206645959246, 69.95206645959246, 69.95206645959246, 67.20719739857248, 62.15454425389409,
-      58.182174904463054, 52.395170839003946, 46.45075198071874, 40.305893982084406, 34.25390188889411, 25.89082747460629,
-      24.585496224998252, 8.719407222048929, 7.30003854715148, 4.256601019469969, 1.8041575271101777, 7.389644451905042e-13,
-      -1.8041575271078756, -4.256601019514093, -7.300038547015319, -8.719407221915588, -24.585496225830553, -25.890827474948125,
-      -34.253901890036715, -40.30589397726378, -46.45075198030526, -52.39517083955763, -58.18217490402812, -62.154544253922104,
-      -67.2071973993477, -69.95206645845604, -69.95206645845604, -69.95206645845604, -69.95206645845604, -75.90781615893471,
-      -79.50203936771496, -85.43057130841049, -89.47026096738145, -92.69182017828646, -96.68720093427063, -99.76532879678393,
-      -101.91871269593258]
+    - [189.25532298278137, 155.2413125703755, 123.98566580332444, 101.13478311650022, 92.0081317630706, 73.65792002708898,
+      36.27858671910944, 36.27858671910944, 36.27858671910944, 36.27858671910944, 36.27858671910944, 36.27858671910944, 36.27858671910944,
+      36.27858671910944, 36.27858671910944, 36.27858671910944, 36.27858671910944, 36.27858671910944, 36.27858671910944, 36.27858671910944,
+      36.27858671910944, 34.01368864372054, 10.954926198625671, 10.954926198625671, 10.954926198625671, 5.115907697472721e-13,
+      -10.954926198625074, -10.954926198625074, -10.954926198625074, -34.01368864369924, -36.27858671928038, -36.27858671928038,
+      -36.27858671928038, -36.27858671928038, -36.27858671928038, -36.27858671928038, -36.27858671928038, -36.27858671928038,
+      -36.27858671928038, -36.27858671928038, -36.27858671928038, -36.27858671928038, -36.27858671928038, -36.27858671928038,
+      -36.27858671928038, -73.65792002713374, -92.00813176212931, -101.13478311940729, -123.98566581213599, -155.24131258434204,
+      -189.25532300120943]
+    - [133.44809338172178, 115.87090773443978, 91.9039858402821, 59.71988694221096, 42.90771026253624, 40.87603096548342,
+      40.87603096548342, 40.87603096548342, 40.87603096548342, 40.87603096548342, 40.87603096548342, 40.87603096548342, 40.87603096548342,
+      40.87603096548342, 40.87603096548342, 40.87603096548342, 40.87603096548342, 36.52480362375428, 36.52480362375428, 36.52480362375428,
+      36.52480362375428, 36.52480362375428, 20.182865775572097, 14.09623165367698, 11.482965344552284, -3.0269120543380268e-12,
+      -11.482965344546919, -14.096231653672838, -20.182865775616598, -36.524803623912184, -36.524803623912184, -36.524803623912184,
+      -36.524803623912184, -36.524803623912184, -40.876030968316165, -40.876030968316165, -40.876030968316165, -40.876030968316165,
+      -40.876030968316165, -40.876030968316165, -40.876030968316165, -40.876030968316165, -40.876030968316165, -40.876030968316165,
+      -40.876030968316165, -40.876030968316165, -42.90771026553482, -59.719886946577375, -91.90398584510618, -115.87090774015226,
+      -133.4480933892878]
+    - [75.06618028978983, 73.77097937389624, 60.40017866374167, 42.38968166834029, 42.38968166834029, 42.38968166834029, 42.38968166834029,
+      42.38968166834029, 42.38968166834029, 42.38968166834029, 42.38968166834029, 42.38968166834029, 42.38968166834029, 42.38968166834029,
+      42.38968166834029, 42.38968166834029, 42.38968166834029, 35.632034990322296, 35.632034990322296, 35.632034990322296,
+      35.632034990322296, 35.632034990322296, 27.924639121924006, 13.973251452691102, 7.311399966599382, -3.410605131648481e-13,
+      -7.31139996660184, -13.973251452690768, -27.92463912193357, -35.632034990287494, -35.632034990287494, -35.632034990287494,
+      -35.632034990287494, -35.632034990287494, -42.389681668196694, -42.389681668196694, -42.389681668196694, -42.389681668196694,
+      -42.389681668196694, -42.389681668196694, -42.389681668196694, -42.389681668196694, -42.389681668196694, -42.389681668196694,
+      -42.389681668196694, -42.389681668196694, -42.389681668196694, -42.389681668196694, -60.40017866164317, -73.77097937078122,
+      -75.06618028718721]
+    - [49.90444760830876, 49.90444760830876, 49.90444760830876, 49.90444760830876, 49.90444760830876, 49.90444760830876, 49.90444760830876,
+      49.90444760830876, 49.90444760830876, 49.90444760830876, 49.90444760830876, 49.90444760830876, 49.90444760830876, 49.90444760830876,
+      49.90444760830876, 40.69245612404795, 36.75123425000366, 31.30837595246029, 31.30837595246029, 31.30837595246029, 31.30837595246029,
+      31.30837595246029, 31.30837595246029, 18.39289696264467, 8.240289276054632, 3.907985046680551e-13, -8.240289276054014,
+      -18.392896962642176, -31.308375952464985, -31.308375952464985, -31.308375952464985, -31.308375952464985, -31.308375952464985,
+      -31.308375952464985, -36.751234251458385, -40.69245612324423, -49.904447596548934, -49.904447596548934, -49.904447596548934,
+      -49.904447596548934, -49.904447596548934, -49.904447596548934, -49.904447596548934, -49.904447596548934, -49.904447596548934,
+      -49.904447596548934, -49.904447596548934, -49.904447596548934, -49.904447596548934, -49.904447596548934, -49.904447596548934]
+    - [62.88759610220665, 62.88759610220665, 62.88759610220665, 62.88759610220665, 62.88759610220665, 62.88759610220665, 62.88759610220665,
+      62.88759610220665, 62.88759610220665, 62.88759610220665, 62.88759610220665, 62.88759610220665, 62.88759610220665, 62.88759610220665,
+      45.88757060866282, 32.672422559406726, 32.672422559406726, 27.455445643600157, 27.455445643600157, 26.897692024046727,
+      25.19643843328589, 23.76723722275348, 21.88833511191507, 19.64216658793898, 12.058461889457874, -9.734435479913373e-13,
+      -12.05846188945818, -19.642166587938533, -21.888335111913058, -23.76723722275453, -25.1964384332791, -26.897692024068277,
+      -27.45544564355213, -27.45544564355213, -32.672422559712324, -32.672422559712324, -45.887570601564725, -62.887596084980665,
+      -62.887596084980665, -62.887596084980665, -62.887596084980665, -62.887596084980665, -62.887596084980665, -62.887596084980665,
+      -62.887596084980665, -62.887596084980665, -62.887596084980665, -62.887596084980665, -62.887596084980665, -62.887596084980665,
+      -62.887596084980665]
+    - [73.33636283337881, 73.33636283337881, 73.33636283337881, 73.33636283337881, 73.33636283337881, 73.33636283337881, 73.33636283337881,
+      73.33636283337881, 73.33636283337881, 73.33636283337881, 73.33636283337881, 73.33636283337881, 73.33636283337881, 73.33636283337881,
+      32.98872868779401, 32.98872868779401, 32.98872868779401, 25.73759024749814, 22.57240012056004, 22.57240012056004, 20.86707026671258,
+      19.18752955932949, 15.891807087136923, 10.630186128697517, 4.303566300600295, -2.4513724383723456e-13, -4.30356630060135,
+      -10.630186128697193, -15.8918070871356, -19.187529559330862, -20.867070266706783, -22.572400120564993, -22.572400120564993,
+      -25.737590247518327, -32.988728688039785, -32.988728688039785, -32.988728688039785, -73.3363628520328, -73.3363628520328,
+      -73.3363628520328, -73.3363628520328, -73.3363628520328, -73.3363628520328, -73.3363628520328, -73.3363628520328, -73.3363628520328,
+      -73.3363628520328, -73.3363628520328, -73.3363628520328, -73.3363628520328, -73.3363628520328]
+    - [85.5367262733281, 85.5367262733281, 85.5367262733281, 85.5367262733281, 84.93494960865684, 78.93027258524742, 77.08875483703352,
+      77.08875483703352, 77.08875483703352, 77.08875483703352, 77.08875483703352, 77.08875483703352, 77.08875483703352, 71.92867408165691,
+      29.84632592996828, 29.84632592996828, 29.84632592996828, 21.43020801167267, 18.760338487197394, 18.760338487197394,
+      16.051398851356446, 14.362831858686722, 11.329828327252645, 7.384743996827101, 3.8860178685957187, 3.765876499528531e-13,
+      -3.8860178685959283, -7.384743996828362, -11.32982832725358, -14.362831858687123, -16.05139885135671, -18.76033848719829,
+      -18.76033848719829, -21.430208011649597, -29.846325929552336, -29.846325929552336, -29.846325929552336, -71.92867408403367,
+      -77.08875483804316, -77.08875483804316, -77.08875483804316, -77.08875483804316, -77.08875483804316, -77.08875483804316,
+      -77.08875483804316, -78.93027257890506, -84.93494952805858, -85.53672670400844, -85.53672670400844, -85.53672670400844,
+      -85.53672670400844]
+    - [95.62417789790618, 95.62417789790618, 95.62417789790618, 91.01350217344127, 83.70047830930336, 82.22528333774468, 80.56462690058827,
+      78.94015246153566, 78.94015246153566, 78.94015246153566, 78.94015246153566, 78.94015246153566, 78.94015246153566, 68.07116272966032,
+      34.52664930189441, 29.829620213755227, 29.829620213755227, 21.92329836034914, 16.164987738390753, 16.164987738390753,
+      13.728690709059794, 11.699442364373922, 8.282640366046465, 5.265537217483043, 2.6689892285306485, -7.531752999057062e-13,
+      -2.6689892285297816, -5.265537217481544, -8.282640366044326, -11.699442364374875, -13.728690709061084, -16.164987738387616,
+      -16.164987738387616, -21.923298360419665, -29.829620214161878, -29.829620214161878, -34.5266492990109, -68.07116272697407,
+      -78.94015246322542, -78.94015246322542, -78.94015246322542, -78.94015246322542, -78.94015246322542, -78.94015246322542,
+      -80.56462687617605, -82.22528334413472, -83.70047833260439, -91.01350201466485, -95.62417854193431, -95.62417854193431,
+      -95.62417854193431]
+    - [100.90643488710067, 100.90643488710067, 97.53460365121384, 89.26740779986255, 87.52966629020821, 86.74854509059037,
+      83.66897310651649, 79.14776523407419, 79.14776523407419, 79.14776523407419, 79.14776523407419, 79.14776523407419, 79.14776523407419,
+      68.71686666453041, 38.435635467689906, 31.468322273515362, 31.246079479790204, 25.51448020900134, 15.183165620135284,
+      11.850197582387608, 11.850197582387608, 8.989031579507476, 6.4207876835883795, 4.606711890563119, 2.3536315530822876,
+      2.4868995751603507e-13, -2.353631553081428, -4.606711890564334, -6.420787683590497, -8.989031579508108, -11.850197582389292,
+      -11.850197582389292, -15.183165620137693, -25.51448020895336, -31.246079479727634, -31.468322273572397, -38.43563546807266,
+      -68.71686666566755, -79.14776522833812, -79.14776522833812, -79.14776522833812, -79.14776522833812, -79.14776522833812,
+      -79.14776522833812, -83.66897313190246, -86.74854516913072, -87.52966627555172, -89.26740747465499, -97.53460409765253,
+      -100.90643269731416, -100.90643269731416]
+    - [104.73162907401733, 101.10688097816539, 96.33238193193954, 92.14382592203133, 91.52815301976655, 86.40337901077098,
+      85.0395241452937, 79.10282840743993, 78.76022304722123, 78.76022304722123, 78.76022304722123, 78.76022304722123, 78.76022304722123,
+      77.3364377569934, 52.40046198709275, 32.279520724296916, 32.11988851714804, 21.871719623422827, 15.98747592111122, 10.78181721973317,
+      7.212490771108541, 6.315568535779285, 4.702366200538293, 2.928666614701207, 1.404677986963371, 6.323830348264892e-13,
+      -1.40467798696249, -2.92866661469931, -4.702366200536758, -6.315568535779214, -7.212490771106836, -10.781817219731963,
+      -15.987475921082748, -21.871719623456457, -32.11988851714297, -32.27952072379192, -52.400461987475026, -77.33643775948967,
+      -78.76022304581946, -78.76022304581946, -78.76022304581946, -78.76022304581946, -78.76022304581946, -79.10282843675049,
+      -85.03952420580652, -86.40337863075207, -91.52815314680618, -92.14382626608915, -96.33238351037679, -101.1068796369446,
+      -104.73163554847301]
+    - [104.90527989994833, 100.1783735914177, 97.17943064659102, 95.45187958761754, 91.71554762241591, 88.2941095243552, 84.82937472943144,
+      80.19411044282849, 78.43787269677054, 78.43787269677054, 78.43787269677054, 78.43787269677054, 75.89231624649214, 75.88193561130626,
+      64.38610508405804, 32.29565261337484, 26.881703522102583, 26.881703522102583, 22.64851804927497, 17.525253869789708,
+      4.079512379115748, 3.4464429092074127, 3.4464429092074127, 3.0965239115141188, 1.566775641386279, -1.2221335055073723e-12,
+      -1.5667756413869895, -3.096523911514595, -3.4464429092061977, -3.4464429092061977, -4.079512379115677, -17.525253869806072,
+      -22.648518049260936, -26.881703522142693, -26.881703522142693, -32.295652613444894, -64.38610508366989, -75.88193561205966,
+      -75.89231624855694, -78.43787269618807, -78.43787269618807, -78.43787269618807, -78.43787269618807, -80.19411047813313,
+      -84.82937440563354, -88.29411020569206, -91.71554847844021, -95.45187697596754, -97.17943066456456, -100.17836828206191,
+      -104.90526315257011]
+    - [101.20842277350337, 100.86843576381958, 99.7151393860625, 96.43934081770463, 90.40118371181131, 89.30549575537906,
+      84.19561991224275, 80.46809543311585, 77.47471207316039, 77.47471207316039, 77.47471207316039, 77.47471207316039, 76.36243634130138,
+      71.94025719528301, 71.94025719528301, 55.42561465105, 28.097765546819485, 23.26079237061053, 23.26079237061053, 20.271590839066178,
+      12.546195471019686, 11.449292374610842, 7.434852608974232, 3.282579468688567, 1.695354219563427, 5.471179065352771e-13,
+      -1.695354219563285, -3.2825794686900593, -7.434852608973024, -11.449292374610451, -12.546195471011771, -20.271590839072523,
+      -23.260792370577654, -23.260792370577654, -28.09776554682194, -55.42561465153497, -71.94025719527457, -71.94025719527457,
+      -76.3624363393216, -77.47471207440336, -77.47471207440336, -77.47471207440336, -77.47471207440336, -80.46809539756202,
+      -84.195620159623, -89.30549610032791, -90.40117865155477, -96.43934801558837, -99.71514016584639, -100.86845176059636,
+      -101.20846287044688]
+    - [102.8971890110995, 102.6467969426787, 100.42905769018876, 95.5178679729494, 92.14135002844137, 89.20619112815346, 83.70096170692064,
+      80.36719516712698, 76.03690725856434, 76.03690725856434, 76.03690725856434, 76.03690725856434, 74.15797525550607, 69.49656734182048,
+      66.1501758938449, 65.60302708182724, 49.28390184970772, 21.543153821634647, 17.025358938889212, 16.41499376320123, 14.247434817152417,
+      11.73008413765482, 7.426180980180469, 3.6124547959578877, 1.881239452280397, -8.526512829121202e-14, -1.8812394522807239,
+      -3.6124547959577953, -7.426180980179787, -11.730084137654607, -14.247434817147699, -16.414993763199277, -17.02535893892282,
+      -21.543153821655608, -49.28390184964016, -65.60302708190568, -66.15017589304423, -69.49656734316576, -74.15797525382737,
+      -76.03690726300317, -76.03690726300317, -76.03690726300317, -76.03690726300317, -80.367195115617, -83.70096167832824,
+      -89.20619001081772, -92.14135488205714, -95.51788104050019, -100.4289834360933, -102.64686238719995, -102.89709190318733]
+    - [103.3257842718237, 103.3257842718237, 99.50745884462219, 93.53126411873497, 92.67843542772717, 88.59691345321866, 83.21813087258889,
+      79.89952533861037, 74.82167660513795, 74.82167660513795, 74.82167660513795, 74.82167660513795, 72.91902855446881, 68.99647423761107,
+      63.49048827145112, 57.64628025528302, 56.66430370487066, 43.54166831858249, 23.34345567600203, 11.73365361796813, 11.508551980165734,
+      8.119196432768355, 6.512970352575593, 5.155153937919373, 2.536064113514904, 2.0605739337042905e-13, -2.536064113514456,
+      -5.155153937917326, -6.512970352574534, -8.119196432769606, -11.508551980165862, -11.733653617966084, -23.3434556760554,
+      -43.54166831868128, -56.664303704750914, -57.64628025546899, -63.49048827095175, -68.99647423827983, -72.91902855319275,
+      -74.82167660367287, -74.82167660367287, -74.82167660367287, -74.82167660367287, -79.89952534394828, -83.21813122507216,
+      -88.59691414971178, -92.67843219953284, -93.53123907822012, -99.50747806861212, -103.32605257731065, -103.32605257731065]
+    - [104.01344172358866, 104.01344172358866, 100.4847739428883, 93.81839680282624, 92.27227051170927, 88.01085529953657,
+      82.03573929514938, 78.73708728573328, 72.8549038612596, 72.8549038612596, 72.8549038612596, 72.8549038612596, 71.09278371689788,
+      66.398117909761, 62.017897006648155, 55.982278138781886, 50.332970442031005, 45.53109868262984, 36.07615069968622, 28.680929239124865,
+      14.839770279602881, 7.833203945003426, 6.245927991448056, 3.5429181418372977, 1.563984080603909, 6.963318810448982e-13,
+      -1.5639840806033618, -3.5429181418364237, -6.245927991447175, -7.8332039450015, -14.839770279600984, -28.680929239125504,
+      -36.0761506996787, -45.53109868267688, -50.332970441973714, -55.98227813896075, -62.01789700648732, -66.39811791008911,
+      -71.09278371680679, -72.8549038671525, -72.8549038671525, -72.8549038671525, -72.8549038671525, -78.73708725161794,
+      -82.03573864513146, -88.01085379344934, -92.27227645890063, -93.81843201969926, -100.48489109115039, -104.01256761277739,
+      -104.01256761277739]
+    - [103.49033201327076, 103.49033201327076, 100.49420236437324, 93.66372619243097, 91.08195097650193, 87.21575970893286,
+      81.49817139304483, 77.54070920388257, 72.35660248029244, 70.65345858382284, 70.65345858382284, 70.65345858382284, 68.9352354014593,
+      64.85823582860115, 60.31086970459668, 55.54217903058107, 47.29150064324719, 41.35530314826995, 41.05257607549529, 37.05952578037701,
+      18.191515150237834, 9.933569804104856, 8.77785573841146, 6.0747941879414, 2.7519720833916423, -6.323830348264892e-13,
+      -2.7519720833931487, -6.074794187942814, -8.777855738412654, -9.933569804105247, -18.191515150241713, -37.0595257803772,
+      -41.0525760754686, -41.35530314824313, -47.29150064323151, -55.542179030487155, -60.31086970465761, -64.85823582868639,
+      -68.93523540028778, -70.65345857804684, -70.65345857804684, -70.65345857804684, -72.35660250345515, -77.54070917671524,
+      -81.49817232987655, -87.21576259125533, -91.08193816396471, -93.663707966771, -100.49387731735142, -103.49180675166288,
+      -103.49180675166288]
+    - [103.32448710597997, 103.32448710597997, 100.2243118039934, 92.95203346299394, 90.4808772215465, 87.1962829469392, 81.9677406178632,
+      76.92489561970962, 71.28684227143202, 70.22238839760583, 70.22238839760583, 70.22238839760583, 68.5511089175914, 63.58809750174332,
+      59.606560258222146, 54.00797906606833, 47.813261070086995, 40.90927577391162, 34.73167692947811, 27.699605480452007,
+      22.025300424702507, 17.077018815430208, 12.261184659980898, 8.498109045158088, 1.8720660934877742, -2.8421709430404007e-13,
+      -1.8720660934883, -8.498109045158174, -12.261184659982533, -17.07701881542752, -22.02530042471256, -27.699605480427415,
+      -34.731676929538786, -40.909275773774006, -47.81326107038157, -54.00797906546826, -59.606560259401775, -63.588097499477314,
+      -68.55110892182718, -70.22238839076154, -70.22238839076154, -70.22238839076154, -71.2868427855748, -76.9248951527301,
+      -81.96773724610006, -87.19631603616563, -90.48067435512966, -92.9530504738485, -100.21993398383967, -103.33426867775177,
+      -103.33426867775177]
   speed_m_s:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 128.57142857142858, 157.14285714285714, 185.71428571428572, 214.28571428571428,
       242.85714285714286, 271.42857142857144, 300.0, 328.57142857142856, 357.14285714285717, 385.7142857142857, 414.2857142857143,
@@ -1066,298 +1065,298 @@ fit:
       218.75, 229.16666666666663, 239.58333333333331, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [0.00019681919036051523, 0.00017206930622002385, 0.00033313349961585845, 0.0005096194960815363, 0.0006283090102487138,
-      0.001045001963056083, 0.0022481019750054364, 0.0035225086494198726, 0.005231532829337755, 0.00624453990930527, 0.008241133543172671,
-      0.013301857599399634, 0.0182549408433726, 0.02111780325110159, 0.022016616597302686, 0.02332916662790572, 0.018667267783288435,
-      0.0154445497956094, 0.015847721628978448, 0.014723989998891851, 0.013436700809909274, 0.010570013531537192, 0.01429391453646274,
-      0.013418339324072104, 0.005530373757853073, 0.00402909266740277, 0.0055303737578531985, 0.01341833932407284, 0.014293914536463191,
-      0.01057001353153772, 0.013436700809909496, 0.01472398999889242, 0.01584772162897932, 0.015444549795608973, 0.01866726778328788,
-      0.023329166627905087, 0.022016616597303112, 0.021117803251101595, 0.01825494084337288, 0.013301857599399756, 0.008241133543172376,
-      0.006244539909305369, 0.005231532829337571, 0.0035225086494204577, 0.0022481019750053228, 0.0010450019630558818, 0.000628309010251248,
-      0.0005096194960706785, 0.0003331334996659217, 0.00017206930611225347, 0.0001968191903334304]
-    - [0.000402260618812053, 0.0001270759648830445, 0.00014505070899564635, 0.00037471303526376244, 0.0008449503873444595,
-      0.0024714799936763113, 0.0044875472180476595, 0.004464247972392534, 0.004495975371020844, 0.008595628741006427, 0.01447383805960576,
-      0.018087770199383707, 0.020497543286128815, 0.02364956771330368, 0.02557802670844748, 0.023141335432569618, 0.019560927088134956,
-      0.01691292723792108, 0.016211598635948347, 0.015430017278536207, 0.014040903435159074, 0.01190060546642451, 0.013038306714241882,
-      0.014065227329309227, 0.01571367331008075, 0.015694789633014624, 0.015713673310080733, 0.014065227329309092, 0.0130383067142412,
-      0.011900605466423785, 0.014040903435159296, 0.015430017278536089, 0.016211598635948236, 0.016912927237921215, 0.0195609270881355,
-      0.02314133543256988, 0.025578026708448436, 0.023649567713303666, 0.020497543286128732, 0.018087770199383332, 0.01447383805960527,
-      0.008595628741006877, 0.0044959753710197255, 0.004464247972386395, 0.00448754721803522, 0.0024714799936672465, 0.0008449503873476443,
-      0.0003747130353229214, 0.00014505070911681751, 0.00012707596445620464, 0.00040226061574965405]
-    - [0.0009088976997951091, 0.0009343428558824191, 0.0012093702242739976, 0.002233711540905843, 0.0037889081442969577, 0.005301326377245361,
-      0.0065500339933287285, 0.00799539156461073, 0.010470320427231847, 0.01557982068130889, 0.02078825967231164, 0.023624673296451376,
-      0.025803293940765807, 0.028782390855838544, 0.028920608607497275, 0.02342893232667871, 0.019423688937851596, 0.018208920074977757,
-      0.01815243280321594, 0.01725489717801944, 0.016021648016761925, 0.013651375020582923, 0.01287286745581774, 0.01494213934058684,
-      0.02161914720180034, 0.02347498191842056, 0.02161914720180011, 0.014942139340587225, 0.012872867455817888, 0.013651375020581993,
-      0.01602164801676166, 0.017254897178020125, 0.018152432803216163, 0.018208920074977115, 0.019423688937850705, 0.023428932326679506,
-      0.028920608607497324, 0.028782390855838526, 0.025803293940764957, 0.023624673296450273, 0.02078825967231283, 0.015579820681308037,
-      0.010470320427231282, 0.007995391564611766, 0.006550033993332345, 0.005301326377250821, 0.003788908144296355, 0.002233711540864975,
-      0.001209370224173103, 0.0009343428561941062, 0.0009088977033758241]
-    - [0.0032622366953768966, 0.0036252459945858777, 0.004541341884177333, 0.0066141903190090326, 0.008322990381793738, 0.009379296576558945,
-      0.011112180970133, 0.015599137129181146, 0.020994678416447726, 0.024912586671569776, 0.027480970558621826, 0.03092362230380437,
-      0.03412410970442341, 0.03615365823437017, 0.03212505781758885, 0.02480783682048262, 0.020131926656354934, 0.020824853096635516,
-      0.02130099245976407, 0.02008246806097336, 0.01912737870090693, 0.01768232393256597, 0.01521801741955942, 0.015414809502526938,
-      0.020488286071160093, 0.02270290492548145, 0.020488286071160444, 0.01541480950252679, 0.015218017419559318, 0.01768232393256592,
-      0.019127378700906653, 0.020082468060973212, 0.021300992459763593, 0.020824853096635513, 0.020131926656355128, 0.02480783682048296,
-      0.032125057817588544, 0.03615365823437001, 0.034124109704423845, 0.030923622303805753, 0.027480970558622763, 0.024912586671565706,
-      0.02099467841644704, 0.01559913712919011, 0.011112180970164778, 0.009379296576557332, 0.008322990381790374, 0.006614190319026481,
-      0.0045413418843038116, 0.0036252459942900197, 0.0032622366905319606]
-    - [0.007051129595837547, 0.008303067895546122, 0.009484018427041975, 0.010177467558179075, 0.011043035181039187, 0.014648438350965229,
-      0.019726952492262688, 0.02417503043427915, 0.02781350201278861, 0.0315374891229708, 0.035642950981504586, 0.03962489237529678,
-      0.042342983098568494, 0.04293459403761918, 0.03487534288563936, 0.02777253428494404, 0.023164785134659124, 0.02424644359015485,
-      0.02515795798996848, 0.024389795926306176, 0.02326474706157514, 0.021942899869925526, 0.020868900233406023, 0.019276044815073654,
-      0.019302251980291188, 0.019354306240422597, 0.01930225198029123, 0.019276044815073834, 0.02086890023340577, 0.02194289986992522,
-      0.02326474706157507, 0.024389795926306326, 0.02515795798996824, 0.024246443590154577, 0.02316478513465935, 0.02777253428494397,
-      0.03487534288563929, 0.04293459403761942, 0.04234298309856863, 0.039624892375295685, 0.03564295098150343, 0.03153748912297432,
-      0.027813502012795185, 0.024175030434262144, 0.01972695249225163, 0.014648438350894768, 0.011043035181064014, 0.010177467558105585,
-      0.00948401842675279, 0.008303067896202929, 0.0070511296058768085]
-    - [0.011731378432632562, 0.011785284640413446, 0.011901647887952192, 0.012397052579575584, 0.01710107182317309, 0.02244962865554782,
-      0.026684379322448444, 0.030730441105676003, 0.03516674555935661, 0.039501415221768726, 0.044153720665604745, 0.04746981061415424,
-      0.050018600493335535, 0.04857124264857003, 0.03756103733134853, 0.03166541122752612, 0.027067365313759955, 0.026921150784764095,
-      0.028587738260242128, 0.028467110997461707, 0.02888346677018177, 0.028046412251139952, 0.027077534226147434, 0.02677135405021574,
-      0.02633220177767741, 0.026020611238921916, 0.026332201777677228, 0.026771354050215794, 0.02707753422614746, 0.028046412251139956,
-      0.028883466770182012, 0.028467110997461575, 0.028587738260242322, 0.02692115078476407, 0.027067365313760385, 0.03166541122752776,
-      0.03756103733135018, 0.04857124264856939, 0.05001860049333334, 0.047469810614156116, 0.044153720665608465, 0.0395014152217631,
-      0.035166745559341024, 0.030730441105686374, 0.026684379322507442, 0.022449628655571822, 0.017101071823370933, 0.012397052579576138,
-      0.0119016478884902, 0.011785284638792696, 0.011731378409814464]
-    - [0.014130027260629964, 0.013519543954157318, 0.014584616761786545, 0.01902901568173566, 0.024836210728115815, 0.029009396794939288,
-      0.033168538722367476, 0.037638083215634256, 0.04215089265169073, 0.04695420874413977, 0.052182887031512276, 0.05525834998026802,
-      0.056896598851311944, 0.05617047146054906, 0.04771004628792789, 0.04143849682473067, 0.03592852147633218, 0.03301013978918913,
-      0.03571080079814677, 0.036346145489389164, 0.03660417399101609, 0.03834249621270103, 0.03957193318877699, 0.040519227817159394,
-      0.040294414604158196, 0.040436588640678436, 0.04029441460415812, 0.04051922781715928, 0.0395719331887768, 0.038342496212700874,
-      0.03660417399101653, 0.03634614548938876, 0.0357108007981466, 0.03301013978918901, 0.03592852147633257, 0.04143849682473194,
-      0.047710046287928264, 0.05617047146054712, 0.05689659885131362, 0.05525834998026983, 0.05218288703150153, 0.046954208744142543,
-      0.042150892651728875, 0.03763808321564773, 0.033168538722223466, 0.029009396794809555, 0.024836210727959183, 0.019029015681061266,
-      0.014584616760501226, 0.013519543958079892, 0.014130027316493519]
-    - [0.018143061338033964, 0.017300118439815337, 0.020007508651616962, 0.026590679359235952, 0.03086154205691198, 0.03498838359503735,
-      0.03953425980638242, 0.04414314861804128, 0.04923054573666946, 0.0542627723998679, 0.059752159222203845, 0.0627758536396275,
-      0.06362425508316202, 0.06621836512184524, 0.06458827190336522, 0.05824675949013609, 0.05295033953388014, 0.04570767975400919,
-      0.04552189940510865, 0.04862241452195312, 0.04873859771341819, 0.04895616692369272, 0.05070447718992297, 0.05346830162156154,
-      0.05279874578273796, 0.05260493391421069, 0.05279874578273801, 0.05346830162156164, 0.05070447718992281, 0.04895616692369248,
-      0.04873859771341775, 0.048622414521953025, 0.04552189940510874, 0.04570767975400915, 0.052950339533880404, 0.058246759490135476,
-      0.06458827190336308, 0.06621836512184442, 0.0636242550831684, 0.06277585363961398, 0.05975215922222283, 0.05426277239988948,
-      0.04923054573658103, 0.04414314861793743, 0.03953425980663853, 0.03498838359567296, 0.030861542057018198, 0.026590679360982923,
-      0.020007508653546256, 0.017300118432270833, 0.018143061188295728]
-    - [0.022310750140384316, 0.023923236755293786, 0.02756394430917675, 0.032401094893254004, 0.03642959454525181, 0.040945987688584026,
-      0.0455543503238248, 0.05077775483058241, 0.055571111669309406, 0.06157883602494582, 0.0668292660858955, 0.06990173042330258,
-      0.07061660425735838, 0.07534762033036198, 0.08069570036425101, 0.07799504582840623, 0.07294041174779631, 0.06249213657314759,
-      0.05441653780233596, 0.05609363195082725, 0.059959694968771134, 0.06170375592479501, 0.062218442569838606, 0.06215574731802945,
-      0.06161498895268559, 0.06167548673962414, 0.06161498895268525, 0.06215574731802904, 0.062218442569838814, 0.061703755924794684,
-      0.059959694968770835, 0.05609363195082734, 0.05441653780233646, 0.062492136573147505, 0.0729404117477963, 0.07799504582840582,
-      0.08069570036424938, 0.07534762033035598, 0.07061660425734802, 0.06990173042331194, 0.0668292660859163, 0.06157883602480912,
-      0.05557111166948512, 0.05077775483095925, 0.04555435032355339, 0.04094598768646881, 0.036429594544035396, 0.03240109489175922,
-      0.027563944297758006, 0.023923236786429675, 0.022310750560399106]
-    - [0.026485034626050834, 0.02979741083387929, 0.033346011787109706, 0.03757956368908756, 0.04186062201388739, 0.04679724049950808,
-      0.051392358566683935, 0.05689216757969109, 0.06186685043121832, 0.06833535615162749, 0.07357348948418907, 0.07690917981277093,
-      0.07759803367798584, 0.08036035969347116, 0.08617987228677824, 0.08624899429583832, 0.08462055299645717, 0.08031214098199162,
-      0.07042846320848084, 0.06434348709784736, 0.06700738751398155, 0.0702964935500954, 0.07152809533526584, 0.0715726520486621,
-      0.07164128936248773, 0.0717538077767504, 0.07164128936248795, 0.07157265204866228, 0.07152809533526638, 0.0702964935500954,
-      0.06700738751398184, 0.06434348709784768, 0.07042846320848097, 0.08031214098199174, 0.08462055299645697, 0.08624899429583766,
-      0.08617987228677998, 0.08036035969347176, 0.07759803367796536, 0.07690917981281074, 0.07357348948408406, 0.06833535615184544,
-      0.061866850431322715, 0.056892167578177194, 0.05139235856704073, 0.046797240503915885, 0.04186062202243661, 0.03757956368620866,
-      0.03334601182262773, 0.02979741075419645, 0.02648503347822987]
-    - [0.0336039021946442, 0.0355580686408158, 0.03814521583204547, 0.04203999150254823, 0.04788537611904415, 0.051658342416747174,
-      0.057475848133939966, 0.06223250568262471, 0.06822697003976452, 0.074276673227647, 0.08022410452520123, 0.0834931125066957,
-      0.08465934677675291, 0.08458172480520049, 0.08862913719870341, 0.09164494961104924, 0.09146575264767126, 0.09231145889698045,
-      0.08824556852425948, 0.08200780110243419, 0.07862092701002511, 0.07620389896358983, 0.07665604267966553, 0.0774797854139135,
-      0.07762159441364651, 0.07744832862316091, 0.07762159441364645, 0.07747978541391323, 0.07665604267966544, 0.07620389896358994,
-      0.0786209270100249, 0.08200780110243394, 0.08824556852425972, 0.09231145889698075, 0.09146575264767236, 0.09164494961104833,
-      0.08862913719870551, 0.08458172480521606, 0.08465934677673802, 0.08349311250672131, 0.08022410452514817, 0.07427667322787096,
-      0.06822697003840385, 0.06223250568606134, 0.05747584813603098, 0.05165834240545712, 0.04788537609757978, 0.04203999148599537,
-      0.03814521579802225, 0.035558068717161745, 0.033603905105393385]
-    - [0.03827110679388962, 0.03996741682665501, 0.042837597974852176, 0.047499657957814356, 0.052516323977250305, 0.05682924734957809,
-      0.0629639085364058, 0.06748264557605588, 0.07396708831532099, 0.07951006180394148, 0.08642379555935184, 0.08964064854719017,
-      0.0917820355150912, 0.09214341001551546, 0.0931788714738859, 0.09621727807122875, 0.09772409322285278, 0.09941518315299847,
-      0.09978768958464244, 0.1006166969562209, 0.09806602191732378, 0.0944934727444838, 0.09435522890081449, 0.09529922834948534,
-      0.0953013229958487, 0.09472295094051014, 0.0953013229958473, 0.09529922834948479, 0.09435522890081474, 0.09449347274448344,
-      0.09806602191732408, 0.1006166969562213, 0.09978768958464254, 0.0994151831529981, 0.09772409322285273, 0.09621727807122861,
-      0.09317887147387764, 0.09214341001552533, 0.09178203551506901, 0.08964064854721325, 0.08642379555933316, 0.07951006180390656,
-      0.07396708831596967, 0.06748264557686615, 0.0629639085163615, 0.05682924738632114, 0.05251632400361314, 0.047499658098304684,
-      0.042837598304446334, 0.03996741608809343, 0.03827109990215202]
-    - [0.04305220657428725, 0.04362791504452752, 0.047014410224260575, 0.052746625310918685, 0.05649288402674675, 0.06202965955965907,
-      0.06787107954985636, 0.07258979024034215, 0.07916573860706258, 0.08495159398337955, 0.09189349345562522, 0.09588917511371801,
-      0.09836044917348208, 0.09965728788247656, 0.09969359130828889, 0.10070492340940497, 0.10325066150981703, 0.10585725936250262,
-      0.10813945208449798, 0.11091589809615442, 0.11244032498543377, 0.1140224854591963, 0.11518714597959634, 0.11606284830664651,
-      0.11664551951340922, 0.11711285108526014, 0.11664551951340978, 0.11606284830664648, 0.11518714597959667, 0.11402248545919605,
-      0.11244032498543402, 0.11091589809615435, 0.10813945208449748, 0.10585725936250213, 0.10325066150981783, 0.10070492340941184,
-      0.09969359130827826, 0.0996572878824924, 0.09836044917346037, 0.09588917511377253, 0.09189349345552845, 0.08495159398343947,
-      0.0791657386066218, 0.07258979023808895, 0.06787107957090394, 0.06202965958368468, 0.05649288374745289, 0.05274662543931843,
-      0.0470144094427124, 0.04362791662386644, 0.043052222600579865]
-    - [0.04677909027772621, 0.04760470132246139, 0.05116093640016256, 0.057008631236968046, 0.060807645158422616, 0.06674752623729494,
-      0.0725721511813113, 0.07734145708902425, 0.08398806307057724, 0.090673797422624, 0.09657767298959626, 0.10127290581557102,
-      0.10454458387930146, 0.10641304867053736, 0.10780915797384562, 0.10860795663913193, 0.11016754450920986, 0.11363400886802755,
-      0.11656606447024814, 0.11802572389266415, 0.12038252310223237, 0.12272173301659575, 0.12354988974388262, 0.12412293403780086,
-      0.1252100170074303, 0.1270463160267434, 0.12521001700742979, 0.1241229340378004, 0.12354988974388272, 0.12272173301659532,
-      0.12038252310223192, 0.11802572389266419, 0.116566064470249, 0.11363400886802733, 0.110167544509207, 0.10860795663913717,
-      0.10780915797383926, 0.10641304867055071, 0.1045445838792693, 0.10127290581561099, 0.0965776729894668, 0.09067379742319621,
-      0.08398806307027216, 0.07734145709215814, 0.07257215116044764, 0.06674752615552039, 0.060807645464921276, 0.05700863233311963,
-      0.0511609342036322, 0.04760470390114051, 0.04677905097270854]
-    - [0.05051536666083845, 0.0520672258569291, 0.05582170751875867, 0.06102147237530635, 0.06491212283914856, 0.07040545052620974,
-      0.07677097519677771, 0.08215635620451679, 0.08810062558656448, 0.0952616479699889, 0.10118884177937372, 0.10668587599720737,
-      0.11039715771588375, 0.11299501231994132, 0.11549725422977519, 0.11714635173053616, 0.11900872115739086, 0.12077478580898736,
-      0.12432158241660154, 0.12802464645215586, 0.12963885793210062, 0.13155702796425234, 0.1320290875040096, 0.1301512206694953,
-      0.1309188489215431, 0.13330325015417616, 0.13091884892154246, 0.13015122066949533, 0.13202908750400932, 0.13155702796425253,
-      0.1296388579321005, 0.128024646452156, 0.12432158241660139, 0.12077478580898786, 0.11900872115738893, 0.11714635173053634,
-      0.11549725422977251, 0.11299501231994351, 0.11039715771588324, 0.10668587599727211, 0.10118884177931572, 0.09526164796969654,
-      0.08810062558413582, 0.08215635620791148, 0.0767709752117649, 0.07040545071870537, 0.0649121224200183, 0.06102147026533728,
-      0.055821703681076196, 0.05206724568442268, 0.05051547160261703]
-    - [0.05301161066778272, 0.05508777597879627, 0.05870951487727513, 0.06329186188892823, 0.06750825027995308, 0.07280148066748132,
-      0.0793702767130587, 0.08537440477882575, 0.09108510772424155, 0.09798052978966657, 0.1042833404479896, 0.11004088962507995,
-      0.11442601137082002, 0.11757473779210705, 0.12037655883495577, 0.12258788039190589, 0.12530398993001093, 0.12686655051576573,
-      0.1304546413852283, 0.1356388515577516, 0.13845607790155218, 0.1399260652932243, 0.13982824745743466, 0.13717199761108612,
-      0.13804362327870454, 0.14004475047399056, 0.13804362327870495, 0.1371719976110862, 0.13982824745743452, 0.13992606529322432,
-      0.1384560779015523, 0.13563885155775174, 0.13045464138522808, 0.12686655051576673, 0.12530398993001143, 0.1225878803919081,
-      0.12037655883495421, 0.1175747377921113, 0.11442601137081154, 0.11004088962507166, 0.10428334044793301, 0.09798052979028905,
-      0.09108510772723022, 0.08537440477794606, 0.0793702766672197, 0.07280148052531045, 0.06750825043212916, 0.06329186439576563,
-      0.058709531692575374, 0.05508771534621439, 0.05301144905238345]
-    - [0.05417802299339504, 0.056166077889428304, 0.059571035856328704, 0.06458556027985984, 0.06885245093707552, 0.07420083258725292,
-      0.08073152769540931, 0.0869813508208469, 0.09274381030492189, 0.09936259623027954, 0.10577024988492069, 0.11054803265024828,
-      0.11677604931363364, 0.11987135163386314, 0.12271837520054879, 0.12529484935461477, 0.12841490428777508, 0.1310373123447441,
-      0.13499418586520665, 0.13957455664803814, 0.1445501605010009, 0.1440856288418287, 0.1448975288687462, 0.14230718345077528,
-      0.1453357076370962, 0.14724037987852928, 0.14533570763709622, 0.1423071834507757, 0.14489752886874635, 0.14408562884182868,
-      0.14455016050100136, 0.1395745566480388, 0.13499418586520576, 0.1310373123447472, 0.12841490428776944, 0.1252948493546261,
-      0.12271837520052577, 0.11987135163390633, 0.1167760493135522, 0.11054803265037433, 0.10577024988512464, 0.0993625962294616,
-      0.09274381031003522, 0.08698135078711793, 0.08073152790551408, 0.07420083139650956, 0.06885245699439405, 0.06458553273800233,
-      0.059571146444750735, 0.056165849353591944, 0.054176904551418346]
+    - [0.000182921055266694, 0.00016623232630447478, 0.000302370936074727, 0.0004903528997013216, 0.0006427818461723182, 0.0008559307060282233,
+      0.0021145247929609395, 0.003291423004716486, 0.005067649091054956, 0.0062370448251971924, 0.007705424085134555, 0.012934925065513306,
+      0.017987269511889677, 0.021102819499674685, 0.02211722784530027, 0.023674317334756445, 0.01995369808348124, 0.017104078185149613,
+      0.015788943873172256, 0.01484290244100367, 0.013808402203974612, 0.010939406966146259, 0.014446501729637705, 0.013911317302662318,
+      0.0061742570994821055, 0.004026264984582589, 0.006174257099482838, 0.01391131730266226, 0.014446501729637636, 0.010939406966145926,
+      0.013808402203975834, 0.014842902441003863, 0.015788943873172014, 0.017104078185149845, 0.019953698083480555, 0.023674317334756133,
+      0.022117227845301294, 0.02110281949967451, 0.017987269511889684, 0.012934925065513532, 0.007705424085134137, 0.006237044825197695,
+      0.005067649091055604, 0.0032914230047166025, 0.002114524792959838, 0.00085593070603045, 0.0006427818461625134, 0.0004903528997544932,
+      0.0003023709358316567, 0.00016623232683115908, 0.00018292105540046214]
+    - [0.0004742017996181196, 0.00010323129072596724, 0.000113434683327817, 0.0004177078212253206, 0.0008505755248133075,
+      0.002429485238829494, 0.004438347806895863, 0.004632227333064273, 0.0045839134509090855, 0.008204761509528577, 0.01394801681830409,
+      0.01794183269080641, 0.02033163950791807, 0.023590024382903457, 0.025704361553200068, 0.02341353640826613, 0.019939057020941214,
+      0.017190536441093935, 0.01632284810116984, 0.01570206753685819, 0.014328657217004988, 0.012389389847760977, 0.014938011661076478,
+      0.018718341475542098, 0.018675302456990464, 0.017222966715733225, 0.01867530245699075, 0.018718341475542133, 0.014938011661076412,
+      0.012389389847761313, 0.014328657217004832, 0.015702067536858145, 0.01632284810116997, 0.017190536441094407, 0.019939057020941234,
+      0.023413536408265958, 0.02570436155319989, 0.023590024382903897, 0.020331639507917693, 0.01794183269080523, 0.013948016818306009,
+      0.00820476150952717, 0.004583913450893412, 0.0046322273330161486, 0.004438347806819501, 0.0024294852388236222, 0.0008505755247860485,
+      0.0004177078209263351, 0.00011343468272292943, 0.00010323129282066684, 0.00047420181456907907]
+    - [0.0009163481109772074, 0.0008777304622161232, 0.0010867816705524974, 0.001945161505281034, 0.003429236747668733, 0.00497946563690581,
+      0.006290603281036168, 0.008048298497134794, 0.010365494365263773, 0.015086362323979119, 0.020426933446640524, 0.023541707646690686,
+      0.025703354107585463, 0.028985681489615285, 0.029519341838977274, 0.023720021403072864, 0.020336458134937983, 0.018367447273892203,
+      0.018025501113315145, 0.017501641697488086, 0.0162912355972287, 0.01395066365513267, 0.014351142592365593, 0.018966947893073273,
+      0.023936335654364073, 0.0245914906303419, 0.023936335654364274, 0.018966947893073263, 0.014351142592365761, 0.013950663655132816,
+      0.016291235597228032, 0.01750164169748756, 0.018025501113315176, 0.01836744727389177, 0.02033645813493751, 0.02372002140307308,
+      0.02951934183897783, 0.028985681489615722, 0.0257033541075863, 0.0235417076466907, 0.020426933446644306, 0.01508636232397407,
+      0.010365494365238846, 0.008048298497139986, 0.006290603281057056, 0.004979465636903952, 0.0034292367476578076, 0.0019451615055114458,
+      0.0010867816710022989, 0.000877730460743901, 0.0009163480935138209]
+    - [0.003000190468451694, 0.0033193205458372193, 0.004201071860125798, 0.0062997788370842325, 0.008155055162762232, 0.008655192205928995,
+      0.010241439467034645, 0.015085282180986008, 0.020492394258199414, 0.024592732587843575, 0.02736953286182603, 0.03077753601805496,
+      0.03436996615663562, 0.03670827654266592, 0.03318958410955196, 0.02538110921271128, 0.02227189659193973, 0.020894744891776885,
+      0.02132069878277283, 0.020687305814576597, 0.01956871455364965, 0.01793539569871362, 0.015500106537845509, 0.01550686139266472,
+      0.020672879342453016, 0.023047447550772072, 0.02067287934245287, 0.01550686139266461, 0.015500106537845363, 0.01793539569871343,
+      0.01956871455364902, 0.020687305814576548, 0.021320698782772922, 0.020894744891777093, 0.02227189659193983, 0.025381109212711465,
+      0.03318958410955114, 0.03670827654266332, 0.034369966156637025, 0.030777536018055218, 0.027369532861826893, 0.024592732587838832,
+      0.020492394258153298, 0.015085282181085943, 0.010241439467285401, 0.008655192205928338, 0.008155055162839826, 0.006299778836996033,
+      0.004201071859523245, 0.003319320547371214, 0.00300019049203614]
+    - [0.006729791261110802, 0.007735624299202739, 0.009112640658797846, 0.010617104617519106, 0.01134090226765035, 0.013783810755580593,
+      0.01892568785026529, 0.023675763225298546, 0.027476613559004846, 0.031411105215214785, 0.03545587423805273, 0.039816114692137444,
+      0.04282346351334169, 0.043721100803335626, 0.03711329820044238, 0.02978294851349741, 0.027191626181841587, 0.02414559036915492,
+      0.02481222697840041, 0.024644373029410815, 0.023738529260500834, 0.022781592336167354, 0.021407583391736002, 0.019461134985444377,
+      0.019663194781633475, 0.019936344122204887, 0.019663194781632906, 0.019461134985444346, 0.0214075833917359, 0.02278159233616751,
+      0.02373852926050071, 0.0246443730294108, 0.024812226978400676, 0.024145590369154746, 0.02719162618184124, 0.029782948513496953,
+      0.03711329820044398, 0.04372110080334024, 0.042823463513345185, 0.039816114692130415, 0.03545587423805763, 0.03141110521522577,
+      0.027476613559011254, 0.023675763225328116, 0.018925687850097198, 0.013783810755158377, 0.011340902267594436, 0.010617104617315947,
+      0.009112640660521896, 0.007735624295359861, 0.006729791212465873]
+    - [0.01137480113862466, 0.011724999377831247, 0.011815702128880246, 0.012040857466102227, 0.016226540707662145, 0.02167361916059372,
+      0.02635558752614973, 0.03043075274161026, 0.03482484947600718, 0.03931389325919547, 0.044044465495990615, 0.048219350653919885,
+      0.050197735332240395, 0.05082263080718542, 0.04380445894772316, 0.03544088310745691, 0.034230220306539785, 0.02967335942112725,
+      0.028688175202851208, 0.02932200100899261, 0.02882846240671776, 0.028242414298757665, 0.027900347540504286, 0.027986884067490385,
+      0.02742337631583955, 0.02678132535105859, 0.027423376315839975, 0.027986884067490496, 0.027900347540504376, 0.028242414298757623,
+      0.028828462406718, 0.029322001008992682, 0.028688175202850757, 0.029673359421126887, 0.034230220306538835, 0.03544088310745847,
+      0.04380445894772803, 0.050822630807185534, 0.05019773533222274, 0.0482193506539396, 0.04404446549599364, 0.0393138932591535,
+      0.034824849476033044, 0.030430752741493868, 0.026355587526367442, 0.021673619161434916, 0.01622654070790628, 0.012040857466224181,
+      0.011815702128188967, 0.011724999382504528, 0.011374801247652328]
+    - [0.014045510697005383, 0.014255986611798104, 0.014715504087056299, 0.01750799717951274, 0.02416092878688886, 0.02861033687214682,
+      0.03277742179499986, 0.03724765678895923, 0.04181085588238011, 0.04683679392580971, 0.052132668498277204, 0.05627703646176854,
+      0.0573890397031598, 0.05930603319021361, 0.056534191990479654, 0.04854764251597062, 0.04510603847418715, 0.03844169006314744,
+      0.03724629153719161, 0.04083055068410459, 0.04138718760293115, 0.04090995283569897, 0.04131166079311143, 0.041895269757287974,
+      0.0417928771057421, 0.04157589318467986, 0.04179287710574302, 0.041895269757288515, 0.041311660793111375, 0.04090995283569898,
+      0.04138718760293118, 0.0408305506841048, 0.03724629153719136, 0.038441690063147634, 0.045106038474186615, 0.0485476425159721,
+      0.05653419199048922, 0.05930603319022696, 0.05738903970316839, 0.056277036461784405, 0.05213266849818507, 0.04683679392594479,
+      0.04181085588237824, 0.037247656789007585, 0.03277742179507719, 0.02861033687010949, 0.024160928785215606, 0.01750799718147505,
+      0.014715504092131947, 0.014255986591961315, 0.014045510440564138]
+    - [0.018210448945222536, 0.017408955733825338, 0.01959919598710369, 0.025612925152140566, 0.030520705147783145, 0.034580551206100554,
+      0.03910424860741114, 0.043806121274624674, 0.049101966866386876, 0.054350308096160704, 0.059852618613239844, 0.06378957151785347,
+      0.06474755417856282, 0.06877226572818726, 0.0730213534830586, 0.06968518749562493, 0.06191655161126289, 0.051609558826286366,
+      0.04773979604925517, 0.050978099967521805, 0.053023553637887896, 0.053178799942057466, 0.05408136890087693, 0.054367222963508974,
+      0.05424356133223212, 0.054179149287258144, 0.05424356133223258, 0.05436722296350851, 0.05408136890087672, 0.0531787999420573,
+      0.0530235536378879, 0.05097809996752171, 0.047739796049255406, 0.05160955882628884, 0.061916551611261514, 0.06968518749561767,
+      0.07302135348307233, 0.06877226572824438, 0.06474755417861813, 0.0637895715177483, 0.059852618613391806, 0.05435030809622597,
+      0.04910196686570791, 0.04380612127529394, 0.03910424860639213, 0.0345805512102475, 0.03052070515459991, 0.02561292515130574,
+      0.0195991959601175, 0.01740895581597289, 0.018210449569534274]
+    - [0.022695476698937414, 0.022885373688482424, 0.026181652352982115, 0.0320011254403698, 0.03604775557055882, 0.04041396443651339,
+      0.0452848244343769, 0.05040758300107102, 0.05537234674032731, 0.061283610378639046, 0.06725419621207986, 0.0710205890926249,
+      0.07197061039433841, 0.07484282840797313, 0.08082856317576365, 0.0820966666942188, 0.07652064028574747, 0.06966282597842201,
+      0.06260889016407976, 0.05808616252962533, 0.060088685109462484, 0.06355772636170297, 0.06445885116373891, 0.06442680420345534,
+      0.06437567373138932, 0.06429891082031577, 0.06437567373138926, 0.06442680420345515, 0.06445885116373871, 0.0635577263617029,
+      0.060088685109462636, 0.058086162529625146, 0.06260889016407872, 0.06966282597842201, 0.07652064028574704, 0.08209666669420457,
+      0.08082856317577139, 0.07484282840802817, 0.07197061039432635, 0.07102058909261393, 0.0672541962122972, 0.061283610377637666,
+      0.05537234674211679, 0.05040758300141638, 0.045284824432136994, 0.04041396443688161, 0.03604775553496893, 0.032001125455545516,
+      0.026181652295622398, 0.02288537371972073, 0.02269547527120837]
+    - [0.026434178065247484, 0.02888174452197658, 0.032572130651825945, 0.03716947862771562, 0.04133333872485993, 0.04650175275232856,
+      0.0509415767841827, 0.05680773990425923, 0.061468136569437316, 0.06769386446798151, 0.07422687962877343, 0.07790043458248518,
+      0.07934934575730786, 0.07921697052315424, 0.0832383513999285, 0.08658854507417683, 0.0859697114462188, 0.08473264225621244,
+      0.08025231771835203, 0.07247215745899471, 0.06871193897203769, 0.07105285259281739, 0.07191536794248943, 0.07233657212754539,
+      0.07260380635617851, 0.07253123118255503, 0.07260380635617814, 0.07233657212754506, 0.07191536794248915, 0.07105285259281705,
+      0.0687119389720376, 0.07247215745899468, 0.08025231771834974, 0.08473264225620863, 0.08596971144622402, 0.08658854507417382,
+      0.08323835139993634, 0.07921697052319832, 0.07934934575722075, 0.07790043458266444, 0.07422687962829037, 0.067693864468983,
+      0.06146813657037609, 0.056807739893753255, 0.05094157679848098, 0.046501752749518614, 0.041333338799809834, 0.037169478687697544,
+      0.03257213056753083, 0.028881744848315002, 0.026434180358313]
+    - [0.03137580989297052, 0.034456355353086, 0.037754726614588174, 0.04189273643912696, 0.046850162487848714, 0.0514775731220558,
+      0.05692969132485465, 0.06217129177346286, 0.06775120522121264, 0.07391408994055444, 0.08067439069064417, 0.08446775291675608,
+      0.08668048208030042, 0.08654630204028786, 0.087278323618913, 0.09017372479813965, 0.09198285836591077, 0.09226834526587878,
+      0.09229776227604518, 0.0900337797168996, 0.08629614421216968, 0.08566060858219712, 0.08486000120691627, 0.08371125056979592,
+      0.08298361157381529, 0.08269874093220335, 0.0829836115738146, 0.08371125056979566, 0.08486000120691599, 0.085660608582197,
+      0.08629614421216934, 0.09003377971690014, 0.09229776227604708, 0.09226834526587573, 0.09198285836591169, 0.09017372479813707,
+      0.08727832361888936, 0.086546302040338, 0.08668048208019073, 0.08446775291692903, 0.08067439069029057, 0.07391408994184179,
+      0.06775120521392612, 0.06217129179273199, 0.05692969133255479, 0.05147757303124389, 0.04685016258614602, 0.04189273574274126,
+      0.03775472782842702, 0.03445635320421542, 0.03137581308749585]
+    - [0.037710928983256446, 0.03941946357374773, 0.042179885084877904, 0.04678792549990534, 0.05264848777568164, 0.05635068944430963,
+      0.06257269681516987, 0.067248828209017, 0.07362903304260182, 0.0798949665474171, 0.08645912810365827, 0.09081624929712041,
+      0.0929327984155465, 0.09440677212612172, 0.09394330435674178, 0.09473481138988218, 0.09725457813460885, 0.09863671797760842,
+      0.10058608962653304, 0.10211503385960179, 0.10305747168946511, 0.10496084833415166, 0.10290219911449677, 0.09981147922679781,
+      0.09831687934286364, 0.09794596762487943, 0.09831687934286328, 0.09981147922679795, 0.10290219911449652, 0.10496084833415177,
+      0.10305747168946451, 0.10211503385960238, 0.10058608962653752, 0.09863671797760651, 0.0972545781346124, 0.09473481138990937,
+      0.0939433043566721, 0.09440677212618848, 0.09293279841543163, 0.09081624929729581, 0.08645912810341236, 0.07989496654765396,
+      0.07362903304490673, 0.0672488282144845, 0.06257269671023837, 0.05635068965899714, 0.0526484879070763, 0.04678792527049154,
+      0.04217988901570808, 0.03941945449959886, 0.03771085752797068]
+    - [0.04221797689982172, 0.043456545193808614, 0.04658818770099349, 0.0519484441451894, 0.056599609694482744, 0.061094727228897375,
+      0.06763243943051635, 0.07221922123733053, 0.07881262087438676, 0.08540788695658987, 0.09180661656673297, 0.09695551985674167,
+      0.09953578143904016, 0.10116489818928054, 0.10197503929225968, 0.10216158959607369, 0.1030266658009071, 0.10558588907278492,
+      0.10855210584290499, 0.11039842516941833, 0.11236207241328139, 0.11500563429121978, 0.11494040050277793, 0.11351020078130118,
+      0.11301985161139944, 0.11326362834985024, 0.11301985161139953, 0.11351020078130102, 0.11494040050277796, 0.11500563429121961,
+      0.11236207241328244, 0.11039842516941949, 0.10855210584291002, 0.10558588907278249, 0.10302666580088783, 0.10216158959610008,
+      0.10197503929223943, 0.10116489818939259, 0.0995357814388753, 0.09695551985708015, 0.0918066165661595, 0.08540788695704493,
+      0.07881262087171116, 0.0722192212281709, 0.06763243953242488, 0.06109472733379945, 0.056599608251043244, 0.051948445922608215,
+      0.04658818365895042, 0.04345655381952028, 0.042218074543767664]
+    - [0.046206343464852376, 0.04734893813170695, 0.05117219095866691, 0.05700864172874379, 0.06047411885467383, 0.06573241600778766,
+      0.07205374762930718, 0.07711050313233399, 0.08334853603656853, 0.09056056524148817, 0.09654065130160552, 0.10196285263447874,
+      0.10609058390372181, 0.1078927809010806, 0.10954658150592353, 0.11086321088020348, 0.11146432000608708, 0.11344111571895903,
+      0.11655452001718593, 0.11888787553984231, 0.12209447973450174, 0.12197518776899645, 0.1225611791555272, 0.1232627876780825,
+      0.12445779841314446, 0.1261683642746168, 0.12445779841314457, 0.12326278767808206, 0.12256117915552751, 0.12197518776899652,
+      0.12209447973450219, 0.11888787553984052, 0.11655452001718726, 0.11344111571897036, 0.11146432000607201, 0.11086321088021872,
+      0.10954658150588929, 0.10789278090118297, 0.10609058390353471, 0.101962852634746, 0.09654065130082114, 0.09056056524450996,
+      0.08334853603501115, 0.0771105031473355, 0.07205374752087006, 0.06573241566514477, 0.06047412014551605, 0.057008647402377564,
+      0.05117218051144793, 0.04734894970292549, 0.04620614403541634]
+    - [0.049904847880725405, 0.05082050222820282, 0.05479499503848737, 0.060890458049903236, 0.06451614789145696, 0.06980558363139497,
+      0.07646000478227873, 0.08219791866343613, 0.08746169068946277, 0.09488863555949348, 0.10117424127456945, 0.10682446313335286,
+      0.11181937098263711, 0.11458914165026872, 0.11690998146602748, 0.11866009424604414, 0.12073651586934461, 0.12314370251254847,
+      0.1254138216867801, 0.12964979783599234, 0.1331708262401697, 0.1318376304368594, 0.13251641065335082, 0.13321585227004126,
+      0.13470742092861027, 0.13689488580907774, 0.13470742092861018, 0.13321585227004115, 0.1325164106533511, 0.13183763043686011,
+      0.13317082624016877, 0.1296497978359895, 0.12541382168678092, 0.12314370251256053, 0.12073651586933863, 0.11866009424606164,
+      0.1169099814659867, 0.11458914165030755, 0.11181937098255625, 0.10682446313373112, 0.10117424127424254, 0.09488863555837558,
+      0.08746169067636288, 0.0821979186837171, 0.07646000484756678, 0.06980558458356134, 0.06451614585618962, 0.06089044755064093,
+      0.05479497632246303, 0.05082059833208136, 0.04990536026518185]
+    - [0.052656056534558286, 0.05332472926865779, 0.057122647953533986, 0.06316560109132491, 0.06736961649975443, 0.07247126666046544,
+      0.0790762613721979, 0.08532005814478053, 0.09062283913916028, 0.09756459750904004, 0.1041948003082837, 0.11004094437395126,
+      0.11538512776089774, 0.1188706863230057, 0.12169665848447746, 0.1240068930171227, 0.12685323019133612, 0.13025642628558995,
+      0.13309222971241105, 0.13781679136382163, 0.14102612726977248, 0.14149194303890425, 0.14325705836301614, 0.14453080921918998,
+      0.14512775808062472, 0.14629507642400846, 0.14512775808062478, 0.14453080921918998, 0.1432570583630162, 0.14149194303890436,
+      0.14102612726977296, 0.1378167913638211, 0.13309222971241222, 0.13025642628559153, 0.12685323019132852, 0.12400689301712892,
+      0.12169665848448201, 0.11887068632303789, 0.11538512776083402, 0.11004094437377715, 0.10419480030794795, 0.0975645975122416,
+      0.09062283915289723, 0.08532005814439916, 0.07907626114064399, 0.07247126594750723, 0.06736961734484523, 0.0631656134365177,
+      0.05712272916160622, 0.0533244369093888, 0.0526552727916728]
+    - [0.053669444978838604, 0.05458081559048651, 0.058321532113637796, 0.06471299938638041, 0.06902996732726197, 0.07343259823101925,
+      0.0795767168818941, 0.0867973342342712, 0.09250273163984611, 0.09887450382753797, 0.10562629776569958, 0.11073498378804532,
+      0.11733688438589078, 0.12108829493701583, 0.12412011022340279, 0.1268810049805535, 0.12980287010025068, 0.13364450978550205,
+      0.1367792372072515, 0.14237040472050352, 0.1456941177969913, 0.14877686256180106, 0.15137110499229003, 0.15513136849007556,
+      0.15301115449527322, 0.1534301515142433, 0.1530111544952728, 0.15513136849007483, 0.15137110499229034, 0.1487768625618009,
+      0.14569411779699107, 0.1423704047205021, 0.13677923720725232, 0.13364450978549802, 0.12980287010025615, 0.12688100498054064,
+      0.12412011022342632, 0.12108829493696868, 0.1173368843859844, 0.11073498378782878, 0.1056262977664083, 0.09887450382380696,
+      0.09250273166434385, 0.08679733407211257, 0.07957671789222363, 0.07343259250551394, 0.06902999645013426, 0.06471286696873099,
+      0.058322063833570366, 0.054579716757275874, 0.05366406848525897]
   residuals:
-    curvature_1_m: [null, null, null, 0.1235, 0.591, -10.6, -17.91, -24.52, -21.78, -14.14, -5.385, -0.1618, 5.071, 14.47,
-      18.59, 19.91, 3.817, -2.603, -0.2071, 1.773, 2.941, 0.06162, -1.402, -0.006383, 13.75, -2.491e-13, -13.75, 0.006383,
-      1.402, -0.06162, -2.941, -1.773, 0.2071, 2.603, -3.817, -19.91, -18.59, -14.47, -5.071, 0.1618, 5.385, 14.14, 21.78,
-      24.52, 17.91, 10.6, -0.591, -0.1235, null, null, null, 0.2719, 14.76, -2.039, -14.38, -23.23, -26.33, -21.37, -13.09,
-      -4.763, -0.4617, 3.003, 12.51, 18.45, 20.73, 21.45, 4.253, 3.837, -1.905, -0.6533, 0.04949, 0.9948, 4.565, -9.492, -0.4659,
-      4.3, 2.683e-11, -4.3, 0.4659, 9.492, -4.565, -0.9948, -0.04949, 0.6533, 1.905, -3.837, -4.253, -21.45, -20.73, -18.45,
-      -12.51, -3.003, 0.4617, 4.763, 13.09, 21.37, 26.33, 23.23, 14.38, 2.039, -14.76, -0.2719, -13.59, -22.41, -25.32, -25.61,
-      -21.68, -12.33, -3.842, 0.1369, 3.386, 6.244, 14.15, 18.71, 20.42, 21.31, -1.926, 0.2647, -1.608, -0.309, 0.02974, -0.3147,
-      -0.06801, 0.7826, 4.569, -10.32, -0.1884, 3.534e-11, 0.1884, 10.32, -4.569, -0.7826, 0.06801, 0.3147, -0.02974, 0.309,
-      1.608, -0.2647, 1.926, -21.31, -20.42, -18.71, -14.15, -6.244, -3.386, -0.1369, 3.842, 12.33, 21.68, 25.61, 25.32, 22.41,
-      13.59, -26.96, -27.35, -24.35, -16.16, -5.879, -1.623, 1.566, 2.471, 3.232, 8.229, 12.94, 14.69, 15.46, 20.92, -0.3382,
-      0.7274, -0.4845, 0.2782, 0.2788, -0.1138, -0.02572, -0.1531, -0.1822, 1.068, 0.5435, 8.32e-11, -0.5435, -1.068, 0.1822,
-      0.1531, 0.02572, 0.1138, -0.2788, -0.2782, 0.4845, -0.7274, 0.3382, -20.92, -15.46, -14.69, -12.94, -8.229, -3.232,
-      -2.471, -1.566, 1.623, 5.879, 16.16, 24.35, 27.35, 26.96, -25.73, -22.05, -10.73, -1.45, 0.7285, 0.6796, -0.3936, -0.7215,
-      0.2062, 4.552, 7.25, 8.013, 11.51, -1.081, -2.08, 2.564, -0.5982, 0.1134, -0.1054, -0.04287, 0.1093, 0.04437, -0.2013,
-      -0.5057, -0.5411, 2.89e-11, 0.5411, 0.5057, 0.2013, -0.04437, -0.1093, 0.04287, 0.1054, -0.1134, 0.5982, -2.564, 2.08,
-      1.081, -11.51, -8.013, -7.25, -4.552, -0.2062, 0.7215, 0.3936, -0.6796, -0.7285, 1.45, 10.73, 22.05, 25.73, -19.49,
-      -6.06, 3.459, 1.534, 0.5514, -0.8535, -1.671, -2.507, -2.488, 1.369, 2.949, 3.288, 10.62, -4.026, 0.1471, 3.507, -0.6481,
-      0.4606, -0.0103, 0.1851, -0.2098, 0.01007, 0.2035, 0.3125, 0.2672, -7.384e-11, -0.2672, -0.3125, -0.2035, -0.01007,
-      0.2098, -0.1851, 0.0103, -0.4606, 0.6481, -3.507, -0.1471, 4.026, -10.62, -3.288, -2.949, -1.369, 2.488, 2.507, 1.671,
-      0.8535, -0.5514, -1.534, -3.459, 6.06, 19.49, -4.074, 2.882, 1.243, -0.5121, -0.3396, 0.01444, -0.9769, -2.564, -2.652,
-      0.4393, 1.314, 1.284, 10.04, -1.668, -0.06881, 2.119, -2.683, 0.1627, 0.006019, -0.128, 0.1141, 0.05342, -0.1318, -0.2294,
-      -0.0909, -5.407e-11, 0.0909, 0.2294, 0.1318, -0.05342, -0.1141, 0.128, -0.006019, -0.1627, 2.683, -2.119, 0.06881, 1.668,
-      -10.04, -1.284, -1.314, -0.4393, 2.652, 2.564, 0.9769, -0.01444, 0.3396, 0.5121, -1.243, -2.882, 4.074, -0.2813, 2.072,
-      -0.6133, 0.06237, 0.1491, 0.2363, -0.1592, -2.429, -2.305, 0.2994, 0.6814, 0.3098, 9.019, -0.5793, -0.637, 0.4002, 3.306,
-      -0.5863, 0.392, -0.1624, -0.005903, 0.004962, -0.004278, 0.1684, 0.006691, 7.898e-11, -0.006691, -0.1684, 0.004278,
-      -0.004962, 0.005903, 0.1624, -0.392, 0.5863, -3.306, -0.4002, 0.637, 0.5793, -9.019, -0.3098, -0.6814, -0.2994, 2.305,
-      2.429, 0.1592, -0.2363, -0.1491, -0.06237, 0.6133, -2.072, 0.2813, -0.02309, -0.3361, 0.1464, -0.08038, 0.04195, -0.02964,
-      -0.04095, -1.502, -1.798, 0.5503, 0.7039, -0.01521, 7.342, -7.961, 6.693, -4.381, 1.041, -3.157, 0.3189, -0.01882, -0.03732,
-      0.005739, -0.00592, -0.03507, -0.005614, 1.051e-10, 0.005614, 0.03507, 0.00592, -0.005739, 0.03732, 0.01882, -0.3189,
-      3.157, -1.041, 4.381, -6.693, 7.961, -7.342, 0.01521, -0.7039, -0.5503, 1.798, 1.502, 0.04095, 0.02964, -0.04195, 0.08038,
-      -0.1464, 0.3361, 0.02309, 0.1978, 0.1523, -0.2422, 0.4019, -0.2404, 0.02793, 0.2545, -0.9826, -1.516, 0.7432, 0.7186,
-      -0.414, 3.64, -9.428, 0.08288, -0.2418, 0.1214, 4.625, -0.7724, 0.4523, 0.09447, -0.05118, -0.008365, -0.01106, -0.002472,
-      -8.664e-11, 0.002472, 0.01106, 0.008365, 0.05118, -0.09447, -0.4523, 0.7724, -4.625, -0.1214, 0.2418, -0.08288, 9.428,
-      -3.64, 0.414, -0.7186, -0.7432, 1.516, 0.9826, -0.2545, -0.02793, 0.2404, -0.4019, 0.2422, -0.1523, -0.1978, -0.1958,
-      -0.1087, 0.1296, -0.3727, 0.2303, -0.2647, 0.4816, -0.8803, -1.374, 0.7932, 0.5495, -0.1495, -0.07292, 9.304, -0.4751,
-      2.536, -0.5482, -2.814, 2.653, -0.3639, -0.3238, 0.135, 0.05044, 0.01572, 0.01566, -9.823e-11, -0.01566, -0.01572, -0.05044,
-      -0.135, 0.3238, 0.3639, -2.653, 2.814, 0.5482, -2.536, 0.4751, -9.304, 0.07292, 0.1495, -0.5495, -0.7932, 1.374, 0.8803,
-      -0.4816, 0.2647, -0.2303, 0.3727, -0.1296, 0.1087, 0.1958, 0.1131, -0.08585, 0.4605, -0.1816, 0.2843, -0.3, 0.4891,
-      -0.95, -1.563, 0.8111, 0.4257, 0.2426, -0.7459, 3.085, -8.344, -0.3995, 2.558, 3.351, -3.564, -0.3365, 1.523, -0.2764,
-      0.05864, -0.02152, -0.002812, -5.884e-11, 0.002812, 0.02152, -0.05864, 0.2764, -1.523, 0.3365, 3.564, -3.351, -2.558,
-      0.3995, 8.344, -3.085, 0.7459, -0.2426, -0.4257, -0.8111, 1.563, 0.95, -0.4891, 0.3, -0.2843, 0.1816, -0.4605, 0.08585,
-      -0.1131, -0.05344, 0.09532, -0.5081, 0.07671, 0.001524, -0.2217, 0.4112, -0.7053, -1.73, 0.7021, 0.5343, 0.3299, -0.1507,
-      -0.1003, 7.823, -2.838, -0.62, 0.06909, 0.3798, 1.233, -3.219, -0.1703, -0.02804, -0.09829, -0.01507, -3.578e-11, 0.01507,
-      0.09829, 0.02804, 0.1703, 3.219, -1.233, -0.3798, -0.06909, 0.62, 2.838, -7.823, 0.1003, 0.1507, -0.3299, -0.5343, -0.7021,
-      1.73, 0.7053, -0.4112, 0.2217, -0.001524, -0.07671, 0.5081, -0.09532, 0.05344, -0.07142, 0.1585, 0.108, 0.1054, 0.0347,
-      -0.0985, 0.2905, -0.4335, -2.547, 0.5486, 0.3531, -0.213, 0.08503, -0.4493, 0.3883, 8.194, -4.574, 0.7612, -1.296, -0.09425,
-      0.3937, 0.4281, 0.1697, 0.1026, 0.04033, -1.698e-11, -0.04033, -0.1026, -0.1697, -0.4281, -0.3937, 0.09425, 1.296, -0.7612,
-      4.574, -8.194, -0.3883, 0.4493, -0.08503, 0.213, -0.3531, -0.5486, 2.547, 0.4335, -0.2905, 0.0985, -0.0347, -0.1054,
-      -0.108, -0.1585, 0.07142, 0.01295, 0.09359, -0.2098, 0.05325, -0.04601, -0.06425, 0.1519, -0.2985, -3.116, 0.4103, 0.8384,
-      0.128, -0.08303, 0.356, -0.6549, 0.01891, 4.849, -4.584, 0.4884, -0.2245, -0.08638, -0.3299, -0.2084, -0.007724, -0.04144,
-      -2.324e-11, 0.04144, 0.007724, 0.2084, 0.3299, 0.08638, 0.2245, -0.4884, 4.584, -4.849, -0.01891, 0.6549, -0.356, 0.08303,
-      -0.128, -0.8384, -0.4103, 3.116, 0.2985, -0.1519, 0.06425, 0.04601, -0.05325, 0.2098, -0.09359, -0.01295, -0.01129,
-      -0.03975, 0.02094, -0.0009119, 0.06322, -0.03962, -0.0409, 0.2693, -2.319, 0.1265, 0.4943, -0.2991, 0.1636, -0.1722,
-      0.2664, -0.1443, -0.4648, 2.59, -0.5246, 0.2818, -0.08653, 0.1347, 0.1632, -0.1058, 0.05635, 4.972e-11, -0.05635, 0.1058,
-      -0.1632, -0.1347, 0.08653, -0.2818, 0.5246, -2.59, 0.4648, 0.1443, -0.2664, 0.1722, -0.1636, 0.2991, -0.4943, -0.1265,
-      2.319, -0.2693, 0.0409, 0.03962, -0.06322, 0.000912, -0.02094, 0.03975, 0.0113, -0.002299, 0.02324, -0.02155, 0.0003885,
-      0.01109, 0.0207, -0.1312, 0.3612, -1.732, -0.2326, 1.588, 0.06166, -0.104, 0.06952, -0.04073, 0.03234, 0.007258, -0.06019,
-      0.09886, -0.2578, 0.4233, -0.4423, 0.2569, -0.1076, 0.03103, -8.734e-13, -0.03103, 0.1076, -0.2569, 0.4423, -0.4233,
-      0.2578, -0.09886, 0.06019, -0.007258, -0.03234, 0.04073, -0.06952, 0.104, -0.06166, -1.588, 0.2326, 1.732, -0.3612,
-      0.1312, -0.0207, -0.01109, -0.0003873, 0.02155, -0.02324, 0.002297]
-    speed_m_s: [1.297e-06, 4.796e-06, 4.384e-06, 1.279e-05, -4.238e-06, 6.633e-06, -4.824e-06, 1.522e-05, 4.869e-05, -4.014e-05,
-      1.417e-05, -2.788e-06, 3.239e-05, -1.97e-06, -5.611e-05, 0.001085, -0.0005936, 4.691e-05, 1.318e-05, -2.593e-05, 7.984e-05,
-      -0.0004828, 7.801e-05, 6.722e-05, -0.001305, 8.394e-05, -0.001305, 6.722e-05, 7.801e-05, -0.0004828, 7.984e-05, -2.593e-05,
-      1.318e-05, 4.691e-05, -0.0005936, 0.001085, -5.611e-05, -1.97e-06, 3.239e-05, -2.788e-06, 1.417e-05, -4.014e-05, 4.869e-05,
-      1.522e-05, -4.824e-06, 6.633e-06, -4.238e-06, 1.279e-05, 4.384e-06, 4.796e-06, 1.297e-06, 1.226e-05, -5.254e-06, 1.073e-05,
-      -4.457e-05, -6.119e-05, 6.671e-05, 7.286e-05, -0.0004895, -0.000213, 3.716e-05, 6.783e-05, -6.364e-05, -5.048e-05, -1.919e-05,
-      0.00205, -0.0006068, 0.0006323, -0.0001085, 6.431e-05, -5.56e-05, 7.814e-05, -0.0003832, 0.001922, -0.0001194, 0.001243,
-      -0.001075, 0.001243, -0.0001194, 0.001922, -0.0003832, 7.814e-05, -5.56e-05, 6.431e-05, -0.0001085, 0.0006323, -0.0006068,
-      0.00205, -1.919e-05, -5.048e-05, -6.364e-05, 6.783e-05, 3.716e-05, -0.000213, -0.0004895, 7.286e-05, 6.671e-05, -6.119e-05,
-      -4.457e-05, 1.073e-05, -5.254e-06, 1.226e-05, -3.736e-05, -9.971e-06, -6.364e-05, 5.025e-05, 0.0003382, -0.0007774,
-      -0.0007128, 0.0003627, 0.0001637, 3.261e-05, -0.000194, 8.582e-05, -4.26e-05, 0.001138, -0.00253, 3.715e-05, -0.0005337,
-      7.962e-05, -1.906e-06, 1.381e-05, -2.216e-05, 8.22e-05, -0.0004734, 8.693e-06, 0.009094, 0.006156, 0.009094, 8.693e-06,
-      -0.0004734, 8.22e-05, -2.216e-05, 1.381e-05, -1.906e-06, 7.962e-05, -0.0005337, 3.715e-05, -0.00253, 0.001138, -4.26e-05,
-      8.582e-05, -0.000194, 3.261e-05, 0.0001637, 0.0003627, -0.0007128, -0.0007774, 0.0003382, 5.025e-05, -6.364e-05, -9.971e-06,
-      -3.736e-05, 6.164e-05, -6.836e-05, 0.0004333, 2.021e-05, -0.001428, 7.432e-05, 0.0001494, -4.997e-05, -5.083e-05, -4.234e-05,
-      4.2e-05, 3.356e-05, -0.0001077, 0.002779, -7.724e-05, 0.00206, -9.886e-05, 0.0001234, -0.0001156, -1.425e-05, 1.015e-05,
-      7.578e-06, 9.916e-05, -0.0005372, -0.002384, -0.003187, -0.002384, -0.0005372, 9.916e-05, 7.578e-06, 1.015e-05, -1.425e-05,
-      -0.0001156, 0.0001234, -9.886e-05, 0.00206, -7.724e-05, 0.002779, -0.0001077, 3.356e-05, 4.2e-05, -4.234e-05, -5.083e-05,
-      -4.997e-05, 0.0001494, 7.432e-05, -0.001428, 2.021e-05, 0.0004333, -6.836e-05, 6.164e-05, -9.131e-05, 0.0004052, -3.675e-05,
-      -0.000832, 7.102e-05, -2.154e-05, -4.259e-05, -2.392e-05, 3.284e-05, -3.658e-05, 7.719e-05, -0.0001518, 0.0001897, 8.237e-05,
-      -0.002213, 0.003549, -0.0001484, 0.0004249, 3.921e-05, 0.0007359, -6.441e-05, -1.97e-05, 2.455e-05, 0.0001137, 0.0001116,
-      2.681e-05, 0.0001116, 0.0001137, 2.455e-05, -1.97e-05, -6.441e-05, 0.0007359, 3.921e-05, 0.0004249, -0.0001484, 0.003549,
-      -0.002213, 8.237e-05, 0.0001897, -0.0001518, 7.719e-05, -3.658e-05, 3.284e-05, -2.392e-05, -4.259e-05, -2.154e-05, 7.102e-05,
-      -0.000832, -3.675e-05, 0.0004052, -9.131e-05, 0.000123, -2.429e-05, -0.0007366, 0.0001163, 5.078e-06, 1.405e-05, -6.579e-06,
-      2.087e-05, 2.982e-05, -4.424e-05, 7.127e-05, -0.0001195, 0.0004553, -0.0001217, -0.00182, 0.004565, -0.00159, 4.632e-05,
-      -0.0004897, -0.0007348, 0.004044, -5.999e-05, -0.0004406, -0.0004628, -0.0001573, -7.596e-05, -0.0001573, -0.0004628,
-      -0.0004406, -5.999e-05, 0.004044, -0.0007348, -0.0004897, 4.632e-05, -0.00159, 0.004565, -0.00182, -0.0001217, 0.0004553,
-      -0.0001195, 7.127e-05, -4.424e-05, 2.982e-05, 2.087e-05, -6.579e-06, 1.405e-05, 5.078e-06, 0.0001163, -0.0007366, -2.429e-05,
-      0.000123, -0.0001046, -1.197e-05, 4.954e-05, 9.93e-06, -2.102e-05, -3.311e-05, 3.836e-05, -3.377e-05, -2.341e-05, 8.364e-06,
-      1.5e-05, -1.796e-05, -1.705e-05, 0.001489, -0.004523, 0.002309, -0.00298, -1.861e-05, 0.0001951, -3.507e-05, -0.0002788,
-      0.003304, 0.0003903, 8.901e-05, 8.883e-05, 0.0001161, 8.883e-05, 8.901e-05, 0.0003903, 0.003304, -0.0002788, -3.507e-05,
-      0.0001951, -1.861e-05, -0.00298, 0.002309, -0.004523, 0.001489, -1.705e-05, -1.796e-05, 1.5e-05, 8.364e-06, -2.341e-05,
-      -3.377e-05, 3.836e-05, -3.311e-05, -2.102e-05, 9.93e-06, 4.954e-05, -1.197e-05, -0.0001046, 6.243e-05, -0.0002527, 0.0001036,
-      -4.82e-05, -4.634e-06, 5.629e-05, -8.092e-05, 8.695e-05, -5.015e-05, 2.948e-05, -1.486e-05, 5.064e-05, -0.001101, 0.006447,
-      -0.009849, -0.003172, 0.004161, -0.00212, 0.0003996, 7.167e-05, 2.552e-05, -0.0001039, -0.0005887, 0.0006897, -5.684e-05,
-      1.496e-05, -5.684e-05, 0.0006897, -0.0005887, -0.0001039, 2.552e-05, 7.167e-05, 0.0003996, -0.00212, 0.004161, -0.003172,
-      -0.009849, 0.006447, -0.001101, 5.064e-05, -1.486e-05, 2.948e-05, -5.015e-05, 8.695e-05, -8.092e-05, 5.629e-05, -4.634e-06,
-      -4.82e-05, 0.0001036, -0.0002527, 6.243e-05, 2.635e-05, 8.518e-05, -5.191e-05, 4.43e-05, -2.233e-05, -1.715e-05, 3.997e-05,
-      -3.709e-05, -5.411e-06, 2.529e-05, -2.534e-05, 6.557e-05, -0.001753, 0.002479, 0.00215, 0.003664, 8.859e-05, -0.00762,
-      -0.0006061, 0.000637, 3.596e-06, 1.395e-05, 1.408e-05, -0.0002583, -8.259e-05, -6.838e-05, -8.259e-05, -0.0002583, 1.408e-05,
-      1.395e-05, 3.596e-06, 0.000637, -0.0006061, -0.00762, 8.859e-05, 0.003664, 0.00215, 0.002479, -0.001753, 6.557e-05,
-      -2.534e-05, 2.529e-05, -5.411e-06, -3.709e-05, 3.997e-05, -1.715e-05, -2.233e-05, 4.43e-05, -5.191e-05, 8.518e-05, 2.635e-05,
-      -7.781e-05, -5.646e-05, 8.415e-05, -0.0001268, 0.0001147, -8.874e-05, 7.039e-05, -4.302e-05, 1.02e-05, 2.11e-05, -4.655e-05,
-      9.597e-05, -0.001117, 0.001252, -6.455e-05, -0.0001525, 9.849e-05, 0.008007, -0.005724, -0.0004546, 0.0004673, 0.0004326,
-      8.398e-05, 0.0001274, 0.0001888, 0.0001333, 0.0001888, 0.0001274, 8.398e-05, 0.0004326, 0.0004673, -0.0004546, -0.005724,
-      0.008007, 9.849e-05, -0.0001525, -6.455e-05, 0.001252, -0.001117, 9.597e-05, -4.655e-05, 2.11e-05, 1.02e-05, -4.302e-05,
-      7.039e-05, -8.874e-05, 0.0001147, -0.0001268, 8.415e-05, -5.646e-05, -7.781e-05, 7.844e-05, 2.009e-05, -4.535e-05, 0.0001033,
-      -7.83e-05, 4.935e-05, -3.242e-05, 1.215e-05, -2.066e-05, 1.958e-05, -1.811e-05, 4.446e-05, -4.702e-05, -0.00239, 8.622e-05,
-      -2.474e-05, -0.0008054, 4.007e-05, 0.005928, -0.00668, -0.002124, -0.0002972, -9.604e-06, -5.052e-05, -4.142e-05, -4.454e-05,
-      -4.142e-05, -5.052e-05, -9.604e-06, -0.0002972, -0.002124, -0.00668, 0.005928, 4.007e-05, -0.0008054, -2.474e-05, 8.622e-05,
-      -0.00239, -4.702e-05, 4.446e-05, -1.811e-05, 1.958e-05, -2.066e-05, 1.215e-05, -3.242e-05, 4.935e-05, -7.83e-05, 0.0001033,
-      -4.535e-05, 2.009e-05, 7.843e-05, -4.127e-05, 3.273e-05, -0.0002244, 0.0001037, -0.0001108, 9.825e-05, -7.496e-05, 6.661e-05,
-      -3.984e-05, 3.301e-05, 4.736e-06, -4.4e-05, 0.0001386, -0.0006396, 0.0006139, -4.191e-05, 5.273e-05, 0.0004534, -0.0009658,
-      0.002868, 0.007338, -0.007639, -0.006662, -0.006714, -0.006683, -0.006624, -0.006683, -0.006714, -0.006662, -0.007639,
-      0.007338, 0.002868, -0.0009658, 0.0004534, 5.273e-05, -4.191e-05, 0.0006139, -0.0006396, 0.0001386, -4.4e-05, 4.736e-06,
-      3.301e-05, -3.984e-05, 6.661e-05, -7.496e-05, 9.825e-05, -0.0001108, 0.0001037, -0.0002244, 3.273e-05, -4.126e-05, 2.062e-05,
-      -3.975e-05, 0.0002266, -3.541e-05, -7.238e-06, 5.139e-05, -8.273e-05, 8.886e-05, -0.0001157, 5.966e-05, -9.877e-06,
-      -2.902e-05, -8.565e-06, 5.377e-05, -0.0009271, 0.000582, -0.0001179, -9.191e-05, 1.296e-05, 0.0007017, -0.001317, 8.738e-05,
-      0.0003057, 0.0002471, 0.0001668, 3.345e-05, 0.0001668, 0.0002471, 0.0003057, 8.738e-05, -0.001317, 0.0007017, 1.296e-05,
-      -9.191e-05, -0.0001179, 0.000582, -0.0009271, 5.377e-05, -8.565e-06, -2.902e-05, -9.877e-06, 5.966e-05, -0.0001157,
-      8.886e-05, -8.273e-05, 5.139e-05, -7.238e-06, -3.541e-05, 0.0002266, -3.975e-05, 2.061e-05, 1.124e-05, -3.298e-05, -1.677e-06,
-      -3.352e-05, -1.56e-05, 3.474e-05, -3.3e-05, 3.934e-05, -2.039e-05, 1.445e-05, 1.098e-05, 3.712e-05, -1.674e-05, 2.356e-05,
-      1.939e-05, -0.0006499, 0.0003069, 3.826e-05, -5.153e-05, -5.184e-05, 0.0001175, 0.0001059, 3.854e-05, 2.919e-05, 2.199e-05,
-      0.0003486, 2.199e-05, 2.919e-05, 3.854e-05, 0.0001059, 0.0001175, -5.184e-05, -5.153e-05, 3.826e-05, 0.0003069, -0.0006499,
-      1.939e-05, 2.356e-05, -1.674e-05, 3.712e-05, 1.098e-05, 1.445e-05, -2.039e-05, 3.934e-05, -3.3e-05, 3.474e-05, -1.56e-05,
-      -3.352e-05, -1.677e-06, -3.298e-05, 1.125e-05, -1.035e-05, -6.198e-05, 7.506e-05, -4.326e-05, 1.615e-05, 2.286e-05,
-      -4.363e-05, -1.873e-05, 3.321e-05, -3.438e-05, 2.506e-07, -7.389e-05, 5.784e-05, -0.0001009, 6.983e-05, 1.353e-05, -0.0007794,
-      3.631e-05, 4.261e-05, -0.0001038, -7.764e-05, -0.0007604, -0.0005921, -1.763e-05, -9.897e-05, -3.236e-05, -9.897e-05,
-      -1.763e-05, -0.0005921, -0.0007604, -7.764e-05, -0.0001038, 4.261e-05, 3.631e-05, -0.0007794, 1.353e-05, 6.983e-05,
-      -0.0001009, 5.784e-05, -7.389e-05, 2.506e-07, -3.438e-05, 3.321e-05, -1.873e-05, -4.363e-05, 2.286e-05, 1.615e-05, -4.326e-05,
-      7.506e-05, -6.198e-05, -1.036e-05, 2.296e-05, 9.225e-06, 3.244e-05, -6.281e-07, -2.165e-05, 1.296e-05, 5.545e-05, -3.936e-05,
-      1.644e-05, 3.481e-05, -3.771e-05, 0.0001288, -0.0001072, 0.0001258, -5.68e-05, 2.721e-05, 0.0001096, -8.502e-05, 8.712e-06,
-      0.0001251, -2.553e-05, 7.623e-05, 0.001199, -8.241e-05, -2.412e-05, 0.00164, -2.412e-05, -8.241e-05, 0.001199, 7.623e-05,
-      -2.553e-05, 0.0001251, 8.712e-06, -8.502e-05, 0.0001096, 2.721e-05, -5.68e-05, 0.0001258, -0.0001072, 0.0001288, -3.771e-05,
-      3.481e-05, 1.644e-05, -3.936e-05, 5.545e-05, 1.296e-05, -2.165e-05, -6.28e-07, 3.244e-05, 9.226e-06, 2.297e-05, 1.933e-07,
-      -3.059e-05, 2.407e-05, -1.165e-05, -1.403e-05, 1.227e-05, -2.1e-05, 3.629e-05, -8.636e-05, 0.000115, -0.0002158, 8.276e-05,
-      -4.88e-05, 1.645e-05, -2.125e-05, -6.788e-06, 6.345e-06, -2.699e-05, 1.907e-05, -6.423e-05, 9.36e-05, -0.001468, 0.0001212,
-      -0.00013, 6.031e-05, -1.04e-05, 6.031e-05, -0.00013, 0.0001212, -0.001468, 9.36e-05, -6.423e-05, 1.907e-05, -2.699e-05,
-      6.345e-06, -6.788e-06, -2.125e-05, 1.645e-05, -4.88e-05, 8.276e-05, -0.0002158, 0.000115, -8.636e-05, 3.629e-05, -2.1e-05,
-      1.227e-05, -1.403e-05, -1.165e-05, 2.406e-05, -3.058e-05, 1.899e-07]
+    curvature_1_m: [null, null, null, -0.04766, 5.366, -9.394, -17.63, -25.42, -23.88, -16.38, -7.121, -1.555, 3.557, 13.67,
+      18.22, 19.72, 6.973, 5.26, -1.791, 0.3899, 2.258, 0.03923, -1.465, -0.0679, 12.51, -4.223e-13, -12.51, 0.0679, 1.465,
+      -0.03923, -2.258, -0.3899, 1.791, -5.26, -6.973, -19.72, -18.22, -13.67, -3.557, 1.555, 7.121, 16.38, 23.88, 25.42,
+      17.63, 9.394, -5.366, 0.04766, null, null, null, 0.2533, 16.47, -0.4351, -14.2, -23.86, -27.76, -24.09, -15.58, -6.712,
+      -2.098, 1.137, 10.71, 17.46, 20.03, 21.04, 1.577, 2.101, -2.227, -0.9035, 0.06331, 0.9719, 3.209, -15.29, 0.2696, 0.335,
+      7.094e-13, -0.335, -0.2696, 15.29, -3.209, -0.9719, -0.06331, 0.9035, 2.227, -2.101, -1.577, -21.04, -20.03, -17.46,
+      -10.71, -1.137, 2.098, 6.712, 15.58, 24.09, 27.76, 23.86, 14.2, 0.4351, -16.47, -0.2533, -10.04, -21.6, -25.54, -26.56,
+      -23.67, -14.33, -5.22, -0.8832, 2.213, 4.885, 12.77, 18.04, 20.02, 20.96, 5.38, -2.257, 3.598, -0.6377, -0.1774, -0.1003,
+      0.04481, 0.439, 2.44, -13.39, -0.5418, 4.471e-14, 0.5418, 13.39, -2.44, -0.439, -0.04481, 0.1003, 0.1774, 0.6377, -3.598,
+      2.257, -5.38, -20.96, -20.02, -18.04, -12.77, -4.885, -2.213, 0.8832, 5.22, 14.33, 23.67, 26.56, 25.54, 21.6, 10.04,
+      -26.53, -27.77, -25.18, -18.43, -7.215, -1.899, 1.022, 1.982, 2.423, 6.999, 12.32, 14.44, 15.05, 19.42, -1.598, 0.3077,
+      -2.406, 0.06519, 0.07914, -0.07343, -0.01103, -0.04811, -0.2126, 0.7121, 0.7709, 2.786e-13, -0.7709, -0.7121, 0.2126,
+      0.04811, 0.01103, 0.07343, -0.07914, -0.06519, 2.406, -0.3077, 1.598, -19.42, -15.05, -14.44, -12.32, -6.999, -2.423,
+      -1.982, -1.022, 1.899, 7.215, 18.43, 25.18, 27.77, 26.53, -25.95, -22.75, -12.45, -1.292, 0.9142, 0.7149, -0.5133, -1.149,
+      -0.5173, 3.652, 6.931, 7.749, 7.919, 19.53, -5.766, 0.2573, 3.872, -0.2506, 0.2448, -0.04945, 0.008131, -0.05022, -0.1268,
+      -0.4459, -0.6093, 4.992e-13, 0.6093, 0.4459, 0.1268, 0.05022, -0.008131, 0.04945, -0.2448, 0.2506, -3.872, -0.2573,
+      5.766, -19.53, -7.919, -7.749, -6.931, -3.652, 0.5173, 1.149, 0.5133, -0.7149, -0.9142, 1.292, 12.45, 22.75, 25.95,
+      -19.99, -7.116, 3.346, 2.38, 0.7442, -0.6543, -1.717, -2.458, -3.029, 0.8833, 2.947, 3.098, 3.993, -3.782, -2.539, 0.1491,
+      3.159, -0.9303, 0.2662, -0.1163, 0.09754, 0.05946, 0.1844, 0.2478, 0.2818, 1.404e-13, -0.2818, -0.2478, -0.1844, -0.05946,
+      -0.09754, 0.1163, -0.2662, 0.9303, -3.159, -0.1491, 2.539, 3.782, -3.993, -3.098, -2.947, -0.8833, 3.029, 2.458, 1.717,
+      0.6543, -0.7442, -2.38, -3.346, 7.116, 19.99, -4.709, 2.511, 3.098, -0.458, -0.3903, -0.1218, -0.7339, -2.286, -3.436,
+      0.1817, 1.447, 1.247, 3.842, 0.1271, -2.231, 0.1791, 2.964, -0.5928, 0.4696, -0.2232, 0.01799, -0.1114, -0.09439, -0.1675,
+      -0.09364, 9.364e-15, 0.09364, 0.1675, 0.09439, 0.1114, -0.01799, 0.2232, -0.4696, 0.5928, -2.964, -0.1791, 2.231, -0.1271,
+      -3.842, -1.247, -1.447, -0.1817, 3.436, 2.286, 0.7339, 0.1218, 0.3903, 0.458, -3.098, -2.511, 4.709, -0.5062, 3.62,
+      -0.4454, 0.03242, 0.05537, 0.3045, -0.00543, -2.173, -3.324, 0.02379, 0.8022, 0.3329, 4.213, -4.216, 7.737, -1.554,
+      1.583, -2.377, 0.3363, -0.0204, -0.0387, 0.1429, 0.01341, 0.0815, 0.03461, 1.405e-13, -0.03461, -0.0815, -0.01341, -0.1429,
+      0.0387, 0.0204, -0.3363, 2.377, -1.583, 1.554, -7.737, 4.216, -4.213, -0.3329, -0.8022, -0.02379, 3.324, 2.173, 0.00543,
+      -0.3045, -0.05537, -0.03242, 0.4454, -3.62, 0.5062, 0.19, -0.1357, 0.004139, -0.08606, 0.2364, -0.2344, 0.1818, -1.24,
+      -2.67, 0.2547, 0.83, 0.02952, 3.09, -5.972, -0.07845, 0.0792, -0.2312, 2.358, -0.6582, 0.3466, -0.001348, -0.1281, -0.02987,
+      -0.03244, -0.0329, -2.375e-13, 0.0329, 0.03244, 0.02987, 0.1281, 0.001348, -0.3466, 0.6582, -2.358, 0.2312, -0.0792,
+      0.07845, 5.972, -3.09, -0.02952, -0.83, -0.2547, 2.67, 1.24, -0.1818, 0.2344, -0.2364, 0.08606, -0.004139, 0.1357, -0.19,
+      -0.2029, 0.1134, -0.2722, 0.2382, -0.2835, 0.05183, 0.275, -0.6069, -2.209, 0.4985, 0.8878, -0.1741, -0.08171, 9.955,
+      -0.5352, 1.59, -0.1876, -0.5777, 3.511, -0.7154, 0.3184, 0.03719, 0.1209, 0.1132, 0.08264, -3.365e-13, -0.08264, -0.1132,
+      -0.1209, -0.03719, -0.3184, 0.7154, -3.511, 0.5777, 0.1876, -1.59, 0.5352, -9.955, 0.08171, 0.1741, -0.8878, -0.4985,
+      2.209, 0.6069, -0.275, -0.05183, 0.2835, -0.2382, 0.2722, -0.1134, 0.2029, 0.3382, -0.1127, 0.2515, 0.06822, 0.0805,
+      -0.1454, 0.3579, -0.6046, -2.398, 0.4284, 0.6917, 0.338, -0.8456, 3.519, -8.066, -0.4974, 2.552, -0.2416, -3.467, 0.8722,
+      -0.3813, 0.07542, -0.2033, -0.3107, -0.1725, 3.664e-13, 0.1725, 0.3107, 0.2033, -0.07542, 0.3813, -0.8722, 3.467, 0.2416,
+      -2.552, 0.4974, 8.066, -3.519, 0.8456, -0.338, -0.6917, -0.4284, 2.398, 0.6046, -0.3579, 0.1454, -0.0805, -0.06822,
+      -0.2515, 0.1127, -0.3382, -0.4052, 0.01266, -0.1664, -0.3001, 0.1923, -0.2459, 0.3479, -0.6029, -2.838, 0.3947, 0.5763,
+      0.2767, -0.2883, 0.1247, 7.925, -2.972, -0.2651, 0.8067, 0.768, -0.3302, -0.544, -0.07684, 0.2888, 0.5253, 0.241, 1.592e-13,
+      -0.241, -0.5253, -0.2888, 0.07684, 0.544, 0.3302, -0.768, -0.8067, 0.2651, 2.972, -7.925, -0.1247, 0.2883, -0.2767,
+      -0.5763, -0.3947, 2.838, 0.6029, -0.3479, 0.2459, -0.1923, 0.3001, 0.1664, -0.01266, 0.4052, 0.3454, -0.05224, 0.4231,
+      -0.0978, 0.1824, -0.166, 0.2771, -0.3729, -2.951, 0.4455, 0.6149, 0.07195, 0.1256, -0.6158, 0.3418, 8.256, -2.306, -0.6045,
+      -0.1411, 0.08933, 0.9725, 0.3902, -0.3232, -0.6491, -0.2299, -1.148e-13, 0.2299, 0.6491, 0.3232, -0.3902, -0.9725, -0.08933,
+      0.1411, 0.6045, 2.306, -8.256, -0.3418, 0.6158, -0.1256, -0.07195, -0.6149, -0.4455, 2.951, 0.3729, -0.2771, 0.166,
+      -0.1824, 0.0978, -0.4231, 0.05223, -0.3454, -0.257, 0.1297, -0.3862, 0.04948, 0.01595, -0.1178, 0.1116, -0.1244, -2.784,
+      0.2296, 0.5973, -0.2001, -0.06938, 0.4866, -0.841, 0.2351, 8.09, -2.696, 2.909, -0.149, -0.6196, -0.3195, 0.2661, 0.482,
+      0.2206, -4.003e-14, -0.2206, -0.482, -0.2661, 0.3195, 0.6196, 0.149, -2.909, 2.696, -8.09, -0.2351, 0.841, -0.4866,
+      0.06938, 0.2001, -0.5973, -0.2296, 2.784, 0.1244, -0.1116, 0.1178, -0.01595, -0.04948, 0.3862, -0.1297, 0.2571, 0.1375,
+      -0.05164, 0.07913, 0.06701, -0.02194, 0.05418, -0.06118, 0.21, -2.419, -0.1331, 1.277, 0.296, -0.2275, 0.05074, 0.2704,
+      -0.5077, 0.06689, 5.776, -2.405, -0.4598, 1.184, -0.06378, -0.0919, -0.2296, -0.1356, -2.899e-13, 0.1356, 0.2296, 0.0919,
+      0.06378, -1.184, 0.4598, 2.405, -5.776, -0.06689, 0.5077, -0.2704, -0.05074, 0.2275, -0.296, -1.277, 0.1331, 2.419,
+      -0.21, 0.06118, -0.05418, 0.02194, -0.06701, -0.07912, 0.05164, -0.1376, -0.09174, 0.1939, -0.2173, 0.06525, 0.03137,
+      -0.03124, -0.1495, 0.4431, -1.683, -0.1638, 0.6726, -0.2317, 0.1902, -0.1964, 0.07083, 0.1424, -0.1654, -0.2722, 0.2412,
+      2.295, -1.759, 0.1745, 0.0517, 0.02823, 0.04556, -7.958e-14, -0.04556, -0.02823, -0.0517, -0.1745, 1.759, -2.295, -0.2412,
+      0.2722, 0.1654, -0.1424, -0.07083, 0.1964, -0.1902, 0.2317, -0.6726, 0.1638, 1.683, -0.4431, 0.1495, 0.03124, -0.03137,
+      -0.06525, 0.2173, -0.1939, 0.09184, -0.02402, 0.08232, -0.09958, 0.05606, -0.03966, 0.1079, -0.2295, 0.4597, -1.111,
+      -0.2988, 1.423, 0.06981, -0.09571, 0.05677, -0.02293, 0.003407, 0.02374, -0.01005, -0.01757, -0.08798, 0.04364, 0.01564,
+      -0.03812, 0.07851, -0.08332, 2.802e-13, 0.08332, -0.07851, 0.03812, -0.01564, -0.04364, 0.08798, 0.01757, 0.01005, -0.02374,
+      -0.003407, 0.02293, -0.05677, 0.09571, -0.06981, -1.423, 0.2988, 1.111, -0.4597, 0.2295, -0.1079, 0.03963, -0.05595,
+      0.09931, -0.08192, 0.02379]
+    speed_m_s: [7.968e-07, 5.659e-06, -2.151e-07, 1.777e-05, -1.04e-05, 5.736e-06, 3.1e-06, -6.957e-06, 7.564e-05, -6.014e-05,
+      2.502e-05, -9.128e-06, 3.526e-05, 1.548e-07, -5.336e-05, 0.000692, -0.001034, 7.628e-05, -3.713e-05, 9.25e-06, 6.288e-05,
+      -0.0005711, 6.126e-05, 5.098e-05, -0.001259, 5.236e-05, -0.001259, 5.098e-05, 6.126e-05, -0.0005711, 6.288e-05, 9.25e-06,
+      -3.713e-05, 7.628e-05, -0.001034, 0.000692, -5.336e-05, 1.548e-07, 3.526e-05, -9.128e-06, 2.502e-05, -6.014e-05, 7.564e-05,
+      -6.957e-06, 3.1e-06, 5.736e-06, -1.04e-05, 1.777e-05, -2.151e-07, 5.659e-06, 7.968e-07, 1.366e-05, -1.322e-05, 2.705e-05,
+      -3.882e-05, -4.62e-05, 5.412e-05, 8.035e-05, -0.000745, -0.0004565, -8.723e-07, 9.288e-05, -6.145e-05, -5.815e-05, -2.039e-05,
+      0.002106, -0.0009583, 9.315e-05, -0.0002781, 7.257e-05, -4.023e-05, 7.792e-05, -0.00062, 4.855e-05, 0.005453, 8.227e-05,
+      -0.001518, 8.227e-05, 0.005453, 4.855e-05, -0.00062, 7.792e-05, -4.023e-05, 7.257e-05, -0.0002781, 9.315e-05, -0.0009583,
+      0.002106, -2.039e-05, -5.815e-05, -6.145e-05, 9.288e-05, -8.723e-07, -0.0004565, -0.000745, 8.035e-05, 5.412e-05, -4.62e-05,
+      -3.882e-05, 2.705e-05, -1.322e-05, 1.366e-05, -3.546e-05, 1.364e-05, -9.054e-05, 1.593e-05, 0.0006089, -0.0002585, -0.0009639,
+      0.0001236, 0.0001673, 5.09e-05, -0.0001796, 5.057e-05, -2.834e-05, 0.0009882, -2.426e-05, -0.0008832, 0.001743, -3.676e-05,
+      1.845e-05, -3.957e-05, -4.762e-06, 6.376e-05, -0.0007927, -0.001213, 0.008078, 0.006251, 0.008078, -0.001213, -0.0007927,
+      6.376e-05, -4.762e-06, -3.957e-05, 1.845e-05, -3.676e-05, 0.001743, -0.0008832, -2.426e-05, 0.0009882, -2.834e-05, 5.057e-05,
+      -0.0001796, 5.09e-05, 0.0001673, 0.0001236, -0.0009639, -0.0002585, 0.0006089, 1.593e-05, -9.054e-05, 1.364e-05, -3.546e-05,
+      5.346e-05, -8.679e-05, 0.0001323, 8.537e-05, -0.001151, 2.791e-05, 0.0002231, -4.38e-05, -6.208e-05, -2.129e-05, -9.851e-07,
+      7.364e-05, -9.756e-05, 0.002256, -0.0008219, 0.0001059, -0.002279, 1.276e-05, 6.038e-05, 8.414e-06, 7.735e-06, -1.829e-05,
+      0.0001993, -0.0002846, -0.002135, -0.003018, -0.002135, -0.0002846, 0.0001993, -1.829e-05, 7.735e-06, 8.414e-06, 6.038e-05,
+      1.276e-05, -0.002279, 0.0001059, -0.0008219, 0.002256, -9.756e-05, 7.364e-05, -9.851e-07, -2.129e-05, -6.208e-05, -4.38e-05,
+      0.0002231, 2.791e-05, -0.001151, 8.537e-05, 0.0001323, -8.679e-05, 5.346e-05, -7.534e-05, 0.0003388, 2.814e-06, -0.00131,
+      9.414e-06, 4.37e-05, -3.852e-05, -7.327e-06, 1.973e-05, 3.408e-06, 9.031e-06, -3.089e-05, 5.744e-06, 0.00297, -0.005283,
+      7.921e-05, 0.003437, -0.0005468, 8.499e-05, -2.463e-05, 6.257e-05, 3.591e-05, 1.282e-05, 0.0001151, 0.0001029, 3.505e-05,
+      0.0001029, 0.0001151, 1.282e-05, 3.591e-05, 6.257e-05, -2.463e-05, 8.499e-05, -0.0005468, 0.003437, 7.921e-05, -0.005283,
+      0.00297, 5.744e-06, -3.089e-05, 9.031e-06, 3.408e-06, 1.973e-05, -7.327e-06, -3.852e-05, 4.37e-05, 9.414e-06, -0.00131,
+      2.814e-06, 0.0003388, -7.534e-05, 0.0001035, -3.688e-05, -0.0004478, 4.797e-05, 4.757e-05, -1.475e-05, -1.863e-05, 2.988e-05,
+      -4.066e-06, -3.353e-06, -3.027e-06, 3.774e-05, -0.0001019, 0.001739, -0.006522, -0.0002563, 0.004163, -0.001427, -5.78e-06,
+      -0.000528, -0.0005576, -0.0005258, -0.0006869, -0.0006634, -0.0003475, -0.000105, -0.0003475, -0.0006634, -0.0006869,
+      -0.0005258, -0.0005576, -0.000528, -5.78e-06, -0.001427, 0.004163, -0.0002563, -0.006522, 0.001739, -0.0001019, 3.774e-05,
+      -3.027e-06, -3.353e-06, -4.066e-06, 2.988e-05, -1.863e-05, -1.475e-05, 4.757e-05, 4.797e-05, -0.0004478, -3.688e-05,
+      0.0001035, -9.528e-05, 6.427e-05, -6.416e-05, 0.0001044, -5.135e-05, -1.335e-05, 3.966e-05, -3.999e-05, -1.506e-05,
+      7.056e-06, -1.155e-05, 5.453e-05, -0.0007661, 0.004901, -0.01083, -0.004153, 0.002739, -0.0003353, 0.001705, 0.000498,
+      8.044e-05, 0.0002095, 0.0001035, 0.000215, 0.0002827, 0.0003864, 0.0002827, 0.000215, 0.0001035, 0.0002095, 8.044e-05,
+      0.000498, 0.001705, -0.0003353, 0.002739, -0.004153, -0.01083, 0.004901, -0.0007661, 5.453e-05, -1.155e-05, 7.056e-06,
+      -1.506e-05, -3.999e-05, 3.966e-05, -1.335e-05, -5.135e-05, 0.0001044, -6.416e-05, 6.427e-05, -9.528e-05, 6.053e-05,
+      -0.0005474, 0.0001588, -5.85e-05, 1.62e-05, 2.171e-05, -5.579e-05, 6.556e-05, -1.672e-05, 1.17e-05, -1.494e-05, 6.25e-05,
+      -0.001384, 0.001922, 0.002854, 0.006324, 1.039e-05, -0.004767, -4.75e-05, 0.0003454, -4.356e-05, -0.0003258, -2.443e-05,
+      -6.38e-05, -5.654e-05, -5.521e-05, -5.654e-05, -6.38e-05, -2.443e-05, -0.0003258, -4.356e-05, 0.0003454, -4.75e-05,
+      -0.004767, 1.039e-05, 0.006324, 0.002854, 0.001922, -0.001384, 6.25e-05, -1.494e-05, 1.17e-05, -1.672e-05, 6.556e-05,
+      -5.579e-05, 2.171e-05, 1.62e-05, -5.85e-05, 0.0001588, -0.0005474, 6.053e-05, -1.173e-05, 7.4e-06, -5.503e-06, 2.372e-05,
+      -6.142e-05, 3.766e-05, -5.562e-06, -7.619e-06, -2.704e-05, 3.492e-05, -3.617e-05, 7.995e-05, -0.0009714, 0.0006541,
+      -9.811e-05, 0.0004165, -0.001116, 0.009374, -0.004808, -0.0001155, 0.0005323, 8.799e-05, 3.885e-05, 2.366e-05, 1.825e-05,
+      1.372e-05, 1.825e-05, 2.366e-05, 3.885e-05, 8.799e-05, 0.0005323, -0.0001155, -0.004808, 0.009374, -0.001116, 0.0004165,
+      -9.811e-05, 0.0006541, -0.0009714, 7.995e-05, -3.617e-05, 3.492e-05, -2.704e-05, -7.619e-06, -5.562e-06, 3.766e-05,
+      -6.142e-05, 2.372e-05, -5.503e-06, 7.4e-06, -1.173e-05, 4.509e-05, -2.116e-05, 6.01e-05, -6.042e-05, 0.0001632, -0.000102,
+      7.106e-05, -1.648e-05, -3.375e-05, 4.755e-05, -4.633e-05, 5.83e-05, -4.258e-05, -0.002218, 6.819e-05, -5.647e-05, 6.575e-06,
+      0.001399, 0.006291, -0.004554, -0.000325, 8.445e-05, -3.611e-05, 4.665e-05, 4.93e-05, 4.098e-05, 4.93e-05, 4.665e-05,
+      -3.611e-05, 8.445e-05, -0.000325, -0.004554, 0.006291, 0.001399, 6.575e-06, -5.647e-05, 6.819e-05, -0.002218, -4.258e-05,
+      5.83e-05, -4.633e-05, 4.755e-05, -3.375e-05, -1.648e-05, 7.106e-05, -0.000102, 0.0001632, -6.042e-05, 6.01e-05, -2.116e-05,
+      4.509e-05, -9.485e-05, 1.496e-05, -3.356e-05, -2.789e-05, -2.04e-05, 1.051e-05, -1.308e-05, 2.631e-05, -4.526e-05, 3.123e-05,
+      4.439e-06, -4.007e-05, 0.0001736, -0.0004186, 0.001, -7.909e-05, 4.685e-05, -0.0009967, -1.934e-05, 0.004448, -0.00715,
+      -0.005508, -0.004255, -0.00312, -0.002531, -0.002412, -0.002531, -0.00312, -0.004255, -0.005508, -0.00715, 0.004448,
+      -1.934e-05, -0.0009967, 4.685e-05, -7.909e-05, 0.001, -0.0004186, 0.0001736, -4.007e-05, 4.439e-06, 3.123e-05, -4.526e-05,
+      2.631e-05, -1.308e-05, 1.051e-05, -2.04e-05, -2.789e-05, -3.356e-05, 1.496e-05, -9.485e-05, 0.0002105, -1.213e-05, 1.085e-05,
+      8.723e-05, -6.072e-05, 6.575e-05, -4.853e-05, 2.548e-05, -1.363e-05, 1.908e-06, 2.228e-05, -2.297e-05, 1.498e-05, 1.013e-05,
+      -0.0007269, 0.0005594, -4.699e-05, 2.496e-05, 0.0002826, -3.964e-05, 0.0008132, 0.001457, 0.003363, 0.005745, 0.007401,
+      0.007687, 0.007401, 0.005745, 0.003363, 0.001457, 0.0008132, -3.964e-05, 0.0002826, 2.496e-05, -4.699e-05, 0.0005594,
+      -0.0007269, 1.013e-05, 1.498e-05, -2.297e-05, 2.228e-05, 1.908e-06, -1.363e-05, 2.548e-05, -4.853e-05, 6.575e-05, -6.072e-05,
+      8.723e-05, 1.085e-05, -1.213e-05, 0.0002105, -9.593e-05, 3.517e-05, -0.0002115, 9.811e-05, -9.564e-05, 5.501e-05, -2.943e-05,
+      9.601e-06, 8.544e-06, -3.195e-05, 3.901e-05, -4.174e-05, -2.206e-05, 9.324e-05, 2.854e-06, -0.0006757, 0.0004053, -0.0001041,
+      -0.0001369, 5.339e-05, -8.878e-05, 0.0003953, -0.0006123, -0.001299, -0.0003519, -0.0003233, -0.0003519, -0.001299,
+      -0.0006123, 0.0003953, -8.878e-05, 5.339e-05, -0.0001369, -0.0001041, 0.0004053, -0.0006757, 2.854e-06, 9.324e-05, -2.206e-05,
+      -4.174e-05, 3.901e-05, -3.195e-05, 8.544e-06, 9.601e-06, -2.943e-05, 5.501e-05, -9.564e-05, 9.811e-05, -0.0002115, 3.517e-05,
+      -9.594e-05, 8.529e-05, -7.575e-05, 0.0001564, -4.816e-05, -2.218e-05, 6.687e-05, -3.701e-05, 3.746e-06, 1.621e-05, -3.208e-05,
+      5.561e-05, -5.111e-06, 4.142e-05, -0.0001421, 7.294e-05, 3.597e-05, -0.0005574, 0.0003084, 0.0001741, -4.923e-05, -3.232e-05,
+      -2.606e-05, 0.0006241, 0.001639, 0.002228, 0.002637, 0.002228, 0.001639, 0.0006241, -2.606e-05, -3.232e-05, -4.923e-05,
+      0.0001741, 0.0003084, -0.0005574, 3.597e-05, 7.294e-05, -0.0001421, 4.142e-05, -5.111e-06, 5.561e-05, -3.208e-05, 1.621e-05,
+      3.746e-06, -3.701e-05, 6.687e-05, -2.218e-05, -4.816e-05, 0.0001564, -7.575e-05, 8.531e-05, -5.232e-05, 3.413e-06, 3.534e-06,
+      -2.23e-05, 3.355e-07, -1.417e-05, -1.587e-05, -2.201e-05, 6.944e-06, 1.918e-05, -8.14e-05, 2.504e-05, -2.88e-05, 2.893e-05,
+      -4.209e-05, 3.603e-06, 1.807e-05, -0.0004116, -2.371e-05, -0.0001578, 0.0004063, -0.0004893, -8.457e-05, -8.968e-05,
+      -0.0005321, -1.037e-05, -0.0005321, -8.968e-05, -8.457e-05, -0.0004893, 0.0004063, -0.0001578, -2.371e-05, -0.0004116,
+      1.807e-05, 3.603e-06, -4.209e-05, 2.893e-05, -2.88e-05, 2.504e-05, -8.14e-05, 1.918e-05, 6.944e-06, -2.201e-05, -1.587e-05,
+      -1.417e-05, 3.355e-07, -2.23e-05, 3.536e-06, 3.409e-06, -5.236e-05, 4.418e-05, -6.819e-05, 0.0001036, -2.975e-05, -4.106e-06,
+      8.116e-06, 7.879e-05, -4.308e-05, -7.938e-06, 7.079e-05, -5.412e-05, 9.239e-05, -4.032e-05, 4.478e-05, 6.214e-06, 1.412e-05,
+      6.383e-06, 0.000123, -7.113e-05, 0.0002912, 5.52e-05, -5.915e-05, 0.0001119, 1.593e-05, -1.99e-05, 0.001071, -1.99e-05,
+      1.593e-05, 0.0001119, -5.915e-05, 5.52e-05, 0.0002912, -7.113e-05, 0.000123, 6.383e-06, 1.412e-05, 6.214e-06, 4.478e-05,
+      -4.032e-05, 9.239e-05, -5.412e-05, 7.079e-05, -7.938e-06, -4.308e-05, 7.879e-05, 8.116e-06, -4.106e-06, -2.975e-05,
+      0.0001036, -6.819e-05, 4.421e-05, 2.877e-06, -4.096e-05, 3.839e-05, -1.162e-05, -7.62e-06, -1.66e-05, 2.924e-07, 3.014e-05,
+      -8.01e-05, 9.59e-05, -9.79e-05, 4.927e-05, -1.853e-05, -4.663e-06, -7.384e-06, -2.374e-06, -2.8e-05, 3.218e-05, -8.09e-05,
+      6.59e-05, -6.176e-05, 4.018e-05, -8.614e-05, 0.0004505, -0.0005518, 8.333e-05, -0.0005518, 0.0004505, -8.614e-05, 4.018e-05,
+      -6.176e-05, 6.59e-05, -8.09e-05, 3.218e-05, -2.8e-05, -2.374e-06, -7.384e-06, -4.663e-06, -1.853e-05, 4.927e-05, -9.79e-05,
+      9.59e-05, -8.01e-05, 3.014e-05, 2.922e-07, -1.66e-05, -7.623e-06, -1.161e-05, 3.836e-05, -4.093e-05, 2.861e-06]

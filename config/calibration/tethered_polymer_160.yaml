@@ -15,879 +15,879 @@ provenance:
   seconds_per_point: 6.0
   transient_s: 1.5
   jobs: 1
-  run_time_s: 25.9
+  run_time_s: 27.4
   fit: grid resolution (robot_control.lookup_fit.grid_fit_options)
 points:
-- {vpp: 100.0, bias_v: -250.0, speed_m_s: 8.33812e-05, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -240.0, speed_m_s: 0.000118083, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -230.0, speed_m_s: 0.000184485, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -220.0, speed_m_s: 0.000313539, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -210.0, speed_m_s: 0.000514598, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.000703604, curvature_1_m: 91.9597, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -190.0, speed_m_s: 0.000855306, curvature_1_m: 82.755, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -180.0, speed_m_s: 0.00179116, curvature_1_m: 37.849, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -170.0, speed_m_s: 0.00304861, curvature_1_m: 18.2939, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -160.0, speed_m_s: 0.00463345, curvature_1_m: 11.9847, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.00629191, curvature_1_m: 16.2051, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -140.0, speed_m_s: 0.00780394, curvature_1_m: 28.1976, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -130.0, speed_m_s: 0.0120615, curvature_1_m: 36.9006, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -120.0, speed_m_s: 0.0163398, curvature_1_m: 41.3894, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -110.0, speed_m_s: 0.0193857, curvature_1_m: 47.6438, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0217689, curvature_1_m: 53.745, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -90.0, speed_m_s: 0.0226511, curvature_1_m: 55.3667, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -80.0, speed_m_s: 0.0169162, curvature_1_m: 38.566, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -70.0, speed_m_s: 0.015576, curvature_1_m: 32.8789, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -60.0, speed_m_s: 0.0157154, curvature_1_m: 33.9254, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.0148233, curvature_1_m: 34.6839, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -40.0, speed_m_s: 0.0135574, curvature_1_m: 34.5855, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -30.0, speed_m_s: 0.0119637, curvature_1_m: 24.7195, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -20.0, speed_m_s: 0.0143346, curvature_1_m: 8.92328, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: -10.0, speed_m_s: 0.0135108, curvature_1_m: 5.65235, direction: ccw, source: sim}
-- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.013015, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 100.0, bias_v: 10.0, speed_m_s: 0.0135108, curvature_1_m: -5.65235, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 20.0, speed_m_s: 0.0143346, curvature_1_m: -8.92328, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 30.0, speed_m_s: 0.0119637, curvature_1_m: -24.7195, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 40.0, speed_m_s: 0.0135574, curvature_1_m: -34.5855, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.0148233, curvature_1_m: -34.6839, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 60.0, speed_m_s: 0.0157154, curvature_1_m: -33.9254, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 70.0, speed_m_s: 0.015576, curvature_1_m: -32.8789, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 80.0, speed_m_s: 0.0169162, curvature_1_m: -38.566, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 90.0, speed_m_s: 0.0226511, curvature_1_m: -55.3667, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0217689, curvature_1_m: -53.745, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 110.0, speed_m_s: 0.0193857, curvature_1_m: -47.6438, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 120.0, speed_m_s: 0.0163398, curvature_1_m: -41.3894, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 130.0, speed_m_s: 0.0120615, curvature_1_m: -36.9006, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 140.0, speed_m_s: 0.00780394, curvature_1_m: -28.1976, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.00629191, curvature_1_m: -16.2051, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 160.0, speed_m_s: 0.00463345, curvature_1_m: -11.9847, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 170.0, speed_m_s: 0.00304861, curvature_1_m: -18.2939, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 180.0, speed_m_s: 0.00179116, curvature_1_m: -37.849, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 190.0, speed_m_s: 0.000855306, curvature_1_m: -82.755, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.000703604, curvature_1_m: -91.9597, direction: cw, source: sim}
-- {vpp: 100.0, bias_v: 210.0, speed_m_s: 0.000514598, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: 220.0, speed_m_s: 0.000313539, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: 230.0, speed_m_s: 0.000184485, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: 240.0, speed_m_s: 0.000118083, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 100.0, bias_v: 250.0, speed_m_s: 8.33812e-05, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.000510345, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 125.0, bias_v: -240.0, speed_m_s: 0.000811419, curvature_1_m: 93.9872, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -230.0, speed_m_s: 0.00105449, curvature_1_m: 93.2397, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -220.0, speed_m_s: 0.00106681, curvature_1_m: 90.1808, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -210.0, speed_m_s: 0.00159326, curvature_1_m: 62.0561, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00250696, curvature_1_m: 35.5101, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -190.0, speed_m_s: 0.00381212, curvature_1_m: 22.3454, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -180.0, speed_m_s: 0.00542697, curvature_1_m: 19.433, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -170.0, speed_m_s: 0.00718295, curvature_1_m: 23.6954, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -160.0, speed_m_s: 0.0080848, curvature_1_m: 35.9994, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0116702, curvature_1_m: 45.2389, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -140.0, speed_m_s: 0.0159161, curvature_1_m: 50.353, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -130.0, speed_m_s: 0.0196734, curvature_1_m: 52.7263, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -120.0, speed_m_s: 0.0232153, curvature_1_m: 56.3032, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -110.0, speed_m_s: 0.0263084, curvature_1_m: 60.8133, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0280444, curvature_1_m: 61.7934, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -90.0, speed_m_s: 0.0215912, curvature_1_m: 41.9136, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -80.0, speed_m_s: 0.0198676, curvature_1_m: 40.0738, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -70.0, speed_m_s: 0.0177129, curvature_1_m: 33.4287, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -60.0, speed_m_s: 0.0180406, curvature_1_m: 33.0545, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.0173539, curvature_1_m: 32.3128, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -40.0, speed_m_s: 0.0163028, curvature_1_m: 31.4753, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -30.0, speed_m_s: 0.0150174, curvature_1_m: 29.2362, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -20.0, speed_m_s: 0.0134129, curvature_1_m: 23.9503, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: -10.0, speed_m_s: 0.0159188, curvature_1_m: 2.4297, direction: ccw, source: sim}
-- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.0158955, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 125.0, bias_v: 10.0, speed_m_s: 0.0159188, curvature_1_m: -2.4297, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 20.0, speed_m_s: 0.0134129, curvature_1_m: -23.9503, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 30.0, speed_m_s: 0.0150174, curvature_1_m: -29.2362, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 40.0, speed_m_s: 0.0163028, curvature_1_m: -31.4753, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.0173539, curvature_1_m: -32.3128, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 60.0, speed_m_s: 0.0180406, curvature_1_m: -33.0545, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 70.0, speed_m_s: 0.0177129, curvature_1_m: -33.4287, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 80.0, speed_m_s: 0.0198676, curvature_1_m: -40.0738, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 90.0, speed_m_s: 0.0215912, curvature_1_m: -41.9136, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0280444, curvature_1_m: -61.7934, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 110.0, speed_m_s: 0.0263084, curvature_1_m: -60.8133, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 120.0, speed_m_s: 0.0232153, curvature_1_m: -56.3032, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 130.0, speed_m_s: 0.0196734, curvature_1_m: -52.7263, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 140.0, speed_m_s: 0.0159161, curvature_1_m: -50.353, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0116702, curvature_1_m: -45.2389, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 160.0, speed_m_s: 0.0080848, curvature_1_m: -35.9994, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 170.0, speed_m_s: 0.00718295, curvature_1_m: -23.6954, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 180.0, speed_m_s: 0.00542697, curvature_1_m: -19.433, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 190.0, speed_m_s: 0.00381212, curvature_1_m: -22.3454, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00250696, curvature_1_m: -35.5101, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 210.0, speed_m_s: 0.00159326, curvature_1_m: -62.0561, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 220.0, speed_m_s: 0.00106681, curvature_1_m: -90.1808, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 230.0, speed_m_s: 0.00105449, curvature_1_m: -93.2397, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 240.0, speed_m_s: 0.000811419, curvature_1_m: -93.9872, direction: cw, source: sim}
-- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.000510345, curvature_1_m: null, direction: stuck, source: sim}
-- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00147315, curvature_1_m: 92.5376, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -240.0, speed_m_s: 0.00147586, curvature_1_m: 85.3245, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -230.0, speed_m_s: 0.00203427, curvature_1_m: 61.6231, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -220.0, speed_m_s: 0.00290501, curvature_1_m: 42.0196, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -210.0, speed_m_s: 0.00417583, curvature_1_m: 31.3081, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.00575602, curvature_1_m: 30.0177, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -190.0, speed_m_s: 0.00743206, curvature_1_m: 33.9189, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -180.0, speed_m_s: 0.00897119, curvature_1_m: 41.9294, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -170.0, speed_m_s: 0.00996948, curvature_1_m: 55.2848, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -160.0, speed_m_s: 0.0142721, curvature_1_m: 60.8844, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0183717, curvature_1_m: 61.9878, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -140.0, speed_m_s: 0.0224152, curvature_1_m: 61.248, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -130.0, speed_m_s: 0.0263554, curvature_1_m: 61.556, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -120.0, speed_m_s: 0.030129, curvature_1_m: 64.8691, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -110.0, speed_m_s: 0.0330116, curvature_1_m: 66.3128, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0341607, curvature_1_m: 65.5541, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -90.0, speed_m_s: 0.0232367, curvature_1_m: 35.3351, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -80.0, speed_m_s: 0.0233782, curvature_1_m: 38.0221, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -70.0, speed_m_s: 0.0201506, curvature_1_m: 31.3422, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -60.0, speed_m_s: 0.0207935, curvature_1_m: 30.0879, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.0204272, curvature_1_m: 28.2754, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -40.0, speed_m_s: 0.019669, curvature_1_m: 26.5125, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -30.0, speed_m_s: 0.0186274, curvature_1_m: 24.0022, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -20.0, speed_m_s: 0.0178592, curvature_1_m: 19.0421, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: -10.0, speed_m_s: 0.0175517, curvature_1_m: 10.8475, direction: ccw, source: sim}
-- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.01753, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 150.0, bias_v: 10.0, speed_m_s: 0.0175517, curvature_1_m: -10.8475, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 20.0, speed_m_s: 0.0178592, curvature_1_m: -19.0421, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 30.0, speed_m_s: 0.0186274, curvature_1_m: -24.0022, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 40.0, speed_m_s: 0.019669, curvature_1_m: -26.5125, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.0204272, curvature_1_m: -28.2754, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 60.0, speed_m_s: 0.0207935, curvature_1_m: -30.0879, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 70.0, speed_m_s: 0.0201506, curvature_1_m: -31.3422, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 80.0, speed_m_s: 0.0233782, curvature_1_m: -38.0221, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 90.0, speed_m_s: 0.0232367, curvature_1_m: -35.3351, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0341607, curvature_1_m: -65.5541, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 110.0, speed_m_s: 0.0330116, curvature_1_m: -66.3128, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 120.0, speed_m_s: 0.030129, curvature_1_m: -64.8691, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 130.0, speed_m_s: 0.0263554, curvature_1_m: -61.556, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 140.0, speed_m_s: 0.0224152, curvature_1_m: -61.248, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0183717, curvature_1_m: -61.9878, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 160.0, speed_m_s: 0.0142721, curvature_1_m: -60.8844, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 170.0, speed_m_s: 0.00996948, curvature_1_m: -55.2848, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 180.0, speed_m_s: 0.00897119, curvature_1_m: -41.9294, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 190.0, speed_m_s: 0.00743206, curvature_1_m: -33.9189, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.00575602, curvature_1_m: -30.0177, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 210.0, speed_m_s: 0.00417583, curvature_1_m: -31.3081, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 220.0, speed_m_s: 0.00290501, curvature_1_m: -42.0196, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 230.0, speed_m_s: 0.00203427, curvature_1_m: -61.6231, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 240.0, speed_m_s: 0.00147586, curvature_1_m: -85.3245, direction: cw, source: sim}
-- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00147315, curvature_1_m: -92.5376, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00229473, curvature_1_m: 62.2159, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -240.0, speed_m_s: 0.00310253, curvature_1_m: 52.4907, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -230.0, speed_m_s: 0.00428442, curvature_1_m: 43.3224, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -220.0, speed_m_s: 0.00578716, curvature_1_m: 42.4886, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -210.0, speed_m_s: 0.00735816, curvature_1_m: 45.9865, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.00903268, curvature_1_m: 51.1245, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -190.0, speed_m_s: 0.0103859, curvature_1_m: 60.7915, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -180.0, speed_m_s: 0.0115419, curvature_1_m: 74.1293, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -170.0, speed_m_s: 0.0159385, curvature_1_m: 73.6152, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -160.0, speed_m_s: 0.0202609, curvature_1_m: 71.2656, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0244452, curvature_1_m: 68.8347, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -140.0, speed_m_s: 0.0286173, curvature_1_m: 67.4392, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -130.0, speed_m_s: 0.0329317, curvature_1_m: 66.4688, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -120.0, speed_m_s: 0.0369748, curvature_1_m: 68.9606, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -110.0, speed_m_s: 0.0394688, curvature_1_m: 69.0634, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0333235, curvature_1_m: 44.0382, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -90.0, speed_m_s: 0.0274731, curvature_1_m: 32.8942, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -80.0, speed_m_s: 0.0276899, curvature_1_m: 34.7153, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -70.0, speed_m_s: 0.022829, curvature_1_m: 28.0606, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -60.0, speed_m_s: 0.0239593, curvature_1_m: 26.2672, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0241996, curvature_1_m: 24.3443, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -40.0, speed_m_s: 0.0238878, curvature_1_m: 21.4774, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -30.0, speed_m_s: 0.0234375, curvature_1_m: 18.4039, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -20.0, speed_m_s: 0.0230729, curvature_1_m: 13.8526, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: -10.0, speed_m_s: 0.0229899, curvature_1_m: 7.11718, direction: ccw, source: sim}
-- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0228582, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 175.0, bias_v: 10.0, speed_m_s: 0.0229899, curvature_1_m: -7.11718, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 20.0, speed_m_s: 0.0230729, curvature_1_m: -13.8526, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 30.0, speed_m_s: 0.0234375, curvature_1_m: -18.4039, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 40.0, speed_m_s: 0.0238878, curvature_1_m: -21.4774, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0241996, curvature_1_m: -24.3443, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 60.0, speed_m_s: 0.0239593, curvature_1_m: -26.2672, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 70.0, speed_m_s: 0.022829, curvature_1_m: -28.0606, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 80.0, speed_m_s: 0.0276899, curvature_1_m: -34.7153, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 90.0, speed_m_s: 0.0274731, curvature_1_m: -32.8942, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0333235, curvature_1_m: -44.0382, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 110.0, speed_m_s: 0.0394688, curvature_1_m: -69.0634, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 120.0, speed_m_s: 0.0369748, curvature_1_m: -68.9606, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 130.0, speed_m_s: 0.0329317, curvature_1_m: -66.4688, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 140.0, speed_m_s: 0.0286173, curvature_1_m: -67.4392, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0244452, curvature_1_m: -68.8347, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 160.0, speed_m_s: 0.0202609, curvature_1_m: -71.2656, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 170.0, speed_m_s: 0.0159385, curvature_1_m: -73.6152, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 180.0, speed_m_s: 0.0115419, curvature_1_m: -74.1293, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 190.0, speed_m_s: 0.0103859, curvature_1_m: -60.7915, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.00903268, curvature_1_m: -51.1245, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 210.0, speed_m_s: 0.00735816, curvature_1_m: -45.9865, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 220.0, speed_m_s: 0.00578716, curvature_1_m: -42.4886, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 230.0, speed_m_s: 0.00428442, curvature_1_m: -43.3224, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 240.0, speed_m_s: 0.00310253, curvature_1_m: -52.4907, direction: cw, source: sim}
-- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00229473, curvature_1_m: -62.2159, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.00425939, curvature_1_m: 53.1171, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -240.0, speed_m_s: 0.0056475, curvature_1_m: 52.4331, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -230.0, speed_m_s: 0.00715289, curvature_1_m: 59.1722, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -220.0, speed_m_s: 0.00880901, curvature_1_m: 63.4374, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -210.0, speed_m_s: 0.0106733, curvature_1_m: 67.4708, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.0123097, curvature_1_m: 77.0441, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -190.0, speed_m_s: 0.0134215, curvature_1_m: 86.0261, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -180.0, speed_m_s: 0.0170511, curvature_1_m: 84.1847, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -170.0, speed_m_s: 0.0216143, curvature_1_m: 79.5158, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -160.0, speed_m_s: 0.0258864, curvature_1_m: 75.8771, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.0301598, curvature_1_m: 73.5785, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -140.0, speed_m_s: 0.0346428, curvature_1_m: 70.7883, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -130.0, speed_m_s: 0.0392997, curvature_1_m: 69.3001, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -120.0, speed_m_s: 0.0435006, curvature_1_m: 71.0992, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -110.0, speed_m_s: 0.0457768, curvature_1_m: 70.3756, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0379232, curvature_1_m: 37.0721, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -90.0, speed_m_s: 0.0321401, curvature_1_m: 30.3225, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -80.0, speed_m_s: 0.0326158, curvature_1_m: 31.423, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -70.0, speed_m_s: 0.0256403, curvature_1_m: 24.3575, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -60.0, speed_m_s: 0.0274632, curvature_1_m: 22.2999, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.028387, curvature_1_m: 20.1329, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -40.0, speed_m_s: 0.0287698, curvature_1_m: 17.4736, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -30.0, speed_m_s: 0.0289252, curvature_1_m: 13.7053, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -20.0, speed_m_s: 0.0291357, curvature_1_m: 9.23991, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: -10.0, speed_m_s: 0.0289448, curvature_1_m: 4.75229, direction: ccw, source: sim}
-- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.028848, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 200.0, bias_v: 10.0, speed_m_s: 0.0289448, curvature_1_m: -4.75229, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 20.0, speed_m_s: 0.0291357, curvature_1_m: -9.23991, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 30.0, speed_m_s: 0.0289252, curvature_1_m: -13.7053, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 40.0, speed_m_s: 0.0287698, curvature_1_m: -17.4736, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.028387, curvature_1_m: -20.1329, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 60.0, speed_m_s: 0.0274632, curvature_1_m: -22.2999, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 70.0, speed_m_s: 0.0256403, curvature_1_m: -24.3575, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 80.0, speed_m_s: 0.0326158, curvature_1_m: -31.423, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 90.0, speed_m_s: 0.0321401, curvature_1_m: -30.3225, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0379232, curvature_1_m: -37.0721, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 110.0, speed_m_s: 0.0457768, curvature_1_m: -70.3756, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 120.0, speed_m_s: 0.0435006, curvature_1_m: -71.0992, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 130.0, speed_m_s: 0.0392997, curvature_1_m: -69.3001, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 140.0, speed_m_s: 0.0346428, curvature_1_m: -70.7883, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.0301598, curvature_1_m: -73.5785, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 160.0, speed_m_s: 0.0258864, curvature_1_m: -75.8771, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 170.0, speed_m_s: 0.0216143, curvature_1_m: -79.5158, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 180.0, speed_m_s: 0.0170511, curvature_1_m: -84.1847, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 190.0, speed_m_s: 0.0134215, curvature_1_m: -86.0261, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.0123097, curvature_1_m: -77.0441, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 210.0, speed_m_s: 0.0106733, curvature_1_m: -67.4708, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 220.0, speed_m_s: 0.00880901, curvature_1_m: -63.4374, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 230.0, speed_m_s: 0.00715289, curvature_1_m: -59.1722, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 240.0, speed_m_s: 0.0056475, curvature_1_m: -52.4331, direction: cw, source: sim}
-- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.00425939, curvature_1_m: -53.1171, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.00688261, curvature_1_m: 69.6925, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -240.0, speed_m_s: 0.00854027, curvature_1_m: 74.1486, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -230.0, speed_m_s: 0.0104902, curvature_1_m: 78.6596, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -220.0, speed_m_s: 0.0127439, curvature_1_m: 81.9998, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -210.0, speed_m_s: 0.014668, curvature_1_m: 85.8644, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0156937, curvature_1_m: 92.4718, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -190.0, speed_m_s: 0.0174492, curvature_1_m: 94.1795, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -180.0, speed_m_s: 0.0224913, curvature_1_m: 87.1797, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -170.0, speed_m_s: 0.0268408, curvature_1_m: 82.5429, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -160.0, speed_m_s: 0.0311477, curvature_1_m: 79.5339, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0356717, curvature_1_m: 76.1299, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -140.0, speed_m_s: 0.0404999, curvature_1_m: 72.3488, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -130.0, speed_m_s: 0.0453862, curvature_1_m: 70.8864, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -120.0, speed_m_s: 0.049733, curvature_1_m: 72.0926, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -110.0, speed_m_s: 0.0519692, curvature_1_m: 70.8017, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0471073, curvature_1_m: 36.4012, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -90.0, speed_m_s: 0.0379823, curvature_1_m: 27.3396, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -80.0, speed_m_s: 0.0393136, curvature_1_m: 28.1725, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -70.0, speed_m_s: 0.0286848, curvature_1_m: 20.8814, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -60.0, speed_m_s: 0.0312975, curvature_1_m: 18.6472, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0329982, curvature_1_m: 16.2891, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -40.0, speed_m_s: 0.0341179, curvature_1_m: 13.4764, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -30.0, speed_m_s: 0.0350314, curvature_1_m: 9.96718, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -20.0, speed_m_s: 0.0416688, curvature_1_m: 6.20055, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: -10.0, speed_m_s: 0.0417756, curvature_1_m: 3.16124, direction: ccw, source: sim}
-- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0417752, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 225.0, bias_v: 10.0, speed_m_s: 0.0417756, curvature_1_m: -3.16124, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 20.0, speed_m_s: 0.0416688, curvature_1_m: -6.20055, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 30.0, speed_m_s: 0.0350314, curvature_1_m: -9.96718, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 40.0, speed_m_s: 0.0341179, curvature_1_m: -13.4764, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0329982, curvature_1_m: -16.2891, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 60.0, speed_m_s: 0.0312975, curvature_1_m: -18.6472, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 70.0, speed_m_s: 0.0286848, curvature_1_m: -20.8814, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 80.0, speed_m_s: 0.0393136, curvature_1_m: -28.1725, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 90.0, speed_m_s: 0.0379823, curvature_1_m: -27.3396, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0471073, curvature_1_m: -36.4012, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 110.0, speed_m_s: 0.0519692, curvature_1_m: -70.8017, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 120.0, speed_m_s: 0.049733, curvature_1_m: -72.0926, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 130.0, speed_m_s: 0.0453862, curvature_1_m: -70.8864, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 140.0, speed_m_s: 0.0404999, curvature_1_m: -72.3488, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0356717, curvature_1_m: -76.1299, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 160.0, speed_m_s: 0.0311477, curvature_1_m: -79.5339, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 170.0, speed_m_s: 0.0268408, curvature_1_m: -82.5429, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 180.0, speed_m_s: 0.0224913, curvature_1_m: -87.1797, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 190.0, speed_m_s: 0.0174492, curvature_1_m: -94.1795, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0156937, curvature_1_m: -92.4718, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 210.0, speed_m_s: 0.014668, curvature_1_m: -85.8644, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 220.0, speed_m_s: 0.0127439, curvature_1_m: -81.9998, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 230.0, speed_m_s: 0.0104902, curvature_1_m: -78.6596, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 240.0, speed_m_s: 0.00854027, curvature_1_m: -74.1486, direction: cw, source: sim}
-- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.00688261, curvature_1_m: -69.6925, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0103105, curvature_1_m: 87.5366, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -240.0, speed_m_s: 0.012698, curvature_1_m: 90.0092, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -230.0, speed_m_s: 0.0150655, curvature_1_m: 90.9637, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -220.0, speed_m_s: 0.0172469, curvature_1_m: 90.5269, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -210.0, speed_m_s: 0.0181474, curvature_1_m: 96.2446, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0191638, curvature_1_m: 98.8293, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -190.0, speed_m_s: 0.0228083, curvature_1_m: 94.6552, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -180.0, speed_m_s: 0.027375, curvature_1_m: 88.9925, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -170.0, speed_m_s: 0.0317122, curvature_1_m: 85.2105, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -160.0, speed_m_s: 0.0362586, curvature_1_m: 81.3048, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0409036, curvature_1_m: 77.4497, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -140.0, speed_m_s: 0.0460239, curvature_1_m: 73.0915, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -130.0, speed_m_s: 0.0511856, curvature_1_m: 71.482, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -120.0, speed_m_s: 0.0557268, curvature_1_m: 72.2902, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -110.0, speed_m_s: 0.0580554, curvature_1_m: 70.6235, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0574151, curvature_1_m: 37.2252, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -90.0, speed_m_s: 0.04584, curvature_1_m: 25.8383, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -80.0, speed_m_s: 0.0476781, curvature_1_m: 25.8043, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -70.0, speed_m_s: 0.0494118, curvature_1_m: 24.5881, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -60.0, speed_m_s: 0.0382443, curvature_1_m: 14.1694, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0413003, curvature_1_m: 12.0365, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -40.0, speed_m_s: 0.0437184, curvature_1_m: 9.4534, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -30.0, speed_m_s: 0.0454766, curvature_1_m: 6.75991, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -20.0, speed_m_s: 0.0458175, curvature_1_m: 4.71535, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: -10.0, speed_m_s: 0.0459151, curvature_1_m: 2.42615, direction: ccw, source: sim}
-- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.0459025, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 250.0, bias_v: 10.0, speed_m_s: 0.0459151, curvature_1_m: -2.42615, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 20.0, speed_m_s: 0.0458175, curvature_1_m: -4.71535, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 30.0, speed_m_s: 0.0454766, curvature_1_m: -6.75991, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 40.0, speed_m_s: 0.0437184, curvature_1_m: -9.4534, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0413003, curvature_1_m: -12.0365, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 60.0, speed_m_s: 0.0382443, curvature_1_m: -14.1694, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 70.0, speed_m_s: 0.0494118, curvature_1_m: -24.5881, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 80.0, speed_m_s: 0.0476781, curvature_1_m: -25.8043, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 90.0, speed_m_s: 0.04584, curvature_1_m: -25.8383, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0574151, curvature_1_m: -37.2252, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 110.0, speed_m_s: 0.0580554, curvature_1_m: -70.6235, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 120.0, speed_m_s: 0.0557268, curvature_1_m: -72.2902, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 130.0, speed_m_s: 0.0511856, curvature_1_m: -71.482, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 140.0, speed_m_s: 0.0460239, curvature_1_m: -73.0915, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0409036, curvature_1_m: -77.4497, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 160.0, speed_m_s: 0.0362586, curvature_1_m: -81.3048, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 170.0, speed_m_s: 0.0317122, curvature_1_m: -85.2105, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 180.0, speed_m_s: 0.027375, curvature_1_m: -88.9925, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 190.0, speed_m_s: 0.0228083, curvature_1_m: -94.6552, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0191638, curvature_1_m: -98.8293, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 210.0, speed_m_s: 0.0181474, curvature_1_m: -96.2446, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 220.0, speed_m_s: 0.0172469, curvature_1_m: -90.5269, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 230.0, speed_m_s: 0.0150655, curvature_1_m: -90.9637, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 240.0, speed_m_s: 0.012698, curvature_1_m: -90.0092, direction: cw, source: sim}
-- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0103105, curvature_1_m: -87.5366, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0152734, curvature_1_m: 96.7402, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -240.0, speed_m_s: 0.0174555, curvature_1_m: 96.225, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -230.0, speed_m_s: 0.0195966, curvature_1_m: 95.2686, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -220.0, speed_m_s: 0.0207106, curvature_1_m: 98.4847, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -210.0, speed_m_s: 0.0216143, curvature_1_m: 100.719, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.022532, curvature_1_m: 101.956, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -190.0, speed_m_s: 0.0274868, curvature_1_m: 95.3344, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -180.0, speed_m_s: 0.031957, curvature_1_m: 90.4306, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -170.0, speed_m_s: 0.0363472, curvature_1_m: 86.6645, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -160.0, speed_m_s: 0.040942, curvature_1_m: 82.4693, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0459916, curvature_1_m: 77.7576, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -140.0, speed_m_s: 0.0511883, curvature_1_m: 73.3013, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -130.0, speed_m_s: 0.0566697, curvature_1_m: 71.312, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -120.0, speed_m_s: 0.0614536, curvature_1_m: 71.9607, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -110.0, speed_m_s: 0.0640186, curvature_1_m: 69.9725, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.0723591, curvature_1_m: 42.387, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -90.0, speed_m_s: 0.0663796, curvature_1_m: 31.3459, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -80.0, speed_m_s: 0.0572234, curvature_1_m: 23.6641, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -70.0, speed_m_s: 0.0596938, curvature_1_m: 22.2425, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -60.0, speed_m_s: 0.0620633, curvature_1_m: 20.0239, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0505226, curvature_1_m: 9.0674, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -40.0, speed_m_s: 0.0539079, curvature_1_m: 6.60566, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -30.0, speed_m_s: 0.0554429, curvature_1_m: 4.9693, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -20.0, speed_m_s: 0.0560884, curvature_1_m: 3.45843, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: -10.0, speed_m_s: 0.0563284, curvature_1_m: 1.77222, direction: ccw, source: sim}
-- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0563212, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 275.0, bias_v: 10.0, speed_m_s: 0.0563284, curvature_1_m: -1.77222, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 20.0, speed_m_s: 0.0560884, curvature_1_m: -3.45843, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 30.0, speed_m_s: 0.0554429, curvature_1_m: -4.9693, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 40.0, speed_m_s: 0.0539079, curvature_1_m: -6.60566, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0505226, curvature_1_m: -9.0674, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 60.0, speed_m_s: 0.0620633, curvature_1_m: -20.0239, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 70.0, speed_m_s: 0.0596938, curvature_1_m: -22.2425, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 80.0, speed_m_s: 0.0572234, curvature_1_m: -23.6641, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 90.0, speed_m_s: 0.0663796, curvature_1_m: -31.3459, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.0723591, curvature_1_m: -42.387, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 110.0, speed_m_s: 0.0640186, curvature_1_m: -69.9725, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 120.0, speed_m_s: 0.0614536, curvature_1_m: -71.9607, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 130.0, speed_m_s: 0.0566697, curvature_1_m: -71.312, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 140.0, speed_m_s: 0.0511883, curvature_1_m: -73.3013, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0459916, curvature_1_m: -77.7576, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 160.0, speed_m_s: 0.040942, curvature_1_m: -82.4693, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 170.0, speed_m_s: 0.0363472, curvature_1_m: -86.6645, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 180.0, speed_m_s: 0.031957, curvature_1_m: -90.4306, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 190.0, speed_m_s: 0.0274868, curvature_1_m: -95.3344, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.022532, curvature_1_m: -101.956, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 210.0, speed_m_s: 0.0216143, curvature_1_m: -100.719, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 220.0, speed_m_s: 0.0207106, curvature_1_m: -98.4847, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 230.0, speed_m_s: 0.0195966, curvature_1_m: -95.2686, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 240.0, speed_m_s: 0.0174555, curvature_1_m: -96.225, direction: cw, source: sim}
-- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0152734, curvature_1_m: -96.7402, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0200874, curvature_1_m: 99.547, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -240.0, speed_m_s: 0.0219504, curvature_1_m: 98.4931, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -230.0, speed_m_s: 0.0235408, curvature_1_m: 98.6313, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -220.0, speed_m_s: 0.0241668, curvature_1_m: 101.735, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -210.0, speed_m_s: 0.0248403, curvature_1_m: 103.181, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.0266135, curvature_1_m: 102.276, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -190.0, speed_m_s: 0.0317668, curvature_1_m: 95.7729, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -180.0, speed_m_s: 0.0361399, curvature_1_m: 91.8087, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -170.0, speed_m_s: 0.0408096, curvature_1_m: 87.0357, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -160.0, speed_m_s: 0.0453795, curvature_1_m: 82.8813, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0507642, curvature_1_m: 77.623, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -140.0, speed_m_s: 0.0560668, curvature_1_m: 73.0222, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -130.0, speed_m_s: 0.0618251, curvature_1_m: 70.522, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -120.0, speed_m_s: 0.0668925, curvature_1_m: 71.1887, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -110.0, speed_m_s: 0.0697854, curvature_1_m: 69.0536, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0712855, curvature_1_m: 65.3083, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -90.0, speed_m_s: 0.081569, curvature_1_m: 30.66, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -80.0, speed_m_s: 0.0831708, curvature_1_m: 29.1294, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -70.0, speed_m_s: 0.0824956, curvature_1_m: 17.0898, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -60.0, speed_m_s: 0.0744534, curvature_1_m: 17.9372, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0776117, curvature_1_m: 15.0422, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -40.0, speed_m_s: 0.0613791, curvature_1_m: 4.65686, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -30.0, speed_m_s: 0.062937, curvature_1_m: 3.70729, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -20.0, speed_m_s: 0.0637765, curvature_1_m: 2.59141, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: -10.0, speed_m_s: 0.0640397, curvature_1_m: 1.32967, direction: ccw, source: sim}
-- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0639661, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 300.0, bias_v: 10.0, speed_m_s: 0.0640397, curvature_1_m: -1.32967, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 20.0, speed_m_s: 0.0637765, curvature_1_m: -2.59141, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 30.0, speed_m_s: 0.062937, curvature_1_m: -3.70729, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 40.0, speed_m_s: 0.0613791, curvature_1_m: -4.65686, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0776117, curvature_1_m: -15.0422, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 60.0, speed_m_s: 0.0744534, curvature_1_m: -17.9372, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 70.0, speed_m_s: 0.0824956, curvature_1_m: -17.0898, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 80.0, speed_m_s: 0.0831708, curvature_1_m: -29.1294, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 90.0, speed_m_s: 0.081569, curvature_1_m: -30.66, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0712855, curvature_1_m: -65.3083, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 110.0, speed_m_s: 0.0697854, curvature_1_m: -69.0536, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 120.0, speed_m_s: 0.0668925, curvature_1_m: -71.1887, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 130.0, speed_m_s: 0.0618251, curvature_1_m: -70.522, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 140.0, speed_m_s: 0.0560668, curvature_1_m: -73.0222, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0507642, curvature_1_m: -77.623, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 160.0, speed_m_s: 0.0453795, curvature_1_m: -82.8813, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 170.0, speed_m_s: 0.0408096, curvature_1_m: -87.0357, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 180.0, speed_m_s: 0.0361399, curvature_1_m: -91.8087, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 190.0, speed_m_s: 0.0317668, curvature_1_m: -95.7729, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.0266135, curvature_1_m: -102.276, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 210.0, speed_m_s: 0.0248403, curvature_1_m: -103.181, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 220.0, speed_m_s: 0.0241668, curvature_1_m: -101.735, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 230.0, speed_m_s: 0.0235408, curvature_1_m: -98.6313, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 240.0, speed_m_s: 0.0219504, curvature_1_m: -98.4931, direction: cw, source: sim}
-- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0200874, curvature_1_m: -99.547, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0244975, curvature_1_m: 100.772, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -240.0, speed_m_s: 0.0261453, curvature_1_m: 99.4661, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -230.0, speed_m_s: 0.02679, curvature_1_m: 102.208, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -220.0, speed_m_s: 0.0273897, curvature_1_m: 103.654, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -210.0, speed_m_s: 0.0278679, curvature_1_m: 104.789, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0308497, curvature_1_m: 101.934, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -190.0, speed_m_s: 0.0356686, curvature_1_m: 96.6117, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -180.0, speed_m_s: 0.0400619, curvature_1_m: 92.3555, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -170.0, speed_m_s: 0.0448811, curvature_1_m: 87.1902, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -160.0, speed_m_s: 0.0495652, curvature_1_m: 82.7693, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0552047, curvature_1_m: 77.1704, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -140.0, speed_m_s: 0.0606696, curvature_1_m: 72.3522, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -130.0, speed_m_s: 0.06668, curvature_1_m: 69.1651, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -120.0, speed_m_s: 0.0720069, curvature_1_m: 69.9603, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -110.0, speed_m_s: 0.0754171, curvature_1_m: 67.6448, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.0774296, curvature_1_m: 63.8443, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -90.0, speed_m_s: 0.0850747, curvature_1_m: 37.677, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -80.0, speed_m_s: 0.0890104, curvature_1_m: 25.2531, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -70.0, speed_m_s: 0.0909293, curvature_1_m: 22.7511, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -60.0, speed_m_s: 0.0895745, curvature_1_m: 11.5009, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0921604, curvature_1_m: 13.474, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -40.0, speed_m_s: 0.0950837, curvature_1_m: 10.6892, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -30.0, speed_m_s: 0.0957491, curvature_1_m: 5.62393, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -20.0, speed_m_s: 0.0681976, curvature_1_m: 1.7072, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: -10.0, speed_m_s: 0.0686639, curvature_1_m: 0.897361, direction: ccw, source: sim}
-- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0684141, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 325.0, bias_v: 10.0, speed_m_s: 0.0686639, curvature_1_m: -0.897361, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 20.0, speed_m_s: 0.0681976, curvature_1_m: -1.7072, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 30.0, speed_m_s: 0.0957491, curvature_1_m: -5.62393, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 40.0, speed_m_s: 0.0950837, curvature_1_m: -10.6892, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0921604, curvature_1_m: -13.474, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 60.0, speed_m_s: 0.0895745, curvature_1_m: -11.5009, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 70.0, speed_m_s: 0.0909293, curvature_1_m: -22.7511, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 80.0, speed_m_s: 0.0890104, curvature_1_m: -25.2531, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 90.0, speed_m_s: 0.0850747, curvature_1_m: -37.677, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.0774296, curvature_1_m: -63.8443, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 110.0, speed_m_s: 0.0754171, curvature_1_m: -67.6448, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 120.0, speed_m_s: 0.0720069, curvature_1_m: -69.9603, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 130.0, speed_m_s: 0.06668, curvature_1_m: -69.1651, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 140.0, speed_m_s: 0.0606696, curvature_1_m: -72.3522, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0552047, curvature_1_m: -77.1704, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 160.0, speed_m_s: 0.0495652, curvature_1_m: -82.7693, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 170.0, speed_m_s: 0.0448811, curvature_1_m: -87.1902, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 180.0, speed_m_s: 0.0400619, curvature_1_m: -92.3555, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 190.0, speed_m_s: 0.0356686, curvature_1_m: -96.6117, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0308497, curvature_1_m: -101.934, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 210.0, speed_m_s: 0.0278679, curvature_1_m: -104.789, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 220.0, speed_m_s: 0.0273897, curvature_1_m: -103.654, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 230.0, speed_m_s: 0.02679, curvature_1_m: -102.208, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 240.0, speed_m_s: 0.0261453, curvature_1_m: -99.4661, direction: cw, source: sim}
-- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0244975, curvature_1_m: -100.772, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0285592, curvature_1_m: 101.233, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -240.0, speed_m_s: 0.0300058, curvature_1_m: 99.8978, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -230.0, speed_m_s: 0.0300826, curvature_1_m: 103.3, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -220.0, speed_m_s: 0.0303453, curvature_1_m: 105.229, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -210.0, speed_m_s: 0.0306674, curvature_1_m: 105.846, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0346059, curvature_1_m: 101.769, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -190.0, speed_m_s: 0.039079, curvature_1_m: 97.3655, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -180.0, speed_m_s: 0.043957, curvature_1_m: 91.699, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -170.0, speed_m_s: 0.0487181, curvature_1_m: 86.933, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -160.0, speed_m_s: 0.0534663, curvature_1_m: 82.3112, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0593108, curvature_1_m: 76.4626, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -140.0, speed_m_s: 0.065064, curvature_1_m: 71.2959, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -130.0, speed_m_s: 0.0713172, curvature_1_m: 67.2138, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -120.0, speed_m_s: 0.0766358, curvature_1_m: 68.6309, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -110.0, speed_m_s: 0.0807576, curvature_1_m: 66.0819, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0835035, curvature_1_m: 62.0646, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -90.0, speed_m_s: 0.0855376, curvature_1_m: 56.6973, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -80.0, speed_m_s: 0.0925568, curvature_1_m: 31.9429, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -70.0, speed_m_s: 0.0965273, curvature_1_m: 19.8075, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -60.0, speed_m_s: 0.0994043, curvature_1_m: 17.047, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.102167, curvature_1_m: 14.0304, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -40.0, speed_m_s: 0.102651, curvature_1_m: 8.81431, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -30.0, speed_m_s: 0.100211, curvature_1_m: 4.64954, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -20.0, speed_m_s: 0.10105, curvature_1_m: 3.0649, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: -10.0, speed_m_s: 0.101307, curvature_1_m: 1.52636, direction: ccw, source: sim}
-- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.101171, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 350.0, bias_v: 10.0, speed_m_s: 0.101307, curvature_1_m: -1.52636, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 20.0, speed_m_s: 0.10105, curvature_1_m: -3.0649, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 30.0, speed_m_s: 0.100211, curvature_1_m: -4.64954, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 40.0, speed_m_s: 0.102651, curvature_1_m: -8.81431, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.102167, curvature_1_m: -14.0304, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 60.0, speed_m_s: 0.0994043, curvature_1_m: -17.047, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 70.0, speed_m_s: 0.0965273, curvature_1_m: -19.8075, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 80.0, speed_m_s: 0.0925568, curvature_1_m: -31.9429, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 90.0, speed_m_s: 0.0855376, curvature_1_m: -56.6973, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0835035, curvature_1_m: -62.0646, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 110.0, speed_m_s: 0.0807576, curvature_1_m: -66.0819, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 120.0, speed_m_s: 0.0766358, curvature_1_m: -68.6309, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 130.0, speed_m_s: 0.0713172, curvature_1_m: -67.2138, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 140.0, speed_m_s: 0.065064, curvature_1_m: -71.2959, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0593108, curvature_1_m: -76.4626, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 160.0, speed_m_s: 0.0534663, curvature_1_m: -82.3112, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 170.0, speed_m_s: 0.0487181, curvature_1_m: -86.933, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 180.0, speed_m_s: 0.043957, curvature_1_m: -91.699, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 190.0, speed_m_s: 0.039079, curvature_1_m: -97.3655, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0346059, curvature_1_m: -101.769, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 210.0, speed_m_s: 0.0306674, curvature_1_m: -105.846, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 220.0, speed_m_s: 0.0303453, curvature_1_m: -105.229, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 230.0, speed_m_s: 0.0300826, curvature_1_m: -103.3, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 240.0, speed_m_s: 0.0300058, curvature_1_m: -99.8978, direction: cw, source: sim}
-- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0285592, curvature_1_m: -101.233, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.0318983, curvature_1_m: 104.936, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -240.0, speed_m_s: 0.032488, curvature_1_m: 105.384, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -230.0, speed_m_s: 0.032895, curvature_1_m: 106.074, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -220.0, speed_m_s: 0.0330469, curvature_1_m: 106.774, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -210.0, speed_m_s: 0.0333796, curvature_1_m: 106.295, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0379081, curvature_1_m: 101.687, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -190.0, speed_m_s: 0.0423404, curvature_1_m: 97.3939, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -180.0, speed_m_s: 0.0474098, curvature_1_m: 91.3, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -170.0, speed_m_s: 0.0522733, curvature_1_m: 86.3384, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -160.0, speed_m_s: 0.0570792, curvature_1_m: 81.5381, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0630064, curvature_1_m: 75.6402, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -140.0, speed_m_s: 0.0692686, curvature_1_m: 69.9005, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -130.0, speed_m_s: 0.075655, curvature_1_m: 64.933, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -120.0, speed_m_s: 0.080852, curvature_1_m: 66.9152, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -110.0, speed_m_s: 0.0858224, curvature_1_m: 64.1577, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0895173, curvature_1_m: 59.8909, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -90.0, speed_m_s: 0.0923683, curvature_1_m: 54.4039, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -80.0, speed_m_s: 0.094893, curvature_1_m: 48.3006, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -70.0, speed_m_s: 0.101296, curvature_1_m: 27.7249, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -60.0, speed_m_s: 0.106064, curvature_1_m: 18.7506, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.109604, curvature_1_m: 11.8497, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -40.0, speed_m_s: 0.112158, curvature_1_m: 9.30157, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -30.0, speed_m_s: 0.113488, curvature_1_m: 6.98127, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -20.0, speed_m_s: 0.11459, curvature_1_m: 4.60725, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: -10.0, speed_m_s: 0.115883, curvature_1_m: 2.23856, direction: ccw, source: sim}
-- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.117326, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 375.0, bias_v: 10.0, speed_m_s: 0.115883, curvature_1_m: -2.23856, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 20.0, speed_m_s: 0.11459, curvature_1_m: -4.60725, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 30.0, speed_m_s: 0.113488, curvature_1_m: -6.98127, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 40.0, speed_m_s: 0.112158, curvature_1_m: -9.30157, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.109604, curvature_1_m: -11.8497, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 60.0, speed_m_s: 0.106064, curvature_1_m: -18.7506, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 70.0, speed_m_s: 0.101296, curvature_1_m: -27.7249, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 80.0, speed_m_s: 0.094893, curvature_1_m: -48.3006, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 90.0, speed_m_s: 0.0923683, curvature_1_m: -54.4039, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0895173, curvature_1_m: -59.8909, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 110.0, speed_m_s: 0.0858224, curvature_1_m: -64.1577, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 120.0, speed_m_s: 0.080852, curvature_1_m: -66.9152, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 130.0, speed_m_s: 0.075655, curvature_1_m: -64.933, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 140.0, speed_m_s: 0.0692686, curvature_1_m: -69.9005, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0630064, curvature_1_m: -75.6402, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 160.0, speed_m_s: 0.0570792, curvature_1_m: -81.5381, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 170.0, speed_m_s: 0.0522733, curvature_1_m: -86.3384, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 180.0, speed_m_s: 0.0474098, curvature_1_m: -91.3, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 190.0, speed_m_s: 0.0423404, curvature_1_m: -97.3939, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0379081, curvature_1_m: -101.687, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 210.0, speed_m_s: 0.0333796, curvature_1_m: -106.295, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 220.0, speed_m_s: 0.0330469, curvature_1_m: -106.774, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 230.0, speed_m_s: 0.032895, curvature_1_m: -106.074, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 240.0, speed_m_s: 0.032488, curvature_1_m: -105.384, direction: cw, source: sim}
-- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.0318983, curvature_1_m: -104.936, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0351441, curvature_1_m: 105.456, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -240.0, speed_m_s: 0.035602, curvature_1_m: 105.482, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -230.0, speed_m_s: 0.0358199, curvature_1_m: 106.08, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -220.0, speed_m_s: 0.0359687, curvature_1_m: 105.908, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -210.0, speed_m_s: 0.0358625, curvature_1_m: 106.703, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0408559, curvature_1_m: 101.595, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -190.0, speed_m_s: 0.0453028, curvature_1_m: 97.1646, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -180.0, speed_m_s: 0.0500276, curvature_1_m: 91.9737, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -170.0, speed_m_s: 0.0555266, curvature_1_m: 85.4038, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -160.0, speed_m_s: 0.0605783, curvature_1_m: 80.4444, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0663584, curvature_1_m: 74.6174, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -140.0, speed_m_s: 0.0729071, curvature_1_m: 68.5821, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -130.0, speed_m_s: 0.0796769, curvature_1_m: 62.9283, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -120.0, speed_m_s: 0.0848419, curvature_1_m: 64.6086, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -110.0, speed_m_s: 0.0904345, curvature_1_m: 62.0706, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.095226, curvature_1_m: 57.4863, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -90.0, speed_m_s: 0.0989449, curvature_1_m: 52.2536, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -80.0, speed_m_s: 0.102545, curvature_1_m: 45.829, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -70.0, speed_m_s: 0.106234, curvature_1_m: 39.0489, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -60.0, speed_m_s: 0.110219, curvature_1_m: 32.1038, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.116684, curvature_1_m: 15.0713, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -40.0, speed_m_s: 0.119568, curvature_1_m: 10.215, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -30.0, speed_m_s: 0.121187, curvature_1_m: 7.63473, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -20.0, speed_m_s: 0.120402, curvature_1_m: 3.97679, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: -10.0, speed_m_s: 0.122056, curvature_1_m: 1.90056, direction: ccw, source: sim}
-- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.122743, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 400.0, bias_v: 10.0, speed_m_s: 0.122056, curvature_1_m: -1.90056, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 20.0, speed_m_s: 0.120402, curvature_1_m: -3.97679, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 30.0, speed_m_s: 0.121187, curvature_1_m: -7.63473, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 40.0, speed_m_s: 0.119568, curvature_1_m: -10.215, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.116684, curvature_1_m: -15.0713, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 60.0, speed_m_s: 0.110219, curvature_1_m: -32.1038, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 70.0, speed_m_s: 0.106234, curvature_1_m: -39.0489, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 80.0, speed_m_s: 0.102545, curvature_1_m: -45.829, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 90.0, speed_m_s: 0.0989449, curvature_1_m: -52.2536, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.095226, curvature_1_m: -57.4863, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 110.0, speed_m_s: 0.0904345, curvature_1_m: -62.0706, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 120.0, speed_m_s: 0.0848419, curvature_1_m: -64.6086, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 130.0, speed_m_s: 0.0796769, curvature_1_m: -62.9283, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 140.0, speed_m_s: 0.0729071, curvature_1_m: -68.5821, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0663584, curvature_1_m: -74.6174, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 160.0, speed_m_s: 0.0605783, curvature_1_m: -80.4444, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 170.0, speed_m_s: 0.0555266, curvature_1_m: -85.4038, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 180.0, speed_m_s: 0.0500276, curvature_1_m: -91.9737, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 190.0, speed_m_s: 0.0453028, curvature_1_m: -97.1646, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0408559, curvature_1_m: -101.595, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 210.0, speed_m_s: 0.0358625, curvature_1_m: -106.703, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 220.0, speed_m_s: 0.0359687, curvature_1_m: -105.908, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 230.0, speed_m_s: 0.0358199, curvature_1_m: -106.08, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 240.0, speed_m_s: 0.035602, curvature_1_m: -105.482, direction: cw, source: sim}
-- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0351441, curvature_1_m: -105.456, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0383542, curvature_1_m: 105.88, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -240.0, speed_m_s: 0.0383871, curvature_1_m: 106.746, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -230.0, speed_m_s: 0.0385062, curvature_1_m: 106.526, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -220.0, speed_m_s: 0.0384262, curvature_1_m: 106.405, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -210.0, speed_m_s: 0.0382566, curvature_1_m: 106.645, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0434909, curvature_1_m: 101.266, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -190.0, speed_m_s: 0.0479698, curvature_1_m: 96.7228, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -180.0, speed_m_s: 0.0526427, curvature_1_m: 91.603, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -170.0, speed_m_s: 0.058658, curvature_1_m: 84.1159, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -160.0, speed_m_s: 0.063851, curvature_1_m: 78.8636, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0695018, curvature_1_m: 73.3457, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -140.0, speed_m_s: 0.0760033, curvature_1_m: 67.3224, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -130.0, speed_m_s: 0.0830511, curvature_1_m: 61.3308, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -120.0, speed_m_s: 0.0887161, curvature_1_m: 61.7927, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -110.0, speed_m_s: 0.0945437, curvature_1_m: 59.7385, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.100462, curvature_1_m: 55.1227, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -90.0, speed_m_s: 0.105586, curvature_1_m: 49.3377, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -80.0, speed_m_s: 0.110242, curvature_1_m: 43.1428, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -70.0, speed_m_s: 0.114946, curvature_1_m: 36.4472, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -60.0, speed_m_s: 0.120238, curvature_1_m: 29.5533, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.125546, curvature_1_m: 23.0902, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -40.0, speed_m_s: 0.129141, curvature_1_m: 17.8217, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -30.0, speed_m_s: 0.132394, curvature_1_m: 12.9436, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -20.0, speed_m_s: 0.13091, curvature_1_m: 5.46472, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: -10.0, speed_m_s: 0.13155, curvature_1_m: 2.32485, direction: ccw, source: sim}
-- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.133248, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 425.0, bias_v: 10.0, speed_m_s: 0.13155, curvature_1_m: -2.32485, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 20.0, speed_m_s: 0.13091, curvature_1_m: -5.46472, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 30.0, speed_m_s: 0.132394, curvature_1_m: -12.9436, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 40.0, speed_m_s: 0.129141, curvature_1_m: -17.8217, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.125546, curvature_1_m: -23.0902, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 60.0, speed_m_s: 0.120238, curvature_1_m: -29.5533, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 70.0, speed_m_s: 0.114946, curvature_1_m: -36.4472, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 80.0, speed_m_s: 0.110242, curvature_1_m: -43.1428, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 90.0, speed_m_s: 0.105586, curvature_1_m: -49.3377, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.100462, curvature_1_m: -55.1227, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 110.0, speed_m_s: 0.0945437, curvature_1_m: -59.7385, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 120.0, speed_m_s: 0.0887161, curvature_1_m: -61.7927, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 130.0, speed_m_s: 0.0830511, curvature_1_m: -61.3308, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 140.0, speed_m_s: 0.0760033, curvature_1_m: -67.3224, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0695018, curvature_1_m: -73.3457, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 160.0, speed_m_s: 0.063851, curvature_1_m: -78.8636, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 170.0, speed_m_s: 0.058658, curvature_1_m: -84.1159, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 180.0, speed_m_s: 0.0526427, curvature_1_m: -91.603, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 190.0, speed_m_s: 0.0479698, curvature_1_m: -96.7228, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0434909, curvature_1_m: -101.266, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 210.0, speed_m_s: 0.0382566, curvature_1_m: -106.645, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 220.0, speed_m_s: 0.0384262, curvature_1_m: -106.405, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 230.0, speed_m_s: 0.0385062, curvature_1_m: -106.526, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 240.0, speed_m_s: 0.0383871, curvature_1_m: -106.746, direction: cw, source: sim}
-- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0383542, curvature_1_m: -105.88, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0412205, curvature_1_m: 105.956, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -240.0, speed_m_s: 0.0411211, curvature_1_m: 106.599, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -230.0, speed_m_s: 0.0409704, curvature_1_m: 106.92, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -220.0, speed_m_s: 0.0407882, curvature_1_m: 106.519, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -210.0, speed_m_s: 0.0404194, curvature_1_m: 106.324, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0458762, curvature_1_m: 100.534, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -190.0, speed_m_s: 0.0505361, curvature_1_m: 95.7578, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -180.0, speed_m_s: 0.05538, curvature_1_m: 90.0307, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -170.0, speed_m_s: 0.0611752, curvature_1_m: 83.1722, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -160.0, speed_m_s: 0.0668438, curvature_1_m: 77.3118, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.0731014, curvature_1_m: 71.1022, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -140.0, speed_m_s: 0.0793577, curvature_1_m: 65.3979, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -130.0, speed_m_s: 0.0862765, curvature_1_m: 59.5081, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -120.0, speed_m_s: 0.0924396, curvature_1_m: 58.8021, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -110.0, speed_m_s: 0.0980617, curvature_1_m: 57.532, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.105083, curvature_1_m: 52.5924, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -90.0, speed_m_s: 0.111781, curvature_1_m: 46.5054, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -80.0, speed_m_s: 0.117633, curvature_1_m: 40.49, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -70.0, speed_m_s: 0.123673, curvature_1_m: 33.8528, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -60.0, speed_m_s: 0.129974, curvature_1_m: 27.245, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.13419, curvature_1_m: 22.0009, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -40.0, speed_m_s: 0.13797, curvature_1_m: 17.0415, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -30.0, speed_m_s: 0.141306, curvature_1_m: 12.4541, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -20.0, speed_m_s: 0.1444, curvature_1_m: 8.07788, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: -10.0, speed_m_s: 0.147524, curvature_1_m: 3.91181, direction: ccw, source: sim}
-- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.151111, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 450.0, bias_v: 10.0, speed_m_s: 0.147524, curvature_1_m: -3.91181, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 20.0, speed_m_s: 0.1444, curvature_1_m: -8.07788, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 30.0, speed_m_s: 0.141306, curvature_1_m: -12.4541, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 40.0, speed_m_s: 0.13797, curvature_1_m: -17.0415, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.13419, curvature_1_m: -22.0009, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 60.0, speed_m_s: 0.129974, curvature_1_m: -27.245, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 70.0, speed_m_s: 0.123673, curvature_1_m: -33.8528, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 80.0, speed_m_s: 0.117633, curvature_1_m: -40.49, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 90.0, speed_m_s: 0.111781, curvature_1_m: -46.5054, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.105083, curvature_1_m: -52.5924, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 110.0, speed_m_s: 0.0980617, curvature_1_m: -57.532, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 120.0, speed_m_s: 0.0924396, curvature_1_m: -58.8021, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 130.0, speed_m_s: 0.0862765, curvature_1_m: -59.5081, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 140.0, speed_m_s: 0.0793577, curvature_1_m: -65.3979, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.0731014, curvature_1_m: -71.1022, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 160.0, speed_m_s: 0.0668438, curvature_1_m: -77.3118, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 170.0, speed_m_s: 0.0611752, curvature_1_m: -83.1722, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 180.0, speed_m_s: 0.05538, curvature_1_m: -90.0307, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 190.0, speed_m_s: 0.0505361, curvature_1_m: -95.7578, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0458762, curvature_1_m: -100.534, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 210.0, speed_m_s: 0.0404194, curvature_1_m: -106.324, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 220.0, speed_m_s: 0.0407882, curvature_1_m: -106.519, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 230.0, speed_m_s: 0.0409704, curvature_1_m: -106.92, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 240.0, speed_m_s: 0.0411211, curvature_1_m: -106.599, direction: cw, source: sim}
-- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0412205, curvature_1_m: -105.956, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0439162, curvature_1_m: 105.945, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -240.0, speed_m_s: 0.0436271, curvature_1_m: 106.624, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -230.0, speed_m_s: 0.0433353, curvature_1_m: 106.726, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -220.0, speed_m_s: 0.0430183, curvature_1_m: 106.059, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -210.0, speed_m_s: 0.0424283, curvature_1_m: 106.087, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.0479597, curvature_1_m: 99.9302, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -190.0, speed_m_s: 0.0528845, curvature_1_m: 94.3819, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -180.0, speed_m_s: 0.0574697, curvature_1_m: 89.3138, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -170.0, speed_m_s: 0.0626516, curvature_1_m: 83.4043, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -160.0, speed_m_s: 0.0687755, curvature_1_m: 76.5472, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.0755533, curvature_1_m: 69.6177, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -140.0, speed_m_s: 0.082726, curvature_1_m: 63.0201, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -130.0, speed_m_s: 0.0901273, curvature_1_m: 56.8215, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -120.0, speed_m_s: 0.0961868, curvature_1_m: 55.3772, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -110.0, speed_m_s: 0.102055, curvature_1_m: 53.7161, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.109177, curvature_1_m: 49.5325, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -90.0, speed_m_s: 0.117542, curvature_1_m: 43.4532, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -80.0, speed_m_s: 0.125077, curvature_1_m: 37.3905, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -70.0, speed_m_s: 0.132432, curvature_1_m: 31.1475, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -60.0, speed_m_s: 0.137909, curvature_1_m: 25.7374, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.142229, curvature_1_m: 20.94, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -40.0, speed_m_s: 0.146216, curvature_1_m: 16.2564, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -30.0, speed_m_s: 0.149559, curvature_1_m: 11.9335, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -20.0, speed_m_s: 0.152386, curvature_1_m: 7.80107, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: -10.0, speed_m_s: 0.155931, curvature_1_m: 3.78093, direction: ccw, source: sim}
-- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.158092, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 475.0, bias_v: 10.0, speed_m_s: 0.155931, curvature_1_m: -3.78093, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 20.0, speed_m_s: 0.152386, curvature_1_m: -7.80107, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 30.0, speed_m_s: 0.149559, curvature_1_m: -11.9335, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 40.0, speed_m_s: 0.146216, curvature_1_m: -16.2564, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.142229, curvature_1_m: -20.94, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 60.0, speed_m_s: 0.137909, curvature_1_m: -25.7374, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 70.0, speed_m_s: 0.132432, curvature_1_m: -31.1475, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 80.0, speed_m_s: 0.125077, curvature_1_m: -37.3905, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 90.0, speed_m_s: 0.117542, curvature_1_m: -43.4532, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.109177, curvature_1_m: -49.5325, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 110.0, speed_m_s: 0.102055, curvature_1_m: -53.7161, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 120.0, speed_m_s: 0.0961868, curvature_1_m: -55.3772, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 130.0, speed_m_s: 0.0901273, curvature_1_m: -56.8215, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 140.0, speed_m_s: 0.082726, curvature_1_m: -63.0201, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.0755533, curvature_1_m: -69.6177, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 160.0, speed_m_s: 0.0687755, curvature_1_m: -76.5472, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 170.0, speed_m_s: 0.0626516, curvature_1_m: -83.4043, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 180.0, speed_m_s: 0.0574697, curvature_1_m: -89.3138, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 190.0, speed_m_s: 0.0528845, curvature_1_m: -94.3819, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.0479597, curvature_1_m: -99.9302, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 210.0, speed_m_s: 0.0424283, curvature_1_m: -106.087, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 220.0, speed_m_s: 0.0430183, curvature_1_m: -106.059, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 230.0, speed_m_s: 0.0433353, curvature_1_m: -106.726, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 240.0, speed_m_s: 0.0436271, curvature_1_m: -106.624, direction: cw, source: sim}
-- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0439162, curvature_1_m: -105.945, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0464051, curvature_1_m: 105.999, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -240.0, speed_m_s: 0.045968, curvature_1_m: 106.42, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -230.0, speed_m_s: 0.0455347, curvature_1_m: 106.279, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -220.0, speed_m_s: 0.0449978, curvature_1_m: 105.781, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -210.0, speed_m_s: 0.044329, curvature_1_m: 105.513, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0498152, curvature_1_m: 99.0103, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -190.0, speed_m_s: 0.0548039, curvature_1_m: 93.3402, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -180.0, speed_m_s: 0.0596707, curvature_1_m: 87.4875, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -170.0, speed_m_s: 0.0650656, curvature_1_m: 81.1919, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -160.0, speed_m_s: 0.0708716, curvature_1_m: 74.9856, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0773711, curvature_1_m: 68.3845, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -140.0, speed_m_s: 0.0849677, curvature_1_m: 61.2362, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -130.0, speed_m_s: 0.092364, curvature_1_m: 55.1174, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -120.0, speed_m_s: 0.0999025, curvature_1_m: 51.7169, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -110.0, speed_m_s: 0.10618, curvature_1_m: 49.6712, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.113475, curvature_1_m: 45.9741, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -90.0, speed_m_s: 0.123082, curvature_1_m: 39.8879, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -80.0, speed_m_s: 0.132514, curvature_1_m: 34.0949, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -70.0, speed_m_s: 0.140005, curvature_1_m: 28.6364, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -60.0, speed_m_s: 0.145043, curvature_1_m: 24.2704, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.149747, curvature_1_m: 19.7494, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -40.0, speed_m_s: 0.153549, curvature_1_m: 15.5463, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -30.0, speed_m_s: 0.15722, curvature_1_m: 11.3947, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -20.0, speed_m_s: 0.159998, curvature_1_m: 7.43629, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: -10.0, speed_m_s: 0.162478, curvature_1_m: 3.53782, direction: ccw, source: sim}
-- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.163514, curvature_1_m: 0.0, direction: straight, source: sim}
-- {vpp: 500.0, bias_v: 10.0, speed_m_s: 0.162478, curvature_1_m: -3.53782, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 20.0, speed_m_s: 0.159998, curvature_1_m: -7.43629, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 30.0, speed_m_s: 0.15722, curvature_1_m: -11.3947, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 40.0, speed_m_s: 0.153549, curvature_1_m: -15.5463, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.149747, curvature_1_m: -19.7494, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 60.0, speed_m_s: 0.145043, curvature_1_m: -24.2704, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 70.0, speed_m_s: 0.140005, curvature_1_m: -28.6364, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 80.0, speed_m_s: 0.132514, curvature_1_m: -34.0949, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 90.0, speed_m_s: 0.123082, curvature_1_m: -39.8879, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.113475, curvature_1_m: -45.9741, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 110.0, speed_m_s: 0.10618, curvature_1_m: -49.6712, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 120.0, speed_m_s: 0.0999025, curvature_1_m: -51.7169, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 130.0, speed_m_s: 0.092364, curvature_1_m: -55.1174, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 140.0, speed_m_s: 0.0849677, curvature_1_m: -61.2362, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0773711, curvature_1_m: -68.3845, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 160.0, speed_m_s: 0.0708716, curvature_1_m: -74.9856, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 170.0, speed_m_s: 0.0650656, curvature_1_m: -81.1919, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 180.0, speed_m_s: 0.0596707, curvature_1_m: -87.4875, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 190.0, speed_m_s: 0.0548039, curvature_1_m: -93.3402, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0498152, curvature_1_m: -99.0103, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 210.0, speed_m_s: 0.044329, curvature_1_m: -105.513, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 220.0, speed_m_s: 0.0449978, curvature_1_m: -105.781, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 230.0, speed_m_s: 0.045536, curvature_1_m: -106.276, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 240.0, speed_m_s: 0.0459712, curvature_1_m: -106.412, direction: cw, source: sim}
-- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0463988, curvature_1_m: -106.011, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: -250.0, speed_m_s: 8.11979e-05, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -240.0, speed_m_s: 0.000114717, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -230.0, speed_m_s: 0.000179147, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -220.0, speed_m_s: 0.000306752, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -210.0, speed_m_s: 0.000511235, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: -200.0, speed_m_s: 0.000710414, curvature_1_m: 92.1065, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -190.0, speed_m_s: 0.000835339, curvature_1_m: 84.5636, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -180.0, speed_m_s: 0.00174504, curvature_1_m: 39.6102, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -170.0, speed_m_s: 0.00299814, curvature_1_m: 18.9229, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -160.0, speed_m_s: 0.00459443, curvature_1_m: 12.0793, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -150.0, speed_m_s: 0.00631951, curvature_1_m: 15.5965, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -140.0, speed_m_s: 0.0077818, curvature_1_m: 27.8216, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -130.0, speed_m_s: 0.0120593, curvature_1_m: 36.8705, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -120.0, speed_m_s: 0.0164551, curvature_1_m: 41.4662, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -110.0, speed_m_s: 0.0195918, curvature_1_m: 47.6215, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -100.0, speed_m_s: 0.0220917, curvature_1_m: 53.9841, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -90.0, speed_m_s: 0.0230858, curvature_1_m: 55.6848, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -80.0, speed_m_s: 0.0169335, curvature_1_m: 38.1225, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -70.0, speed_m_s: 0.0154986, curvature_1_m: 32.8393, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -60.0, speed_m_s: 0.0157562, curvature_1_m: 33.8033, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -50.0, speed_m_s: 0.0150366, curvature_1_m: 34.6763, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -40.0, speed_m_s: 0.0138015, curvature_1_m: 34.6572, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -30.0, speed_m_s: 0.0121662, curvature_1_m: 24.584, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -20.0, speed_m_s: 0.0144441, curvature_1_m: 8.71132, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: -10.0, speed_m_s: 0.0138358, curvature_1_m: 5.42768, direction: ccw, source: sim}
+- {vpp: 100.0, bias_v: 0.0, speed_m_s: 0.0134001, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 100.0, bias_v: 10.0, speed_m_s: 0.0138358, curvature_1_m: -5.42768, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 20.0, speed_m_s: 0.0144441, curvature_1_m: -8.71132, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 30.0, speed_m_s: 0.0121662, curvature_1_m: -24.584, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 40.0, speed_m_s: 0.0138015, curvature_1_m: -34.6572, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 50.0, speed_m_s: 0.0150366, curvature_1_m: -34.6763, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 60.0, speed_m_s: 0.0157562, curvature_1_m: -33.8033, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 70.0, speed_m_s: 0.0154986, curvature_1_m: -32.8393, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 80.0, speed_m_s: 0.0169335, curvature_1_m: -38.1225, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 90.0, speed_m_s: 0.0230858, curvature_1_m: -55.6848, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 100.0, speed_m_s: 0.0220917, curvature_1_m: -53.9841, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 110.0, speed_m_s: 0.0195918, curvature_1_m: -47.6215, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 120.0, speed_m_s: 0.0164551, curvature_1_m: -41.4662, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 130.0, speed_m_s: 0.0120593, curvature_1_m: -36.8705, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 140.0, speed_m_s: 0.0077818, curvature_1_m: -27.8216, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 150.0, speed_m_s: 0.00631951, curvature_1_m: -15.5965, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 160.0, speed_m_s: 0.00459443, curvature_1_m: -12.0793, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 170.0, speed_m_s: 0.00299814, curvature_1_m: -18.9229, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 180.0, speed_m_s: 0.00174504, curvature_1_m: -39.6102, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 190.0, speed_m_s: 0.000835339, curvature_1_m: -84.5636, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 200.0, speed_m_s: 0.000710414, curvature_1_m: -92.1065, direction: cw, source: sim}
+- {vpp: 100.0, bias_v: 210.0, speed_m_s: 0.000511235, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: 220.0, speed_m_s: 0.000306752, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: 230.0, speed_m_s: 0.000179147, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: 240.0, speed_m_s: 0.000114717, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 100.0, bias_v: 250.0, speed_m_s: 8.11979e-05, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 125.0, bias_v: -250.0, speed_m_s: 0.000499596, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 125.0, bias_v: -240.0, speed_m_s: 0.00080821, curvature_1_m: 94.0141, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -230.0, speed_m_s: 0.00106727, curvature_1_m: 93.3164, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -220.0, speed_m_s: 0.00108472, curvature_1_m: 90.5433, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -210.0, speed_m_s: 0.00155741, curvature_1_m: 64.4964, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -200.0, speed_m_s: 0.00245159, curvature_1_m: 36.9632, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -190.0, speed_m_s: 0.00374965, curvature_1_m: 23.0146, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -180.0, speed_m_s: 0.00537446, curvature_1_m: 19.6226, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -170.0, speed_m_s: 0.00716674, curvature_1_m: 23.5791, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -160.0, speed_m_s: 0.00814005, curvature_1_m: 35.622, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -150.0, speed_m_s: 0.0116067, curvature_1_m: 45.2975, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -140.0, speed_m_s: 0.0159647, curvature_1_m: 50.5642, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -130.0, speed_m_s: 0.0198123, curvature_1_m: 52.9546, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -120.0, speed_m_s: 0.0234544, curvature_1_m: 56.2779, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -110.0, speed_m_s: 0.0266593, curvature_1_m: 61.0228, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -100.0, speed_m_s: 0.0285515, curvature_1_m: 62.1013, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -90.0, speed_m_s: 0.0219097, curvature_1_m: 40.8314, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -80.0, speed_m_s: 0.019988, curvature_1_m: 39.3387, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -70.0, speed_m_s: 0.0176561, curvature_1_m: 33.1984, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -60.0, speed_m_s: 0.0181115, curvature_1_m: 32.7502, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -50.0, speed_m_s: 0.0176237, curvature_1_m: 32.2622, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -40.0, speed_m_s: 0.016591, curvature_1_m: 31.3716, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -30.0, speed_m_s: 0.0153477, curvature_1_m: 29.1626, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -20.0, speed_m_s: 0.0137727, curvature_1_m: 23.8595, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: -10.0, speed_m_s: 0.0159355, curvature_1_m: 2.24443, direction: ccw, source: sim}
+- {vpp: 125.0, bias_v: 0.0, speed_m_s: 0.0159168, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 125.0, bias_v: 10.0, speed_m_s: 0.0159355, curvature_1_m: -2.24443, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 20.0, speed_m_s: 0.0137727, curvature_1_m: -23.8595, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 30.0, speed_m_s: 0.0153477, curvature_1_m: -29.1626, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 40.0, speed_m_s: 0.016591, curvature_1_m: -31.3716, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 50.0, speed_m_s: 0.0176237, curvature_1_m: -32.2622, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 60.0, speed_m_s: 0.0181115, curvature_1_m: -32.7502, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 70.0, speed_m_s: 0.0176561, curvature_1_m: -33.1984, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 80.0, speed_m_s: 0.019988, curvature_1_m: -39.3387, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 90.0, speed_m_s: 0.0219097, curvature_1_m: -40.8314, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 100.0, speed_m_s: 0.0285515, curvature_1_m: -62.1013, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 110.0, speed_m_s: 0.0266593, curvature_1_m: -61.0228, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 120.0, speed_m_s: 0.0234544, curvature_1_m: -56.2779, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 130.0, speed_m_s: 0.0198123, curvature_1_m: -52.9546, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 140.0, speed_m_s: 0.0159647, curvature_1_m: -50.5642, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 150.0, speed_m_s: 0.0116067, curvature_1_m: -45.2975, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 160.0, speed_m_s: 0.00814005, curvature_1_m: -35.622, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 170.0, speed_m_s: 0.00716674, curvature_1_m: -23.5791, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 180.0, speed_m_s: 0.00537446, curvature_1_m: -19.6226, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 190.0, speed_m_s: 0.00374965, curvature_1_m: -23.0146, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 200.0, speed_m_s: 0.00245159, curvature_1_m: -36.9632, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 210.0, speed_m_s: 0.00155741, curvature_1_m: -64.4964, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 220.0, speed_m_s: 0.00108472, curvature_1_m: -90.5433, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 230.0, speed_m_s: 0.00106727, curvature_1_m: -93.3164, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 240.0, speed_m_s: 0.00080821, curvature_1_m: -94.0141, direction: cw, source: sim}
+- {vpp: 125.0, bias_v: 250.0, speed_m_s: 0.000499596, curvature_1_m: null, direction: stuck, source: sim}
+- {vpp: 150.0, bias_v: -250.0, speed_m_s: 0.00155085, curvature_1_m: 91.7674, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -240.0, speed_m_s: 0.0014489, curvature_1_m: 86.5591, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -230.0, speed_m_s: 0.00199812, curvature_1_m: 63.6443, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -220.0, speed_m_s: 0.00284368, curvature_1_m: 43.5904, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -210.0, speed_m_s: 0.00410381, curvature_1_m: 32.113, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -200.0, speed_m_s: 0.00568977, curvature_1_m: 30.3639, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -190.0, speed_m_s: 0.00739493, curvature_1_m: 34.1408, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -180.0, speed_m_s: 0.00904197, curvature_1_m: 41.3632, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -170.0, speed_m_s: 0.00993184, curvature_1_m: 55.2463, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -160.0, speed_m_s: 0.0142375, curvature_1_m: 61.2204, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -150.0, speed_m_s: 0.0184303, curvature_1_m: 62.3998, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -140.0, speed_m_s: 0.0225636, curvature_1_m: 61.5873, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -130.0, speed_m_s: 0.0265935, curvature_1_m: 61.7095, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -120.0, speed_m_s: 0.0304746, curvature_1_m: 64.9356, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -110.0, speed_m_s: 0.0335403, curvature_1_m: 66.57, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -100.0, speed_m_s: 0.0348265, curvature_1_m: 65.8798, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -90.0, speed_m_s: 0.0235998, curvature_1_m: 33.8085, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -80.0, speed_m_s: 0.0237116, curvature_1_m: 36.8055, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -70.0, speed_m_s: 0.0200976, curvature_1_m: 30.8949, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -60.0, speed_m_s: 0.020899, curvature_1_m: 29.5805, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -50.0, speed_m_s: 0.020755, curvature_1_m: 28.2171, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -40.0, speed_m_s: 0.0200375, curvature_1_m: 26.3856, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -30.0, speed_m_s: 0.0190094, curvature_1_m: 23.8443, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -20.0, speed_m_s: 0.0182558, curvature_1_m: 18.8858, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: -10.0, speed_m_s: 0.0179895, curvature_1_m: 10.721, direction: ccw, source: sim}
+- {vpp: 150.0, bias_v: 0.0, speed_m_s: 0.0179885, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 150.0, bias_v: 10.0, speed_m_s: 0.0179895, curvature_1_m: -10.721, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 20.0, speed_m_s: 0.0182558, curvature_1_m: -18.8858, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 30.0, speed_m_s: 0.0190094, curvature_1_m: -23.8443, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 40.0, speed_m_s: 0.0200375, curvature_1_m: -26.3856, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 50.0, speed_m_s: 0.020755, curvature_1_m: -28.2171, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 60.0, speed_m_s: 0.020899, curvature_1_m: -29.5805, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 70.0, speed_m_s: 0.0200976, curvature_1_m: -30.8949, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 80.0, speed_m_s: 0.0237116, curvature_1_m: -36.8055, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 90.0, speed_m_s: 0.0235998, curvature_1_m: -33.8085, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 100.0, speed_m_s: 0.0348265, curvature_1_m: -65.8798, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 110.0, speed_m_s: 0.0335403, curvature_1_m: -66.57, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 120.0, speed_m_s: 0.0304746, curvature_1_m: -64.9356, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 130.0, speed_m_s: 0.0265935, curvature_1_m: -61.7095, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 140.0, speed_m_s: 0.0225636, curvature_1_m: -61.5873, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 150.0, speed_m_s: 0.0184303, curvature_1_m: -62.3998, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 160.0, speed_m_s: 0.0142375, curvature_1_m: -61.2204, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 170.0, speed_m_s: 0.00993184, curvature_1_m: -55.2463, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 180.0, speed_m_s: 0.00904197, curvature_1_m: -41.3632, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 190.0, speed_m_s: 0.00739493, curvature_1_m: -34.1408, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 200.0, speed_m_s: 0.00568977, curvature_1_m: -30.3639, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 210.0, speed_m_s: 0.00410381, curvature_1_m: -32.113, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 220.0, speed_m_s: 0.00284368, curvature_1_m: -43.5904, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 230.0, speed_m_s: 0.00199812, curvature_1_m: -63.6443, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 240.0, speed_m_s: 0.0014489, curvature_1_m: -86.5591, direction: cw, source: sim}
+- {vpp: 150.0, bias_v: 250.0, speed_m_s: 0.00155085, curvature_1_m: -91.7674, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: -250.0, speed_m_s: 0.00225807, curvature_1_m: 64.4822, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -240.0, speed_m_s: 0.00304883, curvature_1_m: 48.4252, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -230.0, speed_m_s: 0.00420745, curvature_1_m: 44.2746, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -220.0, speed_m_s: 0.00571529, curvature_1_m: 43.0415, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -210.0, speed_m_s: 0.00730781, curvature_1_m: 46.4455, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -200.0, speed_m_s: 0.00900419, curvature_1_m: 51.557, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -190.0, speed_m_s: 0.0105714, curvature_1_m: 59.8572, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -180.0, speed_m_s: 0.0115736, curvature_1_m: 74.233, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -170.0, speed_m_s: 0.0158936, curvature_1_m: 74.2139, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -160.0, speed_m_s: 0.0203256, curvature_1_m: 71.7932, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -150.0, speed_m_s: 0.0245937, curvature_1_m: 69.2582, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -140.0, speed_m_s: 0.0288428, curvature_1_m: 67.803, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -130.0, speed_m_s: 0.0332598, curvature_1_m: 66.5365, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -120.0, speed_m_s: 0.0374544, curvature_1_m: 69.0773, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -110.0, speed_m_s: 0.0401534, curvature_1_m: 69.3329, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -100.0, speed_m_s: 0.0345313, curvature_1_m: 43.559, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -90.0, speed_m_s: 0.0280067, curvature_1_m: 31.6048, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -80.0, speed_m_s: 0.0282166, curvature_1_m: 33.6553, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -70.0, speed_m_s: 0.0227694, curvature_1_m: 27.4009, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -60.0, speed_m_s: 0.0241043, curvature_1_m: 25.589, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -50.0, speed_m_s: 0.0244801, curvature_1_m: 23.7067, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -40.0, speed_m_s: 0.0243304, curvature_1_m: 21.2921, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -30.0, speed_m_s: 0.0239362, curvature_1_m: 18.1686, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -20.0, speed_m_s: 0.023608, curvature_1_m: 13.6164, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: -10.0, speed_m_s: 0.023531, curvature_1_m: 6.96329, direction: ccw, source: sim}
+- {vpp: 175.0, bias_v: 0.0, speed_m_s: 0.0233965, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 175.0, bias_v: 10.0, speed_m_s: 0.023531, curvature_1_m: -6.96329, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 20.0, speed_m_s: 0.023608, curvature_1_m: -13.6164, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 30.0, speed_m_s: 0.0239362, curvature_1_m: -18.1686, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 40.0, speed_m_s: 0.0243304, curvature_1_m: -21.2921, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 50.0, speed_m_s: 0.0244801, curvature_1_m: -23.7067, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 60.0, speed_m_s: 0.0241043, curvature_1_m: -25.589, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 70.0, speed_m_s: 0.0227694, curvature_1_m: -27.4009, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 80.0, speed_m_s: 0.0282166, curvature_1_m: -33.6553, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 90.0, speed_m_s: 0.0280067, curvature_1_m: -31.6048, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 100.0, speed_m_s: 0.0345313, curvature_1_m: -43.559, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 110.0, speed_m_s: 0.0401534, curvature_1_m: -69.3329, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 120.0, speed_m_s: 0.0374544, curvature_1_m: -69.0773, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 130.0, speed_m_s: 0.0332598, curvature_1_m: -66.5365, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 140.0, speed_m_s: 0.0288428, curvature_1_m: -67.803, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 150.0, speed_m_s: 0.0245937, curvature_1_m: -69.2582, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 160.0, speed_m_s: 0.0203256, curvature_1_m: -71.7932, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 170.0, speed_m_s: 0.0158936, curvature_1_m: -74.2139, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 180.0, speed_m_s: 0.0115736, curvature_1_m: -74.233, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 190.0, speed_m_s: 0.0105714, curvature_1_m: -59.8572, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 200.0, speed_m_s: 0.00900419, curvature_1_m: -51.557, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 210.0, speed_m_s: 0.00730781, curvature_1_m: -46.4455, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 220.0, speed_m_s: 0.00571529, curvature_1_m: -43.0415, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 230.0, speed_m_s: 0.00420745, curvature_1_m: -44.2746, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 240.0, speed_m_s: 0.00304883, curvature_1_m: -48.4252, direction: cw, source: sim}
+- {vpp: 175.0, bias_v: 250.0, speed_m_s: 0.00225807, curvature_1_m: -64.4822, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: -250.0, speed_m_s: 0.00417916, curvature_1_m: 54.1846, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -240.0, speed_m_s: 0.00557145, curvature_1_m: 53.2377, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -230.0, speed_m_s: 0.00709541, curvature_1_m: 59.8368, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -220.0, speed_m_s: 0.00877077, curvature_1_m: 64.1294, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -210.0, speed_m_s: 0.0106598, curvature_1_m: 68.0911, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -200.0, speed_m_s: 0.012531, curvature_1_m: 76.1378, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -190.0, speed_m_s: 0.0135735, curvature_1_m: 85.988, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -180.0, speed_m_s: 0.016959, curvature_1_m: 85.046, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -170.0, speed_m_s: 0.0216769, curvature_1_m: 80.1193, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -160.0, speed_m_s: 0.0260286, curvature_1_m: 76.3778, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -150.0, speed_m_s: 0.030376, curvature_1_m: 74.016, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -140.0, speed_m_s: 0.0349379, curvature_1_m: 71.1939, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -130.0, speed_m_s: 0.0396893, curvature_1_m: 69.2775, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -120.0, speed_m_s: 0.0441079, curvature_1_m: 71.2339, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -110.0, speed_m_s: 0.0465996, curvature_1_m: 70.6362, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -100.0, speed_m_s: 0.0395608, curvature_1_m: 36.5175, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -90.0, speed_m_s: 0.0329081, curvature_1_m: 28.6596, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -80.0, speed_m_s: 0.0334227, curvature_1_m: 29.9341, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -70.0, speed_m_s: 0.025581, curvature_1_m: 23.5975, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -60.0, speed_m_s: 0.0276517, curvature_1_m: 21.5866, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -50.0, speed_m_s: 0.028751, curvature_1_m: 19.4912, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -40.0, speed_m_s: 0.0292472, curvature_1_m: 16.889, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -30.0, speed_m_s: 0.0294927, curvature_1_m: 13.5099, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -20.0, speed_m_s: 0.0297974, curvature_1_m: 9.03048, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: -10.0, speed_m_s: 0.029563, curvature_1_m: 4.66183, direction: ccw, source: sim}
+- {vpp: 200.0, bias_v: 0.0, speed_m_s: 0.0294694, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 200.0, bias_v: 10.0, speed_m_s: 0.029563, curvature_1_m: -4.66183, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 20.0, speed_m_s: 0.0297974, curvature_1_m: -9.03048, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 30.0, speed_m_s: 0.0294927, curvature_1_m: -13.5099, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 40.0, speed_m_s: 0.0292472, curvature_1_m: -16.889, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 50.0, speed_m_s: 0.028751, curvature_1_m: -19.4912, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 60.0, speed_m_s: 0.0276517, curvature_1_m: -21.5866, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 70.0, speed_m_s: 0.025581, curvature_1_m: -23.5975, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 80.0, speed_m_s: 0.0334227, curvature_1_m: -29.9341, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 90.0, speed_m_s: 0.0329081, curvature_1_m: -28.6596, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 100.0, speed_m_s: 0.0395608, curvature_1_m: -36.5175, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 110.0, speed_m_s: 0.0465996, curvature_1_m: -70.6362, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 120.0, speed_m_s: 0.0441079, curvature_1_m: -71.2339, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 130.0, speed_m_s: 0.0396893, curvature_1_m: -69.2775, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 140.0, speed_m_s: 0.0349379, curvature_1_m: -71.1939, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 150.0, speed_m_s: 0.030376, curvature_1_m: -74.016, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 160.0, speed_m_s: 0.0260286, curvature_1_m: -76.3778, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 170.0, speed_m_s: 0.0216769, curvature_1_m: -80.1193, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 180.0, speed_m_s: 0.016959, curvature_1_m: -85.046, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 190.0, speed_m_s: 0.0135735, curvature_1_m: -85.988, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 200.0, speed_m_s: 0.012531, curvature_1_m: -76.1378, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 210.0, speed_m_s: 0.0106598, curvature_1_m: -68.0911, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 220.0, speed_m_s: 0.00877077, curvature_1_m: -64.1294, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 230.0, speed_m_s: 0.00709541, curvature_1_m: -59.8368, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 240.0, speed_m_s: 0.00557145, curvature_1_m: -53.2377, direction: cw, source: sim}
+- {vpp: 200.0, bias_v: 250.0, speed_m_s: 0.00417916, curvature_1_m: -54.1846, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: -250.0, speed_m_s: 0.00684543, curvature_1_m: 70.3657, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -240.0, speed_m_s: 0.00848613, curvature_1_m: 74.6959, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -230.0, speed_m_s: 0.0104785, curvature_1_m: 79.4507, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -220.0, speed_m_s: 0.0127678, curvature_1_m: 82.6852, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -210.0, speed_m_s: 0.0150123, curvature_1_m: 84.5609, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -200.0, speed_m_s: 0.0159175, curvature_1_m: 92.3935, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -190.0, speed_m_s: 0.0174176, curvature_1_m: 94.9609, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -180.0, speed_m_s: 0.0225341, curvature_1_m: 87.8605, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -170.0, speed_m_s: 0.0269717, curvature_1_m: 83.1306, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -160.0, speed_m_s: 0.0313557, curvature_1_m: 80.011, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -150.0, speed_m_s: 0.0359622, curvature_1_m: 76.5662, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -140.0, speed_m_s: 0.040852, curvature_1_m: 72.7807, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -130.0, speed_m_s: 0.0458812, curvature_1_m: 70.7179, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -120.0, speed_m_s: 0.050451, curvature_1_m: 72.2227, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -110.0, speed_m_s: 0.0529099, curvature_1_m: 71.0695, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -100.0, speed_m_s: 0.0496573, curvature_1_m: 36.4693, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -90.0, speed_m_s: 0.0396577, curvature_1_m: 26.6826, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -80.0, speed_m_s: 0.0410804, curvature_1_m: 27.4572, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -70.0, speed_m_s: 0.0424357, curvature_1_m: 26.7461, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -60.0, speed_m_s: 0.0328615, curvature_1_m: 17.0645, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -50.0, speed_m_s: 0.0348893, curvature_1_m: 14.8396, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -40.0, speed_m_s: 0.0365058, curvature_1_m: 12.3628, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -30.0, speed_m_s: 0.0377936, curvature_1_m: 9.21757, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -20.0, speed_m_s: 0.0383903, curvature_1_m: 6.14063, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: -10.0, speed_m_s: 0.038364, curvature_1_m: 3.18445, direction: ccw, source: sim}
+- {vpp: 225.0, bias_v: 0.0, speed_m_s: 0.0383318, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 225.0, bias_v: 10.0, speed_m_s: 0.038364, curvature_1_m: -3.18445, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 20.0, speed_m_s: 0.0383903, curvature_1_m: -6.14063, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 30.0, speed_m_s: 0.0377936, curvature_1_m: -9.21757, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 40.0, speed_m_s: 0.0365058, curvature_1_m: -12.3628, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 50.0, speed_m_s: 0.0348893, curvature_1_m: -14.8396, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 60.0, speed_m_s: 0.0328615, curvature_1_m: -17.0645, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 70.0, speed_m_s: 0.0424357, curvature_1_m: -26.7461, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 80.0, speed_m_s: 0.0410804, curvature_1_m: -27.4572, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 90.0, speed_m_s: 0.0396577, curvature_1_m: -26.6826, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 100.0, speed_m_s: 0.0496573, curvature_1_m: -36.4693, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 110.0, speed_m_s: 0.0529099, curvature_1_m: -71.0695, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 120.0, speed_m_s: 0.050451, curvature_1_m: -72.2227, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 130.0, speed_m_s: 0.0458812, curvature_1_m: -70.7179, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 140.0, speed_m_s: 0.040852, curvature_1_m: -72.7807, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 150.0, speed_m_s: 0.0359622, curvature_1_m: -76.5662, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 160.0, speed_m_s: 0.0313557, curvature_1_m: -80.011, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 170.0, speed_m_s: 0.0269717, curvature_1_m: -83.1306, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 180.0, speed_m_s: 0.0225341, curvature_1_m: -87.8605, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 190.0, speed_m_s: 0.0174176, curvature_1_m: -94.9609, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 200.0, speed_m_s: 0.0159175, curvature_1_m: -92.3935, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 210.0, speed_m_s: 0.0150123, curvature_1_m: -84.5609, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 220.0, speed_m_s: 0.0127678, curvature_1_m: -82.6852, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 230.0, speed_m_s: 0.0104785, curvature_1_m: -79.4507, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 240.0, speed_m_s: 0.00848613, curvature_1_m: -74.6959, direction: cw, source: sim}
+- {vpp: 225.0, bias_v: 250.0, speed_m_s: 0.00684543, curvature_1_m: -70.3657, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: -250.0, speed_m_s: 0.0103491, curvature_1_m: 88.2208, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -240.0, speed_m_s: 0.0127083, curvature_1_m: 90.6755, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -230.0, speed_m_s: 0.015156, curvature_1_m: 91.6325, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -220.0, speed_m_s: 0.0173803, curvature_1_m: 91.0494, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -210.0, speed_m_s: 0.018435, curvature_1_m: 96.1509, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -200.0, speed_m_s: 0.0194684, curvature_1_m: 98.8202, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -190.0, speed_m_s: 0.0227643, curvature_1_m: 95.5148, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -180.0, speed_m_s: 0.027491, curvature_1_m: 89.6549, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -170.0, speed_m_s: 0.0319135, curvature_1_m: 85.6946, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -160.0, speed_m_s: 0.0365275, curvature_1_m: 81.79, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -150.0, speed_m_s: 0.0412268, curvature_1_m: 77.9449, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -140.0, speed_m_s: 0.0464552, curvature_1_m: 73.4911, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -130.0, speed_m_s: 0.0517963, curvature_1_m: 71.1823, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -120.0, speed_m_s: 0.0565315, curvature_1_m: 72.4079, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -110.0, speed_m_s: 0.0590975, curvature_1_m: 70.857, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -100.0, speed_m_s: 0.0665066, curvature_1_m: 45.3301, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -90.0, speed_m_s: 0.0480832, curvature_1_m: 25.2879, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -80.0, speed_m_s: 0.0499692, curvature_1_m: 25.1964, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -70.0, speed_m_s: 0.0519443, curvature_1_m: 23.9868, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -60.0, speed_m_s: 0.0424545, curvature_1_m: 13.9771, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -50.0, speed_m_s: 0.0456752, curvature_1_m: 11.6546, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -40.0, speed_m_s: 0.0482812, curvature_1_m: 8.99889, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -30.0, speed_m_s: 0.0503051, curvature_1_m: 6.29771, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -20.0, speed_m_s: 0.0507897, curvature_1_m: 4.37376, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: -10.0, speed_m_s: 0.0509567, curvature_1_m: 2.24343, direction: ccw, source: sim}
+- {vpp: 250.0, bias_v: 0.0, speed_m_s: 0.050963, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 250.0, bias_v: 10.0, speed_m_s: 0.0509567, curvature_1_m: -2.24343, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 20.0, speed_m_s: 0.0507897, curvature_1_m: -4.37376, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 30.0, speed_m_s: 0.0503051, curvature_1_m: -6.29771, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 40.0, speed_m_s: 0.0482812, curvature_1_m: -8.99889, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 50.0, speed_m_s: 0.0456752, curvature_1_m: -11.6546, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 60.0, speed_m_s: 0.0424545, curvature_1_m: -13.9771, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 70.0, speed_m_s: 0.0519443, curvature_1_m: -23.9868, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 80.0, speed_m_s: 0.0499692, curvature_1_m: -25.1964, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 90.0, speed_m_s: 0.0480832, curvature_1_m: -25.2879, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 100.0, speed_m_s: 0.0665066, curvature_1_m: -45.3301, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 110.0, speed_m_s: 0.0590975, curvature_1_m: -70.857, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 120.0, speed_m_s: 0.0565315, curvature_1_m: -72.4079, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 130.0, speed_m_s: 0.0517963, curvature_1_m: -71.1823, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 140.0, speed_m_s: 0.0464552, curvature_1_m: -73.4911, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 150.0, speed_m_s: 0.0412268, curvature_1_m: -77.9449, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 160.0, speed_m_s: 0.0365275, curvature_1_m: -81.79, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 170.0, speed_m_s: 0.0319135, curvature_1_m: -85.6946, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 180.0, speed_m_s: 0.027491, curvature_1_m: -89.6549, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 190.0, speed_m_s: 0.0227643, curvature_1_m: -95.5148, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 200.0, speed_m_s: 0.0194684, curvature_1_m: -98.8202, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 210.0, speed_m_s: 0.018435, curvature_1_m: -96.1509, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 220.0, speed_m_s: 0.0173803, curvature_1_m: -91.0494, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 230.0, speed_m_s: 0.015156, curvature_1_m: -91.6325, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 240.0, speed_m_s: 0.0127083, curvature_1_m: -90.6755, direction: cw, source: sim}
+- {vpp: 250.0, bias_v: 250.0, speed_m_s: 0.0103491, curvature_1_m: -88.2208, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: -250.0, speed_m_s: 0.0153902, curvature_1_m: 97.2741, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -240.0, speed_m_s: 0.0176202, curvature_1_m: 96.7269, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -230.0, speed_m_s: 0.0197791, curvature_1_m: 95.6807, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -220.0, speed_m_s: 0.0210791, curvature_1_m: 98.2489, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -210.0, speed_m_s: 0.0219841, curvature_1_m: 100.675, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -200.0, speed_m_s: 0.0228317, curvature_1_m: 102.099, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -190.0, speed_m_s: 0.02756, curvature_1_m: 96.0481, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -180.0, speed_m_s: 0.0321391, curvature_1_m: 90.9239, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -170.0, speed_m_s: 0.0365713, curvature_1_m: 87.2516, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -160.0, speed_m_s: 0.0412752, curvature_1_m: 82.9272, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -150.0, speed_m_s: 0.0463499, curvature_1_m: 78.2739, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -140.0, speed_m_s: 0.051669, curvature_1_m: 73.7039, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -130.0, speed_m_s: 0.0573794, curvature_1_m: 70.9017, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -120.0, speed_m_s: 0.0623256, curvature_1_m: 72.0617, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -110.0, speed_m_s: 0.0651351, curvature_1_m: 70.2053, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -100.0, speed_m_s: 0.071549, curvature_1_m: 48.1568, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -90.0, speed_m_s: 0.07632, curvature_1_m: 33.8676, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -80.0, speed_m_s: 0.0765621, curvature_1_m: 21.926, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -70.0, speed_m_s: 0.0630915, curvature_1_m: 22.0192, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -60.0, speed_m_s: 0.0656085, curvature_1_m: 19.7808, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -50.0, speed_m_s: 0.0537051, curvature_1_m: 8.67741, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -40.0, speed_m_s: 0.0573649, curvature_1_m: 6.38374, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -30.0, speed_m_s: 0.0590233, curvature_1_m: 4.81535, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -20.0, speed_m_s: 0.0597258, curvature_1_m: 3.34947, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: -10.0, speed_m_s: 0.0599949, curvature_1_m: 1.71227, direction: ccw, source: sim}
+- {vpp: 275.0, bias_v: 0.0, speed_m_s: 0.0599911, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 275.0, bias_v: 10.0, speed_m_s: 0.0599949, curvature_1_m: -1.71227, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 20.0, speed_m_s: 0.0597258, curvature_1_m: -3.34947, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 30.0, speed_m_s: 0.0590233, curvature_1_m: -4.81535, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 40.0, speed_m_s: 0.0573649, curvature_1_m: -6.38374, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 50.0, speed_m_s: 0.0537051, curvature_1_m: -8.67741, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 60.0, speed_m_s: 0.0656085, curvature_1_m: -19.7808, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 70.0, speed_m_s: 0.0630915, curvature_1_m: -22.0192, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 80.0, speed_m_s: 0.0765621, curvature_1_m: -21.926, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 90.0, speed_m_s: 0.07632, curvature_1_m: -33.8676, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 100.0, speed_m_s: 0.071549, curvature_1_m: -48.1568, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 110.0, speed_m_s: 0.0651351, curvature_1_m: -70.2053, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 120.0, speed_m_s: 0.0623256, curvature_1_m: -72.0617, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 130.0, speed_m_s: 0.0573794, curvature_1_m: -70.9017, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 140.0, speed_m_s: 0.051669, curvature_1_m: -73.7039, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 150.0, speed_m_s: 0.0463499, curvature_1_m: -78.2739, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 160.0, speed_m_s: 0.0412752, curvature_1_m: -82.9272, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 170.0, speed_m_s: 0.0365713, curvature_1_m: -87.2516, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 180.0, speed_m_s: 0.0321391, curvature_1_m: -90.9239, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 190.0, speed_m_s: 0.02756, curvature_1_m: -96.0481, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 200.0, speed_m_s: 0.0228317, curvature_1_m: -102.099, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 210.0, speed_m_s: 0.0219841, curvature_1_m: -100.675, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 220.0, speed_m_s: 0.0210791, curvature_1_m: -98.2489, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 230.0, speed_m_s: 0.0197791, curvature_1_m: -95.6807, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 240.0, speed_m_s: 0.0176202, curvature_1_m: -96.7269, direction: cw, source: sim}
+- {vpp: 275.0, bias_v: 250.0, speed_m_s: 0.0153902, curvature_1_m: -97.2741, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: -250.0, speed_m_s: 0.0203225, curvature_1_m: 99.974, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -240.0, speed_m_s: 0.0222598, curvature_1_m: 98.87, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -230.0, speed_m_s: 0.0240901, curvature_1_m: 97.7402, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -220.0, speed_m_s: 0.0245966, curvature_1_m: 101.631, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -210.0, speed_m_s: 0.0252847, curvature_1_m: 103.1, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -200.0, speed_m_s: 0.026478, curvature_1_m: 103.2, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -190.0, speed_m_s: 0.0318938, curvature_1_m: 96.441, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -180.0, speed_m_s: 0.0363881, curvature_1_m: 92.264, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -170.0, speed_m_s: 0.0411022, curvature_1_m: 87.5529, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -160.0, speed_m_s: 0.0457388, curvature_1_m: 83.3743, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -150.0, speed_m_s: 0.0511776, curvature_1_m: 78.1112, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -140.0, speed_m_s: 0.0565934, curvature_1_m: 73.4193, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -130.0, speed_m_s: 0.0626198, curvature_1_m: 69.9967, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -120.0, speed_m_s: 0.0678065, curvature_1_m: 71.2532, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -110.0, speed_m_s: 0.0710062, curvature_1_m: 69.1878, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -100.0, speed_m_s: 0.0726182, curvature_1_m: 65.6242, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -90.0, speed_m_s: 0.0814168, curvature_1_m: 35.8101, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -80.0, speed_m_s: 0.0838109, curvature_1_m: 27.8996, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -70.0, speed_m_s: 0.0820467, curvature_1_m: 16.2781, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -60.0, speed_m_s: 0.0789944, curvature_1_m: 17.9365, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -50.0, speed_m_s: 0.0822957, curvature_1_m: 15.0576, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -40.0, speed_m_s: 0.0633911, curvature_1_m: 4.34363, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -30.0, speed_m_s: 0.0650724, curvature_1_m: 3.4709, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -20.0, speed_m_s: 0.0659805, curvature_1_m: 2.43015, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: -10.0, speed_m_s: 0.0662619, curvature_1_m: 1.24669, direction: ccw, source: sim}
+- {vpp: 300.0, bias_v: 0.0, speed_m_s: 0.0661752, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 300.0, bias_v: 10.0, speed_m_s: 0.0662619, curvature_1_m: -1.24669, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 20.0, speed_m_s: 0.0659805, curvature_1_m: -2.43015, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 30.0, speed_m_s: 0.0650724, curvature_1_m: -3.4709, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 40.0, speed_m_s: 0.0633911, curvature_1_m: -4.34363, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 50.0, speed_m_s: 0.0822957, curvature_1_m: -15.0576, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 60.0, speed_m_s: 0.0789944, curvature_1_m: -17.9365, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 70.0, speed_m_s: 0.0820467, curvature_1_m: -16.2781, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 80.0, speed_m_s: 0.0838109, curvature_1_m: -27.8996, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 90.0, speed_m_s: 0.0814168, curvature_1_m: -35.8101, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 100.0, speed_m_s: 0.0726182, curvature_1_m: -65.6242, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 110.0, speed_m_s: 0.0710062, curvature_1_m: -69.1878, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 120.0, speed_m_s: 0.0678065, curvature_1_m: -71.2532, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 130.0, speed_m_s: 0.0626198, curvature_1_m: -69.9967, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 140.0, speed_m_s: 0.0565934, curvature_1_m: -73.4193, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 150.0, speed_m_s: 0.0511776, curvature_1_m: -78.1112, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 160.0, speed_m_s: 0.0457388, curvature_1_m: -83.3743, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 170.0, speed_m_s: 0.0411022, curvature_1_m: -87.5529, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 180.0, speed_m_s: 0.0363881, curvature_1_m: -92.264, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 190.0, speed_m_s: 0.0318938, curvature_1_m: -96.441, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 200.0, speed_m_s: 0.026478, curvature_1_m: -103.2, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 210.0, speed_m_s: 0.0252847, curvature_1_m: -103.1, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 220.0, speed_m_s: 0.0245966, curvature_1_m: -101.631, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 230.0, speed_m_s: 0.0240901, curvature_1_m: -97.7402, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 240.0, speed_m_s: 0.0222598, curvature_1_m: -98.87, direction: cw, source: sim}
+- {vpp: 300.0, bias_v: 250.0, speed_m_s: 0.0203225, curvature_1_m: -99.974, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: -250.0, speed_m_s: 0.0248363, curvature_1_m: 101.122, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -240.0, speed_m_s: 0.0264985, curvature_1_m: 99.8478, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -230.0, speed_m_s: 0.0273549, curvature_1_m: 101.562, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -220.0, speed_m_s: 0.0278966, curvature_1_m: 103.495, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -210.0, speed_m_s: 0.0283558, curvature_1_m: 104.678, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -200.0, speed_m_s: 0.0307646, curvature_1_m: 102.831, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -190.0, speed_m_s: 0.0358676, curvature_1_m: 97.1364, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -180.0, speed_m_s: 0.0403864, curvature_1_m: 92.6008, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -170.0, speed_m_s: 0.0452442, curvature_1_m: 87.6285, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -160.0, speed_m_s: 0.049946, curvature_1_m: 83.2839, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -150.0, speed_m_s: 0.0556537, curvature_1_m: 77.6503, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -140.0, speed_m_s: 0.0612509, curvature_1_m: 72.7229, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -130.0, speed_m_s: 0.0674963, curvature_1_m: 68.5697, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -120.0, speed_m_s: 0.0729399, curvature_1_m: 69.9746, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -110.0, speed_m_s: 0.0766472, curvature_1_m: 67.8561, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -100.0, speed_m_s: 0.078874, curvature_1_m: 64.0307, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -90.0, speed_m_s: 0.0803474, curvature_1_m: 58.881, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -80.0, speed_m_s: 0.0886704, curvature_1_m: 24.9445, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -70.0, speed_m_s: 0.0909991, curvature_1_m: 22.3757, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -60.0, speed_m_s: 0.0930011, curvature_1_m: 19.4292, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -50.0, speed_m_s: 0.0919977, curvature_1_m: 9.01828, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -40.0, speed_m_s: 0.094403, curvature_1_m: 7.12139, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -30.0, speed_m_s: 0.0954034, curvature_1_m: 5.56344, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -20.0, speed_m_s: 0.0961901, curvature_1_m: 3.73499, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: -10.0, speed_m_s: 0.0968704, curvature_1_m: 1.82273, direction: ccw, source: sim}
+- {vpp: 325.0, bias_v: 0.0, speed_m_s: 0.0695114, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 325.0, bias_v: 10.0, speed_m_s: 0.0968704, curvature_1_m: -1.82273, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 20.0, speed_m_s: 0.0961901, curvature_1_m: -3.73499, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 30.0, speed_m_s: 0.0954034, curvature_1_m: -5.56344, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 40.0, speed_m_s: 0.094403, curvature_1_m: -7.12139, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 50.0, speed_m_s: 0.0919977, curvature_1_m: -9.01828, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 60.0, speed_m_s: 0.0930011, curvature_1_m: -19.4292, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 70.0, speed_m_s: 0.0909991, curvature_1_m: -22.3757, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 80.0, speed_m_s: 0.0886704, curvature_1_m: -24.9445, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 90.0, speed_m_s: 0.0803474, curvature_1_m: -58.881, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 100.0, speed_m_s: 0.078874, curvature_1_m: -64.0307, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 110.0, speed_m_s: 0.0766472, curvature_1_m: -67.8561, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 120.0, speed_m_s: 0.0729399, curvature_1_m: -69.9746, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 130.0, speed_m_s: 0.0674963, curvature_1_m: -68.5697, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 140.0, speed_m_s: 0.0612509, curvature_1_m: -72.7229, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 150.0, speed_m_s: 0.0556537, curvature_1_m: -77.6503, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 160.0, speed_m_s: 0.049946, curvature_1_m: -83.2839, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 170.0, speed_m_s: 0.0452442, curvature_1_m: -87.6285, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 180.0, speed_m_s: 0.0403864, curvature_1_m: -92.6008, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 190.0, speed_m_s: 0.0358676, curvature_1_m: -97.1364, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 200.0, speed_m_s: 0.0307646, curvature_1_m: -102.831, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 210.0, speed_m_s: 0.0283558, curvature_1_m: -104.678, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 220.0, speed_m_s: 0.0278966, curvature_1_m: -103.495, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 230.0, speed_m_s: 0.0273549, curvature_1_m: -101.562, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 240.0, speed_m_s: 0.0264985, curvature_1_m: -99.8478, direction: cw, source: sim}
+- {vpp: 325.0, bias_v: 250.0, speed_m_s: 0.0248363, curvature_1_m: -101.122, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: -250.0, speed_m_s: 0.0289859, curvature_1_m: 101.556, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -240.0, speed_m_s: 0.0298024, curvature_1_m: 103.843, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -230.0, speed_m_s: 0.0303771, curvature_1_m: 104.758, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -220.0, speed_m_s: 0.0308821, curvature_1_m: 105.272, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -210.0, speed_m_s: 0.0312743, curvature_1_m: 105.636, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -200.0, speed_m_s: 0.0346249, curvature_1_m: 102.542, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -190.0, speed_m_s: 0.0393043, curvature_1_m: 97.9169, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -180.0, speed_m_s: 0.0442001, curvature_1_m: 92.3582, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -170.0, speed_m_s: 0.0490217, curvature_1_m: 87.4284, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -160.0, speed_m_s: 0.0538764, curvature_1_m: 82.8179, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -150.0, speed_m_s: 0.0597628, curvature_1_m: 76.9671, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -140.0, speed_m_s: 0.0657105, curvature_1_m: 71.6217, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -130.0, speed_m_s: 0.0719629, curvature_1_m: 66.8431, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -120.0, speed_m_s: 0.0775704, curvature_1_m: 68.5812, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -110.0, speed_m_s: 0.0819587, curvature_1_m: 66.3091, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -100.0, speed_m_s: 0.0849683, curvature_1_m: 62.2605, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -90.0, speed_m_s: 0.0871212, curvature_1_m: 57.013, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -80.0, speed_m_s: 0.0925042, curvature_1_m: 34.569, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -70.0, speed_m_s: 0.0965568, curvature_1_m: 24.6318, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -60.0, speed_m_s: 0.0997756, curvature_1_m: 16.7136, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -50.0, speed_m_s: 0.102588, curvature_1_m: 13.8536, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -40.0, speed_m_s: 0.105255, curvature_1_m: 10.7786, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -30.0, speed_m_s: 0.103936, curvature_1_m: 6.42949, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -20.0, speed_m_s: 0.100371, curvature_1_m: 2.88715, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: -10.0, speed_m_s: 0.100517, curvature_1_m: 1.44685, direction: ccw, source: sim}
+- {vpp: 350.0, bias_v: 0.0, speed_m_s: 0.100343, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 350.0, bias_v: 10.0, speed_m_s: 0.100517, curvature_1_m: -1.44685, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 20.0, speed_m_s: 0.100371, curvature_1_m: -2.88715, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 30.0, speed_m_s: 0.103936, curvature_1_m: -6.42949, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 40.0, speed_m_s: 0.105255, curvature_1_m: -10.7786, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 50.0, speed_m_s: 0.102588, curvature_1_m: -13.8536, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 60.0, speed_m_s: 0.0997756, curvature_1_m: -16.7136, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 70.0, speed_m_s: 0.0965568, curvature_1_m: -24.6318, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 80.0, speed_m_s: 0.0925042, curvature_1_m: -34.569, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 90.0, speed_m_s: 0.0871212, curvature_1_m: -57.013, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 100.0, speed_m_s: 0.0849683, curvature_1_m: -62.2605, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 110.0, speed_m_s: 0.0819587, curvature_1_m: -66.3091, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 120.0, speed_m_s: 0.0775704, curvature_1_m: -68.5812, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 130.0, speed_m_s: 0.0719629, curvature_1_m: -66.8431, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 140.0, speed_m_s: 0.0657105, curvature_1_m: -71.6217, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 150.0, speed_m_s: 0.0597628, curvature_1_m: -76.9671, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 160.0, speed_m_s: 0.0538764, curvature_1_m: -82.8179, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 170.0, speed_m_s: 0.0490217, curvature_1_m: -87.4284, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 180.0, speed_m_s: 0.0442001, curvature_1_m: -92.3582, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 190.0, speed_m_s: 0.0393043, curvature_1_m: -97.9169, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 200.0, speed_m_s: 0.0346249, curvature_1_m: -102.542, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 210.0, speed_m_s: 0.0312743, curvature_1_m: -105.636, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 220.0, speed_m_s: 0.0308821, curvature_1_m: -105.272, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 230.0, speed_m_s: 0.0303771, curvature_1_m: -104.758, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 240.0, speed_m_s: 0.0298024, curvature_1_m: -103.843, direction: cw, source: sim}
+- {vpp: 350.0, bias_v: 250.0, speed_m_s: 0.0289859, curvature_1_m: -101.556, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: -250.0, speed_m_s: 0.032389, curvature_1_m: 105.237, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -240.0, speed_m_s: 0.0340642, curvature_1_m: 100.513, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -230.0, speed_m_s: 0.0338487, curvature_1_m: 103.953, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -220.0, speed_m_s: 0.033939, curvature_1_m: 105.312, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -210.0, speed_m_s: 0.0338644, curvature_1_m: 106.791, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -200.0, speed_m_s: 0.0380062, curvature_1_m: 102.283, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -190.0, speed_m_s: 0.0425706, curvature_1_m: 98.1546, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -180.0, speed_m_s: 0.047666, curvature_1_m: 91.9685, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -170.0, speed_m_s: 0.0526149, curvature_1_m: 86.7943, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -160.0, speed_m_s: 0.0575946, curvature_1_m: 82.0225, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -150.0, speed_m_s: 0.0634564, curvature_1_m: 76.1597, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -140.0, speed_m_s: 0.0699052, curvature_1_m: 70.2535, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -130.0, speed_m_s: 0.0762982, curvature_1_m: 65.0073, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -120.0, speed_m_s: 0.0818142, curvature_1_m: 66.7497, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -110.0, speed_m_s: 0.0870247, curvature_1_m: 64.319, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -100.0, speed_m_s: 0.0909604, curvature_1_m: 60.1954, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -90.0, speed_m_s: 0.0940661, curvature_1_m: 54.6312, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -80.0, speed_m_s: 0.0967135, curvature_1_m: 48.5243, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -70.0, speed_m_s: 0.0996623, curvature_1_m: 41.5791, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -60.0, speed_m_s: 0.106579, curvature_1_m: 18.4961, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -50.0, speed_m_s: 0.110158, curvature_1_m: 14.9497, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -40.0, speed_m_s: 0.112376, curvature_1_m: 8.98407, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -30.0, speed_m_s: 0.113683, curvature_1_m: 6.79079, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -20.0, speed_m_s: 0.114753, curvature_1_m: 4.50684, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: -10.0, speed_m_s: 0.115975, curvature_1_m: 2.19139, direction: ccw, source: sim}
+- {vpp: 375.0, bias_v: 0.0, speed_m_s: 0.117402, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 375.0, bias_v: 10.0, speed_m_s: 0.115975, curvature_1_m: -2.19139, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 20.0, speed_m_s: 0.114753, curvature_1_m: -4.50684, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 30.0, speed_m_s: 0.113683, curvature_1_m: -6.79079, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 40.0, speed_m_s: 0.112376, curvature_1_m: -8.98407, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 50.0, speed_m_s: 0.110158, curvature_1_m: -14.9497, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 60.0, speed_m_s: 0.106579, curvature_1_m: -18.4961, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 70.0, speed_m_s: 0.0996623, curvature_1_m: -41.5791, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 80.0, speed_m_s: 0.0967135, curvature_1_m: -48.5243, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 90.0, speed_m_s: 0.0940661, curvature_1_m: -54.6312, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 100.0, speed_m_s: 0.0909604, curvature_1_m: -60.1954, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 110.0, speed_m_s: 0.0870247, curvature_1_m: -64.319, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 120.0, speed_m_s: 0.0818142, curvature_1_m: -66.7497, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 130.0, speed_m_s: 0.0762982, curvature_1_m: -65.0073, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 140.0, speed_m_s: 0.0699052, curvature_1_m: -70.2535, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 150.0, speed_m_s: 0.0634564, curvature_1_m: -76.1597, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 160.0, speed_m_s: 0.0575946, curvature_1_m: -82.0225, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 170.0, speed_m_s: 0.0526149, curvature_1_m: -86.7943, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 180.0, speed_m_s: 0.047666, curvature_1_m: -91.9685, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 190.0, speed_m_s: 0.0425706, curvature_1_m: -98.1546, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 200.0, speed_m_s: 0.0380062, curvature_1_m: -102.283, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 210.0, speed_m_s: 0.0338644, curvature_1_m: -106.791, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 220.0, speed_m_s: 0.033939, curvature_1_m: -105.312, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 230.0, speed_m_s: 0.0338487, curvature_1_m: -103.953, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 240.0, speed_m_s: 0.0340642, curvature_1_m: -100.513, direction: cw, source: sim}
+- {vpp: 375.0, bias_v: 250.0, speed_m_s: 0.032389, curvature_1_m: -105.237, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: -250.0, speed_m_s: 0.0358414, curvature_1_m: 105.338, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -240.0, speed_m_s: 0.0362874, curvature_1_m: 106.145, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -230.0, speed_m_s: 0.0365261, curvature_1_m: 105.947, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -220.0, speed_m_s: 0.0363871, curvature_1_m: 107.134, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -210.0, speed_m_s: 0.0363267, curvature_1_m: 107.411, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -200.0, speed_m_s: 0.0410067, curvature_1_m: 102.094, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -190.0, speed_m_s: 0.0455336, curvature_1_m: 97.9605, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -180.0, speed_m_s: 0.0507305, curvature_1_m: 91.5541, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -170.0, speed_m_s: 0.0558986, curvature_1_m: 86.0808, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -160.0, speed_m_s: 0.0609746, curvature_1_m: 80.9108, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -150.0, speed_m_s: 0.0667685, curvature_1_m: 75.2881, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -140.0, speed_m_s: 0.0734646, curvature_1_m: 69.0178, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -130.0, speed_m_s: 0.0804339, curvature_1_m: 63.1705, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -120.0, speed_m_s: 0.0858638, curvature_1_m: 64.323, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -110.0, speed_m_s: 0.0915962, curvature_1_m: 62.0871, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -100.0, speed_m_s: 0.0967264, curvature_1_m: 57.5696, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -90.0, speed_m_s: 0.100787, curvature_1_m: 52.2676, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -80.0, speed_m_s: 0.104579, curvature_1_m: 45.8564, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -70.0, speed_m_s: 0.108421, curvature_1_m: 39.0888, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -60.0, speed_m_s: 0.112698, curvature_1_m: 32.0274, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -50.0, speed_m_s: 0.117772, curvature_1_m: 16.2153, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -40.0, speed_m_s: 0.120168, curvature_1_m: 9.9259, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -30.0, speed_m_s: 0.121851, curvature_1_m: 7.42523, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -20.0, speed_m_s: 0.123326, curvature_1_m: 4.89844, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: -10.0, speed_m_s: 0.125048, curvature_1_m: 2.34004, direction: ccw, source: sim}
+- {vpp: 400.0, bias_v: 0.0, speed_m_s: 0.126457, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 400.0, bias_v: 10.0, speed_m_s: 0.125048, curvature_1_m: -2.34004, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 20.0, speed_m_s: 0.123326, curvature_1_m: -4.89844, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 30.0, speed_m_s: 0.121851, curvature_1_m: -7.42523, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 40.0, speed_m_s: 0.120168, curvature_1_m: -9.9259, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 50.0, speed_m_s: 0.117772, curvature_1_m: -16.2153, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 60.0, speed_m_s: 0.112698, curvature_1_m: -32.0274, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 70.0, speed_m_s: 0.108421, curvature_1_m: -39.0888, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 80.0, speed_m_s: 0.104579, curvature_1_m: -45.8564, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 90.0, speed_m_s: 0.100787, curvature_1_m: -52.2676, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 100.0, speed_m_s: 0.0967264, curvature_1_m: -57.5696, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 110.0, speed_m_s: 0.0915962, curvature_1_m: -62.0871, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 120.0, speed_m_s: 0.0858638, curvature_1_m: -64.323, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 130.0, speed_m_s: 0.0804339, curvature_1_m: -63.1705, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 140.0, speed_m_s: 0.0734646, curvature_1_m: -69.0178, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 150.0, speed_m_s: 0.0667685, curvature_1_m: -75.2881, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 160.0, speed_m_s: 0.0609746, curvature_1_m: -80.9108, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 170.0, speed_m_s: 0.0558986, curvature_1_m: -86.0808, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 180.0, speed_m_s: 0.0507305, curvature_1_m: -91.5541, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 190.0, speed_m_s: 0.0455336, curvature_1_m: -97.9605, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 200.0, speed_m_s: 0.0410067, curvature_1_m: -102.094, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 210.0, speed_m_s: 0.0363267, curvature_1_m: -107.411, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 220.0, speed_m_s: 0.0363871, curvature_1_m: -107.134, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 230.0, speed_m_s: 0.0365261, curvature_1_m: -105.947, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 240.0, speed_m_s: 0.0362874, curvature_1_m: -106.145, direction: cw, source: sim}
+- {vpp: 400.0, bias_v: 250.0, speed_m_s: 0.0358414, curvature_1_m: -105.338, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: -250.0, speed_m_s: 0.0391694, curvature_1_m: 105.461, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -240.0, speed_m_s: 0.039245, curvature_1_m: 106.24, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -230.0, speed_m_s: 0.039215, curvature_1_m: 107.033, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -220.0, speed_m_s: 0.0390638, curvature_1_m: 106.795, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -210.0, speed_m_s: 0.0386799, curvature_1_m: 107.47, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -200.0, speed_m_s: 0.0436614, curvature_1_m: 101.69, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -190.0, speed_m_s: 0.0482541, curvature_1_m: 97.2484, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -180.0, speed_m_s: 0.0529002, curvature_1_m: 92.3164, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -170.0, speed_m_s: 0.0590811, curvature_1_m: 84.5821, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -160.0, speed_m_s: 0.064535, curvature_1_m: 79.1261, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -150.0, speed_m_s: 0.0702127, curvature_1_m: 73.6491, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -140.0, speed_m_s: 0.076593, curvature_1_m: 67.7397, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -130.0, speed_m_s: 0.0837459, curvature_1_m: 61.6521, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -120.0, speed_m_s: 0.0897998, curvature_1_m: 61.4284, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -110.0, speed_m_s: 0.0956056, curvature_1_m: 59.7691, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -100.0, speed_m_s: 0.101836, curvature_1_m: 55.3273, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -90.0, speed_m_s: 0.107348, curvature_1_m: 49.4088, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -80.0, speed_m_s: 0.112146, curvature_1_m: 43.3787, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -70.0, speed_m_s: 0.117069, curvature_1_m: 36.6418, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -60.0, speed_m_s: 0.122687, curvature_1_m: 29.6085, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -50.0, speed_m_s: 0.128033, curvature_1_m: 23.1968, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -40.0, speed_m_s: 0.131706, curvature_1_m: 17.9124, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -30.0, speed_m_s: 0.135259, curvature_1_m: 12.9492, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -20.0, speed_m_s: 0.138343, curvature_1_m: 8.3854, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: -10.0, speed_m_s: 0.134053, curvature_1_m: 2.47589, direction: ccw, source: sim}
+- {vpp: 425.0, bias_v: 0.0, speed_m_s: 0.13615, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 425.0, bias_v: 10.0, speed_m_s: 0.134053, curvature_1_m: -2.47589, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 20.0, speed_m_s: 0.138343, curvature_1_m: -8.3854, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 30.0, speed_m_s: 0.135259, curvature_1_m: -12.9492, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 40.0, speed_m_s: 0.131706, curvature_1_m: -17.9124, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 50.0, speed_m_s: 0.128033, curvature_1_m: -23.1968, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 60.0, speed_m_s: 0.122687, curvature_1_m: -29.6085, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 70.0, speed_m_s: 0.117069, curvature_1_m: -36.6418, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 80.0, speed_m_s: 0.112146, curvature_1_m: -43.3787, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 90.0, speed_m_s: 0.107348, curvature_1_m: -49.4088, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 100.0, speed_m_s: 0.101836, curvature_1_m: -55.3273, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 110.0, speed_m_s: 0.0956056, curvature_1_m: -59.7691, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 120.0, speed_m_s: 0.0897998, curvature_1_m: -61.4284, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 130.0, speed_m_s: 0.0837459, curvature_1_m: -61.6521, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 140.0, speed_m_s: 0.076593, curvature_1_m: -67.7397, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 150.0, speed_m_s: 0.0702127, curvature_1_m: -73.6491, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 160.0, speed_m_s: 0.064535, curvature_1_m: -79.1261, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 170.0, speed_m_s: 0.0590811, curvature_1_m: -84.5821, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 180.0, speed_m_s: 0.0529002, curvature_1_m: -92.3164, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 190.0, speed_m_s: 0.0482541, curvature_1_m: -97.2484, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 200.0, speed_m_s: 0.0436614, curvature_1_m: -101.69, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 210.0, speed_m_s: 0.0386799, curvature_1_m: -107.47, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 220.0, speed_m_s: 0.0390638, curvature_1_m: -106.795, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 230.0, speed_m_s: 0.039215, curvature_1_m: -107.033, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 240.0, speed_m_s: 0.039245, curvature_1_m: -106.24, direction: cw, source: sim}
+- {vpp: 425.0, bias_v: 250.0, speed_m_s: 0.0391694, curvature_1_m: -105.461, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: -250.0, speed_m_s: 0.0418307, curvature_1_m: 106.438, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -240.0, speed_m_s: 0.0419553, curvature_1_m: 106.552, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -230.0, speed_m_s: 0.0417504, curvature_1_m: 106.894, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -220.0, speed_m_s: 0.0414382, curvature_1_m: 106.961, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -210.0, speed_m_s: 0.0409618, curvature_1_m: 106.986, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -200.0, speed_m_s: 0.0459404, curvature_1_m: 101.332, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -190.0, speed_m_s: 0.0507292, curvature_1_m: 96.395, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -180.0, speed_m_s: 0.0553799, curvature_1_m: 91.4094, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -170.0, speed_m_s: 0.0608702, curvature_1_m: 84.9687, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -160.0, speed_m_s: 0.067195, curvature_1_m: 77.9261, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -150.0, speed_m_s: 0.0736366, curvature_1_m: 71.4366, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -140.0, speed_m_s: 0.0802089, curvature_1_m: 65.5418, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -130.0, speed_m_s: 0.0871071, curvature_1_m: 59.7105, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -120.0, speed_m_s: 0.0935981, curvature_1_m: 58.333, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -110.0, speed_m_s: 0.0991377, curvature_1_m: 57.5301, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -100.0, speed_m_s: 0.106364, curvature_1_m: 52.6499, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -90.0, speed_m_s: 0.113433, curvature_1_m: 46.655, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -80.0, speed_m_s: 0.119738, curvature_1_m: 40.4808, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -70.0, speed_m_s: 0.126097, curvature_1_m: 33.7915, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -60.0, speed_m_s: 0.13238, curvature_1_m: 27.3552, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -50.0, speed_m_s: 0.136947, curvature_1_m: 21.9764, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -40.0, speed_m_s: 0.1406, curvature_1_m: 17.139, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -30.0, speed_m_s: 0.144054, curvature_1_m: 12.4901, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -20.0, speed_m_s: 0.147099, curvature_1_m: 8.11752, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: -10.0, speed_m_s: 0.150396, curvature_1_m: 3.91583, direction: ccw, source: sim}
+- {vpp: 450.0, bias_v: 0.0, speed_m_s: 0.153957, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 450.0, bias_v: 10.0, speed_m_s: 0.150396, curvature_1_m: -3.91583, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 20.0, speed_m_s: 0.147099, curvature_1_m: -8.11752, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 30.0, speed_m_s: 0.144054, curvature_1_m: -12.4901, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 40.0, speed_m_s: 0.1406, curvature_1_m: -17.139, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 50.0, speed_m_s: 0.136947, curvature_1_m: -21.9764, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 60.0, speed_m_s: 0.13238, curvature_1_m: -27.3552, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 70.0, speed_m_s: 0.126097, curvature_1_m: -33.7915, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 80.0, speed_m_s: 0.119738, curvature_1_m: -40.4808, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 90.0, speed_m_s: 0.113433, curvature_1_m: -46.655, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 100.0, speed_m_s: 0.106364, curvature_1_m: -52.6499, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 110.0, speed_m_s: 0.0991377, curvature_1_m: -57.5301, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 120.0, speed_m_s: 0.0935981, curvature_1_m: -58.333, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 130.0, speed_m_s: 0.0871071, curvature_1_m: -59.7105, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 140.0, speed_m_s: 0.0802089, curvature_1_m: -65.5418, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 150.0, speed_m_s: 0.0736366, curvature_1_m: -71.4366, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 160.0, speed_m_s: 0.067195, curvature_1_m: -77.9261, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 170.0, speed_m_s: 0.0608702, curvature_1_m: -84.9687, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 180.0, speed_m_s: 0.0553799, curvature_1_m: -91.4094, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 190.0, speed_m_s: 0.0507292, curvature_1_m: -96.395, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 200.0, speed_m_s: 0.0459404, curvature_1_m: -101.332, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 210.0, speed_m_s: 0.0409618, curvature_1_m: -106.986, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 220.0, speed_m_s: 0.0414382, curvature_1_m: -106.961, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 230.0, speed_m_s: 0.0417504, curvature_1_m: -106.894, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 240.0, speed_m_s: 0.0419553, curvature_1_m: -106.552, direction: cw, source: sim}
+- {vpp: 450.0, bias_v: 250.0, speed_m_s: 0.0418307, curvature_1_m: -106.438, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: -250.0, speed_m_s: 0.0447334, curvature_1_m: 106.038, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -240.0, speed_m_s: 0.0444716, curvature_1_m: 106.531, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -230.0, speed_m_s: 0.0441443, curvature_1_m: 106.797, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -220.0, speed_m_s: 0.0437288, curvature_1_m: 106.416, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -210.0, speed_m_s: 0.0431975, curvature_1_m: 105.958, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -200.0, speed_m_s: 0.048059, curvature_1_m: 100.608, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -190.0, speed_m_s: 0.0532075, curvature_1_m: 94.7977, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -180.0, speed_m_s: 0.0578533, curvature_1_m: 89.6285, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -170.0, speed_m_s: 0.0633486, curvature_1_m: 83.2526, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -160.0, speed_m_s: 0.0696291, curvature_1_m: 76.3443, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -150.0, speed_m_s: 0.0764403, curvature_1_m: 69.5352, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -140.0, speed_m_s: 0.0832533, curvature_1_m: 63.4476, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -130.0, speed_m_s: 0.0909517, curvature_1_m: 57.0166, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -120.0, speed_m_s: 0.0973845, curvature_1_m: 54.8885, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -110.0, speed_m_s: 0.103244, curvature_1_m: 53.5354, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -100.0, speed_m_s: 0.110424, curvature_1_m: 49.5013, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -90.0, speed_m_s: 0.119115, curvature_1_m: 43.494, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -80.0, speed_m_s: 0.127314, curvature_1_m: 37.151, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -70.0, speed_m_s: 0.134974, curvature_1_m: 30.9712, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -60.0, speed_m_s: 0.140475, curvature_1_m: 25.7328, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -50.0, speed_m_s: 0.144953, curvature_1_m: 20.9282, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -40.0, speed_m_s: 0.148949, curvature_1_m: 16.3115, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -30.0, speed_m_s: 0.152386, curvature_1_m: 11.9432, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -20.0, speed_m_s: 0.155193, curvature_1_m: 7.82924, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: -10.0, speed_m_s: 0.159117, curvature_1_m: 3.76735, direction: ccw, source: sim}
+- {vpp: 475.0, bias_v: 0.0, speed_m_s: 0.161031, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 475.0, bias_v: 10.0, speed_m_s: 0.159117, curvature_1_m: -3.76735, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 20.0, speed_m_s: 0.155193, curvature_1_m: -7.82924, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 30.0, speed_m_s: 0.152386, curvature_1_m: -11.9432, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 40.0, speed_m_s: 0.148949, curvature_1_m: -16.3115, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 50.0, speed_m_s: 0.144953, curvature_1_m: -20.9282, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 60.0, speed_m_s: 0.140475, curvature_1_m: -25.7328, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 70.0, speed_m_s: 0.134974, curvature_1_m: -30.9712, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 80.0, speed_m_s: 0.127314, curvature_1_m: -37.151, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 90.0, speed_m_s: 0.119115, curvature_1_m: -43.494, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 100.0, speed_m_s: 0.110424, curvature_1_m: -49.5013, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 110.0, speed_m_s: 0.103244, curvature_1_m: -53.5354, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 120.0, speed_m_s: 0.0973845, curvature_1_m: -54.8885, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 130.0, speed_m_s: 0.0909517, curvature_1_m: -57.0166, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 140.0, speed_m_s: 0.0832533, curvature_1_m: -63.4476, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 150.0, speed_m_s: 0.0764403, curvature_1_m: -69.5352, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 160.0, speed_m_s: 0.0696291, curvature_1_m: -76.3443, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 170.0, speed_m_s: 0.0633486, curvature_1_m: -83.2526, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 180.0, speed_m_s: 0.0578533, curvature_1_m: -89.6285, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 190.0, speed_m_s: 0.0532075, curvature_1_m: -94.7977, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 200.0, speed_m_s: 0.048059, curvature_1_m: -100.608, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 210.0, speed_m_s: 0.0431975, curvature_1_m: -105.958, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 220.0, speed_m_s: 0.0437288, curvature_1_m: -106.416, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 230.0, speed_m_s: 0.0441443, curvature_1_m: -106.797, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 240.0, speed_m_s: 0.0444716, curvature_1_m: -106.531, direction: cw, source: sim}
+- {vpp: 475.0, bias_v: 250.0, speed_m_s: 0.0447334, curvature_1_m: -106.038, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: -250.0, speed_m_s: 0.0473013, curvature_1_m: 105.92, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -240.0, speed_m_s: 0.0468723, curvature_1_m: 106.284, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -230.0, speed_m_s: 0.0463753, curvature_1_m: 106.451, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -220.0, speed_m_s: 0.0458472, curvature_1_m: 105.816, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -210.0, speed_m_s: 0.0452946, curvature_1_m: 104.897, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -200.0, speed_m_s: 0.0497008, curvature_1_m: 99.9797, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -190.0, speed_m_s: 0.0552072, curvature_1_m: 93.5816, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -180.0, speed_m_s: 0.0600818, curvature_1_m: 87.9198, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -170.0, speed_m_s: 0.0655117, curvature_1_m: 81.595, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -160.0, speed_m_s: 0.0715272, curvature_1_m: 75.0279, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -150.0, speed_m_s: 0.0782368, curvature_1_m: 68.2735, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -140.0, speed_m_s: 0.0851475, curvature_1_m: 62.038, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -130.0, speed_m_s: 0.093247, curvature_1_m: 55.2071, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -120.0, speed_m_s: 0.101124, curvature_1_m: 51.1956, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -110.0, speed_m_s: 0.107539, curvature_1_m: 49.2922, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -100.0, speed_m_s: 0.114844, curvature_1_m: 45.818, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -90.0, speed_m_s: 0.124662, curvature_1_m: 39.7654, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -80.0, speed_m_s: 0.134669, curvature_1_m: 33.8531, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -70.0, speed_m_s: 0.142284, curvature_1_m: 28.6469, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -60.0, speed_m_s: 0.147539, curvature_1_m: 24.2648, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -50.0, speed_m_s: 0.152363, curvature_1_m: 19.8018, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -40.0, speed_m_s: 0.156323, curvature_1_m: 15.5733, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -30.0, speed_m_s: 0.160101, curvature_1_m: 11.4109, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -20.0, speed_m_s: 0.162921, curvature_1_m: 7.43443, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: -10.0, speed_m_s: 0.165085, curvature_1_m: 3.56664, direction: ccw, source: sim}
+- {vpp: 500.0, bias_v: 0.0, speed_m_s: 0.166213, curvature_1_m: 0.0, direction: straight, source: sim}
+- {vpp: 500.0, bias_v: 10.0, speed_m_s: 0.165085, curvature_1_m: -3.56664, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 20.0, speed_m_s: 0.162921, curvature_1_m: -7.43443, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 30.0, speed_m_s: 0.160101, curvature_1_m: -11.4109, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 40.0, speed_m_s: 0.156323, curvature_1_m: -15.5733, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 50.0, speed_m_s: 0.152363, curvature_1_m: -19.8018, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 60.0, speed_m_s: 0.147539, curvature_1_m: -24.2648, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 70.0, speed_m_s: 0.142284, curvature_1_m: -28.6469, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 80.0, speed_m_s: 0.134669, curvature_1_m: -33.8531, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 90.0, speed_m_s: 0.124662, curvature_1_m: -39.7654, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 100.0, speed_m_s: 0.114844, curvature_1_m: -45.818, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 110.0, speed_m_s: 0.107539, curvature_1_m: -49.2922, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 120.0, speed_m_s: 0.101124, curvature_1_m: -51.1956, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 130.0, speed_m_s: 0.093247, curvature_1_m: -55.2071, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 140.0, speed_m_s: 0.0851475, curvature_1_m: -62.038, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 150.0, speed_m_s: 0.0782368, curvature_1_m: -68.2735, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 160.0, speed_m_s: 0.0715272, curvature_1_m: -75.0279, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 170.0, speed_m_s: 0.0655117, curvature_1_m: -81.595, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 180.0, speed_m_s: 0.0600818, curvature_1_m: -87.9198, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 190.0, speed_m_s: 0.0552072, curvature_1_m: -93.5816, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 200.0, speed_m_s: 0.0497008, curvature_1_m: -99.9797, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 210.0, speed_m_s: 0.0452946, curvature_1_m: -104.897, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 220.0, speed_m_s: 0.0458472, curvature_1_m: -105.816, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 230.0, speed_m_s: 0.0463697, curvature_1_m: -106.448, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 240.0, speed_m_s: 0.0468721, curvature_1_m: -106.3, direction: cw, source: sim}
+- {vpp: 500.0, bias_v: 250.0, speed_m_s: 0.0472937, curvature_1_m: -105.942, direction: cw, source: sim}
 fit:
   method: robust P-spline (robot_control/lookup_fit.py); curvature non-increasing in bias
-  rms_residual: {curvature_1_m: 5.98048, speed_m_s: 0.00156997}
+  rms_residual: {curvature_1_m: 5.98109, speed_m_s: 0.00160588}
   curvature_1_m:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 128.57142857142858, 157.14285714285714, 185.71428571428572, 214.28571428571428,
       242.85714285714286, 271.42857142857144, 300.0, 328.57142857142856, 357.14285714285717, 385.7142857142857, 414.2857142857143,
@@ -902,156 +902,155 @@ fit:
       218.75, 229.16666666666663, 239.58333333333331, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [145.21543542250006, 144.04901324927917, 142.8212001682735, 136.359190055006, 121.04272224414639, 101.89290388576754,
-      90.67932775702911, 69.1491270446993, 36.99290837778039, 36.99290837778039, 36.99290837778039, 36.99290837778039, 36.99290837778039,
-      36.99290837778039, 36.99290837778039, 36.99290837778039, 36.99290837778039, 36.99290837778039, 34.41364842601657, 34.41364842601657,
-      34.41364842601657, 34.41364842601657, 29.556075857810903, 6.451599985835102, 6.451599985835102, 2.8421709430404007e-13,
-      -6.451599985835301, -6.451599985835301, -29.556075857811727, -34.413648426018945, -34.413648426018945, -34.413648426018945,
-      -34.413648426018945, -36.99290837814288, -36.99290837814288, -36.99290837814288, -36.99290837814288, -36.99290837814288,
-      -36.99290837814288, -36.99290837814288, -36.99290837814288, -36.99290837814288, -36.99290837814288, -69.1491270513389,
-      -90.67932775837053, -101.89290388023761, -121.04272225672662, -136.3591900974053, -142.8212002277788, -144.04901331319516,
-      -145.21543548508947]
-    - [128.69153292040482, 115.58232285922116, 114.96755197913623, 114.96755197913623, 99.86703911830526, 65.60743042980211,
-      46.31421441415263, 43.049581265535345, 43.049581265535345, 43.049581265535345, 43.049581265535345, 43.049581265535345,
-      43.049581265535345, 43.049581265535345, 43.049581265535345, 43.049581265535345, 42.952180260341, 42.23601843617766,
-      35.04867666269813, 34.35873714088351, 34.35873714088351, 34.35873714088351, 32.45486881528573, 24.96962157037367, 6.1785059104760265,
-      -1.8189894035458565e-12, -6.1785059104767015, -24.969621570374102, -32.454868815310135, -34.35873714095112, -34.35873714095112,
-      -34.35873714095112, -35.04867666220643, -42.23601843223318, -42.95218026327662, -43.04958127830885, -43.04958127830885,
-      -43.04958127830885, -43.04958127830885, -43.04958127830885, -43.04958127830885, -43.04958127830885, -43.04958127830885,
-      -43.04958127830885, -46.31421441016214, -65.60743040694975, -99.8670391240314, -114.96755203454322, -114.96755203454322,
-      -115.5823229042644, -128.69153295241534]
-    - [112.22898613878763, 92.07257935024975, 85.36893074704125, 85.36893074704125, 72.27922324695274, 49.97080829614591,
-      49.97080829614591, 49.97080829614591, 49.97080829614591, 49.97080829614591, 49.97080829614591, 49.97080829614591, 49.97080829614591,
-      49.97080829614591, 49.97080829614591, 49.97080829614591, 43.720507868789035, 43.29156757467277, 33.97906303446044, 32.30038317766666,
-      32.30038317766666, 31.30499203093988, 30.37719210006822, 28.189586904640095, 9.848062292897325, 3.765876499528531e-13,
-      -9.848062292896586, -28.189586904638, -30.377192100057805, -31.304992030843827, -32.30038317783151, -32.30038317783151,
-      -33.97906303429533, -43.29156756941372, -43.72050787080879, -49.970808308831394, -49.970808308831394, -49.970808308831394,
-      -49.970808308831394, -49.970808308831394, -49.970808308831394, -49.970808308831394, -49.970808308831394, -49.970808308831394,
-      -49.970808308831394, -49.970808308831394, -72.27922325666354, -85.36893079148619, -85.36893079148619, -92.0725793775935,
-      -112.22898614597428]
-    - [84.05547907193093, 75.32659747651518, 65.54232936152765, 61.44947370608403, 61.44947370608403, 61.44947370608403, 61.44947370608403,
-      61.44947370608403, 61.44947370608403, 61.44947370608403, 61.44947370608403, 61.44947370608403, 61.44947370608403, 61.44947370608403,
-      61.44947370608403, 61.44947370608403, 36.265554296569526, 36.265554296569526, 31.983380276433373, 29.127217153796614,
-      28.095357926983887, 25.192969317592713, 22.54000255830993, 18.529016794623093, 11.810340878975463, -1.8474111129762605e-13,
-      -11.810340878975765, -18.52901679462213, -22.540002558322833, -25.192969317626876, -28.0953579268346, -29.127217153884818,
-      -31.983380276601455, -36.265554295806666, -36.265554295806666, -61.449473715280405, -61.449473715280405, -61.449473715280405,
-      -61.449473715280405, -61.449473715280405, -61.449473715280405, -61.449473715280405, -61.449473715280405, -61.449473715280405,
-      -61.449473715280405, -61.449473715280405, -61.449473715280405, -61.449473715280405, -65.54232937937161, -75.3265974873465,
-      -84.05547906828872]
-    - [69.97607756084734, 69.97607756084734, 69.97607756084734, 69.97607756084734, 69.97607756084734, 69.97607756084734, 69.97607756084734,
-      69.97607756084734, 69.97607756084734, 69.97607756084734, 69.97607756084734, 69.97607756084734, 69.97607756084734, 69.97607756084734,
-      69.97607756084734, 51.79556956414242, 30.21171892456885, 30.21171892456885, 27.924003962746582, 24.421190027591777,
-      23.324813862498758, 19.836736169067713, 16.976886067132625, 11.957726343042012, 5.57821078526954, 6.252776074688882e-13,
-      -5.578210785268322, -11.957726343042008, -16.97688606711913, -19.836736169077408, -23.324813862538832, -24.42119002756357,
-      -27.92400396269302, -30.2117189246771, -30.2117189246771, -51.79556957099287, -69.97607756010552, -69.97607756010552,
-      -69.97607756010552, -69.97607756010552, -69.97607756010552, -69.97607756010552, -69.97607756010552, -69.97607756010552,
-      -69.97607756010552, -69.97607756010552, -69.97607756010552, -69.97607756010552, -69.97607756010552, -69.97607756010552,
-      -69.97607756010552]
-    - [79.74673344815483, 79.74673344815483, 79.74673344815483, 79.74673344815483, 79.74673344815483, 79.74673344815483, 79.74673344815483,
-      79.74673344815483, 79.74673344815483, 79.74673344815483, 79.74673344815483, 73.73704487013339, 71.99553984920203, 71.99553984920203,
-      71.99553984920203, 44.95375661737215, 28.122981587478776, 28.122981587478776, 23.853665562013738, 19.375564728863417,
-      19.375564728863417, 16.17067642692249, 11.880217509831638, 7.107288382400952, 3.7751373482518886, -1.3713474800169934e-12,
-      -3.7751373482530113, -7.107288382403382, -11.880217509834274, -16.17067642691977, -19.37556472885006, -19.37556472885006,
-      -23.85366556206923, -28.12298158707862, -28.12298158707862, -44.95375662194967, -71.99553984898093, -71.99553984898093,
-      -71.99553984898093, -73.73704487028776, -79.74673344830401, -79.74673344830401, -79.74673344830401, -79.74673344830401,
-      -79.74673344830401, -79.74673344830401, -79.74673344830401, -79.74673344830401, -79.74673344830401, -79.74673344830401,
-      -79.74673344830401]
-    - [89.31179960682822, 89.31179960682822, 89.31179960682822, 89.31179960682822, 89.31179960682822, 89.31179960682822, 89.31179960682822,
-      89.31179960682822, 89.31179960682822, 84.27973339728999, 79.72117483009067, 74.28709709330204, 72.15571262570401, 72.15571262570401,
-      72.15571262570401, 44.2326279655279, 24.748172533954296, 24.748172533954296, 24.748172533954296, 16.63158890016306,
-      11.97419214488221, 11.460657453058076, 7.739306602820548, 4.904660520652563, 2.711501193078263, 3.481659405224491e-13,
-      -2.7115011930772397, -4.904660520651433, -7.7393066028215, -11.46065745306278, -11.974192144860567, -16.631588900209422,
-      -24.748172534380302, -24.748172534380302, -24.748172534380302, -44.23262796840997, -72.15571262575632, -72.15571262575632,
-      -72.15571262575632, -74.28709709323401, -79.72117483084632, -84.27973339623618, -89.3117996070358, -89.3117996070358,
-      -89.3117996070358, -89.3117996070358, -89.3117996070358, -89.3117996070358, -89.3117996070358, -89.3117996070358, -89.3117996070358]
-    - [97.01035217607334, 97.01035217607334, 97.01035217607334, 97.01035217607334, 97.01035217607334, 97.01035217607334, 97.01035217607334,
-      96.65789413321009, 88.3600424216115, 85.00081833617755, 81.31009635882917, 75.43306896350879, 72.15915302962466, 72.15915302962466,
-      72.15915302962466, 54.54711555458032, 28.395958451922702, 24.545234030322774, 24.348030493345227, 22.965791776276, 10.34709381304068,
-      5.159538190875082, 5.159538190875082, 4.047623518007498, 1.875431026047984, -2.7000623958883807e-13, -1.8754310260492133,
-      -4.04762351801044, -5.159538190872119, -5.159538190872119, -10.34709381307151, -22.965791776282245, -24.348030493298594,
-      -24.545234030325517, -28.39595845254304, -54.547115555599675, -72.15915302971507, -72.15915302971507, -72.15915302971507,
-      -75.43306896297767, -81.31009635881219, -85.00081833357666, -88.3600424280913, -96.65789414237395, -97.0103521673127,
-      -97.0103521673127, -97.0103521673127, -97.0103521673127, -97.0103521673127, -97.0103521673127, -97.0103521673127]
-    - [100.86425156669826, 100.86425156669826, 100.86425156669826, 100.86425156669826, 100.86425156669826, 100.86425156669826,
-      100.86425156669826, 94.0489310403635, 90.59870122412947, 85.82267749038701, 81.44402915856222, 75.14026825094788, 71.04657179588548,
-      71.04657179588548, 71.04657179588548, 70.45449309924322, 42.01629392627572, 23.78216837003683, 18.337931552765554, 18.337931552765554,
-      17.597832131298958, 5.921775771796483, 2.805085979245959, 2.5711424157085006, 1.5446650240985633, 2.842170943040401e-14,
-      -1.544665024097668, -2.57114241570698, -2.8050859792445806, -5.921775771806367, -17.597832131346642, -18.33793155272525,
-      -18.33793155272525, -23.78216836981577, -42.01629392617055, -70.45449309908875, -71.04657179587608, -71.04657179587608,
-      -71.04657179587608, -75.14026824947325, -81.44402916325002, -85.82267748997745, -90.5987012257768, -94.0489309806854,
-      -100.864251618796, -100.864251618796, -100.864251618796, -100.864251618796, -100.864251618796, -100.864251618796, -100.864251618796]
-    - [102.34585595535866, 102.34585595535866, 102.34585595535866, 102.34585595535866, 102.34585595535866, 102.34585595535866,
-      102.34585595535866, 95.20229741570931, 91.50968047538663, 85.58782772805408, 80.86215082068107, 75.1116720628097, 69.18699633928875,
-      69.18699633928875, 69.18699633928875, 69.18699633928875, 52.75711080518423, 25.970409040637918, 18.506082742087187,
-      14.155753337902027, 14.155753337902027, 12.954425329286508, 6.585686433343227, 0.7662501747928232, 0.4597697588684113,
-      -5.329070518200751e-13, -0.4597697588698253, -0.7662501747949193, -6.585686433344932, -12.954425329278187, -14.155753337902304,
-      -14.155753337902304, -18.506082742103352, -25.97040904064425, -52.75711080541835, -69.18699633921058, -69.18699633921058,
-      -69.18699633921058, -69.18699633921058, -75.11167206574483, -80.86215081640894, -85.58782771116508, -91.50968049891017,
-      -95.20229747421284, -102.34585609375196, -102.34585609375196, -102.34585609375196, -102.34585609375196, -102.34585609375196,
-      -102.34585609375196, -102.34585609375196]
-    - [104.46369435564866, 104.46369435564866, 104.46369435564866, 104.46369435564866, 104.46369435564866, 104.46369435564866,
-      101.8118444851779, 96.11934976685106, 89.2902844456894, 85.74888277897278, 80.1186472917179, 74.12863771419924, 67.52771974401712,
-      67.52771974401712, 67.52771974401712, 63.078093794571316, 62.07059823068603, 42.55913438934422, 19.453173111158506,
-      15.976789262997599, 15.43811174009754, 9.568270090655673, 4.442035370903412, 4.035808642332441, 2.1927487393280956,
-      4.405364961712621e-13, -2.192748739327655, -4.035808642331233, -4.442035370903071, -9.56827009066005, -15.438111740094442,
-      -15.976789263007241, -19.453173111100064, -42.55913438938238, -62.0705982312559, -63.078093793949336, -67.52771974431086,
-      -67.52771974431086, -67.52771974431086, -74.12863770938496, -80.11864729243102, -85.7488828219314, -89.29028443030846,
-      -96.119349582435, -101.81184418105688, -104.46369357968744, -104.46369357968744, -104.46369357968744, -104.46369357968744,
-      -104.46369357968744, -104.46369357968744]
-    - [106.35157866737607, 106.35157866737607, 106.35157866737607, 106.35157866737607, 106.35157866737607, 106.35157866737607,
-      100.62221569698423, 96.2719082050512, 89.41593746147862, 84.54745058696936, 79.10799138106923, 72.90357482561443, 65.74598143483759,
-      65.74598143483759, 65.74598143483759, 60.1904908730091, 56.31671420137944, 53.08828196871867, 38.233024352538834, 24.487090346991977,
-      9.358555314551936, 7.069042351904201, 7.069042351904201, 5.070338026632882, 2.6202793905242316, -9.237055564881302e-14,
-      -2.6202793905242316, -5.070338026632086, -7.069042351907385, -7.069042351907385, -9.358555314546216, -24.487090346991884,
-      -38.2330243526712, -53.088281968805795, -56.31671420091208, -60.19049087285622, -65.74598143652229, -65.74598143652229,
-      -65.74598143652229, -72.90357482082237, -79.10799140657535, -84.54745049509928, -89.41593741390285, -96.27190862104948,
-      -100.62221653790058, -106.35158024749173, -106.35158024749173, -106.35158024749173, -106.35158024749173, -106.35158024749173,
-      -106.35158024749173]
-    - [106.00851593712115, 106.00851593712115, 106.00851593712115, 106.00851593712115, 106.00851593712115, 106.00851593712115,
-      100.26316824808569, 96.68363224840186, 90.64341279338265, 82.31123341282886, 77.89413260189342, 72.74847935035163, 62.632450804913375,
-      62.632450804913375, 62.632450804913375, 58.85811231678126, 52.04750543039401, 46.38708360357353, 41.3881452346253, 35.18143544502847,
-      23.380819515453943, 16.691948920825034, 11.547898740119152, 2.835464763726165, 1.0170166272833256, -5.684341886080802e-14,
-      -1.0170166272837662, -2.8354647637262715, -11.547898740117411, -16.691948920816984, -23.380819515471444, -35.18143544497988,
-      -41.38814523474089, -46.38708360332325, -52.04750543066162, -58.85811231848056, -62.632450800675734, -62.632450800675734,
-      -62.632450800675734, -72.74847935680995, -77.8941325812147, -82.31123345959385, -90.64341316336322, -96.68363139684996,
-      -100.26316614006058, -106.00851231853291, -106.00851231853291, -106.00851231853291, -106.00851231853291, -106.00851231853291,
-      -106.00851231853291]
-    - [106.89085487817538, 106.89085487817538, 106.89085487817538, 106.89085487817538, 106.89085487817538, 106.89085487817538,
-      99.16806549388633, 95.42476212468713, 88.2231082088572, 80.57537390876668, 75.09402333074294, 70.31827288160136, 61.807230889781806,
-      59.625942216663226, 59.625942216663226, 56.74094754833898, 49.547000678802235, 43.44356454051932, 35.88850000248968,
-      28.460857244856058, 24.50760345893589, 19.84973317543507, 14.899485780365204, 8.532114113078265, 4.127680289423623,
-      2.7000623958883807e-13, -4.127680289423402, -8.532114113078755, -14.899485780365133, -19.849733175431076, -24.50760345894919,
-      -28.460857244809198, -35.8885000026256, -43.44356454022332, -49.54700067982025, -56.740947543906664, -59.62594222172086,
-      -59.62594222172086, -61.807230863078836, -70.31827294214366, -75.09402323709833, -80.57537405266984, -88.22310733764414,
-      -95.4247628635786, -99.16807150509771, -106.89086451774203, -106.89086451774203, -106.89086451774203, -106.89086451774203,
-      -106.89086451774203, -106.89086451774203]
-    - [106.33676700074649, 106.33676700074649, 106.33676700074649, 106.33676700074649, 106.33676700074649, 106.33676700074649,
-      98.04193974139376, 93.36274747819971, 87.84876432897211, 81.49174856405928, 73.55683324001976, 67.33223943384115, 59.39758074129137,
-      55.86612563941743, 55.86612563941743, 53.04087339910663, 46.14442633919997, 40.35488305633805, 33.83197828429316, 26.819069457840335,
-      21.08758115231577, 15.480967653509985, 11.371909032399351, 8.43494785281274, 4.339443243080126, 1.9184653865522705e-13,
-      -4.339443243078776, -8.434947852813615, -11.371909032392942, -15.48096765352902, -21.08758115227026, -26.819069457951905,
-      -33.83197828408141, -40.35488305645715, -46.1444263389824, -53.040873401131236, -55.866125647601095, -55.866125647601095,
-      -59.397580688177605, -67.33223953242529, -73.55683299867994, -81.49174912761717, -87.84876417949006, -93.36275073702156,
-      -98.04192116456755, -106.33674106765946, -106.33674106765946, -106.33674106765946, -106.33674106765946, -106.33674106765946,
-      -106.33674106765946]
-    - [106.35538498286398, 106.35538498286398, 106.35538498286398, 106.35538498286398, 106.35538498286398, 106.35538498286398,
-      98.11454000740085, 92.3793087230119, 87.6285065103033, 81.45004591328201, 73.40145551505543, 66.03663395987815, 57.68819059816493,
-      52.76429556130047, 52.708694490883246, 49.761583775721235, 43.76872941839848, 37.08516966110119, 30.708303881956823,
-      26.136433241618874, 22.248548524690726, 17.816098877913767, 12.861603444424148, 7.764116446996908, 3.2905913568945238,
-      7.531752999057062e-13, -3.290591356895611, -7.764116446986925, -12.86160344445964, -17.81609887778231, -22.248548525091472,
-      -26.136433240469387, -30.708303884929478, -37.08516965427788, -43.76872943418729, -49.76158374038472, -52.708694539177685,
-      -52.764295457646014, -57.68819081500459, -66.03663357283678, -73.40145634268734, -81.45004410401619, -87.62850900813942,
-      -92.37929896476601, -98.11457269910633, -106.35542531285714, -106.35542531285714, -106.35542531285714, -106.35542531285714,
-      -106.35542531285714, -106.35542531285714]
-    - [106.21126770452189, 106.21126770452189, 106.21126770452189, 106.21126770452189, 106.05917115190475, 106.05917115190475,
-      97.02891732814172, 92.24289762217543, 85.66691559262168, 79.09208296328164, 72.73026412014882, 65.5286999670442, 57.71269359968643,
-      52.52530489591139, 50.649038965387334, 48.620047822025214, 42.20699878687638, 35.9653895498882, 29.835946845902768,
-      25.382528284362714, 20.641687837011183, 16.232096851197397, 11.878691675444713, 7.761325103830082, 3.6031788478618623,
-      8.391509709326783e-12, -3.6031788479059443, -7.7613251036575335, -11.878691676057493, -16.23209684926254, -20.641687842549445,
-      -25.382528269850887, -29.835946881083323, -35.96538947022517, -42.20699895711576, -48.62004747489267, -50.64903964940143,
-      -52.52530357379763, -57.712696146237974, -65.52869498933717, -72.73027419050482, -79.09206151099968, -85.66696402392489,
-      -92.24278427158032, -97.02917014712853, -106.05876309047149, -106.05876309047149, -106.2118638814997, -106.2118638814997,
-      -106.2118638814997, -106.2118638814997]
+    - [145.5376483417684, 145.3478903497877, 144.98631081148199, 139.1961983310592, 124.05665693938013, 103.42246233058, 90.3172686025678,
+      68.9236439409127, 36.95792184271191, 36.95792184271191, 36.95792184271191, 36.95792184271191, 36.95792184271191, 36.95792184271191,
+      36.95792184271191, 36.95792184271191, 36.95792184271191, 36.95792184271191, 34.34868495051691, 34.34868495051691, 34.34868495051691,
+      34.34868495051691, 29.469255533881864, 6.19897939927975, 6.19897939927975, 2.1316282072803006e-13, -6.19897939928002,
+      -6.19897939928002, -29.46925553388151, -34.34868495051681, -34.34868495051681, -34.34868495051681, -34.34868495051681,
+      -36.957921842706924, -36.957921842706924, -36.957921842706924, -36.957921842706924, -36.957921842706924, -36.957921842706924,
+      -36.957921842706924, -36.957921842706924, -36.957921842706924, -36.957921842706924, -68.92364394102366, -90.31726860271735,
+      -103.42246233019, -124.05665693844583, -139.19619832990318, -144.9863108103216, -145.34789034877323, -145.53764834101898]
+    - [128.41835771179325, 116.04600070296084, 116.04600070296084, 116.04600070296084, 103.79560225766991, 69.74334903789753,
+      47.940744339430246, 43.73822535780633, 43.73822535780633, 43.73822535780633, 43.73822535780633, 43.73822535780633, 43.73822535780633,
+      43.73822535780633, 43.73822535780633, 43.73822535780633, 41.83876749917886, 41.04738563716058, 34.812565620667506, 34.12701531529787,
+      34.12701531529787, 34.12701531529787, 32.315471307378914, 25.011997461735525, 5.899876280821893, 1.4210854715202004e-13,
+      -5.899876280823392, -25.011997461739355, -32.3154713073795, -34.127015315297626, -34.127015315297626, -34.127015315297626,
+      -34.81256562066805, -41.047385637140735, -41.8387674991805, -43.73822535784959, -43.73822535784959, -43.73822535784959,
+      -43.73822535784959, -43.73822535784959, -43.73822535784959, -43.73822535784959, -43.73822535784959, -43.73822535784959,
+      -47.94074433934944, -69.74334903737108, -103.79560225705312, -116.04600070251347, -116.04600070251347, -116.04600070251347,
+      -128.418357711539]
+    - [111.47085103686703, 91.66397495298455, 85.55709694821132, 85.55709694821132, 74.73448764359853, 51.22375418803695,
+      51.22375418803695, 51.22375418803695, 51.22375418803695, 51.22375418803695, 51.22375418803695, 51.22375418803695, 51.22375418803695,
+      51.22375418803695, 51.22375418803695, 51.22375418803695, 42.61979015462073, 42.14653790676018, 33.86280501801202, 32.20884081686145,
+      32.20884081686145, 31.463777770186283, 30.305795702929075, 28.29230847855537, 9.588021498858637, 1.6342482922482304e-13,
+      -9.58802149885937, -28.292308478557516, -30.305795702930013, -31.463777770186624, -32.20884081686168, -32.20884081686168,
+      -33.862805018011585, -42.14653790673586, -42.61979015466973, -51.223754188370265, -51.223754188370265, -51.223754188370265,
+      -51.223754188370265, -51.223754188370265, -51.223754188370265, -51.223754188370265, -51.223754188370265, -51.223754188370265,
+      -51.223754188370265, -51.223754188370265, -74.73448764372185, -85.55709694843942, -85.55709694843942, -91.6639749531894,
+      -111.47085103699162]
+    - [83.16548478978108, 74.83405387056526, 65.30013124505547, 61.81077161904173, 61.81077161904173, 61.81077161904173, 61.81077161904173,
+      61.81077161904173, 61.81077161904173, 61.81077161904173, 61.81077161904173, 61.81077161904173, 61.81077161904173, 61.81077161904173,
+      61.81077161904173, 61.81077161904173, 35.85928048056816, 35.85928048056816, 31.606408706953218, 28.324138234276372,
+      27.75890613309191, 25.011598279754402, 22.221555329367234, 18.302581038674248, 11.705848391014314, -1.1368683772161603e-13,
+      -11.705848391013724, -18.302581038672884, -22.22155532936553, -25.01159827975362, -27.7589061330916, -28.324138234275566,
+      -31.60640870695518, -35.85928048057372, -35.85928048057372, -61.81077161965748, -61.81077161965748, -61.81077161965748,
+      -61.81077161965748, -61.81077161965748, -61.81077161965748, -61.81077161965748, -61.81077161965748, -61.81077161965748,
+      -61.81077161965748, -61.81077161965748, -61.81077161965748, -61.81077161965748, -65.30013124542785, -74.83405387081746,
+      -83.16548478985528]
+    - [70.06316093760185, 70.06316093760185, 70.06316093760185, 70.06316093760185, 70.06316093760185, 70.06316093760185, 70.06316093760185,
+      70.06316093760185, 70.06316093760185, 70.06316093760185, 70.06316093760185, 70.06316093760185, 70.06316093760185, 70.06316093760185,
+      70.06316093760185, 51.06373908328431, 27.88934634153241, 27.88934634153241, 26.985551513069886, 23.460932918677713,
+      23.069598923688375, 19.75763457496633, 17.021812466252914, 11.585711855645645, 5.300639500094388, -3.197442310920451e-13,
+      -5.300639500094906, -11.58571185564632, -17.021812466254378, -19.757634574967728, -23.069598923688705, -23.460932918679195,
+      -26.985551513068025, -27.889346341523833, -27.889346341523833, -51.06373908320605, -70.06316093646791, -70.06316093646791,
+      -70.06316093646791, -70.06316093646791, -70.06316093646791, -70.06316093646791, -70.06316093646791, -70.06316093646791,
+      -70.06316093646791, -70.06316093646791, -70.06316093646791, -70.06316093646791, -70.06316093646791, -70.06316093646791,
+      -70.06316093646791]
+    - [80.18744672832915, 80.18744672832915, 80.18744672832915, 80.18744672832915, 80.18744672832915, 80.18744672832915, 80.18744672832915,
+      80.18744672832915, 80.18744672832915, 80.18744672832915, 80.18744672832915, 74.62317917960134, 72.14126708021321, 72.14126708021321,
+      72.14126708021321, 47.51089816722227, 27.17638922512301, 27.17638922512301, 27.17638922512301, 18.57472985208379, 17.17867194690089,
+      15.011476690232406, 11.1731815767332, 7.242705758027881, 3.917522607472975, 5.329070518200751e-13, -3.9175226074717457,
+      -7.242705758027476, -11.17318157673379, -15.011476690229614, -17.17867194690087, -18.574729852085873, -27.176389225117184,
+      -27.176389225117184, -27.176389225117184, -47.51089816737738, -72.14126708100126, -72.14126708100126, -72.14126708100126,
+      -74.62317918123578, -80.18744672329314, -80.18744672329314, -80.18744672329314, -80.18744672329314, -80.18744672329314,
+      -80.18744672329314, -80.18744672329314, -80.18744672329314, -80.18744672329314, -80.18744672329314, -80.18744672329314]
+    - [89.96022471912022, 89.96022471912022, 89.96022471912022, 89.96022471912022, 89.96022471912022, 89.96022471912022, 89.96022471912022,
+      89.96022471912022, 89.96022471912022, 84.91553281280592, 80.04700971810531, 74.85852520343259, 72.202502639764, 72.202502639764,
+      72.202502639764, 55.037309599093476, 25.877506637608207, 25.877506637608207, 25.877506637608207, 16.542224916099187,
+      10.713904530704674, 10.713904530704674, 6.625825368604993, 4.604855704383375, 2.5308878744593315, -1.7053025658242404e-13,
+      -2.5308878744598644, -4.604855704385038, -6.625825368603067, -10.713904530709677, -10.713904530709677, -16.54222491608389,
+      -25.877506637627526, -25.877506637627526, -25.877506637627526, -55.03730959925686, -72.20250263984242, -72.20250263984242,
+      -72.20250263984242, -74.8585251967355, -80.04700973426735, -84.91553280905289, -89.96022473709392, -89.96022473709392,
+      -89.96022473709392, -89.96022473709392, -89.96022473709392, -89.96022473709392, -89.96022473709392, -89.96022473709392,
+      -89.96022473709392]
+    - [97.58194670078126, 97.58194670078126, 97.58194670078126, 97.58194670078126, 97.58194670078126, 97.58194670078126, 97.58194670078126,
+      97.55420160189507, 88.71961764454053, 85.65042334204313, 81.58456798636003, 76.30274862135525, 72.13844419628103, 72.13844419628103,
+      72.13844419628103, 63.12694892576913, 33.62670597483405, 22.381809770814993, 22.381809770814993, 22.381809770814993,
+      10.547710672817072, 5.970118219752585, 5.534763690795501, 3.7183306118124477, 1.8401872361606166, 3.836930773104541e-13,
+      -1.8401872361610287, -3.7183306118114814, -5.534763690793255, -5.9701182197566425, -10.547710672789052, -22.381809770825107,
+      -22.381809770825107, -22.381809770825107, -33.626705975056346, -63.126948925099555, -72.13844419590484, -72.13844419590484,
+      -72.13844419590484, -76.30274862849785, -81.58456798375958, -85.65042328581625, -88.7196176743546, -97.55420177492641,
+      -97.58194665742012, -97.58194665742012, -97.58194665742012, -97.58194665742012, -97.58194665742012, -97.58194665742012,
+      -97.58194665742012]
+    - [100.9090059469029, 100.9090059469029, 100.9090059469029, 100.9090059469029, 100.9090059469029, 100.9090059469029, 100.9090059469029,
+      95.01191476586688, 90.81720190962292, 86.59417110736877, 81.6410279659023, 76.05148282784884, 70.64709515723689, 70.64709515723689,
+      70.64709515723689, 70.51413753259408, 51.84171702867559, 29.350536053911725, 19.2364899426235, 19.2364899426235, 15.465397848319832,
+      2.6659984333790945, 2.464845512973767, 2.344692564576839, 1.0491395815596292, 3.197442310920451e-13, -1.0491395815588902,
+      -2.3446925645764694, -2.4648455129773694, -2.6659984333841678, -15.465397848227923, -19.236489942695954, -19.236489942695954,
+      -29.35053605412515, -51.8417170279355, -70.51413753087714, -70.64709515814566, -70.64709515814566, -70.64709515814566,
+      -76.05148281833708, -81.64102794912905, -86.59417122772648, -90.81720197919586, -95.01191411904688, -100.90900587617324,
+      -100.90900587617324, -100.90900587617324, -100.90900587617324, -100.90900587617324, -100.90900587617324, -100.90900587617324]
+    - [103.1113760475906, 103.1113760475906, 103.1113760475906, 103.1113760475906, 103.1113760475906, 103.1113760475906, 103.1113760475906,
+      95.53286324448761, 91.52584374783827, 86.17461784539347, 81.38582158749347, 75.75635592634501, 69.13283399937164, 69.13283399937164,
+      69.13283399937164, 66.07801433737927, 64.64844460607193, 37.18038733155156, 20.73276883788448, 20.73276883788448, 12.593954930588176,
+      6.860615616010065, 6.389250066611787, 4.040324599284702, 2.129493440380301, 2.4868995751603507e-13, -2.1294934403811325,
+      -4.0403245992854835, -6.389250066606465, -6.860615616023736, -12.593954930543923, -20.732768837916062, -20.732768837916062,
+      -37.180387330500416, -64.64844460343181, -66.07801433949311, -69.13283400080765, -69.13283400080765, -69.13283400080765,
+      -75.75635591746644, -81.38582166273338, -86.17461765283754, -91.5258433306195, -95.53286440955145, -103.11137828956564,
+      -103.11137828956564, -103.11137828956564, -103.11137828956564, -103.11137828956564, -103.11137828956564, -103.11137828956564]
+    - [104.81206730811294, 104.81206730811294, 104.81206730811294, 104.81206730811294, 104.81206730811294, 104.81206730811294,
+      102.84621925282305, 96.6905247950469, 90.3771869864856, 86.00398823188954, 80.47614088118743, 74.5716655832732, 67.92408651936468,
+      67.92408651936468, 67.92408651936468, 62.2561237072528, 62.07714160423153, 48.02835300652366, 28.83766792313945, 14.505936223303259,
+      14.505936223303259, 14.340790264788708, 8.207382240238772, 2.6576467484137964, 1.2274309411961468, 4.263256414560601e-14,
+      -1.2274309411956992, -2.657646748410677, -8.207382240245586, -14.340790264799914, -14.505936223264989, -14.505936223264989,
+      -28.837667923197053, -48.02835300629557, -62.07714160153405, -62.25612371202014, -67.92408650796273, -67.92408650796273,
+      -67.92408650796273, -74.57166562789408, -80.47614075396538, -86.00398836838724, -90.37718821323986, -96.69052344882596,
+      -102.84621196222881, -104.81205915815553, -104.81205915815553, -104.81205915815553, -104.81205915815553, -104.81205915815553,
+      -104.81205915815553]
+    - [105.35251935786178, 105.35251935786178, 105.35251935786178, 105.35251935786178, 105.35251935786178, 105.35251935786178,
+      101.67431905782483, 97.1667775666949, 89.27240019239859, 85.7225153652742, 79.64526982306026, 73.85201049978804, 65.35863810397451,
+      65.35863810397451, 65.35863810397451, 61.33510921281302, 55.448287808067874, 51.7833046505163, 46.16985217011562, 29.78590828586298,
+      15.448387347874046, 4.850273007073632, 4.6313818489540495, 4.6313818489540495, 3.017322263563514, -5.684341886080802e-14,
+      -3.0173222635644663, -4.631381848955236, -4.631381848955236, -4.850273007024207, -15.448387347866749, -29.785908287025038,
+      -46.169852169144335, -51.78330465208755, -55.44828780822478, -61.33510921258015, -65.35863810922292, -65.35863810922292,
+      -65.35863810922292, -73.85201056597485, -79.64526967639657, -85.72251582312919, -89.27239747691036, -97.16677773685501,
+      -101.67433563477007, -105.35254970061064, -105.35254970061064, -105.35254970061064, -105.35254970061064, -105.35254970061064,
+      -105.35254970061064]
+    - [106.8249411243928, 106.8249411243928, 106.8249411243928, 106.8249411243928, 106.8249411243928, 106.8249411243928, 100.70017191240667,
+      97.03319558412795, 89.80042839593601, 82.51457476139572, 77.79424057259229, 73.54381098612544, 63.17835562109446, 62.40366782162539,
+      62.40366782162539, 58.877167272774244, 52.743855946483265, 45.59553725635148, 39.65722059441063, 34.648676446529805,
+      24.240522472916656, 15.13485814596553, 11.9769939601914, 7.674873573703394, 1.1470924986563773, 5.684341886080802e-14,
+      -1.1470924986579973, -7.674873573699358, -11.976993960183748, -15.134858146122411, -24.24052247260464, -34.6486764475638,
+      -39.657220592651605, -45.59553725978511, -52.74385593931755, -58.87716727934397, -62.40366781141929, -62.40366781141929,
+      -63.17835572114052, -73.5438107638032, -77.79424078321422, -82.51457464406796, -89.80043015616015, -97.03320390641748,
+      -100.70013720949282, -106.82485427059885, -106.82485427059885, -106.82485427059885, -106.82485427059885, -106.82485427059885,
+      -106.82485427059885]
+    - [106.86726615478356, 106.86726615478356, 106.86726615478356, 106.86726615478356, 106.86726615478356, 106.86726615478356,
+      100.0402431137677, 96.04797055769954, 90.88742516392611, 82.47989521325994, 75.36885391058986, 70.35437537889361, 62.34408914687653,
+      59.33323377320198, 59.33323377320198, 57.020813158117946, 49.54079528105221, 44.255627350664, 36.575020955292075, 28.65256108046325,
+      24.241469420013466, 20.051449612353707, 14.851695297406621, 9.94847558832275, 3.718485658024548, 6.679101716144942e-13,
+      -3.718485658024676, -9.94847558832879, -14.851695297372288, -20.051449612480454, -24.241469419725128, -28.652561080981805,
+      -36.57502095353616, -44.25562735481841, -49.54079527037852, -57.02081319126376, -59.33323373412024, -59.33323373412024,
+      -62.34408934387495, -70.35437492987205, -75.36885521886853, -82.47989245468908, -90.88742668079902, -96.04795103611059,
+      -100.04028087248548, -106.86754460849363, -106.86754460849363, -106.86754460849363, -106.86754460849363, -106.86754460849363,
+      -106.86754460849363]
+    - [106.74059110230263, 106.74059110230263, 106.74059110230263, 106.74059110230263, 106.74059110230263, 106.74059110230263,
+      99.22501463468595, 93.65171891255902, 88.78333908607021, 81.96006326120227, 73.65841349494012, 67.42016030989517, 59.99723314413508,
+      55.36499674159034, 55.36499674159034, 53.13800500231706, 46.12802252869274, 39.8343205760218, 33.0393613976884, 26.881599388617133,
+      21.121850736856203, 15.740548720453546, 10.952672770412285, 7.283948909205954, 4.0855337798866245, -5.329070518200751e-13,
+      -4.085533779888429, -7.283948909205428, -10.952672770418054, -15.740548720398358, -21.121850736976178, -26.881599388542632,
+      -33.03936139790691, -39.834320577026894, -46.128022527146356, -53.13800499303676, -55.3649967048886, -55.3649967048886,
+      -59.99723346083806, -67.4201595415219, -73.65841441623965, -81.96006051187811, -88.78335553392729, -93.65171635361766,
+      -99.22504692764349, -106.73978306193888, -106.73978306193888, -106.73978306193888, -106.73978306193888, -106.73978306193888,
+      -106.73978306193888]
+    - [106.01310971320528, 106.01310971320528, 106.01310971320528, 106.01310971320528, 106.01310971320528, 105.89527438383573,
+      98.70252289375377, 92.30058086136958, 86.51847680793608, 79.59230588359543, 72.4358074674592, 66.15161185666108, 58.64437545928922,
+      52.51489426393454, 52.165614771434456, 49.62527883817907, 43.989954469212876, 37.11853207702963, 30.62054491259471,
+      26.18164081745153, 22.093157243834924, 17.77398108610651, 13.433691919705012, 8.664930428127875, 3.847277990738263,
+      -5.258016244624741e-13, -3.8472779907285286, -8.664930428165178, -13.433691919569341, -17.77398108663229, -22.093157242163144,
+      -26.18164082207845, -30.620544900488753, -37.118532104184524, -43.98995440687379, -49.62527898153516, -52.16561459709425,
+      -52.514894619885936, -58.64437462782977, -66.15161352966916, -72.43580514251921, -79.59231173915178, -86.518452369084,
+      -92.30057041654622, -98.70254529618009, -105.89618632279902, -106.01443828049945, -106.01443828049945, -106.01443828049945,
+      -106.01443828049945, -106.01443828049945]
+    - [106.20662179615537, 106.20662179615537, 106.20662179615537, 106.20662179615537, 105.92150222088068, 105.33175290193418,
+      98.66842625285825, 91.92055130040576, 86.3887281389282, 79.44201126979536, 72.38274707518099, 65.72832710106825, 58.902556397003494,
+      51.76357579862696, 50.21807085056206, 48.33442216365242, 42.25068965332197, 35.58347277560532, 29.855589104399677, 25.37490515044533,
+      20.692740727617704, 16.262842838434786, 11.902035909678432, 7.758693857942376, 3.647736725998911, -3.327471631564549e-11,
+      -3.6477367258250553, -7.758693858626259, -11.902035907248731, -16.262842846111184, -20.692740705646465, -25.374905208017445,
+      -29.85558896482599, -35.58347309166303, -42.25068897788219, -48.33442354099358, -50.218068136512926, -51.763581045468555,
+      -58.90254628778588, -65.72834687237999, -72.38270698456034, -79.44209747812491, -86.38852783441735, -91.92105729215902,
+      -98.66706348022434, -105.3354270390097, -105.91268947864089, -106.22016549426331, -106.22016549426331, -106.22016549426331,
+      -106.22016549426331]
   speed_m_s:
     vpp_knots: [100.0, 100.0, 100.0, 100.0, 128.57142857142858, 157.14285714285714, 185.71428571428572, 214.28571428571428,
       242.85714285714286, 271.42857142857144, 300.0, 328.57142857142856, 357.14285714285717, 385.7142857142857, 414.2857142857143,
@@ -1066,298 +1065,298 @@ fit:
       218.75, 229.16666666666663, 239.58333333333331, 250.0, 250.0, 250.0, 250.0]
     bias_degree: 3
     coefficients:
-    - [8.005697452355602e-05, 6.874663809270341e-05, 0.00012608213332002995, 0.00018176761612580597, 0.00031184731664280624,
-      0.0005682923983616299, 0.0007209265342644038, 0.0007821834087971581, 0.002188663951962447, 0.003347852202113928, 0.0054996756046495,
-      0.006552967540097342, 0.008801028406294941, 0.014882627903727975, 0.018117819909631957, 0.020988534300568313, 0.023330242127886543,
-      0.017842188629825978, 0.014965511332458825, 0.01610900613862465, 0.015036108813259619, 0.014129427072635758, 0.011180241089359902,
-      0.01473265367909814, 0.013568893810071585, 0.01271732275126659, 0.01356889381007162, 0.014732653679098678, 0.011180241089361637,
-      0.014129427072633927, 0.015036108813260077, 0.01610900613862505, 0.014965511332458301, 0.017842188629830454, 0.02333024212788671,
-      0.020988534300567956, 0.01811781990963171, 0.01488262790372827, 0.008801028406295267, 0.0065529675400976305, 0.00549967560464999,
-      0.003347852202113547, 0.0021886639519622213, 0.0007821834088004079, 0.0007209265342685787, 0.000568292398366294, 0.0003118473166676871,
-      0.00018176761607988876, 0.0001260821335973574, 6.874663751858425e-05, 8.005697437510323e-05]
-    - [-0.00015680288452079444, 0.00029559189960487193, 0.0006712678231093398, 0.0007628931248552292, 0.00029084442228386934,
-      0.00041532675582344565, 0.0007471406294952889, 0.0017234527021510785, 0.003915865198892113, 0.004891880930508384, 0.005365074926614965,
-      0.009145940436009548, 0.013450814656267449, 0.0173103038729861, 0.020567832645760863, 0.024126811430696473, 0.023220541372710294,
-      0.019426463081922855, 0.01631618131457037, 0.01649407754499409, 0.01599229651637649, 0.01472338323082665, 0.013133485855600032,
-      0.012543969997773272, 0.014994274904357889, 0.015981562113629735, 0.014994274904358883, 0.012543969997774925, 0.01313348585560077,
-      0.014723383230826748, 0.015992296516377, 0.01649407754499352, 0.016316181314570112, 0.019426463081922567, 0.023220541372707917,
-      0.02412681143069568, 0.02056783264576079, 0.0173103038729853, 0.01345081465626969, 0.009145940436009782, 0.005365074926614251,
-      0.004891880930533902, 0.003915865199006601, 0.0017234527024380653, 0.000747140630017747, 0.000415326756788713, 0.00029084442371914604,
-      0.0007628931265391901, 0.000671267824600338, 0.00029559189757472445, -0.00015680290110480367]
-    - [0.0007495415186468089, 0.0006513428689578262, 0.0008650887391021512, 0.0010269426277869408, 0.0009080740700632391,
-      0.0017449104490203926, 0.0029882697662154713, 0.0048428428374318495, 0.00668806155541871, 0.007608541974961001, 0.009589352269438804,
-      0.014524084804736373, 0.01906676812862939, 0.022342415925998997, 0.026224853831744853, 0.02968678352851753, 0.025054156531430265,
-      0.021032295223745827, 0.017702917834950708, 0.018408326212939804, 0.018082038023186548, 0.016945371859418884, 0.015448450981504436,
-      0.01349730597408063, 0.015161994276793343, 0.01580561149015915, 0.015161994276793812, 0.013497305974081471, 0.015448450981503591,
-      0.016945371859418336, 0.018082038023185944, 0.018408326212939273, 0.017702917834950198, 0.02103229522374548, 0.025054156531429048,
-      0.029686783528517596, 0.0262248538317472, 0.022342415925996527, 0.01906676812863322, 0.014524084804726648, 0.009589352269444209,
-      0.0076085419749672475, 0.006688061555362794, 0.004842842837124732, 0.0029882697656127373, 0.0017449104480538658, 0.0009080740684483596,
-      0.0010269426257794518, 0.0008650887375409039, 0.0006513428702517265, 0.0007495415380224057]
-    - [0.0016451958143466104, 0.001308248958775449, 0.0014004356344284223, 0.002217528706540215, 0.0036280345983690006, 0.0051889841447036525,
-      0.0072476662107527, 0.008997814842138834, 0.009807886667356103, 0.012625722977230415, 0.01782639035960749, 0.02197841256545372,
-      0.026147061973093813, 0.029907342455139582, 0.03496645025080541, 0.03515386938469272, 0.026452230312499807, 0.023567831582586952,
-      0.02031347100328206, 0.02161421854280871, 0.02143284702571366, 0.020523542822378518, 0.019815234822068213, 0.018981923846593737,
-      0.018162587965924196, 0.017706841317928133, 0.018162587965924584, 0.018981923846594362, 0.019815234822068865, 0.02052354282237877,
-      0.021432847025713374, 0.02161421854280822, 0.020313471003281396, 0.023567831582586338, 0.02645223031250016, 0.035153869384693996,
-      0.034966450250802056, 0.02990734245513984, 0.026147061973097904, 0.021978412565442418, 0.01782639035964272, 0.012625722977180573,
-      0.00980788666733479, 0.008997814842423107, 0.007247666211647749, 0.005188984145762003, 0.003628034600332562, 0.002217528709416986,
-      0.001400435636651961, 0.0013082489576866302, 0.001645195788149345]
-    - [0.0026271998457470637, 0.003235726066398484, 0.004144362464429118, 0.005650799341588732, 0.0071559781571585036, 0.008982351862296883,
-      0.010852767138625903, 0.011203227621892735, 0.014692672085104757, 0.020015082369033474, 0.024568350656972698, 0.028526990221596712,
-      0.033437579440152215, 0.03785340543420984, 0.04259835637838693, 0.038415061977617834, 0.028491228184685368, 0.027201696149997876,
-      0.023329406563809732, 0.02493995330523204, 0.026537240113154004, 0.026086844970078432, 0.025682865270931592, 0.025221854079329715,
-      0.02536053383250914, 0.025470836173876472, 0.025360533832510572, 0.025221854079330388, 0.025682865270931415, 0.02608684497007854,
-      0.026537240113153723, 0.024939953305231848, 0.0233294065638091, 0.027201696149997553, 0.02849122818468537, 0.03841506197761666,
-      0.04259835637837937, 0.03785340543422494, 0.03343757944013255, 0.02852699022161533, 0.024568350656944824, 0.02001508236899368,
-      0.014692672085263868, 0.011203227621649825, 0.01085276713675501, 0.008982351860017992, 0.007155978153879193, 0.005650799335459995,
-      0.004144362458387656, 0.0032357260696896525, 0.002627199900001394]
-    - [0.005753024423635683, 0.006029202806695069, 0.007005452242532186, 0.008611402439371613, 0.0108623215661745, 0.013453156067971473,
-      0.014156998308753072, 0.015549215465381216, 0.02206145908831189, 0.026186277370413055, 0.030514116998550174, 0.03519530116124129,
-      0.04041536986964014, 0.04502694005562548, 0.05004090970071362, 0.04700761360620995, 0.03652498391755864, 0.03304773762974376,
-      0.027966703603348457, 0.02697238282455344, 0.03019366061915993, 0.03116933212514366, 0.031585291097286874, 0.03320299786308286,
-      0.03453013214025767, 0.03494349394356009, 0.03453013214025931, 0.033202997863084616, 0.031585291097286965, 0.03116933212514367,
-      0.03019366061915996, 0.026972382824553436, 0.027966703603348554, 0.033047737629743716, 0.036524983917557166, 0.04700761360621528,
-      0.05004090970073858, 0.04502694005560635, 0.04041536986962388, 0.035195301161320434, 0.030514116998423834, 0.02618627737073038,
-      0.02206145908792097, 0.015549215465662765, 0.014156998311121577, 0.013453156075601264, 0.010862321571015295, 0.008611402453545174,
-      0.007005452257106658, 0.006029202805058703, 0.005753024300390862]
-    - [0.008677977726609248, 0.009731675568461539, 0.011146543409892946, 0.013847284947280675, 0.016784314668370867, 0.017519547227733877,
-      0.01799422255900953, 0.02239190222732201, 0.02764248613467707, 0.03171110867308595, 0.036580716853182364, 0.041466367184381826,
-      0.04694305209714293, 0.052208309417962256, 0.05628852655584983, 0.0572222709419157, 0.05015897814864794, 0.043824461986962646,
-      0.03963022772690895, 0.0354676817383685, 0.036479529732928076, 0.039561214984047674, 0.04258344968186964, 0.04374084460331114,
-      0.044060740819230455, 0.044194507474509294, 0.044060740819231274, 0.043740844603311645, 0.04258344968186965, 0.03956121498404776,
-      0.036479529732927916, 0.03546768173836813, 0.039630227726908614, 0.04382446198696306, 0.05015897814864424, 0.05722227094191027,
-      0.056288526555869134, 0.052208309417906634, 0.04694305209728787, 0.04146636718418525, 0.03658071685324104, 0.031711108673103214,
-      0.02764248613381287, 0.02239190223177097, 0.017994222560165394, 0.017519547204127052, 0.016784314655705342, 0.013847284921987762,
-      0.011146543363089113, 0.009731675564738314, 0.008677978028349624]
-    - [0.014556698437605032, 0.015181385734786357, 0.017050672521511028, 0.01949061184917566, 0.020582918355770318, 0.02101299147400839,
-      0.021840106568773776, 0.028695775931385156, 0.03245181899772154, 0.03723991645324318, 0.0420826181862446, 0.047508909113443215,
-      0.05281974244264203, 0.05914867716731095, 0.062234114997654064, 0.06528189749959855, 0.06640057686910082, 0.062179322557863716,
-      0.05818140579424868, 0.054330514804845076, 0.050965163405573555, 0.05026811723368875, 0.05397625501999154, 0.054761281941412644,
-      0.054601082843039286, 0.054638571553400475, 0.054601082843039835, 0.05476128194141262, 0.053976255019991544, 0.05026811723368904,
-      0.05096516340557363, 0.0543305148048433, 0.058181405794245904, 0.06217932255786684, 0.06640057686910006, 0.06528189749958752,
-      0.062234114997647784, 0.05914867716733243, 0.05281974244264174, 0.047508909113095, 0.042082618187419076, 0.037239916451693854,
-      0.032451819000561946, 0.028695775924759068, 0.02184010656037878, 0.021012991513710375, 0.020582918435391954, 0.01949061186595169,
-      0.017050672690139167, 0.015181385717176938, 0.014556697628762704]
-    - [0.020198234540932797, 0.02075533828729971, 0.022153511380662426, 0.023903194668115607, 0.024297564531898356, 0.024703325034318116,
-      0.02666922177322774, 0.03358619862571993, 0.0372488775122739, 0.04250287749601282, 0.0471195007611858, 0.05323251477354775,
-      0.058390389680835084, 0.06523917698108515, 0.06893859471285904, 0.07076788144084435, 0.0781494424632487, 0.08318521902840681,
-      0.0817404144724175, 0.07593232426427168, 0.07352537043851314, 0.06946035795642663, 0.06580734792565822, 0.062457240388621264,
-      0.06206799809627691, 0.06225572876658014, 0.062067998096277055, 0.062457240388620924, 0.06580734792565815, 0.069460357956428,
-      0.07352537043851609, 0.07593232426426945, 0.0817404144724051, 0.08318521902840414, 0.07814944246324783, 0.07076788144080466,
-      0.06893859471288204, 0.06523917698107456, 0.05839038968071592, 0.05323251477424634, 0.04711950076023509, 0.0425028774936857,
-      0.03724887751861966, 0.033586198614284336, 0.026669221832039, 0.024703325049236682, 0.02429756419214164, 0.023903194580427677,
-      0.02215351116671337, 0.020755338114851987, 0.020198236809073608]
-    - [0.02518274809208816, 0.026350804924080828, 0.027024305708916868, 0.02732239759693237, 0.027979672210256375, 0.02797738863760793,
-      0.03235848375372418, 0.03751140856908438, 0.041876501681801695, 0.047052665856979196, 0.05205357668667125, 0.05833943688401953,
-      0.06380966158868917, 0.07065798530829444, 0.07553544693376783, 0.07694105603501514, 0.08232675900781418, 0.09007233358392185,
-      0.09351105882157908, 0.09179870985413914, 0.09421426680631682, 0.09366944558043784, 0.08800064386549737, 0.08255267803159297,
-      0.08099246349990705, 0.08060617640909903, 0.08099246349990641, 0.0825526780315921, 0.08800064386549705, 0.09366944558043917,
-      0.09421426680631961, 0.09179870985413803, 0.09351105882156951, 0.09007233358393463, 0.08232675900788047, 0.07694105603488309,
-      0.07553544693390894, 0.07065798530815118, 0.06380966158899917, 0.05833943688325347, 0.05205357668565944, 0.047052665866416175,
-      0.04187650167269117, 0.03751140856226616, 0.03235848372015683, 0.027977388376931825, 0.027979672998639085, 0.027322398632247495,
-      0.027024305266558753, 0.026350804566114876, 0.025182741887674862]
-    - [0.02976312047619636, 0.030670421406910422, 0.03106946293893613, 0.03104381128288934, 0.031098425756251935, 0.03094348024595482,
-      0.03688649152356527, 0.04100292409741792, 0.04683989650196843, 0.051167419206420775, 0.05648276313752578, 0.06293081136557939,
-      0.06919952089101128, 0.07564186145629456, 0.08080919033218625, 0.0842161769423788, 0.0859060362416636, 0.09069174399330165,
-      0.09688090894265966, 0.10123582510392129, 0.10520010230526827, 0.10708776762485188, 0.10654466825313941, 0.10823521959437116,
-      0.10970290929442382, 0.1095189598607468, 0.10970290929442382, 0.10823521959437186, 0.10654466825313988, 0.10708776762485078,
-      0.1052001023052652, 0.10123582510392208, 0.09688090894266382, 0.09069174399327928, 0.08590603624178635, 0.084216176942244,
-      0.0808091903324544, 0.0756418614557029, 0.06919952089185619, 0.06293081136441805, 0.05648276314341655, 0.051167419190527495,
-      0.04683989648917222, 0.041002924174129866, 0.03688649154201539, 0.03094348064848644, 0.031098425347899934, 0.031043805554228747,
-      0.031069466711604796, 0.030670429428030017, 0.029763136198935804]
-    - [0.03319407453108107, 0.03353366715811654, 0.033549778361607656, 0.03419421953765351, 0.03425502742666077, 0.03385788104804939,
-      0.040866735738305626, 0.04457857350271145, 0.05042015022944324, 0.055286324834717314, 0.060560148629459416, 0.06717818589835114,
-      0.07444342142976113, 0.080281155917279, 0.08530395412752034, 0.09128782052603174, 0.09405047385982479, 0.09638333041147182,
-      0.10105879190966258, 0.10678740978850731, 0.11146865455540708, 0.11502203628854271, 0.11732467087349728, 0.11856664954800201,
-      0.1196141151531703, 0.12022405549008572, 0.11961411515317004, 0.11856664954800178, 0.11732467087349734, 0.11502203628854364,
-      0.11146865455540826, 0.10678740978851324, 0.10105879190966753, 0.09638333041141485, 0.094050473859869, 0.09128782052591207,
-      0.08530395412773674, 0.08028115591691716, 0.07444342143111025, 0.06717818589476544, 0.06056014863133166, 0.05528632482890075,
-      0.050420150324711706, 0.04457857332387588, 0.04086673554179591, 0.033857880745208756, 0.034255027822257034, 0.0341942298741745,
-      0.03354979473644941, 0.033533674040383196, 0.03319403746886008]
-    - [0.0370944961059745, 0.0372399663815809, 0.03729300147305383, 0.03768688419853176, 0.037447215596616346, 0.03657608475018123,
-      0.044246595364974904, 0.04742123934972087, 0.05290094031256209, 0.05941272383564905, 0.06411087137996963, 0.07035502834970268,
-      0.07825679992357532, 0.08488163499387771, 0.08995977262993506, 0.09659193569008942, 0.10134313069990203, 0.10579616230817032,
-      0.10936812295479954, 0.11391636568405027, 0.1205672523548952, 0.12484466263308207, 0.12650331152582622, 0.12417104785937955,
-      0.12410512526175856, 0.1259938684184159, 0.12410512526175857, 0.12417104785937855, 0.12650331152582608, 0.12484466263308361,
-      0.1205672523548875, 0.11391636568405608, 0.10936812295479258, 0.10579616230821204, 0.10134313069986946, 0.096591935690138,
-      0.08995977262991027, 0.08488163499375803, 0.07825679992401754, 0.07035502835037377, 0.06411087138856303, 0.05941272382291164,
-      0.052900940237396346, 0.04742123925202699, 0.04424659669665562, 0.03657608403115889, 0.037447206717817746, 0.03768685618821402,
-      0.037292969518189084, 0.03723996029799732, 0.03709458226034023]
-    - [0.04049660332819492, 0.040515865159549684, 0.04027065413856806, 0.04034848782839345, 0.04002216105912112, 0.039313739319246185,
-      0.04706467556852789, 0.050629575978891644, 0.05639167026341599, 0.06295754345853918, 0.06836439431043036, 0.07458643954171514,
-      0.08125063102531556, 0.08880441939798953, 0.09402641312838948, 0.10100650915686862, 0.10831609795181227, 0.11385129020961146,
-      0.11935983799575962, 0.12650743397305653, 0.13161976241589002, 0.13526431734459782, 0.13934542464042265, 0.14067678555544186,
-      0.14311163197354337, 0.1458434422282807, 0.143111631973544, 0.14067678555544363, 0.13934542464042135, 0.13526431734459723,
-      0.13161976241588955, 0.12650743397308611, 0.11935983799567922, 0.11385129020971607, 0.10831609795158813, 0.10100650915728984,
-      0.09402641312764347, 0.0888044193992681, 0.08125063102361413, 0.07458643954224121, 0.06836439429276539, 0.06295754347709086,
-      0.056391670380298985, 0.05062957626451752, 0.04706467387163182, 0.03931373629043545, 0.04002216190329182, 0.040348550789503675,
-      0.04027075747922929, 0.04051589669745719, 0.0404963923544316]
-    - [0.043539210330271846, 0.04347880912615409, 0.043313688808403646, 0.04315734518440401, 0.042575180612350966, 0.04224063669809687,
-      0.04924470832860373, 0.053753020418536225, 0.05855536168615853, 0.06427777936085823, 0.07115027952175548, 0.07829805246725079,
-      0.08577633845283666, 0.09320608371229279, 0.09833160341460355, 0.10489133408945461, 0.1139736647321385, 0.12152861734892476,
-      0.12928661155460286, 0.13625394496801382, 0.14026546510784801, 0.1443842217602136, 0.14844068460973098, 0.15150128112282568,
-      0.15599752772113626, 0.15927115743058676, 0.1559975277211366, 0.15150128112282676, 0.1484406846097283, 0.14438422176022297,
-      0.14026546510782184, 0.13625394496807178, 0.12928661155460977, 0.12152861734908414, 0.11397366473173308, 0.10489133409031538,
-      0.09833160341290345, 0.09320608371542868, 0.0857763384463722, 0.07829805248223069, 0.07115027950374996, 0.06427777941664177,
-      0.05855536132116701, 0.053753020074226325, 0.04924470938603362, 0.0422406526628032, 0.04257519795628799, 0.04315722134920844,
-      0.04331332280426356, 0.043478658974178463, 0.04353977145211612]
-    - [0.04553324600742589, 0.04529741834623908, 0.04504343821182748, 0.04469543900520473, 0.04399489005345431, 0.04433538419359116,
-      0.05033177894368947, 0.055331329026595405, 0.059797892107222514, 0.06518518532421011, 0.07209312246514923, 0.07983670294103783,
-      0.08833621870114315, 0.0958564921552311, 0.10170704415791226, 0.10808543264956126, 0.1174557479317382, 0.12703144672106884,
-      0.13590170505091004, 0.14172433894464362, 0.1461209165017095, 0.15063823142954105, 0.15385829301836046, 0.15623665899331324,
-      0.16015090560573542, 0.1627930749127533, 0.1601509056057354, 0.1562366589933119, 0.15385829301836387, 0.15063823142952945,
-      0.1461209165017321, 0.1417243389445422, 0.13590170505134933, 0.127031446720283, 0.11745574793340897, 0.1080854326460675,
-      0.10170704416489261, 0.09585649214193943, 0.08833621872689779, 0.07983670289023126, 0.07209312254658849, 0.06518518513811074,
-      0.05979789281400908, 0.055331329005469505, 0.05033178035079184, 0.044335351750324714, 0.04399485375621301, 0.04469559708039908,
-      0.04504406822681972, 0.04529770393788758, 0.045532386066010094]
-    - [0.04640909430129145, 0.04631876258198985, 0.04588635883634728, 0.04561255511520986, 0.04478920059824347, 0.04414009979999694,
-      0.051386627752668286, 0.05587486576276828, 0.0610707939702102, 0.06695331255324144, 0.07290513058263279, 0.08041714717118117,
-      0.08837548413766454, 0.09628315812233082, 0.10372339029391105, 0.1093915244818266, 0.11926936393851809, 0.12975535774842764,
-      0.13878895073859857, 0.14386243958372988, 0.14903748595087626, 0.15293199353258857, 0.15700473780274485, 0.15978623436325937,
-      0.16265018425933414, 0.1639528437513874, 0.1626501842593385, 0.15978623436323947, 0.15700473780281587, 0.15293199353236125,
-      0.1490374859515291, 0.14386243958200923, 0.13878895074278702, 0.12975535773890656, 0.11926936395894126, 0.10939152444001647,
-      0.10372339037662906, 0.09628315796186837, 0.08837548444797678, 0.08041714656170416, 0.07290513182362993, 0.06695330987813274,
-      0.06107080016748387, 0.05587485036423576, 0.0513866674203577, 0.04414000474772833, 0.04478895148003472, 0.04561323707827301,
-      0.045890614102647116, 0.04632079495276523, 0.04640284227921016]
+    - [7.713623799866091e-05, 6.217175879023239e-05, 0.00012459231418505187, 0.00017625879066838742, 0.00030393037191004703,
+      0.000565401767197854, 0.0007347460520946841, 0.0007524742016357007, 0.0021302072833904798, 0.0033061708221183497, 0.005444202454125101,
+      0.00661502426797312, 0.008795151442464455, 0.014924410101777304, 0.01825139114248947, 0.02135503795964659, 0.02353818561962593,
+      0.018115987033326852, 0.014885823926183919, 0.016034898536097665, 0.015309200796143965, 0.014265024213960475, 0.01177100310336232,
+      0.014699711423848322, 0.01391583135227556, 0.01313380517315263, 0.01391583135227582, 0.014699711423846136, 0.011771003103362064,
+      0.01426502421396074, 0.01530920079614366, 0.016034898536097936, 0.014885823926184608, 0.018115987033326553, 0.023538185619625618,
+      0.021355037959646838, 0.018251391142489082, 0.014924410101777575, 0.008795151442462951, 0.006615024267977632, 0.0054442024541263255,
+      0.003306170822117105, 0.0021302072833909416, 0.0007524742016340006, 0.0007347460520926271, 0.0005654017671967658, 0.0003039303719295996,
+      0.00017625879060405495, 0.0001245923144993192, 6.217175811964359e-05, 7.713623782829607e-05]
+    - [-0.0002674003608061637, 0.00026949148990196346, 0.000679929004521389, 0.0008088461251954428, 0.0003410659613562999,
+      0.00038307438896311753, 0.0007299626330827787, 0.0017003776890224516, 0.003797429277349899, 0.004757838532897133, 0.005328184465821559,
+      0.009042499448433118, 0.013494685809702216, 0.01741395091339226, 0.020877874615912916, 0.024361131385019576, 0.02355119489364386,
+      0.019720467756265455, 0.016510070031422092, 0.01647474593093809, 0.016208010883422552, 0.015051896139950822, 0.01353201637545442,
+      0.012928497983180244, 0.014843169941831724, 0.01560447219395685, 0.014843169941832336, 0.012928497983179766, 0.013532016375453974,
+      0.015051896139950897, 0.01620801088342287, 0.01647474593093803, 0.016510070031421534, 0.019720467756266, 0.0235511948936405,
+      0.024361131385015306, 0.02087787461591027, 0.017413950913381954, 0.013494685809699734, 0.009042499448493823, 0.005328184465827295,
+      0.004757838532836842, 0.003797429277250152, 0.0017003776888637908, 0.0007299626329885961, 0.0003830743891578175, 0.00034106596191777995,
+      0.0008088461261115742, 0.0006799290055951806, 0.00026949148737169987, -0.00026740037979818985]
+    - [0.0007906333397084651, 0.0006473982167828052, 0.0008580380656371968, 0.0010494668347430514, 0.0009239194429307412,
+      0.0017110117788421992, 0.00291668747125964, 0.004716548380509713, 0.006623318558911876, 0.007540132162182688, 0.009557988322625818,
+      0.01445960378357191, 0.01919885139227806, 0.022520571219939275, 0.02657416850715426, 0.029929473750332326, 0.025594569234457885,
+      0.021168546811777142, 0.01783619508361628, 0.01850426602910975, 0.018293629695710748, 0.01712129398099246, 0.015701293095101505,
+      0.013939778621330627, 0.015297407394043927, 0.015863275803524403, 0.015297407394043639, 0.013939778621330425, 0.015701293095101893,
+      0.017121293980992283, 0.01829362969571067, 0.01850426602910972, 0.017836195083617314, 0.02116854681177705, 0.025594569234454252,
+      0.029929473750327205, 0.026574168507152544, 0.022520571219940534, 0.019198851392294325, 0.014459603783550282, 0.009557988322508504,
+      0.0075401321620946074, 0.006623318558926329, 0.004716548380716283, 0.002916687471501004, 0.0017110117786244246, 0.0009239194422266958,
+      0.001049466833815907, 0.0008580380646457126, 0.0006473982186275334, 0.0007906333619072872]
+    - [0.0017475912000471452, 0.001305572178073095, 0.001360990123813419, 0.0021490771852460677, 0.003538986549614063, 0.0050765582316990646,
+      0.007096653368614137, 0.009079902293422315, 0.009908354993420066, 0.012578998590573763, 0.01782576866707, 0.02212258698477246,
+      0.02636771422934862, 0.030233633126687285, 0.035343858042322374, 0.03604240384705881, 0.02748268869392319, 0.023208659236238847,
+      0.02000809997303026, 0.021577906001406123, 0.02198361771347075, 0.02109979537565083, 0.020269251229639546, 0.01926591285351131,
+      0.018821792034475496, 0.01861444134255027, 0.0188217920344754, 0.019265912853511143, 0.020269251229639452, 0.021099795375650796,
+      0.02198361771347016, 0.021577906001406178, 0.02000809997302984, 0.02320865923623781, 0.027482688693922074, 0.03604240384706179,
+      0.0353438580423421, 0.030233633126684246, 0.026367714229332526, 0.022122586984720985, 0.01782576866730392, 0.012578998590652861,
+      0.009908354993625253, 0.009079902293105412, 0.0070966533681017015, 0.0050765582319795225, 0.0035389865505557195, 0.0021490771863752877,
+      0.0013609901249904753, 0.0013055721763908378, 0.0017475911700209877]
+    - [0.0025092936125428213, 0.0031672953971859027, 0.004076553121288464, 0.00556669370194039, 0.00708600123391444, 0.008942631240359421,
+      0.010990890233928768, 0.011556320714782114, 0.014612152385104183, 0.02002678279087932, 0.024694845861809017, 0.028766485798707612,
+      0.033688845816475105, 0.03831322237548264, 0.043189393815606804, 0.03996928429883969, 0.02945281477509629, 0.026731305499475864,
+      0.023951922276498117, 0.024281427728789745, 0.02637312606733245, 0.026354934497590764, 0.025948264459921308, 0.026190709993876217,
+      0.02611107591691987, 0.025998688442139012, 0.026111075916919694, 0.02619070999387622, 0.02594826445992107, 0.026354934497590122,
+      0.026373126067333566, 0.02428142772879022, 0.0239519222764942, 0.026731305499471614, 0.029452814775099628, 0.03996928429883543,
+      0.043189393815576106, 0.03831322237545371, 0.033688845816534675, 0.028766485798790764, 0.02469484586162983, 0.020026782790020514,
+      0.01461215238592513, 0.011556320715519925, 0.010990890234644, 0.008942631240125279, 0.007086001232468154, 0.005566693699273416,
+      0.004076553118767379, 0.003167295401040962, 0.0025092936747502666]
+    - [0.005687166526619505, 0.005923650336727133, 0.00691913025176272, 0.008568320178920577, 0.010822558770359647, 0.013673315006604443,
+      0.014508707664365478, 0.015511405119940744, 0.021764181397240505, 0.02644490520755432, 0.030694512807035078, 0.03550905358448189,
+      0.04072028349698387, 0.045612158931289164, 0.05072268644109081, 0.04852834800792914, 0.038529520044812755, 0.03523699602910659,
+      0.03352902940260742, 0.029584637629225818, 0.030188531302017402, 0.032014538234460876, 0.032710917573380224, 0.03319583849236635,
+      0.03274164676926715, 0.03252679444541367, 0.032741646769267434, 0.0331958384923664, 0.032710917573380294, 0.03201453823446168,
+      0.030188531302018897, 0.029584637629225204, 0.03352902940259881, 0.035236996029103206, 0.038529520044828, 0.048528348007918755,
+      0.05072268644104309, 0.045612158931440806, 0.04072028349687166, 0.03550905358425559, 0.03069451280715157, 0.026444905209441406,
+      0.02176418139713503, 0.015511405117412683, 0.01450870766699978, 0.01367331500398208, 0.01082255877050783, 0.008568320187016051,
+      0.006919130258428097, 0.005923650324991409, 0.0056871663852557305]
+    - [0.008693415349485818, 0.009693328390263089, 0.011137628934188567, 0.013923367110646203, 0.01684103814646346, 0.01782592768820137,
+      0.018226721172801236, 0.022178465202405614, 0.02782780435320477, 0.03194293760503644, 0.03684236182177203, 0.0418108936985302,
+      0.0474277301033596, 0.052868461064786945, 0.05716117988431485, 0.05960089679921782, 0.055964372889701706, 0.05146859914627428,
+      0.048651809986662096, 0.04229320313482483, 0.040527809145062654, 0.04304325635749917, 0.04571637797201113, 0.04709229831532904,
+      0.04779540121172797, 0.048153548425444684, 0.04779540121172913, 0.047092298315329975, 0.04571637797201096, 0.04304325635749666,
+      0.040527809145060455, 0.04229320313482699, 0.04865180998665941, 0.05146859914628696, 0.05596437288973355, 0.05960089679918918,
+      0.05716117988428912, 0.05286846106476261, 0.04742773010293553, 0.041810893699747075, 0.03684236182118728, 0.031942937602816954,
+      0.027827804346990268, 0.022178465192832095, 0.018226721163426256, 0.017825927697476106, 0.016841038162172486, 0.013923367085112699,
+      0.011137628918238114, 0.009693328410812583, 0.008693415695463577]
+    - [0.014652189139288561, 0.015278733455341018, 0.017098059306143623, 0.01956339392106128, 0.02094512407858139, 0.021440947678118244,
+      0.02230442278976689, 0.028581584096316358, 0.03275821066978789, 0.037420816053747294, 0.04247456663374727, 0.047821975008201976,
+      0.05341994555220156, 0.059898964591104144, 0.06323075365532659, 0.06807793550349622, 0.07405402842131889, 0.07384691844204747,
+      0.06791489495824134, 0.061472058041133426, 0.056941189790023314, 0.05479451760459135, 0.05659863384171431, 0.05835234089807404,
+      0.05935478514793184, 0.05972368408670211, 0.05935478514793192, 0.05835234089807509, 0.05659863384171391, 0.054794517604590066,
+      0.05694118979002904, 0.06147205804114766, 0.06791489495823291, 0.07384691844206596, 0.07405402842142472, 0.06807793550338258,
+      0.06323075365484125, 0.059898964591541363, 0.053419945552692014, 0.04782197500764065, 0.042474566629978436, 0.03742081606337034,
+      0.03275821068110788, 0.028581584126131102, 0.022304422798315286, 0.021440947704952203, 0.020945123990290113, 0.01956339396036551,
+      0.017098059383481665, 0.01527873342961258, 0.014652188211915851]
+    - [0.02043362581078933, 0.020985610562601127, 0.022671492582996892, 0.02463890301848098, 0.024708454978101358, 0.02521023757831371,
+      0.026856391900290905, 0.033699135682654695, 0.03753874568027497, 0.04278790637508122, 0.04756060453468262, 0.05361895968164504,
+      0.05904698989071126, 0.06620594265878399, 0.0697296634713598, 0.07231526575339055, 0.08017030049062229, 0.08643420741582938,
+      0.08454745866560376, 0.08057116765896084, 0.07759825492198624, 0.07362759631033144, 0.07147224645251182, 0.0698165392827098,
+      0.06759904515079267, 0.06588278500792201, 0.06759904515079151, 0.06981653928270672, 0.07147224645251248, 0.07362759631034188,
+      0.07759825492199585, 0.08057116765896719, 0.08454745866558136, 0.08643420741582825, 0.0801703004908307, 0.07231526575361542,
+      0.06972966347076842, 0.06620594265960217, 0.05904698988806335, 0.05361895968258618, 0.04756060454200799, 0.042787906370151,
+      0.037538745616864246, 0.03369913565490806, 0.026856391763233765, 0.02521023745184865, 0.024708455188097268, 0.02463890322693096,
+      0.022671492127946936, 0.020985610617032545, 0.020433628412511534]
+    - [0.025540707242455718, 0.026366793438336044, 0.027217279856448298, 0.02788706402835308, 0.028448672566413112, 0.028495510618111817,
+      0.031867815229166, 0.03797893981407811, 0.04224616932505427, 0.04744221197030858, 0.05237362322961474, 0.058813608529004406,
+      0.06450236047145377, 0.07161278862074615, 0.0765188180849314, 0.0783681714826004, 0.08076541427764553, 0.08777774279405072,
+      0.09244552061740735, 0.09411951904231933, 0.09493034152887352, 0.09624039117318452, 0.09447364004916917, 0.09006035972743068,
+      0.08599146947908023, 0.08346090051678459, 0.08599146947908042, 0.09006035972742021, 0.09447364004916749, 0.0962403911732139,
+      0.09493034152886107, 0.09411951904226909, 0.09244552061744757, 0.0877777427940957, 0.08076541427754669, 0.07836817148331003,
+      0.07651881808610027, 0.07161278862053747, 0.06450236047212049, 0.058813608537924875, 0.052373623205682854, 0.0474422119709006,
+      0.042246169452390486, 0.03797894004377539, 0.0318678152897025, 0.02849551080313814, 0.028448672506349026, 0.027887062403511215,
+      0.027217281052726083, 0.026366794180911573, 0.025540700127971175]
+    - [0.0302130764946738, 0.03053785133811101, 0.030810355655594077, 0.031380521504901324, 0.03184615027180293, 0.03165778466245188,
+      0.03673110645878993, 0.041391242824799994, 0.0468016885615528, 0.05162379291457091, 0.05700558082264738, 0.0635369114628798,
+      0.06981937502515727, 0.07629241772967726, 0.08176234284602407, 0.08614184364948624, 0.08754912105487933, 0.09150615584649371,
+      0.09647869533892807, 0.1009590245164334, 0.10487500066936277, 0.10834190559197428, 0.10841154220708675, 0.10621120873350844,
+      0.10570324808245939, 0.10645490221481084, 0.10570324808246176, 0.10621120873349768, 0.10841154220708912, 0.10834190559200783,
+      0.10487500066933715, 0.1009590245164769, 0.09647869533894987, 0.09150615584617254, 0.08754912105406262, 0.08614184364764572,
+      0.08176234284548196, 0.07629241772722085, 0.06981937502754358, 0.06353691144513947, 0.057005580839843056, 0.05162379299287432,
+      0.046801688268357795, 0.04139124219052553, 0.03673110613440092, 0.031657784919326054, 0.031846149928056545, 0.031380526792736445,
+      0.030810355737375335, 0.030537849453734337, 0.030213094571289578]
+    - [0.03367888694760823, 0.03448044505732075, 0.0349837992181124, 0.03548530798809453, 0.03494338763196646, 0.03440421174363778,
+      0.04071533808575528, 0.04492080828496831, 0.05096030618097326, 0.055537174990912014, 0.060850012139400285, 0.0675784012128591,
+      0.07511614686018112, 0.08109384562318056, 0.08648239961458684, 0.09239840013800146, 0.09584473494842405, 0.09885223359566137,
+      0.10192458250546298, 0.10713682536566373, 0.11230823514140871, 0.11451521235181461, 0.11670411602445357, 0.11877934532871334,
+      0.12035303283484268, 0.12208487933143049, 0.12035303283484207, 0.11877934532871214, 0.11670411602445756, 0.1145152123517815,
+      0.11230823514138129, 0.10713682536588029, 0.10192458250522612, 0.09885223359343574, 0.09584473495028607, 0.09239840013953522,
+      0.08648239961840624, 0.08109384562423287, 0.07511614686579134, 0.06757840121754752, 0.06085001218386924, 0.05553717476572938,
+      0.05096030656319595, 0.04492081001403677, 0.040715339047001385, 0.03440421101487481, 0.03494337987431218, 0.03548530166231828,
+      0.03498377693190319, 0.03448042581186913, 0.033678844072718754]
+    - [0.03805142669735279, 0.03791016010158748, 0.03781299099634196, 0.038060115607574684, 0.037704921131654266, 0.037317887450737705,
+      0.04420581311903023, 0.04796810244447264, 0.05371848046528467, 0.05985345286434127, 0.0650409317874306, 0.0708171686810564,
+      0.0786548913452188, 0.08572506178651737, 0.09110078077178899, 0.09777480827632282, 0.10310109875538401, 0.10775265217763343,
+      0.1116110852458628, 0.11658839237157524, 0.12245950899158238, 0.12629554597869025, 0.1294709805518846, 0.13138134783971242,
+      0.1308774226230861, 0.1314247935653144, 0.1308774226230849, 0.13138134783970923, 0.12947098055188952, 0.1262955459786769,
+      0.12245950899170088, 0.11658839237121912, 0.11161108524628886, 0.1077526521761066, 0.10310109875884613, 0.09777480826625012,
+      0.09110078077129848, 0.08572506177257928, 0.07865489135106055, 0.07081716864498269, 0.06504093177727581, 0.05985345293691411,
+      0.05371848082857663, 0.047968098269988525, 0.04420581117683225, 0.037317885201598296, 0.03770493141967975, 0.03806014003533485,
+      0.03781302699044041, 0.03791018408777917, 0.038051526318657776]
+    - [0.04107650589566525, 0.04140352019856231, 0.04131989536487454, 0.04124468987121034, 0.040753036817302746, 0.040027261354371575,
+      0.04687997956294232, 0.050972416133601234, 0.055808356027372004, 0.0623952897653964, 0.06907196990149038, 0.07536250794075955,
+      0.08210447831129393, 0.0897850448669736, 0.09524272190057144, 0.1020561007355341, 0.10987350325321321, 0.11565829664610745,
+      0.12152141287747714, 0.1289433107344761, 0.13447165307346207, 0.1379760600711654, 0.14177443231799952, 0.14502084431777412,
+      0.14761970670530308, 0.1489006240330329, 0.14761970670530322, 0.14502084431776188, 0.1417744323180417, 0.13797606007107993,
+      0.1344716530736153, 0.1289433107341587, 0.12152141287930278, 0.11565829664390687, 0.10987350325606098, 0.10205610073182479,
+      0.0952427219483721, 0.08978504482024798, 0.0821044784131821, 0.07536250779689703, 0.06907197017748938, 0.06239528943979865,
+      0.055808355101661856, 0.0509724094289594, 0.046880011206115776, 0.04002722744383464, 0.04075299113755171, 0.041244575765891994,
+      0.04131985214017681, 0.04140346144366526, 0.041076261967473486]
+    - [0.0442161542413035, 0.044244165446169964, 0.044072339115131476, 0.04384972480342652, 0.04321431130486274, 0.042767763256664246,
+      0.04910885258285292, 0.05418592896283312, 0.058716356428789744, 0.06467798679327623, 0.07187242094974956, 0.07899361353556272,
+      0.08632757877395277, 0.09432993017677067, 0.09968357528635025, 0.10602766658211588, 0.11527969220211129, 0.12372947470108617,
+      0.13198400092032264, 0.13869979916063754, 0.14308423569137213, 0.14716023437280568, 0.15096761030560296, 0.15361770705256325,
+      0.15905460203483457, 0.1619522753076543, 0.15905460203483754, 0.15361770705255082, 0.15096761030565528, 0.14716023437258405,
+      0.14308423569194187, 0.1386997991596495, 0.13198400092015758, 0.12372947469686796, 0.11527969221378136, 0.1060276665562589,
+      0.09968357536774002, 0.09432993004579096, 0.08632757890735215, 0.07899361320280202, 0.07187242151727016, 0.06467798538953548,
+      0.05871636223261387, 0.05418593038696286, 0.04910884626217297, 0.0427676249534008, 0.04321426709515013, 0.043850254382376094,
+      0.04407240037663814, 0.04424407727676979, 0.04421680210906517]
+    - [0.04660307738641213, 0.04622417379152054, 0.04596281144884031, 0.04561563340739886, 0.044829335194797974, 0.04481372631317661,
+      0.05034787323081837, 0.05586954518953467, 0.06078472904753097, 0.0667941386584079, 0.07354847188959181, 0.08056982472197714,
+      0.08850765402259839, 0.09691663157097734, 0.10294646799177076, 0.10925434572889244, 0.11868832354794928, 0.12903659495571979,
+      0.13829084558948207, 0.1442003915647582, 0.14873061644927887, 0.15339556113037858, 0.15711448268570616, 0.15924169710971142,
+      0.16338712791967472, 0.16579013806356543, 0.16338712791967053, 0.15924169710973105, 0.15711448268563222, 0.1533955611306459,
+      0.148730616448624, 0.14420039156668696, 0.13829084558012883, 0.12903659497264017, 0.1186883235150912, 0.10925434578482822,
+      0.10294646785183803, 0.09691663178508325, 0.08850765342019166, 0.08056982581991787, 0.07354847005258944, 0.0667941424571397,
+      0.060784717114069554, 0.05586955790449042, 0.05034781156479459, 0.04481415740024894, 0.04482951597402903, 0.04561465682899264,
+      0.045962744332180096, 0.046224528002418844, 0.046602088145335334]
+    - [0.047307228686635755, 0.04728801019960508, 0.04678065674789504, 0.046421506889992685, 0.04574485307471634, 0.04449852357707626,
+      0.05103474487926658, 0.05657699514564968, 0.06140122915941082, 0.06734735942033722, 0.07390652174141951, 0.08101345400187476,
+      0.0883763059732888, 0.09776680176922073, 0.1048716022897146, 0.11090132147504449, 0.12048237776257974, 0.1318965497490909,
+      0.14101948393087177, 0.14631972932504367, 0.15162572153483803, 0.1556850447313114, 0.15987301901310166, 0.1628267799159282,
+      0.16515807513628364, 0.16671303422890138, 0.16515807513618302, 0.16282677991635633, 0.15987301901157208, 0.15568504473617556,
+      0.15162572152084433, 0.14631972936189316, 0.1410194838411451, 0.1318965499530536, 0.12048237732504317, 0.11090132237085723,
+      0.10487160051690844, 0.09776680520835812, 0.08837629932143563, 0.08101346706632159, 0.07390649513650441, 0.0673474168074735,
+      0.06140109590004448, 0.05657732827950978, 0.05103387573048329, 0.044500680276951164, 0.04574706994653493, 0.04641323425374941,
+      0.046780662308571704, 0.04729075675391772, 0.0472996316914147]
   residuals:
-    curvature_1_m: [null, null, null, null, null, -0.09261, 9.24, -10.11, -18.87, -25.01, -20.79, -8.795, -0.09227, 4.396,
-      10.65, 16.75, 18.39, 2.519, -1.695, -0.4882, 0.2768, 1.441, 0.001733, -0.5263, 0.4101, -1.454e-13, -0.4101, 0.5263,
-      -0.001733, -1.441, -0.2768, 0.4882, 1.695, -2.519, -18.39, -16.75, -10.65, -4.396, 0.09227, 8.795, 20.79, 25.01, 18.87,
-      10.11, -9.24, 0.09261, null, null, null, null, null, null, -1.008, 1.524, 9.152, -0.3372, -16.4, -26.89, -29.38, -25.1,
-      -12.79, -3.552, 1.562, 3.936, 7.513, 12.11, 15.64, -0.7085, 0.8651, -0.7076, 0.3107, -0.01167, 0.06986, -0.1555, 1.058,
-      -7.226, 3.005e-13, 7.226, -1.058, 0.1555, -0.06986, 0.01167, -0.3107, 0.7076, -0.8651, 0.7085, -15.64, -12.11, -7.513,
-      -3.936, -1.562, 3.552, 12.79, 25.1, 29.38, 26.89, 16.4, 0.3372, -9.152, -1.524, 1.008, null, 0.4568, 11.15, -8.126,
-      -23.74, -28.99, -28.4, -24.46, -16.45, -3.09, 2.509, 3.613, 2.873, 3.181, 6.518, 8.788, 16.45, -3.597, 2.064, -0.4936,
-      0.3164, -0.2233, 0.06227, -0.06097, -0.3593, 0.5933, -3.184e-14, -0.5933, 0.3593, 0.06097, -0.06227, 0.2233, -0.3164,
-      0.4936, -2.064, 3.597, -16.45, -8.788, -6.518, -3.181, -2.873, -3.613, -2.509, 3.09, 16.45, 24.46, 28.4, 28.99, 23.74,
-      8.126, -11.15, -0.4568, -14.13, -17.12, -24.12, -24.52, -20.87, -15.68, -6.012, 7.326, 6.812, 4.473, 2.174, 0.9156,
-      -0.02034, 2.678, 7.969, -2.057, -0.7261, 3.264, -0.4572, 0.1928, 0.03399, -0.03093, 0.05277, 0.1015, -0.3601, -2.184e-13,
-      0.3601, -0.1015, -0.05277, 0.03093, -0.03399, -0.1928, 0.4572, -3.264, 0.7261, 2.057, -7.969, -2.678, 0.02034, -0.9156,
-      -2.174, -4.473, -6.812, -7.326, 6.012, 15.68, 20.87, 24.52, 24.12, 17.12, 14.13, -22.24, -22.58, -15.73, -11.45, -7.412,
-      2.161, 11.14, 9.308, 4.704, 1.286, 0.6458, -0.4656, -1.528, 0.6978, 9.964, -4.065, 0.2795, 3.408, -0.4611, 0.2718, -0.2817,
-      0.05447, -0.02781, 0.004103, 0.1512, 2.338e-13, -0.1512, -0.004103, 0.02781, -0.05447, 0.2817, -0.2718, 0.4611, -3.408,
-      -0.2795, 4.065, -9.964, -0.6978, 1.528, 0.4656, -0.6458, -1.286, -4.704, -9.308, -11.14, -2.161, 7.412, 11.45, 15.73,
-      22.58, 22.24, -13.62, -9.16, -4.649, -1.309, 2.556, 9.163, 10.88, 4.049, 0.6934, -0.3241, 0.004407, -0.5454, -1.126,
-      0.6108, 11.34, -1.873, -0.2883, 2.27, -1.66, 0.3282, 0.2267, -0.05836, 0.06566, -0.08893, -0.04947, 4.319e-13, 0.04947,
-      0.08893, -0.06566, 0.05836, -0.2267, -0.3282, 1.66, -2.27, 0.2883, 1.873, -11.34, -0.6108, 1.126, 0.5454, -0.004407,
-      0.3241, -0.6934, -4.049, -10.88, -9.163, -2.556, 1.309, 4.649, 9.16, 13.62, -3.559, -1.086, -0.1315, -0.5682, 5.149,
-      7.745, 3.841, 0.01927, -0.3114, -0.2796, 0.4958, -0.2545, -0.7061, 0.5999, 9.953, -2.135, -0.7754, 0.9886, 1.983, -2.946,
-      0.08687, 0.1131, -0.1731, 0.09259, 0.04492, -4.392e-14, -0.04492, -0.09259, 0.1731, -0.1131, -0.08687, 2.946, -1.983,
-      -0.9886, 0.7754, 2.135, -9.953, -0.5999, 0.7061, 0.2545, -0.4958, 0.2796, 0.3114, -0.01927, -3.841, -7.745, -5.149,
-      0.5682, 0.1315, 1.086, 3.559, -0.3218, -0.8371, -1.793, 1.423, 3.657, 5.051, -0.003702, -0.4381, 0.2988, -0.02996, 0.07832,
-      -0.1984, -0.6448, 0.3371, 5.154, -4.191, 1.714, -0.5523, -0.1729, 1.516, -2.174, 0.2465, 0.2028, -0.07862, -0.04439,
-      1.697e-13, 0.04439, 0.07862, -0.2028, -0.2465, 2.174, -1.516, 0.1729, 0.5523, -1.714, 4.191, -5.154, -0.3371, 0.6448,
-      0.1984, -0.07832, 0.02996, -0.2988, 0.4381, 0.003702, -5.051, -3.657, -1.423, 1.793, 0.8371, 0.3218, -0.9219, -1.976,
-      -1.838, 1.267, 2.712, 2.301, -0.3893, 0.2491, -0.1438, 0.07695, -0.06567, 0.07334, -0.4786, 0.328, 0.0169, 8.863, -5.142,
-      5.756, -2.25, 0.2826, 1.522, -2.373, -0.1706, 0.1351, 0.01487, 5.287e-14, -0.01487, -0.1351, 0.1706, 2.373, -1.522,
-      -0.2826, 2.25, -5.756, 5.142, -8.863, -0.0169, -0.328, 0.4786, -0.07334, 0.06567, -0.07695, 0.1438, -0.2491, 0.3893,
-      -2.301, -2.712, -1.267, 1.838, 1.976, 0.9219, -1.459, -2.765, -0.02252, 1.423, 2.587, 0.5042, -0.2758, 0.2695, -0.2199,
-      0.1905, -0.2014, 0.2933, -0.3791, 0.5306, -1.255, 2.74, -4.794, -0.08595, 4.727, -4.0, -0.4575, 0.7726, 0.459, -0.2206,
-      0.0625, 3.063e-13, -0.0625, 0.2206, -0.459, -0.7726, 0.4575, 4.0, -4.727, 0.08595, 4.794, -2.74, 1.255, -0.5306, 0.3791,
-      -0.2933, 0.2014, -0.1905, 0.2199, -0.2695, 0.2758, -0.5042, -2.587, -1.423, 0.02252, 2.765, 1.459, -2.687, -4.022, -0.6193,
-      1.31, 2.126, -0.1832, 0.06868, -0.02707, -0.04366, 0.1413, -0.2404, 0.3555, -0.839, 0.7539, -0.3477, -0.03481, 6.064,
-      -0.6983, -0.2399, 1.156, 0.4881, -0.7156, -0.7145, -0.004553, -0.04105, -3.178e-14, 0.04105, 0.004553, 0.7145, 0.7156,
-      -0.4881, -1.156, 0.2399, 0.6983, -6.064, 0.03481, 0.3477, -0.7539, 0.839, -0.3555, 0.2404, -0.1413, 0.04366, 0.02707,
-      -0.06868, 0.1832, -2.126, -1.31, 0.6193, 4.022, 2.687, -0.6153, -0.1668, 0.5227, 1.223, 1.185, -0.2586, 0.1451, -0.1695,
-      -0.00375, 0.1274, -0.1515, 0.2492, -1.556, 0.6484, 0.1135, -0.2869, -0.02463, 5.926, -0.9153, -0.5481, -0.2081, 1.007,
-      0.9087, 0.3146, -0.002874, -9.849e-14, 0.002874, -0.3146, -0.9087, -1.007, 0.2081, 0.5481, 0.9153, -5.926, 0.02463,
-      0.2869, -0.1135, -0.6484, 1.556, -0.2492, 0.1515, -0.1274, 0.00375, 0.1695, -0.1451, 0.2586, -1.185, -1.223, -0.5227,
-      0.1668, 0.6153, -0.7027, -0.6774, -0.0788, -0.2513, 1.109, -0.1314, -0.06575, 0.1994, -0.1967, 0.2155, -0.3357, 0.3841,
-      -1.416, 0.5291, 0.08599, 0.08088, -0.2509, -0.1004, 2.474, 5.921, -1.27, -1.536, -0.7617, -0.3013, 0.05663, 7.377e-14,
-      -0.05663, 0.3013, 0.7617, 1.536, 1.27, -5.921, -2.474, 0.1004, 0.2509, -0.08088, -0.08599, -0.5291, 1.416, -0.3841,
-      0.3357, -0.2155, 0.1967, -0.1994, 0.06575, 0.1314, -1.109, 0.2513, 0.0788, 0.6774, 0.7027, -0.4962, 0.3689, 0.1496,
-      0.02857, 0.9161, -0.1028, -0.09671, 0.2646, -0.2656, 0.287, -0.2586, 0.6256, -0.7803, 0.3331, -0.08142, -0.04862, 0.1869,
-      -0.1947, -0.5526, -0.2208, 0.727, 0.969, 1.435, -0.1393, -0.0112, -2.147e-14, 0.0112, 0.1393, -1.435, -0.969, -0.727,
-      0.2208, 0.5526, 0.1947, -0.1869, 0.04862, 0.08142, -0.3331, 0.7803, -0.6256, 0.2586, -0.287, 0.2656, -0.2646, 0.09671,
-      0.1028, -0.9161, -0.02857, -0.1496, -0.3689, 0.4962, -0.6967, -0.05378, 0.2673, -0.1343, 0.4378, -0.2149, 0.1133, -0.03226,
-      -0.2012, 0.234, -0.4353, 0.4603, -0.4724, 0.1678, 0.3348, -0.1441, -0.01517, 0.1455, 0.261, -0.1053, -0.3235, -0.4941,
-      -0.3558, 0.1379, 0.07588, -2.302e-13, -0.07588, -0.1379, 0.3558, 0.4941, 0.3235, 0.1053, -0.261, -0.1455, 0.01517, 0.1441,
-      -0.3348, -0.1678, 0.4724, -0.4603, 0.4353, -0.234, 0.2012, 0.03226, -0.1133, 0.2149, -0.4378, 0.1343, -0.2673, 0.05378,
-      0.6967, -0.4599, 0.2191, 0.3209, -0.3462, 0.494, -0.1715, -0.02157, 0.04715, 0.04529, 0.05973, -0.1275, 0.2738, -0.3945,
-      0.1632, -0.04729, 0.01538, -0.0337, -0.02078, -0.1012, 0.05422, 0.09624, 0.1263, 0.08475, -0.04282, -0.05328, -3.158e-13,
-      0.05328, 0.04282, -0.08475, -0.1263, -0.09624, -0.05422, 0.1012, 0.02078, 0.0337, -0.01538, 0.04729, -0.1632, 0.3945,
-      -0.2738, 0.1275, -0.05973, -0.04529, -0.04715, 0.02157, 0.1715, -0.494, 0.3462, -0.3209, -0.2191, 0.4599, -0.2126, 0.2085,
-      0.08738, -0.3134, 0.3455, -0.1748, 0.0698, -0.01425, -0.01532, 9.831e-05, 0.006227, 0.01626, -0.02389, 0.01746, -0.01842,
-      0.07529, -0.08044, 0.07585, -0.0558, 0.04591, -0.03874, 0.005044, -0.01671, 0.01286, -0.003068, 1.759e-12, 0.003068,
-      -0.01286, 0.01671, -0.005044, 0.03874, -0.04591, 0.0558, -0.07585, 0.08044, -0.07529, 0.01842, -0.01746, 0.02389, -0.01626,
-      -0.006225, -0.0001008, 0.01533, 0.01424, -0.06979, 0.1748, -0.3458, 0.3132, -0.08396, -0.1998, 0.2009]
-    speed_m_s: [3.324e-06, -9.085e-08, -2.48e-06, 2.927e-06, -2.494e-06, 2.114e-05, -1.039e-05, 6.768e-06, 2.103e-05, -5.129e-05,
-      0.000129, -0.0001371, 9.413e-05, -2.234e-05, 2.291e-05, -5.378e-05, 0.001618, -0.0001642, 4.83e-05, 2.561e-05, -4.29e-05,
-      9.718e-05, -0.0003799, 0.0003071, -7.011e-05, 1.384e-05, -7.011e-05, 0.0003071, -0.0003799, 9.718e-05, -4.29e-05, 2.561e-05,
-      4.83e-05, -0.0001642, 0.001618, -5.378e-05, 2.291e-05, -2.234e-05, 9.413e-05, -0.0001371, 0.000129, -5.129e-05, 2.103e-05,
-      6.768e-06, -1.039e-05, 2.114e-05, -2.494e-06, 2.927e-06, -2.48e-06, -9.085e-08, 3.324e-06, -1.881e-05, -2.517e-06, 4.265e-05,
-      -1.884e-05, 6.07e-06, -5.935e-06, -4.594e-05, -6.411e-05, 0.000317, -0.0003973, -3.105e-05, 2.337e-05, -1.784e-05, 2.31e-07,
-      -0.0001447, 0.001475, -0.001598, 0.0001105, -0.0001871, 0.0001144, -6.188e-05, 5.035e-06, 5.185e-05, -0.0008848, 0.0006087,
-      3.464e-05, 0.0006087, -0.0008848, 5.185e-05, 5.035e-06, -6.188e-05, 0.0001144, -0.0001871, 0.0001105, -0.001598, 0.001475,
-      -0.0001447, 2.31e-07, -1.784e-05, 2.337e-05, -3.105e-05, -0.0003973, 0.000317, -6.411e-05, -4.594e-05, -5.935e-06, 6.07e-06,
-      -1.884e-05, 4.265e-05, -2.517e-06, -1.881e-05, 4.701e-05, 9.524e-06, -2.823e-05, -4.036e-05, -8.35e-06, -1.849e-05,
-      4.103e-05, 0.0001291, -0.0009027, 6.588e-05, 7.408e-05, -4.338e-05, 5.568e-05, -0.0001058, 0.0001315, 0.003784, -0.001968,
-      0.001415, -0.0001294, 8.845e-05, -2.961e-05, 4.878e-05, -4.06e-05, 2.614e-05, -0.0001449, -0.0001411, -0.0001449, 2.614e-05,
-      -4.06e-05, 4.878e-05, -2.961e-05, 8.845e-05, -0.0001294, 0.001415, -0.001968, 0.003784, 0.0001315, -0.0001058, 5.568e-05,
-      -4.338e-05, 7.408e-05, 6.588e-05, -0.0009027, 0.0001291, 4.103e-05, -1.849e-05, -8.35e-06, -4.036e-05, -2.823e-05, 9.524e-06,
-      4.701e-05, -5.221e-05, -5.441e-05, -1.513e-05, 8.827e-05, 3.166e-05, 7.38e-06, 5.839e-05, -0.0008387, 4.162e-05, 1.345e-05,
-      -5.841e-06, -3.461e-05, 7.133e-05, -9.414e-05, 0.001086, -0.0001244, -7.916e-05, 0.002984, -0.0001357, 0.0001282, -0.0001342,
-      -3.83e-05, 8.953e-06, 8.173e-05, 0.0002032, 0.0001452, 0.0002032, 8.173e-05, 8.953e-06, -3.83e-05, -0.0001342, 0.0001282,
-      -0.0001357, 0.002984, -7.916e-05, -0.0001244, 0.001086, -9.414e-05, 7.133e-05, -3.461e-05, -5.841e-06, 1.345e-05, 4.162e-05,
-      -0.0008387, 5.839e-05, 7.38e-06, 3.166e-05, 8.827e-05, -1.513e-05, -5.441e-05, -5.221e-05, 2.88e-05, 7.556e-05, 6.712e-05,
-      -5.439e-05, -0.0001172, 8.6e-05, -0.0001088, 3.775e-05, 5.906e-05, -2.565e-05, 1.105e-05, -3.794e-05, 4.374e-05, -0.0001149,
-      0.001335, -0.0007316, -3.625e-05, 0.003842, -0.0005528, 0.0006928, 0.000111, 9.779e-05, 5.926e-05, -0.0002386, -0.0009928,
-      -0.001309, -0.0009928, -0.0002386, 5.926e-05, 9.779e-05, 0.000111, 0.0006928, -0.0005528, 0.003842, -3.625e-05, -0.0007316,
-      0.001335, -0.0001149, 4.374e-05, -3.794e-05, 1.105e-05, -2.565e-05, 5.906e-05, 3.775e-05, -0.0001088, 8.6e-05, -0.0001172,
-      -5.439e-05, 6.712e-05, 7.556e-05, 2.88e-05, 1.494e-05, -6.219e-05, -7.418e-05, -3.536e-05, 0.0001129, 4.476e-05, -0.0003838,
-      0.0001522, -7.244e-05, -1.183e-05, 1.634e-05, 1.847e-06, 2.408e-05, -8.208e-05, 0.0005581, 4.497e-05, -0.002469, 0.003445,
-      -0.003564, -6.725e-05, -3.891e-05, -0.0005563, -0.001038, 0.004399, 0.003722, 0.003457, 0.003722, 0.004399, -0.001038,
-      -0.0005563, -3.891e-05, -6.725e-05, -0.003564, 0.003445, -0.002469, 4.497e-05, 0.0005581, -8.208e-05, 2.408e-05, 1.847e-06,
-      1.634e-05, -1.183e-05, -7.244e-05, 0.0001522, -0.0003838, 4.476e-05, 0.0001129, -3.536e-05, -7.418e-05, -6.219e-05,
-      1.494e-05, -4.42e-05, 8.6e-06, 1.599e-05, 0.0001126, -6.563e-05, -4.588e-05, 7.17e-05, -1.824e-05, -2.815e-05, 6.567e-05,
-      -5.394e-05, 2.708e-05, -3.285e-05, 5.017e-05, -0.0001237, 0.0004357, -0.00657, -2.244e-06, 0.005689, -0.002892, 8.914e-05,
-      0.0006811, 0.0001136, -0.0006159, -0.0008317, -0.0009385, -0.0008317, -0.0006159, 0.0001136, 0.0006811, 8.914e-05, -0.002892,
-      0.005689, -2.244e-06, -0.00657, 0.0004357, -0.0001237, 5.017e-05, -3.285e-05, 2.708e-05, -5.394e-05, 6.567e-05, -2.815e-05,
-      -1.824e-05, 7.17e-05, -4.588e-05, -6.563e-05, 0.0001126, 1.599e-05, 8.6e-06, -4.42e-05, 3.821e-05, -3.477e-06, 2.874e-05,
-      -0.0001142, 0.0001327, -0.0002836, 0.000105, -4.79e-05, 1.736e-05, -2.493e-05, 1.496e-05, 8.41e-06, -5.436e-05, 0.0001197,
-      -0.0002128, 0.006077, 1.28e-05, -0.006715, -0.0007189, 0.005236, -0.004088, -0.000302, 0.0001856, 0.0007464, 0.001094,
-      0.00107, 0.001094, 0.0007464, 0.0001856, -0.000302, -0.004088, 0.005236, -0.0007189, -0.006715, 1.28e-05, 0.006077,
-      -0.0002128, 0.0001197, -5.436e-05, 8.41e-06, 1.496e-05, -2.493e-05, 1.736e-05, -4.79e-05, 0.000105, -0.0002836, 0.0001327,
-      -0.0001142, 2.874e-05, -3.477e-06, 3.821e-05, -1.336e-06, -2.246e-05, 7.166e-05, -3.431e-05, 7.973e-05, -0.0001442,
-      0.0001244, -9.287e-05, 9.373e-05, -7.803e-05, 5.998e-05, -2.826e-05, -1.494e-05, 4.771e-05, -2.262e-06, -0.002123, 0.00339,
-      0.002959, 0.004285, -0.0003194, 0.00508, -0.008491, -0.004209, -0.001024, -3.104e-05, -5.618e-05, -3.104e-05, -0.001024,
-      -0.004209, -0.008491, 0.00508, -0.0003194, 0.004285, 0.002959, 0.00339, -0.002123, -2.262e-06, 4.771e-05, -1.494e-05,
-      -2.826e-05, 5.998e-05, -7.803e-05, 9.373e-05, -9.287e-05, 0.0001244, -0.0001442, 7.973e-05, -3.431e-05, 7.166e-05, -2.246e-05,
-      -1.336e-06, -1.68e-05, -3.814e-05, -7.996e-05, 4.786e-05, -3.9e-05, -1.974e-06, 8.2e-05, -9.358e-05, 8.189e-05, -9.124e-05,
-      8.046e-05, -7.314e-05, 4.021e-05, -4.358e-05, 0.0001252, -0.001188, 0.000876, -8.153e-05, 0.0006651, -0.0001154, 0.00206,
-      0.006729, 0.01137, -0.01281, -0.01116, -0.01116, -0.01116, -0.01281, 0.01137, 0.006729, 0.00206, -0.0001154, 0.0006651,
-      -8.153e-05, 0.000876, -0.001188, 0.0001252, -4.358e-05, 4.021e-05, -7.314e-05, 8.046e-05, -9.124e-05, 8.189e-05, -9.358e-05,
-      8.2e-05, -1.974e-06, -3.9e-05, 4.785e-05, -7.996e-05, -3.814e-05, -1.68e-05, 2.308e-05, 0.0001706, 3.502e-06, 9.666e-05,
-      -0.0001064, 8.186e-05, -6.123e-05, -5.598e-07, 3.726e-05, -6.376e-05, 0.0001155, -0.0001091, 0.0001067, -9.13e-05, 8.74e-05,
-      -8.775e-05, -0.001901, 4.981e-05, -8.657e-05, -9.239e-05, 2.51e-05, -3.973e-05, -0.001225, 0.0001214, 0.0001843, 6.898e-05,
-      0.0001843, 0.0001214, -0.001225, -3.973e-05, 2.51e-05, -9.239e-05, -8.657e-05, 4.981e-05, -0.001901, -8.775e-05, 8.74e-05,
-      -9.13e-05, 0.0001067, -0.0001091, 0.0001155, -6.376e-05, 3.726e-05, -5.598e-07, -6.123e-05, 8.186e-05, -0.0001064, 9.666e-05,
-      3.503e-06, 0.0001706, 2.308e-05, -1.816e-05, -0.0001736, -5.698e-05, 2.19e-05, -0.0001095, 0.0001042, -7.722e-05, 7.728e-05,
-      1.954e-05, -9.174e-05, 5.442e-05, -0.0001049, 9.377e-05, -9.695e-05, 6.84e-05, 5.873e-05, 6.931e-05, -0.001316, 0.0002212,
-      0.0003075, -2.82e-05, 8.937e-05, 0.0001773, 0.0001428, 0.000477, 0.00159, 0.000477, 0.0001428, 0.0001773, 8.937e-05,
-      -2.82e-05, 0.0003075, 0.0002212, -0.001316, 6.931e-05, 5.873e-05, 6.84e-05, -9.695e-05, 9.377e-05, -0.0001049, 5.442e-05,
-      -9.174e-05, 1.954e-05, 7.728e-05, -7.722e-05, 0.0001042, -0.0001095, 2.19e-05, -5.698e-05, -0.0001736, -1.814e-05, 4.446e-07,
-      0.0001069, 5.99e-06, 0.0001796, -0.0002353, 0.000106, -1.166e-05, -5.335e-05, 4.173e-05, -1.728e-05, 0.0001078, -5.834e-05,
-      0.0001685, -0.0001456, 5.636e-05, -8.12e-05, 3.29e-05, 2.034e-05, -0.0006081, -0.001657, -5.531e-05, -0.0005439, -0.0004387,
-      -0.001271, -0.0001466, -0.0001395, -0.0001466, -0.001271, -0.0004387, -0.0005439, -5.531e-05, -0.001657, -0.0006081,
-      2.034e-05, 3.29e-05, -8.12e-05, 5.636e-05, -0.0001456, 0.0001685, -5.834e-05, 0.0001078, -1.728e-05, 4.173e-05, -5.335e-05,
-      -1.166e-05, 0.000106, -0.0002353, 0.0001796, 5.996e-06, 0.0001069, 4.251e-07, 7.371e-06, -5.172e-05, -5.457e-05, 6.584e-05,
-      -0.0003083, 0.0001061, -1.525e-05, -9.0e-05, 9.676e-05, -0.0001053, -2.845e-05, -0.0001133, 0.0001178, -6.399e-05, 8.092e-05,
-      1.044e-05, -4.17e-05, 8.199e-05, 0.0001033, -3.778e-05, 0.0001443, 8.197e-05, 0.00142, -0.0001457, -0.0004788, 2.261e-05,
-      -0.0004788, -0.0001457, 0.00142, 8.197e-05, 0.0001443, -3.778e-05, 0.0001033, 8.199e-05, -4.17e-05, 1.044e-05, 8.092e-05,
-      -6.399e-05, 0.0001178, -0.0001133, -2.845e-05, -0.0001053, 9.676e-05, -9.0e-05, -1.525e-05, 0.0001061, -0.0003083, 6.584e-05,
-      -5.458e-05, -5.173e-05, 7.404e-06, -1.132e-05, 2.66e-05, -3.196e-05, 0.0001046, -0.0005359, 0.0001156, -5.337e-05, 4.453e-06,
-      7.751e-05, -4.092e-05, 0.00021, -6.399e-05, -4.014e-05, 3.672e-05, -0.0001215, 4.775e-05, 1.448e-05, -6.569e-05, -0.0001394,
-      0.0002153, -0.0001026, -0.0001114, 1.674e-05, 0.001026, 0.001535, 0.003331, 0.001535, 0.001026, 1.674e-05, -0.0001114,
-      -0.0001026, 0.0002153, -0.0001394, -6.569e-05, 1.448e-05, 4.775e-05, -0.0001215, 3.672e-05, -4.014e-05, -6.399e-05,
-      0.00021, -4.092e-05, 7.751e-05, 4.453e-06, -5.337e-05, 0.0001156, -0.0005359, 0.0001046, -3.195e-05, 2.664e-05, -1.137e-05,
-      9.138e-06, 1.047e-05, -1.893e-05, 0.0001008, -0.0009282, 9.303e-05, 7.781e-06, -1.852e-06, -3.82e-05, -1.138e-05, 2.373e-06,
-      -4.127e-05, 0.000116, -2.94e-05, 5.904e-05, -8.664e-05, 0.0001096, -6.084e-05, 0.0001543, -5.376e-05, 1.593e-05, 7.373e-05,
-      2.362e-05, -9.993e-05, -6.458e-05, 6.664e-05, -6.458e-05, -9.993e-05, 2.362e-05, 7.373e-05, 1.593e-05, -5.376e-05, 0.0001543,
-      -6.084e-05, 0.0001096, -8.664e-05, 5.904e-05, -2.94e-05, 0.000116, -4.127e-05, 2.373e-06, -1.138e-05, -3.82e-05, -1.852e-06,
-      7.781e-06, 9.303e-05, -0.0009282, 0.0001008, -1.894e-05, 1.044e-05, 9.176e-06, -3.979e-06, 4.314e-07, -2.845e-05, 9.014e-05,
-      -0.000695, 0.0001027, -3.92e-05, 9.43e-06, -1.274e-05, 4.046e-05, -7.398e-05, 8.901e-05, -0.0001116, 9.162e-05, -4.489e-05,
-      -2.596e-05, 2.286e-05, -3.434e-05, 4.117e-05, -6.63e-05, 3.983e-05, -5.146e-05, 2.812e-05, -2.823e-05, 5.857e-06, -4.461e-06,
-      5.857e-06, -2.823e-05, 2.812e-05, -5.146e-05, 3.983e-05, -6.63e-05, 4.117e-05, -3.434e-05, 2.286e-05, -2.596e-05, -4.489e-05,
-      9.162e-05, -0.0001116, 8.901e-05, -7.398e-05, 4.046e-05, -1.274e-05, 9.431e-06, -3.92e-05, 0.0001028, -0.0006949, 9.015e-05,
-      -2.851e-05, 5.052e-07, -4.007e-06]
+    curvature_1_m: [null, null, null, null, null, -0.1345, 11.3, -8.248, -18.21, -24.88, -21.36, -9.136, -0.08744, 4.508,
+      10.66, 17.03, 18.75, 2.122, -1.672, -0.5454, 0.3341, 1.584, -0.01072, -0.5072, 0.3907, -8.682e-14, -0.3907, 0.5072,
+      0.01072, -1.584, -0.3341, 0.5454, 1.672, -2.122, -18.75, -17.03, -10.66, -4.508, 0.08744, 9.136, 21.36, 24.88, 18.21,
+      8.248, -11.3, 0.1345, null, null, null, null, null, null, -1.29, 0.8017, 7.355, -0.1244, -16.45, -27.28, -30.15, -26.16,
+      -14.12, -4.445, 0.8215, 3.212, 6.535, 11.4, 15.84, -0.8385, 0.8773, -0.6843, 0.2078, 0.06761, 0.02535, -0.157, 1.006,
+      -7.253, 7.297e-14, 7.253, -1.006, 0.157, -0.02535, -0.06761, -0.2078, 0.6843, -0.8773, 0.8385, -15.84, -11.4, -6.535,
+      -3.212, -0.8215, 4.445, 14.12, 26.16, 30.15, 27.28, 16.45, 0.1244, -7.355, -0.8017, 1.29, null, 0.4641, 12.5, -6.412,
+      -22.97, -28.92, -28.68, -24.86, -17.64, -3.752, 2.222, 3.402, 2.589, 2.711, 5.962, 8.467, 16.77, -4.417, 1.462, -0.4944,
+      0.2744, -0.05214, 0.05921, -0.04004, -0.3655, 0.5969, 2.923e-14, -0.5969, 0.3655, 0.04004, -0.05921, 0.05214, -0.2744,
+      0.4944, -1.462, 4.417, -16.77, -8.467, -5.962, -2.711, -2.589, -3.402, -2.222, 3.752, 17.64, 24.86, 28.68, 28.92, 22.97,
+      6.412, -12.5, -0.4641, -11.57, -21.17, -23.33, -24.19, -20.63, -15.47, -7.167, 7.209, 7.19, 4.779, 2.368, 1.057, -0.1621,
+      2.592, 8.21, -1.831, -0.5888, 3.348, -0.4066, 0.2109, -0.252, -0.04219, -0.01097, 0.1136, -0.344, 1.468e-13, 0.344,
+      -0.1136, 0.01097, 0.04219, 0.252, -0.2109, 0.4066, -3.348, 0.5888, 1.831, -8.21, -2.592, 0.1621, -1.057, -2.368, -4.779,
+      -7.19, -7.209, 7.167, 15.47, 20.63, 24.19, 23.33, 21.17, 11.57, -21.42, -22.04, -15.34, -11.03, -7.066, 0.9809, 10.83,
+      9.896, 5.034, 1.508, 0.7036, -0.3434, -1.677, 0.6942, 9.693, -4.56, 0.03083, 2.487, -1.525, 0.3793, 0.08592, 0.07274,
+      0.1021, -0.06333, 0.1261, -1.133e-13, -0.1261, 0.06333, -0.1021, -0.07274, -0.08592, -0.3793, 1.525, -2.487, -0.03083,
+      4.56, -9.693, -0.6942, 1.677, 0.3434, -0.7036, -1.508, -5.034, -9.896, -10.83, -0.9809, 7.066, 11.03, 15.34, 22.04,
+      21.42, -13.45, -9.123, -4.368, -1.134, 0.7419, 8.574, 11.15, 4.22, 0.781, -0.2917, -0.1179, -0.4958, -1.409, 0.5341,
+      9.019, -4.859, -1.073, 0.8664, 3.062, -0.562, 0.1741, -0.1877, -0.02203, 0.001058, -0.0138, -2.126e-13, 0.0138, -0.001058,
+      0.02203, 0.1877, -0.1741, 0.562, -3.062, -0.8664, 1.073, 4.859, -9.019, -0.5341, 1.409, 0.4958, 0.1179, 0.2917, -0.781,
+      -4.22, -11.15, -8.574, -0.7419, 1.134, 4.368, 9.123, 13.45, -3.482, -1.028, -0.07072, -0.6538, 4.448, 7.119, 4.033,
+      0.07718, -0.4075, -0.25, 0.4806, -0.18, -1.049, 0.5118, 5.95, -0.09903, -3.015, 0.1754, 1.301, -2.712, 0.3606, 0.09007,
+      -0.1365, 0.03815, -0.02166, 2.869e-14, 0.02166, -0.03815, 0.1365, -0.09007, -0.3606, 2.712, -1.301, -0.1754, 3.015,
+      0.09903, -5.95, -0.5118, 1.049, 0.18, -0.4806, 0.25, 0.4075, -0.07718, -4.033, -7.119, -4.448, 0.6538, 0.07072, 1.028,
+      3.482, -0.2439, -0.7911, -1.837, 0.7309, 3.157, 4.702, -0.002608, -0.4995, 0.3449, -0.0214, 0.02667, -0.1166, -0.9701,
+      0.4133, 2.355, -4.518, 0.6485, -2.275, 0.2279, 1.61, -2.133, 0.2744, 0.1297, 0.03921, 0.04609, -1.759e-13, -0.04609,
+      -0.03921, -0.1297, -0.2744, 2.133, -1.61, -0.2279, 2.275, -0.6485, 4.518, -2.355, -0.4133, 0.9701, 0.1166, -0.02667,
+      0.0214, -0.3449, 0.4995, 0.002608, -4.702, -3.157, -0.7309, 1.837, 0.7911, 0.2439, -0.7475, -1.852, -2.981, 0.9093,
+      2.378, 2.923, -0.3364, 0.2504, -0.1387, 0.103, -0.1479, 0.2395, -0.7461, 0.6486, -0.2501, 4.721, -7.335, 0.7617, -4.301,
+      -0.2336, 3.304, -0.5107, -0.01099, -0.2129, -0.07969, -2.577e-13, 0.07969, 0.2129, 0.01099, 0.5107, -3.304, 0.2336,
+      4.301, -0.7617, 7.335, -4.721, 0.2501, -0.6486, 0.7461, -0.2395, 0.1479, -0.103, 0.1387, -0.2504, 0.3364, -2.923, -2.378,
+      -0.9093, 2.981, 1.852, 0.7475, -1.658, -2.932, -1.218, 0.715, 1.92, 0.8078, -0.2709, 0.1959, -0.2177, 0.2037, -0.2712,
+      0.4024, -0.9033, 0.6674, -0.2139, -0.2145, 7.251, -7.288, 0.7061, 1.57, -3.069, 0.01603, 0.2886, 0.3255, 0.1291, -1.058e-13,
+      -0.1291, -0.3255, -0.2886, -0.01603, 3.069, -1.57, -0.7061, 7.288, -7.251, 0.2145, 0.2139, -0.6674, 0.9033, -0.4024,
+      0.2712, -0.2037, 0.2177, -0.1959, 0.2709, -0.8078, -1.92, -0.715, 1.218, 2.932, 1.658, -2.748, -0.4606, 0.4538, 0.968,
+      1.476, -0.1616, -0.04159, 0.03238, -0.05922, 0.2173, -0.2152, 0.3283, -1.413, 0.5364, 0.3374, -0.704, 1.665, -4.757,
+      -0.5524, -0.4473, 0.3437, 0.2412, -0.4181, -0.5466, -0.1184, -5.596e-14, 0.1184, 0.5466, 0.4181, -0.2412, -0.3437, 0.4473,
+      0.5524, 4.757, -1.665, 0.704, -0.3374, -0.5364, 1.413, -0.3283, 0.2152, -0.2173, 0.05922, -0.03238, 0.04159, 0.1616,
+      -1.476, -0.968, -0.4538, 0.4606, 2.748, 0.05957, -4.665, -1.224, 0.1342, 1.916, -0.2612, 0.1143, 0.008875, -0.134, 0.03409,
+      -0.2189, 0.2902, -1.445, 0.5418, 0.1928, -0.003509, -0.2704, 2.354, 7.201, -3.789, 0.6302, -0.009728, 0.6769, 0.5962,
+      0.1298, 8.047e-14, -0.1298, -0.5962, -0.6769, 0.009728, -0.6302, 3.789, -7.201, -2.354, 0.2704, 0.003509, -0.1928, -0.5418,
+      1.445, -0.2902, 0.2189, -0.03409, 0.134, -0.008876, -0.1142, 0.2613, -1.916, -0.1342, 1.224, 4.665, -0.05956, -0.7405,
+      0.0666, -0.1315, 1.056, 1.815, -0.138, 0.1442, -0.2384, 0.1982, 0.2494, -0.2237, 0.4032, -1.083, 0.512, 0.02253, -0.07603,
+      0.09976, -0.7245, -0.1076, 3.206, -1.92, -0.8283, -0.6911, -0.705, 0.03612, 1.979e-13, -0.03612, 0.705, 0.6911, 0.8283,
+      1.92, -3.206, 0.1076, 0.7245, -0.09976, 0.07603, -0.02253, -0.512, 1.083, -0.4032, 0.2237, -0.2494, -0.1982, 0.2384,
+      -0.1442, 0.138, -1.815, -1.056, 0.1314, -0.06662, 0.7405, -1.32, -0.5411, 0.2519, 0.01364, 1.313, -0.2396, -0.1096,
+      0.3995, -0.5577, 0.122, -0.2807, 0.5718, -0.5681, 0.2059, 0.013, -0.06773, 0.1258, 0.2553, -0.1291, -0.326, 0.6898,
+      1.525, 0.7157, 0.6628, -0.2821, -2.304e-14, 0.2821, -0.6628, -0.7157, -1.525, -0.6898, 0.326, 0.1291, -0.2553, -0.1258,
+      0.06773, -0.013, -0.2059, 0.5681, -0.5718, 0.2807, -0.122, 0.5577, -0.3995, 0.1096, 0.2396, -1.313, -0.01358, -0.2518,
+      0.5411, 1.32, -0.3836, -0.2688, 0.07304, 0.1397, 0.8564, -0.09881, 0.01888, -0.02003, 0.1441, 0.211, -0.2707, 0.277,
+      -0.3506, 0.02106, 0.4362, -0.2029, -0.005611, -0.04568, 0.1199, -0.03188, -0.3251, -0.4163, -0.4446, -0.3, 0.1667, -3.62e-14,
+      -0.1667, 0.3, 0.4446, 0.4163, 0.3251, 0.03188, -0.1199, 0.04568, 0.005611, 0.2029, -0.4362, -0.02106, 0.3506, -0.277,
+      0.2707, -0.211, -0.1441, 0.02003, -0.01887, 0.09881, -0.8564, -0.1398, -0.07313, 0.2687, 0.3835, -0.4594, 0.03353, 0.2995,
+      -0.07665, 0.2165, -0.1171, -0.04625, 0.06064, -0.1308, 0.06687, -0.1773, 0.305, -0.3335, 0.07843, 0.02108, -0.04327,
+      0.0386, -0.02533, -0.06359, 0.05379, 0.0787, 0.101, 0.1287, 0.0782, -0.05603, -1.511e-13, 0.05603, -0.0782, -0.1287,
+      -0.101, -0.0787, -0.05379, 0.06359, 0.02533, -0.0386, 0.04327, -0.02108, -0.07843, 0.3335, -0.305, 0.1773, -0.06687,
+      0.1308, -0.06064, 0.04626, 0.1171, -0.2165, 0.0767, -0.2994, -0.03343, 0.4595, -0.2871, 0.07716, 0.281, -0.1049, 0.07114,
+      -0.006033, -0.04722, 0.06577, -0.05635, 0.08703, -0.1147, 0.1437, -0.1085, 0.04906, -0.02757, 0.07453, -0.0669, 0.04652,
+      -0.03091, 0.02782, -0.02662, 0.001222, -0.01866, 0.000375, -0.003489, -6.787e-12, 0.003489, -0.000375, 0.01866, -0.001222,
+      0.02662, -0.02782, 0.03091, -0.04652, 0.0669, -0.07453, 0.02757, -0.04906, 0.1085, -0.1437, 0.1147, -0.08702, 0.05633,
+      -0.06572, 0.0471, 0.006244, -0.07117, 0.1028, -0.2674, -0.07957, 0.2779]
+    speed_m_s: [4.062e-06, 5.513e-08, -2.839e-06, 2.923e-06, -3.322e-06, 2.26e-05, -1.203e-05, 8.176e-06, 1.896e-05, -4.531e-05,
+      0.0001468, -0.000184, 6.982e-05, 3.501e-06, -5.64e-06, -2.229e-05, 0.001815, -0.0002876, 2.552e-05, 3.335e-05, -3.469e-05,
+      7.505e-05, -0.0005711, 0.0002889, -4.901e-05, 5.637e-06, -4.901e-05, 0.0002889, -0.0005711, 7.505e-05, -3.469e-05, 3.335e-05,
+      2.552e-05, -0.0002876, 0.001815, -2.229e-05, -5.64e-06, 3.501e-06, 6.982e-05, -0.000184, 0.0001468, -4.531e-05, 1.896e-05,
+      8.176e-06, -1.203e-05, 2.26e-05, -3.322e-06, 2.923e-06, -2.839e-06, 5.513e-08, 4.062e-06, -2.401e-05, -2.567e-06, 4.082e-05,
+      -1.153e-05, -9.023e-07, -5.217e-06, -4.372e-05, -4.954e-05, 0.000378, -0.0002878, -5.578e-05, 3.448e-05, -2.013e-05,
+      -9.471e-06, -0.0001182, 0.001584, -0.001639, 8.596e-05, -0.0003299, 7.467e-05, -3.179e-05, 7.595e-06, 4.324e-05, -0.0008536,
+      0.0005037, 2.469e-05, 0.0005037, -0.0008536, 4.324e-05, 7.595e-06, -3.179e-05, 7.467e-05, -0.0003299, 8.596e-05, -0.001639,
+      0.001584, -0.0001182, -9.471e-06, -2.013e-05, 3.448e-05, -5.578e-05, -0.0002878, 0.000378, -4.954e-05, -4.372e-05, -5.217e-06,
+      -9.023e-07, -1.153e-05, 4.082e-05, -2.567e-06, -2.401e-05, 5.787e-05, 8.484e-06, -2.404e-05, -4.744e-05, -3.019e-06,
+      1.966e-06, 1.222e-05, 0.0001705, -0.0009242, 4.748e-05, 8.13e-05, -4.088e-05, 5.087e-05, -9.871e-05, 0.0001198, 0.003685,
+      -0.002042, 0.001861, -9.765e-05, 0.0001029, -6.768e-05, 5.828e-06, -4.294e-05, 1.68e-05, -0.0002089, -0.0002548, -0.0002089,
+      1.68e-05, -4.294e-05, 5.828e-06, -6.768e-05, 0.0001029, -9.765e-05, 0.001861, -0.002042, 0.003685, 0.0001198, -9.871e-05,
+      5.087e-05, -4.088e-05, 8.13e-05, 4.748e-05, -0.0009242, 0.0001705, 1.222e-05, 1.966e-06, -3.019e-06, -4.744e-05, -2.404e-05,
+      8.484e-06, 5.787e-05, -6.218e-05, -5.245e-05, -2.068e-05, 8.992e-05, 3.519e-05, -4.264e-05, 9.737e-05, -0.0008721, -1.032e-06,
+      2.732e-05, -6.52e-06, -3.508e-05, 7.053e-05, -8.165e-05, 0.0009198, -4.522e-05, -5.94e-05, 0.003477, -0.0003551, 0.0003661,
+      -3.008e-05, 2.843e-05, 6.349e-05, 1.057e-05, 0.0001414, 0.0001116, 0.0001414, 1.057e-05, 6.349e-05, 2.843e-05, -3.008e-05,
+      0.0003661, -0.0003551, 0.003477, -5.94e-05, -4.522e-05, 0.0009198, -8.165e-05, 7.053e-05, -3.508e-05, -6.52e-06, 2.732e-05,
+      -1.032e-06, -0.0008721, 9.737e-05, -4.264e-05, 3.519e-05, 8.992e-05, -2.068e-05, -5.245e-05, -6.218e-05, 3.417e-05,
+      7.492e-05, 7.24e-05, -5.394e-05, -0.0001985, 0.00012, -0.0001086, -8.279e-06, 9.867e-05, -3.135e-05, 4.139e-06, -2.661e-05,
+      2.592e-05, -9.555e-05, 0.001113, -0.000606, -0.0006149, 0.002858, -0.002918, -1.858e-05, 0.0001981, -1.49e-05, -5.249e-05,
+      5.766e-05, -3.324e-05, -1.63e-05, -3.324e-05, 5.766e-05, -5.249e-05, -1.49e-05, 0.0001981, -1.858e-05, -0.002918, 0.002858,
+      -0.0006149, -0.000606, 0.001113, -9.555e-05, 2.592e-05, -2.661e-05, 4.139e-06, -3.135e-05, 9.867e-05, -8.279e-06, -0.0001086,
+      0.00012, -0.0001985, -5.394e-05, 7.24e-05, 7.492e-05, 3.417e-05, 1.195e-05, -6.503e-05, -7.721e-05, -4.087e-05, 0.0002696,
+      1.993e-05, -0.0004438, 0.0002647, -5.704e-05, -2.833e-05, 2.867e-05, -3.781e-06, 1.905e-05, -6.117e-05, 0.000214, 4.982e-05,
+      -0.004586, 3.745e-05, 0.004445, -0.002099, -9.015e-05, -4.703e-05, -6.14e-05, -0.0001721, -0.0003339, -0.000382, -0.0003339,
+      -0.0001721, -6.14e-05, -4.703e-05, -9.015e-05, -0.002099, 0.004445, 3.745e-05, -0.004586, 4.982e-05, 0.000214, -6.117e-05,
+      1.905e-05, -3.781e-06, 2.867e-05, -2.833e-05, -5.704e-05, 0.0002647, -0.0004438, 1.993e-05, 0.0002696, -4.087e-05, -7.721e-05,
+      -6.503e-05, 1.195e-05, -4.114e-05, 5.983e-06, 4.124e-05, 9.551e-05, -6.506e-05, -2.09e-05, 2.024e-05, 2.59e-05, -3.657e-05,
+      6.728e-05, -5.389e-05, 2.508e-05, -2.304e-05, 4.253e-05, -0.0007306, 0.005552, -0.01123, -0.006261, 7.229e-05, -0.004776,
+      0.0001132, 0.001747, 0.00193, 0.001104, 0.000571, 0.0003215, 0.000571, 0.001104, 0.00193, 0.001747, 0.0001132, -0.004776,
+      7.229e-05, -0.006261, -0.01123, 0.005552, -0.0007306, 4.253e-05, -2.304e-05, 2.508e-05, -5.389e-05, 6.728e-05, -3.657e-05,
+      2.59e-05, 2.024e-05, -2.09e-05, -6.506e-05, 9.551e-05, 4.124e-05, 5.983e-06, -4.113e-05, 3.532e-05, 8.454e-06, -1.65e-05,
+      -7.031e-05, 9.969e-05, -0.0003357, 8.511e-05, -2.955e-05, -5.599e-06, -8.609e-06, 8.228e-06, 3.484e-06, -4.197e-05,
+      0.0001075, -0.0007701, 0.001277, 0.002776, 0.004012, -0.0049, 0.002534, -0.006037, -0.001029, 1.569e-05, -1.128e-05,
+      3.048e-05, 5.616e-05, 3.048e-05, -1.128e-05, 1.569e-05, -0.001029, -0.006037, 0.002534, -0.0049, 0.004012, 0.002776,
+      0.001277, -0.0007701, 0.0001075, -4.197e-05, 3.484e-06, 8.228e-06, -8.609e-06, -5.599e-06, -2.955e-05, 8.511e-05, -0.0003357,
+      9.969e-05, -7.031e-05, -1.65e-05, 8.454e-06, 3.532e-05, 1.265e-06, -6.969e-05, 9.248e-05, -6.933e-05, 8.689e-05, -0.0005077,
+      0.0001082, -9.113e-05, 8.781e-05, -7.999e-05, 6.618e-05, -4.293e-05, -8.735e-06, 5.789e-05, -4.942e-05, -0.002775, 0.0003655,
+      8.663e-05, 3.972e-05, -8.847e-05, 0.005823, -0.01077, -0.007555, -0.005083, -0.00304, -0.002112, -0.00304, -0.005083,
+      -0.007555, -0.01077, 0.005823, -8.847e-05, 3.972e-05, 8.663e-05, 0.0003655, -0.002775, -4.942e-05, 5.789e-05, -8.735e-06,
+      -4.293e-05, 6.618e-05, -7.999e-05, 8.781e-05, -9.113e-05, 0.0001082, -0.0005077, 8.689e-05, -6.933e-05, 9.248e-05, -6.969e-05,
+      1.265e-06, -1.723e-05, 9.028e-05, -6.771e-06, 4.097e-05, 6.658e-06, -8.691e-05, 0.0001169, -9.962e-05, 9.701e-05, -8.587e-05,
+      9.505e-05, -7.919e-05, 5.649e-05, -4.437e-05, 0.0001849, -0.0004375, -0.003471, -2.174e-05, -5.014e-05, 0.001291, -1.795e-06,
+      0.00262, 0.005447, 0.009336, 0.01292, -0.01302, 0.01292, 0.009336, 0.005447, 0.00262, -1.795e-06, 0.001291, -5.014e-05,
+      -2.174e-05, -0.003471, -0.0004375, 0.0001849, -4.437e-05, 5.649e-05, -7.919e-05, 9.505e-05, -8.587e-05, 9.701e-05, -9.962e-05,
+      0.0001169, -8.691e-05, 6.658e-06, 4.097e-05, -6.771e-06, 9.028e-05, -1.723e-05, 2.69e-05, -0.0001031, -0.0001028, 2.199e-05,
+      -5.435e-05, 4.799e-05, -1.901e-05, 1.277e-06, 2.367e-05, -8.969e-05, 6.026e-05, -6.673e-05, 4.471e-05, -3.257e-05, -1.204e-06,
+      0.0001535, -0.0007328, 0.0001706, 5.269e-05, -8.548e-05, -0.0001085, 0.0007435, -5.7e-06, -0.001565, -8.403e-05, 6.703e-05,
+      -8.403e-05, -0.001565, -5.7e-06, 0.0007435, -0.0001085, -8.548e-05, 5.269e-05, 0.0001706, -0.0007328, 0.0001535, -1.204e-06,
+      -3.257e-05, 4.471e-05, -6.673e-05, 6.026e-05, -8.969e-05, 2.367e-05, 1.277e-06, -1.901e-05, 4.799e-05, -5.435e-05, 2.199e-05,
+      -0.0001028, -0.0001031, 2.69e-05, -1.646e-05, 0.0007281, 8.473e-05, 0.0001888, -0.0001879, 8.975e-05, -5.304e-05, -2.776e-06,
+      2.378e-05, 3.819e-05, 4.676e-05, -4.044e-05, 3.467e-05, -5.18e-05, 2.961e-05, -3.823e-05, 6.834e-05, -0.0007447, -0.001833,
+      0.0005325, 0.0001592, -7.536e-05, 3.695e-05, 0.0006285, 0.001183, 0.001918, 0.001183, 0.0006285, 3.695e-05, -7.536e-05,
+      0.0001592, 0.0005325, -0.001833, -0.0007447, 6.834e-05, -3.823e-05, 2.961e-05, -5.18e-05, 3.467e-05, -4.044e-05, 4.676e-05,
+      3.819e-05, 2.378e-05, -2.776e-06, -5.304e-05, 8.975e-05, -0.0001879, 0.0001888, 8.473e-05, 0.0007281, -1.644e-05, -1.457e-05,
+      -9.563e-05, -9.413e-05, 1.626e-05, -0.0003027, 9.816e-05, -7.02e-05, 9.958e-05, -4.235e-05, -0.000115, 3.728e-06, -9.019e-06,
+      0.0002298, -0.0001043, 6.043e-05, -4.484e-06, -2.323e-05, 0.0001384, 2.424e-05, -0.0006311, -0.0001065, -0.0007377,
+      -0.00147, -0.001643, -0.0007416, 4.209e-05, -0.0007416, -0.001643, -0.00147, -0.0007377, -0.0001065, -0.0006311, 2.424e-05,
+      0.0001384, -2.323e-05, -4.484e-06, 6.043e-05, -0.0001043, 0.0002298, -9.019e-06, 3.728e-06, -0.000115, -4.235e-05, 9.958e-05,
+      -7.02e-05, 9.816e-05, -0.0003027, 1.626e-05, -9.414e-05, -9.564e-05, -1.459e-05, 3.739e-05, 5.839e-05, 2.166e-05, 0.0001716,
+      -0.0004589, 9.855e-05, 4.642e-07, -0.0001325, 0.0003677, 8.237e-05, 7.408e-06, -0.0001254, 5.605e-05, -4.842e-06, -9.505e-06,
+      2.044e-05, -2.983e-05, -1.04e-05, -2.632e-05, 2.883e-05, 0.0004704, 0.0005391, 0.001032, 0.001985, -0.003352, -0.001817,
+      -0.003352, 0.001985, 0.001032, 0.0005391, 0.0004704, 2.883e-05, -2.632e-05, -1.04e-05, -2.983e-05, 2.044e-05, -9.505e-06,
+      -4.842e-06, 5.605e-05, -0.0001254, 7.408e-06, 8.237e-05, 0.0003677, -0.0001325, 4.637e-07, 9.855e-05, -0.0004589, 0.0001716,
+      2.168e-05, 5.839e-05, 3.743e-05, -3.99e-05, -1.689e-05, -5.734e-05, 5.737e-05, -0.0005727, 6.044e-05, -3.284e-05, 3.375e-05,
+      -7.397e-05, -5.877e-05, 2.562e-05, 5.251e-05, -8.977e-05, 7.378e-05, -0.0002219, 5.93e-05, 1.138e-05, -2.415e-05, -6.932e-05,
+      7.649e-05, -5.481e-05, -0.0001021, -6.505e-05, -1.877e-05, 0.0004602, 0.002704, 0.0004602, -1.877e-05, -6.505e-05, -0.0001021,
+      -5.481e-05, 7.649e-05, -6.932e-05, -2.415e-05, 1.138e-05, 5.93e-05, -0.0002219, 7.378e-05, -8.977e-05, 5.251e-05, 2.562e-05,
+      -5.877e-05, -7.397e-05, 3.375e-05, -3.285e-05, 6.045e-05, -0.0005726, 5.738e-05, -5.739e-05, -1.689e-05, -3.995e-05,
+      2.148e-05, 1.803e-05, -6.478e-06, 9.603e-05, -0.000677, 5.78e-05, 4.619e-05, -3.792e-05, 5.451e-05, -1.947e-05, 7.285e-05,
+      -0.0001083, 0.0001529, -2.181e-06, 2.698e-05, -6.514e-05, 6.975e-05, -3.269e-05, 0.0002188, -3.972e-05, 1.164e-05, 4.324e-05,
+      0.0001005, -0.0001113, 1.302e-05, 2.239e-05, 1.302e-05, -0.0001113, 0.0001005, 4.324e-05, 1.164e-05, -3.972e-05, 0.0002188,
+      -3.269e-05, 6.975e-05, -6.514e-05, 2.698e-05, -2.181e-06, 0.0001529, -0.0001083, 7.285e-05, -1.947e-05, 5.451e-05, -3.792e-05,
+      4.619e-05, 5.779e-05, -0.0006771, 9.601e-05, -6.424e-06, 1.802e-05, 2.152e-05, -5.931e-06, 1.99e-06, -3.378e-05, 8.598e-05,
+      -0.0001717, 4.778e-05, 1.513e-05, -3.583e-05, 2.881e-05, -4.67e-05, 5.106e-05, -5.215e-05, 3.861e-06, 2.023e-05, -5.004e-06,
+      -3.714e-05, 8.707e-06, -6.426e-06, 1.792e-05, -5.136e-05, 3.144e-05, -4.437e-05, 1.368e-05, -1.163e-05, -2.028e-05,
+      1.848e-05, -2.028e-05, -1.163e-05, 1.368e-05, -4.437e-05, 3.144e-05, -5.136e-05, 1.792e-05, -6.426e-06, 8.707e-06, -3.714e-05,
+      -5.003e-06, 2.023e-05, 3.862e-06, -5.216e-05, 5.106e-05, -4.671e-05, 2.883e-05, -3.586e-05, 1.519e-05, 4.769e-05, -0.0001736,
+      8.621e-05, -3.415e-05, 2.209e-06, -5.98e-06]

@@ -8,11 +8,11 @@ payload_mass_kg: 0.0
 payload_offset_m: 0.0
 payload_coupling: 1.0            # no payload (Table S2 samples #1-#4 carry none), so phi does not enter (docs/model.md "Payload")
 resonance_hz: 160.0             # Table S2: 143-190 Hz; kb = m (2 pi f)^2 = 65.7 N/m (docs/model.md: not 1.4 N/m)
-damping_ratio: 0.17477370932460157  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown zeta of the laminate, a lightly damped polymer body
-actuator_coefficient_n_per_v: -2.484338362129511e-05  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); negative so bias<0 turns left; 6.2 mN at 250 V swings the arch 0.69 mm (Fig. S1F: <= ~2 mm)
-arch_rest_height_m: 0.010729173241369964  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown Arc_h0, the arched body below its 15 mm half length
+damping_ratio: 0.17349082311778802  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown zeta of the laminate, a lightly damped polymer body
+actuator_coefficient_n_per_v: -2.5105421671717313e-05  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); negative so bias<0 turns left; 6.2 mN at 250 V swings the arch 0.69 mm (Fig. S1F: <= ~2 mm)
+arch_rest_height_m: 0.010729612757141982  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown Arc_h0, the arched body below its 15 mm half length
 arch_half_length_m: 0.015       # Arc_l = half of the 30 mm body length (symbol list)
-leg_height_m: 0.003363485699212386  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown Leg_z: folded PI legs of a few mm
+leg_height_m: 0.0033726797850087  # fitted to Table S4 with the hop bounded (fit_model, docs/model.md); unknown Leg_z: folded PI legs of a few mm
 pad_forward_m: 0.00966          # Table S2 structure parameter y = 9.66 mm, read as the pad's distance ahead of the CG
 pad_lateral_m: 0.004            # Table S2 structure parameter x = 4 mm, read as each pad's offset from the centre line
 rear_forward_m: 0.013           # unknown: rear legs near the tail of the 30 mm body, 13 mm behind the CG

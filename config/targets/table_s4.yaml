@@ -16,6 +16,9 @@ trends: {speed_falls_with_bias: true, radius_falls_with_bias: true}
 # height swings by at most ~2 mm; the pitch and roll are "very small" (Section 6), so the robot skips over the
 # ground rather than flying: the feet rise at most 0.5 mm.
 limits: {arch_stroke_mm: 2.0, hop_height_mm: 0.5}
+# Fig. S11 / Section 6: the experiments' square drive moves the robot faster than the simulations' sine of the
+# same Vpp: checked straight (bias 0) and at the best-a_r bias, which these biases are the candidates for.
+square_faster_than_sine: {biases_v: [0.0, -75.0, -100.0, -150.0]}
 seconds: 2.0            # simulated per point (320 drive periods); the first quarter is discarded as transient
 substrates:             # preset name (config/substrates) -> measured speed during the turn and turning radius
   paper: {speed_mm_s: 139.0, turn_radius_mm: 28.0}

@@ -17,6 +17,9 @@ monotone_payloads_kg: [0.5e-3, 1.0e-3, 2.0e-3]
 # "the resonance frequencies ... with payloads from 0 to 2.5 grams ... between 380 to 420 Hz": the arch's
 # loaded resonance (RobotParams.loaded_resonance_hz) over the payloads above must stay inside this range.
 resonance_range_hz: [380.0, 420.0]
+# Table S2: the robots are driven at resonance, so with the board's payload the speed against drive frequency
+# peaks there: at these ratios of the loaded resonance it must stay below the speed at it.
+frequency_peak: {payload_mass_kg: 1.66e-3, ratios: [0.6, 0.75, 1.25, 1.5]}
 # As for the tethered robot (config/targets/table_s4.yaml, docs/model.md "Vertical motion").
 limits: {arch_stroke_mm: 2.0, hop_height_mm: 0.5}
 # The gait must not depend on the time step: this robot hops every drive cycle, and at some parameters the step
