@@ -251,29 +251,24 @@ class Objective:
                     biases.append(0.0)
                     frequencies.append(ratio * loaded.loaded_resonance_hz)
         square = drive.get('waveform', 'square') == 'square'
-        chunks = [(np.array(rows[i::self.jobs]), biases[i::self.jobs], frequencies[i::self.jobs])
-                  for i in range(self.jobs)]
-        runs = [(chunk, self.robot.body_length_m, drive['vpp'], chunk_frequencies, chunk_biases, square,
-                 self.seconds) for chunk, chunk_biases, chunk_frequencies in chunks if len(chunk)]
-        mapper = self.executor.map if self.executor else map
-        # Rows are dealt round-robin to the jobs (neighbouring rows cost alike), then put back in order.
-        chunk_gaits = list(mapper(_measure, runs))
-        gaits = [chunk_gaits[i % len(runs)][i // len(runs)] for i in range(len(rows))]
+        gaits = self._run(rows, frequencies, biases, square, DEFAULT_DT)
         peak_rows = len(self.peak[1]) if self.peak else 0
         per_candidate = len(self.turn_substrates) * len(self.biases) + len(self.payload_masses) + peak_rows
         turns = len(self.turn_substrates) * len(self.biases)
         candidates_run = len(rows) // per_candidate
         fine_gaits, sine_gaits = [], []
         if STEP_CHECK in self.targets and self.payload_masses:
-            fine_gaits = self._rerun(rows, frequencies, biases, mapper, square, float(self.targets[STEP_CHECK]['dt_s']),
-                                     [c * per_candidate + turns + i for c in range(candidates_run)
-                                      for i in range(len(self.payload_masses))])
+            picked = [c * per_candidate + turns + i for c in range(candidates_run)
+                      for i in range(len(self.payload_masses))]
+            fine_gaits = self._run([rows[i] for i in picked], [frequencies[i] for i in picked],
+                                   [biases[i] for i in picked], square, float(self.targets[STEP_CHECK]['dt_s']))
         sine_biases = [float(b) for b in (self.targets.get(SINE_CHECK) or {}).get('biases_v') or []]
         columns = [list(self.biases).index(b) for b in sine_biases]
         if columns:
-            sine_gaits = self._rerun(rows, frequencies, biases, mapper, False, DEFAULT_DT,
-                                     [c * per_candidate + s * len(self.biases) + j for c in range(candidates_run)
-                                      for s in range(len(self.turn_substrates)) for j in columns])
+            picked = [c * per_candidate + s * len(self.biases) + j for c in range(candidates_run)
+                      for s in range(len(self.turn_substrates)) for j in columns]
+            sine_gaits = self._run([rows[i] for i in picked], [frequencies[i] for i in picked],
+                                   [biases[i] for i in picked], False, DEFAULT_DT)
         results = []
         for c in range(len(candidates)):
             block = gaits[c * per_candidate:(c + 1) * per_candidate]
@@ -293,15 +288,15 @@ class Objective:
             results.append(result)
         return results
 
-    def _rerun(self, rows, frequencies, biases, mapper, square, dt, picked):
-        """The gaits of simulate's rows `picked` run again with another waveform (square: bool) or step dt."""
-        picked_rows = np.array([rows[i] for i in picked])
-        picked_frequencies, picked_biases = [frequencies[i] for i in picked], [biases[i] for i in picked]
-        runs = [(picked_rows[j::self.jobs], self.robot.body_length_m, self.targets['drive']['vpp'],
-                 picked_frequencies[j::self.jobs], picked_biases[j::self.jobs], square, self.seconds, None, dt)
-                for j in range(self.jobs) if len(picked_rows[j::self.jobs])]
-        chunk_gaits = list(mapper(_measure, runs))
-        return [chunk_gaits[i % len(runs)][i // len(runs)] for i in range(len(picked))]
+    def _run(self, rows, frequencies, biases, square, dt):
+        """The gaits of parameter rows at their drive frequencies and biases (square: bool, step dt), in order.
+        Rows are dealt round-robin to the jobs (neighbouring rows cost alike), then put back in order."""
+        rows = np.array(rows)
+        runs = [(rows[j::self.jobs], self.robot.body_length_m, self.targets['drive']['vpp'], frequencies[j::self.jobs],
+                 biases[j::self.jobs], square, self.seconds, None, dt)
+                for j in range(self.jobs) if len(rows[j::self.jobs])]
+        chunk_gaits = list((self.executor.map if self.executor else map)(_measure, runs))
+        return [chunk_gaits[i % len(runs)][i // len(runs)] for i in range(len(rows))]
 
     def payload_residuals(self, gaits, robot) -> dict:
         """The payload entry of a report: per payload its speed (BL/s), direction, loaded resonance and, where
