@@ -26,7 +26,11 @@ are driven there): with that payload, bias 0, the speed at each ratio times the 
 the speed at the resonance (TREND_COST per squared log ratio above it). `step_check` ({dt_s}) asks the payload
 points' gaits not to depend on the time step: each is simulated again at dt_s (finer than the shipped
 gait.DEFAULT_DT) and the squared log ratio of the two speeds costs LIMIT_COST (a robot that hops every drive
-cycle can have gait attractors the step selects between; docs/model.md "Time step").
+cycle can have gait attractors the step selects between; docs/model.md "Time step"). `perturbation_check`
+({relative, copies}) asks them to be periodic, not chaotic: each is simulated again `copies` times with the drive
+force (actuator_coefficient_n_per_v) changed by k * relative (k = 1..copies, e.g. 1e-9), which a periodic gait does
+not notice and a chaotic one answers with a different speed; the squared log ratio to the unchanged speed costs
+LIMIT_COST (docs/model.md "The hopping robot: chaos").
 `square_faster_than_sine` ({biases_v}) runs every substrate again under a sine of the same Vpp at those biases
 and asks the square wave to be the faster (Fig. S11, Section 6: the experiments' square drive against the
 simulations' sine) straight (bias 0) and at the best-a_r bias when it is among them (TREND_COST per squared log
@@ -64,6 +68,8 @@ INTERIOR_BEST_COST = 0.5  # best a_r at the grid's edge: the peak is not where t
 LIMIT_COST = 10.0  # per squared log ratio over a vertical-motion limit: exceeding a limit by 37 % costs 1
 TREND_COST = 4.0   # per summed squared log ratio of growth against a trend: 28 % growth in one step costs 0.25
 MIN_STEP_CHECK_DT = 1e-7  # s: a step_check finer than this would take hours per generation
+MAX_PERTURBATION = 1e-3  # relative: a larger change of the drive is a different robot, not a perturbation
+MAX_PERTURBED_COPIES = 8
 
 
 def _wanted_direction(bias):
@@ -151,6 +157,14 @@ def load_targets(path) -> dict:
                                  '(finer than the shipped step)')
             if 'payloads' not in targets:
                 raise ValueError(f'{STEP_CHECK} checks the payload points: the targets have none')
+        if PERTURBATION_CHECK in targets:
+            relative = float(targets[PERTURBATION_CHECK]['relative'])
+            copies = int(targets[PERTURBATION_CHECK]['copies'])
+            if not (0 < relative <= MAX_PERTURBATION and 1 <= copies <= MAX_PERTURBED_COPIES):
+                raise ValueError(f'{PERTURBATION_CHECK}: relative in (0, {MAX_PERTURBATION:g}] and copies in '
+                                 f'1..{MAX_PERTURBED_COPIES}')
+            if 'payloads' not in targets:
+                raise ValueError(f'{PERTURBATION_CHECK} checks the payload points: the targets have none')
         if SINE_CHECK in targets:
             sine_biases = [float(b) for b in targets[SINE_CHECK]['biases_v']]
             if not set(sine_biases) <= {float(b) for b in targets.get('bias_grid_v') or []}:
@@ -173,6 +187,7 @@ def _drive_problem(vpp, freq_hz, biases):
 PAYLOADS = 'payloads'
 FREQUENCY_PEAK = 'frequency_peak'
 STEP_CHECK = 'step_check'
+PERTURBATION_CHECK = 'perturbation_check'
 SINE_CHECK = 'square_faster_than_sine'
 
 
@@ -197,6 +212,10 @@ class Objective:
         peak = targets.get(FREQUENCY_PEAK)
         # (payload mass, [1.0, ratios...]): the resonance itself first, then the frequencies that must be slower.
         self.peak = (float(peak['payload_mass_kg']), [1.0] + [float(r) for r in peak['ratios']]) if peak else None
+        perturbation = targets.get(PERTURBATION_CHECK)
+        # The relative changes of the drive force the payload points are run again with.
+        self.perturbations = ([k * float(perturbation['relative']) for k in range(1, int(perturbation['copies']) + 1)]
+                              if perturbation else [])
         # Fitted values: ('robot', field) or (substrate name, field), in the order of x.
         self.names = [('robot', field) for field in targets['parameters']]
         bounds = [targets['parameters'][field] for field in targets['parameters']]
@@ -232,22 +251,26 @@ class Objective:
         """candidates (S, n_params) -> per candidate {substrate: gait dicts over the bias grid, PAYLOADS: gait
         dicts over the payload masses (with the candidate robot carrying each)}."""
         drive = self.targets['drive']
-        rows, biases, frequencies = [], [], []
+        rows, biases, frequencies, perturbed_rows = [], [], [], []
         for values in candidates:
             robot, substrates = self.presets_for(values)
+            payload_ground = substrates.get(self.targets.get('payload_substrate'))
             for name in self.turn_substrates:
                 for bias in self.biases:
                     rows.append(params_row(robot, substrates[name]))
                     biases.append(bias)
             for mass in self.payload_masses:
-                rows.append(params_row(dataclasses.replace(robot, payload_mass_kg=mass),
-                                       substrates[self.targets['payload_substrate']]))
+                loaded = dataclasses.replace(robot, payload_mass_kg=mass)
+                rows.append(params_row(loaded, payload_ground))
                 biases.append(0.0)
+                perturbed_rows += [params_row(dataclasses.replace(
+                    loaded, actuator_coefficient_n_per_v=loaded.actuator_coefficient_n_per_v * (1.0 + change)),
+                    payload_ground) for change in self.perturbations]
             frequencies += [drive['freq_hz']] * (len(rows) - len(frequencies))
             if self.peak:
                 loaded = dataclasses.replace(robot, payload_mass_kg=self.peak[0])
                 for ratio in self.peak[1]:
-                    rows.append(params_row(loaded, substrates[self.targets['payload_substrate']]))
+                    rows.append(params_row(loaded, payload_ground))
                     biases.append(0.0)
                     frequencies.append(ratio * loaded.loaded_resonance_hz)
         square = drive.get('waveform', 'square') == 'square'
@@ -262,6 +285,8 @@ class Objective:
                       for i in range(len(self.payload_masses))]
             fine_gaits = self._run([rows[i] for i in picked], [frequencies[i] for i in picked],
                                    [biases[i] for i in picked], square, float(self.targets[STEP_CHECK]['dt_s']))
+        perturbed_gaits = self._run(perturbed_rows, [drive['freq_hz']] * len(perturbed_rows),
+                                    [0.0] * len(perturbed_rows), square, DEFAULT_DT) if perturbed_rows else []
         sine_biases = [float(b) for b in (self.targets.get(SINE_CHECK) or {}).get('biases_v') or []]
         columns = [list(self.biases).index(b) for b in sine_biases]
         if columns:
@@ -280,6 +305,10 @@ class Objective:
                 result[FREQUENCY_PEAK] = block[per_candidate - peak_rows:]
             if fine_gaits:
                 result[STEP_CHECK] = fine_gaits[c * len(self.payload_masses):(c + 1) * len(self.payload_masses)]
+            if perturbed_gaits:
+                copies, masses = len(self.perturbations), len(self.payload_masses)
+                mine = perturbed_gaits[c * copies * masses:(c + 1) * copies * masses]
+                result[PERTURBATION_CHECK] = [mine[i * copies:(i + 1) * copies] for i in range(masses)]
             if sine_gaits:
                 per = len(columns) * len(self.turn_substrates)
                 mine = sine_gaits[c * per:(c + 1) * per]
@@ -351,6 +380,13 @@ class Objective:
                                 'step_error': [_ratio(s['speed_bl_s'], g['speed_bl_s']) - 1.0
                                                for s, g in zip(shipped, gaits)]}
                 continue
+            if name == PERTURBATION_CHECK:
+                shipped = by_substrate[PAYLOADS]
+                report[name] = {'relative': self.perturbations,
+                                'perturbed_speed_bl_s': [[g['speed_bl_s'] for g in copies] for copies in gaits],
+                                'perturbation_error': [[_ratio(g['speed_bl_s'], s['speed_bl_s']) - 1.0 for g in copies]
+                                                       for s, copies in zip(shipped, gaits)]}
+                continue
             if name == FREQUENCY_PEAK:
                 at_resonance = max(gaits[0]['speed_mm_s'], 1e-9)
                 report[name] = {'ratios': self.peak[1], 'speed_mm_s': [g['speed_mm_s'] for g in gaits],
@@ -397,6 +433,9 @@ class Objective:
                 continue
             if name == STEP_CHECK:
                 cost += LIMIT_COST * sum(math.log1p(e) ** 2 for e in entry['step_error'])
+                continue
+            if name == PERTURBATION_CHECK:
+                cost += LIMIT_COST * sum(math.log1p(e) ** 2 for errors in entry['perturbation_error'] for e in errors)
                 continue
             cost += WRONG_TURN_COST * entry['wrong_turns']
             if entry['best_at_edge'] and self.targets.get('best_bias_interior', False):
@@ -465,7 +504,8 @@ def fit(robot, targets, seed=1, popsize=8, maxiter=20, jobs=1, local=0):
         for name, fields in (targets.get('substrate_parameters') or {}).items():
             print(f'fit_model: refining {name} alone', file=sys.stderr, flush=True)
             only_turns = {key: value for key, value in targets.items()
-                          if key not in ('payloads', 'monotone_payloads_kg', FREQUENCY_PEAK, STEP_CHECK)}
+                          if key not in ('payloads', 'monotone_payloads_kg', FREQUENCY_PEAK, STEP_CHECK,
+                                       PERTURBATION_CHECK)}
             alone = Objective(fitted_robot, dict(only_turns, substrates={name: targets['substrates'][name]},
                                                  parameters={}, substrate_parameters={name: fields}),
                               executor, jobs, {name: fitted_substrates[name]})
@@ -492,6 +532,10 @@ def _describe(name, entry) -> str:
     if name == STEP_CHECK:
         return f'speed at {entry["dt_s"]:g} s against the shipped step: ' + ', '.join(
             f'{e:+.3f}' for e in entry['step_error'])
+    if name == PERTURBATION_CHECK:
+        largest = [max(errors, key=abs) for errors in entry['perturbation_error']]
+        return (f'speed with the drive changed by {entry["relative"][0]:g} (x1..{len(entry["relative"])}), '
+                'largest change per payload: ' + ', '.join(f'{e:+.3f}' for e in largest))
     if name == PAYLOADS:
         return ', '.join(f'{p["payload_mass_kg"] * 1e3:g} g speed {p["speed_error"]:+.3f}'
                          for p in entry['points'] if 'speed_error' in p)

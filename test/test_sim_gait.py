@@ -334,6 +334,17 @@ def test_fit_model_fits_speeds_against_payload(tmp_path):
     assert check['step_error'] == pytest.approx([s / g['speed_bl_s'] - 1.0 for s, g in zip(shipped, fine)])
     assert checked.cost_of({fit_model.STEP_CHECK: {'step_error': [math.e - 1.0, 0.0]}}) == pytest.approx(
         fit_model.LIMIT_COST)
+    # perturbation_check: every payload point again with the drive force changed by 1 and 2 times `relative`.
+    perturbed = fit_model.Objective(robot, dict(fit_model.load_targets(path),
+                                                perturbation_check={'relative': 1e-3, 'copies': 2}))
+    check = perturbed.residuals(perturbed.simulate([[]])[0], robot)[fit_model.PERTURBATION_CHECK]
+    changed = measure_grid([dataclasses.replace(robot, payload_mass_kg=m, actuator_coefficient_n_per_v=(
+        robot.actuator_coefficient_n_per_v * (1.0 + k * 1e-3))) for m in masses for k in (1, 2)],
+                           'paper', 500.0, 410.0, [0.0] * 6, seconds=0.3)
+    assert check['perturbed_speed_bl_s'] == [[g['speed_bl_s'] for g in changed[i:i + 2]] for i in (0, 2, 4)]
+    assert check['perturbation_error'][2] == pytest.approx([g['speed_bl_s'] / shipped[2] - 1.0 for g in changed[4:]])
+    assert perturbed.cost_of({fit_model.PERTURBATION_CHECK: {'perturbation_error': [[math.e - 1.0, 0.0]]}}) == (
+        pytest.approx(fit_model.LIMIT_COST))
 
 
 def test_fit_cost_asks_the_square_drive_to_be_faster_than_the_sine_straight_and_at_the_best_bias(tmp_path):
@@ -363,6 +374,18 @@ def test_a_step_check_not_finer_than_the_shipped_step_is_refused(tmp_path, step_
     path = tmp_path / 'targets.yaml'
     path.write_text(yaml.safe_dump(targets))
     with pytest.raises(ValueError, match=words):
+        fit_model.load_targets(path)
+
+
+@pytest.mark.parametrize('check', [{'relative': 0.0, 'copies': 2}, {'relative': 0.01, 'copies': 2},
+                                   {'relative': 1e-9, 'copies': 0}, {'relative': 1e-9, 'copies': 9}])
+def test_a_perturbation_check_that_is_no_small_perturbation_is_refused(tmp_path, check):
+    targets = {'drive': {'vpp': 500.0, 'freq_hz': 410.0}, 'payload_substrate': 'paper',
+               'payloads': [{'payload_mass_kg': 0.0, 'speed_bl_s': 3.4}], 'perturbation_check': check,
+               'parameters': {'damping_ratio': [0.05, 0.3]}}
+    path = tmp_path / 'targets.yaml'
+    path.write_text(yaml.safe_dump(targets))
+    with pytest.raises(ValueError, match='perturbation_check: relative in'):
         fit_model.load_targets(path)
 
 
