@@ -177,14 +177,15 @@ def test_two_threads_give_the_one_thread_result_to_the_bit():
     assert np.array_equal(states[0], states[1])
 
 
-# A robot that hops every drive cycle on a single gait: the untethered preset as fitted before the presets' refit
-# on k_t = 1e3 (commit 7c3d52c; docs/model.md "The hopping robot": 0.32 % from its dt -> 0 limit with the
-# switches located, -21 % / -66 % without). The shipped untethered preset is fitted to straight-line speeds and
-# has two gaits side by side turning at -100 V, where the step picks one, so it cannot show the convergence.
+# A robot that hops every drive cycle on a single gait, straight and turning: the untethered preset as fitted
+# before the presets' refit on k_t = 1e3 (commit 7c3d52c; docs/model.md "The hopping robot": 0.32 % from its
+# dt -> 0 limit with the switches located, -21 % / -66 % without). The shipped untethered preset hops straight
+# but not turning at -100 V with its payload, so it shows only half of the convergence.
 SINGLE_GAIT_HOPPER = {'damping_ratio': 0.4571948256640125, 'actuator_coefficient_n_per_v': -9.324164713322839e-05,
                       'arch_rest_height_m': 0.008190065423205061, 'leg_height_m': 0.0034753689335561837,
                       'payload_coupling': 0.0012551486111221366, 'resonance_hz': 412.4785375915856,
-                      'pad_forward_m': 0.005591809269230756}
+                      'pad_forward_m': 0.005591809269230756, 'pad_lateral_m': 0.006, 'rear_forward_m': 0.010,
+                      'rear_lateral_m': 0.011}
 
 
 def test_located_events_keep_the_mirror_symmetry_and_the_thread_split_to_the_bit():

@@ -289,6 +289,20 @@ def test_untethered_speed_against_payload_matches_fig_s15b(untethered_payload_sw
     assert max(g['hop_height_mm'] for g in gaits) <= 0.5 and max(g['arch_stroke_mm'] for g in gaits) <= 2.0
 
 
+def test_untethered_gaits_are_periodic_and_converged_in_the_step(untethered_payload_sweep):
+    """Every payload point of Fig. S15B's sweep is one periodic gait: the drive force changed by 1e-9 (relative)
+    keeps its speed within 1 % (the preset fitted without perturbation_check moved by 1-95 %: chaos), and a
+    quarter of the shipped step within 3 % (docs/model.md "The hopping robot: chaos")."""
+    robots, gaits = untethered_payload_sweep
+    perturbed = [dataclasses.replace(r, actuator_coefficient_n_per_v=r.actuator_coefficient_n_per_v * (1 + 1e-9))
+                 for r in robots]
+    changed = measure_grid(perturbed, 'paper', 500.0, 410.0, [0.0] * len(robots), seconds=2.0)
+    fine = measure_grid(robots, 'paper', 500.0, 410.0, [0.0] * len(robots), seconds=2.0, dt=2.5e-6)
+    for robot, gait, other, reference in zip(robots, gaits, changed, fine):
+        assert other['speed_bl_s'] == pytest.approx(gait['speed_bl_s'], rel=0.01), robot.payload_mass_kg
+        assert gait['speed_bl_s'] == pytest.approx(reference['speed_bl_s'], rel=0.03), robot.payload_mass_kg
+
+
 def test_gas_sensing_robot_walks_and_turns_at_its_resonance():
     """Table S2 sample #8 at 500 Vpp, 111 Hz on paper: straight at bias 0, left for negative bias, right for
     positive, slower than the bare tethered robot at its own resonance."""

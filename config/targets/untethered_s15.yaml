@@ -25,6 +25,9 @@ limits: {arch_stroke_mm: 2.0, hop_height_mm: 0.5}
 # The gait must not depend on the time step: this robot hops every drive cycle, and at some parameters the step
 # selects between gait attractors (docs/model.md "Time step"); each payload point is run again at this step.
 step_check: {dt_s: 2.5e-6}
+# ... nor be chaotic: with the drive force changed by 1e-9 and 2e-9 (relative) a periodic gait keeps its speed; the
+# preset fitted without this moved by up to 95 % (docs/model.md "The hopping robot: chaos").
+perturbation_check: {relative: 1.0e-9, copies: 2}
 seconds: 2.0            # simulated per point (820 drive periods); the first quarter is discarded as transient
 # Robot preset fields to fit, with bounds. Other fields keep the --robot preset's values; the ground is the
 # tethered fit's paper (the same PI pads).
@@ -37,3 +40,6 @@ parameters:
   payload_coupling: [0.0, 1.0]         # 0: the payload loads the legs only; 1: it rides the arch
   resonance_hz: [380.0, 420.0]         # the unloaded body's resonance (Fig. S15B at 0 g)
   pad_forward_m: [0.004, 0.011]        # unknown: the pads' distance ahead of the CG on the 24 mm body
+  pad_lateral_m: [0.003, 0.010]        # unknown: the pads' half spacing on the 22 mm wide body
+  rear_forward_m: [0.005, 0.012]       # unknown: the rear feet's distance behind the CG
+  rear_lateral_m: [0.004, 0.011]       # unknown: the rear feet's half spacing
