@@ -30,7 +30,11 @@ cycle can have gait attractors the step selects between; docs/model.md "Time ste
 ({relative, copies}) asks them to be periodic, not chaotic: each is simulated again `copies` times with the drive
 force (actuator_coefficient_n_per_v) changed by k * relative (k = 1..copies, e.g. 1e-9), which a periodic gait does
 not notice and a chaotic one answers with a different speed; the squared log ratio to the unchanged speed costs
-LIMIT_COST (docs/model.md "The hopping robot: chaos").
+LIMIT_COST (docs/model.md "The hopping robot: chaos"). `frequency_band` ({freqs_hz, factor}) asks the measured
+payload points' speeds not to hinge on the exact drive frequency (the board's 555 timer is not exact, and a gait
+that hops every cycle can lock into a different hop every few Hz): each is simulated again at those drive
+frequencies, and the squared log ratio by which a speed there leaves [1/factor, factor] times the speed at the
+drive frequency costs LIMIT_COST.
 `square_faster_than_sine` ({biases_v}) runs every substrate again under a sine of the same Vpp at those biases
 and asks the square wave to be the faster (Fig. S11, Section 6: the experiments' square drive against the
 simulations' sine) straight (bias 0) and at the best-a_r bias when it is among them (TREND_COST per squared log
@@ -165,6 +169,14 @@ def load_targets(path) -> dict:
                                  f'1..{MAX_PERTURBED_COPIES}')
             if 'payloads' not in targets:
                 raise ValueError(f'{PERTURBATION_CHECK} checks the payload points: the targets have none')
+        if FREQUENCY_BAND in targets:
+            band = [float(f) for f in targets[FREQUENCY_BAND]['freqs_hz']]
+            low, high = COMMAND_RANGE['freq_hz']
+            if not (1 <= len(band) <= 8 and all(low <= f <= high for f in band)
+                    and float(targets[FREQUENCY_BAND]['factor']) > 1.0):
+                raise ValueError(f'{FREQUENCY_BAND}: 1..8 freqs_hz within [{low:g}, {high:g}] and a factor > 1')
+            if 'payloads' not in targets:
+                raise ValueError(f'{FREQUENCY_BAND} checks the payload points: the targets have none')
         if SINE_CHECK in targets:
             sine_biases = [float(b) for b in targets[SINE_CHECK]['biases_v']]
             if not set(sine_biases) <= {float(b) for b in targets.get('bias_grid_v') or []}:
@@ -188,6 +200,7 @@ PAYLOADS = 'payloads'
 FREQUENCY_PEAK = 'frequency_peak'
 STEP_CHECK = 'step_check'
 PERTURBATION_CHECK = 'perturbation_check'
+FREQUENCY_BAND = 'frequency_band'
 SINE_CHECK = 'square_faster_than_sine'
 
 
@@ -216,6 +229,7 @@ class Objective:
         # The relative changes of the drive force the payload points are run again with.
         self.perturbations = ([k * float(perturbation['relative']) for k in range(1, int(perturbation['copies']) + 1)]
                               if perturbation else [])
+        self.band = [float(f) for f in (targets.get(FREQUENCY_BAND) or {}).get('freqs_hz') or []]
         # Fitted values: ('robot', field) or (substrate name, field), in the order of x.
         self.names = [('robot', field) for field in targets['parameters']]
         bounds = [targets['parameters'][field] for field in targets['parameters']]
@@ -251,7 +265,7 @@ class Objective:
         """candidates (S, n_params) -> per candidate {substrate: gait dicts over the bias grid, PAYLOADS: gait
         dicts over the payload masses (with the candidate robot carrying each)}."""
         drive = self.targets['drive']
-        rows, biases, frequencies, perturbed_rows = [], [], [], []
+        rows, biases, frequencies, perturbed_rows, band_rows = [], [], [], [], []
         for values in candidates:
             robot, substrates = self.presets_for(values)
             payload_ground = substrates.get(self.targets.get('payload_substrate'))
@@ -266,6 +280,8 @@ class Objective:
                 perturbed_rows += [params_row(dataclasses.replace(
                     loaded, actuator_coefficient_n_per_v=loaded.actuator_coefficient_n_per_v * (1.0 + change)),
                     payload_ground) for change in self.perturbations]
+                if mass in self.measured_payloads:
+                    band_rows += [params_row(loaded, payload_ground)] * len(self.band)
             frequencies += [drive['freq_hz']] * (len(rows) - len(frequencies))
             if self.peak:
                 loaded = dataclasses.replace(robot, payload_mass_kg=self.peak[0])
@@ -287,6 +303,8 @@ class Objective:
                                    [biases[i] for i in picked], square, float(self.targets[STEP_CHECK]['dt_s']))
         perturbed_gaits = self._run(perturbed_rows, [drive['freq_hz']] * len(perturbed_rows),
                                     [0.0] * len(perturbed_rows), square, DEFAULT_DT) if perturbed_rows else []
+        band_gaits = self._run(band_rows, self.band * (len(band_rows) // len(self.band)), [0.0] * len(band_rows),
+                               square, DEFAULT_DT) if band_rows else []
         sine_biases = [float(b) for b in (self.targets.get(SINE_CHECK) or {}).get('biases_v') or []]
         columns = [list(self.biases).index(b) for b in sine_biases]
         if columns:
@@ -309,6 +327,11 @@ class Objective:
                 copies, masses = len(self.perturbations), len(self.payload_masses)
                 mine = perturbed_gaits[c * copies * masses:(c + 1) * copies * masses]
                 result[PERTURBATION_CHECK] = [mine[i * copies:(i + 1) * copies] for i in range(masses)]
+            if band_gaits:
+                per = len(self.band) * len(self.measured_payloads)
+                mine = band_gaits[c * per:(c + 1) * per]
+                result[FREQUENCY_BAND] = [mine[i * len(self.band):(i + 1) * len(self.band)]
+                                          for i in range(len(self.measured_payloads))]
             if sine_gaits:
                 per = len(columns) * len(self.turn_substrates)
                 mine = sine_gaits[c * per:(c + 1) * per]
@@ -387,6 +410,13 @@ class Objective:
                                 'perturbation_error': [[_ratio(g['speed_bl_s'], s['speed_bl_s']) - 1.0 for g in copies]
                                                        for s, copies in zip(shipped, gaits)]}
                 continue
+            if name == FREQUENCY_BAND:
+                at_drive = [g for m, g in zip(self.payload_masses, by_substrate[PAYLOADS])
+                            if m in self.measured_payloads]
+                report[name] = {'freqs_hz': self.band, 'factor': float(self.targets[FREQUENCY_BAND]['factor']),
+                                'speed_ratio': [[_ratio(g['speed_bl_s'], drive['speed_bl_s']) for g in gaits_here]
+                                                for drive, gaits_here in zip(at_drive, gaits)]}
+                continue
             if name == FREQUENCY_PEAK:
                 at_resonance = max(gaits[0]['speed_mm_s'], 1e-9)
                 report[name] = {'ratios': self.peak[1], 'speed_mm_s': [g['speed_mm_s'] for g in gaits],
@@ -433,6 +463,11 @@ class Objective:
                 continue
             if name == STEP_CHECK:
                 cost += LIMIT_COST * sum(math.log1p(e) ** 2 for e in entry['step_error'])
+                continue
+            if name == FREQUENCY_BAND:
+                allowed = math.log(entry['factor'])
+                cost += LIMIT_COST * sum(max(abs(math.log(r)) - allowed, 0.0) ** 2
+                                         for ratios in entry['speed_ratio'] for r in ratios)
                 continue
             if name == PERTURBATION_CHECK:
                 cost += LIMIT_COST * sum(math.log1p(e) ** 2 for errors in entry['perturbation_error'] for e in errors)
@@ -505,7 +540,7 @@ def fit(robot, targets, seed=1, popsize=8, maxiter=20, jobs=1, local=0):
             print(f'fit_model: refining {name} alone', file=sys.stderr, flush=True)
             only_turns = {key: value for key, value in targets.items()
                           if key not in ('payloads', 'monotone_payloads_kg', FREQUENCY_PEAK, STEP_CHECK,
-                                       PERTURBATION_CHECK)}
+                                       PERTURBATION_CHECK, FREQUENCY_BAND)}
             alone = Objective(fitted_robot, dict(only_turns, substrates={name: targets['substrates'][name]},
                                                  parameters={}, substrate_parameters={name: fields}),
                               executor, jobs, {name: fitted_substrates[name]})
@@ -532,6 +567,9 @@ def _describe(name, entry) -> str:
     if name == STEP_CHECK:
         return f'speed at {entry["dt_s"]:g} s against the shipped step: ' + ', '.join(
             f'{e:+.3f}' for e in entry['step_error'])
+    if name == FREQUENCY_BAND:
+        return ('speed at ' + ', '.join(f'{f:g}' for f in entry['freqs_hz']) + ' Hz / at the drive frequency: '
+                + '; '.join(', '.join(f'{r:.2f}' for r in ratios) for ratios in entry['speed_ratio']))
     if name == PERTURBATION_CHECK:
         largest = [max(errors, key=abs) for errors in entry['perturbation_error']]
         return (f'speed with the drive changed by {entry["relative"][0]:g} (x1..{len(entry["relative"])}), '

@@ -303,6 +303,19 @@ def test_untethered_gaits_are_periodic_and_converged_in_the_step(untethered_payl
         assert gait['speed_bl_s'] == pytest.approx(reference['speed_bl_s'], rel=0.03), robot.payload_mass_kg
 
 
+def test_untethered_speed_is_smooth_in_the_drive_frequency():
+    """The board's 555 timer is not exact: from 400 to 420 Hz each of Fig. S15B's payloads keeps within a factor 1.5
+    of its speed at 410 Hz. A gait that hops every cycle locks into a different periodic hop at each few Hz (the
+    preset fitted to 410 Hz alone went 5 / 51 / 29 / 10 / 51 mm/s at 1.66 g; docs/model.md "The hopping robot")."""
+    robot = load_robot('untethered')
+    frequencies = [400.0, 405.0, 410.0, 415.0, 420.0]
+    for mass in UNTETHERED_S15B:
+        gaits = measure_grid(dataclasses.replace(robot, payload_mass_kg=mass), 'paper', 500.0, frequencies, 0.0,
+                             seconds=2.0)
+        speeds = [g['speed_mm_s'] for g in gaits]
+        assert all(speeds[2] / 1.5 <= v <= speeds[2] * 1.5 for v in speeds), (mass, speeds)
+
+
 def test_gas_sensing_robot_walks_and_turns_at_its_resonance():
     """Table S2 sample #8 at 500 Vpp, 111 Hz on paper: straight at bias 0, left for negative bias, right for
     positive, slower than the bare tethered robot at its own resonance."""
@@ -359,6 +372,16 @@ def test_fit_model_fits_speeds_against_payload(tmp_path):
     assert check['perturbation_error'][2] == pytest.approx([g['speed_bl_s'] / shipped[2] - 1.0 for g in changed[4:]])
     assert perturbed.cost_of({fit_model.PERTURBATION_CHECK: {'perturbation_error': [[math.e - 1.0, 0.0]]}}) == (
         pytest.approx(fit_model.LIMIT_COST))
+    # frequency_band: the measured payload points (0 and 2.5 g) again at each band frequency.
+    banded = fit_model.Objective(robot, dict(fit_model.load_targets(path),
+                                             frequency_band={'freqs_hz': [400.0, 420.0], 'factor': 1.3}))
+    band = banded.residuals(banded.simulate([[]])[0], robot)[fit_model.FREQUENCY_BAND]
+    off = measure_grid([dataclasses.replace(robot, payload_mass_kg=m) for m in (0.0, 0.0, 2.5e-3, 2.5e-3)], 'paper',
+                       500.0, [400.0, 420.0] * 2, [0.0] * 4, seconds=0.3)
+    assert band['speed_ratio'][0] == pytest.approx([g['speed_bl_s'] / shipped[0] for g in off[:2]])
+    assert band['speed_ratio'][1] == pytest.approx([g['speed_bl_s'] / shipped[2] for g in off[2:]])
+    assert banded.cost_of({fit_model.FREQUENCY_BAND: {'factor': math.e, 'speed_ratio': [[math.e ** 2, 1.0]]}}) == (
+        pytest.approx(fit_model.LIMIT_COST))
 
 
 def test_fit_cost_asks_the_square_drive_to_be_faster_than_the_sine_straight_and_at_the_best_bias(tmp_path):
@@ -400,6 +423,18 @@ def test_a_perturbation_check_that_is_no_small_perturbation_is_refused(tmp_path,
     path = tmp_path / 'targets.yaml'
     path.write_text(yaml.safe_dump(targets))
     with pytest.raises(ValueError, match='perturbation_check: relative in'):
+        fit_model.load_targets(path)
+
+
+@pytest.mark.parametrize('band', [{'freqs_hz': [], 'factor': 1.3}, {'freqs_hz': [400.0], 'factor': 1.0},
+                                  {'freqs_hz': [1e6], 'factor': 1.3}])
+def test_a_frequency_band_outside_the_model_range_or_without_slack_is_refused(tmp_path, band):
+    targets = {'drive': {'vpp': 500.0, 'freq_hz': 410.0}, 'payload_substrate': 'paper',
+               'payloads': [{'payload_mass_kg': 0.0, 'speed_bl_s': 3.4}], 'frequency_band': band,
+               'parameters': {'damping_ratio': [0.05, 0.3]}}
+    path = tmp_path / 'targets.yaml'
+    path.write_text(yaml.safe_dump(targets))
+    with pytest.raises(ValueError, match='frequency_band: 1..8 freqs_hz'):
         fit_model.load_targets(path)
 
 
