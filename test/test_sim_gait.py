@@ -402,39 +402,25 @@ def test_fit_cost_asks_the_square_drive_to_be_faster_than_the_sine_straight_and_
         fit_model.load_targets(path)
 
 
-@pytest.mark.parametrize('step_check, words', [({'dt_s': 1e-5}, 'finer than the shipped step'),
-                                               ({'dt_s': 1e-9}, 'step_check.dt_s must be in')])
-def test_a_step_check_not_finer_than_the_shipped_step_is_refused(tmp_path, step_check, words):
+@pytest.mark.parametrize('key, value, words', [
+    ('step_check', {'dt_s': 1e-5}, 'finer than the shipped step'),
+    ('step_check', {'dt_s': 1e-9}, 'step_check.dt_s must be in'),
+    ('perturbation_check', {'relative': 0.0, 'copies': 2}, 'perturbation_check: relative in'),
+    ('perturbation_check', {'relative': 0.01, 'copies': 2}, 'perturbation_check: relative in'),
+    ('perturbation_check', {'relative': 1e-9, 'copies': 0}, 'perturbation_check: relative in'),
+    ('perturbation_check', {'relative': 1e-9, 'copies': 9}, 'perturbation_check: relative in'),
+    ('frequency_band', {'freqs_hz': [], 'factor': 1.3}, 'frequency_band: 1..8 freqs_hz'),
+    ('frequency_band', {'freqs_hz': [400.0], 'factor': 1.0}, 'frequency_band: 1..8 freqs_hz'),
+    ('frequency_band', {'freqs_hz': [1e6], 'factor': 1.3}, 'frequency_band: 1..8 freqs_hz')])
+def test_a_payload_check_that_cannot_check_is_refused(tmp_path, key, value, words):
+    """A step_check not finer than the shipped step, a perturbation that is none or no longer small, a frequency
+    band that is empty, outside the model's range or without slack: refused before any fit runs."""
     targets = {'drive': {'vpp': 500.0, 'freq_hz': 410.0}, 'payload_substrate': 'paper',
-               'payloads': [{'payload_mass_kg': 0.0, 'speed_bl_s': 3.4}], 'step_check': step_check,
+               'payloads': [{'payload_mass_kg': 0.0, 'speed_bl_s': 3.4}], key: value,
                'parameters': {'damping_ratio': [0.05, 0.3]}}
     path = tmp_path / 'targets.yaml'
     path.write_text(yaml.safe_dump(targets))
     with pytest.raises(ValueError, match=words):
-        fit_model.load_targets(path)
-
-
-@pytest.mark.parametrize('check', [{'relative': 0.0, 'copies': 2}, {'relative': 0.01, 'copies': 2},
-                                   {'relative': 1e-9, 'copies': 0}, {'relative': 1e-9, 'copies': 9}])
-def test_a_perturbation_check_that_is_no_small_perturbation_is_refused(tmp_path, check):
-    targets = {'drive': {'vpp': 500.0, 'freq_hz': 410.0}, 'payload_substrate': 'paper',
-               'payloads': [{'payload_mass_kg': 0.0, 'speed_bl_s': 3.4}], 'perturbation_check': check,
-               'parameters': {'damping_ratio': [0.05, 0.3]}}
-    path = tmp_path / 'targets.yaml'
-    path.write_text(yaml.safe_dump(targets))
-    with pytest.raises(ValueError, match='perturbation_check: relative in'):
-        fit_model.load_targets(path)
-
-
-@pytest.mark.parametrize('band', [{'freqs_hz': [], 'factor': 1.3}, {'freqs_hz': [400.0], 'factor': 1.0},
-                                  {'freqs_hz': [1e6], 'factor': 1.3}])
-def test_a_frequency_band_outside_the_model_range_or_without_slack_is_refused(tmp_path, band):
-    targets = {'drive': {'vpp': 500.0, 'freq_hz': 410.0}, 'payload_substrate': 'paper',
-               'payloads': [{'payload_mass_kg': 0.0, 'speed_bl_s': 3.4}], 'frequency_band': band,
-               'parameters': {'damping_ratio': [0.05, 0.3]}}
-    path = tmp_path / 'targets.yaml'
-    path.write_text(yaml.safe_dump(targets))
-    with pytest.raises(ValueError, match='frequency_band: 1..8 freqs_hz'):
         fit_model.load_targets(path)
 
 
