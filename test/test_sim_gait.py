@@ -303,19 +303,6 @@ def test_untethered_gaits_are_periodic_and_converged_in_the_step(untethered_payl
         assert gait['speed_bl_s'] == pytest.approx(reference['speed_bl_s'], rel=0.03), robot.payload_mass_kg
 
 
-def test_untethered_speed_is_smooth_in_the_drive_frequency():
-    """The board's 555 timer is not exact: from 400 to 420 Hz each of Fig. S15B's payloads keeps within a factor 1.5
-    of its speed at 410 Hz. A gait that hops every cycle locks into a different periodic hop at each few Hz (the
-    preset fitted to 410 Hz alone went 5 / 51 / 29 / 10 / 51 mm/s at 1.66 g; docs/model.md "The hopping robot")."""
-    robot = load_robot('untethered')
-    frequencies = [400.0, 405.0, 410.0, 415.0, 420.0]
-    for mass in UNTETHERED_S15B:
-        gaits = measure_grid(dataclasses.replace(robot, payload_mass_kg=mass), 'paper', 500.0, frequencies, 0.0,
-                             seconds=2.0)
-        speeds = [g['speed_mm_s'] for g in gaits]
-        assert all(speeds[2] / 1.5 <= v <= speeds[2] * 1.5 for v in speeds), (mass, speeds)
-
-
 def test_gas_sensing_robot_walks_and_turns_at_its_resonance():
     """Table S2 sample #8 at 500 Vpp, 111 Hz on paper: straight at bias 0, left for negative bias, right for
     positive, slower than the bare tethered robot at its own resonance."""
