@@ -26,6 +26,7 @@ ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), '..')
 sys.path.insert(0, ROOT)
 
 from robot_sim import dynamics  # noqa: E402
+from robot_sim.fit_model import with_drive_changed  # noqa: E402
 from robot_sim.gait import DEFAULT_DT, WAVEFORMS, measure_grid  # noqa: E402
 from robot_sim.presets import load_robot  # noqa: E402
 
@@ -67,9 +68,7 @@ def main(argv=None) -> int:
     base = load_robot(args.robot)
     robots = [dataclasses.replace(base, **({} if payload is None else {'payload_mass_kg': payload}))
               for _, _, payload in points]
-    copies = [[dataclasses.replace(r, actuator_coefficient_n_per_v=r.actuator_coefficient_n_per_v
-                                   * (1.0 + k * PERTURBATION)) for k in range(args.perturbations + 1)]
-              for r in robots]
+    copies = [[with_drive_changed(r, k * PERTURBATION) for k in range(args.perturbations + 1)] for r in robots]
     steps = [2.0 * DEFAULT_DT] + [DEFAULT_DT / 2 ** k for k in range(args.halvings + 1)]
     print(f'load average {" ".join(f"{x:.2f}" for x in os.getloadavg())}; {args.waveform}, '
           f'locate_events={dynamics.LOCATE_EVENTS}', flush=True)

@@ -89,6 +89,20 @@ def _ratio(a, b) -> float:
     return min(max(a / b, math.exp(-2.0)), math.exp(2.0)) if b > 0 else (math.exp(2.0) if a > 0 else 1.0)
 
 
+def with_drive_changed(robot, relative):
+    """The robot with its drive force (actuator_coefficient_n_per_v) changed by `relative`: perturbation_check's
+    copies (and bench/sim_convergence.py's --perturbations)."""
+    changed = robot.actuator_coefficient_n_per_v * (1.0 + relative)
+    return dataclasses.replace(robot, actuator_coefficient_n_per_v=changed)
+
+
+def _per_point(gaits, candidate, points, copies):
+    """A candidate's share of a rerun that holds `copies` gaits for each of `points` points per candidate, in
+    order: one list of `copies` gaits per point."""
+    mine = gaits[candidate * points * copies:(candidate + 1) * points * copies]
+    return [mine[i * copies:(i + 1) * copies] for i in range(points)]
+
+
 def _rises(values) -> float:
     """Sum of squared log ratios of the steps where values grow (0 for a non-increasing sequence)."""
     total = 0.0
@@ -159,24 +173,21 @@ def load_targets(path) -> dict:
             if not MIN_STEP_CHECK_DT <= fine < DEFAULT_DT:
                 raise ValueError(f'{STEP_CHECK}.dt_s must be in [{MIN_STEP_CHECK_DT:g}, {DEFAULT_DT:g}) s '
                                  '(finer than the shipped step)')
-            if 'payloads' not in targets:
-                raise ValueError(f'{STEP_CHECK} checks the payload points: the targets have none')
         if PERTURBATION_CHECK in targets:
             relative = float(targets[PERTURBATION_CHECK]['relative'])
             copies = int(targets[PERTURBATION_CHECK]['copies'])
             if not (0 < relative <= MAX_PERTURBATION and 1 <= copies <= MAX_PERTURBED_COPIES):
                 raise ValueError(f'{PERTURBATION_CHECK}: relative in (0, {MAX_PERTURBATION:g}] and copies in '
                                  f'1..{MAX_PERTURBED_COPIES}')
-            if 'payloads' not in targets:
-                raise ValueError(f'{PERTURBATION_CHECK} checks the payload points: the targets have none')
         if FREQUENCY_BAND in targets:
             band = [float(f) for f in targets[FREQUENCY_BAND]['freqs_hz']]
             low, high = COMMAND_RANGE['freq_hz']
             if not (1 <= len(band) <= 8 and all(low <= f <= high for f in band)
                     and float(targets[FREQUENCY_BAND]['factor']) > 1.0):
                 raise ValueError(f'{FREQUENCY_BAND}: 1..8 freqs_hz within [{low:g}, {high:g}] and a factor > 1')
-            if 'payloads' not in targets:
-                raise ValueError(f'{FREQUENCY_BAND} checks the payload points: the targets have none')
+        for check in (STEP_CHECK, PERTURBATION_CHECK, FREQUENCY_BAND):
+            if check in targets and 'payloads' not in targets:
+                raise ValueError(f'{check} checks the payload points: the targets have none')
         if SINE_CHECK in targets:
             sine_biases = [float(b) for b in targets[SINE_CHECK]['biases_v']]
             if not set(sine_biases) <= {float(b) for b in targets.get('bias_grid_v') or []}:
@@ -277,9 +288,8 @@ class Objective:
                 loaded = dataclasses.replace(robot, payload_mass_kg=mass)
                 rows.append(params_row(loaded, payload_ground))
                 biases.append(0.0)
-                perturbed_rows += [params_row(dataclasses.replace(
-                    loaded, actuator_coefficient_n_per_v=loaded.actuator_coefficient_n_per_v * (1.0 + change)),
-                    payload_ground) for change in self.perturbations]
+                perturbed_rows += [params_row(with_drive_changed(loaded, change), payload_ground)
+                                   for change in self.perturbations]
                 if mass in self.measured_payloads:
                     band_rows += [params_row(loaded, payload_ground)] * len(self.band)
             frequencies += [drive['freq_hz']] * (len(rows) - len(frequencies))
@@ -324,14 +334,10 @@ class Objective:
             if fine_gaits:
                 result[STEP_CHECK] = fine_gaits[c * len(self.payload_masses):(c + 1) * len(self.payload_masses)]
             if perturbed_gaits:
-                copies, masses = len(self.perturbations), len(self.payload_masses)
-                mine = perturbed_gaits[c * copies * masses:(c + 1) * copies * masses]
-                result[PERTURBATION_CHECK] = [mine[i * copies:(i + 1) * copies] for i in range(masses)]
+                result[PERTURBATION_CHECK] = _per_point(perturbed_gaits, c, len(self.payload_masses),
+                                                        len(self.perturbations))
             if band_gaits:
-                per = len(self.band) * len(self.measured_payloads)
-                mine = band_gaits[c * per:(c + 1) * per]
-                result[FREQUENCY_BAND] = [mine[i * len(self.band):(i + 1) * len(self.band)]
-                                          for i in range(len(self.measured_payloads))]
+                result[FREQUENCY_BAND] = _per_point(band_gaits, c, len(self.measured_payloads), len(self.band))
             if sine_gaits:
                 per = len(columns) * len(self.turn_substrates)
                 mine = sine_gaits[c * per:(c + 1) * per]
